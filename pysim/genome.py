@@ -1,0 +1,284 @@
+"""Gene layout of SPEC §7, defined once for any mix of gene groups.
+
+A genome is one flat float array.  The network part is laid out neuron by neuron
+(SPEC §7 'Choice: layout'): for each of the 8 hidden neurons [10 input weights, θ, a],
+then for each of the 3 output neurons [8 input weights, θ, a] = 126 genes.  Spring
+genes (k_j, b_j per pair) and attachment genes (u, v per pair end) are appended when
+their group is switched on.  Everything a GA, a file loader or the web page needs to
+know about a gene (name, bounds, start range, unit, group, neuron block) is here.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+N_IN, N_HIDDEN, N_OUT = 10, 8, 3  # SPEC §6 (paper)
+N_PAIRS = 3                       # spring pairs (paper)
+ENDS = ("f", "b")                 # attachment ends: front body, back body
+
+GROUPS = ("network", "springs", "attachments")
+EXPERIMENTS = {1: ("network",), 2: ("network", "springs"),
+               3: ("network", "springs", "attachments")}
+
+# Per kind of gene: (bounds lo, hi), (start range lo, hi), unit, paper|choice, doc.
+# SPEC §7 'Choice: ranges' and the experiment-2/3 gene ranges.
+KINDS = {
+    "w":     dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network",
+                  doc="input weight of a neuron"),
+    "theta": dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network",
+                  doc="threshold θ of a neuron"),
+    "gain":  dict(bounds=(0.05, 20.0), start=(0.5, 5.0), unit="1", group="network",
+                  doc="sigmoid gain a of a neuron"),
+    "k":     dict(bounds=(1000.0, 20000.0), start=(4000.0, 6000.0), unit="N/m",
+                  group="springs", doc="stiffness of spring pair j"),
+    "b":     dict(bounds=(0.0, 200.0), start=(0.0, 1.0), unit="N s/m",
+                  group="springs", doc="viscosity of spring pair j"),
+    "u":     dict(bounds=(0.0, 1.0), start=(0.4, 0.6), unit="1", group="attachments",
+                  doc="attachment position along the body (0 front, 1 back)"),
+    "v":     dict(bounds=(-1.0, 1.0), start=(0.8, 1.0), unit="1", group="attachments",
+                  doc="lateral attachment position, fraction of the half-width (left +v)"),
+}
+
+# Values of genes that are not evolved (SPEC §3 experiment 1 and default attachment).
+DEFAULTS = {"k": 5000.0, "b": 0.1, "u": 0.5, "v": 1.0}
+
+# SPEC §8 'Choices': network genes mutate within their start range, the others
+# within their bounds (else mutation would pull k back to 5 000).
+MUTATE_FROM = {"network": "start", "springs": "bounds", "attachments": "bounds"}
+
+
+@dataclass(frozen=True)
+class Gene:
+    name: str
+    kind: str
+    group: str
+    lo: float
+    hi: float
+    start_lo: float
+    start_hi: float
+    unit: str
+
+
+def _network_genes():
+    """Neuron blocks of the network, in genome order: list of (block name, genes)."""
+    blocks = []
+    for layer, n_neurons, n_inputs in (("h", N_HIDDEN, N_IN), ("o", N_OUT, N_HIDDEN)):
+        for j in range(n_neurons):
+            genes = [(f"{layer}{j}.w{i}", "w") for i in range(n_inputs)]
+            genes += [(f"{layer}{j}.theta", "theta"), (f"{layer}{j}.gain", "gain")]
+            blocks.append((f"{layer}{j}", genes))
+    return blocks
+
+
+def _gene(name, kind):
+    k = KINDS[kind]
+    return Gene(name, kind, k["group"], *k["bounds"], *k["start"], k["unit"])
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Gene layout for a choice of gene groups (always includes 'network').
+
+    genes:  every gene in genome order.
+    blocks: (start, stop) index ranges a GA must keep whole: one per neuron for the
+            network, one per gene for springs and attachments.
+    """
+    groups: tuple
+    genes: tuple
+    blocks: tuple
+
+    @property
+    def n(self) -> int:
+        return len(self.genes)
+
+    @cached_property
+    def names(self) -> tuple:
+        return tuple(g.name for g in self.genes)
+
+    @cached_property
+    def index(self) -> dict:
+        return {g.name: i for i, g in enumerate(self.genes)}
+
+    def _arr(self, attr):
+        a = np.array([getattr(g, attr) for g in self.genes], dtype=float)
+        a.flags.writeable = False
+        return a
+
+    @cached_property
+    def lo(self):
+        return self._arr("lo")
+
+    @cached_property
+    def hi(self):
+        return self._arr("hi")
+
+    @cached_property
+    def start_lo(self):
+        return self._arr("start_lo")
+
+    @cached_property
+    def start_hi(self):
+        return self._arr("start_hi")
+
+    @cached_property
+    def network_mask(self):
+        """True for network genes (neuron-block crossover), False for BLX-α genes."""
+        m = np.array([g.group == "network" for g in self.genes])
+        m.flags.writeable = False
+        return m
+
+    @cached_property
+    def mutate_lo(self):
+        return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes],
+                        self.start_lo, self.lo)
+
+    @cached_property
+    def mutate_hi(self):
+        return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes],
+                        self.start_hi, self.hi)
+
+    def space(self):
+        """The search space an optimiser needs (see pysim.optim.Space)."""
+        from .optim import Space
+        return Space(lo=self.lo, hi=self.hi, start_lo=self.start_lo,
+                     start_hi=self.start_hi, mutate_lo=self.mutate_lo,
+                     mutate_hi=self.mutate_hi, blocks=self.blocks,
+                     block_mask=self.network_mask)
+
+
+def normalise_groups(groups) -> tuple:
+    """Validated groups in canonical order; 'network' is always included."""
+    if isinstance(groups, str):
+        groups = [g.strip() for g in groups.split(",") if g.strip()]
+    groups = set(groups) | {"network"}
+    unknown = groups - set(GROUPS)
+    if unknown:
+        raise ValueError(f"unknown gene group(s) {sorted(unknown)}; allowed: {list(GROUPS)}")
+    return tuple(g for g in GROUPS if g in groups)
+
+
+_CACHE: dict = {}
+
+
+def layout(groups=("network",)) -> Layout:
+    """The layout for these gene groups (cached; Layout is immutable)."""
+    groups = normalise_groups(groups)
+    if groups in _CACHE:
+        return _CACHE[groups]
+    genes, blocks = [], []
+    for _, block in _network_genes():
+        start = len(genes)
+        genes += [_gene(name, kind) for name, kind in block]
+        blocks.append((start, len(genes)))
+    if "springs" in groups:
+        for j in range(N_PAIRS):
+            for kind in ("k", "b"):
+                blocks.append((len(genes), len(genes) + 1))
+                genes.append(_gene(f"{kind}{j}", kind))
+    if "attachments" in groups:
+        for j in range(N_PAIRS):
+            for end in ENDS:
+                for kind in ("u", "v"):
+                    blocks.append((len(genes), len(genes) + 1))
+                    genes.append(_gene(f"{kind}{j}{end}", kind))
+    lay = Layout(groups=groups, genes=tuple(genes), blocks=tuple(blocks))
+    _CACHE[groups] = lay
+    return lay
+
+
+def layout_json(groups=("network",)) -> dict:
+    """Plain-data description of a layout, for the web page and files."""
+    lay = layout(groups)
+    return {
+        "groups": list(lay.groups),
+        "n": lay.n,
+        "genes": [dict(name=g.name, kind=g.kind, group=g.group, lo=g.lo, hi=g.hi,
+                       start_lo=g.start_lo, start_hi=g.start_hi, unit=g.unit)
+                  for g in lay.genes],
+        "blocks": [list(b) for b in lay.blocks],
+        "kinds": {k: dict(v, bounds=list(v["bounds"]), start=list(v["start"]))
+                  for k, v in KINDS.items()},
+        "defaults": dict(DEFAULTS),
+        "mutate_from": dict(MUTATE_FROM),
+        "experiments": {str(k): list(v) for k, v in EXPERIMENTS.items()},
+        "all_groups": list(GROUPS),
+    }
+
+
+def _network_index():
+    """Index arrays mapping the network genes onto W1, th1, a1, W2, th2, a2."""
+    w1 = np.zeros((N_IN, N_HIDDEN), int)
+    w2 = np.zeros((N_HIDDEN, N_OUT), int)
+    th1, a1 = np.zeros(N_HIDDEN, int), np.zeros(N_HIDDEN, int)
+    th2, a2 = np.zeros(N_OUT, int), np.zeros(N_OUT, int)
+    block = N_IN + 2
+    for h in range(N_HIDDEN):
+        w1[:, h] = h * block + np.arange(N_IN)
+        th1[h], a1[h] = h * block + N_IN, h * block + N_IN + 1
+    base = N_HIDDEN * block
+    block = N_HIDDEN + 2
+    for o in range(N_OUT):
+        w2[:, o] = base + o * block + np.arange(N_HIDDEN)
+        th2[o], a2[o] = base + o * block + N_HIDDEN, base + o * block + N_HIDDEN + 1
+    return dict(W1=w1, th1=th1, a1=a1, W2=w2, th2=th2, a2=a2)
+
+
+_NET_INDEX = _network_index()
+N_NETWORK = N_HIDDEN * (N_IN + 2) + N_OUT * (N_HIDDEN + 2)  # 126 (paper)
+
+
+def decode(lay: Layout, genomes, defaults=None) -> dict:
+    """Genomes (P, n) -> the decoded dict of docs/architecture.md.
+
+    Genes not evolved take `defaults` (DEFAULTS: k=5000 N/m, b=0.1 N s/m, u=0.5, v=1.0).
+    """
+    g = np.asarray(genomes, dtype=float)
+    if g.ndim == 1:
+        g = g[None, :]
+    if g.ndim != 2 or g.shape[1] != lay.n:
+        raise ValueError(f"genomes must have shape (P, {lay.n}) for groups "
+                         f"{list(lay.groups)}, got {np.shape(genomes)}")
+    d = dict(DEFAULTS, **(defaults or {}))
+    P = g.shape[0]
+    out = {key: g[:, idx] for key, idx in _NET_INDEX.items()}
+    ix = lay.index
+    if "springs" in lay.groups:
+        out["k"] = g[:, [ix[f"k{j}"] for j in range(N_PAIRS)]]
+        out["b"] = g[:, [ix[f"b{j}"] for j in range(N_PAIRS)]]
+    else:
+        out["k"] = np.full((P, N_PAIRS), float(d["k"]))
+        out["b"] = np.full((P, N_PAIRS), float(d["b"]))
+    if "attachments" in lay.groups:
+        for kind in ("u", "v"):
+            idx = [[ix[f"{kind}{j}{e}"] for e in ENDS] for j in range(N_PAIRS)]
+            out[kind] = g[:, np.array(idx)]
+    else:
+        out["u"] = np.full((P, N_PAIRS, 2), float(d["u"]))
+        out["v"] = np.full((P, N_PAIRS, 2), float(d["v"]))
+    return out
+
+
+def encode(lay: Layout, decoded: dict) -> np.ndarray:
+    """Inverse of decode for the genes in `lay` (used by tests and tools)."""
+    P = np.asarray(decoded["W1"]).shape[0]
+    g = np.zeros((P, lay.n))
+    for key, idx in _NET_INDEX.items():
+        g[:, idx] = decoded[key]
+    ix = lay.index
+    if "springs" in lay.groups:
+        for j in range(N_PAIRS):
+            g[:, ix[f"k{j}"]] = decoded["k"][:, j]
+            g[:, ix[f"b{j}"]] = decoded["b"][:, j]
+    if "attachments" in lay.groups:
+        for kind in ("u", "v"):
+            for j in range(N_PAIRS):
+                for e, end in enumerate(ENDS):
+                    g[:, ix[f"{kind}{j}{end}"]] = decoded[kind][:, j, e]
+    return g
+
+
+def random_genomes(lay: Layout, P: int, rng: np.random.Generator) -> np.ndarray:
+    """P genomes uniform in the start ranges."""
+    return rng.uniform(lay.start_lo, lay.start_hi, size=(P, lay.n))

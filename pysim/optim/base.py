@@ -1,0 +1,146 @@
+"""Shared pieces of the ask/tell optimisers: the search space and plain-data state.
+
+Every optimiser keeps its state as numpy arrays plus a numpy.random.Generator and
+can turn it into JSON-able plain data (state_dict) and back (from_state), RNG
+included, so a resumed run draws exactly the numbers an uninterrupted one would.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Space:
+    """Box search space.
+
+    lo, hi:             bounds (positions are clipped to them).
+    start_lo, start_hi: range of the random initial population.
+    mutate_lo/hi:       range GA mutation draws from (SPEC §8: start range for network
+                        genes, bounds for spring and attachment genes).
+    blocks:             (start, stop) index ranges kept whole by block crossover.
+    block_mask:         True where a gene uses block (uniform) crossover, else BLX-α.
+    """
+    lo: np.ndarray
+    hi: np.ndarray
+    start_lo: np.ndarray
+    start_hi: np.ndarray
+    mutate_lo: np.ndarray
+    mutate_hi: np.ndarray
+    blocks: tuple
+    block_mask: np.ndarray
+
+    @property
+    def n(self) -> int:
+        return int(np.size(self.lo))
+
+    @classmethod
+    def box(cls, n, lo, hi, start_lo=None, start_hi=None, blocks=None, block_mask=None):
+        """Same range for every gene; default: one gene per block, all BLX-α."""
+        f = lambda x, d: np.full(n, float(d if x is None else x))
+        lo_, hi_ = f(lo, 0), f(hi, 0)
+        s_lo, s_hi = f(start_lo, lo), f(start_hi, hi)
+        blocks = tuple((i, i + 1) for i in range(n)) if blocks is None else tuple(blocks)
+        mask = np.zeros(n, bool) if block_mask is None else np.asarray(block_mask, bool)
+        return cls(lo_, hi_, s_lo, s_hi, s_lo.copy(), s_hi.copy(), blocks, mask)
+
+
+def as_space(space) -> Space:
+    """Accept a Space or a genome Layout."""
+    return space if isinstance(space, Space) else space.space()
+
+
+# numpy's PCG64 state holds 128-bit integers; JavaScript numbers would round them, so
+# integers beyond 2**53 are stored as decimal strings tagged with a leading "int:".
+def _to_plain(x):
+    if isinstance(x, dict):
+        return {k: _to_plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_to_plain(v) for v in x]
+    if isinstance(x, (int, np.integer)) and not isinstance(x, bool) and abs(int(x)) > 2**53:
+        return "int:" + str(int(x))
+    if isinstance(x, np.integer):
+        return int(x)
+    return x
+
+
+def _from_plain(x):
+    if isinstance(x, dict):
+        return {k: _from_plain(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_from_plain(v) for v in x]
+    if isinstance(x, str) and x.startswith("int:"):
+        return int(x[4:])
+    return x
+
+
+def rng_state(rng: np.random.Generator) -> dict:
+    return _to_plain(rng.bit_generator.state)
+
+
+def rng_from_state(state: dict) -> np.random.Generator:
+    state = _from_plain(state)
+    bg = getattr(np.random, state["bit_generator"])()
+    bg.state = state
+    return np.random.Generator(bg)
+
+
+def arr(x):
+    """Array -> nested lists of Python floats (exact round trip through JSON);
+    non-finite entries (-inf = 'no fitness yet') become None, which strict JSON allows."""
+    if x is None:
+        return None
+    a = np.asarray(x, dtype=float)
+    if np.all(np.isfinite(a)):
+        return a.tolist()
+    return np.where(np.isfinite(a), a, None).tolist() if a.ndim else None
+
+
+def unarr(x, fill=-np.inf):
+    """Inverse of arr: None entries become `fill` (1-D or 2-D lists)."""
+    if x is None:
+        return None
+    sub = lambda row: [fill if v is None else v for v in row]
+    if len(x) and isinstance(x[0], list):
+        return np.array([sub(row) for row in x], dtype=float)
+    return np.array(sub(x), dtype=float)
+
+
+def fnum(x):
+    """Float -> JSON-able (None when not finite)."""
+    return float(x) if x is not None and np.isfinite(x) else None
+
+
+def unfnum(x, fill=-np.inf):
+    return fill if x is None else float(x)
+
+
+def check_range(obj, name, lo, hi, integer=False):
+    """Raise ValueError naming the field and its allowed range when out of it."""
+    v = getattr(obj, name)
+    ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+    if ok and integer:
+        ok = float(v) == int(v)
+    if not ok or not (lo <= v <= hi) or v != v:
+        kind = "an integer" if integer else "a number"
+        raise ValueError(f"{type(obj).__name__}.{name} = {v!r}: must be {kind} in [{lo}, {hi}]")
+
+
+def params_dict(params) -> dict:
+    return dataclasses.asdict(params)
+
+
+def params_from(cls, d):
+    """Build a params dataclass from a dict, refusing unknown names."""
+    if d is None:
+        return cls()
+    if isinstance(d, cls):
+        return d
+    names = {f.name for f in dataclasses.fields(cls)}
+    unknown = set(d) - names
+    if unknown:
+        raise ValueError(f"unknown {cls.__name__} field(s) {sorted(unknown)}; "
+                         f"allowed: {sorted(names)}")
+    return cls(**d)

@@ -1,0 +1,144 @@
+"""Genetic algorithm of SPEC §8 (Table 2), maximisation.
+
+One generation: sort by fitness; keep the best elite_frac unchanged (elitist
+selection); fill the rest with children, two per pair of parents drawn at random from
+the elites (two distinct ones).  With crossover_prob per pair the children are crossed,
+else they are copies: genes in whole blocks (the network's neurons: input weights, θ
+and gain together) are swapped block by block with probability ½ (uniform crossover),
+the other genes get BLX-α (each child gene uniform in [min − α d, max + α d], d = |p1 − p2|).
+Then each child gene is, with mutation_prob, replaced by a uniform draw from the gene's
+mutation range; children are clipped to the bounds.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .base import (arr, as_space, check_range, fnum, params_dict, params_from,
+                   rng_from_state, rng_state, unarr, unfnum)
+
+
+@dataclass(frozen=True)
+class GAParams:
+    population: int = 50        # paper, Table 2
+    elite_frac: float = 0.2     # fraction kept unchanged (paper, Table 2)
+    crossover_prob: float = 0.6 # per parent pair (paper rate; per-pair is our choice)
+    mutation_prob: float = 0.05 # per gene (paper, Table 2)
+    blx_alpha: float = 0.5      # BLX-α widening (choice)
+
+    def __post_init__(self):
+        check_range(self, "population", 2, 100000, integer=True)
+        check_range(self, "elite_frac", 0.0, 1.0)
+        check_range(self, "crossover_prob", 0.0, 1.0)
+        check_range(self, "mutation_prob", 0.0, 1.0)
+        check_range(self, "blx_alpha", 0.0, 10.0)
+
+    def n_elite(self, P):
+        return int(min(P, max(2, round(self.elite_frac * P))))
+
+
+def _finite(f):
+    f = np.asarray(f, dtype=float).reshape(-1)
+    return np.where(np.isfinite(f), f, -np.inf)
+
+
+class GA:
+    """Ask/tell GA.  `init` (P, n) is the first population; with `init_fitness` it is
+    taken as evaluated and the first generation is bred at once."""
+    name = "ga"
+    phase = "GA"
+
+    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
+        self.space = as_space(space)
+        self.params = params_from(GAParams, params)
+        self.rng = np.random.default_rng(0) if rng is None else rng
+        sp = self.space
+        if init is None:
+            x = self.rng.uniform(sp.start_lo, sp.start_hi,
+                                 size=(self.params.population, sp.n))
+        else:
+            x = np.array(init, dtype=float)
+        self.x = np.clip(x, sp.lo, sp.hi)
+        self.elite_x = self.x[:0].copy()
+        self.elite_f = np.zeros(0)
+        self.best_x, self.best_f = self.x[0].copy(), -np.inf
+        self.iteration = 0
+        if init_fitness is not None:
+            self._breed(init_fitness)
+
+    def ask(self) -> np.ndarray:
+        return self.x.copy()
+
+    def tell(self, fitness) -> None:
+        self._breed(fitness)
+        self.iteration += 1
+
+    def best(self):
+        return self.best_x.copy(), float(self.best_f)
+
+    @property
+    def _gene_block(self):
+        gb = np.zeros(self.space.n, int)
+        for i, (a, b) in enumerate(self.space.blocks):
+            gb[a:b] = i
+        return gb
+
+    def _breed(self, fitness):
+        p, sp, rng = self.params, self.space, self.rng
+        f = _finite(fitness)
+        P = len(self.x)
+        order = np.argsort(-f, kind="stable")
+        ne = p.n_elite(P)
+        self.elite_x, self.elite_f = self.x[order[:ne]].copy(), f[order[:ne]].copy()
+        if self.elite_f[0] > self.best_f:
+            self.best_f, self.best_x = float(self.elite_f[0]), self.elite_x[0].copy()
+        n_child = P - ne
+        pairs = (n_child + 1) // 2
+        # two distinct elites per pair
+        a = rng.integers(ne, size=pairs)
+        b = (a + 1 + rng.integers(ne - 1, size=pairs)) % ne
+        p1, p2 = self.elite_x[a], self.elite_x[b]
+        cross = rng.random(pairs) < p.crossover_prob
+        # uniform crossover over whole blocks
+        swap = (rng.random((pairs, len(sp.blocks))) < 0.5)[:, self._gene_block]
+        swap &= sp.block_mask[None, :] & cross[:, None]
+        c1 = np.where(swap, p2, p1)
+        c2 = np.where(swap, p1, p2)
+        # BLX-α for the other genes
+        lo, hi = np.minimum(p1, p2), np.maximum(p1, p2)
+        d = hi - lo
+        u1 = rng.uniform(lo - p.blx_alpha * d, hi + p.blx_alpha * d)
+        u2 = rng.uniform(lo - p.blx_alpha * d, hi + p.blx_alpha * d)
+        blx = (~sp.block_mask)[None, :] & cross[:, None]
+        c1 = np.where(blx, u1, c1)
+        c2 = np.where(blx, u2, c2)
+        children = np.stack([c1, c2], axis=1).reshape(2 * pairs, sp.n)[:n_child]
+        # mutation: uniform replacement
+        mut = rng.random(children.shape) < p.mutation_prob
+        draw = rng.uniform(sp.mutate_lo, sp.mutate_hi, size=children.shape)
+        children = np.clip(np.where(mut, draw, children), sp.lo, sp.hi)
+        self.x = np.concatenate([self.elite_x, children])
+
+    # -- plain-data state -------------------------------------------------------------
+    def state_dict(self, include_rng=True) -> dict:
+        d = dict(name=self.name, params=params_dict(self.params), iteration=self.iteration,
+                 x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f),
+                 best_x=arr(self.best_x), best_f=fnum(self.best_f))
+        if include_rng:
+            d["rng"] = rng_state(self.rng)
+        return d
+
+    @classmethod
+    def from_state(cls, space, state, rng=None):
+        self = cls.__new__(cls)
+        self.space = as_space(space)
+        self.params = params_from(GAParams, state["params"])
+        self.rng = rng_from_state(state["rng"]) if rng is None else rng
+        self.iteration = int(state["iteration"])
+        self.x = unarr(state["x"])
+        n = self.space.n
+        self.elite_x = unarr(state["elite_x"]).reshape(-1, n)
+        self.elite_f = unarr(state["elite_f"])
+        self.best_x, self.best_f = unarr(state["best_x"]), unfnum(state["best_f"])
+        return self

@@ -1,0 +1,148 @@
+"""PSO/GA hybrid of SPEC §8.
+
+Start with PSO.  Stall = neither the population's best nor its mean fitness has
+improved on the best values seen in the current phase for `patience` iterations.
+On a PSO stall the GA takes over with the particles' personal bests as its population
+(their fitness is known, so the GA breeds its first generation at once).  On a GA stall
+PSO takes over with a swarm of individuals drawn at random (with replacement) from the
+GA's elites, each its own personal best.  Repeat until the run's last iteration.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .base import (arr, as_space, check_range, fnum, params_dict, rng_from_state,
+                   rng_state, unarr, unfnum)
+from .ga import GA, GAParams
+from .pso import PSO, PSOParams
+
+
+@dataclass(frozen=True)
+class HybridParams:
+    population: int = 50     # paper, Table 2 (overrides pso/ga population)
+    patience: int = 10       # stall length in iterations (choice)
+    min_improvement: float = 0.0  # an improvement must exceed this (choice: any)
+    pso: PSOParams = field(default_factory=PSOParams)
+    ga: GAParams = field(default_factory=GAParams)
+
+    def __post_init__(self):
+        check_range(self, "population", 2, 100000, integer=True)
+        check_range(self, "patience", 1, 100000, integer=True)
+        check_range(self, "min_improvement", 0.0, float("inf"))
+        # frozen: set the nested populations to ours
+        pso = self.pso if isinstance(self.pso, PSOParams) else PSOParams(**self.pso)
+        ga = self.ga if isinstance(self.ga, GAParams) else GAParams(**self.ga)
+        object.__setattr__(self, "pso", _with(pso, population=self.population))
+        object.__setattr__(self, "ga", _with(ga, population=self.population))
+
+
+def _with(p, **kw):
+    import dataclasses
+    return dataclasses.replace(p, **kw)
+
+
+def hybrid_params(d) -> HybridParams:
+    if d is None:
+        return HybridParams()
+    if isinstance(d, HybridParams):
+        return d
+    import dataclasses
+    names = {f.name for f in dataclasses.fields(HybridParams)}
+    unknown = set(d) - names
+    if unknown:
+        raise ValueError(f"unknown HybridParams field(s) {sorted(unknown)}; "
+                         f"allowed: {sorted(names)}")
+    d = dict(d)
+    for key, cls in (("pso", PSOParams), ("ga", GAParams)):
+        if isinstance(d.get(key), dict):
+            sub = {k: v for k, v in d[key].items() if k != "population"}
+            fields_ = {f.name for f in dataclasses.fields(cls)}
+            bad = set(sub) - fields_
+            if bad:
+                raise ValueError(f"unknown {cls.__name__} field(s) {sorted(bad)}; "
+                                 f"allowed: {sorted(fields_)}")
+            d[key] = cls(**sub)
+    return HybridParams(**d)
+
+
+class Hybrid:
+    name = "hybrid"
+
+    def __init__(self, space, params=None, rng=None):
+        self.space = as_space(space)
+        self.params = hybrid_params(params)
+        self.rng = np.random.default_rng(0) if rng is None else rng
+        self.inner = PSO(self.space, self.params.pso, self.rng)
+        self.iteration = 0
+        self.stall = 0
+        self.ref_best = self.ref_mean = -np.inf
+        self.best_x, self.best_f = self.inner.x[0].copy(), -np.inf
+        self.switches = []  # [iteration after which we switched, from phase, to phase]
+
+    @property
+    def phase(self) -> str:
+        return self.inner.phase
+
+    def ask(self) -> np.ndarray:
+        return self.inner.ask()
+
+    def tell(self, fitness) -> None:
+        f = np.asarray(fitness, dtype=float).reshape(-1)
+        fin = f[np.isfinite(f)]
+        best = float(fin.max()) if fin.size else -np.inf
+        mean = float(fin.mean()) if fin.size else -np.inf
+        if best > self.best_f:
+            i = int(np.argmax(np.where(np.isfinite(f), f, -np.inf)))
+            self.best_f, self.best_x = best, self.inner.x[i].copy()  # x as asked
+        self.inner.tell(f)
+        self.iteration += 1
+        tol = self.params.min_improvement
+        improved = best > self.ref_best + tol or mean > self.ref_mean + tol
+        self.ref_best, self.ref_mean = max(self.ref_best, best), max(self.ref_mean, mean)
+        self.stall = 0 if improved else self.stall + 1
+        if self.stall >= self.params.patience:
+            self.switch()
+
+    def best(self):
+        return self.best_x.copy(), float(self.best_f)
+
+    def switch(self) -> None:
+        """Hand over to the other optimiser, building its population as SPEC §8 says."""
+        old = self.inner
+        if isinstance(old, PSO):
+            self.inner = GA(self.space, self.params.ga, self.rng,
+                            init=old.pbest_x, init_fitness=old.pbest_f)
+        else:
+            idx = self.rng.integers(len(old.elite_x), size=self.params.population)
+            self.inner = PSO(self.space, self.params.pso, self.rng,
+                             init=old.elite_x[idx], init_fitness=old.elite_f[idx])
+        self.switches.append([self.iteration, old.phase, self.inner.phase])
+        self.stall = 0
+        self.ref_best = self.ref_mean = -np.inf
+
+    # -- plain-data state -------------------------------------------------------------
+    def state_dict(self, include_rng=True) -> dict:
+        d = dict(name=self.name, params=params_dict(self.params), iteration=self.iteration,
+                 stall=self.stall, ref_best=fnum(self.ref_best), ref_mean=fnum(self.ref_mean),
+                 best_x=arr(self.best_x), best_f=fnum(self.best_f),
+                 switches=[list(s) for s in self.switches],
+                 inner=self.inner.state_dict(include_rng=False))
+        if include_rng:
+            d["rng"] = rng_state(self.rng)
+        return d
+
+    @classmethod
+    def from_state(cls, space, state, rng=None):
+        self = cls.__new__(cls)
+        self.space = as_space(space)
+        self.params = hybrid_params(state["params"])
+        self.rng = rng_from_state(state["rng"]) if rng is None else rng
+        self.iteration, self.stall = int(state["iteration"]), int(state["stall"])
+        self.ref_best, self.ref_mean = unfnum(state["ref_best"]), unfnum(state["ref_mean"])
+        self.best_x, self.best_f = unarr(state["best_x"]), unfnum(state["best_f"])
+        self.switches = [list(s) for s in state["switches"]]
+        inner_cls = {"pso": PSO, "ga": GA}[state["inner"]["name"]]
+        self.inner = inner_cls.from_state(self.space, state["inner"], rng=self.rng)
+        return self

@@ -1,0 +1,119 @@
+"""Particle swarm optimisation, SPEC §8 eqs. 8-9 (maximisation).
+
+    v <- φw v + φ1 R1 (x_best_i - x) + φ2 R2 (x_global - x);  x <- x + v
+
+R1, R2 diagonal with uniform [0, 1) entries, drawn afresh per particle and gene.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .base import (arr, as_space, check_range, fnum, params_dict, params_from,
+                   rng_from_state, rng_state, unarr, unfnum)
+
+
+@dataclass(frozen=True)
+class PSOParams:
+    population: int = 50  # swarm size (paper, Table 2)
+    w: float = 0.9        # φw, inertia (paper, Table 2)
+    c1: float = 2.0       # φ1, pull to the particle's own best (paper, Table 2)
+    c2: float = 2.0       # φ2, pull to the swarm's best (paper, Table 2)
+    v_clamp: float = 0.5  # |v| <= v_clamp x the gene's start range width (choice)
+    v_init: float = 0.0   # initial |v| uniform up to v_init x the clamp; 0 = at rest (choice)
+
+    def __post_init__(self):
+        check_range(self, "population", 1, 100000, integer=True)
+        for name in ("w", "c1", "c2"):
+            check_range(self, name, 0.0, 10.0)
+        check_range(self, "v_clamp", 0.0, 100.0)
+        check_range(self, "v_init", 0.0, 1.0)
+
+
+def _finite(f):
+    f = np.asarray(f, dtype=float).reshape(-1)
+    return np.where(np.isfinite(f), f, -np.inf)  # NaN fitness never wins
+
+
+class PSO:
+    """Ask/tell PSO.  `init` (P, n) seeds the swarm; with `init_fitness` those positions
+    are taken as already evaluated (personal bests), and the swarm moves at once."""
+    name = "pso"
+    phase = "PSO"
+
+    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
+        self.space = as_space(space)
+        self.params = params_from(PSOParams, params)
+        self.rng = np.random.default_rng(0) if rng is None else rng
+        sp, P = self.space, self.params.population
+        self.vmax = self.params.v_clamp * (sp.start_hi - sp.start_lo)
+        if init is None:
+            x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(P, sp.n))
+        else:
+            x = np.array(init, dtype=float)
+            P = len(x)
+        self.x = np.clip(x, sp.lo, sp.hi)
+        self.v = self.rng.uniform(-1, 1, size=self.x.shape) * self.params.v_init * self.vmax
+        self.pbest_x = self.x.copy()
+        self.pbest_f = np.full(P, -np.inf)
+        self.gbest_x = self.x[0].copy()
+        self.gbest_f = -np.inf
+        self.iteration = 0
+        if init_fitness is not None:
+            self._record(init_fitness)
+            self._move()
+
+    def ask(self) -> np.ndarray:
+        return self.x.copy()
+
+    def tell(self, fitness) -> None:
+        self._record(fitness)
+        self._move()
+        self.iteration += 1
+
+    def best(self):
+        return self.gbest_x.copy(), float(self.gbest_f)
+
+    def _record(self, fitness):
+        f = _finite(fitness)
+        better = f > self.pbest_f
+        self.pbest_x[better] = self.x[better]
+        self.pbest_f[better] = f[better]
+        g = int(np.argmax(self.pbest_f))
+        if self.pbest_f[g] > self.gbest_f:
+            self.gbest_f = float(self.pbest_f[g])
+            self.gbest_x = self.pbest_x[g].copy()
+
+    def _move(self):
+        p, sp = self.params, self.space
+        r1 = self.rng.random(self.x.shape)
+        r2 = self.rng.random(self.x.shape)
+        v = (p.w * self.v + p.c1 * r1 * (self.pbest_x - self.x)
+             + p.c2 * r2 * (self.gbest_x - self.x))
+        self.v = np.clip(v, -self.vmax, self.vmax)
+        self.x = np.clip(self.x + self.v, sp.lo, sp.hi)
+
+    # -- plain-data state -------------------------------------------------------------
+    def state_dict(self, include_rng=True) -> dict:
+        d = dict(name=self.name, params=params_dict(self.params), iteration=self.iteration,
+                 x=arr(self.x), v=arr(self.v), pbest_x=arr(self.pbest_x),
+                 pbest_f=arr(self.pbest_f), gbest_x=arr(self.gbest_x),
+                 gbest_f=fnum(self.gbest_f))
+        if include_rng:
+            d["rng"] = rng_state(self.rng)
+        return d
+
+    @classmethod
+    def from_state(cls, space, state, rng=None):
+        rng = rng_from_state(state["rng"]) if rng is None else rng
+        self = cls.__new__(cls)
+        self.space = as_space(space)
+        self.params = params_from(PSOParams, state["params"])
+        self.rng = rng
+        self.vmax = self.params.v_clamp * (self.space.start_hi - self.space.start_lo)
+        self.iteration = int(state["iteration"])
+        self.x, self.v = unarr(state["x"]), unarr(state["v"])
+        self.pbest_x, self.pbest_f = unarr(state["pbest_x"]), unarr(state["pbest_f"])
+        self.gbest_x, self.gbest_f = unarr(state["gbest_x"]), unfnum(state["gbest_f"])
+        return self
