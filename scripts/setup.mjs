@@ -1,0 +1,111 @@
+#!/usr/bin/env node
+// The project's commands, as steps that each check whether their output already exists:
+//   node scripts/setup.mjs start   install what is missing, build, serve on localhost
+//   node scripts/setup.mjs test    install what is missing, pytest, build, Playwright
+//   node scripts/setup.mjs build   install what is missing, type-check and build dist/
+//   node scripts/setup.mjs assets  npm packages + Pyodide core + numpy wheel + pysim.zip
+// Plain Node with no dependencies, because it runs before node_modules exists.
+import { existsSync } from "node:fs";
+import { join } from "node:path";
+import { ROOT, log, mustRun, run, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
+
+const isWin = process.platform === "win32";
+const npm = isWin ? "npm.cmd" : "npm";
+const npx = isWin ? "npx.cmd" : "npx";
+
+function npmPackages() {
+  const lockHash = sha256File(join(ROOT, "package-lock.json"));
+  const stamp = join(ROOT, "node_modules", ".fish-swim-lock.sha256");
+  if (stampMatches(stamp, lockHash)) return log("npm", "node_modules matches package-lock.json");
+  log("npm", "node_modules missing or stale: npm ci");
+  mustRun(npm, ["ci", "--no-audit", "--no-fund"]);
+  writeStamp(stamp, lockHash);
+}
+
+async function assets() {
+  npmPackages();
+  // Imported only now: assets.mjs pulls in fflate from node_modules.
+  const a = await import("./lib/assets.mjs");
+  a.copyPyodideCore();
+  await a.provideNumpyWheel();
+  await a.packPysim();
+}
+
+function venv() {
+  const req = join(ROOT, "requirements-dev.txt");
+  const py = join(ROOT, ".venv", "bin", "python");
+  const stamp = join(ROOT, ".venv", ".fish-swim-req.sha256");
+  const reqHash = sha256File(req);
+  if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt");
+  if (!existsSync(py)) {
+    log("venv", "creating .venv");
+    mustRun("python3", ["-m", "venv", join(ROOT, ".venv")]);
+  }
+  log("venv", "installing requirements-dev.txt (exact pins)");
+  mustRun(py, ["-m", "pip", "install", "--disable-pip-version-check", "-q", "-r", req]);
+  writeStamp(stamp, reqHash);
+}
+
+function chromium() {
+  if (existsSync("/usr/bin/chromium")) return log("chromium", "/usr/bin/chromium present");
+  log("chromium", "installing Debian's chromium (apt-get)");
+  mustRun("apt-get", ["update"]);
+  mustRun("apt-get", ["install", "-y", "--no-install-recommends", "chromium"], {
+    env: { ...process.env, DEBIAN_FRONTEND: "noninteractive" },
+  });
+}
+
+function build() {
+  log("build", "type-check (tsc) and vite build -> dist/");
+  mustRun(npm, ["run", "--silent", "typecheck"]);
+  mustRun(npx, ["vite", "build", "--logLevel", "warn"]);
+}
+
+function pytest() {
+  log("pytest", "tests/python");
+  const status = run(join(ROOT, ".venv", "bin", "python"), ["-m", "pytest", "tests/python", "-q"]);
+  // Exit 5 = no tests collected: a broken suite, never a pass.
+  if (status === 5) throw new Error("pytest collected no tests in tests/python");
+  if (status !== 0) throw new Error(`pytest failed (exit ${status})`);
+}
+
+function playwright() {
+  log("playwright", "tests/e2e against the production build");
+  const status = run(npx, ["playwright", "test"]);
+  if (status !== 0) throw new Error(`Playwright failed (exit ${status})`);
+}
+
+const commands = {
+  assets,
+  async build() { await assets(); build(); },
+  async start() {
+    await assets();
+    build();
+    const port = process.env.PORT || "4173";
+    log("serve", `serving dist/ at http://localhost:${port}/ (Ctrl-C to stop)`);
+    mustRun(npx, ["vite", "preview", "--port", port, "--strictPort", "--host", "127.0.0.1"]);
+  },
+  async test() {
+    const t0 = Date.now();
+    await assets();
+    venv();
+    chromium();
+    pytest();
+    build();
+    playwright();
+    log("test", `all green in ${((Date.now() - t0) / 1000).toFixed(0)} s`);
+  },
+};
+
+const name = process.argv[2] ?? "assets";
+const cmd = commands[name];
+if (!cmd) {
+  console.error(`usage: node scripts/setup.mjs ${Object.keys(commands).join("|")}`);
+  process.exit(2);
+}
+try {
+  await cmd();
+} catch (e) {
+  console.error(`\n[setup:${name}] FAILED: ${e instanceof Error ? e.message : e}`);
+  process.exit(1);
+}

@@ -1,0 +1,171 @@
+// The one message protocol between the page and the Python worker.
+//
+// Every request carries an id; the worker answers it with exactly one `result` or
+// `error` carrying the same id. Unsolicited messages (`stage`, `progress`,
+// `evolution`) report start-up and long runs. Names, units, ranges, defaults and the
+// genome layout are NOT typed here: they come from pysim through `describe`, so there
+// is one source of truth. Large arrays travel as transferred typed arrays.
+
+// ---------------------------------------------------------------- plain data from pysim
+
+/** JSON-able values as pysim returns them (after pyodide's toJs with plain objects). */
+export type Json = null | boolean | number | string | Json[] | { [key: string]: Json };
+
+/** One body of the chain (SPEC Table 1), in metres, front = towards the head. */
+export interface BodyGeometry {
+  length: number;
+  height: [number, number]; // [front, back]
+  width: [number, number]; // [front, back]
+  /** distance from the body's front end to its centre of mass, along its axis */
+  comFromFront: number;
+  mass: number;
+}
+
+/** The model as the scene needs it; everything else stays in `raw`. */
+export interface ModelDescription {
+  bodies: BodyGeometry[];
+  nSprings: number;
+  jointLimitDeg: number;
+  /** goal positions [x, y] in m, index = goal (SPEC §9: ahead, left, behind, right) */
+  goals: [number, number][];
+  /** radius within which a goal counts as reached (m) */
+  goalRadius: number;
+  /** the start pose, x, y, θ per body (bodies × 3), as the engine sets it up */
+  restPose: number[];
+  dt: number;
+  steps: number;
+  /** pysim's describe_model output, untouched, for the notebook's tables */
+  raw: Json;
+}
+
+export interface Description {
+  pysimVersion: string;
+  model: ModelDescription;
+  /** pysim.params.params_json(): every named parameter with default, unit, range, source */
+  params: Json;
+  /** pysim.genome.layout_json() per experiment ("1", "2", "3") */
+  genomeLayouts: { [experiment: string]: Json };
+}
+
+// ---------------------------------------------------------------- trajectories
+
+/**
+ * What drives a simulated fish: a prescribed drive, or a genome (network + genes).
+ * Omitted wave settings take pysim's defaults (pysim.drives).
+ */
+export type DriveSpec =
+  | { kind: "wave"; amplitude?: number; frequency?: number; phaseLag?: number }
+  | { kind: "constant"; z: [number, number, number] }
+  | { kind: "table"; z: number[][] }; // z[step][pair]
+
+export type SimSource =
+  | { kind: "drive"; drive: DriveSpec }
+  | { kind: "genome"; genome: number[]; groups: string[]; goals?: number[] };
+
+export interface SimulateRequest {
+  source: SimSource;
+  /** parameter overrides by pysim name; validated by pysim (errors name the field) */
+  params?: { [name: string]: number | string | boolean };
+  steps?: number;
+}
+
+/**
+ * Frames 0..steps (steps + 1 states) of F fish. Flat row-major arrays:
+ * pose[f][i][b][0..2] = body b's centre of mass x, y (m) and heading θ (rad).
+ */
+export interface Trajectory {
+  dt: number;
+  frames: number;
+  fish: number;
+  bodies: number;
+  springs: number;
+  pose: Float64Array; // frames × fish × bodies × 3
+  depth: Float64Array; // frames × fish (m, + down)
+  head: Float64Array; // frames × fish × 2 (head tip)
+  tail: Float64Array; // frames × fish × 2 (tail tip)
+  springEnds: Float32Array; // frames × fish × springs × 4 (x0, y0, x1, y1)
+  springForce: Float32Array; // frames × fish × springs (N, > 0 pulls)
+  /** the goal each fish swims to, [x, y] per fish, or empty for a drive */
+  goals: Float64Array; // fish × 2
+  fitness: Float64Array; // fish (NaN when the source has no goal)
+}
+
+// ---------------------------------------------------------------- evolution
+
+export interface EvolutionConfig {
+  optimiser: string; // a key of pysim.optim.REGISTRY ("hybrid", "pso", "ga")
+  groups: string[]; // gene groups (pysim.genome.GROUPS)
+  population: number;
+  iterations: number;
+  seed: number;
+  params?: { [name: string]: number | string | boolean };
+  optimiserParams?: { [name: string]: Json };
+}
+
+/** One record per iteration, as pysim.evolution writes it. */
+export interface ProgressRecord {
+  iteration: number;
+  phase: string;
+  best: number;
+  mean: number;
+  seconds: number;
+  /** true on the run's last iteration */
+  done: boolean;
+  /** the record exactly as pysim wrote it (the notebook shows more fields) */
+  raw: Json;
+}
+
+export type EvolutionState = "running" | "paused" | "stopped" | "done";
+
+// ---------------------------------------------------------------- page -> worker
+
+export type Request =
+  | { id: number; type: "describe" }
+  | { id: number; type: "simulate"; req: SimulateRequest }
+  | { id: number; type: "evolve.start"; config: EvolutionConfig; run: boolean }
+  | { id: number; type: "evolve.step"; runId: string }
+  | { id: number; type: "evolve.pause"; runId: string }
+  | { id: number; type: "evolve.resume"; runId: string }
+  | { id: number; type: "evolve.stop"; runId: string }
+  | { id: number; type: "evolve.best"; runId: string }
+  | { id: number; type: "bench.iteration"; population: number; steps: number; repeats: number };
+
+export type RequestType = Request["type"];
+
+/** The result payload of each request type. */
+export interface ResultMap {
+  describe: Description;
+  simulate: Trajectory;
+  "evolve.start": { runId: string; genomeLength: number };
+  "evolve.step": ProgressRecord;
+  "evolve.pause": { state: EvolutionState };
+  "evolve.resume": { state: EvolutionState };
+  "evolve.stop": { state: EvolutionState };
+  "evolve.best": { genome: number[]; fitness: number; groups: string[] };
+  "bench.iteration": { seconds: number[]; fishSteps: number };
+}
+
+// ---------------------------------------------------------------- worker -> page
+
+export type LoadStage = "python" | "numpy" | "engine" | "ready";
+
+export type WorkerMessage =
+  | { kind: "stage"; stage: LoadStage; progress: number; text: string }
+  | { [T in RequestType]: { kind: "result"; id: number; type: T; value: ResultMap[T] } }[RequestType]
+  | {
+      kind: "error";
+      id: number | null; // null: not tied to a request (start-up failure, evolution loop)
+      message: string; // "ValueError: steps must be in [1, 3600], got 0"
+      pythonType: string | null; // the Python exception's type name, null for JS errors
+      traceback: string | null;
+    }
+  | { kind: "progress"; runId: string; record: ProgressRecord }
+  | { kind: "evolution"; runId: string; state: EvolutionState; message?: string };
+
+/** Request without its id, as the client's callers write it. */
+export type RequestBody<T extends RequestType> = Omit<Extract<Request, { type: T }>, "id">;
+
+/** The typed arrays of a trajectory, in the order they are listed for transfer. */
+export const TRAJECTORY_ARRAYS = [
+  "pose", "depth", "head", "tail", "springEnds", "springForce", "goals", "fitness",
+] as const satisfies readonly (keyof Trajectory)[];

@@ -1,0 +1,70 @@
+// Plays a trajectory in real time (frame t at t·dt seconds) or faster/slower. Runs a
+// requestAnimationFrame loop only while playing; idle, nothing is scheduled.
+export type FrameCallback = (frame: number) => void;
+
+export class Player {
+  speed = 1;
+  loop = false;
+  private frames = 0;
+  private dt = 1 / 60;
+  private time = 0; // seconds into the trajectory
+  private raf: number | null = null;
+  private last = 0;
+  private readonly endListeners = new Set<() => void>();
+
+  constructor(private readonly onFrame: FrameCallback) {}
+
+  get playing(): boolean { return this.raf !== null; }
+  get frame(): number { return Math.min(this.frames - 1, Math.floor(this.time / this.dt + 1e-9)); }
+  get frameCount(): number { return this.frames; }
+
+  load(frames: number, dt: number): void {
+    this.pause();
+    this.frames = frames;
+    this.dt = dt;
+    this.seek(0);
+  }
+
+  play(): void {
+    if (this.raf !== null || this.frames === 0) return;
+    if (this.frame >= this.frames - 1) this.time = 0;
+    this.last = performance.now();
+    this.raf = requestAnimationFrame(this.tick);
+  }
+
+  pause(): void {
+    if (this.raf !== null) cancelAnimationFrame(this.raf);
+    this.raf = null;
+  }
+
+  seek(frame: number): void {
+    this.time = Math.max(0, Math.min(this.frames - 1, frame)) * this.dt;
+    if (this.frames > 0) this.onFrame(this.frame);
+  }
+
+  /** Called once each time playback reaches the last frame (without looping). */
+  onEnd(f: () => void): () => void {
+    this.endListeners.add(f);
+    return () => this.endListeners.delete(f);
+  }
+
+  private readonly tick = (now: number): void => {
+    // Clamp the step so a backgrounded tab does not jump to the end at once.
+    const elapsed = Math.min(0.1, (now - this.last) / 1000);
+    this.last = now;
+    this.time += elapsed * this.speed;
+    const end = (this.frames - 1) * this.dt;
+    if (this.time >= end) {
+      if (this.loop) this.time %= end || 1;
+      else {
+        this.time = end;
+        this.raf = null;
+        this.onFrame(this.frame);
+        for (const f of this.endListeners) f();
+        return;
+      }
+    }
+    this.onFrame(this.frame);
+    this.raf = requestAnimationFrame(this.tick);
+  };
+}

@@ -1,0 +1,55 @@
+// Springs as line segments between their attachment points, coloured by force:
+// red when pulling (tension), blue when pushing, grey near zero. Drawn over the
+// bodies (no depth test) because they lie on the bodies' side surfaces.
+import * as THREE from "three";
+import { planeToThree } from "./coords";
+
+const PULL = new THREE.Color(0xff3b30);
+const PUSH = new THREE.Color(0x2f8cff);
+const SLACK = new THREE.Color(0xd8dde3);
+
+export class SpringLines {
+  readonly lines: THREE.LineSegments;
+  private readonly positions: Float32Array;
+  private readonly colours: Float32Array;
+  private readonly tmp = new THREE.Vector3();
+  private readonly colour = new THREE.Color();
+
+  constructor(private readonly count: number) {
+    this.positions = new Float32Array(count * 2 * 3);
+    this.colours = new Float32Array(count * 2 * 3);
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.BufferAttribute(this.positions, 3).setUsage(THREE.DynamicDrawUsage));
+    g.setAttribute("color", new THREE.BufferAttribute(this.colours, 3).setUsage(THREE.DynamicDrawUsage));
+    const m = new THREE.LineBasicMaterial({ vertexColors: true, depthTest: false, transparent: true });
+    this.lines = new THREE.LineSegments(g, m);
+    this.lines.renderOrder = 10;
+    this.lines.frustumCulled = false;
+  }
+
+  /**
+   * ends[o + 4s .. ] = x0, y0, x1, y1 of spring s; forces[f + s] its force (N);
+   * `scale` = the force drawn at full colour (the trajectory's largest |force|).
+   */
+  update(ends: ArrayLike<number>, o: number, forces: ArrayLike<number>, f: number, depth: number, scale: number): void {
+    for (let s = 0; s < this.count; s++) {
+      const e = o + s * 4;
+      planeToThree(ends[e]!, ends[e + 1]!, depth, this.tmp).toArray(this.positions, s * 6);
+      planeToThree(ends[e + 2]!, ends[e + 3]!, depth, this.tmp).toArray(this.positions, s * 6 + 3);
+      const force = forces[f + s]!;
+      const t = scale > 0 ? Math.min(1, Math.abs(force) / scale) : 0;
+      this.colour.copy(SLACK).lerp(force >= 0 ? PULL : PUSH, t);
+      this.colour.toArray(this.colours, s * 6);
+      this.colour.toArray(this.colours, s * 6 + 3);
+    }
+    const g = this.lines.geometry;
+    g.attributes["position"]!.needsUpdate = true;
+    g.attributes["color"]!.needsUpdate = true;
+  }
+
+  dispose(): void {
+    this.lines.removeFromParent();
+    this.lines.geometry.dispose();
+    (this.lines.material as THREE.Material).dispose();
+  }
+}

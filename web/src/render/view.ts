@@ -1,0 +1,177 @@
+// The 3D view: renderer, camera, orbit controls and on-demand rendering, composing the
+// fish, springs, goals, trails and water. It renders only when something changed
+// (camera moved, a frame was played, the size changed), never in an idle loop.
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import type { ModelDescription, Trajectory } from "../protocol";
+import { planeToThree } from "./coords";
+import { FishMesh } from "./fish";
+import { Goals } from "./goals";
+import { Player } from "./player";
+import { SpringLines } from "./springs";
+import { Trail } from "./trails";
+import { WATER_COLOUR, Water } from "./water";
+
+interface FishParts { mesh: FishMesh; springs: SpringLines; head: Trail; tail: Trail }
+
+export class FishView {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(45, 1, 0.1, 200);
+  readonly controls: OrbitControls;
+  readonly player: Player;
+  /** keep the camera's target on the fish while playing */
+  follow = true;
+  private readonly water: Water;
+  private model: ModelDescription | null = null;
+  private goals: Goals | null = null;
+  private fish: FishParts[] = [];
+  private trajectory: Trajectory | null = null;
+  private forceScale = 1;
+  private renderQueued = false;
+  private readonly resize: ResizeObserver;
+  /** number of frames rendered (for tests and the benchmark) */
+  renders = 0;
+
+  constructor(private readonly container: HTMLElement) {
+    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio));
+    container.appendChild(this.renderer.domElement);
+    this.water = new Water(this.scene);
+    this.camera.position.set(-6, 9, 12);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(0, 0, 0);
+    this.controls.addEventListener("change", () => this.requestRender());
+    this.player = new Player((frame) => this.showFrame(frame));
+    this.resize = new ResizeObserver(() => this.fit());
+    this.resize.observe(container);
+    this.fit();
+  }
+
+  /** Build the fish from the model description (replacing and disposing the old one). */
+  setModel(model: ModelDescription): void {
+    this.model = model;
+    this.goals?.dispose();
+    this.goals = new Goals(model.goals, model.goalRadius);
+    this.scene.add(this.goals.group);
+    this.setFishCount(1);
+    this.fish[0]!.mesh.setPose(model.restPose, 0, 0);
+    this.requestRender();
+  }
+
+  /** Show a trajectory (all its fish) at frame 0; play it with `player.play()`. */
+  setTrajectory(t: Trajectory): void {
+    if (!this.model) throw new Error("setModel before setTrajectory");
+    this.trajectory = t;
+    this.setFishCount(t.fish);
+    this.fish.forEach((parts, f) => {
+      parts.head.dispose();
+      parts.tail.dispose();
+      parts.head = new Trail(t.head, t.frames, t.fish, f, t.depth, 0xffffff);
+      parts.tail = new Trail(t.tail, t.frames, t.fish, f, t.depth, 0xffd166);
+      this.scene.add(parts.head.line, parts.tail.line);
+    });
+    let max = 0;
+    for (const v of t.springForce) max = Math.max(max, Math.abs(v));
+    this.forceScale = max;
+    this.player.load(t.frames, t.dt);
+  }
+
+  requestRender(): void {
+    if (this.renderQueued) return;
+    this.renderQueued = true;
+    requestAnimationFrame(() => {
+      this.renderQueued = false;
+      this.render();
+    });
+  }
+
+  render(): void {
+    this.controls.update();
+    this.renderer.render(this.scene, this.camera);
+    this.renders++;
+  }
+
+  /** Render now and count pixels that differ from the water's background colour. */
+  countNonBackgroundPixels(): { total: number; differing: number } {
+    this.render();
+    const gl = this.renderer.getContext();
+    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const bg = new THREE.Color(WATER_COLOUR);
+    const [r, g, b] = [bg.r * 255, bg.g * 255, bg.b * 255];
+    let differing = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      if (Math.abs(px[i]! - r) + Math.abs(px[i + 1]! - g) + Math.abs(px[i + 2]! - b) > 24) differing++;
+    }
+    return { total: w * h, differing };
+  }
+
+  dispose(): void {
+    this.player.pause();
+    this.resize.disconnect();
+    this.controls.dispose();
+    for (const p of this.fish) this.disposeFish(p);
+    this.fish = [];
+    this.goals?.dispose();
+    this.water.dispose();
+    this.renderer.dispose();
+    this.renderer.domElement.remove();
+  }
+
+  private showFrame(frame: number): void {
+    const t = this.trajectory;
+    if (!t) return;
+    const target = new THREE.Vector3();
+    this.fish.forEach((parts, f) => {
+      const i = frame * t.fish + f;
+      const depth = t.depth[i]!;
+      parts.mesh.setPose(t.pose, i * t.bodies * 3, depth);
+      parts.springs.update(t.springEnds, i * t.springs * 4, t.springForce, i * t.springs, depth, this.forceScale);
+      parts.head.showUpTo(frame);
+      parts.tail.showUpTo(frame);
+      // The head's tip is a stable point to follow.
+      target.add(planeToThree(t.head[i * 2]!, t.head[i * 2 + 1]!, depth));
+    });
+    if (this.follow && this.fish.length > 0) {
+      target.divideScalar(this.fish.length);
+      const delta = target.sub(this.controls.target);
+      this.controls.target.add(delta);
+      this.camera.position.add(delta);
+    }
+    this.requestRender();
+  }
+
+  private setFishCount(n: number): void {
+    const model = this.model!;
+    while (this.fish.length > n) this.disposeFish(this.fish.pop()!);
+    while (this.fish.length < n) {
+      const f = this.fish.length;
+      const mesh = new FishMesh(model.bodies, f * 0.07);
+      const springs = new SpringLines(model.nSprings);
+      const empty = new Float64Array(2);
+      const head = new Trail(empty, 1, 1, 0, empty, 0xffffff);
+      const tail = new Trail(empty, 1, 1, 0, empty, 0xffd166);
+      this.scene.add(mesh.group, springs.lines);
+      this.fish.push({ mesh, springs, head, tail });
+    }
+  }
+
+  private disposeFish(p: FishParts): void {
+    p.mesh.dispose();
+    p.springs.dispose();
+    p.head.dispose();
+    p.tail.dispose();
+  }
+
+  private fit(): void {
+    const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.renderer.domElement.style.width = "100%";
+    this.renderer.domElement.style.height = "100%";
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+}

@@ -1,0 +1,25 @@
+// Shows the worker's start-up stages ("loading Python… numpy… engine…") with progress.
+import type { StageEvent } from "../client";
+import type { LoadStage } from "../protocol";
+
+const ORDER: LoadStage[] = ["python", "numpy", "engine", "ready"];
+
+export function showStage(root: HTMLElement, s: StageEvent): void {
+  const at = ORDER.indexOf(s.stage);
+  root.querySelectorAll<HTMLLIElement>("#stages li").forEach((li) => {
+    const i = ORDER.indexOf(li.dataset["stage"] as LoadStage);
+    li.classList.toggle("done", i < at || (i === at && s.progress >= 1));
+    li.classList.toggle("active", i === at && s.progress < 1);
+  });
+  const bar = root.querySelector<HTMLProgressElement>("#load-progress");
+  // Three stages share the bar; "ready" fills it.
+  if (bar) bar.value = s.stage === "ready" ? 1 : Math.min(1, (at + s.progress) / 3);
+  const text = root.querySelector<HTMLElement>("#status-text");
+  if (text) text.textContent = s.text;
+  root.dataset["stage"] = s.stage;
+}
+
+export function showError(el: HTMLElement, e: unknown): void {
+  el.hidden = false;
+  el.textContent = e instanceof Error ? e.message : String(e);
+}

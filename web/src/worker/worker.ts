@@ -1,0 +1,154 @@
+// The Python worker: boots Pyodide + numpy + pysim in stages, then answers protocol
+// requests by calling pysim.api. One request at a time: Python is single-threaded, and
+// an evolution yields to the event loop between iterations so pause/stop get through.
+/// <reference lib="webworker" />
+import type {
+  EvolutionState, LoadStage, ProgressRecord, Request, RequestType, ResultMap, WorkerMessage,
+} from "../protocol";
+import { boot, type Python } from "./boot";
+import { callApi, describeError } from "./call";
+import { toDescription, toProgress, toTrajectory, transferables } from "./convert";
+
+declare const self: DedicatedWorkerGlobalScope;
+
+function post(msg: WorkerMessage, transfer: Transferable[] = []): void {
+  self.postMessage(msg, transfer);
+}
+
+function reportStage(stage: LoadStage, progress: number, text: string): void {
+  post({ kind: "stage", stage, progress, text });
+}
+
+let python: Python | null = null;
+const booting: Promise<Python> = boot(reportStage).then(
+  (p) => {
+    python = p;
+    reportStage("ready", 1, `Python ready (pysim ${p.version})`);
+    return p;
+  },
+  (e: unknown) => {
+    post({ kind: "error", id: null, ...describeError(python, e) });
+    throw e;
+  },
+);
+
+// ---------------------------------------------------------------- evolution runs
+
+interface Run {
+  state: EvolutionState;
+  timer: ReturnType<typeof setTimeout> | null;
+}
+const runs = new Map<string, Run>();
+
+function getRun(runId: string): Run {
+  const run = runs.get(runId);
+  if (!run) throw new Error(`no evolution run ${runId}`);
+  return run;
+}
+
+function setState(runId: string, run: Run, state: EvolutionState, message?: string): void {
+  run.state = state;
+  post({ kind: "evolution", runId, state, ...(message === undefined ? {} : { message }) });
+}
+
+/** One iteration in Python; posts its progress record. */
+function stepOnce(py: Python, runId: string, run: Run): ProgressRecord {
+  const record = toProgress(callApi(py, "evolution_step", { runId }));
+  post({ kind: "progress", runId, record });
+  if (record.done) setState(runId, run, "done");
+  return record;
+}
+
+/** Iterate while running; each iteration is its own task so messages interleave. */
+function schedule(py: Python, runId: string, run: Run): void {
+  if (run.timer !== null) return;
+  run.timer = setTimeout(() => {
+    run.timer = null;
+    if (run.state !== "running") return;
+    try {
+      stepOnce(py, runId, run);
+    } catch (e) {
+      const err = describeError(py, e);
+      post({ kind: "error", id: null, ...err });
+      setState(runId, run, "stopped", err.message);
+      return;
+    }
+    if (run.state === "running") schedule(py, runId, run);
+  }, 0);
+}
+
+function stopRun(py: Python, runId: string, run: Run): void {
+  if (run.timer !== null) clearTimeout(run.timer);
+  run.timer = null;
+  callApi(py, "evolution_stop", { runId });
+  setState(runId, run, "stopped");
+  runs.delete(runId);
+}
+
+// ---------------------------------------------------------------- requests
+
+type Handler<T extends RequestType> = (py: Python, req: Extract<Request, { type: T }>) => ResultMap[T];
+type Handlers = { [T in RequestType]: Handler<T> };
+
+const handlers: Handlers = {
+  describe: (py) => toDescription(callApi(py, "describe")),
+  simulate: (py, r) => toTrajectory(callApi(py, "simulate", r.req)),
+  "evolve.start": (py, r) => {
+    const out = callApi(py, "evolution_start", r.config) as { runId: string; genomeLength: number };
+    const run: Run = { state: r.run ? "running" : "paused", timer: null };
+    runs.set(out.runId, run);
+    setState(out.runId, run, run.state);
+    if (r.run) schedule(py, out.runId, run);
+    return { runId: out.runId, genomeLength: out.genomeLength };
+  },
+  "evolve.step": (py, r) => {
+    const run = getRun(r.runId);
+    if (run.state === "running") throw new Error("pause the run before stepping it by hand");
+    if (run.state !== "paused") throw new Error(`run ${r.runId} is ${run.state}`);
+    return stepOnce(py, r.runId, run);
+  },
+  "evolve.pause": (_py, r) => {
+    const run = getRun(r.runId);
+    if (run.state === "running") setState(r.runId, run, "paused");
+    return { state: run.state };
+  },
+  "evolve.resume": (py, r) => {
+    const run = getRun(r.runId);
+    if (run.state === "paused") {
+      setState(r.runId, run, "running");
+      schedule(py, r.runId, run);
+    }
+    return { state: run.state };
+  },
+  "evolve.stop": (py, r) => {
+    const run = runs.get(r.runId);
+    if (run) stopRun(py, r.runId, run);
+    return { state: "stopped" };
+  },
+  "evolve.best": (py, r) => callApi(py, "evolution_best", { runId: r.runId }) as ResultMap["evolve.best"],
+  "bench.iteration": (py, r) =>
+    callApi(py, "bench_iteration", { population: r.population, steps: r.steps, repeats: r.repeats }) as
+      ResultMap["bench.iteration"],
+};
+
+function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {
+  const value = (handlers[req.type] as Handler<T>)(py, req);
+  const msg = { kind: "result", id: req.id, type: req.type, value } as WorkerMessage;
+  post(msg, transferables(value));
+}
+
+self.onmessage = async (ev: MessageEvent<Request>) => {
+  const req = ev.data;
+  let py: Python;
+  try {
+    py = await booting;
+  } catch (e) {
+    post({ kind: "error", id: req.id, ...describeError(python, e) });
+    return;
+  }
+  try {
+    handle(py, req);
+  } catch (e) {
+    post({ kind: "error", id: req.id, ...describeError(py, e) });
+  }
+};
