@@ -14,6 +14,8 @@ from functools import cached_property
 
 import numpy as np
 
+from .params import PARAMS
+
 N_IN, N_HIDDEN, N_OUT = 10, 8, 3  # SPEC §6 (paper)
 N_PAIRS = 3                       # spring pairs (paper)
 ENDS = ("f", "b")                 # attachment ends: front body, back body
@@ -41,8 +43,15 @@ KINDS = {
                   doc="lateral attachment position, fraction of the half-width (left +v)"),
 }
 
-# Values of genes that are not evolved (SPEC §3 experiment 1 and default attachment).
-DEFAULTS = {"k": 5000.0, "b": 0.1, "u": 0.5, "v": 1.0}
+# Values of genes that are not evolved: the model's parameters (SPEC §3 experiment 1,
+# default attachment), named here by gene kind.
+PARAM_OF_KIND = {"k": "k", "b": "b", "u": "attach_u", "v": "attach_v"}
+DEFAULTS = {kind: PARAMS[name].default for kind, name in PARAM_OF_KIND.items()}
+
+
+def defaults_from_params(params: dict) -> dict:
+    """Not-evolved gene values from a model parameter dict (pysim.params.make_params)."""
+    return {kind: float(params[name]) for kind, name in PARAM_OF_KIND.items()}
 
 # SPEC §8 'Choices': network genes mutate within their start range, the others
 # within their bounds (else mutation would pull k back to 5 000).

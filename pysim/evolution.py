@@ -1,0 +1,201 @@
+"""An evolution run: ask -> evaluate the population on the 4 goals (one batch) -> tell.
+
+    run = Run(RunConfig(experiment=1, population=50, iterations=500, seed=0))
+    for rec in run:            # one progress record per iteration
+        print(rec["iteration"], rec["phase"], rec["best"], rec["mean"])
+        if want_pause: break   # stop between iterations; iterate again to continue
+    state = run.state_dict()   # JSON-able; Run.from_state(state) continues identically
+
+The web page drives `step()` itself, one iteration per message, so it can pause, stop
+and checkpoint between iterations.  The same seed gives the same numbers, also across
+a checkpoint and resume (the optimiser's RNG state is part of the checkpoint).
+"""
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import genome
+from .optim import REGISTRY, from_state, make_params
+from .optim.base import arr, fnum, params_dict, unfnum
+from .params import make_params as make_model_params
+
+PHASES = ("PSO", "GA")
+N_GOALS = 4
+
+
+class ConfigError(ValueError):
+    """A run configuration value out of range (the message names the field)."""
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """What a run evolves and how.  `groups` wins over `experiment` when both are given."""
+    experiment: int | None = 1          # 1, 2, 3 (SPEC §10) or None for a custom mix
+    groups: tuple | None = None         # gene groups; None: the experiment's preset
+    optimizer: str = "hybrid"           # a key of pysim.optim.REGISTRY
+    population: int = 50                # paper, Table 2
+    iterations: int = 500               # paper, Table 2
+    seed: int = 0
+    optimizer_params: dict = field(default_factory=dict)  # overrides of the params dataclass
+    model_params: dict = field(default_factory=dict)      # overrides of pysim.params
+
+    def __post_init__(self):
+        set_ = lambda k, v: object.__setattr__(self, k, v)
+        if self.experiment is not None and self.experiment not in genome.EXPERIMENTS:
+            raise ConfigError(f"experiment: {self.experiment!r} is not allowed; "
+                              f"allowed: {sorted(genome.EXPERIMENTS)}")
+        if self.groups is None:
+            if self.experiment is None:
+                raise ConfigError("groups: give gene groups or an experiment (1, 2, 3)")
+            set_("groups", genome.EXPERIMENTS[self.experiment])
+        try:
+            set_("groups", genome.normalise_groups(self.groups))
+        except ValueError as e:
+            raise ConfigError(f"groups: {e}") from None
+        if self.experiment is not None and genome.EXPERIMENTS[self.experiment] != self.groups:
+            set_("experiment", None)  # a custom mix, not the preset
+        if self.optimizer not in REGISTRY:
+            raise ConfigError(f"optimizer: {self.optimizer!r} is not allowed; "
+                              f"allowed: {sorted(REGISTRY)}")
+        for name, lo, hi in (("population", 2, 10000), ("iterations", 1, 10**7),
+                             ("seed", 0, 2**63 - 1)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not lo <= v <= hi:
+                raise ConfigError(f"{name}: {v!r} is not allowed; allowed: an integer in "
+                                  f"[{lo}, {hi}]")
+        try:
+            opt = make_params(self.optimizer, {**self.optimizer_params,
+                                               "population": int(self.population)})
+        except (TypeError, ValueError) as e:
+            raise ConfigError(f"optimizer_params: {e}") from None
+        # store every parameter, not only the overrides, so a file says it all
+        set_("optimizer_params", {k: v for k, v in params_dict(opt).items()
+                                  if k != "population"})
+        try:
+            set_("model_params", make_model_params(self.model_params))
+        except ValueError as e:
+            raise ConfigError(f"model_params: {e}") from None
+
+    @property
+    def layout(self) -> genome.Layout:
+        return genome.layout(self.groups)
+
+    def opt_params(self):
+        return make_params(self.optimizer, {**self.optimizer_params,
+                                            "population": self.population})
+
+    def to_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["groups"] = list(self.groups)
+        return d
+
+
+def default_evaluate(model, decoded):
+    from .rollout import evaluate
+    return evaluate(model, decoded)
+
+
+class Run:
+    """One evolution run; see the module docstring."""
+
+    def __init__(self, config: RunConfig, evaluate=None, model=None):
+        self.config = config
+        self.layout = config.layout
+        self.evaluate = default_evaluate if evaluate is None else evaluate
+        self._model = model
+        self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(),
+                                              np.random.default_rng(config.seed))
+        self.iteration = 0
+        self.history = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": []}
+        self.best_genome = None
+        self.best_fitness = -np.inf
+        self.best_per_goal = None
+        self._stop = False
+
+    # the model is built on first use: a stand-in evaluate may not need the engine
+    @property
+    def model(self):
+        if self._model is None:
+            from .model import build_model
+            self._model = build_model(self.config.model_params)
+        return self._model
+
+    @property
+    def done(self) -> bool:
+        return self.iteration >= self.config.iterations
+
+    def decode(self, genomes) -> dict:
+        p = self.config.model_params
+        return genome.decode(self.layout, genomes, genome.defaults_from_params(p))
+
+    def step(self) -> dict:
+        """One iteration; returns its progress record."""
+        t0 = time.perf_counter()
+        phase = getattr(self.opt, "phase", "PSO")  # the phase that made this population
+        x = self.opt.ask()
+        res = self.evaluate(self.model, self.decode(x))
+        f = np.asarray(res.fitness, dtype=float).reshape(-1)
+        per_goal = np.asarray(res.per_goal, dtype=float).reshape(len(x), N_GOALS)
+        flags = np.asarray(getattr(res, "flags", np.zeros(len(x), bool)), bool)
+        ok = np.isfinite(f)
+        i = int(np.argmax(np.where(ok, f, -np.inf)))
+        self.opt.tell(f)
+        self.iteration += 1
+        if f[i] > self.best_fitness:
+            self.best_fitness = float(f[i])
+            self.best_genome = x[i].copy()
+            self.best_per_goal = per_goal[i].copy()
+        mean = float(f[ok].mean()) if ok.any() else float("nan")
+        secs = time.perf_counter() - t0
+        for key, val in (("iteration", self.iteration), ("phase", phase),
+                         ("best", float(f[i])), ("mean", mean), ("seconds", secs)):
+            self.history[key].append(val)
+        return {
+            "iteration": self.iteration, "iterations": self.config.iterations,
+            "phase": phase, "best": float(f[i]), "mean": mean,
+            "best_per_goal": per_goal[i].tolist(), "flags": int(flags.sum()),
+            "best_ever": self.best_fitness, "best_ever_per_goal": self.best_per_goal.tolist(),
+            "genome": self.best_genome.tolist(), "seconds": secs,
+            "next_phase": getattr(self.opt, "phase", "PSO"),
+        }
+
+    def stop(self) -> None:
+        """Ask iteration to end after the current iteration (pause: iterate again later)."""
+        self._stop = True
+
+    def __iter__(self):
+        self._stop = False
+        while not self.done and not self._stop:
+            yield self.step()
+
+    # -- checkpoint -----------------------------------------------------------------------
+    def state_dict(self) -> dict:
+        """Everything needed to continue: JSON-able (pysim.files wraps it in a run file)."""
+        return {
+            "config": self.config.to_dict(),
+            "iteration": self.iteration,
+            "history": {k: list(v) for k, v in self.history.items()},
+            "best": None if self.best_genome is None else {
+                "names": list(self.layout.names), "values": arr(self.best_genome),
+                "fitness": fnum(self.best_fitness), "per_goal": arr(self.best_per_goal)},
+            "optimizer_state": self.opt.state_dict(),
+        }
+
+    @classmethod
+    def from_state(cls, state: dict, evaluate=None, model=None) -> "Run":
+        cfg = dict(state["config"])
+        cfg["groups"] = tuple(cfg["groups"])
+        self = cls(RunConfig(**cfg), evaluate=evaluate, model=model)
+        self.opt = from_state(self.layout, state["optimizer_state"])
+        self.iteration = int(state["iteration"])
+        self.history = {k: list(v) for k, v in state["history"].items()}
+        best = state.get("best")
+        if best is not None:
+            self.best_genome = np.array(best["values"], dtype=float)
+            self.best_fitness = unfnum(best["fitness"])
+            self.best_per_goal = np.array(best["per_goal"], dtype=float)
+        return self

@@ -1,0 +1,112 @@
+"""A run: progress records, pause/stop, checkpoint and resume, a real fish run."""
+import importlib.util
+import json
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from pysim.evolution import ConfigError, Run, RunConfig
+
+HAVE_ENGINE = importlib.util.find_spec("pysim.rollout") is not None
+
+
+def stand_in(model, d):
+    """Cheap evaluate: fitness >= 0 from the decoded arrays, shaped like rollout.evaluate."""
+    per_goal = np.stack([1.0 / (1.0 + np.sum((d["W1"] - 0.1 * g) ** 2, axis=(1, 2)))
+                         + 1e-4 * d["k"].sum(axis=1) / 5000 for g in range(4)], axis=1)
+    return SimpleNamespace(fitness=per_goal.prod(axis=1), per_goal=per_goal,
+                           flags=np.zeros(len(per_goal), bool))
+
+
+def _cfg(**kw):
+    base = dict(experiment=2, population=10, iterations=30, seed=3,
+                optimizer_params={"patience": 3})
+    return RunConfig(**{**base, **kw})
+
+
+def test_progress_records_and_history():
+    run = Run(_cfg(), evaluate=stand_in)
+    recs = list(run)
+    assert [r["iteration"] for r in recs] == list(range(1, 31)) and run.done
+    r = recs[-1]
+    assert set(r) >= {"iteration", "phase", "best", "mean", "best_per_goal", "best_ever",
+                      "genome", "seconds"}
+    assert r["phase"] in ("PSO", "GA") and len(r["genome"]) == 132
+    assert r["best_ever"] == max(x["best"] for x in recs) == run.best_fitness
+    assert np.prod(r["best_ever_per_goal"]) == pytest.approx(r["best_ever"], rel=1e-12)
+    assert {x["phase"] for x in recs} == {"PSO", "GA"}   # patience 3 forces switches
+    assert run.history["best"] == [x["best"] for x in recs]
+    assert recs[-1]["best_ever"] > recs[0]["best"]
+
+
+def test_each_iteration_evaluates_the_whole_population_once():
+    calls = []
+
+    def counting(model, d):
+        calls.append(d["W1"].shape[0])
+        return stand_in(model, d)
+
+    list(Run(_cfg(iterations=5, population=12), evaluate=counting))
+    assert calls == [12] * 5
+
+
+def test_stop_pauses_between_iterations_and_iteration_continues():
+    run = Run(_cfg(), evaluate=stand_in)
+    for rec in run:
+        if rec["iteration"] == 7:
+            run.stop()
+    assert run.iteration == 7
+    rest = list(run)
+    assert rest[0]["iteration"] == 8 and run.iteration == 30
+
+
+def _numbers(run):
+    return run.history["best"], run.history["mean"], run.history["phase"], \
+        run.best_genome.tolist()
+
+
+@pytest.mark.parametrize("optimizer", ["hybrid", "pso", "ga"])
+def test_checkpoint_and_resume_equal_an_uninterrupted_run(optimizer):
+    whole = Run(_cfg(optimizer=optimizer, optimizer_params={}), evaluate=stand_in)
+    list(whole)
+    part = Run(_cfg(optimizer=optimizer, optimizer_params={}), evaluate=stand_in)
+    for rec in part:
+        if rec["iteration"] == 13:
+            part.stop()
+    state = json.loads(json.dumps(part.state_dict(), allow_nan=False))
+    resumed = Run.from_state(state, evaluate=stand_in)
+    list(resumed)
+    assert _numbers(resumed) == _numbers(whole)
+
+
+def test_same_seed_same_numbers_other_seed_others():
+    a, b, c = (Run(_cfg(seed=s), evaluate=stand_in) for s in (1, 1, 2))
+    for r in (a, b, c):
+        list(r)
+    assert _numbers(a) == _numbers(b) and _numbers(a) != _numbers(c)
+
+
+def test_config_stores_every_parameter_and_checks_ranges():
+    cfg = _cfg()
+    assert cfg.groups == ("network", "springs") and cfg.experiment == 2
+    assert cfg.optimizer_params["patience"] == 3 and cfg.optimizer_params["ga"]["blx_alpha"] == 0.5
+    assert cfg.model_params["k"] == 5000.0 and cfg.model_params["steps"] == 300
+    assert RunConfig(experiment=1, groups=("network", "attachments")).experiment is None
+    with pytest.raises(ConfigError, match=r"population: 1 is not allowed; allowed: an integer in \[2, 10000\]"):
+        _cfg(population=1)
+    with pytest.raises(ConfigError, match=r"experiment: 4 is not allowed; allowed: \[1, 2, 3\]"):
+        _cfg(experiment=4)
+    with pytest.raises(ConfigError, match=r"model_params: .*steps"):
+        _cfg(model_params={"steps": 0})
+
+
+@pytest.mark.skipif(not HAVE_ENGINE, reason="needs the engine (pysim.rollout)")
+def test_a_30_iteration_fish_run_raises_the_best_fitness():
+    # experiment 1, 8 genomes x 4 goals, 1 s trials (60 steps) to keep it quick
+    run = Run(RunConfig(experiment=1, population=8, iterations=30, seed=0,
+                        model_params={"steps": 60}))
+    recs = list(run)
+    first, last = recs[0]["best"], recs[-1]["best_ever"]
+    assert last > 1.3 * first, (first, last)
+    assert all(r["flags"] == 0 for r in recs)
