@@ -106,7 +106,10 @@ export interface EvolutionConfig {
 export interface ProgressRecord {
   iteration: number;
   phase: string;
+  /** best fitness so far in the run (never decreases) */
   best: number;
+  /** best fitness of this iteration's population */
+  iterationBest: number;
   mean: number;
   seconds: number;
   /** true on the run's last iteration */

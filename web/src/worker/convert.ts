@@ -114,6 +114,7 @@ export function toProgress(v: unknown): ProgressRecord {
     iteration: num(r, "iteration", "progress"),
     phase: String(r["phase"] ?? ""),
     best: num(r, "best", "progress"),
+    iterationBest: num(r, "iterationBest", "progress"),
     mean: num(r, "mean", "progress"),
     seconds: num(r, "seconds", "progress"),
     done: r["done"] === true,

@@ -1,0 +1,300 @@
+"""The functions the web worker calls (web/src/worker/worker.ts).
+
+Plain data in (dicts, lists, numbers, strings: what pyodide's toPy makes of a JS object),
+plain data out: dicts, lists, floats and 1-D numpy arrays, which pyodide turns into
+typed arrays. Field names here are the protocol's (web/src/protocol.ts), camelCase,
+because this module is the web's side of the engine; the engine's own names stay in
+the engine. Every bad input raises ValueError (or a subclass) naming the field and the
+allowed range; the worker sends the message to the page.
+"""
+from __future__ import annotations
+
+import itertools
+import time
+
+import numpy as np
+
+from . import __version__, genome
+from .drives import Constant, Table, Wave
+from .fish import attachment_offsets, make_fish
+from .model import BACK_BODY, FRONT_BODY, Model, build_model, describe_model
+from .params import params_json
+from .physics import natural_lengths, spring_state
+from .rollout import controller_from_decoded, fish_from_decoded, simulate as _simulate
+from .state import initial_state
+
+VERSION = __version__
+N_GOALS = 4
+MAX_STEPS = 3600  # 60 s of 1/60 s steps: the page plays trajectories, not long runs
+
+
+class ApiError(ValueError):
+    """A request field out of range; the message names the field."""
+
+
+# ---------------------------------------------------------------- helpers
+
+def _dict(x, what: str) -> dict:
+    if x is None:
+        return {}
+    if not isinstance(x, dict):
+        raise ApiError(f"{what}: expected an object, got {type(x).__name__}")
+    return x
+
+
+def _number(d: dict, key: str, default: float, lo: float, hi: float, what: str) -> float:
+    v = d.get(key, default)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or not lo <= v <= hi:
+        raise ApiError(f"{what}.{key}: {v!r} is not allowed; allowed: a number in [{lo:g}, {hi:g}]")
+    return float(v)
+
+
+def _integer(d: dict, key: str, default: int, lo: int, hi: int, what: str) -> int:
+    v = d.get(key, default)
+    if isinstance(v, float) and v.is_integer():
+        v = int(v)
+    if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
+        raise ApiError(f"{what}.{key}: {v!r} is not allowed; allowed: an integer in [{lo}, {hi}]")
+    return v
+
+
+_MODELS: dict = {}
+
+
+def _model(params) -> Model:
+    """Models are immutable and cheap to key: cache the last few by their overrides."""
+    params = _dict(params, "params")
+    key = tuple(sorted((str(k), repr(v)) for k, v in params.items()))
+    if key not in _MODELS:
+        if len(_MODELS) > 8:
+            _MODELS.clear()
+        _MODELS[key] = build_model(params)
+    return _MODELS[key]
+
+
+# ---------------------------------------------------------------- describe
+
+def describe(params=None) -> dict:
+    """The model, every named parameter and the genome layouts, for the page."""
+    model = _model(params)
+    raw = describe_model(model)
+    bodies = [dict(length=float(b["length"]),
+                   height=[float(b["height_front"]), float(b["height_back"])],
+                   width=[float(b["width_front"]), float(b["width_back"])],
+                   comFromFront=float(b["com_from_front"]), mass=float(b["mass"]))
+              for b in raw["bodies"]]
+    rest = _poses(model, initial_state(model, 1))[0, 0]      # (bodies, 3)
+    return dict(
+        pysimVersion=VERSION,
+        model=dict(bodies=bodies, nSprings=2 * len(FRONT_BODY),
+                   jointLimitDeg=float(raw["joint_limit_deg"]),
+                   goals=[[float(x), float(y)] for x, y in raw["goals"]],
+                   goalRadius=float(model.params["goal_radius"]),
+                   restPose=[float(v) for v in rest.ravel()],
+                   dt=float(model.dt), steps=int(model.params["steps"]), raw=_plain(raw)),
+        params=params_json(),
+        genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
+    )
+
+
+def _plain(x):
+    """numpy scalars and arrays inside describe_model's dict -> plain Python."""
+    if isinstance(x, dict):
+        return {str(k): _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return _plain(x.tolist())
+    if isinstance(x, np.generic):
+        return x.item()
+    return x
+
+
+# ---------------------------------------------------------------- simulate
+
+def _drive(spec: dict, steps: int):
+    spec = _dict(spec, "drive")
+    kind = spec.get("kind")
+    if kind == "wave":
+        d = Wave()  # pysim's defaults fill what the page leaves out
+        return Wave(amplitude=_number(spec, "amplitude", d.amplitude, 0.0, 1.0, "drive"),
+                    frequency=_number(spec, "frequency", d.frequency, 0.0, 30.0, "drive"),
+                    phase_lag=_number(spec, "phaseLag", d.phase_lag, -2 * np.pi, 2 * np.pi, "drive"))
+    if kind == "constant":
+        z = np.asarray(spec.get("z", [0.0, 0.0, 0.0]), dtype=float)
+        if z.shape != (3,) or not np.all(np.abs(z) <= 1.0):
+            raise ApiError("drive.z: expected 3 numbers in [-1, 1] (one per spring pair)")
+        return Constant(z)
+    if kind == "table":
+        z = np.asarray(spec.get("z", []), dtype=float)
+        if z.ndim != 2 or z.shape[1] != 3 or len(z) == 0 or not np.all(np.abs(z) <= 1.0):
+            raise ApiError(f"drive.z: expected a table of rows of 3 numbers in [-1, 1], got shape {z.shape}")
+        return Table(z)
+    raise ApiError(f"drive.kind: {kind!r} is not allowed; allowed: 'wave', 'constant', 'table'")
+
+
+def simulate(req) -> dict:
+    """One trajectory (protocol `Trajectory`): a prescribed drive, or a genome on goals."""
+    req = _dict(req, "simulate")
+    model = _model(req.get("params"))
+    steps = _integer(req, "steps", int(model.params["steps"]), 1, MAX_STEPS, "simulate")
+    source = _dict(req.get("source"), "source")
+    kind = source.get("kind")
+    if kind == "drive":
+        fish = make_fish(model, 1)
+        controller = _drive(source.get("drive"), steps)
+        goals = np.array([0])
+    elif kind == "genome":
+        groups = source.get("groups", ["network"])
+        try:
+            lay = genome.layout(groups)
+        except ValueError as e:
+            raise ApiError(f"source.groups: {e}") from None
+        g = np.asarray(source.get("genome", []), dtype=float)
+        if g.shape != (lay.n,) or not np.all(np.isfinite(g)):
+            raise ApiError(f"source.genome: expected {lay.n} finite numbers for groups {list(lay.groups)}, "
+                           f"got shape {g.shape}")
+        goals = np.asarray(source.get("goals", list(range(N_GOALS))))
+        if goals.ndim != 1 or len(goals) == 0 or not np.all(np.isin(goals, np.arange(N_GOALS))):
+            raise ApiError("source.goals: expected a list of goal indices in [0, 3]")
+        decoded = genome.decode(lay, g[None], genome.defaults_from_params(model.params))
+        fish = fish_from_decoded(model, decoded, repeat=len(goals))
+        controller = controller_from_decoded(decoded, repeat=len(goals))
+    else:
+        raise ApiError(f"source.kind: {kind!r} is not allowed; allowed: 'drive', 'genome'")
+    r = _simulate(model, fish, controller, goals, steps, record=True)
+    return _trajectory(model, fish, r, goals)
+
+
+def _poses(model: Model, state) -> np.ndarray:
+    """(B, 1, bodies, 3): x, y, θ of each body's centre of mass for one state."""
+    p = state.X[:, None] + np.exp(1j * state.th) @ model.D.T
+    return np.stack((p.real, p.imag, state.th), axis=-1)[:, None]
+
+
+def _trajectory(model: Model, fish, r, goals) -> dict:
+    rec = r.record
+    X, th, thd = rec["X"], rec["th"], rec["thd"]               # (F, T+1), (F, T+1, 6)
+    F, T1 = X.shape
+    e = np.exp(1j * th)
+    pos = X[..., None] + e @ model.D.T                          # (F, T+1, 6) body centres
+    head = X + e @ model.head_tip
+    tail = X + e @ model.tail_tip
+    # springs: the attachment points in the plane, and their force (eq. 1)
+    off = attachment_offsets(model, fish)                       # (F, 6 springs, 2 ends)
+    bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)
+    ends = pos[:, :, bodies] + off[:, None] * e[:, :, bodies]   # (F, T+1, 6, 2)
+    z = np.concatenate((np.zeros((F, 1, 3)), rec["z"]), axis=1)  # z acting into each frame
+    ee = e.reshape(F * T1, -1)
+    frames = _RepeatedFish(fish, T1)
+    d, dv = spring_state(frames, ee, (1j * thd.reshape(F * T1, -1)) * ee)
+    lnat = natural_lengths(model, frames, z.reshape(F * T1, 3))
+    length = np.abs(d)
+    k, b = np.repeat(fish.k, T1, axis=0), np.repeat(fish.b, T1, axis=0)
+    force = (k * (length - lnat) + b * (d.conj() * dv).real / length).reshape(F, T1, -1)
+
+    frame_major = lambda a: np.ascontiguousarray(np.swapaxes(a, 0, 1))  # (T+1, F, ...)
+    pose = np.stack((pos.real, pos.imag, th), axis=-1)
+    xy = lambda c: np.stack((c.real, c.imag), axis=-1)
+    ends_xy = np.stack((ends[..., 0].real, ends[..., 0].imag, ends[..., 1].real, ends[..., 1].imag), axis=-1)
+    goal = rec["goal"]
+    fitness = np.where(r.bad, np.nan, r.fitness)
+    return dict(
+        dt=float(model.dt), frames=int(T1), fish=int(F), bodies=int(pos.shape[2]), springs=int(d.shape[1]),
+        pose=frame_major(pose).ravel().astype(np.float64),
+        depth=frame_major(rec["depth"]).ravel().astype(np.float64),
+        head=frame_major(xy(head)).ravel().astype(np.float64),
+        tail=frame_major(xy(tail)).ravel().astype(np.float64),
+        springEnds=frame_major(ends_xy).ravel().astype(np.float32),
+        springForce=frame_major(force).ravel().astype(np.float32),
+        goals=np.stack((goal.real, goal.imag), axis=-1).ravel().astype(np.float64),
+        fitness=np.asarray(fitness, dtype=np.float64).ravel(),
+    )
+
+
+class _RepeatedFish:
+    """The spring constants of F fish, each repeated T times, so the frames of a
+    trajectory go through physics.spring_state as one batch."""
+
+    def __init__(self, fish, T):
+        self.C = np.repeat(fish.C, T, axis=0)
+        self.l0 = np.repeat(fish.l0, T, axis=0)
+
+
+# ---------------------------------------------------------------- evolution
+
+_RUNS: dict = {}
+_IDS = itertools.count(1)
+
+
+def evolution_start(config) -> dict:
+    """Create a run from a protocol EvolutionConfig; the worker steps it."""
+    from .evolution import Run, RunConfig  # imported on use: evolution is optional for the page
+
+    c = _dict(config, "config")
+    opt_params = _dict(c.get("optimiserParams"), "config.optimiserParams")
+    run = Run(RunConfig(
+        experiment=None, groups=tuple(c.get("groups", ["network"])),
+        optimizer=str(c.get("optimiser", "hybrid")),
+        population=_integer(c, "population", 50, 2, 10000, "config"),
+        iterations=_integer(c, "iterations", 500, 1, 10**7, "config"),
+        seed=_integer(c, "seed", 0, 0, 2**53, "config"),
+        optimizer_params=dict(opt_params),
+        model_params=dict(_dict(c.get("params"), "config.params"))))
+    run_id = f"run-{next(_IDS)}"
+    _RUNS[run_id] = run
+    return dict(runId=run_id, genomeLength=int(run.layout.n))
+
+
+def _run(d) -> object:
+    run_id = _dict(d, "request").get("runId")
+    if run_id not in _RUNS:
+        raise ApiError(f"runId: no evolution run {run_id!r}; known: {sorted(_RUNS)}")
+    return _RUNS[run_id]
+
+
+def evolution_step(d) -> dict:
+    """One iteration; the protocol's ProgressRecord, with pysim's own record as `raw`."""
+    run = _run(d)
+    if run.done:
+        raise ApiError(f"runId: the run has finished its {run.config.iterations} iterations")
+    rec = run.step()
+    return dict(iteration=int(rec["iteration"]), phase=str(rec["phase"]),
+                best=float(rec["best_ever"]), iterationBest=float(rec["best"]),
+                mean=float(rec["mean"]), seconds=float(rec["seconds"]), done=bool(run.done),
+                raw=_plain(rec))
+
+
+def evolution_best(d) -> dict:
+    run = _run(d)
+    if run.best_genome is None:
+        raise ApiError("runId: the run has no best genome yet (step it first)")
+    return dict(genome=[float(x) for x in run.best_genome], fitness=float(run.best_fitness),
+                groups=list(run.layout.groups))
+
+
+def evolution_stop(d) -> dict:
+    _RUNS.pop(_dict(d, "request").get("runId"), None)
+    return dict(state="stopped")
+
+
+# ---------------------------------------------------------------- benchmark
+
+def bench_iteration(d=None) -> dict:
+    """Seconds for one paper-scale evaluation (P random genomes x 4 goals x steps)."""
+    from .rollout import evaluate
+
+    d = _dict(d, "bench")
+    P = _integer(d, "population", 50, 1, 1000, "bench")
+    steps = _integer(d, "steps", 300, 1, MAX_STEPS, "bench")
+    repeats = _integer(d, "repeats", 1, 1, 20, "bench")
+    model = _model(None)
+    lay = genome.layout(("network",))
+    decoded = genome.decode(lay, genome.random_genomes(lay, P, np.random.default_rng(0)),
+                            genome.defaults_from_params(model.params))
+    seconds = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        evaluate(model, decoded, steps=steps)
+        seconds.append(time.perf_counter() - t0)
+    return dict(seconds=seconds, fishSteps=P * N_GOALS * steps)

@@ -1,0 +1,92 @@
+"""pysim.api: the plain-data layer the web worker calls (shapes, numbers, errors)."""
+import json
+
+import numpy as np
+import pytest
+
+from pysim import api, genome
+
+
+def test_describe_is_plain_json_and_matches_table1():
+    d = api.describe()
+    json.dumps(d)  # plain data only: the worker converts it with toJs
+    bodies = d["model"]["bodies"]
+    assert [b["length"] for b in bodies] == pytest.approx([0.6, 0.9, 0.5, 0.3, 0.2, 0.5])
+    assert bodies[1]["height"] == pytest.approx([0.8, 1.0])
+    assert bodies[5]["width"] == pytest.approx([0.1, 0.0])
+    assert sum(b["mass"] for b in bodies) == pytest.approx(551, abs=2)  # SPEC §2
+    # each centre of mass lies inside its body
+    assert all(0 < b["comFromFront"] < b["length"] for b in bodies)
+    assert d["model"]["goals"] == [[10.0, 0.0], [0.0, 10.0], [-10.0, 0.0], [0.0, -10.0]]
+    assert d["model"]["nSprings"] == 6
+    assert d["genomeLayouts"]["1"]["n"] == 126
+    assert {p["name"] for p in d["params"]} >= {"k", "b", "sigma", "steps"}
+
+
+def test_rest_pose_is_straight_with_com_at_origin():
+    d = api.describe()
+    pose = np.array(d["model"]["restPose"]).reshape(6, 3)
+    masses = np.array([b["mass"] for b in d["model"]["bodies"]])
+    assert np.all(pose[:, 1:] == 0)
+    assert masses @ pose[:, 0] == pytest.approx(0, abs=1e-9)
+    assert np.all(np.diff(pose[:, 0]) < 0)  # head (body 0) in front
+
+
+def test_wave_drive_trajectory_shapes_and_forward_motion():
+    t = api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 120})
+    T, F = t["frames"], t["fish"]
+    assert (T, F, t["bodies"], t["springs"]) == (121, 1, 6, 6)
+    assert t["pose"].shape == (T * F * 6 * 3,) and t["pose"].dtype == np.float64
+    assert t["springEnds"].shape == (T * F * 6 * 4,) and t["springEnds"].dtype == np.float32
+    head = t["head"].reshape(T, F, 2)
+    assert head[0, 0, 0] == pytest.approx(api.describe()["model"]["restPose"][0] + 0.45, abs=1e-9)
+    assert head[-1, 0, 0] - head[0, 0, 0] > 1.0  # a travelling wave swims forward (+x) in 2 s
+    force = t["springForce"].reshape(T, F, 6)
+    assert np.all(force[0] == pytest.approx(0, abs=1e-3))  # straight, z = 0: no spring force
+    assert np.abs(force).max() > 100
+
+
+def test_spring_ends_sit_on_the_bodies_sides_at_rest():
+    t = api.simulate({"source": {"kind": "drive", "drive": {"kind": "constant", "z": [0, 0, 0]}}, "steps": 1})
+    ends = t["springEnds"].reshape(2, 1, 6, 4)[0, 0]
+    # left springs at +y, right at −y, mirror images
+    assert np.all(ends[:3, 1] > 0) and np.allclose(ends[:3, [0, 2]], ends[3:, [0, 2]], atol=1e-6)
+    assert np.allclose(ends[:3, [1, 3]], -ends[3:, [1, 3]], atol=1e-6)
+
+
+def test_genome_on_four_goals_gives_one_fish_per_goal():
+    lay = genome.layout(["network"])
+    g = genome.random_genomes(lay, 1, np.random.default_rng(3))[0]
+    t = api.simulate({"source": {"kind": "genome", "genome": g.tolist(), "groups": ["network"]}, "steps": 30})
+    assert t["fish"] == 4
+    assert t["goals"].reshape(4, 2).tolist() == [[10, 0], [0, 10], [-10, 0], [0, -10]]
+    assert np.all(t["fitness"] > 0)
+
+
+@pytest.mark.parametrize("req, field", [
+    ({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 0}, "simulate.steps"),
+    ({"source": {"kind": "drive", "drive": {"kind": "wave", "amplitude": 2}}}, "drive.amplitude"),
+    ({"source": {"kind": "drive", "drive": {"kind": "spin"}}}, "drive.kind"),
+    ({"source": {"kind": "genome", "genome": [0.0] * 5}}, "source.genome"),
+    ({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "params": {"k": -1}}, "k"),
+])
+def test_bad_input_names_the_field(req, field):
+    with pytest.raises(ValueError, match=field.replace(".", r"\.")):
+        api.simulate(req)
+
+
+def test_evolution_three_iterations_best_never_decreases():
+    run = api.evolution_start({"optimiser": "hybrid", "groups": ["network"], "population": 6,
+                               "iterations": 3, "seed": 2})
+    assert run["genomeLength"] == 126
+    recs = [api.evolution_step(run) for _ in range(3)]
+    assert [r["iteration"] for r in recs] == [1, 2, 3]
+    assert [r["done"] for r in recs] == [False, False, True]
+    best = [r["best"] for r in recs]
+    assert best == sorted(best) and best[0] > 0
+    assert api.evolution_best(run)["fitness"] == best[-1]
+    with pytest.raises(ValueError, match="finished"):
+        api.evolution_step(run)
+    api.evolution_stop(run)
+    with pytest.raises(ValueError, match="runId"):
+        api.evolution_step(run)
