@@ -1,0 +1,246 @@
+"""`python -m pysim evolve` and `python -m pysim replay` (added to pysim.cli's parser).
+
+    python -m pysim evolve --experiment 1 --out run.json          # the paper's scale
+    python -m pysim evolve --resume run.json                      # continue a checkpoint
+    python -m pysim replay run.json --goal 0 --out traj.json      # best genome's trajectory
+
+Ctrl-C during `evolve` writes a checkpoint to --out and exits with status 130.  Wrong
+arguments or files: one line naming the field and the allowed values, exit status 2.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+import numpy as np
+
+from . import genome
+from .evolution import ConfigError, Run, RunConfig
+from .optim import REGISTRY
+
+EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
+
+
+class UsageError(ValueError):
+    """A wrong command-line argument (the message names the flag and allowed values)."""
+
+
+# RunConfig field -> the flag that sets it, so messages name what the user typed
+FLAG_OF = {"experiment": "--experiment", "groups": "--evolve", "optimizer": "--optimizer",
+           "population": "--population", "iterations": "--iterations", "seed": "--seed",
+           "optimizer_params": "--opt", "model_params": "--param"}
+
+
+def add_commands(subparsers) -> None:
+    """Add the evolve and replay subcommands; each sets `func(args) -> exit status`."""
+    p = subparsers.add_parser("evolve", help="evolve a fish (PSO, GA or their hybrid)",
+                              description=__doc__.split("\n\n")[0])
+    p.add_argument("--experiment", type=int, default=None, help="1, 2 or 3 (default 1)")
+    p.add_argument("--evolve", default=None, metavar="GROUPS",
+                   help="gene groups, comma separated, from network,springs,attachments "
+                        "(overrides --experiment)")
+    p.add_argument("--optimizer", default=None, help=f"one of {', '.join(REGISTRY)} "
+                                                     f"(default hybrid)")
+    p.add_argument("--population", type=int, default=None, help="default 50 (paper)")
+    p.add_argument("--iterations", type=int, default=None,
+                   help="default 500 (paper); with --resume: the new total")
+    p.add_argument("--seed", type=int, default=None, help="default 0")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="model parameter override (see `python -m pysim model`), repeatable")
+    p.add_argument("--opt", action="append", default=[], metavar="NAME=VALUE",
+                   help="optimiser parameter, e.g. patience=5 or pso.w=0.7, repeatable")
+    p.add_argument("--out", default=None, help="run file to write (JSON)")
+    p.add_argument("--resume", default=None, metavar="RUN.json",
+                   help="continue this run file (writes to --out, default the same file)")
+    p.add_argument("--checkpoint-every", type=int, default=10, metavar="N",
+                   help="write the run file every N iterations (default 10; 0: only at the end)")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.set_defaults(func=cmd_evolve)
+
+    r = subparsers.add_parser("replay", help="trajectory of a run's best genome")
+    r.add_argument("file", help="run file or genome file (JSON)")
+    r.add_argument("--goal", type=int, default=0, help="goal 0 (ahead), 1 (left), 2 (behind), "
+                                                       "3 (right)")
+    r.add_argument("--out", default=None, help="trajectory JSON (default: FILE.goalN.traj.json)")
+    r.set_defaults(func=cmd_replay)
+
+
+def _assignments(items, what):
+    """['a=1', 'pso.w=0.7'] -> {'a': 1, 'pso': {'w': 0.7}} (values parsed as JSON)."""
+    out = {}
+    for item in items:
+        if "=" not in item:
+            raise UsageError(f"{what} {item!r}: expected NAME=VALUE")
+        name, text = item.split("=", 1)
+        try:
+            value = json.loads(text)
+        except json.JSONDecodeError:
+            value = text
+        *head, last = name.strip().split(".")
+        d = out
+        for key in head:
+            d = d.setdefault(key, {})
+        d[last] = value
+    return out
+
+
+def _config_from_args(a) -> RunConfig:
+    groups = None
+    if a.evolve is not None:
+        groups = tuple(g.strip() for g in a.evolve.split(",") if g.strip())
+    experiment = 1 if a.experiment is None else a.experiment
+    if experiment not in genome.EXPERIMENTS:
+        raise UsageError(f"--experiment: {experiment} is not allowed; allowed: "
+                         f"{sorted(genome.EXPERIMENTS)}")
+    if a.optimizer is not None and a.optimizer not in REGISTRY:
+        raise UsageError(f"--optimizer: {a.optimizer!r} is not allowed; allowed: "
+                         f"{sorted(REGISTRY)}")
+    try:
+        return RunConfig(experiment=experiment, groups=groups,
+                         optimizer=a.optimizer or "hybrid",
+                         population=50 if a.population is None else a.population,
+                         iterations=500 if a.iterations is None else a.iterations,
+                         seed=0 if a.seed is None else a.seed,
+                         optimizer_params=_assignments(a.opt, "--opt"),
+                         model_params=_assignments(a.param, "--param"))
+    except ConfigError as e:
+        field, _, rest = str(e).partition(": ")
+        raise UsageError(f"{FLAG_OF.get(field, field)}: {rest}") from None
+
+
+def _resume_from_args(a) -> Run:
+    from .files import load_run
+    fixed = [n for n in ("experiment", "evolve", "optimizer", "population", "seed")
+             if getattr(a, n) is not None] + (["param"] if a.param else []) + \
+        (["opt"] if a.opt else [])
+    if fixed:
+        raise UsageError(f"--{fixed[0]}: a resumed run keeps its configuration; only "
+                         f"--iterations (the new total) and --out may be given")
+    state = load_run(a.resume)
+    if a.iterations is not None:
+        done = state["iteration"]
+        if not done <= a.iterations <= 10**7:
+            raise UsageError(f"--iterations: {a.iterations} is not allowed; allowed: an "
+                             f"integer in [{done}, 10000000] ({done} already done)")
+        state["config"] = {**state["config"], "iterations": a.iterations}
+    return Run.from_state(state)
+
+
+def _fmt_time(s):
+    s = int(round(s))
+    return f"{s // 3600}h{s // 60 % 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
+
+
+def _progress(rec, started, done_at_start, tty):
+    n, total = rec["iteration"], rec["iterations"]
+    per = (time.perf_counter() - started) / max(1, n - done_at_start)
+    width = 20
+    bar = "#" * int(width * n / total) + "-" * (width - int(width * n / total))
+    line = (f"[{bar}] {n}/{total} {rec['phase']:3s} best {rec['best_ever']:.6g} "
+            f"mean {rec['mean']:.6g} {per:.2f} s/it ETA {_fmt_time(per * (total - n))}")
+    if tty:
+        sys.stderr.write("\r" + line + "\x1b[K" + ("\n" if n == total else ""))
+    elif n == total or n % 10 == 0 or n == done_at_start + 1:
+        sys.stderr.write(line + "\n")
+    sys.stderr.flush()
+
+
+def cmd_evolve(a) -> int:
+    from .files import FileFormatError, save_run
+    try:
+        if a.checkpoint_every < 0:
+            raise UsageError(f"--checkpoint-every: {a.checkpoint_every} is not allowed; "
+                             f"allowed: an integer >= 0")
+        if a.resume:
+            run = _resume_from_args(a)
+            out = a.out or a.resume
+        else:
+            if not a.out:
+                raise UsageError("--out: required (the run file to write), unless --resume")
+            run = Run(_config_from_args(a))
+            out = a.out
+    except (UsageError, FileFormatError) as e:
+        print(f"pysim evolve: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    cfg = run.config
+    print(f"evolve: groups {','.join(cfg.groups)} ({run.layout.n} genes), {cfg.optimizer}, "
+          f"population {cfg.population}, iterations {cfg.iterations}, seed {cfg.seed}"
+          + (f", resumed at {run.iteration}" if a.resume else ""), file=sys.stderr)
+    tty = sys.stderr.isatty()
+    started, done_at_start = time.perf_counter(), run.iteration
+    try:
+        for rec in run:
+            if not a.quiet:
+                _progress(rec, started, done_at_start, tty)
+            if a.checkpoint_every and rec["iteration"] % a.checkpoint_every == 0:
+                save_run(out, run)
+    except KeyboardInterrupt:
+        save_run(out, run)
+        print(f"\ninterrupted after iteration {run.iteration}; checkpoint written to {out}; "
+              f"continue with: python -m pysim evolve --resume {out}", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    save_run(out, run)
+    total = time.perf_counter() - started
+    n = run.iteration - done_at_start
+    print(f"total time {total:.1f} s for {n} iterations ({total / max(n, 1):.3f} s/iteration); "
+          f"best fitness {run.best_fitness:.6g} (per goal "
+          f"{', '.join(f'{v:.4g}' for v in run.best_per_goal)}); wrote {out}", file=sys.stderr)
+    return 0
+
+
+def cmd_replay(a) -> int:
+    from .files import FileFormatError, load_genome
+    try:
+        if a.goal not in range(4):
+            raise UsageError(f"--goal: {a.goal} is not allowed; allowed: 0, 1, 2, 3")
+        g = load_genome(a.file)
+    except (UsageError, FileFormatError) as e:
+        print(f"pysim replay: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    out = a.out or (a.file[:-5] if a.file.endswith(".json") else a.file) + f".goal{a.goal}.traj.json"
+    traj, fitness = replay(g, a.goal)
+    with open(out, "w") as fh:
+        json.dump(traj, fh, allow_nan=False)
+    stored = g["per_goal"][a.goal] if g["per_goal"] is not None else None
+    print(f"replay: goal {a.goal} fitness {fitness:.9g}"
+          + (f" (stored {stored:.9g})" if stored is not None else "") + f"; wrote {out}",
+          file=sys.stderr)
+    return 0
+
+
+def replay(g: dict, goal: int):
+    """Simulate a loaded genome (files.load_genome) towards one goal, recording.
+
+    Returns (trajectory dict, that goal's fitness)."""
+    from .model import build_model
+    from .rollout import controller_from_decoded, fish_from_decoded, simulate
+    model = build_model(g["model_params"])
+    lay = genome.layout(g["groups"])
+    decoded = genome.decode(lay, g["values"][None, :],
+                            genome.defaults_from_params(g["model_params"]))
+    r = simulate(model, fish_from_decoded(model, decoded), controller_from_decoded(decoded),
+                 goal, record=True)
+    return trajectory_json(model, r, g, goal), float(r.fitness[0])
+
+
+def trajectory_json(model, rollout, g, goal) -> dict:
+    """The engine's trajectory writer when it exists, else the recorded arrays as lists."""
+    try:
+        from . import trajectory
+    except ImportError:
+        trajectory = None
+    meta = {"source": "replay", "goal": goal, "groups": list(g["groups"]),
+            "genome": g["values"].tolist(), "fitness": g["fitness"], "per_goal": g["per_goal"]}
+    if trajectory is not None and hasattr(trajectory, "to_json"):
+        return trajectory.to_json(model, rollout, index=0, meta=meta)
+    rec = rollout.record
+    plain = {}
+    for k, v in rec.items():
+        v = np.asarray(v)[0]
+        if np.iscomplexobj(v):
+            plain[k] = {"re": v.real.tolist(), "im": v.imag.tolist()}
+        else:
+            plain[k] = v.tolist()
+    return {"format": "pysim-trajectory-raw", "dt": model.dt, "meta": meta, "record": plain}
