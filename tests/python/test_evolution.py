@@ -110,3 +110,121 @@ def test_a_30_iteration_fish_run_raises_the_best_fitness():
     first, last = recs[0]["best"], recs[-1]["best_ever"]
     assert last > 1.3 * first, (first, last)
     assert all(r["flags"] == 0 for r in recs)
+
+
+# --- command line: evolve / replay ----------------------------------------------------
+
+import argparse  # noqa: E402
+
+from pysim import cli_evolve, evolution  # noqa: E402
+
+
+def cli(argv):
+    """Run one subcommand through cli_evolve's parser (independent of pysim.cli)."""
+    parser = argparse.ArgumentParser(prog="python -m pysim")
+    cli_evolve.add_commands(parser.add_subparsers(dest="command", required=True))
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:
+        return e.code
+    return args.func(args)
+
+
+@pytest.fixture
+def cheap_engine(monkeypatch):
+    monkeypatch.setattr(evolution, "default_evaluate", stand_in)
+
+
+def test_cli_evolve_writes_a_run_file_and_resumes(tmp_path, cheap_engine, capsys):
+    out = tmp_path / "run.json"
+    args = ["evolve", "--experiment", "2", "--population", "6", "--iterations", "12",
+            "--seed", "4", "--opt", "patience=3", "--out", str(out)]
+    assert cli(args) == 0
+    err = capsys.readouterr().err
+    assert "12/12" in err and "ETA" in err and "total time" in err
+    from pysim.files import load_run
+    whole = load_run(out)
+    assert whole["iteration"] == 12 and whole["config"]["optimizer_params"]["patience"] == 3
+
+    # Ctrl-C after 5 iterations writes a checkpoint; --resume finishes it identically
+    calls = []
+
+    def interrupted(model, d):
+        calls.append(1)
+        if len(calls) == 6:
+            raise KeyboardInterrupt
+        return stand_in(model, d)
+
+    evolution.default_evaluate, saved = interrupted, evolution.default_evaluate
+    part = tmp_path / "part.json"
+    try:
+        assert cli(args[:-1] + [str(part)]) == 130
+    finally:
+        evolution.default_evaluate = saved
+    assert "checkpoint written" in capsys.readouterr().err
+    assert load_run(part)["iteration"] == 5
+    assert cli(["evolve", "--resume", str(part)]) == 0
+    resumed = load_run(part)
+    assert resumed["history"]["best"] == whole["history"]["best"]
+    assert resumed["best"] == whole["best"]
+    assert resumed["optimizer_state"] == whole["optimizer_state"]
+
+
+BAD_ARGS = [
+    (["--experiment", "4"], "--experiment: 4 is not allowed; allowed: [1, 2, 3]"),
+    (["--population", "1"], "--population: 1 is not allowed; allowed: an integer in [2, 10000]"),
+    (["--iterations", "0"], "--iterations: 0 is not allowed; allowed: an integer in [1, 10000000]"),
+    (["--seed", "-1"], "--seed: -1 is not allowed; allowed: an integer in [0, "),
+    (["--evolve", "network,fins"], "--evolve: unknown gene group(s) ['fins']"),
+    (["--optimizer", "cma"], "--optimizer: 'cma' is not allowed; allowed: ['ga', 'hybrid', 'pso']"),
+    (["--opt", "pso.w=-1"], "--opt: PSOParams.w = -1: must be a number in [0.0, 10.0]"),
+    (["--opt", "inertia=1"], "--opt: unknown HybridParams field(s) ['inertia']"),
+    (["--param", "sigma=2"], "--param: sigma: 2 is out of range; allowed [0, 0.5]"),
+    (["--param", "warp=1"], "--param: unknown parameter 'warp'"),
+    (["--checkpoint-every", "-1"], "--checkpoint-every: -1 is not allowed"),
+]
+
+
+@pytest.mark.parametrize("extra, message", BAD_ARGS, ids=[b[0][0] + b[0][1] for b in BAD_ARGS])
+def test_cli_bad_argument_names_the_flag(tmp_path, capsys, extra, message):
+    assert cli(["evolve", "--out", str(tmp_path / "x.json")] + extra) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not (tmp_path / "x.json").exists()
+
+
+def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
+    assert cli(["evolve", "--experiment", "1"]) == 2
+    assert "--out: required" in capsys.readouterr().err
+    assert cli(["evolve", "--resume", str(tmp_path / "nope.json")]) == 2
+    assert "nope.json: cannot read" in capsys.readouterr().err
+    out = tmp_path / "r.json"
+    assert cli(["evolve", "--population", "4", "--iterations", "3", "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert cli(["evolve", "--resume", str(out), "--population", "8"]) == 2
+    assert "--population: a resumed run keeps its configuration" in capsys.readouterr().err
+    assert cli(["evolve", "--resume", str(out), "--iterations", "2"]) == 2
+    assert "--iterations: 2 is not allowed; allowed: an integer in [3, 10000000]" in \
+        capsys.readouterr().err
+    assert cli(["evolve", "--resume", str(out), "--iterations", "5", "--quiet"]) == 0
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"format": "pysim-run", "version": 9}')
+    assert cli(["replay", str(bad)]) == 2
+    assert "version = 9 is not supported; allowed: [1]" in capsys.readouterr().err
+    assert cli(["replay", str(out), "--goal", "4"]) == 2
+    assert "--goal: 4 is not allowed; allowed: 0, 1, 2, 3" in capsys.readouterr().err
+    assert cli(["evolve", "--population", "x", "--out", str(out)]) == 2   # argparse
+
+
+@pytest.mark.skipif(not HAVE_ENGINE, reason="needs the engine (pysim.rollout)")
+def test_cli_replay_reproduces_the_stored_goal_fitness(tmp_path, capsys):
+    out = tmp_path / "r.json"
+    assert cli(["evolve", "--experiment", "3", "--population", "4", "--iterations", "2",
+                "--param", "steps=30", "--out", str(out), "--quiet"]) == 0
+    traj = tmp_path / "t.json"
+    assert cli(["replay", str(out), "--goal", "2", "--out", str(traj)]) == 0
+    from pysim.files import load_run
+    stored = load_run(out)["best"]["per_goal"][2]
+    _, fitness = cli_evolve.replay(__import__("pysim.files").files.load_genome(out), 2)
+    assert fitness == pytest.approx(stored, rel=1e-9)
+    assert json.loads(traj.read_text())   # written, plain JSON
