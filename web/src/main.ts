@@ -2,22 +2,11 @@
 // scene from pysim's model, and swim a prescribed travelling wave. The notebook
 // (issue 5) grows from here; keep this file to wiring only.
 import "./style.css";
-import { createPythonClient, type WorkerClient } from "./client";
-import type { Description, Trajectory } from "./protocol";
+import type { FishApp } from "./app";
+import { createPythonClient } from "./client";
+import type { Trajectory } from "./protocol";
 import { FishView } from "./render/view";
 import { showError, showStage } from "./ui/loading";
-
-/** What the page exposes for tests and the benchmark (read-only use). */
-export interface FishApp {
-  client: WorkerClient;
-  view: FishView;
-  description: Description | null;
-  trajectory: Trajectory | null;
-  swim(): Promise<Trajectory>;
-}
-declare global {
-  interface Window { fishApp: FishApp }
-}
 
 const $ = <T extends HTMLElement>(sel: string): T => {
   const el = document.querySelector<T>(sel);

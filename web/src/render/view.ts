@@ -87,7 +87,8 @@ export class FishView {
   }
 
   render(): void {
-    this.controls.update();
+    // No controls.update() here: it fires "change", which would request the next
+    // render and turn on-demand rendering into a loop.
     this.renderer.render(this.scene, this.camera);
     this.renders++;
   }
@@ -139,6 +140,7 @@ export class FishView {
       const delta = target.sub(this.controls.target);
       this.controls.target.add(delta);
       this.camera.position.add(delta);
+      this.controls.update();
     }
     this.requestRender();
   }
