@@ -19,6 +19,22 @@ REGISTRY = {"hybrid": Hybrid, "pso": PSO, "ga": GA}
 PARAMS = {"hybrid": HybridParams, "pso": PSOParams, "ga": GAParams}
 
 
+# Where each number comes from (SPEC §8): "paper" (Table 2) or "choice" (ours).
+SOURCES = {
+    "population": "paper", "w": "paper", "c1": "paper", "c2": "paper",
+    "v_clamp": "choice", "v_init": "choice",
+    "elite_frac": "paper", "crossover_prob": "paper", "mutation_prob": "paper",
+    "blx_alpha": "choice", "patience": "choice", "min_improvement": "choice",
+}
+
+
+def params_json() -> dict:
+    """Defaults of every optimiser's parameters and their source, for the web page."""
+    import dataclasses
+    return {"defaults": {name: dataclasses.asdict(cls()) for name, cls in PARAMS.items()},
+            "sources": dict(SOURCES)}
+
+
 def make_params(name, d=None):
     """Params dataclass of optimiser `name` from a dict (unknown fields refused)."""
     if name not in REGISTRY:
@@ -38,5 +54,5 @@ def from_state(space, state):
 
 
 __all__ = ["REGISTRY", "PARAMS", "Space", "PSO", "GA", "Hybrid", "PSOParams", "GAParams",
-           "HybridParams", "make_params", "from_state", "as_space", "rng_state",
+           "HybridParams", "make_params", "params_json", "SOURCES", "from_state", "as_space", "rng_state",
            "rng_from_state"]

@@ -245,3 +245,16 @@ def test_unknown_optimizer_and_param_names_are_refused():
         make_params("cmaes")
     with pytest.raises(ValueError, match="unknown PSOParams field\\(s\\) \\['inertia'\\]"):
         make_params("pso", {"inertia": 0.5})
+
+
+def test_every_optimiser_parameter_has_a_default_and_a_source():
+    from pysim.optim import SOURCES, params_json
+    d = json.loads(json.dumps(params_json()))
+    assert d["defaults"]["pso"] == {"population": 50, "w": 0.9, "c1": 2.0, "c2": 2.0,
+                                    "v_clamp": 0.5, "v_init": 0.0}
+    assert d["defaults"]["ga"] == {"population": 50, "elite_frac": 0.2, "crossover_prob": 0.6,
+                                   "mutation_prob": 0.05, "blx_alpha": 0.5}
+    assert d["defaults"]["hybrid"]["patience"] == 10
+    for params in d["defaults"].values():
+        for key in params:
+            assert key in ("pso", "ga") or key in SOURCES, key
