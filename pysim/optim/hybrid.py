@@ -9,6 +9,7 @@ GA's elites, each its own personal best.  Repeat until the run's last iteration.
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -39,7 +40,6 @@ class HybridParams:
 
 
 def _with(p, **kw):
-    import dataclasses
     return dataclasses.replace(p, **kw)
 
 
@@ -48,7 +48,6 @@ def hybrid_params(d) -> HybridParams:
         return HybridParams()
     if isinstance(d, HybridParams):
         return d
-    import dataclasses
     names = {f.name for f in dataclasses.fields(HybridParams)}
     unknown = set(d) - names
     if unknown:
