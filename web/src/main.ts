@@ -36,6 +36,8 @@ async function swim(): Promise<Trajectory> {
     view.setTrajectory(t);
     view.player.speed = Number(speed.value);
     view.player.play();
+    // Performance marks (relative to navigation start) for scripts/bench-browser.mjs.
+    if (performance.getEntriesByName("first-swim").length === 0) performance.mark("first-swim");
     const last = (t.frames - 1) * t.fish * 2;
     result.value = `head moved ${(t.head[last]! - t.head[0]!).toFixed(2)} m in ${((t.frames - 1) * t.dt).toFixed(1)} s`;
     return t;
@@ -56,6 +58,7 @@ client.ready
     app.description = d;
     view.setModel(d.model);
     swimButton.disabled = false;
+    performance.mark("python-ready");
     document.body.dataset["ready"] = "true";
   })
   .catch((e: unknown) => showError(errorBox, e));
