@@ -82,7 +82,7 @@ const commands = {
     await assets();
     build();
     const port = process.env.PORT || "4173";
-    log("serve", `serving dist/ at http://localhost:${port}/ (Ctrl-C to stop)`);
+    log("serve", `serving dist/ at http://127.0.0.1:${port}/ (Ctrl-C to stop)`);
     mustRun(npx, ["vite", "preview", "--port", port, "--strictPort", "--host", "127.0.0.1"]);
   },
   async test() {

@@ -111,6 +111,39 @@ test("a 3-iteration evolution delivers 3 progress records with non-decreasing be
   expect(out.bestFitness).toBe(best[2]);
 });
 
+test("pause holds a run, a step runs one iteration by hand, resume continues", async () => {
+  const out = await page.evaluate(async () => {
+    const c = window.fishApp.client;
+    const seen: number[] = [];
+    const off = c.onProgress(({ record }) => seen.push(record.iteration));
+    const wait = (ms: number) => new Promise((r) => setTimeout(r, ms));
+    const { runId } = await c.request({
+      type: "evolve.start", run: true,
+      config: { optimiser: "hybrid", groups: ["network", "springs"], population: 4, iterations: 500, seed: 5 },
+    });
+    while (seen.length < 1) await wait(10);
+    const paused = await c.request({ type: "evolve.pause", runId });
+    const atPause = seen.length;
+    await wait(300);
+    const whilePaused = seen.length;
+    const stepped = await c.request({ type: "evolve.step", runId });
+    const afterStep = seen.length;
+    const resumed = await c.request({ type: "evolve.resume", runId });
+    while (seen.length < afterStep + 2) await wait(10);
+    await c.stopEvolution(runId, 5_000);
+    off();
+    const iterations = [...seen];
+    return { paused: paused.state, resumed: resumed.state, atPause, whilePaused, stepped: stepped.iteration, afterStep, iterations };
+  });
+  expect(out.paused).toBe("paused");
+  expect(out.resumed).toBe("running");
+  expect(out.whilePaused).toBe(out.atPause);
+  expect(out.stepped).toBe(out.atPause + 1);
+  expect(out.afterStep).toBe(out.atPause + 1);
+  // one record per iteration, in order, none skipped or repeated
+  expect(out.iterations).toEqual(out.iterations.map((_, i) => i + 1));
+});
+
 test("stop works between iterations and, when Python is busy, by restarting the worker", async () => {
   // Polite: a long run, paused/stopped between iterations.
   const polite = await page.evaluate(async () => {

@@ -38,7 +38,7 @@ export class FishView {
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio));
     container.appendChild(this.renderer.domElement);
     this.water = new Water(this.scene);
-    this.camera.position.set(-6, 9, 12);
+    this.camera.position.set(-5, 5, 8);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0, 0, 0);
     this.controls.addEventListener("change", () => this.requestRender());

@@ -10,7 +10,8 @@ export class Water {
 
   constructor(scene: THREE.Scene, size = 60, floorDepth = 3) {
     scene.background = new THREE.Color(WATER_COLOUR);
-    scene.fog = new THREE.Fog(WATER_COLOUR, size * 0.35, size * 1.1);
+    // Fog towards the background colour: distant things fade into the water.
+    scene.fog = new THREE.Fog(WATER_COLOUR, size * 0.2, size * 0.8);
 
     const hemi = new THREE.HemisphereLight(0xbfe6ff, 0x2a4a3a, 1.6);
     const sun = new THREE.DirectionalLight(0xffffff, 1.4);
@@ -18,10 +19,14 @@ export class Water {
     this.group.add(hemi, sun);
 
     const floorGeom = new THREE.PlaneGeometry(size, size).rotateX(-Math.PI / 2);
-    const floorMat = new THREE.MeshStandardMaterial({ color: 0x6b7f6a, roughness: 1 });
+    const floorMat = new THREE.MeshStandardMaterial({ color: 0x3c6e6a, roughness: 1 });
     const floor = new THREE.Mesh(floorGeom, floorMat);
     floor.position.y = -floorDepth;
-    const grid = new THREE.GridHelper(size, size, 0x9fb7a8, 0x7f988b);
+    // A metre grid, faint, so distances can be read.
+    const grid = new THREE.GridHelper(size, size, 0xbfe6ff, 0x8fc0c8);
+    const gridMat = grid.material as THREE.Material;
+    gridMat.transparent = true;
+    gridMat.opacity = 0.25;
     grid.position.y = -floorDepth + 0.01;
 
     const surfGeom = new THREE.PlaneGeometry(size, size).rotateX(Math.PI / 2);
