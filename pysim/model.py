@@ -1,0 +1,145 @@
+"""The frozen model of the fish: built once from the parameters (SPEC §2–6).
+
+Coordinates (Choice: the plane). The fish moves in the horizontal plane; positions are
+complex numbers x + iy (m). Generalised coordinates are the centre of mass X of the whole
+fish and the absolute heading θ_i of each body (rad); e_i = exp(iθ_i) points from the
+body's back to its front. Every body's centre of mass is then p_i = X + Σ_k D_ik e_k with
+a constant real matrix D, so translation decouples from rotation (ENGINE-NOTES lesson 1):
+
+    M Ẍ = Σ F                                  (linear momentum, exact)
+    H(θ) θ̈ + (G ∘ sin(θ_k − θ_l)) θ̇² = Q       H = G ∘ cos(θ_k − θ_l) + diag(I),  G = Dᵀ diag(m) D
+
+Depth (heave) is a separate coordinate carrying gravity, buoyancy and its own drag.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import geometry as geo
+from .params import make_params
+
+N = geo.N_BODIES  # 6 bodies
+N_JOINTS = N - 1
+N_PAIRS = 3
+FRONT_BODY = np.array([0, 1, 2])  # spring pair j joins body j ...
+BACK_BODY = FRONT_BODY + 3        # ... to body j + 3 (spans three joints; SPEC §3 Choice)
+
+
+@dataclass(frozen=True, eq=False)
+class Model:
+    """Constants of the fish and its environment. Arrays are read-only."""
+
+    params: dict
+    tab: np.ndarray        # (6, 5) Table 1 in m: L, h0, h1, w0, w1
+    length: np.ndarray     # (6,) m
+    com: np.ndarray        # (6,) centre of mass from each body's front end, m
+    volume: np.ndarray     # (6,) m^3
+    mass: np.ndarray       # (6,) kg
+    inertia: np.ndarray    # (6,) yaw inertia about each body's centre of mass, kg m^2
+    total_mass: float      # kg
+    total_volume: float    # m^3
+    D: np.ndarray          # (6, 6) p_i = X + Σ_k D_ik e_k
+    G: np.ndarray          # (6, 6) Dᵀ diag(m) D, kg m^2
+    J: np.ndarray          # (5, 6) joint angle φ = J θ, φ_j = θ_j − θ_{j+1}
+    head_tip: np.ndarray   # (6,) head tip = X + Σ_k head_tip_k e_k
+    tail_tip: np.ndarray   # (6,) tail tip = X + Σ_k tail_tip_k e_k
+    strip_alpha: np.ndarray  # (6, n) strip centre ahead of its body's centre of mass, m
+    k_lat: np.ndarray      # (6, n) ½ ρ C_lat A_strip (N s^2/m^2), 0 without water
+    k_ax: np.ndarray       # (6,) ½ ρ C_ax A_exposed (N s^2/m^2)
+    k_heave: float         # ½ ρ C_heave A_top (N s^2/m^2)
+    axial_area: np.ndarray  # (6,) m^2
+    side_area: np.ndarray   # (6,) m^2
+    top_area: np.ndarray    # (6,) m^2
+    joint_limit: float     # rad
+    goals: np.ndarray      # (4,) complex goal positions, m
+    eyes: np.ndarray       # (2,) complex unit vectors of the vision vectors in the head frame
+
+    @property
+    def dt(self) -> float:
+        return float(self.params["dt"])
+
+
+def chain_matrix(length: np.ndarray, com: np.ndarray, mass: np.ndarray) -> np.ndarray:
+    """D with p_i = X + Σ_k D_ik e_k (X = centre of mass of the whole fish).
+
+    Walking from body 0's centre back along the chain: the joint behind body k is
+    (L_k − c_k) behind its centre, the next body's centre c_{k+1} behind that joint.
+    """
+    A = np.zeros((N, N))
+    for i in range(1, N):
+        A[i, 0] = -(length[0] - com[0])
+        A[i, 1:i] = -length[1:i]
+        A[i, i] = -com[i]
+    return A - (mass @ A) / mass.sum()
+
+
+def build_model(params: dict | None = None) -> Model:
+    """Build the frozen model; `params` overrides defaults (checked against their ranges)."""
+    p = make_params(params)
+    tab = geo.table_m()
+    length, com = tab[:, 0].copy(), geo.com_offsets(tab)
+    volume = geo.volumes(tab)
+    mass = p["fish_density"] * volume
+    inertia = geo.yaw_inertias(tab, p["fish_density"])
+    D = chain_matrix(length, com, mass)
+    G = D.T @ (mass[:, None] * D)
+    J = np.zeros((N_JOINTS, N))
+    J[np.arange(N_JOINTS), np.arange(N_JOINTS)] = 1.0
+    J[np.arange(N_JOINTS), np.arange(1, N)] = -1.0
+
+    head_tip = D[0].copy()
+    head_tip[0] += com[0]                     # front end of body 0
+    tail_tip = D[N - 1].copy()
+    tail_tip[N - 1] -= length[N - 1] - com[N - 1]
+
+    n = int(p["strips"])
+    s_mid, strip_side = geo.strip_geometry(tab, n)
+    water = float(p["water"])
+    half_rho = 0.5 * p["rho"] * water
+    axial_area = geo.exposed_frontal_areas(tab)
+    top_area = geo.top_areas(tab)
+
+    L_goal = p["goal_distance"]
+    eye = np.deg2rad(p["eye_angle_deg"])
+
+    arrays = dict(
+        tab=tab, length=length, com=com, volume=volume, mass=mass, inertia=inertia, D=D, G=G, J=J,
+        head_tip=head_tip, tail_tip=tail_tip, strip_alpha=com[:, None] - s_mid,
+        k_lat=half_rho * p["c_lateral"] * strip_side, k_ax=half_rho * p["c_axial"] * axial_area,
+        axial_area=axial_area, side_area=geo.side_areas(tab), top_area=top_area,
+        goals=L_goal * np.array([1, 1j, -1, -1j]),       # ahead, left, behind, right (SPEC §9 Choice)
+        eyes=np.exp(1j * np.array([eye, -eye])),          # forward-left, forward-right
+    )
+    for a in arrays.values():
+        a.setflags(write=False)
+    return Model(params=p, total_mass=float(mass.sum()), total_volume=float(volume.sum()),
+                 k_heave=float(half_rho * p["c_heave"] * top_area.sum()),
+                 joint_limit=float(np.deg2rad(p["joint_limit_deg"])), **arrays)
+
+
+def describe_model(model: Model) -> dict:
+    """The model as JSON-able data: the body table and derived numbers, for UI and CLI."""
+    names = ["head", "body 2", "body 3", "body 4", "body 5", "tail"]
+    bodies = []
+    for i in range(N):
+        L, h0, h1, w0, w1 = model.tab[i]
+        bodies.append(dict(
+            index=i, name=names[i], length=L, height_front=h0, height_back=h1,
+            width_front=w0, width_back=w1, com_from_front=float(model.com[i]),
+            volume=float(model.volume[i]), mass=float(model.mass[i]), inertia=float(model.inertia[i]),
+            axial_area=float(model.axial_area[i]), side_area=float(model.side_area[i]),
+            top_area=float(model.top_area[i])))
+    return dict(
+        bodies=bodies, units=dict(length="m", mass="kg", inertia="kg m^2", area="m^2"),
+        total_mass=model.total_mass, total_volume=model.total_volume,
+        total_length=float(model.length.sum()),
+        frontal_area=float(model.axial_area.sum()),
+        head_tip_ahead_of_com=float(model.head_tip.sum()),
+        joint_limit_deg=float(np.rad2deg(model.joint_limit)),
+        springs=dict(front_body=FRONT_BODY.tolist(), back_body=BACK_BODY.tolist(),
+                     order="[left 0, left 1, left 2, right 0, right 1, right 2]"),
+        goals=[[float(g.real), float(g.imag)] for g in model.goals],
+    )

@@ -1,0 +1,44 @@
+"""The controller: a 10-8-3 feed-forward network, batched over genomes (SPEC §6).
+
+Each hidden and output neuron computes z_j = ς(Σ_i w_ij y_i − θ_j) with its own gain a_j,
+ς(x) = (1 − e^{−ax}) / (1 + e^{−ax}) = tanh(a x / 2)  (eqs. 6, 7).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+N_IN, N_HIDDEN, N_OUT = 10, 8, 3
+
+
+@dataclass(frozen=True, eq=False)
+class Net:
+    """Weights folded with the half-gains: z = tanh(y·W' − c), W' = W a/2, c = θ a/2."""
+
+    W1: np.ndarray  # (B, 10, 8)
+    c1: np.ndarray  # (B, 8)
+    W2: np.ndarray  # (B, 8, 3)
+    c2: np.ndarray  # (B, 3)
+
+
+def make_net(W1, th1, a1, W2, th2, a2, repeat: int = 1) -> Net:
+    """Fold gains into weights; `repeat` tiles the batch (one copy per goal: fish g*P + i)."""
+    h1, h2 = 0.5 * np.asarray(a1, float), 0.5 * np.asarray(a2, float)
+    parts = (np.asarray(W1, float) * h1[:, None, :], h1 * np.asarray(th1, float),
+             np.asarray(W2, float) * h2[:, None, :], h2 * np.asarray(th2, float))
+    reps = [np.concatenate([a] * repeat, axis=0) for a in parts]
+    return Net(*reps)
+
+
+def forward(net: Net, x: np.ndarray) -> np.ndarray:
+    """Outputs z (B, 3) in (−1, 1) for inputs x (B, 10)."""
+    hidden = np.tanh((x[:, :, None] * net.W1).sum(axis=1) - net.c1)
+    return np.tanh((hidden[:, :, None] * net.W2).sum(axis=1) - net.c2)
+
+
+def forward_layers(net: Net, x: np.ndarray):
+    """(hidden, output) activations, for drawing the network during a replay."""
+    hidden = np.tanh((x[:, :, None] * net.W1).sum(axis=1) - net.c1)
+    return hidden, np.tanh((hidden[:, :, None] * net.W2).sum(axis=1) - net.c2)

@@ -1,0 +1,106 @@
+"""Run fish through a trial and score them (SPEC §5, §9).
+
+`simulate` is the one loop over control steps; `evaluate` scores a population of decoded
+genomes on the 4 goals as one batch of 4P fish (fish index = goal * P + genome).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import fitness as fit
+from .drives import Network
+from .fish import Fish, make_fish
+from .model import Model
+from .network import make_net
+from .physics import step
+from .state import State, initial_state
+
+
+@dataclass(frozen=True, eq=False)
+class Rollout:
+    fitness: np.ndarray        # (B,) Σ_t (f_D + f_T); 0 for a diverged fish
+    reached_step: np.ndarray   # (B,) int: first step (1-based) the goal was reached, −1 if never
+    bad: np.ndarray            # (B,) bool: diverged (NaN, inf, too fast)
+    final: State
+    record: dict | None        # per-step arrays (see trajectory.py) when record=True
+
+
+def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None = None,
+             record: bool = False, state: State | None = None) -> Rollout:
+    """Simulate B fish for `steps` control steps towards goals `goal_index` (int or (B,))."""
+    B = fish.batch
+    steps = int(model.params["steps"] if steps is None else steps)
+    goal = np.broadcast_to(model.goals[np.asarray(goal_index)], (B,)).copy()
+    d0 = fit.initial_distance(model, goal)
+    s = initial_state(model, B) if state is None else state
+    reached = np.zeros(B, dtype=bool)
+    reached_step = np.full(B, -1)
+    total = np.zeros(B)
+    rec = {k: [] for k in ("X", "Xd", "th", "thd", "depth", "z", "fD", "fT", "obs")} if record else None
+    dt = model.dt
+    with np.errstate(all="ignore"):
+        obs, d, e = fit.sense(model, fish, s, goal)
+        if record:
+            _keep(rec, s, obs)
+        for t in range(steps):
+            z = controller(t, obs, B, dt)
+            s = step(model, fish, s, z)
+            obs, d, e = fit.sense(model, fish, s, goal)
+            was = reached
+            fD, fT, reached = fit.step_terms(model, s, goal, d, d0, e, reached)
+            total = total + (fD + fT)
+            if reached is not was and (reached & ~was).any():
+                reached_step = np.where(reached & ~was, t + 1, reached_step)
+            if record:
+                _keep(rec, s, obs)
+                rec["z"].append(np.array(z, dtype=float))
+                rec["fD"].append(fD)
+                rec["fT"].append(fT)
+    total = np.where(s.bad, 0.0, total)
+    if record:
+        rec = {k: np.stack(v, axis=1) for k, v in rec.items()}  # (B, T[+1], ...)
+        rec["goal"] = goal
+    return Rollout(fitness=total, reached_step=reached_step, bad=s.bad.copy(), final=s, record=rec)
+
+
+def _keep(rec, s, obs):
+    for k in ("X", "Xd", "th", "thd", "depth"):
+        rec[k].append(getattr(s, k))
+    rec["obs"].append(obs)
+
+
+@dataclass(frozen=True, eq=False)
+class Evaluation:
+    fitness: np.ndarray    # (P,) product over the 4 goals
+    per_goal: np.ndarray   # (P, 4)
+    flags: np.ndarray      # (P,) bool: some goal's fish diverged
+    reached_step: np.ndarray  # (P, 4)
+
+
+def fish_from_decoded(model: Model, decoded: dict, repeat: int = 1) -> Fish:
+    """Fish for P decoded genomes, tiled `repeat` times along the batch."""
+    P = np.asarray(decoded["k"]).shape[0]
+    tile = lambda a: np.concatenate([np.asarray(a, float)] * repeat, axis=0)
+    return make_fish(model, P * repeat, k=tile(decoded["k"]), b=tile(decoded["b"]),
+                     u=tile(decoded["u"]), v=tile(decoded["v"]))
+
+
+def controller_from_decoded(decoded: dict, repeat: int = 1) -> Network:
+    return Network(make_net(decoded["W1"], decoded["th1"], decoded["a1"],
+                            decoded["W2"], decoded["th2"], decoded["a2"], repeat=repeat))
+
+
+def evaluate(model: Model, decoded: dict, goals=(0, 1, 2, 3), steps: int | None = None) -> Evaluation:
+    """Score P decoded genomes (see docs/architecture.md) on the goals, one batch."""
+    P = np.asarray(decoded["k"]).shape[0]
+    G = len(goals)
+    fish = fish_from_decoded(model, decoded, repeat=G)
+    goal_index = np.repeat(np.asarray(goals), P)
+    r = simulate(model, fish, controller_from_decoded(decoded, repeat=G), goal_index, steps)
+    per_goal = r.fitness.reshape(G, P).T
+    bad = r.bad.reshape(G, P).any(axis=0)
+    return Evaluation(fitness=np.where(bad, 0.0, per_goal.prod(axis=1)), per_goal=per_goal,
+                      flags=bad, reached_step=r.reached_step.reshape(G, P).T)

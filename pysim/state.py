@@ -1,0 +1,47 @@
+"""The state of B fish: plain arrays with a leading batch axis."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .model import N, Model
+
+
+@dataclass(frozen=True, eq=False)
+class State:
+    X: np.ndarray        # (B,) complex centre of mass of the whole fish, m
+    Xd: np.ndarray       # (B,) complex its velocity, m/s
+    th: np.ndarray       # (B, 6) body headings, rad
+    thd: np.ndarray      # (B, 6) their rates, rad/s
+    depth: np.ndarray    # (B,) depth below the start (down positive), m
+    depth_d: np.ndarray  # (B,) m/s
+    bad: np.ndarray      # (B,) bool: diverged (NaN, inf or too fast); frozen at rest since
+    acc: np.ndarray      # (B, 6) last θ̈, rad/s^2 (the leapfrog integrator's velocity estimate)
+    Xdd: np.ndarray      # (B,) complex last Ẍ, m/s^2
+
+    @property
+    def batch(self) -> int:
+        return self.th.shape[0]
+
+    def replace(self, **kw) -> "State":
+        return replace(self, **kw)
+
+
+def initial_state(model: Model, batch: int) -> State:
+    """Straight, at rest, centre of mass at the origin, heading +x (SPEC §5)."""
+    z = np.zeros(batch)
+    return State(X=z.astype(complex), Xd=z.astype(complex), th=np.zeros((batch, N)),
+                 thd=np.zeros((batch, N)), depth=z.copy(), depth_d=z.copy(),
+                 bad=np.zeros(batch, dtype=bool), acc=np.zeros((batch, N)), Xdd=z.astype(complex))
+
+
+def body_positions(model: Model, state: State) -> np.ndarray:
+    """Centre of mass of each body, complex (B, 6), m."""
+    return state.X[:, None] + np.exp(1j * state.th) @ model.D.T
+
+
+def joint_angles(model: Model, state: State) -> np.ndarray:
+    """φ_j = θ_j − θ_{j+1} (rad), (B, 5): positive when the part behind turns clockwise."""
+    return state.th[:, :-1] - state.th[:, 1:]
