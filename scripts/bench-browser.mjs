@@ -36,6 +36,7 @@ const browser = await chromium.launch({
     "--disable-sync", "--no-first-run", "--enable-unsafe-swiftshader"],
 });
 const ready = [], swim = [], worker = [];
+const stageTimes = { python: [], numpy: [], engine: [] };
 try {
   for (let i = 0; i < runs; i++) {
     const context = await browser.newContext(); // fresh HTTP cache: a first visit every run
@@ -47,6 +48,11 @@ try {
       ready: performance.getEntriesByName("python-ready")[0].startTime,
       swim: performance.getEntriesByName("first-swim")[0].startTime,
     }));
+    const stages = await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at]));
+    for (const name of Object.keys(stageTimes)) {
+      const start = stages.find(([s, p]) => s === name && p === 0), end = stages.find(([s, p]) => s === name && p === 1);
+      if (start && end) stageTimes[name].push((end[2] - start[2]) / 1000);
+    }
     ready.push(marks.ready / 1000);
     swim.push(marks.swim / 1000);
     const b = await page.evaluate(([population, steps]) =>
@@ -66,6 +72,7 @@ const cpython = JSON.parse(cp.stdout).seconds;
 
 console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, fresh cache each run`);
 console.log(`navigation -> Python ready:        ${fmt(ready)}`);
+for (const [name, xs] of Object.entries(stageTimes)) console.log(`  stage ${name.padEnd(7)}                   ${fmt(xs)}`);
 console.log(`navigation -> first swim:          ${fmt(swim)}`);
 console.log(`one iteration ${POP}x4x${STEPS} in the worker: ${fmt(worker)}`);
 console.log(`one iteration ${POP}x4x${STEPS} in CPython:    ${fmt(cpython)}`);

@@ -66,6 +66,14 @@ test("a travelling wave swims the fish forward and the scene is drawn", async ()
   // Water, floor, goals and fish: a good part of the canvas is not plain background.
   expect(before.differing / before.total).toBeGreaterThan(0.05);
   expect(after.differing / after.total).toBeGreaterThan(0.05);
+  // A second swim replaces the trails and disposes the old ones: GPU memory is flat.
+  const geometries = await page.evaluate(async () => {
+    const before = window.fishApp.view.renderer.info.memory.geometries;
+    await window.fishApp.swim();
+    await new Promise((r) => setTimeout(r, 200));
+    return { before, after: window.fishApp.view.renderer.info.memory.geometries };
+  });
+  expect(geometries.after).toBe(geometries.before);
   // Playback ends and rendering stops (on demand, no idle loop).
   await page.evaluate(() => { window.fishApp.view.player.speed = 8; window.fishApp.view.player.play(); });
   await expect.poll(() => page.evaluate(() => window.fishApp.view.player.playing), { timeout: 5_000 }).toBe(false);

@@ -90,3 +90,11 @@ def test_evolution_three_iterations_best_never_decreases():
     api.evolution_stop(run)
     with pytest.raises(ValueError, match="runId"):
         api.evolution_step(run)
+
+
+def test_describe_follows_parameter_overrides():
+    base = api.describe()["model"]["bodies"]
+    dense = api.describe({"fish_density": 1100})["model"]["bodies"]
+    assert [b["mass"] for b in dense] == pytest.approx([1.1 * b["mass"] for b in base])
+    with pytest.raises(ValueError, match="fish_density"):
+        api.describe({"fish_density": 1e6})

@@ -17,7 +17,8 @@ export class PythonError extends Error {
   }
 }
 
-export interface StageEvent { stage: LoadStage; progress: number; text: string }
+/** A start-up stage as the page saw it; `at` = performance.now() on arrival (ms). */
+export interface StageEvent { stage: LoadStage; progress: number; text: string; at: number }
 
 interface Pending {
   resolve: (v: never) => void;
@@ -109,7 +110,7 @@ export class WorkerClient {
   private dispatch(msg: WorkerMessage, readyResolve: () => void, readyReject: (e: Error) => void): void {
     switch (msg.kind) {
       case "stage": {
-        const s = { stage: msg.stage, progress: msg.progress, text: msg.text };
+        const s = { stage: msg.stage, progress: msg.progress, text: msg.text, at: performance.now() };
         this.stages.push(s);
         for (const f of this.stageListeners) f(s);
         if (msg.stage === "ready") readyResolve();

@@ -123,7 +123,7 @@ export type EvolutionState = "running" | "paused" | "stopped" | "done";
 // ---------------------------------------------------------------- page -> worker
 
 export type Request =
-  | { id: number; type: "describe" }
+  | { id: number; type: "describe"; params?: { [name: string]: number | string | boolean } }
   | { id: number; type: "simulate"; req: SimulateRequest }
   | { id: number; type: "evolve.start"; config: EvolutionConfig; run: boolean }
   | { id: number; type: "evolve.step"; runId: string }

@@ -91,7 +91,7 @@ type Handler<T extends RequestType> = (py: Python, req: Extract<Request, { type:
 type Handlers = { [T in RequestType]: Handler<T> };
 
 const handlers: Handlers = {
-  describe: (py) => toDescription(callApi(py, "describe")),
+  describe: (py, r) => toDescription(callApi(py, "describe", r.params ?? {})),
   simulate: (py, r) => toTrajectory(callApi(py, "simulate", r.req)),
   "evolve.start": (py, r) => {
     const out = callApi(py, "evolution_start", r.config) as { runId: string; genomeLength: number };
