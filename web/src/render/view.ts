@@ -54,6 +54,11 @@ export class FishView {
     this.goals?.dispose();
     this.goals = new Goals(model.goals, model.goalRadius);
     this.scene.add(this.goals.group);
+    // A new model may have other bodies: rebuild every fish from it.
+    for (const p of this.fish) this.disposeFish(p);
+    this.fish = [];
+    this.trajectory = null;
+    this.player.load(0, model.dt);
     this.setFishCount(1);
     this.fish[0]!.mesh.setPose(model.restPose, 0, 0);
     this.requestRender();
