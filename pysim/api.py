@@ -83,7 +83,10 @@ def describe(params=None) -> dict:
                    width=[float(b["width_front"]), float(b["width_back"])],
                    comFromFront=float(b["com_from_front"]), mass=float(b["mass"]))
               for b in raw["bodies"]]
-    rest = _poses(model, initial_state(model, 1))[0, 0]      # (bodies, 3)
+    s0 = initial_state(model, 1)
+    rest = _poses(model, s0)[0, 0]                           # (bodies, 3)
+    e0 = np.exp(1j * s0.th)[:, None]
+    ends = _spring_ends(model, make_fish(model, 1), (s0.X[:, None] + e0[:, 0] @ model.D.T)[:, None], e0)[0, 0]
     return dict(
         pysimVersion=VERSION,
         model=dict(bodies=bodies, nSprings=2 * len(FRONT_BODY),
@@ -91,6 +94,7 @@ def describe(params=None) -> dict:
                    goals=[[float(x), float(y)] for x, y in raw["goals"]],
                    goalRadius=float(model.params["goal_radius"]),
                    restPose=[float(v) for v in rest.ravel()],
+                   restSpringEnds=[float(v) for v in np.stack((ends.real, ends.imag), -1).ravel()],
                    dt=float(model.dt), steps=int(model.params["steps"]), raw=_plain(raw)),
         params=params_json(),
         genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
@@ -172,6 +176,14 @@ def _poses(model: Model, state) -> np.ndarray:
     return np.stack((p.real, p.imag, state.th), axis=-1)[:, None]
 
 
+def _spring_ends(model: Model, fish, pos, e) -> np.ndarray:
+    """Attachment points in the plane, complex (F, T, 6 springs, 2 ends), from body
+    centres `pos` and headings e = exp(iθ), each (F, T, 6)."""
+    off = attachment_offsets(model, fish)                       # (F, 6 springs, 2 ends), body frame
+    bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)
+    return pos[:, :, bodies] + off[:, None] * e[:, :, bodies]
+
+
 def _trajectory(model: Model, fish, r, goals) -> dict:
     rec = r.record
     X, th, thd = rec["X"], rec["th"], rec["thd"]               # (F, T+1), (F, T+1, 6)
@@ -181,9 +193,7 @@ def _trajectory(model: Model, fish, r, goals) -> dict:
     head = X + e @ model.head_tip
     tail = X + e @ model.tail_tip
     # springs: the attachment points in the plane, and their force (eq. 1)
-    off = attachment_offsets(model, fish)                       # (F, 6 springs, 2 ends)
-    bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)
-    ends = pos[:, :, bodies] + off[:, None] * e[:, :, bodies]   # (F, T+1, 6, 2)
+    ends = _spring_ends(model, fish, pos, e)                    # (F, T+1, 6, 2)
     z = np.concatenate((np.zeros((F, 1, 3)), rec["z"]), axis=1)  # z acting into each frame
     ee = e.reshape(F * T1, -1)
     frames = _RepeatedFish(fish, T1)

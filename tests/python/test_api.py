@@ -98,3 +98,11 @@ def test_describe_follows_parameter_overrides():
     assert [b["mass"] for b in dense] == pytest.approx([1.1 * b["mass"] for b in base])
     with pytest.raises(ValueError, match="fish_density"):
         api.describe({"fish_density": 1e6})
+
+
+def test_rest_spring_ends_match_the_first_frame_of_a_trajectory():
+    rest = np.array(api.describe()["model"]["restSpringEnds"]).reshape(6, 4)
+    t = api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 1})
+    assert np.allclose(rest, t["springEnds"].reshape(2, 6, 4)[0], atol=1e-6)
+    # spring pair 0 joins body 0 to body 3: its front end lies ahead of its back end
+    assert rest[0, 0] > rest[0, 2]

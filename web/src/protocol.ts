@@ -32,6 +32,8 @@ export interface ModelDescription {
   goalRadius: number;
   /** the start pose, x, y, θ per body (bodies × 3), as the engine sets it up */
   restPose: number[];
+  /** the springs' attachment points in that pose, x0, y0, x1, y1 per spring (springs × 4) */
+  restSpringEnds: number[];
   dt: number;
   steps: number;
   /** pysim's describe_model output, untouched, for the notebook's tables */

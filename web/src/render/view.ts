@@ -61,6 +61,7 @@ export class FishView {
     this.player.load(0, model.dt);
     this.setFishCount(1);
     this.fish[0]!.mesh.setPose(model.restPose, 0, 0);
+    this.fish[0]!.springs.update(model.restSpringEnds, 0, new Float32Array(model.nSprings), 0, 0, 1);
     this.requestRender();
   }
 

@@ -58,6 +58,7 @@ function toModel(v: unknown): ModelDescription {
     goals: goals.map((g, i) => pair({ g }, "g", `model.goals[${i}]`)),
     goalRadius: num(m, "goalRadius", "model"),
     restPose: numbers(m, "restPose", bodies.length * 3, "model"),
+    restSpringEnds: numbers(m, "restSpringEnds", num(m, "nSprings", "model") * 4, "model"),
     dt: num(m, "dt", "model"),
     steps: num(m, "steps", "model"),
     raw: (m["raw"] ?? null) as Json,
