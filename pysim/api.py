@@ -16,10 +16,10 @@ import numpy as np
 
 from . import __version__, genome
 from .drives import Constant, Table, Wave
-from .fish import attachment_offsets, make_fish
+from .fish import make_fish
 from .model import BACK_BODY, FRONT_BODY, Model, build_model, describe_model
 from .params import params_json
-from .physics import natural_lengths, spring_state
+from . import trajectory
 from .rollout import controller_from_decoded, fish_from_decoded, simulate as _simulate
 from .state import initial_state
 
@@ -86,7 +86,7 @@ def describe(params=None) -> dict:
     s0 = initial_state(model, 1)
     rest = _poses(model, s0)[0, 0]                           # (bodies, 3)
     e0 = np.exp(1j * s0.th)[:, None]
-    ends = _spring_ends(model, make_fish(model, 1), (s0.X[:, None] + e0[:, 0] @ model.D.T)[:, None], e0)[0, 0]
+    ends = trajectory.spring_ends(model, make_fish(model, 1), (s0.X[:, None] + e0[:, 0] @ model.D.T)[:, None], e0)[0, 0]
     return dict(
         pysimVersion=VERSION,
         model=dict(bodies=bodies, nSprings=2 * len(FRONT_BODY),
@@ -176,59 +176,28 @@ def _poses(model: Model, state) -> np.ndarray:
     return np.stack((p.real, p.imag, state.th), axis=-1)[:, None]
 
 
-def _spring_ends(model: Model, fish, pos, e) -> np.ndarray:
-    """Attachment points in the plane, complex (F, T, 6 springs, 2 ends), from body
-    centres `pos` and headings e = exp(iθ), each (F, T, 6)."""
-    off = attachment_offsets(model, fish)                       # (F, 6 springs, 2 ends), body frame
-    bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)
-    return pos[:, :, bodies] + off[:, None] * e[:, :, bodies]
-
-
 def _trajectory(model: Model, fish, r, goals) -> dict:
-    rec = r.record
-    X, th, thd = rec["X"], rec["th"], rec["thd"]               # (F, T+1), (F, T+1, 6)
-    F, T1 = X.shape
-    e = np.exp(1j * th)
-    pos = X[..., None] + e @ model.D.T                          # (F, T+1, 6) body centres
-    head = X + e @ model.head_tip
-    tail = X + e @ model.tail_tip
-    # springs: the attachment points in the plane, and their force (eq. 1)
-    ends = _spring_ends(model, fish, pos, e)                    # (F, T+1, 6, 2)
-    z = np.concatenate((np.zeros((F, 1, 3)), rec["z"]), axis=1)  # z acting into each frame
-    ee = e.reshape(F * T1, -1)
-    frames = _RepeatedFish(fish, T1)
-    d, dv = spring_state(frames, ee, (1j * thd.reshape(F * T1, -1)) * ee)
-    lnat = natural_lengths(model, frames, z.reshape(F * T1, 3))
-    length = np.abs(d)
-    k, b = np.repeat(fish.k, T1, axis=0), np.repeat(fish.b, T1, axis=0)
-    force = (k * (length - lnat) + b * (d.conj() * dv).real / length).reshape(F, T1, -1)
-
+    d = trajectory.derive(model, fish, r.record)
+    pos, th, ends = d["body_pos"], d["body_heading"], d["spring_ends"]
+    F, T1 = d["com"].shape
     frame_major = lambda a: np.ascontiguousarray(np.swapaxes(a, 0, 1))  # (T+1, F, ...)
     pose = np.stack((pos.real, pos.imag, th), axis=-1)
     xy = lambda c: np.stack((c.real, c.imag), axis=-1)
     ends_xy = np.stack((ends[..., 0].real, ends[..., 0].imag, ends[..., 1].real, ends[..., 1].imag), axis=-1)
-    goal = rec["goal"]
+    goal = d["goal"]
     fitness = np.where(r.bad, np.nan, r.fitness)
     return dict(
-        dt=float(model.dt), frames=int(T1), fish=int(F), bodies=int(pos.shape[2]), springs=int(d.shape[1]),
+        dt=float(model.dt), frames=int(T1), fish=int(F), bodies=int(pos.shape[2]),
+        springs=int(ends.shape[2]),
         pose=frame_major(pose).ravel().astype(np.float64),
-        depth=frame_major(rec["depth"]).ravel().astype(np.float64),
-        head=frame_major(xy(head)).ravel().astype(np.float64),
-        tail=frame_major(xy(tail)).ravel().astype(np.float64),
+        depth=frame_major(d["depth"]).ravel().astype(np.float64),
+        head=frame_major(xy(d["head"])).ravel().astype(np.float64),
+        tail=frame_major(xy(d["tail"])).ravel().astype(np.float64),
         springEnds=frame_major(ends_xy).ravel().astype(np.float32),
-        springForce=frame_major(force).ravel().astype(np.float32),
+        springForce=frame_major(d["spring_force"]).ravel().astype(np.float32),
         goals=np.stack((goal.real, goal.imag), axis=-1).ravel().astype(np.float64),
         fitness=np.asarray(fitness, dtype=np.float64).ravel(),
     )
-
-
-class _RepeatedFish:
-    """The spring constants of F fish, each repeated T times, so the frames of a
-    trajectory go through physics.spring_state as one batch."""
-
-    def __init__(self, fish, T):
-        self.C = np.repeat(fish.C, T, axis=0)
-        self.l0 = np.repeat(fish.l0, T, axis=0)
 
 
 # ---------------------------------------------------------------- evolution

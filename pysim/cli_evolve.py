@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from . import genome
+from . import genome, trajectory
 from .evolution import ConfigError, Run, RunConfig
 from .optim import REGISTRY
 
@@ -220,27 +220,8 @@ def replay(g: dict, goal: int):
     lay = genome.layout(g["groups"])
     decoded = genome.decode(lay, g["values"][None, :],
                             genome.defaults_from_params(g["model_params"]))
-    r = simulate(model, fish_from_decoded(model, decoded), controller_from_decoded(decoded),
-                 goal, record=True)
-    return trajectory_json(model, r, g, goal), float(r.fitness[0])
-
-
-def trajectory_json(model, rollout, g, goal) -> dict:
-    """The engine's trajectory writer when it exists, else the recorded arrays as lists."""
-    try:
-        from . import trajectory
-    except ImportError:
-        trajectory = None
+    fish = fish_from_decoded(model, decoded)
+    r = simulate(model, fish, controller_from_decoded(decoded), goal, record=True)
     meta = {"source": "replay", "goal": goal, "groups": list(g["groups"]),
             "genome": g["values"].tolist(), "fitness": g["fitness"], "per_goal": g["per_goal"]}
-    if trajectory is not None and hasattr(trajectory, "to_json"):
-        return trajectory.to_json(model, rollout, index=0, meta=meta)
-    rec = rollout.record
-    plain = {}
-    for k, v in rec.items():
-        v = np.asarray(v)[0]
-        if np.iscomplexobj(v):
-            plain[k] = {"re": v.real.tolist(), "im": v.imag.tolist()}
-        else:
-            plain[k] = v.tolist()
-    return {"format": "pysim-trajectory-raw", "dt": model.dt, "meta": meta, "record": plain}
+    return trajectory.to_json(model, fish, r, index=0, meta=meta), float(r.fitness[0])

@@ -36,6 +36,12 @@ class Fish:
     C: np.ndarray     # (B, 6, 4) complex coefficients of Δ over the spanned bodies
     Cc: np.ndarray    # (B, 6, 4) their conjugates (for the generalised forces)
     l0: np.ndarray    # (B, 6) basic natural length = length in the straight pose, m
+    per_fish: bool    # attachments differ between fish: per-fish matrices (slower path)
+    ET: np.ndarray    # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
+    EcS: np.ndarray   # (6, 6) or (B, 6, 6) complex conj(E): spring generalised forces
+    EDT: np.ndarray | None  # (6, 12) [ET | Dᵀ] (shared attachments only)
+    GEN: np.ndarray | None  # (18, 6) [D; −iG; −conj(E)] (shared attachments only)
+    inv_sigma_l0: np.ndarray  # (B, 6) 1/(σ l0), for the network's spring inputs
 
     @property
     def batch(self) -> int:
@@ -50,11 +56,15 @@ def _broadcast(x, shape, name):
         raise ValueError(f"{name}: expected shape broadcastable to {shape}, got {a.shape}") from None
 
 
-def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None) -> Fish:
+def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish=None) -> Fish:
     """Build B fish. k, b: per pair (B, 3) or scalars; u, v: (B, 3, 2) or scalars.
 
-    Unset values take the model's parameters (k, b, attach_u, attach_v).
+    Unset values take the model's parameters (k, b, attach_u, attach_v). `per_fish`
+    selects the per-fish attachment path (default: when u or v has a batch axis); a
+    fish gives the same numbers, bit for bit, alone or in any batch on the same path.
     """
+    if per_fish is None:
+        per_fish = any(x is not None and np.ndim(x) == 3 for x in (u, v))
     p = model.params
     k3 = _broadcast(p["k"] if k is None else k, (batch, N_PAIRS), "k")
     b3 = _broadcast(p["b"] if b is None else b, (batch, N_PAIRS), "b")
@@ -81,7 +91,18 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None) -> Fish:
         a.setflags(write=False)
     Cc = C.conj()
     Cc.setflags(write=False)
-    return Fish(k=np.concatenate((k3, k3), 1), b=np.concatenate((b3, b3), 1), u=u, v=v, C=C, Cc=Cc, l0=l0)
+    E = np.zeros((batch, 6, model.length.size), dtype=complex)    # Δ_j = Σ_k E_jk e_k
+    np.put_along_axis(E, np.broadcast_to(SPAN_INDEX, (batch, 6, SPAN)), C, axis=2)
+    if per_fish:
+        ET, EcS, EDT, GEN = E.transpose(0, 2, 1).copy(), E.conj(), None, None
+    else:
+        E0 = E[0]
+        ET, EcS = E0.T.copy(), E0.conj()
+        EDT = np.concatenate((ET, model.DTc), axis=1)
+        GEN = np.concatenate((model.GEN, -EcS))
+    return Fish(k=np.concatenate((k3, k3), 1), b=np.concatenate((b3, b3), 1), u=u, v=v, C=C, Cc=Cc,
+                l0=l0, per_fish=bool(per_fish), ET=ET, EcS=EcS, EDT=EDT, GEN=GEN,
+                inv_sigma_l0=1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0))
 
 
 def attachment_offsets(model: Model, fish: Fish) -> np.ndarray:

@@ -13,24 +13,40 @@ import numpy as np
 
 from .fish import Fish
 from .model import N, Model
-from .physics import spring_state
+from .physics import spring_vectors, unit
 from .state import State
 
 
-def sense(model: Model, fish: Fish, state: State, goal: np.ndarray):
-    """Everything the network and the fitness need at one control step.
+def points_matrix(model: Model) -> np.ndarray:
+    """(6, 7) complex: e @ it gives the 6 body centres and the head tip, relative to X."""
+    return np.concatenate((model.D.T, model.head_tip[:, None]), axis=1).astype(complex)
 
-    Returns (obs (B, 10), d (B,) head-tip distance to goal, e (B, 6) = exp(iθ)).
-    obs = [cos θ1, sin θ1, cos θ2, sin θ2, s_0..s_5]; θ1, θ2 the signed angles from the two
+
+def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.ndarray, need_obs: bool):
+    """What the network and the fitness need after a control step.
+
+    goal (B, 1) complex. Returns (obs (B, 10) or None, d (B,) head-tip distance to the
+    goal, cos (B, 6) cosine between each body's forward vector and the vector to the goal).
+    obs = [cos θ1, sin θ1, cos θ2, sin θ2, s_0..s_5]: θ1, θ2 the signed angles from the two
     vision vectors to the goal; s_i = clip((l_i − l0)/(σ l0), −1, 1) (SPEC §6 Choice).
     """
-    e = np.exp(1j * state.th)
-    to_goal = goal - (state.X + e @ model.head_tip)
-    d = np.abs(to_goal)
-    seen = ((to_goal * e[:, 0].conj() / d)[:, None] * model.eyes.conj()).view(np.float64)
-    lengths = np.abs(spring_state(fish, e, e)[0])
-    s = np.clip((lengths - fish.l0) / (model.params["sigma"] * fish.l0), -1.0, 1.0)
-    return np.concatenate((seen, s), axis=1), d, e
+    e = unit(s.th)
+    to_goal = goal - (s.X[:, None] + e @ points)          # (B, 7): bodies, head tip
+    dist = np.abs(to_goal)
+    cos = (to_goal * np.concatenate((e.conj(), e[:, :1].conj()), axis=1)).real / dist
+    d = dist[:, 6]
+    if not need_obs:
+        return None, d, cos
+    # unit goal direction in the head frame, seen from each vision vector
+    seen = (to_goal[:, 6:] * e[:, :1].conj() / dist[:, 6:] * model.eyes.conj()).view(np.float64)
+    stretch = np.clip((np.abs(spring_vectors(fish, e)) - fish.l0) * fish.inv_sigma_l0, -1.0, 1.0)
+    return np.concatenate((seen, stretch), axis=1), d, cos
+
+
+def sense(model: Model, fish: Fish, s: State, goal_index=0) -> np.ndarray:
+    """The network's inputs (B, 10) for goal `goal_index` (int or (B,))."""
+    goal = np.broadcast_to(model.goals[np.asarray(goal_index)], (s.batch,))[:, None]
+    return observe(model, fish, s, goal, points_matrix(model), True)[0]
 
 
 def initial_distance(model: Model, goal: np.ndarray) -> np.ndarray:
@@ -38,11 +54,9 @@ def initial_distance(model: Model, goal: np.ndarray) -> np.ndarray:
     return np.abs(goal - model.head_tip.sum())
 
 
-def step_terms(model: Model, state: State, goal, d, d0, e, reached):
+def step_terms(model: Model, d, cos, inv_d0, reached):
     """(f_D, f_T, reached) after one step; `reached` (B,) bool is carried along."""
     reached = reached | (d < model.params["goal_radius"])
-    fD = np.maximum(0.0, 1.0 - d / d0)
-    to_goal = goal[:, None] - (state.X[:, None] + e @ model.D.T)
-    cos = (to_goal * e.conj()).real / np.abs(to_goal)
-    fT = (cos.sum(axis=1) + N) * (0.5 / N)
+    fD = np.maximum(0.0, 1.0 - d * inv_d0)
+    fT = cos[:, :N].sum(axis=1) * (0.5 / N) + 0.5
     return np.where(reached, 1.0, fD), np.where(reached, 1.0, fT), reached

@@ -56,6 +56,13 @@ class Model:
     joint_limit: float     # rad
     goals: np.ndarray      # (4,) complex goal positions, m
     eyes: np.ndarray       # (2,) complex unit vectors of the vision vectors in the head frame
+    # derived constants for the hot path (pysim/physics.py)
+    DTc: np.ndarray        # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
+    GEN: np.ndarray        # (12, 6) complex [D; −iG]: generalised-force products
+    JT: np.ndarray         # (6, 5)
+    Idiag: np.ndarray      # (6, 6) diag(I)
+    strip_ialpha: np.ndarray  # (6, n) i α
+    drag_coef: np.ndarray  # (6, 2n) interleaved [−k_ax/n, −k_lat] per strip (axial, lateral)
 
     @property
     def dt(self) -> float:
@@ -113,6 +120,12 @@ def build_model(params: dict | None = None) -> Model:
         goals=L_goal * np.array([1, 1j, -1, -1j]),       # ahead, left, behind, right (SPEC §9 Choice)
         eyes=np.exp(1j * np.array([eye, -eye])),          # forward-left, forward-right
     )
+    k_lat, k_ax = arrays["k_lat"], arrays["k_ax"]
+    coef = np.empty((N, 2 * n))
+    coef[:, 0::2] = -(k_ax / n)[:, None]
+    coef[:, 1::2] = -k_lat
+    arrays.update(DTc=D.T.astype(complex), GEN=np.concatenate((D, -1j * G)), JT=J.T.copy(),
+                  Idiag=np.diag(inertia), strip_ialpha=1j * arrays["strip_alpha"], drag_coef=coef)
     for a in arrays.values():
         a.setflags(write=False)
     return Model(params=p, total_mass=float(mass.sum()), total_volume=float(volume.sum()),

@@ -66,7 +66,7 @@ PARAMS: dict[str, Param] = {p.name: p for p in [
        group="springs"),
     # joints
     _P("joint_limit_deg", 60.0, "deg", 1.0, 90.0, "paper", "hinge angle limit (+-)", group="body"),
-    _P("limit_stiffness", 1.0e5, "N*m/rad", 1.0e3, 1.0e7, "choice",
+    _P("limit_stiffness", 1.0e6, "N*m/rad", 1.0e3, 1.0e7, "choice",
        "stiffness of the one-sided joint-limit spring (integrated implicitly)", group="body"),
     _P("limit_damping", 2.0e3, "N*m*s/rad", 0.0, 1.0e6, "choice",
        "damping of the joint-limit spring while a joint is past its limit", group="body"),
@@ -81,15 +81,12 @@ PARAMS: dict[str, Param] = {p.name: p for p in [
     _P("dt", 1.0 / 60.0, "s", 1.0 / 1000.0, 0.1, "paper", "control step (the network acts once per step)",
        group="time"),
     _P("steps", 300, "steps", 1, 100000, "paper", "control steps per trial (300 = 5 s)", integer=True, group="time"),
-    _P("substeps", 4, "per step", 1, 256, "choice", "integrator sub-steps inside one control step",
+    _P("substeps", 3, "per step", 1, 256, "choice", "integrator sub-steps inside one control step",
        integer=True, group="time"),
-    _P("integrator", 1, "1", 1, 3, "choice",
-       "1: semi-implicit Euler; 2: midpoint (two force evaluations per sub-step); "
-       "3: leapfrog (half-step velocities, extrapolated for the forces)",
+    _P("integrator", 2, "1", 1, 2, "choice",
+       "1: semi-implicit Euler; 2: leapfrog (velocities at half sub-steps, extrapolated by half "
+       "a sub-step for the velocity-dependent forces; second order between joint-limit contacts)",
        integer=True, group="time"),
-    _P("limit_zone_deg", 0.0, "deg", 0.0, 30.0, "choice", "x", group="body"),
-    _P("limit_zone_stiffness", 0.0, "N*m/rad", 0.0, 1e7, "choice", "x", group="body"),
-    _P("leapfix", 0, "1", 0, 1, "choice", "x", integer=True, group="time"),
     _P("max_speed", 50.0, "m/s", 1.0, 1.0e4, "choice",
        "guard: a body faster than this (or NaN/inf) flags the fish as diverged; fitness 0", group="time"),
 ]}

@@ -1,19 +1,29 @@
 """One control step of the fish: springs, drag, joint limits, heave (SPEC §2–5).
 
 `step(model, fish, state, z)` advances every fish of the batch by one control step
-(model.dt = 1/60 s) in `substeps` sub-steps of semi-implicit Euler. The joint-limit
-spring is integrated linearly implicitly (its stiffness and damping folded into the
-mass matrix), which keeps it stable at few sub-steps (ENGINE-NOTES lesson 4).
+(model.dt = 1/60 s) in `substeps` sub-steps. Equations: see pysim/model.py.
 
-The hot path has no per-fish Python loop; its numpy calls are counted by
-`pysim.bench` (see pysim/counting.py). Equations: see pysim/model.py.
+Integrator (Choice, parameter `integrator`):
+  2 (default) leapfrog: velocities live at half sub-steps; the velocity-dependent forces
+    (drag, spring damping, Coriolis) see them extrapolated half a sub-step with the last
+    acceleration, which makes the scheme second order between joint-limit contacts;
+    in a sub-step that touches a joint limit the extrapolation is skipped (the contact
+    impulse must not be counted twice).
+  1 semi-implicit Euler (first order; kept for comparison).
+Joint limits: a one-sided stiff spring-damper that switches on when a joint would pass
+its limit by the end of the sub-step, integrated linearly implicitly (its stiffness and
+damping folded into the mass matrix), so it is stable at a few sub-steps.
+
+The hot path has no per-fish Python loop and few numpy calls (counted by
+`python -m pysim bench`, see pysim/counting.py): every call costs about 1 µs in CPython
+and 3 µs in Pyodide, whatever the batch size.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .fish import SPAN_INDEX, Fish
+from .fish import Fish
 from .model import Model
 from .state import State
 
@@ -23,152 +33,150 @@ def natural_lengths(model: Model, fish: Fish, z: np.ndarray) -> np.ndarray:
     return fish.l0 * (1.0 + model.params["sigma"] * np.concatenate((z, -z), axis=1))
 
 
-def spring_state(fish: Fish, e: np.ndarray, w: np.ndarray):
-    """Spring vectors and their rates from e = exp(iθ) and w = iθ̇ e, each (B, 6) complex."""
-    ew = np.stack((e, w), axis=1)[:, :, SPAN_INDEX]          # (B, 2, 6 springs, 4 bodies)
-    dd = (ew * fish.C[:, None]).sum(axis=3)                  # (B, 2, 6)
-    return dd[:, 0], dd[:, 1]
+def unit(th: np.ndarray) -> np.ndarray:
+    """exp(iθ) as cos θ + i sin θ written into one complex array (faster than complex exp)."""
+    out = np.empty(th.shape, dtype=complex)
+    v = out.view(np.float64)
+    np.cos(th, out=v[..., 0::2])
+    np.sin(th, out=v[..., 1::2])
+    return out
 
 
-def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, hv, c1, look, base=None):
-    """θ̈ (B, 6) and the total force on the fish (B,) complex at (th, thd, Xd).
+def spring_vectors(fish: Fish, e: np.ndarray) -> np.ndarray:
+    """Vector from each spring's front to its back attachment, complex (B, 6), m."""
+    if fish.per_fish:
+        return (e[:, None, :] @ fish.ET)[:, 0]
+    return e @ fish.ET
 
-    hv, c1, look and `base` = (th0, thd0), the state the integrator steps from (default:
-    th, thd), describe the update for the implicit joint limits (see there).
+
+def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
+    """θ̈ (B, 6), total external force on the fish (B,) complex, joint-limit contact (B,)|None.
+
+    Forces are evaluated at (th, thd, Xd). The implicit joint limit assumes the integrator
+    steps from `base` = (th0, thd0) as θ̇_new = θ̇0 + h θ̈, φ_new = φ0 + look φ̇0 + h φ̇_new − h φ̇0
+    (look = h for both integrators here).
     """
-    e = np.exp(1j * th)
+    B = th.shape[0]
+    e = unit(th)
     ec = e.conj()
-    w = (1j * thd) * e
-    # springs (eq. 1): tension T > 0 pulls the two attachment points together
-    d, dv = spring_state(fish, e, w)
-    il = 1.0 / np.abs(d)
-    tension = fish.k * (np.abs(d) - lnat) + fish.b * ((d.conj() * dv).real * il)
-    tn = (tension * il) * d                                   # force on the front end
-    spring_g = ((tn[:, :, None] * fish.Cc).reshape(-1, 24)) @ _SCATTER
-    # drag (eq. 5), split axial / lateral in each body's frame; lateral over strips
-    u = (w @ model.D.T + Xd[:, None]) * ec                   # body-frame velocity of each centre
-    vl = u.imag[:, :, None] + model.strip_alpha * thd[:, :, None]
-    fl = vl * np.abs(vl) * (-model.k_lat)
-    ua = u.real
-    fw = (ua * np.abs(ua) * (-model.k_ax) + 1j * fl.sum(axis=2)) * e
-    tau = (fl * model.strip_alpha).sum(axis=2)
-    # generalised forces; the Coriolis term enters as Im(ec * (e θ̇²) G)
-    g = fw @ model.D + (e * (thd * thd)) @ model.G - spring_g
-    Q = (ec * g).imag + tau
-    H = (model.G * (e[:, :, None] * ec[:, None, :])).real + np.diag(model.inertia)
-    # joint limits: a one-sided stiff spring-damper, switched on when the joint would pass
-    # its limit by the end of the sub-step (predictive, so it catches fast joints), and
-    # integrated linearly implicitly. The integrator promises θ̇_new = θ̇ + hv θ̈ and
-    # φ_new = φ + (look − c1) φ̇ + c1 φ̇_new; the limit torque at φ_new is linear in θ̈, so
-    # its stiffness and damping fold into the mass matrix.
-    th0, thd0 = (th, thd) if base is None else base
-    phid = thd0 @ model.J.T
-    pred = th0 @ model.J.T + look * phid
-    p = model.params
-    soft = model.joint_limit - np.deg2rad(p["limit_zone_deg"])
-    stop_s = np.clip(pred, -soft, soft)
-    if (pred != stop_s).any():
-        stop = np.clip(pred, -model.joint_limit, model.joint_limit)
-        on = pred != stop_s
-        onl = pred != stop
-        kz, kl, dl = p["limit_zone_stiffness"], p["limit_stiffness"], p["limit_damping"]
-        Q = Q + (-kz * (pred - stop_s) - kl * (pred - stop) - on * dl * phid) @ model.J
-        H = H + (hv * model.J.T) @ (((kz * on + kl * onl) * c1 + dl * on)[:, :, None] * model.J)
+    w = (1j * thd) * e                                   # d/dt e
+    # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
+    if fish.per_fish:
+        dd = np.stack((e, w), axis=1) @ fish.ET          # (B, 2, 6)
+        d, dv = dd[:, 0], dd[:, 1]
+        pv = w @ model.DTc
+    else:
+        dd = np.concatenate((e, w)) @ fish.EDT           # (2B, 12), one 2-D product
+        d, dv, pv = dd[:B, :6], dd[B:, :6], dd[B:, 6:]
+    # springs (eq. 1): tension T = k(l − l_nat) + b l̇ pulls the attachment points together;
+    # T/l = k − k l_nat / l + b Re(ḋ/d), and the force on the front end is (T/l) d.
+    l = np.abs(d)
+    tn = (fish.k - fish.k * lnat / l + fish.b * (dv / d).real) * d
+    # drag (eq. 5) in each body's frame: axial on the exposed frontal area, lateral on
+    # strips; the strip velocity is the body's plus α θ̇ sideways. Real/imaginary parts of
+    # the complex strip velocities are the axial/lateral components (a free view).
+    U = ((pv + Xd[:, None]) * ec)[:, :, None] + model.strip_ialpha * thd[:, :, None]
+    Uv = U.view(np.float64)
+    f = (Uv * np.abs(Uv) * model.drag_coef).view(np.complex128)   # (B, 6, strips) body frame
+    tau = (f * model.strip_alpha).sum(axis=2)            # imaginary part: yaw torque
+    fw = f.sum(axis=2) * e                               # world-frame force on each body
+    # generalised forces Q = Im(ē ∘ g) + τ with g = fw D − Σ conj(E) T n + (e θ̇²) G
+    if fish.per_fish:
+        g = np.concatenate((fw, w * thd), axis=1) @ model.GEN - (tn[:, None, :] @ fish.EcS)[:, 0]
+    else:
+        g = np.concatenate((fw, w * thd, tn), axis=1) @ fish.GEN
+    Q = (ec * g + tau).imag
+    H = (e[:, :, None] * ec[:, None, :]).real * model.G + model.Idiag
+    # joint limits
+    th0, thd0 = base
+    pred = (th0 + look * thd0) @ model.JT
+    over = pred - np.clip(pred, -model.joint_limit, model.joint_limit)
+    contact = None
+    if over.any():
+        on = over != 0
+        p = model.params
+        kl, dl = p["limit_stiffness"], p["limit_damping"]
+        Q = Q + (over * -kl - (on * dl) * (thd0 @ model.JT)) @ model.J
+        H = H + (model.JT * (on * (h * (kl * h + dl)))[:, None, :]) @ model.J
+        contact = on.any(axis=1)
+    try:
         acc = np.linalg.solve(H, Q[:, :, None])[:, :, 0]
-        global LAST_ON
-        LAST_ON = on.any(axis=1)
-        return acc, fw.sum(axis=1)
-    LAST_ON = None
-    acc = np.linalg.solve(H, Q[:, :, None])[:, :, 0]
-    return acc, fw.sum(axis=1)
-LAST_ON = None
+    except np.linalg.LinAlgError:  # only a diverged fish can make H singular: isolate it
+        acc = _solve_isolating(H, Q)
+    return acc, fw.sum(axis=1), contact
 
 
-_SCATTER = np.zeros((24, 6))
-for _j in range(6):
-    for _m in range(4):
-        _SCATTER[_j * 4 + _m, SPAN_INDEX[_j, _m]] = 1.0
-_SCATTER.setflags(write=False)
+def _solve_isolating(H, Q):
+    """Solve fish by fish where the batched solve failed; a singular fish gets NaN (the
+    guard then flags it) and its batch-mates their exact solution."""
+    out = np.full(Q.shape, np.nan)
+    for i in range(Q.shape[0]):  # rare path: only after some fish has already diverged
+        try:
+            out[i] = np.linalg.solve(H[i], Q[i])
+        except np.linalg.LinAlgError:
+            pass
+    return out
 
 
 def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
-    """Advance one control step with controller values z (B, 3) in (−1, 1)."""
+    """Advance one control step with controller values z (B, 3) in [−1, 1]."""
     p = model.params
     n = int(p["substeps"])
     h = model.dt / n
-    lnat = natural_lengths(model, fish, z)
-    th, thd, Xd, acc, Xdd = state.th, state.thd, state.Xd, state.acc, state.Xdd
     hm = h / model.total_mass
+    lnat = natural_lengths(model, fish, z)
+    th, thd, Xd, acc = state.th, state.thd, state.Xd, state.acc
+    leap = p["integrator"] == 2
     Xsum = 0.0
-    leap = p["integrator"] == 3
     with np.errstate(all="ignore"):
         for _ in range(n):
-            if p["integrator"] == 2:      # midpoint: a semi-implicit half step, then the full step
-                acc, F = accelerations(model, fish, th, thd, Xd, lnat, 0.5 * h, 0.5 * h, 0.5 * h)
-                thd_m = thd + (0.5 * h) * acc
-                acc, F = accelerations(model, fish, th + (0.5 * h) * thd_m, thd_m, Xd + (0.5 * hm) * F, lnat,
-                                       h, 0.5 * h, h, base=(th, thd))
-                thd_n = thd + h * acc
-                th = th + (0.5 * h) * (thd + thd_n)
-                thd = thd_n
-                Xd_n = Xd + hm * F
-                Xsum = Xsum + 0.5 * (Xd + Xd_n)
-                Xd = Xd_n
-                continue
-            if leap:   # velocities live at half steps; forces see them extrapolated to the whole step
-                acc, F = accelerations(model, fish, th, thd + (0.5 * h) * acc, Xd + (0.5 * h) * Xdd, lnat,
-                                       h, h, h, base=(th, thd))
-                Xdd = F * (1.0 / model.total_mass)
-                if LAST_ON is not None and p["leapfix"]:
-                    acc_x = np.where(LAST_ON[:, None], 0.0, acc)
-                    thd = thd + h * acc
-                    th = th + h * thd
-                    Xd = Xd + hm * F
-                    Xsum = Xsum + Xd
-                    acc = acc_x
-                    continue
-            else:      # semi-implicit Euler
-                acc, F = accelerations(model, fish, th, thd, Xd, lnat, h, h, h)
+            thd_f = thd + (0.5 * h) * acc if leap else thd
+            acc, F, contact = accelerations(model, fish, th, thd_f, Xd, lnat, h, h, (th, thd))
             thd = thd + h * acc
             th = th + h * thd
             Xd = Xd + hm * F
             Xsum = Xsum + Xd
+            if contact is not None and leap:
+                acc = np.where(contact[:, None], 0.0, acc)
         X = state.X + h * Xsum
-        depth, depth_d = _heave(model, state.depth, state.depth_d)
-    new = State(X=X, Xd=Xd, th=th, thd=thd, depth=depth, depth_d=depth_d, bad=state.bad, acc=acc, Xdd=Xdd)
-    return guard(model, new)
+    return State(X=X, Xd=Xd, th=th, thd=thd, bad=state.bad, acc=acc)
 
 
-def _heave(model: Model, depth, depth_d):
-    """Depth (down positive): gravity − buoyancy (eq. 4) and quadratic drag, once per step.
+def heave(model: Model, steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """Depth (down positive) and its rate after each of `steps` control steps, (steps,) m, m/s.
 
-    The drag is taken implicitly in |v| so that a light, draggy fish stays stable.
+    Gravity minus buoyancy (eq. 4) with quadratic drag on the top area; it does not
+    depend on anything else, so it is the same for every fish of a model and computed
+    once per trial. The drag is implicit in |v| so a light, draggy fish stays stable.
     """
     p = model.params
     weight = (model.total_mass - p["rho"] * model.total_volume) * p["g"]  # N, down positive
     dt, m = model.dt, model.total_mass
-    depth_d = (depth_d + dt * weight / m) / (1.0 + dt * model.k_heave * np.abs(depth_d) / m)
-    return depth + dt * depth_d, depth_d
+    depth, v = np.zeros(steps), np.zeros(steps)
+    x = u = 0.0
+    for t in range(steps):
+        u = (u + dt * weight / m) / (1.0 + dt * model.k_heave * abs(u) / m)
+        x += dt * u
+        depth[t], v[t] = x, u
+    return depth, v
+
+
+def body_speeds(model: Model, s: State) -> np.ndarray:
+    """Speed of each body's centre of mass, (B, 6) m/s."""
+    return np.abs(s.Xd[:, None] + (1j * s.thd * np.exp(1j * s.th)) @ model.D.T)
 
 
 def guard(model: Model, s: State) -> State:
-    """Flag fish that went numerically wrong and freeze them at rest (SPEC guard).
-
-    The check is a few whole-batch calls; only a batch that has a bad fish pays for
-    resetting it, so healthy batch-mates are never touched.
-    """
-    limit = model.params["max_speed"]
-    speed = np.abs(s.Xd[:, None] + (1j * s.thd * np.exp(1j * s.th)) @ model.D.T).max(axis=1)
-    fast = ~(speed <= limit)  # NaN compares False
-    if not (fast.any() or s.bad.any()):
+    """Flag fish that went numerically wrong (NaN, inf, a body faster than max_speed) and
+    freeze them at rest. Batch-mates are untouched: every operation of the step is per
+    fish, and only a batch that has a bad fish pays for resetting it."""
+    fast = ~(body_speeds(model, s).max(axis=1) <= model.params["max_speed"])  # NaN: True
+    if not fast.any():
         return s
-    bad = s.bad | fast | ~np.isfinite(s.th).all(axis=1)
+    bad = s.bad | fast
     keep = ~bad
 
-    def fix(a, rest):
-        m = keep.reshape((-1,) + (1,) * (a.ndim - 1))
-        return np.where(m, a, rest)
+    def fix(a):
+        return np.where(keep.reshape((-1,) + (1,) * (a.ndim - 1)), a, 0.0)
 
-    return State(X=fix(s.X, 0.0), Xd=fix(s.Xd, 0.0), th=fix(s.th, 0.0), thd=fix(s.thd, 0.0),
-                 depth=fix(s.depth, 0.0), depth_d=fix(s.depth_d, 0.0), bad=bad,
-                 acc=fix(s.acc, 0.0), Xdd=fix(s.Xdd, 0.0))
+    return State(X=fix(s.X), Xd=fix(s.Xd), th=fix(s.th), thd=fix(s.thd), bad=bad, acc=fix(s.acc))

@@ -15,8 +15,11 @@ from .drives import Network
 from .fish import Fish, make_fish
 from .model import Model
 from .network import make_net
-from .physics import step
+from .physics import guard, heave, step
 from .state import State, initial_state
+
+GUARD_EVERY = 10  # control steps between divergence checks (Choice: diverging fish grow
+                  # exponentially, so a 1/6 s cadence catches them; the last step is checked too)
 
 
 @dataclass(frozen=True, eq=False)
@@ -30,62 +33,80 @@ class Rollout:
 
 def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None = None,
              record: bool = False, state: State | None = None) -> Rollout:
-    """Simulate B fish for `steps` control steps towards goals `goal_index` (int or (B,))."""
+    """Simulate B fish for `steps` control steps towards goals `goal_index` (int or (B,)).
+
+    record=True keeps every step's state, controls, observations and fitness terms
+    (record[...] arrays have the batch first, then time: T + 1 samples from t = 0).
+    """
     B = fish.batch
     steps = int(model.params["steps"] if steps is None else steps)
     goal = np.broadcast_to(model.goals[np.asarray(goal_index)], (B,)).copy()
-    d0 = fit.initial_distance(model, goal)
+    goal_c = goal[:, None]
+    inv_d0 = 1.0 / fit.initial_distance(model, goal)
+    points = fit.points_matrix(model)
     s = initial_state(model, B) if state is None else state
     reached = np.zeros(B, dtype=bool)
     reached_step = np.full(B, -1)
     total = np.zeros(B)
-    rec = {k: [] for k in ("X", "Xd", "th", "thd", "depth", "z", "fD", "fT", "obs")} if record else None
+    need = bool(controller.needs_obs) or record
+    rec = {k: [] for k in ("X", "Xd", "th", "thd", "acc", "z", "fD", "fT", "obs")} if record else None
     dt = model.dt
     with np.errstate(all="ignore"):
-        obs, d, e = fit.sense(model, fish, s, goal)
+        obs, d, cos = fit.observe(model, fish, s, goal_c, points, need)
         if record:
             _keep(rec, s, obs)
         for t in range(steps):
             z = controller(t, obs, B, dt)
             s = step(model, fish, s, z)
-            obs, d, e = fit.sense(model, fish, s, goal)
-            was = reached
-            fD, fT, reached = fit.step_terms(model, s, goal, d, d0, e, reached)
+            if (t + 1) % GUARD_EVERY == 0 or t + 1 == steps:
+                s = guard(model, s)
+            obs, d, cos = fit.observe(model, fish, s, goal_c, points, need)
+            fD, fT, now = fit.step_terms(model, d, cos, inv_d0, reached)
             total = total + (fD + fT)
-            if reached is not was and (reached & ~was).any():
-                reached_step = np.where(reached & ~was, t + 1, reached_step)
+            if (now != reached).any():
+                reached_step = np.where(now & ~reached, t + 1, reached_step)
+            reached = now
             if record:
                 _keep(rec, s, obs)
-                rec["z"].append(np.array(z, dtype=float))
+                rec["z"].append(np.array(np.broadcast_to(z, (B, 3)), dtype=float))
                 rec["fD"].append(fD)
                 rec["fT"].append(fT)
     total = np.where(s.bad, 0.0, total)
     if record:
-        rec = {k: np.stack(v, axis=1) for k, v in rec.items()}  # (B, T[+1], ...)
+        rec = {k: np.stack(v, axis=1) for k, v in rec.items()}
+        depth, depth_d = heave(model, steps)
+        rec["depth"] = np.broadcast_to(np.concatenate(([0.0], depth)), (B, steps + 1))
+        rec["depth_d"] = np.broadcast_to(np.concatenate(([0.0], depth_d)), (B, steps + 1))
         rec["goal"] = goal
     return Rollout(fitness=total, reached_step=reached_step, bad=s.bad.copy(), final=s, record=rec)
 
 
 def _keep(rec, s, obs):
-    for k in ("X", "Xd", "th", "thd", "depth"):
+    for k in ("X", "Xd", "th", "thd", "acc"):
         rec[k].append(getattr(s, k))
     rec["obs"].append(obs)
 
 
 @dataclass(frozen=True, eq=False)
 class Evaluation:
-    fitness: np.ndarray    # (P,) product over the 4 goals
-    per_goal: np.ndarray   # (P, 4)
+    fitness: np.ndarray    # (P,) product over the goals; 0 if any of its fish diverged
+    per_goal: np.ndarray   # (P, G)
     flags: np.ndarray      # (P,) bool: some goal's fish diverged
-    reached_step: np.ndarray  # (P, 4)
+    reached_step: np.ndarray  # (P, G)
 
 
-def fish_from_decoded(model: Model, decoded: dict, repeat: int = 1) -> Fish:
-    """Fish for P decoded genomes, tiled `repeat` times along the batch."""
+def fish_from_decoded(model: Model, decoded: dict, repeat: int = 1, per_fish: bool | None = None) -> Fish:
+    """Fish for P decoded genomes, tiled `repeat` times along the batch.
+
+    per_fish defaults to whether the attachments differ between genomes.
+    """
     P = np.asarray(decoded["k"]).shape[0]
     tile = lambda a: np.concatenate([np.asarray(a, float)] * repeat, axis=0)
+    u, v = np.asarray(decoded["u"], float), np.asarray(decoded["v"], float)
+    if per_fish is None:
+        per_fish = bool((u != u[:1]).any() or (v != v[:1]).any())
     return make_fish(model, P * repeat, k=tile(decoded["k"]), b=tile(decoded["b"]),
-                     u=tile(decoded["u"]), v=tile(decoded["v"]))
+                     u=tile(u), v=tile(v), per_fish=per_fish)
 
 
 def controller_from_decoded(decoded: dict, repeat: int = 1) -> Network:
@@ -93,11 +114,12 @@ def controller_from_decoded(decoded: dict, repeat: int = 1) -> Network:
                             decoded["W2"], decoded["th2"], decoded["a2"], repeat=repeat))
 
 
-def evaluate(model: Model, decoded: dict, goals=(0, 1, 2, 3), steps: int | None = None) -> Evaluation:
-    """Score P decoded genomes (see docs/architecture.md) on the goals, one batch."""
+def evaluate(model: Model, decoded: dict, goals=(0, 1, 2, 3), steps: int | None = None,
+             per_fish: bool | None = None) -> Evaluation:
+    """Score P decoded genomes (see docs/architecture.md) on the goals, as one batch."""
     P = np.asarray(decoded["k"]).shape[0]
     G = len(goals)
-    fish = fish_from_decoded(model, decoded, repeat=G)
+    fish = fish_from_decoded(model, decoded, repeat=G, per_fish=per_fish)
     goal_index = np.repeat(np.asarray(goals), P)
     r = simulate(model, fish, controller_from_decoded(decoded, repeat=G), goal_index, steps)
     per_goal = r.fitness.reshape(G, P).T

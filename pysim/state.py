@@ -15,11 +15,8 @@ class State:
     Xd: np.ndarray       # (B,) complex its velocity, m/s
     th: np.ndarray       # (B, 6) body headings, rad
     thd: np.ndarray      # (B, 6) their rates, rad/s
-    depth: np.ndarray    # (B,) depth below the start (down positive), m
-    depth_d: np.ndarray  # (B,) m/s
     bad: np.ndarray      # (B,) bool: diverged (NaN, inf or too fast); frozen at rest since
     acc: np.ndarray      # (B, 6) last θ̈, rad/s^2 (the leapfrog integrator's velocity estimate)
-    Xdd: np.ndarray      # (B,) complex last Ẍ, m/s^2
 
     @property
     def batch(self) -> int:
@@ -33,8 +30,7 @@ def initial_state(model: Model, batch: int) -> State:
     """Straight, at rest, centre of mass at the origin, heading +x (SPEC §5)."""
     z = np.zeros(batch)
     return State(X=z.astype(complex), Xd=z.astype(complex), th=np.zeros((batch, N)),
-                 thd=np.zeros((batch, N)), depth=z.copy(), depth_d=z.copy(),
-                 bad=np.zeros(batch, dtype=bool), acc=np.zeros((batch, N)), Xdd=z.astype(complex))
+                 thd=np.zeros((batch, N)), bad=np.zeros(batch, dtype=bool), acc=np.zeros((batch, N)))
 
 
 def body_positions(model: Model, state: State) -> np.ndarray:
