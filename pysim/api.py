@@ -98,6 +98,10 @@ def describe(params=None) -> dict:
                    dt=float(model.dt), steps=int(model.params["steps"]), raw=_plain(raw)),
         params=params_json(),
         genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
+        # every mix of gene groups ("network,attachments" too) and Table 2's optimiser
+        # parameters (defaults and paper|choice), for the evolution cell and share links
+        genomeLayoutsByGroups=layouts_by_groups(),
+        optimisers=optim_params_json(),
     )
 
 
@@ -277,3 +281,10 @@ def bench_iteration(d=None) -> dict:
         evaluate(model, decoded, steps=steps)
         seconds.append(time.perf_counter() - t0)
     return dict(seconds=seconds, fishSteps=P * N_GOALS * steps)
+
+
+# ---------------------------------------------------------------- run files (pysim/api_runs.py)
+# checkpoint / restore / check a configuration / validate an imported file
+from .api_runs import (evolution_check, evolution_checkpoint, evolution_restore,  # noqa: E402
+                       file_check, genome_file, layouts_by_groups)
+from .optim import params_json as optim_params_json  # noqa: E402

@@ -55,6 +55,12 @@ class Counted(np.ndarray):
         Counted.calls += 1
         return _wrap(np.asarray(self).view(*a, **kw))
 
+    def conj(self):
+        Counted.calls += 1
+        return _wrap(np.asarray(self).conj())
+
+    conjugate = conj
+
     def reshape(self, *a, **kw):
         Counted.calls += 1
         return _wrap(np.asarray(self).reshape(*a, **kw))

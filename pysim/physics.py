@@ -35,7 +35,7 @@ def natural_lengths(model: Model, fish: Fish, z: np.ndarray) -> np.ndarray:
 
 def unit(th: np.ndarray) -> np.ndarray:
     """exp(iθ) as cos θ + i sin θ written into one complex array (faster than complex exp)."""
-    out = np.empty(th.shape, dtype=complex)
+    out = np.empty_like(th, dtype=complex)
     v = out.view(np.float64)
     np.cos(th, out=v[..., 0::2])
     np.sin(th, out=v[..., 1::2])
@@ -86,7 +86,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     else:
         g = np.concatenate((fw, w * thd, tn), axis=1) @ fish.GEN
     Q = (ec * g + tau).imag
-    H = (e[:, :, None] * ec[:, None, :]).real * model.G + model.Idiag
+    H = mass_matrix(model, e)
     # joint limits
     th0, thd0 = base
     pred = (th0 + look * thd0) @ model.JT
@@ -104,6 +104,11 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     except np.linalg.LinAlgError:  # only a diverged fish can make H singular: isolate it
         acc = _solve_isolating(H, Q)
     return acc, fw.sum(axis=1), contact
+
+
+def mass_matrix(model: Model, e):
+    """H = G ∘ cos(θ_k − θ_l) + diag(I), (B, 6, 6) kg m^2."""
+    return (e[:, :, None] * e.conj()[:, None, :]).real * model.G + model.Idiag
 
 
 def _solve_isolating(H, Q):

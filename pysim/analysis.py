@@ -1,0 +1,192 @@
+"""Measures of an evolved fish, for `python -m pysim figures`, docs/results.md and tests.
+
+Pure numpy (runs in Pyodide too).  `replay` re-simulates a genome (a run file's best or a
+genome file, as loaded by pysim.files.load_genome) towards the four goals with
+record=True; `analyse` turns that into the numbers of docs/results.md:
+
+    g = files.load_genome("docs/runs/exp2-seed0.json")
+    m = analyse(g)          # plain JSON-able dict, see analyse()
+
+Conventions (SPEC §2, docs/architecture.md): joints are numbered 1..5 from head to tail
+as in the paper (engine index 0..4, joint j between body j and j + 1); joint angles are in
+rad, positions in m, times in s.  A measure that cannot be computed (the fish did not
+move, the trial is shorter than the window) is None.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import genome as gen
+from .model import Model, build_model
+from .rollout import Rollout, controller_from_decoded, fish_from_decoded, simulate
+from .trajectory import derive
+
+GOALS = (0, 1, 2, 3)
+AMPLITUDE_FROM = 1.0        # s: lateral amplitudes skip the start-up (first second)
+WAVE_WINDOW = (2.0, 5.0)    # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
+MIN_WINDOW = 0.5            # s: shortest window a measure is computed on
+PAD = 16                    # zero-padding factor of the FFT that locates the peak
+MIN_AMPLITUDE = 1e-6        # rad: joints moving less than this have no wave
+
+
+@dataclass(frozen=True, eq=False)
+class Replay:
+    """One genome simulated towards each goal (fish index = position in `goals`)."""
+    model: Model
+    decoded: dict
+    fish: object
+    rollout: Rollout
+    traj: dict               # trajectory.derive output, batch = len(goals)
+    goals: tuple
+
+
+def replay(g: dict, goals=GOALS, steps: int | None = None) -> Replay:
+    """Simulate genome `g` (files.load_genome output) towards `goals`, one fish per goal.
+
+    Attachment-evolving genomes take the per-fish spring path, as evolution evaluates
+    them, so the fitness matches the stored one to rounding.
+    """
+    model = build_model(g["model_params"])
+    lay = gen.layout(g["groups"])
+    decoded = gen.decode(lay, np.asarray(g["values"], float)[None, :],
+                         gen.defaults_from_params(model.params))
+    G = len(goals)
+    fish = fish_from_decoded(model, decoded, repeat=G, per_fish="attachments" in lay.groups)
+    r = simulate(model, fish, controller_from_decoded(decoded, repeat=G),
+                 np.asarray(goals), steps=steps, record=True)
+    return Replay(model, decoded, fish, r, derive(model, fish, r.record), tuple(goals))
+
+
+def _window(t, t0, t1):
+    sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+    return sel if t[sel][-1:].size and t[sel][-1] - t[sel][0] >= MIN_WINDOW - 1e-9 else None
+
+
+def swimming_line(points: np.ndarray):
+    """Mean swimming line of complex positions (m): the total-least-squares line through
+    them.  Returns (a point on it, its unit direction), both complex."""
+    c = points.mean()
+    p = points - c
+    cov = np.cov(np.stack((p.real, p.imag)))
+    w, v = np.linalg.eigh(cov)
+    d = complex(v[0, -1], v[1, -1])
+    return c, d
+
+
+def lateral_amplitudes(t, com, head, tail, t_start=AMPLITUDE_FROM, t_end=None) -> dict:
+    """Head and tail lateral amplitude, m.
+
+    Window: t_start (default 1 s, skipping the start-up) to t_end (default the end of the
+    trial; `analyse` passes the time goal 0 is reached).  The mean swimming line is the
+    total-least-squares line through the centre-of-mass path in the window; a tip's
+    lateral amplitude is the peak-to-peak (max − min) of its signed distance from that line.
+    Also returns the signed deviations (m) and their times for plotting.
+    None when the window is shorter than MIN_WINDOW (0.5 s) or the fish did not move.
+    """
+    t = np.asarray(t, float)
+    t_end = t[-1] if t_end is None else t_end
+    sel = _window(t, t_start, t_end)
+    none = {"head_amplitude": None, "tail_amplitude": None, "t": None,
+            "head_deviation": None, "tail_deviation": None}
+    if sel is None:
+        return none
+    c, d = swimming_line(np.asarray(com)[sel])
+    if np.ptp(np.abs(np.asarray(com)[sel] - c)) < 1e-9:
+        return none
+    dev = lambda p: ((np.asarray(p)[sel] - c) * d.conjugate()).imag   # left of the line +
+    hd, td = dev(head), dev(tail)
+    return {"head_amplitude": float(np.ptp(hd)), "tail_amplitude": float(np.ptp(td)),
+            "t": t[sel], "head_deviation": hd, "tail_deviation": td}
+
+
+def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
+    """The joint wave over `window` (default 2-5 s, clipped to the trial).
+
+    joint_angle: (T, 5) rad.  Each joint's mean is removed and a Hann window applied.
+    - frequency (Hz): the peak of the summed power spectrum of the 5 joints, located on
+      a 16× zero-padded FFT (resolution 1/(16 × window length)); period = 1/frequency (s).
+    - amplitude (rad, per joint): the Fourier amplitude of each joint at that frequency
+      (a pure sinusoid A sin(2πft + φ) gives A).
+    - phase_lag (rad): how far joint 5 lags joint 1, Σ_{j=1..4} wrap(arg c_j − arg c_{j+1})
+      with each step wrapped to (−π, π] (so lags beyond π are kept when the neighbours
+      differ by less than π); positive: the wave runs from head to tail.
+      phase_lag_cycles = phase_lag / 2π.
+    - amplitude_ratio: amplitude of joint 5 / joint 1 (> 1: amplitude grows to the tail).
+    Everything None when the window is shorter than 0.5 s or the joints move less than
+    1e-6 rad.
+    """
+    t = np.asarray(t, float)
+    q = np.asarray(joint_angle, float)
+    out = {"frequency": None, "period": None, "amplitude": None, "phase_lag": None,
+           "phase_lag_cycles": None, "amplitude_ratio": None, "window": list(window)}
+    sel = _window(t, *window)
+    if sel is None:
+        return out
+    ts, x = t[sel], q[sel] - q[sel].mean(axis=0)
+    n = len(ts)
+    dt = float(np.median(np.diff(ts)))
+    hann = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / max(n - 1, 1))
+    xw = x * hann[:, None]
+    nfft = PAD * n
+    power = (np.abs(np.fft.rfft(xw, n=nfft, axis=0)) ** 2).sum(axis=1)
+    freqs = np.fft.rfftfreq(nfft, dt)
+    power[freqs < 1.0 / (n * dt)] = 0.0        # below one cycle in the window: drift, not a wave
+    k = int(np.argmax(power))
+    f = float(freqs[k])
+    # amplitude of a sinusoid in the window from its Hann-windowed projection
+    c = (xw * np.exp(-2j * np.pi * f * (ts - ts[0]))[:, None]).sum(axis=0) * 2 / hann.sum()
+    amp = np.abs(c)
+    if f <= 0 or amp.max() < MIN_AMPLITUDE:
+        return out
+    steps = np.angle(c[:-1] * c[1:].conjugate())          # wrap(arg c_j − arg c_{j+1})
+    lag = float(steps.sum())
+    out.update(frequency=f, period=1.0 / f, amplitude=amp.tolist(), phase_lag=lag,
+               phase_lag_cycles=lag / (2 * np.pi),
+               amplitude_ratio=float(amp[-1] / amp[0]) if amp[0] > 0 else None)
+    return out
+
+
+def analyse(g: dict, rep: Replay | None = None) -> dict:
+    """Every measure of docs/results.md for one genome (files.load_genome output).
+
+    Keys: fitness (product of the 4 goals, re-simulated) and stored_fitness (the file's);
+    per_goal (4); k, b (3 per spring pair, N/m and N s/m; None where not evolved);
+    u, v (3 pairs × [front, back]; None where not evolved); reach_time (s, per goal:
+    rollout.reached_step × dt, None if not reached in the trial); trial (s);
+    head_amplitude, tail_amplitude (m, towards goal 0, from 1 s until goal 0 is reached or
+    the trial ends; see lateral_amplitudes); and towards goal 0 the joint wave
+    (joint_wave: frequency Hz, period s, amplitude rad, phase_lag rad, phase_lag_cycles,
+    amplitude_ratio).
+    """
+    rep = rep or replay(g)
+    r, tr, dt = rep.rollout, rep.traj, rep.model.dt
+    lay = gen.layout(g["groups"])
+    i0 = rep.goals.index(0)
+    reach = [None if s < 0 else float(s * dt) for s in r.reached_step.tolist()]
+    per_goal = r.fitness.tolist()
+    t = tr["t"]
+    amp = lateral_amplitudes(t, tr["com"][i0], tr["head"][i0], tr["tail"][i0],
+                             t_end=reach[i0])
+    wave = joint_wave(t, tr["joint_angle"][i0])
+    springs = "springs" in lay.groups
+    att = "attachments" in lay.groups
+    d = rep.decoded
+    return {
+        "groups": list(lay.groups),
+        "fitness": float(np.prod(per_goal)) if not r.bad.any() else 0.0,
+        "stored_fitness": g.get("fitness"),
+        "per_goal": per_goal,
+        "diverged": r.bad.tolist(),
+        "k": d["k"][0].tolist() if springs else None,
+        "b": d["b"][0].tolist() if springs else None,
+        "u": d["u"][0].tolist() if att else None,
+        "v": d["v"][0].tolist() if att else None,
+        "reach_time": reach,
+        "trial": float(t[-1]),
+        "head_amplitude": amp["head_amplitude"],
+        "tail_amplitude": amp["tail_amplitude"],
+        **{key: wave[key] for key in ("frequency", "period", "amplitude", "phase_lag",
+                                      "phase_lag_cycles", "amplitude_ratio")},
+    }

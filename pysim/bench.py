@@ -1,0 +1,111 @@
+"""`python -m pysim bench`: how fast the engine is, and how many numpy calls it makes.
+
+Throughput is fish-steps per second (one fish advanced one 1/60 s control step, with its
+network, its sub-steps and its fitness), the median of several timings, for a batch of
+network-driven fish (random genomes of experiment 1, the paper's start ranges). Numpy
+calls per control step are counted with pysim.counting (not estimated), split into
+physics, network and fitness/loop. The paper-scale estimate is 30 M fish-steps
+(50 genomes × 4 goals × 300 steps × 500 iterations) at the batch-200 rate.
+"""
+
+from __future__ import annotations
+
+import platform
+import sys
+import time
+
+import numpy as np
+
+from . import __version__
+from .counting import Counted, counted
+from .drives import Network
+from .fish import make_fish
+from .model import Model
+from .network import forward
+from .physics import step
+from .rollout import simulate
+from .state import initial_state
+
+PAPER_FISH_STEPS = 50 * 4 * 300 * 500
+
+
+def random_net(batch: int, seed: int = 0):
+    """Networks with the genome's start ranges (weights, thresholds U[−1, 1]; gains U[0.5, 5])."""
+    from .network import make_net
+    r = np.random.default_rng(seed)
+    u = lambda *s: r.uniform(-1, 1, s)
+    g = lambda *s: r.uniform(0.5, 5, s)
+    return make_net(u(batch, 10, 8), u(batch, 8), g(batch, 8), u(batch, 8, 3), u(batch, 3), g(batch, 3))
+
+
+def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
+    """Numpy calls per control step, counted on a network-driven batch mid-swim."""
+    fish = make_fish(model, batch)
+    ctrl = Network(random_net(batch))
+    warm = simulate(model, fish, ctrl, 0, steps=30).final       # a state mid-swim (limits active)
+    cm, cf, cs = counted(model), counted(fish), counted(warm)
+    cnet = Network(counted(ctrl.net))
+
+    def per_step(fn):
+        Counted.calls = 0
+        fn()
+        return Counted.calls
+
+    z = np.full((batch, 3), 0.5).view(Counted)
+    from .fitness import observe, points_matrix, step_terms
+    goal = np.full((batch, 1), model.goals[0]).view(Counted)
+    pts = points_matrix(model).view(Counted)
+    obs, d, cos = observe(cm, cf, cs, goal, pts, True)
+    physics = per_step(lambda: step(cm, cf, cs, z))
+    network = per_step(lambda: forward(cnet.net, obs))
+    inv_d0 = np.full(batch, 0.1).view(Counted)
+    fitness = per_step(lambda: (observe(cm, cf, cs, goal, pts, True),
+                                step_terms(cm, d, cos, inv_d0, np.zeros(batch, bool).view(Counted))))
+    # the whole loop, per step, by difference of two rollout lengths (removes set-up calls)
+    def loop(n):
+        Counted.calls = 0
+        simulate(cm, cf, cnet, 0, steps=n, state=cs)
+        return Counted.calls
+    total = (loop(2 * steps) - loop(steps)) / steps
+    return dict(physics=physics, network=network, fitness=fitness, total=total,
+                substeps=int(model.params["substeps"]))
+
+
+def time_batch(model: Model, batch: int, steps: int, repeat: int) -> float:
+    """Median fish-steps per second of a network-driven batch."""
+    fish = make_fish(model, batch)
+    ctrl = Network(random_net(batch))
+    simulate(model, fish, ctrl, 0, steps=5)                     # warm-up
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        simulate(model, fish, ctrl, 0, steps=steps)
+        times.append(time.perf_counter() - t0)
+    return batch * steps / float(np.median(times))
+
+
+def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat: int = 5) -> dict:
+    calls = count_calls(model)
+    rates = {int(b): time_batch(model, int(b), steps, repeat) for b in batches}
+    ref = rates.get(200)
+    return dict(
+        pysim_version=__version__, python=sys.version.split()[0], numpy=np.__version__,
+        platform=platform.platform(), runtime="pyodide" if sys.platform == "emscripten" else "cpython",
+        substeps=int(model.params["substeps"]), integrator=int(model.params["integrator"]),
+        steps=steps, repeat=repeat, calls_per_step=calls,
+        fish_steps_per_s={str(b): round(r) for b, r in rates.items()},
+        paper_run_minutes=None if ref is None else round(PAPER_FISH_STEPS / ref / 60, 1))
+
+
+def format_report(r: dict) -> str:
+    c = r["calls_per_step"]
+    lines = [f"pysim {r['pysim_version']} bench ({r['runtime']}, Python {r['python']}, numpy {r['numpy']}; "
+             f"{r['substeps']} sub-steps, integrator {r['integrator']}; median of {r['repeat']} x {r['steps']} steps)",
+             f"numpy calls per control step (batch 200): physics {c['physics']}, network {c['network']}, "
+             f"fitness+sensing {c['fitness']}; whole loop {c['total']:.0f}",
+             "batch   fish-steps/s"]
+    for b, v in r["fish_steps_per_s"].items():
+        lines.append(f"{b:>5}   {v:>12,}")
+    if r["paper_run_minutes"] is not None:
+        lines.append(f"paper-scale run (30 M fish-steps at the batch-200 rate): {r['paper_run_minutes']} min")
+    return "\n".join(lines)
