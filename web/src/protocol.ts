@@ -47,6 +47,11 @@ export interface Description {
   params: Json;
   /** pysim.genome.layout_json() per experiment ("1", "2", "3") */
   genomeLayouts: { [experiment: string]: Json };
+  /** layout_json() of every mix of gene groups, keyed by the groups joined with "," in
+   * pysim's order ("network", "network,springs", "network,attachments", ...) */
+  genomeLayoutsByGroups: { [groups: string]: Json };
+  /** pysim.optim.params_json(): {defaults: {hybrid, pso, ga}, sources: {name: paper|choice}} */
+  optimisers: Json;
 }
 
 // ---------------------------------------------------------------- trajectories
@@ -122,6 +127,33 @@ export interface ProgressRecord {
 
 export type EvolutionState = "running" | "paused" | "stopped" | "done";
 
+/** A run's history, one entry per iteration done (pysim-run file `history`). */
+export interface RunHistory {
+  iteration: number[];
+  phase: string[];
+  best: number[];
+  mean: number[];
+  seconds: number[];
+}
+
+/** A genome with its fitness (product over the 4 goals) and per-goal fitness. */
+export interface BestGenome { genome: number[]; fitness: number; perGoal: number[] }
+
+/** What a validated pysim-run or pysim-genome file holds (pysim.api.file_check). The
+ * configuration is in the protocol's names; `params` holds only non-default values. */
+export type FileSummary =
+  | {
+      kind: "run"; config: EvolutionConfig; iteration: number; experiment: number | null;
+      history: RunHistory; best: BestGenome | null;
+    }
+  | {
+      kind: "genome"; groups: string[]; experiment: number | null;
+      params: { [name: string]: number | string | boolean };
+      genome: number[]; fitness: number | null; perGoal: number[] | null;
+    };
+
+export type RunSummary = Extract<FileSummary, { kind: "run" }>;
+
 // ---------------------------------------------------------------- page -> worker
 
 export type Request =
@@ -133,7 +165,18 @@ export type Request =
   | { id: number; type: "evolve.resume"; runId: string }
   | { id: number; type: "evolve.stop"; runId: string }
   | { id: number; type: "evolve.best"; runId: string }
-  | { id: number; type: "bench.iteration"; population: number; steps: number; repeats: number };
+  | { id: number; type: "bench.iteration"; population: number; steps: number; repeats: number }
+  // run files: validate a configuration, checkpoint a run as a pysim-run file, resume one
+  // (checkpoint or imported file; the run comes back paused), validate an imported file,
+  // write a pysim-genome file
+  | { id: number; type: "evolve.check"; config: EvolutionConfig }
+  | { id: number; type: "evolve.checkpoint"; runId: string }
+  | { id: number; type: "evolve.restore"; file: Json }
+  | { id: number; type: "file.check"; file: Json }
+  | {
+      id: number; type: "genome.file"; groups: string[]; genome: number[];
+      params?: { [name: string]: number | string | boolean }; fitness?: number | null; perGoal?: number[] | null;
+    };
 
 export type RequestType = Request["type"];
 
@@ -148,6 +191,11 @@ export interface ResultMap {
   "evolve.stop": { state: EvolutionState };
   "evolve.best": { genome: number[]; fitness: number; groups: string[] };
   "bench.iteration": { seconds: number[]; fishSteps: number };
+  "evolve.check": { config: EvolutionConfig; genomeLength: number; experiment: number | null };
+  "evolve.checkpoint": Json;
+  "evolve.restore": RunSummary & { runId: string; genomeLength: number };
+  "file.check": FileSummary;
+  "genome.file": Json;
 }
 
 // ---------------------------------------------------------------- worker -> page

@@ -72,6 +72,9 @@ export function toDescription(v: unknown): Description {
     model: toModel(d["model"]),
     params: (d["params"] ?? null) as Json,
     genomeLayouts: obj(d["genomeLayouts"] ?? {}, "genomeLayouts") as Description["genomeLayouts"],
+    genomeLayoutsByGroups: obj(d["genomeLayoutsByGroups"] ?? {}, "genomeLayoutsByGroups") as
+      Description["genomeLayoutsByGroups"],
+    optimisers: (d["optimisers"] ?? null) as Json,
   };
 }
 

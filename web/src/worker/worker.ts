@@ -3,7 +3,7 @@
 // an evolution yields to the event loop between iterations so pause/stop get through.
 /// <reference lib="webworker" />
 import type {
-  EvolutionState, LoadStage, ProgressRecord, Request, RequestType, ResultMap, WorkerMessage,
+  EvolutionState, Json, LoadStage, ProgressRecord, Request, RequestType, ResultMap, WorkerMessage,
 } from "../protocol";
 import { boot, type Python } from "./boot";
 import { callApi, describeError } from "./call";
@@ -129,6 +129,20 @@ const handlers: Handlers = {
   "bench.iteration": (py, r) =>
     callApi(py, "bench_iteration", { population: r.population, steps: r.steps, repeats: r.repeats }) as
       ResultMap["bench.iteration"],
+  "evolve.check": (py, r) => callApi(py, "evolution_check", r.config) as ResultMap["evolve.check"],
+  "evolve.checkpoint": (py, r) => callApi(py, "evolution_checkpoint", { runId: r.runId }) as Json,
+  "evolve.restore": (py, r) => {
+    const out = callApi(py, "evolution_restore", { file: r.file }) as ResultMap["evolve.restore"];
+    const run: Run = { state: "paused", timer: null };
+    runs.set(out.runId, run);
+    setState(out.runId, run, run.state);
+    return out;
+  },
+  "file.check": (py, r) => callApi(py, "file_check", { file: r.file }) as ResultMap["file.check"],
+  "genome.file": (py, r) => {
+    const { id: _id, type: _type, ...body } = r;
+    return callApi(py, "genome_file", body) as Json;
+  },
 };
 
 function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {

@@ -1,0 +1,102 @@
+// The share-link codec (web/src/share/link.ts) on its own, in Node: round trip, size,
+// and every kind of bad link refused with a message naming the field. The layouts and
+// parameter table come from pysim (describe), as in the page.
+import { execFileSync } from "node:child_process";
+import { existsSync } from "node:fs";
+import { expect, test } from "@playwright/test";
+import type { Description } from "../../web/src/protocol";
+import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
+import { deflateSync, strToU8 } from "fflate";
+
+const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => p === "python3" || existsSync(p))!;
+let d: Description;
+
+test.beforeAll(() => {
+  const out = execFileSync(PY, ["-c", "import json; from pysim import api; print(json.dumps(api.describe()))"]);
+  d = JSON.parse(out.toString()) as Description;
+});
+
+function layoutGenes(groups: string): { lo: number; hi: number; start_lo: number; start_hi: number }[] {
+  return (d.genomeLayoutsByGroups[groups] as unknown as { genes: { lo: number; hi: number; start_lo: number; start_hi: number }[] }).genes;
+}
+
+function sample(groups = "network,springs,attachments"): SharedRun {
+  const genome = layoutGenes(groups).map((g, i) => g.start_lo + ((i * 0.618) % 1) * (g.start_hi - g.start_lo) + 1e-13 * i);
+  return {
+    config: {
+      optimiser: "hybrid", groups: groups.split(","), population: 50, iterations: 500, seed: 12345,
+      optimiserParams: { patience: 12 }, params: { k: 6000, strips: 4 },
+    },
+    best: { genome, fitness: 1.2345678901234567e9, perGoal: [301.5, 200.25, 150.125, 120.0625] },
+  };
+}
+
+function fails(text: string): string {
+  try {
+    decodeLink(text, d);
+  } catch (e) {
+    expect(e).toBeInstanceOf(LinkError);
+    return (e as Error).message;
+  }
+  throw new Error("decoded a bad link");
+}
+
+test("round trip keeps every number exactly; a paper-scale link stays short", () => {
+  const run = sample();
+  const text = encodeLink(run);
+  expect(text).toMatch(/^1\.[A-Za-z0-9_-]+\.[0-9a-f]{8}$/);
+  expect(text.length).toBeLessThan(4000);
+  expect(decodeLink(text, d)).toEqual(run);
+  const small = sample("network");
+  small.best = null;
+  delete small.config.params;
+  expect(decodeLink(encodeLink(small), d)).toEqual(small);
+});
+
+test("truncated, corrupted, foreign and hostile links are refused with a clear message", () => {
+  const text = encodeLink(sample());
+  expect(fails("")).toContain("empty");
+  expect(fails(text.slice(0, text.length - 12))).toContain("cut short");
+  expect(fails(text.slice(0, 200) + text.slice(-9))).toMatch(/truncated|checksum/);
+  const mid = text.length >> 1;
+  const flipped = text.slice(0, mid) + (text[mid] === "A" ? "B" : "A") + text.slice(mid + 1);
+  expect(fails(flipped)).toMatch(/corrupted|checksum|truncated/);
+  expect(fails("2." + text.slice(2))).toContain("allowed: [1]");
+  expect(fails("1.ab$cd.00000000")).toContain("URL-safe");
+  expect(fails("x".repeat(30_000))).toContain("at most");
+  // A zip bomb: a small link that inflates to megabytes.
+  const bomb = deflateSync(new Uint8Array(5_000_000).fill(32), { level: 9 });
+  let s = "";
+  for (const b of bomb) s += String.fromCharCode(b);
+  const bombText = `1.${btoa(s).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "")}.00000000`;
+  expect(bombText.length).toBeLessThan(20_000);
+  expect(fails(bombText)).toContain("refused");
+  // A syntactically fine link with a bad payload (re-encoded with a valid checksum).
+  const withPayload = (p: unknown): string => {
+    const json = JSON.stringify(p);
+    let h = 0x811c9dc5;
+    for (let i = 0; i < json.length; i++) { h ^= json.charCodeAt(i); h = Math.imul(h, 0x01000193); }
+    let b = "";
+    for (const x of deflateSync(strToU8(json))) b += String.fromCharCode(x);
+    return `1.${btoa(b).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "")}.${(h >>> 0).toString(16).padStart(8, "0")}`;
+  };
+  const good = JSON.parse(JSON.stringify({ v: 1, ...sample() })) as { v: number; config: Record<string, unknown>; best: { genome: number[]; perGoal: unknown } };
+  expect(decodeLink(withPayload(good), d)).toEqual(sample());
+  const bad = (edit: (p: typeof good) => void): string => {
+    const p = JSON.parse(JSON.stringify(good)) as typeof good;
+    edit(p);
+    return fails(withPayload(p));
+  };
+  expect(bad((p) => { p.best.genome[130] = 25000; })).toBe(
+    "best.genome[130] (k2, N/m) = 25000: allowed a number in [1000, 20000]");
+  expect(bad((p) => { p.best.genome.pop(); })).toContain("expected 144 numbers");
+  expect(bad((p) => { p.config["optimiser"] = "sgd"; })).toContain("config.optimiser");
+  expect(bad((p) => { p.config["groups"] = ["legs"]; })).toContain("config.groups");
+  expect(bad((p) => { p.config["population"] = 2.5; })).toContain("config.population");
+  expect(bad((p) => { p.config["params"] = { sigma: 9 }; })).toContain("config.params.sigma = 9: allowed a number in [0, 0.5]");
+  expect(bad((p) => { p.config["params"] = { warp: 1 }; })).toContain("unknown engine parameter");
+  expect(bad((p) => { p.config["colour"] = "red"; })).toContain("unknown field(s) colour");
+  expect(bad((p) => { p.best.perGoal = [1, 2]; })).toContain("best.perGoal");
+  expect(bad((p) => { p.v = 3; })).toContain("allowed: [1]");
+  expect(fails(withPayload([1, 2, 3]))).toContain("expected an object");
+});

@@ -1,0 +1,248 @@
+// The share link's payload: the whole evolution configuration (gene groups, optimiser
+// and its parameters, population, iterations, seed, engine parameter overrides) and the
+// best genome with its fitness, as compressed, URL-safe, versioned text:
+//
+//   "1." + base64url(deflate(JSON)) + "." + FNV-1a-32 of the JSON (8 hex digits)
+//
+// The leading "1" is the format version (v = 1 inside the JSON too); the checksum
+// catches a link cut short or mistyped (deflate itself has none). Decoding validates
+// every field and throws LinkError naming it and what is allowed; genome values are
+// checked against the layout bounds pysim describes, engine parameters against pysim's
+// parameter table. Ranges of population, iterations, seed and the optimiser's
+// parameters are pysim's to check (evolve.check); see restoreLink in ./restore.ts.
+import { Inflate, deflateSync, strFromU8, strToU8 } from "fflate";
+import { genomeProblem, layoutFor } from "../genome/layout";
+import type { BestGenome, Description, EvolutionConfig, Json } from "../protocol";
+
+export const LINK_VERSION = 1;
+/** Longest link text accepted (a paper-scale genome takes ≈ 2 000 characters). */
+export const MAX_LINK_CHARS = 20_000;
+/** Most bytes a link may inflate to (a hostile link must not exhaust memory). */
+export const MAX_JSON_BYTES = 200_000;
+
+/** What a link carries. `best` is null for a configuration without a result. */
+export interface SharedRun {
+  config: EvolutionConfig;
+  best: { genome: number[]; fitness: number | null; perGoal: number[] | null } | null;
+}
+
+export class LinkError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = "LinkError";
+  }
+}
+
+// ---------------------------------------------------------------- encode
+
+export function encodeLink(run: SharedRun): string {
+  const c = run.config;
+  const config: Record<string, Json> = {
+    optimiser: c.optimiser, groups: c.groups, population: c.population, iterations: c.iterations, seed: c.seed,
+  };
+  if (c.optimiserParams && Object.keys(c.optimiserParams).length) config["optimiserParams"] = c.optimiserParams;
+  if (c.params && Object.keys(c.params).length) config["params"] = c.params;
+  const payload = { v: LINK_VERSION, config, best: run.best };
+  const json = JSON.stringify(payload);
+  const packed = deflateSync(strToU8(json), { level: 9 });
+  return `${LINK_VERSION}.${toBase64Url(packed)}.${fnv1a(json)}`;
+}
+
+// ---------------------------------------------------------------- decode
+
+/** Text of a link -> its validated payload; throws LinkError naming what is wrong. */
+export function decodeLink(text: string, d: Description): SharedRun {
+  const json = unpack(text);
+  let value: unknown;
+  try {
+    value = JSON.parse(json);
+  } catch {
+    throw new LinkError("link: the payload is not JSON (corrupted)");
+  }
+  return validate(value, d);
+}
+
+function unpack(text: string): string {
+  if (typeof text !== "string" || text.length === 0) throw new LinkError("link: empty");
+  if (text.length > MAX_LINK_CHARS) {
+    throw new LinkError(`link: ${text.length} characters; allowed at most ${MAX_LINK_CHARS}`);
+  }
+  const parts = text.split(".");
+  const version = parts[0] ?? "";
+  if (!/^\d+$/.test(version) || Number(version) !== LINK_VERSION) {
+    throw new LinkError(`v = ${JSON.stringify(version)} is not supported; allowed: [${LINK_VERSION}]`);
+  }
+  if (parts.length !== 3 || !/^[0-9a-f]{8}$/.test(parts[2]!)) {
+    throw new LinkError("link: incomplete (its checksum is missing: was it cut short?)");
+  }
+  const body = parts[1]!;
+  if (!/^[A-Za-z0-9_-]+$/.test(body)) {
+    throw new LinkError("link: contains characters that are not URL-safe base64 (A-Z a-z 0-9 - _)");
+  }
+  let bytes: Uint8Array;
+  try {
+    bytes = fromBase64Url(body);
+  } catch {
+    throw new LinkError("link: not valid base64 (truncated or corrupted)");
+  }
+  const json = inflateLimited(bytes);
+  if (fnv1a(json) !== parts[2]) throw new LinkError("link: checksum mismatch (the link was changed or cut short)");
+  return json;
+}
+
+function inflateLimited(bytes: Uint8Array): string {
+  const chunks: Uint8Array[] = [];
+  let total = 0;
+  let ended = false;
+  const stream = new Inflate((chunk, final) => {
+    total += chunk.length;
+    if (total > MAX_JSON_BYTES) throw new LinkError(`link: inflates to more than ${MAX_JSON_BYTES} bytes; refused`);
+    chunks.push(chunk);
+    if (final) ended = true;
+  });
+  try {
+    stream.push(bytes, true);
+  } catch (e) {
+    if (e instanceof LinkError) throw e;
+    throw new LinkError("link: cannot be decompressed (truncated or corrupted)");
+  }
+  if (!ended) throw new LinkError("link: cannot be decompressed (truncated)");
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const c of chunks) { out.set(c, at); at += c.length; }
+  try {
+    return strFromU8(out);
+  } catch {
+    throw new LinkError("link: the payload is not UTF-8 text (corrupted)");
+  }
+}
+
+type Obj = Record<string, unknown>;
+const isObj = (v: unknown): v is Obj => typeof v === "object" && v !== null && !Array.isArray(v);
+
+function fields(o: unknown, where: string, required: string[], optional: string[] = []): Obj {
+  if (!isObj(o)) throw new LinkError(`${where}: expected an object with fields ${required.join(", ")}`);
+  const missing = required.filter((k) => !(k in o));
+  if (missing.length) throw new LinkError(`${where}: missing field(s) ${missing.join(", ")}`);
+  const unknown = Object.keys(o).filter((k) => !required.includes(k) && !optional.includes(k));
+  if (unknown.length) {
+    throw new LinkError(`${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
+  }
+  return o;
+}
+
+function integer(o: Obj, key: string, where: string): number {
+  const v = o[key];
+  if (typeof v !== "number" || !Number.isSafeInteger(v) || v < 0) {
+    throw new LinkError(`${where}.${key} = ${JSON.stringify(v)}: allowed a whole number ≥ 0 (pysim checks its range)`);
+  }
+  return v;
+}
+
+function fitnessValue(v: unknown, where: string): number | null {
+  if (v === null) return null;
+  if (typeof v !== "number" || !Number.isFinite(v) || v < 0) {
+    throw new LinkError(`${where} = ${JSON.stringify(v)}: allowed a finite number ≥ 0 or null`);
+  }
+  return v;
+}
+
+interface ParamInfo { name: string; lo: number; hi: number; unit: string; integer?: boolean }
+
+function engineParams(v: unknown, d: Description, where: string): { [name: string]: number } {
+  if (!isObj(v)) throw new LinkError(`${where}: expected an object of engine parameters`);
+  const table = (Array.isArray(d.params) ? d.params : []) as unknown as ParamInfo[];
+  const out: { [name: string]: number } = {};
+  for (const [name, value] of Object.entries(v)) {
+    const p = table.find((q) => q.name === name);
+    if (!p) throw new LinkError(`${where}.${name}: unknown engine parameter; known: ${table.map((q) => q.name).join(", ")}`);
+    if (typeof value !== "number" || !Number.isFinite(value) || value < p.lo || value > p.hi
+      || (p.integer === true && !Number.isInteger(value))) {
+      throw new LinkError(`${where}.${name} = ${JSON.stringify(value)}: allowed ${p.integer ? "a whole number" : "a number"} in [${p.lo}, ${p.hi}] ${p.unit}`);
+    }
+    out[name] = value;
+  }
+  return out;
+}
+
+function validate(value: unknown, d: Description): SharedRun {
+  const root = fields(value, "link", ["v", "config", "best"]);
+  if (root["v"] !== LINK_VERSION) {
+    throw new LinkError(`v = ${JSON.stringify(root["v"])} is not supported; allowed: [${LINK_VERSION}]`);
+  }
+  const c = fields(root["config"], "config", ["optimiser", "groups", "population", "iterations", "seed"],
+    ["optimiserParams", "params"]);
+  const optimisers = Object.keys(isObj(d.optimisers) && isObj(d.optimisers["defaults"]) ? d.optimisers["defaults"] : {});
+  if (typeof c["optimiser"] !== "string" || !optimisers.includes(c["optimiser"])) {
+    throw new LinkError(`config.optimiser = ${JSON.stringify(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
+  }
+  const groups = c["groups"];
+  if (!Array.isArray(groups) || !groups.every((g) => typeof g === "string")) {
+    throw new LinkError("config.groups: expected a list of gene group names");
+  }
+  let layout;
+  try {
+    layout = layoutFor(d, groups as string[]);
+  } catch (e) {
+    throw new LinkError(`config.${(e as Error).message}`);
+  }
+  const config: EvolutionConfig = {
+    optimiser: c["optimiser"], groups: layout.groups,
+    population: integer(c, "population", "config"), iterations: integer(c, "iterations", "config"),
+    seed: integer(c, "seed", "config"),
+  };
+  if ("optimiserParams" in c) {
+    if (!isObj(c["optimiserParams"])) throw new LinkError("config.optimiserParams: expected an object");
+    config.optimiserParams = c["optimiserParams"] as { [name: string]: Json };
+  }
+  if ("params" in c) config.params = engineParams(c["params"], d, "config.params");
+  let best: SharedRun["best"] = null;
+  if (root["best"] !== null) {
+    const b = fields(root["best"], "best", ["genome", "fitness", "perGoal"]);
+    const problem = genomeProblem(layout, b["genome"], "best.genome");
+    if (problem) throw new LinkError(problem);
+    const perGoal = b["perGoal"];
+    if (perGoal !== null && (!Array.isArray(perGoal) || perGoal.length !== d.model.goals.length)) {
+      throw new LinkError(`best.perGoal: expected ${d.model.goals.length} numbers ≥ 0 or null`);
+    }
+    best = {
+      genome: b["genome"] as number[],
+      fitness: fitnessValue(b["fitness"], "best.fitness"),
+      perGoal: perGoal === null ? null : (perGoal as unknown[]).map((x, i) => fitnessValue(x, `best.perGoal[${i}]`)!),
+    };
+    if (best.perGoal?.some((x) => x === null)) throw new LinkError("best.perGoal: expected numbers ≥ 0");
+  }
+  return { config, best };
+}
+
+/** A BestGenome as the link stores it. */
+export function sharedBest(b: BestGenome | null): SharedRun["best"] {
+  return b === null ? null : { genome: b.genome, fitness: b.fitness, perGoal: b.perGoal };
+}
+
+// ---------------------------------------------------------------- bytes <-> text
+
+function toBase64Url(bytes: Uint8Array): string {
+  let s = "";
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(s).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
+}
+
+function fromBase64Url(text: string): Uint8Array {
+  if (text.length % 4 === 1) throw new Error("bad length");
+  const b64 = text.replace(/-/g, "+").replace(/_/g, "/") + "===".slice((text.length + 3) % 4);
+  const s = atob(b64);
+  const out = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out;
+}
+
+/** FNV-1a 32-bit hash of a string's UTF-16 code units, as 8 hex digits. */
+function fnv1a(s: string): string {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < s.length; i++) {
+    h ^= s.charCodeAt(i);
+    h = Math.imul(h, 0x01000193);
+  }
+  return (h >>> 0).toString(16).padStart(8, "0");
+}
