@@ -1,0 +1,320 @@
+"""Regenerate every result of the paper reproduction (issue 6) with one command.
+
+    python scripts/reproduce.py                 # = npm run reproduce: the paper's scale
+    python scripts/reproduce.py --only 1,2 --seeds 1 --iterations 5 --population 6 \
+        --param steps=60 --root /tmp/quick     # a quick check (seconds)
+
+1. Evolves experiments 1, 2, 3 (SPEC §10) with the hybrid optimiser, population 50,
+   500 iterations, seeds 0-4, headless via `python -m pysim evolve`, --jobs at a time.
+   Run files go to ROOT/docs/runs/expE-seedS.json (checkpointed every 10 iterations).
+   Resumable: a complete run file is kept, a partial one is resumed (also to a larger
+   --iterations); a run file made with other settings stops the script (exit 2).
+2. Analyses each run's best genome (pysim.analysis) and writes ROOT/docs/results.md:
+   per-experiment tables and the paper's claims, each marked holds / does not hold.
+3. Copies each experiment's best genome to ROOT/public/genomes/expE.json (pysim-genome)
+   with public/genomes/index.json, and draws the figures (`python -m pysim figures`) of
+   those genomes to ROOT/docs/ (skipped with a note if matplotlib is not installed).
+Prints the total time.  Ctrl-C: the running evolutions write their checkpoints; run the
+same command again to continue.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, REPO)
+sys.path.insert(0, os.path.join(REPO, "scripts"))
+
+from pysim import files  # noqa: E402
+from pysim.params import ParamError, make_params  # noqa: E402
+
+import results_md  # noqa: E402
+
+EXIT_USAGE, EXIT_FAILED, EXIT_INTERRUPTED = 2, 1, 130
+LARGE = 1_000_000  # bytes: run files above this stay out of git (docs/runs/.gitignore)
+
+
+class UsageError(ValueError):
+    pass
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog="scripts/reproduce.py",
+                                description=__doc__.split("\n\n")[0])
+    p.add_argument("--seeds", default="5", help="a count N (seeds 0..N-1) or a comma list "
+                                                "of seeds (default 5)")
+    p.add_argument("--iterations", type=int, default=500, help="default 500 (paper)")
+    p.add_argument("--population", type=int, default=50, help="default 50 (paper)")
+    p.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    p.add_argument("--only", default="1,2,3", help="experiments, comma separated (default 1,2,3)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="model parameter override passed to every run (e.g. steps=60)")
+    p.add_argument("--root", default=REPO, help="where docs/ and public/genomes/ go "
+                                                "(default the repository)")
+    p.add_argument("--no-figures", action="store_true", help="skip the figures")
+    a = p.parse_args(argv)
+    try:
+        a.experiments = sorted({int(x) for x in a.only.split(",") if x.strip()})
+    except ValueError:
+        raise UsageError(f"--only: {a.only!r}: expected experiments like 1,2,3") from None
+    if not a.experiments or not set(a.experiments) <= {1, 2, 3}:
+        raise UsageError(f"--only: {a.only!r}: allowed experiments 1, 2, 3")
+    try:
+        if "," in a.seeds:
+            a.seed_list = sorted({int(x) for x in a.seeds.split(",") if x.strip()})
+            ok = all(s >= 0 for s in a.seed_list)
+        else:
+            a.seed_list = list(range(int(a.seeds)))
+            ok = 1 <= int(a.seeds) <= 1000
+    except ValueError:
+        ok = False
+    if not ok:
+        raise UsageError(f"--seeds: {a.seeds!r}: allowed a count in [1, 1000] (seeds 0..N-1) "
+                         f"or a comma list of seeds >= 0 like 0,3")
+    for name, lo, hi in (("iterations", 1, 10**7), ("population", 2, 10000), ("jobs", 1, 64)):
+        v = getattr(a, name)
+        if not lo <= v <= hi:
+            raise UsageError(f"--{name}: {v} is not allowed; allowed: an integer in [{lo}, {hi}]")
+    overrides = {}
+    for item in a.param:
+        name, eq, text = item.partition("=")
+        if not eq:
+            raise UsageError(f"--param {item!r}: expected NAME=VALUE")
+        try:
+            overrides[name.strip()] = json.loads(text)
+        except json.JSONDecodeError:
+            raise UsageError(f"--param {item!r}: the value must be a number") from None
+    try:
+        a.model_params = make_params(overrides)
+    except ParamError as e:
+        raise UsageError(f"--param: {e}") from None
+    a.overrides = overrides
+    return a
+
+
+# -- runs ---------------------------------------------------------------------------------
+
+def run_path(root, e, s):
+    return os.path.join(root, "docs", "runs", f"exp{e}-seed{s}.json")
+
+
+def run_status(path, a, e, s):
+    """'missing', 'complete' or 'resume'; UsageError if the file was made otherwise."""
+    if not os.path.exists(path):
+        return "missing"
+    try:
+        d = files.load_run(path)
+    except files.FileFormatError as e_:
+        raise UsageError(f"{e_} (delete the file to redo that run)") from None
+    c = d["config"]
+    want = {"experiment": e, "optimizer": "hybrid", "population": a.population, "seed": s,
+            "model_params": a.model_params}
+    for key, value in want.items():
+        if c[key] != value:
+            got = c[key]
+            if key == "model_params":
+                diff = sorted(k for k in value if got.get(k) != value[k])
+                got, value = ({k: got.get(k) for k in diff}, {k: value[k] for k in diff})
+            raise UsageError(f"{path}: config.{key} = {got!r} but this command asks for "
+                             f"{value!r}; delete the file or use another --root")
+    if c["iterations"] > a.iterations:
+        raise UsageError(f"{path}: config.iterations = {c['iterations']} is more than "
+                         f"--iterations {a.iterations}; delete the file or use another --root")
+    return "complete" if d["iteration"] == a.iterations else "resume"
+
+
+class Runner:
+    """Runs `python -m pysim evolve` child processes, `jobs` at a time."""
+
+    def __init__(self, a):
+        self.a, self.procs, self.lock, self.stopping = a, set(), threading.Lock(), False
+        self.env = dict(os.environ, PYTHONPATH=REPO + os.pathsep + os.environ.get("PYTHONPATH", ""))
+
+    def command(self, path, e, s, status):
+        cmd = [sys.executable, "-m", "pysim", "evolve", "--quiet", "--out", path,
+               "--iterations", str(self.a.iterations)]
+        if status == "resume":
+            return cmd + ["--resume", path]
+        cmd += ["--experiment", str(e), "--seed", str(s), "--population", str(self.a.population)]
+        for name, value in self.a.overrides.items():
+            cmd += ["--param", f"{name}={value}"]
+        return cmd
+
+    def run(self, job):
+        i, n, e, s, path, status = job
+        if self.stopping:
+            return job, None, ""
+        t0 = time.perf_counter()
+        proc = subprocess.Popen(self.command(path, e, s, status), env=self.env, cwd=REPO,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        with self.lock:
+            self.procs.add(proc)
+        out, _ = proc.communicate()
+        with self.lock:
+            self.procs.discard(proc)
+        secs = time.perf_counter() - t0
+        last = out.strip().splitlines()[-1] if out.strip() else ""
+        word = "resumed" if status == "resume" else "ran"
+        print(f"[{i}/{n}] experiment {e} seed {s}: {word} in {secs:.0f} s (exit {proc.returncode})"
+              f": {last}", flush=True)
+        return job, proc.returncode, out
+
+    def interrupt(self):
+        self.stopping = True
+        with self.lock:
+            for proc in list(self.procs):
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGINT)
+
+
+def run_all(a):
+    jobs, todo = [], []
+    for e in a.experiments:
+        for s in a.seed_list:
+            path = run_path(a.root, e, s)
+            todo.append((e, s, path, run_status(path, a, e, s)))
+    pending = [t for t in todo if t[3] != "complete"]
+    print(f"reproduce: experiments {a.experiments}, seeds {a.seed_list}, population "
+          f"{a.population}, iterations {a.iterations}"
+          + (f", model overrides {a.overrides}" if a.overrides else "")
+          + f"; {len(todo) - len(pending)} run(s) complete, {len(pending)} to do, "
+            f"{a.jobs} at a time", flush=True)
+    for k, (e, s, path, status) in enumerate(pending, 1):
+        jobs.append((k, len(pending), e, s, path, status))
+    os.makedirs(os.path.join(a.root, "docs", "runs"), exist_ok=True)
+    runner = Runner(a)
+    failed = []
+    pool = ThreadPoolExecutor(max_workers=a.jobs)
+    futures = [pool.submit(runner.run, j) for j in jobs]
+    try:
+        for f in futures:
+            job, rc, out = f.result()
+            if rc not in (0, None):
+                failed.append((job, rc, out))
+    except KeyboardInterrupt:
+        runner.interrupt()
+        pool.shutdown(wait=True, cancel_futures=True)
+        print("\nreproduce: interrupted; the running evolutions wrote their checkpoints to "
+              "docs/runs/; run the same command again to continue", file=sys.stderr)
+        raise SystemExit(EXIT_INTERRUPTED)
+    pool.shutdown()
+    for (i, n, e, s, path, status), rc, out in failed:
+        print(f"reproduce: experiment {e} seed {s} failed (exit {rc}):\n{out[-2000:]}",
+              file=sys.stderr)
+    if failed:
+        raise SystemExit(EXIT_FAILED)
+    return [(e, s, path) for e, s, path, _ in todo]
+
+
+# -- results, genomes, figures -------------------------------------------------------------
+
+def analyse_runs(runs):
+    from pysim import analysis
+    rows = []
+    for e, s, path in runs:
+        d = files.load_run(path)
+        g = files.load_genome(path)
+        m = analysis.analyse(g)
+        rows.append({"experiment": e, "seed": s, "path": path, "bytes": os.path.getsize(path),
+                     "evolve_seconds": sum(d["history"]["seconds"]),
+                     "iterations": d["iteration"], "genome": g, **m})
+    return rows
+
+
+def write_genomes(root, rows):
+    """public/genomes/expE.json (best of each experiment) and index.json; returns the paths."""
+    folder = os.path.join(root, "public", "genomes")
+    os.makedirs(folder, exist_ok=True)
+    index, paths = [], []
+    for e in sorted({r["experiment"] for r in rows}):
+        best = max((r for r in rows if r["experiment"] == e), key=lambda r: r["fitness"])
+        g = best["genome"]
+        path = os.path.join(folder, f"exp{e}.json")
+        files.write_json(path, files.genome_to_dict(g["groups"], g["values"], g["model_params"],
+                                                    g["fitness"], g["per_goal"]))
+        paths.append(path)
+        index.append({"name": f"exp{e}", "file": f"exp{e}.json", "experiment": e,
+                      "fitness": g["fitness"], "seed": best["seed"],
+                      "description": results_md.DESCRIPTION[e] + f" Best of {sum(r['experiment'] == e for r in rows)} "
+                                     f"run(s) (seed {best['seed']}, population "
+                                     f"{best['population']}, {best['iterations']} iterations)."})
+    files.write_json(os.path.join(folder, "index.json"),
+                     {"format": "pysim-genome-index", "version": 1, "genomes": index})
+    return paths
+
+
+def make_figures(a, genome_paths, rows):
+    if a.no_figures:
+        return "skipped (--no-figures)"
+    if importlib.util.find_spec("matplotlib") is None:
+        msg = ("skipped: matplotlib is not installed (pip install -c constraints-figures.txt "
+               "\".[figures]\")")
+        print(f"reproduce: figures {msg}", file=sys.stderr)
+        return msg
+    labels = []
+    for p in genome_paths:
+        e = int(os.path.basename(p)[3])
+        best = max((r for r in rows if r["experiment"] == e), key=lambda r: r["fitness"])
+        labels += ["--label", f"experiment {e} (seed {best['seed']})"]
+    cmd = [sys.executable, "-m", "pysim", "figures", *genome_paths, "--out",
+           os.path.join(a.root, "docs"), *labels]
+    env = dict(os.environ, PYTHONPATH=REPO + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    r = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
+    if r.returncode:
+        print(r.stderr, file=sys.stderr)
+        raise SystemExit(EXIT_FAILED)
+    return "made"
+
+
+def keep_large_out_of_git(root, rows):
+    large = sorted(os.path.basename(r["path"]) for r in rows if r["bytes"] > LARGE)
+    ignore = os.path.join(root, "docs", "runs", ".gitignore")
+    if large:
+        with open(ignore, "w") as fh:
+            fh.write("# run files over 1 MB, written by scripts/reproduce.py: kept out of git\n"
+                     + "".join(f"{n}\n" for n in large))
+        print(f"reproduce: {len(large)} run file(s) over 1 MB kept out of git (listed in "
+              f"{ignore}): {', '.join(large)}", file=sys.stderr)
+    return large
+
+
+def main(argv=None) -> int:
+    t0 = time.perf_counter()
+    try:
+        a = parse_args(argv)
+        a.root = os.path.abspath(a.root)
+        runs = run_all(a)
+    except UsageError as e:
+        print(f"reproduce: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    rows = analyse_runs(runs)
+    for r in rows:
+        r["population"] = a.population
+    genome_paths = write_genomes(a.root, rows)
+    figures = make_figures(a, genome_paths, rows)
+    large = keep_large_out_of_git(a.root, rows)
+    total = time.perf_counter() - t0
+    out = os.path.join(a.root, "docs", "results.md")
+    text = results_md.render(rows, a, figures=figures, large=large, total_seconds=total,
+                             genome_paths=[os.path.relpath(p, a.root) for p in genome_paths])
+    with open(out, "w") as fh:
+        fh.write(text)
+    sizes = [r["bytes"] for r in rows]
+    print(f"reproduce: wrote {out}, {len(genome_paths)} genome(s) in "
+          f"{os.path.join(a.root, 'public', 'genomes')}; run files {min(sizes) / 1e3:.0f}-"
+          f"{max(sizes) / 1e3:.0f} kB; figures {figures}")
+    print(f"reproduce: total time {total:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
