@@ -285,6 +285,7 @@ def bench_iteration(d=None) -> dict:
 
 # ---------------------------------------------------------------- run files (pysim/api_runs.py)
 # checkpoint / restore / check a configuration / validate an imported file
-from .api_runs import (evolution_check, evolution_checkpoint, evolution_restore,  # noqa: E402
-                       file_check, genome_file, layouts_by_groups)
+from .api_runs import (as_json, evolution_check, evolution_checkpoint,  # noqa: E402
+                       evolution_restore, file_check, genome_analyse, genome_file,
+                       layouts_by_groups)
 from .optim import params_json as optim_params_json  # noqa: E402

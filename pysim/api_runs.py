@@ -166,3 +166,55 @@ def layouts_by_groups() -> dict:
         lay = genome.layout_json(groups)
         out[",".join(lay["groups"])] = lay
     return out
+
+
+def genome_analyse(d) -> dict:
+    """Re-simulate a genome towards the 4 goals (pysim.analysis.replay, as evolution
+    evaluates it) and measure it (pysim.analysis.analyse: per-goal fitness, reach times,
+    head and tail amplitudes, the joint wave, the spring genes).
+
+    d = {groups, genome, params (overrides), fitness (the stored one, or None)}.
+    The result adds `fitnessMatches`: whether the re-simulated fitness equals the stored
+    one to a relative 1e-9 (None when nothing was stored).
+    """
+    from . import analysis
+    from .params import make_params
+
+    api = _api()
+    d = api._dict(d, "request")
+    groups = d.get("groups", ["network"])
+    try:
+        lay = genome.layout(groups)
+    except (TypeError, ValueError) as e:
+        raise api.ApiError(f"groups: {e}") from None
+    g = np.asarray(d.get("genome", []), dtype=float)
+    if g.shape != (lay.n,) or not np.all((g >= lay.lo) & (g <= lay.hi)):
+        raise api.ApiError(f"genome: expected {lay.n} numbers inside the gene bounds of {list(lay.groups)}")
+    stored = d.get("fitness")
+    if stored is not None and (isinstance(stored, bool) or not isinstance(stored, (int, float))):
+        raise api.ApiError("fitness: expected a number or null")
+    m = analysis.analyse({"groups": lay.groups, "values": g, "fitness": stored,
+                          "model_params": make_params(api._dict(d.get("params"), "params"))})
+    out = api._plain(m)
+    out["fitnessMatches"] = None if stored is None else bool(
+        np.isclose(m["fitness"], float(stored), rtol=1e-9, atol=0.0))
+    return out
+
+
+# The worker calls these through `as_json`: their results hold None (null), which
+# pyodide's toJs would turn into `undefined` (and JSON.stringify would then drop the
+# field from an exported file). Strict JSON text keeps every null and refuses NaN.
+JSON_FUNCTIONS = ("evolution_check", "evolution_checkpoint", "evolution_restore", "file_check",
+                  "genome_file", "genome_analyse")
+
+
+def as_json(d) -> str:
+    """{fn, arg} -> json.dumps(fn(arg)) for fn in JSON_FUNCTIONS."""
+    import json
+
+    api = _api()
+    d = api._dict(d, "request")
+    fn = d.get("fn")
+    if fn not in JSON_FUNCTIONS:
+        raise api.ApiError(f"fn: {fn!r} is not allowed; allowed: {list(JSON_FUNCTIONS)}")
+    return json.dumps(globals()[fn](d.get("arg")), allow_nan=False, separators=(",", ":"))

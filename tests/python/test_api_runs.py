@@ -88,3 +88,30 @@ def test_genome_file_refuses_out_of_bounds():
     g[0] = 11
     with pytest.raises(ValueError, match="genome"):
         api.genome_file({"groups": ["network"], "genome": g.tolist()})
+
+
+def test_genome_analyse_matches_the_evolved_fitness():
+    cfg = {**CFG, "groups": ["network", "springs", "attachments"]}
+    a = api.evolution_start(cfg)
+    for _ in range(2):
+        api.evolution_step(a)
+    best = api.file_check({"file": api.evolution_checkpoint(a)})["best"]
+    m = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000},
+                            "fitness": best["fitness"]})
+    json.dumps(m, allow_nan=False)
+    assert m["fitnessMatches"] is True and m["stored_fitness"] == best["fitness"]
+    assert m["per_goal"] == pytest.approx(best["perGoal"], rel=1e-9)
+    assert len(m["k"]) == 3 and len(m["u"]) == 3 and len(m["reach_time"]) == 4
+    off = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000},
+                              "fitness": best["fitness"] * 1.01})
+    assert off["fitnessMatches"] is False
+    api.evolution_stop(a)
+
+
+def test_as_json_keeps_nulls_and_allows_only_run_file_functions():
+    a = api.evolution_start(CFG)
+    text = api.as_json({"fn": "evolution_checkpoint", "arg": a})
+    assert json.loads(text)["best"] is None                 # 0 iterations: best is null
+    with pytest.raises(ValueError, match="fn"):
+        api.as_json({"fn": "evolution_stop", "arg": a})
+    api.evolution_stop(a)

@@ -154,6 +154,32 @@ export type FileSummary =
 
 export type RunSummary = Extract<FileSummary, { kind: "run" }>;
 
+/** pysim.analysis.analyse of one genome, re-simulated towards the 4 goals (SI units;
+ * null where a measure cannot be computed or a gene group is not evolved). */
+export interface GenomeAnalysis {
+  groups: string[];
+  fitness: number;
+  stored_fitness: number | null;
+  /** re-simulated fitness equals the stored one to a relative 1e-9 (null: none stored) */
+  fitnessMatches: boolean | null;
+  per_goal: number[];
+  diverged: boolean[];
+  k: number[] | null;
+  b: number[] | null;
+  u: number[][] | null;
+  v: number[][] | null;
+  reach_time: (number | null)[];
+  trial: number;
+  head_amplitude: number | null;
+  tail_amplitude: number | null;
+  frequency: number | null;
+  period: number | null;
+  amplitude: number[] | null;
+  phase_lag: number | null;
+  phase_lag_cycles: number | null;
+  amplitude_ratio: number | null;
+}
+
 // ---------------------------------------------------------------- page -> worker
 
 export type Request =
@@ -176,6 +202,10 @@ export type Request =
   | {
       id: number; type: "genome.file"; groups: string[]; genome: number[];
       params?: { [name: string]: number | string | boolean }; fitness?: number | null; perGoal?: number[] | null;
+    }
+  | {
+      id: number; type: "genome.analyse"; groups: string[]; genome: number[];
+      params?: { [name: string]: number | string | boolean }; fitness?: number | null;
     };
 
 export type RequestType = Request["type"];
@@ -196,6 +226,7 @@ export interface ResultMap {
   "evolve.restore": RunSummary & { runId: string; genomeLength: number };
   "file.check": FileSummary;
   "genome.file": Json;
+  "genome.analyse": GenomeAnalysis;
 }
 
 // ---------------------------------------------------------------- worker -> page

@@ -129,21 +129,30 @@ const handlers: Handlers = {
   "bench.iteration": (py, r) =>
     callApi(py, "bench_iteration", { population: r.population, steps: r.steps, repeats: r.repeats }) as
       ResultMap["bench.iteration"],
-  "evolve.check": (py, r) => callApi(py, "evolution_check", r.config) as ResultMap["evolve.check"],
-  "evolve.checkpoint": (py, r) => callApi(py, "evolution_checkpoint", { runId: r.runId }) as Json,
+  "evolve.check": (py, r) => callJson(py, "evolution_check", r.config) as ResultMap["evolve.check"],
+  "evolve.checkpoint": (py, r) => callJson(py, "evolution_checkpoint", { runId: r.runId }) as Json,
   "evolve.restore": (py, r) => {
-    const out = callApi(py, "evolution_restore", { file: r.file }) as ResultMap["evolve.restore"];
+    const out = callJson(py, "evolution_restore", { file: r.file }) as ResultMap["evolve.restore"];
     const run: Run = { state: "paused", timer: null };
     runs.set(out.runId, run);
     setState(out.runId, run, run.state);
     return out;
   },
-  "file.check": (py, r) => callApi(py, "file_check", { file: r.file }) as ResultMap["file.check"],
+  "file.check": (py, r) => callJson(py, "file_check", { file: r.file }) as ResultMap["file.check"],
   "genome.file": (py, r) => {
     const { id: _id, type: _type, ...body } = r;
-    return callApi(py, "genome_file", body) as Json;
+    return callJson(py, "genome_file", body) as Json;
+  },
+  "genome.analyse": (py, r) => {
+    const { id: _id, type: _type, ...body } = r;
+    return callJson(py, "genome_analyse", body) as ResultMap["genome.analyse"];
   },
 };
+
+/** pysim.api_runs functions answer in JSON text (their nulls must stay null). */
+function callJson(py: Python, fn: string, arg: unknown): unknown {
+  return JSON.parse(callApi(py, "as_json", { fn, arg }) as string) as unknown;
+}
 
 function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {
   const value = (handlers[req.type] as Handler<T>)(py, req);
