@@ -86,8 +86,7 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
         C[:, :, 3] = -(s[:, :, 1] - 1j * sign * beta[:, :, 1])
         sides.append(C)
     C = np.concatenate(sides, axis=1)                             # (B, 6, 4)
-    l0 = np.abs(C.sum(axis=2))                                    # straight pose: every e = 1
-    for a in (k3, b3, u, v, C, l0):
+    for a in (k3, b3, u, v, C):
         a.setflags(write=False)
     Cc = C.conj()
     Cc.setflags(write=False)
@@ -100,9 +99,29 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
         ET, EcS = E0.T.copy(), E0.conj()
         EDT = np.concatenate((ET, model.DTc), axis=1)
         GEN = np.concatenate((model.GEN, -EcS))
+    # l0 by the very product the integrator uses, so that a straight fish at z = 0 feels
+    # exactly no force (not a round-off's worth)
+    one = np.ones((batch, model.length.size), dtype=complex)
+    l0 = np.abs(spring_kinematics(per_fish, ET, EDT, one, one * 0)[0])
+    l0.setflags(write=False)
     return Fish(k=np.concatenate((k3, k3), 1), b=np.concatenate((b3, b3), 1), u=u, v=v, C=C, Cc=Cc,
                 l0=l0, per_fish=bool(per_fish), ET=ET, EcS=EcS, EDT=EDT, GEN=GEN,
                 inv_sigma_l0=1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0))
+
+
+def spring_kinematics(per_fish: bool, ET, EDT, e, w):
+    """Spring vectors d, their rates dv (B, 6) and, with shared attachments, the body
+    velocities relative to Ẋ, pv (B, 6), from e = exp(iθ) and w = iθ̇e — in one product.
+
+    (The 2-D product is computed for 2B rows at once; a 2-D BLAS product gives every row
+    the same bits whatever the number of rows, as long as there are at least two.)
+    """
+    B = e.shape[0]
+    if per_fish:
+        dd = np.stack((e, w), axis=1) @ ET           # (B, 2, 6), a product per fish
+        return dd[:, 0], dd[:, 1], None
+    dd = np.concatenate((e, w)) @ EDT                # (2B, 12)
+    return dd[:B, :6], dd[B:, :6], dd[B:, 6:]
 
 
 def attachment_offsets(model: Model, fish: Fish) -> np.ndarray:

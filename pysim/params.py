@@ -81,7 +81,7 @@ PARAMS: dict[str, Param] = {p.name: p for p in [
     _P("dt", 1.0 / 60.0, "s", 1.0 / 1000.0, 0.1, "paper", "control step (the network acts once per step)",
        group="time"),
     _P("steps", 300, "steps", 1, 100000, "paper", "control steps per trial (300 = 5 s)", integer=True, group="time"),
-    _P("substeps", 3, "per step", 1, 256, "choice", "integrator sub-steps inside one control step",
+    _P("substeps", 4, "per step", 1, 256, "choice", "integrator sub-steps inside one control step",
        integer=True, group="time"),
     _P("integrator", 2, "1", 1, 2, "choice",
        "1: semi-implicit Euler; 2: leapfrog (velocities at half sub-steps, extrapolated by half "

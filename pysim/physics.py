@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .fish import Fish
+from .fish import Fish, spring_kinematics
 from .model import Model
 from .state import State
 
@@ -44,9 +44,7 @@ def unit(th: np.ndarray) -> np.ndarray:
 
 def spring_vectors(fish: Fish, e: np.ndarray) -> np.ndarray:
     """Vector from each spring's front to its back attachment, complex (B, 6), m."""
-    if fish.per_fish:
-        return (e[:, None, :] @ fish.ET)[:, 0]
-    return e @ fish.ET
+    return spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, e)[0]
 
 
 def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
@@ -56,22 +54,16 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     steps from `base` = (th0, thd0) as θ̇_new = θ̇0 + h θ̈, φ_new = φ0 + look φ̇0 + h φ̇_new − h φ̇0
     (look = h for both integrators here).
     """
-    B = th.shape[0]
     e = unit(th)
     ec = e.conj()
     w = (1j * thd) * e                                   # d/dt e
     # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
-    if fish.per_fish:
-        dd = np.stack((e, w), axis=1) @ fish.ET          # (B, 2, 6)
-        d, dv = dd[:, 0], dd[:, 1]
+    d, dv, pv = spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, w)
+    if pv is None:
         pv = w @ model.DTc
-    else:
-        dd = np.concatenate((e, w)) @ fish.EDT           # (2B, 12), one 2-D product
-        d, dv, pv = dd[:B, :6], dd[B:, :6], dd[B:, 6:]
     # springs (eq. 1): tension T = k(l − l_nat) + b l̇ pulls the attachment points together;
-    # T/l = k − k l_nat / l + b Re(ḋ/d), and the force on the front end is (T/l) d.
-    l = np.abs(d)
-    tn = (fish.k - fish.k * lnat / l + fish.b * (dv / d).real) * d
+    # T/l = k (1 − l_nat / l) + b Re(ḋ/d), and the force on the front end is (T/l) d.
+    tn = (fish.k * (1.0 - lnat / np.abs(d)) + fish.b * (dv / d).real) * d
     # drag (eq. 5) in each body's frame: axial on the exposed frontal area, lateral on
     # strips; the strip velocity is the body's plus α θ̇ sideways. Real/imaginary parts of
     # the complex strip velocities are the axial/lateral components (a free view).
@@ -155,7 +147,7 @@ def heave(model: Model, steps: int) -> tuple[np.ndarray, np.ndarray]:
     once per trial. The drag is implicit in |v| so a light, draggy fish stays stable.
     """
     p = model.params
-    weight = (model.total_mass - p["rho"] * model.total_volume) * p["g"]  # N, down positive
+    weight = (p["fish_density"] - p["rho"]) * model.total_volume * p["g"]  # N, down positive
     dt, m = model.dt, model.total_mass
     depth, v = np.zeros(steps), np.zeros(steps)
     x = u = 0.0

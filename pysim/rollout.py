@@ -38,6 +38,9 @@ def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None
     record=True keeps every step's state, controls, observations and fitness terms
     (record[...] arrays have the batch first, then time: T + 1 samples from t = 0).
     """
+    if fish.batch == 1:
+        return _unpad(simulate(model, _pad(fish), controller, np.broadcast_to(goal_index, (2,)), steps, record,
+                               None if state is None else _pad(state)))
     B = fish.batch
     steps = int(model.params["steps"] if steps is None else steps)
     goal = np.broadcast_to(model.goals[np.asarray(goal_index)], (B,)).copy()
@@ -79,6 +82,25 @@ def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None
         rec["depth_d"] = np.broadcast_to(np.concatenate(([0.0], depth_d)), (B, steps + 1))
         rec["goal"] = goal
     return Rollout(fitness=total, reached_step=reached_step, bad=s.bad.copy(), final=s, record=rec)
+
+
+def _pad(obj):
+    """A batch of one as a batch of two equal fish: a 2-D BLAS product takes a different
+    kernel for a single row, and a fish must give the same bits alone as in any batch."""
+    from dataclasses import fields, replace
+    kw = {}
+    for f in fields(obj):
+        a = getattr(obj, f.name)
+        if isinstance(a, np.ndarray) and a.ndim and a.shape[0] == 1:
+            kw[f.name] = np.concatenate((a, a))
+    return replace(obj, **kw)
+
+
+def _unpad(r: "Rollout") -> "Rollout":
+    from dataclasses import fields, replace
+    final = replace(r.final, **{f.name: getattr(r.final, f.name)[:1] for f in fields(r.final)})
+    rec = None if r.record is None else {k: v[:1] for k, v in r.record.items()}
+    return Rollout(fitness=r.fitness[:1], reached_step=r.reached_step[:1], bad=r.bad[:1], final=final, record=rec)
 
 
 def _keep(rec, s, obs):
