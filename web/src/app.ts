@@ -1,14 +1,22 @@
 // What the page exposes as window.fishApp, for tests and the benchmark (types only).
 import type { WorkerClient } from "./client";
+import type { PlotHub } from "./plot/hub";
 import type { Description, Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
+import type { UrlState } from "./url/state";
 
 export interface FishApp {
   client: WorkerClient;
+  /** the springs cell's scene (where swim() plays); null if that cell is hidden */
   view: FishView;
   description: Description | null;
   trajectory: Trajectory | null;
+  /** swim pysim's default travelling wave in the springs cell */
   swim(): Promise<Trajectory>;
+  /** each mounted cell's api, by cell id */
+  cells: Record<string, unknown>;
+  plots: PlotHub;
+  url: UrlState;
 }
 
 declare global {

@@ -1,12 +1,17 @@
-// The host page for now: start the Python worker, show its load stages, build the
-// scene from pysim's model, and swim a prescribed travelling wave. The notebook
-// (issue 5) grows from here; keep this file to wiring only.
+// The host page: start the Python worker and show its load stages, read the URL state,
+// and build the notebook from the registered cells. Wiring only.
 import "./style.css";
 import type { FishApp } from "./app";
 import { createPythonClient } from "./client";
+import { buildNotebook, showUrlProblems } from "./notebook/layout";
+import { createEventHub } from "./notebook/events";
+import { ParamTable } from "./notebook/params";
+import { CELLS, CELL_IDS } from "./notebook/registry";
+import { PlotHub } from "./plot/hub";
 import type { Trajectory } from "./protocol";
-import { FishView } from "./render/view";
+import type { FishView } from "./render/view";
 import { showError, showStage } from "./ui/loading";
+import { UrlState } from "./url/state";
 
 const $ = <T extends HTMLElement>(sel: string): T => {
   const el = document.querySelector<T>(sel);
@@ -16,48 +21,45 @@ const $ = <T extends HTMLElement>(sel: string): T => {
 
 const header = $<HTMLElement>("header");
 const errorBox = $<HTMLElement>("#error");
-const swimButton = $<HTMLButtonElement>("#swim");
-const speed = $<HTMLSelectElement>("#speed");
-const result = $<HTMLOutputElement>("#swim-result");
-
 const client = createPythonClient();
-const view = new FishView($<HTMLElement>("#scene"));
-const app: FishApp = { client, view, description: null, trajectory: null, swim };
-window.fishApp = app;
-
 client.onStage((s) => showStage(header, s));
 client.onError((e) => showError(errorBox, e));
 
-async function swim(): Promise<Trajectory> {
-  swimButton.disabled = true;
-  try {
-    const t = await client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "wave" } } } });
-    app.trajectory = t;
-    view.setTrajectory(t);
-    view.player.speed = Number(speed.value);
-    view.player.play();
-    // Performance marks (relative to navigation start) for scripts/bench-browser.mjs.
-    if (performance.getEntriesByName("first-swim").length === 0) performance.mark("first-swim");
-    const last = (t.frames - 1) * t.fish * 2;
-    result.value = `head moved ${(t.head[last]! - t.head[0]!).toFixed(2)} m in ${((t.frames - 1) * t.dt).toFixed(1)} s`;
-    return t;
-  } catch (e) {
-    showError(errorBox, e);
-    throw e;
-  } finally {
-    swimButton.disabled = false;
-  }
-}
+const url = new UrlState(location.search, { cellIds: CELL_IDS });
+showUrlProblems($<HTMLElement>("#url-problems"), url);
 
-swimButton.addEventListener("click", () => { swim().catch(() => {}); });
-speed.addEventListener("change", () => { view.player.speed = Number(speed.value); });
+const large = $<HTMLButtonElement>("#large-toggle");
+const showLarge = (): void => large.setAttribute("aria-pressed", String(url.get("large")));
+large.addEventListener("click", () => { url.set("large", !url.get("large")); });
+url.onChange(showLarge);
+showLarge();
 
-client.ready
-  .then(() => client.request({ type: "describe" }))
-  .then((d) => {
+const description = client.ready.then(() => client.request({ type: "describe" }));
+description.catch((e: unknown) => showError(errorBox, e));
+const params = description.then((d) => new ParamTable(d.params));
+params.catch(() => {});
+const plots = new PlotHub();
+const events = createEventHub();
+
+const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events });
+
+interface SwimApi { view: FishView; swim(): Promise<Trajectory> }
+const app: FishApp = {
+  client, url, plots, description: null, trajectory: null, cells: {},
+  get view() { return (app.cells["springs"] as SwimApi | undefined)?.view ?? (null as unknown as FishView); },
+  swim() {
+    const s = app.cells["springs"] as SwimApi | undefined;
+    if (!s) return Promise.reject(new Error("the springs cell is hidden (?hide=springs)"));
+    return s.swim();
+  },
+};
+window.fishApp = app;
+events.on("trajectory", ({ trajectory }) => { app.trajectory = trajectory; });
+
+Promise.all([description, notebook.settled])
+  .then(([d]) => {
     app.description = d;
-    view.setModel(d.model);
-    swimButton.disabled = false;
+    for (const [id, m] of notebook.mounted) app.cells[id] = m.api;
     performance.mark("python-ready");
     document.body.dataset["ready"] = "true";
   })

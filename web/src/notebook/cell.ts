@@ -1,0 +1,83 @@
+// What a notebook cell is, and what the notebook hands it when it mounts.
+//
+// A cell is one section of the paper (prose, equations, a live widget). It lives in its
+// own file under web/src/cells/ and is listed once in ./registry.ts. The notebook builds
+// the cell's frame (heading, prose, widget and controls areas) and calls mount() with it
+// straight away, before Python is ready: prose and equations show while the engine
+// loads; anything that needs pysim awaits `ctx.description`.
+import type { WorkerClient } from "../client";
+import type { Description, Trajectory } from "../protocol";
+import type { PlotHub } from "../plot/hub";
+import type { UrlState } from "../url/state";
+import type { ParamTable } from "./params";
+
+/** The areas of a cell's frame. Teacher mode may hide `prose` and `controls`. */
+export interface CellParts {
+  /** the whole <section> (data-cell = id) */
+  root: HTMLElement;
+  /** short text and equations (hidden by ?prose=0) */
+  prose: HTMLElement;
+  /** the live widget: a 3D view, plots, a drawing (always shown) */
+  widget: HTMLElement;
+  /** inputs that change the widget (hidden by ?controls=0) */
+  controls: HTMLElement;
+  /** one line under the widget for results and refused inputs (role=status) */
+  status: HTMLElement;
+}
+
+/** A genome some cell has and others may show (the brain replays it; results use it). */
+export interface SharedGenome {
+  genome: number[];
+  groups: string[];
+  fitness: number | null;
+  /** where it came from, shown to the user ("random weights", "evolution run-1, iteration 40") */
+  label: string;
+}
+
+/** Typed notebook-wide events: a cell publishes, others listen. Add events here. */
+export interface NotebookEvents {
+  /** a genome to replay (evolution's current best, a gallery pick, a shared link) */
+  genome: SharedGenome;
+  /** a trajectory a cell has just simulated (cell id and the trajectory) */
+  trajectory: { cell: string; trajectory: Trajectory };
+}
+
+export interface EventHub {
+  on<K extends keyof NotebookEvents>(name: K, f: (v: NotebookEvents[K]) => void): () => void;
+  emit<K extends keyof NotebookEvents>(name: K, v: NotebookEvents[K]): void;
+  /** the last value emitted for `name`, if any (a cell mounted later can catch up) */
+  last<K extends keyof NotebookEvents>(name: K): NotebookEvents[K] | undefined;
+}
+
+export interface CellContext {
+  client: WorkerClient;
+  /** pysim's describe(), once Python is ready (rejects if start-up failed) */
+  description: Promise<Description>;
+  /** the parameter table from the same describe() (names, units, ranges, paper|choice) */
+  params: Promise<ParamTable>;
+  /** the page's URL state (teacher flags and whatever fields cells added) */
+  url: UrlState;
+  /** the shared plot renderer: plots.create(container, options) */
+  plots: PlotHub;
+  events: EventHub;
+  /** show an error in this cell's status line (and keep the cell usable) */
+  report(e: unknown): void;
+}
+
+/** A handle a cell may return from mount (for tests and for disposing). */
+export interface MountedCell {
+  /** anything tests or other code may read (window.fishApp.cells[id]) */
+  api?: unknown;
+  dispose?(): void;
+}
+
+export interface Cell {
+  /** a short lowercase id used in URLs (?hide=water) and as the section's data-cell */
+  id: string;
+  title: string;
+  /** the paper's equations/figures the cell covers, shown beside the title ("eqs. 1–3") */
+  covers?: string;
+  /** "coming": a placeholder another engineer will replace */
+  status?: "ready" | "coming";
+  mount(parts: CellParts, ctx: CellContext): MountedCell | void | Promise<MountedCell | void>;
+}

@@ -1,0 +1,145 @@
+// Inputs for named numbers (pysim parameters and drive settings): a slider and a number
+// box kept in step, the unit, a "paper" or "our choice" badge, and refusal of values
+// outside the allowed range with the range shown. The previous value stays in force.
+import { fmt, prettyUnit, rangeText, type ParamSpec } from "./params";
+
+export interface NumberControl {
+  readonly el: HTMLElement;
+  readonly spec: ParamSpec;
+  value: number;
+  /** set without firing onChange (e.g. from the URL or a reset) */
+  set(v: number): void;
+}
+
+export interface ControlOptions {
+  /** the label; defaults to the parameter's doc text */
+  label?: string;
+  /** a symbol typeset before the label, e.g. "k" (plain text) */
+  symbol?: string;
+  value?: number;
+  /** slider step; defaults to 1 for integers, else (hi − lo)/200 */
+  step?: number;
+  /** narrower slider range than the allowed one (the number box still accepts the whole range) */
+  sliderRange?: [number, number];
+  onChange(v: number): void;
+}
+
+let nextId = 0;
+
+export function numberControl(spec: ParamSpec, o: ControlOptions): NumberControl {
+  const id = `ctl-${spec.name.replace(/[^a-z0-9_-]/gi, "")}-${nextId++}`;
+  const el = document.createElement("div");
+  el.className = "control";
+  el.dataset["param"] = spec.name;
+  const [slo, shi] = o.sliderRange ?? [spec.lo, spec.hi];
+  const step = o.step ?? (spec.integer ? 1 : (shi - slo) / 200);
+  const label = document.createElement("label");
+  label.htmlFor = id;
+  if (o.symbol) {
+    const sym = document.createElement("var");
+    sym.textContent = o.symbol;
+    label.append(sym, " ");
+  }
+  label.append(o.label ?? spec.doc);
+  const badge = document.createElement("span");
+  badge.className = `source source-${spec.source}`;
+  badge.textContent = spec.source === "paper" ? "paper" : "our choice";
+  badge.title = spec.source === "paper" ? "a number the paper fixes" : "our choice where the paper is silent (SPEC.md)";
+  const slider = document.createElement("input");
+  slider.type = "range";
+  slider.min = String(slo);
+  slider.max = String(shi);
+  slider.step = String(step);
+  slider.setAttribute("aria-label", `${o.label ?? spec.doc} (slider)`);
+  slider.tabIndex = -1;
+  const box = document.createElement("input");
+  box.type = "text";
+  box.inputMode = "decimal";
+  box.id = id;
+  box.className = "number";
+  box.title = `allowed ${rangeText(spec)}`;
+  const unit = document.createElement("span");
+  unit.className = "unit";
+  unit.textContent = spec.unit && spec.unit !== "1" ? prettyUnit(spec.unit) : "";
+  const msg = document.createElement("div");
+  msg.className = "refused";
+  msg.setAttribute("role", "alert");
+  msg.hidden = true;
+  const row = document.createElement("div");
+  row.className = "control-row";
+  row.append(slider, box, unit);
+  el.append(label, badge, row, msg);
+
+  let value = o.value ?? spec.default;
+  const show = (): void => {
+    slider.value = String(Math.min(shi, Math.max(slo, value)));
+    box.value = fmt(value);
+  };
+  const ctl: NumberControl = {
+    el, spec,
+    get value() { return value; },
+    set value(v: number) { ctl.set(v); },
+    set(v: number) { value = v; show(); },
+  };
+  const accept = (text: string, fromSlider: boolean): void => {
+    const v = Number(text.trim());
+    const ok = text.trim() !== "" && Number.isFinite(v) && v >= spec.lo && v <= spec.hi && (!spec.integer || Number.isInteger(v));
+    if (!ok) {
+      msg.textContent = `${spec.name}: "${text}" refused; allowed ${spec.integer ? "a whole number in " : ""}${rangeText(spec)}. Kept ${fmt(value)}.`;
+      msg.hidden = false;
+      el.classList.add("is-refused");
+      show();
+      return;
+    }
+    msg.hidden = true;
+    el.classList.remove("is-refused");
+    value = v;
+    if (fromSlider) box.value = fmt(v); else show();
+    o.onChange(v);
+  };
+  slider.addEventListener("input", () => accept(slider.value, true));
+  box.addEventListener("change", () => accept(box.value, false));
+  box.addEventListener("keydown", (e) => { if (e.key === "Enter") accept(box.value, false); });
+  show();
+  return ctl;
+}
+
+/** An on/off switch for a 0/1 integer parameter (e.g. water). */
+export function toggleControl(spec: ParamSpec, o: { label?: string; value?: boolean; onChange(on: boolean): void }): {
+  el: HTMLElement; value: boolean; set(v: boolean): void;
+} {
+  const el = document.createElement("label");
+  el.className = "control toggle";
+  el.dataset["param"] = spec.name;
+  const box = document.createElement("input");
+  box.type = "checkbox";
+  box.checked = o.value ?? spec.default !== 0;
+  const badge = document.createElement("span");
+  badge.className = `source source-${spec.source}`;
+  badge.textContent = spec.source === "paper" ? "paper" : "our choice";
+  el.append(box, ` ${o.label ?? spec.doc} `, badge);
+  box.addEventListener("change", () => o.onChange(box.checked));
+  return {
+    el,
+    get value() { return box.checked; },
+    set(v: boolean) { box.checked = v; },
+  };
+}
+
+/** A plain button. */
+export function button(text: string, onClick: () => void, cls = ""): HTMLButtonElement {
+  const b = document.createElement("button");
+  b.type = "button";
+  b.textContent = text;
+  if (cls) b.className = cls;
+  b.addEventListener("click", onClick);
+  return b;
+}
+
+/** A labelled row of values read from pysim: "mass 48.0 kg (paper)". */
+export function valueBadge(source: "paper" | "choice"): HTMLElement {
+  const s = document.createElement("span");
+  s.className = `source source-${source}`;
+  s.textContent = source === "paper" ? "paper" : "our choice";
+  return s;
+}

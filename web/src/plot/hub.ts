@@ -1,0 +1,77 @@
+// The one WebGL renderer behind every plot on the page. Each plot draws into its own
+// 2D canvas: the hub renders the plot's scene into the shared (off-page) WebGL canvas
+// and copies the pixels over, so the page holds a single WebGL context for all plots
+// however many there are (Chromium allows about 16). Rendering is on demand: a plot
+// that changed asks for a frame; idle, nothing runs.
+import * as THREE from "three";
+import { Plot, type PlotOptions } from "./plot";
+
+export class PlotHub {
+  readonly renderer: THREE.WebGLRenderer;
+  private readonly plots = new Set<Plot>();
+  private readonly dirty = new Set<Plot>();
+  private queued = false;
+  /** plot frames drawn (tests check rendering stops when nothing changes) */
+  renders = 0;
+
+  constructor() {
+    const canvas = document.createElement("canvas");
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: false });
+    this.renderer.setPixelRatio(1); // the hub sizes in device pixels itself
+    this.renderer.setSize(1, 1, false);
+    this.renderer.setScissorTest(true);
+  }
+
+  create(container: HTMLElement, options: PlotOptions): Plot {
+    const p = new Plot(container, options, this);
+    this.plots.add(p);
+    return p;
+  }
+
+  /** Called by a plot that changed. */
+  request(p: Plot): void {
+    this.dirty.add(p);
+    if (this.queued) return;
+    this.queued = true;
+    requestAnimationFrame(() => {
+      this.queued = false;
+      const list = [...this.dirty];
+      this.dirty.clear();
+      for (const q of list) if (this.plots.has(q)) this.draw(q);
+    });
+  }
+
+  /** Draw one plot now (its scene -> the shared canvas -> the plot's own canvas). */
+  draw(p: Plot): void {
+    const target = p.canvas;
+    const w = target.width, h = target.height;
+    if (w < 2 || h < 2) return;
+    const gl = this.renderer.domElement;
+    if (gl.width < w || gl.height < h) this.renderer.setSize(Math.max(gl.width, w), Math.max(gl.height, h), false);
+    const H = gl.height;
+    this.renderer.setViewport(0, 0, w, h);
+    this.renderer.setScissor(0, 0, w, h);
+    p.prepare(w, h);
+    this.renderer.setClearColor(p.background, 1);
+    this.renderer.clear();
+    this.renderer.render(p.scene, p.camera);
+    // The viewport sits at the bottom-left of the GL canvas (y up); drawImage reads top-down.
+    const ctx = target.getContext("2d");
+    if (!ctx) return;
+    ctx.clearRect(0, 0, w, h);
+    ctx.drawImage(gl, 0, H - h, w, h, 0, 0, w, h);
+    this.renders++;
+  }
+
+  forget(p: Plot): void {
+    this.plots.delete(p);
+    this.dirty.delete(p);
+  }
+
+  get count(): number { return this.plots.size; }
+
+  dispose(): void {
+    for (const p of [...this.plots]) p.dispose();
+    this.renderer.dispose();
+  }
+}
