@@ -195,7 +195,7 @@ def load_z_table(path) -> np.ndarray:
     bad = ~(np.isfinite(z) & (np.abs(z) <= 1))
     if bad.any():
         r, c = map(int, np.argwhere(bad)[0])
-        raise UsageError(f"--z-table: {path}: row {r} z{c} = {z[r, c]!r} is out of range; allowed [-1, 1]")
+        raise UsageError(f"--z-table: {path}: row {r} z{c} = {float(z[r, c])!r} is out of range; allowed [-1, 1]")
     return z
 
 
