@@ -18,6 +18,7 @@ from . import __version__, genome
 from .drives import Constant, Table, Wave
 from .fish import make_fish
 from .model import BACK_BODY, FRONT_BODY, Model, build_model, describe_model
+from .network import forward_layers
 from .params import params_json
 from . import trajectory
 from .rollout import controller_from_decoded, fish_from_decoded, simulate as _simulate
@@ -97,6 +98,7 @@ def describe(params=None) -> dict:
                    restSpringEnds=[float(v) for v in np.stack((ends.real, ends.imag), -1).ravel()],
                    dt=float(model.dt), steps=int(model.params["steps"]), raw=_plain(raw)),
         params=params_json(),
+        drives=drive_fields(),
         genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
         # every mix of gene groups ("network,attachments" too) and Table 2's optimiser
         # parameters (defaults and paper|choice), for the evolution cell and share links
@@ -120,14 +122,32 @@ def _plain(x):
 
 # ---------------------------------------------------------------- simulate
 
+def drive_fields() -> list[dict]:
+    """The prescribed drives' settings, in params_json's shape (for the page's controls).
+
+    The wave is our teaching tool (the paper drives the springs only by the network);
+    z's range (−1, 1) is the paper's.
+    """
+    d = Wave()
+    f = lambda name, default, unit, lo, hi, source, doc: dict(
+        name=name, default=float(default), unit=unit, lo=float(lo), hi=float(hi), source=source, doc=doc,
+        integer=False, group="drive")
+    return [
+        f("z", 0.0, "1", -1.0, 1.0, "paper", "controller value of a spring pair"),
+        f("amplitude", d.amplitude, "1", 0.0, 1.0, "choice", "travelling wave: amplitude of z"),
+        f("frequency", d.frequency, "Hz", 0.0, 30.0, "choice", "travelling wave: frequency"),
+        f("phaseLag", d.phase_lag, "rad", -2 * np.pi, 2 * np.pi, "choice",
+          "travelling wave: phase lag from each spring pair to the next, head to tail"),
+    ]
+
+
 def _drive(spec: dict, steps: int):
     spec = _dict(spec, "drive")
     kind = spec.get("kind")
+    fields = {f["name"]: f for f in drive_fields()}
     if kind == "wave":
-        d = Wave()  # pysim's defaults fill what the page leaves out
-        return Wave(amplitude=_number(spec, "amplitude", d.amplitude, 0.0, 1.0, "drive"),
-                    frequency=_number(spec, "frequency", d.frequency, 0.0, 30.0, "drive"),
-                    phase_lag=_number(spec, "phaseLag", d.phase_lag, -2 * np.pi, 2 * np.pi, "drive"))
+        get = lambda k: _number(spec, k, fields[k]["default"], fields[k]["lo"], fields[k]["hi"], "drive")
+        return Wave(amplitude=get("amplitude"), frequency=get("frequency"), phase_lag=get("phaseLag"))
     if kind == "constant":
         z = np.asarray(spec.get("z", [0.0, 0.0, 0.0]), dtype=float)
         if z.shape != (3,) or not np.all(np.abs(z) <= 1.0):
@@ -171,7 +191,7 @@ def simulate(req) -> dict:
     else:
         raise ApiError(f"source.kind: {kind!r} is not allowed; allowed: 'drive', 'genome'")
     r = _simulate(model, fish, controller, goals, steps, record=True)
-    return _trajectory(model, fish, r, goals)
+    return _trajectory(model, fish, r, goals, controller if kind == "genome" else None)
 
 
 def _poses(model: Model, state) -> np.ndarray:
@@ -180,7 +200,7 @@ def _poses(model: Model, state) -> np.ndarray:
     return np.stack((p.real, p.imag, state.th), axis=-1)[:, None]
 
 
-def _trajectory(model: Model, fish, r, goals) -> dict:
+def _trajectory(model: Model, fish, r, goals, network=None) -> dict:
     d = trajectory.derive(model, fish, r.record)
     pos, th, ends = d["body_pos"], d["body_heading"], d["spring_ends"]
     F, T1 = d["com"].shape
@@ -201,7 +221,27 @@ def _trajectory(model: Model, fish, r, goals) -> dict:
         springForce=frame_major(d["spring_force"]).ravel().astype(np.float32),
         goals=np.stack((goal.real, goal.imag), axis=-1).ravel().astype(np.float64),
         fitness=np.asarray(fitness, dtype=np.float64).ravel(),
+        springLength=frame_major(d["spring_length"]).ravel().astype(np.float32),
+        jointAngle=frame_major(d["joint_angle"]).ravel().astype(np.float32),
+        z=frame_major(np.concatenate((np.zeros((F, 1, 3)), d["z"]), axis=1)).ravel().astype(np.float32),
+        obs=frame_major(d["obs"]).ravel().astype(np.float32),
+        **_activations(network, d["obs"]),
     )
+
+
+def _activations(network, obs) -> dict:
+    """Hidden and output activations of the network at every frame (what it computes
+    seeing frame t; its output drives the step after), or empty arrays for a drive."""
+    if network is None:
+        return dict(hidden=np.zeros(0, np.float32), output=np.zeros(0, np.float32))
+    F, T1, n_in = obs.shape
+    net = network.net
+    tile = lambda a: np.repeat(a, T1, axis=0)  # fish f's weights for each of its T1 frames
+    from .network import Net
+    hidden, output = forward_layers(Net(tile(net.W1), tile(net.c1), tile(net.W2), tile(net.c2)),
+                                    obs.reshape(F * T1, n_in))
+    fm = lambda a: np.ascontiguousarray(np.swapaxes(a.reshape(F, T1, -1), 0, 1)).ravel().astype(np.float32)
+    return dict(hidden=fm(hidden), output=fm(output))
 
 
 # ---------------------------------------------------------------- evolution

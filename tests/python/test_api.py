@@ -106,3 +106,30 @@ def test_rest_spring_ends_match_the_first_frame_of_a_trajectory():
     assert np.allclose(rest, t["springEnds"].reshape(2, 6, 4)[0], atol=1e-6)
     # spring pair 0 joins body 0 to body 3: its front end lies ahead of its back end
     assert rest[0, 0] > rest[0, 2]
+
+
+def test_simulate_carries_lengths_angles_inputs_and_activations():
+    """The notebook's extra arrays: drives get no activations, a genome gets the network's."""
+    import numpy as np
+    from pysim import api, genome
+    t = api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 20})
+    assert t["springLength"].shape == (21 * 6,) and t["jointAngle"].shape == (21 * 5,)
+    assert t["z"].shape == (21 * 3,) and t["obs"].shape == (21 * 10,)
+    assert t["hidden"].size == 0 and t["output"].size == 0
+    lay = genome.layout(["network"])
+    g = genome.random_genomes(lay, 1, np.random.default_rng(0))[0]
+    t = api.simulate({"source": {"kind": "genome", "genome": list(g), "groups": ["network"], "goals": [0, 2]},
+                      "steps": 20})
+    out, z = t["output"].reshape(21, 2, 3), t["z"].reshape(21, 2, 3)
+    assert t["hidden"].shape == (21 * 2 * 8,)
+    assert np.allclose(out[:-1], z[1:])  # what the network computes at frame t drives step t + 1
+
+
+def test_describe_lists_drive_fields_with_ranges():
+    from pysim import api
+    fields = {f["name"]: f for f in api.describe()["drives"]}
+    assert fields["z"]["lo"] == -1 and fields["z"]["hi"] == 1 and fields["z"]["source"] == "paper"
+    assert fields["amplitude"]["source"] == "choice"
+    import pytest
+    with pytest.raises(ValueError, match=r"drive.frequency.*\[0, 30\]"):
+        api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave", "frequency": 99}}})

@@ -45,6 +45,8 @@ export interface Description {
   model: ModelDescription;
   /** pysim.params.params_json(): every named parameter with default, unit, range, source */
   params: Json;
+  /** pysim.api.drive_fields(): the prescribed drives' settings, in the same shape as params */
+  drives: Json;
   /** pysim.genome.layout_json() per experiment ("1", "2", "3") */
   genomeLayouts: { [experiment: string]: Json };
   /** layout_json() of every mix of gene groups, keyed by the groups joined with "," in
@@ -95,6 +97,15 @@ export interface Trajectory {
   /** the goal each fish swims to, [x, y] per fish, or empty for a drive */
   goals: Float64Array; // fish × 2
   fitness: Float64Array; // fish (NaN when the source has no goal)
+  springLength: Float32Array; // frames × fish × springs (m)
+  jointAngle: Float32Array; // frames × fish × (bodies − 1) (rad, φ_j = θ_j − θ_{j+1})
+  /** the controller value acting into each frame (frame 0: 0), per spring pair */
+  z: Float32Array; // frames × fish × 3
+  /** the network's inputs seen at each frame (SPEC §6: cos θ1, sin θ1, cos θ2, sin θ2, 6 springs) */
+  obs: Float32Array; // frames × fish × 10
+  /** a genome's hidden and output activations at each frame; empty for a drive */
+  hidden: Float32Array; // frames × fish × 8, or length 0
+  output: Float32Array; // frames × fish × 3, or length 0
 }
 
 // ---------------------------------------------------------------- evolution
@@ -252,4 +263,5 @@ export type RequestBody<T extends RequestType> = Omit<Extract<Request, { type: T
 /** The typed arrays of a trajectory, in the order they are listed for transfer. */
 export const TRAJECTORY_ARRAYS = [
   "pose", "depth", "head", "tail", "springEnds", "springForce", "goals", "fitness",
+  "springLength", "jointAngle", "z", "obs", "hidden", "output",
 ] as const satisfies readonly (keyof Trajectory)[];

@@ -71,6 +71,7 @@ export function toDescription(v: unknown): Description {
     pysimVersion: String(d["pysimVersion"] ?? "unknown"),
     model: toModel(d["model"]),
     params: (d["params"] ?? null) as Json,
+    drives: (d["drives"] ?? []) as Json,
     genomeLayouts: obj(d["genomeLayouts"] ?? {}, "genomeLayouts") as Description["genomeLayouts"],
     genomeLayoutsByGroups: obj(d["genomeLayoutsByGroups"] ?? {}, "genomeLayoutsByGroups") as
       Description["genomeLayoutsByGroups"],
@@ -97,14 +98,22 @@ export function toTrajectory(v: unknown): Trajectory {
     springForce: [T * F * S, "f32"],
     goals: [F * 2, "f64"],
     fitness: [F, "f64"],
+    springLength: [T * F * S, "f32"],
+    jointAngle: [T * F * (B - 1), "f32"],
+    z: [T * F * 3, "f32"],
+    obs: [T * F * 10, "f32"],
+    hidden: [T * F * 8, "f32"],
+    output: [T * F * 3, "f32"],
   };
+  const optional = new Set<string>(["hidden", "output"]); // empty for a drive
   const arrays: Partial<Trajectory> = {};
   for (const name of TRAJECTORY_ARRAYS) {
     const [len, kind] = expect[name];
     const a = t[name];
     const ok = kind === "f64" ? a instanceof Float64Array : a instanceof Float32Array;
     if (!ok) throw new Error(`trajectory.${name}: expected a ${kind === "f64" ? "float64" : "float32"} array`);
-    if ((a as Float64Array | Float32Array).length !== len) {
+    const n = (a as Float64Array | Float32Array).length;
+    if (n !== len && !(n === 0 && optional.has(name))) {
       throw new Error(`trajectory.${name}: expected ${len} values, got ${(a as Float64Array).length}`);
     }
     (arrays as Record<string, unknown>)[name] = a;
