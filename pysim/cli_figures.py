@@ -56,13 +56,13 @@ def cmd_figures(a) -> int:
         return err(f"--label: give one per file ({len(a.files)}), got {len(a.label)}")
     if not 20 <= a.dpi <= 600:
         return err(f"--dpi: {a.dpi} is not allowed; allowed: an integer in [20, 600]")
-    plt = _pyplot()
-    if plt is None:
-        return err(INSTALL_HINT)
     try:
         genomes = [load_genome(f) for f in a.files]
     except FileFormatError as e:
         return err(e)
+    plt = _pyplot()
+    if plt is None:
+        return err(INSTALL_HINT)
     os.makedirs(a.out, exist_ok=True)
     written, heads = [], []
     for i, (path, g) in enumerate(zip(a.files, genomes)):

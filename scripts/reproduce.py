@@ -122,8 +122,10 @@ def run_status(path, a, e, s):
         if c[key] != value:
             got = c[key]
             if key == "model_params":
-                diff = sorted(k for k in value if got.get(k) != value[k])
-                got, value = ({k: got.get(k) for k in diff}, {k: value[k] for k in diff})
+                k = next(k for k in value if got.get(k) != value[k])
+                raise UsageError(f"{path}: config.model_params.{k} = {got.get(k)!r} but the "
+                                 f"engine's value now (defaults and --param) is {value[k]!r}; "
+                                 f"delete the file to redo the run, or use another --root")
             raise UsageError(f"{path}: config.{key} = {got!r} but this command asks for "
                              f"{value!r}; delete the file or use another --root")
     if c["iterations"] > a.iterations:
@@ -242,13 +244,14 @@ def write_genomes(root, rows):
         files.write_json(path, files.genome_to_dict(g["groups"], g["values"], g["model_params"],
                                                     g["fitness"], g["per_goal"]))
         paths.append(path)
-        index.append({"name": f"exp{e}", "file": f"exp{e}.json", "experiment": e,
+        index.append({"file": f"exp{e}.json", "experiment": e, "title": f"Experiment {e}",
+                      "name": f"exp{e}",
                       "fitness": g["fitness"], "seed": best["seed"],
                       "description": results_md.DESCRIPTION[e] + f" Best of {sum(r['experiment'] == e for r in rows)} "
                                      f"run(s) (seed {best['seed']}, population "
                                      f"{best['population']}, {best['iterations']} iterations)."})
     files.write_json(os.path.join(folder, "index.json"),
-                     {"format": "pysim-genome-index", "version": 1, "genomes": index})
+                     {"format": "pysim-gallery", "version": 1, "genomes": index})
     return paths
 
 

@@ -77,9 +77,9 @@ def claim_k_twice(rows):
     lo, hi = (2 * K_START * f for f in K_NEAR)
     per = "; ".join(f"seed {r['seed']}: " + ", ".join(f"{k:.0f}" for k in r["k"]) for r in runs)
     extra = ""
-    if _by(rows, 3):
-        extra = (f". Experiment 3: median k {statistics.median(k for r in _by(rows, 3) for k in r['k']):.0f}"
-                 f" N/m")
+    k3 = [k for r in _by(rows, 3) for k in (r["k"] or ())]
+    if k3:
+        extra = f". Experiment 3: median k {statistics.median(k3):.0f} N/m"
     return lo <= med <= hi, (f"experiment 2: median k over {len(runs)} run(s) × 3 pairs = "
                              f"{med:.0f} N/m = {med / K_START:.2f} × 5000 (test: within "
                              f"[{lo:.0f}, {hi:.0f}]); per run (pairs 0, 1, 2): {per}{extra}")

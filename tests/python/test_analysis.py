@@ -1,0 +1,104 @@
+"""pysim.analysis: the measures on synthetic signals with known answers, and the replay."""
+import numpy as np
+import pytest
+
+from pysim import analysis, genome
+from pysim.model import build_model
+from pysim.rollout import evaluate
+
+T = np.arange(301) / 60.0          # a 5 s trial sampled at 60 Hz, as the engine's
+
+
+def wave(f=2.3, lag=0.4, growth=1.3, a0=0.1, offset=None, t=T, noise=0.0, seed=0):
+    """Travelling wave joint angles (T, 5): A_j sin(2πft − jφ + 0.7) + offset_j."""
+    j = np.arange(5)
+    off = np.zeros(5) if offset is None else np.asarray(offset)
+    q = a0 * growth ** j * np.sin(2 * np.pi * f * t[:, None] - lag * j + 0.7) + off
+    return q + noise * np.random.default_rng(seed).standard_normal(q.shape)
+
+
+def test_travelling_wave_recovered():
+    w = analysis.joint_wave(T, wave(offset=[0.3, -0.2, 0.1, 0.5, -0.4]))
+    assert w["frequency"] == pytest.approx(2.3, abs=0.02)         # Hz
+    assert w["period"] == pytest.approx(1 / 2.3, rel=0.01)        # s
+    assert w["phase_lag"] == pytest.approx(4 * 0.4, abs=0.02)     # rad, head to tail: > 0
+    assert w["phase_lag_cycles"] == pytest.approx(1.6 / (2 * np.pi), abs=0.004)
+    assert w["amplitude_ratio"] == pytest.approx(1.3 ** 4, rel=0.01)
+    assert w["amplitude"] == pytest.approx(0.1 * 1.3 ** np.arange(5), rel=0.01)
+
+
+def test_noisy_wave_within_tolerance():
+    w = analysis.joint_wave(T, wave(f=3.1, lag=0.5, growth=1.2, noise=0.01))
+    assert w["frequency"] == pytest.approx(3.1, abs=0.03)
+    assert w["phase_lag"] == pytest.approx(2.0, abs=0.1)
+    assert w["amplitude_ratio"] == pytest.approx(1.2 ** 4, rel=0.05)
+
+
+def test_lag_beyond_half_a_cycle_is_kept():
+    w = analysis.joint_wave(T, wave(lag=1.2))                     # 4.8 rad > π
+    assert w["phase_lag"] == pytest.approx(4.8, abs=0.03)
+
+
+def test_tail_to_head_wave_and_shrinking_amplitude():
+    w = analysis.joint_wave(T, wave(lag=-0.3, growth=0.8))
+    assert w["phase_lag"] == pytest.approx(-1.2, abs=0.02)
+    assert w["amplitude_ratio"] == pytest.approx(0.8 ** 4, rel=0.01)
+
+
+def test_still_joints_and_short_trials_have_no_wave():
+    assert analysis.joint_wave(T, np.full((301, 5), 0.2))["phase_lag"] is None
+    short = np.arange(151) / 60.0                                 # 2.5 s: 0.5 s of window
+    assert analysis.joint_wave(short, wave(t=short))["frequency"] == pytest.approx(2.3, abs=0.2)
+    shorter = np.arange(140) / 60.0                               # < 0.5 s in 2-5 s
+    assert analysis.joint_wave(shorter, wave(t=shorter))["amplitude_ratio"] is None
+
+
+def test_lateral_amplitudes_on_a_tilted_line():
+    d = np.exp(1j * np.deg2rad(30))                               # swimming direction
+    s = 1.5 * T                                                   # 1.5 m/s along it
+    lat = lambda a, ph: a * np.sin(2 * np.pi * 2.0 * T + ph)      # m, 2 Hz
+    com = (s + 1j * lat(0.01, 0.0)) * d
+    head = (s + 1.3 + 1j * lat(0.1, 0.5)) * d
+    tail = (s - 1.6 + 1j * lat(0.3, 2.0)) * d
+    m = analysis.lateral_amplitudes(T, com, head, tail)
+    assert m["head_amplitude"] == pytest.approx(0.2, rel=0.01)    # peak-to-peak, m
+    assert m["tail_amplitude"] == pytest.approx(0.6, rel=0.01)
+    assert m["t"][0] == pytest.approx(1.0)                        # the first second skipped
+    m2 = analysis.lateral_amplitudes(T, com, head, tail, t_end=1.3)
+    assert m2["head_amplitude"] is None                           # 0.3 s: too short
+
+
+@pytest.fixture(scope="module")
+def population():
+    params = {"steps": 90}
+    lay = genome.layout(genome.EXPERIMENTS[3])
+    g = genome.random_genomes(lay, 5, np.random.default_rng(7))
+    model = build_model(params)
+    ev = evaluate(model, genome.decode(lay, g, genome.defaults_from_params(model.params)))
+    return params, lay, g, ev
+
+
+def test_replay_matches_the_population_evaluation(population):
+    params, lay, g, ev = population
+    for i in (0, 3):
+        rec = {"groups": lay.groups, "model_params": build_model(params).params,
+               "values": g[i], "fitness": float(ev.fitness[i]), "per_goal": ev.per_goal[i].tolist()}
+        m = analysis.analyse(rec)
+        assert m["fitness"] == pytest.approx(ev.fitness[i], rel=1e-9)
+        assert m["per_goal"] == pytest.approx(ev.per_goal[i], rel=1e-9)
+        assert m["stored_fitness"] == rec["fitness"]
+        assert m["trial"] == pytest.approx(1.5)
+        assert m["k"] == pytest.approx(g[i][[lay.index[f"k{j}"] for j in range(3)]])
+        assert np.shape(m["u"]) == (3, 2)
+        steps = ev.reached_step[i]
+        assert m["reach_time"] == [None if s < 0 else s / 60 for s in steps]
+
+
+def test_analyse_network_only_has_no_spring_genes():
+    lay = genome.layout(("network",))
+    g = genome.random_genomes(lay, 1, np.random.default_rng(1))[0]
+    m = analysis.analyse({"groups": lay.groups, "model_params": build_model({"steps": 200}).params,
+                          "values": g, "fitness": None, "per_goal": None})
+    assert m["k"] is None and m["b"] is None and m["u"] is None
+    assert m["trial"] == pytest.approx(200 / 60)
+    assert m["head_amplitude"] is not None and m["head_amplitude"] >= 0
