@@ -13,7 +13,6 @@ import numpy as np
 
 from .fish import Fish
 from .model import N, Model
-from .physics import spring_vectors, unit
 from .state import State
 
 
@@ -30,7 +29,7 @@ def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.nda
     obs = [cos θ1, sin θ1, cos θ2, sin θ2, s_0..s_5]: θ1, θ2 the signed angles from the two
     vision vectors to the goal; s_i = clip((l_i − l0)/(σ l0), −1, 1) (SPEC §6 Choice).
     """
-    e = unit(s.th)
+    e = np.exp(1j * s.th)
     to_goal = goal - (s.X[:, None] + e @ points)          # (B, 7): bodies, head tip
     dist = np.abs(to_goal)
     cos = (to_goal * np.concatenate((e.conj(), e[:, :1].conj()), axis=1)).real / dist
@@ -39,7 +38,8 @@ def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.nda
         return None, d, cos
     # unit goal direction in the head frame, seen from each vision vector
     seen = (to_goal[:, 6:] * e[:, :1].conj() / dist[:, 6:] * model.eyes.conj()).view(np.float64)
-    stretch = np.clip((np.abs(spring_vectors(fish, e)) - fish.l0) * fish.inv_sigma_l0, -1.0, 1.0)
+    springs = (e[:, None, :] @ fish.ET)[:, 0] if fish.per_fish else e @ fish.ET
+    stretch = np.clip((np.abs(springs) - fish.l0) * fish.inv_sigma_l0, -1.0, 1.0)
     return np.concatenate((seen, stretch), axis=1), d, cos
 
 

@@ -60,6 +60,7 @@ class Model:
     DTc: np.ndarray        # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
     GEN: np.ndarray        # (12, 6) complex [D; −iG]: generalised-force products
     JT: np.ndarray         # (6, 5)
+    JJ: np.ndarray         # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
     Idiag: np.ndarray      # (6, 6) diag(I)
     strip_ialpha: np.ndarray  # (6, n) i α
     drag_coef: np.ndarray  # (6, 2n) interleaved [−k_ax/n, −k_lat] per strip (axial, lateral)
@@ -125,6 +126,7 @@ def build_model(params: dict | None = None) -> Model:
     coef[:, 0::2] = -(k_ax / n)[:, None]
     coef[:, 1::2] = -k_lat
     arrays.update(DTc=D.T.astype(complex), GEN=np.concatenate((D, -1j * G)), JT=J.T.copy(),
+                  JJ=np.einsum("ji,jk->jik", J, J).reshape(N_JOINTS, N * N),
                   Idiag=np.diag(inertia), strip_ialpha=1j * arrays["strip_alpha"], drag_coef=coef)
     for a in arrays.values():
         a.setflags(write=False)

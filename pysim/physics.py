@@ -54,7 +54,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     steps from `base` = (th0, thd0) as θ̇_new = θ̇0 + h θ̈, φ_new = φ0 + look φ̇0 + h φ̇_new − h φ̇0
     (look = h for both integrators here).
     """
-    e = unit(th)
+    e = np.exp(1j * th)
     ec = e.conj()
     w = (1j * thd) * e                                   # d/dt e
     # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
@@ -78,7 +78,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     else:
         g = np.concatenate((fw, w * thd, tn), axis=1) @ fish.GEN
     Q = (ec * g + tau).imag
-    H = mass_matrix(model, e)
+    H = mass_matrix(model, e, ec)
     # joint limits
     th0, thd0 = base
     pred = (th0 + look * thd0) @ model.JT
@@ -89,7 +89,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
         p = model.params
         kl, dl = p["limit_stiffness"], p["limit_damping"]
         Q = Q + (over * -kl - (on * dl) * (thd0 @ model.JT)) @ model.J
-        H = H + (model.JT * (on * (h * (kl * h + dl)))[:, None, :]) @ model.J
+        H = H + ((on * (h * (kl * h + dl))) @ model.JJ).reshape(H.shape)   # Jᵀ diag(c) J
         contact = on.any(axis=1)
     try:
         acc = np.linalg.solve(H, Q[:, :, None])[:, :, 0]
@@ -98,9 +98,10 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     return acc, fw.sum(axis=1), contact
 
 
-def mass_matrix(model: Model, e):
-    """H = G ∘ cos(θ_k − θ_l) + diag(I), (B, 6, 6) kg m^2."""
-    return (e[:, :, None] * e.conj()[:, None, :]).real * model.G + model.Idiag
+def mass_matrix(model: Model, e, ec=None):
+    """H = G ∘ cos(θ_k − θ_l) + diag(I), (B, 6, 6) kg m^2, from e = exp(iθ) (and ē)."""
+    ec = e.conj() if ec is None else ec
+    return (e[:, :, None] * ec[:, None, :]).real * model.G + model.Idiag
 
 
 def _solve_isolating(H, Q):
