@@ -1,5 +1,207 @@
-// Cell 5, Evolution: a placeholder until the evolution cell replaces it.
-import { comingCell } from "./coming";
+// Cell 5, Evolution (eqs. 8–12, Table 2): configure a run (form.ts), run / pause / one
+// step / stop / reset it (session.ts, checkpointed to IndexedDB every iteration), watch
+// its progress and fitness chart (chart.ts) and its current best swim towards the four
+// goals in the scene. Publishes the run ("run") and its best ("genome") to the notebook.
+import type { Cell, CellContext, CellParts } from "../notebook/cell";
+import { equation, para } from "../notebook/math";
+import { cellScene } from "../notebook/scene";
+import type { BestGenome, Description, EvolutionConfig } from "../protocol";
+import { FitnessChart } from "../evolution/chart";
+import "../evolution/events";
+import "../evolution/evolution.css";
+import { ConfigForm } from "../evolution/form";
+import { EvolutionSession, type SessionState } from "../evolution/session";
+import { ProgressLine } from "../evolution/progress";
+import { ReplayScene } from "../evolution/replay";
+import { resumeOffer } from "../evolution/resume";
 
-export const evolutionCell = comingCell("evolution", "Evolution", "eqs. 8–12, Table 2",
-  "PSO, a GA and their hybrid evolve the network (and the springs): Table 2's parameters, which genes evolve, a live fitness chart.");
+export const evolutionCell: Cell = {
+  id: "evolution",
+  title: "Evolution",
+  covers: "eqs. 8–12, Table 2",
+  status: "ready",
+  mount(parts, ctx) {
+    prose(parts.prose);
+    return mountWidget(parts, ctx);
+  },
+};
+
+function prose(el: HTMLElement): void {
+  el.append(
+    para("A population of genomes (every weight, threshold and gain of the network, and, if chosen, the springs) is scored by letting each fish swim 5 s towards each of four goals 10 m away. The fitness of one goal sums, over every step, how much closer the head got and how well the bodies face the goal:"),
+    equation(String.raw`f=\sum_t \left(f_D^t+f_T^t\right)`, "10"),
+    equation(String.raw`f_D^t = 1-\frac{d_t}{d_0}\quad (d_t\le d_0;\ 0\ \text{otherwise})`, "11"),
+    equation(String.raw`f_T^t=\frac{1}{2N}\sum_{i=1}^{N}\left(\cos\angle(\mathbf f_i,\mathbf t_i)+1\right)`, "12"),
+    para("Both terms are 1 once the goal is reached; the run's fitness is the product over the four goals. Particle swarm optimisation moves each genome $x$ with a velocity $v$ pulled towards its own best and the swarm's best:"),
+    equation(String.raw`v \leftarrow \varphi_w v+\varphi_1 R_1\,(x_{\mathrm{best},i}-x)+\varphi_2 R_2\,(x_{\mathrm{global}}-x)`, "8"),
+    equation(String.raw`x \leftarrow x + v`, "9"),
+    para("The genetic algorithm keeps the best 20 % and breeds the rest (crossover 60 %, mutation 5 %). The paper's hybrid starts with PSO and switches to the GA, and back, whenever the best and the mean fitness stop improving; the chart shades who made each iteration."),
+  );
+}
+
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
+  const { widget, controls, status } = parts;
+  const banner = div("evo-resume");
+  banner.hidden = true;
+  const sceneBox = div("evo-scene");
+  sceneBox.title = "the current best swimming towards each of the four goals (seen from above)";
+  const { view } = cellScene(sceneBox);
+  const progress = new ProgressLine();
+  const chartBox = div("evo-chart");
+  widget.append(banner, sceneBox, progress.el, chartBox);
+  const chart = new FitnessChart(chartBox, ctx.plots);
+
+  const buttons = div("evo-buttons");
+  const b = {
+    run: button("Run", "run"), pause: button("Pause", "pause"), step: button("One step", "step"),
+    stop: button("Stop", "stop"), reset: button("Reset", "reset"),
+  };
+  buttons.append(b.run, b.pause, b.step, b.stop, b.reset);
+  controls.append(buttons);
+
+  const d: Description = await ctx.description;
+  const replay = new ReplayScene(view, d, ctx.client, (e) => ctx.report(e));
+  const session = new EvolutionSession(ctx.client);
+  const form = new ConfigForm(d, (config) => ctx.client.request({ type: "evolve.check", config }));
+  await form.init();
+  controls.append(form.el);
+
+  const say = (text: string, error = false): void => {
+    status.classList.toggle("is-error", error);
+    status.textContent = text;
+  };
+  const guard = (f: () => Promise<unknown>) => () => {
+    f().catch((e: unknown) => say((e as Error).message, true));
+  };
+
+  // ---------------------------------------------------------------- publishing
+  let shownBest: BestGenome | null = null;
+  const publish = (): void => {
+    ctx.events.emit("run", {
+      config: session.config ?? form.config, best: session.best ?? shownBest,
+      runId: session.runId, state: session.state, iteration: session.iteration,
+    });
+  };
+  const showBest = (best: BestGenome, config: EvolutionConfig, label: string): void => {
+    shownBest = best;
+    replay.show(best, config);
+    ctx.events.emit("genome", {
+      genome: best.genome, groups: config.groups, fitness: best.fitness, perGoal: best.perGoal,
+      params: config.params ?? {}, label,
+    });
+    publish();
+  };
+
+  const refreshButtons = (s: SessionState): void => {
+    const active = session.active;
+    b.run.textContent = s === "paused" ? "Continue" : "Run";
+    b.run.disabled = s === "running";
+    b.pause.disabled = s !== "running";
+    b.step.disabled = s === "running";
+    b.stop.disabled = !active;
+    b.reset.disabled = s === "running" || (s === "idle" && session.iteration === 0);
+    form.lock(active);
+    widget.dataset["state"] = s;
+  };
+
+  session.on((e) => {
+    switch (e.kind) {
+      case "state":
+        refreshButtons(e.state);
+        progress.state(e.state, session);
+        if (e.message) say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
+        publish();
+        break;
+      case "progress": {
+        const h = session.history;
+        chart.append(h, e.record.iteration, e.record.best, e.record.mean);
+        progress.update(session);
+        publish();
+        break;
+      }
+      case "best":
+        showBest(e.best, session.config ?? form.config, `evolution, iteration ${session.iteration}`);
+        break;
+      case "reset":
+        chart.show(session.history, session.bestSoFar);
+        progress.update(session);
+        break;
+      case "checkpoint":
+        progress.checkpoint(e.saved, e.error);
+        break;
+    }
+  });
+
+  b.run.addEventListener("click", guard(async () => {
+    if (session.state === "paused") return session.resume();
+    say("");
+    return session.start(form.config, true);
+  }));
+  b.pause.addEventListener("click", guard(() => session.pause()));
+  b.step.addEventListener("click", guard(async () => {
+    if (session.state !== "paused") await session.start(form.config, false);
+    await session.step();
+  }));
+  b.stop.addEventListener("click", guard(() => session.stop()));
+  b.reset.addEventListener("click", guard(async () => {
+    await session.reset();
+    shownBest = null;
+    replay.clear();
+    say("Reset: the run, its chart and its saved checkpoint are gone.");
+    publish();
+  }));
+  form.onChange(() => publish());
+
+  // ---------------------------------------------------------------- loading
+  ctx.events.on("load", (req) => {
+    void (async () => {
+      if (req.kind === "link") {
+        await session.reset();
+        await form.set(req.run.config);
+        if (req.run.best) {
+          const best = { genome: req.run.best.genome, fitness: req.run.best.fitness ?? NaN, perGoal: req.run.best.perGoal ?? [] };
+          showBest(best, form.config, "shared link");
+        } else publish();
+        say("Configuration taken from the link; press Run to evolve it again with the same seed.");
+      } else {
+        const out = await session.restore(req.file);
+        await form.set(out.config);
+        form.lock(session.active);
+        chart.show(session.history, session.bestSoFar);
+        progress.update(session);
+        say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`);
+        publish();
+      }
+    })().catch((e: unknown) => say(`Could not load it: ${(e as Error).message}. Your settings are unchanged.`, true));
+  });
+
+  resumeOffer(banner, session, async () => {
+    await form.set(session.config!);
+    form.lock(session.active);
+    chart.show(session.history, session.bestSoFar);
+    progress.update(session);
+    publish();
+  }, say);
+
+  refreshButtons(session.state);
+  progress.update(session);
+  publish();
+  return {
+    api: { session, form, chart, view, replay },
+    dispose() { view.dispose(); chart.plot.dispose(); },
+  };
+}
+
+function div(cls: string): HTMLDivElement {
+  const d = document.createElement("div");
+  d.className = cls;
+  return d;
+}
+
+function button(text: string, name: string): HTMLButtonElement {
+  const x = document.createElement("button");
+  x.type = "button";
+  x.textContent = text;
+  x.name = name;
+  return x;
+}

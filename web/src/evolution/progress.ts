@@ -1,0 +1,63 @@
+// The evolution cell's progress line: iteration, phase, best, mean, seconds per
+// iteration, ETA, and whether the last checkpoint was saved.
+import type { EvolutionSession, SessionState } from "./session";
+import { fmt } from "../notebook/params";
+
+export class ProgressLine {
+  readonly el = document.createElement("div");
+  private readonly cells: Record<string, HTMLElement> = {};
+  private readonly saved = document.createElement("span");
+
+  constructor() {
+    this.el.className = "evo-progress";
+    this.el.setAttribute("aria-live", "polite");
+    for (const [key, label] of [["state", "state"], ["iteration", "iteration"], ["phase", "phase"], ["best", "best"],
+      ["mean", "mean"], ["secs", "s / iteration"], ["eta", "ETA"]] as const) {
+      const box = document.createElement("span");
+      box.className = "evo-stat";
+      box.dataset["stat"] = key;
+      const l = document.createElement("small");
+      l.textContent = label;
+      const v = document.createElement("strong");
+      v.textContent = "–";
+      box.append(l, v);
+      this.cells[key] = v;
+      this.el.append(box);
+    }
+    this.saved.className = "evo-saved";
+    this.el.append(this.saved);
+  }
+
+  state(s: SessionState, session: EvolutionSession): void {
+    this.cells["state"]!.textContent = s;
+    this.update(session);
+  }
+
+  update(session: EvolutionSession): void {
+    const h = session.history;
+    const n = h.iteration.length;
+    const total = session.config?.iterations;
+    const set = (k: string, v: string): void => { this.cells[k]!.textContent = v; };
+    set("state", session.state);
+    set("iteration", total ? `${n} / ${total}` : String(n));
+    set("phase", h.phase.at(-1) ?? "–");
+    set("best", n ? fmt(session.bestSoFar.at(-1)!) : "–");
+    set("mean", n ? fmt(h.mean.at(-1)!) : "–");
+    const recent = h.seconds.slice(-5);
+    const secs = recent.length ? recent.reduce((a, b) => a + b, 0) / recent.length : NaN;
+    set("secs", Number.isFinite(secs) ? secs.toFixed(2) : "–");
+    const left = total ? total - n : 0;
+    set("eta", Number.isFinite(secs) && left > 0 && session.active ? duration(secs * left) : "–");
+  }
+
+  checkpoint(saved: number, error: Error | null): void {
+    this.saved.textContent = error ? `checkpoint not saved: ${error.message}` : saved ? "checkpoint saved in this browser" : "";
+    this.saved.classList.toggle("is-error", error !== null);
+  }
+}
+
+export function duration(s: number): string {
+  if (s < 90) return `${Math.round(s)} s`;
+  if (s < 5400) return `${Math.round(s / 60)} min`;
+  return `${(s / 3600).toFixed(1)} h`;
+}

@@ -1,0 +1,65 @@
+// The evolution cell's scene: the current best swims towards the four goals at once
+// (one fish per goal, seen from above), looping, while the evolution goes on. A new
+// best replaces the replay; simulations never pile up (only the latest is waited for).
+import type { WorkerClient } from "../client";
+import type { BestGenome, Description, EvolutionConfig, Trajectory } from "../protocol";
+import type { FishView } from "../render/view";
+
+export class ReplayScene {
+  /** the trajectory shown (tests) */
+  trajectory: Trajectory | null = null;
+  private busy = false;
+  private next: { best: BestGenome; config: EvolutionConfig } | null = null;
+
+  constructor(private readonly view: FishView, private readonly d: Description,
+    private readonly client: WorkerClient, private readonly report: (e: unknown) => void) {
+    view.setModel(d.model);
+    view.follow = false;
+    overview(view, d);
+  }
+
+  show(best: BestGenome, config: EvolutionConfig): void {
+    this.next = { best, config };
+    if (!this.busy) void this.drain();
+  }
+
+  clear(): void {
+    this.next = null;
+    this.trajectory = null;
+    this.view.player.pause();
+    this.view.setModel(this.d.model);
+    overview(this.view, this.d);
+  }
+
+  private async drain(): Promise<void> {
+    this.busy = true;
+    while (this.next) {
+      const { best, config } = this.next;
+      this.next = null;
+      try {
+        const t = await this.client.request({
+          type: "simulate",
+          req: { source: { kind: "genome", genome: best.genome, groups: config.groups, goals: [0, 1, 2, 3] }, params: config.params ?? {} },
+        });
+        if (this.next) continue; // a newer best arrived meanwhile
+        this.trajectory = t;
+        this.view.setTrajectory(t);
+        this.view.player.loop = true;
+        this.view.player.play();
+      } catch (e) {
+        this.report(e);
+      }
+    }
+    this.busy = false;
+  }
+}
+
+/** Seen from above, high enough for all four goals (SPEC §9: 10 m away). */
+export function overview(view: FishView, d: Description): void {
+  const r = Math.max(...d.model.goals.map(([x, y]) => Math.hypot(x, y)));
+  view.camera.position.set(0, r * 2.6, 0.01);
+  view.controls.target.set(0, 0, 0);
+  view.camera.lookAt(0, 0, 0);
+  view.controls.update();
+  view.requestRender();
+}

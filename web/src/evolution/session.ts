@@ -1,0 +1,182 @@
+// One evolution run as the page sees it: start, run, pause, one step, stop, reset and
+// resume from a pysim-run file, over the worker protocol. After every iteration the run
+// is checkpointed (evolve.checkpoint -> IndexedDB) so a reload can resume it. Holds the
+// run's history (for the chart) and its best (for the scene, results and share link).
+import type { PythonError, WorkerClient } from "../client";
+import type {
+  BestGenome, EvolutionConfig, EvolutionState, Json, ProgressRecord, RunHistory, RunSummary,
+} from "../protocol";
+import { CheckpointWriter, clearCheckpoint, type Checkpoint } from "../store/checkpoints";
+
+export type SessionState = EvolutionState | "idle";
+
+export type SessionEvent =
+  | { kind: "state"; state: SessionState; message?: string }
+  | { kind: "progress"; record: ProgressRecord }
+  | { kind: "best"; best: BestGenome }
+  | { kind: "reset" }
+  | { kind: "checkpoint"; saved: number; error: Error | null };
+
+const emptyHistory = (): RunHistory => ({ iteration: [], phase: [], best: [], mean: [], seconds: [] });
+
+export class EvolutionSession {
+  runId: string | null = null;
+  state: SessionState = "idle";
+  /** the configuration of the current run (null before the first start) */
+  config: EvolutionConfig | null = null;
+  history: RunHistory = emptyHistory();
+  best: BestGenome | null = null;
+  /** best fitness so far per iteration (never decreasing; the chart's "best") */
+  bestSoFar: number[] = [];
+  readonly writer = new CheckpointWriter();
+  private readonly listeners = new Set<(e: SessionEvent) => void>();
+
+  constructor(private readonly client: WorkerClient, private readonly checkpoints = true) {
+    client.onProgress(({ runId, record }) => { if (runId === this.runId) this.onRecord(record); });
+    client.onEvolution(({ runId, state, message }) => {
+      if (runId !== this.runId) return;
+      this.setState(state, message);
+      if (state === "stopped") this.runId = null;
+    });
+  }
+
+  on(f: (e: SessionEvent) => void): () => void {
+    this.listeners.add(f);
+    return () => this.listeners.delete(f);
+  }
+
+  get iteration(): number { return this.history.iteration.length; }
+  get active(): boolean { return this.runId !== null && (this.state === "running" || this.state === "paused"); }
+
+  /** A new run with `config` (the previous one is stopped and forgotten). */
+  async start(config: EvolutionConfig, run: boolean): Promise<void> {
+    await this.stopWorkerRun();
+    this.clearResults();
+    this.config = config;
+    const out = await this.client.request({ type: "evolve.start", config, run });
+    this.runId = out.runId;
+    this.setState(run ? "running" : "paused");
+  }
+
+  async pause(): Promise<void> {
+    if (this.runId && this.state === "running") await this.client.request({ type: "evolve.pause", runId: this.runId });
+  }
+
+  async resume(): Promise<void> {
+    if (this.runId && this.state === "paused") await this.client.request({ type: "evolve.resume", runId: this.runId });
+  }
+
+  /** One iteration by hand (the run must be paused). */
+  async step(): Promise<ProgressRecord | null> {
+    if (!this.runId || this.state !== "paused") return null;
+    return this.client.request({ type: "evolve.step", runId: this.runId });
+  }
+
+  /** End the run; its history, best and checkpoint stay (export, share, resume later). */
+  async stop(): Promise<void> {
+    await this.stopWorkerRun();
+    this.setState("stopped");
+  }
+
+  /** Forget the run: history, best and the saved checkpoint. */
+  async reset(): Promise<void> {
+    await this.stopWorkerRun();
+    this.clearResults();
+    this.config = null;
+    this.setState("idle");
+    await this.writer.flush();
+    if (this.checkpoints) await clearCheckpoint().catch(() => {});
+  }
+
+  /**
+   * Continue a run from a pysim-run file (a checkpoint or an imported file): pysim
+   * validates it first; if it is refused, nothing here changes and the error is thrown.
+   */
+  async restore(file: Json): Promise<RunSummary> {
+    const out = await this.client.request({ type: "evolve.restore", file });
+    await this.stopWorkerRun();
+    this.clearResults();
+    this.config = out.config;
+    this.history = out.history;
+    this.bestSoFar = runningMax(out.history.best);
+    this.best = out.best;
+    this.runId = out.runId;
+    const done = out.iteration >= out.config.iterations;
+    if (done) {
+      await this.client.request({ type: "evolve.stop", runId: out.runId }).catch(() => {});
+      this.runId = null;
+    }
+    this.setState(done ? "done" : "paused");
+    if (out.best) this.emit({ kind: "best", best: out.best });
+    return out;
+  }
+
+  /** The run as a pysim-run file (export). */
+  async runFile(): Promise<Json> {
+    if (!this.runId) throw new Error("no run in the worker: start one, or resume the saved one");
+    return this.client.request({ type: "evolve.checkpoint", runId: this.runId });
+  }
+
+  // ---------------------------------------------------------------- internals
+
+  private async stopWorkerRun(): Promise<void> {
+    const id = this.runId;
+    this.runId = null;
+    if (id) await this.client.stopEvolution(id, 1_000).catch(() => {});
+  }
+
+  private clearResults(): void {
+    this.history = emptyHistory();
+    this.bestSoFar = [];
+    this.best = null;
+    this.emit({ kind: "reset" });
+  }
+
+  private onRecord(r: ProgressRecord): void {
+    const h = this.history;
+    h.iteration.push(r.iteration);
+    h.phase.push(r.phase);
+    h.best.push(r.iterationBest);
+    h.mean.push(r.mean);
+    h.seconds.push(r.seconds);
+    const prev = this.bestSoFar.at(-1) ?? -Infinity;
+    this.bestSoFar.push(r.best);
+    this.emit({ kind: "progress", record: r });
+    const raw = r.raw as { genome?: number[]; best_ever_per_goal?: number[] } | null;
+    if (r.best > prev && raw?.genome) {
+      this.best = { genome: raw.genome, fitness: r.best, perGoal: raw.best_ever_per_goal ?? [] };
+      this.emit({ kind: "best", best: this.best });
+    }
+    if (this.checkpoints) void this.checkpoint(r);
+  }
+
+  private async checkpoint(r: ProgressRecord): Promise<void> {
+    const runId = this.runId;
+    if (!runId || !this.config) return;
+    let file: Json;
+    try {
+      file = await this.client.request({ type: "evolve.checkpoint", runId });
+    } catch (e) {
+      if (this.runId === runId) this.emit({ kind: "checkpoint", saved: this.writer.saved, error: e as PythonError });
+      return;
+    }
+    const it = typeof file === "object" && file !== null && !Array.isArray(file) ? Number(file["iteration"]) : r.iteration;
+    const cp: Checkpoint = { savedAt: Date.now(), iteration: it, iterations: this.config.iterations, file };
+    await this.writer.save(cp);
+    this.emit({ kind: "checkpoint", saved: this.writer.saved, error: this.writer.lastError });
+  }
+
+  private setState(state: SessionState, message?: string): void {
+    this.state = state;
+    this.emit({ kind: "state", state, ...(message === undefined ? {} : { message }) });
+  }
+
+  private emit(e: SessionEvent): void {
+    for (const f of this.listeners) f(e);
+  }
+}
+
+function runningMax(xs: number[]): number[] {
+  let m = -Infinity;
+  return xs.map((x) => (m = Math.max(m, x)));
+}
