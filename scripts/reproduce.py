@@ -171,7 +171,13 @@ class Runner:
         return job, proc.returncode, out
 
     def interrupt(self):
+        """Ctrl-C: children in the terminal's process group got SIGINT too and are writing
+        their checkpoints; give them 2 s (a second SIGINT could cut a checkpoint short),
+        then pass SIGINT to the ones still running (e.g. when only this process got it)."""
         self.stopping = True
+        deadline = time.monotonic() + 2.0
+        while time.monotonic() < deadline and any(p.poll() is None for p in list(self.procs)):
+            time.sleep(0.05)
         with self.lock:
             for proc in list(self.procs):
                 if proc.poll() is None:
