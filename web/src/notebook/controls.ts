@@ -143,3 +143,12 @@ export function valueBadge(source: "paper" | "choice"): HTMLElement {
   s.textContent = source === "paper" ? "paper" : "our choice";
   return s;
 }
+
+/** A titled group of controls. */
+export function fieldset(title: string): HTMLFieldSetElement {
+  const f = document.createElement("fieldset");
+  const l = document.createElement("legend");
+  l.textContent = title;
+  f.append(l);
+  return f;
+}

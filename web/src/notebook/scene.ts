@@ -12,12 +12,11 @@ export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView;
   return { view, el };
 }
 
-/** Seen from above, the fish's whole length in view (for cells that watch it bend). */
+/** Seen from above (a little tilted; straight down makes orbit controls degenerate). */
 export function topDown(view: FishView, model: ModelDescription, distance = 5.5): void {
-  view.camera.position.set(0, distance, 0.001);
-  view.controls.target.set(0, 0, 0);
-  view.camera.lookAt(0, 0, 0);
+  const [x, y] = [model.restPose[0] ?? 0, model.restPose[1] ?? 0];
+  view.controls.target.set(x, 0, -y);
+  view.camera.position.set(x, distance, -y + distance * 0.45);
   view.controls.update();
-  void model;
   view.requestRender();
 }

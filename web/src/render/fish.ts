@@ -72,6 +72,22 @@ export class FishMesh {
     });
   }
 
+  /** The body index (0 = head) an object of this fish belongs to, or null. */
+  bodyOf(o: THREE.Object3D | null): number | null {
+    for (let x = o; x; x = x.parent) {
+      const i = this.bodies.indexOf(x);
+      if (i >= 0) return i;
+    }
+    return null;
+  }
+
+  /** Light up body i (null: none), e.g. under the mouse. */
+  highlight(i: number | null): void {
+    this.materials.forEach((m, b) => {
+      (m as THREE.MeshStandardMaterial).emissive.setHex(b === i ? 0x553311 : 0x000000);
+    });
+  }
+
   /** Place body b at (x, y) heading θ, the fish at `depth`, from one frame of a pose array. */
   setPose(pose: ArrayLike<number>, offset: number, depth: number): void {
     this.bodies.forEach((body, b) => {

@@ -49,8 +49,9 @@ export class Player {
   }
 
   private readonly tick = (now: number): void => {
-    // Clamp the step so a backgrounded tab does not jump to the end at once.
-    const elapsed = Math.min(0.1, (now - this.last) / 1000);
+    // Clamp the step so a backgrounded tab does not jump to the end at once. A frame's
+    // timestamp can be earlier than the performance.now() taken in play(): never step back.
+    const elapsed = Math.max(0, Math.min(0.1, (now - this.last) / 1000));
     this.last = now;
     this.time += elapsed * this.speed;
     const end = (this.frames - 1) * this.dt;

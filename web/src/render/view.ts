@@ -32,6 +32,8 @@ export class FishView {
   private readonly resize: ResizeObserver;
   /** number of frames rendered (for tests and the benchmark) */
   renders = 0;
+  private readonly frameListeners = new Set<(frame: number) => void>();
+  private readonly raycaster = new THREE.Raycaster();
 
   constructor(private readonly container: HTMLElement) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
@@ -81,6 +83,29 @@ export class FishView {
     for (const v of t.springForce) max = Math.max(max, Math.abs(v));
     this.forceScale = max;
     this.player.load(t.frames, t.dt);
+  }
+
+  /** Called with each frame shown (playback, seek): cells keep plots and overlays in step. */
+  onFrame(f: (frame: number) => void): () => void {
+    this.frameListeners.add(f);
+    return () => this.frameListeners.delete(f);
+  }
+
+  /** The body (0 = head) of the first fish under a client-space point, or null. */
+  pickBody(clientX: number, clientY: number): number | null {
+    const fish = this.fish[0];
+    if (!fish) return null;
+    const r = this.renderer.domElement.getBoundingClientRect();
+    const ndc = new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    this.raycaster.setFromCamera(ndc, this.camera);
+    const hit = this.raycaster.intersectObject(fish.mesh.group, true)[0];
+    return hit ? fish.mesh.bodyOf(hit.object) : null;
+  }
+
+  /** Highlight body i of the first fish (null: none). */
+  highlightBody(i: number | null): void {
+    this.fish[0]?.mesh.highlight(i);
+    this.requestRender();
   }
 
   requestRender(): void {
@@ -148,6 +173,7 @@ export class FishView {
       this.camera.position.add(delta);
       this.controls.update();
     }
+    for (const f of this.frameListeners) f(frame);
     this.requestRender();
   }
 
