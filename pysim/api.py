@@ -18,7 +18,7 @@ from . import __version__, genome
 from .drives import Constant, Table, Wave
 from .fish import make_fish
 from .model import BACK_BODY, FRONT_BODY, Model, build_model, describe_model
-from .network import forward_layers
+from .network import N_HIDDEN, N_IN, N_OUT, forward_layers
 from .params import params_json
 from . import trajectory
 from .rollout import controller_from_decoded, fish_from_decoded, simulate as _simulate
@@ -99,6 +99,10 @@ def describe(params=None) -> dict:
                    dt=float(model.dt), steps=int(model.params["steps"]), raw=_plain(raw)),
         params=params_json(),
         drives=drive_fields(),
+        network=dict(inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(2 * len(FRONT_BODY))],
+                     hidden=N_HIDDEN, outputs=[f"z{j + 1}" for j in range(N_OUT)],
+                     inputsDoc="θ1, θ2: signed angles from the forward-left and forward-right vision vectors to the goal; "
+                               "spring i: (l_i − l0)/(σ l0) clipped to [−1, 1], springs [left 1-3, right 1-3]"),
         genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
         # every mix of gene groups ("network,attachments" too) and Table 2's optimiser
         # parameters (defaults and paper|choice), for the evolution cell and share links

@@ -47,6 +47,8 @@ export interface Description {
   params: Json;
   /** pysim.api.drive_fields(): the prescribed drives' settings, in the same shape as params */
   drives: Json;
+  /** the network's shape: input names (in order), hidden count, output names */
+  network: { inputs: string[]; hidden: number; outputs: string[]; inputsDoc: string };
   /** pysim.genome.layout_json() per experiment ("1", "2", "3") */
   genomeLayouts: { [experiment: string]: Json };
   /** layout_json() of every mix of gene groups, keyed by the groups joined with "," in

@@ -1,4 +1,107 @@
-// Cell: Water (eqs. 4–5). Placeholder (being written).
-import { comingCell } from "./coming";
+// Cell 3, Water (eqs. 4–5): buoyancy and drag; the fish's density (it sinks or floats),
+// the drag coefficients and water on/off, each changing what the same travelling wave
+// does (distance swum, depth), beside the defaults' swim.
+import type { Cell } from "../notebook/cell";
+import { button, fieldset, numberControl, toggleControl } from "../notebook/controls";
+import { equation, para } from "../notebook/math";
+import { fmt } from "../notebook/params";
+import { cellScene } from "../notebook/scene";
+import { column, headDistance, times } from "../notebook/sim";
+import type { Trajectory } from "../protocol";
 
-export const waterCell = comingCell("water", "Water", "eqs. 4–5", "");
+const NOW = 0x4cc9f0, DEFAULTS = 0xbcbcbc;
+
+export const waterCell: Cell = {
+  id: "water", title: "Water", covers: "eqs. 4–5",
+  async mount({ prose, widget, controls, status }, ctx) {
+    prose.append(
+      para("The paper's physics engine has no fluid, so the water is two forces on every body. Buoyancy pushes up with the weight of the water the body displaces,"),
+      equation("F_B = \\rho\\, V g", "4"),
+      para("and drag resists motion through the water, growing with the square of the speed $v$ relative to it, the area $S$ facing the flow and a drag coefficient $C_D$:"),
+      equation("F_D = \\tfrac12\\,\\rho\\, v^2 S\\, C_D", "5"),
+      para("We split drag into a part along each body and a part side-on, with their own coefficients. Side-on drag is much larger: that difference is what lets a wriggling body push itself forward. With the water off, the springs only shake the fish in place."),
+    );
+    const { view } = cellScene(widget);
+    view.follow = false;
+    const plotRow = document.createElement("div");
+    plotRow.className = "plot-pair";
+    widget.append(plotRow);
+
+    const d = await ctx.description;
+    const params = await ctx.params;
+    view.setModel(d.model);
+    view.camera.position.set(2.5, 0.8, 8.5);
+    view.controls.target.set(2.5, -0.6, 0);
+    view.controls.update();
+
+    const distance = ctx.plots.create(plotRow, {
+      title: "distance swum (head, along x)", x: { label: "time", unit: "s", min: 0 }, y: { label: "distance", unit: "m" },
+      series: [{ name: "these settings", colour: NOW }, { name: "defaults", colour: DEFAULTS, width: 1.5 }], height: "6.5rem",
+    });
+    const depth = ctx.plots.create(plotRow, {
+      title: "depth (+ down)", x: { label: "time", unit: "s", min: 0 }, y: { label: "depth", unit: "m" },
+      series: [{ name: "these settings", colour: NOW }, { name: "defaults", colour: DEFAULTS, width: 1.5 }], height: "6.5rem",
+    });
+
+    let timer: ReturnType<typeof setTimeout> | null = null;
+    const later = (): void => { if (timer) clearTimeout(timer); timer = setTimeout(() => { run().catch(() => {}); }, 150); };
+    const body = fieldset("the fish");
+    const density = numberControl(params.get("fish_density"), { label: "fish density", sliderRange: [800, 1200], step: 5, onChange: later });
+    body.append(density.el);
+    const water = fieldset("the water");
+    const on = toggleControl(params.get("water"), { label: "water (drag) on", onChange: later });
+    const rho = numberControl(params.get("rho"), { symbol: "ρ", label: "water density", sliderRange: [800, 1200], step: 5, onChange: later });
+    const cAxial = numberControl(params.get("c_axial"), { symbol: "C", label: "drag along the body", onChange: later });
+    const cLateral = numberControl(params.get("c_lateral"), { symbol: "C", label: "drag side-on", onChange: later });
+    water.append(on.el, rho.el, cAxial.el, cLateral.el);
+    const reset = button("defaults", () => {
+      for (const c of [density, rho, cAxial, cLateral]) c.set(c.spec.default);
+      on.set(params.get("water").default !== 0);
+      later();
+    });
+    controls.append(body, water, reset);
+
+    const wave = { kind: "wave" } as const;
+    const simulate = (p: Record<string, number>): Promise<Trajectory> =>
+      ctx.client.request({ type: "simulate", req: { source: { kind: "drive", drive: wave }, params: p } });
+    const show = (i: number, t: Trajectory): void => {
+      const time = times(t);
+      const x0 = t.head[0]!;
+      distance.setData(i, time, column(t.head, t, 2, 0).map((x) => x - x0));
+      depth.setData(i, time, column(t.depth, t, 1, 0));
+    };
+    let defaults: Trajectory | null = null;
+    let last: Trajectory | null = null;
+    view.onFrame((f) => {
+      if (!last) return;
+      distance.setCursor(f * last.dt);
+      depth.setCursor(f * last.dt);
+    });
+
+    async function run(): Promise<Trajectory> {
+      status.classList.remove("is-error");
+      try {
+        if (!defaults) {
+          defaults = await simulate({});
+          show(1, defaults);
+        }
+        const p = { fish_density: density.value, rho: rho.value, c_axial: cAxial.value, c_lateral: cLateral.value, water: on.value ? 1 : 0 };
+        const t = await simulate(p);
+        last = t;
+        show(0, t);
+        view.setTrajectory(t);
+        view.player.play();
+        const dz = t.depth[t.frames - 1]! - t.depth[0]!;
+        const secs = ((t.frames - 1) * t.dt).toFixed(1);
+        const vertical = Math.abs(dz) < 0.01 ? "stays at its depth" : dz > 0 ? `sinks ${fmt(dz)} m` : `floats up ${fmt(-dz)} m`;
+        status.textContent = `In ${secs} s the head swims ${headDistance(t).toFixed(2)} m (defaults: ${headDistance(defaults).toFixed(2)} m) and the fish ${vertical}.`;
+        return t;
+      } catch (e) {
+        ctx.report(e);
+        throw e;
+      }
+    }
+    run().catch(() => {});
+    return { api: { view, run, distance, depth, controls: { density, rho, cAxial, cLateral, on } } };
+  },
+};

@@ -65,6 +65,16 @@ function toModel(v: unknown): ModelDescription {
   };
 }
 
+function toNetwork(v: unknown): Description["network"] {
+  const n = obj(v, "network");
+  const names = (k: string): string[] => {
+    const a = n[k];
+    if (!Array.isArray(a) || !a.every((x) => typeof x === "string")) throw new Error(`network.${k}: expected a list of names`);
+    return a as string[];
+  };
+  return { inputs: names("inputs"), hidden: num(n, "hidden", "network"), outputs: names("outputs"), inputsDoc: String(n["inputsDoc"] ?? "") };
+}
+
 export function toDescription(v: unknown): Description {
   const d = obj(v, "describe()");
   return {
@@ -72,6 +82,7 @@ export function toDescription(v: unknown): Description {
     model: toModel(d["model"]),
     params: (d["params"] ?? null) as Json,
     drives: (d["drives"] ?? []) as Json,
+    network: toNetwork(d["network"]),
     genomeLayouts: obj(d["genomeLayouts"] ?? {}, "genomeLayouts") as Description["genomeLayouts"],
     genomeLayoutsByGroups: obj(d["genomeLayoutsByGroups"] ?? {}, "genomeLayoutsByGroups") as
       Description["genomeLayoutsByGroups"],
