@@ -7,7 +7,7 @@ import { equation, para } from "../notebook/math";
 import { cellScene } from "../notebook/scene";
 import type { BestGenome, Description, EvolutionConfig } from "../protocol";
 import { FitnessChart } from "../evolution/chart";
-import "../evolution/events";
+import type { LoadRequest } from "../evolution/events";
 import "../evolution/evolution.css";
 import { ConfigForm } from "../evolution/form";
 import { EvolutionSession, type SessionState } from "../evolution/session";
@@ -153,10 +153,11 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   form.onChange(() => publish());
 
   // ---------------------------------------------------------------- loading
-  ctx.events.on("load", (req) => {
+  const load = (req: LoadRequest): void => {
     void (async () => {
       if (req.kind === "link") {
-        await session.reset();
+        // the saved checkpoint stays (it is offered for resume as usual)
+        if (session.active) await session.stop();
         await form.set(req.run.config);
         if (req.run.best) {
           const best = { genome: req.run.best.genome, fitness: req.run.best.fitness ?? NaN, perGoal: req.run.best.perGoal ?? [] };
@@ -173,7 +174,10 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         publish();
       }
     })().catch((e: unknown) => say(`Could not load it: ${(e as Error).message}. Your settings are unchanged.`, true));
-  });
+  };
+  ctx.events.on("load", load);
+  const early = ctx.events.last("load"); // sent before this cell was listening
+  if (early) load(early);
 
   resumeOffer(banner, session, async () => {
     await form.set(session.config!);

@@ -1,5 +1,177 @@
-// Cell 6, Results: a placeholder until the results cell replaces it.
-import { comingCell } from "./coming";
+// Cell 6, Results: the latest genome (evolution's best, a gallery pick, a link or an
+// imported file) replayed towards each of the 4 goals (Fig. 3), its head and tail paths
+// (Figs. 4, 6, 8), joint angles over a chosen window (Fig. 5, default 2–3 s), spring
+// attachments (Fig. 7), per-goal fitness and the paper's claims beside this genome.
+import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
+import { para } from "../notebook/math";
+import { fmt } from "../notebook/params";
+import { cellScene } from "../notebook/scene";
+import type { Description, GenomeAnalysis, Trajectory } from "../protocol";
+import "../evolution/events";
+import "../evolution/evolution.css";
+import { overview } from "../evolution/replay";
+import { claims, claimsTable } from "../results/claims";
+import { AttachmentsFigure, JointsFigure, PathsFigure } from "../results/figures";
 
-export const resultsCell = comingCell("results", "Results", "Figs. 3–8",
-  "The best fish towards each of the four goals, head and tail paths, joint angles and spring attachments, beside the paper's claims.");
+const GOAL_NAMES = ["ahead", "left", "behind", "right"];
+
+export const resultsCell: Cell = {
+  id: "results",
+  title: "Results",
+  covers: "Figs. 3–8, SPEC §10",
+  status: "ready",
+  mount(parts, ctx) {
+    parts.prose.append(
+      para("The paper's figures for one genome: the fish swims towards each of the four goals (Fig. 3), its head and tail draw paths (Figs. 4, 6, 8), its joints bend in a wave (Fig. 5), and its springs sit where evolution put them (Fig. 7)."),
+      para("Pick a genome in the gallery (cell 7), open a shared link, or run an evolution (cell 5): its best appears here. Every number is re-simulated by pysim; the table compares them with what the paper reports."),
+    );
+    return mountWidget(parts, ctx);
+  },
+};
+
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
+  const { widget, controls, status } = parts;
+  const source = document.createElement("p");
+  source.className = "res-source";
+  source.textContent = "No genome yet: pick one in the gallery (cell 7) or run an evolution (cell 5).";
+  const { view } = cellScene(widget);
+  const grid = document.createElement("div");
+  grid.className = "res-grid";
+  const fitness = document.createElement("div");
+  const claimsBox = document.createElement("div");
+  widget.prepend(source);
+  widget.append(grid, fitness, claimsBox);
+  const d: Description = await ctx.description;
+  view.setModel(d.model);
+  view.follow = false;
+  overview(view, d);
+  const boxes = [0, 1, 2].map(() => { const b = document.createElement("div"); grid.append(b); return b; });
+  const paths = new PathsFigure(boxes[0]!, ctx.plots);
+  const joints = new JointsFigure(boxes[1]!, ctx.plots, d.model.bodies.length - 1);
+  const springs = new AttachmentsFigure(boxes[2]!, ctx.plots, d.model);
+
+  // controls: which goal the paths and joints show, and the joint window
+  const goalSel = document.createElement("select");
+  goalSel.name = "goal";
+  GOAL_NAMES.forEach((g, i) => goalSel.append(new Option(`goal ${i} (${g})`, String(i))));
+  const t0 = numberInput("t0", 2), t1 = numberInput("t1", 3);
+  const win = document.createElement("div");
+  win.className = "res-window";
+  const refused = document.createElement("div");
+  refused.className = "refused";
+  refused.setAttribute("role", "alert");
+  win.append(label("paths and joints towards", goalSel), label("joint window from", t0), label("to (s)", t1));
+  controls.append(win, refused);
+
+  let trajectory: Trajectory | null = null;
+  let analysis: GenomeAnalysis | null = null;
+  let window: [number, number] = [2, 3];
+  const trial = (): number => (trajectory ? (trajectory.frames - 1) * trajectory.dt : d.model.steps * d.model.dt);
+  const redraw = (): void => {
+    if (!trajectory) return;
+    const f = Number(goalSel.value);
+    paths.show(trajectory, f);
+    joints.show(trajectory, f, window[0], window[1]);
+  };
+  const takeWindow = (): void => {
+    const a = Number(t0.value), b = Number(t1.value), T = trial();
+    if (!(Number.isFinite(a) && Number.isFinite(b) && a >= 0 && b <= T && b - a >= 0.1)) {
+      refused.textContent = `Joint window "${t0.value}"–"${t1.value}" s refused; allowed: 0 ≤ from < to ≤ ${fmt(T)} s (the trial), at least 0.1 s long. Kept ${window[0]}–${window[1]} s.`;
+      t0.value = String(window[0]);
+      t1.value = String(window[1]);
+      return;
+    }
+    refused.textContent = "";
+    window = [a, b];
+    redraw();
+  };
+  goalSel.addEventListener("change", redraw);
+  t0.addEventListener("change", takeWindow);
+  t1.addEventListener("change", takeWindow);
+
+  // ---------------------------------------------------------------- a genome arrives
+  let next: SharedGenome | null = null;
+  let busy = false;
+  let shown: SharedGenome | null = null;
+  const drain = async (): Promise<void> => {
+    busy = true;
+    while (next) {
+      const g = next;
+      next = null;
+      try {
+        const params = g.params ?? {};
+        const t = await ctx.client.request({
+          type: "simulate",
+          req: { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params },
+        });
+        const a = await ctx.client.request({ type: "genome.analyse", genome: g.genome, groups: g.groups, params, fitness: g.fitness });
+        if (next) continue; // a newer genome came meanwhile
+        trajectory = t;
+        analysis = a;
+        shown = g;
+        source.textContent = `Showing: ${g.label} (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}).`;
+        view.setTrajectory(t);
+        view.player.loop = true;
+        view.player.play();
+        redraw();
+        springs.show(t);
+        fitness.replaceChildren(fitnessTable(a));
+        claimsBox.replaceChildren(claimsTable(claims(a, t)));
+        widget.dataset["shown"] = g.label;
+      } catch (e) {
+        ctx.report(e);
+      }
+    }
+    busy = false;
+  };
+  const take = (g: SharedGenome): void => {
+    next = g;
+    status.classList.remove("is-error");
+    status.textContent = "";
+    if (!busy) void drain();
+  };
+  ctx.events.on("genome", take);
+  const last = ctx.events.last("genome");
+  if (last) take(last);
+
+  return {
+    api: {
+      view, paths, joints, springs,
+      get trajectory() { return trajectory; }, get analysis() { return analysis; }, get shown() { return shown; },
+    },
+    dispose() { view.dispose(); paths.plot.dispose(); joints.plot.dispose(); springs.plot.dispose(); },
+  };
+}
+
+function fitnessTable(a: GenomeAnalysis): HTMLTableElement {
+  const t = document.createElement("table");
+  t.className = "values";
+  t.innerHTML = "<thead><tr><th>goal</th><th>fitness (eq. 10)</th><th>reached at</th></tr></thead>";
+  const body = document.createElement("tbody");
+  a.per_goal.forEach((f, i) => {
+    const tr = document.createElement("tr");
+    const r = a.reach_time[i];
+    tr.innerHTML = `<td>${i} (${GOAL_NAMES[i] ?? ""})</td><td>${fmt(f)}</td><td>${r === null || r === undefined ? "not in the trial" : `${fmt(r)} s`}</td>`;
+    body.append(tr);
+  });
+  const tr = document.createElement("tr");
+  tr.innerHTML = `<td><strong>product</strong></td><td><strong>${fmt(a.fitness)}</strong></td><td></td>`;
+  body.append(tr);
+  t.append(body);
+  return t;
+}
+
+function numberInput(name: string, v: number): HTMLInputElement {
+  const i = document.createElement("input");
+  i.type = "text";
+  i.inputMode = "decimal";
+  i.name = name;
+  i.value = String(v);
+  return i;
+}
+
+function label(text: string, el: HTMLElement): HTMLLabelElement {
+  const l = document.createElement("label");
+  l.append(`${text} `, el);
+  return l;
+}

@@ -1,5 +1,234 @@
-// Cell 7, Share and save: a placeholder until the share cell replaces it.
-import { comingCell } from "./coming";
+// Cell 7, Share and save: "Copy link" (the URL carries the configuration, seed and best
+// genome; share/link.ts), opening such a link (restores the configuration, re-simulates
+// the genome and says whether its fitness matches the stored one), export and import of
+// run and genome files (validated by pysim.files), and a gallery of pre-evolved genomes
+// that plays at once. Bad links and files show pysim's or the decoder's message; what the
+// page had stays.
+import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
+import { para } from "../notebook/math";
+import { fmt } from "../notebook/params";
+import { cellScene } from "../notebook/scene";
+import type { Description, Json, Trajectory } from "../protocol";
+import "../evolution/events";
+import "../evolution/evolution.css";
+import { overview } from "../evolution/replay";
+import { download, readJsonFile } from "../share/files";
+import { loadGallery, type GalleryEntry } from "../share/gallery";
+import { decodeLink, encodeLink, sharedBest } from "../share/link";
+import { loadCheckpoint } from "../store/checkpoints";
 
-export const shareCell = comingCell("share", "Share and save", "",
-  "A link that carries the whole configuration and the best genome; export and import of run files; a gallery of evolved fish.");
+export const shareCell: Cell = {
+  id: "share",
+  title: "Share and save",
+  covers: "links, run files, gallery",
+  status: "ready",
+  mount(parts, ctx) {
+    parts.prose.append(
+      para("A link carries the whole configuration (genes, optimiser and its parameters, population, iterations, seed, changed engine parameters) and the best genome, compressed. Opening it restores the settings, re-simulates the genome and checks its fitness against the stored one."),
+      para("Run files (pysim-run) hold everything needed to continue a run; genome files (pysim-genome) hold one genome. Both are the files of the command line: python -m pysim replay FILE plays them."),
+    );
+    return mountWidget(parts, ctx);
+  },
+};
+
+const clean = (e: unknown): string => (e instanceof Error ? e.message : String(e)).replace(/^[\w.]*Error: /, "");
+
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
+  const { widget, controls } = parts;
+  const message = el("div", "share-message");
+  message.setAttribute("role", "alert");
+  const check = el("p", "share-check");
+  const galleryBox = el("div", "gallery");
+  galleryBox.textContent = "Loading the gallery…";
+  const { view } = cellScene(widget);
+  widget.prepend(message, check);
+  widget.append(galleryBox);
+
+  const copy = button("Copy link", "copy");
+  const linkField = document.createElement("input");
+  linkField.className = "share-link";
+  linkField.readOnly = true;
+  linkField.name = "link";
+  linkField.placeholder = "the link appears here";
+  const exportRun = button("Export run file", "export-run");
+  const exportGenome = button("Export genome file", "export-genome");
+  const importInput = document.createElement("input");
+  importInput.type = "file";
+  importInput.accept = ".json,application/json";
+  importInput.name = "import";
+  const importLabel = document.createElement("label");
+  importLabel.append("Import a run or genome file ", importInput);
+  const row = el("div", "button-row");
+  row.append(copy, exportRun, exportGenome);
+  controls.append(row, linkField, importLabel);
+
+  const d: Description = await ctx.description;
+  view.setModel(d.model);
+  view.follow = false;
+  overview(view, d);
+
+  const fail = (text: string): void => { message.textContent = text; };
+  const ok = (): void => { message.textContent = ""; };
+  const play = (t: Trajectory): void => {
+    view.setTrajectory(t);
+    view.player.loop = true;
+    view.player.play();
+  };
+  /** Re-simulate (pysim.analysis) and say whether the stored fitness is matched. */
+  const verify = async (g: SharedGenome): Promise<void> => {
+    check.className = "share-check";
+    check.textContent = "Re-simulating the genome…";
+    const a = await ctx.client.request({ type: "genome.analyse", genome: g.genome, groups: g.groups, params: g.params ?? {}, fitness: g.fitness });
+    const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
+    const verdict = a.fitnessMatches === null ? "" : a.fitnessMatches ? "matches" : "does NOT match";
+    check.classList.add(a.fitnessMatches === false ? "is-mismatch" : "is-match");
+    check.dataset["match"] = String(a.fitnessMatches);
+    check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;
+  };
+  const sim = (g: SharedGenome): Promise<Trajectory> => ctx.client.request({
+    type: "simulate", req: { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params: g.params ?? {} },
+  });
+
+  // ---------------------------------------------------------------- opening a link
+  const linkText = ctx.url.get("run");
+  if (linkText) {
+    try {
+      const run = decodeLink(linkText, d);
+      await ctx.client.request({ type: "evolve.check", config: run.config }); // pysim's ranges
+      ctx.events.emit("load", { kind: "link", run });
+      if (run.best) {
+        const g: SharedGenome = {
+          genome: run.best.genome, groups: run.config.groups, fitness: run.best.fitness,
+          perGoal: run.best.perGoal, params: run.config.params ?? {}, label: "shared link",
+        };
+        play(await sim(g));
+        await verify(g);
+      }
+    } catch (e) {
+      fail(`This link could not be used: ${clean(e)}. The page goes on with its own settings.`);
+    }
+  }
+
+  // ---------------------------------------------------------------- copy link
+  copy.addEventListener("click", () => {
+    // The evolution cell's configuration, with the genome shown last (the run's best, a
+    // gallery pick or an imported genome: what the results cell shows) and its groups.
+    const run = ctx.events.last("run");
+    if (!run) { fail("Nothing to share yet: the evolution cell is still loading (or hidden)."); return; }
+    const g = ctx.events.last("genome");
+    const config = g ? { ...run.config, groups: g.groups, params: g.params ?? run.config.params ?? {} } : run.config;
+    const best = g
+      ? { genome: g.genome, fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null }
+      : sharedBest(run.best);
+    const token = encodeLink({ config, best });
+    const q = new URLSearchParams(ctx.url.search());
+    q.set("run", token);
+    const link = `${location.origin}${location.pathname}?${q.toString()}`;
+    linkField.value = link;
+    linkField.select();
+    ok();
+    navigator.clipboard?.writeText(link).then(
+      () => { check.className = "share-check"; check.textContent = `Link copied (${link.length} characters).`; },
+      () => { check.className = "share-check"; check.textContent = "Select the link above and copy it (the browser refused the clipboard)."; },
+    );
+  });
+
+  // ---------------------------------------------------------------- export
+  exportRun.addEventListener("click", () => {
+    void (async () => {
+      const run = ctx.events.last("run");
+      let file: Json | null = null;
+      if (run?.runId) file = await ctx.client.request({ type: "evolve.checkpoint", runId: run.runId });
+      else file = (await loadCheckpoint().catch(() => null))?.file ?? null;
+      if (!file) { fail("No run to export yet: run an evolution (cell 5) first."); return; }
+      const it = (file as { iteration?: number }).iteration ?? 0;
+      download(`fish-run-seed${run?.config.seed ?? 0}-it${it}.json`, file);
+      ok();
+    })().catch((e: unknown) => fail(`Export failed: ${clean(e)}`));
+  });
+  exportGenome.addEventListener("click", () => {
+    void (async () => {
+      const g = ctx.events.last("genome");
+      if (!g) { fail("No genome yet: pick one in the gallery or run an evolution."); return; }
+      const file = await ctx.client.request({
+        type: "genome.file", genome: g.genome, groups: g.groups, params: g.params ?? {},
+        fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null,
+      });
+      download("fish-genome.json", file);
+      ok();
+    })().catch((e: unknown) => fail(`Export failed: ${clean(e)}`));
+  });
+
+  // ---------------------------------------------------------------- import
+  importInput.addEventListener("change", () => {
+    const f = importInput.files?.[0];
+    if (!f) return;
+    void (async () => {
+      const json = await readJsonFile(f);
+      const s = await ctx.client.request({ type: "file.check", file: json });
+      ok();
+      if (s.kind === "run") {
+        ctx.events.emit("load", { kind: "runFile", file: json, summary: s, label: `run file ${f.name}` });
+        check.className = "share-check";
+        check.textContent = `${f.name}: a run at iteration ${s.iteration} of ${s.config.iterations}, taken into the evolution cell.`;
+        if (s.best) play(await sim({ genome: s.best.genome, groups: s.config.groups, fitness: s.best.fitness, params: s.config.params ?? {}, label: f.name }));
+      } else {
+        const g: SharedGenome = { genome: s.genome, groups: s.groups, fitness: s.fitness, perGoal: s.perGoal, params: s.params, label: f.name };
+        ctx.events.emit("genome", g);
+        play(await sim(g));
+        await verify(g);
+      }
+    })().catch((e: unknown) => fail(`Import refused: ${clean(e)}. Nothing was changed.`))
+      .finally(() => { importInput.value = ""; });
+  });
+
+  // ---------------------------------------------------------------- gallery
+  let gallery: GalleryEntry[] = [];
+  const galleryReady = loadGallery(ctx.client).then(({ entries, problems }) => {
+    gallery = entries;
+    galleryBox.replaceChildren();
+    for (const e of entries) {
+      const b = button("", `gallery-${e.file.replace(/\.json$/, "")}`);
+      const title = document.createElement("strong");
+      title.textContent = e.title;
+      const sub = document.createElement("small");
+      sub.textContent = `${e.genome.groups.join(" + ")}; fitness ${e.genome.fitness === null ? "–" : fmt(e.genome.fitness)}`;
+      b.append(title, sub);
+      b.addEventListener("click", () => {
+        play(e.trajectory); // simulated in advance: plays at once
+        const g: SharedGenome = {
+          genome: e.genome.genome, groups: e.genome.groups, fitness: e.genome.fitness, perGoal: e.genome.perGoal,
+          params: e.genome.params, label: `gallery: ${e.title}`,
+        };
+        ctx.events.emit("genome", g);
+        const simulated = Array.from(e.trajectory.fitness).reduce((x, y) => x * y, 1);
+        check.className = "share-check";
+        check.textContent = `${g.label}: fitness ${fmt(simulated)} (stored ${e.genome.fitness === null ? "none" : fmt(e.genome.fitness)}).`;
+        widget.dataset["playing"] = e.file;
+      });
+      galleryBox.append(b);
+    }
+    if (problems.length) fail(`Gallery: ${problems.join("; ")}`);
+    if (!entries.length && !problems.length) galleryBox.textContent = "The gallery is empty.";
+    widget.dataset["gallery"] = String(entries.length);
+  }).catch((e: unknown) => fail(`Gallery: ${clean(e)}`));
+
+  return {
+    api: { view, get gallery() { return gallery; }, galleryReady },
+    dispose() { view.dispose(); },
+  };
+}
+
+function el(tag: string, cls: string): HTMLElement {
+  const e = document.createElement(tag);
+  e.className = cls;
+  return e;
+}
+
+function button(text: string, name: string): HTMLButtonElement {
+  const b = document.createElement("button");
+  b.type = "button";
+  b.textContent = text;
+  b.name = name;
+  return b;
+}

@@ -93,6 +93,23 @@ export function cellList(doc: string): Field<string[]> {
   };
 }
 
+/**
+ * Opaque text another module decodes (a share link's payload): only its characters and
+ * length are checked here; the decoder names what is wrong inside.
+ */
+export function token(pattern: RegExp, maxLength: number, allowed: string, doc: string): Field<string> {
+  return {
+    default: "", doc,
+    allowed: () => allowed,
+    parse(raw) {
+      if (raw.length > maxLength) throw new FieldError(`${raw.length} characters, at most ${maxLength}`);
+      if (!pattern.test(raw)) throw new FieldError();
+      return raw;
+    },
+    format: (v) => v,
+  };
+}
+
 // ---------------------------------------------------------------- the schema
 
 export const SCHEMA = {
@@ -102,6 +119,9 @@ export const SCHEMA = {
   controls: bool(true, "show the cells' controls"),
   large: bool(false, "large type for a projector"),
   // share-link fields (issue 5, item 7) go below
+  run: token(/^[A-Za-z0-9._-]+$/, 20_000,
+    "a link made by “Copy link” (cell 7)",
+    "configuration, seed and best genome (web/src/share/link.ts)"),
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- each field keeps its own T
 } satisfies Record<string, Field<any>>;
 

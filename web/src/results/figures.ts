@@ -1,0 +1,95 @@
+// The results cell's plots, drawn with the shared plot module: head and tail paths
+// (Figs. 4, 6, 8), joint angles over a time window (Fig. 5), and the springs'
+// attachment points on the straight fish seen from above (Fig. 7).
+import type { Plot } from "../plot/plot";
+import type { PlotHub } from "../plot/hub";
+import type { ModelDescription, Trajectory } from "../protocol";
+
+const JOINT_COLOURS = [0xffffff, 0x8ecae6, 0x3ddc97, 0xf2a541, 0xff6b6b];
+
+export class PathsFigure {
+  readonly plot: Plot;
+  constructor(el: HTMLElement, hub: PlotHub) {
+    this.plot = hub.create(el, {
+      title: "Head and tail paths (Figs. 4, 6, 8)",
+      x: { label: "x", unit: "m" }, y: { label: "y", unit: "m" },
+      series: [{ name: "head tip", colour: 0xffffff }, { name: "tail tip", colour: 0xffd166 }],
+      height: "11rem",
+    });
+  }
+
+  show(t: Trajectory, f: number): void {
+    const pick = (a: Float64Array, c: number): number[] =>
+      Array.from({ length: t.frames }, (_, k) => a[(k * t.fish + f) * 2 + c]!);
+    this.plot.setData(0, pick(t.head, 0), pick(t.head, 1));
+    this.plot.setData(1, pick(t.tail, 0), pick(t.tail, 1));
+  }
+}
+
+export class JointsFigure {
+  readonly plot: Plot;
+  constructor(el: HTMLElement, hub: PlotHub, joints: number) {
+    this.plot = hub.create(el, {
+      title: "Joint angles (Fig. 5)",
+      x: { label: "time", unit: "s" }, y: { label: "φ", unit: "°" },
+      series: Array.from({ length: joints }, (_, j) => ({ name: `joint ${j + 1}`, colour: JOINT_COLOURS[j % 5]! })),
+      height: "11rem",
+    });
+  }
+
+  /** Fish f's joint angles between t0 and t1 seconds. */
+  show(t: Trajectory, f: number, t0: number, t1: number): void {
+    const J = t.bodies - 1;
+    const k0 = Math.max(0, Math.round(t0 / t.dt)), k1 = Math.min(t.frames - 1, Math.round(t1 / t.dt));
+    const ts: number[] = [];
+    for (let k = k0; k <= k1; k++) ts.push(k * t.dt);
+    for (let j = 0; j < J; j++) {
+      const ys = ts.map((_, i) => (t.jointAngle[((k0 + i) * t.fish + f) * J + j]! * 180) / Math.PI);
+      this.plot.setData(j, ts, ys);
+    }
+    this.plot.setRange("x", t0, t1);
+  }
+}
+
+export class AttachmentsFigure {
+  readonly plot: Plot;
+  constructor(el: HTMLElement, hub: PlotHub, private readonly model: ModelDescription) {
+    const springs = model.nSprings;
+    this.plot = hub.create(el, {
+      title: "Spring attachment points (Fig. 7), straight fish from above",
+      x: { label: "x", unit: "m" }, y: { label: "y", unit: "m" },
+      series: [
+        { name: "body outline", colour: 0x8ecae6, width: 1.5 },
+        ...Array.from({ length: springs }, (_, s) => ({
+          name: s < springs / 2 ? `left spring ${s + 1}` : `right spring ${s + 1 - springs / 2}`,
+          colour: s < springs / 2 ? 0xff6b6b : 0x3ddc97, width: 2.5,
+        })),
+      ],
+      height: "9rem",
+    });
+    const [xs, ys] = outline(model);
+    this.plot.setData(0, xs, ys);
+  }
+
+  /** The springs' ends at frame 0 (the straight start pose) of fish 0. */
+  show(t: Trajectory): void {
+    for (let s = 0; s < t.springs; s++) {
+      const o = s * 4;
+      this.plot.setData(1 + s, [t.springEnds[o]!, t.springEnds[o + 2]!], [t.springEnds[o + 1]!, t.springEnds[o + 3]!]);
+    }
+    void this.model;
+  }
+}
+
+/** The straight fish's outline from above (restPose and Table 1 widths), closed. */
+export function outline(model: ModelDescription): [number[], number[]] {
+  const left: [number, number][] = [];
+  model.bodies.forEach((b, i) => {
+    const x = model.restPose[i * 3]!, y = model.restPose[i * 3 + 1]!;
+    const front = x + b.comFromFront, back = front - b.length;
+    left.push([front, y + b.width[0] / 2], [back, y + b.width[1] / 2]);
+  });
+  const right = left.map(([x, y]) => [x, -y] as [number, number]).reverse();
+  const all = [...left, ...right, left[0]!];
+  return [all.map((p) => p[0]), all.map((p) => p[1])];
+}
