@@ -2,7 +2,8 @@
 // against the production build in dist/, served by `vite preview`.
 import { defineConfig } from "@playwright/test";
 
-const PORT = 4173;
+// PW_PORT: another port when several checkouts test on one machine at once.
+const PORT = Number(process.env["PW_PORT"] ?? 4173);
 
 export default defineConfig({
   testDir: "tests/e2e",

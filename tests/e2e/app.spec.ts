@@ -44,6 +44,8 @@ test("loads Python, numpy and the engine in stages, ready within 20 s", async ()
 });
 
 test("a travelling wave swims the fish forward and the scene is drawn", async () => {
+  // The swim plays in the notebook's springs cell (scenes off screen are not drawn).
+  await page.locator("#cell-springs .scene").scrollIntoViewIfNeeded();
   const before = await page.evaluate(() => window.fishApp.view.countNonBackgroundPixels());
   await page.locator("#swim").click();
   await expect(page.locator("#swim-result")).toContainText("head moved");

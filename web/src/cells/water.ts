@@ -94,7 +94,7 @@ export const waterCell: Cell = {
         const dz = t.depth[t.frames - 1]! - t.depth[0]!;
         const secs = ((t.frames - 1) * t.dt).toFixed(1);
         const vertical = Math.abs(dz) < 0.01 ? "stays at its depth" : dz > 0 ? `sinks ${fmt(dz)} m` : `floats up ${fmt(-dz)} m`;
-        status.textContent = `In ${secs} s the head swims ${headDistance(t).toFixed(2)} m (defaults: ${headDistance(defaults).toFixed(2)} m) and the fish ${vertical}.`;
+        status.textContent = `In ${secs} s the head swims ${headDistance(t).toFixed(2)} m (defaults: ${headDistance(defaults).toFixed(2)} m) and the fish ${vertical}${on.value ? "" : " (water off: no drag)"}.`;
         return t;
       } catch (e) {
         ctx.report(e);

@@ -9,6 +9,7 @@ export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView;
   widget.append(el);
   const view = new FishView(el);
   view.controls.enableZoom = false;
+  skipWhenOffscreen(view, el);
   return { view, el };
 }
 
@@ -19,4 +20,18 @@ export function topDown(view: FishView, model: ModelDescription, distance = 5.5)
   view.camera.position.set(x, distance, -y + distance * 0.45);
   view.controls.update();
   view.requestRender();
+}
+
+/**
+ * A notebook has several scenes; only those on screen are drawn (WebGL on the CPU is
+ * slow and playback goes on everywhere). Coming into view draws the current frame.
+ */
+function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
+  let visible = true;
+  const draw = view.render.bind(view);
+  view.render = () => { if (visible) draw(); };
+  new IntersectionObserver((entries) => {
+    visible = entries.some((e) => e.isIntersecting);
+    if (visible) view.requestRender();
+  }).observe(el);
 }

@@ -37,7 +37,7 @@ export class PlotHub {
       this.queued = false;
       const list = [...this.dirty];
       this.dirty.clear();
-      for (const q of list) if (this.plots.has(q)) this.draw(q);
+      for (const q of list) if (this.plots.has(q) && q.visible) this.draw(q);
     });
   }
 

@@ -74,6 +74,9 @@ export class Plot {
   private range = { x: [0, 1] as [number, number], y: [0, 1] as [number, number] };
   private readonly resize: ResizeObserver;
   private disposed = false;
+  private readonly seen: IntersectionObserver;
+  /** on screen (the hub skips plots that are not; they draw when they come into view) */
+  visible = true;
 
   constructor(container: HTMLElement, private readonly o: PlotOptions, private readonly hub: PlotHub) {
     this.background = new THREE.Color(o.background ?? 0x0a3550);
@@ -111,6 +114,11 @@ export class Plot {
     this.camera.position.z = 5;
     this.resize = new ResizeObserver(() => this.fit());
     this.resize.observe(this.area);
+    this.seen = new IntersectionObserver((entries) => {
+      this.visible = entries.some((e) => e.isIntersecting);
+      if (this.visible) this.hub.request(this);
+    });
+    this.seen.observe(this.area);
     this.fit();
   }
 
@@ -182,6 +190,7 @@ export class Plot {
     this.disposed = true;
     this.hub.forget(this);
     this.resize.disconnect();
+    this.seen.disconnect();
     for (const s of this.series) { s.line?.geometry.dispose(); s.material.dispose(); }
     this.clearBands();
     this.grid.geometry.dispose();

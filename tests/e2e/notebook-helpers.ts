@@ -1,0 +1,42 @@
+// Shared helpers for the notebook's Playwright tests.
+import { expect, type Locator, type Page } from "@playwright/test";
+
+/** Open the page (with a query string) and wait until Python and every cell are ready. */
+export async function openNotebook(page: Page, search = ""): Promise<void> {
+  await page.goto(`/${search}`);
+  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 30_000 });
+}
+
+/**
+ * Screenshot an element and count its pixels that differ from `background` (a CSS
+ * colour): the image is decoded by the browser itself (no PNG library needed).
+ */
+export async function contentFraction(page: Page, el: Locator, background: string): Promise<number> {
+  const png = await el.screenshot();
+  return page.evaluate(async ({ b64, bg }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement("canvas");
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext("2d")!;
+    ctx.fillStyle = bg;
+    ctx.fillRect(0, 0, 1, 1);
+    const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
+    ctx.drawImage(img, 0, 0);
+    const px = ctx.getImageData(0, 0, c.width, c.height).data;
+    let differ = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      if (Math.abs(px[i]! - r!) + Math.abs(px[i + 1]! - g!) + Math.abs(px[i + 2]! - b!) > 30) differ++;
+    }
+    return differ / (px.length / 4);
+  }, { b64: png.toString("base64"), bg: background });
+}
+
+/** Type a value into a control's number box (by pysim parameter name) and commit it. */
+export async function typeInto(cell: Locator, param: string, value: string): Promise<void> {
+  const box = cell.locator(`.control[data-param="${param}"] input.number`);
+  await box.fill(value);
+  await box.press("Enter");
+}
