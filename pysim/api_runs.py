@@ -168,6 +168,12 @@ def layouts_by_groups() -> dict:
     return out
 
 
+# A genome evolved under CPython re-simulates in Pyodide (another libm) to about 1e-7
+# relative over a 300-step trial (measured: 5e-8 for the experiment-1 gallery genome):
+# rounding differences grow along the trajectory. Tighter would call those "different".
+MATCH_RTOL = 1e-6
+
+
 def genome_analyse(d) -> dict:
     """Re-simulate a genome towards the 4 goals (pysim.analysis.replay, as evolution
     evaluates it) and measure it (pysim.analysis.analyse: per-goal fitness, reach times,
@@ -175,7 +181,7 @@ def genome_analyse(d) -> dict:
 
     d = {groups, genome, params (overrides), fitness (the stored one, or None)}.
     The result adds `fitnessMatches`: whether the re-simulated fitness equals the stored
-    one to a relative 1e-9 (None when nothing was stored).
+    one to a relative MATCH_RTOL (None when nothing was stored), and `fitnessRelDiff`.
     """
     from . import analysis
     from .params import make_params
@@ -197,7 +203,8 @@ def genome_analyse(d) -> dict:
                           "model_params": make_params(api._dict(d.get("params"), "params"))})
     out = api._plain(m)
     out["fitnessMatches"] = None if stored is None else bool(
-        np.isclose(m["fitness"], float(stored), rtol=1e-9, atol=0.0))
+        np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
+    out["fitnessRelDiff"] = None if not stored else float(abs(m["fitness"] / float(stored) - 1.0))
     return out
 
 

@@ -173,8 +173,10 @@ export interface GenomeAnalysis {
   groups: string[];
   fitness: number;
   stored_fitness: number | null;
-  /** re-simulated fitness equals the stored one to a relative 1e-9 (null: none stored) */
+  /** re-simulated fitness equals the stored one to pysim.api_runs.MATCH_RTOL (null: none stored) */
   fitnessMatches: boolean | null;
+  /** |re-simulated / stored − 1| (null: none stored) */
+  fitnessRelDiff: number | null;
   per_goal: number[];
   diverged: boolean[];
   k: number[] | null;

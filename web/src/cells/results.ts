@@ -14,6 +14,7 @@ import { claims, claimsTable } from "../results/claims";
 import { AttachmentsFigure, JointsFigure, PathsFigure } from "../results/figures";
 
 const GOAL_NAMES = ["ahead", "left", "behind", "right"];
+const EVOLUTION_EVERY_MS = 8_000;
 
 export const resultsCell: Cell = {
   id: "results",
@@ -93,11 +94,18 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   let next: SharedGenome | null = null;
   let busy = false;
   let shown: SharedGenome | null = null;
+  // While an evolution runs its best changes often; re-simulating each would slow the
+  // run down (one worker), so its genomes are taken at most every EVOLUTION_EVERY_MS.
+  let lastEvolution = -Infinity;
   const drain = async (): Promise<void> => {
     busy = true;
     while (next) {
+      const wait = next.label.startsWith("evolution") ? lastEvolution + EVOLUTION_EVERY_MS - performance.now() : 0;
+      if (wait > 0) await new Promise((r) => setTimeout(r, wait));
       const g = next;
+      if (!g) break;
       next = null;
+      if (g.label.startsWith("evolution")) lastEvolution = performance.now();
       try {
         const params = g.params ?? {};
         const t = await ctx.client.request({

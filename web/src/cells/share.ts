@@ -80,7 +80,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     check.textContent = "Re-simulating the genome…";
     const a = await ctx.client.request({ type: "genome.analyse", genome: g.genome, groups: g.groups, params: g.params ?? {}, fitness: g.fitness });
     const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
-    const verdict = a.fitnessMatches === null ? "" : a.fitnessMatches ? "matches" : "does NOT match";
+    const diff = a.fitnessRelDiff === null ? "" : ` (relative difference ${a.fitnessRelDiff.toExponential(1)})`;
+    const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? "matches" : "does NOT match"}${diff}`;
     check.classList.add(a.fitnessMatches === false ? "is-mismatch" : "is-match");
     check.dataset["match"] = String(a.fitnessMatches);
     check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;

@@ -1,0 +1,148 @@
+// Cell 5 Evolution with a tiny population: values refused by pysim with the range shown,
+// gene toggles and genome length, run / pause / one step / continue, the live chart and
+// scene, a reload in the middle of a run resumed from the IndexedDB checkpoint, stop,
+// reset, and a screenshot checked for content.
+import type {} from "../../web/src/app";
+import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
+import { contentFraction, openNotebook } from "./notebook-helpers";
+import { watch, type Watch } from "./watch";
+
+test.describe.configure({ mode: "serial" });
+
+let context: BrowserContext;
+let page: Page;
+let seen: Watch;
+
+interface EvoApi {
+  session: { iteration: number; state: string; history: { phase: string[] } };
+  chart: { plot: { length(i: number): number } };
+  replay: { trajectory: { fish: number } | null };
+}
+const iteration = (): Promise<number> =>
+  page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).session.iteration);
+
+async function setField(cell: Locator, name: string, value: string): Promise<void> {
+  const box = cell.locator(`input[name="${name}"]`);
+  await box.fill(value);
+  await box.press("Enter");
+}
+
+const savedCheckpoint = (): Promise<number | null> => page.evaluate(() => new Promise<number | null>((resolve) => {
+  const req = indexedDB.open("fish-swim", 1);
+  req.onupgradeneeded = () => req.result.createObjectStore("checkpoints");
+  req.onsuccess = () => {
+    const g = req.result.transaction("checkpoints").objectStore("checkpoints").get("current");
+    g.onsuccess = () => resolve((g.result as { iteration?: number } | undefined)?.iteration ?? null);
+    g.onerror = () => resolve(null);
+  };
+  req.onerror = () => resolve(null);
+}));
+
+test.beforeAll(async ({ browser }) => {
+  context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
+  page = await context.newPage();
+  seen = watch(context, page);
+  await openNotebook(page);
+});
+
+test.afterAll(async () => { await context.close(); });
+
+test("Table 2's parameters come from pysim, out-of-range values are refused with the range", async () => {
+  const cell = page.locator("#cell-evolution");
+  await cell.scrollIntoViewIfNeeded();
+  await expect(cell.locator('input[name="pso.w"]')).toHaveValue("0.9");
+  await expect(cell.locator('.evo-field[data-field="pso.w"] .source')).toHaveText("paper");
+  await expect(cell.locator('.evo-field[data-field="ga.blx_alpha"] .source')).toHaveText("our choice");
+  await setField(cell, "population", "1");
+  await expect(cell.locator(".evo-form .refused")).toContainText("config.population");
+  await expect(cell.locator(".evo-form .refused")).toContainText("[2, 10000]");
+  await expect(cell.locator('input[name="population"]')).toHaveValue("50");
+  await setField(cell, "pso.w", "20");
+  await expect(cell.locator(".evo-form .refused")).toContainText("[0.0, 10.0]");
+  await expect(cell.locator('input[name="pso.w"]')).toHaveValue("0.9");
+});
+
+test("gene toggles and presets change the genome length read from pysim's layout", async () => {
+  const cell = page.locator("#cell-evolution");
+  const form = cell.locator(".evo-form");
+  await expect(form).toHaveAttribute("data-genome-length", "126");
+  await cell.locator('input[name="group-springs"]').check();
+  await expect(form).toHaveAttribute("data-genome-length", "132");
+  await cell.locator('input[name="group-attachments"]').check();
+  await expect(form).toHaveAttribute("data-genome-length", "144");
+  await expect(cell.locator(".genome-length")).toContainText("experiment 3");
+  await cell.locator('input[name="group-springs"]').uncheck();
+  await expect(form).toHaveAttribute("data-genome-length", "138");
+  await expect(cell.locator(".genome-length")).toContainText("did not run");
+  await cell.locator('button[data-experiment="2"]').click();
+  await expect(form).toHaveAttribute("data-genome-length", "132");
+  await expect(cell.locator('button[data-experiment="2"]')).toHaveAttribute("aria-pressed", "true");
+});
+
+test("run, pause, one step and continue with a tiny population; chart and scene follow", async () => {
+  const cell = page.locator("#cell-evolution");
+  const widget = cell.locator(".widget");
+  await setField(cell, "population", "4");
+  await expect(cell.locator('input[name="population"]')).toHaveValue("4");
+  await setField(cell, "iterations", "300");
+  await expect(cell.locator('input[name="iterations"]')).toHaveValue("300");
+  await cell.locator('button[name="run"]').click();
+  await expect(widget).toHaveAttribute("data-state", "running");
+  await expect(cell.locator('input[name="population"]')).toBeDisabled(); // a run's settings are fixed
+  await expect.poll(iteration, { timeout: 30_000 }).toBeGreaterThanOrEqual(2);
+  await cell.locator('button[name="pause"]').click();
+  await expect(widget).toHaveAttribute("data-state", "paused");
+  const n = await iteration();
+  await page.waitForTimeout(600);
+  expect(await iteration()).toBe(n);
+  await cell.locator('button[name="step"]').click();
+  await expect.poll(iteration).toBe(n + 1);
+  await expect(widget).toHaveAttribute("data-state", "paused");
+  await expect(cell.locator('.evo-stat[data-stat="iteration"] strong')).toHaveText(`${n + 1} / 300`);
+  await cell.locator('button[name="run"]').click(); // "Continue"
+  await expect(widget).toHaveAttribute("data-state", "running");
+  await expect.poll(iteration, { timeout: 30_000 }).toBeGreaterThanOrEqual(n + 3);
+  const out = await page.evaluate(() => {
+    const a = window.fishApp.cells["evolution"] as EvoApi;
+    return { points: a.chart.plot.length(0), it: a.session.iteration, fish: a.replay.trajectory?.fish ?? 0, phases: a.session.history.phase };
+  });
+  expect(out.points).toBeGreaterThanOrEqual(out.it - 1);
+  expect(out.fish).toBe(4); // the current best towards the 4 goals
+  expect(out.phases.every((p) => p === "PSO" || p === "GA")).toBe(true);
+  for (const stat of ["phase", "best", "mean", "secs", "eta"]) {
+    await expect(cell.locator(`.evo-stat[data-stat="${stat}"] strong`)).not.toHaveText("–");
+  }
+  await expect(cell.locator(".evo-saved")).toContainText("checkpoint saved");
+  expect(await contentFraction(page, cell.locator(".widget"), "#0d4468")).toBeGreaterThan(0.15);
+});
+
+test("a reload in the middle of a run offers the checkpoint; resume continues it; stop and reset", async () => {
+  await expect.poll(savedCheckpoint).toBeGreaterThanOrEqual(3);
+  await page.reload();
+  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 30_000 });
+  const cell = page.locator("#cell-evolution");
+  const banner = cell.locator(".evo-resume");
+  await expect(banner).toBeVisible();
+  const saved = (await savedCheckpoint())!;
+  await expect(banner).toContainText(`iteration ${saved} of 300`);
+  await banner.locator('button[name="resume"]').click();
+  await expect(banner).toBeHidden();
+  await expect(cell.locator(".widget")).toHaveAttribute("data-state", "paused");
+  expect(await iteration()).toBe(saved);
+  await expect(cell.locator('input[name="population"]')).toHaveValue("4");
+  await cell.locator('button[name="run"]').click();
+  await expect.poll(iteration, { timeout: 30_000 }).toBeGreaterThanOrEqual(saved + 2);
+  // the resumed history continues where it was: iterations 1, 2, ... without a gap
+  const its = await page.evaluate(() => (window.fishApp.cells["evolution"] as { session: { history: { iteration: number[] } } }).session.history.iteration);
+  expect(its).toEqual(its.map((_, i) => i + 1));
+  await cell.locator('button[name="stop"]').click();
+  await expect(cell.locator(".widget")).toHaveAttribute("data-state", "stopped");
+  const atStop = await iteration();
+  await page.waitForTimeout(500);
+  expect(await iteration()).toBe(atStop);
+  await expect(cell.locator('input[name="population"]')).toBeEnabled();
+  await cell.locator('button[name="reset"]').click();
+  await expect.poll(iteration).toBe(0);
+  await expect.poll(savedCheckpoint).toBeNull();
+  expect(seen.errors).toEqual([]);
+});

@@ -1,0 +1,108 @@
+// Cells 6 and 7: the gallery plays at once and fills the results cell; "Copy link" and
+// opening the link restores the configuration and re-simulates the genome (its fitness
+// matches); a corrupted link and bad files show a clear message and change nothing;
+// screenshots of both cells are checked for content.
+import type {} from "../../web/src/app";
+import { readFileSync } from "node:fs";
+import { expect, test, type BrowserContext, type Page } from "@playwright/test";
+import { contentFraction, openNotebook } from "./notebook-helpers";
+import { watch, type Watch } from "./watch";
+
+test.describe.configure({ mode: "serial" });
+
+let context: BrowserContext;
+let page: Page;
+let seen: Watch;
+let link = "";
+
+test.beforeAll(async ({ browser }) => {
+  context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
+  page = await context.newPage();
+  seen = watch(context, page);
+  await openNotebook(page);
+});
+
+test.afterAll(async () => { await context.close(); });
+
+test("the gallery plays a pre-evolved genome at once and the results cell shows it", async () => {
+  const share = page.locator("#cell-share");
+  await share.scrollIntoViewIfNeeded();
+  await expect(share.locator(".widget")).toHaveAttribute("data-gallery", "3", { timeout: 30_000 });
+  await share.locator('button[name="gallery-exp1"]').click();
+  // simulated in advance: playing on the click, no request to wait for
+  expect(await page.evaluate(() => (window.fishApp.cells["share"] as { view: { player: { playing: boolean } } }).view.player.playing)).toBe(true);
+  await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
+  const results = page.locator("#cell-results");
+  await expect(results.locator(".widget")).toHaveAttribute("data-shown", "gallery: Experiment 1", { timeout: 30_000 });
+  await expect(results.locator("table.values tbody tr")).toHaveCount(5); // 4 goals + product
+  await expect(results.locator("table.claims tbody tr")).toHaveCount(7);
+  const r = await page.evaluate(() => {
+    const a = window.fishApp.cells["results"] as { trajectory: { fish: number }; joints: { plot: { length(i: number): number; ranges: { x: number[] } } } };
+    return { fish: a.trajectory.fish, jointPoints: a.joints.plot.length(0), x: a.joints.plot.ranges.x };
+  });
+  expect(r.fish).toBe(4);
+  expect(r.jointPoints).toBe(61); // 2-3 s at 60 steps per second
+  expect(r.x).toEqual([2, 3]);
+  // the joint window refuses what lies outside the trial, showing the allowed range
+  await results.locator('input[name="t1"]').fill("9");
+  await results.locator('input[name="t1"]').press("Enter");
+  await expect(results.locator(".refused")).toContainText("allowed: 0 ≤ from < to ≤ 5 s");
+  await expect(results.locator('input[name="t1"]')).toHaveValue("3");
+  await page.waitForTimeout(500);
+  expect(await contentFraction(page, results.locator(".widget"), "#0d4468")).toBeGreaterThan(0.15);
+  expect(await contentFraction(page, share.locator(".widget"), "#0d4468")).toBeGreaterThan(0.15);
+});
+
+test("Copy link, then open it: configuration restored, genome re-simulated, fitness matches", async () => {
+  const share = page.locator("#cell-share");
+  await share.locator('button[name="copy"]').click();
+  link = await share.locator('input[name="link"]').inputValue();
+  expect(link).toMatch(/\?run=1\.[A-Za-z0-9_-]+\.[0-9a-f]{8}$/);
+  const other = await context.newPage();
+  const seen2 = watch(context, other);
+  await openNotebook(other, link.slice(link.indexOf("?")));
+  const check = other.locator("#cell-share .share-check");
+  await expect(check).toHaveAttribute("data-match", "true", { timeout: 30_000 });
+  await expect(check).toContainText("matches");
+  const evo = other.locator("#cell-evolution");
+  await expect(evo.locator(".evo-form")).toHaveAttribute("data-genome-length", "126");
+  await expect(evo.locator('input[name="seed"]')).toHaveValue("0");
+  await expect(other.locator("#cell-results .widget")).toHaveAttribute("data-shown", "shared link", { timeout: 30_000 });
+  expect(seen2.errors).toEqual([]);
+  await other.close();
+});
+
+test("a corrupted or truncated link shows a clear message and the page stays usable", async () => {
+  const other = await context.newPage();
+  const q = link.slice(link.indexOf("?"));
+  await openNotebook(other, q.slice(0, q.length - 40));
+  const msg = other.locator("#cell-share .share-message");
+  await expect(msg).toContainText("This link could not be used");
+  await expect(msg).toContainText(/cut short|truncated|checksum/);
+  // the rest of the page works with its own settings
+  await expect(other.locator('#cell-evolution input[name="population"]')).toHaveValue("50");
+  await expect(other.locator('#cell-evolution button[name="run"]')).toBeEnabled();
+  await other.locator("#cell-share .widget[data-gallery='3'] button[name='gallery-exp2']").click();
+  await expect(other.locator("#cell-results .widget")).toHaveAttribute("data-shown", "gallery: Experiment 2", { timeout: 30_000 });
+  await other.close();
+});
+
+test("importing a bad file shows pysim's message naming the field; nothing changes; a good one plays", async () => {
+  const share = page.locator("#cell-share");
+  const input = share.locator('input[name="import"]');
+  const msg = share.locator(".share-message");
+  await input.setInputFiles({ name: "broken.json", mimeType: "application/json", buffer: Buffer.from('{"format": "pysim-ge') });
+  await expect(msg).toContainText("Import refused: broken.json: not a JSON file");
+  const g = JSON.parse(readFileSync("public/genomes/exp2.json", "utf8")) as { values: number[] };
+  g.values[130] = 25000;
+  await input.setInputFiles({ name: "bad-k.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(g)) });
+  await expect(msg).toContainText("values[130] (k2, N/m) = 25000");
+  await expect(msg).toContainText("[1000.0, 20000.0]");
+  await expect(msg).toContainText("Nothing was changed");
+  await expect(page.locator("#cell-results .widget")).toHaveAttribute("data-shown", "gallery: Experiment 1");
+  await input.setInputFiles({ name: "exp3.json", mimeType: "application/json", buffer: readFileSync("public/genomes/exp3.json") });
+  await expect(msg).toBeEmpty();
+  await expect(share.locator(".share-check")).toHaveAttribute("data-match", "true", { timeout: 30_000 });
+  await expect(page.locator("#cell-results .widget")).toHaveAttribute("data-shown", "exp3.json", { timeout: 30_000 });
+  expect(seen.errors).toEqual([]);
+});
