@@ -168,10 +168,12 @@ def layouts_by_groups() -> dict:
     return out
 
 
-# A genome evolved under CPython re-simulates in Pyodide (another libm) to about 1e-7
-# relative over a 300-step trial (measured: 5e-8 for the experiment-1 gallery genome):
-# rounding differences grow along the trajectory. Tighter would call those "different".
-MATCH_RTOL = 1e-6
+# A genome evolved under CPython re-simulates in Pyodide (another libm) to ~4e-15 relative
+# over a 300-step trial (tests/python/test_pyodide.py; node scripts/pyodide_run.mjs
+# crosscheck.run '{"steps": 300}'), once replays take the evolution's per-fish spring path
+# for evolved attachments (genome.decode's "per_fish"). 1e-9 leaves room for the chaos of
+# longer trials.
+MATCH_RTOL = 1e-9
 
 
 def genome_analyse(d) -> dict:

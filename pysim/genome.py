@@ -266,6 +266,10 @@ def decode(lay: Layout, genomes, defaults=None) -> dict:
     else:
         out["u"] = np.full((P, N_PAIRS, 2), float(d["u"]))
         out["v"] = np.full((P, N_PAIRS, 2), float(d["v"]))
+    # evolved attachments take the engine's per-fish path, for one genome as for fifty, so
+    # a replay gives the bits the evolution scored (the path is chosen by the layout, not
+    # by whether this batch's attachments happen to differ)
+    out["per_fish"] = "attachments" in lay.groups
     return out
 
 

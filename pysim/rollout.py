@@ -120,11 +120,14 @@ class Evaluation:
 def fish_from_decoded(model: Model, decoded: dict, repeat: int = 1, per_fish: bool | None = None) -> Fish:
     """Fish for P decoded genomes, tiled `repeat` times along the batch.
 
-    per_fish defaults to whether the attachments differ between genomes.
+    per_fish defaults to decoded["per_fish"] (genome.decode: whether attachments evolve),
+    else to whether the attachments differ between genomes.
     """
     P = np.asarray(decoded["k"]).shape[0]
     tile = lambda a: np.concatenate([np.asarray(a, float)] * repeat, axis=0)
     u, v = np.asarray(decoded["u"], float), np.asarray(decoded["v"], float)
+    if per_fish is None:
+        per_fish = decoded.get("per_fish")
     if per_fish is None:
         per_fish = bool((u != u[:1]).any() or (v != v[:1]).any())
     return make_fish(model, P * repeat, k=tile(decoded["k"]), b=tile(decoded["b"]),

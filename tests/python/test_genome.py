@@ -59,10 +59,12 @@ def test_decode_shapes_and_placement():
     lay = layout(EXPERIMENTS[3])
     g = np.arange(2 * lay.n, dtype=float).reshape(2, lay.n)
     d = decode(lay, g)
+    assert d.pop("per_fish") is True                   # evolved attachments: per-fish path
     shapes = {k: v.shape for k, v in d.items()}
     assert shapes == {"W1": (2, 10, 8), "th1": (2, 8), "a1": (2, 8), "W2": (2, 8, 3),
                       "th2": (2, 3), "a2": (2, 3), "k": (2, 3), "b": (2, 3),
                       "u": (2, 3, 2), "v": (2, 3, 2)}
+    assert decode(layout(EXPERIMENTS[2]), g[:, :132])["per_fish"] is False
     n = lay.n
     assert d["W1"][1, 4, 3] == n + 3 * 12 + 4         # hidden neuron 3, input 4
     assert d["th1"][0, 5] == 5 * 12 + 10 and d["a1"][0, 5] == 5 * 12 + 11
