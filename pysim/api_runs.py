@@ -168,12 +168,13 @@ def layouts_by_groups() -> dict:
     return out
 
 
-# A genome evolved under CPython re-simulates in Pyodide (another libm) to ~4e-15 relative
-# over a 300-step trial (tests/python/test_pyodide.py; node scripts/pyodide_run.mjs
-# crosscheck.run '{"steps": 300}'), once replays take the evolution's per-fish spring path
-# for evolved attachments (genome.decode's "per_fish"). 1e-9 leaves room for the chaos of
-# longer trials.
-MATCH_RTOL = 1e-9
+# How close a re-simulation must come to a stored fitness to "match". Measured on the
+# experiment-1 gallery genome (300 steps, 4 goals): CPython and Pyodide under Node agree
+# to 4e-15 (tests/python/test_pyodide.py), but Pyodide in Chromium's worker lands 5.3e-8
+# away (the browser's engine computes some libm results in other last bits, and the
+# chaotic trial grows them). 1e-6 accepts that and still flags a genome that is not the
+# stored one.
+MATCH_RTOL = 1e-6
 
 
 def genome_analyse(d) -> dict:
