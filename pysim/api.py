@@ -73,6 +73,27 @@ def _model(params) -> Model:
     return _MODELS[key]
 
 
+def checked_genome(d: dict, where: str = "") -> tuple:
+    """(layout, genome (n,)) from a request's `groups` and `genome`, or ApiError naming the
+    field: unknown groups, a wrong length, or a gene outside its bounds."""
+    try:
+        lay = genome.layout(d.get("groups", ["network"]))
+    except (TypeError, ValueError) as e:
+        raise ApiError(f"{where}groups: {e}") from None
+    try:
+        g = np.asarray(d.get("genome", []), dtype=float)
+    except (TypeError, ValueError):
+        raise ApiError(f"{where}genome: expected a list of {lay.n} numbers") from None
+    if g.shape != (lay.n,):
+        raise ApiError(f"{where}genome: expected {lay.n} numbers for groups {list(lay.groups)}, got shape {g.shape}")
+    bad = ~((g >= lay.lo) & (g <= lay.hi))
+    if bad.any():
+        i = int(np.argmax(bad))
+        gene = lay.genes[i]
+        raise ApiError(f"{where}genome[{i}] ({gene.name}) = {float(g[i])!r}: allowed [{gene.lo:g}, {gene.hi:g}]")
+    return lay, g
+
+
 # ---------------------------------------------------------------- describe
 
 def describe(params=None) -> dict:
@@ -177,15 +198,7 @@ def simulate(req) -> dict:
         controller = _drive(source.get("drive"), steps)
         goals = np.array([0])
     elif kind == "genome":
-        groups = source.get("groups", ["network"])
-        try:
-            lay = genome.layout(groups)
-        except ValueError as e:
-            raise ApiError(f"source.groups: {e}") from None
-        g = np.asarray(source.get("genome", []), dtype=float)
-        if g.shape != (lay.n,) or not np.all(np.isfinite(g)):
-            raise ApiError(f"source.genome: expected {lay.n} finite numbers for groups {list(lay.groups)}, "
-                           f"got shape {g.shape}")
+        lay, g = checked_genome(source, "source.")
         goals = np.asarray(source.get("goals", list(range(N_GOALS))))
         if goals.ndim != 1 or len(goals) == 0 or not np.all(np.isin(goals, np.arange(N_GOALS))):
             raise ApiError("source.goals: expected a list of goal indices in [0, 3]")

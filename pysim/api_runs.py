@@ -144,14 +144,7 @@ def genome_file(d) -> dict:
     """A pysim-genome file for a genome the page holds (export of the best)."""
     api = _api()
     d = api._dict(d, "request")
-    groups = d.get("groups", ["network"])
-    try:
-        lay = genome.layout(groups)
-    except (TypeError, ValueError) as e:
-        raise api.ApiError(f"groups: {e}") from None
-    g = np.asarray(d.get("genome", []), dtype=float)
-    if g.shape != (lay.n,) or not np.all((g >= lay.lo) & (g <= lay.hi)):
-        raise api.ApiError(f"genome: expected {lay.n} numbers inside the gene bounds of {list(lay.groups)}")
+    lay, g = api.checked_genome(d)
     out = files.genome_to_dict(lay.groups, g, api._dict(d.get("params"), "params"),
                                d.get("fitness"), d.get("perGoal"))
     return files.validate_genome(out)
@@ -191,14 +184,7 @@ def genome_analyse(d) -> dict:
 
     api = _api()
     d = api._dict(d, "request")
-    groups = d.get("groups", ["network"])
-    try:
-        lay = genome.layout(groups)
-    except (TypeError, ValueError) as e:
-        raise api.ApiError(f"groups: {e}") from None
-    g = np.asarray(d.get("genome", []), dtype=float)
-    if g.shape != (lay.n,) or not np.all((g >= lay.lo) & (g <= lay.hi)):
-        raise api.ApiError(f"genome: expected {lay.n} numbers inside the gene bounds of {list(lay.groups)}")
+    lay, g = api.checked_genome(d)
     stored = d.get("fitness")
     if stored is not None and (isinstance(stored, bool) or not isinstance(stored, (int, float))):
         raise api.ApiError("fitness: expected a number or null")
