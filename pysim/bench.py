@@ -84,7 +84,30 @@ def time_batch(model: Model, batch: int, steps: int, repeat: int) -> float:
     return batch * steps / float(np.median(times))
 
 
-def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat: int = 5) -> dict:
+def time_iteration(model: Model, repeat: int = 3) -> dict:
+    """Seconds of one paper-scale evolution iteration (hybrid, experiment 1, 50 genomes x 4
+    goals x the trial's steps: ask, evaluate, tell, bookkeeping) against the engine's
+    evaluation of the same batch of 200 fish alone; medians of `repeat`."""
+    from .evolution import Run, RunConfig
+    run = Run(RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0,
+                        model_params=dict(model.params)), model=model)
+    x = run.opt.ask()
+    decoded = run.decode(x)
+    alone, whole = [], []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        from .rollout import evaluate
+        evaluate(model, decoded)
+        alone.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        run.step()
+        whole.append(time.perf_counter() - t0)
+    a, w = float(np.median(alone)), float(np.median(whole))
+    return dict(iteration_s=round(w, 4), batch_200_alone_s=round(a, 4), ratio=round(w / a, 4))
+
+
+def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat: int = 5,
+              iteration: bool = True) -> dict:
     calls = count_calls(model)
     rates = {int(b): time_batch(model, int(b), steps, repeat) for b in batches}
     ref = rates.get(200)
@@ -94,7 +117,8 @@ def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat:
         substeps=int(model.params["substeps"]), integrator=int(model.params["integrator"]),
         steps=steps, repeat=repeat, calls_per_step=calls,
         fish_steps_per_s={str(b): round(r) for b, r in rates.items()},
-        paper_run_minutes=None if ref is None else round(PAPER_FISH_STEPS / ref / 60, 1))
+        paper_run_minutes=None if ref is None else round(PAPER_FISH_STEPS / ref / 60, 1),
+        evolution_iteration=time_iteration(model) if iteration else None)
 
 
 def format_report(r: dict) -> str:
@@ -108,4 +132,8 @@ def format_report(r: dict) -> str:
         lines.append(f"{b:>5}   {v:>12,}")
     if r["paper_run_minutes"] is not None:
         lines.append(f"paper-scale run (30 M fish-steps at the batch-200 rate): {r['paper_run_minutes']} min")
+    it = r.get("evolution_iteration")
+    if it:
+        lines.append(f"one paper-scale evolution iteration {it['iteration_s']:.3f} s against its batch of 200 fish "
+                     f"alone {it['batch_200_alone_s']:.3f} s: x{it['ratio']:.3f}")
     return "\n".join(lines)

@@ -59,6 +59,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--batches", default="1,50,200,1000", help="batch sizes (default 1,50,200,1000)")
     p.add_argument("--timing-steps", type=int, default=60, help="control steps per timing (default 60)")
     p.add_argument("--repeat", type=int, default=5, help="timings per batch; the median is shown (default 5)")
+    p.add_argument("--no-iteration", action="store_true",
+                   help="skip timing a paper-scale evolution iteration against its batch alone")
     p.add_argument("--json", action="store_true")
     _add_env(p)
     p.set_defaults(func=cmd_bench)
@@ -248,7 +250,7 @@ def cmd_bench(a) -> int:
         raise UsageError(f"--timing-steps: {a.timing_steps} is out of range; allowed [1, 100000]")
     if not 1 <= a.repeat <= 1000:
         raise UsageError(f"--repeat: {a.repeat} is out of range; allowed [1, 1000]")
-    report = run_bench(_model(a), [int(b) for b in batches], a.timing_steps, a.repeat)
+    report = run_bench(_model(a), [int(b) for b in batches], a.timing_steps, a.repeat, not a.no_iteration)
     print(json.dumps(report, indent=1) if a.json else format_report(report))
     return 0
 

@@ -99,10 +99,13 @@ def test_a_malformed_genome_file_is_refused(tmp_path):
 
 
 def test_bench_prints_rates_calls_and_the_paper_scale_estimate():
-    rc, out, err = run("bench", "--batches", "1,200", "--timing-steps", "5", "--repeat", "1", "--json")
+    rc, out, err = run("bench", "--batches", "1,200", "--timing-steps", "5", "--repeat", "1", "--json",
+                       "--steps", "20")
     assert rc == 0, err
     r = json.loads(out)
     assert set(r["fish_steps_per_s"]) == {"1", "200"}
     c = r["calls_per_step"]
     assert c["physics"] > 0 and c["network"] > 0 and c["total"] >= c["physics"] + c["network"]
     assert r["paper_run_minutes"] > 0
+    it = r["evolution_iteration"]
+    assert it["iteration_s"] > 0 and it["batch_200_alone_s"] > 0 and 0.5 < it["ratio"] < 3
