@@ -33,8 +33,6 @@ class Fish:
     b: np.ndarray     # (B, 6) N s/m
     u: np.ndarray     # (B, 3, 2) attachment along the body [front end, back end]
     v: np.ndarray     # (B, 3, 2) lateral attachment, fraction of half-width (left spring)
-    C: np.ndarray     # (B, 6, 4) complex coefficients of Δ over the spanned bodies
-    Cc: np.ndarray    # (B, 6, 4) their conjugates (for the generalised forces)
     l0: np.ndarray    # (B, 6) basic natural length = length in the straight pose, m
     per_fish: bool    # attachments differ between fish: per-fish matrices (slower path)
     ET: np.ndarray    # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
@@ -86,10 +84,8 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
         C[:, :, 3] = -(s[:, :, 1] - 1j * sign * beta[:, :, 1])
         sides.append(C)
     C = np.concatenate(sides, axis=1)                             # (B, 6, 4)
-    for a in (k3, b3, u, v, C):
+    for a in (k3, b3, u, v):
         a.setflags(write=False)
-    Cc = C.conj()
-    Cc.setflags(write=False)
     E = np.zeros((batch, 6, model.length.size), dtype=complex)    # Δ_j = Σ_k E_jk e_k
     np.put_along_axis(E, np.broadcast_to(SPAN_INDEX, (batch, 6, SPAN)), C, axis=2)
     if per_fish:
@@ -104,7 +100,7 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
     one = np.ones((batch, model.length.size), dtype=complex)
     l0 = np.abs(spring_kinematics(per_fish, ET, EDT, one, one * 0)[0])
     l0.setflags(write=False)
-    return Fish(k=np.concatenate((k3, k3), 1), b=np.concatenate((b3, b3), 1), u=u, v=v, C=C, Cc=Cc,
+    return Fish(k=np.concatenate((k3, k3), 1), b=np.concatenate((b3, b3), 1), u=u, v=v,
                 l0=l0, per_fish=bool(per_fish), ET=ET, EcS=EcS, EDT=EDT, GEN=GEN,
                 inv_sigma_l0=1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0))
 

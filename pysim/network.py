@@ -32,13 +32,12 @@ def make_net(W1, th1, a1, W2, th2, a2, repeat: int = 1) -> Net:
     return Net(*reps)
 
 
-def forward(net: Net, x: np.ndarray) -> np.ndarray:
-    """Outputs z (B, 3) in (−1, 1) for inputs x (B, 10)."""
-    hidden = np.tanh((x[:, :, None] * net.W1).sum(axis=1) - net.c1)
-    return np.tanh((hidden[:, :, None] * net.W2).sum(axis=1) - net.c2)
-
-
 def forward_layers(net: Net, x: np.ndarray):
-    """(hidden, output) activations, for drawing the network during a replay."""
+    """(hidden (B, 8), output (B, 3)) activations for inputs x (B, 10)."""
     hidden = np.tanh((x[:, :, None] * net.W1).sum(axis=1) - net.c1)
     return hidden, np.tanh((hidden[:, :, None] * net.W2).sum(axis=1) - net.c2)
+
+
+def forward(net: Net, x: np.ndarray) -> np.ndarray:
+    """Outputs z (B, 3) in (−1, 1) for inputs x (B, 10)."""
+    return forward_layers(net, x)[1]

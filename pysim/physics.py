@@ -42,11 +42,6 @@ def unit(th: np.ndarray) -> np.ndarray:
     return out
 
 
-def spring_vectors(fish: Fish, e: np.ndarray) -> np.ndarray:
-    """Vector from each spring's front to its back attachment, complex (B, 6), m."""
-    return spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, e)[0]
-
-
 def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     """θ̈ (B, 6), total external force on the fish (B,) complex, joint-limit contact (B,)|None.
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import __version__
-from .fish import Fish, attachment_offsets
+from .fish import Fish, attachment_offsets, spring_kinematics
 from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
 
@@ -21,8 +21,7 @@ _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_
 def spring_forces(model: Model, fish: Fish, e, w, z):
     """Spring lengths (m), tensions (N, eq. 1: k x + b ẋ, positive when stretched) for
     headings e = exp(iθ) and their rates w = iθ̇e, each (B, 6), and controls z (B, 3)."""
-    d = e @ fish.ET if not fish.per_fish else (e[:, None, :] @ fish.ET)[:, 0]
-    dv = w @ fish.ET if not fish.per_fish else (w[:, None, :] @ fish.ET)[:, 0]
+    d, dv, _ = spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, w)
     length = np.abs(d)
     rate = (d.conj() * dv).real / length
     return length, fish.k * (length - natural_lengths(model, fish, z)) + fish.b * rate
