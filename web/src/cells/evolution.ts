@@ -14,6 +14,7 @@ import { EvolutionSession, type SessionState } from "../evolution/session";
 import { ProgressLine } from "../evolution/progress";
 import { ReplayScene } from "../evolution/replay";
 import { resumeOffer } from "../evolution/resume";
+import { el, namedButton } from "../notebook/dom";
 
 export const evolutionCell: Cell = {
   id: "evolution",
@@ -41,20 +42,20 @@ function prose(el: HTMLElement): void {
 
 async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
   const { widget, controls, status } = parts;
-  const banner = div("evo-resume");
+  const banner = el("div", "evo-resume");
   banner.hidden = true;
-  const sceneBox = div("evo-scene");
+  const sceneBox = el("div", "evo-scene");
   sceneBox.title = "the current best swimming towards each of the four goals (seen from above)";
   const { view } = cellScene(sceneBox);
   const progress = new ProgressLine();
-  const chartBox = div("evo-chart");
+  const chartBox = el("div", "evo-chart");
   widget.append(banner, sceneBox, progress.el, chartBox);
   const chart = new FitnessChart(chartBox, ctx.plots);
 
-  const buttons = div("evo-buttons");
+  const buttons = el("div", "evo-buttons");
   const b = {
-    run: button("Run", "run"), pause: button("Pause", "pause"), step: button("One step", "step"),
-    stop: button("Stop", "stop"), reset: button("Reset", "reset"),
+    run: namedButton("Run", "run"), pause: namedButton("Pause", "pause"), step: namedButton("One step", "step"),
+    stop: namedButton("Stop", "stop"), reset: namedButton("Reset", "reset"),
   };
   buttons.append(b.run, b.pause, b.step, b.stop, b.reset);
   controls.append(buttons);
@@ -194,18 +195,4 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     api: { session, form, chart, view, replay },
     dispose() { view.dispose(); chart.plot.dispose(); },
   };
-}
-
-function div(cls: string): HTMLDivElement {
-  const d = document.createElement("div");
-  d.className = cls;
-  return d;
-}
-
-function button(text: string, name: string): HTMLButtonElement {
-  const x = document.createElement("button");
-  x.type = "button";
-  x.textContent = text;
-  x.name = name;
-  return x;
 }

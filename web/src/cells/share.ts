@@ -16,6 +16,7 @@ import { download, readJsonFile } from "../share/files";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
 import { decodeLink, encodeLink, sharedBest } from "../share/link";
 import { loadCheckpoint } from "../store/checkpoints";
+import { el, namedButton } from "../notebook/dom";
 
 export const shareCell: Cell = {
   id: "share",
@@ -44,14 +45,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   widget.prepend(message, check);
   widget.append(galleryBox);
 
-  const copy = button("Copy link", "copy");
+  const copy = namedButton("Copy link", "copy");
   const linkField = document.createElement("input");
   linkField.className = "share-link";
   linkField.readOnly = true;
   linkField.name = "link";
   linkField.placeholder = "the link appears here";
-  const exportRun = button("Export run file", "export-run");
-  const exportGenome = button("Export genome file", "export-genome");
+  const exportRun = namedButton("Export run file", "export-run");
+  const exportGenome = namedButton("Export genome file", "export-genome");
   const importInput = document.createElement("input");
   importInput.type = "file";
   importInput.accept = ".json,application/json";
@@ -189,7 +190,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     gallery = entries;
     galleryBox.replaceChildren();
     for (const e of entries) {
-      const b = button("", `gallery-${e.file.replace(/\.json$/, "")}`);
+      const b = namedButton("", `gallery-${e.file.replace(/\.json$/, "")}`);
       const title = document.createElement("strong");
       title.textContent = e.title;
       const sub = document.createElement("small");
@@ -218,18 +219,4 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     api: { view, get gallery() { return gallery; }, galleryReady },
     dispose() { view.dispose(); },
   };
-}
-
-function el(tag: string, cls: string): HTMLElement {
-  const e = document.createElement(tag);
-  e.className = cls;
-  return e;
-}
-
-function button(text: string, name: string): HTMLButtonElement {
-  const b = document.createElement("button");
-  b.type = "button";
-  b.textContent = text;
-  b.name = name;
-  return b;
 }

@@ -1,0 +1,17 @@
+// Tiny DOM helpers the cells share.
+
+/** An element of `tag` with class `cls`. */
+export function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  e.className = cls;
+  return e;
+}
+
+/** A plain button with a `name` (tests and forms find it by name). */
+export function namedButton(text: string, name: string): HTMLButtonElement {
+  const b = document.createElement("button");
+  b.type = "button";
+  b.textContent = text;
+  b.name = name;
+  return b;
+}
