@@ -132,15 +132,20 @@ def params_dict(params) -> dict:
     return dataclasses.asdict(params)
 
 
+def check_names(cls, d) -> None:
+    """Refuse names in `d` that are not fields of the params dataclass `cls`."""
+    names = {f.name for f in dataclasses.fields(cls)}
+    unknown = set(d) - names
+    if unknown:
+        raise ValueError(f"unknown {cls.__name__} field(s) {sorted(unknown)}; "
+                         f"allowed: {sorted(names)}")
+
+
 def params_from(cls, d):
     """Build a params dataclass from a dict, refusing unknown names."""
     if d is None:
         return cls()
     if isinstance(d, cls):
         return d
-    names = {f.name for f in dataclasses.fields(cls)}
-    unknown = set(d) - names
-    if unknown:
-        raise ValueError(f"unknown {cls.__name__} field(s) {sorted(unknown)}; "
-                         f"allowed: {sorted(names)}")
+    check_names(cls, d)
     return cls(**d)

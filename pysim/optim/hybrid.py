@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .base import (arr, as_space, check_range, fnum, params_dict, rng_from_state,
-                   rng_state, unarr, unfnum)
+from .base import (arr, as_space, check_names, check_range, fnum, params_dict, params_from,
+                   rng_from_state, rng_state, unarr, unfnum)
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
 
@@ -44,25 +44,15 @@ def _with(p, **kw):
 
 
 def hybrid_params(d) -> HybridParams:
-    if d is None:
-        return HybridParams()
-    if isinstance(d, HybridParams):
-        return d
-    names = {f.name for f in dataclasses.fields(HybridParams)}
-    unknown = set(d) - names
-    if unknown:
-        raise ValueError(f"unknown HybridParams field(s) {sorted(unknown)}; "
-                         f"allowed: {sorted(names)}")
+    """HybridParams from a dict whose "pso" and "ga" entries may be dicts themselves
+    (a population given there is ignored: the hybrid's own population rules)."""
+    if d is None or isinstance(d, HybridParams):
+        return params_from(HybridParams, d)
     d = dict(d)
+    check_names(HybridParams, d)
     for key, cls in (("pso", PSOParams), ("ga", GAParams)):
         if isinstance(d.get(key), dict):
-            sub = {k: v for k, v in d[key].items() if k != "population"}
-            fields_ = {f.name for f in dataclasses.fields(cls)}
-            bad = set(sub) - fields_
-            if bad:
-                raise ValueError(f"unknown {cls.__name__} field(s) {sorted(bad)}; "
-                                 f"allowed: {sorted(fields_)}")
-            d[key] = cls(**sub)
+            d[key] = params_from(cls, {k: v for k, v in d[key].items() if k != "population"})
     return HybridParams(**d)
 
 
