@@ -55,12 +55,12 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
     from .fitness import observe, points_matrix, step_terms
     goal = np.full((batch, 1), model.goals[0]).view(Counted)
     pts = points_matrix(model).view(Counted)
-    obs, d, cos = observe(cm, cf, cs, goal, pts, True)
+    obs, d, facing = observe(cm, cf, cs, goal, pts, True)
     physics = per_step(lambda: step(cm, cf, cs, z))
     network = per_step(lambda: forward(cnet.net, obs))
     inv_d0 = np.full(batch, 0.1).view(Counted)
     fitness = per_step(lambda: (observe(cm, cf, cs, goal, pts, True),
-                                step_terms(cm, d, cos, inv_d0, np.zeros(batch, bool).view(Counted))))
+                                step_terms(cm, d, facing, inv_d0, np.zeros(batch, bool).view(Counted))))
     # the whole loop, per step, by difference of two rollout lengths (removes set-up calls)
     def loop(n):
         Counted.calls = 0

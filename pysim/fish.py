@@ -36,9 +36,9 @@ class Fish:
     l0: np.ndarray    # (B, 6) basic natural length = length in the straight pose, m
     per_fish: bool    # attachments differ between fish: per-fish matrices (slower path)
     ET: np.ndarray    # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
-    EcS: np.ndarray   # (6, 6) or (B, 6, 6) complex conj(E): spring generalised forces
+    EcS: np.ndarray   # (6, 7) or (B, 6, 7) complex [conj(E) | 0]: spring generalised forces
     EDT: np.ndarray | None  # (6, 12) [ET | Dᵀ] (shared attachments only)
-    GEN: np.ndarray | None  # (18, 6) [D; −iG; −conj(E)] (shared attachments only)
+    GEN: np.ndarray | None  # (18, 7) [model.GEN; −EcS] (shared attachments only)
     inv_sigma_l0: np.ndarray  # (B, 6) 1/(σ l0), for the network's spring inputs
 
     @property
@@ -89,10 +89,10 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
     E = np.zeros((batch, 6, model.length.size), dtype=complex)    # Δ_j = Σ_k E_jk e_k
     np.put_along_axis(E, np.broadcast_to(SPAN_INDEX, (batch, 6, SPAN)), C, axis=2)
     if per_fish:
-        ET, EcS, EDT, GEN = E.transpose(0, 2, 1).copy(), E.conj(), None, None
+        ET, EcS, EDT, GEN = E.transpose(0, 2, 1).copy(), np.concatenate((E.conj(), np.zeros((batch, 6, 1))), axis=2), None, None
     else:
         E0 = E[0]
-        ET, EcS = E0.T.copy(), E0.conj()
+        ET, EcS = E0.T.copy(), np.c_[E0.conj(), np.zeros(len(E0))]
         EDT = np.concatenate((ET, model.DTc), axis=1)
         GEN = np.concatenate((model.GEN, -EcS))
     # l0 by the very product the integrator uses, so that a straight fish at z = 0 feels

@@ -21,26 +21,34 @@ def points_matrix(model: Model) -> np.ndarray:
     return np.concatenate((model.D.T, model.head_tip[:, None]), axis=1).astype(complex)
 
 
+# columns of `observe`'s product: the 6 bodies, then the head tip (seen from body 0's frame)
+_FRAME = np.r_[np.arange(N), 0]
+# f_T before the reached rule: (1/2N) Σ_i (cos_i + 1) = FACING · cos + 1/2 (the tip not counted)
+FACING = np.r_[np.full(N, 0.5 / N), 0.0]
+
+
 def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.ndarray, need_obs: bool):
     """What the network and the fitness need after a control step.
 
     goal (B, 1) complex. Returns (obs (B, 10) or None, d (B,) head-tip distance to the
-    goal, cos (B, 6) cosine between each body's forward vector and the vector to the goal).
+    goal, facing (B,) = (1/2N) Σ_i (cos∠(f_i, t_i) + 1), each body's forward vector
+    against its vector to the goal: f_T of eq. 12 before the reached rule).
     obs = [cos θ1, sin θ1, cos θ2, sin θ2, s_0..s_5]: θ1, θ2 the signed angles from the two
     vision vectors to the goal; s_i = clip((l_i − l0)/(σ l0), −1, 1) (SPEC §6 Choice).
     """
     e = np.exp(1j * s.th)
     to_goal = goal - (s.X[:, None] + e @ points)          # (B, 7): bodies, head tip
     dist = np.abs(to_goal)
-    cos = (to_goal * np.concatenate((e.conj(), e[:, :1].conj()), axis=1)).real / dist
-    d = dist[:, 6]
+    u = to_goal * e.conj()[:, _FRAME] / dist              # unit goal directions, each in its body's frame
+    facing = u.real @ FACING + 0.5
+    d = dist[:, N]
     if not need_obs:
-        return None, d, cos
-    # unit goal direction in the head frame, seen from each vision vector
-    seen = (to_goal[:, 6:] * e[:, :1].conj() / dist[:, 6:] * model.eyes.conj()).view(np.float64)
+        return None, d, facing
+    # the goal's direction in the head frame, seen from each vision vector
+    seen = (u[:, N:] * model.eyes.conj()).view(np.float64)
     springs = (e[:, None, :] @ fish.ET)[:, 0] if fish.per_fish else e @ fish.ET
     stretch = np.clip((np.abs(springs) - fish.l0) * fish.inv_sigma_l0, -1.0, 1.0)
-    return np.concatenate((seen, stretch), axis=1), d, cos
+    return np.concatenate((seen, stretch), axis=1), d, facing
 
 
 def sense(model: Model, fish: Fish, s: State, goal_index=0) -> np.ndarray:
@@ -54,9 +62,8 @@ def initial_distance(model: Model, goal: np.ndarray) -> np.ndarray:
     return np.abs(goal - model.head_tip.sum())
 
 
-def step_terms(model: Model, d, cos, inv_d0, reached):
+def step_terms(model: Model, d, facing, inv_d0, reached):
     """(f_D, f_T, reached) after one step; `reached` (B,) bool is carried along."""
     reached = reached | (d < model.params["goal_radius"])
     fD = np.maximum(0.0, 1.0 - d * inv_d0)
-    fT = cos[:, :N].sum(axis=1) * (0.5 / N) + 0.5
-    return np.where(reached, 1.0, fD), np.where(reached, 1.0, fT), reached
+    return np.where(reached, 1.0, fD), np.where(reached, 1.0, facing), reached

@@ -58,12 +58,15 @@ class Model:
     eyes: np.ndarray       # (2,) complex unit vectors of the vision vectors in the head frame
     # derived constants for the hot path (pysim/physics.py)
     DTc: np.ndarray        # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
-    GEN: np.ndarray        # (12, 6) complex [D; −iG]: generalised-force products
+    GEN: np.ndarray        # (12, 7) complex [D | 1; −iG | 0]: generalised-force products and Σ fw
     JT: np.ndarray         # (6, 5)
     JJ: np.ndarray         # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
     Idiag: np.ndarray      # (6, 6) diag(I)
-    strip_ialpha: np.ndarray  # (6, n) i α
-    drag_coef: np.ndarray  # (6, 2n) interleaved [−k_ax/n, −k_lat] per strip (axial, lateral)
+    JJ_limit: np.ndarray   # (5, 36) JJ h (k_limit h + d_limit): a joint limit's implicit fold (physics.py)
+    J_limit: np.ndarray    # (5, 6) −k_limit J: a joint's limit torque on the headings
+    JT_damp: np.ndarray    # (6, 5) (d_limit / k_limit) Jᵀ: joint rates scaled to the limit's damping
+    drag_in: np.ndarray    # (18, 6 + 6n): [body-frame velocities (interleaved re, im), θ̇] -> [axial, strip lateral]
+    drag_out: np.ndarray   # (6 + 6n, 24): v|v| of those -> [body-frame forces (interleaved), yaw torques, 0]
 
     @property
     def dt(self) -> float:
@@ -82,6 +85,32 @@ def chain_matrix(length: np.ndarray, com: np.ndarray, mass: np.ndarray) -> np.nd
         A[i, 1:i] = -length[1:i]
         A[i, i] = -com[i]
     return A - (mass @ A) / mass.sum()
+
+
+def drag_matrices(alpha: np.ndarray, k_ax: np.ndarray, k_lat: np.ndarray):
+    """The drag of eq. 5 as two constant matrices around one elementwise v|v| (physics.py).
+
+    In: a body's velocity in its own frame (axial re, lateral im) and its θ̇. Out of the
+    first: each body's axial speed, then each strip's lateral speed (body-major: the
+    body's lateral speed plus α θ̇, α the strip centre ahead of the body's centre of
+    mass). The second weighs v|v| by −k: axial force, lateral force (sum over the
+    strips) and yaw torque (sum of α times the strip's force). The second's output is
+    padded with zero columns to 24: OpenBLAS computes a row of a (B, 30) @ (30, 18)
+    product with different bits for different B, which would break the rule that a fish
+    gives the same numbers alone as in any batch (tests/python/test_physics.py).
+    """
+    n_b, n = alpha.shape
+    lat = n_b + np.arange(n_b * n).reshape(n_b, n)          # column of strip (i, s)
+    body = np.arange(n_b)
+    A = np.zeros((3 * n_b, n_b + n_b * n))
+    A[2 * body, body] = 1.0
+    A[2 * body[:, None] + 1, lat] = 1.0
+    A[2 * n_b + body[:, None], lat] = alpha
+    W = np.zeros((n_b + n_b * n, 4 * n_b))
+    W[body, 2 * body] = -k_ax
+    W[lat, 2 * body[:, None] + 1] = -k_lat
+    W[lat, 2 * n_b + body[:, None]] = -k_lat * alpha
+    return A, W
 
 
 def build_model(params: dict | None = None) -> Model:
@@ -121,13 +150,13 @@ def build_model(params: dict | None = None) -> Model:
         goals=L_goal * np.array([1, 1j, -1, -1j]),       # ahead, left, behind, right (SPEC §9 Choice)
         eyes=np.exp(1j * np.array([eye, -eye])),          # forward-left, forward-right
     )
-    k_lat, k_ax = arrays["k_lat"], arrays["k_ax"]
-    coef = np.empty((N, 2 * n))
-    coef[:, 0::2] = -(k_ax / n)[:, None]
-    coef[:, 1::2] = -k_lat
-    arrays.update(DTc=D.T.astype(complex), GEN=np.concatenate((D, -1j * G)), JT=J.T.copy(),
+    drag_in, drag_out = drag_matrices(arrays["strip_alpha"], arrays["k_ax"], arrays["k_lat"])
+    arrays.update(DTc=D.T.astype(complex), GEN=np.concatenate((np.c_[D, np.ones(N)], np.c_[-1j * G, np.zeros(N)])), JT=J.T.copy(),
                   JJ=np.einsum("ji,jk->jik", J, J).reshape(N_JOINTS, N * N),
-                  Idiag=np.diag(inertia), strip_ialpha=1j * arrays["strip_alpha"], drag_coef=coef)
+                  Idiag=np.diag(inertia), drag_in=drag_in, drag_out=drag_out)
+    h = p["dt"] / p["substeps"]
+    kl, dl = p["limit_stiffness"], p["limit_damping"]
+    arrays.update(JJ_limit=arrays["JJ"] * (h * (kl * h + dl)), J_limit=-kl * J, JT_damp=(dl / kl) * J.T)
     for a in arrays.values():
         a.setflags(write=False)
     return Model(params=p, total_mass=float(mass.sum()), total_volume=float(volume.sum()),

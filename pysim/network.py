@@ -28,14 +28,18 @@ def make_net(W1, th1, a1, W2, th2, a2, repeat: int = 1) -> Net:
     h1, h2 = 0.5 * np.asarray(a1, float), 0.5 * np.asarray(a2, float)
     parts = (np.asarray(W1, float) * h1[:, None, :], h1 * np.asarray(th1, float),
              np.asarray(W2, float) * h2[:, None, :], h2 * np.asarray(th2, float))
-    reps = [np.concatenate([a] * repeat, axis=0) for a in parts]
+    # C-contiguous whatever the genome's layout: numpy takes a different product routine
+    # (different bits) for strided operands, and a fish must compute the same alone or in any batch
+    reps = [np.ascontiguousarray(np.concatenate([a] * repeat, axis=0)) for a in parts]
     return Net(*reps)
 
 
 def forward_layers(net: Net, x: np.ndarray):
     """(hidden (B, 8), output (B, 3)) activations for inputs x (B, 10)."""
-    hidden = np.tanh((x[:, :, None] * net.W1).sum(axis=1) - net.c1)
-    return hidden, np.tanh((hidden[:, :, None] * net.W2).sum(axis=1) - net.c2)
+    # a (1, n) @ (n, m) product per fish: several times faster than a broadcast and a sum
+    # over the middle axis, in CPython and in Pyodide alike
+    hidden = np.tanh((x[:, None, :] @ net.W1)[:, 0] - net.c1)
+    return hidden, np.tanh((hidden[:, None, :] @ net.W2)[:, 0] - net.c2)
 
 
 def forward(net: Net, x: np.ndarray) -> np.ndarray:

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from .fish import Fish, spring_kinematics
-from .model import Model
+from .model import N, Model
 from .state import State
 
 
@@ -42,16 +42,18 @@ def unit(th: np.ndarray) -> np.ndarray:
     return out
 
 
-def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
-    """θ̈ (B, 6), total external force on the fish (B,) complex, joint-limit contact (B,)|None.
+def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base):
+    """θ̈ (B, 6); the total external force on each fish (B, 1) complex; and (B, 1) the
+    leapfrog's half-step factor for the next extrapolation: h/2, or 0 after a sub-step
+    that touched a joint limit (its contact impulse must not be counted twice).
 
-    Forces are evaluated at (th, thd, Xd). The implicit joint limit assumes the integrator
-    steps from `base` = (th0, thd0) as θ̇_new = θ̇0 + h θ̈, φ_new = φ0 + look φ̇0 + h φ̇_new − h φ̇0
-    (look = h for both integrators here).
+    Forces are evaluated at (th, thd, Xd (B, 1)); lnat (B, 6) m. The implicit
+    joint limit assumes the integrator steps from `base` = (th0, thd0) as
+    θ̇_new = θ̇0 + h θ̈, θ_new = θ0 + h θ̇_new.
     """
     e = np.exp(1j * th)
     ec = e.conj()
-    w = (1j * thd) * e                                   # d/dt e
+    w = e * (1j * thd)                                   # d/dt e
     # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
     d, dv, pv = spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, w)
     if pv is None:
@@ -59,44 +61,46 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, look, base):
     # springs (eq. 1): tension T = k(l − l_nat) + b l̇ pulls the attachment points together;
     # T/l = k (1 − l_nat / l) + b Re(ḋ/d), and the force on the front end is (T/l) d.
     tn = (fish.k * (1.0 - lnat / np.abs(d)) + fish.b * (dv / d).real) * d
-    # drag (eq. 5) in each body's frame: axial on the exposed frontal area, lateral on
-    # strips; the strip velocity is the body's plus α θ̇ sideways. Real/imaginary parts of
-    # the complex strip velocities are the axial/lateral components (a free view).
-    U = ((pv + Xd[:, None]) * ec)[:, :, None] + model.strip_ialpha * thd[:, :, None]
-    Uv = U.view(np.float64)
-    f = (Uv * np.abs(Uv) * model.drag_coef).view(np.complex128)   # (B, 6, strips) body frame
-    tau = (f * model.strip_alpha).sum(axis=2)            # imaginary part: yaw torque
-    fw = f.sum(axis=2) * e                               # world-frame force on each body
-    # generalised forces Q = Im(ē ∘ g) + τ with g = fw D − Σ conj(E) T n + (e θ̇²) G
+    # drag (eq. 5) in each body's frame: the body's velocity (axial = real, lateral =
+    # imaginary part) and θ̇ map linearly to the axial and strip lateral speeds v, and
+    # v|v| linearly to forces and yaw torques (model.drag_matrices)
+    U = (pv + Xd) * ec
+    v = np.concatenate((U.view(np.float64), thd), axis=1) @ model.drag_in
+    out = (v * np.abs(v)) @ model.drag_out
+    fw = out[:, :2 * N].view(np.complex128) * e          # world-frame force on each body
+    # generalised forces Q = Im(ē ∘ g) + τ with g = fw D − Σ conj(E) T n + (e θ̇²) G;
+    # the product's 7th column is Σ fw, the total external force (a sum as a product: cheaper)
     if fish.per_fish:
         g = np.concatenate((fw, w * thd), axis=1) @ model.GEN - (tn[:, None, :] @ fish.EcS)[:, 0]
     else:
         g = np.concatenate((fw, w * thd, tn), axis=1) @ fish.GEN
-    Q = (ec * g + tau).imag
-    H = mass_matrix(model, e, ec)
-    # joint limits
+    Q = (ec * g[:, :N]).imag + out[:, 2 * N:3 * N]
+    # joint limits: a stiff spring-damper on every joint that would pass its limit by
+    # the end of the sub-step, its stiffness and damping folded into H (linearly implicit);
+    # torque −k_lim (over + (d_lim/k_lim) φ̇0) through the model's scaled J matrices
     th0, thd0 = base
-    pred = (th0 + look * thd0) @ model.JT
+    pred = (th0 + h * thd0) @ model.JT
     over = pred - np.clip(pred, -model.joint_limit, model.joint_limit)
-    contact = None
-    if over.any():
-        on = over != 0
-        p = model.params
-        kl, dl = p["limit_stiffness"], p["limit_damping"]
-        Q = Q + (over * -kl - (on * dl) * (thd0 @ model.JT)) @ model.J
-        H = H + ((on * (h * (kl * h + dl))) @ model.JJ).reshape(H.shape)   # Jᵀ diag(c) J
-        contact = on.any(axis=1)
+    on = over != 0
+    Q = Q + (over + np.where(on, thd0 @ model.JT_damp, 0.0)) @ model.J_limit
+    H = mass_matrix(model, e, on @ model.JJ_limit)       # + Jᵀ diag(h (k h + d)) J on contact
     try:
         acc = np.linalg.solve(H, Q[:, :, None])[:, :, 0]
     except np.linalg.LinAlgError:  # only a diverged fish can make H singular: isolate it
         acc = _solve_isolating(H, Q)
-    return acc, fw.sum(axis=1), contact
+    return acc, g[:, N:], np.where(on.any(axis=1, keepdims=True), 0.0, 0.5 * h)
 
 
-def mass_matrix(model: Model, e, ec=None):
-    """H = G ∘ cos(θ_k − θ_l) + diag(I), (B, 6, 6) kg m^2, from e = exp(iθ) (and ē)."""
-    ec = e.conj() if ec is None else ec
-    return (e[:, :, None] * ec[:, None, :]).real * model.G + model.Idiag
+def mass_matrix(model: Model, e, fold=None):
+    """H = G ∘ cos(θ_k − θ_l) + diag(I) (+ fold, (B, 36) flattened), (B, 6, 6) kg m^2,
+    from e = exp(iθ).
+
+    cos(θ_k − θ_l) = cos θ_k cos θ_l + sin θ_k sin θ_l as a (6, 2) @ (2, 6) product per
+    fish: exactly symmetric, and no (B, 6, 6) complex temporary.
+    """
+    ev = e.view(np.float64).reshape(e.shape + (2,))      # (B, 6, [cos, sin])
+    rest = model.Idiag if fold is None else (fold + model.Idiag.ravel()).reshape(e.shape + e.shape[-1:])
+    return (ev @ ev.swapaxes(1, 2)) * model.G + rest
 
 
 def _solve_isolating(H, Q):
@@ -118,21 +122,22 @@ def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
     h = model.dt / n
     hm = h / model.total_mass
     lnat = natural_lengths(model, fish, z)
-    th, thd, Xd, acc = state.th, state.thd, state.Xd, state.acc
     leap = p["integrator"] == 2
+    th, thd, Xd = state.th, state.thd, state.Xd[:, None]
+    ext = (0.5 * h) * state.acc if leap else 0.0          # the leapfrog's extrapolation h/2 θ̈
     Xsum = 0.0
     with np.errstate(all="ignore"):
         for _ in range(n):
-            thd_f = thd + (0.5 * h) * acc if leap else thd
-            acc, F, contact = accelerations(model, fish, th, thd_f, Xd, lnat, h, h, (th, thd))
+            acc, F, half = accelerations(model, fish, th, thd + ext if leap else thd, Xd, lnat, h, (th, thd))
             thd = thd + h * acc
             th = th + h * thd
             Xd = Xd + hm * F
             Xsum = Xsum + Xd
-            if contact is not None and leap:
-                acc = np.where(contact[:, None], 0.0, acc)
-        X = state.X + h * Xsum
-    return State(X=X, Xd=Xd, th=th, thd=thd, bad=state.bad, acc=acc)
+            if leap:
+                ext = acc * half
+        X = state.X + h * Xsum[:, 0]
+        acc = np.where(half > 0.0, acc, 0.0)
+    return State(X=X, Xd=Xd[:, 0], th=th, thd=thd, bad=state.bad, acc=acc)
 
 
 def heave(model: Model, steps: int) -> tuple[np.ndarray, np.ndarray]:

@@ -55,7 +55,7 @@ def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None
     rec = {k: [] for k in ("X", "Xd", "th", "thd", "acc", "z", "fD", "fT", "obs")} if record else None
     dt = model.dt
     with np.errstate(all="ignore"):
-        obs, d, cos = fit.observe(model, fish, s, goal_c, points, need)
+        obs, d, facing = fit.observe(model, fish, s, goal_c, points, need)
         if record:
             _keep(rec, s, obs)
         for t in range(steps):
@@ -63,8 +63,8 @@ def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None
             s = step(model, fish, s, z)
             if (t + 1) % GUARD_EVERY == 0 or t + 1 == steps:
                 s = guard(model, s)
-            obs, d, cos = fit.observe(model, fish, s, goal_c, points, need)
-            fD, fT, now = fit.step_terms(model, d, cos, inv_d0, reached)
+            obs, d, facing = fit.observe(model, fish, s, goal_c, points, need)
+            fD, fT, now = fit.step_terms(model, d, facing, inv_d0, reached)
             total = total + (fD + fT)
             if (now != reached).any():
                 reached_step = np.where(now & ~reached, t + 1, reached_step)
