@@ -163,6 +163,22 @@ def test_network_fish_alone_equals_in_batch_and_runs_repeat_exactly():
     assert np.array_equal(alone.final.th[0], a.final.th[2])
 
 
+@pytest.mark.parametrize("experiment", [1, 2, 3])
+def test_a_genome_scores_the_same_alone_as_in_its_population(experiment):
+    """As evolution scores it (P genomes x 4 goals in one batch) and as a replay or a share
+    link does (the genome alone): the same fitness, bit for bit. Decoded genomes are
+    strided views, which once sent the network's products down another routine."""
+    from pysim import genome
+    from pysim.rollout import evaluate
+    m = build_model(dict(steps=60))
+    lay = genome.layout(genome.EXPERIMENTS[experiment])
+    g = genome.random_genomes(lay, 5, np.random.default_rng(3))
+    dec = lambda x: genome.decode(lay, x, genome.defaults_from_params(m.params))
+    full = evaluate(m, dec(g)).per_goal
+    for i in (0, 2, 4):
+        assert np.array_equal(evaluate(m, dec(g[i:i + 1])).per_goal[0], full[i]), i
+
+
 def test_the_guard_flags_a_blown_up_fish_and_leaves_its_batch_mates_untouched():
     m = build_model()
     B = 3
