@@ -71,16 +71,28 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
                 substeps=int(model.params["substeps"]))
 
 
-def time_batch(model: Model, batch: int, steps: int, repeat: int) -> float:
-    """Median fish-steps per second of a network-driven batch."""
+def _minor_faults() -> int | None:
+    try:
+        import resource
+    except ImportError:  # Pyodide
+        return None
+    return resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+
+
+def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict | None = None) -> float:
+    """Median fish-steps per second of a network-driven batch; `faults`, if given, gets
+    "per_step": the process's minor page faults per control step during the timings."""
     fish = make_fish(model, batch)
     ctrl = Network(random_net(batch))
     simulate(model, fish, ctrl, 0, steps=5)                     # warm-up
     times = []
+    f0 = _minor_faults()
     for _ in range(repeat):
         t0 = time.perf_counter()
         simulate(model, fish, ctrl, 0, steps=steps)
         times.append(time.perf_counter() - t0)
+    if faults is not None and f0 is not None:
+        faults["per_step"] = round((_minor_faults() - f0) / (repeat * steps), 1)
     return batch * steps / float(np.median(times))
 
 
@@ -109,13 +121,16 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
 def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat: int = 5,
               iteration: bool = True) -> dict:
     calls = count_calls(model)
-    rates = {int(b): time_batch(model, int(b), steps, repeat) for b in batches}
+    faults = {}
+    rates = {int(b): time_batch(model, int(b), steps, repeat, faults if int(b) == 200 else None)
+             for b in batches}
     ref = rates.get(200)
     return dict(
         pysim_version=__version__, python=sys.version.split()[0], numpy=np.__version__,
         platform=platform.platform(), runtime="pyodide" if sys.platform == "emscripten" else "cpython",
         substeps=int(model.params["substeps"]), integrator=int(model.params["integrator"]),
         steps=steps, repeat=repeat, calls_per_step=calls,
+        page_faults_per_step=faults.get("per_step"),
         fish_steps_per_s={str(b): round(r) for b, r in rates.items()},
         paper_run_minutes=None if ref is None else round(PAPER_FISH_STEPS / ref / 60, 1),
         evolution_iteration=time_iteration(model) if iteration else None)
@@ -128,6 +143,8 @@ def format_report(r: dict) -> str:
              f"numpy calls per control step (batch 200): physics {c['physics']}, network {c['network']}, "
              f"fitness+sensing {c['fitness']}; whole loop {c['total']:.0f}",
              "batch   fish-steps/s"]
+    if r.get("page_faults_per_step") is not None:
+        lines.insert(2, f"minor page faults per control step (batch 200): {r['page_faults_per_step']}")
     for b, v in r["fish_steps_per_s"].items():
         lines.append(f"{b:>5}   {v:>12,}")
     if r["paper_run_minutes"] is not None:

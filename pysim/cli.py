@@ -20,6 +20,7 @@ import sys
 import numpy as np
 
 from . import __version__
+from .allocator import keep_freed_memory
 
 EXIT_USAGE = 2
 
@@ -257,6 +258,7 @@ def cmd_bench(a) -> int:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    keep_freed_memory()
     try:
         return int(args.func(args) or 0)
     except UsageError as e:

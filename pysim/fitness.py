@@ -13,6 +13,7 @@ import numpy as np
 
 from .fish import Fish
 from .model import N, Model
+from .physics import unit
 from .state import State
 
 
@@ -36,7 +37,7 @@ def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.nda
     obs = [cos θ1, sin θ1, cos θ2, sin θ2, s_0..s_5]: θ1, θ2 the signed angles from the two
     vision vectors to the goal; s_i = clip((l_i − l0)/(σ l0), −1, 1) (SPEC §6 Choice).
     """
-    e = np.exp(1j * s.th)
+    e = unit(s.th)
     to_goal = goal - (s.X[:, None] + e @ points)          # (B, 7): bodies, head tip
     dist = np.abs(to_goal)
     u = to_goal * e.conj()[:, _FRAME] / dist              # unit goal directions, each in its body's frame

@@ -58,11 +58,13 @@ class Model:
     eyes: np.ndarray       # (2,) complex unit vectors of the vision vectors in the head frame
     # derived constants for the hot path (pysim/physics.py)
     DTc: np.ndarray        # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
-    GEN: np.ndarray        # (12, 7) complex [D | 1; −iG | 0]: generalised-force products and Σ fw
+    GEN: np.ndarray        # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
     JT: np.ndarray         # (6, 5)
     JJ: np.ndarray         # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
-    Idiag: np.ndarray      # (6, 6) diag(I)
-    JJ_limit: np.ndarray   # (5, 36) JJ h (k_limit h + d_limit): a joint limit's implicit fold (physics.py)
+    yaw_damping: np.ndarray  # (6 + 6n, 6): |v| -> each body's yaw drag damping Σ 2 k_lat α² |v|, N m s
+    JJ_limit: np.ndarray   # (5, 36): joint on -> Jᵀ diag(h (k_limit h + d_limit)) J flattened, the
+                           # joint limits' implicit term of H (physics.py)
+    GI: np.ndarray         # (6, 6) G + diag(I): H = GI ∘ cos(θ_k − θ_l)
     J_limit: np.ndarray    # (5, 6) −k_limit J: a joint's limit torque on the headings
     JT_damp: np.ndarray    # (6, 5) (d_limit / k_limit) Jᵀ: joint rates scaled to the limit's damping
     drag_in: np.ndarray    # (18, 6 + 6n): [body-frame velocities (interleaved re, im), θ̇] -> [axial, strip lateral]
@@ -113,6 +115,15 @@ def drag_matrices(alpha: np.ndarray, k_ax: np.ndarray, k_lat: np.ndarray):
     return A, W
 
 
+def yaw_damping(alpha: np.ndarray, k_lat: np.ndarray) -> np.ndarray:
+    """(6 + 6n, 6): from |v| (model.drag_in's speeds) to each body's yaw drag damping
+    −∂τ_i/∂θ̇_i = Σ_s 2 k_lat α² |v_lateral| (N m s), the stiff part of the drag."""
+    n_b, n = alpha.shape
+    Y = np.zeros((n_b + n_b * n, n_b))
+    Y[n_b + np.arange(n_b * n).reshape(n_b, n), np.arange(n_b)[:, None]] = 2.0 * k_lat * alpha ** 2
+    return Y
+
+
 def build_model(params: dict | None = None) -> Model:
     """Build the frozen model; `params` overrides defaults (checked against their ranges)."""
     p = make_params(params)
@@ -151,12 +162,15 @@ def build_model(params: dict | None = None) -> Model:
         eyes=np.exp(1j * np.array([eye, -eye])),          # forward-left, forward-right
     )
     drag_in, drag_out = drag_matrices(arrays["strip_alpha"], arrays["k_ax"], arrays["k_lat"])
-    arrays.update(DTc=D.T.astype(complex), GEN=np.concatenate((np.c_[D, np.ones(N)], np.c_[-1j * G, np.zeros(N)])), JT=J.T.copy(),
+    arrays.update(DTc=D.T.astype(complex), JT=J.T.copy(),
                   JJ=np.einsum("ji,jk->jik", J, J).reshape(N_JOINTS, N * N),
-                  Idiag=np.diag(inertia), drag_in=drag_in, drag_out=drag_out)
+                  drag_in=drag_in, drag_out=drag_out)
     h = p["dt"] / p["substeps"]
     kl, dl = p["limit_stiffness"], p["limit_damping"]
-    arrays.update(JJ_limit=arrays["JJ"] * (h * (kl * h + dl)), J_limit=-kl * J, JT_damp=(dl / kl) * J.T)
+    yaw = yaw_damping(arrays["strip_alpha"], arrays["k_lat"])
+    arrays.update(J_limit=-kl * J, JT_damp=(dl / kl) * J.T, yaw_damping=yaw, GI=G + np.diag(inertia),
+                  JJ_limit=arrays["JJ"] * (h * (kl * h + dl)))
+    arrays["GEN"] = np.concatenate((np.c_[D, np.full(N, h / mass.sum())], np.c_[-1j * G, np.zeros(N)]))
     for a in arrays.values():
         a.setflags(write=False)
     return Model(params=p, total_mass=float(mass.sum()), total_volume=float(volume.sum()),

@@ -12,7 +12,11 @@ Integrator (Choice, parameter `integrator`):
   1 semi-implicit Euler (first order; kept for comparison).
 Joint limits: a one-sided stiff spring-damper that switches on when a joint would pass
 its limit by the end of the sub-step, integrated linearly implicitly (its stiffness and
-damping folded into the mass matrix), so it is stable at a few sub-steps.
+damping folded into the mass matrix), so it is stable at a few sub-steps; a sub-step in
+which a joint passes its limit anyway by more than LIMIT_SLACK is redone with that limit
+on (rare).
+Yaw drag: each body's own rotational drag damping is linearly implicit too (the light
+tail bodies make it stiff: explicit, a 12 Hz square-wave drive at k = 20 000 diverged).
 
 The hot path has no per-fish Python loop and few numpy calls (counted by
 `python -m pysim bench`, see pysim/counting.py): every call costs about 1 µs in CPython
@@ -34,7 +38,8 @@ def natural_lengths(model: Model, fish: Fish, z: np.ndarray) -> np.ndarray:
 
 
 def unit(th: np.ndarray) -> np.ndarray:
-    """exp(iθ) as cos θ + i sin θ written into one complex array (faster than complex exp)."""
+    """exp(iθ) as cos θ + i sin θ written into one complex array: 1.5–5x faster than
+    np.exp(1j θ) (CPython, Pyodide), which evaluates a complex exponential."""
     out = np.empty_like(th, dtype=complex)
     v = out.view(np.float64)
     np.cos(th, out=v[..., 0::2])
@@ -42,16 +47,17 @@ def unit(th: np.ndarray) -> np.ndarray:
     return out
 
 
-def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base):
-    """θ̈ (B, 6); the total external force on each fish (B, 1) complex; and (B, 1) the
-    leapfrog's half-step factor for the next extrapolation: h/2, or 0 after a sub-step
-    that touched a joint limit (its contact impulse must not be counted twice).
+def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base, ext=0.0, force=None):
+    """θ̈ (B, 6); the total external force on each fish, scaled by h/M (B, 1) complex, m/s;
+    and which joints (B, 5) bool were held by their limit in this sub-step.
 
-    Forces are evaluated at (th, thd, Xd (B, 1)); lnat (B, 6) m. The implicit
-    joint limit assumes the integrator steps from `base` = (th0, thd0) as
-    θ̇_new = θ̇0 + h θ̈, θ_new = θ0 + h θ̇_new.
+    Forces are evaluated at (th, thd, Xd (B, 1)); lnat (B, 6) m; ext (B, 6) the leapfrog's
+    extrapolation in thd (h/2 times the last θ̈, or 0). The implicit parts assume the
+    integrator steps from `base` = (th0, thd0) as θ̇_new = θ̇0 + h θ̈, θ_new = θ0 + h θ̇_new.
+    force = (joints (B, 5) bool, their predicted angles (B, 5)): hold these by their
+    limit too (the rare redo of a sub-step, see `step`).
     """
-    e = np.exp(1j * th)
+    e = unit(th)
     ec = e.conj()
     w = e * (1j * thd)                                   # d/dt e
     # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
@@ -66,15 +72,20 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base):
     # v|v| linearly to forces and yaw torques (model.drag_matrices)
     U = (pv + Xd) * ec
     v = np.concatenate((U.view(np.float64), thd), axis=1) @ model.drag_in
-    out = (v * np.abs(v)) @ model.drag_out
+    av = np.abs(v)
+    out = (v * av) @ model.drag_out
     fw = out[:, :2 * N].view(np.complex128) * e          # world-frame force on each body
     # generalised forces Q = Im(ē ∘ g) + τ with g = fw D − Σ conj(E) T n + (e θ̇²) G;
-    # the product's 7th column is Σ fw, the total external force (a sum as a product: cheaper)
+    # the product's 7th column is (h/M) Σ fw, the total external force's velocity change
     if fish.per_fish:
         g = np.concatenate((fw, w * thd), axis=1) @ model.GEN - (tn[:, None, :] @ fish.EcS)[:, 0]
     else:
         g = np.concatenate((fw, w * thd, tn), axis=1) @ fish.GEN
-    Q = (ec * g[:, :N]).imag + out[:, 2 * N:3 * N]
+    # each body's yaw drag is stiff for the light tail bodies: its damping c = Σ 2 k α² |v|
+    # (N m s) is linearly implicit, c h/2 in H and c ext on the right (the torque at the
+    # velocity the sub-step ends with, not at the extrapolated one)
+    c = av @ model.yaw_damping
+    Q = (ec * g[:, :N]).imag + out[:, 2 * N:3 * N] + c * ext
     # joint limits: a stiff spring-damper on every joint that would pass its limit by
     # the end of the sub-step, its stiffness and damping folded into H (linearly implicit);
     # torque −k_lim (over + (d_lim/k_lim) φ̇0) through the model's scaled J matrices
@@ -82,25 +93,35 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base):
     pred = (th0 + h * thd0) @ model.JT
     over = pred - np.clip(pred, -model.joint_limit, model.joint_limit)
     on = over != 0
+    if force is not None:
+        extra, phi = force
+        over = np.where(extra, pred - np.copysign(model.joint_limit, phi), over)
+        on = on | extra
     Q = Q + (over + np.where(on, thd0 @ model.JT_damp, 0.0)) @ model.J_limit
-    H = mass_matrix(model, e, on @ model.JJ_limit)       # + Jᵀ diag(h (k h + d)) J on contact
+    # H + Jᵀ diag(h (k h + d)) J on contact + diag(c h/2)
+    H = mass_matrix(model, e, on @ model.JJ_limit, (0.5 * h) * c)
     try:
         acc = np.linalg.solve(H, Q[:, :, None])[:, :, 0]
     except np.linalg.LinAlgError:  # only a diverged fish can make H singular: isolate it
         acc = _solve_isolating(H, Q)
-    return acc, g[:, N:], np.where(on.any(axis=1, keepdims=True), 0.0, 0.5 * h)
+    return acc, g[:, N:], on
 
 
-def mass_matrix(model: Model, e, fold=None):
-    """H = G ∘ cos(θ_k − θ_l) + diag(I) (+ fold, (B, 36) flattened), (B, 6, 6) kg m^2,
-    from e = exp(iθ).
+def mass_matrix(model: Model, e, fold=None, diagonal=None):
+    """H = G ∘ cos(θ_k − θ_l) + diag(I), (B, 6, 6) kg m^2, from e = exp(iθ); plus the
+    implicit terms: fold (B, 36) flattened, diagonal (B, 6).
 
     cos(θ_k − θ_l) = cos θ_k cos θ_l + sin θ_k sin θ_l as a (6, 2) @ (2, 6) product per
-    fish: exactly symmetric, and no (B, 6, 6) complex temporary.
+    fish (exactly symmetric; in Pyodide faster than a complex outer product, in CPython
+    slower); diag(I) rides on G's diagonal (model.GI), where cos² + sin² = 1 to round-off.
     """
     ev = e.view(np.float64).reshape(e.shape + (2,))      # (B, 6, [cos, sin])
-    rest = model.Idiag if fold is None else (fold + model.Idiag.ravel()).reshape(e.shape + e.shape[-1:])
-    return (ev @ ev.swapaxes(1, 2)) * model.G + rest
+    H = (ev @ ev.swapaxes(1, 2)) * model.GI
+    if fold is None:
+        return H
+    if diagonal is not None:
+        fold[:, ::N + 1] += diagonal                     # fold is this call's own temporary
+    return H + fold.reshape(H.shape)
 
 
 def _solve_isolating(H, Q):
@@ -115,28 +136,49 @@ def _solve_isolating(H, Q):
     return out
 
 
+LIMIT_SLACK = np.deg2rad(0.5)  # rad a joint may pass its limit before its sub-step is redone
+
+
 def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
-    """Advance one control step with controller values z (B, 3) in [−1, 1]."""
+    """Advance one control step with controller values z (B, 3) in [−1, 1].
+
+    A joint limit switches on when the joint would pass it at its start-of-sub-step
+    velocity. A joint whose acceleration carries it more than LIMIT_SLACK past its limit
+    anyway (a tail whipped by a stiff spring) has its sub-step redone with the limit on:
+    one active-set refinement, needed in well under 1 % of sub-steps (Choice, docs/choices.md).
+    """
     p = model.params
     n = int(p["substeps"])
     h = model.dt / n
-    hm = h / model.total_mass
     lnat = natural_lengths(model, fish, z)
     leap = p["integrator"] == 2
     th, thd, Xd = state.th, state.thd, state.Xd[:, None]
     ext = (0.5 * h) * state.acc if leap else 0.0          # the leapfrog's extrapolation h/2 θ̈
     Xsum = 0.0
+    slack = model.joint_limit + LIMIT_SLACK
     with np.errstate(all="ignore"):
         for _ in range(n):
-            acc, F, half = accelerations(model, fish, th, thd + ext if leap else thd, Xd, lnat, h, (th, thd))
-            thd = thd + h * acc
-            th = th + h * thd
-            Xd = Xd + hm * F
+            acc, dXd, on = accelerations(model, fish, th, thd + ext, Xd, lnat, h, (th, thd), ext)
+            thd1 = thd + h * acc
+            th1 = th + h * thd1
+            phi = th1 @ model.JT
+            if np.abs(phi).max() > slack:                  # rare (NaN is not: the guard's job)
+                extra = (np.abs(phi) > slack) & ~on
+                if extra.any():
+                    acc, dXd, on = accelerations(model, fish, th, thd + ext, Xd, lnat, h, (th, thd), ext,
+                                                 force=(extra, phi))
+                    thd1 = thd + h * acc
+                    th1 = th + h * thd1
+            th, thd = th1, thd1
+            Xd = Xd + dXd
             Xsum = Xsum + Xd
+            # no extrapolation after a sub-step that touched a joint limit: its contact
+            # impulse must not be counted twice
+            held = on.any(axis=1, keepdims=True)
             if leap:
-                ext = acc * half
+                ext = np.where(held, 0.0, (0.5 * h) * acc)
         X = state.X + h * Xsum[:, 0]
-        acc = np.where(half > 0.0, acc, 0.0)
+        acc = np.where(held, 0.0, acc)
     return State(X=X, Xd=Xd[:, 0], th=th, thd=thd, bad=state.bad, acc=acc)
 
 

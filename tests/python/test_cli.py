@@ -107,5 +107,8 @@ def test_bench_prints_rates_calls_and_the_paper_scale_estimate():
     c = r["calls_per_step"]
     assert c["physics"] > 0 and c["network"] > 0 and c["total"] >= c["physics"] + c["network"]
     assert r["paper_run_minutes"] > 0
+    # the command line keeps freed memory (pysim/allocator.py): numpy's temporaries no
+    # longer page-fault every sub-step (~210 faults per step without it, ~0.3 with)
+    assert r["page_faults_per_step"] < 20
     it = r["evolution_iteration"]
     assert it["iteration_s"] > 0 and it["batch_200_alone_s"] > 0 and 0.5 < it["ratio"] < 3

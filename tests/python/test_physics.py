@@ -66,15 +66,36 @@ def test_energy_error_shrinks_with_the_square_of_the_substep():
     assert errs[0] / errs[1] > 3.0 and errs[1] / errs[2] > 3.0   # ~4 for a second-order scheme
 
 
-@pytest.mark.parametrize("freq", [1.0, 3.0, 6.0])
+@pytest.mark.parametrize("freq", [1.0, 3.0, 6.0, 10.0, 15.0])
 def test_joint_limits_hold_within_a_degree_under_the_maximal_drive(freq):
     # square wave of full amplitude on every pair, alternating: the hardest bending drive
+    # (at 12-15 Hz it diverged before the yaw drag became implicit)
     steps = 300
     t = np.arange(steps) / 60.0
     sq = np.sign(np.sin(2 * np.pi * freq * t))[:, None] * np.array([1.0, -1.0, 1.0])
     m, r = swim(dict(k=20000), drive=Table(sq))
     assert 59.0 < max_joint_deg(r) < 61.0
     assert not r.bad.any()
+
+
+@pytest.mark.parametrize("experiment", [1, 3])
+def test_wild_genomes_stay_finite_and_within_the_joint_limits(experiment):
+    """200 random genomes with triple gains and the stiffest springs (k 15 000-20 000 N/m):
+    the kind evolution tries. None diverges, no joint passes 61° (measured 60.5°; before
+    the sub-step redo and the implicit yaw drag, 2 and 1 of 200 diverged and joints of
+    the others reached 68.5° and 63.1°)."""
+    from pysim import genome
+    from pysim.rollout import controller_from_decoded, fish_from_decoded
+    m = build_model()
+    lay = genome.layout(genome.EXPERIMENTS[experiment])
+    rng = np.random.default_rng(11)
+    dec = genome.decode(lay, genome.random_genomes(lay, 200, rng), genome.defaults_from_params(m.params))
+    dec["k"] = rng.uniform(15000, 20000, dec["k"].shape)
+    dec["b"] = rng.uniform(0, 50, dec["b"].shape)
+    dec["a1"], dec["a2"] = dec["a1"] * 3, dec["a2"] * 3
+    r = simulate(m, fish_from_decoded(m, dec), controller_from_decoded(dec), 0, record=True)
+    assert not r.bad.any()
+    assert max_joint_deg(r) < 61.0
 
 
 def test_a_lone_coasting_fish_slows_as_the_quadratic_drag_law_says():
