@@ -18,6 +18,9 @@ from .network import make_net
 from .physics import guard, heave, step
 from .state import State, initial_state
 
+MAX_BATCH = 1024  # fish per simulated batch in `evaluate`: OpenBLAS splits larger products
+                  # across threads, and then a fish's bits could depend on its batch (measured:
+                  # some of the engine's products from ~1,600 rows on)
 GUARD_EVERY = 10  # control steps between divergence checks (Choice: diverging fish grow
                   # exponentially, so a 1/6 s cadence catches them; the last step is checked too)
 
@@ -144,6 +147,13 @@ def evaluate(model: Model, decoded: dict, goals=(0, 1, 2, 3), steps: int | None 
     """Score P decoded genomes (see docs/architecture.md) on the goals, as one batch."""
     P = np.asarray(decoded["k"]).shape[0]
     G = len(goals)
+    if P * G > MAX_BATCH:  # in chunks of genomes: each genome's fish stay in one batch
+        n = max(1, MAX_BATCH // G)
+        parts = [evaluate(model, {k: (v[i:i + n] if isinstance(v, np.ndarray) and v.ndim and v.shape[0] == P
+                                      else v) for k, v in decoded.items()}, goals, steps, per_fish)
+                 for i in range(0, P, n)]
+        return Evaluation(*(np.concatenate([getattr(e, f) for e in parts])
+                            for f in ("fitness", "per_goal", "flags", "reached_step")))
     fish = fish_from_decoded(model, decoded, repeat=G, per_fish=per_fish)
     goal_index = np.repeat(np.asarray(goals), P)
     r = simulate(model, fish, controller_from_decoded(decoded, repeat=G), goal_index, steps)

@@ -200,6 +200,22 @@ def test_a_genome_scores_the_same_alone_as_in_its_population(experiment):
         assert np.array_equal(evaluate(m, dec(g[i:i + 1])).per_goal[0], full[i]), i
 
 
+def test_a_large_population_is_scored_in_chunks_with_the_same_numbers(monkeypatch):
+    """evaluate splits a population of more than rollout.MAX_BATCH fish into chunks of
+    whole genomes (OpenBLAS threads large products, which could change a fish's bits)."""
+    from pysim import genome, rollout
+    m = build_model(dict(steps=30))
+    lay = genome.layout(genome.EXPERIMENTS[3])
+    dec = genome.decode(lay, genome.random_genomes(lay, 5, np.random.default_rng(4)),
+                        genome.defaults_from_params(m.params))
+    whole = rollout.evaluate(m, dec)
+    monkeypatch.setattr(rollout, "MAX_BATCH", 8)            # 2 genomes x 4 goals per chunk
+    chunked = rollout.evaluate(m, dec)
+    for f in ("fitness", "per_goal", "flags", "reached_step"):
+        assert np.array_equal(getattr(chunked, f), getattr(whole, f)), f
+    assert chunked.per_goal.shape == (5, 4)
+
+
 def test_the_guard_flags_a_blown_up_fish_and_leaves_its_batch_mates_untouched():
     m = build_model()
     B = 3
