@@ -109,7 +109,8 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base, ext=0.0,
 
 def mass_matrix(model: Model, e, fold=None, diagonal=None):
     """H = G ∘ cos(θ_k − θ_l) + diag(I), (B, 6, 6) kg m^2, from e = exp(iθ); plus the
-    implicit terms: fold (B, 36) flattened, diagonal (B, 6).
+    implicit terms: fold (B, 36) flattened (updated in place: pass a temporary) and
+    diagonal (B, 6).
 
     cos(θ_k − θ_l) = cos θ_k cos θ_l + sin θ_k sin θ_l as a (6, 2) @ (2, 6) product per
     fish (exactly symmetric; in Pyodide faster than a complex outer product, in CPython
@@ -120,7 +121,7 @@ def mass_matrix(model: Model, e, fold=None, diagonal=None):
     if fold is None:
         return H
     if diagonal is not None:
-        fold[:, ::N + 1] += diagonal                     # fold is this call's own temporary
+        fold[:, ::N + 1] += diagonal                     # its diagonal entries
     return H + fold.reshape(H.shape)
 
 

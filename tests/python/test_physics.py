@@ -200,6 +200,27 @@ def test_a_genome_scores_the_same_alone_as_in_its_population(experiment):
         assert np.array_equal(evaluate(m, dec(g[i:i + 1])).per_goal[0], full[i]), i
 
 
+def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
+    """Every constant matrix the step multiplies by: a row's product is the same whether
+    the batch has 2 or up to rollout.MAX_BATCH rows (OpenBLAS picks kernels by size)."""
+    from pysim.fitness import FACING, points_matrix
+    from pysim.rollout import MAX_BATCH
+    m = build_model()
+    f = make_fish(m, 2)
+    mats = {"drag_in": m.drag_in, "drag_out": m.drag_out, "yaw_damping": m.yaw_damping, "JT": m.JT,
+            "J_limit": m.J_limit, "JT_damp": m.JT_damp, "JJ_limit": m.JJ_limit, "EDT": f.EDT,
+            "GEN": f.GEN, "points": points_matrix(m), "facing": FACING, "DTc": m.DTc}
+    rng = np.random.default_rng(0)
+    sizes = list(range(2, 70)) + [97, 128, 200, 255, 256, 400, 512, 800, 1000, MAX_BATCH]
+    for name, W in mats.items():
+        A = rng.normal(size=(MAX_BATCH, W.shape[0]))
+        if np.iscomplexobj(W):
+            A = A + 1j * rng.normal(size=A.shape)
+        first = A[:2] @ W
+        for b in sizes:
+            assert np.array_equal((A[:b] @ W)[:2], first), (name, b)
+
+
 def test_a_large_population_is_scored_in_chunks_with_the_same_numbers(monkeypatch):
     """evaluate splits a population of more than rollout.MAX_BATCH fish into chunks of
     whole genomes (OpenBLAS threads large products, which could change a fish's bits)."""
