@@ -88,11 +88,12 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
         a.setflags(write=False)
     E = np.zeros((batch, 6, model.length.size), dtype=complex)    # Δ_j = Σ_k E_jk e_k
     np.put_along_axis(E, np.broadcast_to(SPAN_INDEX, (batch, 6, SPAN)), C, axis=2)
+    EcS = np.concatenate((E.conj(), np.zeros((batch, 6, 1))), axis=2)   # a zero column: no Σ fw part
     if per_fish:
-        ET, EcS, EDT, GEN = E.transpose(0, 2, 1).copy(), np.concatenate((E.conj(), np.zeros((batch, 6, 1))), axis=2), None, None
+        ET, EDT, GEN = E.transpose(0, 2, 1).copy(), None, None
     else:
-        E0 = E[0]
-        ET, EcS = E0.T.copy(), np.c_[E0.conj(), np.zeros(len(E0))]
+        E0, EcS = E[0], EcS[0]
+        ET = E0.T.copy()
         EDT = np.concatenate((ET, model.DTc), axis=1)
         GEN = np.concatenate((model.GEN, -EcS))
     # l0 by the very product the integrator uses, so that a straight fish at z = 0 feels

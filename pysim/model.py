@@ -169,8 +169,8 @@ def build_model(params: dict | None = None) -> Model:
     kl, dl = p["limit_stiffness"], p["limit_damping"]
     yaw = yaw_damping(arrays["strip_alpha"], arrays["k_lat"])
     arrays.update(J_limit=-kl * J, JT_damp=(dl / kl) * J.T, yaw_damping=yaw, GI=G + np.diag(inertia),
-                  JJ_limit=arrays["JJ"] * (h * (kl * h + dl)))
-    arrays["GEN"] = np.concatenate((np.c_[D, np.full(N, h / mass.sum())], np.c_[-1j * G, np.zeros(N)]))
+                  JJ_limit=arrays["JJ"] * (h * (kl * h + dl)),
+                  GEN=np.concatenate((np.c_[D, np.full(N, h / mass.sum())], np.c_[-1j * G, np.zeros(N)])))
     for a in arrays.values():
         a.setflags(write=False)
     return Model(params=p, total_mass=float(mass.sum()), total_volume=float(volume.sum()),

@@ -2,8 +2,8 @@
 // out-of-range input, and a screenshot of each checked for content.
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
-import { contentFraction, openNotebook, typeInto } from "./notebook-helpers";
-import { watch, type Watch } from "./watch";
+import { contentFraction, openSharedNotebook, typeInto } from "./notebook-helpers";
+import type { Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
 
@@ -12,10 +12,7 @@ let page: Page;
 let seen: Watch;
 
 test.beforeAll(async ({ browser }) => {
-  context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
-  page = await context.newPage();
-  seen = watch(context, page);
-  await openNotebook(page);
+  ({ context, page, seen } = await openSharedNotebook(browser, { width: 1366, height: 768 }));
 });
 
 test.afterAll(async () => { await context.close(); });

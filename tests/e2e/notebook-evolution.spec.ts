@@ -4,8 +4,8 @@
 // reset, and a screenshot checked for content.
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
-import { contentFraction, openNotebook } from "./notebook-helpers";
-import { watch, type Watch } from "./watch";
+import { contentFraction, openSharedNotebook } from "./notebook-helpers";
+import type { Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
 
@@ -39,10 +39,7 @@ const savedCheckpoint = (): Promise<number | null> => page.evaluate(() => new Pr
 }));
 
 test.beforeAll(async ({ browser }) => {
-  context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
-  page = await context.newPage();
-  seen = watch(context, page);
-  await openNotebook(page);
+  ({ context, page, seen } = await openSharedNotebook(browser, { width: 1366, height: 900 }));
 });
 
 test.afterAll(async () => { await context.close(); });

@@ -1,10 +1,23 @@
 // Shared helpers for the notebook's Playwright tests.
-import { expect, type Locator, type Page } from "@playwright/test";
+import { expect, type Browser, type BrowserContext, type Locator, type Page } from "@playwright/test";
+import { watch, type Watch } from "./watch";
 
 /** Open the page (with a query string) and wait until Python and every cell are ready. */
 export async function openNotebook(page: Page, search = ""): Promise<void> {
   await page.goto(`/${search}`);
   await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 30_000 });
+}
+
+/** A context shared by a spec file's tests: a page on the ready notebook, its requests watched. */
+export async function openSharedNotebook(
+  browser: Browser,
+  viewport: { width: number; height: number },
+): Promise<{ context: BrowserContext; page: Page; seen: Watch }> {
+  const context = await browser.newContext({ viewport });
+  const page = await context.newPage();
+  const seen = watch(context, page);
+  await openNotebook(page);
+  return { context, page, seen };
 }
 
 /**

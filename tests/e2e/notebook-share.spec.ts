@@ -5,7 +5,7 @@
 import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
-import { contentFraction, openNotebook } from "./notebook-helpers";
+import { contentFraction, openNotebook, openSharedNotebook } from "./notebook-helpers";
 import { watch, type Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
@@ -16,10 +16,7 @@ let seen: Watch;
 let link = "";
 
 test.beforeAll(async ({ browser }) => {
-  context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
-  page = await context.newPage();
-  seen = watch(context, page);
-  await openNotebook(page);
+  ({ context, page, seen } = await openSharedNotebook(browser, { width: 1366, height: 900 }));
 });
 
 test.afterAll(async () => { await context.close(); });
