@@ -3,6 +3,7 @@
     python -m pysim model                       the model table and every parameter
     python -m pysim simulate --wave 1,4,1       a trajectory as JSON (docs/trajectory-schema.md)
     python -m pysim bench                       fish-steps per second and numpy calls per step
+    python -m pysim bench --floor               what bounds that speed (pysim/floor.py)
     python -m pysim evolve / replay             see pysim/cli_evolve.py
     python -m pysim figures                     see pysim/cli_figures.py (needs matplotlib)
 
@@ -62,6 +63,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--repeat", type=int, default=5, help="timings per batch; the median is shown (default 5)")
     p.add_argument("--no-iteration", action="store_true",
                    help="skip timing a paper-scale evolution iteration against its batch alone")
+    p.add_argument("--floor", action="store_true",
+                   help="instead: time the unavoidable pieces of a sub-step against a throughput target")
+    p.add_argument("--target", type=float, default=300000.0,
+                   help="with --floor: fish-steps/s at batch 200 (default 300000)")
     p.add_argument("--json", action="store_true")
     _add_env(p)
     p.set_defaults(func=cmd_bench)
@@ -251,6 +256,13 @@ def cmd_bench(a) -> int:
         raise UsageError(f"--timing-steps: {a.timing_steps} is out of range; allowed [1, 100000]")
     if not 1 <= a.repeat <= 1000:
         raise UsageError(f"--repeat: {a.repeat} is out of range; allowed [1, 1000]")
+    if a.floor:
+        from . import floor
+        if not 1000.0 <= a.target <= 1.0e8:
+            raise UsageError(f"--target: {a.target:g} is out of range; allowed [1000, 1e+08]")
+        f = floor.measure(_model(a), target=a.target)
+        print(json.dumps(f, indent=1) if a.json else floor.format_report(f))
+        return 0
     report = run_bench(_model(a), [int(b) for b in batches], a.timing_steps, a.repeat, not a.no_iteration)
     print(json.dumps(report, indent=1) if a.json else format_report(report))
     return 0

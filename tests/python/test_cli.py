@@ -68,6 +68,7 @@ def test_simulate_constant_z_table_and_no_water(tmp_path):
     (["simulate", "--genome", "/nonexistent.json"], "--genome"),
     (["simulate", "--wave", "1,4,1", "--z", "0"], "not allowed with argument"),
     (["bench", "--repeat", "0"], "--repeat: 0 is out of range; allowed [1, 1000]"),
+    (["bench", "--floor", "--target", "5"], "--target: 5 is out of range; allowed [1000, 1e+08]"),
     (["nosuchcommand"], "invalid choice"),
 ])
 def test_every_bad_argument_gets_a_one_line_message_and_status_2(args, needle):
