@@ -128,6 +128,15 @@ def check_range(obj, name, lo, hi, integer=False):
         raise ValueError(f"{type(obj).__name__}.{name} = {v!r}: must be {kind} in [{lo}, {hi}]")
 
 
+def plain_state(opt, include_rng: bool, **fields) -> dict:
+    """An optimiser's state_dict: its name, params and iteration, then `fields`, then its
+    RNG's state (left out for an optimiser nested in another, which owns the RNG)."""
+    d = dict(name=opt.name, params=params_dict(opt.params), iteration=opt.iteration, **fields)
+    if include_rng:
+        d["rng"] = rng_state(opt.rng)
+    return d
+
+
 def params_dict(params) -> dict:
     return dataclasses.asdict(params)
 

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import (arr, as_space, check_range, fnum, params_dict, params_from,
-                   rng_from_state, rng_state, unarr, unfnum)
+from .base import (arr, as_space, check_range, fnum, params_from, plain_state,
+                   rng_from_state, unarr, unfnum)
 
 
 @dataclass(frozen=True)
@@ -122,12 +122,8 @@ class GA:
 
     # -- plain-data state -------------------------------------------------------------
     def state_dict(self, include_rng=True) -> dict:
-        d = dict(name=self.name, params=params_dict(self.params), iteration=self.iteration,
-                 x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f),
-                 best_x=arr(self.best_x), best_f=fnum(self.best_f))
-        if include_rng:
-            d["rng"] = rng_state(self.rng)
-        return d
+        return plain_state(self, include_rng, x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f),
+                           best_x=arr(self.best_x), best_f=fnum(self.best_f))
 
     @classmethod
     def from_state(cls, space, state, rng=None):

@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .base import (arr, as_space, check_names, check_range, fnum, params_dict, params_from,
-                   rng_from_state, rng_state, unarr, unfnum)
+from .base import (arr, as_space, check_names, check_range, fnum, params_from,
+                   plain_state, rng_from_state, unarr, unfnum)
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
 
@@ -113,14 +113,10 @@ class Hybrid:
 
     # -- plain-data state -------------------------------------------------------------
     def state_dict(self, include_rng=True) -> dict:
-        d = dict(name=self.name, params=params_dict(self.params), iteration=self.iteration,
-                 stall=self.stall, ref_best=fnum(self.ref_best), ref_mean=fnum(self.ref_mean),
-                 best_x=arr(self.best_x), best_f=fnum(self.best_f),
-                 switches=[list(s) for s in self.switches],
-                 inner=self.inner.state_dict(include_rng=False))
-        if include_rng:
-            d["rng"] = rng_state(self.rng)
-        return d
+        return plain_state(self, include_rng, stall=self.stall, ref_best=fnum(self.ref_best),
+                           ref_mean=fnum(self.ref_mean), best_x=arr(self.best_x), best_f=fnum(self.best_f),
+                           switches=[list(s) for s in self.switches],
+                           inner=self.inner.state_dict(include_rng=False))
 
     @classmethod
     def from_state(cls, space, state, rng=None):

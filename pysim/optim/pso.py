@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import (arr, as_space, check_range, fnum, params_dict, params_from,
-                   rng_from_state, rng_state, unarr, unfnum)
+from .base import (arr, as_space, check_range, fnum, params_from, plain_state,
+                   rng_from_state, unarr, unfnum)
 
 
 @dataclass(frozen=True)
@@ -96,13 +96,8 @@ class PSO:
 
     # -- plain-data state -------------------------------------------------------------
     def state_dict(self, include_rng=True) -> dict:
-        d = dict(name=self.name, params=params_dict(self.params), iteration=self.iteration,
-                 x=arr(self.x), v=arr(self.v), pbest_x=arr(self.pbest_x),
-                 pbest_f=arr(self.pbest_f), gbest_x=arr(self.gbest_x),
-                 gbest_f=fnum(self.gbest_f))
-        if include_rng:
-            d["rng"] = rng_state(self.rng)
-        return d
+        return plain_state(self, include_rng, x=arr(self.x), v=arr(self.v), pbest_x=arr(self.pbest_x),
+                           pbest_f=arr(self.pbest_f), gbest_x=arr(self.gbest_x), gbest_f=fnum(self.gbest_f))
 
     @classmethod
     def from_state(cls, space, state, rng=None):
