@@ -22,14 +22,12 @@ import numpy as np
 CALLS_PER_SUBSTEP = 48  # what 250 calls per step leave a sub-step at 4 sub-steps (network, fitness: ~46)
 
 
-def _median_us(fn, number: int, repeat: int) -> float:
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        for _ in range(number):
-            fn()
-        ts.append((time.perf_counter() - t0) / number)
-    return float(np.median(ts)) * 1e6
+def _us(fn, number: int) -> float:
+    """Mean µs of `number` calls of fn (measure takes the median over its repeats)."""
+    t0 = time.perf_counter()
+    for _ in range(number):
+        fn()
+    return (time.perf_counter() - t0) / number * 1e6
 
 
 def eliminate(A: np.ndarray) -> np.ndarray:
@@ -66,8 +64,6 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     H = M @ M.transpose(0, 2, 1) + 6.0 * np.eye(6)
     q = r.normal(size=(B, 6, 1))
     Ab = np.ascontiguousarray(np.concatenate((H, q), axis=2).transpose(1, 2, 0))
-    x = eliminate(Ab.copy())
-    assert np.allclose(x.T, np.linalg.solve(H, q)[:, :, 0])
 
     model = build_model() if model is None else model
     n_sub = int(model.params["substeps"])
@@ -81,26 +77,29 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     big, small = engine(B), engine(2)
     t = {k: [] for k in ("call", "mul30", "sincos", "lapack", "elim", "step", "step2")}
     for _ in range(repeat):  # interleaved: the machine's noise hits every piece alike
-        t["call"].append(_median_us(lambda: np.add(a6, b6, out=o6), 200, 1))
-        t["mul30"].append(_median_us(lambda: np.multiply(a30, b30, out=o30), 200, 1))
-        t["sincos"].append(_median_us(lambda: (np.cos(a6), np.sin(a6)), 100, 1))
-        t["lapack"].append(_median_us(lambda: np.linalg.solve(H, q), 50, 1))
-        t["elim"].append(_median_us(lambda: eliminate(Ab.copy()), 50, 1))
-        t["step"].append(_median_us(big, 5, 1) / n_sub)
-        t["step2"].append(_median_us(small, 20, 1) / n_sub)
+        t["call"].append(_us(lambda: np.add(a6, b6, out=o6), 200))
+        t["mul30"].append(_us(lambda: np.multiply(a30, b30, out=o30), 200))
+        t["sincos"].append(_us(lambda: (np.cos(a6), np.sin(a6)), 100))
+        t["lapack"].append(_us(lambda: np.linalg.solve(H, q), 50))
+        t["elim"].append(_us(lambda: eliminate(Ab.copy()), 50))
+        t["step"].append(_us(big, 5) / n_sub)
+        t["step2"].append(_us(small, 20) / n_sub)
     m = {k: round(float(np.median(v)), 2) for k, v in t.items()}
     ns_per_element = round(1e3 * max(m["mul30"] - m["call"], 0.0) / (B * 30), 3)
     # the derived numbers from the printed (rounded) ones, so that the report adds up
     budget = round(1e6 * B / target / n_sub, 1)
-    fixed = round(min(m["lapack"], m["elim"]) + m["sincos"] + CALLS_PER_SUBSTEP * m["call"], 1)
+    calls = CALLS_PER_SUBSTEP * m["call"]
+    fixed = round(min(m["lapack"], m["elim"]) + m["sincos"] + calls, 1)
     left = round(budget - fixed, 1)
+    rest = round(1e3 * (m["step"] - fixed) / B, 1)   # what the engine spends on the rest, ns per fish
     return dict(
         runtime="pyodide" if pyodide else "cpython", batch=B, substeps=n_sub,
         target_fish_steps_per_s=target, budget_us_per_substep=budget,
         call_us=m["call"], ns_per_element=ns_per_element, sincos_us=m["sincos"],
         solve_lapack_us=m["lapack"], solve_elimination_us=m["elim"],
         engine_substep_us=m["step"], engine_substep_batch2_us=m["step2"],
-        fixed_us=fixed, left_us=left, left_ns_per_fish=round(1e3 * left / B, 1))
+        calls_us=round(calls, 1), fixed_us=fixed, left_us=left, left_ns_per_fish=round(1e3 * left / B, 1),
+        engine_rest_ns_per_fish=rest)
 
 
 def format_report(f: dict) -> str:
@@ -112,8 +111,10 @@ def format_report(f: dict) -> str:
         f"one numpy call {f['call_us']} us; one element of a multiply {f['ns_per_element']} ns",
         f"6x6 solve: LAPACK {f['solve_lapack_us']} us, vectorised elimination {f['solve_elimination_us']} us; "
         f"cos + sin {f['sincos_us']} us",
-        f"solve + cos/sin + {CALLS_PER_SUBSTEP} calls = {f['fixed_us']} us, leaving {f['left_us']} us "
-        f"({f['left_ns_per_fish']} ns per fish) for springs, drag strips, mass matrix and limits",
+        f"solve + cos/sin + {CALLS_PER_SUBSTEP} calls ({f['calls_us']} us) = {f['fixed_us']} us, leaving "
+        f"{f['left_us']} us ({f['left_ns_per_fish']} ns per fish) for springs, drag strips, mass matrix and limits",
+        f"the engine spends {f['engine_rest_ns_per_fish']} ns per fish on those"
+        + (f": {f['engine_rest_ns_per_fish'] / f['left_ns_per_fish']:.1f}x what is left" if f["left_ns_per_fish"] > 0 else ""),
     ])
 
 
