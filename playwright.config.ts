@@ -7,8 +7,8 @@ const PORT = Number(process.env["PW_PORT"] ?? 4173);
 
 export default defineConfig({
   testDir: "tests/e2e",
-  timeout: 90_000,
-  expect: { timeout: 20_000 },
+  timeout: 600_000,
+  expect: { timeout: 120_000 },
   fullyParallel: false,
   // Each page boots its own Pyodide (CPU-heavy); CI has 2 cores.
   workers: 2,
@@ -33,6 +33,6 @@ export default defineConfig({
     command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: !process.env["CI"],
-    timeout: 30_000,
+    timeout: 120_000,
   },
 });

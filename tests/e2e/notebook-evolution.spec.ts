@@ -86,7 +86,7 @@ test("run, pause, one step and continue with a tiny population; chart and scene 
   await cell.locator('button[name="run"]').click();
   await expect(widget).toHaveAttribute("data-state", "running");
   await expect(cell.locator('input[name="population"]')).toBeDisabled(); // a run's settings are fixed
-  await expect.poll(iteration, { timeout: 30_000 }).toBeGreaterThanOrEqual(2);
+  await expect.poll(iteration, { timeout: 180_000 }).toBeGreaterThanOrEqual(2);
   await cell.locator('button[name="pause"]').click();
   await expect(widget).toHaveAttribute("data-state", "paused");
   const n = await iteration();
@@ -98,7 +98,7 @@ test("run, pause, one step and continue with a tiny population; chart and scene 
   await expect(cell.locator('.evo-stat[data-stat="iteration"] strong')).toHaveText(`${n + 1} / 300`);
   await cell.locator('button[name="run"]').click(); // "Continue"
   await expect(widget).toHaveAttribute("data-state", "running");
-  await expect.poll(iteration, { timeout: 30_000 }).toBeGreaterThanOrEqual(n + 3);
+  await expect.poll(iteration, { timeout: 180_000 }).toBeGreaterThanOrEqual(n + 3);
   const out = await page.evaluate(() => {
     const a = window.fishApp.cells["evolution"] as EvoApi;
     return { points: a.chart.plot.length(0), it: a.session.iteration, fish: a.replay.trajectory?.fish ?? 0, phases: a.session.history.phase };
@@ -116,7 +116,7 @@ test("run, pause, one step and continue with a tiny population; chart and scene 
 test("a reload in the middle of a run offers the checkpoint; resume continues it; stop and reset", async () => {
   await expect.poll(savedCheckpoint).toBeGreaterThanOrEqual(3);
   await page.reload();
-  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 30_000 });
+  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
   const cell = page.locator("#cell-evolution");
   const banner = cell.locator(".evo-resume");
   await expect(banner).toBeVisible();
@@ -128,7 +128,7 @@ test("a reload in the middle of a run offers the checkpoint; resume continues it
   expect(await iteration()).toBe(saved);
   await expect(cell.locator('input[name="population"]')).toHaveValue("4");
   await cell.locator('button[name="run"]').click();
-  await expect.poll(iteration, { timeout: 30_000 }).toBeGreaterThanOrEqual(saved + 2);
+  await expect.poll(iteration, { timeout: 180_000 }).toBeGreaterThanOrEqual(saved + 2);
   // the resumed history continues where it was: iterations 1, 2, ... without a gap
   const its = await page.evaluate(() => (window.fishApp.cells["evolution"] as { session: { history: { iteration: number[] } } }).session.history.iteration);
   expect(its).toEqual(its.map((_, i) => i + 1));

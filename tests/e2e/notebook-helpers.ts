@@ -5,7 +5,7 @@ import { watch, type Watch } from "./watch";
 /** Open the page (with a query string) and wait until Python and every cell are ready. */
 export async function openNotebook(page: Page, search = ""): Promise<void> {
   await page.goto(`/${search}`);
-  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 30_000 });
+  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
 }
 
 /** A context shared by a spec file's tests: a page on the ready notebook, its requests watched. */

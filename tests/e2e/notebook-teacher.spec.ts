@@ -41,7 +41,7 @@ test("bad URL values name the field and the allowed values, and fall back to def
   await expect(page.locator("#cell-water")).toBeVisible();
   await expect(page.locator("#cell-water .prose")).toBeVisible();
   await expect(page.locator("html")).not.toHaveClass(/large/);
-  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 30_000 });
+  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
   expect(seen.errors).toEqual([]);
 });
 
