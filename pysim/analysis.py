@@ -29,6 +29,8 @@ WAVE_WINDOW = (2.0, 5.0)    # s: joint-wave window (the paper's Fig. 5 shows 2-3
 MIN_WINDOW = 0.5            # s: shortest window a measure is computed on
 PAD = 16                    # zero-padding factor of the FFT that locates the peak
 MIN_AMPLITUDE = 1e-6        # rad: joints moving less than this have no wave
+HARMONICS = 3               # spectral concentration counts the dominant frequency and 2 harmonics
+FACING = np.pi / 4          # rad: turn_time's cone (the body axis swings with each tail beat)
 
 
 @dataclass(frozen=True, eq=False)
@@ -101,6 +103,84 @@ def lateral_amplitudes(t, com, head, tail, t_start=AMPLITUDE_FROM, t_end=None) -
             "t": t[sel], "head_deviation": hd, "tail_deviation": td}
 
 
+def straightness(t, path, t_end=None, period=None) -> float | None:
+    """Straight distance / path length of the complex path `path` (m) from t = 0 until
+    `t_end` (s; default the end of the trial): 1 = no detour.
+
+    With `period` (s, the swimming period) the path is first averaged over one period
+    (a moving average of round(period / dt) samples): that removes the sideways sway of
+    every stroke and its harmonics, which would otherwise count as detour, and keeps the
+    course the fish takes.  None when less than MIN_WINDOW (0.5 s) is left or the path is
+    shorter than 1e-6 m.
+    """
+    t, p = np.asarray(t, float), np.asarray(path, complex)
+    if t_end is not None:
+        keep = t <= t_end + 1e-9
+        t, p = t[keep], p[keep]
+    dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
+    n = int(round(period / dt)) if period and dt > 0 else 1
+    if n > 1:
+        c = np.concatenate(([0.0], np.cumsum(p)))
+        p = (c[n:] - c[:-n]) / n
+    if len(p) < 2 or (len(p) - 1) * dt < MIN_WINDOW - 1e-9:
+        return None
+    length = float(np.abs(np.diff(p)).sum())
+    return float(abs(p[-1] - p[0]) / length) if length > 1e-6 else None
+
+
+def spectral_concentration(t, x) -> dict:
+    """How clean a wave the signal x(t) is (m or rad; sampled every dt s).
+
+    The mean and linear trend are removed and a Hann window applied; `frequency` (Hz) is
+    the peak of the power spectrum (16× zero-padded) at or above 2 cycles per window (a
+    slower swing is the course drifting, not a wave); `concentration` is the share of
+    the power within ±2/T (T the window, s; the Hann main lobe) of that frequency and its
+    first HARMONICS − 1 harmonics.  A pure sine gives ≈ 1, white noise ≈ HARMONICS ×
+    (4/T) / (sampling rate / 2).  None when the window is shorter than MIN_WINDOW or the
+    signal is still (< 1e-9).
+    """
+    t, x = np.asarray(t, float), np.asarray(x, float)
+    none = {"concentration": None, "frequency": None}
+    if len(t) < 8 or t[-1] - t[0] < MIN_WINDOW - 1e-9:
+        return none
+    x = x - np.polyval(np.polyfit(t - t[0], x, 1), t - t[0])
+    if np.ptp(x) < 1e-9:
+        return none
+    n = len(x)
+    dt = float(np.median(np.diff(t)))
+    T = n * dt
+    hann = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / (n - 1))
+    power = np.abs(np.fft.rfft(x * hann, n=PAD * n)) ** 2
+    freqs = np.fft.rfftfreq(PAD * n, dt)
+    f0 = float(freqs[np.argmax(np.where(freqs >= 2.0 / T, power, 0.0))])
+    band = np.zeros(freqs.shape, bool)
+    for h in range(1, HARMONICS + 1):
+        band |= np.abs(freqs - h * f0) <= 2.0 / T
+    return {"concentration": float(power[band].sum() / power.sum()), "frequency": f0}
+
+
+def swimming_speed(t, com, t_start=AMPLITUDE_FROM, t_end=None) -> float | None:
+    """Mean speed of the centre of mass (m/s): its path length from t_start (default 1 s)
+    to t_end (default the end of the trial) over that time; None for a window shorter
+    than MIN_WINDOW."""
+    t = np.asarray(t, float)
+    sel = _window(t, t_start, t[-1] if t_end is None else t_end)
+    if sel is None:
+        return None
+    ts = t[sel]
+    return float(np.abs(np.diff(np.asarray(com)[sel])).sum() / (ts[-1] - ts[0]))
+
+
+def turn_time(t, com, head, tail, goal) -> float | None:
+    """First time (s) the fish faces the goal: its body axis (tail tip → head tip) points
+    within FACING (45°) of the direction from its centre of mass to `goal` (complex, m).
+    None if it never does in the trial."""
+    axis = np.asarray(head) - np.asarray(tail)
+    off = np.abs(np.angle(axis * np.conjugate(goal - np.asarray(com))))
+    hit = np.nonzero(off <= FACING)[0]
+    return float(np.asarray(t, float)[hit[0]]) if hit.size else None
+
+
 def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
     """The joint wave over `window` (default 2-5 s, clipped to the trial).
 
@@ -156,9 +236,15 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
     u, v (3 pairs × [front, back]; None where not evolved); reach_time (s, per goal:
     rollout.reached_step × dt, None if not reached in the trial); trial (s);
     head_amplitude, tail_amplitude (m, towards goal 0, from 1 s until goal 0 is reached or
-    the trial ends; see lateral_amplitudes); and towards goal 0 the joint wave
-    (joint_wave: frequency Hz, period s, amplitude rad, phase_lag rad, phase_lag_cycles,
-    amplitude_ratio).
+    the trial ends; see lateral_amplitudes); in the same window head_concentration and
+    tail_concentration (spectral_concentration of each tip's lateral deviation; 1 = a
+    clean wave) at head_frequency, tail_frequency (Hz), speed (m/s, swimming_speed) and
+    head_amplitude_per_speed (s: head amplitude / speed, the head's swing per metre swum
+    each second); straightness (the centre-of-mass path from the start until goal 0 is
+    reached or the trial ends, averaged over one tail stroke 1 / tail_frequency; see
+    straightness); turn_time (s, per goal: turn_time, None if never facing it); and
+    towards goal 0 the joint wave (joint_wave: frequency Hz, period s, amplitude rad,
+    phase_lag rad, phase_lag_cycles, amplitude_ratio).
     """
     rep = rep or replay(g)
     r, tr, dt = rep.rollout, rep.traj, rep.model.dt
@@ -170,6 +256,13 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
     amp = lateral_amplitudes(t, tr["com"][i0], tr["head"][i0], tr["tail"][i0],
                              t_end=reach[i0])
     wave = joint_wave(t, tr["joint_angle"][i0])
+    clean = {tip: (spectral_concentration(amp["t"], amp[f"{tip}_deviation"])
+                   if amp["t"] is not None else spectral_concentration([], []))
+             for tip in ("head", "tail")}
+    f_tail = clean["tail"]["frequency"]
+    speed = swimming_speed(t, tr["com"][i0], t_end=reach[i0])
+    turn = [turn_time(t, tr["com"][i], tr["head"][i], tr["tail"][i], tr["goal"][i])
+            for i in range(len(rep.goals))]
     springs = "springs" in lay.groups
     att = "attachments" in lay.groups
     d = rep.decoded
@@ -187,6 +280,16 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
         "trial": float(t[-1]),
         "head_amplitude": amp["head_amplitude"],
         "tail_amplitude": amp["tail_amplitude"],
+        "straightness": straightness(t, tr["com"][i0], t_end=reach[i0],
+                                     period=1.0 / f_tail if f_tail else None),
+        "head_concentration": clean["head"]["concentration"],
+        "tail_concentration": clean["tail"]["concentration"],
+        "head_frequency": clean["head"]["frequency"],
+        "tail_frequency": f_tail,
+        "speed": speed,
+        "head_amplitude_per_speed": (amp["head_amplitude"] / speed
+                                     if speed and amp["head_amplitude"] is not None else None),
+        "turn_time": turn,
         **{key: wave[key] for key in ("frequency", "period", "amplitude", "phase_lag",
                                       "phase_lag_cycles", "amplitude_ratio")},
     }

@@ -102,3 +102,61 @@ def test_analyse_network_only_has_no_spring_genes():
     assert m["k"] is None and m["b"] is None and m["u"] is None
     assert m["trial"] == pytest.approx(200 / 60)
     assert m["head_amplitude"] is not None and m["head_amplitude"] >= 0
+
+
+# -- the claims' measures (pysim.claims) on paths with known answers -------------------------
+
+def test_straightness_of_a_straight_line_is_one():
+    path = (1.0 + 0.5j) + 1.5 * T * np.exp(1j * 0.3)              # 1.5 m/s, any direction
+    assert analysis.straightness(T, path) == pytest.approx(1.0, abs=1e-12)
+    assert analysis.straightness(T, path, period=0.25) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_straightness_ignores_the_sway_of_each_stroke():
+    f = 4.0                                                       # Hz, the stroke
+    path = 2.0 * T + 1j * 0.3 * np.sin(2 * np.pi * f * T)         # ±0.3 m sideways, 2 m/s on
+    raw = analysis.straightness(T, path)
+    assert raw < 0.5                                              # the wiggle counted as detour
+    assert analysis.straightness(T, path, period=1 / f) == pytest.approx(1.0, abs=0.002)
+
+
+def test_straightness_stops_when_the_goal_is_reached():
+    # out along x for 2.5 s at 2 m/s (the goal is reached), then a U-turn back
+    s = np.where(T <= 2.5, 2.0 * T, 5.0 - 2.0 * (T - 2.5))
+    bulge = np.where(T <= 2.5, 0.0, 0.5 * np.sin(np.pi * (T - 2.5) / 2.5))
+    path = s + 1j * bulge
+    assert analysis.straightness(T, path, t_end=2.5) == pytest.approx(1.0, abs=1e-12)
+    assert analysis.straightness(T, path) < 0.1                   # the whole trial: back to start
+    # a real detour before the goal: a half-circle of radius 1 m to a point 2 m ahead
+    arc = 1 - np.exp(1j * np.pi * T / 5.0)
+    assert analysis.straightness(T, arc) == pytest.approx(2 / np.pi, abs=1e-3)
+    assert analysis.straightness(T[:20], path[:20]) is None      # 0.32 s: too short
+
+
+def test_spectral_concentration_pure_sine_against_noise():
+    t = T[60:]                                                    # 1-5 s, as analyse does
+    sine = analysis.spectral_concentration(t, 0.4 * np.sin(2 * np.pi * 3.0 * t + 1.0) + 0.2 * t)
+    assert sine["frequency"] == pytest.approx(3.0, abs=0.02)
+    assert sine["concentration"] == pytest.approx(1.0, abs=0.001)
+    # a square wave: the fundamental and the 3rd harmonic hold 8/π² (1 + 1/9) of its power
+    square = analysis.spectral_concentration(t, np.sign(np.sin(2 * np.pi * 2.0 * t)))
+    assert square["frequency"] == pytest.approx(2.0, abs=0.02)
+    assert square["concentration"] == pytest.approx(8 / np.pi ** 2 * (1 + 1 / 9), abs=0.01)
+    rng = np.random.default_rng(3)
+    noise = analysis.spectral_concentration(t, rng.standard_normal(t.size))
+    assert noise["concentration"] < 0.25                          # 3 bands of 1 Hz of 30 Hz: 0.1
+    mixed = analysis.spectral_concentration(t, np.sin(2 * np.pi * 3.0 * t)
+                                            + np.sqrt(0.25 * 0.5) * rng.standard_normal(t.size))
+    assert mixed["concentration"] == pytest.approx(0.8, abs=0.05)  # noise of ¼ the sine's power
+    assert analysis.spectral_concentration(t, np.full(t.size, 0.3))["concentration"] is None
+
+
+def test_swimming_speed_and_turn_time():
+    com = 1.5 * T + 0j
+    assert analysis.swimming_speed(T, com) == pytest.approx(1.5)
+    assert analysis.swimming_speed(T, com, t_end=1.2) is None     # 0.2 s window
+    # a fish turning on the spot at 90°/s from facing +x: faces the goal at -10 after 135°
+    heading = np.exp(1j * np.pi / 2 * T)
+    head, tail = 1.5 * heading, -1.5 * heading
+    assert analysis.turn_time(T, np.zeros_like(heading), head, tail, -10 + 0j) == pytest.approx(1.5, abs=1 / 60)
+    assert analysis.turn_time(T[:60], np.zeros(60, complex), head[:60], tail[:60], -10 + 0j) is None
