@@ -177,7 +177,10 @@ def genome_analyse(d) -> dict:
 
     d = {groups, genome, params (overrides), fitness (the stored one, or None)}.
     The result adds `fitnessMatches`: whether the re-simulated fitness equals the stored
-    one to a relative MATCH_RTOL (None when nothing was stored), and `fitnessRelDiff`.
+    one to a relative MATCH_RTOL (None when nothing was stored), `fitnessRelDiff`, the
+    genome's `experiment` (None for a mix of groups no experiment uses) and `claims`
+    (pysim.claims.for_genome: each claim one genome can show, its test, reason, evidence
+    and verdict, `indicative` when the claim is another experiment's).
     """
     from . import analysis
     from .params import make_params
@@ -194,6 +197,10 @@ def genome_analyse(d) -> dict:
     out["fitnessMatches"] = None if stored is None else bool(
         np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
     out["fitnessRelDiff"] = None if not stored else float(abs(m["fitness"] / float(stored) - 1.0))
+    # the paper's claims judged on this genome (pysim.claims, which docs/results.md reads too)
+    from . import claims
+    out["experiment"] = _experiment(lay.groups)
+    out["claims"] = claims.for_genome(m, out["experiment"])
     return out
 
 

@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from pysim import api, files, genome
+from pysim import api, claims, files, genome
 
 CFG = {"optimiser": "hybrid", "groups": ["network", "springs"], "population": 4,
        "iterations": 4, "seed": 3, "params": {"k": 6000}}
@@ -102,6 +102,12 @@ def test_genome_analyse_matches_the_evolved_fitness():
     assert m["fitnessMatches"] is True and m["stored_fitness"] == best["fitness"]
     assert m["per_goal"] == pytest.approx(best["perGoal"], rel=1e-9)
     assert len(m["k"]) == 3 and len(m["u"]) == 3 and len(m["reach_time"]) == 4
+    assert m["experiment"] == 3
+    by = {c["key"]: c for c in m["claims"]}                 # pysim.claims, judged here
+    assert list(by) == [c.key for c in claims.CLAIMS if c.judge]
+    assert by["detour"]["indicative"] is True and by["head-steady"]["indicative"] is False
+    assert by["k-twice"]["test"] == "within [8000, 12000] N/m"
+    assert all(c["verdict"] in (True, False, None) and c["evidence"] for c in m["claims"])
     off = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000},
                               "fitness": best["fitness"] * 1.01})
     assert off["fitnessMatches"] is False

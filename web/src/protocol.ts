@@ -193,6 +193,28 @@ export interface GenomeAnalysis {
   phase_lag: number | null;
   phase_lag_cycles: number | null;
   amplitude_ratio: number | null;
+  /** the genome's experiment (SPEC §10), null for a mix of gene groups no experiment uses */
+  experiment: number | null;
+  /** the paper's claims judged on this genome, defined in pysim.claims */
+  claims: ClaimVerdict[];
+}
+
+/** One claim of SPEC §10 judged on one genome (pysim.claims.for_genome). */
+export interface ClaimVerdict {
+  key: string;
+  /** the experiment the paper makes the claim for */
+  experiment: number;
+  paper: string;
+  measure: string;
+  /** the threshold, in words, and why it is that */
+  test: string;
+  reason: string;
+  /** this genome's numbers */
+  evidence: string;
+  /** null: not measurable, or the genes the claim is about were not evolved */
+  verdict: boolean | null;
+  /** the genome is not of the claim's experiment: the verdict only indicates */
+  indicative: boolean;
 }
 
 // ---------------------------------------------------------------- page -> worker

@@ -10,7 +10,7 @@ import type { Description, GenomeAnalysis, Trajectory } from "../protocol";
 import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
-import { claims, claimsTable } from "../results/claims";
+import { claimsTable } from "../results/claims";
 import { AttachmentsFigure, JointsFigure, PathsFigure } from "../results/figures";
 
 const GOAL_NAMES = ["ahead", "left", "behind", "right"];
@@ -124,7 +124,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         redraw();
         springs.show(t);
         fitness.replaceChildren(fitnessTable(a));
-        claimsBox.replaceChildren(claimsTable(claims(a, t)));
+        claimsBox.replaceChildren(claimsTable(a.claims), claimsNote());
         widget.dataset["shown"] = g.label;
       } catch (e) {
         ctx.report(e);
@@ -167,6 +167,13 @@ function fitnessTable(a: GenomeAnalysis): HTMLTableElement {
   body.append(tr);
   t.append(body);
   return t;
+}
+
+function claimsNote(): HTMLParagraphElement {
+  const p = document.createElement("p");
+  p.className = "claims-note";
+  p.textContent = "Each test and the reason for its threshold come from pysim (hover a row). A claim of another experiment than this genome's only indicates. Claims about several runs (every run beats the previous experiment, b differs between runs, a shorter period, similar attachments) are judged over the reproduction's runs in docs/results.md.";
+  return p;
 }
 
 function numberInput(name: string, v: number): HTMLInputElement {
