@@ -32,7 +32,18 @@ test("the gallery plays a pre-evolved genome at once and the results cell shows 
   const results = page.locator("#cell-results");
   await expect(results.locator(".widget")).toHaveAttribute("data-shown", "gallery: Experiment 1", { timeout: 180_000 });
   await expect(results.locator("table.values tbody tr")).toHaveCount(5); // 4 goals + product
+  // the claim rows are pysim.claims' (the same definitions as docs/results.md), judged on
+  // this experiment-1 genome: its own claims plainly, experiment 3's as indicative
   await expect(results.locator("table.claims tbody tr")).toHaveCount(7);
+  const keys = await page.evaluate(() => (window.fishApp.cells["results"] as { analysis: { claims: { key: string }[] } }).analysis.claims.map((c) => c.key));
+  expect(keys).toEqual(["detour", "tail-wave", "joint-wave", "k-twice", "reach", "head-steady", "turn-behind"]);
+  const detour1 = results.locator('table.claims tr[data-claim="detour"]');
+  await expect(detour1).toContainText("test: straightness ≥ 0.95");
+  await expect(detour1.locator("td").nth(1)).not.toContainText("claim of experiment");
+  await expect(detour1.locator("td").nth(3)).toHaveText("yes");
+  const head1 = results.locator('table.claims tr[data-claim="head-steady"]');
+  await expect(head1.locator("td").nth(1)).toContainText("(claim of experiment 3)");
+  await expect(head1.locator("td").nth(3)).toContainText("(indicative)");
   const r = await page.evaluate(() => {
     const a = window.fishApp.cells["results"] as { trajectory: { fish: number }; joints: { plot: { length(i: number): number; ranges: { x: number[] } } } };
     return { fish: a.trajectory.fish, jointPoints: a.joints.plot.length(0), x: a.joints.plot.ranges.x };
@@ -101,5 +112,15 @@ test("importing a bad file shows pysim's message naming the field; nothing chang
   await expect(msg).toBeEmpty();
   await expect(share.locator(".share-check")).toHaveAttribute("data-match", "true", { timeout: 180_000 });
   await expect(page.locator("#cell-results .widget")).toHaveAttribute("data-shown", "exp3.json", { timeout: 180_000 });
+  // the experiment-3 genome swims straight to goal 0 (reached at 2.43 s): no detour, as
+  // its plotted path shows; that claim is experiment 1's, so the verdict is indicative
+  const claims = page.locator("#cell-results table.claims");
+  const detour = claims.locator('tr[data-claim="detour"]');
+  await expect(detour.locator("td").nth(1)).toContainText("(claim of experiment 1)");
+  await expect(detour).toContainText("until goal 0 is reached at 2.43 s");
+  await expect(detour.locator("td").nth(3)).toHaveText("yes (indicative)");
+  const head = claims.locator('tr[data-claim="head-steady"]');
+  await expect(head.locator("td").nth(1)).not.toContainText("claim of experiment");
+  await expect(head.locator("td").nth(3)).toHaveText("yes");
   expect(seen.errors).toEqual([]);
 });
