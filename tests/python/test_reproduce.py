@@ -1,18 +1,16 @@
-"""scripts/reproduce.py end to end on a tiny run (seconds), and its claim checks."""
+"""scripts/reproduce.py end to end on a tiny run (seconds); the claims themselves are
+tested in test_claims.py."""
 import json
 import os
 import pathlib
 import subprocess
 import sys
-from types import SimpleNamespace
 
 import pytest
 
-from pysim import files
+from pysim import claims, files
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import results_md  # noqa: E402
 
 TINY = ["--only", "1,2", "--seeds", "1", "--population", "4", "--iterations", "2",
         "--param", "steps=60", "--no-figures"]
@@ -46,10 +44,13 @@ def test_tiny_reproduce_writes_runs_results_and_genomes(tmp_path):
     assert "| measure | experiment 1 | experiment 2 |" in md
     f1, f2 = runs[1]["best"]["fitness"], runs[2]["best"]["fitness"]
     verdict = "**holds**" if f2 > f1 else "**does not hold**"
-    assert f"1. Experiment 2 beats experiment 1 on every seed: {verdict}. " in md
+    # the claims are pysim.claims', each under its experiment, with its test and reason
+    assert f"4. Experiment 2: Every run beats experiment 1's fitness: {verdict}. " in md
     assert f"seed 0: {f2:.4g} vs {f1:.4g}" in md
-    assert "2. Experiment 3 beats experiment 2 on every seed: not checked." in md
-    assert "7. The head swings less in experiment 3: not checked." in md
+    assert "9. Experiment 3: Every run beats experiments 1 and 2: not checked." in md
+    assert "11. Experiment 3: Evolved attachments keep the head steady" in md
+    assert "1. Experiment 1: The path to goal 0 has no detour (Fig. 4): " in md
+    assert "Test: straightness ≥ 0.95." in md and f"Why: {claims.DETOUR_WHY}." in md
     assert "largest relative difference from its stored fitness: 0.0e+00" in md
     # a second call finds both runs complete and only rewrites the results
     again = reproduce(*TINY, "--root", str(tmp_path))
@@ -70,38 +71,3 @@ def test_bad_arguments_exit_2_naming_the_flag(tmp_path, args, message):
     r = reproduce(*args, "--root", str(tmp_path))
     assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "docs").exists()
-
-
-def _row(e, seed, fitness, k=None, b=None, head=0.1, lag=1.0, ratio=2.0, period=0.3, reach=4.0):
-    return {"experiment": e, "seed": seed, "stored_fitness": fitness, "k": k, "b": b,
-            "head_amplitude": head, "tail_amplitude": 0.5, "phase_lag": lag,
-            "amplitude_ratio": ratio, "period": period, "reach_time": [reach, None, None, None],
-            "trial": 5.0}
-
-
-def test_claim_checks_on_made_up_runs():
-    rows = [_row(1, 0, 1e8, head=0.3, period=0.40, reach=None),
-            _row(1, 1, 2e8, head=0.3, period=0.40, reach=None),
-            _row(2, 0, 3e8, k=[9000, 10500, 11000], b=[0.5, 3, 9], head=0.25, period=0.35),
-            _row(2, 1, 1.5e8, k=[9500, 10000, 12500], b=[40, 60, 20], head=0.25, period=0.36),
-            _row(3, 0, 5e8, head=0.1, lag=-0.5), _row(3, 1, 6e8, head=0.12, ratio=0.5)]
-    v, ev = results_md.claim_2_beats_1(rows)
-    assert v is False and "higher on 1 of 2 seeds" in ev and "seed 1: 1.5e+08 vs 2e+08 (×0.75)" in ev
-    assert results_md.claim_3_beats_2(rows)[0] is True
-    v, ev = results_md.claim_k_twice(rows)                       # median of 6 k values: 10250
-    assert v is True and "10250 N/m = 2.05 × 5000" in ev
-    v, ev = results_md.claim_b_differs(rows)                     # mean b 4.17 vs 40
-    assert v is True and "4.17 to 40 N s/m" in ev
-    v, ev = results_md.claim_wave(rows)                          # experiment 3: median lag 0.25
-    assert v is True and "experiment 3: median phase lag joint 1→5 0.25 rad" in ev
-    assert "head to tail in 1 of 2 runs" in ev
-    v, ev = results_md.claim_reach(rows)
-    assert v is True and "experiment 2: reached in 2 of 2 runs" in ev
-    assert results_md.claim_head(rows) == (
-        True, "median peak-to-peak lateral amplitude towards goal 0 — experiment 1: head 0.300 m, "
-              "tail 0.500 m; experiment 2: head 0.250 m, tail 0.500 m; experiment 3: head "
-              "0.110 m, tail 0.500 m")
-    assert results_md.claim_period(rows)[0] is True              # 0.355 s < 0.40 s
-    rows[-1]["reach_time"] = [None] * 4
-    assert results_md.claim_reach(rows)[0] is False
-    assert results_md.claim_k_twice([r for r in rows if r["experiment"] != 2])[0] is None
