@@ -63,10 +63,11 @@ class Claim:
     experiment: int       # the experiment SPEC §10 makes the claim for
     paper: str            # the claim in SPEC §10's words
     measure: str          # what is measured (pysim.analysis names)
-    test: str             # the threshold, in words
+    test: str             # the threshold, in words (on one genome, or over runs if no judge)
     reason: str           # why that threshold
     judge: Callable[[dict], tuple] | None = None    # one genome -> (verdict, evidence)
     runs: Callable[[list], tuple] | None = None     # rows -> (verdict, evidence)
+    runs_test: str = ""   # the test over runs, in words, when `runs` is not the majority of `judge`
 
 
 def _f(x, fmt=".3g", none="n/a"):
@@ -93,7 +94,7 @@ def _detour(m):
 def _tail_wave(m):
     h, t = m["head_concentration"], m["tail_concentration"]
     ok = None if h is None or t is None else t >= CLEAN > h
-    return ok, (f"tail {_f(t, '.2f')} at {_f(m['tail_frequency'], '.3g')} Hz, head {_f(h, '.2f')} "
+    return ok, (f"spectral concentration tail {_f(t, '.2f')} at {_f(m['tail_frequency'], '.3g')} Hz, head {_f(h, '.2f')} "
                 f"at {_f(m['head_frequency'], '.3g')} Hz")
 
 
@@ -297,14 +298,14 @@ CLAIMS = (
           "(Figs. 7, 8).",
           "the head's lateral amplitude (peak to peak, 1 s until goal 0 or the end) and that "
           "amplitude per metre swum each second (amplitude / centre-of-mass speed, s)",
-          f"one genome: amplitude / speed ≤ {HEAD_PER_SPEED} s and tail > head; over runs: "
-          "experiment 3's median amplitude / speed the smallest", HEAD_WHY,
-          judge=_head, runs=_head_runs),
+          f"amplitude / speed ≤ {HEAD_PER_SPEED} s and tail > head", HEAD_WHY,
+          judge=_head, runs=_head_runs,
+          runs_test="experiment 3's median amplitude / speed the smallest of the three"),
     Claim("turn-behind", 3, "It turns faster towards goals behind it.",
           "turn time: the first time the body axis (tail tip → head tip) points within 45° of "
           "goal 2 (behind)",
-          "one genome: faces it within the trial; over runs: experiment 3's median the shortest",
-          TURN_WHY, judge=_turn, runs=_turn_runs),
+          "faces it within the trial", TURN_WHY, judge=_turn, runs=_turn_runs,
+          runs_test="experiment 3's median turn time the shortest of the three (never = after the trial)"),
 )
 
 
@@ -326,11 +327,13 @@ def for_genome(m: dict, experiment: int | None) -> list[dict]:
 
 def over_runs(rows: list) -> list[dict]:
     """Every claim judged over the runs (docs/results.md): {key, experiment, paper,
-    measure, test, reason, verdict, evidence}."""
+    measure, test (over runs), genome_test (on one genome; None if the claim is only
+    about runs), reason, verdict, evidence}."""
     out = []
     for c in CLAIMS:
         verdict, evidence = c.runs(rows) if c.runs else _majority(c, rows)
         out.append(dict(key=c.key, experiment=c.experiment, paper=c.paper, measure=c.measure,
-                        test=c.test, reason=c.reason, evidence=evidence,
+                        test=c.runs_test or c.test, genome_test=c.test if c.judge else None,
+                        reason=c.reason, evidence=evidence,
                         verdict=None if verdict is None else bool(verdict)))
     return out

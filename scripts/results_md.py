@@ -179,8 +179,10 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
           "- faces goal 2 at: the first time the body axis (tail tip → head tip) points within "
           "45° of goal 2 (behind).", "",
           "Each claim's measure, test and the reason for its threshold (pysim/claims.py):", "",
-          *[f"{i}. {c['paper']} Measure: {c['measure']}. Test: {c['test']}. Why: {c['reason']}."
-            for i, c in enumerate(judged, 1)], "",
+          *[f"{i}. {c['paper']} Measure: {c['measure']}. Test: {c['test']}"
+            + (f" (on one genome, in the notebook: {c['genome_test']})"
+               if c["genome_test"] and c["genome_test"] != c["test"] else "")
+            + f". Why: {c['reason']}." for i, c in enumerate(judged, 1)], "",
           "## Files", "",
           "- run files: docs/runs/expE-seedS.json (pysim-run, docs/run-file-schema.md)"
           + (f"; over 1 MB and kept out of git: {', '.join(large)}" if large else

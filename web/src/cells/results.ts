@@ -172,7 +172,7 @@ function fitnessTable(a: GenomeAnalysis): HTMLTableElement {
 function claimsNote(): HTMLParagraphElement {
   const p = document.createElement("p");
   p.className = "claims-note";
-  p.textContent = "Each test and the reason for its threshold come from pysim (hover a row). A claim of another experiment than this genome's only indicates. Claims about several runs (every run beats the previous experiment, b differs between runs, a shorter period, similar attachments) are judged over the reproduction's runs in docs/results.md.";
+  p.textContent = "Each test and the reason for its threshold come from pysim (hover a row). A claim of another experiment than this genome's only indicates. The claims about several runs (comparisons between experiments, spread between runs) are judged over the reproduction's runs in docs/results.md, with the same definitions.";
   return p;
 }
 
