@@ -1,8 +1,10 @@
 // The page's side of the worker protocol: one promise per request id, listeners for
-// start-up stages and evolution progress, and a hard stop that terminates a busy
-// worker and starts a fresh one.
+// start-up stages and evolution progress, a hard stop that terminates a busy worker and
+// starts a fresh one, and the worker's lifecycle: a worker that dies (an uncaught error,
+// a fatal Python error, a failed boot, or killed without a word, as by running out of
+// memory) is noticed, reported and replaced by a new one, booted in stages again.
 import type {
-  EvolutionState, LoadStage, ProgressRecord, Request, RequestBody, RequestType, ResultMap, WorkerMessage,
+  EvolutionState, Json, LoadStage, ProgressRecord, Request, RequestBody, RequestType, ResultMap, WorkerMessage,
 } from "./protocol";
 
 /** A Python (or worker) error, with the exception's text. */
@@ -17,8 +19,30 @@ export class PythonError extends Error {
   }
 }
 
+/** A request lost because its worker ended (crashed, or restarted on purpose). */
+export class WorkerDiedError extends PythonError {
+  constructor(message: string, readonly crashed: boolean) {
+    super(message, null, null);
+    this.name = "WorkerDied";
+  }
+}
+
 /** A start-up stage as the page saw it; `at` = performance.now() on arrival (ms). */
 export interface StageEvent { stage: LoadStage; progress: number; text: string; at: number }
+
+/** A worker that died on its own (not one the page ended on purpose). */
+export interface WorkerDeath {
+  /** what happened, in plain words ("it stopped without a word (out of memory?)") */
+  reason: string;
+  /** whether a new worker is starting (false: start-up failed too often; reload the page) */
+  restarting: boolean;
+  /** how many workers have died on their own since the page opened */
+  deaths: number;
+}
+
+/** One progress record; `checkpoint` is the run as a pysim-run file just after it (the
+ * worker attaches it to iterations made while running, before it starts the next). */
+export interface ProgressEvent { runId: string; record: ProgressRecord; checkpoint?: Json }
 
 interface Pending {
   resolve: (v: never) => void;
@@ -27,39 +51,86 @@ interface Pending {
 
 type Listener<T> = (v: T) => void;
 
+/** Requests that ask nothing of a worker's memory (no run id): safe to send again to
+ * the next worker when theirs died, so scenes, gallery and forms just wait for it. */
+const RESENDABLE = new Set<RequestType>(["describe", "simulate", "evolve.check", "file.check", "genome.file", "genome.analyse"]);
+
+/** A worker that fails to reach "ready" this many times in a row is not started again. */
+const MAX_BOOT_FAILURES = 2;
+
+interface Deferred { promise: Promise<void>; resolve(): void; reject(e: Error): void; settled: boolean }
+
+function deferred(): Deferred {
+  const d = { settled: false } as Deferred;
+  d.promise = new Promise<void>((res, rej) => {
+    d.resolve = () => { d.settled = true; res(); };
+    d.reject = (e) => { d.settled = true; rej(e); };
+  });
+  // A caller that never awaits `ready` must not see an unhandled rejection.
+  d.promise.catch(() => {});
+  return d;
+}
+
 export class WorkerClient {
   private worker!: Worker;
   private nextId = 1;
   private pending = new Map<number, Pending>();
-  private readyPromise!: Promise<void>;
+  private readyState: Deferred | null = null;
+  /** which worker is current: messages and deaths of earlier ones are ignored */
+  private generation = 0;
+  private booted = false;
+  private bootFailures = 0;
+  private deaths = 0;
+  /** no worker any more (terminate(), or start-up failed MAX_BOOT_FAILURES times) */
+  private closed: WorkerDiedError | null = null;
   private stageListeners = new Set<Listener<StageEvent>>();
-  private progressListeners = new Set<Listener<{ runId: string; record: ProgressRecord }>>();
+  private progressListeners = new Set<Listener<ProgressEvent>>();
   private evolutionListeners = new Set<Listener<{ runId: string; state: EvolutionState; message?: string }>>();
   private errorListeners = new Set<Listener<PythonError>>();
+  private deathListeners = new Set<Listener<WorkerDeath>>();
   /** every stage reported since the last (re)start, in order */
   readonly stages: StageEvent[] = [];
 
-  constructor(private readonly makeWorker: () => Worker) {
+  /** `makeWorker(name)`: a new worker with that name (it holds a Web Lock of the name
+   * while it lives; see worker/alive.ts). */
+  constructor(private readonly makeWorker: (name: string) => Worker) {
     this.start();
   }
 
-  /** Resolves when Python, numpy and pysim are loaded; rejects if start-up failed. */
+  /** Resolves when Python, numpy and pysim are loaded in the current worker (after a
+   * death: in the new one); rejects if start-up failed for good. */
   get ready(): Promise<void> {
-    return this.readyPromise;
+    return this.readyState!.promise;
   }
 
   onStage(f: Listener<StageEvent>): () => void { return add(this.stageListeners, f); }
-  onProgress(f: Listener<{ runId: string; record: ProgressRecord }>): () => void { return add(this.progressListeners, f); }
+  onProgress(f: Listener<ProgressEvent>): () => void { return add(this.progressListeners, f); }
   onEvolution(f: Listener<{ runId: string; state: EvolutionState; message?: string }>): () => void {
     return add(this.evolutionListeners, f);
   }
-  /** errors not tied to a request (start-up, the evolution loop) */
+  /** errors not tied to a request (the evolution loop, start-up that failed for good) */
   onError(f: Listener<PythonError>): () => void { return add(this.errorListeners, f); }
+  /** a worker died on its own; its runs are gone, a new worker is starting */
+  onDeath(f: Listener<WorkerDeath>): () => void { return add(this.deathListeners, f); }
 
+  /**
+   * Send a request; its promise settles with the worker's answer. If the worker dies
+   * first, the promise rejects with a WorkerDiedError, except for requests that need no
+   * state of the dead worker (RESENDABLE): those are sent once more to the new worker.
+   */
   request<T extends RequestType>(body: RequestBody<T> & { type: T }): Promise<ResultMap[T]> {
+    return this.send<T>(body, RESENDABLE.has(body.type) ? 1 : 0);
+  }
+
+  private send<T extends RequestType>(body: RequestBody<T> & { type: T }, resends: number): Promise<ResultMap[T]> {
+    if (this.closed) return Promise.reject(this.closed);
     const id = this.nextId++;
     return new Promise<ResultMap[T]>((resolve, reject) => {
-      this.pending.set(id, { resolve: resolve as (v: never) => void, reject });
+      const retry = (e: Error): void => {
+        if (e instanceof WorkerDiedError && resends > 0 && !this.closed) this.send(body, resends - 1).then(resolve, reject);
+        else reject(e);
+      };
+      this.pending.set(id, { resolve: resolve as (v: never) => void, reject: retry });
       this.worker.postMessage({ ...body, id } as Request);
     });
   }
@@ -81,39 +152,105 @@ export class WorkerClient {
   /** Terminate the worker (whatever Python is doing) and boot a fresh one. */
   restart(): void {
     this.worker.terminate();
-    const err = new PythonError("the worker was restarted", null, null);
-    for (const p of this.pending.values()) p.reject(err);
-    this.pending.clear();
-    this.start();
+    this.replace(new WorkerDiedError("the worker was restarted", false));
   }
 
+  /** End the worker for good (the page is going away). */
   terminate(): void {
+    this.closed = new WorkerDiedError("the worker was terminated", false);
+    this.generation++;
+    this.worker.terminate();
+    this.failPending(this.closed);
+  }
+
+  /**
+   * Tests only: kill the worker the way a crash would (no message, no clean-up here).
+   * The page learns of it as of a real crash, through the worker's life lock.
+   */
+  killForTest(): void {
     this.worker.terminate();
   }
 
+  // ---------------------------------------------------------------- lifecycle
+
   private start(): void {
     this.stages.length = 0;
-    this.worker = this.makeWorker();
-    let readyResolve!: () => void;
-    let readyReject!: (e: Error) => void;
-    this.readyPromise = new Promise<void>((res, rej) => { readyResolve = res; readyReject = rej; });
-    // A caller that never awaits `ready` must not see an unhandled rejection.
-    this.readyPromise.catch(() => {});
-    this.worker.onmessage = (ev: MessageEvent<WorkerMessage>) => this.dispatch(ev.data, readyResolve, readyReject);
-    this.worker.onerror = (ev: ErrorEvent) => {
-      const e = new PythonError(`worker failed: ${ev.message}`, null, null);
-      readyReject(e);
-      for (const f of this.errorListeners) f(e);
+    this.booted = false;
+    const gen = ++this.generation;
+    // A worker that died before it was ready leaves the same `ready` pending: callers
+    // that wait for Python wait for the next worker.
+    if (!this.readyState || this.readyState.settled) this.readyState = deferred();
+    const name = `fish-worker-${gen}-${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
+    const worker = this.makeWorker(name);
+    this.worker = worker;
+    let watching = false;
+    worker.onmessage = (ev: MessageEvent<WorkerMessage>) => {
+      if (gen !== this.generation) return;
+      // The worker takes its life lock before it says anything (worker/alive.ts).
+      if (!watching) { watching = true; this.watchLife(gen, name); }
+      this.dispatch(gen, ev.data);
+    };
+    worker.onerror = (ev: ErrorEvent) => {
+      ev.preventDefault(); // reported here, not again as a page error
+      const what = ev.message ? ev.message.replace(/^Uncaught /, "") : "its script could not be loaded";
+      this.died(gen, `an uncaught error in the worker (${what})`);
     };
   }
 
-  private dispatch(msg: WorkerMessage, readyResolve: () => void, readyReject: (e: Error) => void): void {
+  /** Wait for the worker's life lock: it is granted to us when the worker is gone. */
+  private watchLife(gen: number, name: string): void {
+    const locks = typeof navigator === "undefined" ? undefined : navigator.locks;
+    if (!locks) return; // not a secure context: only error events tell of a death
+    locks.request(name, () => {
+      this.died(gen, "it stopped without a word (out of memory, or ended by the browser)");
+    }).catch(() => {});
+  }
+
+  /** The current worker ended on its own: report it, start a new one, settle its requests. */
+  private died(gen: number, reason: string): void {
+    if (gen !== this.generation || this.closed) return; // an earlier worker, replaced on purpose
+    this.worker.terminate(); // an error event alone does not end a worker
+    this.deaths++;
+    if (!this.booted) this.bootFailures++;
+    const restarting = this.bootFailures < MAX_BOOT_FAILURES;
+    const err = new WorkerDiedError(`the Python worker stopped: ${reason}`, true);
+    for (const f of this.deathListeners) f({ reason, restarting, deaths: this.deaths });
+    if (restarting) {
+      this.replace(err);
+      return;
+    }
+    this.closed = new WorkerDiedError(`Python could not start (${reason}); reload the page to try again`, true);
+    this.generation++;
+    this.readyState!.reject(this.closed);
+    this.failPending(this.closed);
+    for (const f of this.errorListeners) f(this.closed);
+  }
+
+  /** A new worker first, then the old one's requests settle (resendable ones go to it). */
+  private replace(err: WorkerDiedError): void {
+    const lost = [...this.pending.values()];
+    this.pending.clear();
+    this.start();
+    for (const p of lost) p.reject(err);
+  }
+
+  private failPending(err: Error): void {
+    const lost = [...this.pending.values()];
+    this.pending.clear();
+    for (const p of lost) p.reject(err);
+  }
+
+  private dispatch(gen: number, msg: WorkerMessage): void {
     switch (msg.kind) {
       case "stage": {
         const s = { stage: msg.stage, progress: msg.progress, text: msg.text, at: performance.now() };
         this.stages.push(s);
         for (const f of this.stageListeners) f(s);
-        if (msg.stage === "ready") readyResolve();
+        if (msg.stage === "ready") {
+          this.booted = true;
+          this.bootFailures = 0;
+          this.readyState!.resolve();
+        }
         return;
       }
       case "result": {
@@ -125,7 +262,8 @@ export class WorkerClient {
       case "error": {
         const e = new PythonError(msg.message, msg.pythonType, msg.traceback);
         if (msg.id === null) {
-          readyReject(e);
+          // before "ready": start-up failed, this worker can do nothing
+          if (!this.booted) { this.died(gen, `Python could not start (${msg.message})`); return; }
           for (const f of this.errorListeners) f(e);
           return;
         }
@@ -135,7 +273,9 @@ export class WorkerClient {
         return;
       }
       case "progress":
-        for (const f of this.progressListeners) f({ runId: msg.runId, record: msg.record });
+        for (const f of this.progressListeners) {
+          f({ runId: msg.runId, record: msg.record, ...(msg.checkpoint === undefined ? {} : { checkpoint: msg.checkpoint }) });
+        }
         return;
       case "evolution":
         for (const f of this.evolutionListeners) {
@@ -153,5 +293,5 @@ function add<T>(set: Set<T>, f: T): () => void {
 
 /** The app's worker, bundled by Vite as an ES module worker. */
 export function createPythonClient(): WorkerClient {
-  return new WorkerClient(() => new Worker(new URL("./worker/worker.ts", import.meta.url), { type: "module" }));
+  return new WorkerClient((name) => new Worker(new URL("./worker/worker.ts", import.meta.url), { type: "module", name }));
 }

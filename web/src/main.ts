@@ -10,7 +10,7 @@ import { CELLS, CELL_IDS } from "./notebook/registry";
 import { PlotHub } from "./plot/hub";
 import type { Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
-import { showError, showStage } from "./ui/loading";
+import { showError, showStage, watchDeaths } from "./ui/loading";
 import { UrlState } from "./url/state";
 
 const $ = <T extends HTMLElement>(sel: string): T => {
@@ -24,6 +24,7 @@ const errorBox = $<HTMLElement>("#error");
 const client = createPythonClient();
 client.onStage((s) => showStage(header, s));
 client.onError((e) => showError(errorBox, e));
+watchDeaths($<HTMLElement>("#worker-note"), client);
 
 const url = new UrlState(location.search, { cellIds: CELL_IDS });
 showUrlProblems($<HTMLElement>("#url-problems"), url);

@@ -258,7 +258,9 @@ export type WorkerMessage =
       pythonType: string | null; // the Python exception's type name, null for JS errors
       traceback: string | null;
     }
-  | { kind: "progress"; runId: string; record: ProgressRecord }
+  // checkpoint: the run as a pysim-run file right after this iteration, for iterations
+  // made while running (taken before the next one starts, so a crash loses at most one)
+  | { kind: "progress"; runId: string; record: ProgressRecord; checkpoint?: Json }
   | { kind: "evolution"; runId: string; state: EvolutionState; message?: string };
 
 /** Request without its id, as the client's callers write it. */

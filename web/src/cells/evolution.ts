@@ -1,7 +1,9 @@
 // Cell 5, Evolution (eqs. 8–12, Table 2): configure a run (form.ts), run / pause / one
-// step / stop / reset it (session.ts, checkpointed to IndexedDB every iteration), watch
-// its progress and fitness chart (chart.ts) and its current best swim towards the four
-// goals in the scene. Publishes the run ("run") and its best ("genome") to the notebook.
+// step / stop / reset it (session.ts, checkpointed to IndexedDB every iteration; where
+// the checkpoints live and the run file's export: storage.ts), watch its progress and
+// fitness chart (chart.ts) and its current best swim towards the four goals in the
+// scene. If the worker dies under the run, says so and offers to resume it (resume.ts).
+// Publishes the run ("run") and its best ("genome") to the notebook.
 import type { Cell, CellContext, CellParts } from "../notebook/cell";
 import { equation, para } from "../notebook/math";
 import { cellScene } from "../notebook/scene";
@@ -13,7 +15,10 @@ import { ConfigForm } from "../evolution/form";
 import { EvolutionSession, type SessionState } from "../evolution/session";
 import { ProgressLine } from "../evolution/progress";
 import { ReplayScene } from "../evolution/replay";
-import { resumeOffer } from "../evolution/resume";
+import { crashOffer, resumeOffer } from "../evolution/resume";
+import { StorageNote } from "../evolution/storage";
+import { exportRunFile, savedRunFile } from "../share/files";
+import { storageProblem } from "../store/checkpoints";
 import { el, namedButton } from "../notebook/dom";
 
 export const evolutionCell: Cell = {
@@ -49,7 +54,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const { view } = cellScene(sceneBox);
   const progress = new ProgressLine();
   const chartBox = el("div", "evo-chart");
-  widget.append(banner, sceneBox, progress.el, chartBox);
+  const storage = new StorageNote();
+  widget.append(banner, sceneBox, progress.el, storage.el, chartBox);
   const chart = new FitnessChart(chartBox, ctx.plots);
 
   const buttons = el("div", "evo-buttons");
@@ -63,6 +69,9 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const d: Description = await ctx.description;
   const replay = new ReplayScene(view, d, ctx.client, (e) => ctx.report(e));
   const session = new EvolutionSession(ctx.client);
+  storageProblem().then((problem) => {
+    if (problem) { session.writer.disable(problem); storage.off(problem); }
+  }, () => {});
   const form = new ConfigForm(d, (config) => ctx.client.request({ type: "evolve.check", config }));
   await form.init();
   controls.append(form.el);
@@ -110,7 +119,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       case "state":
         refreshButtons(e.state);
         progress.state(e.state, session);
-        if (e.message) say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
+        if (e.state === "crashed") say(`The Python worker stopped under the run: ${e.message ?? "no reason given"}.`, true);
+        else if (e.message) say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
         publish();
         break;
       case "progress": {
@@ -128,7 +138,12 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         progress.update(session);
         break;
       case "checkpoint":
-        progress.checkpoint(e.saved, e.error);
+        progress.checkpoint(e.saved, e.off, e.iteration);
+        if (e.off) storage.off(e.off);
+        else storage.on();
+        break;
+      case "crashed":
+        crashOffer(banner, session, e, restored, say);
         break;
     }
   });
@@ -180,13 +195,21 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const early = ctx.events.last("load"); // sent before this cell was listening
   if (early) load(early);
 
-  resumeOffer(banner, session, async () => {
+  storage.exportButton.addEventListener("click", () => {
+    exportRunFile(ctx.client, ctx.events.last("run"), async () => session.lastCheckpoint?.file ?? savedRunFile())
+      .then(() => say("Run file downloaded: the share cell, or python -m pysim evolve --resume FILE, continues it."),
+        (e: unknown) => say(`Export failed: ${(e as Error).message}`, true));
+  });
+
+  /** After a resume from a checkpoint: the form, chart and progress show the run. */
+  async function restored(): Promise<void> {
     await form.set(session.config!);
     form.lock(session.active);
     chart.show(session.history, session.bestSoFar);
     progress.update(session);
     publish();
-  }, say);
+  }
+  resumeOffer(banner, session, restored, say);
 
   refreshButtons(session.state);
   progress.update(session);

@@ -12,10 +12,9 @@ import type { Description, Json, Trajectory } from "../protocol";
 import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
-import { download, readJsonFile } from "../share/files";
+import { download, exportRunFile, readJsonFile } from "../share/files";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
 import { decodeLink, encodeLink, sharedBest } from "../share/link";
-import { loadCheckpoint } from "../store/checkpoints";
 import { el, namedButton } from "../notebook/dom";
 
 export const shareCell: Cell = {
@@ -137,16 +136,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
 
   // ---------------------------------------------------------------- export
   exportRun.addEventListener("click", () => {
-    void (async () => {
-      const run = ctx.events.last("run");
-      let file: Json | null = null;
-      if (run?.runId) file = await ctx.client.request({ type: "evolve.checkpoint", runId: run.runId });
-      else file = (await loadCheckpoint().catch(() => null))?.file ?? null;
-      if (!file) { fail("No run to export yet: run an evolution (cell 5) first."); return; }
-      const it = (file as { iteration?: number }).iteration ?? 0;
-      download(`fish-run-seed${run?.config.seed ?? 0}-it${it}.json`, file);
-      ok();
-    })().catch((e: unknown) => fail(`Export failed: ${clean(e)}`));
+    exportRunFile(ctx.client, ctx.events.last("run")).then(ok, (e: unknown) => fail(`Export failed: ${clean(e)}`));
   });
   exportGenome.addEventListener("click", () => {
     void (async () => {

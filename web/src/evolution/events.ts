@@ -9,7 +9,7 @@ export interface RunSnapshot {
   /** the run's best (or the genome a link or file brought), null before any */
   best: BestGenome | null;
   runId: string | null;
-  state: EvolutionState | "idle";
+  state: EvolutionState | "idle" | "crashed";
   iteration: number;
 }
 

@@ -50,9 +50,11 @@ export class ProgressLine {
     set("eta", Number.isFinite(secs) && left > 0 && session.active ? duration(secs * left) : "–");
   }
 
-  checkpoint(saved: number, error: Error | null): void {
-    this.saved.textContent = error ? `checkpoint not saved: ${error.message}` : saved ? "checkpoint saved in this browser" : "";
-    this.saved.classList.toggle("is-error", error !== null);
+  /** After a checkpoint: `off` says why it was not saved (the storage note explains). */
+  checkpoint(saved: number, off: string | null, iteration: number): void {
+    this.saved.textContent = off ? `checkpoint of iteration ${iteration} kept in this page only`
+      : saved ? "checkpoint saved in this browser" : "";
+    this.saved.classList.toggle("is-error", off !== null);
   }
 }
 

@@ -1,21 +1,26 @@
 // One evolution run as the page sees it: start, run, pause, one step, stop, reset and
 // resume from a pysim-run file, over the worker protocol. After every iteration the run
-// is checkpointed (evolve.checkpoint -> IndexedDB) so a reload can resume it. Holds the
-// run's history (for the chart) and its best (for the scene, results and share link).
-import type { PythonError, WorkerClient } from "../client";
+// is checkpointed (the worker's pysim-run file -> memory and IndexedDB) so a reload, or
+// a worker that died, can resume it. Holds the run's history (for the chart) and its
+// best (for the scene, results and share link).
+import type { WorkerClient, WorkerDeath } from "../client";
 import type {
   BestGenome, EvolutionConfig, EvolutionState, Json, ProgressRecord, RunHistory, RunSummary,
 } from "../protocol";
 import { CheckpointWriter, clearCheckpoint, type Checkpoint } from "../store/checkpoints";
 
-export type SessionState = EvolutionState | "idle";
+/** "crashed": the worker died under the run; resume it from `lastCheckpoint`. */
+export type SessionState = EvolutionState | "idle" | "crashed";
 
 export type SessionEvent =
   | { kind: "state"; state: SessionState; message?: string }
   | { kind: "progress"; record: ProgressRecord }
   | { kind: "best"; best: BestGenome }
   | { kind: "reset" }
-  | { kind: "checkpoint"; saved: number; error: Error | null };
+  /** a checkpoint was taken: `saved` in IndexedDB so far, `off` why they are not saved */
+  | { kind: "checkpoint"; saved: number; off: string | null; iteration: number }
+  /** the worker died under the run at `iteration` (done); `wasRunning`: it was running */
+  | { kind: "crashed"; death: WorkerDeath; iteration: number; wasRunning: boolean; checkpoint: Checkpoint | null };
 
 const emptyHistory = (): RunHistory => ({ iteration: [], phase: [], best: [], mean: [], seconds: [] });
 
@@ -29,15 +34,19 @@ export class EvolutionSession {
   /** best fitness so far per iteration (never decreasing; the chart's "best") */
   bestSoFar: number[] = [];
   readonly writer = new CheckpointWriter();
+  /** the newest checkpoint of this run, kept in memory too (resume after a worker death
+   * works even when the browser stores nothing) */
+  lastCheckpoint: Checkpoint | null = null;
   private readonly listeners = new Set<(e: SessionEvent) => void>();
 
   constructor(private readonly client: WorkerClient, private readonly checkpoints = true) {
-    client.onProgress(({ runId, record }) => { if (runId === this.runId) this.onRecord(record); });
+    client.onProgress(({ runId, record, checkpoint }) => { if (runId === this.runId) this.onRecord(record, checkpoint); });
     client.onEvolution(({ runId, state, message }) => {
       if (runId !== this.runId) return;
       this.setState(state, message);
       if (state === "stopped") this.runId = null;
     });
+    client.onDeath((death) => { void this.onDeath(death); });
   }
 
   on(f: (e: SessionEvent) => void): () => void {
@@ -53,6 +62,8 @@ export class EvolutionSession {
     await this.stopWorkerRun();
     this.clearResults();
     this.config = config;
+    this.lastCheckpoint = null;
+    this.writer.restart();
     const out = await this.client.request({ type: "evolve.start", config, run });
     this.runId = out.runId;
     this.setState(run ? "running" : "paused");
@@ -83,6 +94,7 @@ export class EvolutionSession {
     await this.stopWorkerRun();
     this.clearResults();
     this.config = null;
+    this.lastCheckpoint = null;
     this.setState("idle");
     await this.writer.flush();
     if (this.checkpoints) await clearCheckpoint().catch(() => {});
@@ -101,6 +113,8 @@ export class EvolutionSession {
     this.bestSoFar = runningMax(out.history.best);
     this.best = out.best;
     this.runId = out.runId;
+    this.lastCheckpoint = { savedAt: Date.now(), iteration: out.iteration, iterations: out.config.iterations, file };
+    this.writer.restart();
     const done = out.iteration >= out.config.iterations;
     if (done) {
       await this.client.request({ type: "evolve.stop", runId: out.runId }).catch(() => {});
@@ -132,7 +146,17 @@ export class EvolutionSession {
     this.emit({ kind: "reset" });
   }
 
-  private onRecord(r: ProgressRecord): void {
+  /** The worker died: the run in it is gone; what the page holds stays, to resume. */
+  private async onDeath(death: WorkerDeath): Promise<void> {
+    if (!this.runId || (this.state !== "running" && this.state !== "paused")) return;
+    const wasRunning = this.state === "running";
+    this.runId = null;
+    await this.writer.flush();
+    this.setState("crashed", death.reason);
+    this.emit({ kind: "crashed", death, iteration: this.iteration, wasRunning, checkpoint: this.lastCheckpoint });
+  }
+
+  private onRecord(r: ProgressRecord, file?: Json): void {
     const h = this.history;
     h.iteration.push(r.iteration);
     h.phase.push(r.phase);
@@ -147,23 +171,25 @@ export class EvolutionSession {
       this.best = { genome: raw.genome, fitness: r.best, perGoal: raw.best_ever_per_goal ?? [] };
       this.emit({ kind: "best", best: this.best });
     }
-    if (this.checkpoints) void this.checkpoint(r);
+    void this.checkpoint(r, file);
   }
 
-  private async checkpoint(r: ProgressRecord): Promise<void> {
+  /** Keep the run's file after an iteration (the worker's, or asked for after a step). */
+  private async checkpoint(r: ProgressRecord, given?: Json): Promise<void> {
     const runId = this.runId;
     if (!runId || !this.config) return;
     let file: Json;
     try {
-      file = await this.client.request({ type: "evolve.checkpoint", runId });
-    } catch (e) {
-      if (this.runId === runId) this.emit({ kind: "checkpoint", saved: this.writer.saved, error: e as PythonError });
-      return;
+      file = given ?? await this.client.request({ type: "evolve.checkpoint", runId });
+    } catch {
+      return; // the run ended meanwhile (stopped, or its worker died): nothing to keep
     }
+    if (this.runId !== runId) return;
     const it = typeof file === "object" && file !== null && !Array.isArray(file) ? Number(file["iteration"]) : r.iteration;
     const cp: Checkpoint = { savedAt: Date.now(), iteration: it, iterations: this.config.iterations, file };
-    await this.writer.save(cp);
-    this.emit({ kind: "checkpoint", saved: this.writer.saved, error: this.writer.lastError });
+    this.lastCheckpoint = cp;
+    if (this.checkpoints) await this.writer.save(cp);
+    this.emit({ kind: "checkpoint", saved: this.writer.saved, off: this.checkpoints ? this.writer.off : "turned off", iteration: it });
   }
 
   private setState(state: SessionState, message?: string): void {

@@ -1,6 +1,10 @@
-// Saving and opening JSON files in the browser: a download of a run or genome file,
-// and reading a chosen file as JSON with a clear message when it is not JSON.
+// Saving and opening JSON files in the browser: a download of a run or genome file
+// (the evolution run's export, used by the share and evolution cells), and reading a
+// chosen file as JSON with a clear message when it is not JSON.
+import type { WorkerClient } from "../client";
+import type { RunSnapshot } from "../evolution/events";
 import type { Json } from "../protocol";
+import { loadCheckpoint } from "../store/checkpoints";
 
 /** Largest file accepted for import (a paper-scale run file is ≈ 1 MB). */
 export const MAX_FILE_BYTES = 50_000_000;
@@ -14,6 +18,25 @@ export function download(name: string, value: Json): void {
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+}
+
+/** The checkpoint saved in this browser, if any (null without storage). */
+export async function savedRunFile(): Promise<Json | null> {
+  return (await loadCheckpoint().catch(() => null))?.file ?? null;
+}
+
+/**
+ * Download the evolution run as a pysim-run file: from the worker while it holds the
+ * run, else `fallback` (by default the checkpoint saved in this browser). Throws a
+ * message for the user when there is no run.
+ */
+export async function exportRunFile(
+  client: WorkerClient, run: RunSnapshot | undefined, fallback: () => Promise<Json | null> = savedRunFile,
+): Promise<void> {
+  const file = run?.runId ? await client.request({ type: "evolve.checkpoint", runId: run.runId }) : await fallback();
+  if (!file) throw new Error("No run to export yet: run an evolution (cell 5) first.");
+  const it = (file as { iteration?: number }).iteration ?? 0;
+  download(`fish-run-seed${run?.config.seed ?? 0}-it${it}.json`, file);
 }
 
 export async function readJsonFile(file: File): Promise<Json> {

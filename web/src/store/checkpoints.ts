@@ -59,17 +59,59 @@ export function clearCheckpoint(): Promise<void> {
 }
 
 /**
+ * Why this page cannot keep checkpoints, in plain words, or null if it can: IndexedDB
+ * missing or refusing to open (a private window, storage blocked for the site).
+ */
+export async function storageProblem(): Promise<string | null> {
+  try {
+    await open();
+    return null;
+  } catch (e) {
+    return `this browser gives the page no storage (${errorText(e)}; a private window?)`;
+  }
+}
+
+/** A failed save in plain words: a full disk or quota named as such. */
+export function saveProblem(e: unknown): string {
+  const name = typeof e === "object" && e !== null ? (e as { name?: unknown }).name : undefined;
+  if (name === "QuotaExceededError") return "the browser's storage for this site is full (QuotaExceededError)";
+  return `the browser refused to store it (${errorText(e)})`;
+}
+
+function errorText(e: unknown): string {
+  if (e instanceof Error || e instanceof DOMException) return e.name && e.name !== "Error" ? `${e.name}: ${e.message}` : e.message;
+  return String(e);
+}
+
+/**
  * Saves checkpoints one at a time, newest wins: while a save is in flight only the
- * latest waiting checkpoint is kept, so a fast run never queues stale copies.
+ * latest waiting checkpoint is kept, so a fast run never queues stale copies. After a
+ * failed save checkpoints are off (`off` says why) until `restart()`: a full storage
+ * stays full, and an older run's checkpoint is removed so no stale run is offered later.
  */
 export class CheckpointWriter {
   private pending: Checkpoint | null = null;
   private busy: Promise<void> | null = null;
-  /** the last error, if the last save failed (quota, private mode); shown by the cell */
-  lastError: Error | null = null;
+  /** why checkpoints are off, or null while they are saved */
+  off: string | null = null;
+  /** off for the whole page (no storage at all): restart() does not turn them on */
+  private never = false;
   saved = 0;
 
+  /** No storage in this browser: checkpoints stay off. */
+  disable(reason: string): void {
+    this.off = reason;
+    this.never = true;
+    this.pending = null;
+  }
+
+  /** A new run tries again (unless there is no storage at all). */
+  restart(): void {
+    if (!this.never) this.off = null;
+  }
+
   save(cp: Checkpoint): Promise<void> {
+    if (this.off) return Promise.resolve();
     this.pending = cp;
     this.busy ??= this.drain();
     return this.busy;
@@ -87,9 +129,10 @@ export class CheckpointWriter {
       try {
         await run("readwrite", (s) => s.put(cp, KEY));
         this.saved++;
-        this.lastError = null;
       } catch (e) {
-        this.lastError = e instanceof Error ? e : new Error(String(e));
+        this.off = saveProblem(e);
+        this.pending = null;
+        await clearCheckpoint().catch(() => {});
       }
     }
     this.busy = null;

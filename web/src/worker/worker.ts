@@ -5,6 +5,7 @@
 import type {
   EvolutionState, Json, LoadStage, ProgressRecord, Request, RequestType, ResultMap, WorkerMessage,
 } from "../protocol";
+import { die, holdLifeLock, isFatal } from "./alive";
 import { boot, type Python } from "./boot";
 import { callApi, describeError } from "./call";
 import { toDescription, toProgress, toTrajectory, transferables } from "./convert";
@@ -20,7 +21,8 @@ function reportStage(stage: LoadStage, progress: number, text: string): void {
 }
 
 let python: Python | null = null;
-const booting: Promise<Python> = boot(reportStage).then(
+// The life lock first: the page starts watching it at our first message.
+const booting: Promise<Python> = holdLifeLock().then(() => boot(reportStage)).then(
   (p) => {
     python = p;
     reportStage("ready", 1, `Python ready (pysim ${p.version})`);
@@ -51,10 +53,11 @@ function setState(runId: string, run: Run, state: EvolutionState, message?: stri
   post({ kind: "evolution", runId, state, ...(message === undefined ? {} : { message }) });
 }
 
-/** One iteration in Python; posts its progress record. */
-function stepOnce(py: Python, runId: string, run: Run): ProgressRecord {
+/** One iteration in Python; posts its progress record (with the run's checkpoint). */
+function stepOnce(py: Python, runId: string, run: Run, withCheckpoint = false): ProgressRecord {
   const record = toProgress(callApi(py, "evolution_step", { runId }));
-  post({ kind: "progress", runId, record });
+  const checkpoint = withCheckpoint ? (callJson(py, "evolution_checkpoint", { runId }) as Json) : undefined;
+  post({ kind: "progress", runId, record, ...(checkpoint === undefined ? {} : { checkpoint }) });
   if (record.done) setState(runId, run, "done");
   return record;
 }
@@ -66,8 +69,9 @@ function schedule(py: Python, runId: string, run: Run): void {
     run.timer = null;
     if (run.state !== "running") return;
     try {
-      stepOnce(py, runId, run);
+      stepOnce(py, runId, run, true);
     } catch (e) {
+      if (isFatal(e)) { die(e); return; } // the page replaces this worker and offers the checkpoint
       const err = describeError(py, e);
       post({ kind: "error", id: null, ...err });
       setState(runId, run, "stopped", err.message);
@@ -173,5 +177,6 @@ self.onmessage = async (ev: MessageEvent<Request>) => {
     handle(py, req);
   } catch (e) {
     post({ kind: "error", id: req.id, ...describeError(py, e) });
+    if (isFatal(e)) die(e);
   }
 };
