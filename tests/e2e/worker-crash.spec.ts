@@ -127,3 +127,35 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   expect(seen.errors).toEqual([]);
   await context.close();
 });
+
+test("a failed start-up is reported and retried once in a new worker; cells wait for it", async ({ browser }) => {
+  const context = await browser.newContext();
+  let fetches = 0;
+  // The first worker cannot fetch the engine; the second can.
+  await context.route("**/pysim.zip", (route) => (++fetches === 1 ? route.abort() : route.continue()));
+  const page = await context.newPage();
+  await openNotebook(page);
+  expect(fetches).toBe(2);
+  const note = page.locator("#worker-note");
+  await expect(note).toHaveAttribute("data-state", "recovered");
+  await expect(note).toContainText("Python could not start");
+  await expect(note).toContainText("A new one took over");
+  // the notebook came up on the second worker: its description and a cell's scene
+  expect(await page.evaluate(() => window.fishApp.description!.model.bodies.length)).toBe(6);
+  await context.close();
+});
+
+test("a start-up that fails twice in a row is not retried again: the page says to reload", async ({ browser }) => {
+  const context = await browser.newContext();
+  let fetches = 0;
+  await context.route("**/pysim.zip", (route) => { fetches++; return route.abort(); });
+  const page = await context.newPage();
+  await page.goto("/");
+  const note = page.locator("#worker-note");
+  await expect(note, "the second failed start-up ends the retries").toHaveAttribute("data-state", "gone", { timeout: 300_000 });
+  await expect(note).toContainText("It could not be started again: reload the page");
+  await expect(page.locator("#error")).toContainText("reload the page to try again");
+  await page.waitForTimeout(1_000);
+  expect(fetches).toBe(2);
+  await context.close();
+});

@@ -201,8 +201,13 @@ export class WorkerClient {
   private watchLife(gen: number, name: string): void {
     const locks = typeof navigator === "undefined" ? undefined : navigator.locks;
     if (!locks) return; // not a secure context: only error events tell of a death
-    locks.request(name, () => {
-      this.died(gen, "it stopped without a word (out of memory, or ended by the browser)");
+    // Only a lock the worker holds means anything (a worker without Web Locks holds none,
+    // and asking for a free lock would be granted at once, as if it had died).
+    locks.query().then(({ held }) => {
+      if (gen !== this.generation || !held?.some((l) => l.name === name)) return;
+      return locks.request(name, () => {
+        this.died(gen, "it stopped without a word (out of memory, or ended by the browser)");
+      });
     }).catch(() => {});
   }
 
