@@ -62,7 +62,7 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   const banner = cell.locator('.evo-resume[data-kind="crash"]');
   await expect(banner).toBeVisible();
   await expect(banner).toContainText(`The Python worker stopped during iteration ${atCrash + 1}`);
-  await expect(banner).toContainText("stopped without a word");
+  await expect(banner).toContainText("no word came from it");
   await expect(cell.locator(".widget")).toHaveAttribute("data-state", "crashed");
   await expect(cell.locator(".cell-status")).toContainText("The Python worker stopped under the run");
   const note = page.locator("#worker-note");

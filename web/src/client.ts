@@ -32,7 +32,7 @@ export interface StageEvent { stage: LoadStage; progress: number; text: string; 
 
 /** A worker that died on its own (not one the page ended on purpose). */
 export interface WorkerDeath {
-  /** what happened, in plain words ("it stopped without a word (out of memory?)") */
+  /** what happened, in plain words ("no word came from it (it may have run out of memory…)") */
   reason: string;
   /** whether a new worker is starting (false: start-up failed too often; reload the page) */
   restarting: boolean;
@@ -206,7 +206,7 @@ export class WorkerClient {
     locks.query().then(({ held }) => {
       if (gen !== this.generation || !held?.some((l) => l.name === name)) return;
       return locks.request(name, () => {
-        this.died(gen, "it stopped without a word (out of memory, or ended by the browser)");
+        this.died(gen, "no word came from it (it may have run out of memory, or the browser ended it)");
       });
     }).catch(() => {});
   }
