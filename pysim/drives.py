@@ -11,6 +11,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from .network import Net, forward
+from .params import Param
+
+# The prescribed drives' settings, defined once (the API's describe and the CLI's --z and
+# --wave read them). z's range (−1, 1) is the paper's; the wave is our teaching tool (the
+# paper drives the springs only by the network).
+Z = Param("z", 0.0, "1", -1.0, 1.0, "paper", "controller value of a spring pair", group="drive")
+WAVE = {p.name: p for p in (
+    Param("amplitude", 1.0, "1", 0.0, 1.0, "choice", "travelling wave: amplitude of z", group="drive"),
+    Param("frequency", 3.0, "Hz", 0.0, 30.0, "choice", "travelling wave: frequency", group="drive"),
+    Param("phase_lag", 1.0, "rad", -2 * np.pi, 2 * np.pi, "choice",
+          "travelling wave: phase lag from each spring pair to the next, head to tail", group="drive"),
+)}
 
 
 @dataclass(frozen=True)
@@ -29,9 +41,9 @@ class Wave:
     """Travelling wave z_j = A sin(2π f t − j φ): amplitude A ≤ 1, f in Hz, phase lag φ
     (rad) from each pair to the next, head to tail."""
 
-    amplitude: float = 1.0
-    frequency: float = 3.0
-    phase_lag: float = 1.0
+    amplitude: float = WAVE["amplitude"].default
+    frequency: float = WAVE["frequency"].default
+    phase_lag: float = WAVE["phase_lag"].default
     needs_obs = False
 
     def __call__(self, t, obs, batch, dt):

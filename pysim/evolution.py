@@ -20,15 +20,26 @@ import numpy as np
 
 from . import genome
 from .optim import REGISTRY, from_state, make_params
+from .errors import FieldError
+from .model import N_GOALS
 from .optim.base import arr, fnum, params_dict, unfnum
 from .params import make_params as make_model_params
 
 PHASES = ("PSO", "GA")
-N_GOALS = 4
+# Seeds stay exact JavaScript numbers (the page's JSON and share links carry them).
+MAX_SEED = 2**53 - 1
+# the range of each integer field: (lo, hi)
+INTEGER_FIELDS = {"population": (2, 10000), "iterations": (1, 10**7), "seed": (0, MAX_SEED)}
 
 
-class ConfigError(ValueError):
-    """A run configuration value out of range (the message names the field)."""
+class ConfigError(FieldError):
+    """A run configuration value out of range: a FieldError whose .field is the
+    RunConfig field ("population", "optimizer_params.w", "model_params.k")."""
+
+
+def _nested(prefix: str, e: FieldError) -> ConfigError:
+    return ConfigError(f"{prefix}.{e.field}", e.allowed, e.got) if e.has_got else \
+        ConfigError(f"{prefix}.{e.field}", e.allowed)
 
 
 @dataclass(frozen=True)
@@ -46,39 +57,40 @@ class RunConfig:
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)
         if self.experiment is not None and self.experiment not in genome.EXPERIMENTS:
-            raise ConfigError(f"experiment: {self.experiment!r} is not allowed; "
-                              f"allowed: {sorted(genome.EXPERIMENTS)}")
+            raise ConfigError("experiment", f"{sorted(genome.EXPERIMENTS)}", self.experiment)
         if self.groups is None:
             if self.experiment is None:
-                raise ConfigError("groups: give gene groups or an experiment (1, 2, 3)")
+                raise ConfigError("groups", "gene groups, or an experiment (1, 2, 3)")
             set_("groups", genome.EXPERIMENTS[self.experiment])
         try:
             set_("groups", genome.normalise_groups(self.groups))
-        except ValueError as e:
-            raise ConfigError(f"groups: {e}") from None
+        except ValueError:
+            raise ConfigError("groups", f"gene groups from {list(genome.GROUPS)}", self.groups) from None
         if self.experiment is not None and genome.EXPERIMENTS[self.experiment] != self.groups:
             set_("experiment", None)  # a custom mix, not the preset
         if self.optimizer not in REGISTRY:
-            raise ConfigError(f"optimizer: {self.optimizer!r} is not allowed; "
-                              f"allowed: {sorted(REGISTRY)}")
-        for name, lo, hi in (("population", 2, 10000), ("iterations", 1, 10**7),
-                             ("seed", 0, 2**63 - 1)):
+            raise ConfigError("optimizer", f"one of {sorted(REGISTRY)}", self.optimizer)
+        for name, (lo, hi) in INTEGER_FIELDS.items():
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not lo <= v <= hi:
-                raise ConfigError(f"{name}: {v!r} is not allowed; allowed: an integer in "
-                                  f"[{lo}, {hi}]")
+                hi_text = "2^53 − 1" if hi == MAX_SEED else f"{hi}"
+                raise ConfigError(name, f"an integer in [{lo}, {hi_text}]", v)
+        if not isinstance(self.optimizer_params, dict):
+            raise ConfigError("optimizer_params", "an object", self.optimizer_params)
         try:
             opt = make_params(self.optimizer, {**self.optimizer_params,
                                                "population": int(self.population)})
-        except (TypeError, ValueError) as e:
-            raise ConfigError(f"optimizer_params: {e}") from None
+        except FieldError as e:
+            raise _nested("optimizer_params", e) from None
         # store every parameter, not only the overrides, so a file says it all
         set_("optimizer_params", {k: v for k, v in params_dict(opt).items()
                                   if k != "population"})
+        if not isinstance(self.model_params, dict):
+            raise ConfigError("model_params", "an object", self.model_params)
         try:
             set_("model_params", make_model_params(self.model_params))
-        except ValueError as e:
-            raise ConfigError(f"model_params: {e}") from None
+        except FieldError as e:
+            raise _nested("model_params", e) from None
 
     @property
     def layout(self) -> genome.Layout:

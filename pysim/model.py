@@ -23,7 +23,9 @@ from .params import make_params
 
 N = geo.N_BODIES  # 6 bodies
 N_JOINTS = N - 1
-N_PAIRS = 3
+N_PAIRS = 3       # spring pairs, left and right (paper)
+N_GOALS = 4       # goals ahead, left, behind, right (SPEC §9)
+GOALS = tuple(range(N_GOALS))
 FRONT_BODY = np.array([0, 1, 2])  # spring pair j joins body j ...
 BACK_BODY = FRONT_BODY + 3        # ... to body j + 3 (spans three joints; SPEC §3 Choice)
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
+from .errors import FieldError
+
 
 @dataclass(frozen=True)
 class Param:
@@ -23,23 +25,26 @@ class Param:
     integer: bool = False
     group: str = "environment"
 
-    def check(self, value) -> float | int:
-        """Return `value` converted, or raise ParamError naming the field and range."""
+    @property
+    def allowed(self) -> str:
+        """The allowed values in words, e.g. "a number in [1000, 20000] N/m"."""
+        kind = "an integer" if self.integer else "a number"
+        return f"{kind} in [{self.lo:g}, {self.hi:g}]" + (f" {self.unit}" if self.unit != "1" else "")
+
+    def check(self, value, field: str | None = None) -> float | int:
+        """Return `value` converted, or raise ParamError naming `field` (default: the
+        parameter's name) and the range. Numeric strings pass (CLI flags are text)."""
         try:
             v = float(value)
         except (TypeError, ValueError):
-            raise ParamError(f"{self.name}: expected a number in [{self.lo:g}, {self.hi:g}] {self.unit}, got {value!r}") from None
-        if not math.isfinite(v) or not (self.lo <= v <= self.hi):
-            raise ParamError(f"{self.name}: {value!r} is out of range; allowed [{self.lo:g}, {self.hi:g}] {self.unit}")
-        if self.integer:
-            if v != int(v):
-                raise ParamError(f"{self.name}: expected a whole number in [{self.lo:g}, {self.hi:g}], got {value!r}")
-            return int(v)
-        return v
+            raise ParamError(field or self.name, self.allowed, value) from None
+        if not math.isfinite(v) or not (self.lo <= v <= self.hi) or (self.integer and v != int(v)):
+            raise ParamError(field or self.name, self.allowed, value)
+        return int(v) if self.integer else v
 
 
-class ParamError(ValueError):
-    """A parameter value outside its allowed range (the message names the field)."""
+class ParamError(FieldError):
+    """A parameter value outside its allowed range (a FieldError: .field, .allowed, .got)."""
 
 
 _P = Param
@@ -100,7 +105,8 @@ def make_params(overrides: dict | None = None, **kw) -> dict:
     out = {name: p.default for name, p in PARAMS.items()}
     for name, value in {**(overrides or {}), **kw}.items():
         if name not in PARAMS:
-            raise ParamError(f"unknown parameter {name!r}; known: {', '.join(PARAMS)}")
+            raise ParamError(name, f"a known parameter: {', '.join(PARAMS)}", name,
+                             message=f"unknown parameter {name!r}; known: {', '.join(PARAMS)}")
         out[name] = PARAMS[name].check(value)
     return out
 

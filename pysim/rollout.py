@@ -11,9 +11,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import fitness as fit
+from . import genome
 from .drives import Network
 from .fish import Fish, make_fish
-from .model import Model
+from .model import GOALS, Model
 from .network import make_net
 from .physics import guard, heave, step
 from .state import State, initial_state
@@ -142,7 +143,7 @@ def controller_from_decoded(decoded: dict, repeat: int = 1) -> Network:
                             decoded["W2"], decoded["th2"], decoded["a2"], repeat=repeat))
 
 
-def evaluate(model: Model, decoded: dict, goals=(0, 1, 2, 3), steps: int | None = None,
+def evaluate(model: Model, decoded: dict, goals=GOALS, steps: int | None = None,
              per_fish: bool | None = None) -> Evaluation:
     """Score P decoded genomes (see docs/architecture.md) on the goals, as one batch."""
     P = np.asarray(decoded["k"]).shape[0]
@@ -161,3 +162,27 @@ def evaluate(model: Model, decoded: dict, goals=(0, 1, 2, 3), steps: int | None 
     bad = r.bad.reshape(G, P).any(axis=0)
     return Evaluation(fitness=np.where(bad, 0.0, per_goal.prod(axis=1)), per_goal=per_goal,
                       flags=bad, reached_step=r.reached_step.reshape(G, P).T)
+
+
+@dataclass(frozen=True, eq=False)
+class GenomeRun:
+    """One genome simulated towards each of `goals` (fish i swims to goals[i])."""
+    decoded: dict
+    fish: Fish
+    controller: Network
+    rollout: Rollout
+    goals: tuple
+
+
+def simulate_genome(model: Model, lay: "genome.Layout", values, goals=GOALS, steps: int | None = None,
+                    record: bool = True) -> GenomeRun:
+    """The one path from a genome to simulated fish: decode `values` (n,) with `lay` (genes
+    not evolved take the model's parameters), one fish per goal, as evolution evaluates
+    them (the same per-fish spring path), so the fitness matches the evolved one."""
+    decoded = genome.decode(lay, np.asarray(values, dtype=float)[None, :],
+                            genome.defaults_from_params(model.params))
+    goals = tuple(int(g) for g in goals)
+    fish = fish_from_decoded(model, decoded, repeat=len(goals))
+    controller = controller_from_decoded(decoded, repeat=len(goals))
+    r = simulate(model, fish, controller, np.asarray(goals), steps=steps, record=record)
+    return GenomeRun(decoded, fish, controller, r, goals)

@@ -32,12 +32,3 @@ def initial_state(model: Model, batch: int) -> State:
     return State(X=z.astype(complex), Xd=z.astype(complex), th=np.zeros((batch, N)),
                  thd=np.zeros((batch, N)), bad=np.zeros(batch, dtype=bool), acc=np.zeros((batch, N)))
 
-
-def body_positions(model: Model, state: State) -> np.ndarray:
-    """Centre of mass of each body, complex (B, 6), m."""
-    return state.X[:, None] + np.exp(1j * state.th) @ model.D.T
-
-
-def joint_angles(model: Model, state: State) -> np.ndarray:
-    """φ_j = θ_j − θ_{j+1} (rad), (B, 5): positive when the part behind turns clockwise."""
-    return state.th[:, :-1] - state.th[:, 1:]

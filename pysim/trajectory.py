@@ -27,6 +27,24 @@ def spring_forces(model: Model, fish: Fish, e, w, z):
     return length, fish.k * (length - natural_lengths(model, fish, z)) + fish.b * rate
 
 
+def body_positions(model: Model, X, e):
+    """Centre of mass of each body, complex (..., 6), m, from the fish's centre of mass
+    X (...) and the body headings e = exp(iθ) (..., 6)."""
+    return X[..., None] + e @ model.D.T
+
+
+def joint_angles(th):
+    """φ_j = θ_j − θ_{j+1} (rad), (..., 5) from headings (..., 6): positive when the part
+    behind turns clockwise."""
+    return th[..., :-1] - th[..., 1:]
+
+
+def body_poses(model: Model, X, th) -> np.ndarray:
+    """(..., 6, 3): x, y (m) and heading θ (rad) of each body's centre of mass."""
+    p = body_positions(model, X, unit(th))
+    return np.stack((p.real, p.imag, th), axis=-1)
+
+
 def derive(model: Model, fish: Fish, record: dict) -> dict:
     """Per-step arrays of every fish (batch first, then T + 1 samples from t = 0).
 
@@ -36,7 +54,7 @@ def derive(model: Model, fish: Fish, record: dict) -> dict:
     X, th, thd = record["X"], record["th"], record["thd"]       # (B, T+1), (B, T+1, 6)
     B, T1 = X.shape
     e = unit(th)
-    pos = X[..., None] + e @ model.D.T
+    pos = body_positions(model, X, e)
     z_in = np.concatenate((np.zeros((B, 1, 3)), record["z"]), axis=1)  # z acting into each sample
     flat = lambda a: a.reshape(B * T1, *a.shape[2:])
     frames = _repeat_fish(fish, T1)
@@ -45,7 +63,7 @@ def derive(model: Model, fish: Fish, record: dict) -> dict:
     return dict(
         t=np.arange(T1) * model.dt, com=X, body_pos=pos, body_heading=th,
         head=X + e @ model.head_tip, tail=X + e @ model.tail_tip,
-        joint_angle=th[..., :-1] - th[..., 1:],
+        joint_angle=joint_angles(th),
         spring_length=length.reshape(B, T1, -1), spring_force=force.reshape(B, T1, -1),
         spring_ends=ends, depth=record["depth"], z=record["z"], f_D=record["fD"], f_T=record["fT"],
         obs=record["obs"], goal=record["goal"])

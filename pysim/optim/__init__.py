@@ -10,38 +10,33 @@
 PARAMS[name] is the params dataclass of each optimiser (every number of Table 2 and
 every SPEC §8 choice, with its default).
 """
-from .base import Space, as_space, rng_from_state, rng_state
+import dataclasses
+
+from ..errors import FieldError
+from .base import Space, as_space, params_from, rng_from_state, rng_state, sources
 from .ga import GA, GAParams
 from .hybrid import Hybrid, HybridParams, hybrid_params
 from .pso import PSO, PSOParams
 
 REGISTRY = {"hybrid": Hybrid, "pso": PSO, "ga": GA}
 PARAMS = {"hybrid": HybridParams, "pso": PSOParams, "ga": GAParams}
-
-
-# Where each number comes from (SPEC §8): "paper" (Table 2) or "choice" (ours).
-SOURCES = {
-    "population": "paper", "w": "paper", "c1": "paper", "c2": "paper",
-    "v_clamp": "choice", "v_init": "choice",
-    "elite_frac": "paper", "crossover_prob": "paper", "mutation_prob": "paper",
-    "blx_alpha": "choice", "patience": "choice", "min_improvement": "choice",
-}
+# Where each number comes from (SPEC §8), read from the params dataclasses' field metadata.
+SOURCES = {k: v for cls in PARAMS.values() for k, v in sources(cls).items()}
 
 
 def params_json() -> dict:
-    """Defaults of every optimiser's parameters and their source, for the web page."""
-    import dataclasses
+    """Defaults of every optimiser's parameters and their source ("paper" | "choice", from
+    each dataclass field's metadata), for the web page."""
     return {"defaults": {name: dataclasses.asdict(cls()) for name, cls in PARAMS.items()},
-            "sources": dict(SOURCES)}
+            "sources": SOURCES}
 
 
 def make_params(name, d=None):
     """Params dataclass of optimiser `name` from a dict (unknown fields refused)."""
     if name not in REGISTRY:
-        raise ValueError(f"unknown optimizer {name!r}; allowed: {sorted(REGISTRY)}")
+        raise FieldError("optimizer", f"one of {sorted(REGISTRY)}", name)
     if name == "hybrid":
         return hybrid_params(d)
-    from .base import params_from
     return params_from(PARAMS[name], d)
 
 
@@ -49,7 +44,7 @@ def from_state(space, state):
     """Rebuild any optimiser from its state_dict."""
     name = state.get("name")
     if name not in REGISTRY:
-        raise ValueError(f"unknown optimizer {name!r}; allowed: {sorted(REGISTRY)}")
+        raise FieldError("name", f"one of {sorted(REGISTRY)}", name)
     return REGISTRY[name].from_state(space, state)
 
 

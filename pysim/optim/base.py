@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import FieldError
+
 
 @dataclass(frozen=True)
 class Space:
@@ -118,14 +120,14 @@ def unfnum(x, fill=-np.inf):
 
 
 def check_range(obj, name, lo, hi, integer=False):
-    """Raise ValueError naming the field and its allowed range when out of it."""
+    """Raise FieldError (field `name`, its allowed range) when obj.name is out of it."""
     v = getattr(obj, name)
     ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
     if ok and integer:
         ok = float(v) == int(v)
     if not ok or not (lo <= v <= hi) or v != v:
         kind = "an integer" if integer else "a number"
-        raise ValueError(f"{type(obj).__name__}.{name} = {v!r}: must be {kind} in [{lo}, {hi}]")
+        raise FieldError(name, f"{kind} in [{lo:g}, {hi:g}]", v)
 
 
 def plain_state(opt, include_rng: bool, **fields) -> dict:
@@ -137,17 +139,31 @@ def plain_state(opt, include_rng: bool, **fields) -> dict:
     return d
 
 
+def param(default, source: str, doc: str):
+    """A params dataclass field with where its number comes from (SPEC §8): source
+    "paper" (Table 2) or "choice" (ours), and what it means."""
+    assert source in ("paper", "choice")
+    return dataclasses.field(default=default, metadata={"source": source, "doc": doc})
+
+
+def sources(cls) -> dict:
+    """{field: "paper" | "choice"} of a params dataclass (fields made with `param`)."""
+    return {f.name: f.metadata["source"] for f in dataclasses.fields(cls) if "source" in f.metadata}
+
+
 def params_dict(params) -> dict:
     return dataclasses.asdict(params)
 
 
 def check_names(cls, d) -> None:
     """Refuse names in `d` that are not fields of the params dataclass `cls`."""
+    if not isinstance(d, dict):
+        raise FieldError(cls.__name__, "an object", d)
     names = {f.name for f in dataclasses.fields(cls)}
-    unknown = set(d) - names
+    unknown = sorted(set(d) - names)
     if unknown:
-        raise ValueError(f"unknown {cls.__name__} field(s) {sorted(unknown)}; "
-                         f"allowed: {sorted(names)}")
+        raise FieldError(str(unknown[0]), f"a {cls.__name__} field: {sorted(names)}", d[unknown[0]],
+                         message=f"unknown {cls.__name__} field(s) {unknown}; allowed: {sorted(names)}")
 
 
 def params_from(cls, d):

@@ -15,17 +15,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import (arr, as_space, check_range, fnum, params_from, plain_state,
+from .base import (arr, as_space, check_range, fnum, param, params_from, plain_state,
                    rng_from_state, unarr, unfnum)
 
 
 @dataclass(frozen=True)
 class GAParams:
-    population: int = 50        # paper, Table 2
-    elite_frac: float = 0.2     # fraction kept unchanged (paper, Table 2)
-    crossover_prob: float = 0.6 # per parent pair (paper rate; per-pair is our choice)
-    mutation_prob: float = 0.05 # per gene (paper, Table 2)
-    blx_alpha: float = 0.5      # BLX-α widening (choice)
+    population: int = param(50, "paper", "population size (Table 2)")
+    elite_frac: float = param(0.2, "paper", "fraction kept unchanged (Table 2)")
+    crossover_prob: float = param(0.6, "paper", "crossover rate per parent pair (the paper's rate; "
+                                                "per pair is our reading)")
+    mutation_prob: float = param(0.05, "paper", "mutation rate per gene (Table 2)")
+    blx_alpha: float = param(0.5, "choice", "BLX-α widening")
 
     def __post_init__(self):
         check_range(self, "population", 2, 100000, integer=True)

@@ -14,17 +14,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .base import (arr, as_space, check_names, check_range, fnum, params_from,
+from .base import (arr, as_space, check_names, check_range, fnum, param, params_from,
                    plain_state, rng_from_state, unarr, unfnum)
+from ..errors import FieldError
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
 
 
 @dataclass(frozen=True)
 class HybridParams:
-    population: int = 50     # paper, Table 2 (overrides pso/ga population)
-    patience: int = 10       # stall length in iterations (choice)
-    min_improvement: float = 0.0  # an improvement must exceed this (choice: any)
+    population: int = param(50, "paper", "population size (Table 2; overrides pso/ga population)")
+    patience: int = param(10, "choice", "stall length in iterations")
+    min_improvement: float = param(0.0, "choice", "an improvement must exceed this (0: any)")
     pso: PSOParams = field(default_factory=PSOParams)
     ga: GAParams = field(default_factory=GAParams)
 
@@ -51,8 +52,14 @@ def hybrid_params(d) -> HybridParams:
     d = dict(d)
     check_names(HybridParams, d)
     for key, cls in (("pso", PSOParams), ("ga", GAParams)):
-        if isinstance(d.get(key), dict):
+        if key not in d or isinstance(d[key], cls):
+            continue
+        if not isinstance(d[key], dict):
+            raise FieldError(key, f"an object of {cls.__name__} fields", d[key])
+        try:
             d[key] = params_from(cls, {k: v for k, v in d[key].items() if k != "population"})
+        except FieldError as e:  # name the nested field: "pso.w"
+            raise FieldError(f"{key}.{e.field}", e.allowed, e.got) from None
     return HybridParams(**d)
 
 

@@ -10,18 +10,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import (arr, as_space, check_range, fnum, params_from, plain_state,
+from .base import (arr, as_space, check_range, fnum, param, params_from, plain_state,
                    rng_from_state, unarr, unfnum)
 
 
 @dataclass(frozen=True)
 class PSOParams:
-    population: int = 50  # swarm size (paper, Table 2)
-    w: float = 0.9        # φw, inertia (paper, Table 2)
-    c1: float = 2.0       # φ1, pull to the particle's own best (paper, Table 2)
-    c2: float = 2.0       # φ2, pull to the swarm's best (paper, Table 2)
-    v_clamp: float = 0.5  # |v| <= v_clamp x the gene's start range width (choice)
-    v_init: float = 0.0   # initial |v| uniform up to v_init x the clamp; 0 = at rest (choice)
+    population: int = param(50, "paper", "swarm size (Table 2)")
+    w: float = param(0.9, "paper", "φw, inertia (Table 2)")
+    c1: float = param(2.0, "paper", "φ1, pull to the particle's own best (Table 2)")
+    c2: float = param(2.0, "paper", "φ2, pull to the swarm's best (Table 2)")
+    v_clamp: float = param(0.5, "choice", "|v| <= v_clamp x the gene's start range width")
+    v_init: float = param(0.0, "choice", "initial |v| uniform up to v_init x the clamp; 0 = at rest")
 
     def __post_init__(self):
         check_range(self, "population", 1, 100000, integer=True)

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from pysim import api, files, genome
+from pysim.errors import FieldError
 
 CFG = {"optimiser": "hybrid", "groups": ["network", "springs"], "population": 4,
        "iterations": 4, "seed": 3, "params": {"k": 6000}}
@@ -33,13 +34,18 @@ def test_check_normalises_and_names_bad_fields():
     for bad, field in [({"population": 1}, "config.population"),
                        ({"iterations": 0}, "config.iterations"),
                        ({"seed": -1}, "config.seed"),
-                       ({"optimiser": "sgd"}, "optimizer"),
-                       ({"groups": ["legs"]}, "groups"),
-                       ({"params": {"sigma": 9}}, "sigma"),
-                       ({"optimiserParams": {"patience": 0}}, "patience"),
-                       ({"colour": "red"}, "unknown field")]:
-        with pytest.raises(ValueError, match=field):
-            api.evolution_check({**CFG, **bad})
+                       ({"seed": 2**53}, "config.seed"),          # JavaScript's exact integers
+                       ({"optimiser": "sgd"}, "config.optimiser"),  # the protocol's name
+                       ({"groups": ["legs"]}, "config.groups"),
+                       ({"groups": "network"}, "config.groups"),  # not a list of letters
+                       ({"params": {"sigma": 9}}, "config.params.sigma"),
+                       ({"optimiserParams": {"patience": 0}}, "config.optimiserParams.patience"),
+                       ({"optimiserParams": {"pso": {"w": 11}}}, "config.optimiserParams.pso.w"),
+                       ({"colour": "red"}, "config.colour")]:
+        for check in (api.evolution_check, api.evolution_start):   # one parser for both
+            with pytest.raises(FieldError) as e:
+                check({**CFG, **bad})
+            assert e.value.field == field, (bad, e.value)
 
 
 def test_checkpoint_restore_continues_identically():
@@ -73,12 +79,12 @@ def test_file_check_of_run_and_genome_files_and_bad_files():
     bad["best"]["values"][130] = 25000.0
     with pytest.raises(files.FileFormatError, match=r"best\.values\[130\] \(k2, N/m\)"):
         api.file_check({"file": bad})
-    with pytest.raises(files.FileFormatError, match="format"):
-        api.file_check({"file": {"format": "zip"}})
-    with pytest.raises(files.FileFormatError, match="file"):
-        api.file_check({"file": [1, 2]})
-    with pytest.raises(files.FileFormatError, match="pysim-run"):
-        api.evolution_restore({"file": g})
+    for call, arg, field in ((api.file_check, {"file": {"format": "zip"}}, "file.format"),
+                             (api.file_check, {"file": [1, 2]}, "file"),
+                             (api.evolution_restore, {"file": g}, "file.format")):
+        with pytest.raises(FieldError) as e:
+            call(arg)
+        assert e.value.field == field
     api.evolution_stop(a)
 
 
@@ -108,10 +114,46 @@ def test_genome_analyse_matches_the_evolved_fitness():
     api.evolution_stop(a)
 
 
-def test_as_json_keeps_nulls_and_allows_only_run_file_functions():
-    a = api.evolution_start(CFG)
-    text = api.as_json({"fn": "evolution_checkpoint", "arg": a})
-    assert json.loads(text)["best"] is None                 # 0 iterations: best is null
-    with pytest.raises(ValueError, match="fn"):
-        api.as_json({"fn": "evolution_stop", "arg": a})
+def test_call_answers_json_keeps_nulls_and_names_a_bad_field():
+    a = json.loads(api.call("evolution_start", json.dumps(CFG)))["ok"]
+    out = json.loads(api.call("evolution_checkpoint", json.dumps(a)))
+    assert out["ok"]["best"] is None                       # 0 iterations: best is null
+    err = json.loads(api.call("evolution_step", json.dumps({"runId": "run-0"})))["error"]
+    assert err["type"] == "FieldError" and err["field"] == "runId" and err["got"] == "'run-0'"
+    assert err["message"].startswith("runId: 'run-0' is not allowed")
+    err = json.loads(api.call("evolution_check", json.dumps({**CFG, "population": 1})))["error"]
+    assert (err["field"], err["allowed"], err["got"]) == ("config.population", "an integer in [2, 10000]", "1")
     api.evolution_stop(a)
+
+
+def test_every_worker_function_is_in_the_table_with_its_transport():
+    assert set(api.FUNCTIONS) == {
+        "describe", "simulate", "evolution_start", "evolution_step", "evolution_best", "evolution_stop",
+        "bench_iteration", "evolution_check", "evolution_checkpoint", "file_check", "evolution_restore",
+        "genome_file", "layouts_by_groups", "genome_analyse"}
+    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate"]
+    assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
+
+
+def test_unknown_or_mistransported_function_is_a_field_error_on_function():
+    for name, caller in (("nope", api.call), ("simulate", api.call), ("describe", api.call_arrays)):
+        out = caller(name, "null")
+        err = (json.loads(out) if isinstance(out, str) else out)["error"]
+        assert err["field"] == "function" and repr(name) in err["got"]
+
+
+def test_call_arrays_returns_numpy_arrays_or_the_error():
+    req = {"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 2}
+    t = api.call_arrays("simulate", json.dumps(req))["ok"]
+    assert isinstance(t["pose"], np.ndarray) and t["frames"] == 3
+    req["source"]["drive"]["frequency"] = 99
+    err = api.call_arrays("simulate", json.dumps(req))["error"]
+    assert err["field"] == "drive.frequency" and err["allowed"] == "a number in [0, 30] Hz"
+
+
+def test_a_bug_is_not_turned_into_a_field_error(monkeypatch):
+    def broken(_arg):
+        raise ZeroDivisionError("a bug")
+    monkeypatch.setitem(api.FUNCTIONS, "describe", (broken, "json"))
+    with pytest.raises(ZeroDivisionError):
+        api.call("describe", "null")

@@ -1,0 +1,77 @@
+"""The page's files: validate an imported run or genome file, write a genome file, and
+re-simulate a genome to measure it (the gallery and imported genomes).
+
+Files are validated by pysim.files (its errors name the field inside the file).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import analysis, files, genome
+from ..errors import FieldError
+from ..params import make_params
+from . import checks
+from .runs import _overrides, experiment_of, run_summary
+
+# How close a re-simulation must come to a stored fitness to "match". Measured on the
+# experiment-1 gallery genome (300 steps, 4 goals): CPython and Pyodide under Node agree
+# to 4e-15 (tests/python/test_pyodide.py), but Pyodide in Chromium's worker lands 5.3e-8
+# away (the browser's engine computes some libm results in other last bits, and the
+# chaotic trial grows them). 1e-6 accepts that and still flags a genome that is not the
+# stored one.
+MATCH_RTOL = 1e-6
+
+
+def file_check(d) -> dict:
+    """Validate an imported run or genome file (a parsed JSON value) with pysim.files.
+
+    Returns {kind: "run", config, iteration, experiment, history, best} or
+    {kind: "genome", groups, params, experiment, genome, fitness, perGoal}.
+    """
+    f = checks.obj(d, "request").get("file")
+    if not isinstance(f, dict):
+        raise FieldError("file", "a JSON object (a pysim-run or pysim-genome file)", f)
+    fmt = f.get("format")
+    if fmt == "pysim-run":
+        return run_summary(files.validate_run(f))
+    if fmt == "pysim-genome":
+        files.validate_genome(f)
+        groups = genome.normalise_groups(f["groups"])
+        return dict(kind="genome", groups=list(groups), experiment=experiment_of(groups),
+                    params=_overrides(make_params(f["model_params"])),
+                    genome=[float(v) for v in f["values"]],
+                    fitness=None if f["fitness"] is None else float(f["fitness"]),
+                    perGoal=None if f["per_goal"] is None else [float(v) for v in f["per_goal"]])
+    raise FieldError("file.format", f"one of {list(files.FORMATS)}", fmt)
+
+
+def genome_file(d) -> dict:
+    """A pysim-genome file for a genome the page holds (export of the best)."""
+    d = checks.obj(d, "request")
+    lay, g = checks.checked_genome(d)
+    out = files.genome_to_dict(lay.groups, g, checks.obj(d.get("params"), "params"),
+                               d.get("fitness"), d.get("perGoal"))
+    return files.validate_genome(out)
+
+
+def genome_analyse(d) -> dict:
+    """Re-simulate a genome towards the 4 goals (pysim.analysis.replay, as evolution
+    evaluates it) and measure it (pysim.analysis.analyse: per-goal fitness, reach times,
+    head and tail amplitudes, the joint wave, the spring genes).
+
+    d = {groups, genome, params (overrides), fitness (the stored one, or None)}.
+    The result adds `fitnessMatches`: whether the re-simulated fitness equals the stored
+    one to a relative MATCH_RTOL (None when nothing was stored), and `fitnessRelDiff`.
+    """
+    d = checks.obj(d, "request")
+    lay, g = checks.checked_genome(d)
+    stored = d.get("fitness")
+    if stored is not None and (isinstance(stored, bool) or not isinstance(stored, (int, float))):
+        raise FieldError("fitness", "a number or null", stored)
+    m = analysis.analyse({"groups": lay.groups, "values": g, "fitness": stored,
+                          "model_params": make_params(checks.obj(d.get("params"), "params"))})
+    out = checks.plain(m)
+    out["fitnessMatches"] = None if stored is None else bool(
+        np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
+    out["fitnessRelDiff"] = None if not stored else float(abs(m["fitness"] / float(stored) - 1.0))
+    return out

@@ -1,0 +1,162 @@
+"""Evolution runs for the page: start (or check) a configuration, step, best, stop,
+checkpoint, restore. The runs live here, keyed by runId, between the worker's calls.
+
+An evolution configuration comes in the protocol's names (web/src/protocol.ts):
+{optimiser, groups, population, iterations, seed, optimiserParams, params}, where
+`params` holds only the engine parameters that differ from their defaults (what a share
+link carries). It is parsed once, by `run_config`, into a pysim.evolution.RunConfig;
+its errors name the protocol's fields ("config.optimiser", "config.optimiserParams.w").
+"""
+from __future__ import annotations
+
+import itertools
+
+from .. import files, genome
+from ..errors import FieldError
+from ..evolution import ConfigError, Run, RunConfig
+from ..params import PARAMS
+from . import checks
+
+# protocol field -> RunConfig field (the engine keeps its own names)
+CONFIG_FIELDS = {"optimiser": "optimizer", "groups": "groups", "population": "population",
+                 "iterations": "iterations", "seed": "seed", "optimiserParams": "optimizer_params",
+                 "params": "model_params"}
+_PROTOCOL_NAME = {v: k for k, v in CONFIG_FIELDS.items()}
+DEFAULTS = {f: RunConfig.__dataclass_fields__[f].default for f in ("optimizer", "population", "iterations", "seed")}
+
+_RUNS: dict[str, Run] = {}
+_IDS = itertools.count(1)
+
+
+def run_config(c) -> RunConfig:
+    """A protocol EvolutionConfig -> a validated RunConfig, or FieldError naming the
+    protocol's field ("config.population", "config.optimiserParams.pso.w")."""
+    c = checks.known_fields(checks.obj(c, "config"), "config", CONFIG_FIELDS)
+    kw = {"groups": checks.groups(c.get("groups", ["network"]), "config.groups"),
+          "optimizer": checks.string(c, "optimiser", DEFAULTS["optimizer"], sorted(_optimisers()), "config"),
+          "optimizer_params": dict(checks.obj(c.get("optimiserParams"), "config.optimiserParams")),
+          "model_params": dict(checks.obj(c.get("params"), "config.params"))}
+    for name in ("population", "iterations", "seed"):
+        v = c.get(name, DEFAULTS[name])
+        kw[name] = int(v) if isinstance(v, float) and v.is_integer() else v  # JSON 50.0 is 50
+    try:
+        return RunConfig(experiment=None, **kw)
+    except ConfigError as e:  # RunConfig names its own fields; the page sent the protocol's
+        head, dot, rest = e.field.partition(".")
+        raise checks.renamed(e, "config." + _PROTOCOL_NAME.get(head, head) + dot + rest) from None
+
+
+def _optimisers():
+    from ..optim import REGISTRY
+    return REGISTRY
+
+
+def _overrides(model_params: dict) -> dict:
+    """Engine parameters that differ from their defaults (pysim.params)."""
+    return {k: v for k, v in model_params.items() if k in PARAMS and v != PARAMS[k].default}
+
+
+def protocol_config(cfg) -> dict:
+    """A RunConfig (or a run file's config dict) in the protocol's names."""
+    d = cfg if isinstance(cfg, dict) else cfg.to_dict()
+    return dict(optimiser=d["optimizer"], groups=list(d["groups"]), population=int(d["population"]),
+                iterations=int(d["iterations"]), seed=int(d["seed"]),
+                optimiserParams=d["optimizer_params"], params=_overrides(d["model_params"]))
+
+
+def experiment_of(groups) -> int | None:
+    """The paper's experiment (1, 2, 3) whose preset these gene groups are, else None."""
+    groups = genome.normalise_groups(groups)
+    return next((k for k, v in genome.EXPERIMENTS.items() if v == groups), None)
+
+
+def _register(run: Run) -> str:
+    run_id = f"run-{next(_IDS)}"
+    _RUNS[run_id] = run
+    return run_id
+
+
+def _run(d) -> Run:
+    run_id = checks.obj(d, "request").get("runId")
+    if run_id not in _RUNS:
+        raise FieldError("runId", f"a running evolution: {', '.join(sorted(_RUNS)) or 'none'}", run_id)
+    return _RUNS[run_id]
+
+
+def evolution_check(config) -> dict:
+    """Validate a configuration without starting a run: the normalised configuration
+    (every optimiser parameter filled in), its genome length and preset."""
+    cfg = run_config(config)
+    return dict(config=protocol_config(cfg), genomeLength=int(cfg.layout.n),
+                experiment=experiment_of(cfg.groups))
+
+
+def evolution_start(config) -> dict:
+    """Create a run from a protocol EvolutionConfig (checked as evolution_check does);
+    the worker steps it."""
+    run = Run(run_config(config))
+    return dict(runId=_register(run), genomeLength=int(run.layout.n))
+
+
+def evolution_step(d) -> dict:
+    """One iteration; the protocol's ProgressRecord, with pysim's own record as `raw`."""
+    run = _run(d)
+    if run.done:
+        raise FieldError("runId", f"a run with iterations left (it has finished its {run.config.iterations})",
+                         d.get("runId"))
+    rec = run.step()
+    return dict(iteration=int(rec["iteration"]), phase=str(rec["phase"]),
+                best=float(rec["best_ever"]), iterationBest=float(rec["best"]),
+                mean=float(rec["mean"]), seconds=float(rec["seconds"]), done=bool(run.done),
+                raw=checks.plain(rec))
+
+
+def evolution_best(d) -> dict:
+    run = _run(d)
+    if run.best_genome is None:
+        raise FieldError("runId", "a run stepped at least once (it has no best genome yet)", d.get("runId"))
+    return dict(genome=[float(x) for x in run.best_genome], fitness=float(run.best_fitness),
+                groups=list(run.layout.groups))
+
+
+def evolution_stop(d) -> dict:
+    _RUNS.pop(checks.obj(d, "request").get("runId"), None)
+    return dict(state="stopped")
+
+
+def evolution_checkpoint(d) -> dict:
+    """The run as a pysim-run file (docs/run-file-schema.md): checkpoint and export."""
+    return files.run_to_dict(_run(d))
+
+
+def _best(best) -> dict | None:
+    if best is None:
+        return None
+    return dict(genome=[float(v) for v in best["values"]], fitness=float(best["fitness"]),
+                perGoal=[float(v) for v in best["per_goal"]])
+
+
+def run_summary(d: dict) -> dict:
+    """A validated run file in the protocol's names (see pysim.api.files.file_check)."""
+    h = d["history"]
+    return dict(kind="run", config=protocol_config(d["config"]), iteration=int(d["iteration"]),
+                experiment=experiment_of(d["config"]["groups"]),
+                history=dict(iteration=list(h["iteration"]), phase=list(h["phase"]),
+                             best=[float(v) for v in h["best"]], mean=[float(v) for v in h["mean"]],
+                             seconds=[float(v) for v in h["seconds"]]),
+                best=_best(d["best"]))
+
+
+def evolution_restore(d) -> dict:
+    """Continue a run from a pysim-run file (a checkpoint or an imported file).
+
+    The file is validated first; the restored run then steps exactly as the original
+    would have. Returns {runId, genomeLength} and the file's summary (see file_check).
+    """
+    f = checks.obj(d, "request").get("file")
+    if not isinstance(f, dict) or f.get("format") != "pysim-run":
+        got = f.get("format") if isinstance(f, dict) else f
+        raise FieldError("file.format", "a 'pysim-run' file to resume", got)
+    files.validate_run(f)
+    run = Run.from_state(f)
+    return dict(runId=_register(run), genomeLength=int(run.layout.n), **run_summary(f))
