@@ -1,6 +1,6 @@
 // Run a pysim function inside Pyodide under Node and print its JSON result:
-//   node scripts/pyodide_run.mjs crosscheck.run      (used by tests/python/test_pyodide.py)
-//   node scripts/pyodide_run.mjs crosscheck.bench    (the engine's speed in Pyodide)
+//   node scripts/pyodide_run.mjs tools.crosscheck.run      (used by tests/python/test_pyodide.py)
+//   node scripts/pyodide_run.mjs tools.crosscheck.bench    (the engine's speed in Pyodide)
 // Pyodide's core and the numpy wheel come from public/pyodide/ (made by `npm run setup`);
 // pysim's sources are copied from pysim/ into Pyodide's file system. Nothing is fetched.
 import { readdirSync, readFileSync, existsSync, statSync } from "node:fs";
@@ -12,7 +12,7 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..");
 // Node would read pyodide.asm.js as an ES module); numpy's wheel from public/pyodide/.
 const INDEX = join(ROOT, "node_modules", "pyodide") + "/";
 const WHEELS = join(ROOT, "public", "pyodide");
-const [target = "crosscheck.run", argsJson = "{}"] = process.argv.slice(2);
+const [target = "tools.crosscheck.run", argsJson = "{}"] = process.argv.slice(2);
 
 const wheel = existsSync(WHEELS) && readdirSync(WHEELS).find((f) => /^numpy-.*\.whl$/.test(f));
 if (!existsSync(join(INDEX, "pyodide.asm.wasm")) || !wheel) {
@@ -36,7 +36,9 @@ function copyTree(dir) {
 py.FS.mkdirTree(site);
 copyTree(join(ROOT, "pysim"));
 
-const [mod, fn] = target.split(".");
+// "tools.crosscheck.run": module pysim.tools.crosscheck, function run
+const dot = target.lastIndexOf(".");
+const [mod, fn] = [target.slice(0, dot), target.slice(dot + 1)];
 const json = py.pyimport("json");
 const result = py.pyimport(`pysim.${mod}`)[fn].callKwargs(JSON.parse(argsJson));
 process.stdout.write(json.dumps(result) + "\n");

@@ -55,20 +55,20 @@ def test_simulate_constant_z_table_and_no_water(tmp_path):
 
 
 @pytest.mark.parametrize("args,needle", [
-    (["simulate", "--wave", "1,40,1"], "--wave: FREQ (Hz) = 40 is out of range; allowed [0, 30]"),
-    (["simulate", "--wave", "1,2"], "--wave: expected 3 numbers"),
-    (["simulate", "--wave", "a,b,c"], "--wave: expected 3 comma-separated numbers"),
-    (["simulate", "--z", "2"], "--z: z0 = 2 is out of range; allowed [-1, 1]"),
-    (["simulate", "--goal", "7"], "--goal: 7 is out of range; allowed 0, 1, 2, 3"),
-    (["simulate", "--k", "1"], "k: 1.0 is out of range; allowed [1000, 20000] N/m"),
-    (["simulate", "--substeps", "0"], "substeps: 0.0 is out of range; allowed [1, 256]"),
+    (["simulate", "--wave", "1,40,1"], "--wave FREQ: 40.0 is not allowed; allowed: a number in [0, 30] Hz"),
+    (["simulate", "--wave", "1,2"], "--wave: '1,2' is not allowed; allowed: 3 comma-separated numbers"),
+    (["simulate", "--wave", "a,b,c"], "--wave: 'a,b,c' is not allowed; allowed: 3 comma-separated numbers"),
+    (["simulate", "--z", "2"], "--z z0: 2.0 is not allowed; allowed: a number in [-1, 1]"),
+    (["simulate", "--goal", "7"], "--goal: 7 is not allowed; allowed: an integer in [0, 3]"),
+    (["simulate", "--k", "1"], "k: 1.0 is not allowed; allowed: a number in [1000, 20000] N/m"),
+    (["simulate", "--substeps", "0"], "substeps: 0.0 is not allowed; allowed: an integer in [1, 256] per step"),
     (["simulate", "--param", "nope=1"], "unknown parameter 'nope'"),
-    (["simulate", "--param", "k"], "--param: expected NAME=VALUE"),
+    (["simulate", "--param", "k"], "--param: 'k' is not allowed; allowed: NAME=VALUE"),
     (["simulate", "--z-table", "/nonexistent.json"], "--z-table: cannot read /nonexistent.json"),
     (["simulate", "--genome", "/nonexistent.json"], "--genome"),
     (["simulate", "--wave", "1,4,1", "--z", "0"], "not allowed with argument"),
-    (["bench", "--repeat", "0"], "--repeat: 0 is out of range; allowed [1, 1000]"),
-    (["bench", "--floor", "--target", "5"], "--target: 5 is out of range; allowed [1000, 1e+08]"),
+    (["bench", "--repeat", "0"], "--repeat: 0 is not allowed; allowed: an integer in [1, 1000]"),
+    (["bench", "--floor", "--target", "5"], "--target: 5.0 is not allowed; allowed: a number in [1000, 1e+08]"),
     (["nosuchcommand"], "invalid choice"),
 ])
 def test_every_bad_argument_gets_a_one_line_message_and_status_2(args, needle):
@@ -80,10 +80,10 @@ def test_every_bad_argument_gets_a_one_line_message_and_status_2(args, needle):
 
 @pytest.mark.parametrize("content,needle", [
     ("{not json", "is not JSON"),
-    ('[[0, 0]]', "expected a list of [z0, z1, z2] rows, got shape (1, 2)"),
-    ('[[0, 0, 3]]', "row 0 z2 = 3.0 is out of range; allowed [-1, 1]"),
-    ('[["a", 0, 0]]', "expected a list of [z0, z1, z2] rows of numbers"),
-    ('[]', "got shape (0,)"),
+    ('[[0, 0]]', "--z-table: [[0, 0]] is not allowed; allowed: a JSON list of [z0, z1, z2] rows"),
+    ('[[0, 0, 3]]', "--z-table row 0 z2: 3.0 is not allowed; allowed: a number in [-1, 1]"),
+    ('[["a", 0, 0]]', "--z-table: [['a', 0, 0]] is not allowed; allowed: a JSON list of [z0, z1, z2] rows"),
+    ('[]', "--z-table: [] is not allowed"),
 ])
 def test_bad_z_tables_are_refused_with_the_field_named(tmp_path, content, needle):
     f = tmp_path / "z.json"
@@ -113,3 +113,16 @@ def test_bench_prints_rates_calls_and_the_paper_scale_estimate():
     assert r["page_faults_per_step"] < 20
     it = r["evolution_iteration"]
     assert it["iteration_s"] > 0 and it["batch_200_alone_s"] > 0 and 0.5 < it["ratio"] < 3
+
+
+def test_a_missing_subcommand_module_fails_loudly(monkeypatch):
+    """Every subcommand module is imported without a fallback: one that is missing (not
+    packed, renamed) stops the parser instead of dropping its subcommands."""
+    from pysim import cli
+    with monkeypatch.context() as m:
+        m.setitem(sys.modules, "pysim.cli.figures", None)   # as if the file were gone
+        with pytest.raises(ModuleNotFoundError, match="pysim.cli.figures"):
+            cli.build_parser()
+    monkeypatch.setattr(cli, "COMMAND_MODULES", (*cli.COMMAND_MODULES, "nosuch"))
+    with pytest.raises(ModuleNotFoundError, match="pysim.cli.nosuch"):
+        cli.build_parser()

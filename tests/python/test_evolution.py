@@ -97,8 +97,9 @@ def test_config_stores_every_parameter_and_checks_ranges():
         _cfg(population=1)
     with pytest.raises(ConfigError, match=r"experiment: 4 is not allowed; allowed: \[1, 2, 3\]"):
         _cfg(experiment=4)
-    with pytest.raises(ConfigError, match=r"model_params: .*steps"):
+    with pytest.raises(ConfigError) as e:
         _cfg(model_params={"steps": 0})
+    assert (e.value.field, e.value.allowed, e.value.got) == ("model_params.steps", "an integer in [1, 100000] steps", 0)
 
 
 @pytest.mark.skipif(not HAVE_ENGINE, reason="needs the engine (pysim.rollout)")
@@ -114,20 +115,17 @@ def test_a_30_iteration_fish_run_raises_the_best_fitness():
 
 # --- command line: evolve / replay ----------------------------------------------------
 
-import argparse  # noqa: E402
-
-from pysim import cli_evolve, evolution  # noqa: E402
+from pysim import evolution  # noqa: E402
+from pysim.cli import evolve as cli_evolve  # noqa: E402
+from pysim.cli import main  # noqa: E402
 
 
 def cli(argv):
-    """Run one subcommand through cli_evolve's parser (independent of pysim.cli)."""
-    parser = argparse.ArgumentParser(prog="python -m pysim")
-    cli_evolve.add_commands(parser.add_subparsers(dest="command", required=True))
+    """Run one subcommand through pysim.cli.main (in this process, so stand-ins apply)."""
     try:
-        args = parser.parse_args(argv)
+        return main(argv)
     except SystemExit as e:
         return e.code
-    return args.func(args)
 
 
 @pytest.fixture
@@ -175,12 +173,12 @@ BAD_ARGS = [
     (["--population", "1"], "--population: 1 is not allowed; allowed: an integer in [2, 10000]"),
     (["--iterations", "0"], "--iterations: 0 is not allowed; allowed: an integer in [1, 10000000]"),
     (["--seed", "-1"], "--seed: -1 is not allowed; allowed: an integer in [0, "),
-    (["--evolve", "network,fins"], "--evolve: unknown gene group(s) ['fins']"),
-    (["--optimizer", "cma"], "--optimizer: 'cma' is not allowed; allowed: ['ga', 'hybrid', 'pso']"),
-    (["--opt", "pso.w=-1"], "--opt: PSOParams.w = -1: must be a number in [0.0, 10.0]"),
-    (["--opt", "inertia=1"], "--opt: unknown HybridParams field(s) ['inertia']"),
-    (["--param", "sigma=2"], "--param: sigma: 2 is out of range; allowed [0, 0.5]"),
-    (["--param", "warp=1"], "--param: unknown parameter 'warp'"),
+    (["--evolve", "network,fins"], "--evolve: 'network,fins' is not allowed; allowed: gene groups from ['network', 'springs', 'attachments']"),
+    (["--optimizer", "cma"], "--optimizer: 'cma' is not allowed; allowed: one of ['ga', 'hybrid', 'pso']"),
+    (["--opt", "pso.w=-1"], "--opt pso.w: -1 is not allowed; allowed: a number in [0, 10]"),
+    (["--opt", "inertia=1"], "--opt inertia: 1 is not allowed; allowed: a HybridParams field: ['ga', 'min_improvement', "),
+    (["--param", "sigma=2"], "--param sigma: 2 is not allowed; allowed: a number in [0, 0.5]"),
+    (["--param", "warp=1"], "--param warp: 'warp' is not allowed; allowed: a known parameter: rho, g, "),
     (["--checkpoint-every", "-1"], "--checkpoint-every: -1 is not allowed"),
 ]
 
@@ -204,7 +202,7 @@ def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
     assert cli(["evolve", "--resume", str(out), "--population", "8"]) == 2
     assert "--population: a resumed run keeps its configuration" in capsys.readouterr().err
     assert cli(["evolve", "--resume", str(out), "--iterations", "2"]) == 2
-    assert "--iterations: 2 is not allowed; allowed: an integer in [3, 10000000]" in \
+    assert "--iterations: 2 is not allowed; allowed: an integer in [3, 1e+07]" in \
         capsys.readouterr().err
     assert cli(["evolve", "--resume", str(out), "--iterations", "5", "--quiet"]) == 0
     bad = tmp_path / "bad.json"
@@ -212,7 +210,7 @@ def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
     assert cli(["replay", str(bad)]) == 2
     assert "version = 9 is not supported; allowed: [1]" in capsys.readouterr().err
     assert cli(["replay", str(out), "--goal", "4"]) == 2
-    assert "--goal: 4 is not allowed; allowed: 0, 1, 2, 3" in capsys.readouterr().err
+    assert "--goal: 4 is not allowed; allowed: an integer in [0, 3]" in capsys.readouterr().err
     assert cli(["evolve", "--population", "x", "--out", str(out)]) == 2   # argparse
 
 

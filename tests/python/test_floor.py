@@ -4,7 +4,7 @@ Its timings are printed by the command, never asserted."""
 import numpy as np
 import pytest
 
-from pysim import floor
+from pysim.tools import floor
 from pysim.model import build_model
 
 

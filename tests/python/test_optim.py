@@ -4,6 +4,7 @@ import json
 import numpy as np
 import pytest
 
+from pysim.errors import FieldError
 from pysim.genome import EXPERIMENTS, layout
 from pysim.optim import (GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state,
                          make_params)
@@ -229,21 +230,21 @@ def test_resume_from_json_state_is_identical(name):
 
 
 @pytest.mark.parametrize("cls, kw, field, allowed", [
-    (PSOParams, {"w": -1.0}, "w", "[0.0, 10.0]"),
-    (PSOParams, {"population": 2.5}, "population", "integer in [1, 100000]"),
-    (GAParams, {"mutation_prob": 1.5}, "mutation_prob", "[0.0, 1.0]"),
-    (GAParams, {"elite_frac": float("nan")}, "elite_frac", "[0.0, 1.0]"),
+    (PSOParams, {"w": -1.0}, "w", "a number in [0, 10]"),
+    (PSOParams, {"population": 2.5}, "population", "an integer in [1, 100000]"),
+    (GAParams, {"mutation_prob": 1.5}, "mutation_prob", "a number in [0, 1]"),
+    (GAParams, {"elite_frac": float("nan")}, "elite_frac", "a number in [0, 1]"),
 ])
 def test_bad_params_name_the_field_and_range(cls, kw, field, allowed):
-    with pytest.raises(ValueError) as e:
+    with pytest.raises(FieldError) as e:
         cls(**kw)
-    assert f"{cls.__name__}.{field}" in str(e.value) and allowed in str(e.value)
+    assert (e.value.field, e.value.allowed) == (field, allowed)
 
 
 def test_unknown_optimizer_and_param_names_are_refused():
-    with pytest.raises(ValueError, match="allowed: \\['ga', 'hybrid', 'pso'\\]"):
+    with pytest.raises(FieldError, match="allowed: one of \\['ga', 'hybrid', 'pso'\\]"):
         make_params("cmaes")
-    with pytest.raises(ValueError, match="unknown PSOParams field\\(s\\) \\['inertia'\\]"):
+    with pytest.raises(FieldError, match="unknown PSOParams field\\(s\\) \\['inertia'\\]"):
         make_params("pso", {"inertia": 0.5})
 
 

@@ -11,7 +11,6 @@ from pysim.model import build_model
 from pysim.physics import heave, mass_matrix, natural_lengths, unit
 from pysim.rollout import simulate
 from pysim.state import initial_state
-from pysim.bench import random_net
 
 Z_SMALL = np.array([0.25, -0.1, 0.2])   # bends the fish without reaching a joint limit
 
@@ -171,8 +170,11 @@ def test_fish_i_of_a_batch_equals_the_same_fish_alone_bit_for_bit(per_fish):
 
 
 def test_network_fish_alone_equals_in_batch_and_runs_repeat_exactly():
+    from pysim import genome
+    from pysim.rollout import controller_from_decoded
     m = build_model()
-    net = random_net(5, seed=2)
+    lay = genome.layout(("network",))
+    net = controller_from_decoded(genome.decode(lay, genome.random_genomes(lay, 5, np.random.default_rng(2)))).net
     f = make_fish(m, 5)
     a = simulate(m, f, Network(net), 0, steps=90)
     b = simulate(m, f, Network(net), 0, steps=90)

@@ -1,5 +1,5 @@
 """The engine gives the same numbers in Pyodide (Node, npm `pyodide` 0.27.7, numpy 2.0.2)
-as in CPython: the fixed workload of pysim.crosscheck, compared number by number.
+as in CPython: the fixed workload of pysim.tools.crosscheck, compared number by number.
 
 Measured: relative differences up to ~3e-15 over 120 steps (libm's last bits differ);
 the test allows 1e-9. `npm test` installs Pyodide and its numpy wheel before pytest runs.
@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pysim import crosscheck
+from pysim.tools import crosscheck
 
 ROOT = Path(__file__).resolve().parents[2]
 READY = shutil.which("node") and (ROOT / "node_modules/pyodide/pyodide.asm.wasm").exists() \
@@ -22,7 +22,7 @@ READY = shutil.which("node") and (ROOT / "node_modules/pyodide/pyodide.asm.wasm"
 
 @pytest.mark.skipif(not READY, reason="Pyodide assets not installed (npm run setup installs them)")
 def test_pyodide_and_cpython_agree_on_the_same_input():
-    p = subprocess.run(["node", str(ROOT / "scripts/pyodide_run.mjs"), "crosscheck.run"], capture_output=True,
+    p = subprocess.run(["node", str(ROOT / "scripts/pyodide_run.mjs"), "tools.crosscheck.run"], capture_output=True,
                        text=True, timeout=300)
     assert p.returncode == 0, p.stderr[-2000:]
     web = json.loads(p.stdout)

@@ -3,7 +3,7 @@
 Throughput is fish-steps per second (one fish advanced one 1/60 s control step, with its
 network, its sub-steps and its fitness), the median of several timings, for a batch of
 network-driven fish (random genomes of experiment 1, the paper's start ranges). Numpy
-calls per control step are counted with pysim.counting (not estimated), split into
+calls per control step are counted with pysim.tools.counting (not estimated), split into
 physics, network and fitness/loop. The paper-scale estimate is 30 M fish-steps
 (50 genomes × 4 goals × 300 steps × 500 iterations) at the batch-200 rate.
 """
@@ -16,26 +16,30 @@ import time
 
 import numpy as np
 
-from . import __version__
+from .. import __version__
 from .counting import Counted, counted
-from .drives import Network
-from .fish import make_fish
-from .model import Model
-from .network import forward
-from .physics import step
-from .rollout import simulate
-from .state import initial_state
+from ..drives import Network
+from ..fish import make_fish
+from ..model import Model
+from ..network import forward
+from ..physics import step
+from ..rollout import simulate
+from ..state import initial_state
 
 PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 
 
 def random_net(batch: int, seed: int = 0):
-    """Networks with the genome's start ranges (weights, thresholds U[−1, 1]; gains U[0.5, 5])."""
-    from .network import make_net
+    """Networks drawn from the genome's start ranges (pysim.genome.KINDS: weights and
+    thresholds, gains), drawn layer by layer (the benchmarks' fixed workload)."""
+    from ..genome import KINDS
+    from ..network import N_HIDDEN, N_IN, N_OUT, make_net
     r = np.random.default_rng(seed)
-    u = lambda *s: r.uniform(-1, 1, s)
-    g = lambda *s: r.uniform(0.5, 5, s)
-    return make_net(u(batch, 10, 8), u(batch, 8), g(batch, 8), u(batch, 8, 3), u(batch, 3), g(batch, 3))
+    w = lambda *s: r.uniform(*KINDS["w"]["start"], s)
+    th = lambda *s: r.uniform(*KINDS["theta"]["start"], s)
+    g = lambda *s: r.uniform(*KINDS["gain"]["start"], s)
+    return make_net(w(batch, N_IN, N_HIDDEN), th(batch, N_HIDDEN), g(batch, N_HIDDEN),
+                    w(batch, N_HIDDEN, N_OUT), th(batch, N_OUT), g(batch, N_OUT))
 
 
 def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
@@ -52,7 +56,7 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
         return Counted.calls
 
     z = np.full((batch, 3), 0.5).view(Counted)
-    from .fitness import observe, points_matrix, step_terms
+    from ..fitness import observe, points_matrix, step_terms
     goal = np.full((batch, 1), model.goals[0]).view(Counted)
     pts = points_matrix(model).view(Counted)
     obs, d, facing = observe(cm, cf, cs, goal, pts, True)
@@ -100,7 +104,7 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
     """Seconds of one paper-scale evolution iteration (hybrid, experiment 1, 50 genomes x 4
     goals x the trial's steps: ask, evaluate, tell, bookkeeping) against the engine's
     evaluation of the same batch of 200 fish alone; medians of `repeat`."""
-    from .evolution import Run, RunConfig
+    from ..evolution import Run, RunConfig
     run = Run(RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0,
                         model_params=dict(model.params)), model=model)
     x = run.opt.ask()
@@ -108,7 +112,7 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
     alone, whole = [], []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        from .rollout import evaluate
+        from ..rollout import evaluate
         evaluate(model, decoded)
         alone.append(time.perf_counter() - t0)
         t0 = time.perf_counter()

@@ -18,7 +18,8 @@ import sys
 
 import numpy as np
 
-EXIT_USAGE = 2
+from ..errors import FieldError
+from .common import in_range
 INSTALL_HINT = ('matplotlib is not installed; it is the optional extra "figures": '
                 'pip install -c constraints-figures.txt ".[figures]" (from the repository root)')
 JOINT_WINDOW = (2.0, 3.0)   # s, as the paper's Fig. 5
@@ -48,21 +49,21 @@ def _pyplot():
 
 
 def cmd_figures(a) -> int:
-    from .files import FileFormatError, load_genome
-    err = lambda m: (print(f"pysim figures: error: {m}", file=sys.stderr), EXIT_USAGE)[1]
+    from ..files import FileFormatError, load_genome
     if a.name is not None and len(a.files) != 1:
-        return err(f"--name: only with one input file (got {len(a.files)})")
+        raise FieldError("--name", "a name only with one input file", a.name,
+                         message=f"--name: only with one input file (got {len(a.files)})")
     if a.label and len(a.label) != len(a.files):
-        return err(f"--label: give one per file ({len(a.files)}), got {len(a.label)}")
-    if not 20 <= a.dpi <= 600:
-        return err(f"--dpi: {a.dpi} is not allowed; allowed: an integer in [20, 600]")
+        raise FieldError("--label", f"one per file ({len(a.files)})", a.label,
+                         message=f"--label: give one per file ({len(a.files)}), got {len(a.label)}")
+    in_range(a.dpi, "--dpi", 20, 600)
     try:
         genomes = [load_genome(f) for f in a.files]
     except FileFormatError as e:
-        return err(e)
+        raise FieldError("RUN.json", "a valid pysim file", message=str(e)) from None
     plt = _pyplot()
     if plt is None:
-        return err(INSTALL_HINT)
+        raise FieldError("figures", "matplotlib installed", message=INSTALL_HINT)
     os.makedirs(a.out, exist_ok=True)
     written, heads = [], []
     for i, (path, g) in enumerate(zip(a.files, genomes)):
@@ -80,7 +81,7 @@ def cmd_figures(a) -> int:
 
 def make_figures(plt, g, base, label, dpi, heads=None) -> list:
     """Write BASE-path.png, BASE-joints.png, BASE-springs.png for one loaded genome."""
-    from . import analysis
+    from .. import analysis
     rep = analysis.replay(g)
     m = analysis.analyse(g, rep)
     if heads is not None:
@@ -104,7 +105,7 @@ def _title(label, m):
 
 
 def fig_path(plt, rep, m, label, path, dpi):
-    from . import analysis
+    from .. import analysis
     tr, i = rep.traj, rep.goals.index(0)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.3, 1]})
     ax.plot(*_xy(tr["com"][i]), color="0.5", lw=1, ls="--", label="centre of mass")
@@ -178,8 +179,8 @@ def body_outlines(model):
 
 
 def fig_springs(plt, rep, label, path, dpi):
-    from .fish import attachment_offsets, make_fish
-    from .model import BACK_BODY, FRONT_BODY
+    from ..fish import attachment_offsets, make_fish
+    from ..model import BACK_BODY, FRONT_BODY
     model = rep.model
     centre = model.D.sum(axis=1)
     bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), 1)
@@ -209,7 +210,7 @@ def fig_springs(plt, rep, label, path, dpi):
 
 
 def compare_head(plt, heads, path, dpi):
-    from . import analysis
+    from .. import analysis
     fig, ax = plt.subplots(figsize=(8, 4))
     for label, m, rep in heads:
         tr, i = rep.traj, rep.goals.index(0)

@@ -13,40 +13,35 @@ import json
 import sys
 import time
 
-import numpy as np
-
-from . import genome, trajectory
-from .evolution import ConfigError, Run, RunConfig
-from .optim import REGISTRY
-
-EXIT_USAGE = 2
-EXIT_INTERRUPTED = 130
-
-
-class UsageError(ValueError):
-    """A wrong command-line argument (the message names the flag and allowed values)."""
-
+from .. import genome, trajectory
+from ..errors import FieldError
+from ..evolution import INTEGER_FIELDS, ConfigError, Run, RunConfig
+from ..optim import REGISTRY
+from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
 FLAG_OF = {"experiment": "--experiment", "groups": "--evolve", "optimizer": "--optimizer",
            "population": "--population", "iterations": "--iterations", "seed": "--seed",
            "optimizer_params": "--opt", "model_params": "--param"}
+DEFAULTS = {f: RunConfig.__dataclass_fields__[f].default
+            for f in ("experiment", "optimizer", "population", "iterations", "seed")}
 
 
 def add_commands(subparsers) -> None:
     """Add the evolve and replay subcommands; each sets `func(args) -> exit status`."""
     p = subparsers.add_parser("evolve", help="evolve a fish (PSO, GA or their hybrid)",
                               description=__doc__.split("\n\n")[0])
-    p.add_argument("--experiment", type=int, default=None, help="1, 2 or 3 (default 1)")
+    p.add_argument("--experiment", type=int, default=None,
+                   help=f"{', '.join(map(str, genome.EXPERIMENTS))} (default {DEFAULTS['experiment']})")
     p.add_argument("--evolve", default=None, metavar="GROUPS",
                    help="gene groups, comma separated, from network,springs,attachments "
                         "(overrides --experiment)")
-    p.add_argument("--optimizer", default=None, help=f"one of {', '.join(REGISTRY)} "
-                                                     f"(default hybrid)")
-    p.add_argument("--population", type=int, default=None, help="default 50 (paper)")
+    p.add_argument("--optimizer", default=None,
+                   help=f"one of {', '.join(REGISTRY)} (default {DEFAULTS['optimizer']})")
+    p.add_argument("--population", type=int, default=None, help=f"default {DEFAULTS['population']} (paper)")
     p.add_argument("--iterations", type=int, default=None,
-                   help="default 500 (paper); with --resume: the new total")
-    p.add_argument("--seed", type=int, default=None, help="default 0")
+                   help=f"default {DEFAULTS['iterations']} (paper); with --resume: the new total")
+    p.add_argument("--seed", type=int, default=None, help=f"default {DEFAULTS['seed']}")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="model parameter override (see `python -m pysim model`), repeatable")
     p.add_argument("--opt", action="append", default=[], metavar="NAME=VALUE",
@@ -61,8 +56,7 @@ def add_commands(subparsers) -> None:
 
     r = subparsers.add_parser("replay", help="trajectory of a run's best genome")
     r.add_argument("file", help="run file or genome file (JSON)")
-    r.add_argument("--goal", type=int, default=0, help="goal 0 (ahead), 1 (left), 2 (behind), "
-                                                       "3 (right)")
+    r.add_argument("--goal", type=int, default=0, help=GOAL_HELP)
     r.add_argument("--out", default=None, help="trajectory JSON (default: FILE.goalN.traj.json)")
     r.set_defaults(func=cmd_replay)
 
@@ -72,7 +66,7 @@ def _assignments(items, what):
     out = {}
     for item in items:
         if "=" not in item:
-            raise UsageError(f"{what} {item!r}: expected NAME=VALUE")
+            raise FieldError(what, "NAME=VALUE", item)
         name, text = item.split("=", 1)
         try:
             value = json.loads(text)
@@ -90,40 +84,43 @@ def _config_from_args(a) -> RunConfig:
     groups = None
     if a.evolve is not None:
         groups = tuple(g.strip() for g in a.evolve.split(",") if g.strip())
-    experiment = 1 if a.experiment is None else a.experiment
-    if experiment not in genome.EXPERIMENTS:
-        raise UsageError(f"--experiment: {experiment} is not allowed; allowed: "
-                         f"{sorted(genome.EXPERIMENTS)}")
-    if a.optimizer is not None and a.optimizer not in REGISTRY:
-        raise UsageError(f"--optimizer: {a.optimizer!r} is not allowed; allowed: "
-                         f"{sorted(REGISTRY)}")
+    given = lambda name: DEFAULTS[name] if getattr(a, name) is None else getattr(a, name)
     try:
-        return RunConfig(experiment=experiment, groups=groups,
-                         optimizer=a.optimizer or "hybrid",
-                         population=50 if a.population is None else a.population,
-                         iterations=500 if a.iterations is None else a.iterations,
-                         seed=0 if a.seed is None else a.seed,
-                         optimizer_params=_assignments(a.opt, "--opt"),
+        return RunConfig(experiment=given("experiment"), groups=groups, optimizer=given("optimizer"),
+                         population=given("population"), iterations=given("iterations"),
+                         seed=given("seed"), optimizer_params=_assignments(a.opt, "--opt"),
                          model_params=_assignments(a.param, "--param"))
-    except ConfigError as e:
-        field, _, rest = str(e).partition(": ")
-        raise UsageError(f"{FLAG_OF.get(field, field)}: {rest}") from None
+    except ConfigError as e:  # name the flag the user typed, then the field under it
+        head, _, rest = e.field.partition(".")
+        field = FLAG_OF.get(head, head) + (f" {rest}" if rest else "")
+        if head == "groups" and a.evolve is not None:
+            raise FieldError(field, e.allowed, a.evolve) from None  # what was typed
+        raise FieldError(field, e.allowed, e.got) if e.has_got else FieldError(field, e.allowed) from None
+
+
+def _load(path: str, flag: str, load):
+    """load(path) (pysim.files), its error as a FieldError on `flag`, message kept."""
+    from ..files import FileFormatError
+    try:
+        return load(path)
+    except FileFormatError as e:
+        raise FieldError(flag, "a valid pysim file", path, message=str(e)) from None
 
 
 def _resume_from_args(a) -> Run:
-    from .files import load_run
+    from ..files import load_run
     fixed = [n for n in ("experiment", "evolve", "optimizer", "population", "seed")
              if getattr(a, n) is not None] + (["param"] if a.param else []) + \
         (["opt"] if a.opt else [])
     if fixed:
-        raise UsageError(f"--{fixed[0]}: a resumed run keeps its configuration; only "
-                         f"--iterations (the new total) and --out may be given")
-    state = load_run(a.resume)
+        raise FieldError(f"--{fixed[0]}", "nothing: a resumed run keeps its configuration; only "
+                         "--iterations (the new total) and --out may be given", getattr(a, fixed[0]),
+                         message=f"--{fixed[0]}: a resumed run keeps its configuration; only "
+                                 "--iterations (the new total) and --out may be given")
+    state = _load(a.resume, "--resume", load_run)
     if a.iterations is not None:
         done = state["iteration"]
-        if not done <= a.iterations <= 10**7:
-            raise UsageError(f"--iterations: {a.iterations} is not allowed; allowed: an "
-                             f"integer in [{done}, 10000000] ({done} already done)")
+        in_range(a.iterations, "--iterations", done, INTEGER_FIELDS["iterations"][1])
         state["config"] = {**state["config"], "iterations": a.iterations}
     return Run.from_state(state)
 
@@ -148,22 +145,18 @@ def _progress(rec, started, done_at_start, tty):
 
 
 def cmd_evolve(a) -> int:
-    from .files import FileFormatError, save_run
-    try:
-        if a.checkpoint_every < 0:
-            raise UsageError(f"--checkpoint-every: {a.checkpoint_every} is not allowed; "
-                             f"allowed: an integer >= 0")
-        if a.resume:
-            run = _resume_from_args(a)
-            out = a.out or a.resume
-        else:
-            if not a.out:
-                raise UsageError("--out: required (the run file to write), unless --resume")
-            run = Run(_config_from_args(a))
-            out = a.out
-    except (UsageError, FileFormatError) as e:
-        print(f"pysim evolve: error: {e}", file=sys.stderr)
-        return EXIT_USAGE
+    from ..files import save_run
+    if a.checkpoint_every < 0:
+        raise FieldError("--checkpoint-every", "an integer >= 0", a.checkpoint_every)
+    if a.resume:
+        run = _resume_from_args(a)
+        out = a.out or a.resume
+    else:
+        if not a.out:
+            raise FieldError("--out", "the run file to write (required unless --resume)",
+                             message="--out: required (the run file to write), unless --resume")
+        run = Run(_config_from_args(a))
+        out = a.out
     cfg = run.config
     print(f"evolve: groups {','.join(cfg.groups)} ({run.layout.n} genes), {cfg.optimizer}, "
           f"population {cfg.population}, iterations {cfg.iterations}, seed {cfg.seed}"
@@ -191,14 +184,9 @@ def cmd_evolve(a) -> int:
 
 
 def cmd_replay(a) -> int:
-    from .files import FileFormatError, load_genome
-    try:
-        if a.goal not in range(4):
-            raise UsageError(f"--goal: {a.goal} is not allowed; allowed: 0, 1, 2, 3")
-        g = load_genome(a.file)
-    except (UsageError, FileFormatError) as e:
-        print(f"pysim replay: error: {e}", file=sys.stderr)
-        return EXIT_USAGE
+    from ..files import load_genome
+    goal(a.goal)
+    g = _load(a.file, "FILE", load_genome)
     out = a.out or (a.file[:-5] if a.file.endswith(".json") else a.file) + f".goal{a.goal}.traj.json"
     traj, fitness = replay(g, a.goal)
     with open(out, "w") as fh:
@@ -214,14 +202,10 @@ def replay(g: dict, goal: int):
     """Simulate a loaded genome (files.load_genome) towards one goal, recording.
 
     Returns (trajectory dict, that goal's fitness)."""
-    from .model import build_model
-    from .rollout import controller_from_decoded, fish_from_decoded, simulate
+    from ..model import build_model
+    from ..rollout import simulate_genome
     model = build_model(g["model_params"])
-    lay = genome.layout(g["groups"])
-    decoded = genome.decode(lay, g["values"][None, :],
-                            genome.defaults_from_params(g["model_params"]))
-    fish = fish_from_decoded(model, decoded)
-    r = simulate(model, fish, controller_from_decoded(decoded), goal, record=True)
+    run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
     meta = {"source": "replay", "goal": goal, "groups": list(g["groups"]),
             "genome": g["values"].tolist(), "fitness": g["fitness"], "per_goal": g["per_goal"]}
-    return trajectory.to_json(model, fish, r, index=0, meta=meta), float(r.fitness[0])
+    return trajectory.to_json(model, run.fish, run.rollout, index=0, meta=meta), float(run.rollout.fitness[0])

@@ -92,10 +92,3 @@ def counted(obj):
         if isinstance(v, np.ndarray):
             changes[f.name] = v.view(Counted)
     return dataclasses.replace(obj, **changes)
-
-
-def count(fn, *args, **kwargs) -> tuple[int, object]:
-    """(numpy calls made by fn(*args), its result)."""
-    Counted.calls = 0
-    out = fn(*args, **kwargs)
-    return Counted.calls, out

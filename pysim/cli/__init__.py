@@ -1,0 +1,46 @@
+"""`python -m pysim ...`: the engine from the command line.
+
+    python -m pysim model                       the model table and every parameter
+    python -m pysim simulate --wave 1,4,1       a trajectory as JSON (docs/trajectory-schema.md)
+    python -m pysim bench                       fish-steps per second and numpy calls per step
+    python -m pysim bench --floor               what bounds that speed (pysim/tools/floor.py)
+    python -m pysim evolve / replay             see pysim/cli/evolve.py
+    python -m pysim figures                     see pysim/cli/figures.py (needs matplotlib)
+
+Each subcommand sets `func(args) -> exit status`. Wrong arguments or files raise
+pysim.errors.FieldError; `main` prints it on one line (the field and what is allowed)
+and exits with status 2, no traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from .. import __version__
+from ..errors import FieldError
+from .common import EXIT_USAGE, Parser
+
+# The modules that add subcommands (each has add_commands(subparsers)). Imported without
+# a fallback: a missing module is an error, never a silently missing subcommand.
+COMMAND_MODULES = ("engine", "evolve", "figures")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = Parser(prog="python -m pysim", description=(__doc__ or "").split("\n\n")[0])
+    parser.add_argument("--version", action="version", version=f"pysim {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
+    for name in COMMAND_MODULES:
+        importlib.import_module(f"{__name__}.{name}").add_commands(sub)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    from ..tools.allocator import keep_freed_memory
+    keep_freed_memory()
+    try:
+        return int(args.func(args) or 0)
+    except FieldError as e:
+        print(f"pysim {args.command}: error: {e}", file=sys.stderr)
+        return EXIT_USAGE

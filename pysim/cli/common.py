@@ -1,0 +1,82 @@
+"""What the subcommands share: the exit statuses, the one-line argparse errors, the
+environment flags and the checks of a flag's value (each raises FieldError naming it)."""
+from __future__ import annotations
+
+import argparse
+import math
+
+from ..errors import FieldError, check_number
+from ..model import N_GOALS
+
+EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
+GOAL_HELP = "goal 0 ahead, 1 left, 2 behind, 3 right (default 0)"
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse's own errors: one line, status 2
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def add_env(p) -> None:
+    g = p.add_argument_group("environment (see `python -m pysim model` for every parameter)")
+    g.add_argument("--no-water", action="store_true", help="drag off")
+    g.add_argument("--density", type=float, help="fish density, kg/m^3 (water: 1000)")
+    g.add_argument("--k", type=float, help="spring stiffness, N/m")
+    g.add_argument("--b", type=float, help="spring viscosity, N s/m")
+    g.add_argument("--substeps", type=float, help="integrator sub-steps per control step")
+    g.add_argument("--steps", dest="trial_steps", type=float, help="control steps per trial (60 per s)")
+    g.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="any model parameter, repeatable")
+
+
+def env_params(a) -> dict:
+    """Model parameter overrides from the environment flags (checked by build_model)."""
+    out = {}
+    for item in a.param:
+        name, eq, value = item.partition("=")
+        if not eq:
+            raise FieldError("--param", "NAME=VALUE", item)
+        out[name.strip()] = value.strip()
+    for flag, name in (("density", "fish_density"), ("k", "k"), ("b", "b"),
+                       ("substeps", "substeps"), ("trial_steps", "steps")):
+        v = getattr(a, flag, None)
+        if v is not None:
+            out[name] = v
+    if getattr(a, "no_water", False):
+        out["water"] = 0
+    return out
+
+
+def model_from_args(a, base: dict | None = None):
+    """The model for the environment flags (over `base` parameters, e.g. a genome file's);
+    a bad parameter is a ParamError, a FieldError naming it."""
+    from ..model import build_model
+    return build_model({**(base or {}), **env_params(a)})
+
+
+def goal(value: int, flag: str = "--goal") -> int:
+    return int(check_number(value, flag, 0, N_GOALS - 1, integer=True))
+
+
+def in_range(value, flag: str, lo: float, hi: float, integer: bool = True):
+    """A flag's number in [lo, hi]."""
+    return check_number(value, flag, lo, hi, integer=integer)
+
+
+def numbers(text: str, flag: str, counts, names, lo, hi, units=None) -> list[float]:
+    """Comma-separated numbers: `counts` allowed lengths; the i-th named names[i] and in
+    [lo[i], hi[i]] (units[i])."""
+    shape = " or ".join(map(str, counts))
+    try:
+        vals = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise FieldError(flag, f"{shape} comma-separated numbers", text) from None
+    if len(vals) not in counts:
+        raise FieldError(flag, f"{shape} comma-separated numbers", text)
+    for i, v in enumerate(vals):
+        unit = units[i] if units else ""
+        if not (math.isfinite(v) and lo[i] <= v <= hi[i]):
+            raise FieldError(f"{flag} {names[i]}", f"a number in [{lo[i]:g}, {hi[i]:g}]" + (f" {unit}" if unit else ""),
+                             v)
+    return vals
