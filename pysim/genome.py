@@ -14,15 +14,18 @@ from functools import cached_property
 
 import numpy as np
 
+from .model import N_PAIRS
+from .network import N_HIDDEN, N_IN, N_OUT
 from .params import PARAMS
 
-N_IN, N_HIDDEN, N_OUT = 10, 8, 3  # SPEC §6 (paper)
-N_PAIRS = 3                       # spring pairs (paper)
 ENDS = ("f", "b")                 # attachment ends: front body, back body
 
 GROUPS = ("network", "springs", "attachments")
 EXPERIMENTS = {1: ("network",), 2: ("network", "springs"),
                3: ("network", "springs", "attachments")}
+
+# The bounds of the spring and attachment genes are their model parameters' ranges.
+_bounds = lambda name: (float(PARAMS[name].lo), float(PARAMS[name].hi))
 
 # Per kind of gene: (bounds lo, hi), (start range lo, hi), unit, paper|choice, doc.
 # SPEC §7 'Choice: ranges' and the experiment-2/3 gene ranges.
@@ -33,13 +36,13 @@ KINDS = {
                   doc="threshold θ of a neuron"),
     "gain":  dict(bounds=(0.05, 20.0), start=(0.5, 5.0), unit="1", group="network",
                   doc="sigmoid gain a of a neuron"),
-    "k":     dict(bounds=(1000.0, 20000.0), start=(4000.0, 6000.0), unit="N/m",
+    "k":     dict(bounds=_bounds("k"), start=(4000.0, 6000.0), unit="N/m",
                   group="springs", doc="stiffness of spring pair j"),
-    "b":     dict(bounds=(0.0, 200.0), start=(0.0, 1.0), unit="N s/m",
+    "b":     dict(bounds=_bounds("b"), start=(0.0, 1.0), unit="N s/m",
                   group="springs", doc="viscosity of spring pair j"),
-    "u":     dict(bounds=(0.0, 1.0), start=(0.4, 0.6), unit="1", group="attachments",
+    "u":     dict(bounds=_bounds("attach_u"), start=(0.4, 0.6), unit="1", group="attachments",
                   doc="attachment position along the body (0 front, 1 back)"),
-    "v":     dict(bounds=(-1.0, 1.0), start=(0.8, 1.0), unit="1", group="attachments",
+    "v":     dict(bounds=_bounds("attach_v"), start=(0.8, 1.0), unit="1", group="attachments",
                   doc="lateral attachment position, fraction of the half-width (left +v)"),
 }
 
