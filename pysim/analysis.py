@@ -19,11 +19,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import genome as gen
-from .model import Model, build_model
-from .rollout import Rollout, controller_from_decoded, fish_from_decoded, simulate
+from .model import GOALS, Model, build_model
+from .rollout import Rollout, simulate_genome
 from .trajectory import derive
 
-GOALS = (0, 1, 2, 3)
 AMPLITUDE_FROM = 1.0        # s: lateral amplitudes skip the start-up (first second)
 WAVE_WINDOW = (2.0, 5.0)    # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
 MIN_WINDOW = 0.5            # s: shortest window a measure is computed on
@@ -43,20 +42,12 @@ class Replay:
 
 
 def replay(g: dict, goals=GOALS, steps: int | None = None) -> Replay:
-    """Simulate genome `g` (files.load_genome output) towards `goals`, one fish per goal.
-
-    Attachment-evolving genomes take the per-fish spring path, as evolution evaluates
-    them, so the fitness matches the stored one to rounding.
-    """
+    """Simulate genome `g` (files.load_genome output) towards `goals`, one fish per goal
+    (rollout.simulate_genome: as evolution evaluates it, so the fitness matches the
+    stored one to rounding)."""
     model = build_model(g["model_params"])
-    lay = gen.layout(g["groups"])
-    decoded = gen.decode(lay, np.asarray(g["values"], float)[None, :],
-                         gen.defaults_from_params(model.params))
-    G = len(goals)
-    fish = fish_from_decoded(model, decoded, repeat=G, per_fish="attachments" in lay.groups)
-    r = simulate(model, fish, controller_from_decoded(decoded, repeat=G),
-                 np.asarray(goals), steps=steps, record=True)
-    return Replay(model, decoded, fish, r, derive(model, fish, r.record), tuple(goals))
+    run = simulate_genome(model, gen.layout(g["groups"]), g["values"], goals, steps=steps, record=True)
+    return Replay(model, run.decoded, run.fish, run.rollout, derive(model, run.fish, run.rollout.record), run.goals)
 
 
 def _window(t, t0, t1):

@@ -22,7 +22,7 @@ from . import genome
 from .optim import REGISTRY, from_state, make_params
 from .errors import FieldError
 from .model import N_GOALS
-from .optim.base import arr, fnum, params_dict, unfnum
+from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
 from .params import make_params as make_model_params
 
 PHASES = ("PSO", "GA")
@@ -147,32 +147,32 @@ class Run:
     def step(self) -> dict:
         """One iteration; returns its progress record."""
         t0 = time.perf_counter()
-        phase = getattr(self.opt, "phase", "PSO")  # the phase that made this population
+        phase = self.opt.phase  # the phase that made this population
         x = self.opt.ask()
         res = self.evaluate(self.model, self.decode(x))
-        f = np.asarray(res.fitness, dtype=float).reshape(-1)
+        f = clean_fitness(res.fitness)
         per_goal = np.asarray(res.per_goal, dtype=float).reshape(len(x), N_GOALS)
         flags = np.asarray(getattr(res, "flags", np.zeros(len(x), bool)), bool)
         ok = np.isfinite(f)
-        i = int(np.argmax(np.where(ok, f, -np.inf)))
+        i = int(np.argmax(f))
         self.opt.tell(f)
         self.iteration += 1
-        if f[i] > self.best_fitness:
-            self.best_fitness = float(f[i])
-            self.best_genome = x[i].copy()
+        if self.opt.best_f > self.best_fitness:  # the optimiser keeps the best genome asked
+            self.best_genome, self.best_fitness = self.opt.best()
             self.best_per_goal = per_goal[i].copy()
         mean = float(f[ok].mean()) if ok.any() else float("nan")
         secs = time.perf_counter() - t0
+        best = float(np.asarray(res.fitness, dtype=float).reshape(-1)[i])
         for key, val in (("iteration", self.iteration), ("phase", phase),
-                         ("best", float(f[i])), ("mean", mean), ("seconds", secs)):
+                         ("best", best), ("mean", mean), ("seconds", secs)):
             self.history[key].append(val)
         return {
             "iteration": self.iteration, "iterations": self.config.iterations,
-            "phase": phase, "best": float(f[i]), "mean": mean,
+            "phase": phase, "best": best, "mean": mean,
             "best_per_goal": per_goal[i].tolist(), "flags": int(flags.sum()),
             "best_ever": self.best_fitness, "best_ever_per_goal": self.best_per_goal.tolist(),
             "genome": self.best_genome.tolist(), "seconds": secs,
-            "next_phase": getattr(self.opt, "phase", "PSO"),
+            "next_phase": self.opt.phase,
         }
 
     def stop(self) -> None:

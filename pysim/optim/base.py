@@ -174,3 +174,90 @@ def params_from(cls, d):
         return d
     check_names(cls, d)
     return cls(**d)
+
+
+def clean_fitness(fitness) -> np.ndarray:
+    """Fitness as a flat float array in which NaN and ±inf are -inf: a fish whose score
+    is not a number never wins, never counts as an improvement."""
+    f = np.asarray(fitness, dtype=float).reshape(-1)
+    return np.where(np.isfinite(f), f, -np.inf)
+
+
+class Optimiser:
+    """The spine every ask/tell optimiser shares.
+
+        x = opt.ask()          (population, n) genomes to evaluate
+        opt.tell(fitness)      their fitness, higher is better
+        opt.best()             (genome, fitness): the best genome asked so far
+        opt.phase              "PSO" or "GA": the algorithm that made the population asked
+        opt.state_dict()       JSON-able; cls.from_state(space, state) continues identically
+
+    `tell` cleans the fitness once (clean_fitness), keeps the best so far, then hands the
+    clean fitness to the subclass's `_tell`. A subclass sets `name`, `params_class` and
+    `phase`, and implements `asked()` (the population last asked), `_tell`, `_fields()`
+    (its state beyond name, params, iteration and RNG) and `_load(state)`.
+    """
+    name: str = ""
+    phase: str = ""
+    params_class: type = object
+
+    space: Space
+    params: object
+    rng: np.random.Generator
+    iteration: int
+    best_x: np.ndarray
+    best_f: float
+
+    def _start(self, space, params, rng) -> None:
+        self.space = as_space(space)
+        self.params = self._params(params)
+        self.rng = np.random.default_rng(0) if rng is None else rng
+        self.iteration = 0
+        self.best_f = -np.inf
+
+    @classmethod
+    def _params(cls, d):
+        return params_from(cls.params_class, d)
+
+    def asked(self) -> np.ndarray:
+        raise NotImplementedError
+
+    def ask(self) -> np.ndarray:
+        return self.asked().copy()
+
+    def tell(self, fitness) -> None:
+        f = clean_fitness(fitness)
+        self._track_best(self.asked(), f)
+        self._tell(f)
+        self.iteration += 1
+
+    def _track_best(self, x: np.ndarray, f: np.ndarray) -> None:
+        i = int(np.argmax(f))
+        if f[i] > self.best_f:
+            self.best_f, self.best_x = float(f[i]), x[i].copy()
+
+    def _tell(self, f: np.ndarray) -> None:
+        raise NotImplementedError
+
+    def best(self) -> tuple[np.ndarray, float]:
+        return self.best_x.copy(), float(self.best_f)
+
+    # -- plain-data state -------------------------------------------------------------
+    def _fields(self) -> dict:
+        raise NotImplementedError
+
+    def _load(self, state: dict) -> None:
+        raise NotImplementedError
+
+    def state_dict(self, include_rng: bool = True) -> dict:
+        return plain_state(self, include_rng, **self._fields())
+
+    @classmethod
+    def from_state(cls, space, state: dict, rng=None):
+        self = cls.__new__(cls)
+        self.space = as_space(space)
+        self.params = cls._params(state["params"])
+        self.rng = rng_from_state(state["rng"]) if rng is None else rng
+        self.iteration = int(state["iteration"])
+        self._load(state)
+        return self

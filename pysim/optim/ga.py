@@ -15,8 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import (arr, as_space, check_range, fnum, param, params_from, plain_state,
-                   rng_from_state, unarr, unfnum)
+from .base import Optimiser, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
 
 
 @dataclass(frozen=True)
@@ -39,21 +38,15 @@ class GAParams:
         return int(min(P, max(2, round(self.elite_frac * P))))
 
 
-def _finite(f):
-    f = np.asarray(f, dtype=float).reshape(-1)
-    return np.where(np.isfinite(f), f, -np.inf)
-
-
-class GA:
+class GA(Optimiser):
     """Ask/tell GA.  `init` (P, n) is the first population; with `init_fitness` it is
     taken as evaluated and the first generation is bred at once."""
     name = "ga"
     phase = "GA"
+    params_class = GAParams
 
     def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
-        self.space = as_space(space)
-        self.params = params_from(GAParams, params)
-        self.rng = np.random.default_rng(0) if rng is None else rng
+        self._start(space, params, rng)
         sp = self.space
         if init is None:
             x = self.rng.uniform(sp.start_lo, sp.start_hi,
@@ -63,20 +56,17 @@ class GA:
         self.x = np.clip(x, sp.lo, sp.hi)
         self.elite_x = self.x[:0].copy()
         self.elite_f = np.zeros(0)
-        self.best_x, self.best_f = self.x[0].copy(), -np.inf
-        self.iteration = 0
+        self.best_x = self.x[0].copy()
         if init_fitness is not None:
-            self._breed(init_fitness)
+            f = clean_fitness(init_fitness)
+            self._track_best(self.x, f)
+            self._breed(f)
 
-    def ask(self) -> np.ndarray:
-        return self.x.copy()
+    def asked(self) -> np.ndarray:
+        return self.x
 
-    def tell(self, fitness) -> None:
-        self._breed(fitness)
-        self.iteration += 1
-
-    def best(self):
-        return self.best_x.copy(), float(self.best_f)
+    def _tell(self, f) -> None:
+        self._breed(f)
 
     @property
     def _gene_block(self):
@@ -86,14 +76,13 @@ class GA:
         return gb
 
     def _breed(self, fitness):
+        """The next generation from the population's (clean) fitness."""
         p, sp, rng = self.params, self.space, self.rng
-        f = _finite(fitness)
+        f = fitness
         P = len(self.x)
         order = np.argsort(-f, kind="stable")
         ne = p.n_elite(P)
         self.elite_x, self.elite_f = self.x[order[:ne]].copy(), f[order[:ne]].copy()
-        if self.elite_f[0] > self.best_f:
-            self.best_f, self.best_x = float(self.elite_f[0]), self.elite_x[0].copy()
         n_child = P - ne
         pairs = (n_child + 1) // 2
         # two distinct elites per pair
@@ -122,20 +111,12 @@ class GA:
         self.x = np.concatenate([self.elite_x, children])
 
     # -- plain-data state -------------------------------------------------------------
-    def state_dict(self, include_rng=True) -> dict:
-        return plain_state(self, include_rng, x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f),
-                           best_x=arr(self.best_x), best_f=fnum(self.best_f))
+    def _fields(self) -> dict:
+        return dict(x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f),
+                    best_x=arr(self.best_x), best_f=fnum(self.best_f))
 
-    @classmethod
-    def from_state(cls, space, state, rng=None):
-        self = cls.__new__(cls)
-        self.space = as_space(space)
-        self.params = params_from(GAParams, state["params"])
-        self.rng = rng_from_state(state["rng"]) if rng is None else rng
-        self.iteration = int(state["iteration"])
+    def _load(self, state) -> None:
         self.x = unarr(state["x"])
-        n = self.space.n
-        self.elite_x = unarr(state["elite_x"]).reshape(-1, n)
+        self.elite_x = unarr(state["elite_x"]).reshape(-1, self.space.n)
         self.elite_f = unarr(state["elite_f"])
         self.best_x, self.best_f = unarr(state["best_x"]), unfnum(state["best_f"])
-        return self

@@ -14,8 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .base import (arr, as_space, check_names, check_range, fnum, param, params_from,
-                   plain_state, rng_from_state, unarr, unfnum)
+from .base import Optimiser, arr, check_names, check_range, fnum, param, params_from, unarr, unfnum
 from ..errors import FieldError
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
@@ -63,46 +62,42 @@ def hybrid_params(d) -> HybridParams:
     return HybridParams(**d)
 
 
-class Hybrid:
+class Hybrid(Optimiser):
     name = "hybrid"
 
     def __init__(self, space, params=None, rng=None):
-        self.space = as_space(space)
-        self.params = hybrid_params(params)
-        self.rng = np.random.default_rng(0) if rng is None else rng
+        self._start(space, params, rng)
         self.inner = PSO(self.space, self.params.pso, self.rng)
-        self.iteration = 0
         self.stall = 0
         self.ref_best = self.ref_mean = -np.inf
-        self.best_x, self.best_f = self.inner.x[0].copy(), -np.inf
+        self.best_x = self.inner.x[0].copy()
         self.switches = []  # [iteration after which we switched, from phase, to phase]
 
+    @classmethod
+    def _params(cls, d):
+        return hybrid_params(d)
+
     @property
-    def phase(self) -> str:
+    def phase(self) -> str:  # type: ignore[override]
         return self.inner.phase
 
-    def ask(self) -> np.ndarray:
-        return self.inner.ask()
+    def asked(self) -> np.ndarray:
+        return self.inner.asked()
 
-    def tell(self, fitness) -> None:
-        f = np.asarray(fitness, dtype=float).reshape(-1)
+    def _tell(self, f) -> None:
         fin = f[np.isfinite(f)]
         best = float(fin.max()) if fin.size else -np.inf
         mean = float(fin.mean()) if fin.size else -np.inf
-        if best > self.best_f:
-            i = int(np.argmax(np.where(np.isfinite(f), f, -np.inf)))
-            self.best_f, self.best_x = best, self.inner.x[i].copy()  # x as asked
         self.inner.tell(f)
-        self.iteration += 1
         tol = self.params.min_improvement
         improved = best > self.ref_best + tol or mean > self.ref_mean + tol
         self.ref_best, self.ref_mean = max(self.ref_best, best), max(self.ref_mean, mean)
         self.stall = 0 if improved else self.stall + 1
+
+    def tell(self, fitness) -> None:
+        super().tell(fitness)
         if self.stall >= self.params.patience:
             self.switch()
-
-    def best(self):
-        return self.best_x.copy(), float(self.best_f)
 
     def switch(self) -> None:
         """Hand over to the other optimiser, building its population as SPEC §8 says."""
@@ -119,22 +114,15 @@ class Hybrid:
         self.ref_best = self.ref_mean = -np.inf
 
     # -- plain-data state -------------------------------------------------------------
-    def state_dict(self, include_rng=True) -> dict:
-        return plain_state(self, include_rng, stall=self.stall, ref_best=fnum(self.ref_best),
-                           ref_mean=fnum(self.ref_mean), best_x=arr(self.best_x), best_f=fnum(self.best_f),
-                           switches=[list(s) for s in self.switches],
-                           inner=self.inner.state_dict(include_rng=False))
+    def _fields(self) -> dict:
+        return dict(stall=self.stall, ref_best=fnum(self.ref_best), ref_mean=fnum(self.ref_mean),
+                    best_x=arr(self.best_x), best_f=fnum(self.best_f),
+                    switches=[list(s) for s in self.switches], inner=self.inner.state_dict(include_rng=False))
 
-    @classmethod
-    def from_state(cls, space, state, rng=None):
-        self = cls.__new__(cls)
-        self.space = as_space(space)
-        self.params = hybrid_params(state["params"])
-        self.rng = rng_from_state(state["rng"]) if rng is None else rng
-        self.iteration, self.stall = int(state["iteration"]), int(state["stall"])
+    def _load(self, state) -> None:
+        self.stall = int(state["stall"])
         self.ref_best, self.ref_mean = unfnum(state["ref_best"]), unfnum(state["ref_mean"])
         self.best_x, self.best_f = unarr(state["best_x"]), unfnum(state["best_f"])
         self.switches = [list(s) for s in state["switches"]]
         inner_cls = {"pso": PSO, "ga": GA}[state["inner"]["name"]]
         self.inner = inner_cls.from_state(self.space, state["inner"], rng=self.rng)
-        return self

@@ -10,8 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import (arr, as_space, check_range, fnum, param, params_from, plain_state,
-                   rng_from_state, unarr, unfnum)
+from .base import Optimiser, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
 
 
 @dataclass(frozen=True)
@@ -31,21 +30,15 @@ class PSOParams:
         check_range(self, "v_init", 0.0, 1.0)
 
 
-def _finite(f):
-    f = np.asarray(f, dtype=float).reshape(-1)
-    return np.where(np.isfinite(f), f, -np.inf)  # NaN fitness never wins
-
-
-class PSO:
+class PSO(Optimiser):
     """Ask/tell PSO.  `init` (P, n) seeds the swarm; with `init_fitness` those positions
     are taken as already evaluated (personal bests), and the swarm moves at once."""
     name = "pso"
     phase = "PSO"
+    params_class = PSOParams
 
     def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
-        self.space = as_space(space)
-        self.params = params_from(PSOParams, params)
-        self.rng = np.random.default_rng(0) if rng is None else rng
+        self._start(space, params, rng)
         sp, P = self.space, self.params.population
         self.vmax = self.params.v_clamp * (sp.start_hi - sp.start_lo)
         if init is None:
@@ -59,24 +52,21 @@ class PSO:
         self.pbest_f = np.full(P, -np.inf)
         self.gbest_x = self.x[0].copy()
         self.gbest_f = -np.inf
-        self.iteration = 0
+        self.best_x = self.gbest_x
         if init_fitness is not None:
-            self._record(init_fitness)
+            f = clean_fitness(init_fitness)
+            self._track_best(self.x, f)
+            self._record(f)
             self._move()
 
-    def ask(self) -> np.ndarray:
-        return self.x.copy()
+    def asked(self) -> np.ndarray:
+        return self.x
 
-    def tell(self, fitness) -> None:
-        self._record(fitness)
+    def _tell(self, f) -> None:
+        self._record(f)
         self._move()
-        self.iteration += 1
 
-    def best(self):
-        return self.gbest_x.copy(), float(self.gbest_f)
-
-    def _record(self, fitness):
-        f = _finite(fitness)
+    def _record(self, f):
         better = f > self.pbest_f
         self.pbest_x[better] = self.x[better]
         self.pbest_f[better] = f[better]
@@ -94,21 +84,14 @@ class PSO:
         self.v = np.clip(v, -self.vmax, self.vmax)
         self.x = np.clip(self.x + self.v, sp.lo, sp.hi)
 
-    # -- plain-data state -------------------------------------------------------------
-    def state_dict(self, include_rng=True) -> dict:
-        return plain_state(self, include_rng, x=arr(self.x), v=arr(self.v), pbest_x=arr(self.pbest_x),
-                           pbest_f=arr(self.pbest_f), gbest_x=arr(self.gbest_x), gbest_f=fnum(self.gbest_f))
+    # -- plain-data state: the swarm's best is the best so far ------------------------
+    def _fields(self) -> dict:
+        return dict(x=arr(self.x), v=arr(self.v), pbest_x=arr(self.pbest_x), pbest_f=arr(self.pbest_f),
+                    gbest_x=arr(self.gbest_x), gbest_f=fnum(self.gbest_f))
 
-    @classmethod
-    def from_state(cls, space, state, rng=None):
-        rng = rng_from_state(state["rng"]) if rng is None else rng
-        self = cls.__new__(cls)
-        self.space = as_space(space)
-        self.params = params_from(PSOParams, state["params"])
-        self.rng = rng
+    def _load(self, state) -> None:
         self.vmax = self.params.v_clamp * (self.space.start_hi - self.space.start_lo)
-        self.iteration = int(state["iteration"])
         self.x, self.v = unarr(state["x"]), unarr(state["v"])
         self.pbest_x, self.pbest_f = unarr(state["pbest_x"]), unarr(state["pbest_f"])
         self.gbest_x, self.gbest_f = unarr(state["gbest_x"]), unfnum(state["gbest_f"])
-        return self
+        self.best_x, self.best_f = self.gbest_x.copy(), self.gbest_f
