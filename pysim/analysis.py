@@ -34,7 +34,7 @@ MIN_AMPLITUDE = 1e-6        # rad: joints moving less than this have no wave
 class Replay:
     """One genome simulated towards each goal (fish index = position in `goals`)."""
     model: Model
-    decoded: dict
+    decoded: gen.Decoded
     fish: object
     rollout: Rollout
     traj: dict               # trajectory.derive output, batch = len(goals)
@@ -170,10 +170,10 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
         "stored_fitness": g.get("fitness"),
         "per_goal": per_goal,
         "diverged": r.bad.tolist(),
-        "k": d["k"][0].tolist() if springs else None,
-        "b": d["b"][0].tolist() if springs else None,
-        "u": d["u"][0].tolist() if att else None,
-        "v": d["v"][0].tolist() if att else None,
+        "k": d.k[0].tolist() if springs else None,
+        "b": d.b[0].tolist() if springs else None,
+        "u": d.u[0].tolist() if att else None,
+        "v": d.v[0].tolist() if att else None,
         "reach_time": reach,
         "trial": float(t[-1]),
         "head_amplitude": amp["head_amplitude"],

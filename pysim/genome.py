@@ -9,7 +9,7 @@ know about a gene (name, bounds, start range, unit, group, neuron block) is here
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 from functools import cached_property
 
 import numpy as np
@@ -241,8 +241,33 @@ _NET_INDEX = _network_index()
 N_NETWORK = N_HIDDEN * (N_IN + 2) + N_OUT * (N_HIDDEN + 2)  # 126 (paper)
 
 
-def decode(lay: Layout, genomes, defaults=None) -> dict:
-    """Genomes (P, n) -> the decoded dict of docs/architecture.md.
+@dataclass(frozen=True, eq=False)
+class Decoded:
+    """P decoded genomes: what rollout builds fish and networks from (batch first)."""
+    W1: np.ndarray    # (P, 10, 8) hidden layer: input weights [input, neuron]
+    th1: np.ndarray   # (P, 8) thresholds θ
+    a1: np.ndarray    # (P, 8) sigmoid gains a
+    W2: np.ndarray    # (P, 8, 3) output layer
+    th2: np.ndarray   # (P, 3)
+    a2: np.ndarray    # (P, 3)
+    k: np.ndarray     # (P, 3) N/m per spring pair (the model's k when not evolved)
+    b: np.ndarray     # (P, 3) N s/m
+    u: np.ndarray     # (P, 3, 2) per pair, [front end, back end]: along the body, 0 front .. 1 back
+    v: np.ndarray     # (P, 3, 2) lateral fraction of the half-width, left spring +v
+    per_fish: bool    # attachments evolve: the engine's per-fish spring path
+
+    @property
+    def population(self) -> int:
+        return int(self.k.shape[0])
+
+    def take(self, start: int, stop: int) -> "Decoded":
+        """Genomes start..stop-1."""
+        return replace(self, **{f.name: getattr(self, f.name)[start:stop] for f in fields(self)
+                                if f.name != "per_fish"})
+
+
+def decode(lay: Layout, genomes, defaults=None) -> Decoded:
+    """Genomes (P, n) -> Decoded.
 
     Genes not evolved take `defaults` (DEFAULTS: k=5000 N/m, b=0.1 N s/m, u=0.5, v=1.0).
     """
@@ -272,26 +297,25 @@ def decode(lay: Layout, genomes, defaults=None) -> dict:
     # evolved attachments take the engine's per-fish path, for one genome as for fifty, so
     # a replay gives the bits the evolution scored (the path is chosen by the layout, not
     # by whether this batch's attachments happen to differ)
-    out["per_fish"] = "attachments" in lay.groups
-    return out
+    return Decoded(**out, per_fish="attachments" in lay.groups)
 
 
-def encode(lay: Layout, decoded: dict) -> np.ndarray:
+def encode(lay: Layout, decoded: Decoded) -> np.ndarray:
     """Inverse of decode for the genes in `lay` (used by tests and tools)."""
-    P = np.asarray(decoded["W1"]).shape[0]
+    P = decoded.population
     g = np.zeros((P, lay.n))
     for key, idx in _NET_INDEX.items():
-        g[:, idx] = decoded[key]
+        g[:, idx] = getattr(decoded, key)
     ix = lay.index
     if "springs" in lay.groups:
         for j in range(N_PAIRS):
-            g[:, ix[f"k{j}"]] = decoded["k"][:, j]
-            g[:, ix[f"b{j}"]] = decoded["b"][:, j]
+            g[:, ix[f"k{j}"]] = decoded.k[:, j]
+            g[:, ix[f"b{j}"]] = decoded.b[:, j]
     if "attachments" in lay.groups:
         for kind in ("u", "v"):
             for j in range(N_PAIRS):
                 for e, end in enumerate(ENDS):
-                    g[:, ix[f"{kind}{j}{end}"]] = decoded[kind][:, j, e]
+                    g[:, ix[f"{kind}{j}{end}"]] = getattr(decoded, kind)[:, j, e]
     return g
 
 

@@ -121,38 +121,31 @@ class Evaluation:
     reached_step: np.ndarray  # (P, G)
 
 
-def fish_from_decoded(model: Model, decoded: dict, repeat: int = 1, per_fish: bool | None = None) -> Fish:
+def fish_from_decoded(model: Model, decoded: genome.Decoded, repeat: int = 1,
+                      per_fish: bool | None = None) -> Fish:
     """Fish for P decoded genomes, tiled `repeat` times along the batch.
 
-    per_fish defaults to decoded["per_fish"] (genome.decode: whether attachments evolve),
-    else to whether the attachments differ between genomes.
+    per_fish defaults to decoded.per_fish (whether attachments evolve).
     """
-    P = np.asarray(decoded["k"]).shape[0]
+    P = decoded.population
     tile = lambda a: np.concatenate([np.asarray(a, float)] * repeat, axis=0)
-    u, v = np.asarray(decoded["u"], float), np.asarray(decoded["v"], float)
-    if per_fish is None:
-        per_fish = decoded.get("per_fish")
-    if per_fish is None:
-        per_fish = bool((u != u[:1]).any() or (v != v[:1]).any())
-    return make_fish(model, P * repeat, k=tile(decoded["k"]), b=tile(decoded["b"]),
-                     u=tile(u), v=tile(v), per_fish=per_fish)
+    return make_fish(model, P * repeat, k=tile(decoded.k), b=tile(decoded.b), u=tile(decoded.u),
+                     v=tile(decoded.v), per_fish=decoded.per_fish if per_fish is None else per_fish)
 
 
-def controller_from_decoded(decoded: dict, repeat: int = 1) -> Network:
-    return Network(make_net(decoded["W1"], decoded["th1"], decoded["a1"],
-                            decoded["W2"], decoded["th2"], decoded["a2"], repeat=repeat))
+def controller_from_decoded(decoded: genome.Decoded, repeat: int = 1) -> Network:
+    d = decoded
+    return Network(make_net(d.W1, d.th1, d.a1, d.W2, d.th2, d.a2, repeat=repeat))
 
 
-def evaluate(model: Model, decoded: dict, goals=GOALS, steps: int | None = None,
+def evaluate(model: Model, decoded: genome.Decoded, goals=GOALS, steps: int | None = None,
              per_fish: bool | None = None) -> Evaluation:
-    """Score P decoded genomes (see docs/architecture.md) on the goals, as one batch."""
-    P = np.asarray(decoded["k"]).shape[0]
+    """Score P decoded genomes (genome.Decoded) on the goals, as one batch."""
+    P = decoded.population
     G = len(goals)
     if P * G > MAX_BATCH:  # in chunks of genomes: each genome's fish stay in one batch
         n = max(1, MAX_BATCH // G)
-        parts = [evaluate(model, {k: (v[i:i + n] if isinstance(v, np.ndarray) and v.ndim and v.shape[0] == P
-                                      else v) for k, v in decoded.items()}, goals, steps, per_fish)
-                 for i in range(0, P, n)]
+        parts = [evaluate(model, decoded.take(i, i + n), goals, steps, per_fish) for i in range(0, P, n)]
         return Evaluation(*(np.concatenate([getattr(e, f) for e in parts])
                             for f in ("fitness", "per_goal", "flags", "reached_step")))
     fish = fish_from_decoded(model, decoded, repeat=G, per_fish=per_fish)
@@ -167,7 +160,7 @@ def evaluate(model: Model, decoded: dict, goals=GOALS, steps: int | None = None,
 @dataclass(frozen=True, eq=False)
 class GenomeRun:
     """One genome simulated towards each of `goals` (fish i swims to goals[i])."""
-    decoded: dict
+    decoded: genome.Decoded
     fish: Fish
     controller: Network
     rollout: Rollout

@@ -13,8 +13,8 @@ HAVE_ENGINE = importlib.util.find_spec("pysim.rollout") is not None
 
 def stand_in(model, d):
     """Cheap evaluate: fitness >= 0 from the decoded arrays, shaped like rollout.evaluate."""
-    per_goal = np.stack([1.0 / (1.0 + np.sum((d["W1"] - 0.1 * g) ** 2, axis=(1, 2)))
-                         + 1e-4 * d["k"].sum(axis=1) / 5000 for g in range(4)], axis=1)
+    per_goal = np.stack([1.0 / (1.0 + np.sum((d.W1 - 0.1 * g) ** 2, axis=(1, 2)))
+                         + 1e-4 * d.k.sum(axis=1) / 5000 for g in range(4)], axis=1)
     return SimpleNamespace(fitness=per_goal.prod(axis=1), per_goal=per_goal,
                            flags=np.zeros(len(per_goal), bool))
 
@@ -44,7 +44,7 @@ def test_each_iteration_evaluates_the_whole_population_once():
     calls = []
 
     def counting(model, d):
-        calls.append(d["W1"].shape[0])
+        calls.append(d.population)
         return stand_in(model, d)
 
     list(Run(_cfg(iterations=5, population=12), evaluate=counting))

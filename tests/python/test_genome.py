@@ -1,4 +1,5 @@
 """Gene layout of SPEC §7: sizes, order, ranges, decoding."""
+import dataclasses
 import json
 
 import numpy as np
@@ -59,30 +60,30 @@ def test_decode_shapes_and_placement():
     lay = layout(EXPERIMENTS[3])
     g = np.arange(2 * lay.n, dtype=float).reshape(2, lay.n)
     d = decode(lay, g)
-    assert d.pop("per_fish") is True                   # evolved attachments: per-fish path
-    shapes = {k: v.shape for k, v in d.items()}
+    assert d.per_fish is True                          # evolved attachments: per-fish path
+    shapes = {f.name: getattr(d, f.name).shape for f in dataclasses.fields(d) if f.name != "per_fish"}
     assert shapes == {"W1": (2, 10, 8), "th1": (2, 8), "a1": (2, 8), "W2": (2, 8, 3),
                       "th2": (2, 3), "a2": (2, 3), "k": (2, 3), "b": (2, 3),
                       "u": (2, 3, 2), "v": (2, 3, 2)}
-    assert decode(layout(EXPERIMENTS[2]), g[:, :132])["per_fish"] is False
+    assert decode(layout(EXPERIMENTS[2]), g[:, :132]).per_fish is False
     n = lay.n
-    assert d["W1"][1, 4, 3] == n + 3 * 12 + 4         # hidden neuron 3, input 4
-    assert d["th1"][0, 5] == 5 * 12 + 10 and d["a1"][0, 5] == 5 * 12 + 11
-    assert d["W2"][0, 6, 2] == 96 + 2 * 10 + 6        # output neuron 2, hidden input 6
-    assert d["th2"][0, 1] == 96 + 10 + 8 and d["a2"][0, 2] == 96 + 20 + 9
-    assert d["k"][0].tolist() == [126, 128, 130] and d["b"][0].tolist() == [127, 129, 131]
-    assert d["u"][0, 1].tolist() == [136, 138] and d["v"][0, 2].tolist() == [141, 143]
+    assert d.W1[1, 4, 3] == n + 3 * 12 + 4         # hidden neuron 3, input 4
+    assert d.th1[0, 5] == 5 * 12 + 10 and d.a1[0, 5] == 5 * 12 + 11
+    assert d.W2[0, 6, 2] == 96 + 2 * 10 + 6        # output neuron 2, hidden input 6
+    assert d.th2[0, 1] == 96 + 10 + 8 and d.a2[0, 2] == 96 + 20 + 9
+    assert d.k[0].tolist() == [126, 128, 130] and d.b[0].tolist() == [127, 129, 131]
+    assert d.u[0, 1].tolist() == [136, 138] and d.v[0, 2].tolist() == [141, 143]
     np.testing.assert_array_equal(encode(lay, d), g)
 
 
 def test_genes_not_evolved_take_model_defaults():
     lay = layout(EXPERIMENTS[1])
     d = decode(lay, np.zeros((4, 126)))
-    assert np.all(d["k"] == 5000.0) and np.all(d["b"] == 0.1)
-    assert np.all(d["u"] == 0.5) and np.all(d["v"] == 1.0)
-    assert np.all(decode(lay, np.zeros((1, 126)), {"k": 7000.0})["k"] == 7000.0)
+    assert np.all(d.k == 5000.0) and np.all(d.b == 0.1)
+    assert np.all(d.u == 0.5) and np.all(d.v == 1.0)
+    assert np.all(decode(lay, np.zeros((1, 126)), {"k": 7000.0}).k == 7000.0)
     d2 = decode(layout(("network", "attachments")), np.zeros((1, 138)))
-    assert np.all(d2["k"] == 5000.0) and np.all(d2["u"] == 0.0)
+    assert np.all(d2.k == 5000.0) and np.all(d2.u == 0.0)
 
 
 def test_decode_wrong_length_names_the_expected_shape():

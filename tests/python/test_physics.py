@@ -83,15 +83,16 @@ def test_wild_genomes_stay_finite_and_within_the_joint_limits(experiment):
     the kind evolution tries. None diverges, no joint passes 61° (measured 60.5°; before
     the sub-step redo and the implicit yaw drag, 2 and 1 of 200 diverged and joints of
     the others reached 68.5° and 63.1°)."""
+    from dataclasses import replace
+
     from pysim import genome
     from pysim.rollout import controller_from_decoded, fish_from_decoded
     m = build_model()
     lay = genome.layout(genome.EXPERIMENTS[experiment])
     rng = np.random.default_rng(11)
     dec = genome.decode(lay, genome.random_genomes(lay, 200, rng), genome.defaults_from_params(m.params))
-    dec["k"] = rng.uniform(15000, 20000, dec["k"].shape)
-    dec["b"] = rng.uniform(0, 50, dec["b"].shape)
-    dec["a1"], dec["a2"] = dec["a1"] * 3, dec["a2"] * 3
+    k = rng.uniform(15000, 20000, dec.k.shape)
+    dec = replace(dec, k=k, b=rng.uniform(0, 50, dec.b.shape), a1=dec.a1 * 3, a2=dec.a2 * 3)
     r = simulate(m, fish_from_decoded(m, dec), controller_from_decoded(dec), 0, record=True)
     assert not r.bad.any()
     assert max_joint_deg(r) < 61.0
