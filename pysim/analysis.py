@@ -15,6 +15,7 @@ move, the trial is shorter than the window) is None.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -47,6 +48,7 @@ def replay(g: dict, goals=GOALS, steps: int | None = None) -> Replay:
     stored one to rounding)."""
     model = build_model(g["model_params"])
     run = simulate_genome(model, gen.layout(g["groups"]), g["values"], goals, steps=steps, record=True)
+    assert run.rollout.record is not None
     return Replay(model, run.decoded, run.fish, run.rollout, derive(model, run.fish, run.rollout.record), run.goals)
 
 
@@ -110,7 +112,7 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
     """
     t = np.asarray(t, float)
     q = np.asarray(joint_angle, float)
-    out = {"frequency": None, "period": None, "amplitude": None, "phase_lag": None,
+    out: dict[str, Any] = {"frequency": None, "period": None, "amplitude": None, "phase_lag": None,
            "phase_lag_cycles": None, "amplitude_ratio": None, "window": list(window)}
     sel = _window(t, *window)
     if sel is None:

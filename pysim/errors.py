@@ -58,4 +58,4 @@ def check_number(value: object, field: str, lo: float, hi: float, *, unit: str =
         ok = math.isfinite(value) and (not integer or value.is_integer())
     if not ok or not lo <= value <= hi:  # type: ignore[operator]
         raise FieldError(field, allowed, value)
-    return int(value) if integer else float(value)  # type: ignore[arg-type]
+    return int(value) if integer else float(value)  # type: ignore[arg-type, call-overload]

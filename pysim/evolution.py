@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from typing import Any
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -102,7 +103,7 @@ class RunConfig:
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
-        d["groups"] = list(self.groups)
+        d["groups"] = list(self.groups or ())
         return d
 
 
@@ -122,10 +123,10 @@ class Run:
         self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(),
                                               np.random.default_rng(config.seed))
         self.iteration = 0
-        self.history = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": []}
-        self.best_genome = None
+        self.history: dict[str, list] = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": []}
+        self.best_genome: Any = None      # (n,) once an iteration has a finite fitness
         self.best_fitness = -np.inf
-        self.best_per_goal = None
+        self.best_per_goal: Any = None    # (4,)
         self._stop = False
 
     # the model is built on first use: a stand-in evaluate may not need the engine
@@ -140,7 +141,7 @@ class Run:
     def done(self) -> bool:
         return self.iteration >= self.config.iterations
 
-    def decode(self, genomes) -> dict:
+    def decode(self, genomes) -> genome.Decoded:
         p = self.config.model_params
         return genome.decode(self.layout, genomes, genome.defaults_from_params(p))
 

@@ -17,7 +17,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import geometry as geo
 from .model import BACK_BODY, FRONT_BODY, N_PAIRS, Model
 
 SPAN = 4  # bodies a spring spans (front body, two between, back body)

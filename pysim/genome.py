@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -29,7 +30,7 @@ _bounds = lambda name: (float(PARAMS[name].lo), float(PARAMS[name].hi))
 
 # Per kind of gene: (bounds lo, hi), (start range lo, hi), unit, paper|choice, doc.
 # SPEC §7 'Choice: ranges' and the experiment-2/3 gene ranges.
-KINDS = {
+KINDS: dict[str, dict[str, Any]] = {
     "w":     dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network",
                   doc="input weight of a neuron"),
     "theta": dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network",
@@ -179,7 +180,8 @@ def layout(groups=("network",)) -> Layout:
     groups = normalise_groups(groups)
     if groups in _CACHE:
         return _CACHE[groups]
-    genes, blocks = [], []
+    genes: list[Gene] = []
+    blocks: list[tuple[int, int]] = []
     for _, block in _network_genes():
         start = len(genes)
         genes += [_gene(name, kind) for name, kind in block]

@@ -178,7 +178,7 @@ def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
             held = on.any(axis=1, keepdims=True)
             if leap:
                 ext = np.where(held, 0.0, (0.5 * h) * acc)
-        X = state.X + h * Xsum[:, 0]
+        X = state.X + h * Xsum[:, 0]  # type: ignore[index]  # an array after the first sub-step
         acc = np.where(held, 0.0, acc)
     return State(X=X, Xd=Xd[:, 0], th=th, thd=thd, bad=state.bad, acc=acc)
 

@@ -7,6 +7,7 @@ genomes on the 4 goals as one batch of 4P fish (fish index = goal * P + genome).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -56,7 +57,7 @@ def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None
     reached_step = np.full(B, -1)
     total = np.zeros(B)
     need = bool(controller.needs_obs) or record
-    rec = {k: [] for k in ("X", "Xd", "th", "thd", "acc", "z", "fD", "fT", "obs")} if record else None
+    rec: Any = {k: [] for k in ("X", "Xd", "th", "thd", "acc", "z", "fD", "fT", "obs")} if record else None
     dt = model.dt
     with np.errstate(all="ignore"):
         obs, d, facing = fit.observe(model, fish, s, goal_c, points, need)

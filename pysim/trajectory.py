@@ -7,6 +7,8 @@ fish; `to_json` writes one fish as the documented JSON trajectory
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from . import __version__
@@ -79,7 +81,7 @@ def _repeat_fish(fish: Fish, T: int) -> Fish:
     """The fish with each repeated T times (so all frames go through one batched call)."""
     from dataclasses import replace
     rep = lambda a: None if a is None else np.repeat(a, T, axis=0)
-    kw = dict(k=rep(fish.k), b=rep(fish.b), l0=rep(fish.l0))
+    kw: dict[str, Any] = dict(k=rep(fish.k), b=rep(fish.b), l0=rep(fish.l0))
     if fish.per_fish:
         kw.update(ET=rep(fish.ET), EcS=rep(fish.EcS))
     return replace(fish, **kw)

@@ -11,15 +11,12 @@ many are within 3 % and the worst. docs/choices.md quotes its output.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-
-from pysim.drives import Wave  # noqa: E402
-from pysim.fish import make_fish  # noqa: E402
-from pysim.model import build_model  # noqa: E402
-from pysim.rollout import simulate  # noqa: E402
+from pysim.drives import Wave
+from pysim.fish import make_fish
+from pysim.model import build_model
+from pysim.rollout import simulate
 
 WAVES = [(1.0, 3.0, 1.0), (1.0, 4.0, 1.0), (1.0, 5.0, 1.0), (1.0, 6.0, 1.0),
          (0.5, 4.0, 1.0), (0.5, 6.0, 1.0), (1.0, 4.0, 0.5), (1.0, 5.0, 1.5)]

@@ -3,6 +3,7 @@
 // Makes .venv-reproduce (numpy and the optional "figures" extra, matplotlib, exact pins from
 // constraints-figures.txt) when missing or stale, then runs scripts/reproduce.py in it.
 // A separate venv, so the test environment (.venv, requirements-dev.txt) stays as pinned.
+// pysim is installed into it editable, as in .venv.
 import { existsSync } from "node:fs";
 import { join } from "node:path";
 import { ROOT, log, mustRun, run, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
@@ -11,7 +12,7 @@ const constraints = join(ROOT, "constraints-figures.txt");
 const venv = join(ROOT, ".venv-reproduce");
 const py = join(venv, "bin", "python");
 const stamp = join(venv, ".fish-swim-constraints.sha256");
-const hash = sha256File(constraints);
+const hash = sha256File(constraints) + sha256File(join(ROOT, "pyproject.toml"));
 if (existsSync(py) && stampMatches(stamp, hash)) {
   log("reproduce", ".venv-reproduce matches constraints-figures.txt");
 } else {
@@ -21,7 +22,9 @@ if (existsSync(py) && stampMatches(stamp, hash)) {
   }
   log("reproduce", "installing numpy and matplotlib (constraints-figures.txt, exact pins)");
   mustRun(py, ["-m", "pip", "install", "--disable-pip-version-check", "-q", "-c", constraints,
-    "numpy", "matplotlib"]);
+    "numpy", "matplotlib", "setuptools"]);
+  mustRun(py, ["-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-deps", "--no-build-isolation",
+    "-e", ROOT]);
   writeStamp(stamp, hash);
 }
 process.exit(run(py, [join(ROOT, "scripts", "reproduce.py"), ...process.argv.slice(2)]));

@@ -30,14 +30,12 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+import results_md  # scripts/ is on sys.path: it holds this script
+
+from pysim import files
+from pysim.params import ParamError, make_params
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, REPO)
-sys.path.insert(0, os.path.join(REPO, "scripts"))
-
-from pysim import files  # noqa: E402
-from pysim.params import ParamError, make_params  # noqa: E402
-
-import results_md  # noqa: E402
 
 EXIT_USAGE, EXIT_FAILED, EXIT_INTERRUPTED = 2, 1, 130
 LARGE = 1_000_000  # bytes: run files above this stay out of git (docs/runs/.gitignore)
@@ -213,9 +211,9 @@ def run_all(a):
         pool.shutdown(wait=True, cancel_futures=True)
         print("\nreproduce: interrupted; the running evolutions wrote their checkpoints to "
               "docs/runs/; run the same command again to continue", file=sys.stderr)
-        raise SystemExit(EXIT_INTERRUPTED)
+        raise SystemExit(EXIT_INTERRUPTED) from None
     pool.shutdown()
-    for (i, n, e, s, path, status), rc, out in failed:
+    for (_i, _n, e, s, _path, _status), rc, out in failed:
         print(f"reproduce: experiment {e} seed {s} failed (exit {rc}):\n{out[-2000:]}",
               file=sys.stderr)
     if failed:

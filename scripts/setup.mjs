@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // The project's commands, as steps that each check whether their output already exists:
 //   node scripts/setup.mjs start   install what is missing, build, serve on localhost
-//   node scripts/setup.mjs test    install what is missing, pytest, build, Playwright
+//   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright
+//   node scripts/setup.mjs lint    ruff (lint + format check) and mypy over the Python
 //   node scripts/setup.mjs build   install what is missing, type-check and build dist/
 //   node scripts/setup.mjs assets  npm packages + Pyodide core + numpy wheel + pysim.zip
 // Plain Node with no dependencies, because it runs before node_modules exists.
@@ -35,15 +36,42 @@ function venv() {
   const req = join(ROOT, "requirements-dev.txt");
   const py = join(ROOT, ".venv", "bin", "python");
   const stamp = join(ROOT, ".venv", ".fish-swim-req.sha256");
-  const reqHash = sha256File(req);
+  // pyproject.toml too: it defines the editable pysim package
+  const reqHash = sha256File(req) + sha256File(join(ROOT, "pyproject.toml"));
   if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt");
   if (!existsSync(py)) {
     log("venv", "creating .venv");
     mustRun("python3", ["-m", "venv", join(ROOT, ".venv")]);
   }
   log("venv", "installing requirements-dev.txt (exact pins)");
-  mustRun(py, ["-m", "pip", "install", "--disable-pip-version-check", "-q", "-r", req]);
+  const pip = [py, "-m", "pip", "install", "--disable-pip-version-check", "-q"];
+  mustRun(pip[0], [...pip.slice(1), "-r", req]);
+  // pysim itself, editable: tests and scripts import it without sys.path edits. No build
+  // isolation: the build uses the setuptools pinned in requirements-dev.txt, nothing else.
+  log("venv", "installing pysim editable (pip install -e .)");
+  mustRun(pip[0], [...pip.slice(1), "--no-deps", "--no-build-isolation", "-e", ROOT]);
   writeStamp(stamp, reqHash);
+}
+
+// Python files already in ruff's format. The tree is formatted once after the open
+// branches land; then this list goes and `ruff format --check` covers everything.
+const FORMATTED = ["pysim/api", "pysim/cli", "pysim/tools/__init__.py", "tests/python/test_imports.py",
+  "tests/python/test_one_home.py", "tests/python/test_run_files.py"];
+
+/** Lint and type checks, before any test. Python: ruff (lint, format) and mypy over
+ *  pysim/ (settings in pyproject.toml). The web's ESLint belongs in this step too. */
+function lint() {
+  const bin = (name) => join(ROOT, ".venv", "bin", name);
+  const steps = [
+    ["ruff check", bin("ruff"), ["check", "pysim", "scripts", "tests"]],
+    ["ruff format --check", bin("ruff"), ["format", "--check", ...FORMATTED]],
+    ["mypy", bin("mypy"), []],
+  ];
+  for (const [what, cmd, args] of steps) {
+    log("lint", what);
+    const status = run(cmd, args);
+    if (status !== 0) throw new Error(`${what} failed (exit ${status})`);
+  }
 }
 
 function chromium() {
@@ -77,6 +105,7 @@ function playwright() {
 
 const commands = {
   assets,
+  lint() { venv(); lint(); },
   async build() { await assets(); build(); },
   async start() {
     await assets();
@@ -89,6 +118,7 @@ const commands = {
     const t0 = Date.now();
     await assets();
     venv();
+    lint();
     chromium();
     pytest();
     build();

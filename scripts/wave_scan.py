@@ -11,17 +11,14 @@ over the 5 s trial with its frequency and phase lag.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-
-from pysim.drives import Table  # noqa: E402
-from pysim.fish import make_fish  # noqa: E402
-from pysim.model import build_model  # noqa: E402
-from pysim.rollout import simulate  # noqa: E402
+from pysim.drives import Table
+from pysim.fish import make_fish
+from pysim.model import build_model
+from pysim.rollout import simulate
 
 FREQS = np.arange(1.0, 8.01, 0.5)
 LAGS = np.arange(0.25, 2.51, 0.25)

@@ -24,6 +24,7 @@ because this package is the web's side of the engine; the engine keeps its own n
 Modules: checks (argument checks), describe, simulate (and bench_iteration), runs
 (evolution runs), files (run and genome files, genome analysis).
 """
+
 from __future__ import annotations
 
 import json
@@ -34,8 +35,15 @@ from .. import __version__
 from ..errors import FieldError
 from .describe import describe, layouts_by_groups
 from .files import MATCH_RTOL, file_check, genome_analyse, genome_file
-from .runs import (evolution_best, evolution_check, evolution_checkpoint, evolution_restore,
-                   evolution_start, evolution_step, evolution_stop)
+from .runs import (
+    evolution_best,
+    evolution_check,
+    evolution_checkpoint,
+    evolution_restore,
+    evolution_start,
+    evolution_step,
+    evolution_stop,
+)
 from .simulate import MAX_STEPS, bench_iteration, simulate
 
 VERSION = __version__  # read by the worker at boot
@@ -103,7 +111,25 @@ def as_json(d) -> str:
     return json.dumps(_function(d.get("fn"), "json")(d.get("arg")), allow_nan=False, separators=(",", ":"))
 
 
-__all__ = ["FUNCTIONS", "MATCH_RTOL", "MAX_STEPS", "VERSION", "bench_iteration", "call", "call_arrays",
-           "describe", "evolution_best", "evolution_check", "evolution_checkpoint", "evolution_restore",
-           "evolution_start", "evolution_step", "evolution_stop", "file_check", "genome_analyse",
-           "genome_file", "layouts_by_groups", "simulate"]
+__all__ = [
+    "FUNCTIONS",
+    "MATCH_RTOL",
+    "MAX_STEPS",
+    "VERSION",
+    "bench_iteration",
+    "call",
+    "call_arrays",
+    "describe",
+    "evolution_best",
+    "evolution_check",
+    "evolution_checkpoint",
+    "evolution_restore",
+    "evolution_start",
+    "evolution_step",
+    "evolution_stop",
+    "file_check",
+    "genome_analyse",
+    "genome_file",
+    "layouts_by_groups",
+    "simulate",
+]

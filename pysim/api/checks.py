@@ -2,6 +2,7 @@
 pysim.errors.FieldError naming the field by its protocol path ("config.population",
 "source.genome[12]"), what is allowed and what came.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -41,7 +42,7 @@ def integer(d: dict, key: str, default: int, lo: int, hi: int, where: str) -> in
     return int(check_number(d.get(key, default), f"{where}.{key}", lo, hi, integer=True))
 
 
-def string(d: dict, key: str, default: str, allowed, where: str) -> str:
+def string(d: dict, key: str, default: str | None, allowed, where: str) -> str:
     """One of `allowed` (strings)."""
     v = d.get(key, default)
     if not isinstance(v, str) or v not in allowed:
@@ -53,8 +54,7 @@ def groups(value, field: str) -> tuple:
     """Gene groups: a list of names from pysim.genome.GROUPS ('network' is always on).
     A string is refused: the page sends lists, and "network" must not be read as letters."""
     allowed = f"a list of gene groups from {list(genome.GROUPS)}"
-    if not isinstance(value, (list, tuple)) or not all(isinstance(g, str) for g in value) \
-            or not set(value) <= set(genome.GROUPS):
+    if not isinstance(value, (list, tuple)) or not all(isinstance(g, str) for g in value) or not set(value) <= set(genome.GROUPS):
         raise FieldError(field, allowed, value)
     return genome.normalise_groups(value)
 
@@ -65,23 +65,28 @@ def checked_genome(d: dict, where: str = "") -> tuple:
     lay = genome.layout(groups(d.get("groups", ["network"]), f"{where}groups"))
     raw = d.get("genome", [])
     allowed = f"a list of {lay.n} numbers (groups {', '.join(lay.groups)})"
-    if not isinstance(raw, (list, tuple)) or len(raw) != lay.n \
-            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in raw):
+    if (
+        not isinstance(raw, (list, tuple))
+        or len(raw) != lay.n
+        or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in raw)
+    ):
         raise FieldError(f"{where}genome", allowed, raw)
     g = np.asarray(raw, dtype=float)
     bad = ~((g >= lay.lo) & (g <= lay.hi))
     if bad.any():
         i = int(np.argmax(bad))
         gene = lay.genes[i]
-        raise FieldError(f"{where}genome[{i}]", f"{gene.name}: a number in [{gene.lo:g}, {gene.hi:g}] {gene.unit}",
-                         float(g[i]))
+        raise FieldError(f"{where}genome[{i}]", f"{gene.name}: a number in [{gene.lo:g}, {gene.hi:g}] {gene.unit}", float(g[i]))
     return lay, g
 
 
 def goals(value, field: str, n_goals: int) -> np.ndarray:
     """A non-empty list of goal indices in [0, n_goals)."""
-    if not isinstance(value, (list, tuple)) or not value or \
-            not all(isinstance(v, int) and not isinstance(v, bool) and 0 <= v < n_goals for v in value):
+    if (
+        not isinstance(value, (list, tuple))
+        or not value
+        or not all(isinstance(v, int) and not isinstance(v, bool) and 0 <= v < n_goals for v in value)
+    ):
         raise FieldError(field, f"a non-empty list of goal indices in [0, {n_goals - 1}]", value)
     return np.asarray(value, dtype=int)
 

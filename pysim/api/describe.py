@@ -1,5 +1,6 @@
 """describe: the model, every named parameter, the drives, the network and the genome
 layouts, for the page (which reads every name, range and default from here)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -23,31 +24,44 @@ def describe(params=None) -> dict:
     """The model, every named parameter and the genome layouts, for the page."""
     model = checks.model(params)
     raw = describe_model(model)
-    bodies = [dict(length=float(b["length"]),
-                   height=[float(b["height_front"]), float(b["height_back"])],
-                   width=[float(b["width_front"]), float(b["width_back"])],
-                   comFromFront=float(b["com_from_front"]), mass=float(b["mass"]))
-              for b in raw["bodies"]]
+    bodies = [
+        dict(
+            length=float(b["length"]),
+            height=[float(b["height_front"]), float(b["height_back"])],
+            width=[float(b["width_front"]), float(b["width_back"])],
+            comFromFront=float(b["com_from_front"]),
+            mass=float(b["mass"]),
+        )
+        for b in raw["bodies"]
+    ]
     s0 = initial_state(model, 1)
-    X0, th0 = s0.X[:, None], s0.th[:, None]                                   # (1, 1), (1, 1, 6)
-    rest = trajectory.body_poses(model, X0, th0)[0, 0]                        # (bodies, 3)
+    X0, th0 = s0.X[:, None], s0.th[:, None]  # (1, 1), (1, 1, 6)
+    rest = trajectory.body_poses(model, X0, th0)[0, 0]  # (bodies, 3)
     e0 = unit(th0)
     ends = trajectory.spring_ends(model, make_fish(model, 1), trajectory.body_positions(model, X0, e0), e0)[0, 0]
     return dict(
         pysimVersion=__version__,
-        model=dict(bodies=bodies, nSprings=2 * len(FRONT_BODY),
-                   jointLimitDeg=float(raw["joint_limit_deg"]),
-                   goals=[[float(x), float(y)] for x, y in raw["goals"]],
-                   goalRadius=float(model.params["goal_radius"]),
-                   restPose=[float(v) for v in rest.ravel()],
-                   restSpringEnds=[float(v) for v in np.stack((ends.real, ends.imag), -1).ravel()],
-                   dt=float(model.dt), steps=int(model.params["steps"]), raw=checks.plain(raw)),
+        model=dict(
+            bodies=bodies,
+            nSprings=2 * len(FRONT_BODY),
+            jointLimitDeg=float(raw["joint_limit_deg"]),
+            goals=[[float(x), float(y)] for x, y in raw["goals"]],
+            goalRadius=float(model.params["goal_radius"]),
+            restPose=[float(v) for v in rest.ravel()],
+            restSpringEnds=[float(v) for v in np.stack((ends.real, ends.imag), -1).ravel()],
+            dt=float(model.dt),
+            steps=int(model.params["steps"]),
+            raw=checks.plain(raw),
+        ),
         params=params_json(),
         drives=drive_fields(),
-        network=dict(inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(2 * len(FRONT_BODY))],
-                     hidden=N_HIDDEN, outputs=[f"z{j + 1}" for j in range(N_OUT)],
-                     inputsDoc="θ1, θ2: signed angles from the forward-left and forward-right vision vectors to the goal; "
-                               "spring i: (l_i − l0)/(σ l0) clipped to [−1, 1], springs [left 1-3, right 1-3]"),
+        network=dict(
+            inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(2 * len(FRONT_BODY))],
+            hidden=N_HIDDEN,
+            outputs=[f"z{j + 1}" for j in range(N_OUT)],
+            inputsDoc="θ1, θ2: signed angles from the forward-left and forward-right vision vectors to the goal; "
+            "spring i: (l_i − l0)/(σ l0) clipped to [−1, 1], springs [left 1-3, right 1-3]",
+        ),
         genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
         # every mix of gene groups ("network,attachments" too) and Table 2's optimiser
         # parameters (defaults and paper|choice), for the evolution cell and share links
@@ -57,8 +71,17 @@ def describe(params=None) -> dict:
 
 
 def _field(p: Param, name: str) -> dict:
-    return dict(name=name, default=float(p.default), unit=p.unit, lo=float(p.lo), hi=float(p.hi),
-                source=p.source, doc=p.doc, integer=False, group="drive")
+    return dict(
+        name=name,
+        default=float(p.default),
+        unit=p.unit,
+        lo=float(p.lo),
+        hi=float(p.hi),
+        source=p.source,
+        doc=p.doc,
+        integer=False,
+        group="drive",
+    )
 
 
 def drive_fields() -> list[dict]:

@@ -3,6 +3,7 @@ re-simulate a genome to measure it (the gallery and imported genomes).
 
 Files are validated by pysim.files (its errors name the field inside the file).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -37,11 +38,15 @@ def file_check(d) -> dict:
     if fmt == "pysim-genome":
         files.validate_genome(f)
         groups = genome.normalise_groups(f["groups"])
-        return dict(kind="genome", groups=list(groups), experiment=experiment_of(groups),
-                    params=_overrides(make_params(f["model_params"])),
-                    genome=[float(v) for v in f["values"]],
-                    fitness=None if f["fitness"] is None else float(f["fitness"]),
-                    perGoal=None if f["per_goal"] is None else [float(v) for v in f["per_goal"]])
+        return dict(
+            kind="genome",
+            groups=list(groups),
+            experiment=experiment_of(groups),
+            params=_overrides(make_params(f["model_params"])),
+            genome=[float(v) for v in f["values"]],
+            fitness=None if f["fitness"] is None else float(f["fitness"]),
+            perGoal=None if f["per_goal"] is None else [float(v) for v in f["per_goal"]],
+        )
     raise FieldError("file.format", f"one of {list(files.FORMATS)}", fmt)
 
 
@@ -49,8 +54,7 @@ def genome_file(d) -> dict:
     """A pysim-genome file for a genome the page holds (export of the best)."""
     d = checks.obj(d, "request")
     lay, g = checks.checked_genome(d)
-    out = files.genome_to_dict(lay.groups, g, checks.obj(d.get("params"), "params"),
-                               d.get("fitness"), d.get("perGoal"))
+    out = files.genome_to_dict(lay.groups, g, checks.obj(d.get("params"), "params"), d.get("fitness"), d.get("perGoal"))
     return files.validate_genome(out)
 
 
@@ -68,10 +72,10 @@ def genome_analyse(d) -> dict:
     stored = d.get("fitness")
     if stored is not None and (isinstance(stored, bool) or not isinstance(stored, (int, float))):
         raise FieldError("fitness", "a number or null", stored)
-    m = analysis.analyse({"groups": lay.groups, "values": g, "fitness": stored,
-                          "model_params": make_params(checks.obj(d.get("params"), "params"))})
+    m = analysis.analyse(
+        {"groups": lay.groups, "values": g, "fitness": stored, "model_params": make_params(checks.obj(d.get("params"), "params"))}
+    )
     out = checks.plain(m)
-    out["fitnessMatches"] = None if stored is None else bool(
-        np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
+    out["fitnessMatches"] = None if stored is None else bool(np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
     out["fitnessRelDiff"] = None if not stored else float(abs(m["fitness"] / float(stored) - 1.0))
     return out

@@ -7,9 +7,12 @@ An evolution configuration comes in the protocol's names (web/src/protocol.ts):
 link carries). It is parsed once, by `run_config`, into a pysim.evolution.RunConfig;
 its errors name the protocol's fields ("config.optimiser", "config.optimiserParams.w").
 """
+
 from __future__ import annotations
 
+import dataclasses
 import itertools
+from typing import Any
 
 from .. import files, genome
 from ..errors import FieldError
@@ -18,11 +21,19 @@ from ..params import PARAMS
 from . import checks
 
 # protocol field -> RunConfig field (the engine keeps its own names)
-CONFIG_FIELDS = {"optimiser": "optimizer", "groups": "groups", "population": "population",
-                 "iterations": "iterations", "seed": "seed", "optimiserParams": "optimizer_params",
-                 "params": "model_params"}
+CONFIG_FIELDS = {
+    "optimiser": "optimizer",
+    "groups": "groups",
+    "population": "population",
+    "iterations": "iterations",
+    "seed": "seed",
+    "optimiserParams": "optimizer_params",
+    "params": "model_params",
+}
 _PROTOCOL_NAME = {v: k for k, v in CONFIG_FIELDS.items()}
-DEFAULTS = {f: RunConfig.__dataclass_fields__[f].default for f in ("optimizer", "population", "iterations", "seed")}
+DEFAULTS: dict[str, Any] = {
+    f.name: f.default for f in dataclasses.fields(RunConfig) if f.name in ("optimizer", "population", "iterations", "seed")
+}
 
 _RUNS: dict[str, Run] = {}
 _IDS = itertools.count(1)
@@ -32,10 +43,12 @@ def run_config(c) -> RunConfig:
     """A protocol EvolutionConfig -> a validated RunConfig, or FieldError naming the
     protocol's field ("config.population", "config.optimiserParams.pso.w")."""
     c = checks.known_fields(checks.obj(c, "config"), "config", CONFIG_FIELDS)
-    kw = {"groups": checks.groups(c.get("groups", ["network"]), "config.groups"),
-          "optimizer": checks.string(c, "optimiser", DEFAULTS["optimizer"], sorted(_optimisers()), "config"),
-          "optimizer_params": dict(checks.obj(c.get("optimiserParams"), "config.optimiserParams")),
-          "model_params": dict(checks.obj(c.get("params"), "config.params"))}
+    kw: dict[str, Any] = {
+        "groups": checks.groups(c.get("groups", ["network"]), "config.groups"),
+        "optimizer": checks.string(c, "optimiser", DEFAULTS["optimizer"], sorted(_optimisers()), "config"),
+        "optimizer_params": dict(checks.obj(c.get("optimiserParams"), "config.optimiserParams")),
+        "model_params": dict(checks.obj(c.get("params"), "config.params")),
+    }
     for name in ("population", "iterations", "seed"):
         v = c.get(name, DEFAULTS[name])
         kw[name] = int(v) if isinstance(v, float) and v.is_integer() else v  # JSON 50.0 is 50
@@ -48,6 +61,7 @@ def run_config(c) -> RunConfig:
 
 def _optimisers():
     from ..optim import REGISTRY
+
     return REGISTRY
 
 
@@ -59,9 +73,15 @@ def _overrides(model_params: dict) -> dict:
 def protocol_config(cfg) -> dict:
     """A RunConfig (or a run file's config dict) in the protocol's names."""
     d = cfg if isinstance(cfg, dict) else cfg.to_dict()
-    return dict(optimiser=d["optimizer"], groups=list(d["groups"]), population=int(d["population"]),
-                iterations=int(d["iterations"]), seed=int(d["seed"]),
-                optimiserParams=d["optimizer_params"], params=_overrides(d["model_params"]))
+    return dict(
+        optimiser=d["optimizer"],
+        groups=list(d["groups"]),
+        population=int(d["population"]),
+        iterations=int(d["iterations"]),
+        seed=int(d["seed"]),
+        optimiserParams=d["optimizer_params"],
+        params=_overrides(d["model_params"]),
+    )
 
 
 def experiment_of(groups) -> int | None:
@@ -87,8 +107,7 @@ def evolution_check(config) -> dict:
     """Validate a configuration without starting a run: the normalised configuration
     (every optimiser parameter filled in), its genome length and preset."""
     cfg = run_config(config)
-    return dict(config=protocol_config(cfg), genomeLength=int(cfg.layout.n),
-                experiment=experiment_of(cfg.groups))
+    return dict(config=protocol_config(cfg), genomeLength=int(cfg.layout.n), experiment=experiment_of(cfg.groups))
 
 
 def evolution_start(config) -> dict:
@@ -102,25 +121,29 @@ def evolution_step(d) -> dict:
     """One iteration; the protocol's ProgressRecord, with pysim's own record as `raw`."""
     run = _run(d)
     if run.done:
-        raise FieldError("runId", f"a run with iterations left (it has finished its {run.config.iterations})",
-                         d.get("runId"))
+        raise FieldError("runId", f"a run with iterations left (it has finished its {run.config.iterations})", d.get("runId"))
     rec = run.step()
-    return dict(iteration=int(rec["iteration"]), phase=str(rec["phase"]),
-                best=float(rec["best_ever"]), iterationBest=float(rec["best"]),
-                mean=float(rec["mean"]), seconds=float(rec["seconds"]), done=bool(run.done),
-                raw=checks.plain(rec))
+    return dict(
+        iteration=int(rec["iteration"]),
+        phase=str(rec["phase"]),
+        best=float(rec["best_ever"]),
+        iterationBest=float(rec["best"]),
+        mean=float(rec["mean"]),
+        seconds=float(rec["seconds"]),
+        done=bool(run.done),
+        raw=checks.plain(rec),
+    )
 
 
 def evolution_best(d) -> dict:
     run = _run(d)
     if run.best_genome is None:
         raise FieldError("runId", "a run stepped at least once (it has no best genome yet)", d.get("runId"))
-    return dict(genome=[float(x) for x in run.best_genome], fitness=float(run.best_fitness),
-                groups=list(run.layout.groups))
+    return dict(genome=[float(x) for x in run.best_genome], fitness=float(run.best_fitness), groups=list(run.layout.groups))
 
 
 def evolution_stop(d) -> dict:
-    _RUNS.pop(checks.obj(d, "request").get("runId"), None)
+    _RUNS.pop(str(checks.obj(d, "request").get("runId")), None)
     return dict(state="stopped")
 
 
@@ -132,19 +155,28 @@ def evolution_checkpoint(d) -> dict:
 def _best(best) -> dict | None:
     if best is None:
         return None
-    return dict(genome=[float(v) for v in best["values"]], fitness=float(best["fitness"]),
-                perGoal=[float(v) for v in best["per_goal"]])
+    return dict(
+        genome=[float(v) for v in best["values"]], fitness=float(best["fitness"]), perGoal=[float(v) for v in best["per_goal"]]
+    )
 
 
 def run_summary(d: dict) -> dict:
     """A validated run file in the protocol's names (see pysim.api.files.file_check)."""
     h = d["history"]
-    return dict(kind="run", config=protocol_config(d["config"]), iteration=int(d["iteration"]),
-                experiment=experiment_of(d["config"]["groups"]),
-                history=dict(iteration=list(h["iteration"]), phase=list(h["phase"]),
-                             best=[float(v) for v in h["best"]], mean=[float(v) for v in h["mean"]],
-                             seconds=[float(v) for v in h["seconds"]]),
-                best=_best(d["best"]))
+    return dict(
+        kind="run",
+        config=protocol_config(d["config"]),
+        iteration=int(d["iteration"]),
+        experiment=experiment_of(d["config"]["groups"]),
+        history=dict(
+            iteration=list(h["iteration"]),
+            phase=list(h["phase"]),
+            best=[float(v) for v in h["best"]],
+            mean=[float(v) for v in h["mean"]],
+            seconds=[float(v) for v in h["seconds"]],
+        ),
+        best=_best(d["best"]),
+    )
 
 
 def evolution_restore(d) -> dict:

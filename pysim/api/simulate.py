@@ -3,6 +3,7 @@
 simulate's result holds the trajectory as flat, frame-major numpy arrays (the "arrays"
 transport: the worker turns them into typed arrays); everything else is plain data.
 """
+
 from __future__ import annotations
 
 import time
@@ -42,9 +43,12 @@ def _drive(spec):
     spec = checks.obj(spec, "drive")
     kind = checks.string(spec, "kind", None, DRIVE_KINDS, "drive")
     if kind == "wave":
-        get = {k: checks.number(spec, name, WAVE[k].default, WAVE[k].lo, WAVE[k].hi, "drive",
-                                unit="" if WAVE[k].unit == "1" else WAVE[k].unit)
-               for k, name in WAVE_NAMES.items()}
+        get = {
+            k: checks.number(
+                spec, name, WAVE[k].default, WAVE[k].lo, WAVE[k].hi, "drive", unit="" if WAVE[k].unit == "1" else WAVE[k].unit
+            )
+            for k, name in WAVE_NAMES.items()
+        }
         return Wave(**get)
     if kind == "constant":
         return Constant(_z_rows(spec.get("z", [0.0] * N_PAIRS), "drive.z", table=False))
@@ -79,7 +83,10 @@ def _trajectory(model: Model, fish, r, network=None) -> dict:
     goal = d["goal"]
     fitness = np.where(r.bad, np.nan, r.fitness)
     return dict(
-        dt=float(model.dt), frames=int(T1), fish=int(F), bodies=int(pos.shape[2]),
+        dt=float(model.dt),
+        frames=int(T1),
+        fish=int(F),
+        bodies=int(pos.shape[2]),
         springs=int(ends.shape[2]),
         pose=frame_major(pose).ravel().astype(np.float64),
         depth=frame_major(d["depth"]).ravel().astype(np.float64),
@@ -105,8 +112,7 @@ def _activations(network, obs) -> dict:
     F, T1, n_in = obs.shape
     net = network.net
     tile = lambda a: np.repeat(a, T1, axis=0)  # fish f's weights for each of its T1 frames
-    hidden, output = forward_layers(Net(tile(net.W1), tile(net.c1), tile(net.W2), tile(net.c2)),
-                                    obs.reshape(F * T1, n_in))
+    hidden, output = forward_layers(Net(tile(net.W1), tile(net.c1), tile(net.W2), tile(net.c2)), obs.reshape(F * T1, n_in))
     fm = lambda a: np.ascontiguousarray(np.swapaxes(a.reshape(F, T1, -1), 0, 1)).ravel().astype(np.float32)
     return dict(hidden=fm(hidden), output=fm(output))
 
@@ -119,8 +125,9 @@ def bench_iteration(d=None) -> dict:
     repeats = checks.integer(d, "repeats", 1, 1, 20, "bench")
     model = checks.model(None)
     lay = genome.layout(("network",))
-    decoded = genome.decode(lay, genome.random_genomes(lay, P, np.random.default_rng(0)),
-                            genome.defaults_from_params(model.params))
+    decoded = genome.decode(
+        lay, genome.random_genomes(lay, P, np.random.default_rng(0)), genome.defaults_from_params(model.params)
+    )
     seconds = []
     for _ in range(repeats):
         t0 = time.perf_counter()

@@ -11,6 +11,7 @@ Each subcommand sets `func(args) -> exit status`. Wrong arguments or files raise
 pysim.errors.FieldError; `main` prints it on one line (the field and what is allowed)
 and exits with status 2, no traceback.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -38,6 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     from ..tools.allocator import keep_freed_memory
+
     keep_freed_memory()
     try:
         return int(args.func(args) or 0)

@@ -1,5 +1,6 @@
 """What the subcommands share: the exit statuses, the one-line argparse errors, the
 environment flags and the checks of a flag's value (each raises FieldError naming it)."""
+
 from __future__ import annotations
 
 import argparse
@@ -26,8 +27,7 @@ def add_env(p) -> None:
     g.add_argument("--b", type=float, help="spring viscosity, N s/m")
     g.add_argument("--substeps", type=float, help="integrator sub-steps per control step")
     g.add_argument("--steps", dest="trial_steps", type=float, help="control steps per trial (60 per s)")
-    g.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                   help="any model parameter, repeatable")
+    g.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", help="any model parameter, repeatable")
 
 
 def env_params(a) -> dict:
@@ -38,8 +38,7 @@ def env_params(a) -> dict:
         if not eq:
             raise FieldError("--param", "NAME=VALUE", item)
         out[name.strip()] = value.strip()
-    for flag, name in (("density", "fish_density"), ("k", "k"), ("b", "b"),
-                       ("substeps", "substeps"), ("trial_steps", "steps")):
+    for flag, name in (("density", "fish_density"), ("k", "k"), ("b", "b"), ("substeps", "substeps"), ("trial_steps", "steps")):
         v = getattr(a, flag, None)
         if v is not None:
             out[name] = v
@@ -52,6 +51,7 @@ def model_from_args(a, base: dict | None = None):
     """The model for the environment flags (over `base` parameters, e.g. a genome file's);
     a bad parameter is a ParamError, a FieldError naming it."""
     from ..model import build_model
+
     return build_model({**(base or {}), **env_params(a)})
 
 
@@ -77,6 +77,5 @@ def numbers(text: str, flag: str, counts, names, lo, hi, units=None) -> list[flo
     for i, v in enumerate(vals):
         unit = units[i] if units else ""
         if not (math.isfinite(v) and lo[i] <= v <= hi[i]):
-            raise FieldError(f"{flag} {names[i]}", f"a number in [{lo[i]:g}, {hi[i]:g}]" + (f" {unit}" if unit else ""),
-                             v)
+            raise FieldError(f"{flag} {names[i]}", f"a number in [{lo[i]:g}, {hi[i]:g}]" + (f" {unit}" if unit else ""), v)
     return vals

@@ -1,4 +1,5 @@
 """`python -m pysim model | simulate | bench` (added to pysim.cli's parser)."""
+
 from __future__ import annotations
 
 import json
@@ -23,8 +24,11 @@ def add_commands(sub) -> None:
     src = p.add_mutually_exclusive_group()
     src.add_argument("--genome", metavar="FILE", help="a genome file or a run file (its best genome)")
     src.add_argument("--z", metavar="C", help="constant z for every pair: C or C0,C1,C2 in [-1, 1]")
-    src.add_argument("--wave", metavar="AMP,FREQ,PHASE_LAG",
-                     help=f"travelling wave z_j = AMP sin(2π FREQ t − j PHASE_LAG); default {DEFAULT_WAVE}")
+    src.add_argument(
+        "--wave",
+        metavar="AMP,FREQ,PHASE_LAG",
+        help=f"travelling wave z_j = AMP sin(2π FREQ t − j PHASE_LAG); default {DEFAULT_WAVE}",
+    )
     src.add_argument("--z-table", metavar="FILE", help="JSON list of [z0, z1, z2] rows, one per step")
     p.add_argument("--goal", type=int, default=0, help=GOAL_HELP)
     p.add_argument("--out", default="-", help="output file (default: standard output)")
@@ -35,12 +39,13 @@ def add_commands(sub) -> None:
     p.add_argument("--batches", default="1,50,200,1000", help="batch sizes (default 1,50,200,1000)")
     p.add_argument("--timing-steps", type=int, default=60, help="control steps per timing (default 60)")
     p.add_argument("--repeat", type=int, default=5, help="timings per batch; the median is shown (default 5)")
-    p.add_argument("--no-iteration", action="store_true",
-                   help="skip timing a paper-scale evolution iteration against its batch alone")
-    p.add_argument("--floor", action="store_true",
-                   help="instead: time the unavoidable pieces of a sub-step against a throughput target")
-    p.add_argument("--target", type=float, default=300000.0,
-                   help="with --floor: fish-steps/s at batch 200 (default 300000)")
+    p.add_argument(
+        "--no-iteration", action="store_true", help="skip timing a paper-scale evolution iteration against its batch alone"
+    )
+    p.add_argument(
+        "--floor", action="store_true", help="instead: time the unavoidable pieces of a sub-step against a throughput target"
+    )
+    p.add_argument("--target", type=float, default=300000.0, help="with --floor: fish-steps/s at batch 200 (default 300000)")
     p.add_argument("--json", action="store_true")
     add_env(p)
     p.set_defaults(func=cmd_bench)
@@ -48,31 +53,39 @@ def add_commands(sub) -> None:
 
 # ---------------------------------------------------------------- model
 
+
 def cmd_model(a) -> int:
     from ..fish import make_fish
     from ..model import describe_model
     from ..params import PARAMS
+
     m = model_from_args(a)
     desc = describe_model(m)
     fish = make_fish(m, 1)
     desc["spring_rest_length_l0"] = fish.l0[0, :3].tolist()
-    desc["params"] = [dict(name=p.name, value=m.params[p.name], unit=p.unit, range=[p.lo, p.hi],
-                           source=p.source, doc=p.doc) for p in PARAMS.values()]
+    desc["params"] = [
+        dict(name=p.name, value=m.params[p.name], unit=p.unit, range=[p.lo, p.hi], source=p.source, doc=p.doc)
+        for p in PARAMS.values()
+    ]
     if a.json:
         print(json.dumps(desc, indent=1))
         return 0
-    print("Bodies (SPEC §2, Table 1; rectangular linear taper; density "
-          f"{m.params['fish_density']:g} kg/m^3)")
-    print(f"{'body':8} {'L m':>5} {'mass kg':>8} {'I kg m2':>8} {'c.o.m. m':>8} {'axial m2':>8} "
-          f"{'side m2':>8} {'top m2':>7}")
+    print(f"Bodies (SPEC §2, Table 1; rectangular linear taper; density {m.params['fish_density']:g} kg/m^3)")
+    print(f"{'body':8} {'L m':>5} {'mass kg':>8} {'I kg m2':>8} {'c.o.m. m':>8} {'axial m2':>8} {'side m2':>8} {'top m2':>7}")
     for b in desc["bodies"]:
-        print(f"{b['name']:8} {b['length']:5.2f} {b['mass']:8.2f} {b['inertia']:8.3f} "
-              f"{b['com_from_front']:8.3f} {b['axial_area']:8.3f} {b['side_area']:8.3f} {b['top_area']:7.3f}")
-    print(f"total mass {desc['total_mass']:.1f} kg, length {desc['total_length']:.2f} m, frontal area "
-          f"{desc['frontal_area']:.2f} m^2, head tip {desc['head_tip_ahead_of_com']:.3f} m ahead of the "
-          "centre of mass")
-    print("Springs (pair j joins body j+1 to body j+4; left and right mirror each other): rest length l0 "
-          + ", ".join(f"pair {j}: {l:.3f} m" for j, l in enumerate(desc["spring_rest_length_l0"])))
+        print(
+            f"{b['name']:8} {b['length']:5.2f} {b['mass']:8.2f} {b['inertia']:8.3f} "
+            f"{b['com_from_front']:8.3f} {b['axial_area']:8.3f} {b['side_area']:8.3f} {b['top_area']:7.3f}"
+        )
+    print(
+        f"total mass {desc['total_mass']:.1f} kg, length {desc['total_length']:.2f} m, frontal area "
+        f"{desc['frontal_area']:.2f} m^2, head tip {desc['head_tip_ahead_of_com']:.3f} m ahead of the "
+        "centre of mass"
+    )
+    print(
+        "Springs (pair j joins body j+1 to body j+4; left and right mirror each other): rest length l0 "
+        + ", ".join(f"pair {j}: {l:.3f} m" for j, l in enumerate(desc["spring_rest_length_l0"]))
+    )
     print("\nParameters (paper: a number of the paper; choice: ours, SPEC.md says why)")
     print(f"{'name':22} {'value':>10} {'unit':10} {'range':>20}  source  meaning")
     for p in desc["params"]:
@@ -83,17 +96,26 @@ def cmd_model(a) -> int:
 
 # ---------------------------------------------------------------- simulate
 
+
 def drive_from_args(a):
     """The drive a simulate command asks for, and its kind."""
     from ..drives import Constant, Table, Wave
+
     if a.z is not None:
         v = numbers(a.z, "--z", (1, 3), ["z0", "z1", "z2"], [Z.lo] * 3, [Z.hi] * 3)
         return Constant(np.array(v * 3 if len(v) == 1 else v)[:3]), "constant"
     if a.z_table is not None:
         return Table(load_z_table(a.z_table)), "table"
     w = [WAVE["amplitude"], WAVE["frequency"], WAVE["phase_lag"]]
-    amp, freq, lag = numbers(a.wave or DEFAULT_WAVE, "--wave", (3,), ["AMP", "FREQ", "PHASE_LAG"],
-                             [p.lo for p in w], [p.hi for p in w], [p.unit for p in w])
+    amp, freq, lag = numbers(
+        a.wave or DEFAULT_WAVE,
+        "--wave",
+        (3,),
+        ["AMP", "FREQ", "PHASE_LAG"],
+        [p.lo for p in w],
+        [p.hi for p in w],
+        [p.unit for p in w],
+    )
     return Wave(amp, freq, lag), "wave"
 
 
@@ -104,11 +126,11 @@ def load_z_table(path) -> np.ndarray:
         with open(path) as fh:
             rows = json.load(fh)
     except OSError as e:
-        raise FieldError("--z-table", "a readable file", path, message=f"--z-table: cannot read {path}: {e.strerror}") \
-            from None
+        raise FieldError("--z-table", "a readable file", path, message=f"--z-table: cannot read {path}: {e.strerror}") from None
     except json.JSONDecodeError as e:
-        raise FieldError("--z-table", allowed, path,
-                         message=f"--z-table: {path} is not JSON ({e.msg} at line {e.lineno})") from None
+        raise FieldError(
+            "--z-table", allowed, path, message=f"--z-table: {path} is not JSON ({e.msg} at line {e.lineno})"
+        ) from None
     try:
         z = np.asarray(rows, dtype=float)
     except (TypeError, ValueError):
@@ -127,14 +149,15 @@ def cmd_simulate(a) -> int:
     from ..files import FileFormatError, load_genome
     from ..fish import make_fish
     from ..rollout import simulate, simulate_genome
+
     goal(a.goal)
     if a.genome is not None:
         from .. import genome
+
         try:
             g = load_genome(a.genome)
         except FileFormatError as e:
-            raise FieldError("--genome", "a pysim-genome or pysim-run file", a.genome,
-                             message=f"--genome: {e}") from None
+            raise FieldError("--genome", "a pysim-genome or pysim-run file", a.genome, message=f"--genome: {e}") from None
         model = model_from_args(a, g["model_params"])
         run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [a.goal])
         fish, r = run.fish, run.rollout
@@ -143,8 +166,11 @@ def cmd_simulate(a) -> int:
         model = model_from_args(a)
         fish = make_fish(model, 1)
         ctrl, kind = drive_from_args(a)
-        meta = dict(source="drive", drive=kind, **{k: getattr(ctrl, k) for k in ("amplitude", "frequency", "phase_lag")
-                                                  if hasattr(ctrl, k)})
+        meta = dict(
+            source="drive",
+            drive=kind,
+            **{k: getattr(ctrl, k) for k in ("amplitude", "frequency", "phase_lag") if hasattr(ctrl, k)},
+        )
         r = simulate(model, fish, ctrl, a.goal, record=True)
     meta.update(goal=a.goal, params=model.params)
     text = json.dumps(trajectory.to_json(model, fish, r, 0, meta), allow_nan=False)
@@ -159,14 +185,17 @@ def cmd_simulate(a) -> int:
 
 # ---------------------------------------------------------------- bench
 
+
 def cmd_bench(a) -> int:
     from ..tools.bench import format_report, run_bench
+
     n = len(a.batches.split(","))
     batches = numbers(a.batches, "--batches", range(1, 20), ["batch"] * n, [1] * n, [100000] * n)
     in_range(a.timing_steps, "--timing-steps", 1, 100000)
     in_range(a.repeat, "--repeat", 1, 1000)
     if a.floor:
         from ..tools import floor
+
         in_range(a.target, "--target", 1000.0, 1.0e8, integer=False)
         f = floor.measure(model_from_args(a), target=a.target)
         print(json.dumps(f, indent=1) if a.json else floor.format_report(f))

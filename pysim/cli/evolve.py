@@ -7,9 +7,12 @@
 Ctrl-C during `evolve` writes a checkpoint to --out and exits with status 130.  Wrong
 arguments or files: one line naming the field and the allowed values, exit status 2.
 """
+
 from __future__ import annotations
 
+import dataclasses
 import json
+from typing import Any
 import sys
 import time
 
@@ -20,37 +23,69 @@ from ..optim import REGISTRY
 from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
-FLAG_OF = {"experiment": "--experiment", "groups": "--evolve", "optimizer": "--optimizer",
-           "population": "--population", "iterations": "--iterations", "seed": "--seed",
-           "optimizer_params": "--opt", "model_params": "--param"}
-DEFAULTS = {f: RunConfig.__dataclass_fields__[f].default
-            for f in ("experiment", "optimizer", "population", "iterations", "seed")}
+FLAG_OF = {
+    "experiment": "--experiment",
+    "groups": "--evolve",
+    "optimizer": "--optimizer",
+    "population": "--population",
+    "iterations": "--iterations",
+    "seed": "--seed",
+    "optimizer_params": "--opt",
+    "model_params": "--param",
+}
+DEFAULTS: dict[str, Any] = {
+    f.name: f.default
+    for f in dataclasses.fields(RunConfig)
+    if f.name in ("experiment", "optimizer", "population", "iterations", "seed")
+}
 
 
 def add_commands(subparsers) -> None:
     """Add the evolve and replay subcommands; each sets `func(args) -> exit status`."""
-    p = subparsers.add_parser("evolve", help="evolve a fish (PSO, GA or their hybrid)",
-                              description=__doc__.split("\n\n")[0])
-    p.add_argument("--experiment", type=int, default=None,
-                   help=f"{', '.join(map(str, genome.EXPERIMENTS))} (default {DEFAULTS['experiment']})")
-    p.add_argument("--evolve", default=None, metavar="GROUPS",
-                   help="gene groups, comma separated, from network,springs,attachments "
-                        "(overrides --experiment)")
-    p.add_argument("--optimizer", default=None,
-                   help=f"one of {', '.join(REGISTRY)} (default {DEFAULTS['optimizer']})")
+    p = subparsers.add_parser("evolve", help="evolve a fish (PSO, GA or their hybrid)", description=__doc__.split("\n\n")[0])
+    p.add_argument(
+        "--experiment",
+        type=int,
+        default=None,
+        help=f"{', '.join(map(str, genome.EXPERIMENTS))} (default {DEFAULTS['experiment']})",
+    )
+    p.add_argument(
+        "--evolve",
+        default=None,
+        metavar="GROUPS",
+        help="gene groups, comma separated, from network,springs,attachments (overrides --experiment)",
+    )
+    p.add_argument("--optimizer", default=None, help=f"one of {', '.join(REGISTRY)} (default {DEFAULTS['optimizer']})")
     p.add_argument("--population", type=int, default=None, help=f"default {DEFAULTS['population']} (paper)")
-    p.add_argument("--iterations", type=int, default=None,
-                   help=f"default {DEFAULTS['iterations']} (paper); with --resume: the new total")
+    p.add_argument(
+        "--iterations", type=int, default=None, help=f"default {DEFAULTS['iterations']} (paper); with --resume: the new total"
+    )
     p.add_argument("--seed", type=int, default=None, help=f"default {DEFAULTS['seed']}")
-    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                   help="model parameter override (see `python -m pysim model`), repeatable")
-    p.add_argument("--opt", action="append", default=[], metavar="NAME=VALUE",
-                   help="optimiser parameter, e.g. patience=5 or pso.w=0.7, repeatable")
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="model parameter override (see `python -m pysim model`), repeatable",
+    )
+    p.add_argument(
+        "--opt",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="optimiser parameter, e.g. patience=5 or pso.w=0.7, repeatable",
+    )
     p.add_argument("--out", default=None, help="run file to write (JSON)")
-    p.add_argument("--resume", default=None, metavar="RUN.json",
-                   help="continue this run file (writes to --out, default the same file)")
-    p.add_argument("--checkpoint-every", type=int, default=10, metavar="N",
-                   help="write the run file every N iterations (default 10; 0: only at the end)")
+    p.add_argument(
+        "--resume", default=None, metavar="RUN.json", help="continue this run file (writes to --out, default the same file)"
+    )
+    p.add_argument(
+        "--checkpoint-every",
+        type=int,
+        default=10,
+        metavar="N",
+        help="write the run file every N iterations (default 10; 0: only at the end)",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.set_defaults(func=cmd_evolve)
 
@@ -86,10 +121,16 @@ def _config_from_args(a) -> RunConfig:
         groups = tuple(g.strip() for g in a.evolve.split(",") if g.strip())
     given = lambda name: DEFAULTS[name] if getattr(a, name) is None else getattr(a, name)
     try:
-        return RunConfig(experiment=given("experiment"), groups=groups, optimizer=given("optimizer"),
-                         population=given("population"), iterations=given("iterations"),
-                         seed=given("seed"), optimizer_params=_assignments(a.opt, "--opt"),
-                         model_params=_assignments(a.param, "--param"))
+        return RunConfig(
+            experiment=given("experiment"),
+            groups=groups,
+            optimizer=given("optimizer"),
+            population=given("population"),
+            iterations=given("iterations"),
+            seed=given("seed"),
+            optimizer_params=_assignments(a.opt, "--opt"),
+            model_params=_assignments(a.param, "--param"),
+        )
     except ConfigError as e:  # name the flag the user typed, then the field under it
         head, _, rest = e.field.partition(".")
         field = FLAG_OF.get(head, head) + (f" {rest}" if rest else "")
@@ -101,6 +142,7 @@ def _config_from_args(a) -> RunConfig:
 def _load(path: str, flag: str, load):
     """load(path) (pysim.files), its error as a FieldError on `flag`, message kept."""
     from ..files import FileFormatError
+
     try:
         return load(path)
     except FileFormatError as e:
@@ -109,14 +151,20 @@ def _load(path: str, flag: str, load):
 
 def _resume_from_args(a) -> Run:
     from ..files import load_run
-    fixed = [n for n in ("experiment", "evolve", "optimizer", "population", "seed")
-             if getattr(a, n) is not None] + (["param"] if a.param else []) + \
-        (["opt"] if a.opt else [])
+
+    fixed = (
+        [n for n in ("experiment", "evolve", "optimizer", "population", "seed") if getattr(a, n) is not None]
+        + (["param"] if a.param else [])
+        + (["opt"] if a.opt else [])
+    )
     if fixed:
-        raise FieldError(f"--{fixed[0]}", "nothing: a resumed run keeps its configuration; only "
-                         "--iterations (the new total) and --out may be given", getattr(a, fixed[0]),
-                         message=f"--{fixed[0]}: a resumed run keeps its configuration; only "
-                                 "--iterations (the new total) and --out may be given")
+        raise FieldError(
+            f"--{fixed[0]}",
+            "nothing: a resumed run keeps its configuration; only --iterations (the new total) and --out may be given",
+            getattr(a, fixed[0]),
+            message=f"--{fixed[0]}: a resumed run keeps its configuration; only "
+            "--iterations (the new total) and --out may be given",
+        )
     state = _load(a.resume, "--resume", load_run)
     if a.iterations is not None:
         done = state["iteration"]
@@ -135,8 +183,10 @@ def _progress(rec, started, done_at_start, tty):
     per = (time.perf_counter() - started) / max(1, n - done_at_start)
     width = 20
     bar = "#" * int(width * n / total) + "-" * (width - int(width * n / total))
-    line = (f"[{bar}] {n}/{total} {rec['phase']:3s} best {rec['best_ever']:.6g} "
-            f"mean {rec['mean']:.6g} {per:.2f} s/it ETA {_fmt_time(per * (total - n))}")
+    line = (
+        f"[{bar}] {n}/{total} {rec['phase']:3s} best {rec['best_ever']:.6g} "
+        f"mean {rec['mean']:.6g} {per:.2f} s/it ETA {_fmt_time(per * (total - n))}"
+    )
     if tty:
         sys.stderr.write("\r" + line + "\x1b[K" + ("\n" if n == total else ""))
     elif n == total or n % 10 == 0 or n == done_at_start + 1:
@@ -146,6 +196,7 @@ def _progress(rec, started, done_at_start, tty):
 
 def cmd_evolve(a) -> int:
     from ..files import save_run
+
     if a.checkpoint_every < 0:
         raise FieldError("--checkpoint-every", "an integer >= 0", a.checkpoint_every)
     if a.resume:
@@ -153,14 +204,20 @@ def cmd_evolve(a) -> int:
         out = a.out or a.resume
     else:
         if not a.out:
-            raise FieldError("--out", "the run file to write (required unless --resume)",
-                             message="--out: required (the run file to write), unless --resume")
+            raise FieldError(
+                "--out",
+                "the run file to write (required unless --resume)",
+                message="--out: required (the run file to write), unless --resume",
+            )
         run = Run(_config_from_args(a))
         out = a.out
     cfg = run.config
-    print(f"evolve: groups {','.join(cfg.groups)} ({run.layout.n} genes), {cfg.optimizer}, "
-          f"population {cfg.population}, iterations {cfg.iterations}, seed {cfg.seed}"
-          + (f", resumed at {run.iteration}" if a.resume else ""), file=sys.stderr)
+    print(
+        f"evolve: groups {','.join(cfg.groups or ())} ({run.layout.n} genes), {cfg.optimizer}, "
+        f"population {cfg.population}, iterations {cfg.iterations}, seed {cfg.seed}"
+        + (f", resumed at {run.iteration}" if a.resume else ""),
+        file=sys.stderr,
+    )
     tty = sys.stderr.isatty()
     started, done_at_start = time.perf_counter(), run.iteration
     try:
@@ -171,20 +228,27 @@ def cmd_evolve(a) -> int:
                 save_run(out, run)
     except KeyboardInterrupt:
         save_run(out, run)
-        print(f"\ninterrupted after iteration {run.iteration}; checkpoint written to {out}; "
-              f"continue with: python -m pysim evolve --resume {out}", file=sys.stderr)
+        print(
+            f"\ninterrupted after iteration {run.iteration}; checkpoint written to {out}; "
+            f"continue with: python -m pysim evolve --resume {out}",
+            file=sys.stderr,
+        )
         return EXIT_INTERRUPTED
     save_run(out, run)
     total = time.perf_counter() - started
     n = run.iteration - done_at_start
-    print(f"total time {total:.1f} s for {n} iterations ({total / max(n, 1):.3f} s/iteration); "
-          f"best fitness {run.best_fitness:.6g} (per goal "
-          f"{', '.join(f'{v:.4g}' for v in run.best_per_goal)}); wrote {out}", file=sys.stderr)
+    print(
+        f"total time {total:.1f} s for {n} iterations ({total / max(n, 1):.3f} s/iteration); "
+        f"best fitness {run.best_fitness:.6g} (per goal "
+        f"{', '.join(f'{v:.4g}' for v in run.best_per_goal)}); wrote {out}",
+        file=sys.stderr,
+    )
     return 0
 
 
 def cmd_replay(a) -> int:
     from ..files import load_genome
+
     goal(a.goal)
     g = _load(a.file, "FILE", load_genome)
     out = a.out or (a.file[:-5] if a.file.endswith(".json") else a.file) + f".goal{a.goal}.traj.json"
@@ -192,9 +256,12 @@ def cmd_replay(a) -> int:
     with open(out, "w") as fh:
         json.dump(traj, fh, allow_nan=False)
     stored = g["per_goal"][a.goal] if g["per_goal"] is not None else None
-    print(f"replay: goal {a.goal} fitness {fitness:.9g}"
-          + (f" (stored {stored:.9g})" if stored is not None else "") + f"; wrote {out}",
-          file=sys.stderr)
+    print(
+        f"replay: goal {a.goal} fitness {fitness:.9g}"
+        + (f" (stored {stored:.9g})" if stored is not None else "")
+        + f"; wrote {out}",
+        file=sys.stderr,
+    )
     return 0
 
 
@@ -204,8 +271,15 @@ def replay(g: dict, goal: int):
     Returns (trajectory dict, that goal's fitness)."""
     from ..model import build_model
     from ..rollout import simulate_genome
+
     model = build_model(g["model_params"])
     run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
-    meta = {"source": "replay", "goal": goal, "groups": list(g["groups"]),
-            "genome": g["values"].tolist(), "fitness": g["fitness"], "per_goal": g["per_goal"]}
+    meta = {
+        "source": "replay",
+        "goal": goal,
+        "groups": list(g["groups"]),
+        "genome": g["values"].tolist(),
+        "fitness": g["fitness"],
+        "per_goal": g["per_goal"],
+    }
     return trajectory.to_json(model, run.fish, run.rollout, index=0, meta=meta), float(run.rollout.fitness[0])

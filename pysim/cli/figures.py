@@ -11,6 +11,7 @@ NAME is the file's name without .json, or --name (one file) / --prefix.
 matplotlib is an optional extra (`pip install -c constraints-figures.txt ".[figures]"`);
 pysim itself and the web app never import it.
 """
+
 from __future__ import annotations
 
 import os
@@ -20,20 +21,23 @@ import numpy as np
 
 from ..errors import FieldError
 from .common import in_range
-INSTALL_HINT = ('matplotlib is not installed; it is the optional extra "figures": '
-                'pip install -c constraints-figures.txt ".[figures]" (from the repository root)')
-JOINT_WINDOW = (2.0, 3.0)   # s, as the paper's Fig. 5
+
+INSTALL_HINT = (
+    'matplotlib is not installed; it is the optional extra "figures": '
+    'pip install -c constraints-figures.txt ".[figures]" (from the repository root)'
+)
+JOINT_WINDOW = (2.0, 3.0)  # s, as the paper's Fig. 5
 
 
 def add_commands(subparsers) -> None:
-    p = subparsers.add_parser("figures", help="PNG figures of runs (paper Figs. 4-8; needs "
-                                              "matplotlib)", description=__doc__.split("\n\n")[0])
+    p = subparsers.add_parser(
+        "figures", help="PNG figures of runs (paper Figs. 4-8; needs matplotlib)", description=__doc__.split("\n\n")[0]
+    )
     p.add_argument("files", nargs="+", metavar="RUN.json", help="run or genome files")
     p.add_argument("--out", default=".", help="folder for the PNG files (default .)")
     p.add_argument("--name", default=None, help="file name stem (one input file only)")
     p.add_argument("--prefix", default="", help="prepended to every file name")
-    p.add_argument("--label", action="append", default=[], help="legend label per file "
-                                                                 "(repeatable, in order)")
+    p.add_argument("--label", action="append", default=[], help="legend label per file (repeatable, in order)")
     p.add_argument("--dpi", type=int, default=120)
     p.set_defaults(func=cmd_figures)
 
@@ -45,17 +49,24 @@ def _pyplot():
         return None
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     return plt
 
 
 def cmd_figures(a) -> int:
     from ..files import FileFormatError, load_genome
+
     if a.name is not None and len(a.files) != 1:
-        raise FieldError("--name", "a name only with one input file", a.name,
-                         message=f"--name: only with one input file (got {len(a.files)})")
+        raise FieldError(
+            "--name", "a name only with one input file", a.name, message=f"--name: only with one input file (got {len(a.files)})"
+        )
     if a.label and len(a.label) != len(a.files):
-        raise FieldError("--label", f"one per file ({len(a.files)})", a.label,
-                         message=f"--label: give one per file ({len(a.files)}), got {len(a.label)}")
+        raise FieldError(
+            "--label",
+            f"one per file ({len(a.files)})",
+            a.label,
+            message=f"--label: give one per file ({len(a.files)}), got {len(a.label)}",
+        )
     in_range(a.dpi, "--dpi", 20, 600)
     try:
         genomes = [load_genome(f) for f in a.files]
@@ -65,15 +76,14 @@ def cmd_figures(a) -> int:
     if plt is None:
         raise FieldError("figures", "matplotlib installed", message=INSTALL_HINT)
     os.makedirs(a.out, exist_ok=True)
-    written, heads = [], []
+    written: list[str] = []
+    heads: list = []
     for i, (path, g) in enumerate(zip(a.files, genomes)):
         stem = a.name or os.path.basename(path).removesuffix(".json")
         label = a.label[i] if a.label else stem
-        written += make_figures(plt, g, os.path.join(a.out, a.prefix + stem), label, a.dpi,
-                                heads)
+        written += make_figures(plt, g, os.path.join(a.out, a.prefix + stem), label, a.dpi, heads)
     if len(genomes) > 1:
-        written.append(compare_head(plt, heads, os.path.join(a.out, a.prefix + "compare-head.png"),
-                                    a.dpi))
+        written.append(compare_head(plt, heads, os.path.join(a.out, a.prefix + "compare-head.png"), a.dpi))
     for w in written:
         print(f"figures: wrote {w}", file=sys.stderr)
     return 0
@@ -82,6 +92,7 @@ def cmd_figures(a) -> int:
 def make_figures(plt, g, base, label, dpi, heads=None) -> list:
     """Write BASE-path.png, BASE-joints.png, BASE-springs.png for one loaded genome."""
     from .. import analysis
+
     rep = analysis.replay(g)
     m = analysis.analyse(g, rep)
     if heads is not None:
@@ -99,13 +110,14 @@ def _xy(c):
 
 def _title(label, m):
     reach = m["reach_time"][0]
-    return (f"{label}: fitness {m['fitness']:.4g}; goal 0 "
-            + (f"reached at {reach:.2f} s" if reach is not None else
-               f"not reached in {m['trial']:.1f} s"))
+    return f"{label}: fitness {m['fitness']:.4g}; goal 0 " + (
+        f"reached at {reach:.2f} s" if reach is not None else f"not reached in {m['trial']:.1f} s"
+    )
 
 
 def fig_path(plt, rep, m, label, path, dpi):
     from .. import analysis
+
     tr, i = rep.traj, rep.goals.index(0)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.3, 1]})
     ax.plot(*_xy(tr["com"][i]), color="0.5", lw=1, ls="--", label="centre of mass")
@@ -122,17 +134,13 @@ def fig_path(plt, rep, m, label, path, dpi):
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="best")
     ax.set_title("path to goal 0", fontsize=10)
-    amp = analysis.lateral_amplitudes(tr["t"], tr["com"][i], tr["head"][i], tr["tail"][i],
-                                      t_end=m["reach_time"][0])
+    amp = analysis.lateral_amplitudes(tr["t"], tr["com"][i], tr["head"][i], tr["tail"][i], t_end=m["reach_time"][0])
     if amp["t"] is not None:
-        bx.plot(amp["t"], amp["head_deviation"], color="tab:blue",
-                label=f"head (peak-to-peak {amp['head_amplitude']:.3f} m)")
-        bx.plot(amp["t"], amp["tail_deviation"], color="tab:red",
-                label=f"tail (peak-to-peak {amp['tail_amplitude']:.3f} m)")
+        bx.plot(amp["t"], amp["head_deviation"], color="tab:blue", label=f"head (peak-to-peak {amp['head_amplitude']:.3f} m)")
+        bx.plot(amp["t"], amp["tail_deviation"], color="tab:red", label=f"tail (peak-to-peak {amp['tail_amplitude']:.3f} m)")
         bx.legend(fontsize=8, loc="upper right")
     else:
-        bx.text(0.5, 0.5, "too short to measure\n(window from 1 s)", ha="center",
-                va="center", transform=bx.transAxes)
+        bx.text(0.5, 0.5, "too short to measure\n(window from 1 s)", ha="center", va="center", transform=bx.transAxes)
     bx.axhline(0, color="0.5", lw=0.8)
     bx.set_xlabel("t (s)")
     bx.set_ylabel("lateral deviation from the mean swimming line (m)")
@@ -149,7 +157,7 @@ def fig_joints(plt, rep, label, path, dpi):
     t = tr["t"]
     t0, t1 = JOINT_WINDOW
     note = ""
-    if t[-1] < t1:                       # a shortened trial: its last second
+    if t[-1] < t1:  # a shortened trial: its last second
         t1 = float(t[-1])
         t0 = max(0.0, t1 - 1.0)
         note = f" (trial of {t[-1]:.1f} s: the last {t1 - t0:.1f} s)"
@@ -157,8 +165,7 @@ def fig_joints(plt, rep, label, path, dpi):
     fig, ax = plt.subplots(figsize=(8, 4))
     colors = plt.get_cmap("viridis")(np.linspace(0, 0.9, 5))
     for j in range(5):
-        ax.plot(t[sel], np.rad2deg(tr["joint_angle"][i][sel, j]), color=colors[j],
-                label=f"joint {j + 1}")
+        ax.plot(t[sel], np.rad2deg(tr["joint_angle"][i][sel, j]), color=colors[j], label=f"joint {j + 1}")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("joint angle (deg)")
     ax.set_title(f"{label}: joint angles, joint 1 (head) to 5 (tail){note}", fontsize=10)
@@ -171,7 +178,7 @@ def fig_joints(plt, rep, label, path, dpi):
 
 def body_outlines(model):
     """Top-view outline of each body in the straight pose (x ahead, y left, m): (6, 4) complex."""
-    centre = model.D.sum(axis=1)                    # every e = 1
+    centre = model.D.sum(axis=1)  # every e = 1
     front = centre + model.com
     back = front - model.length
     w0, w1 = model.tab[:, 3] / 2, model.tab[:, 4] / 2
@@ -181,6 +188,7 @@ def body_outlines(model):
 def fig_springs(plt, rep, label, path, dpi):
     from ..fish import attachment_offsets, make_fish
     from ..model import BACK_BODY, FRONT_BODY
+
     model = rep.model
     centre = model.D.sum(axis=1)
     bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), 1)
@@ -188,22 +196,35 @@ def fig_springs(plt, rep, label, path, dpi):
     for poly in body_outlines(model):
         ax.fill(*_xy(poly), facecolor="0.92", edgecolor="0.3", lw=1)
     default = centre[bodies] + attachment_offsets(model, make_fish(model, 1))[0]
-    ends = centre[bodies] + attachment_offsets(model, rep.fish)[0]     # (6 springs, 2 ends)
+    ends = centre[bodies] + attachment_offsets(model, rep.fish)[0]  # (6 springs, 2 ends)
     colors = ["tab:blue", "tab:orange", "tab:green"]
     for s in range(6):
         j, side = s % 3, ("left", "right")[s // 3]
-        ax.plot(*_xy(default[s]), color="0.6", lw=0.8, ls=":", marker="o", mfc="none", ms=4,
-                label="default attachment (side centre)" if s == 0 else None)
-        ax.plot(*_xy(ends[s]), color=colors[j], lw=1.5, marker="o", ms=5,
-                ls="-" if side == "left" else "--",
-                label=f"pair {j} (body {j + 1} to {j + 4})" if side == "left" else None)
+        ax.plot(
+            *_xy(default[s]),
+            color="0.6",
+            lw=0.8,
+            ls=":",
+            marker="o",
+            mfc="none",
+            ms=4,
+            label="default attachment (side centre)" if s == 0 else None,
+        )
+        ax.plot(
+            *_xy(ends[s]),
+            color=colors[j],
+            lw=1.5,
+            marker="o",
+            ms=5,
+            ls="-" if side == "left" else "--",
+            label=f"pair {j} (body {j + 1} to {j + 4})" if side == "left" else None,
+        )
     ax.set_aspect("equal")
     ax.set_xlabel("x along the fish (m), head to the right")
     ax.set_ylabel("y (m), left up")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    ax.set_title(f"{label}: spring attachment points (solid left, dashed right spring)",
-                 fontsize=10)
+    ax.set_title(f"{label}: spring attachment points (solid left, dashed right spring)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     plt.close(fig)
@@ -211,14 +232,13 @@ def fig_springs(plt, rep, label, path, dpi):
 
 def compare_head(plt, heads, path, dpi):
     from .. import analysis
+
     fig, ax = plt.subplots(figsize=(8, 4))
     for label, m, rep in heads:
         tr, i = rep.traj, rep.goals.index(0)
-        amp = analysis.lateral_amplitudes(tr["t"], tr["com"][i], tr["head"][i], tr["tail"][i],
-                                          t_end=m["reach_time"][0])
+        amp = analysis.lateral_amplitudes(tr["t"], tr["com"][i], tr["head"][i], tr["tail"][i], t_end=m["reach_time"][0])
         if amp["t"] is not None:
-            ax.plot(amp["t"], amp["head_deviation"],
-                    label=f"{label} (peak-to-peak {amp['head_amplitude']:.3f} m)")
+            ax.plot(amp["t"], amp["head_deviation"], label=f"{label} (peak-to-peak {amp['head_amplitude']:.3f} m)")
     ax.axhline(0, color="0.5", lw=0.8)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("head lateral deviation (m)")

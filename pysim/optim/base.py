@@ -9,6 +9,8 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
+from typing import Any
+
 import numpy as np
 
 from ..errors import FieldError
@@ -202,7 +204,7 @@ class Optimiser:
     params_class: type = object
 
     space: Space
-    params: object
+    params: Any
     rng: np.random.Generator
     iteration: int
     best_x: np.ndarray

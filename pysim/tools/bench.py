@@ -24,7 +24,6 @@ from ..model import Model
 from ..network import forward
 from ..physics import step
 from ..rollout import simulate
-from ..state import initial_state
 
 PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 
@@ -35,9 +34,10 @@ def random_net(batch: int, seed: int = 0):
     from ..genome import KINDS
     from ..network import N_HIDDEN, N_IN, N_OUT, make_net
     r = np.random.default_rng(seed)
-    w = lambda *s: r.uniform(*KINDS["w"]["start"], s)
-    th = lambda *s: r.uniform(*KINDS["theta"]["start"], s)
-    g = lambda *s: r.uniform(*KINDS["gain"]["start"], s)
+    draw = lambda kind, *shape: r.uniform(KINDS[kind]["start"][0], KINDS[kind]["start"][1], shape)
+    w = lambda *s: draw("w", *s)
+    th = lambda *s: draw("theta", *s)
+    g = lambda *s: draw("gain", *s)
     return make_net(w(batch, N_IN, N_HIDDEN), th(batch, N_HIDDEN), g(batch, N_HIDDEN),
                     w(batch, N_HIDDEN, N_OUT), th(batch, N_OUT), g(batch, N_OUT))
 
@@ -95,8 +95,9 @@ def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict |
         t0 = time.perf_counter()
         simulate(model, fish, ctrl, 0, steps=steps)
         times.append(time.perf_counter() - t0)
-    if faults is not None and f0 is not None:
-        faults["per_step"] = round((_minor_faults() - f0) / (repeat * steps), 1)
+    f1 = _minor_faults()
+    if faults is not None and f0 is not None and f1 is not None:
+        faults["per_step"] = round((f1 - f0) / (repeat * steps), 1)
     return batch * steps / float(np.median(times))
 
 
@@ -125,7 +126,7 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
 def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat: int = 5,
               iteration: bool = True) -> dict:
     calls = count_calls(model)
-    faults = {}
+    faults: dict[str, float] = {}
     rates = {int(b): time_batch(model, int(b), steps, repeat, faults if int(b) == 200 else None)
              for b in batches}
     ref = rates.get(200)

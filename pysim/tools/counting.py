@@ -34,12 +34,12 @@ class Counted(np.ndarray):
         Counted.calls += 1
         return _wrap(np.asarray(self)[key])
 
-    @property
+    @property  # type: ignore[misc]
     def real(self):
         Counted.calls += 1
         return _wrap(np.asarray(self).real)
 
-    @property
+    @property  # type: ignore[misc]
     def imag(self):
         Counted.calls += 1
         return _wrap(np.asarray(self).imag)

@@ -23,6 +23,7 @@ def run(steps: int = 120) -> dict:
     lay = genome.layout(genome.EXPERIMENTS[3])
     g = genome.random_genomes(lay, 6, np.random.default_rng(7))
     ev = evaluate(m, genome.decode(lay, g, genome.defaults_from_params(m.params)), steps=steps)
+    assert wave.record is not None
     X = wave.record["X"][0]
     return dict(
         wave_x=X.real.tolist(), wave_y=X.imag.tolist(), wave_th=wave.final.th[0].tolist(),

@@ -75,7 +75,7 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
         return lambda: step(model, fish, s, z)
 
     big, small = engine(B), engine(2)
-    t = {k: [] for k in ("call", "mul30", "sincos", "lapack", "elim", "step", "step2")}
+    t: dict[str, list[float]] = {k: [] for k in ("call", "mul30", "sincos", "lapack", "elim", "step", "step2")}
     for _ in range(repeat):  # interleaved: the machine's noise hits every piece alike
         t["call"].append(_us(lambda: np.add(a6, b6, out=o6), 200))
         t["mul30"].append(_us(lambda: np.multiply(a30, b30, out=o30), 200))

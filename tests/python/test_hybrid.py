@@ -21,7 +21,7 @@ def test_pso_stall_switches_to_a_ga_of_the_personal_bests():
     f0 = np.linspace(1.0, 2.0, 20)          # distinct; never beaten later
     h.tell(f0)
     pbest_x, pbest_f = first, f0
-    for i in range(4):                      # 4 = patience iterations without improvement
+    for _ in range(4):                      # 4 = patience iterations without improvement
         assert h.phase == "PSO"
         h.tell(np.zeros(20))
     assert h.phase == "GA" and h.switches == [[5, "PSO", "GA"]]
@@ -44,7 +44,7 @@ def test_ga_stall_switches_back_to_a_swarm_drawn_from_the_elites():
     assert h.phase == "GA"
     x = h.ask()
     h.tell(np.arange(20.0))                 # GA phase reference
-    elites_x, elites_f = h.inner.elite_x.copy(), h.inner.elite_f.copy()
+    elites_x = h.inner.elite_x.copy()
     np.testing.assert_array_equal(elites_x, x[[19, 18, 17, 16]])
     for _ in range(3):
         h.tell(np.zeros(20))

@@ -1,5 +1,6 @@
 """pysim's import graph has no cycle (imports inside functions count too: a lazy import
 that closes a cycle only hides it), and the subpackages sit on top of the engine."""
+
 import ast
 import graphlib
 from pathlib import Path
@@ -24,7 +25,7 @@ def import_graph() -> dict[str, set[str]]:
             elif isinstance(node, ast.ImportFrom):
                 if node.level:
                     base = package.split(".")
-                    base = base[:len(base) - node.level + 1]
+                    base = base[: len(base) - node.level + 1]
                     base = ".".join(base + ([node.module] if node.module else []))
                 else:
                     base = node.module or ""
@@ -38,8 +39,8 @@ def import_graph() -> dict[str, set[str]]:
 
 def test_the_import_graph_of_pysim_has_no_cycle():
     graph = import_graph()
-    assert len(graph) > 30 and "pysim.api.runs" in graph        # the walk found the tree
-    assert "pysim.evolution" in graph["pysim.api.runs"]         # and its edges
+    assert len(graph) > 30 and "pysim.api.runs" in graph  # the walk found the tree
+    assert "pysim.evolution" in graph["pysim.api.runs"]  # and its edges
     try:
         list(graphlib.TopologicalSorter(graph).static_order())
     except graphlib.CycleError as e:

@@ -1,7 +1,7 @@
 """Each fact has one home, and its readers read it from there (issue 15, section 3)."""
+
 import dataclasses
 
-import numpy as np
 
 from pysim import api, drives, genome, model, network
 from pysim.optim import PARAMS as OPT_PARAMS
@@ -20,7 +20,7 @@ def test_the_goal_count_is_the_models():
     assert len(model.build_model().goals) == model.N_GOALS == 4
     assert model.GOALS == (0, 1, 2, 3)
     t = api.simulate({"source": {"kind": "genome", "genome": [0.5] * 126}, "steps": 2})
-    assert t["fish"] == model.N_GOALS                      # a genome swims to every goal
+    assert t["fish"] == model.N_GOALS  # a genome swims to every goal
 
 
 def test_spring_and_attachment_gene_bounds_are_the_parameters_ranges():

@@ -197,7 +197,7 @@ def test_smoke_every_registered_optimiser(name):
     target = (lay.start_lo + lay.start_hi) / 2
     scale = lay.start_hi - lay.start_lo
     firsts = []
-    for i in range(15):
+    for _ in range(15):
         x = opt.ask()
         assert x.shape == (12, 144)
         assert np.all((x >= lay.lo) & (x <= lay.hi))

@@ -3,7 +3,7 @@ batching and the divergence guard. Every test asserts numbers."""
 
 import numpy as np
 import pytest
-from helpers import max_joint_deg, mean_speed, swim
+from helpers import max_joint_deg, swim
 
 from pysim.drives import Constant, Network, Table, Wave
 from pysim.fish import make_fish

@@ -1,18 +1,16 @@
 """scripts/reproduce.py end to end on a tiny run (seconds), and its claim checks."""
 import json
-import os
 import pathlib
 import subprocess
 import sys
-from types import SimpleNamespace
 
 import pytest
 
 from pysim import files
 
+import results_md  # scripts/: on sys.path through pytest's pythonpath (pyproject.toml)
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import results_md  # noqa: E402
 
 TINY = ["--only", "1,2", "--seeds", "1", "--population", "4", "--iterations", "2",
         "--param", "steps=60", "--no-figures"]
