@@ -52,12 +52,6 @@ def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.nda
     return np.concatenate((seen, stretch), axis=1), d, facing
 
 
-def sense(model: Model, fish: Fish, s: State, goal_index=0) -> np.ndarray:
-    """The network's inputs (B, 10) for goal `goal_index` (int or (B,))."""
-    goal = np.broadcast_to(model.goals[np.asarray(goal_index)], (s.batch,))[:, None]
-    return observe(model, fish, s, goal, points_matrix(model), True)[0]
-
-
 def initial_distance(model: Model, goal: np.ndarray) -> np.ndarray:
     """d_0: head tip of the straight start pose to the goal (m)."""
     return np.abs(goal - model.head_tip.sum())

@@ -45,8 +45,9 @@ def _energy(m, f, rec, z):
 
 @pytest.mark.parametrize("substeps,bound", [(3, 0.02), (12, 0.0015)])
 def test_energy_without_water_or_damping_drifts_within_the_second_order_bound(substeps, bound):
-    """Leapfrog is second order: |ΔE|/E over 5 s stays under 2 % at the default 3 sub-steps
-    (measured 1.3 %) and shrinks ~16x for 4x the sub-steps (measured 0.07 % at 12)."""
+    """Leapfrog is second order: |ΔE|/E over 5 s stays under 2 % at 3 sub-steps (one fewer
+    than the default 4; measured 1.3 %) and shrinks ~16x for 4x the sub-steps (measured
+    0.07 % at 12)."""
     m = build_model(dict(water=0, b=0, substeps=substeps))
     f = make_fish(m, 1)
     r = simulate(m, f, Constant(Z_SMALL), 0, record=True)
@@ -113,7 +114,12 @@ def test_a_lone_coasting_fish_slows_as_the_quadratic_drag_law_says():
     analytic = v0 / (1 + K * v0 * t / m.total_mass)
     # translation uses the step's velocity for the drag: first order, 1.7e-4 v0 at 4 sub-steps
     assert np.abs(v.real - analytic).max() / v0 < 5e-4
-    assert v.real[-1] == pytest.approx(1.437, abs=0.002)         # 3 m/s -> 1.44 m/s after 5 s
+    # pinned against a reference run at 64 sub-steps (measured: 1.43727 m/s here, 1.43770 m/s
+    # there, 1.43773 m/s analytic): 3 m/s -> 1.44 m/s after 5 s
+    m64 = build_model(dict(substeps=64))
+    ref = simulate(m64, make_fish(m64, 1), Constant(0.0), 0, record=True,
+                   state=initial_state(m64, 1).replace(Xd=np.array([v0 + 0j])))
+    assert v.real[-1] == pytest.approx(ref.record["Xd"][0].real[-1], rel=5e-4)
 
 
 def test_density_decides_sinking_floating_or_staying():

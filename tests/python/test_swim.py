@@ -17,8 +17,13 @@ def test_a_travelling_wave_swims_forward_within_3_percent_of_a_fine_step_referen
 
 
 def test_the_best_wave_reaches_the_goal_ahead_within_5_s_at_k_10000():
+    """The speed is pinned against a reference run of the same wave at 48 sub-steps
+    (measured: 2.059 m/s at the default 4, 2.080 m/s at 48; the ENGINE-NOTES prototype
+    swam 2.2 m/s)."""
     _, r = swim(dict(k=10000), drive=Wave(1.0, 4.0, 1.0))
-    assert mean_speed(r) == pytest.approx(2.06, abs=0.1)    # ENGINE-NOTES prototype: 2.2 m/s
+    _, ref = swim(dict(k=10000, substeps=48), drive=Wave(1.0, 4.0, 1.0))
+    assert mean_speed(r) == pytest.approx(mean_speed(ref), rel=0.02)
+    assert 1.9 < mean_speed(ref) < 2.3                      # about 2 m/s, as the prototype
     assert 0 < r.reached_step[0] <= 300
     _, slow = swim(dict(k=5000), drive=Wave(1.0, 3.0, 1.0))
     assert 1.0 < mean_speed(slow) < mean_speed(r)           # softer springs swim slower
