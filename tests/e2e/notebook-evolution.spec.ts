@@ -55,7 +55,7 @@ test("Table 2's parameters come from pysim, out-of-range values are refused with
   await expect(cell.locator(".evo-form .refused")).toContainText("[2, 10000]");
   await expect(cell.locator('input[name="population"]')).toHaveValue("50");
   await setField(cell, "pso.w", "20");
-  await expect(cell.locator(".evo-form .refused")).toContainText("[0.0, 10.0]");
+  await expect(cell.locator(".evo-form .refused")).toContainText("a number in [0, 10]");
   await expect(cell.locator('input[name="pso.w"]')).toHaveValue("0.9");
 });
 
