@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from pysim import api, files, genome
+from pysim import api, genome
 from pysim.errors import FieldError
 
 CFG = {"optimiser": "hybrid", "groups": ["network", "springs"], "population": 4,
@@ -77,7 +77,7 @@ def test_file_check_of_run_and_genome_files_and_bad_files():
     assert gs["kind"] == "genome" and gs["genome"] == best["genome"] and gs["params"] == {"k": 6000.0}
     bad = json.loads(json.dumps(ck))
     bad["best"]["values"][130] = 25000.0
-    with pytest.raises(files.FileFormatError, match=r"best\.values\[130\] \(k2, N/m\)"):
+    with pytest.raises(FieldError, match=r"best\.values\[130\] \(k2, N/m\)"):
         api.file_check({"file": bad})
     for call, arg, field in ((api.file_check, {"file": {"format": "zip"}}, "file.format"),
                              (api.file_check, {"file": [1, 2]}, "file"),
