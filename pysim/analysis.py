@@ -15,15 +15,15 @@ move, the trial is shorter than the window) is None.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from . import genome as gen
-from .model import Model, build_model
-from .rollout import Rollout, controller_from_decoded, fish_from_decoded, simulate
+from .model import GOALS, Model, build_model
+from .rollout import Rollout, simulate_genome
 from .trajectory import derive
 
-GOALS = (0, 1, 2, 3)
 AMPLITUDE_FROM = 1.0        # s: lateral amplitudes skip the start-up (first second)
 WAVE_WINDOW = (2.0, 5.0)    # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
 MIN_WINDOW = 0.5            # s: shortest window a measure is computed on
@@ -37,7 +37,7 @@ FACING = np.pi / 4          # rad: turn_time's cone (the body axis swings with e
 class Replay:
     """One genome simulated towards each goal (fish index = position in `goals`)."""
     model: Model
-    decoded: dict
+    decoded: gen.Decoded
     fish: object
     rollout: Rollout
     traj: dict               # trajectory.derive output, batch = len(goals)
@@ -45,20 +45,13 @@ class Replay:
 
 
 def replay(g: dict, goals=GOALS, steps: int | None = None) -> Replay:
-    """Simulate genome `g` (files.load_genome output) towards `goals`, one fish per goal.
-
-    Attachment-evolving genomes take the per-fish spring path, as evolution evaluates
-    them, so the fitness matches the stored one to rounding.
-    """
+    """Simulate genome `g` (files.load_genome output) towards `goals`, one fish per goal
+    (rollout.simulate_genome: as evolution evaluates it, so the fitness matches the
+    stored one to rounding)."""
     model = build_model(g["model_params"])
-    lay = gen.layout(g["groups"])
-    decoded = gen.decode(lay, np.asarray(g["values"], float)[None, :],
-                         gen.defaults_from_params(model.params))
-    G = len(goals)
-    fish = fish_from_decoded(model, decoded, repeat=G, per_fish="attachments" in lay.groups)
-    r = simulate(model, fish, controller_from_decoded(decoded, repeat=G),
-                 np.asarray(goals), steps=steps, record=True)
-    return Replay(model, decoded, fish, r, derive(model, fish, r.record), tuple(goals))
+    run = simulate_genome(model, gen.layout(g["groups"]), g["values"], goals, steps=steps, record=True)
+    assert run.rollout.record is not None
+    return Replay(model, run.decoded, run.fish, run.rollout, derive(model, run.fish, run.rollout.record), run.goals)
 
 
 def _window(t, t0, t1):
@@ -199,7 +192,7 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
     """
     t = np.asarray(t, float)
     q = np.asarray(joint_angle, float)
-    out = {"frequency": None, "period": None, "amplitude": None, "phase_lag": None,
+    out: dict[str, Any] = {"frequency": None, "period": None, "amplitude": None, "phase_lag": None,
            "phase_lag_cycles": None, "amplitude_ratio": None, "window": list(window)}
     sel = _window(t, *window)
     if sel is None:
@@ -272,10 +265,10 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
         "stored_fitness": g.get("fitness"),
         "per_goal": per_goal,
         "diverged": r.bad.tolist(),
-        "k": d["k"][0].tolist() if springs else None,
-        "b": d["b"][0].tolist() if springs else None,
-        "u": d["u"][0].tolist() if att else None,
-        "v": d["v"][0].tolist() if att else None,
+        "k": d.k[0].tolist() if springs else None,
+        "b": d.b[0].tolist() if springs else None,
+        "u": d.u[0].tolist() if att else None,
+        "v": d.v[0].tolist() if att else None,
         "reach_time": reach,
         "trial": float(t[-1]),
         "head_amplitude": amp["head_amplitude"],

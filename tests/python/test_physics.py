@@ -3,7 +3,7 @@ batching and the divergence guard. Every test asserts numbers."""
 
 import numpy as np
 import pytest
-from helpers import max_joint_deg, mean_speed, swim
+from helpers import max_joint_deg, swim
 
 from pysim.drives import Constant, Network, Table, Wave
 from pysim.fish import make_fish
@@ -11,7 +11,6 @@ from pysim.model import build_model
 from pysim.physics import heave, mass_matrix, natural_lengths, unit
 from pysim.rollout import simulate
 from pysim.state import initial_state
-from pysim.bench import random_net
 
 Z_SMALL = np.array([0.25, -0.1, 0.2])   # bends the fish without reaching a joint limit
 
@@ -46,8 +45,9 @@ def _energy(m, f, rec, z):
 
 @pytest.mark.parametrize("substeps,bound", [(3, 0.02), (12, 0.0015)])
 def test_energy_without_water_or_damping_drifts_within_the_second_order_bound(substeps, bound):
-    """Leapfrog is second order: |ΔE|/E over 5 s stays under 2 % at the default 3 sub-steps
-    (measured 1.3 %) and shrinks ~16x for 4x the sub-steps (measured 0.07 % at 12)."""
+    """Leapfrog is second order: |ΔE|/E over 5 s stays under 2 % at 3 sub-steps (one fewer
+    than the default 4; measured 1.3 %) and shrinks ~16x for 4x the sub-steps (measured
+    0.07 % at 12)."""
     m = build_model(dict(water=0, b=0, substeps=substeps))
     f = make_fish(m, 1)
     r = simulate(m, f, Constant(Z_SMALL), 0, record=True)
@@ -84,15 +84,16 @@ def test_wild_genomes_stay_finite_and_within_the_joint_limits(experiment):
     the kind evolution tries. None diverges, no joint passes 61° (measured 60.5°; before
     the sub-step redo and the implicit yaw drag, 2 and 1 of 200 diverged and joints of
     the others reached 68.5° and 63.1°)."""
+    from dataclasses import replace
+
     from pysim import genome
     from pysim.rollout import controller_from_decoded, fish_from_decoded
     m = build_model()
     lay = genome.layout(genome.EXPERIMENTS[experiment])
     rng = np.random.default_rng(11)
     dec = genome.decode(lay, genome.random_genomes(lay, 200, rng), genome.defaults_from_params(m.params))
-    dec["k"] = rng.uniform(15000, 20000, dec["k"].shape)
-    dec["b"] = rng.uniform(0, 50, dec["b"].shape)
-    dec["a1"], dec["a2"] = dec["a1"] * 3, dec["a2"] * 3
+    k = rng.uniform(15000, 20000, dec.k.shape)
+    dec = replace(dec, k=k, b=rng.uniform(0, 50, dec.b.shape), a1=dec.a1 * 3, a2=dec.a2 * 3)
     r = simulate(m, fish_from_decoded(m, dec), controller_from_decoded(dec), 0, record=True)
     assert not r.bad.any()
     assert max_joint_deg(r) < 61.0
@@ -113,7 +114,12 @@ def test_a_lone_coasting_fish_slows_as_the_quadratic_drag_law_says():
     analytic = v0 / (1 + K * v0 * t / m.total_mass)
     # translation uses the step's velocity for the drag: first order, 1.7e-4 v0 at 4 sub-steps
     assert np.abs(v.real - analytic).max() / v0 < 5e-4
-    assert v.real[-1] == pytest.approx(1.437, abs=0.002)         # 3 m/s -> 1.44 m/s after 5 s
+    # pinned against a reference run at 64 sub-steps (measured: 1.43727 m/s here, 1.43770 m/s
+    # there, 1.43773 m/s analytic): 3 m/s -> 1.44 m/s after 5 s
+    m64 = build_model(dict(substeps=64))
+    ref = simulate(m64, make_fish(m64, 1), Constant(0.0), 0, record=True,
+                   state=initial_state(m64, 1).replace(Xd=np.array([v0 + 0j])))
+    assert v.real[-1] == pytest.approx(ref.record["Xd"][0].real[-1], rel=5e-4)
 
 
 def test_density_decides_sinking_floating_or_staying():
@@ -171,8 +177,11 @@ def test_fish_i_of_a_batch_equals_the_same_fish_alone_bit_for_bit(per_fish):
 
 
 def test_network_fish_alone_equals_in_batch_and_runs_repeat_exactly():
+    from pysim import genome
+    from pysim.rollout import controller_from_decoded
     m = build_model()
-    net = random_net(5, seed=2)
+    lay = genome.layout(("network",))
+    net = controller_from_decoded(genome.decode(lay, genome.random_genomes(lay, 5, np.random.default_rng(2)))).net
     f = make_fish(m, 5)
     a = simulate(m, f, Network(net), 0, steps=90)
     b = simulate(m, f, Network(net), 0, steps=90)

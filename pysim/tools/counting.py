@@ -34,12 +34,12 @@ class Counted(np.ndarray):
         Counted.calls += 1
         return _wrap(np.asarray(self)[key])
 
-    @property
+    @property  # type: ignore[misc]
     def real(self):
         Counted.calls += 1
         return _wrap(np.asarray(self).real)
 
-    @property
+    @property  # type: ignore[misc]
     def imag(self):
         Counted.calls += 1
         return _wrap(np.asarray(self).imag)
@@ -92,10 +92,3 @@ def counted(obj):
         if isinstance(v, np.ndarray):
             changes[f.name] = v.view(Counted)
     return dataclasses.replace(obj, **changes)
-
-
-def count(fn, *args, **kwargs) -> tuple[int, object]:
-    """(numpy calls made by fn(*args), its result)."""
-    Counted.calls = 0
-    out = fn(*args, **kwargs)
-    return Counted.calls, out

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import genome
-from .drives import Wave
-from .fish import make_fish
-from .model import build_model
-from .rollout import evaluate, simulate
+from .. import genome
+from ..drives import Wave
+from ..fish import make_fish
+from ..model import build_model
+from ..rollout import evaluate, simulate
 
 
 def run(steps: int = 120) -> dict:
@@ -23,6 +23,7 @@ def run(steps: int = 120) -> dict:
     lay = genome.layout(genome.EXPERIMENTS[3])
     g = genome.random_genomes(lay, 6, np.random.default_rng(7))
     ev = evaluate(m, genome.decode(lay, g, genome.defaults_from_params(m.params)), steps=steps)
+    assert wave.record is not None
     X = wave.record["X"][0]
     return dict(
         wave_x=X.real.tolist(), wave_y=X.imag.tolist(), wave_th=wave.final.th[0].tolist(),

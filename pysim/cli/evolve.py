@@ -1,0 +1,285 @@
+"""`python -m pysim evolve` and `python -m pysim replay` (added to pysim.cli's parser).
+
+    python -m pysim evolve --experiment 1 --out run.json          # the paper's scale
+    python -m pysim evolve --resume run.json                      # continue a checkpoint
+    python -m pysim replay run.json --goal 0 --out traj.json      # best genome's trajectory
+
+Ctrl-C during `evolve` writes a checkpoint to --out and exits with status 130.  Wrong
+arguments or files: one line naming the field and the allowed values, exit status 2.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from typing import Any
+import sys
+import time
+
+from .. import genome, trajectory
+from ..errors import FieldError
+from ..evolution import INTEGER_FIELDS, ConfigError, Run, RunConfig
+from ..optim import REGISTRY
+from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range
+
+# RunConfig field -> the flag that sets it, so messages name what the user typed
+FLAG_OF = {
+    "experiment": "--experiment",
+    "groups": "--evolve",
+    "optimizer": "--optimizer",
+    "population": "--population",
+    "iterations": "--iterations",
+    "seed": "--seed",
+    "optimizer_params": "--opt",
+    "model_params": "--param",
+}
+DEFAULTS: dict[str, Any] = {
+    f.name: f.default
+    for f in dataclasses.fields(RunConfig)
+    if f.name in ("experiment", "optimizer", "population", "iterations", "seed")
+}
+
+
+def add_commands(subparsers) -> None:
+    """Add the evolve and replay subcommands; each sets `func(args) -> exit status`."""
+    p = subparsers.add_parser("evolve", help="evolve a fish (PSO, GA or their hybrid)", description=__doc__.split("\n\n")[0])
+    p.add_argument(
+        "--experiment",
+        type=int,
+        default=None,
+        help=f"{', '.join(map(str, genome.EXPERIMENTS))} (default {DEFAULTS['experiment']})",
+    )
+    p.add_argument(
+        "--evolve",
+        default=None,
+        metavar="GROUPS",
+        help="gene groups, comma separated, from network,springs,attachments (overrides --experiment)",
+    )
+    p.add_argument("--optimizer", default=None, help=f"one of {', '.join(REGISTRY)} (default {DEFAULTS['optimizer']})")
+    p.add_argument("--population", type=int, default=None, help=f"default {DEFAULTS['population']} (paper)")
+    p.add_argument(
+        "--iterations", type=int, default=None, help=f"default {DEFAULTS['iterations']} (paper); with --resume: the new total"
+    )
+    p.add_argument("--seed", type=int, default=None, help=f"default {DEFAULTS['seed']}")
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="model parameter override (see `python -m pysim model`), repeatable",
+    )
+    p.add_argument(
+        "--opt",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="optimiser parameter, e.g. patience=5 or pso.w=0.7, repeatable",
+    )
+    p.add_argument("--out", default=None, help="run file to write (JSON)")
+    p.add_argument(
+        "--resume", default=None, metavar="RUN.json", help="continue this run file (writes to --out, default the same file)"
+    )
+    p.add_argument(
+        "--checkpoint-every",
+        type=int,
+        default=10,
+        metavar="N",
+        help="write the run file every N iterations (default 10; 0: only at the end)",
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.set_defaults(func=cmd_evolve)
+
+    r = subparsers.add_parser("replay", help="trajectory of a run's best genome")
+    r.add_argument("file", help="run file or genome file (JSON)")
+    r.add_argument("--goal", type=int, default=0, help=GOAL_HELP)
+    r.add_argument("--out", default=None, help="trajectory JSON (default: FILE.goalN.traj.json)")
+    r.set_defaults(func=cmd_replay)
+
+
+def _assignments(items, what):
+    """['a=1', 'pso.w=0.7'] -> {'a': 1, 'pso': {'w': 0.7}} (values parsed as JSON)."""
+    out = {}
+    for item in items:
+        if "=" not in item:
+            raise FieldError(what, "NAME=VALUE", item)
+        name, text = item.split("=", 1)
+        try:
+            value = json.loads(text)
+        except json.JSONDecodeError:
+            value = text
+        *head, last = name.strip().split(".")
+        d = out
+        for key in head:
+            d = d.setdefault(key, {})
+        d[last] = value
+    return out
+
+
+def _config_from_args(a) -> RunConfig:
+    groups = None
+    if a.evolve is not None:
+        groups = tuple(g.strip() for g in a.evolve.split(",") if g.strip())
+    given = lambda name: DEFAULTS[name] if getattr(a, name) is None else getattr(a, name)
+    try:
+        return RunConfig(
+            experiment=given("experiment"),
+            groups=groups,
+            optimizer=given("optimizer"),
+            population=given("population"),
+            iterations=given("iterations"),
+            seed=given("seed"),
+            optimizer_params=_assignments(a.opt, "--opt"),
+            model_params=_assignments(a.param, "--param"),
+        )
+    except ConfigError as e:  # name the flag the user typed, then the field under it
+        head, _, rest = e.field.partition(".")
+        field = FLAG_OF.get(head, head) + (f" {rest}" if rest else "")
+        if head == "groups" and a.evolve is not None:
+            raise FieldError(field, e.allowed, a.evolve) from None  # what was typed
+        raise FieldError(field, e.allowed, e.got) if e.has_got else FieldError(field, e.allowed) from None
+
+
+def _load(path: str, flag: str, load):
+    """load(path) (pysim.files), its error as a FieldError on `flag`, message kept."""
+    from ..files import FileFormatError
+
+    try:
+        return load(path)
+    except FileFormatError as e:
+        raise FieldError(flag, "a valid pysim file", path, message=str(e)) from None
+
+
+def _resume_from_args(a) -> Run:
+    from ..files import load_run
+
+    fixed = (
+        [n for n in ("experiment", "evolve", "optimizer", "population", "seed") if getattr(a, n) is not None]
+        + (["param"] if a.param else [])
+        + (["opt"] if a.opt else [])
+    )
+    if fixed:
+        raise FieldError(
+            f"--{fixed[0]}",
+            "nothing: a resumed run keeps its configuration; only --iterations (the new total) and --out may be given",
+            getattr(a, fixed[0]),
+            message=f"--{fixed[0]}: a resumed run keeps its configuration; only "
+            "--iterations (the new total) and --out may be given",
+        )
+    state = _load(a.resume, "--resume", load_run)
+    if a.iterations is not None:
+        done = state["iteration"]
+        in_range(a.iterations, "--iterations", done, INTEGER_FIELDS["iterations"][1])
+        state["config"] = {**state["config"], "iterations": a.iterations}
+    return Run.from_state(state)
+
+
+def _fmt_time(s):
+    s = int(round(s))
+    return f"{s // 3600}h{s // 60 % 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
+
+
+def _progress(rec, started, done_at_start, tty):
+    n, total = rec["iteration"], rec["iterations"]
+    per = (time.perf_counter() - started) / max(1, n - done_at_start)
+    width = 20
+    bar = "#" * int(width * n / total) + "-" * (width - int(width * n / total))
+    line = (
+        f"[{bar}] {n}/{total} {rec['phase']:3s} best {rec['best_ever']:.6g} "
+        f"mean {rec['mean']:.6g} {per:.2f} s/it ETA {_fmt_time(per * (total - n))}"
+    )
+    if tty:
+        sys.stderr.write("\r" + line + "\x1b[K" + ("\n" if n == total else ""))
+    elif n == total or n % 10 == 0 or n == done_at_start + 1:
+        sys.stderr.write(line + "\n")
+    sys.stderr.flush()
+
+
+def cmd_evolve(a) -> int:
+    from ..files import save_run
+
+    if a.checkpoint_every < 0:
+        raise FieldError("--checkpoint-every", "an integer >= 0", a.checkpoint_every)
+    if a.resume:
+        run = _resume_from_args(a)
+        out = a.out or a.resume
+    else:
+        if not a.out:
+            raise FieldError(
+                "--out",
+                "the run file to write (required unless --resume)",
+                message="--out: required (the run file to write), unless --resume",
+            )
+        run = Run(_config_from_args(a))
+        out = a.out
+    cfg = run.config
+    print(
+        f"evolve: groups {','.join(cfg.groups or ())} ({run.layout.n} genes), {cfg.optimizer}, "
+        f"population {cfg.population}, iterations {cfg.iterations}, seed {cfg.seed}"
+        + (f", resumed at {run.iteration}" if a.resume else ""),
+        file=sys.stderr,
+    )
+    tty = sys.stderr.isatty()
+    started, done_at_start = time.perf_counter(), run.iteration
+    try:
+        for rec in run:
+            if not a.quiet:
+                _progress(rec, started, done_at_start, tty)
+            if a.checkpoint_every and rec["iteration"] % a.checkpoint_every == 0:
+                save_run(out, run)
+    except KeyboardInterrupt:
+        save_run(out, run)
+        print(
+            f"\ninterrupted after iteration {run.iteration}; checkpoint written to {out}; "
+            f"continue with: python -m pysim evolve --resume {out}",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
+    save_run(out, run)
+    total = time.perf_counter() - started
+    n = run.iteration - done_at_start
+    print(
+        f"total time {total:.1f} s for {n} iterations ({total / max(n, 1):.3f} s/iteration); "
+        f"best fitness {run.best_fitness:.6g} (per goal "
+        f"{', '.join(f'{v:.4g}' for v in run.best_per_goal)}); wrote {out}",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def cmd_replay(a) -> int:
+    from ..files import load_genome
+
+    goal(a.goal)
+    g = _load(a.file, "FILE", load_genome)
+    out = a.out or (a.file[:-5] if a.file.endswith(".json") else a.file) + f".goal{a.goal}.traj.json"
+    traj, fitness = replay(g, a.goal)
+    with open(out, "w") as fh:
+        json.dump(traj, fh, allow_nan=False)
+    stored = g["per_goal"][a.goal] if g["per_goal"] is not None else None
+    print(
+        f"replay: goal {a.goal} fitness {fitness:.9g}"
+        + (f" (stored {stored:.9g})" if stored is not None else "")
+        + f"; wrote {out}",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def replay(g: dict, goal: int):
+    """Simulate a loaded genome (files.load_genome) towards one goal, recording.
+
+    Returns (trajectory dict, that goal's fitness)."""
+    from ..model import build_model
+    from ..rollout import simulate_genome
+
+    model = build_model(g["model_params"])
+    run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
+    meta = {
+        "source": "replay",
+        "goal": goal,
+        "groups": list(g["groups"]),
+        "genome": g["values"].tolist(),
+        "fitness": g["fitness"],
+        "per_goal": g["per_goal"],
+    }
+    return trajectory.to_json(model, run.fish, run.rollout, index=0, meta=meta), float(run.rollout.fitness[0])
