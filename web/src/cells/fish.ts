@@ -8,10 +8,11 @@ import { fmt, prettyUnit } from "../notebook/params";
 import { cellScene } from "../notebook/scene";
 import type { Json, Trajectory } from "../protocol";
 import { planeToThree } from "../render/coords";
+import { OKABE_ITO } from "../plot/palette";
 
 interface RawBody { name: string; length: number; height_front: number; height_back: number; width_front: number; width_back: number; mass: number; volume: number }
 
-const JOINT_COLOURS = [0xffd166, 0x06d6a0, 0x4cc9f0, 0xf72585, 0xb388ff];
+const JOINT_COLOURS = [OKABE_ITO.yellow, OKABE_ITO.skyBlue, OKABE_ITO.vermillion, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
 
 export const fishCell: Cell = {
   id: "fish", title: "The fish", covers: "Table 1",
@@ -109,7 +110,7 @@ export const fishCell: Cell = {
       x: { label: "time", unit: "s", min: 0 },
       y: { label: "joint angle", unit: "°", min: -75, max: 75 },
       series: [...JOINT_COLOURS.map((c, j) => ({ name: `joint ${j + 1}`, colour: c })),
-        { name: "limit", colour: 0xff6b6b, width: 1 }, { name: "", colour: 0xff6b6b, width: 1 }],
+        { name: "limit", colour: OKABE_ITO.white, width: 1, dash: "long" as const }, { name: "", colour: OKABE_ITO.white, width: 1, dash: "long" as const }],
       height: "7.5rem",
     });
     let last: Trajectory | null = null;

@@ -39,6 +39,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const message = el("div", "share-message");
   message.setAttribute("role", "alert");
   const check = el("p", "share-check");
+  check.setAttribute("role", "status");
   const galleryBox = el("div", "gallery");
   galleryBox.textContent = "Loading the gallery…";
   const { view } = cellScene(widget);

@@ -8,8 +8,11 @@ import { fmt } from "../notebook/params";
 import { cellScene, topDown } from "../notebook/scene";
 import { column, driveSpec, headDistance, times } from "../notebook/sim";
 import type { DriveSpec, Trajectory } from "../protocol";
+import { OKABE_ITO } from "../plot/palette";
 
-const SPRING_COLOURS = [0xff8fa3, 0xffd166, 0x7ae582, 0xc9184a, 0xe09f3e, 0x2d6a4f];
+// One colour per spring pair (colour-blind safe); the right spring of a pair is dashed.
+const PAIR_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow];
+const springSeries = (names: string[]) => names.map((n, s) => ({ name: n, colour: PAIR_COLOURS[s % 3]!, dash: s < 3 ? "solid" as const : "dash" as const }));
 
 export const springsCell: Cell = {
   id: "springs", title: "Springs as muscles", covers: "eqs. 1–3",
@@ -39,11 +42,11 @@ export const springsCell: Cell = {
 
     const lengths = ctx.plots.create(plotRow, {
       title: "spring lengths", x: { label: "time", unit: "s", min: 0 }, y: { label: "length", unit: "m" },
-      series: names.map((n, s) => ({ name: n, colour: SPRING_COLOURS[s]! })), height: "7rem",
+      series: springSeries(names), height: "7rem",
     });
     const forces = ctx.plots.create(plotRow, {
       title: "spring forces (> 0 pulls)", x: { label: "time", unit: "s", min: 0 }, y: { label: "force", unit: "N" },
-      series: names.map((n, s) => ({ name: n, colour: SPRING_COLOURS[s]! })), height: "7rem",
+      series: springSeries(names), height: "7rem",
     });
 
     // ---- controls (every range from pysim)

@@ -177,6 +177,7 @@ export class ConfigForm {
     const box = fieldset("Optimiser (Table 2, eqs. 8–9)");
     const sel = document.createElement("select");
     sel.name = "optimiser";
+    sel.setAttribute("aria-label", "optimiser"); // axe select-name: the legend does not name a bare <select>
     const defaults = this.defaults();
     for (const name of Object.keys(defaults)) {
       const o = document.createElement("option");

@@ -51,7 +51,6 @@ export function numberControl(spec: ParamSpec, o: ControlOptions): NumberControl
   slider.max = String(shi);
   slider.step = String(step);
   slider.setAttribute("aria-label", `${o.label ?? spec.doc} (slider)`);
-  slider.tabIndex = -1;
   const box = document.createElement("input");
   box.type = "text";
   box.inputMode = "decimal";

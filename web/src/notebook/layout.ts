@@ -4,6 +4,7 @@
 // no work). A cell that throws while mounting shows its error and the others go on.
 import type { Cell, CellContext, CellParts, MountedCell } from "./cell";
 import type { UrlState } from "../url/state";
+import { announceErrors } from "../ui/live";
 
 export interface Notebook {
   mounted: Map<string, MountedCell>;
@@ -72,6 +73,7 @@ function frame(cell: Cell, n: number): CellParts {
   side.append(prose, controls);
   const main = div("cell-main");
   main.append(widget, status);
+  announceErrors(status);
   const body = div("cell-body");
   body.append(side, main);
   root.append(h, body);

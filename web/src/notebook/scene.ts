@@ -1,5 +1,7 @@
 // A cell's 3D scene: a FishView in the widget area, built from pysim's model once Python
-// is ready. Page scrolling stays page scrolling (no wheel zoom inside a notebook).
+// is ready. Page scrolling stays page scrolling (no wheel zoom inside a notebook; a
+// pinch zooms on touch screens, + and − from the keyboard). Each scene has a play/pause
+// button: moving content can be stopped (WCAG 2.2.2) and, with reduced motion, started.
 import type { ModelDescription } from "../protocol";
 import { FishView } from "../render/view";
 
@@ -8,7 +10,12 @@ export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView;
   el.className = cls;
   widget.append(el);
   const view = new FishView(el);
-  view.controls.enableZoom = false;
+  const title = widget.closest("section")?.querySelector("h2")?.childNodes;
+  if (title) view.label = `3D view, ${[...title].filter((n) => !(n instanceof HTMLElement)).map((n) => n.textContent).join("").trim()}`;
+  // Zoom stays on for pinch and keys; the wheel is stopped before OrbitControls sees it
+  // (capture on the container), so it scrolls the page as before.
+  el.addEventListener("wheel", (e) => e.stopPropagation(), { capture: true });
+  playButton(view, el);
   skipWhenOffscreen(view, el);
   return { view, el };
 }
@@ -20,6 +27,25 @@ export function topDown(view: FishView, model: ModelDescription, distance = 5.5)
   view.camera.position.set(x, distance, -y + distance * 0.45);
   view.controls.update();
   view.requestRender();
+}
+
+/** Play / pause for the scene's replay (hidden until there is something to play). */
+function playButton(view: FishView, el: HTMLElement): void {
+  const b = document.createElement("button");
+  b.type = "button";
+  b.className = "scene-play";
+  b.hidden = true;
+  const show = (): void => {
+    const p = view.player;
+    b.hidden = p.frameCount < 2;
+    b.textContent = p.playing ? "❚❚ pause" : "▶ play";
+    b.setAttribute("aria-label", p.playing ? "pause the replay" : "play the replay");
+    b.dataset["state"] = p.playing ? "playing" : p.held ? "held" : "paused";
+  };
+  b.addEventListener("click", () => { if (view.player.playing) view.player.pause(); else view.player.play(true); });
+  view.player.onState(show);
+  el.append(b);
+  show();
 }
 
 /**

@@ -7,6 +7,7 @@ import { Line2 } from "three/examples/jsm/lines/Line2.js";
 import { LineGeometry } from "three/examples/jsm/lines/LineGeometry.js";
 import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 import type { PlotHub } from "./hub";
+import { DASHES, assignDashes, swatchBackground, type Dash } from "./palette";
 import { niceRange, tickLabel, ticks } from "./ticks";
 
 export interface AxisOptions {
@@ -24,6 +25,8 @@ export interface SeriesOptions {
   colour: string | number;
   /** line width in CSS pixels (default 2) */
   width?: number;
+  /** line pattern; by default chosen so series differ in greyscale (palette.ts) */
+  dash?: Dash;
 }
 
 export interface Band {
@@ -74,6 +77,10 @@ export class Plot {
   private range = { x: [0, 1] as [number, number], y: [0, 1] as [number, number] };
   private readonly resize: ResizeObserver;
   private disposed = false;
+  /** the plot in words (the canvas's aria-label), refreshed at most once a second */
+  description = "";
+  private describedAt = -Infinity;
+  private describeTimer: ReturnType<typeof setTimeout> | null = null;
   private readonly seen: IntersectionObserver;
   /** on screen (the hub skips plots that are not; they draw when they come into view) */
   visible = true;
@@ -83,27 +90,34 @@ export class Plot {
     this.root = el("figure", "plot");
     if (o.title) this.root.append(el("figcaption", "plot-title", o.title));
     const legend = el("div", "plot-legend");
-    for (const s of o.series) {
+    const dashes = assignDashes(o.series);
+    o.series.forEach((s, i) => {
       const item = el("span", "plot-key");
       const sw = el("i", "plot-swatch");
-      sw.style.background = new THREE.Color(s.colour).getStyle();
+      const colour = new THREE.Color(s.colour);
+      sw.style.background = swatchBackground(colour.getStyle(), dashes[i]!);
+      item.dataset["colour"] = colour.getHexString();
+      item.dataset["dash"] = dashes[i]!;
       item.append(sw, s.name);
       legend.append(item);
-    }
+    });
     this.root.append(legend);
     this.root.append(el("div", "plot-ylabel", axisTitle(o.y)));
     this.area = el("div", "plot-area");
     this.area.style.height = o.height ?? "10rem";
     this.canvas = document.createElement("canvas");
+    this.canvas.setAttribute("role", "img");
     this.tickLayer = el("div", "plot-ticks");
     this.area.append(this.canvas, this.tickLayer);
     this.root.append(this.area, el("div", "plot-xlabel", axisTitle(o.x)));
     container.append(this.root);
 
-    this.series = o.series.map((s) => ({
-      opts: s, xs: [], ys: [], line: null,
-      material: new LineMaterial({ color: new THREE.Color(s.colour).getHex(), linewidth: s.width ?? 2 }),
-    }));
+    this.series = o.series.map((s, i) => {
+      const d = DASHES[dashes[i]!];
+      const material = new LineMaterial({ color: new THREE.Color(s.colour).getHex(), linewidth: s.width ?? 2 });
+      if (d) Object.assign(material, { dashed: true, dashSize: d[0], gapSize: d[1] });
+      return { opts: s, xs: [], ys: [], line: null, material };
+    });
     this.scene.add(this.bandGroup);
     this.grid = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: GRID }));
     this.scene.add(this.grid);
@@ -120,6 +134,7 @@ export class Plot {
     });
     this.seen.observe(this.area);
     this.fit();
+    this.describe(true);
   }
 
   /** Replace series i's data. */
@@ -188,6 +203,7 @@ export class Plot {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
+    if (this.describeTimer) clearTimeout(this.describeTimer);
     this.hub.forget(this);
     this.resize.disconnect();
     this.seen.disconnect();
@@ -211,6 +227,34 @@ export class Plot {
   private changed(): void {
     this.dataDirty = true;
     this.hub.request(this);
+    this.describe();
+  }
+
+  /**
+   * The text alternative: per series with data, its last value and where, and its
+   * range ("best so far 3.6e8 at iteration 5, from 12 to 3.6e8"). At most once a
+   * second (streaming appends are frequent); a trailing update catches the last point.
+   */
+  describe(now = false): void {
+    const wait = 1000 - (performance.now() - this.describedAt);
+    if (!now && wait > 0) {
+      this.describeTimer ??= setTimeout(() => { this.describeTimer = null; this.describe(true); }, wait);
+      return;
+    }
+    this.describedAt = performance.now();
+    const yu = this.o.y.unit ? ` ${this.o.y.unit}` : "", xu = this.o.x.unit ? ` ${this.o.x.unit}` : "";
+    const parts: string[] = [];
+    for (const s of this.series) {
+      const n = s.ys.length;
+      if (!n || !s.opts.name) continue;
+      let lo = Infinity, hi = -Infinity;
+      for (const v of s.ys) if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+      parts.push(`${s.opts.name} ${num(s.ys[n - 1]!)}${yu} at ${this.o.x.label} ${num(s.xs[n - 1]!)}${xu}`
+        + (n > 1 && hi > lo ? `, from ${num(lo)} to ${num(hi)}` : ""));
+    }
+    const what = `${this.o.title ?? "plot"}: ${this.o.y.label} against ${this.o.x.label}`;
+    this.description = `${what}. ${parts.length ? parts.slice(0, 8).join("; ") + (parts.length > 8 ? `; and ${parts.length - 8} more series` : "") : "no data yet"}.`;
+    this.canvas.setAttribute("aria-label", this.description);
   }
 
   private fit(): void {
@@ -268,6 +312,7 @@ export class Plot {
       const g = new LineGeometry();
       g.setPositions(pts);
       s.line = new Line2(g, s.material);
+      if (s.material.dashed) s.line.computeLineDistances();
       s.line.frustumCulled = false;
       this.scene.add(s.line);
     }
@@ -328,6 +373,14 @@ export class Plot {
     g.setAttribute("position", new THREE.Float32BufferAttribute(seg, 3));
     this.grid.geometry = g;
   }
+}
+
+/** A number for the text alternative: 3 significant digits, powers of ten as 3.6e8. */
+function num(v: number): string {
+  if (!Number.isFinite(v)) return String(v);
+  const a = Math.abs(v);
+  if (a !== 0 && (a >= 1e5 || a < 1e-3)) return v.toExponential(1).replace("e+", "e");
+  return String(Number(v.toPrecision(3)));
 }
 
 function axisTitle(a: AxisOptions): string {

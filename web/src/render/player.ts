@@ -11,6 +11,9 @@ export class Player {
   private raf: number | null = null;
   private last = 0;
   private readonly endListeners = new Set<() => void>();
+  private readonly stateListeners = new Set<() => void>();
+  /** under prefers-reduced-motion, a replay waiting for the user's play (see play) */
+  held = false;
 
   constructor(private readonly onFrame: FrameCallback) {}
 
@@ -20,21 +23,43 @@ export class Player {
 
   load(frames: number, dt: number): void {
     this.pause();
+    this.held = false;
     this.frames = frames;
     this.dt = dt;
     this.seek(0);
+    this.changed();
   }
 
-  play(): void {
+  /**
+   * Start playback. With prefers-reduced-motion nothing moves on its own: a play the
+   * page asks for (`byUser` false) stays paused at its frame (`held`) until the user
+   * presses the scene's play button.
+   */
+  play(byUser = false): void {
     if (this.raf !== null || this.frames === 0) return;
+    if (!byUser && reducedMotion()) { this.held = true; this.changed(); return; }
+    this.held = false;
     if (this.frame >= this.frames - 1) this.time = 0;
     this.last = performance.now();
     this.raf = requestAnimationFrame(this.tick);
+    this.changed();
   }
 
   pause(): void {
     if (this.raf !== null) cancelAnimationFrame(this.raf);
+    const was = this.raf !== null;
     this.raf = null;
+    if (was) this.changed();
+  }
+
+  /** Called when playback starts, stops or is held (the scene's play button follows it). */
+  onState(f: () => void): () => void {
+    this.stateListeners.add(f);
+    return () => this.stateListeners.delete(f);
+  }
+
+  private changed(): void {
+    for (const f of this.stateListeners) f();
   }
 
   seek(frame: number): void {
@@ -62,10 +87,16 @@ export class Player {
         this.raf = null;
         this.onFrame(this.frame);
         for (const f of this.endListeners) f();
+        this.changed();
         return;
       }
     }
     this.onFrame(this.frame);
     this.raf = requestAnimationFrame(this.tick);
   };
+}
+
+/** The reader asked for less motion (prefers-reduced-motion: reduce). */
+export function reducedMotion(): boolean {
+  return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
 }

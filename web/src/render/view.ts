@@ -5,6 +5,7 @@ import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { ModelDescription, Trajectory } from "../protocol";
 import { planeToThree } from "./coords";
+import { describeFrame, describeRest } from "./describe";
 import { FishMesh } from "./fish";
 import { Goals } from "./goals";
 import { Player } from "./player";
@@ -34,6 +35,11 @@ export class FishView {
   renders = 0;
   private readonly frameListeners = new Set<(frame: number) => void>();
   private readonly raycaster = new THREE.Raycaster();
+  /** what the scene shows, in words (the canvas's aria-label; cells may set the prefix) */
+  label = "3D view";
+  description = "";
+  private describedAt = -Infinity;
+  private describeTimer: ReturnType<typeof setTimeout> | null = null;
 
   constructor(private readonly container: HTMLElement) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
@@ -44,7 +50,14 @@ export class FishView {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0, 0, 0);
     this.controls.addEventListener("change", () => this.requestRender());
+    // Keyboard: focusable, named, and orbited with the arrow keys (+ and − zoom).
+    const canvas = this.renderer.domElement;
+    canvas.tabIndex = 0;
+    canvas.setAttribute("role", "img");
+    canvas.addEventListener("keydown", (e) => this.onKey(e));
     this.player = new Player((frame) => this.showFrame(frame));
+    this.player.onState(() => this.describe(true));
+    this.describe(true);
     this.resize = new ResizeObserver(() => this.fit());
     this.resize.observe(container);
     this.fit();
@@ -65,6 +78,7 @@ export class FishView {
     this.fish[0]!.mesh.setPose(model.restPose, 0, 0);
     this.fish[0]!.springs.update(model.restSpringEnds, 0, new Float32Array(model.nSprings), 0, 0, 1);
     this.requestRender();
+    this.describe(true);
   }
 
   /** Show a trajectory (all its fish) at frame 0; play it with `player.play()`. */
@@ -83,6 +97,40 @@ export class FishView {
     for (const v of t.springForce) max = Math.max(max, Math.abs(v));
     this.forceScale = max;
     this.player.load(t.frames, t.dt);
+    this.describe(true);
+  }
+
+  /**
+   * Refresh the text alternative: at most once a second while playing (a trailing
+   * update catches the last frame), at once when `now` (a new model, trajectory, pause).
+   */
+  describe(now = false): void {
+    const wait = 1000 - (performance.now() - this.describedAt);
+    if (!now && wait > 0) {
+      this.describeTimer ??= setTimeout(() => { this.describeTimer = null; this.describe(true); }, wait);
+      return;
+    }
+    this.describedAt = performance.now();
+    const t = this.trajectory, m = this.model;
+    const what = t && m ? describeFrame(t, m, this.player.frame, this.player.playing) : m ? describeRest(m) : "loading";
+    this.description = what;
+    this.renderer.domElement.setAttribute("aria-label", `${this.label}: ${what}. Arrow keys turn the view, + and − zoom.`);
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    const turn = Math.PI / 18; // 10° a press
+    const c = this.controls;
+    switch (e.key) {
+      case "ArrowLeft": c.rotateLeft(turn); break;
+      case "ArrowRight": c.rotateLeft(-turn); break;
+      case "ArrowUp": c.rotateUp(turn); break;
+      case "ArrowDown": c.rotateUp(-turn); break;
+      case "+": case "=": c.dollyIn(1.15); break;
+      case "-": case "_": c.dollyOut(1.15); break;
+      default: return;
+    }
+    e.preventDefault(); // the page does not scroll while the view turns
+    this.requestRender();
   }
 
   /** Called with each frame shown (playback, seek): cells keep plots and overlays in step. */
@@ -142,6 +190,7 @@ export class FishView {
 
   dispose(): void {
     this.player.pause();
+    if (this.describeTimer) clearTimeout(this.describeTimer);
     this.resize.disconnect();
     this.controls.dispose();
     for (const p of this.fish) this.disposeFish(p);
@@ -175,6 +224,7 @@ export class FishView {
     }
     for (const f of this.frameListeners) f(frame);
     this.requestRender();
+    this.describe();
   }
 
   private setFishCount(n: number): void {

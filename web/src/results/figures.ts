@@ -4,8 +4,10 @@
 import type { Plot } from "../plot/plot";
 import type { PlotHub } from "../plot/hub";
 import type { ModelDescription, Trajectory } from "../protocol";
+import { OKABE_ITO } from "../plot/palette";
 
-const JOINT_COLOURS = [0xffffff, 0x8ecae6, 0x3ddc97, 0xf2a541, 0xff6b6b];
+// colour-blind safe (plot/palette.ts); similar lightnesses get dashes there
+const JOINT_COLOURS = [OKABE_ITO.white, OKABE_ITO.skyBlue, OKABE_ITO.bluishGreen, OKABE_ITO.orange, OKABE_ITO.vermillion];
 
 export class PathsFigure {
   readonly plot: Plot;
@@ -62,7 +64,8 @@ export class AttachmentsFigure {
         { name: "body outline", colour: 0x8ecae6, width: 1.5 },
         ...Array.from({ length: springs }, (_, s) => ({
           name: s < springs / 2 ? `left spring ${s + 1}` : `right spring ${s + 1 - springs / 2}`,
-          colour: s < springs / 2 ? 0xff6b6b : 0x3ddc97, width: 2.5,
+          colour: s < springs / 2 ? OKABE_ITO.vermillion : OKABE_ITO.bluishGreen, width: 2.5,
+          dash: s < springs / 2 ? "solid" as const : "dash" as const,
         })),
       ],
       height: "9rem",

@@ -1,0 +1,39 @@
+// The 3D scene in words, for screen readers (the canvas's text alternative): where each
+// fish is, how far from its goal, how fast it swims, and the playback time. Pure
+// functions of the trajectory; FishView calls them at most once a second.
+import type { ModelDescription, Trajectory } from "../protocol";
+
+/** The scene at rest (no trajectory yet). */
+export function describeRest(model: ModelDescription): string {
+  const goals = model.goals.length;
+  return `the fish at rest, ${model.bodies.length} bodies${goals ? `; ${goals} goals shown` : ""}`;
+}
+
+/**
+ * The scene at `frame`: per fish (at most four), its distance to its goal (or from
+ * its start for a drive) in m and its swimming speed in m/s over the last half second.
+ * Goals are numbered from 1, as the cells show them.
+ */
+export function describeFrame(t: Trajectory, model: ModelDescription, frame: number, playing: boolean): string {
+  const f = Math.max(0, Math.min(t.frames - 1, frame));
+  const back = Math.max(0, f - Math.max(1, Math.round(0.5 / t.dt)));
+  const parts: string[] = [];
+  for (let k = 0; k < Math.min(4, t.fish); k++) {
+    const i = f * t.fish + k, j = back * t.fish + k;
+    const x = t.head[i * 2]!, y = t.head[i * 2 + 1]!;
+    const speed = f > back ? Math.hypot(x - t.head[j * 2]!, y - t.head[j * 2 + 1]!) / ((f - back) * t.dt) : 0;
+    const name = t.fish > 1 ? `fish ${k + 1}` : "fish";
+    const moving = `swimming at ${speed.toFixed(1)} m/s`;
+    if (t.goals.length >= 2 * (k + 1)) {
+      const gx = t.goals[k * 2]!, gy = t.goals[k * 2 + 1]!;
+      const g = model.goals.findIndex(([a, b]) => Math.abs(a - gx) < 1e-6 && Math.abs(b - gy) < 1e-6);
+      parts.push(`${name} ${Math.hypot(gx - x, gy - y).toFixed(1)} m from goal ${g >= 0 ? g + 1 : "?"}, ${moving}`);
+    } else {
+      const x0 = t.head[k * 2]!, y0 = t.head[k * 2 + 1]!;
+      parts.push(`${name} ${Math.hypot(x - x0, y - y0).toFixed(1)} m from its start, ${moving}`);
+    }
+  }
+  if (t.fish > 4) parts.push(`and ${t.fish - 4} more fish`);
+  const time = `t = ${(f * t.dt).toFixed(1)} of ${((t.frames - 1) * t.dt).toFixed(1)} s, ${playing ? "playing" : "paused"}`;
+  return `${parts.join("; ")}; ${time}`;
+}
