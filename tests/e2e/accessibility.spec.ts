@@ -291,6 +291,7 @@ test("touch: 44 px controls, a tap works, one finger orbits the view", async ({ 
   await expect(fish.locator(".cell-status")).toContainText("curl: the largest joint angle");
   // OrbitControls' touch rotation is on: a one-finger drag turns the camera.
   const canvas = fish.locator(".scene canvas");
+  await canvas.scrollIntoViewIfNeeded();
   const box = (await canvas.boundingBox())!;
   const camera = (): Promise<number[]> => p.evaluate(() => (window.fishApp.cells["fish"] as { view: { camera: { position: { toArray(): number[] } } } }).view.camera.position.toArray());
   const before = await camera();
