@@ -255,6 +255,27 @@ test("keyboard: run, pause, step, stop, a toggle, a gallery card, copy link and 
   await expect(share.locator(".share-check")).toContainText("exp3.json", { timeout: 180_000 });
 });
 
+test("progress is polite, errors are assertive: a refused value and a cell's error reach role=alert", async () => {
+  await expect(page.locator("#status")).toHaveAttribute("aria-live", "polite");
+  await expect(page.locator("#cell-evolution .evo-progress")).toHaveAttribute("aria-live", "polite");
+  await expect(page.locator("#cell-springs .cell-status")).toHaveAttribute("role", "status");
+  const springs = page.locator("#cell-springs");
+  await springs.scrollIntoViewIfNeeded();
+  const box = springs.locator('.control[data-param="k"] input.number');
+  await box.fill("50");
+  await box.press("Enter");
+  await expect(springs.locator('.control[data-param="k"] [role="alert"]')).toContainText("[1000, 20000] N/m");
+  await box.fill("5000");
+  await box.press("Enter");
+  // a cell's error (the path ctx.report takes): copied into the alert region beside the status
+  await page.evaluate(() => {
+    const s = document.querySelector<HTMLElement>("#cell-water .cell-status")!;
+    s.classList.add("is-error");
+    s.textContent = "water: a test error";
+  });
+  await expect(page.locator('#cell-water .cell-status + [role="alert"]')).toHaveText("water: a test error");
+});
+
 test("no sideways scrolling at 360, 390, 768 and 1024 px", async () => {
   for (const width of [360, 390, 768, 1024]) {
     await page.setViewportSize({ width, height: 800 });
