@@ -98,6 +98,7 @@ test("axe after each cell's main interaction; scenes and plots describe what the
   await brain.getByRole("combobox", { name: "goal" }).selectOption("2");
   await expect(brain.locator(".cell-status")).toContainText("fitness towards goal 3");
   await expect.poll(() => label(brain.locator(".scene canvas"))).toMatch(/fish [\d.]+ m from goal 3, swimming at [\d.]+ m\/s/);
+  console.log(`brain scene: ${await label(brain.locator(".scene canvas"))}`);
   expect(await axe(page, "#cell-brain")).toEqual([]);
 
   // 5 evolution: a run started (tiny population)
@@ -114,7 +115,9 @@ test("axe after each cell's main interaction; scenes and plots describe what the
     { timeout: 180_000, message: "two iterations of a 4-genome run" }).toBeGreaterThanOrEqual(2);
   await expect.poll(() => label(evo.locator(".plot canvas"))).toMatch(/best so far [\d.e-]+ at iteration \d+/);
   await expect.poll(() => label(evo.locator(".scene canvas")), { timeout: 180_000, message: "the best's replay towards 4 goals" })
-    .toMatch(/fish 1 [\d.]+ m from goal 1, swimming at [\d.]+ m\/s; fish 2 [\d.]+ m from goal 2/);
+    .toMatch(/^3D view, Evolution: fish 1 [\d.]+ m from goal 1, swimming at [\d.]+ m\/s; fish 2 [\d.]+ m from goal 2/);
+  console.log(`evolution chart: ${await label(evo.locator(".plot canvas"))}`);
+  console.log(`evolution scene: ${await label(evo.locator(".scene canvas"))}`);
   expect(await axe(page, "#cell-evolution")).toEqual([]);
   await evo.locator('button[name="stop"]').click();
   await expect(evo.locator(".widget")).not.toHaveAttribute("data-state", "running");

@@ -10,8 +10,13 @@ export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView;
   el.className = cls;
   widget.append(el);
   const view = new FishView(el);
-  const title = widget.closest("section")?.querySelector("h2")?.childNodes;
-  if (title) view.label = `3D view, ${[...title].filter((n) => !(n instanceof HTMLElement)).map((n) => n.textContent).join("").trim()}`;
+  // Named after the cell (once the caller has put the widget in its section).
+  queueMicrotask(() => {
+    const title = el.closest("section")?.querySelector("h2")?.childNodes;
+    if (!title) return;
+    view.label = `3D view, ${[...title].filter((n) => !(n instanceof HTMLElement)).map((n) => n.textContent).join("").trim()}`;
+    view.describe(true);
+  });
   // Zoom stays on for pinch and keys; the wheel is stopped before OrbitControls sees it
   // (capture on the container), so it scrolls the page as before.
   el.addEventListener("wheel", (e) => e.stopPropagation(), { capture: true });
