@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 import statistics
 from dataclasses import dataclass
-from typing import Callable
+from collections.abc import Callable
 
 # -- thresholds, each with the reason the docs and the page cite -----------------------
 
@@ -139,12 +139,14 @@ def _turn(m):
 
 def _majority(claim: Claim, rows):
     """The claim's test on each run of its experiment: holds when it holds in most."""
+    judge = claim.judge
+    assert judge is not None, f"{claim.key}: a majority claim needs a judge"
     parts, verdict = [], None
     for e in (claim.experiment, *(x for x in (1, 2, 3) if x != claim.experiment)):
         runs = _by(rows, e)
         if not runs:
             continue
-        got = [claim.judge(r) for r in runs]
+        got = [judge(r) for r in runs]
         yes = sum(v is True for v, _ in got)
         known = sum(v is not None for v, _ in got)
         if e == claim.experiment:

@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from pysim import api, claims, files, genome
+from pysim import api, claims, genome
 from pysim.errors import FieldError
 
 CFG = {"optimiser": "hybrid", "groups": ["network", "springs"], "population": 4,

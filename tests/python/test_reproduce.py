@@ -9,7 +9,6 @@ import pytest
 
 from pysim import claims, files
 
-import results_md  # scripts/: on sys.path through pytest's pythonpath (pyproject.toml)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
