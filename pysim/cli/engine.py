@@ -41,6 +41,9 @@ def add_commands(sub) -> None:
                    help="instead: time the unavoidable pieces of a sub-step against a throughput target")
     p.add_argument("--target", type=float, default=300000.0,
                    help="with --floor: fish-steps/s at batch 200 (default 300000)")
+    p.add_argument("--workers", type=int, default=2, metavar="N",
+                   help="also time a paper-scale iteration at N = 1 and on N evaluation "
+                        "processes (evolve --workers N); 0 skips it (default 2)")
     p.add_argument("--json", action="store_true")
     add_env(p)
     p.set_defaults(func=cmd_bench)
@@ -171,6 +174,12 @@ def cmd_bench(a) -> int:
         f = floor.measure(model_from_args(a), target=a.target)
         print(json.dumps(f, indent=1) if a.json else floor.format_report(f))
         return 0
+    in_range(a.workers, "--workers", 0, 64)
     report = run_bench(model_from_args(a), [int(b) for b in batches], a.timing_steps, a.repeat, not a.no_iteration)
-    print(json.dumps(report, indent=1) if a.json else format_report(report))
+    text = format_report(report)
+    if a.workers:
+        from ..tools import pool_bench
+        report["workers"] = pool_bench.measure(model_from_args(a), a.workers, a.repeat)
+        text += "\n" + pool_bench.format_report(report["workers"])
+    print(json.dumps(report, indent=1) if a.json else text)
     return 0

@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import sys
 import time
+from concurrent.futures.process import BrokenProcessPool
 
 from .. import genome, trajectory
 from ..errors import FieldError
@@ -52,6 +53,9 @@ def add_commands(subparsers) -> None:
     p.add_argument("--checkpoint-every", type=int, default=10, metavar="N",
                    help="write the run file every N iterations (default 10; 0: only at the end)")
     p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument("--workers", type=int, default=1, metavar="N",
+                   help="evaluation processes, one BLAS thread each (pysim/parallel.py); the "
+                        "run is bit-identical for every N (default 1: in this process)")
     p.set_defaults(func=cmd_evolve)
 
     r = subparsers.add_parser("replay", help="trajectory of a run's best genome")
@@ -163,6 +167,7 @@ def cmd_evolve(a) -> int:
           + (f", resumed at {run.iteration}" if a.resume else ""), file=sys.stderr)
     tty = sys.stderr.isatty()
     started, done_at_start = time.perf_counter(), run.iteration
+    pool = _pool(run, a.workers)
     try:
         for rec in run:
             if not a.quiet:
@@ -174,6 +179,14 @@ def cmd_evolve(a) -> int:
         print(f"\ninterrupted after iteration {run.iteration}; checkpoint written to {out}; "
               f"continue with: python -m pysim evolve --resume {out}", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except BrokenProcessPool:
+        save_run(out, run)
+        print(f"\nan evaluation process died during iteration {run.iteration + 1}; checkpoint "
+              f"written to {out}; continue with: python -m pysim evolve --resume {out}", file=sys.stderr)
+        return 1
+    finally:
+        if pool is not None:
+            pool.close()
     save_run(out, run)
     total = time.perf_counter() - started
     n = run.iteration - done_at_start
@@ -181,6 +194,18 @@ def cmd_evolve(a) -> int:
           f"best fitness {run.best_fitness:.6g} (per goal "
           f"{', '.join(f'{v:.4g}' for v in run.best_per_goal)}); wrote {out}", file=sys.stderr)
     return 0
+
+
+def _pool(run: Run, workers: int):
+    """With --workers N > 1: a pool of N evaluation processes as the run's evaluate."""
+    from ..parallel import MAX_WORKERS, EvaluationPool
+    in_range(workers, "--workers", 1, MAX_WORKERS)
+    if workers == 1:
+        return None
+    pool = EvaluationPool(run.config.model_params, workers)
+    run.evaluate = pool
+    print(f"evolve: {workers} evaluation processes, one BLAS thread each", file=sys.stderr)
+    return pool
 
 
 def cmd_replay(a) -> int:
