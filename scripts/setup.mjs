@@ -35,7 +35,8 @@ function venv() {
   const req = join(ROOT, "requirements-dev.txt");
   const py = join(ROOT, ".venv", "bin", "python");
   const stamp = join(ROOT, ".venv", ".fish-swim-req.sha256");
-  const reqHash = sha256File(req);
+  // requirements-dev.txt includes constraints-sweep.txt (-r): a change to either reinstalls
+  const reqHash = sha256File(req) + sha256File(join(ROOT, "constraints-sweep.txt"));
   if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt");
   if (!existsSync(py)) {
     log("venv", "creating .venv");

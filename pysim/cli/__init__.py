@@ -6,6 +6,7 @@
     python -m pysim bench --floor               what bounds that speed (pysim/tools/floor.py)
     python -m pysim evolve / replay             see pysim/cli/evolve.py
     python -m pysim figures                     see pysim/cli/figures.py (needs matplotlib)
+    python -m pysim sweep                       see pysim/cli/sweep.py (needs Dask: ".[sweep]")
 
 Each subcommand sets `func(args) -> exit status`. Wrong arguments or files raise
 pysim.errors.FieldError; `main` prints it on one line (the field and what is allowed)
@@ -23,7 +24,7 @@ from .common import EXIT_USAGE, Parser
 
 # The modules that add subcommands (each has add_commands(subparsers)). Imported without
 # a fallback: a missing module is an error, never a silently missing subcommand.
-COMMAND_MODULES = ("engine", "evolve", "figures")
+COMMAND_MODULES = ("engine", "evolve", "figures", "sweep")
 
 
 def build_parser() -> argparse.ArgumentParser:
