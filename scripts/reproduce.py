@@ -5,8 +5,10 @@
         --param steps=60 --root /tmp/quick     # a quick check (seconds)
 
 1. Evolves experiments 1, 2, 3 (SPEC §10) with the hybrid optimiser, population 50,
-   500 iterations, seeds 0-4, headless via `python -m pysim evolve`, --jobs at a time.
-   Run files go to ROOT/docs/runs/expE-seedS.json (checkpointed every 10 iterations).
+   500 iterations, seeds 0-4, headless via `python -m pysim sweep` (Dask: one task per run
+   on a LocalCluster of --jobs worker processes). Run files go to
+   ROOT/docs/runs/expE-seedS.json (checkpointed every 10 iterations), with the sweep's
+   ROOT/docs/runs/summary.csv and summary.md.
    Resumable: a complete run file is kept, a partial one is resumed (also to a larger
    --iterations); a run file made with other settings stops the script (exit 2).
 2. Analyses each run's best genome (pysim.analysis) and writes ROOT/docs/results.md:
@@ -14,8 +16,8 @@
 3. Copies each experiment's best genome to ROOT/public/genomes/expE.json (pysim-genome)
    with public/genomes/index.json, and draws the figures (`python -m pysim figures`) of
    those genomes to ROOT/docs/ (skipped with a note if matplotlib is not installed).
-Prints the total time.  Ctrl-C: the running evolutions write their checkpoints; run the
-same command again to continue.
+Prints the total time.  Ctrl-C: the run files keep their last checkpoints; run the same
+command again to continue.
 """
 from __future__ import annotations
 
@@ -26,9 +28,7 @@ import os
 import signal
 import subprocess
 import sys
-import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, REPO)
@@ -134,58 +134,20 @@ def run_status(path, a, e, s):
     return "complete" if d["iteration"] == a.iterations else "resume"
 
 
-class Runner:
-    """Runs `python -m pysim evolve` child processes, `jobs` at a time."""
-
-    def __init__(self, a):
-        self.a, self.procs, self.lock, self.stopping = a, set(), threading.Lock(), False
-        self.env = dict(os.environ, PYTHONPATH=REPO + os.pathsep + os.environ.get("PYTHONPATH", ""))
-
-    def command(self, path, e, s, status):
-        cmd = [sys.executable, "-m", "pysim", "evolve", "--quiet", "--out", path,
-               "--iterations", str(self.a.iterations)]
-        if status == "resume":
-            return cmd + ["--resume", path]
-        cmd += ["--experiment", str(e), "--seed", str(s), "--population", str(self.a.population)]
-        for name, value in self.a.overrides.items():
-            cmd += ["--param", f"{name}={value}"]
-        return cmd
-
-    def run(self, job):
-        i, n, e, s, path, status = job
-        if self.stopping:
-            return job, None, ""
-        t0 = time.perf_counter()
-        proc = subprocess.Popen(self.command(path, e, s, status), env=self.env, cwd=REPO,
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        with self.lock:
-            self.procs.add(proc)
-        out, _ = proc.communicate()
-        with self.lock:
-            self.procs.discard(proc)
-        secs = time.perf_counter() - t0
-        last = out.strip().splitlines()[-1] if out.strip() else ""
-        word = "resumed" if status == "resume" else "ran"
-        print(f"[{i}/{n}] experiment {e} seed {s}: {word} in {secs:.0f} s (exit {proc.returncode})"
-              f": {last}", flush=True)
-        return job, proc.returncode, out
-
-    def interrupt(self):
-        """Ctrl-C: children in the terminal's process group got SIGINT too and are writing
-        their checkpoints; give them 2 s (a second SIGINT could cut a checkpoint short),
-        then pass SIGINT to the ones still running (e.g. when only this process got it)."""
-        self.stopping = True
-        deadline = time.monotonic() + 2.0
-        while time.monotonic() < deadline and any(p.poll() is None for p in list(self.procs)):
-            time.sleep(0.05)
-        with self.lock:
-            for proc in list(self.procs):
-                if proc.poll() is None:
-                    proc.send_signal(signal.SIGINT)
+def sweep_command(a):
+    """`python -m pysim sweep` for the reproduction's grid: one Dask task per run on a
+    LocalCluster of --jobs worker processes, run files in ROOT/docs/runs."""
+    cmd = [sys.executable, "-m", "pysim", "sweep", "--experiments", ",".join(map(str, a.experiments)),
+           "--seeds", ",".join(map(str, a.seed_list)), "--optimizer", "hybrid",
+           "--population", str(a.population), "--iterations", str(a.iterations),
+           "--workers", str(a.jobs), "--out", os.path.join(a.root, "docs", "runs")]
+    for name, value in a.overrides.items():
+        cmd += ["--param", f"{name}={json.dumps(value)}"]
+    return cmd
 
 
 def run_all(a):
-    jobs, todo = [], []
+    todo = []
     for e in a.experiments:
         for s in a.seed_list:
             path = run_path(a.root, e, s)
@@ -195,31 +157,25 @@ def run_all(a):
           f"{a.population}, iterations {a.iterations}"
           + (f", model overrides {a.overrides}" if a.overrides else "")
           + f"; {len(todo) - len(pending)} run(s) complete, {len(pending)} to do, "
-            f"{a.jobs} at a time", flush=True)
-    for k, (e, s, path, status) in enumerate(pending, 1):
-        jobs.append((k, len(pending), e, s, path, status))
+            f"{a.jobs} at a time (python -m pysim sweep)", flush=True)
     os.makedirs(os.path.join(a.root, "docs", "runs"), exist_ok=True)
-    runner = Runner(a)
-    failed = []
-    pool = ThreadPoolExecutor(max_workers=a.jobs)
-    futures = [pool.submit(runner.run, j) for j in jobs]
+    env = dict(os.environ, PYTHONPATH=REPO + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    proc = subprocess.Popen(sweep_command(a), env=env, cwd=REPO)
     try:
-        for f in futures:
-            job, rc, out = f.result()
-            if rc not in (0, None):
-                failed.append((job, rc, out))
+        rc = proc.wait()
     except KeyboardInterrupt:
-        runner.interrupt()
-        pool.shutdown(wait=True, cancel_futures=True)
-        print("\nreproduce: interrupted; the running evolutions wrote their checkpoints to "
+        # the sweep in the terminal's process group got SIGINT too; pass it on if not
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+        proc.wait()
+        print("\nreproduce: interrupted; the run files keep their last checkpoints in "
               "docs/runs/; run the same command again to continue", file=sys.stderr)
         raise SystemExit(EXIT_INTERRUPTED)
-    pool.shutdown()
-    for (i, n, e, s, path, status), rc, out in failed:
-        print(f"reproduce: experiment {e} seed {s} failed (exit {rc}):\n{out[-2000:]}",
-              file=sys.stderr)
-    if failed:
-        raise SystemExit(EXIT_FAILED)
+    if rc == EXIT_INTERRUPTED:
+        raise SystemExit(EXIT_INTERRUPTED)
+    if rc:
+        print(f"reproduce: the sweep failed (exit {rc})", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE if rc == EXIT_USAGE else EXIT_FAILED)
     return [(e, s, path) for e, s, path, _ in todo]
 
 

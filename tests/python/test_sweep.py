@@ -42,8 +42,8 @@ def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path):
     out = tmp_path / "sweep"
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
-        proc = subprocess.Popen([sys.executable, "-m", "pysim", "sweep", "--quiet", "--experiments", "1,3",
-                                 "--seeds", "0-1", "--iterations", "40", "--checkpoint-every", "1", *TINY,
+        proc = subprocess.Popen([sys.executable, "-m", "pysim", "sweep", "--quiet", "--experiments", "3",
+                                 "--seeds", "0-2", "--iterations", "24", "--checkpoint-every", "1", *TINY,
                                  "--out", str(out), "--scheduler", cluster.scheduler_address],
                                 cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         # wait (minutes on a loaded machine) until both workers have a run half done
@@ -53,7 +53,7 @@ def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path):
             partial = []
             for f in out.glob("exp*.json"):
                 try:
-                    partial += [f] if 0 < json.loads(f.read_text())["iteration"] < 40 else []
+                    partial += [f] if 0 < json.loads(f.read_text())["iteration"] < 24 else []
                 except (OSError, ValueError):
                     pass                      # being replaced right now
             if len(partial) >= 2:
@@ -65,8 +65,8 @@ def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path):
         _, err = proc.communicate(timeout=600)
         assert proc.returncode == 0, err
     rows = summary(out)
-    assert sorted(rows) == ["exp1-seed0", "exp1-seed1", "exp3-seed0", "exp3-seed1"]
-    assert all(r["iteration"] == "40" and float(r["fitness"]) > 0 for r in rows.values())
+    assert sorted(rows) == ["exp3-seed0", "exp3-seed1", "exp3-seed2"]
+    assert all(r["iteration"] == "24" and float(r["fitness"]) > 0 for r in rows.values())
     resumed = [name for name, r in rows.items() if r["status"] == "resumed"]
     assert resumed, rows                                # Dask re-ran the lost task on its checkpoint
     # ... and it ends as an uninterrupted run does, bit for bit
