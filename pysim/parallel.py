@@ -22,10 +22,12 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from .errors import FieldError
+from .genome import Decoded
+from .model import Model
 
 MAX_WORKERS = 64
 
-_model = None        # in a pool process: the model its initializer built
+_model: Model | None = None  # in a pool process: the model its initializer built
 _blas_limit = None   # in a pool process: threadpoolctl's limit, kept alive
 
 
@@ -39,8 +41,9 @@ def _start(model_params: dict) -> None:
     _model = build_model(model_params)
 
 
-def _evaluate(decoded: dict):
+def _evaluate(decoded: Decoded):
     from .rollout import evaluate
+    assert _model is not None, "the pool's initializer builds the model"
     e = evaluate(_model, decoded)
     return e.fitness, e.per_goal, e.flags, e.reached_step
 
@@ -67,14 +70,6 @@ def chunks(n: int, parts: int) -> list[tuple[int, int]]:
     return out
 
 
-def take(decoded: dict, start: int, stop: int) -> dict:
-    """Genomes start..stop-1 of decoded genomes (the per-genome arrays sliced; the shared
-    entries, e.g. per_fish, kept, so a chunk takes the same engine path as the whole)."""
-    P = np.asarray(decoded["k"]).shape[0]
-    return {k: (v[start:stop] if isinstance(v, np.ndarray) and v.ndim and v.shape[0] == P else v)
-            for k, v in decoded.items()}
-
-
 class EvaluationPool:
     """`workers` processes evaluating chunks of a population for one model; callable as
     Run's `evaluate(model, decoded) -> Evaluation`."""
@@ -88,12 +83,12 @@ class EvaluationPool:
         self._ex = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
                                        initializer=_start, initargs=(self.params,))
 
-    def __call__(self, model, decoded: dict):
+    def __call__(self, model, decoded: Decoded):
         from .rollout import Evaluation
         if model is not None and dict(model.params) != self.params:
             raise ValueError("EvaluationPool: the model's parameters differ from the pool's")
-        P = np.asarray(decoded["k"]).shape[0]
-        futures = [self._ex.submit(_evaluate, take(decoded, a, b)) for a, b in chunks(P, self.workers)]
+        chunk = chunks(decoded.population, self.workers)
+        futures = [self._ex.submit(_evaluate, decoded.take(a, b)) for a, b in chunk]
         try:
             parts = [f.result() for f in futures]
         except BaseException:  # Ctrl-C or a failed chunk: drop the rest of this iteration

@@ -5,6 +5,7 @@
 // constraints-figures.txt and constraints-sweep.txt) when missing or stale, then runs
 // scripts/reproduce.py in it.
 // A separate venv, so the test environment (.venv, requirements-dev.txt) stays as pinned.
+// pysim is installed into it editable, as in .venv.
 import { existsSync } from "node:fs";
 import { join } from "node:path";
 import { ROOT, log, mustRun, run, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
@@ -14,7 +15,7 @@ const sweepConstraints = join(ROOT, "constraints-sweep.txt");
 const venv = join(ROOT, ".venv-reproduce");
 const py = join(venv, "bin", "python");
 const stamp = join(venv, ".fish-swim-constraints.sha256");
-const hash = sha256File(constraints) + sha256File(sweepConstraints);
+const hash = sha256File(constraints) + sha256File(sweepConstraints) + sha256File(join(ROOT, "pyproject.toml"));
 if (existsSync(py) && stampMatches(stamp, hash)) {
   log("reproduce", ".venv-reproduce matches constraints-figures.txt and constraints-sweep.txt");
 } else {
@@ -25,7 +26,9 @@ if (existsSync(py) && stampMatches(stamp, hash)) {
   log("reproduce", "installing numpy, matplotlib and Dask distributed (constraints-figures.txt, " +
     "constraints-sweep.txt: exact pins)");
   mustRun(py, ["-m", "pip", "install", "--disable-pip-version-check", "-q", "-c", constraints,
-    "-c", sweepConstraints, "numpy", "matplotlib", "dask", "distributed"]);
+    "-c", sweepConstraints, "numpy", "matplotlib", "setuptools", "dask", "distributed"]);
+  mustRun(py, ["-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-deps", "--no-build-isolation",
+    "-e", ROOT]);
   writeStamp(stamp, hash);
 }
 process.exit(run(py, [join(ROOT, "scripts", "reproduce.py"), ...process.argv.slice(2)]));

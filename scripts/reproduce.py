@@ -30,14 +30,12 @@ import subprocess
 import sys
 import time
 
+import results_md  # scripts/ is on sys.path: it holds this script
+
+from pysim import files
+from pysim.params import ParamError, make_params
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, REPO)
-sys.path.insert(0, os.path.join(REPO, "scripts"))
-
-from pysim import files  # noqa: E402
-from pysim.params import ParamError, make_params  # noqa: E402
-
-import results_md  # noqa: E402
 
 EXIT_USAGE, EXIT_FAILED, EXIT_INTERRUPTED = 2, 1, 130
 LARGE = 1_000_000  # bytes: run files above this stay out of git (docs/runs/.gitignore)
@@ -170,7 +168,7 @@ def run_all(a):
         proc.wait()
         print("\nreproduce: interrupted; the run files keep their last checkpoints in "
               "docs/runs/; run the same command again to continue", file=sys.stderr)
-        raise SystemExit(EXIT_INTERRUPTED)
+        raise SystemExit(EXIT_INTERRUPTED) from None
     if rc == EXIT_INTERRUPTED:
         raise SystemExit(EXIT_INTERRUPTED)
     if rc:

@@ -15,6 +15,7 @@ started again by Dask (on its checkpoint). DIR/summary.csv and DIR/summary.md ge
 per run (rewritten as runs finish). Dask is the optional extra "sweep":
     pip install -c constraints-sweep.txt ".[sweep]"
 """
+
 from __future__ import annotations
 
 import csv
@@ -32,41 +33,63 @@ from ..optim import REGISTRY
 from .common import EXIT_INTERRUPTED, in_range
 
 SUMMARY = ("summary.csv", "summary.md")
-RESULT_COLUMNS = ["status", "iteration", "fitness"] + [f"fitness_goal{i}" for i in range(4)] + \
-    [f"k{j}" for j in range(3)] + [f"b{j}" for j in range(3)] + \
-    ["reach_time_goal0_s", "evolve_seconds", "worker"]
+RESULT_COLUMNS = (
+    ["status", "iteration", "fitness"]
+    + [f"fitness_goal{i}" for i in range(4)]
+    + [f"k{j}" for j in range(3)]
+    + [f"b{j}" for j in range(3)]
+    + ["reach_time_goal0_s", "evolve_seconds", "worker"]
+)
 MAX_RUNS = 100000
 
 
 def add_commands(subparsers) -> None:
-    p = subparsers.add_parser("sweep", help="a grid of evolution runs on Dask (pip install \".[sweep]\")",
-                              description=__doc__.split("\n\n")[0])
-    p.add_argument("--experiments", default="1", metavar="LIST",
-                   help=f"experiments, e.g. 1,2,3 or 1-3, from {sorted(genome.EXPERIMENTS)} (default 1)")
+    p = subparsers.add_parser(
+        "sweep", help='a grid of evolution runs on Dask (pip install ".[sweep]")', description=__doc__.split("\n\n")[0]
+    )
+    p.add_argument(
+        "--experiments",
+        default="1",
+        metavar="LIST",
+        help=f"experiments, e.g. 1,2,3 or 1-3, from {sorted(genome.EXPERIMENTS)} (default 1)",
+    )
     p.add_argument("--seeds", default="0", metavar="LIST", help="seeds, e.g. 0-19 or 0,3,7 (default 0)")
-    p.add_argument("--optimizer", default="hybrid", metavar="LIST",
-                   help=f"optimisers, comma separated, from {', '.join(REGISTRY)} (default hybrid)")
-    p.add_argument("--param", action="append", default=[], metavar="NAME=V1,V2,…",
-                   help="model parameter values (see `python -m pysim model`), repeatable; each "
-                        "is an axis of the grid")
+    p.add_argument(
+        "--optimizer",
+        default="hybrid",
+        metavar="LIST",
+        help=f"optimisers, comma separated, from {', '.join(REGISTRY)} (default hybrid)",
+    )
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=V1,V2,…",
+        help="model parameter values (see `python -m pysim model`), repeatable; each is an axis of the grid",
+    )
     p.add_argument("--population", type=int, default=50, help="default 50 (paper)")
     p.add_argument("--iterations", type=int, default=500, help="default 500 (paper)")
     p.add_argument("--out", required=True, metavar="DIR", help="folder of the run files and summaries")
-    p.add_argument("--scheduler", default=None, metavar="tcp://HOST:8786",
-                   help="a running Dask scheduler (default: a LocalCluster on this machine)")
-    p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help="LocalCluster worker processes (default: one per core)")
-    p.add_argument("--checkpoint-every", type=int, default=10, metavar="N",
-                   help="write each run file every N iterations (default 10)")
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="tcp://HOST:8786",
+        help="a running Dask scheduler (default: a LocalCluster on this machine)",
+    )
+    p.add_argument("--workers", type=int, default=None, metavar="N", help="LocalCluster worker processes (default: one per core)")
+    p.add_argument(
+        "--checkpoint-every", type=int, default=10, metavar="N", help="write each run file every N iterations (default 10)"
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_sweep)
 
 
 # -- the grid ------------------------------------------------------------------------------
 
+
 def int_list(text: str, flag: str, lo: int, hi: int) -> list[int]:
     """'0-3,7' -> [0, 1, 2, 3, 7] (sorted, unique), each in [lo, hi]."""
-    out = set()
+    out: set[int] = set()
     allowed = f"integers in [{lo}, {hi}] as a list and ranges, e.g. 0-4,7"
     for part in text.split(","):
         a, dash, b = part.strip().partition("-")
@@ -123,19 +146,27 @@ def grid(a) -> list[dict]:
     for e, s, o, values in combos:
         params = dict(zip(axes, values))
         try:
-            cfg = RunConfig(experiment=e, optimizer=o, population=a.population, iterations=a.iterations,
-                            seed=s, model_params=params)
+            cfg = RunConfig(
+                experiment=e, optimizer=o, population=a.population, iterations=a.iterations, seed=s, model_params=params
+            )
         except ConfigError as err:  # name the flag the user typed
             head, _, rest = err.field.partition(".")
-            flag = {"model_params": "--param", "population": "--population",
-                    "iterations": "--iterations"}.get(head, f"--{head}") + (f" {rest}" if rest else "")
+            flag = {"model_params": "--param", "population": "--population", "iterations": "--iterations"}.get(
+                head, f"--{head}"
+            ) + (f" {rest}" if rest else "")
             raise FieldError(flag, err.allowed, err.got) if err.has_got else FieldError(flag, err.allowed) from None
         point = {"experiment": e, "seed": s, "optimizer": o, "params": params}
         name = run_name(point, optimizers, axes)
-        columns = {"run": name, "experiment": e, "seed": s, "optimizer": o,
-                   "population": a.population, "iterations": a.iterations, **params}
-        points.append({"name": name, "path": os.path.join(a.out, name + ".json"),
-                       "config": cfg.to_dict(), "columns": columns})
+        columns = {
+            "run": name,
+            "experiment": e,
+            "seed": s,
+            "optimizer": o,
+            "population": a.population,
+            "iterations": a.iterations,
+            **params,
+        }
+        points.append({"name": name, "path": os.path.join(a.out, name + ".json"), "config": cfg.to_dict(), "columns": columns})
     return points
 
 
@@ -143,6 +174,7 @@ def existing(points) -> dict[str, int]:
     """Check the run files already in DIR against the grid: {name: iterations done};
     FieldError when one is malformed or was made with another configuration."""
     from ..files import FileFormatError, load_run
+
     done = {}
     for p in points:
         if not os.path.exists(p["path"]):
@@ -150,23 +182,37 @@ def existing(points) -> dict[str, int]:
         try:
             d = load_run(p["path"])
         except FileFormatError as e:
-            raise FieldError("--out", "a folder of this sweep's run files", p["path"],
-                             message=f"--out: {e} (delete the file to redo that run)") from None
+            raise FieldError(
+                "--out", "a folder of this sweep's run files", p["path"], message=f"--out: {e} (delete the file to redo that run)"
+            ) from None
         have, want = d["config"], p["config"]
         for key in want:
             if key != "iterations" and have[key] != want[key]:
-                raise FieldError("--out", "a folder of this sweep's run files", p["path"], message=(
-                    f"--out: {p['path']}: config.{key} = {have[key]!r} but this sweep asks for "
-                    f"{want[key]!r}; delete the file or use another --out"))
+                raise FieldError(
+                    "--out",
+                    "a folder of this sweep's run files",
+                    p["path"],
+                    message=(
+                        f"--out: {p['path']}: config.{key} = {have[key]!r} but this sweep asks for "
+                        f"{want[key]!r}; delete the file or use another --out"
+                    ),
+                )
         if have["iterations"] > want["iterations"]:
-            raise FieldError("--out", "a folder of this sweep's run files", p["path"], message=(
-                f"--out: {p['path']}: config.iterations = {have['iterations']} is more than "
-                f"--iterations {want['iterations']}; delete the file or use another --out"))
+            raise FieldError(
+                "--out",
+                "a folder of this sweep's run files",
+                p["path"],
+                message=(
+                    f"--out: {p['path']}: config.iterations = {have['iterations']} is more than "
+                    f"--iterations {want['iterations']}; delete the file or use another --out"
+                ),
+            )
         done[p["name"]] = d["iteration"]
     return done
 
 
 # -- the summaries -------------------------------------------------------------------------
+
 
 def write_summaries(out: str, points, rows: dict) -> None:
     """DIR/summary.csv and DIR/summary.md: one row per finished run, in grid order."""
@@ -182,11 +228,16 @@ def write_summaries(out: str, points, rows: dict) -> None:
         for r in have:
             w.writerow(["" if r.get(c) is None else r.get(c) for c in cols])
     os.replace(tmp, os.path.join(out, "summary.csv"))
-    lines = [f"# Sweep: {len(have)} of {len(points)} runs", "",
-             "Fitness is the best genome's (product over the 4 goals); k in N/m and b in N s/m per "
-             "spring pair; reach time of goal 0 in s (empty: not reached in the trial); evolve "
-             "seconds summed over the run's iterations (all sessions).", "",
-             "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    lines = [
+        f"# Sweep: {len(have)} of {len(points)} runs",
+        "",
+        "Fitness is the best genome's (product over the 4 goals); k in N/m and b in N s/m per "
+        "spring pair; reach time of goal 0 in s (empty: not reached in the trial); evolve "
+        "seconds summed over the run's iterations (all sessions).",
+        "",
+        "| " + " | ".join(cols) + " |",
+        "|" + "---|" * len(cols),
+    ]
     lines += ["| " + " | ".join(fmt(r.get(c)) for c in cols) + " |" for r in have]
     tmp = os.path.join(out, "summary.md.tmp")
     with open(tmp, "w") as fh:
@@ -205,19 +256,21 @@ def earlier_workers(out: str) -> dict[str, str]:
 
 # -- running -------------------------------------------------------------------------------
 
+
 def _client(a):
     """(client, cluster or None): a LocalCluster of one-thread worker processes, or the
     scheduler at --scheduler. Nannies give their workers OMP/OPENBLAS_NUM_THREADS=1."""
     try:
         from distributed import Client, LocalCluster
     except ImportError:
-        raise FieldError("sweep", 'Dask distributed: pip install -c constraints-sweep.txt ".[sweep]"',
-                         message='sweep: needs Dask distributed, the optional extra "sweep": '
-                                 'pip install -c constraints-sweep.txt ".[sweep]"') from None
+        raise FieldError(
+            "sweep",
+            'Dask distributed: pip install -c constraints-sweep.txt ".[sweep]"',
+            message='sweep: needs Dask distributed, the optional extra "sweep": pip install -c constraints-sweep.txt ".[sweep]"',
+        ) from None
     if a.scheduler:
         if a.workers is not None:
-            raise FieldError("--workers", "nothing with --scheduler (the cluster has its workers)",
-                             a.workers)
+            raise FieldError("--workers", "nothing with --scheduler (the cluster has its workers)", a.workers)
         return Client(a.scheduler, timeout="60s"), None
     n = in_range((os.cpu_count() or 1) if a.workers is None else a.workers, "--workers", 1, 512)
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
@@ -228,8 +281,7 @@ def _running(client, keys) -> int:
     """This sweep's tasks running now: a worker's processing list also holds the tasks
     queued behind its threads."""
     threads = client.nthreads()
-    return sum(min(sum(k in keys for k in ks), threads.get(w, 1))
-               for w, ks in client.processing().items())
+    return sum(min(sum(k in keys for k in ks), threads.get(w, 1)) for w, ks in client.processing().items())
 
 
 def _bar(done, running, total, tty, final=False):
@@ -245,6 +297,7 @@ def _bar(done, running, total, tty, final=False):
 
 def cmd_sweep(a) -> int:
     from .sweep_run import run_point
+
     points = grid(a)
     os.makedirs(a.out, exist_ok=True)
     done_before = existing(points)
@@ -253,9 +306,11 @@ def cmd_sweep(a) -> int:
     old_workers = earlier_workers(a.out)
     client, cluster = _client(a)
     where = a.scheduler or f"a LocalCluster of {len(cluster.workers)} worker process(es)"
-    print(f"sweep: {len(points)} run(s) ({complete} complete, {partial} to resume, "
-          f"{len(points) - complete - partial} to start) on {where}; run files in {a.out}",
-          file=sys.stderr)
+    print(
+        f"sweep: {len(points)} run(s) ({complete} complete, {partial} to resume, "
+        f"{len(points) - complete - partial} to start) on {where}; run files in {a.out}",
+        file=sys.stderr,
+    )
     tag = uuid.uuid4().hex[:8]
     keys = {}
     rows, errors = {}, []
@@ -291,8 +346,11 @@ def cmd_sweep(a) -> int:
             if pending:
                 time.sleep(0.25)
     except KeyboardInterrupt:
-        print(f"\nsweep: interrupted; {len(rows)} of {len(points)} run(s) finished; each run file "
-              f"keeps its last checkpoint; run the same command again to continue", file=sys.stderr)
+        print(
+            f"\nsweep: interrupted; {len(rows)} of {len(points)} run(s) finished; each run file "
+            f"keeps its last checkpoint; run the same command again to continue",
+            file=sys.stderr,
+        )
         return EXIT_INTERRUPTED
     finally:
         client.close()
@@ -300,6 +358,9 @@ def cmd_sweep(a) -> int:
             cluster.close()
     for name, e in errors:
         print(f"sweep: run {name} failed: {type(e).__name__}: {e}", file=sys.stderr)
-    print(f"sweep: {len(rows)} of {len(points)} run(s) finished in {time.perf_counter() - t0:.1f} s; "
-          f"wrote {os.path.join(a.out, SUMMARY[0])} and {SUMMARY[1]}", file=sys.stderr)
+    print(
+        f"sweep: {len(rows)} of {len(points)} run(s) finished in {time.perf_counter() - t0:.1f} s; "
+        f"wrote {os.path.join(a.out, SUMMARY[0])} and {SUMMARY[1]}",
+        file=sys.stderr,
+    )
     return 1 if errors else 0

@@ -25,7 +25,7 @@ def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
     cfg = RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0,
                     model_params=dict(model.params))
     default, single, pooled = (Run(cfg, model=model) for _ in range(3))
-    times = {"default": [], "one_thread": [], "pool": []}
+    times: dict[str, list[float]] = {"default": [], "one_thread": [], "pool": []}
     with EvaluationPool(cfg.model_params, workers) as pool:
         pool_threads = pool.warm_up()
         pooled.evaluate = pool

@@ -10,7 +10,7 @@ import pytest
 
 from pysim import genome
 from pysim.model import build_model
-from pysim.parallel import EvaluationPool, chunks, take
+from pysim.parallel import EvaluationPool, chunks
 from pysim.rollout import evaluate
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -43,8 +43,6 @@ def test_the_pool_splits_whole_genomes_and_each_process_has_one_blas_thread():
     lay = genome.layout(genome.EXPERIMENTS[2])
     dec = genome.decode(lay, genome.random_genomes(lay, 5, np.random.default_rng(1)),
                         genome.defaults_from_params(m.params))
-    part = take(dec, 1, 3)
-    assert part["k"].shape[0] == 2 and part["per_fish"] == dec["per_fish"]
     whole = evaluate(m, dec)
     with EvaluationPool(m.params, 2) as pool:
         assert pool.warm_up() == [1, 1]
