@@ -21,11 +21,6 @@ ROOT = Path(__file__).resolve().parents[2]
 TINY = ["--population", "4", "--param", "steps=30"]
 
 
-def sweep(*args):
-    return subprocess.run([sys.executable, "-m", "pysim", "sweep", "--quiet", *args], cwd=ROOT,
-                          capture_output=True, text=True, timeout=600)
-
-
 def summary(out):
     with open(out / "summary.csv", newline="") as fh:
         return {r["run"]: r for r in csv.DictReader(fh)}
@@ -37,33 +32,40 @@ def without_seconds(d):
     return d
 
 
-def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path):
+@pytest.fixture(scope="module")
+def cluster():
+    """A 2-worker LocalCluster (processes, one thread each) for this module's sweeps."""
     from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as c, Client(c) as client:
+        yield c, client
+
+
+def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path, cluster):
+    cluster, client = cluster
     out = tmp_path / "sweep"
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
-        proc = subprocess.Popen([sys.executable, "-m", "pysim", "sweep", "--quiet", "--experiments", "3",
-                                 "--seeds", "0-2", "--iterations", "24", "--checkpoint-every", "1", *TINY,
-                                 "--out", str(out), "--scheduler", cluster.scheduler_address],
-                                cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        # wait (minutes on a loaded machine) until both workers have a run half done
-        deadline = time.monotonic() + 300
-        while True:
-            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
-            partial = []
-            for f in out.glob("exp*.json"):
-                try:
-                    partial += [f] if 0 < json.loads(f.read_text())["iteration"] < 24 else []
-                except (OSError, ValueError):
-                    pass                      # being replaced right now
-            if len(partial) >= 2:
-                break
-            time.sleep(0.05)
-        pids = client.run(os.getpid)
-        busy = sorted(w for w, keys in client.processing().items() if keys)
-        os.kill(pids[busy[0]], signal.SIGKILL)          # a lost worker, mid-run
-        _, err = proc.communicate(timeout=600)
-        assert proc.returncode == 0, err
+    proc = subprocess.Popen([sys.executable, "-m", "pysim", "sweep", "--quiet", "--experiments", "3",
+                             "--seeds", "0-2", "--iterations", "24", "--checkpoint-every", "1", *TINY,
+                             "--out", str(out), "--scheduler", cluster.scheduler_address],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # wait (minutes on a loaded machine) until both workers have a run half done
+    deadline = time.monotonic() + 300
+    while True:
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        partial = []
+        for f in out.glob("exp*.json"):
+            try:
+                partial += [f] if 0 < json.loads(f.read_text())["iteration"] < 24 else []
+            except (OSError, ValueError):
+                pass                      # being replaced right now
+        if len(partial) >= 2:
+            break
+        time.sleep(0.05)
+    pids = client.run(os.getpid)
+    busy = sorted(w for w, keys in client.processing().items() if keys)
+    os.kill(pids[busy[0]], signal.SIGKILL)          # a lost worker, mid-run
+    _, err = proc.communicate(timeout=600)
+    assert proc.returncode == 0, err
     rows = summary(out)
     assert sorted(rows) == ["exp3-seed0", "exp3-seed1", "exp3-seed2"]
     assert all(r["iteration"] == "24" and float(r["fitness"]) > 0 for r in rows.values())
@@ -79,20 +81,23 @@ def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path):
     assert float(rows[resumed[0]]["fitness"]) == run.best_fitness
 
 
-def test_a_rerun_skips_complete_runs_and_resumes_partial_ones(tmp_path):
+def test_a_rerun_skips_complete_runs_and_resumes_partial_ones(tmp_path, cluster, capsys):
+    from pysim.cli import build_parser
+    from pysim.cli.sweep import cmd_sweep
+
     out = tmp_path / "sweep"
-    args = ["--experiments", "2", "--iterations", "3", "--workers", "1", *TINY, "--out", str(out)]
-    first = sweep(*args, "--seeds", "0")
-    assert first.returncode == 0, first.stderr
+    args = ["sweep", "--quiet", "--experiments", "2", "--iterations", "3", *TINY, "--out", str(out),
+            "--scheduler", cluster[0].scheduler_address]
+    assert cmd_sweep(build_parser().parse_args([*args, "--seeds", "0"])) == 0
     worker = summary(out)["exp2-seed0"]["worker"]
     assert worker.startswith("tcp://")
-    evolve = subprocess.run([sys.executable, "-m", "pysim", "evolve", "--experiment", "2", "--seed", "1",
-                             "--iterations", "2", "--population", "4", "--param", "steps=30", "--quiet",
-                             "--out", str(out / "exp2-seed1.json")], cwd=ROOT, capture_output=True, text=True)
-    assert evolve.returncode == 0, evolve.stderr
-    again = sweep(*args, "--seeds", "0-1")
-    assert again.returncode == 0, again.stderr
-    assert "2 run(s) (1 complete, 1 to resume, 0 to start)" in again.stderr
+    partial = Run(RunConfig(experiment=2, seed=1, population=4, iterations=2, model_params={"steps": 30}))
+    for _ in partial:
+        pass
+    files.save_run(out / "exp2-seed1.json", partial)       # as a Ctrl-C'd evolve leaves it
+    capsys.readouterr()
+    assert cmd_sweep(build_parser().parse_args([*args, "--seeds", "0-1"])) == 0
+    assert "2 run(s) (1 complete, 1 to resume, 0 to start)" in capsys.readouterr().err
     rows = summary(out)
     assert rows["exp2-seed0"]["status"] == "complete" and rows["exp2-seed0"]["worker"] == worker
     assert rows["exp2-seed1"]["status"] == "resumed" and rows["exp2-seed1"]["iteration"] == "3"
@@ -107,9 +112,21 @@ def test_a_rerun_skips_complete_runs_and_resumes_partial_ones(tmp_path):
     md = (out / "summary.md").read_text()
     assert md.startswith("# Sweep: 2 of 2 runs") and "| exp2-seed1 | 2 | 1 | hybrid | 4 | 3 | 30 | resumed |" in md
     # the same folder with another configuration: refused before anything runs
-    other = sweep(*args[:-6], "--population", "5", "--param", "steps=30", "--out", str(out), "--seeds", "0")
-    assert other.returncode == 2 and "Traceback" not in other.stderr
-    assert "exp2-seed0.json: config.population = 4 but this sweep asks for 5" in other.stderr
+    with pytest.raises(FieldError) as e:
+        cmd_sweep(build_parser().parse_args([*args, "--seeds", "0", "--population", "5"]))
+    assert "exp2-seed0.json: config.population = 4 but this sweep asks for 5" in str(e.value)
+
+
+def test_only_the_sweep_imports_dask():
+    """Dask is an optional extra: neither the engine nor the page's api imports it."""
+    from test_imports import PYSIM, module_name
+
+    users = set()
+    for path in PYSIM.rglob("*.py"):
+        text = path.read_text()
+        if any(f"import {m}" in text or f"from {m}" in text for m in ("dask", "distributed")):
+            users.add(module_name(path))
+    assert users == {"pysim.cli.sweep", "pysim.cli.sweep_run"}
 
 
 def flags(**kw):
