@@ -11,12 +11,15 @@ as in any batch (tests/python/test_physics.py), so the run is bit-identical to N
 optimiser, its RNG and the checkpoints stay in the calling process. The processes ignore
 SIGINT: Ctrl-C reaches the caller, which checkpoints and closes the pool.
 
-CPython only (Pyodide has no processes; the page has its own worker pool).
+CPython only (Pyodide has no processes; the page has its own worker pool). The processes
+are spawned: a script that makes a pool needs the `if __name__ == "__main__":` guard
+(`python -m pysim` has it).
 """
 from __future__ import annotations
 
 import multiprocessing
 import signal
+import time
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
@@ -44,8 +47,9 @@ def _start(model_params: dict) -> None:
 def _evaluate(decoded: Decoded):
     from .rollout import evaluate
     assert _model is not None, "the pool's initializer builds the model"
+    cpu = time.process_time()
     e = evaluate(_model, decoded)
-    return e.fitness, e.per_goal, e.flags, e.reached_step
+    return e.fitness, e.per_goal, e.flags, e.reached_step, time.process_time() - cpu
 
 
 def blas_threads() -> int:
@@ -79,6 +83,7 @@ class EvaluationPool:
             raise FieldError("--workers", f"an integer in [1, {MAX_WORKERS}]", workers)
         self.params = dict(model_params)
         self.workers = workers
+        self.last_cpu_seconds: list[float] = []  # each chunk's CPU time in the last call
         # spawn: fresh interpreters (no forked threads or BLAS state from the caller)
         self._ex = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
                                        initializer=_start, initargs=(self.params,))
@@ -95,6 +100,7 @@ class EvaluationPool:
             for f in futures:
                 f.cancel()
             raise
+        self.last_cpu_seconds = [float(p[4]) for p in parts]
         return Evaluation(*(np.concatenate([p[i] for p in parts]) for i in range(4)))
 
     def warm_up(self) -> list[int]:

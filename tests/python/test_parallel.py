@@ -47,6 +47,7 @@ def test_the_pool_splits_whole_genomes_and_each_process_has_one_blas_thread():
     with EvaluationPool(m.params, 2) as pool:
         assert pool.warm_up() == [1, 1]
         got = pool(m, dec)
+        assert len(pool.last_cpu_seconds) == 2 and min(pool.last_cpu_seconds) > 0  # bench reads them
     for f in ("fitness", "per_goal", "flags", "reached_step"):
         assert np.array_equal(getattr(got, f), getattr(whole, f)), f
 
