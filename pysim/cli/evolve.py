@@ -15,6 +15,7 @@ import json
 from typing import Any
 import sys
 import time
+from concurrent.futures.process import BrokenProcessPool
 
 from .. import genome, trajectory
 from ..errors import FieldError
@@ -87,6 +88,14 @@ def add_commands(subparsers) -> None:
         help="write the run file every N iterations (default 10; 0: only at the end)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=1,
+        metavar="N",
+        help="evaluation processes, one BLAS thread each (pysim/parallel.py); the "
+        "run is bit-identical for every N (default 1: in this process)",
+    )
     p.set_defaults(func=cmd_evolve)
 
     r = subparsers.add_parser("replay", help="trajectory of a run's best genome")
@@ -220,6 +229,7 @@ def cmd_evolve(a) -> int:
     )
     tty = sys.stderr.isatty()
     started, done_at_start = time.perf_counter(), run.iteration
+    pool = _pool(run, a.workers)
     try:
         for rec in run:
             if not a.quiet:
@@ -234,6 +244,17 @@ def cmd_evolve(a) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERRUPTED
+    except BrokenProcessPool:
+        save_run(out, run)
+        print(
+            f"\nan evaluation process died during iteration {run.iteration + 1}; checkpoint "
+            f"written to {out}; continue with: python -m pysim evolve --resume {out}",
+            file=sys.stderr,
+        )
+        return 1
+    finally:
+        if pool is not None:
+            pool.close()
     save_run(out, run)
     total = time.perf_counter() - started
     n = run.iteration - done_at_start
@@ -244,6 +265,19 @@ def cmd_evolve(a) -> int:
         file=sys.stderr,
     )
     return 0
+
+
+def _pool(run: Run, workers: int):
+    """With --workers N > 1: a pool of N evaluation processes as the run's evaluate."""
+    from ..parallel import MAX_WORKERS, EvaluationPool
+
+    in_range(workers, "--workers", 1, MAX_WORKERS)
+    if workers == 1:
+        return None
+    pool = EvaluationPool(run.config.model_params, workers)
+    run.evaluate = pool
+    print(f"evolve: {workers} evaluation processes, one BLAS thread each", file=sys.stderr)
+    return pool
 
 
 def cmd_replay(a) -> int:
