@@ -273,7 +273,7 @@ def _client(a):
             raise FieldError("--workers", "nothing with --scheduler (the cluster has its workers)", a.workers)
         return Client(a.scheduler, timeout="60s"), None
     n = in_range((os.cpu_count() or 1) if a.workers is None else a.workers, "--workers", 1, 512)
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0")
     return Client(cluster), cluster
 
 

@@ -37,7 +37,7 @@ def cluster():
     """A 2-worker LocalCluster (processes, one thread each) for this module's sweeps."""
     from distributed import Client, LocalCluster
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as c, Client(c) as client:
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as c, Client(c) as client:
         yield c, client
 
 
