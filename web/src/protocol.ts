@@ -21,6 +21,69 @@ export interface BodyGeometry {
   mass: number;
 }
 
+/** One named parameter (pysim.params.params_json) or drive setting (pysim.api's
+ * drive_fields): default, unit, range and whether the value is the paper's or our choice. */
+export interface ParamSpec {
+  name: string;
+  default: number;
+  unit: string;
+  lo: number;
+  hi: number;
+  source: "paper" | "choice";
+  doc: string;
+  integer: boolean;
+  group: string;
+}
+
+/** One gene of a layout (pysim.genome.layout_json): bounds and start range, SI units. */
+export type Gene = {
+  name: string;
+  kind: string;
+  group: string;
+  lo: number;
+  hi: number;
+  start_lo: number;
+  start_hi: number;
+  unit: string;
+};
+
+/** The gene layout of a mix of gene groups (pysim.genome.layout_json). */
+export interface GenomeLayout {
+  groups: string[];
+  n: number;
+  genes: Gene[];
+  /** every gene group pysim knows, in its order ("network" first, always evolved) */
+  all_groups: string[];
+  /** experiment ("1", "2", "3") -> its gene groups (SPEC §10) */
+  experiments: { [experiment: string]: string[] };
+  /** the rest of layout_json (blocks, kinds, defaults, mutate_from), as pysim wrote it */
+  [more: string]: Json;
+}
+
+/** One body as pysim.model.describe_model lists it (m, kg). */
+export interface ModelTableBody {
+  name: string;
+  length: number;
+  height_front: number;
+  height_back: number;
+  width_front: number;
+  width_back: number;
+  mass: number;
+  volume: number;
+  [more: string]: Json;
+}
+
+/** pysim.model.describe_model's output: the parts the notebook's tables read are typed,
+ * the rest is kept as pysim wrote it. */
+export interface ModelTable {
+  bodies: ModelTableBody[];
+  units: { [quantity: string]: string };
+  total_mass: number;
+  joint_limit_deg: number;
+  springs: { front_body: number[]; back_body: number[]; [more: string]: Json };
+  [more: string]: Json;
+}
+
 /** The model as the scene needs it; everything else stays in `raw`. */
 export interface ModelDescription {
   bodies: BodyGeometry[];
@@ -36,26 +99,34 @@ export interface ModelDescription {
   restSpringEnds: number[];
   dt: number;
   steps: number;
-  /** pysim's describe_model output, untouched, for the notebook's tables */
-  raw: Json;
+  /** pysim's describe_model output, for the notebook's tables */
+  raw: ModelTable;
 }
 
+/** Table 2's optimiser parameters (pysim.optim.params_json). */
+export interface OptimiserTable {
+  /** optimiser name ("hybrid", "pso", "ga") -> its parameters (numbers, nested per phase) */
+  defaults: { [optimiser: string]: { [name: string]: Json } };
+  /** parameter name -> where its value comes from */
+  sources: { [name: string]: "paper" | "choice" };
+}
+
+/** pysim's describe(), checked once in the worker (worker/schemas.ts); cells read it typed. */
 export interface Description {
   pysimVersion: string;
   model: ModelDescription;
   /** pysim.params.params_json(): every named parameter with default, unit, range, source */
-  params: Json;
+  params: ParamSpec[];
   /** pysim.api.drive_fields(): the prescribed drives' settings, in the same shape as params */
-  drives: Json;
+  drives: ParamSpec[];
   /** the network's shape: input names (in order), hidden count, output names */
   network: { inputs: string[]; hidden: number; outputs: string[]; inputsDoc: string };
   /** pysim.genome.layout_json() per experiment ("1", "2", "3") */
-  genomeLayouts: { [experiment: string]: Json };
+  genomeLayouts: { [experiment: string]: GenomeLayout };
   /** layout_json() of every mix of gene groups, keyed by the groups joined with "," in
    * pysim's order ("network", "network,springs", "network,attachments", ...) */
-  genomeLayoutsByGroups: { [groups: string]: Json };
-  /** pysim.optim.params_json(): {defaults: {hybrid, pso, ga}, sources: {name: paper|choice}} */
-  optimisers: Json;
+  genomeLayoutsByGroups: { [groups: string]: GenomeLayout };
+  optimisers: OptimiserTable;
 }
 
 // ---------------------------------------------------------------- trajectories
@@ -134,6 +205,9 @@ export interface ProgressRecord {
   seconds: number;
   /** true on the run's last iteration */
   done: boolean;
+  /** the best genome so far and its fitness per goal (what `best` is the product of) */
+  genome: number[];
+  perGoal: number[];
   /** the record exactly as pysim wrote it (the notebook shows more fields) */
   raw: Json;
 }
@@ -172,28 +246,35 @@ export type RunSummary = Extract<FileSummary, { kind: "run" }>;
 export interface GenomeAnalysis {
   groups: string[];
   fitness: number;
-  stored_fitness: number | null;
-  /** re-simulated fitness equals the stored one to pysim.api_runs.MATCH_RTOL (null: none stored) */
+  storedFitness: number | null;
+  /** re-simulated fitness equals the stored one to pysim.api's MATCH_RTOL (null: none stored) */
   fitnessMatches: boolean | null;
   /** |re-simulated / stored − 1| (null: none stored) */
   fitnessRelDiff: number | null;
-  per_goal: number[];
+  perGoal: number[];
   diverged: boolean[];
   k: number[] | null;
   b: number[] | null;
   u: number[][] | null;
   v: number[][] | null;
-  reach_time: (number | null)[];
+  reachTime: (number | null)[];
   trial: number;
-  head_amplitude: number | null;
-  tail_amplitude: number | null;
+  headAmplitude: number | null;
+  tailAmplitude: number | null;
   frequency: number | null;
   period: number | null;
   amplitude: number[] | null;
-  phase_lag: number | null;
-  phase_lag_cycles: number | null;
-  amplitude_ratio: number | null;
+  phaseLag: number | null;
+  phaseLagCycles: number | null;
+  amplitudeRatio: number | null;
 }
+
+/** A pysim-run file (docs/run-file-schema.md), as checkpointed and exported; pysim.files
+ * validates its contents. */
+export interface RunFile { format: "pysim-run"; iteration: number; [field: string]: Json }
+
+/** A pysim-genome file, as exported. */
+export interface GenomeFile { format: "pysim-genome"; [field: string]: Json }
 
 // ---------------------------------------------------------------- page -> worker
 
@@ -237,14 +318,18 @@ export interface ResultMap {
   "evolve.best": { genome: number[]; fitness: number; groups: string[] };
   "bench.iteration": { seconds: number[]; fishSteps: number };
   "evolve.check": { config: EvolutionConfig; genomeLength: number; experiment: number | null };
-  "evolve.checkpoint": Json;
+  "evolve.checkpoint": RunFile;
   "evolve.restore": RunSummary & { runId: string; genomeLength: number };
   "file.check": FileSummary;
-  "genome.file": Json;
+  "genome.file": GenomeFile;
   "genome.analyse": GenomeAnalysis;
 }
 
 // ---------------------------------------------------------------- worker -> page
+
+/** pysim.errors.FieldError's fields: where the value sits ("config.population"), what is
+ * allowed ("an integer in [2, 10000]") and the value given (its repr; null if missing). */
+export interface FieldProblem { field: string; allowed: string; got: string | null }
 
 export type LoadStage = "python" | "numpy" | "engine" | "ready";
 
@@ -254,9 +339,11 @@ export type WorkerMessage =
   | {
       kind: "error";
       id: number | null; // null: not tied to a request (start-up failure, evolution loop)
-      message: string; // "ValueError: steps must be in [1, 3600], got 0"
+      message: string; // "simulate.steps: 0 is not allowed; allowed: an integer in [1, 3600]"
       pythonType: string | null; // the Python exception's type name, null for JS errors
-      traceback: string | null;
+      traceback: string | null; // null for a FieldError (bad input, not a bug)
+      /** set when pysim refused an input (pysim.errors.FieldError): what the page shows */
+      field: FieldProblem | null;
     }
   | { kind: "progress"; runId: string; record: ProgressRecord }
   | { kind: "evolution"; runId: string; state: EvolutionState; message?: string };

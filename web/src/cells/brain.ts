@@ -2,6 +2,7 @@
 // live while a genome is replayed, and θ1, θ2 drawn on the fish as it sees the goal.
 // The genome is random at first (a note says so), or a quick evolution's best, or
 // whatever another cell publishes (events "genome": evolution's best, the gallery).
+import { layoutFor } from "../genome/layout";
 import type { Cell, SharedGenome } from "../notebook/cell";
 import { button, fieldset, valueBadge } from "../notebook/controls";
 import { equation, para } from "../notebook/math";
@@ -10,7 +11,7 @@ import { cellScene, topDown } from "../notebook/scene";
 import type { Trajectory } from "../protocol";
 import { NetworkDiagram } from "./brain/diagram";
 import { VisionLines } from "./brain/vision";
-import { genesOf, randomGenome, weightsOf } from "./brain/weights";
+import { randomGenome, weightsOf } from "./brain/weights";
 
 const QUICK = { population: 12, iterations: 6 };
 
@@ -46,9 +47,7 @@ export const brainCell: Cell = {
     const net = d.network;
     const diagram = new NetworkDiagram(netBox, net.inputs, net.hidden, net.outputs);
     netBox.append(key);
-    const layout = d.genomeLayouts["1"];
-    if (!layout) throw new Error("describe().genomeLayouts has no experiment 1");
-    const genes = genesOf(layout);
+    const genes = layoutFor(d, ["network"]).genes;
     const eye = params.get("eye_angle_deg");
     const vision = new VisionLines(view.scene);
 

@@ -6,10 +6,8 @@ import { button, valueBadge } from "../notebook/controls";
 import { equation, para } from "../notebook/math";
 import { fmt, prettyUnit } from "../notebook/params";
 import { cellScene } from "../notebook/scene";
-import type { Json, Trajectory } from "../protocol";
+import type { Trajectory } from "../protocol";
 import { planeToThree } from "../render/coords";
-
-interface RawBody { name: string; length: number; height_front: number; height_back: number; width_front: number; width_back: number; mass: number; volume: number }
 
 const JOINT_COLOURS = [0xffd166, 0x06d6a0, 0x4cc9f0, 0xf72585, 0xb388ff];
 
@@ -43,7 +41,7 @@ export const fishCell: Cell = {
     const d = await ctx.description;
     const params = await ctx.params;
     view.setModel(d.model);
-    const raw = d.model.raw as { bodies: RawBody[]; units: Record<string, string>; total_mass: number; joint_limit_deg: number } & Record<string, Json>;
+    const raw = d.model.raw;
     const bodies = raw.bodies;
     const m = prettyUnit(raw.units["mass"] ?? "kg"), len = raw.units["length"] ?? "m";
     const density = params.get("fish_density"), limit = params.get("joint_limit_deg");

@@ -156,9 +156,9 @@ function fitnessTable(a: GenomeAnalysis): HTMLTableElement {
   t.className = "values";
   t.innerHTML = "<thead><tr><th>goal</th><th>fitness (eq. 10)</th><th>reached at</th></tr></thead>";
   const body = document.createElement("tbody");
-  a.per_goal.forEach((f, i) => {
+  a.perGoal.forEach((f, i) => {
     const tr = document.createElement("tr");
-    const r = a.reach_time[i];
+    const r = a.reachTime[i];
     tr.innerHTML = `<td>${i} (${GOAL_NAMES[i] ?? ""})</td><td>${fmt(f)}</td><td>${r === null || r === undefined ? "not in the trial" : `${fmt(r)} s`}</td>`;
     body.append(tr);
   });

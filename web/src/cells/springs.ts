@@ -33,7 +33,7 @@ export const springsCell: Cell = {
     view.setModel(d.model);
     topDown(view, d.model, 4.5);
     view.follow = true;
-    const raw = d.model.raw as { springs: { front_body: number[]; back_body: number[] } };
+    const raw = d.model.raw;
     const pairs = raw.springs.front_body.map((f, j) => `${f + 1}–${raw.springs.back_body[j]! + 1}`);
     const names = ["left", "right"].flatMap((side) => pairs.map((p, j) => `${side} ${j + 1}`));
 

@@ -195,7 +195,7 @@ export class ConfigForm {
   private optimiserParams(): HTMLElement {
     const box = fieldset("Parameters");
     box.classList.add("evo-params");
-    const sources = isObj(this.d.optimisers) && isObj(this.d.optimisers["sources"]) ? this.d.optimisers["sources"] : {};
+    const sources = this.d.optimisers.sources;
     const walk = (o: Obj, path: string[]): void => {
       for (const [k, v] of Object.entries(o)) {
         if (k === "population") continue; // one population for the whole run (above)
@@ -234,8 +234,7 @@ export class ConfigForm {
   }
 
   private defaults(): Obj {
-    const o = this.d.optimisers;
-    return isObj(o) && isObj(o["defaults"]) ? o["defaults"] : {};
+    return this.d.optimisers.defaults;
   }
 
   private numberBox(name: string, label: string, value: number,

@@ -142,9 +142,8 @@ export class EvolutionSession {
     const prev = this.bestSoFar.at(-1) ?? -Infinity;
     this.bestSoFar.push(r.best);
     this.emit({ kind: "progress", record: r });
-    const raw = r.raw as { genome?: number[]; best_ever_per_goal?: number[] } | null;
-    if (r.best > prev && raw?.genome) {
-      this.best = { genome: raw.genome, fitness: r.best, perGoal: raw.best_ever_per_goal ?? [] };
+    if (r.best > prev && r.genome.length) {
+      this.best = { genome: r.genome, fitness: r.best, perGoal: r.perGoal };
       this.emit({ kind: "best", best: this.best });
     }
     if (this.checkpoints) void this.checkpoint(r);

@@ -1,44 +1,10 @@
-// The gene layout as pysim describes it (pysim.genome.layout_json, read via describe):
-// names, bounds and units of every gene for a mix of gene groups. Nothing here repeats
-// a range; this module only gives the JSON a type and checks a genome against it.
-import type { Description, Json } from "../protocol";
+// The gene layout as pysim describes it (pysim.genome.layout_json, read via describe and
+// checked in the worker): names, bounds and units of every gene for a mix of gene
+// groups. Nothing here repeats a range; this module finds a layout and checks a genome
+// against it.
+import type { Description, Gene, GenomeLayout } from "../protocol";
 
-export interface Gene {
-  name: string;
-  kind: string;
-  group: string;
-  lo: number;
-  hi: number;
-  start_lo: number;
-  start_hi: number;
-  unit: string;
-}
-
-export interface GenomeLayout {
-  groups: string[];
-  n: number;
-  genes: Gene[];
-  /** every gene group pysim knows, in its order ("network" first, always evolved) */
-  all_groups: string[];
-  /** experiment ("1", "2", "3") -> its gene groups (SPEC §10) */
-  experiments: { [experiment: string]: string[] };
-}
-
-type Obj = Record<string, unknown>;
-const isObj = (v: unknown): v is Obj => typeof v === "object" && v !== null && !Array.isArray(v);
-
-/** The layout JSON from describe, checked just enough to be used safely. */
-export function asLayout(v: Json | undefined, what = "layout"): GenomeLayout {
-  if (!isObj(v) || !Array.isArray(v["genes"]) || typeof v["n"] !== "number" || !Array.isArray(v["groups"])) {
-    throw new Error(`${what}: expected pysim.genome.layout_json() (groups, n, genes)`);
-  }
-  const genes = v["genes"] as unknown[];
-  if (genes.length !== v["n"] || !genes.every((g) => isObj(g) && typeof g["name"] === "string"
-    && typeof g["lo"] === "number" && typeof g["hi"] === "number")) {
-    throw new Error(`${what}.genes: expected ${String(v["n"])} genes with name, lo, hi`);
-  }
-  return v as unknown as GenomeLayout;
-}
+export type { Gene, GenomeLayout };
 
 /** Canonical groups (pysim's order, network always included); null if one is unknown. */
 export function canonicalGroups(d: Description, groups: readonly string[]): string[] | null {
@@ -48,7 +14,13 @@ export function canonicalGroups(d: Description, groups: readonly string[]): stri
 }
 
 export function allGroups(d: Description): string[] {
-  return asLayout(d.genomeLayouts["1"], "genomeLayouts.1").all_groups;
+  return layoutOf(d.genomeLayouts, "1", "genomeLayouts").all_groups;
+}
+
+function layoutOf(table: Description["genomeLayouts"], key: string, what: string): GenomeLayout {
+  const l = table[key];
+  if (!l) throw new Error(`describe().${what} has no "${key}"; known: ${Object.keys(table).join(", ")}`);
+  return l;
 }
 
 /** The layout of a mix of groups, from describe's genomeLayoutsByGroups. */
@@ -56,13 +28,13 @@ export function layoutFor(d: Description, groups: readonly string[]): GenomeLayo
   const canon = canonicalGroups(d, groups);
   if (canon === null) throw new Error(`groups: ${JSON.stringify(groups)}; allowed: ${JSON.stringify(allGroups(d))}`);
   const key = canon.join(",");
-  return asLayout(d.genomeLayoutsByGroups[key], `genomeLayoutsByGroups.${key}`);
+  return layoutOf(d.genomeLayoutsByGroups, key, "genomeLayoutsByGroups");
 }
 
 /** The experiment (1, 2, 3) whose groups are exactly these, or null for another mix. */
 export function experimentOf(d: Description, groups: readonly string[]): number | null {
   const canon = canonicalGroups(d, groups)?.join(",");
-  const ex = asLayout(d.genomeLayouts["1"]).experiments;
+  const ex = layoutOf(d.genomeLayouts, "1", "genomeLayouts").experiments;
   const hit = Object.entries(ex).find(([, g]) => g.join(",") === canon);
   return hit ? Number(hit[0]) : null;
 }

@@ -1,40 +1,15 @@
-// pysim's parameter table (params_json, via describe) read into typed records. Nothing
-// here knows a parameter's value, unit or range: they all come from pysim.
-import type { Json } from "../protocol";
+// pysim's parameter table (params_json, via describe, checked in the worker) by name.
+// Nothing here knows a parameter's value, unit or range: they all come from pysim.
+import type { ParamSpec } from "../protocol";
 
-export type Source = "paper" | "choice";
-
-export interface ParamSpec {
-  name: string;
-  default: number;
-  unit: string;
-  lo: number;
-  hi: number;
-  source: Source;
-  doc: string;
-  integer: boolean;
-  group: string;
-}
+export type { ParamSpec };
+export type Source = ParamSpec["source"];
 
 export class ParamTable {
-  private readonly byName = new Map<string, ParamSpec>();
+  private readonly byName: Map<string, ParamSpec>;
 
-  constructor(raw: Json) {
-    if (!Array.isArray(raw)) throw new Error("describe().params: expected a list of parameters");
-    raw.forEach((p, i) => {
-      if (typeof p !== "object" || p === null || Array.isArray(p)) throw new Error(`describe().params[${i}]: expected an object`);
-      const num = (k: string): number => {
-        const v = p[k];
-        if (typeof v !== "number") throw new Error(`describe().params[${i}].${k}: expected a number`);
-        return v;
-      };
-      const name = String(p["name"]);
-      this.byName.set(name, {
-        name, default: num("default"), unit: String(p["unit"] ?? ""), lo: num("lo"), hi: num("hi"),
-        source: p["source"] === "paper" ? "paper" : "choice", doc: String(p["doc"] ?? ""),
-        integer: p["integer"] === true, group: String(p["group"] ?? ""),
-      });
-    });
+  constructor(specs: readonly ParamSpec[]) {
+    this.byName = new Map(specs.map((p) => [p.name, p]));
   }
 
   /** The parameter `name`; throws naming it if pysim has no such parameter. */

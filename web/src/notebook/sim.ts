@@ -1,6 +1,5 @@
 // Small helpers for reading trajectories in cells (no physics here: pysim computes it).
-import type { Json, Trajectory } from "../protocol";
-import type { ParamSpec } from "./params";
+import type { ParamSpec, Trajectory } from "../protocol";
 
 /** Times of each frame (s). */
 export function times(t: Trajectory): number[] {
@@ -18,13 +17,9 @@ export function headDistance(t: Trajectory, f = 0): number {
   return t.head[last]! - t.head[f * 2]!;
 }
 
-/** A drive setting from describe().drives as a ParamSpec (same shape as params). */
-export function driveSpec(drives: Json, name: string): ParamSpec {
-  if (!Array.isArray(drives)) throw new Error("describe().drives: expected a list");
-  const d = drives.find((x) => typeof x === "object" && x !== null && !Array.isArray(x) && x["name"] === name);
-  if (!d || typeof d !== "object" || Array.isArray(d)) throw new Error(`describe().drives has no "${name}"`);
-  return {
-    name, default: Number(d["default"]), unit: String(d["unit"] ?? ""), lo: Number(d["lo"]), hi: Number(d["hi"]),
-    source: d["source"] === "paper" ? "paper" : "choice", doc: String(d["doc"] ?? ""), integer: false, group: "drive",
-  };
+/** A drive setting from describe().drives (same shape as params); throws naming it. */
+export function driveSpec(drives: readonly ParamSpec[], name: string): ParamSpec {
+  const d = drives.find((x) => x.name === name);
+  if (!d) throw new Error(`describe().drives has no "${name}"; known: ${drives.map((x) => x.name).join(", ")}`);
+  return d;
 }

@@ -30,9 +30,9 @@ const num = (v: number | null | undefined, unit = ""): string => (v === null || 
 export function claims(a: GenomeAnalysis, t: Trajectory | null): Claim[] {
   const s = t ? straightness(t, 0) : null;
   const kMean = a.k ? a.k.reduce((x, y) => x + y, 0) / a.k.length : null;
-  const ratio = a.head_amplitude !== null && a.tail_amplitude !== null && a.tail_amplitude > 0
-    ? a.head_amplitude / a.tail_amplitude : null;
-  const reach0 = a.reach_time[0] ?? null;
+  const ratio = a.headAmplitude !== null && a.tailAmplitude !== null && a.tailAmplitude > 0
+    ? a.headAmplitude / a.tailAmplitude : null;
+  const reach0 = a.reachTime[0] ?? null;
   return [
     {
       experiment: "1", paper: "The path to goal 0 has no detour (Fig. 4).",
@@ -40,13 +40,13 @@ export function claims(a: GenomeAnalysis, t: Trajectory | null): Claim[] {
     },
     {
       experiment: "1", paper: "It swims with the tail: the tail's path is a clean wave, the head's an irregular one.",
-      measure: `lateral amplitude head ${num(a.head_amplitude, " m")}, tail ${num(a.tail_amplitude, " m")}`,
+      measure: `lateral amplitude head ${num(a.headAmplitude, " m")}, tail ${num(a.tailAmplitude, " m")}`,
       verdict: yn(ratio === null ? null : ratio < 1),
     },
     {
       experiment: "1", paper: "Joint angles (2–3 s, Fig. 5): a wave travels from head to tail, its amplitude growing towards the tail.",
-      measure: `phase lag joint 1→5 ${num(a.phase_lag_cycles, " cycles")}, amplitude ratio joint 5 / joint 1 ${num(a.amplitude_ratio)}, period ${num(a.period, " s")}`,
-      verdict: yn(a.phase_lag === null || a.amplitude_ratio === null ? null : a.phase_lag > 0 && a.amplitude_ratio > 1),
+      measure: `phase lag joint 1→5 ${num(a.phaseLagCycles, " cycles")}, amplitude ratio joint 5 / joint 1 ${num(a.amplitudeRatio)}, period ${num(a.period, " s")}`,
+      verdict: yn(a.phaseLag === null || a.amplitudeRatio === null ? null : a.phaseLag > 0 && a.amplitudeRatio > 1),
     },
     {
       experiment: "2", paper: "k converges to about twice its start, ≈ 10 000 N/m; b differs between runs.",
@@ -65,8 +65,8 @@ export function claims(a: GenomeAnalysis, t: Trajectory | null): Claim[] {
     },
     {
       experiment: "3", paper: "It turns faster towards goals behind it.",
-      measure: `reaches goal 2 (behind) ${a.reach_time[2] === null || a.reach_time[2] === undefined ? "not in the trial" : `at ${fmt(a.reach_time[2])} s`}; fitness on goal 2 ${num(a.per_goal[2])}`,
-      verdict: a.u ? yn(a.reach_time[2] !== null && a.reach_time[2] !== undefined) : "–",
+      measure: `reaches goal 2 (behind) ${a.reachTime[2] === null || a.reachTime[2] === undefined ? "not in the trial" : `at ${fmt(a.reachTime[2])} s`}; fitness on goal 2 ${num(a.perGoal[2])}`,
+      verdict: a.u ? yn(a.reachTime[2] !== null && a.reachTime[2] !== undefined) : "–",
     },
   ];
 }

@@ -9,7 +9,8 @@
 // every field and throws LinkError naming it and what is allowed; genome values are
 // checked against the layout bounds pysim describes, engine parameters against pysim's
 // parameter table. Ranges of population, iterations, seed and the optimiser's
-// parameters are pysim's to check (evolve.check); see restoreLink in ./restore.ts.
+// parameters are pysim's to check (evolve.check): the share cell (cells/share.ts) asks
+// it before taking a link's configuration.
 import { Inflate, deflateSync, strFromU8, strToU8 } from "fflate";
 import { genomeProblem, layoutFor } from "../genome/layout";
 import type { BestGenome, Description, EvolutionConfig, Json } from "../protocol";
@@ -147,17 +148,15 @@ function fitnessValue(v: unknown, where: string): number | null {
   return v;
 }
 
-interface ParamInfo { name: string; lo: number; hi: number; unit: string; integer?: boolean }
-
 function engineParams(v: unknown, d: Description, where: string): { [name: string]: number } {
   if (!isObj(v)) throw new LinkError(`${where}: expected an object of engine parameters`);
-  const table = (Array.isArray(d.params) ? d.params : []) as unknown as ParamInfo[];
+  const table = d.params;
   const out: { [name: string]: number } = {};
   for (const [name, value] of Object.entries(v)) {
     const p = table.find((q) => q.name === name);
     if (!p) throw new LinkError(`${where}.${name}: unknown engine parameter; known: ${table.map((q) => q.name).join(", ")}`);
     if (typeof value !== "number" || !Number.isFinite(value) || value < p.lo || value > p.hi
-      || (p.integer === true && !Number.isInteger(value))) {
+      || (p.integer && !Number.isInteger(value))) {
       throw new LinkError(`${where}.${name} = ${JSON.stringify(value)}: allowed ${p.integer ? "a whole number" : "a number"} in [${p.lo}, ${p.hi}] ${p.unit}`);
     }
     out[name] = value;
@@ -172,7 +171,7 @@ function validate(value: unknown, d: Description): SharedRun {
   }
   const c = fields(root["config"], "config", ["optimiser", "groups", "population", "iterations", "seed"],
     ["optimiserParams", "params"]);
-  const optimisers = Object.keys(isObj(d.optimisers) && isObj(d.optimisers["defaults"]) ? d.optimisers["defaults"] : {});
+  const optimisers = Object.keys(d.optimisers.defaults);
   if (typeof c["optimiser"] !== "string" || !optimisers.includes(c["optimiser"])) {
     throw new LinkError(`config.optimiser = ${JSON.stringify(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
   }
@@ -182,7 +181,7 @@ function validate(value: unknown, d: Description): SharedRun {
   }
   let layout;
   try {
-    layout = layoutFor(d, groups as string[]);
+    layout = layoutFor(d, groups);
   } catch (e) {
     throw new LinkError(`config.${(e as Error).message}`);
   }

@@ -3,6 +3,7 @@
 import type { PyodideInterface } from "pyodide";
 import type { PyProxy } from "pyodide/ffi";
 import type { LoadStage } from "../protocol";
+import { tableMismatches } from "./functions";
 
 export type Report = (stage: LoadStage, progress: number, text: string) => void;
 
@@ -11,9 +12,19 @@ function assetURL(path: string): string {
   return new URL(import.meta.env.BASE_URL + path, self.location.origin).href;
 }
 
+/** The parts of the pysim.api module the worker uses (see ./functions.ts). */
+export interface PysimApi {
+  /** name, argument as JSON text -> '{"ok": result}' or '{"error": {type, field, allowed, got, message}}' */
+  call(name: string, arg: string): string;
+  /** the same for the "arrays" transport: a dict holding numpy arrays */
+  call_arrays(name: string, arg: string): PyProxy;
+  /** name -> (function, transport) */
+  FUNCTIONS: PyProxy;
+}
+
 export interface Python {
   py: PyodideInterface;
-  api: PyProxy; // the pysim.api module
+  api: PysimApi;
   version: string;
 }
 
@@ -47,11 +58,28 @@ export async function boot(report: Report): Promise<Python> {
   report("engine", 0.5, "unpacking engine…");
   py.FS.mkdirTree(PYSIM_DIR);
   py.unpackArchive(zip, "zip", { extractDir: PYSIM_DIR });
-  const sys = py.pyimport("sys");
+  const sys = py.pyimport("sys") as PyProxy & { path: { insert(i: number, p: string): void } };
   sys.path.insert(0, PYSIM_DIR);
   sys.destroy();
-  const api = py.pyimport("pysim.api");
-  const version = String(api.VERSION ?? "unknown");
+  const api = py.pyimport("pysim.api") as PyProxy & PysimApi;
+  checkTable(api.FUNCTIONS);
+  const pysim = py.pyimport("pysim") as PyProxy & { __version__?: string };
+  const version = String(pysim.__version__ ?? "unknown");
+  pysim.destroy();
   report("engine", 1, "engine ready");
   return { py, api, version };
+}
+
+/** Start-up fails, listing the differences, if pysim.api.FUNCTIONS and ./functions.ts disagree. */
+function checkTable(table: PyProxy): void {
+  type Entry = PyProxy & { get(i: number): unknown }; // (function, transport)
+  const dict = table as unknown as Iterable<string> & { get(name: string): Entry };
+  const python: Record<string, string> = {};
+  for (const name of dict) {
+    const entry = dict.get(name);
+    python[name] = String(entry.get(1));
+    entry.destroy();
+  }
+  const problems = tableMismatches(python);
+  if (problems.length) throw new Error(`pysim.api.FUNCTIONS and the worker's table differ: ${problems.join("; ")}`);
 }

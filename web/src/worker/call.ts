@@ -1,45 +1,40 @@
-// Calling pysim.api from the worker: plain JS data in (converted with toPy), plain
-// JS data out (toJs; 1-D numpy arrays arrive as typed arrays). No Python source here.
-import type { PyProxy } from "pyodide/ffi";
+// Calling pysim.api from the worker, through the one table (./functions.ts): the argument
+// goes in as JSON text, the reply comes back as JSON text, or for the "arrays" transport
+// as a dict converted with toJs (1-D numpy arrays arrive as typed arrays). Every result
+// is checked against its schema before it is used. No Python source here.
+import type { FieldProblem } from "../protocol";
 import type { Python } from "./boot";
+import { FUNCTIONS, PysimFieldError, unwrapReply, type Args, type FunctionName, type Result } from "./functions";
 
 export interface ErrorInfo {
   message: string;
   pythonType: string | null;
   traceback: string | null;
+  field: FieldProblem | null;
 }
 
-/** Call pysim.api.<fn>(arg) and return its result as plain JS data. */
-export function callApi(python: Python, fn: string, arg?: unknown): unknown {
-  const { py, api } = python;
-  const f = api[fn] as (PyProxy & ((...a: unknown[]) => unknown)) | undefined;
-  if (f === undefined) throw new Error(`pysim.api has no function ${fn}`);
-  const pyArg = arg === undefined ? undefined : (py.toPy(arg) as unknown);
-  try {
-    const out = pyArg === undefined ? f() : f(pyArg);
-    return toPlain(python, out);
-  } finally {
-    if (pyArg instanceof py.ffi.PyProxy) pyArg.destroy();
-    f.destroy();
-  }
-}
-
-function toPlain(python: Python, value: unknown): unknown {
-  const { py } = python;
-  if (!(value instanceof py.ffi.PyProxy)) return value;
+/** Call pysim.api function `name` with `arg`; its checked result, or a thrown error. */
+export function callPysim<N extends FunctionName>(python: Python, name: N, arg: Args[N]): Result<N> {
+  const text = JSON.stringify(arg);
+  if (FUNCTIONS[name].transport === "json") return unwrapReply(name, JSON.parse(python.api.call(name, text)));
+  const out = python.api.call_arrays(name, text);
   try {
     // dict -> plain object (not Map), so results structured-clone cleanly.
-    return value.toJs({ dict_converter: Object.fromEntries, create_pyproxies: false });
+    return unwrapReply(name, out.toJs({ dict_converter: Object.fromEntries, create_pyproxies: false }));
   } finally {
-    value.destroy();
+    out.destroy();
   }
 }
 
 /**
- * A Python exception becomes its last line ("ValueError: steps must be in …") plus
- * the full traceback; anything else keeps its JS message.
+ * What the page is told of an error. A FieldError (bad input) keeps its fields and no
+ * traceback; another Python exception (a bug) becomes its last line ("KeyError: 'x'")
+ * plus the full traceback; anything else keeps its JS message.
  */
 export function describeError(python: Python | null, e: unknown): ErrorInfo {
+  if (e instanceof PysimFieldError) {
+    return { message: e.message, pythonType: e.pythonType, traceback: null, field: e.problem };
+  }
   if (python && e instanceof python.py.ffi.PythonError) {
     const tb = e.message.trimEnd();
     const lines = tb.split("\n");
@@ -47,8 +42,17 @@ export function describeError(python: Python | null, e: unknown): ErrorInfo {
     // (earlier ones may belong to chained exceptions).
     const start = lines.findLastIndex((l) => l === e.type || l.startsWith(e.type + ":"));
     const message = start >= 0 ? lines.slice(start).join("\n") : (lines.at(-1) ?? tb);
-    return { message, pythonType: e.type, traceback: tb };
+    return { message, pythonType: e.type, traceback: tb, field: null };
   }
   const message = e instanceof Error ? e.message : String(e);
-  return { message, pythonType: null, traceback: e instanceof Error ? (e.stack ?? null) : null };
+  return { message, pythonType: null, traceback: e instanceof Error ? (e.stack ?? null) : null, field: null };
 }
+
+/** The ArrayBuffers of a result, to transfer instead of copy. */
+export function transferables(value: unknown): Transferable[] {
+  if (typeof value !== "object" || value === null) return [];
+  const out = new Set<ArrayBuffer>(); // a buffer listed twice would make postMessage throw
+  for (const v of Object.values(value)) if (ArrayBuffer.isView(v) && v.buffer instanceof ArrayBuffer) out.add(v.buffer);
+  return [...out];
+}
+

@@ -3,11 +3,10 @@
 // an evolution yields to the event loop between iterations so pause/stop get through.
 /// <reference lib="webworker" />
 import type {
-  EvolutionState, Json, LoadStage, ProgressRecord, Request, RequestType, ResultMap, WorkerMessage,
+  EvolutionState, LoadStage, ProgressRecord, Request, RequestType, ResultMap, WorkerMessage,
 } from "../protocol";
 import { boot, type Python } from "./boot";
-import { callApi, describeError } from "./call";
-import { toDescription, toProgress, toTrajectory, transferables } from "./convert";
+import { callPysim as call, describeError, transferables } from "./call";
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -53,7 +52,7 @@ function setState(runId: string, run: Run, state: EvolutionState, message?: stri
 
 /** One iteration in Python; posts its progress record. */
 function stepOnce(py: Python, runId: string, run: Run): ProgressRecord {
-  const record = toProgress(callApi(py, "evolution_step", { runId }));
+  const record = call(py, "evolution_step", { runId });
   post({ kind: "progress", runId, record });
   if (record.done) setState(runId, run, "done");
   return record;
@@ -80,7 +79,7 @@ function schedule(py: Python, runId: string, run: Run): void {
 function stopRun(py: Python, runId: string, run: Run): void {
   if (run.timer !== null) clearTimeout(run.timer);
   run.timer = null;
-  callApi(py, "evolution_stop", { runId });
+  call(py, "evolution_stop", { runId });
   setState(runId, run, "stopped");
   runs.delete(runId);
 }
@@ -91,15 +90,15 @@ type Handler<T extends RequestType> = (py: Python, req: Extract<Request, { type:
 type Handlers = { [T in RequestType]: Handler<T> };
 
 const handlers: Handlers = {
-  describe: (py, r) => toDescription(callApi(py, "describe", r.params ?? {})),
-  simulate: (py, r) => toTrajectory(callApi(py, "simulate", r.req)),
+  describe: (py, r) => call(py, "describe", r.params ?? {}),
+  simulate: (py, r) => call(py, "simulate", r.req),
   "evolve.start": (py, r) => {
-    const out = callApi(py, "evolution_start", r.config) as { runId: string; genomeLength: number };
+    const out = call(py, "evolution_start", r.config);
     const run: Run = { state: r.run ? "running" : "paused", timer: null };
     runs.set(out.runId, run);
     setState(out.runId, run, run.state);
     if (r.run) schedule(py, out.runId, run);
-    return { runId: out.runId, genomeLength: out.genomeLength };
+    return out;
   },
   "evolve.step": (py, r) => {
     const run = getRun(r.runId);
@@ -125,34 +124,28 @@ const handlers: Handlers = {
     if (run) stopRun(py, r.runId, run);
     return { state: "stopped" };
   },
-  "evolve.best": (py, r) => callApi(py, "evolution_best", { runId: r.runId }) as ResultMap["evolve.best"],
+  "evolve.best": (py, r) => call(py, "evolution_best", { runId: r.runId }),
   "bench.iteration": (py, r) =>
-    callApi(py, "bench_iteration", { population: r.population, steps: r.steps, repeats: r.repeats }) as
-      ResultMap["bench.iteration"],
-  "evolve.check": (py, r) => callJson(py, "evolution_check", r.config) as ResultMap["evolve.check"],
-  "evolve.checkpoint": (py, r) => callJson(py, "evolution_checkpoint", { runId: r.runId }) as Json,
+    call(py, "bench_iteration", { population: r.population, steps: r.steps, repeats: r.repeats }),
+  "evolve.check": (py, r) => call(py, "evolution_check", r.config),
+  "evolve.checkpoint": (py, r) => call(py, "evolution_checkpoint", { runId: r.runId }),
   "evolve.restore": (py, r) => {
-    const out = callJson(py, "evolution_restore", { file: r.file }) as ResultMap["evolve.restore"];
+    const out = call(py, "evolution_restore", { file: r.file });
     const run: Run = { state: "paused", timer: null };
     runs.set(out.runId, run);
     setState(out.runId, run, run.state);
     return out;
   },
-  "file.check": (py, r) => callJson(py, "file_check", { file: r.file }) as ResultMap["file.check"],
+  "file.check": (py, r) => call(py, "file_check", { file: r.file }),
   "genome.file": (py, r) => {
     const { id: _id, type: _type, ...body } = r;
-    return callJson(py, "genome_file", body) as Json;
+    return call(py, "genome_file", body);
   },
   "genome.analyse": (py, r) => {
     const { id: _id, type: _type, ...body } = r;
-    return callJson(py, "genome_analyse", body) as ResultMap["genome.analyse"];
+    return call(py, "genome_analyse", body);
   },
 };
-
-/** pysim.api_runs functions answer in JSON text (their nulls must stay null). */
-function callJson(py: Python, fn: string, arg: unknown): unknown {
-  return JSON.parse(callApi(py, "as_json", { fn, arg }) as string) as unknown;
-}
 
 function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {
   const value = (handlers[req.type] as Handler<T>)(py, req);

@@ -1,8 +1,6 @@
 // A network genome read through pysim's gene layout (names like "h3.w7", "o1.theta"):
 // the weights, thresholds and gains by neuron. Nothing here knows the layout's order.
-import type { Json } from "../../protocol";
-
-export interface Gene { name: string; lo: number; hi: number; startLo: number; startHi: number }
+import type { Gene } from "../../protocol";
 
 export interface Weights {
   /** w1[i][j]: input i -> hidden j */
@@ -10,16 +8,6 @@ export interface Weights {
   /** w2[j][k]: hidden j -> output k */
   w2: number[][];
   theta1: number[]; gain1: number[]; theta2: number[]; gain2: number[];
-}
-
-export function genesOf(layout: Json): Gene[] {
-  if (typeof layout !== "object" || layout === null || Array.isArray(layout) || !Array.isArray(layout["genes"])) {
-    throw new Error("genome layout: expected { genes: [...] }");
-  }
-  return layout["genes"].map((g, i) => {
-    if (typeof g !== "object" || g === null || Array.isArray(g)) throw new Error(`genome layout genes[${i}]: expected an object`);
-    return { name: String(g["name"]), lo: Number(g["lo"]), hi: Number(g["hi"]), startLo: Number(g["start_lo"]), startHi: Number(g["start_hi"]) };
-  });
 }
 
 export function weightsOf(genes: Gene[], genome: number[], nIn: number, nHidden: number, nOut: number): Weights {
@@ -51,7 +39,7 @@ export function randomGenome(genes: Gene[], seed: number): number[] {
     t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
   };
-  return genes.map((g) => g.startLo + (g.startHi - g.startLo) * rnd());
+  return genes.map((g) => g.start_lo + (g.start_hi - g.start_lo) * rnd());
 }
 
 function grid(r: number, c: number): number[][] {

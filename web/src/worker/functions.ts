@@ -1,0 +1,110 @@
+// The one table of pysim.api functions the worker may call, the TypeScript twin of
+// pysim.api.FUNCTIONS (the worker compares the two when it starts): each function's
+// transport, the type of its argument and the schema its result must pass. Arguments go
+// in as JSON text; results come back as JSON text ("json") or, for trajectories, as a
+// dict whose numpy arrays become typed arrays ("arrays").
+import * as v from "valibot";
+import type { EvolutionConfig, FieldProblem, Json, SimulateRequest } from "../protocol";
+import * as s from "./schemas";
+
+type Overrides = { [name: string]: number | string | boolean };
+type RunRef = { runId: string };
+type GenomeRef = { groups: string[]; genome: number[]; params?: Overrides; fitness?: number | null };
+
+export const FUNCTIONS = {
+  describe: { transport: "json", result: s.description },
+  simulate: { transport: "arrays", result: s.trajectory },
+  evolution_start: { transport: "json", result: s.results.evolutionStart },
+  evolution_step: { transport: "json", result: s.progressRecord },
+  evolution_best: { transport: "json", result: s.results.evolutionBest },
+  evolution_stop: { transport: "json", result: s.results.evolutionStop },
+  bench_iteration: { transport: "json", result: s.results.benchIteration },
+  evolution_check: { transport: "json", result: s.results.evolutionCheck },
+  evolution_checkpoint: { transport: "json", result: s.runFile },
+  file_check: { transport: "json", result: s.fileSummary },
+  evolution_restore: { transport: "json", result: s.results.evolutionRestore },
+  genome_file: { transport: "json", result: s.genomeFile },
+  layouts_by_groups: { transport: "json", result: s.results.layoutsByGroups },
+  genome_analyse: { transport: "json", result: s.genomeAnalysis },
+} as const satisfies Record<string, { transport: "json" | "arrays"; result: v.GenericSchema }>;
+
+export type FunctionName = keyof typeof FUNCTIONS;
+
+/** What each function takes (pysim checks every field and raises FieldError). */
+export interface Args {
+  describe: Overrides;
+  simulate: SimulateRequest;
+  evolution_start: EvolutionConfig;
+  evolution_step: RunRef;
+  evolution_best: RunRef;
+  evolution_stop: RunRef;
+  bench_iteration: { population: number; steps: number; repeats: number };
+  evolution_check: EvolutionConfig;
+  evolution_checkpoint: RunRef;
+  file_check: { file: Json };
+  evolution_restore: { file: Json };
+  genome_file: GenomeRef & { perGoal?: number[] | null };
+  layouts_by_groups: null;
+  genome_analyse: GenomeRef;
+}
+
+export type Result<N extends FunctionName> = v.InferOutput<(typeof FUNCTIONS)[N]["result"]>;
+
+/** pysim returned something the protocol does not allow: a bug on one side, named. */
+export class ProtocolError extends Error {
+  override name = "ProtocolError";
+}
+
+/** pysim refused an input: its FieldError, with the fields the page shows. */
+export class PysimFieldError extends Error {
+  constructor(readonly pythonType: string, readonly problem: FieldProblem, message: string) {
+    super(message);
+    this.name = pythonType;
+  }
+}
+
+/** The result of `name` checked against its schema; ProtocolError naming the field if not. */
+export function checkResult<N extends FunctionName>(name: N, value: unknown): Result<N> {
+  const r = v.safeParse(FUNCTIONS[name].result, value);
+  if (r.success) return r.output as Result<N>;
+  const [first, ...rest] = r.issues;
+  const path = v.getDotPath(first);
+  const more = rest.length ? ` (and ${rest.length} more)` : "";
+  throw new ProtocolError(
+    `pysim.api.${name} returned a result the protocol does not allow: ${path ? `${path}: ` : ""}${first.message}${more}`);
+}
+
+const reply = v.union([
+  v.strictObject({ ok: v.unknown() }),
+  v.strictObject({
+    error: v.strictObject({
+      type: v.string(), field: v.string(), allowed: v.string(), got: v.nullable(v.string()), message: v.string(),
+    }),
+  }),
+]);
+
+/** pysim.api.call's reply ({ok} or {error}) -> the checked result, or PysimFieldError. */
+export function unwrapReply<N extends FunctionName>(name: N, value: unknown): Result<N> {
+  const r = v.safeParse(reply, value);
+  if (!r.success) {
+    throw new ProtocolError(`pysim.api.call("${name}") answered neither {ok} nor {error}: ${r.issues[0].message}`);
+  }
+  if ("error" in r.output) {
+    const { type, field, allowed, got, message } = r.output.error;
+    throw new PysimFieldError(type, { field, allowed, got }, message);
+  }
+  return checkResult(name, r.output.ok);
+}
+
+/** Differences between this table and pysim.api.FUNCTIONS (name -> transport); [] if none. */
+export function tableMismatches(python: Record<string, string>): string[] {
+  const out: string[] = [];
+  for (const [name, { transport }] of Object.entries(FUNCTIONS)) {
+    if (!(name in python)) out.push(`${name}: in the worker's table, not in pysim.api.FUNCTIONS`);
+    else if (python[name] !== transport) out.push(`${name}: transport ${transport} here, ${python[name]} in pysim`);
+  }
+  for (const name of Object.keys(python)) {
+    if (!(name in FUNCTIONS)) out.push(`${name}: in pysim.api.FUNCTIONS, not in the worker's table`);
+  }
+  return out;
+}
