@@ -108,7 +108,8 @@ def evolution_step(d) -> dict:
     return dict(iteration=int(rec["iteration"]), phase=str(rec["phase"]),
                 best=float(rec["best_ever"]), iterationBest=float(rec["best"]),
                 mean=float(rec["mean"]), seconds=float(rec["seconds"]), done=bool(run.done),
-                raw=checks.plain(rec))
+                genome=[float(v) for v in rec["genome"]],
+                perGoal=[float(v) for v in rec["best_ever_per_goal"]], raw=checks.plain(rec))
 
 
 def evolution_best(d) -> dict:

@@ -187,7 +187,7 @@ test("stop works between iterations and, when Python is busy, by restarting the 
   expect(hard.frames).toBe(11);
 });
 
-test("no console errors and every request went to the page's own origin", async () => {
+test("no console errors and every request went to the page's own origin", () => {
   expect(seen.errors).toEqual([]);
   expect(seen.requests.length).toBeGreaterThan(5);
   // The worker's fetches are in the record (so the check below covers them).

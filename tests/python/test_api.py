@@ -85,6 +85,9 @@ def test_evolution_three_iterations_best_never_decreases():
     best = [r["best"] for r in recs]
     assert best == sorted(best) and best[0] > 0
     assert api.evolution_best(run)["fitness"] == best[-1]
+    # the record carries the best genome so far and its per-goal fitness (their product)
+    assert recs[-1]["genome"] == api.evolution_best(run)["genome"]
+    assert np.prod(recs[-1]["perGoal"]) == pytest.approx(best[-1], rel=1e-12)
     with pytest.raises(ValueError, match="finished"):
         api.evolution_step(run)
     api.evolution_stop(run)

@@ -105,9 +105,9 @@ def test_genome_analyse_matches_the_evolved_fitness():
     m = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000},
                             "fitness": best["fitness"]})
     json.dumps(m, allow_nan=False)
-    assert m["fitnessMatches"] is True and m["stored_fitness"] == best["fitness"]
-    assert m["per_goal"] == pytest.approx(best["perGoal"], rel=1e-9)
-    assert len(m["k"]) == 3 and len(m["u"]) == 3 and len(m["reach_time"]) == 4
+    assert m["fitnessMatches"] is True and m["storedFitness"] == best["fitness"]
+    assert m["perGoal"] == pytest.approx(best["perGoal"], rel=1e-9)
+    assert len(m["k"]) == 3 and len(m["u"]) == 3 and len(m["reachTime"]) == 4
     off = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000},
                               "fitness": best["fitness"] * 1.01})
     assert off["fitnessMatches"] is False

@@ -7,7 +7,7 @@ import type { UrlState } from "./url/state";
 
 export interface FishApp {
   client: WorkerClient;
-  /** the springs cell's scene (where swim() plays); null if that cell is hidden */
+  /** the springs cell's scene (where swim() plays); reading it throws if that cell is hidden */
   view: FishView;
   description: Description | null;
   trajectory: Trajectory | null;

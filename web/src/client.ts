@@ -2,7 +2,7 @@
 // start-up stages and evolution progress, and a hard stop that terminates a busy
 // worker and starts a fresh one.
 import type {
-  EvolutionState, LoadStage, ProgressRecord, Request, RequestBody, RequestType, ResultMap, WorkerMessage,
+  EvolutionState, FieldProblem, LoadStage, ProgressRecord, RequestBody, RequestType, ResultMap, WorkerMessage,
 } from "./protocol";
 
 /** A Python (or worker) error, with the exception's text. */
@@ -15,6 +15,29 @@ export class PythonError extends Error {
     super(message);
     this.name = pythonType ?? "WorkerError";
   }
+}
+
+/** pysim refused an input (pysim.errors.FieldError): the field, what is allowed, what came. */
+export class FieldError extends PythonError implements FieldProblem {
+  readonly field: string;
+  readonly allowed: string;
+  readonly got: string | null;
+
+  constructor(message: string, pythonType: string | null, problem: FieldProblem) {
+    super(message, pythonType, null);
+    this.field = problem.field;
+    this.allowed = problem.allowed;
+    this.got = problem.got;
+  }
+}
+
+/**
+ * One line for the user about an error: a refused input from its fields ("config.population
+ * = 1: allowed an integer in [2, 10000]"), anything else by its message.
+ */
+export function problemText(e: unknown): string {
+  if (e instanceof FieldError) return `${e.field} = ${e.got ?? "(missing)"}: allowed ${e.allowed}`;
+  return e instanceof Error ? e.message : String(e);
 }
 
 /** A start-up stage as the page saw it; `at` = performance.now() on arrival (ms). */
@@ -59,8 +82,8 @@ export class WorkerClient {
   request<T extends RequestType>(body: RequestBody<T> & { type: T }): Promise<ResultMap[T]> {
     const id = this.nextId++;
     return new Promise<ResultMap[T]>((resolve, reject) => {
-      this.pending.set(id, { resolve: resolve as (v: never) => void, reject });
-      this.worker.postMessage({ ...body, id } as Request);
+      this.pending.set(id, { resolve, reject });
+      this.worker.postMessage({ ...body, id });
     });
   }
 
@@ -123,7 +146,9 @@ export class WorkerClient {
         return;
       }
       case "error": {
-        const e = new PythonError(msg.message, msg.pythonType, msg.traceback);
+        const e = msg.field
+          ? new FieldError(msg.message, msg.pythonType, msg.field)
+          : new PythonError(msg.message, msg.pythonType, msg.traceback);
         if (msg.id === null) {
           readyReject(e);
           for (const f of this.errorListeners) f(e);

@@ -44,14 +44,15 @@ const events = createEventHub();
 const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events });
 
 interface SwimApi { view: FishView; swim(): Promise<Trajectory> }
+const springs = (): SwimApi => {
+  const s = app.cells["springs"] as SwimApi | undefined;
+  if (!s) throw new Error("the springs cell is hidden (?hide=springs) or not mounted yet");
+  return s;
+};
 const app: FishApp = {
   client, url, plots, description: null, trajectory: null, cells: {},
-  get view() { return (app.cells["springs"] as SwimApi | undefined)?.view ?? (null as unknown as FishView); },
-  swim() {
-    const s = app.cells["springs"] as SwimApi | undefined;
-    if (!s) return Promise.reject(new Error("the springs cell is hidden (?hide=springs)"));
-    return s.swim();
-  },
+  get view() { return springs().view; },
+  async swim() { return springs().swim(); },
 };
 window.fishApp = app;
 events.on("trajectory", ({ trajectory }) => { app.trajectory = trajectory; });

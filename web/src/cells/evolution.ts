@@ -20,7 +20,6 @@ export const evolutionCell: Cell = {
   id: "evolution",
   title: "Evolution",
   covers: "eqs. 8–12, Table 2",
-  status: "ready",
   mount(parts, ctx) {
     prose(parts.prose);
     return mountWidget(parts, ctx);

@@ -20,7 +20,6 @@ export const resultsCell: Cell = {
   id: "results",
   title: "Results",
   covers: "Figs. 3–8, SPEC §10",
-  status: "ready",
   mount(parts, ctx) {
     parts.prose.append(
       para("The paper's figures for one genome: the fish swims towards each of the four goals (Fig. 3), its head and tail draw paths (Figs. 4, 6, 8), its joints bend in a wave (Fig. 5), and its springs sit where evolution put them (Fig. 7)."),

@@ -4,6 +4,7 @@
 // run and genome files (validated by pysim.files), and a gallery of pre-evolved genomes
 // that plays at once. Bad links and files show pysim's or the decoder's message; what the
 // page had stays.
+import { problemText } from "../client";
 import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
 import { para } from "../notebook/math";
 import { fmt } from "../notebook/params";
@@ -22,7 +23,6 @@ export const shareCell: Cell = {
   id: "share",
   title: "Share and save",
   covers: "links, run files, gallery",
-  status: "ready",
   mount(parts, ctx) {
     parts.prose.append(
       para("A link carries the whole configuration (genes, optimiser and its parameters, population, iterations, seed, changed engine parameters) and the best genome, compressed. Opening it restores the settings, re-simulates the genome and checks its fitness against the stored one."),
@@ -31,8 +31,6 @@ export const shareCell: Cell = {
     return mountWidget(parts, ctx);
   },
 };
-
-const clean = (e: unknown): string => (e instanceof Error ? e.message : String(e)).replace(/^[\w.]*Error: /, "");
 
 async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
   const { widget, controls } = parts;
@@ -107,7 +105,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         await verify(g);
       }
     } catch (e) {
-      fail(`This link could not be used: ${clean(e)}. The page goes on with its own settings.`);
+      fail(`This link could not be used: ${problemText(e)}. The page goes on with its own settings.`);
     }
   }
 
@@ -139,14 +137,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   exportRun.addEventListener("click", () => {
     void (async () => {
       const run = ctx.events.last("run");
-      let file: Json | null = null;
-      if (run?.runId) file = await ctx.client.request({ type: "evolve.checkpoint", runId: run.runId });
-      else file = (await loadCheckpoint().catch(() => null))?.file ?? null;
+      const file: Json | null = run?.runId
+        ? await ctx.client.request({ type: "evolve.checkpoint", runId: run.runId })
+        : (await loadCheckpoint().catch(() => null))?.file ?? null;
       if (!file) { fail("No run to export yet: run an evolution (cell 5) first."); return; }
       const it = (file as { iteration?: number }).iteration ?? 0;
       download(`fish-run-seed${run?.config.seed ?? 0}-it${it}.json`, file);
       ok();
-    })().catch((e: unknown) => fail(`Export failed: ${clean(e)}`));
+    })().catch((e: unknown) => fail(`Export failed: ${problemText(e)}`));
   });
   exportGenome.addEventListener("click", () => {
     void (async () => {
@@ -158,7 +156,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       });
       download("fish-genome.json", file);
       ok();
-    })().catch((e: unknown) => fail(`Export failed: ${clean(e)}`));
+    })().catch((e: unknown) => fail(`Export failed: ${problemText(e)}`));
   });
 
   // ---------------------------------------------------------------- import
@@ -180,7 +178,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         play(await sim(g));
         await verify(g);
       }
-    })().catch((e: unknown) => fail(`Import refused: ${clean(e)}. Nothing was changed.`))
+    })().catch((e: unknown) => fail(`Import refused: ${problemText(e)}. Nothing was changed.`))
       .finally(() => { importInput.value = ""; });
   });
 
@@ -213,7 +211,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     if (problems.length) fail(`Gallery: ${problems.join("; ")}`);
     if (!entries.length && !problems.length) galleryBox.textContent = "The gallery is empty.";
     widget.dataset["gallery"] = String(entries.length);
-  }).catch((e: unknown) => fail(`Gallery: ${clean(e)}`));
+  }).catch((e: unknown) => fail(`Gallery: ${problemText(e)}`));
 
   return {
     api: { view, get gallery() { return gallery; }, galleryReady },

@@ -4,6 +4,7 @@
 // (evolve.check): a refused value shows pysim's message (field and allowed range) and
 // the previous value stays. Defaults and paper|choice marks come from describe.
 import { experimentOf, layoutFor } from "../genome/layout";
+import { FieldError, problemText } from "../client";
 import type { Description, EvolutionConfig, Json, ResultMap } from "../protocol";
 
 type Checked = ResultMap["evolve.check"];
@@ -77,9 +78,8 @@ export class ConfigForm {
       try {
         this.accept(await this.check(next), true);
       } catch (e) {
-        const msg = (e as Error).message.replace(/^[\w.]*Error: /, "");
         this.render(); // the previous value stays
-        this.refuse(`Refused: ${msg}. Kept the previous value.`);
+        this.refuse(`Refused: ${problemText(e)}. Kept the previous value.`, e instanceof FieldError ? e.field : null);
       }
     });
     return this.queue;
@@ -92,8 +92,11 @@ export class ConfigForm {
     if (notify) for (const f of this.listeners) f(this.cfg);
   }
 
-  private refuse(text: string): void {
+  /** Show why a value was refused; `field`: pysim's name for it (data-field, for tests). */
+  private refuse(text: string, field: string | null): void {
     this.message.textContent = text;
+    if (field === null) delete this.message.dataset["field"];
+    else this.message.dataset["field"] = field;
     this.message.hidden = false;
   }
 
@@ -212,7 +215,7 @@ export class ConfigForm {
         }
       }
     };
-    walk((this.cfg.optimiserParams ?? {}) as Obj, []);
+    walk((this.cfg.optimiserParams ?? {}), []);
     return box;
   }
 
@@ -255,7 +258,7 @@ export class ConfigForm {
       const v = Number(input.value.trim());
       if (input.value.trim() === "" || !Number.isFinite(v)) {
         this.render();
-        this.refuse(`Refused: ${name} = "${input.value}" is not a number. Kept ${value}.`);
+        this.refuse(`Refused: ${name} = "${input.value}" is not a number. Kept ${value}.`, name);
         return;
       }
       if (v !== value) void this.propose((c) => edit(c, v));
@@ -270,7 +273,7 @@ export class ConfigForm {
 }
 
 function withParam(cfg: EvolutionConfig, path: string[], v: number): EvolutionConfig {
-  const root = structuredClone(cfg.optimiserParams ?? {}) as Obj;
+  const root: Obj = structuredClone(cfg.optimiserParams ?? {});
   let o = root;
   for (const k of path.slice(0, -1)) o = o[k] as Obj;
   o[path.at(-1)!] = v;

@@ -77,7 +77,5 @@ export interface Cell {
   title: string;
   /** the paper's equations/figures the cell covers, shown beside the title ("eqs. 1–3") */
   covers?: string;
-  /** "coming": a placeholder another engineer will replace */
-  status?: "ready" | "coming";
   mount(parts: CellParts, ctx: CellContext): MountedCell | void | Promise<MountedCell | void>;
 }

@@ -8,8 +8,8 @@ export function createEventHub(): EventHub {
     on(name, f) {
       let set = listeners.get(name);
       if (!set) listeners.set(name, (set = new Set()));
-      set.add(f as (v: never) => void);
-      return () => set.delete(f as (v: never) => void);
+      set.add(f);
+      return () => set.delete(f);
     },
     emit(name, v) {
       last.set(name, v);

@@ -53,7 +53,6 @@ function frame(cell: Cell, n: number): CellParts {
   root.className = "cell";
   root.id = `cell-${cell.id}`;
   root.dataset["cell"] = cell.id;
-  if (cell.status === "coming") root.classList.add("is-coming");
   const h = document.createElement("h2");
   h.innerHTML = `<span class="cell-number">${n}</span> `;
   h.append(cell.title);

@@ -4,9 +4,9 @@
 // however many there are (Chromium allows about 16). Rendering is on demand: a plot
 // that changed asks for a frame; idle, nothing runs.
 import * as THREE from "three";
-import { Plot, type PlotOptions } from "./plot";
+import { Plot, type PlotOptions, type PlotRenderer } from "./plot";
 
-export class PlotHub {
+export class PlotHub implements PlotRenderer {
   readonly renderer: THREE.WebGLRenderer;
   private readonly plots = new Set<Plot>();
   private readonly dirty = new Set<Plot>();

@@ -6,8 +6,16 @@ import * as THREE from "three";
 import { Line2 } from "three/examples/jsm/lines/Line2.js";
 import { LineGeometry } from "three/examples/jsm/lines/LineGeometry.js";
 import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
-import type { PlotHub } from "./hub";
 import { niceRange, tickLabel, ticks } from "./ticks";
+
+/** What a plot needs from the renderer that draws it (./hub.ts's PlotHub), named here so
+ * the two modules do not import each other. */
+export interface PlotRenderer {
+  /** draw `p` on the next animation frame */
+  request(p: Plot): void;
+  /** `p` is disposed: never draw it again */
+  forget(p: Plot): void;
+}
 
 export interface AxisOptions {
   label: string;
@@ -78,7 +86,7 @@ export class Plot {
   /** on screen (the hub skips plots that are not; they draw when they come into view) */
   visible = true;
 
-  constructor(container: HTMLElement, private readonly o: PlotOptions, private readonly hub: PlotHub) {
+  constructor(container: HTMLElement, private readonly o: PlotOptions, private readonly hub: PlotRenderer) {
     this.background = new THREE.Color(o.background ?? 0x0a3550);
     this.root = el("figure", "plot");
     if (o.title) this.root.append(el("figcaption", "plot-title", o.title));

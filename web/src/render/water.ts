@@ -36,7 +36,7 @@ export class Water {
 
     this.group.add(floor, grid, surface);
     scene.add(this.group);
-    this.disposables.push(floorGeom, floorMat, surfGeom, surfMat, grid.geometry, grid.material as THREE.Material);
+    this.disposables.push(floorGeom, floorMat, surfGeom, surfMat, grid.geometry, grid.material);
   }
 
   dispose(): void {

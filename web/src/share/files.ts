@@ -24,6 +24,6 @@ export async function readJsonFile(file: File): Promise<Json> {
   try {
     return JSON.parse(text) as Json;
   } catch (e) {
-    throw new Error(`${file.name}: not a JSON file (${(e as Error).message})`);
+    throw new Error(`${file.name}: not a JSON file (${(e as Error).message})`, { cause: e });
   }
 }

@@ -66,7 +66,7 @@ export class PysimFieldError extends Error {
 /** The result of `name` checked against its schema; ProtocolError naming the field if not. */
 export function checkResult<N extends FunctionName>(name: N, value: unknown): Result<N> {
   const r = v.safeParse(FUNCTIONS[name].result, value);
-  if (r.success) return r.output as Result<N>;
+  if (r.success) return r.output;
   const [first, ...rest] = r.issues;
   const path = v.getDotPath(first);
   const more = rest.length ? ` (and ${rest.length} more)` : "";
@@ -78,7 +78,8 @@ const reply = v.union([
   v.strictObject({ ok: v.unknown() }),
   v.strictObject({
     error: v.strictObject({
-      type: v.string(), field: v.string(), allowed: v.string(), got: v.nullable(v.string()), message: v.string(),
+      // got: null when the value was missing (undefined through the arrays transport's toJs)
+      type: v.string(), field: v.string(), allowed: v.string(), got: v.nullish(v.string()), message: v.string(),
     }),
   }),
 ]);
@@ -91,7 +92,7 @@ export function unwrapReply<N extends FunctionName>(name: N, value: unknown): Re
   }
   if ("error" in r.output) {
     const { type, field, allowed, got, message } = r.output.error;
-    throw new PysimFieldError(type, { field, allowed, got }, message);
+    throw new PysimFieldError(type, { field, allowed, got: got ?? null }, message);
   }
   return checkResult(name, r.output.ok);
 }
