@@ -4,7 +4,7 @@
 import { execFileSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { expect, test } from "@playwright/test";
-import type { Description } from "../../web/src/protocol";
+import type { Description, Gene } from "../../web/src/protocol";
 import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
 import { deflateSync, strToU8 } from "fflate";
 
@@ -16,8 +16,8 @@ test.beforeAll(() => {
   d = JSON.parse(out.toString()) as Description;
 });
 
-function layoutGenes(groups: string): { lo: number; hi: number; start_lo: number; start_hi: number }[] {
-  return (d.genomeLayoutsByGroups[groups] as unknown as { genes: { lo: number; hi: number; start_lo: number; start_hi: number }[] }).genes;
+function layoutGenes(groups: string): Gene[] {
+  return d.genomeLayoutsByGroups[groups]!.genes;
 }
 
 function sample(groups = "network,springs,attachments"): SharedRun {

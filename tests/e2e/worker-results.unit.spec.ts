@@ -1,0 +1,133 @@
+// The worker's boundary (web/src/worker/functions.ts) on its own, in Node: the table
+// matches pysim.api.FUNCTIONS, every function's real result (from CPython's pysim.api.call)
+// passes its schema, and a malformed result is refused with an error naming the function
+// and the field.
+import { execFileSync } from "node:child_process";
+import { existsSync } from "node:fs";
+import { expect, test } from "@playwright/test";
+import {
+  FUNCTIONS, ProtocolError, PysimFieldError, checkResult, tableMismatches, unwrapReply, type FunctionName,
+} from "../../web/src/worker/functions";
+
+const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => p === "python3" || existsSync(p))!;
+
+// One real call of every function, answered by pysim.api.call / call_arrays (a 5-step
+// simulation; numpy arrays sent as {dtype, values}).
+const SCRIPT = String.raw`
+import json
+import numpy as np
+from pysim import api
+
+def call(name, arg):
+    return json.loads(api.call(name, json.dumps(arg)))["ok"]
+
+out = {}
+out["describe"] = d = call("describe", {})
+genome = [(g["start_lo"] + g["start_hi"]) / 2 for g in d["genomeLayouts"]["1"]["genes"]]
+cfg = {"optimiser": "hybrid", "groups": ["network"], "population": 4, "iterations": 3, "seed": 1}
+out["evolution_check"] = call("evolution_check", cfg)
+out["evolution_start"] = start = call("evolution_start", cfg)
+ref = {"runId": start["runId"]}
+out["evolution_step"] = call("evolution_step", ref)
+out["evolution_best"] = call("evolution_best", ref)
+out["evolution_checkpoint"] = cp = call("evolution_checkpoint", ref)
+out["file_check"] = call("file_check", {"file": cp})
+out["evolution_restore"] = call("evolution_restore", {"file": cp})
+out["evolution_stop"] = call("evolution_stop", ref)
+out["bench_iteration"] = call("bench_iteration", {"population": 2, "steps": 5, "repeats": 1})
+out["genome_file"] = gf = call("genome_file", {"groups": ["network"], "genome": genome})
+out["file_check genome"] = call("file_check", {"file": gf})
+out["layouts_by_groups"] = call("layouts_by_groups", None)
+out["genome_analyse"] = call("genome_analyse", {"groups": ["network"], "genome": genome, "fitness": None})
+sim = api.call_arrays("simulate", json.dumps(
+    {"steps": 5, "source": {"kind": "genome", "genome": genome, "groups": ["network"]}}))["ok"]
+out["simulate"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v
+                   for k, v in sim.items()}
+out["refused"] = json.loads(api.call("evolution_check", json.dumps({**cfg, "population": 1})))
+out["FUNCTIONS"] = {name: transport for name, (_, transport) in api.FUNCTIONS.items()}
+print(json.dumps(out))
+`;
+
+type Sample = Record<string, unknown>;
+let real: Sample;
+
+/** The arrays transport's typed arrays, as toJs makes them from numpy. */
+function typed(sim: Sample): Sample {
+  return Object.fromEntries(Object.entries(sim).map(([k, v]) => {
+    if (typeof v !== "object" || v === null || !("dtype" in v)) return [k, v];
+    const a = v as { dtype: string; values: number[] };
+    return [k, a.dtype === "float32" ? Float32Array.from(a.values) : Float64Array.from(a.values)];
+  }));
+}
+
+test.beforeAll(() => {
+  real = JSON.parse(execFileSync(PY, ["-c", SCRIPT], { maxBuffer: 64 << 20 }).toString()) as Sample;
+  real["simulate"] = typed(real["simulate"] as Sample);
+});
+
+const copy = <T>(name: string): T => structuredClone(real[name]) as T;
+const refusal = (name: FunctionName, value: unknown): string => {
+  try {
+    checkResult(name, value);
+  } catch (e) {
+    expect(e).toBeInstanceOf(ProtocolError);
+    return (e as Error).message;
+  }
+  throw new Error(`${name}: a malformed result was accepted`);
+};
+
+test("the worker's table is pysim.api.FUNCTIONS: same names, same transports", () => {
+  expect(tableMismatches(real["FUNCTIONS"] as Record<string, string>)).toEqual([]);
+  expect(tableMismatches({ ...(real["FUNCTIONS"] as Record<string, string>), simulate: "json", extra: "json" }))
+    .toEqual(["simulate: transport arrays here, json in pysim", "extra: in pysim.api.FUNCTIONS, not in the worker's table"]);
+});
+
+test("every function's real result passes its schema", () => {
+  for (const name of Object.keys(FUNCTIONS) as FunctionName[]) {
+    expect(() => checkResult(name, real[name]), name).not.toThrow();
+  }
+  expect(checkResult("file_check", real["file_check genome"]).kind).toBe("genome");
+  const t = checkResult("simulate", real["simulate"]);
+  expect([t.frames, t.fish, t.pose.length]).toEqual([6, 4, 6 * 4 * 6 * 3]);
+  expect(checkResult("evolution_step", real["evolution_step"]).perGoal).toHaveLength(4);
+});
+
+test("a malformed result is refused, naming the function and the field", () => {
+  const step = copy<Sample>("evolution_step");
+  step["best"] = "1.5e8";
+  expect(refusal("evolution_step", step)).toMatch(/^pysim\.api\.evolution_step returned a result the protocol does not allow: best: /);
+
+  const d = copy<{ params: Sample[] }>("describe");
+  delete d.params[3]!["lo"];
+  expect(refusal("describe", d)).toContain("params.3.lo");
+
+  const a = copy<Sample>("genome_analyse");
+  a["per_goal"] = a["perGoal"]; // the engine's name leaking through: a key the protocol lacks
+  expect(refusal("genome_analyse", a)).toContain("per_goal");
+
+  const t = { ...(real["simulate"] as Sample), pose: new Float64Array(5) };
+  expect(refusal("simulate", t)).toContain("pose: expected 432 values, got 5");
+  expect(refusal("simulate", { ...(real["simulate"] as Sample), z: new Float64Array(72) })).toContain("z: expected a float32 array");
+
+  const s = copy<Sample>("file_check");
+  s["kind"] = "film";
+  expect(refusal("file_check", s)).toContain("kind");
+  expect(refusal("evolution_checkpoint", { ...copy<Sample>("evolution_checkpoint"), format: "pysim-genome" })).toContain("format");
+  expect(refusal("evolution_stop", null)).toContain("evolution_stop");
+});
+
+test("pysim's FieldError reply becomes an error carrying field, allowed and got", () => {
+  let err: unknown;
+  try {
+    unwrapReply("evolution_check", real["refused"]);
+  } catch (e) {
+    err = e;
+  }
+  expect(err).toBeInstanceOf(PysimFieldError);
+  const f = err as PysimFieldError;
+  expect(f.problem.field).toBe("config.population");
+  expect(f.problem.got).toBe("1");
+  expect(f.problem.allowed).toContain("[2, 10000]");
+  expect(() => unwrapReply("describe", { result: 1 })).toThrow(/answered neither \{ok\} nor \{error\}/);
+  expect(unwrapReply("evolution_stop", { ok: { state: "stopped" } })).toEqual({ state: "stopped" });
+});
