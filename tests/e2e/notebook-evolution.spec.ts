@@ -51,11 +51,14 @@ test("Table 2's parameters come from pysim, out-of-range values are refused with
   await expect(cell.locator('.evo-field[data-field="pso.w"] .source')).toHaveText("paper");
   await expect(cell.locator('.evo-field[data-field="ga.blx_alpha"] .source')).toHaveText("our choice");
   await setField(cell, "population", "1");
-  await expect(cell.locator(".evo-form .refused")).toContainText("config.population");
-  await expect(cell.locator(".evo-form .refused")).toContainText("[2, 10000]");
+  // shown from pysim's FieldError: its field, the value given and what is allowed
+  const refused = cell.locator(".evo-form .refused");
+  await expect(refused).toHaveAttribute("data-field", "config.population");
+  await expect(refused).toContainText("config.population = 1: allowed an integer in [2, 10000]");
   await expect(cell.locator('input[name="population"]')).toHaveValue("50");
   await setField(cell, "pso.w", "20");
-  await expect(cell.locator(".evo-form .refused")).toContainText("[0.0, 10.0]");
+  await expect(refused).toHaveAttribute("data-field", "config.optimiserParams.pso.w");
+  await expect(refused).toContainText("= 20: allowed a number in [0, 10]");
   await expect(cell.locator('input[name="pso.w"]')).toHaveValue("0.9");
 });
 
