@@ -61,6 +61,11 @@ function build() {
   mustRun(npx, ["vite", "build", "--logLevel", "warn"]);
 }
 
+function lint() {
+  log("lint", "ESLint (web/, tests/) and madge --circular (web/src): npm run lint");
+  mustRun(npm, ["run", "--silent", "lint"]);
+}
+
 function pytest() {
   log("pytest", "tests/python");
   const status = run(join(ROOT, ".venv", "bin", "python"), ["-m", "pytest", "tests/python", "-q"]);
@@ -90,6 +95,7 @@ const commands = {
     await assets();
     venv();
     chromium();
+    lint();
     pytest();
     build();
     playwright();
