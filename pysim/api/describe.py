@@ -14,6 +14,7 @@ from ..params import Param, params_json
 from ..physics import unit
 from ..state import initial_state
 from . import checks
+from .names import camel_keys
 
 # the protocol's name of each wave setting (camelCase across the boundary)
 WAVE_NAMES = {"amplitude": "amplitude", "frequency": "frequency", "phase_lag": "phaseLag"}
@@ -41,14 +42,14 @@ def describe(params=None) -> dict:
                    goalRadius=float(model.params["goal_radius"]),
                    restPose=[float(v) for v in rest.ravel()],
                    restSpringEnds=[float(v) for v in np.stack((ends.real, ends.imag), -1).ravel()],
-                   dt=float(model.dt), steps=int(model.params["steps"]), raw=checks.plain(raw)),
+                   dt=float(model.dt), steps=int(model.params["steps"]), raw=camel_keys(checks.plain(raw))),
         params=params_json(),
         drives=drive_fields(),
         network=dict(inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(2 * len(FRONT_BODY))],
                      hidden=N_HIDDEN, outputs=[f"z{j + 1}" for j in range(N_OUT)],
                      inputsDoc="θ1, θ2: signed angles from the forward-left and forward-right vision vectors to the goal; "
                                "spring i: (l_i − l0)/(σ l0) clipped to [−1, 1], springs [left 1-3, right 1-3]"),
-        genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
+        genomeLayouts={str(k): camel_keys(genome.layout_json(v)) for k, v in genome.EXPERIMENTS.items()},
         # every mix of gene groups ("network,attachments" too) and Table 2's optimiser
         # parameters (defaults and paper|choice), for the evolution cell and share links
         genomeLayoutsByGroups=layouts_by_groups(),
@@ -72,6 +73,6 @@ def layouts_by_groups() -> dict:
     out = {}
     for mask in range(2 ** len(extra)):
         groups = ("network",) + tuple(g for i, g in enumerate(extra) if mask >> i & 1)
-        lay = genome.layout_json(groups)
+        lay = camel_keys(genome.layout_json(groups))  # the protocol's names: startLo, allGroups
         out[",".join(lay["groups"])] = lay
     return out

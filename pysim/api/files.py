@@ -11,6 +11,7 @@ from .. import analysis, files, genome
 from ..errors import FieldError
 from ..params import make_params
 from . import checks
+from .names import camel
 from .runs import _overrides, experiment_of, run_summary
 
 # How close a re-simulation must come to a stored fitness to "match". Measured on the
@@ -71,14 +72,8 @@ def genome_analyse(d) -> dict:
     m = analysis.analyse({"groups": lay.groups, "values": g, "fitness": stored,
                           "model_params": make_params(checks.obj(d.get("params"), "params"))})
     # the protocol's names are camelCase (per_goal -> perGoal, reach_time -> reachTime, ...)
-    out = {_camel(k): v for k, v in checks.plain(m).items()}
+    out = {camel(k): v for k, v in checks.plain(m).items()}
     out["fitnessMatches"] = None if stored is None else bool(
         np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
     out["fitnessRelDiff"] = None if not stored else float(abs(m["fitness"] / float(stored) - 1.0))
     return out
-
-
-def _camel(name: str) -> str:
-    """snake_case -> camelCase: "phase_lag_cycles" -> "phaseLagCycles"."""
-    head, *rest = name.split("_")
-    return head + "".join(w[:1].upper() + w[1:] for w in rest)

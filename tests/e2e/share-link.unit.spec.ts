@@ -21,7 +21,7 @@ function layoutGenes(groups: string): Gene[] {
 }
 
 function sample(groups = "network,springs,attachments"): SharedRun {
-  const genome = layoutGenes(groups).map((g, i) => g.start_lo + ((i * 0.618) % 1) * (g.start_hi - g.start_lo) + 1e-13 * i);
+  const genome = layoutGenes(groups).map((g, i) => g.startLo + ((i * 0.618) % 1) * (g.startHi - g.startLo) + 1e-13 * i);
   return {
     config: {
       optimiser: "hybrid", groups: groups.split(","), population: 50, iterations: 500, seed: 12345,

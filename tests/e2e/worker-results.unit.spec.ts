@@ -23,7 +23,7 @@ def call(name, arg):
 
 out = {}
 out["describe"] = d = call("describe", {})
-genome = [(g["start_lo"] + g["start_hi"]) / 2 for g in d["genomeLayouts"]["1"]["genes"]]
+genome = [(g["startLo"] + g["startHi"]) / 2 for g in d["genomeLayouts"]["1"]["genes"]]
 cfg = {"optimiser": "hybrid", "groups": ["network"], "population": 4, "iterations": 3, "seed": 1}
 out["evolution_check"] = call("evolution_check", cfg)
 out["evolution_start"] = start = call("evolution_start", cfg)

@@ -42,21 +42,21 @@ export type Gene = {
   group: string;
   lo: number;
   hi: number;
-  start_lo: number;
-  start_hi: number;
+  startLo: number;
+  startHi: number;
   unit: string;
 };
 
-/** The gene layout of a mix of gene groups (pysim.genome.layout_json). */
+/** The gene layout of a mix of gene groups (pysim.genome.layout_json, keys in camelCase). */
 export interface GenomeLayout {
   groups: string[];
   n: number;
   genes: Gene[];
   /** every gene group pysim knows, in its order ("network" first, always evolved) */
-  all_groups: string[];
+  allGroups: string[];
   /** experiment ("1", "2", "3") -> its gene groups (SPEC §10) */
   experiments: { [experiment: string]: string[] };
-  /** the rest of layout_json (blocks, kinds, defaults, mutate_from), as pysim wrote it */
+  /** the rest of layout_json (blocks, kinds, defaults, mutateFrom) */
   [more: string]: Json;
 }
 
@@ -64,23 +64,23 @@ export interface GenomeLayout {
 export interface ModelTableBody {
   name: string;
   length: number;
-  height_front: number;
-  height_back: number;
-  width_front: number;
-  width_back: number;
+  heightFront: number;
+  heightBack: number;
+  widthFront: number;
+  widthBack: number;
   mass: number;
   volume: number;
   [more: string]: Json;
 }
 
-/** pysim.model.describe_model's output: the parts the notebook's tables read are typed,
- * the rest is kept as pysim wrote it. */
+/** pysim.model.describe_model's output, keys in camelCase (pysim/api/names.py): the parts
+ * the notebook's tables read are typed, the rest is kept as pysim computed it. */
 export interface ModelTable {
   bodies: ModelTableBody[];
   units: { [quantity: string]: string };
-  total_mass: number;
-  joint_limit_deg: number;
-  springs: { front_body: number[]; back_body: number[]; [more: string]: Json };
+  totalMass: number;
+  jointLimitDeg: number;
+  springs: { frontBody: number[]; backBody: number[]; [more: string]: Json };
   [more: string]: Json;
 }
 

@@ -58,7 +58,7 @@ export const fishCell: Cell = {
       const r = body.insertRow();
       r.dataset["body"] = String(i);
       for (const t of [`${i + 1} ${i === 0 ? "head" : i === bodies.length - 1 ? "tail" : ""}`, fmt(b.length),
-        `${fmt(b.height_front)}→${fmt(b.height_back)}`, `${fmt(b.width_front)}→${fmt(b.width_back)}`, fmt(b.mass)]) {
+        `${fmt(b.heightFront)}→${fmt(b.heightBack)}`, `${fmt(b.widthFront)}→${fmt(b.widthBack)}`, fmt(b.mass)]) {
         r.insertCell().textContent = t;
       }
       return r;
@@ -68,7 +68,7 @@ export const fishCell: Cell = {
     foot.insertCell().textContent = fmt(bodies.reduce((s, b) => s + b.length, 0));
     foot.insertCell();
     foot.insertCell();
-    foot.insertCell().textContent = fmt(raw.total_mass);
+    foot.insertCell().textContent = fmt(raw.totalMass);
     const cap = table.createCaption();
     cap.append("sizes ", valueBadge("paper"), " · masses from our taper ", valueBadge("choice"),
       ` · density ${fmt(density.default)} ${prettyUnit(density.unit)} `, valueBadge(density.source));
@@ -88,8 +88,8 @@ export const fishCell: Cell = {
       const lines = [
         `<b>body ${i + 1}${i === 0 ? " (head)" : i === bodies.length - 1 ? " (tail)" : ""}</b>`,
         `length ${fmt(b.length)} ${len}`,
-        `height ${fmt(b.height_front)} → ${fmt(b.height_back)} ${len}`,
-        `width ${fmt(b.width_front)} → ${fmt(b.width_back)} ${len}`,
+        `height ${fmt(b.heightFront)} → ${fmt(b.heightBack)} ${len}`,
+        `width ${fmt(b.widthFront)} → ${fmt(b.widthBack)} ${len}`,
         `volume ${fmt(b.volume)} ${prettyUnit(raw.units["length"] === "m" ? "m^3" : "")}`,
         `mass ${fmt(b.mass)} ${m}`,
       ];

@@ -34,7 +34,7 @@ export const springsCell: Cell = {
     topDown(view, d.model, 4.5);
     view.follow = true;
     const raw = d.model.raw;
-    const pairs = raw.springs.front_body.map((f, j) => `${f + 1}–${raw.springs.back_body[j]! + 1}`);
+    const pairs = raw.springs.frontBody.map((f, j) => `${f + 1}–${raw.springs.backBody[j]! + 1}`);
     const names = ["left", "right"].flatMap((side) => pairs.map((p, j) => `${side} ${j + 1}`));
 
     const lengths = ctx.plots.create(plotRow, {

@@ -137,7 +137,7 @@ export class ConfigForm {
 
   private genes(): HTMLElement {
     const box = fieldset("Genes that evolve");
-    const all = layoutFor(this.d, ["network"]).all_groups;
+    const all = layoutFor(this.d, ["network"]).allGroups;
     for (const g of all) {
       const label = document.createElement("label");
       const cb = document.createElement("input");

@@ -14,7 +14,7 @@ export function canonicalGroups(d: Description, groups: readonly string[]): stri
 }
 
 export function allGroups(d: Description): string[] {
-  return layoutOf(d.genomeLayouts, "1", "genomeLayouts").all_groups;
+  return layoutOf(d.genomeLayouts, "1", "genomeLayouts").allGroups;
 }
 
 function layoutOf(table: Description["genomeLayouts"], key: string, what: string): GenomeLayout {

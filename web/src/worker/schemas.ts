@@ -33,13 +33,13 @@ const paramSpec = v.strictObject({
 });
 
 const gene = v.strictObject({
-  name: v.string(), kind: v.string(), group: v.string(), lo: num, hi: num, start_lo: num, start_hi: num,
+  name: v.string(), kind: v.string(), group: v.string(), lo: num, hi: num, startLo: num, startHi: num,
   unit: v.string(),
 });
 
 export const genomeLayout = v.pipe(
   v.objectWithRest({
-    groups: names, n: count, genes: v.array(gene), all_groups: names,
+    groups: names, n: count, genes: v.array(gene), allGroups: names,
     experiments: v.record(v.string(), names),
   }, json),
   v.check((l) => l.genes.length === l.n, "genes: expected n genes"),
@@ -50,13 +50,13 @@ const bodyGeometry = v.strictObject({ length: num, height: pair, width: pair, co
 
 const modelTable = v.objectWithRest({
   bodies: v.array(v.objectWithRest({
-    name: v.string(), length: num, height_front: num, height_back: num, width_front: num, width_back: num,
+    name: v.string(), length: num, heightFront: num, heightBack: num, widthFront: num, widthBack: num,
     mass: num, volume: num,
   }, json)),
   units: v.record(v.string(), v.string()),
-  total_mass: num,
-  joint_limit_deg: num,
-  springs: v.objectWithRest({ front_body: v.array(count), back_body: v.array(count) }, json),
+  totalMass: num,
+  jointLimitDeg: num,
+  springs: v.objectWithRest({ frontBody: v.array(count), backBody: v.array(count) }, json),
 }, json);
 
 const modelDescription = v.pipe(

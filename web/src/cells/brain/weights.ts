@@ -39,7 +39,7 @@ export function randomGenome(genes: Gene[], seed: number): number[] {
     t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
   };
-  return genes.map((g) => g.start_lo + (g.start_hi - g.start_lo) * rnd());
+  return genes.map((g) => g.startLo + (g.startHi - g.startLo) * rnd());
 }
 
 function grid(r: number, c: number): number[][] {
