@@ -1,18 +1,16 @@
 """scripts/reproduce.py end to end on a tiny run (seconds), and its claim checks."""
 import json
-import os
 import pathlib
 import subprocess
 import sys
-from types import SimpleNamespace
 
 import pytest
 
 from pysim import files
 
+import results_md  # scripts/: on sys.path through pytest's pythonpath (pyproject.toml)
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import results_md  # noqa: E402
 
 TINY = ["--only", "1,2", "--seeds", "1", "--population", "4", "--iterations", "2",
         "--param", "steps=60", "--no-figures"]
@@ -63,7 +61,7 @@ def test_tiny_reproduce_writes_runs_results_and_genomes(tmp_path):
 @pytest.mark.parametrize("args, message", [
     (["--only", "4"], "--only: '4': allowed experiments 1, 2, 3"),
     (["--seeds", "0"], "--seeds: '0': allowed a count in [1, 1000]"),
-    (["--param", "steps=0"], "--param: steps: 0 is out of range"),
+    (["--param", "steps=0"], "--param: steps: 0 is not allowed; allowed: an integer in [1, 100000] steps"),
     (["--jobs", "0"], "--jobs: 0 is not allowed"),
 ])
 def test_bad_arguments_exit_2_naming_the_flag(tmp_path, args, message):
