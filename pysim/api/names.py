@@ -1,5 +1,6 @@
 """The protocol's names are camelCase (web/src/protocol.ts); the engine's own dicts use
 snake_case. These helpers rename a dict's keys at the boundary, leaving values alone."""
+
 from __future__ import annotations
 
 
