@@ -33,10 +33,17 @@ export class FieldError extends PythonError implements FieldProblem {
 
 /**
  * One line for the user about an error: a refused input from its fields ("config.population
- * = 1: allowed an integer in [2, 10000]"), anything else by its message.
+ * = 1: allowed an integer in [2, 10000]"), anything else by its message. A FieldError whose
+ * message pysim wrote itself (not the one FieldError builds from the fields, e.g. a file's
+ * "values[130] (k2, N/m) = 25000: ...", on field "file") shows that message: it says more.
  */
 export function problemText(e: unknown): string {
-  if (e instanceof FieldError) return `${e.field} = ${e.got ?? "(missing)"}: allowed ${e.allowed}`;
+  if (e instanceof FieldError) {
+    // pysim.errors.FieldError's own message for these fields, word for word
+    const built = `${e.field}: ${e.got ?? "missing"} is not allowed; allowed: ${e.allowed}`;
+    if (e.message !== built) return e.message;
+    return e.got === null ? `${e.field} is missing; allowed ${e.allowed}` : `${e.field} = ${e.got}: allowed ${e.allowed}`;
+  }
   return e instanceof Error ? e.message : String(e);
 }
 
