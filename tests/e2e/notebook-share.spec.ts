@@ -5,6 +5,7 @@
 import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
+import { encodeLink } from "../../web/src/share/link";
 import { contentFraction, openNotebook, openSharedNotebook } from "./notebook-helpers";
 import { watch, type Watch } from "./watch";
 
@@ -81,6 +82,19 @@ test("a corrupted or truncated link shows a clear message and the page stays usa
   await expect(other.locator('#cell-evolution button[name="run"]')).toBeEnabled();
   await other.locator("#cell-share .widget[data-gallery='3'] button[name='gallery-exp2']").click();
   await expect(other.locator("#cell-results .widget")).toHaveAttribute("data-shown", "gallery: Experiment 2", { timeout: 180_000 });
+  await other.close();
+});
+
+test("a well-formed link whose configuration pysim refuses shows FieldError's field, value and range", async () => {
+  const other = await context.newPage();
+  const token = encodeLink({
+    config: { optimiser: "hybrid", groups: ["network"], population: 1, iterations: 5, seed: 0 }, best: null,
+  });
+  await openNotebook(other, `?run=${token}`);
+  const msg = other.locator("#cell-share .share-message");
+  await expect(msg).toHaveText(
+    "This link could not be used: config.population = 1: allowed an integer in [2, 10000]. The page goes on with its own settings.");
+  await expect(other.locator('#cell-evolution input[name="population"]')).toHaveValue("50");
   await other.close();
 });
 
