@@ -2,7 +2,8 @@
 // The project's commands, as steps that each check whether their output already exists:
 //   node scripts/setup.mjs start   install what is missing, build, serve on localhost
 //   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright
-//   node scripts/setup.mjs lint    ruff (lint + format check) and mypy over the Python
+//   node scripts/setup.mjs lint    ruff (lint + format check) and mypy over the Python,
+//                                  ESLint and madge (no import cycle) over the web
 //   node scripts/setup.mjs build   install what is missing, type-check and build dist/
 //   node scripts/setup.mjs assets  npm packages + Pyodide core + numpy wheel + pysim.zip
 // Plain Node with no dependencies, because it runs before node_modules exists.
@@ -61,13 +62,16 @@ const FORMATTED = ["pysim/api", "pysim/cli", "pysim/tools/__init__.py", "tests/p
   "tests/python/test_one_home.py", "tests/python/test_run_files.py"];
 
 /** Lint and type checks, before any test. Python: ruff (lint, format) and mypy over
- *  pysim/ (settings in pyproject.toml). The web's ESLint belongs in this step too. */
+ *  pysim/ (settings in pyproject.toml). The web: ESLint over web/ and tests/
+ *  (eslint.config.js) and madge, which fails on any import cycle in web/src. */
 function lint() {
   const bin = (name) => join(ROOT, ".venv", "bin", name);
   const steps = [
     ["ruff check", bin("ruff"), ["check", "pysim", "scripts", "tests"]],
     ["ruff format --check", bin("ruff"), ["format", "--check", ...FORMATTED]],
     ["mypy", bin("mypy"), []],
+    ["eslint", npx, ["eslint", "."]],
+    ["madge --circular", npx, ["madge", "--circular", "--extensions", "ts", "web/src"]],
   ];
   for (const [what, cmd, args] of steps) {
     log("lint", what);

@@ -15,6 +15,7 @@ from ..params import Param, params_json
 from ..physics import unit
 from ..state import initial_state
 from . import checks
+from .names import camel_keys
 
 # the protocol's name of each wave setting (camelCase across the boundary)
 WAVE_NAMES = {"amplitude": "amplitude", "frequency": "frequency", "phase_lag": "phaseLag"}
@@ -51,7 +52,7 @@ def describe(params=None) -> dict:
             restSpringEnds=[float(v) for v in np.stack((ends.real, ends.imag), -1).ravel()],
             dt=float(model.dt),
             steps=int(model.params["steps"]),
-            raw=checks.plain(raw),
+            raw=camel_keys(checks.plain(raw)),
         ),
         params=params_json(),
         drives=drive_fields(),
@@ -62,7 +63,7 @@ def describe(params=None) -> dict:
             inputsDoc="θ1, θ2: signed angles from the forward-left and forward-right vision vectors to the goal; "
             "spring i: (l_i − l0)/(σ l0) clipped to [−1, 1], springs [left 1-3, right 1-3]",
         ),
-        genomeLayouts={str(k): genome.layout_json(v) for k, v in genome.EXPERIMENTS.items()},
+        genomeLayouts={str(k): camel_keys(genome.layout_json(v)) for k, v in genome.EXPERIMENTS.items()},
         # every mix of gene groups ("network,attachments" too) and Table 2's optimiser
         # parameters (defaults and paper|choice), for the evolution cell and share links
         genomeLayoutsByGroups=layouts_by_groups(),
@@ -95,6 +96,6 @@ def layouts_by_groups() -> dict:
     out = {}
     for mask in range(2 ** len(extra)):
         groups = ("network",) + tuple(g for i, g in enumerate(extra) if mask >> i & 1)
-        lay = genome.layout_json(groups)
+        lay = camel_keys(genome.layout_json(groups))  # the protocol's names: startLo, allGroups
         out[",".join(lay["groups"])] = lay
     return out

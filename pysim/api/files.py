@@ -12,6 +12,7 @@ from .. import analysis, claims, files, genome
 from ..errors import FieldError
 from ..params import make_params
 from . import checks
+from .names import camel
 from .runs import _overrides, experiment_of, run_summary
 
 # How close a re-simulation must come to a stored fitness to "match". Measured on the
@@ -78,7 +79,8 @@ def genome_analyse(d) -> dict:
     m = analysis.analyse(
         {"groups": lay.groups, "values": g, "fitness": stored, "model_params": make_params(checks.obj(d.get("params"), "params"))}
     )
-    out = checks.plain(m)
+    # the protocol's names are camelCase (per_goal -> perGoal, reach_time -> reachTime, ...)
+    out = {camel(k): v for k, v in checks.plain(m).items()}
     out["fitnessMatches"] = None if stored is None else bool(np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
     out["fitnessRelDiff"] = None if not stored else float(abs(m["fitness"] / float(stored) - 1.0))
     # the paper's claims judged on this genome (pysim.claims, which docs/results.md reads too)

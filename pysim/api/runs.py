@@ -131,6 +131,8 @@ def evolution_step(d) -> dict:
         mean=float(rec["mean"]),
         seconds=float(rec["seconds"]),
         done=bool(run.done),
+        genome=[float(v) for v in rec["genome"]],
+        perGoal=[float(v) for v in rec["best_ever_per_goal"]],
         raw=checks.plain(rec),
     )
 

@@ -15,7 +15,7 @@ interface EvoApi {
   form: { set(c: unknown): Promise<void> };
 }
 
-async function open(browser: Browser, init: string | null): Promise<{ page: Page; seen: Watch; close(): Promise<void> }> {
+async function open(browser: Browser, init: string | null): Promise<{ page: Page; seen: Watch; close: () => Promise<void> }> {
   const context = await browser.newContext({ viewport: { width: 1366, height: 900 }, acceptDownloads: true });
   if (init) await context.addInitScript({ content: init });
   const page = await context.newPage();
@@ -66,7 +66,7 @@ for (const [what, init] of Object.entries(NO_STORAGE)) {
     await expect(note).toHaveAttribute("data-checkpoints", "off");
     // The export works without storage (the run is in the worker).
     const [download] = await Promise.all([page.waitForEvent("download"), note.locator('button[name="export-run"]').click()]);
-    const file = JSON.parse(await readFile((await download.path())!, "utf8")) as { format: string; iteration: number };
+    const file = JSON.parse(await readFile(await download.path(), "utf8")) as { format: string; iteration: number };
     expect(file.format).toBe("pysim-run");
     expect(file.iteration).toBe(CONFIG.iterations);
     expect(seen.errors).toEqual([]);

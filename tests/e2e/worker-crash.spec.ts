@@ -108,7 +108,7 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
 
   type RunFile = { iteration: number; history: Record<string, unknown[]>; best: { values: number[]; fitness: number } };
   const a = crashed.file as RunFile;
-  const b = straight as RunFile;
+  const b = straight as unknown as RunFile;
   expect(a.iteration).toBe(CONFIG.iterations);
   // bit for bit: fitness history, phases, best genome and fitness...
   expect(a.history["best"]).toEqual(b.history["best"]);

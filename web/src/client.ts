@@ -4,7 +4,7 @@
 // a fatal Python error, a failed boot, or killed without a word, as by running out of
 // memory) is noticed, reported and replaced by a new one, booted in stages again.
 import type {
-  EvolutionState, Json, LoadStage, ProgressRecord, Request, RequestBody, RequestType, ResultMap, WorkerMessage,
+  EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, RequestBody, RequestType, ResultMap, WorkerMessage,
 } from "./protocol";
 
 /** A Python (or worker) error, with the exception's text. */
@@ -25,6 +25,36 @@ export class WorkerDiedError extends PythonError {
     super(message, null, null);
     this.name = "WorkerDied";
   }
+}
+
+/** pysim refused an input (pysim.errors.FieldError): the field, what is allowed, what came. */
+export class FieldError extends PythonError implements FieldProblem {
+  readonly field: string;
+  readonly allowed: string;
+  readonly got: string | null;
+
+  constructor(message: string, pythonType: string | null, problem: FieldProblem) {
+    super(message, pythonType, null);
+    this.field = problem.field;
+    this.allowed = problem.allowed;
+    this.got = problem.got;
+  }
+}
+
+/**
+ * One line for the user about an error: a refused input from its fields ("config.population
+ * = 1: allowed an integer in [2, 10000]"), anything else by its message. A FieldError whose
+ * message pysim wrote itself (not the one FieldError builds from the fields, e.g. a file's
+ * "values[130] (k2, N/m) = 25000: ...", on field "file") shows that message: it says more.
+ */
+export function problemText(e: unknown): string {
+  if (e instanceof FieldError) {
+    // pysim.errors.FieldError's own message for these fields, word for word
+    const built = `${e.field}: ${e.got ?? "missing"} is not allowed; allowed: ${e.allowed}`;
+    if (e.message !== built) return e.message;
+    return e.got === null ? `${e.field} is missing; allowed ${e.allowed}` : `${e.field} = ${e.got}: allowed ${e.allowed}`;
+  }
+  return e instanceof Error ? e.message : String(e);
 }
 
 /** A start-up stage as the page saw it; `at` = performance.now() on arrival (ms). */
@@ -130,8 +160,8 @@ export class WorkerClient {
         if (e instanceof WorkerDiedError && resends > 0 && !this.closed) this.send(body, resends - 1).then(resolve, reject);
         else reject(e);
       };
-      this.pending.set(id, { resolve: resolve as (v: never) => void, reject: retry });
-      this.worker.postMessage({ ...body, id } as Request);
+      this.pending.set(id, { resolve, reject: retry });
+      this.worker.postMessage({ ...body, id });
     });
   }
 
@@ -265,7 +295,9 @@ export class WorkerClient {
         return;
       }
       case "error": {
-        const e = new PythonError(msg.message, msg.pythonType, msg.traceback);
+        const e = msg.field
+          ? new FieldError(msg.message, msg.pythonType, msg.field)
+          : new PythonError(msg.message, msg.pythonType, msg.traceback);
         if (msg.id === null) {
           // before "ready": start-up failed, this worker can do nothing
           if (!this.booted) { this.died(gen, `Python could not start (${msg.message})`); return; }

@@ -6,11 +6,9 @@ import { button, valueBadge } from "../notebook/controls";
 import { equation, para } from "../notebook/math";
 import { fmt, prettyUnit } from "../notebook/params";
 import { cellScene } from "../notebook/scene";
-import type { Json, Trajectory } from "../protocol";
+import type { Trajectory } from "../protocol";
 import { planeToThree } from "../render/coords";
 import { OKABE_ITO } from "../plot/palette";
-
-interface RawBody { name: string; length: number; height_front: number; height_back: number; width_front: number; width_back: number; mass: number; volume: number }
 
 const JOINT_COLOURS = [OKABE_ITO.yellow, OKABE_ITO.skyBlue, OKABE_ITO.vermillion, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
 
@@ -44,7 +42,7 @@ export const fishCell: Cell = {
     const d = await ctx.description;
     const params = await ctx.params;
     view.setModel(d.model);
-    const raw = d.model.raw as { bodies: RawBody[]; units: Record<string, string>; total_mass: number; joint_limit_deg: number } & Record<string, Json>;
+    const raw = d.model.raw;
     const bodies = raw.bodies;
     const m = prettyUnit(raw.units["mass"] ?? "kg"), len = raw.units["length"] ?? "m";
     const density = params.get("fish_density"), limit = params.get("joint_limit_deg");
@@ -61,7 +59,7 @@ export const fishCell: Cell = {
       const r = body.insertRow();
       r.dataset["body"] = String(i);
       for (const t of [`${i + 1} ${i === 0 ? "head" : i === bodies.length - 1 ? "tail" : ""}`, fmt(b.length),
-        `${fmt(b.height_front)}→${fmt(b.height_back)}`, `${fmt(b.width_front)}→${fmt(b.width_back)}`, fmt(b.mass)]) {
+        `${fmt(b.heightFront)}→${fmt(b.heightBack)}`, `${fmt(b.widthFront)}→${fmt(b.widthBack)}`, fmt(b.mass)]) {
         r.insertCell().textContent = t;
       }
       return r;
@@ -71,7 +69,7 @@ export const fishCell: Cell = {
     foot.insertCell().textContent = fmt(bodies.reduce((s, b) => s + b.length, 0));
     foot.insertCell();
     foot.insertCell();
-    foot.insertCell().textContent = fmt(raw.total_mass);
+    foot.insertCell().textContent = fmt(raw.totalMass);
     const cap = table.createCaption();
     cap.append("sizes ", valueBadge("paper"), " · masses from our taper ", valueBadge("choice"),
       ` · density ${fmt(density.default)} ${prettyUnit(density.unit)} `, valueBadge(density.source));
@@ -91,8 +89,8 @@ export const fishCell: Cell = {
       const lines = [
         `<b>body ${i + 1}${i === 0 ? " (head)" : i === bodies.length - 1 ? " (tail)" : ""}</b>`,
         `length ${fmt(b.length)} ${len}`,
-        `height ${fmt(b.height_front)} → ${fmt(b.height_back)} ${len}`,
-        `width ${fmt(b.width_front)} → ${fmt(b.width_back)} ${len}`,
+        `height ${fmt(b.heightFront)} → ${fmt(b.heightBack)} ${len}`,
+        `width ${fmt(b.widthFront)} → ${fmt(b.widthBack)} ${len}`,
         `volume ${fmt(b.volume)} ${prettyUnit(raw.units["length"] === "m" ? "m^3" : "")}`,
         `mass ${fmt(b.mass)} ${m}`,
       ];

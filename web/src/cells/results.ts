@@ -20,7 +20,6 @@ export const resultsCell: Cell = {
   id: "results",
   title: "Results",
   covers: "Figs. 3–8, SPEC §10",
-  status: "ready",
   mount(parts, ctx) {
     parts.prose.append(
       para("The paper's figures for one genome: the fish swims towards each of the four goals (Fig. 3), its head and tail draw paths (Figs. 4, 6, 8), its joints bend in a wave (Fig. 5), and its springs sit where evolution put them (Fig. 7)."),
@@ -156,9 +155,9 @@ function fitnessTable(a: GenomeAnalysis): HTMLTableElement {
   t.className = "values";
   t.innerHTML = "<thead><tr><th>goal</th><th>fitness (eq. 10)</th><th>reached at</th></tr></thead>";
   const body = document.createElement("tbody");
-  a.per_goal.forEach((f, i) => {
+  a.perGoal.forEach((f, i) => {
     const tr = document.createElement("tr");
-    const r = a.reach_time[i];
+    const r = a.reachTime[i];
     tr.innerHTML = `<td>${i} (${GOAL_NAMES[i] ?? ""})</td><td>${fmt(f)}</td><td>${r === null || r === undefined ? "not in the trial" : `${fmt(r)} s`}</td>`;
     body.append(tr);
   });

@@ -4,11 +4,12 @@
 // run and genome files (validated by pysim.files), and a gallery of pre-evolved genomes
 // that plays at once. Bad links and files show pysim's or the decoder's message; what the
 // page had stays.
+import { problemText } from "../client";
 import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
 import { para } from "../notebook/math";
 import { fmt } from "../notebook/params";
 import { cellScene } from "../notebook/scene";
-import type { Description, Json, Trajectory } from "../protocol";
+import type { Description, Trajectory } from "../protocol";
 import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
@@ -21,7 +22,6 @@ export const shareCell: Cell = {
   id: "share",
   title: "Share and save",
   covers: "links, run files, gallery",
-  status: "ready",
   mount(parts, ctx) {
     parts.prose.append(
       para("A link carries the whole configuration (genes, optimiser and its parameters, population, iterations, seed, changed engine parameters) and the best genome, compressed. Opening it restores the settings, re-simulates the genome and checks its fitness against the stored one."),
@@ -30,8 +30,6 @@ export const shareCell: Cell = {
     return mountWidget(parts, ctx);
   },
 };
-
-const clean = (e: unknown): string => (e instanceof Error ? e.message : String(e)).replace(/^[\w.]*Error: /, "");
 
 async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
   const { widget, controls } = parts;
@@ -107,7 +105,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         await verify(g);
       }
     } catch (e) {
-      fail(`This link could not be used: ${clean(e)}. The page goes on with its own settings.`);
+      fail(`This link could not be used: ${problemText(e)}. The page goes on with its own settings.`);
     }
   }
 
@@ -137,7 +135,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
 
   // ---------------------------------------------------------------- export
   exportRun.addEventListener("click", () => {
-    exportRunFile(ctx.client, ctx.events.last("run")).then(ok, (e: unknown) => fail(`Export failed: ${clean(e)}`));
+    exportRunFile(ctx.client, ctx.events.last("run")).then(ok, (e: unknown) => fail(`Export failed: ${problemText(e)}`));
   });
   exportGenome.addEventListener("click", () => {
     void (async () => {
@@ -149,7 +147,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       });
       download("fish-genome.json", file);
       ok();
-    })().catch((e: unknown) => fail(`Export failed: ${clean(e)}`));
+    })().catch((e: unknown) => fail(`Export failed: ${problemText(e)}`));
   });
 
   // ---------------------------------------------------------------- import
@@ -171,7 +169,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         play(await sim(g));
         await verify(g);
       }
-    })().catch((e: unknown) => fail(`Import refused: ${clean(e)}. Nothing was changed.`))
+    })().catch((e: unknown) => fail(`Import refused: ${problemText(e)}. Nothing was changed.`))
       .finally(() => { importInput.value = ""; });
   });
 
@@ -204,7 +202,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     if (problems.length) fail(`Gallery: ${problems.join("; ")}`);
     if (!entries.length && !problems.length) galleryBox.textContent = "The gallery is empty.";
     widget.dataset["gallery"] = String(entries.length);
-  }).catch((e: unknown) => fail(`Gallery: ${clean(e)}`));
+  }).catch((e: unknown) => fail(`Gallery: ${problemText(e)}`));
 
   return {
     api: { view, get gallery() { return gallery; }, galleryReady },

@@ -4,6 +4,7 @@
 // (evolve.check): a refused value shows pysim's message (field and allowed range) and
 // the previous value stays. Defaults and paper|choice marks come from describe.
 import { experimentOf, layoutFor } from "../genome/layout";
+import { FieldError, problemText } from "../client";
 import type { Description, EvolutionConfig, Json, ResultMap } from "../protocol";
 
 type Checked = ResultMap["evolve.check"];
@@ -77,9 +78,8 @@ export class ConfigForm {
       try {
         this.accept(await this.check(next), true);
       } catch (e) {
-        const msg = (e as Error).message.replace(/^[\w.]*Error: /, "");
         this.render(); // the previous value stays
-        this.refuse(`Refused: ${msg}. Kept the previous value.`);
+        this.refuse(`Refused: ${problemText(e)}. Kept the previous value.`, e instanceof FieldError ? e.field : null);
       }
     });
     return this.queue;
@@ -92,8 +92,11 @@ export class ConfigForm {
     if (notify) for (const f of this.listeners) f(this.cfg);
   }
 
-  private refuse(text: string): void {
+  /** Show why a value was refused; `field`: pysim's name for it (data-field, for tests). */
+  private refuse(text: string, field: string | null): void {
     this.message.textContent = text;
+    if (field === null) delete this.message.dataset["field"];
+    else this.message.dataset["field"] = field;
     this.message.hidden = false;
   }
 
@@ -134,7 +137,7 @@ export class ConfigForm {
 
   private genes(): HTMLElement {
     const box = fieldset("Genes that evolve");
-    const all = layoutFor(this.d, ["network"]).all_groups;
+    const all = layoutFor(this.d, ["network"]).allGroups;
     for (const g of all) {
       const label = document.createElement("label");
       const cb = document.createElement("input");
@@ -196,7 +199,7 @@ export class ConfigForm {
   private optimiserParams(): HTMLElement {
     const box = fieldset("Parameters");
     box.classList.add("evo-params");
-    const sources = isObj(this.d.optimisers) && isObj(this.d.optimisers["sources"]) ? this.d.optimisers["sources"] : {};
+    const sources = this.d.optimisers.sources;
     const walk = (o: Obj, path: string[]): void => {
       for (const [k, v] of Object.entries(o)) {
         if (k === "population") continue; // one population for the whole run (above)
@@ -213,7 +216,7 @@ export class ConfigForm {
         }
       }
     };
-    walk((this.cfg.optimiserParams ?? {}) as Obj, []);
+    walk((this.cfg.optimiserParams ?? {}), []);
     return box;
   }
 
@@ -235,8 +238,7 @@ export class ConfigForm {
   }
 
   private defaults(): Obj {
-    const o = this.d.optimisers;
-    return isObj(o) && isObj(o["defaults"]) ? o["defaults"] : {};
+    return this.d.optimisers.defaults;
   }
 
   private numberBox(name: string, label: string, value: number,
@@ -257,7 +259,7 @@ export class ConfigForm {
       const v = Number(input.value.trim());
       if (input.value.trim() === "" || !Number.isFinite(v)) {
         this.render();
-        this.refuse(`Refused: ${name} = "${input.value}" is not a number. Kept ${value}.`);
+        this.refuse(`Refused: ${name} = "${input.value}" is not a number. Kept ${value}.`, name);
         return;
       }
       if (v !== value) void this.propose((c) => edit(c, v));
@@ -272,7 +274,7 @@ export class ConfigForm {
 }
 
 function withParam(cfg: EvolutionConfig, path: string[], v: number): EvolutionConfig {
-  const root = structuredClone(cfg.optimiserParams ?? {}) as Obj;
+  const root: Obj = structuredClone(cfg.optimiserParams ?? {});
   let o = root;
   for (const k of path.slice(0, -1)) o = o[k] as Obj;
   o[path.at(-1)!] = v;
