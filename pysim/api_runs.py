@@ -105,7 +105,8 @@ def file_check(d) -> dict:
     """
     f = _api()._dict(d, "request").get("file")
     if not isinstance(f, dict):
-        raise files.FileFormatError("file: expected a JSON object (a pysim-run or pysim-genome file)")
+        raise files.FileFormatError("file", "a JSON object (a pysim-run or pysim-genome file)", f,
+                                    message="file: expected a JSON object (a pysim-run or pysim-genome file)")
     fmt = f.get("format")
     if fmt == "pysim-run":
         return _run_summary(files.validate_run(f))
@@ -118,7 +119,8 @@ def file_check(d) -> dict:
                     genome=[float(v) for v in f["values"]],
                     fitness=None if f["fitness"] is None else float(f["fitness"]),
                     perGoal=None if f["per_goal"] is None else [float(v) for v in f["per_goal"]])
-    raise files.FileFormatError(f"format = {fmt!r}; allowed: {list(files.FORMATS)}")
+    raise files.FileFormatError("format", f"{list(files.FORMATS)}", fmt,
+                                message=f"format = {fmt!r}; allowed: {list(files.FORMATS)}")
 
 
 def evolution_restore(d) -> dict:
@@ -132,7 +134,8 @@ def evolution_restore(d) -> dict:
     api = _api()
     f = api._dict(d, "request").get("file")
     if not isinstance(f, dict) or f.get("format") != "pysim-run":
-        raise files.FileFormatError("format: expected a 'pysim-run' file to resume")
+        raise files.FileFormatError("format", "'pysim-run'", f.get("format") if isinstance(f, dict) else f,
+                                    message="format: expected a 'pysim-run' file to resume")
     files.validate_run(f)
     run = Run.from_state(f)
     run_id = f"run-{next(api._IDS)}"

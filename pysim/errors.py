@@ -54,6 +54,8 @@ def check_number(value: object, field: str, lo: float, hi: float, *, unit: str =
     kind = "an integer" if integer else "a number"
     allowed = f"{kind} in [{lo:g}, {hi:g}]" + (f" {unit}" if unit else "")
     ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if ok and isinstance(value, int):
+        ok = abs(value) < 2**1000  # float() of a longer int overflows; no range needs one
     if ok and isinstance(value, float):
         ok = math.isfinite(value) and (not integer or value.is_integer())
     if not ok or not lo <= value <= hi:  # type: ignore[operator]

@@ -4,21 +4,25 @@ Two kinds, told apart by "format":
   pysim-run     a run: configuration, seed, iteration, fitness history, best genome and the
                 optimiser state (RNG included) to resume it.
   pysim-genome  one genome with its gene groups, model parameters and fitness.
-Every load checks every field (version, missing or unknown fields, lengths, ranges, NaN)
-and raises FileFormatError naming the field and what is allowed.
+Every load checks every field (version, missing or unknown fields, types, lengths, ranges,
+NaN, integer sizes, the optimiser's state) before anything uses it, and raises
+FileFormatError (a pysim.errors.FieldError) whose `.field` names the field. A file that
+loads resumes or replays without an exception (tests/python/test_files_fuzz.py).
 """
 from __future__ import annotations
 
 import json
-import math
 import os
 
 import numpy as np
 
 from . import __version__, genome
-from .evolution import PHASES, N_GOALS, ConfigError, Run, RunConfig
-from .optim import from_state as optimizer_from_state
+from . import filecheck as fc
+from .errors import FieldError, short_repr
+from .evolution import PHASES, N_GOALS, Run, RunConfig
+from .filecheck import FileFormatError
 from .params import make_params as make_model_params
+from .statecheck import optimizer_state
 
 VERSION = 1
 FORMATS = ("pysim-run", "pysim-genome")
@@ -30,10 +34,6 @@ CONFIG_FIELDS = ("experiment", "groups", "optimizer", "population", "iterations"
                  "optimizer_params", "model_params")
 BEST_FIELDS = ("names", "values", "fitness", "per_goal")
 HISTORY_FIELDS = ("iteration", "phase", "best", "mean", "seconds")
-
-
-class FileFormatError(ValueError):
-    """A malformed run or genome file; the message names the field and the allowed values."""
 
 
 # -- writing ------------------------------------------------------------------------------
@@ -69,176 +69,136 @@ def save_run(path, run: Run) -> None:
 
 def read_json(path) -> dict:
     try:
-        with open(path) as fh:
+        with open(path, encoding="utf-8") as fh:
             text = fh.read()
-    except OSError as e:
-        raise FileFormatError(f"{path}: cannot read ({e.strerror})") from None
+    except (OSError, UnicodeDecodeError) as e:
+        reason = e.strerror if isinstance(e, OSError) else "not UTF-8 text"
+        raise FileFormatError("file", "a readable UTF-8 file", message=f"{path}: cannot read ({reason})") from None
+    return parse_json(text, path)
+
+
+def parse_json(text: str, path="file"):
+    """JSON text -> value. NaN / Infinity parse to floats so the range checks can name
+    their field; nesting too deep for the parser and integers of more than 4300 digits
+    (Python's limit) are refused as not JSON."""
     try:
-        # NaN / Infinity parse to floats so the range checks can name their field
         return json.loads(text, parse_constant=float)
-    except json.JSONDecodeError as e:
-        raise FileFormatError(f"{path}: not a JSON file ({e})") from None
-
-
-# `where` is the field-path prefix of the object being checked: "" at the file's root,
-# "config.", "best." ...; messages name fields by their full path.
-def _root(where):
-    return where.rstrip(".") or "file"
-
-
-def _fields(d, allowed, where):
-    if not isinstance(d, dict):
-        raise FileFormatError(f"{_root(where)}: expected an object with fields {list(allowed)}")
-    missing = [k for k in allowed if k not in d]
-    unknown = sorted(set(d) - set(allowed))
-    if missing:
-        raise FileFormatError(f"{_root(where)}: missing field(s) {missing}")
-    if unknown:
-        raise FileFormatError(f"{_root(where)}: unknown field(s) {unknown}; allowed: {list(allowed)}")
-
-
-def _number(v, where, lo=-math.inf, hi=math.inf):
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
-            or not lo <= v <= hi:
-        raise FileFormatError(f"{where} = {v!r}: allowed a finite number in [{lo}, {hi}]")
-    return float(v)
-
-
-def _numbers(v, where, n, lo=-math.inf, hi=math.inf):
-    if not isinstance(v, list) or len(v) != n:
-        got = len(v) if isinstance(v, list) else type(v).__name__
-        raise FileFormatError(f"{where}: expected a list of {n} numbers, got {got}")
-    return [_number(x, f"{where}[{i}]", lo, hi) for i, x in enumerate(v)]
+    except (ValueError, RecursionError) as e:  # JSONDecodeError is a ValueError
+        why = "nested too deeply" if isinstance(e, RecursionError) else str(e)
+        raise FileFormatError("file", "a JSON text", message=f"{path}: not a JSON file ({why})") from None
 
 
 def _header(d, fmt, where):
     if not isinstance(d, dict):
-        raise FileFormatError("file: expected a JSON object")
-    if d.get("format") not in FORMATS:
-        raise FileFormatError(f"format = {d.get('format')!r}; allowed: {list(FORMATS)}")
-    if fmt is not None and d["format"] != fmt:
-        raise FileFormatError(f"format = {d['format']!r}; expected {fmt!r}")
-    if d.get("version") != VERSION:
-        raise FileFormatError(f"version = {d.get('version')!r} is not supported; "
-                              f"allowed: [{VERSION}]")
-    if not isinstance(d.get("pysim_version"), str):
-        raise FileFormatError("pysim_version: expected a string")
+        raise FileFormatError("file", "a JSON object (a pysim-run or pysim-genome file)", d,
+                              message="file: expected a JSON object")
+    f = d.get("format")
+    if f not in FORMATS:
+        raise FileFormatError(f"{where}format", f"{list(FORMATS)}", f,
+                              message=f"format = {short_repr(f)}; allowed: {list(FORMATS)}")
+    if fmt is not None and f != fmt:
+        raise FileFormatError(f"{where}format", repr(fmt), f,
+                              message=f"format = {f!r}; expected {fmt!r}")
+    v = d.get("version")
+    if v != VERSION or isinstance(v, bool) or not isinstance(v, int):
+        raise FileFormatError(f"{where}version", f"[{VERSION}]", d.get("version"),
+                              message=f"version = {short_repr(d.get('version'))} is not "
+                                      f"supported; allowed: [{VERSION}]")
+    fc.string(d.get("pysim_version"), f"{where}pysim_version")
 
 
 def _genome_values(lay, names, values, where):
-    if names != list(lay.names):
-        if not isinstance(names, list) or len(names) != lay.n:
-            n = len(names) if isinstance(names, list) else type(names).__name__
-            raise FileFormatError(f"{where}names: expected the {lay.n} gene names of groups "
-                                  f"{list(lay.groups)}, got {n}")
-        i = next(i for i, (a, b) in enumerate(zip(names, lay.names)) if a != b)
-        raise FileFormatError(f"{where}names[{i}] = {names[i]!r}; expected {lay.names[i]!r}")
-    if not isinstance(values, list) or len(values) != lay.n:
-        n = len(values) if isinstance(values, list) else type(values).__name__
-        raise FileFormatError(f"{where}values: expected {lay.n} numbers for groups "
-                              f"{list(lay.groups)}, got {n}")
+    fc.listed(names, f"{where}names", lay.n, f"gene names of groups {list(lay.groups)}")
+    for i, (a, b) in enumerate(zip(names, lay.names)):
+        if a != b:
+            raise FileFormatError(f"{where}names[{i}]", repr(b), a)
+    fc.listed(values, f"{where}values", lay.n, f"numbers for groups {list(lay.groups)}")
+    if fc.all_fit([values], lay.lo, lay.hi):
+        return np.array(values, dtype=float)
     for i, (v, g) in enumerate(zip(values, lay.genes)):
-        _number(v, f"{where}values[{i}] ({g.name}, {g.unit})", g.lo, g.hi)
+        fc.number(v, f"{where}values[{i}]", g.lo, g.hi, "" if g.unit == "1" else g.unit,
+                  f"gene {g.name}")
     return np.array(values, dtype=float)
 
 
+def _groups(v, field):
+    """Gene groups as a file stores them: a list of known group names."""
+    fc.listed(v, field, None, f"gene groups from {list(genome.GROUPS)}")
+    for i, g in enumerate(v):
+        fc.string(g, f"{field}[{i}]", genome.GROUPS)
+    return genome.normalise_groups(v)
+
+
+def _model_params(v, field):
+    fc.plain_numbers(v, f"{field}.", depth=0)
+    return fc.wrapped(f"{field}.", field, "engine parameters (python -m pysim model)",
+                      make_model_params, v)
+
+
 def _config(c, where) -> RunConfig:
-    _fields(c, CONFIG_FIELDS, where)
-    for key in ("optimizer_params", "model_params"):
-        if not isinstance(c[key], dict):
-            raise FileFormatError(f"{where}{key}: expected an object")
-    if not isinstance(c["groups"], list) or not all(isinstance(g, str) for g in c["groups"]):
-        raise FileFormatError(f"{where}groups: expected a list of {list(genome.GROUPS)}")
-    try:
-        cfg = RunConfig(**{**c, "groups": tuple(c["groups"])})
-    except (ConfigError, TypeError, ValueError) as e:
-        raise FileFormatError(f"{where}{e}") from None
-    return cfg
+    fc.fields(c, CONFIG_FIELDS, where)
+    if c["experiment"] is not None:
+        fc.integer(c["experiment"], f"{where}experiment", min(genome.EXPERIMENTS),
+                   max(genome.EXPERIMENTS))
+    groups = _groups(c["groups"], f"{where}groups")
+    fc.string(c["optimizer"], f"{where}optimizer")
+    fc.plain_numbers(c["optimizer_params"], f"{where}optimizer_params.")
+    _model_params(c["model_params"], f"{where}model_params")
+    # RunConfig owns the ranges (population, iterations, seed, optimiser parameters)
+    return fc.wrapped(where, fc.root(where), "a run configuration (docs/run-file-schema.md)",
+                      RunConfig, **{**c, "groups": groups})
 
 
 def validate_run(d: dict, where="") -> dict:
     """Check a run file dict; returns it (unchanged) or raises FileFormatError."""
     _header(d, "pysim-run", where)
-    _fields(d, RUN_FIELDS, where)
+    fc.fields(d, RUN_FIELDS, where)
     cfg = _config(d["config"], f"{where}config.")
     lay = cfg.layout
     it = d["iteration"]
     if isinstance(it, bool) or not isinstance(it, int) or not 0 <= it <= cfg.iterations:
-        raise FileFormatError(f"{where}iteration = {it!r}: allowed an integer in "
-                              f"[0, {cfg.iterations}] (config.iterations)")
-    h = d["history"]
-    _fields(h, HISTORY_FIELDS, f"{where}history.")
+        raise FileFormatError(f"{where}iteration", f"an integer in [0, {cfg.iterations}] "
+                              f"(config.iterations)", it)
+    h = fc.fields(d["history"], HISTORY_FIELDS, f"{where}history.")
     for key in HISTORY_FIELDS:
-        if not isinstance(h[key], list) or len(h[key]) != it:
-            raise FileFormatError(f"{where}history.{key}: expected a list of {it} entries "
-                                  f"(one per iteration done)")
-    if h["iteration"] != list(range(1, it + 1)):
-        raise FileFormatError(f"{where}history.iteration: expected 1, 2, ..., {it}")
+        fc.listed(h[key], f"{where}history.{key}", it, "entries (one per iteration done)")
+    for i, v in enumerate(h["iteration"]):
+        fc.integer(v, f"{where}history.iteration[{i}]", i + 1, i + 1)
     for i, p in enumerate(h["phase"]):
-        if p not in PHASES:
-            raise FileFormatError(f"{where}history.phase[{i}] = {p!r}; allowed: {list(PHASES)}")
+        fc.string(p, f"{where}history.phase[{i}]", PHASES)
     for key in ("best", "mean", "seconds"):
-        for i, v in enumerate(h[key]):
-            _number(v, f"{where}history.{key}[{i}]", 0.0)
+        fc.numbers(h[key], f"{where}history.{key}", it, 0.0)
     best = d["best"]
     if best is None:
         if it:
-            raise FileFormatError(f"{where}best: null after {it} iterations; expected the "
-                                  f"best genome")
+            raise FileFormatError(f"{where}best", f"the best genome (after {it} iterations)", None)
     else:
-        _fields(best, BEST_FIELDS, f"{where}best.")
+        fc.fields(best, BEST_FIELDS, f"{where}best.")
         _genome_values(lay, best["names"], best["values"], f"{where}best.")
-        _number(best["fitness"], f"{where}best.fitness", 0.0)
-        _numbers(best["per_goal"], f"{where}best.per_goal", N_GOALS, 0.0)
-    st = d["optimizer_state"]
-    if not isinstance(st, dict) or st.get("name") != cfg.optimizer:
-        name = st.get("name") if isinstance(st, dict) else None
-        raise FileFormatError(f"{where}optimizer_state.name = {name!r}; expected "
-                              f"{cfg.optimizer!r} (config.optimizer)")
-    try:
-        opt = optimizer_from_state(lay, st)
-        x = opt.ask()
-    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
-        raise FileFormatError(f"{where}optimizer_state: corrupt ({type(e).__name__}: {e})") \
-            from None
-    if x.shape != (cfg.population, lay.n):
-        raise FileFormatError(f"{where}optimizer_state: population of shape {x.shape}; "
-                              f"expected ({cfg.population}, {lay.n})")
-    bad = ~((x >= lay.lo) & (x <= lay.hi))
-    if bad.any():
-        r, c = map(int, np.argwhere(bad)[0])
-        g = lay.genes[c]
-        raise FileFormatError(f"{where}optimizer_state: genome {r} gene {c} ({g.name}) = "
-                              f"{float(x[r, c])!r}; allowed [{g.lo}, {g.hi}]")
+        fc.number(best["fitness"], f"{where}best.fitness", 0.0)
+        fc.numbers(best["per_goal"], f"{where}best.per_goal", N_GOALS, 0.0)
+    optimizer_state(d["optimizer_state"], cfg, it, f"{where}optimizer_state.")
     return d
 
 
 def validate_genome(d: dict, where="") -> dict:
     _header(d, "pysim-genome", where)
-    _fields(d, GENOME_FIELDS, where)
-    if not isinstance(d["groups"], list):
-        raise FileFormatError(f"{where}groups: expected a list of {list(genome.GROUPS)}")
-    try:
-        lay = genome.layout(d["groups"])
-    except ValueError as e:
-        raise FileFormatError(f"{where}groups: {e}") from None
-    try:
-        make_model_params(d["model_params"])
-    except (TypeError, ValueError) as e:
-        raise FileFormatError(f"{where}model_params: {e}") from None
+    fc.fields(d, GENOME_FIELDS, where)
+    lay = genome.layout(_groups(d["groups"], f"{where}groups"))
+    _model_params(d["model_params"], f"{where}model_params")
     _genome_values(lay, d["names"], d["values"], where)
     if d["fitness"] is not None:
-        _number(d["fitness"], f"{where}fitness", 0.0)
+        fc.number(d["fitness"], f"{where}fitness", 0.0)
     if d["per_goal"] is not None:
-        _numbers(d["per_goal"], f"{where}per_goal", N_GOALS, 0.0)
+        fc.numbers(d["per_goal"], f"{where}per_goal", N_GOALS, 0.0)
     return d
 
 
 def _in_file(path, check, d):
     try:
         return check(d)
-    except FileFormatError as e:
-        raise FileFormatError(f"{path}: {e}") from None
+    except FieldError as e:
+        raise fc.prefixed(e, "", f"{path}: ") from None
 
 
 def load_run(path) -> dict:
@@ -260,9 +220,10 @@ def load_genome(path) -> dict:
     if d["format"] == "pysim-run":
         _in_file(path, validate_run, d)
         if d["best"] is None:
-            raise FileFormatError(f"{path}: best: the run has no genome yet (0 iterations)")
+            raise FileFormatError("best", "a run with a best genome (1 iteration or more)", None,
+                                  message=f"{path}: best: the run has no genome yet (0 iterations)")
         cfg = d["config"]
-        return {"groups": tuple(cfg["groups"]),
+        return {"groups": genome.normalise_groups(cfg["groups"]),
                 "model_params": make_model_params(cfg["model_params"]),
                 "values": np.array(d["best"]["values"], float),
                 "fitness": d["best"]["fitness"], "per_goal": d["best"]["per_goal"]}

@@ -14,6 +14,7 @@ from functools import cached_property
 
 import numpy as np
 
+from .errors import FieldError, short_repr
 from .params import PARAMS
 
 N_IN, N_HIDDEN, N_OUT = 10, 8, 3  # SPEC §6 (paper)
@@ -157,15 +158,28 @@ class Layout:
                      block_mask=self.network_mask)
 
 
-def normalise_groups(groups) -> tuple:
-    """Validated groups in canonical order; 'network' is always included."""
+def normalise_groups(groups, field: str = "groups") -> tuple:
+    """Validated groups in canonical order; 'network' is always included.
+
+    `groups`: a list, tuple or set of names, or one comma-separated string. Anything else,
+    or a name that is not a gene group, raises FieldError naming `field` (or `field[i]`);
+    its message leaves the field out, because callers put their own name for it in front
+    ("--evolve: ", "config.groups: ").
+    """
     if isinstance(groups, str):
         groups = [g.strip() for g in groups.split(",") if g.strip()]
-    groups = set(groups) | {"network"}
-    unknown = groups - set(GROUPS)
-    if unknown:
-        raise ValueError(f"unknown gene group(s) {sorted(unknown)}; allowed: {list(GROUPS)}")
-    return tuple(g for g in GROUPS if g in groups)
+    if not isinstance(groups, (list, tuple, set, frozenset)):
+        raise FieldError(field, f"a list of gene groups from {list(GROUPS)}", groups,
+                         message=f"expected a list of gene groups from {list(GROUPS)}, "
+                                 f"got {short_repr(groups)}")
+    bad = [(i, g) for i, g in enumerate(groups) if not isinstance(g, str) or g not in GROUPS]
+    if bad:
+        at = field if isinstance(groups, (set, frozenset)) else f"{field}[{bad[0][0]}]"
+        raise FieldError(at, f"{list(GROUPS)}", bad[0][1],
+                         message=f"unknown gene group(s) {short_repr([g for _, g in bad])}; "
+                                 f"allowed: {list(GROUPS)}")
+    present = set(groups) | {"network"}
+    return tuple(g for g in GROUPS if g in present)
 
 
 _CACHE: dict = {}
@@ -247,8 +261,9 @@ def decode(lay: Layout, genomes, defaults=None) -> dict:
     if g.ndim == 1:
         g = g[None, :]
     if g.ndim != 2 or g.shape[1] != lay.n:
-        raise ValueError(f"genomes must have shape (P, {lay.n}) for groups "
-                         f"{list(lay.groups)}, got {np.shape(genomes)}")
+        raise FieldError("genomes", f"an array of shape (P, {lay.n}) for groups {list(lay.groups)}",
+                         np.shape(genomes), message=f"genomes must have shape (P, {lay.n}) for "
+                         f"groups {list(lay.groups)}, got {np.shape(genomes)}")
     d = dict(DEFAULTS, **(defaults or {}))
     P = g.shape[0]
     out = {key: g[:, idx] for key, idx in _NET_INDEX.items()}

@@ -71,7 +71,7 @@ def test_file_check_of_run_and_genome_files_and_bad_files():
     assert gs["kind"] == "genome" and gs["genome"] == best["genome"] and gs["params"] == {"k": 6000.0}
     bad = json.loads(json.dumps(ck))
     bad["best"]["values"][130] = 25000.0
-    with pytest.raises(files.FileFormatError, match=r"best\.values\[130\] \(k2, N/m\)"):
+    with pytest.raises(files.FileFormatError, match=r"best\.values\[130\]: 25000\.0 is not allowed; allowed: a finite number in \[1000, 20000\] N/m \(gene k2\)"):
         api.file_check({"file": bad})
     with pytest.raises(files.FileFormatError, match="format"):
         api.file_check({"file": {"format": "zip"}})

@@ -62,7 +62,7 @@ def _bad(tmp_path, run_dict, change):
     change(d)
     with pytest.raises(FileFormatError) as e:
         files.load_run(_write(tmp_path, d))
-    return str(e.value)
+    return e.value
 
 
 def _set(path, value):
@@ -83,52 +83,71 @@ def _delete(path):
     return change
 
 
+# (what, change, the error's .field, a part of its message)
 BAD = [
-    ("unknown version", _set(["version"], 2), "version = 2 is not supported; allowed: [1]"),
-    ("wrong format", _set(["format"], "pysim-fish"), "format = 'pysim-fish'; allowed: ['pysim-run', 'pysim-genome']"),
-    ("missing field", _delete(["history"]), "missing field(s) ['history']"),
-    ("unknown field", _set(["colour"], "red"), "unknown field(s) ['colour']"),
-    ("missing config field", _delete(["config", "seed"]), "config: missing field(s) ['seed']"),
-    ("wrong genome length", lambda d: d["best"]["values"].pop(),
-     "best.values: expected 144 numbers for groups ['network', 'springs', 'attachments'], got 143"),
-    ("wrong gene name", _set(["best", "names", 126], "stiffness"),
-     "best.names[126] = 'stiffness'; expected 'k0'"),
-    ("gene out of range", _set(["best", "values", 130], 25000.0),
-     "best.values[130] (k2, N/m) = 25000.0: allowed a finite number in [1000.0, 20000.0]"),
-    ("NaN gene", _set(["best", "values", 3], float("nan")),
-     "best.values[3] (h0.w3, 1) = nan: allowed a finite number in [-10.0, 10.0]"),
-    ("negative fitness", _set(["best", "fitness"], -1.0),
-     "best.fitness = -1.0: allowed a finite number in [0.0, inf]"),
-    ("per-goal length", _set(["best", "per_goal"], [1.0, 2.0]),
+    ("unknown version", _set(["version"], 2), "version", "version = 2 is not supported; allowed: [1]"),
+    ("wrong format", _set(["format"], "pysim-fish"), "format",
+     "format = 'pysim-fish'; allowed: ['pysim-run', 'pysim-genome']"),
+    ("missing field", _delete(["history"]), "history", "missing field(s) ['history']"),
+    ("unknown field", _set(["colour"], "red"), "colour", "unknown field(s) ['colour']"),
+    ("missing config field", _delete(["config", "seed"]), "config.seed", "config: missing field(s) ['seed']"),
+    ("wrong genome length", lambda d: d["best"]["values"].pop(), "best.values",
+     "best.values: expected a list of 144 numbers for groups ['network', 'springs', 'attachments'], got 143"),
+    ("wrong gene name", _set(["best", "names", 126], "stiffness"), "best.names[126]",
+     "best.names[126]: 'stiffness' is not allowed; allowed: 'k0'"),
+    ("gene out of range", _set(["best", "values", 130], 25000.0), "best.values[130]",
+     "best.values[130]: 25000.0 is not allowed; allowed: a finite number in [1000, 20000] N/m (gene k2)"),
+    ("NaN gene", _set(["best", "values", 3], float("nan")), "best.values[3]",
+     "best.values[3]: nan is not allowed; allowed: a finite number in [-10, 10] (gene h0.w3)"),
+    ("negative fitness", _set(["best", "fitness"], -1.0), "best.fitness",
+     "best.fitness: -1.0 is not allowed; allowed: a finite number in [0, inf]"),
+    ("per-goal length", _set(["best", "per_goal"], [1.0, 2.0]), "best.per_goal",
      "best.per_goal: expected a list of 4 numbers, got 2"),
-    ("history length", lambda d: d["history"]["best"].pop(),
+    ("history length", lambda d: d["history"]["best"].pop(), "history.best",
      "history.best: expected a list of 5 entries"),
-    ("unknown phase", _set(["history", "phase", 0], "CMA"),
-     "history.phase[0] = 'CMA'; allowed: ['PSO', 'GA']"),
-    ("iteration past the end", _set(["iteration"], 99),
-     "iteration = 99: allowed an integer in [0, 8] (config.iterations)"),
-    ("unknown group", _set(["config", "groups"], ["network", "fins"]),
-     "config.groups: unknown gene group(s) ['fins']"),
-    ("population out of range", _set(["config", "population"], 0),
+    ("unknown phase", _set(["history", "phase", 0], "CMA"), "history.phase[0]",
+     "history.phase[0]: 'CMA' is not allowed; allowed: one of ['PSO', 'GA']"),
+    ("iteration past the end", _set(["iteration"], 99), "iteration",
+     "iteration: 99 is not allowed; allowed: an integer in [0, 8] (config.iterations)"),
+    ("unknown group", _set(["config", "groups"], ["network", "fins"]), "config.groups[1]",
+     "config.groups[1]: 'fins' is not allowed; allowed: one of ['network', 'springs', 'attachments']"),
+    ("a group that is not a string", _set(["config", "groups"], [{}]), "config.groups[0]",
+     "config.groups[0]: {} is not allowed"),
+    ("population out of range", _set(["config", "population"], 0), "config.population",
      "config.population: 0 is not allowed; allowed: an integer in [2, 10000]"),
     ("model parameter out of range", _set(["config", "model_params", "sigma"], 0.9),
-     "config.model_params: sigma: 0.9 is out of range; allowed [0, 0.5]"),
+     "config.model_params.sigma", "sigma: 0.9 is out of range; allowed [0, 0.5]"),
+    ("model parameter as a string", _set(["config", "model_params", "k"], "6000"),
+     "config.model_params.k", "config.model_params.k: '6000' is not allowed; allowed: a finite number"),
     ("unknown optimizer parameter", _set(["config", "optimizer_params", "inertia"], 1),
-     "config.optimizer_params: unknown HybridParams field(s) ['inertia']"),
+     "config.optimizer_params", "config.optimizer_params: unknown HybridParams field(s) ['inertia']"),
     ("optimizer parameter out of range", _set(["config", "optimizer_params", "patience"], 0),
-     "HybridParams.patience = 0: must be an integer in [1, 100000]"),
-    ("optimizer mismatch", _set(["optimizer_state", "name"], "ga"),
+     "config.optimizer_params", "HybridParams.patience = 0: must be an integer in [1, 100000]"),
+    ("optimizer parameter infinite", _set(["config", "optimizer_params", "patience"], float("inf")),
+     "config.optimizer_params.patience", "config.optimizer_params.patience: inf is not allowed"),
+    ("optimizer mismatch", _set(["optimizer_state", "name"], "ga"), "optimizer_state.name",
      "optimizer_state.name = 'ga'; expected 'hybrid' (config.optimizer)"),
-    ("corrupt optimizer state", _delete(["optimizer_state", "inner", "x"]),
-     "optimizer_state: corrupt (KeyError: 'x')"),
+    ("corrupt optimizer state", _delete(["optimizer_state", "inner", "x"]), "optimizer_state.inner.x",
+     "optimizer_state.inner: missing field(s) ['x']"),
     ("population outside bounds", _set(["optimizer_state", "inner", "x", 0, 0], 50.0),
-     "optimizer_state: genome 0 gene 0 (h0.w0) = 50.0; allowed [-10.0, 10.0]"),
+     "optimizer_state.inner.x[0][0]", "optimizer_state.inner.x[0][0]: 50.0 is not allowed; "
+                                      "allowed: a finite number in [-10, 10]"),
+    ("huge RNG state", _set(["optimizer_state", "rng", "state", "state"], 2**200),
+     "optimizer_state.rng.state.state", "an integer of 201 bits is not allowed; allowed: an integer in [0, "),
+    ("RNG state as a float", _set(["optimizer_state", "rng", "state", "inc"], 1.5),
+     "optimizer_state.rng.state.inc", "1.5 is not allowed"),
+    ("optimizer state params differ", _set(["optimizer_state", "params", "patience"], 3),
+     "optimizer_state.params", "allowed: the parameters in config.optimizer_params"),
+    ("stall past patience", _set(["optimizer_state", "stall"], 2), "optimizer_state.stall",
+     "optimizer_state.stall: 2 is not allowed; allowed: an integer in [0, 1]"),
 ]
 
 
-@pytest.mark.parametrize("what, change, message", BAD, ids=[b[0] for b in BAD])
-def test_bad_run_file_names_the_field(tmp_path, run_dict, what, change, message):
-    assert message in _bad(tmp_path, run_dict, change)
+@pytest.mark.parametrize("what, change, field, message", BAD, ids=[b[0] for b in BAD])
+def test_bad_run_file_names_the_field(tmp_path, run_dict, what, change, field, message):
+    e = _bad(tmp_path, run_dict, change)
+    assert e.field == field and message in str(e)
+    assert str(e).startswith(str(tmp_path / "run.json") + ": ")
 
 
 def test_not_json_and_missing_file(tmp_path):
@@ -142,17 +161,21 @@ def test_bad_genome_file(tmp_path):
     lay = genome.layout(("network",))
     good = files.genome_to_dict(("network",), (lay.start_lo + lay.start_hi) / 2)
     assert files.load_genome(_write(tmp_path, good, "g.json"))["values"].shape == (126,)
-    for change, message in [
-        (_set(["values"], [0.0] * 132), "values: expected 126 numbers for groups ['network'], got 132"),
-        (_set(["values", 11], 0.0), ": values[11] (h0.gain, 1) = 0.0: allowed a finite number in [0.05, 20.0]"),
-        (_set(["model_params", "warp"], 1), "model_params: unknown parameter 'warp'"),
-        (_delete(["fitness"]), "missing field(s) ['fitness']"),
+    for change, field, message in [
+        (_set(["values"], [0.0] * 132), "values",
+         "values: expected a list of 126 numbers for groups ['network'], got 132"),
+        (_set(["values", 11], 0.0), "values[11]",
+         ": values[11]: 0.0 is not allowed; allowed: a finite number in [0.05, 20] (gene h0.gain)"),
+        (_set(["model_params", "warp"], 1), "model_params", "model_params: unknown parameter 'warp'"),
+        (_delete(["fitness"]), "fitness", "missing field(s) ['fitness']"),
+        (_set(["groups"], [{}]), "groups[0]", "groups[0]: {} is not allowed"),
+        (_set(["groups"], "network"), "groups", "groups: expected a list of gene groups"),
     ]:
         d = copy.deepcopy(good)
         change(d)
         with pytest.raises(FileFormatError) as e:
             files.load_genome(_write(tmp_path, d, "g.json"))
-        assert message in str(e.value)
+        assert e.value.field == field and message in str(e.value)
 
 
 @pytest.mark.skipif(not HAVE_ENGINE, reason="needs the engine (pysim.rollout)")
