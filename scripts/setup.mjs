@@ -7,7 +7,7 @@
 // Plain Node with no dependencies, because it runs before node_modules exists.
 import { existsSync } from "node:fs";
 import { join } from "node:path";
-import { ROOT, log, mustRun, run, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
+import { ROOT, log, mustRun, run, sha256, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
 
 const isWin = process.platform === "win32";
 const npm = isWin ? "npm.cmd" : "npm";
@@ -35,8 +35,9 @@ function venv() {
   const req = join(ROOT, "requirements-dev.txt");
   const py = join(ROOT, ".venv", "bin", "python");
   const stamp = join(ROOT, ".venv", ".fish-swim-req.sha256");
-  const reqHash = sha256File(req);
-  if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt");
+  // requirements-dev.txt pulls in constraints-figures.txt (-r): a change to either reinstalls
+  const reqHash = sha256(sha256File(req) + sha256File(join(ROOT, "constraints-figures.txt")));
+  if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt (with the figures pins)");
   if (!existsSync(py)) {
     log("venv", "creating .venv");
     mustRun("python3", ["-m", "venv", join(ROOT, ".venv")]);

@@ -28,7 +28,7 @@ def genome_file(tmp_path_factory):
 
 
 def test_figures_written(tmp_path, genome_file):
-    pytest.importorskip("matplotlib")
+    # matplotlib is in the test venv (requirements-dev.txt pulls in constraints-figures.txt)
     r = pysim("figures", str(genome_file), str(genome_file), "--out", str(tmp_path),
               "--label", "a", "--label", "b")
     assert r.returncode == 0, r.stderr
