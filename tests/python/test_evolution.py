@@ -1,5 +1,4 @@
 """A run: progress records, pause/stop, checkpoint and resume, a real fish run."""
-import importlib.util
 import json
 from types import SimpleNamespace
 
@@ -8,7 +7,6 @@ import pytest
 
 from pysim.evolution import ConfigError, Run, RunConfig
 
-HAVE_ENGINE = importlib.util.find_spec("pysim.rollout") is not None
 
 
 def stand_in(model, d):
@@ -101,7 +99,6 @@ def test_config_stores_every_parameter_and_checks_ranges():
         _cfg(model_params={"steps": 0})
 
 
-@pytest.mark.skipif(not HAVE_ENGINE, reason="needs the engine (pysim.rollout)")
 def test_a_30_iteration_fish_run_raises_the_best_fitness():
     # experiment 1, 8 genomes x 4 goals, 1 s trials (60 steps) to keep it quick
     run = Run(RunConfig(experiment=1, population=8, iterations=30, seed=0,
@@ -216,7 +213,6 @@ def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
     assert cli(["evolve", "--population", "x", "--out", str(out)]) == 2   # argparse
 
 
-@pytest.mark.skipif(not HAVE_ENGINE, reason="needs the engine (pysim.rollout)")
 def test_cli_replay_reproduces_the_stored_goal_fitness(tmp_path, capsys):
     out = tmp_path / "r.json"
     assert cli(["evolve", "--experiment", "3", "--population", "4", "--iterations", "2",

@@ -1,6 +1,5 @@
 """Run and genome files: round trip, and one test per kind of bad file."""
 import copy
-import importlib.util
 import json
 
 import numpy as np
@@ -12,7 +11,6 @@ from pysim.files import FileFormatError
 
 from test_evolution import stand_in
 
-HAVE_ENGINE = importlib.util.find_spec("pysim.rollout") is not None
 
 
 @pytest.fixture(scope="module")
@@ -178,7 +176,6 @@ def test_bad_genome_file(tmp_path):
         assert e.value.field == field and message in str(e.value)
 
 
-@pytest.mark.skipif(not HAVE_ENGINE, reason="needs the engine (pysim.rollout)")
 def test_resimulating_a_loaded_genome_reproduces_its_fitness(tmp_path):
     from pysim.model import build_model
     from pysim.rollout import evaluate

@@ -20,8 +20,9 @@ READY = shutil.which("node") and (ROOT / "node_modules/pyodide/pyodide.asm.wasm"
     and any((ROOT / "public/pyodide").glob("numpy-*.whl"))
 
 
-@pytest.mark.skipif(not READY, reason="Pyodide assets not installed (npm run setup installs them)")
 def test_pyodide_and_cpython_agree_on_the_same_input():
+    # never a skip: without the assets this test fails and says how to get them
+    assert READY, "node, node_modules/pyodide or public/pyodide/numpy-*.whl missing: run `npm run setup`"
     p = subprocess.run(["node", str(ROOT / "scripts/pyodide_run.mjs"), "crosscheck.run"], capture_output=True,
                        text=True, timeout=300)
     assert p.returncode == 0, p.stderr[-2000:]

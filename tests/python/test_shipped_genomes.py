@@ -11,7 +11,11 @@ FOLDER = pathlib.Path(__file__).resolve().parents[2] / "public" / "genomes"
 SHIPPED = sorted(p for p in FOLDER.glob("*.json") if p.name != "index.json") \
     if FOLDER.is_dir() else []
 
-pytestmark = pytest.mark.skipif(not SHIPPED, reason="public/genomes/ has no genomes yet")
+
+
+def test_the_gallery_genomes_are_shipped():
+    # an empty folder would make the tests below vanish (an empty parameter set): fail instead
+    assert [p.name for p in SHIPPED] == ["exp1.json", "exp2.json", "exp3.json"]
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=[p.name for p in SHIPPED])
