@@ -1,17 +1,36 @@
 // Playwright: headless Debian Chromium (/usr/bin/chromium; never `playwright install`)
 // against the production build in dist/, served by `vite preview`.
+import { availableParallelism, freemem } from "node:os";
 import { defineConfig } from "@playwright/test";
 
 // PW_PORT: another port when several checkouts test on one machine at once.
 const PORT = Number(process.env["PW_PORT"] ?? 4173);
+
+// Workers, from the machine instead of a fixed number. Each worker is a Chromium page that
+// boots its own Pyodide: about one core while it boots or evolves (Pyodide's worker is
+// single-threaded; the page's main thread and the software WebGL take what is left) and
+// about 1 GB of memory. So: one worker per core, no more than the free memory holds after
+// a 1 GB reserve for the rest of the machine, and at least one. On the 2-core development
+// machine that is 2. Two checkouts testing at once on the same cores both pass, only
+// slower: every wait is minutes (tests/e2e/wait.ts). PW_WORKERS=n (or --workers=n) overrides.
+const GB = 2 ** 30;
+function chooseWorkers(): number {
+  const given = process.env["PW_WORKERS"];
+  if (given !== undefined && given !== "") {
+    const n = Number(given);
+    if (!Number.isInteger(n) || n < 1) throw new Error(`PW_WORKERS=${given}: allowed a whole number >= 1`);
+    return n;
+  }
+  const byMemory = Math.floor((freemem() - GB) / GB);
+  return Math.max(1, Math.min(availableParallelism(), byMemory));
+}
 
 export default defineConfig({
   testDir: "tests/e2e",
   timeout: 600_000,
   expect: { timeout: 120_000 },
   fullyParallel: false,
-  // Each page boots its own Pyodide (CPU-heavy); CI has 2 cores.
-  workers: 2,
+  workers: chooseWorkers(),
   retries: 0,
   reporter: [["list"]],
   use: {

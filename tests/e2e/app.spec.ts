@@ -3,6 +3,7 @@ import type {} from "../../web/src/app";
 // an evolution with progress records, stop (polite and by restarting the worker),
 // Python errors on the page, no console errors, no request off our origin.
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
+import { waitFor, waitReady } from "./wait";
 import { foreign, watch, type Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
@@ -18,7 +19,7 @@ test.beforeAll(async ({ browser, baseURL }) => {
   seen = watch(context, page);
   origin = new URL(baseURL!).origin;
   await page.goto("/");
-  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
+  await waitReady(page, "the app");
 });
 
 test.afterAll(async () => {
@@ -74,7 +75,7 @@ test("a travelling wave swims the fish forward and the scene is drawn", async ()
   expect(geometries.after).toBe(geometries.before);
   // Playback ends and rendering stops (on demand, no idle loop).
   await page.evaluate(() => { window.fishApp.view.player.speed = 8; window.fishApp.view.player.play(); });
-  await expect.poll(() => page.evaluate(() => window.fishApp.view.player.playing), { timeout: 5_000 }).toBe(false);
+  await waitFor(() => page.evaluate(() => window.fishApp.view.player.playing), "the playback to end").toBe(false);
   const r0 = await page.evaluate(() => window.fishApp.view.renders);
   await page.waitForTimeout(300);
   expect(await page.evaluate(() => window.fishApp.view.renders)).toBe(r0);

@@ -5,6 +5,7 @@
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
 import { contentFraction, openSharedNotebook } from "./notebook-helpers";
+import { waitFor, waitReady } from "./wait";
 import type { Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
@@ -86,19 +87,19 @@ test("run, pause, one step and continue with a tiny population; chart and scene 
   await cell.locator('button[name="run"]').click();
   await expect(widget).toHaveAttribute("data-state", "running");
   await expect(cell.locator('input[name="population"]')).toBeDisabled(); // a run's settings are fixed
-  await expect.poll(iteration, { timeout: 180_000 }).toBeGreaterThanOrEqual(2);
+  await waitFor(iteration, "iteration 2 of the run").toBeGreaterThanOrEqual(2);
   await cell.locator('button[name="pause"]').click();
   await expect(widget).toHaveAttribute("data-state", "paused");
   const n = await iteration();
   await page.waitForTimeout(600);
   expect(await iteration()).toBe(n);
   await cell.locator('button[name="step"]').click();
-  await expect.poll(iteration).toBe(n + 1);
+  await waitFor(iteration, "the one step after the pause").toBe(n + 1);
   await expect(widget).toHaveAttribute("data-state", "paused");
   await expect(cell.locator('.evo-stat[data-stat="iteration"] strong')).toHaveText(`${n + 1} / 300`);
   await cell.locator('button[name="run"]').click(); // "Continue"
   await expect(widget).toHaveAttribute("data-state", "running");
-  await expect.poll(iteration, { timeout: 180_000 }).toBeGreaterThanOrEqual(n + 3);
+  await waitFor(iteration, `iteration ${n + 3} after Continue`).toBeGreaterThanOrEqual(n + 3);
   const out = await page.evaluate(() => {
     const a = window.fishApp.cells["evolution"] as EvoApi;
     return { points: a.chart.plot.length(0), it: a.session.iteration, fish: a.replay.trajectory?.fish ?? 0, phases: a.session.history.phase };
@@ -114,9 +115,9 @@ test("run, pause, one step and continue with a tiny population; chart and scene 
 });
 
 test("a reload in the middle of a run offers the checkpoint; resume continues it; stop and reset", async () => {
-  await expect.poll(savedCheckpoint).toBeGreaterThanOrEqual(3);
+  await waitFor(savedCheckpoint, "a checkpoint of iteration 3 or later").toBeGreaterThanOrEqual(3);
   await page.reload();
-  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
+  await waitReady(page, "the notebook after the reload");
   const cell = page.locator("#cell-evolution");
   const banner = cell.locator(".evo-resume");
   await expect(banner).toBeVisible();
@@ -128,7 +129,7 @@ test("a reload in the middle of a run offers the checkpoint; resume continues it
   expect(await iteration()).toBe(saved);
   await expect(cell.locator('input[name="population"]')).toHaveValue("4");
   await cell.locator('button[name="run"]').click();
-  await expect.poll(iteration, { timeout: 180_000 }).toBeGreaterThanOrEqual(saved + 2);
+  await waitFor(iteration, `iteration ${saved + 2} of the resumed run`).toBeGreaterThanOrEqual(saved + 2);
   // the resumed history continues where it was: iterations 1, 2, ... without a gap
   const its = await page.evaluate(() => (window.fishApp.cells["evolution"] as { session: { history: { iteration: number[] } } }).session.history.iteration);
   expect(its).toEqual(its.map((_, i) => i + 1));

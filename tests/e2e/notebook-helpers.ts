@@ -1,11 +1,12 @@
 // Shared helpers for the notebook's Playwright tests.
 import { expect, type Browser, type BrowserContext, type Locator, type Page } from "@playwright/test";
+import { waitReady } from "./wait";
 import { watch, type Watch } from "./watch";
 
 /** Open the page (with a query string) and wait until Python and every cell are ready. */
 export async function openNotebook(page: Page, search = ""): Promise<void> {
   await page.goto(`/${search}`);
-  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
+  await waitReady(page, `the notebook at /${search}`);
 }
 
 /** A context shared by a spec file's tests: a page on the ready notebook, its requests watched. */

@@ -6,6 +6,7 @@ import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
 import { contentFraction, openNotebook, openSharedNotebook } from "./notebook-helpers";
+import { waitAttr } from "./wait";
 import { watch, type Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
@@ -24,13 +25,13 @@ test.afterAll(async () => { await context.close(); });
 test("the gallery plays a pre-evolved genome at once and the results cell shows it", async () => {
   const share = page.locator("#cell-share");
   await share.scrollIntoViewIfNeeded();
-  await expect(share.locator(".widget")).toHaveAttribute("data-gallery", "3", { timeout: 180_000 });
+  await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
   await share.locator('button[name="gallery-exp1"]').click();
   // simulated in advance: playing on the click, no request to wait for
   expect(await page.evaluate(() => (window.fishApp.cells["share"] as { view: { player: { playing: boolean } } }).view.player.playing)).toBe(true);
   await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
   const results = page.locator("#cell-results");
-  await expect(results.locator(".widget")).toHaveAttribute("data-shown", "gallery: Experiment 1", { timeout: 180_000 });
+  await waitAttr(results.locator(".widget"), "data-shown", "gallery: Experiment 1", "the results cell showing experiment 1");
   await expect(results.locator("table.values tbody tr")).toHaveCount(5); // 4 goals + product
   await expect(results.locator("table.claims tbody tr")).toHaveCount(7);
   const r = await page.evaluate(() => {
@@ -59,12 +60,12 @@ test("Copy link, then open it: configuration restored, genome re-simulated, fitn
   const seen2 = watch(context, other);
   await openNotebook(other, link.slice(link.indexOf("?")));
   const check = other.locator("#cell-share .share-check");
-  await expect(check).toHaveAttribute("data-match", "true", { timeout: 180_000 });
+  await waitAttr(check, "data-match", "true", "the shared genome re-simulated to its fitness");
   await expect(check).toContainText("matches");
   const evo = other.locator("#cell-evolution");
   await expect(evo.locator(".evo-form")).toHaveAttribute("data-genome-length", "126");
   await expect(evo.locator('input[name="seed"]')).toHaveValue("0");
-  await expect(other.locator("#cell-results .widget")).toHaveAttribute("data-shown", "shared link", { timeout: 180_000 });
+  await waitAttr(other.locator("#cell-results .widget"), "data-shown", "shared link", "the results cell showing the shared link");
   expect(seen2.errors).toEqual([]);
   await other.close();
 });
@@ -80,7 +81,7 @@ test("a corrupted or truncated link shows a clear message and the page stays usa
   await expect(other.locator('#cell-evolution input[name="population"]')).toHaveValue("50");
   await expect(other.locator('#cell-evolution button[name="run"]')).toBeEnabled();
   await other.locator("#cell-share .widget[data-gallery='3'] button[name='gallery-exp2']").click();
-  await expect(other.locator("#cell-results .widget")).toHaveAttribute("data-shown", "gallery: Experiment 2", { timeout: 180_000 });
+  await waitAttr(other.locator("#cell-results .widget"), "data-shown", "gallery: Experiment 2", "the results cell showing experiment 2");
   await other.close();
 });
 
@@ -93,13 +94,13 @@ test("importing a bad file shows pysim's message naming the field; nothing chang
   const g = JSON.parse(readFileSync("public/genomes/exp2.json", "utf8")) as { values: number[] };
   g.values[130] = 25000;
   await input.setInputFiles({ name: "bad-k.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(g)) });
-  await expect(msg).toContainText("values[130] (k2, N/m) = 25000");
-  await expect(msg).toContainText("[1000.0, 20000.0]");
+  await expect(msg).toContainText("values[130]: 25000 is not allowed");
+  await expect(msg).toContainText("a finite number in [1000, 20000] N/m (gene k2)");
   await expect(msg).toContainText("Nothing was changed");
   await expect(page.locator("#cell-results .widget")).toHaveAttribute("data-shown", "gallery: Experiment 1");
   await input.setInputFiles({ name: "exp3.json", mimeType: "application/json", buffer: readFileSync("public/genomes/exp3.json") });
   await expect(msg).toBeEmpty();
-  await expect(share.locator(".share-check")).toHaveAttribute("data-match", "true", { timeout: 180_000 });
-  await expect(page.locator("#cell-results .widget")).toHaveAttribute("data-shown", "exp3.json", { timeout: 180_000 });
+  await waitAttr(share.locator(".share-check"), "data-match", "true", "the imported genome re-simulated to its fitness");
+  await waitAttr(page.locator("#cell-results .widget"), "data-shown", "exp3.json", "the results cell showing exp3.json");
   expect(seen.errors).toEqual([]);
 });

@@ -3,6 +3,7 @@
 // to defaults; the layout fits a 1366 × 768 laptop. None of this needs Python, so the
 // checks run on the page as soon as the notebook is built.
 import { expect, test, type Page } from "@playwright/test";
+import { waitReady } from "./wait";
 import { watch } from "./watch";
 
 test.use({ viewport: { width: 1366, height: 768 } });
@@ -41,7 +42,7 @@ test("bad URL values name the field and the allowed values, and fall back to def
   await expect(page.locator("#cell-water")).toBeVisible();
   await expect(page.locator("#cell-water .prose")).toBeVisible();
   await expect(page.locator("html")).not.toHaveClass(/large/);
-  await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
+  await waitReady(page);
   expect(seen.errors).toEqual([]);
 });
 
