@@ -1,24 +1,19 @@
 // The share-link codec (web/src/share/link.ts) on its own, in Node: round trip, size,
 // and every kind of bad link refused with a message naming the field. The layouts and
 // parameter table come from pysim (describe), as in the page.
-import { execFileSync } from "node:child_process";
-import { existsSync } from "node:fs";
 import { expect, test } from "@playwright/test";
+import { deflateSync } from "fflate";
 import type { Description } from "../../web/src/protocol";
 import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
-import { deflateSync, strToU8 } from "fflate";
+import { describePysim, layoutGenes as genesOf, withPayload } from "./share-link-fixtures";
 
-const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => p === "python3" || existsSync(p))!;
 let d: Description;
 
 test.beforeAll(() => {
-  const out = execFileSync(PY, ["-c", "import json; from pysim import api; print(json.dumps(api.describe()))"]);
-  d = JSON.parse(out.toString()) as Description;
+  d = describePysim();
 });
 
-function layoutGenes(groups: string): { lo: number; hi: number; start_lo: number; start_hi: number }[] {
-  return (d.genomeLayoutsByGroups[groups] as unknown as { genes: { lo: number; hi: number; start_lo: number; start_hi: number }[] }).genes;
-}
+const layoutGenes = (groups: string): ReturnType<typeof genesOf> => genesOf(d, groups);
 
 function sample(groups = "network,springs,attachments"): SharedRun {
   const genome = layoutGenes(groups).map((g, i) => g.start_lo + ((i * 0.618) % 1) * (g.start_hi - g.start_lo) + 1e-13 * i);
@@ -72,14 +67,6 @@ test("truncated, corrupted, foreign and hostile links are refused with a clear m
   expect(bombText.length).toBeLessThan(20_000);
   expect(fails(bombText)).toContain("refused");
   // A syntactically fine link with a bad payload (re-encoded with a valid checksum).
-  const withPayload = (p: unknown): string => {
-    const json = JSON.stringify(p);
-    let h = 0x811c9dc5;
-    for (let i = 0; i < json.length; i++) { h ^= json.charCodeAt(i); h = Math.imul(h, 0x01000193); }
-    let b = "";
-    for (const x of deflateSync(strToU8(json))) b += String.fromCharCode(x);
-    return `1.${btoa(b).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "")}.${(h >>> 0).toString(16).padStart(8, "0")}`;
-  };
   const good = JSON.parse(JSON.stringify({ v: 1, ...sample() })) as { v: number; config: Record<string, unknown>; best: { genome: number[]; perGoal: unknown } };
   expect(decodeLink(withPayload(good), d)).toEqual(sample());
   const bad = (edit: (p: typeof good) => void): string => {

@@ -68,19 +68,22 @@ export function experimentOf(d: Description, groups: readonly string[]): number 
 }
 
 /**
- * The first gene of `genome` outside its bounds, as a message naming it, e.g.
+ * The first gene of `genome` outside its bounds: its field and a message naming it, e.g.
  * "best.genome[130] (k2, N/m) = 25000: allowed a number in [1000, 20000]"; null if all fit.
  */
-export function genomeProblem(layout: GenomeLayout, genome: unknown, where: string): string | null {
+export function genomeProblem(layout: GenomeLayout, genome: unknown, where: string): { field: string; message: string } | null {
   if (!Array.isArray(genome) || genome.length !== layout.n) {
     const got = Array.isArray(genome) ? `${genome.length} values` : typeof genome;
-    return `${where}: expected ${layout.n} numbers for groups ${layout.groups.join(", ")}, got ${got}`;
+    return { field: where, message: `${where}: expected ${layout.n} numbers for groups ${layout.groups.join(", ")}, got ${got}` };
   }
   for (let i = 0; i < layout.n; i++) {
     const v: unknown = genome[i];
     const g = layout.genes[i]!;
     if (typeof v !== "number" || !Number.isFinite(v) || v < g.lo || v > g.hi) {
-      return `${where}[${i}] (${g.name}, ${g.unit}) = ${String(v)}: allowed a number in [${g.lo}, ${g.hi}]`;
+      // never String() of a list or object: a deeply nested one would overflow the stack
+      const shown = typeof v === "number" || typeof v === "boolean" || v === null ? String(v)
+        : typeof v === "string" ? JSON.stringify(v.slice(0, 40)) : Array.isArray(v) ? "a list" : typeof v;
+      return { field: `${where}[${i}]`, message: `${where}[${i}] (${g.name}, ${g.unit}) = ${shown}: allowed a number in [${g.lo}, ${g.hi}]` };
     }
   }
   return null;

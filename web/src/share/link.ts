@@ -6,10 +6,12 @@
 //
 // The leading "1" is the format version (v = 1 inside the JSON too); the checksum
 // catches a link cut short or mistyped (deflate itself has none). Decoding validates
-// every field and throws LinkError naming it and what is allowed; genome values are
-// checked against the layout bounds pysim describes, engine parameters against pysim's
-// parameter table. Ranges of population, iterations, seed and the optimiser's
-// parameters are pysim's to check (evolve.check); see restoreLink in ./restore.ts.
+// every field and throws LinkError naming it (`.field`) and what is allowed; genome values
+// are checked against the layout bounds pysim describes, engine parameters against
+// pysim's parameter table, the optimiser's parameters for their type (numbers, or groups
+// of numbers). Ranges of population, iterations, seed and the optimiser's parameters are
+// pysim's to check: the page sends the decoded configuration to evolve.check before use
+// (web/src/cells/share.ts). Fuzzed in tests/e2e/share-link.fuzz.unit.spec.ts.
 import { Inflate, deflateSync, strFromU8, strToU8 } from "fflate";
 import { genomeProblem, layoutFor } from "../genome/layout";
 import type { BestGenome, Description, EvolutionConfig, Json } from "../protocol";
@@ -26,10 +28,14 @@ export interface SharedRun {
   best: { genome: number[]; fitness: number | null; perGoal: number[] | null } | null;
 }
 
+/** A link that cannot be used. `field`: where, dotted ("link" for the text itself,
+ *  "v", "config.population", "best.genome[130]"); the message starts with it. */
 export class LinkError extends Error {
-  constructor(message: string) {
+  readonly field: string;
+  constructor(field: string, message: string) {
     super(message);
     this.name = "LinkError";
+    this.field = field;
   }
 }
 
@@ -57,36 +63,36 @@ export function decodeLink(text: string, d: Description): SharedRun {
   try {
     value = JSON.parse(json);
   } catch {
-    throw new LinkError("link: the payload is not JSON (corrupted)");
+    throw new LinkError("link", "link: the payload is not JSON (corrupted)");
   }
   return validate(value, d);
 }
 
 function unpack(text: string): string {
-  if (typeof text !== "string" || text.length === 0) throw new LinkError("link: empty");
+  if (typeof text !== "string" || text.length === 0) throw new LinkError("link", "link: empty");
   if (text.length > MAX_LINK_CHARS) {
-    throw new LinkError(`link: ${text.length} characters; allowed at most ${MAX_LINK_CHARS}`);
+    throw new LinkError("link", `link: ${text.length} characters; allowed at most ${MAX_LINK_CHARS}`);
   }
   const parts = text.split(".");
   const version = parts[0] ?? "";
   if (!/^\d+$/.test(version) || Number(version) !== LINK_VERSION) {
-    throw new LinkError(`v = ${JSON.stringify(version)} is not supported; allowed: [${LINK_VERSION}]`);
+    throw new LinkError("v", `v = ${shown(version)} is not supported; allowed: [${LINK_VERSION}]`);
   }
   if (parts.length !== 3 || !/^[0-9a-f]{8}$/.test(parts[2]!)) {
-    throw new LinkError("link: incomplete (its checksum is missing: was it cut short?)");
+    throw new LinkError("link", "link: incomplete (its checksum is missing: was it cut short?)");
   }
   const body = parts[1]!;
   if (!/^[A-Za-z0-9_-]+$/.test(body)) {
-    throw new LinkError("link: contains characters that are not URL-safe base64 (A-Z a-z 0-9 - _)");
+    throw new LinkError("link", "link: contains characters that are not URL-safe base64 (A-Z a-z 0-9 - _)");
   }
   let bytes: Uint8Array;
   try {
     bytes = fromBase64Url(body);
   } catch {
-    throw new LinkError("link: not valid base64 (truncated or corrupted)");
+    throw new LinkError("link", "link: not valid base64 (truncated or corrupted)");
   }
   const json = inflateLimited(bytes);
-  if (fnv1a(json) !== parts[2]) throw new LinkError("link: checksum mismatch (the link was changed or cut short)");
+  if (fnv1a(json) !== parts[2]) throw new LinkError("link", "link: checksum mismatch (the link was changed or cut short)");
   return json;
 }
 
@@ -96,7 +102,7 @@ function inflateLimited(bytes: Uint8Array): string {
   let ended = false;
   const stream = new Inflate((chunk, final) => {
     total += chunk.length;
-    if (total > MAX_JSON_BYTES) throw new LinkError(`link: inflates to more than ${MAX_JSON_BYTES} bytes; refused`);
+    if (total > MAX_JSON_BYTES) throw new LinkError("link", `link: inflates to more than ${MAX_JSON_BYTES} bytes; refused`);
     chunks.push(chunk);
     if (final) ended = true;
   });
@@ -104,29 +110,32 @@ function inflateLimited(bytes: Uint8Array): string {
     stream.push(bytes, true);
   } catch (e) {
     if (e instanceof LinkError) throw e;
-    throw new LinkError("link: cannot be decompressed (truncated or corrupted)");
+    throw new LinkError("link", "link: cannot be decompressed (truncated or corrupted)");
   }
-  if (!ended) throw new LinkError("link: cannot be decompressed (truncated)");
+  if (!ended) throw new LinkError("link", "link: cannot be decompressed (truncated)");
   const out = new Uint8Array(total);
   let at = 0;
   for (const c of chunks) { out.set(c, at); at += c.length; }
   try {
     return strFromU8(out);
   } catch {
-    throw new LinkError("link: the payload is not UTF-8 text (corrupted)");
+    throw new LinkError("link", "link: the payload is not UTF-8 text (corrupted)");
   }
 }
 
 type Obj = Record<string, unknown>;
 const isObj = (v: unknown): v is Obj => typeof v === "object" && v !== null && !Array.isArray(v);
 
+/** The field `key` of the object at `where` ("link" is the payload itself). */
+const at = (where: string, key: string): string => (where === "link" ? key : `${where}.${key}`);
+
 function fields(o: unknown, where: string, required: string[], optional: string[] = []): Obj {
-  if (!isObj(o)) throw new LinkError(`${where}: expected an object with fields ${required.join(", ")}`);
-  const missing = required.filter((k) => !(k in o));
-  if (missing.length) throw new LinkError(`${where}: missing field(s) ${missing.join(", ")}`);
+  if (!isObj(o)) throw new LinkError(where, `${where}: expected an object with fields ${required.join(", ")}`);
+  const missing = required.filter((k) => !Object.hasOwn(o, k));
+  if (missing.length) throw new LinkError(at(where, missing[0]!), `${where}: missing field(s) ${missing.join(", ")}`);
   const unknown = Object.keys(o).filter((k) => !required.includes(k) && !optional.includes(k));
   if (unknown.length) {
-    throw new LinkError(`${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
+    throw new LinkError(at(where, unknown[0]!), `${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
   }
   return o;
 }
@@ -134,7 +143,7 @@ function fields(o: unknown, where: string, required: string[], optional: string[
 function integer(o: Obj, key: string, where: string): number {
   const v = o[key];
   if (typeof v !== "number" || !Number.isSafeInteger(v) || v < 0) {
-    throw new LinkError(`${where}.${key} = ${JSON.stringify(v)}: allowed a whole number ≥ 0 (pysim checks its range)`);
+    throw new LinkError(`${where}.${key}`, `${where}.${key} = ${shown(v)}: allowed a whole number ≥ 0 (pysim checks its range)`);
   }
   return v;
 }
@@ -142,23 +151,48 @@ function integer(o: Obj, key: string, where: string): number {
 function fitnessValue(v: unknown, where: string): number | null {
   if (v === null) return null;
   if (typeof v !== "number" || !Number.isFinite(v) || v < 0) {
-    throw new LinkError(`${where} = ${JSON.stringify(v)}: allowed a finite number ≥ 0 or null`);
+    throw new LinkError(where, `${where} = ${shown(v)}: allowed a finite number ≥ 0 or null`);
   }
   return v;
+}
+
+/** A value as a message shows it: JSON, cut to a readable length. */
+function shown(v: unknown): string {
+  let text: string;
+  try {
+    text = JSON.stringify(v) ?? typeof v;
+  } catch {
+    text = Array.isArray(v) ? "a list" : typeof v; // nested too deeply to print
+  }
+  return text.length <= 60 ? text : `${text.slice(0, 59)}…`;
+}
+
+/** The optimiser's parameters as pysim takes them: names with finite numbers, or (up to
+ *  `depth` levels, the hybrid's "pso" and "ga") objects of such; names and ranges are
+ *  pysim's to check (evolve.check), as for a run file's optimizer_params. */
+function plainNumbers(v: unknown, where: string, depth: number): { [name: string]: Json } {
+  if (!isObj(v)) throw new LinkError(where, `${where}: expected an object of named numbers`);
+  for (const [k, x] of Object.entries(v)) {
+    if (isObj(x) && depth > 0) plainNumbers(x, `${where}.${k}`, depth - 1);
+    else if (typeof x !== "number" || !Number.isFinite(x)) {
+      throw new LinkError(`${where}.${k}`, `${where}.${k} = ${shown(x)}: allowed a finite number`);
+    }
+  }
+  return v as { [name: string]: Json };
 }
 
 interface ParamInfo { name: string; lo: number; hi: number; unit: string; integer?: boolean }
 
 function engineParams(v: unknown, d: Description, where: string): { [name: string]: number } {
-  if (!isObj(v)) throw new LinkError(`${where}: expected an object of engine parameters`);
+  if (!isObj(v)) throw new LinkError(where, `${where}: expected an object of engine parameters`);
   const table = (Array.isArray(d.params) ? d.params : []) as unknown as ParamInfo[];
   const out: { [name: string]: number } = {};
   for (const [name, value] of Object.entries(v)) {
     const p = table.find((q) => q.name === name);
-    if (!p) throw new LinkError(`${where}.${name}: unknown engine parameter; known: ${table.map((q) => q.name).join(", ")}`);
+    if (!p) throw new LinkError(`${where}.${name}`, `${where}.${name}: unknown engine parameter; known: ${table.map((q) => q.name).join(", ")}`);
     if (typeof value !== "number" || !Number.isFinite(value) || value < p.lo || value > p.hi
       || (p.integer === true && !Number.isInteger(value))) {
-      throw new LinkError(`${where}.${name} = ${JSON.stringify(value)}: allowed ${p.integer ? "a whole number" : "a number"} in [${p.lo}, ${p.hi}] ${p.unit}`);
+      throw new LinkError(`${where}.${name}`, `${where}.${name} = ${shown(value)}: allowed ${p.integer ? "a whole number" : "a number"} in [${p.lo}, ${p.hi}] ${p.unit}`);
     }
     out[name] = value;
   }
@@ -168,23 +202,23 @@ function engineParams(v: unknown, d: Description, where: string): { [name: strin
 function validate(value: unknown, d: Description): SharedRun {
   const root = fields(value, "link", ["v", "config", "best"]);
   if (root["v"] !== LINK_VERSION) {
-    throw new LinkError(`v = ${JSON.stringify(root["v"])} is not supported; allowed: [${LINK_VERSION}]`);
+    throw new LinkError("v", `v = ${shown(root["v"])} is not supported; allowed: [${LINK_VERSION}]`);
   }
   const c = fields(root["config"], "config", ["optimiser", "groups", "population", "iterations", "seed"],
     ["optimiserParams", "params"]);
   const optimisers = Object.keys(isObj(d.optimisers) && isObj(d.optimisers["defaults"]) ? d.optimisers["defaults"] : {});
   if (typeof c["optimiser"] !== "string" || !optimisers.includes(c["optimiser"])) {
-    throw new LinkError(`config.optimiser = ${JSON.stringify(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
+    throw new LinkError("config.optimiser", `config.optimiser = ${shown(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
   }
   const groups = c["groups"];
   if (!Array.isArray(groups) || !groups.every((g) => typeof g === "string")) {
-    throw new LinkError("config.groups: expected a list of gene group names");
+    throw new LinkError("config.groups", "config.groups: expected a list of gene group names");
   }
   let layout;
   try {
     layout = layoutFor(d, groups as string[]);
   } catch (e) {
-    throw new LinkError(`config.${(e as Error).message}`);
+    throw new LinkError("config.groups", `config.${(e as Error).message}`);
   }
   const config: EvolutionConfig = {
     optimiser: c["optimiser"], groups: layout.groups,
@@ -192,25 +226,24 @@ function validate(value: unknown, d: Description): SharedRun {
     seed: integer(c, "seed", "config"),
   };
   if ("optimiserParams" in c) {
-    if (!isObj(c["optimiserParams"])) throw new LinkError("config.optimiserParams: expected an object");
-    config.optimiserParams = c["optimiserParams"] as { [name: string]: Json };
+    config.optimiserParams = plainNumbers(c["optimiserParams"], "config.optimiserParams", 1);
   }
   if ("params" in c) config.params = engineParams(c["params"], d, "config.params");
   let best: SharedRun["best"] = null;
   if (root["best"] !== null) {
     const b = fields(root["best"], "best", ["genome", "fitness", "perGoal"]);
     const problem = genomeProblem(layout, b["genome"], "best.genome");
-    if (problem) throw new LinkError(problem);
+    if (problem) throw new LinkError(problem.field, problem.message);
     const perGoal = b["perGoal"];
     if (perGoal !== null && (!Array.isArray(perGoal) || perGoal.length !== d.model.goals.length)) {
-      throw new LinkError(`best.perGoal: expected ${d.model.goals.length} numbers ≥ 0 or null`);
+      throw new LinkError("best.perGoal", `best.perGoal: expected ${d.model.goals.length} numbers ≥ 0 or null`);
     }
-    best = {
-      genome: b["genome"] as number[],
-      fitness: fitnessValue(b["fitness"], "best.fitness"),
-      perGoal: perGoal === null ? null : (perGoal as unknown[]).map((x, i) => fitnessValue(x, `best.perGoal[${i}]`)!),
-    };
-    if (best.perGoal?.some((x) => x === null)) throw new LinkError("best.perGoal: expected numbers ≥ 0");
+    const goals = perGoal === null ? null : (perGoal as unknown[]).map((x, i) => {
+      const v = fitnessValue(x, `best.perGoal[${i}]`);
+      if (v === null) throw new LinkError(`best.perGoal[${i}]`, `best.perGoal[${i}] = null: allowed a finite number ≥ 0`);
+      return v;
+    });
+    best = { genome: b["genome"] as number[], fitness: fitnessValue(b["fitness"], "best.fitness"), perGoal: goals };
   }
   return { config, best };
 }
