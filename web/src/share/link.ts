@@ -225,10 +225,15 @@ function validate(value: unknown, d: Description): SharedRun {
     population: integer(c, "population", "config"), iterations: integer(c, "iterations", "config"),
     seed: integer(c, "seed", "config"),
   };
+  // an empty object is left out, as encodeLink does: a decoded link re-encodes to itself
   if ("optimiserParams" in c) {
-    config.optimiserParams = plainNumbers(c["optimiserParams"], "config.optimiserParams", 1);
+    const op = plainNumbers(c["optimiserParams"], "config.optimiserParams", 1);
+    if (Object.keys(op).length) config.optimiserParams = op;
   }
-  if ("params" in c) config.params = engineParams(c["params"], d, "config.params");
+  if ("params" in c) {
+    const params = engineParams(c["params"], d, "config.params");
+    if (Object.keys(params).length) config.params = params;
+  }
   let best: SharedRun["best"] = null;
   if (root["best"] !== null) {
     const b = fields(root["best"], "best", ["genome", "fitness", "perGoal"]);
