@@ -9,7 +9,7 @@
 // Plain Node with no dependencies, because it runs before node_modules exists.
 import { existsSync } from "node:fs";
 import { join } from "node:path";
-import { ROOT, log, mustRun, run, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
+import { ROOT, log, mustRun, run, sha256, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
 
 const isWin = process.platform === "win32";
 const npm = isWin ? "npm.cmd" : "npm";
@@ -37,11 +37,11 @@ function venv() {
   const req = join(ROOT, "requirements-dev.txt");
   const py = join(ROOT, ".venv", "bin", "python");
   const stamp = join(ROOT, ".venv", ".fish-swim-req.sha256");
-  // pyproject.toml too: it defines the editable pysim package; requirements-dev.txt includes
-  // constraints-sweep.txt (-r): a change to any of them reinstalls
-  const reqHash = sha256File(req) + sha256File(join(ROOT, "pyproject.toml")) +
-    sha256File(join(ROOT, "constraints-sweep.txt"));
-  if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt");
+  // requirements-dev.txt pulls in constraints-figures.txt and constraints-sweep.txt (-r), and
+  // pyproject.toml defines the editable pysim package: a change to any of them reinstalls
+  const reqHash = sha256(["requirements-dev.txt", "constraints-figures.txt", "constraints-sweep.txt", "pyproject.toml"]
+    .map((f) => sha256File(join(ROOT, f))).join(""));
+  if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt (with the figures and sweep pins)");
   if (!existsSync(py)) {
     log("venv", "creating .venv");
     mustRun("python3", ["-m", "venv", join(ROOT, ".venv")]);
