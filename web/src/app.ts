@@ -13,8 +13,10 @@ export interface FishApp {
   trajectory: Trajectory | null;
   /** swim pysim's default travelling wave in the springs cell */
   swim(): Promise<Trajectory>;
-  /** each mounted cell's api, by cell id */
-  cells: Record<string, unknown>;
+  /** each mounted cell's api, by cell id (cells mount as they come near the viewport) */
+  readonly cells: Record<string, unknown>;
+  /** mount cell `id` now if it has not yet, and resolve with its api (undefined if hidden) */
+  cell(id: string): Promise<unknown>;
   plots: PlotHub;
   url: UrlState;
 }

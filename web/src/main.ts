@@ -5,8 +5,10 @@ import type { FishApp } from "./app";
 import { createPythonClient } from "./client";
 import { buildNotebook, showUrlProblems } from "./notebook/layout";
 import { createEventHub } from "./notebook/events";
+import { idleAfter } from "./notebook/idle";
 import { ParamTable } from "./notebook/params";
 import { CELLS, CELL_IDS } from "./notebook/registry";
+import { registerServiceWorker } from "./offline";
 import { PlotHub } from "./plot/hub";
 import type { Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
@@ -41,26 +43,38 @@ params.catch(() => {});
 const plots = new PlotHub();
 const events = createEventHub();
 
-const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events });
+// Resolved once body[data-ready] is set; cells' idle() work waits for it.
+let pageIsReady!: () => void;
+const pageReady = new Promise<void>((r) => { pageIsReady = r; });
+const idle = idleAfter(pageReady);
+void idle().then(registerServiceWorker);
+
+const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
 
 interface SwimApi { view: FishView; swim(): Promise<Trajectory> }
 const app: FishApp = {
-  client, url, plots, description: null, trajectory: null, cells: {},
+  client, url, plots, description: null, trajectory: null,
+  // Cells mount as they come near the viewport: this is whatever has mounted so far.
+  get cells() { return Object.fromEntries([...notebook.mounted].map(([id, m]) => [id, m.api])); },
+  async cell(id) { return (await notebook.mount(id))?.api; },
   get view() { return (app.cells["springs"] as SwimApi | undefined)?.view ?? (null as unknown as FishView); },
-  swim() {
-    const s = app.cells["springs"] as SwimApi | undefined;
-    if (!s) return Promise.reject(new Error("the springs cell is hidden (?hide=springs)"));
+  async swim() {
+    const s = (await app.cell("springs")) as SwimApi | undefined;
+    if (!s) throw new Error("the springs cell is hidden (?hide=springs)");
     return s.swim();
   },
 };
 window.fishApp = app;
 events.on("trajectory", ({ trajectory }) => { app.trajectory = trajectory; });
 
-Promise.all([description, notebook.settled])
-  .then(([d]) => {
+// Ready: Python answered describe() and the cells near the viewport have mounted (their
+// IntersectionObserver callbacks came long before Python, which takes seconds).
+description
+  .then(async (d) => {
+    await notebook.settled();
     app.description = d;
-    for (const [id, m] of notebook.mounted) app.cells[id] = m.api;
     performance.mark("python-ready");
     document.body.dataset["ready"] = "true";
+    pageIsReady();
   })
   .catch((e: unknown) => showError(errorBox, e));

@@ -13,7 +13,7 @@ import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { download, readJsonFile } from "../share/files";
-import { loadGallery, type GalleryEntry } from "../share/gallery";
+import { loadGallery, simulateAll, type GalleryEntry } from "../share/gallery";
 import { decodeLink, encodeLink, sharedBest } from "../share/link";
 import { loadCheckpoint } from "../store/checkpoints";
 import { el, namedButton } from "../notebook/dom";
@@ -23,6 +23,8 @@ export const shareCell: Cell = {
   title: "Share and save",
   covers: "links, run files, gallery",
   status: "ready",
+  // A shared link (?run=) is opened by this cell, wherever it is on the page.
+  eager: (url) => Boolean(url.get("run")),
   mount(parts, ctx) {
     parts.prose.append(
       para("A link carries the whole configuration (genes, optimiser and its parameters, population, iterations, seed, changed engine parameters) and the best genome, compressed. Opening it restores the settings, re-simulates the genome and checks its fitness against the stored one."),
@@ -185,8 +187,26 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   });
 
   // ---------------------------------------------------------------- gallery
+  // Loaded and simulated in idle time after ready; a pick before its simulation is done
+  // simulates it then. data-gallery = how many entries play at once (all simulated).
   let gallery: GalleryEntry[] = [];
-  const galleryReady = loadGallery(ctx.client).then(({ entries, problems }) => {
+  let picked: GalleryEntry | null = null;
+  const pick = async (e: GalleryEntry): Promise<void> => {
+    picked = e;
+    const t = e.trajectory ?? await e.simulate();
+    if (picked !== e) return; // another pick came meanwhile
+    play(t);
+    const g: SharedGenome = {
+      genome: e.genome.genome, groups: e.genome.groups, fitness: e.genome.fitness, perGoal: e.genome.perGoal,
+      params: e.genome.params, label: `gallery: ${e.title}`,
+    };
+    ctx.events.emit("genome", g);
+    const simulated = Array.from(t.fitness).reduce((x, y) => x * y, 1);
+    check.className = "share-check";
+    check.textContent = `${g.label}: fitness ${fmt(simulated)} (stored ${e.genome.fitness === null ? "none" : fmt(e.genome.fitness)}).`;
+    widget.dataset["playing"] = e.file;
+  };
+  const galleryReady = ctx.idle().then(() => loadGallery(ctx.client)).then(async ({ entries, problems }) => {
     gallery = entries;
     galleryBox.replaceChildren();
     for (const e of entries) {
@@ -196,22 +216,12 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       const sub = document.createElement("small");
       sub.textContent = `${e.genome.groups.join(" + ")}; fitness ${e.genome.fitness === null ? "–" : fmt(e.genome.fitness)}`;
       b.append(title, sub);
-      b.addEventListener("click", () => {
-        play(e.trajectory); // simulated in advance: plays at once
-        const g: SharedGenome = {
-          genome: e.genome.genome, groups: e.genome.groups, fitness: e.genome.fitness, perGoal: e.genome.perGoal,
-          params: e.genome.params, label: `gallery: ${e.title}`,
-        };
-        ctx.events.emit("genome", g);
-        const simulated = Array.from(e.trajectory.fitness).reduce((x, y) => x * y, 1);
-        check.className = "share-check";
-        check.textContent = `${g.label}: fitness ${fmt(simulated)} (stored ${e.genome.fitness === null ? "none" : fmt(e.genome.fitness)}).`;
-        widget.dataset["playing"] = e.file;
-      });
+      b.addEventListener("click", () => { pick(e).catch((err: unknown) => fail(`Gallery: ${clean(err)}`)); });
       galleryBox.append(b);
     }
     if (problems.length) fail(`Gallery: ${problems.join("; ")}`);
     if (!entries.length && !problems.length) galleryBox.textContent = "The gallery is empty.";
+    await simulateAll(entries, ctx.idle);
     widget.dataset["gallery"] = String(entries.length);
   }).catch((e: unknown) => fail(`Gallery: ${clean(e)}`));
 

@@ -2,9 +2,10 @@
 //
 // A cell is one section of the paper (prose, equations, a live widget). It lives in its
 // own file under web/src/cells/ and is listed once in ./registry.ts. The notebook builds
-// the cell's frame (heading, prose, widget and controls areas) and calls mount() with it
-// straight away, before Python is ready: prose and equations show while the engine
-// loads; anything that needs pysim awaits `ctx.description`.
+// the cell's frame (heading, prose, widget and controls areas) at once and calls mount()
+// with it when the cell comes near the viewport (./layout.ts), which may be before Python
+// is ready: prose and equations show while the engine loads; anything that needs pysim
+// awaits `ctx.description`. Work nobody looks at yet waits for `ctx.idle()`.
 import type { WorkerClient } from "../client";
 import type { Description, Trajectory } from "../protocol";
 import type { PlotHub } from "../plot/hub";
@@ -60,6 +61,11 @@ export interface CellContext {
   /** the shared plot renderer: plots.create(container, options) */
   plots: PlotHub;
   events: EventHub;
+  /**
+   * Resolves in idle time after the page is ready (body[data-ready]): for work that
+   * no one waits for at load (the gallery's simulations), so it never delays ready.
+   */
+  idle(): Promise<void>;
   /** show an error in this cell's status line (and keep the cell usable) */
   report(e: unknown): void;
 }
@@ -79,5 +85,7 @@ export interface Cell {
   covers?: string;
   /** "coming": a placeholder another engineer will replace */
   status?: "ready" | "coming";
+  /** mount at load whatever the viewport shows, when the URL needs it (a shared link) */
+  eager?(url: UrlState): boolean;
   mount(parts: CellParts, ctx: CellContext): MountedCell | void | Promise<MountedCell | void>;
 }

@@ -1,17 +1,28 @@
 // Builds the notebook: a contents bar, one <section> per cell in registry order (number,
 // title, prose, widget, controls, status), teacher-mode flags from the URL, and the
-// message listing any bad URL fields. A hidden cell is not mounted at all (no WebGL,
-// no work). A cell that throws while mounting shows its error and the others go on.
+// message listing any bad URL fields. Every shown cell gets its frame at once, but a
+// cell mounts (prose, equations, scene, plots, its first simulation) only when it comes
+// near the viewport, or when the URL asks for it (Cell.eager), or on demand (mount(id)):
+// a page that is ready at Pyodide's own speed. A hidden cell is not mounted at all (no
+// WebGL, no work). A cell that throws while mounting shows its error and the others go on.
 import type { Cell, CellContext, CellParts, MountedCell } from "./cell";
 import type { UrlState } from "../url/state";
 
 export interface Notebook {
   mounted: Map<string, MountedCell>;
-  /** resolves when every shown cell's mount() has settled */
-  settled: Promise<void>;
+  /** resolves when every mount begun so far (and any begun meanwhile) has settled */
+  settled(): Promise<void>;
+  /** mount a shown cell now if it is not yet; resolves with its handle once settled */
+  mount(id: string): Promise<MountedCell | undefined>;
 }
 
 type SharedContext = Omit<CellContext, "report">;
+
+/**
+ * How near the viewport a cell starts mounting: half a screen above and below, so a
+ * student scrolling at reading speed finds it built.
+ */
+export const MOUNT_MARGIN = "50% 0px";
 
 export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: SharedContext): Notebook {
   const url = ctx.url;
@@ -25,27 +36,62 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
   root.append(nav);
 
   const mounted = new Map<string, MountedCell>();
-  const work: Promise<unknown>[] = [];
+  const work = new Map<string, Promise<MountedCell | undefined>>();
+  const frames = new Map<string, { cell: Cell; parts: CellParts }>();
+
+  const mount = (id: string): Promise<MountedCell | undefined> => {
+    const started = work.get(id);
+    if (started) return started;
+    const f = frames.get(id);
+    if (!f) return Promise.resolve(undefined); // hidden or unknown: never mounted
+    const { cell, parts } = f;
+    observer?.unobserve(parts.root);
+    parts.root.dataset["mount"] = "mounting";
+    const report = (e: unknown): void => showStatus(parts.status, e);
+    const done = (m: MountedCell | void): MountedCell | undefined => {
+      if (m) mounted.set(cell.id, m);
+      parts.root.dataset["mount"] = "done";
+      return m ?? undefined;
+    };
+    const failed = (e: unknown): undefined => { report(e); parts.root.dataset["mount"] = "done"; return undefined; };
+    let p: Promise<MountedCell | undefined>;
+    try {
+      p = Promise.resolve(cell.mount(parts, { ...ctx, report })).then(done, failed);
+    } catch (e) {
+      p = Promise.resolve(failed(e));
+    }
+    work.set(id, p);
+    return p;
+  };
+
+  // No IntersectionObserver (very old browsers): mount everything, as before.
+  const observer = typeof IntersectionObserver === "undefined" ? null : new IntersectionObserver((entries) => {
+    for (const e of entries) if (e.isIntersecting) void mount((e.target as HTMLElement).dataset["cell"]!);
+  }, { rootMargin: MOUNT_MARGIN });
+
   cells.forEach((cell, i) => {
     if (hidden.has(cell.id)) return;
     const parts = frame(cell, i + 1);
+    parts.root.dataset["mount"] = "waiting";
     root.append(parts.root);
+    frames.set(cell.id, { cell, parts });
     const a = document.createElement("a");
     a.href = `#cell-${cell.id}`;
     a.textContent = `${i + 1} ${cell.title}`;
     nav.append(a);
-    const report = (e: unknown): void => showStatus(parts.status, e);
-    try {
-      const out = cell.mount(parts, { ...ctx, report });
-      work.push(Promise.resolve(out).then(
-        (m) => { if (m) mounted.set(cell.id, m); },
-        (e: unknown) => report(e),
-      ));
-    } catch (e) {
-      report(e);
-    }
   });
-  return { mounted, settled: Promise.all(work).then(() => undefined) };
+  for (const [id, { cell, parts }] of frames) {
+    if (!observer || cell.eager?.(url)) void mount(id);
+    else observer.observe(parts.root);
+  }
+
+  const settled = async (): Promise<void> => {
+    for (let n = -1; n !== work.size;) {
+      n = work.size;
+      await Promise.all(work.values());
+    }
+  };
+  return { mounted, settled, mount };
 }
 
 function frame(cell: Cell, n: number): CellParts {

@@ -1,6 +1,7 @@
 // The gallery of pre-evolved genomes: public/genomes/index.json lists pysim-genome
-// files (pysim/files.py). Each is fetched, validated by pysim (file.check) and
-// simulated towards the 4 goals as soon as Python is ready, so a pick plays at once.
+// files (pysim/files.py). Each is fetched and validated by pysim (file.check); it is
+// simulated towards the 4 goals when picked, or in idle time after the page is ready
+// (simulateAll), never before: nothing the page needs at ready waits for the gallery.
 import type { WorkerClient } from "../client";
 import type { FileSummary, Json, Trajectory } from "../protocol";
 
@@ -9,7 +10,10 @@ export interface GalleryEntry {
   title: string;
   experiment: number | null;
   genome: Extract<FileSummary, { kind: "genome" }>;
-  trajectory: Trajectory;
+  /** the 4-goal trajectory once simulated (null before) */
+  trajectory: Trajectory | null;
+  /** simulate once (later calls share the first); resolves with the trajectory */
+  simulate(): Promise<Trajectory>;
 }
 
 export interface GalleryLoad {
@@ -45,16 +49,26 @@ export async function loadGallery(client: WorkerClient): Promise<GalleryLoad> {
       const json = (await r.json()) as Json;
       const s = await client.request({ type: "file.check", file: json });
       if (s.kind !== "genome") throw new Error("expected a pysim-genome file");
-      const trajectory = await client.request({
-        type: "simulate", req: { source: { kind: "genome", genome: s.genome, groups: s.groups, goals: [0, 1, 2, 3] }, params: s.params },
-      });
-      entries.push({
+      let pending: Promise<Trajectory> | null = null;
+      const entry: GalleryEntry = {
         file: it.file, title: typeof it.title === "string" ? it.title : it.file,
-        experiment: s.experiment, genome: s, trajectory,
-      });
+        experiment: s.experiment, genome: s, trajectory: null,
+        simulate: () => (pending ??= client.request({
+          type: "simulate", req: { source: { kind: "genome", genome: s.genome, groups: s.groups, goals: [0, 1, 2, 3] }, params: s.params },
+        }).then((t) => (entry.trajectory = t), (e: unknown) => { pending = null; throw e; })),
+      };
+      entries.push(entry);
     } catch (e) {
       problems.push(`genomes/${it.file}: ${(e as Error).message}`);
     }
   }
   return { entries, problems };
+}
+
+/** Simulate every entry, one per idle period (each waits for `idle`), in list order. */
+export async function simulateAll(entries: GalleryEntry[], idle: () => Promise<void>): Promise<void> {
+  for (const e of entries) {
+    await idle();
+    await e.simulate();
+  }
 }
