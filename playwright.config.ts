@@ -28,6 +28,9 @@ export default defineConfig({
       ],
     },
     viewport: { width: 960, height: 640 },
+    // The service worker (dist/sw.js) precaches ~17 MB after ready: blocked in every
+    // spec but the one that tests it (offline.spec.ts allows it).
+    serviceWorkers: "block",
   },
   webServer: {
     command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,

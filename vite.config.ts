@@ -1,14 +1,45 @@
 // Vite: source in web/, static assets (incl. the generated Python assets) in public/,
-// production build in dist/. The worker is an ES module worker.
+// production build in dist/. The worker is an ES module worker. Two pages: the app
+// (index.html) and the bare boot (bare.html, Pyodide + numpy + pysim only), which
+// scripts/bench-browser.mjs times the app against.
+import { resolve } from "node:path";
 import { defineConfig } from "vite";
+import { VitePWA } from "vite-plugin-pwa";
 
 export default defineConfig({
   root: "web",
   publicDir: "../public",
-  build: { outDir: "../dist", emptyOutDir: true, target: "es2022", chunkSizeWarningLimit: 1024 },
+  build: {
+    outDir: "../dist", emptyOutDir: true, target: "es2022", chunkSizeWarningLimit: 1024,
+    rollupOptions: { input: { main: resolve(import.meta.dirname, "web/index.html"), bare: resolve(import.meta.dirname, "web/bare.html") } },
+  },
   worker: { format: "es" },
   // pyodide is loaded at run time from public/pyodide/, never pre-bundled.
   optimizeDeps: { exclude: ["pyodide"] },
   preview: { port: 4173, strictPort: true, host: "127.0.0.1" },
   server: { port: 5173, host: "127.0.0.1" },
+  plugins: [
+    // The service worker (docs/choices.md, "Offline"): Workbox's generateSW precaches the
+    // build, Pyodide, the numpy wheel, pysim.zip and the gallery, each under its content
+    // hash (file name or revision), so a release re-fetches only what changed. The Workbox
+    // runtime is bundled into dist/ (no CDN). Built only by `vite build`: dev has none.
+    // main.ts registers it after the page is ready, so precaching never slows a first visit.
+    VitePWA({
+      injectRegister: false,
+      manifest: false,
+      filename: "sw.js",
+      workbox: {
+        globPatterns: ["**/*.{html,js,mjs,css,wasm,zip,whl,json,woff2}"],
+        globIgnores: ["bare.html", "assets/bare*.js"],
+        // Pyodide's wasm is ~10 MB and its stdlib ~2.4 MB (Workbox's default limit is 2 MiB).
+        maximumFileSizeToCacheInBytes: 32 * 1024 * 1024,
+        navigateFallback: "index.html",
+        navigateFallbackDenylist: [/bare\.html$/],
+        cleanupOutdatedCaches: true,
+        // A new release takes over at once (every chunk loads at start-up, none later).
+        skipWaiting: true,
+        clientsClaim: true,
+      },
+    }),
+  ],
 });
