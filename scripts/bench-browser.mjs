@@ -1,8 +1,15 @@
 #!/usr/bin/env node
-// Browser benchmark: time from navigation to "Python ready" and to the first swim,
-// and one paper-scale iteration (50 genomes x 4 goals x 300 steps) in the page's
-// worker against the same call in CPython. Prints medians.
-//   node scripts/bench-browser.mjs [--runs N] [--no-build]
+// Browser benchmark, on the production build (dist/) in headless Chromium. Prints medians:
+// - the app's navigation -> ready (body[data-ready]) against the bare boot page's
+//   (bare.html: the worker's boot only: Pyodide, numpy, pysim.zip), and their ratio,
+//   each in a fresh browser context (empty cache, no service worker), interleaved;
+// - the longest main-thread task during the app's load (PerformanceObserver "longtask")
+//   and, with --why, the scripts of the longest animation frames;
+// - a second visit (new tab, same profile, once the service worker controls the page)
+//   and a reload, against the first visit;
+// - navigation -> first swim, and one paper-scale iteration (50 genomes x 4 goals x 300
+//   steps) in the page's worker against the same call in CPython.
+//   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--why] [--port P]
 import { spawn, spawnSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { join } from "node:path";
@@ -10,9 +17,13 @@ import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
 
 const args = process.argv.slice(2);
-const runs = Number(args[args.indexOf("--runs") + 1] || 3) || 3;
-const PORT = 4174;
+const opt = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? Number(args[i + 1]) || fallback : fallback; };
+const runs = opt("--runs", 3);
+const PORT = opt("--port", 4174);
+const iteration = !args.includes("--no-iteration");
+const why = args.includes("--why");
 const POP = 50, STEPS = 300;
+const READY_WAIT_MS = 600_000; // generous: the machine may be busy
 
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const m = s.length >> 1; return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2; };
 const fmt = (xs, unit = "s", k = 1) => `median ${(median(xs) * k).toFixed(2)} ${unit}  (runs: ${xs.map((x) => (x * k).toFixed(2)).join(", ")})`;
@@ -35,45 +46,115 @@ const browser = await chromium.launch({
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
     "--disable-sync", "--no-first-run", "--enable-unsafe-swiftshader"],
 });
-const ready = [], swim = [], worker = [];
+
+/** Record long tasks and long animation frames from the very start of every page. */
+function recordLongTasks() {
+  window.__long = { tasks: [], frames: [] };
+  const observe = (type, f) => { try { new PerformanceObserver((l) => l.getEntries().forEach(f)).observe({ type, buffered: true }); } catch { /* unsupported */ } };
+  observe("longtask", (e) => window.__long.tasks.push([e.startTime, e.duration]));
+  observe("long-animation-frame", (e) => window.__long.frames.push({
+    start: e.startTime, duration: e.duration,
+    scripts: (e.scripts ?? []).map((s) => ({ d: Math.round(s.duration), src: `${s.invoker} ${s.sourceFunctionName || ""} ${(s.sourceURL || "").replace(/^.*\//, "")}:${s.sourceCharPosition}` })),
+  }));
+}
+
+async function newContext() {
+  const context = await browser.newContext({ serviceWorkers: "allow" }); // fresh cache and profile
+  await context.addInitScript(recordLongTasks);
+  return context;
+}
+
+/** Navigate (or reload) and return seconds from navigation start to ready. */
+async function timeReady(page, go) {
+  await go();
+  await page.locator("body[data-ready=true]").waitFor({ timeout: READY_WAIT_MS });
+  return page.evaluate(() => performance.getEntriesByName("python-ready")[0].startTime / 1000);
+}
+
+const app = [], bare = [], second = [], reload = [], longest = [], swim = [], worker = [];
 const stageTimes = { python: [], numpy: [], engine: [] };
-try {
-  for (let i = 0; i < runs; i++) {
-    const context = await browser.newContext(); // fresh HTTP cache: a first visit every run
-    const page = await context.newPage();
-    await page.goto(url);
-    await page.locator("body[data-ready=true]").waitFor({ timeout: 60_000 });
-    await page.evaluate(() => window.fishApp.swim());
-    const marks = await page.evaluate(() => ({
-      ready: performance.getEntriesByName("python-ready")[0].startTime,
-      swim: performance.getEntriesByName("first-swim")[0].startTime,
-    }));
-    const stages = await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at]));
-    for (const name of Object.keys(stageTimes)) {
-      const start = stages.find(([s, p]) => s === name && p === 0), end = stages.find(([s, p]) => s === name && p === 1);
-      if (start && end) stageTimes[name].push((end[2] - start[2]) / 1000);
-    }
-    ready.push(marks.ready / 1000);
-    swim.push(marks.swim / 1000);
+const longFrames = [];
+
+async function runBare() {
+  const context = await newContext();
+  const page = await context.newPage();
+  bare.push(await timeReady(page, () => page.goto(url + "bare.html")));
+  await context.close();
+}
+
+async function runApp() {
+  const context = await newContext();
+  let page = await context.newPage();
+  const ready = await timeReady(page, () => page.goto(url));
+  app.push(ready);
+  const long = await page.evaluate((t) => ({
+    tasks: window.__long.tasks.filter(([s]) => s <= t * 1000).map(([, d]) => d),
+    frames: window.__long.frames.filter((f) => f.start <= t * 1000),
+  }), ready);
+  longest.push(Math.max(0, ...long.tasks) / 1000);
+  longFrames.push(...long.frames);
+  const stages = await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at]));
+  for (const name of Object.keys(stageTimes)) {
+    const start = stages.find(([s, p]) => s === name && p === 0), end = stages.find(([s, p]) => s === name && p === 1);
+    if (start && end) stageTimes[name].push((end[2] - start[2]) / 1000);
+  }
+  await page.evaluate(() => window.fishApp.swim());
+  swim.push(await page.evaluate(() => performance.getEntriesByName("first-swim")[0].startTime / 1000));
+  if (iteration) {
     const b = await page.evaluate(([population, steps]) =>
       window.fishApp.client.request({ type: "bench.iteration", population, steps, repeats: 1 }), [POP, STEPS]);
     worker.push(...b.seconds);
-    await context.close();
+  }
+  // The service worker registers in idle time after ready and precaches; a second visit
+  // is a new tab once it controls the page (the first tab closed: one Pyodide at a time).
+  await page.evaluate(() => navigator.serviceWorker.ready.then(() => navigator.serviceWorker.controller ? null
+    : new Promise((r) => navigator.serviceWorker.addEventListener("controllerchange", r, { once: true }))));
+  await page.close();
+  page = await context.newPage();
+  second.push(await timeReady(page, () => page.goto(url)));
+  reload.push(await timeReady(page, () => page.reload()));
+  await context.close();
+}
+
+try {
+  for (let i = 0; i < runs; i++) {
+    // interleaved, and the order swapped every run, so a slow patch of the machine
+    // falls on both pages alike
+    if (i % 2 === 0) { await runApp(); await runBare(); } else { await runBare(); await runApp(); }
+    process.stderr.write(`run ${i + 1}/${runs}: app ${app.at(-1).toFixed(2)} s, bare ${bare.at(-1).toFixed(2)} s\n`);
   }
 } finally {
   await browser.close();
   server.kill();
 }
 
-const py = existsSync(join(ROOT, ".venv", "bin", "python")) ? join(ROOT, ".venv", "bin", "python") : "python3";
-const cp = spawnSync(py, [join(ROOT, "scripts", "bench_cpython.py"), String(POP), String(STEPS), String(runs)], { cwd: ROOT, encoding: "utf8", env: { ...process.env, PYTHONPATH: ROOT } });
-if (cp.status !== 0) throw new Error(`CPython benchmark failed:\n${cp.stderr}`);
-const cpython = JSON.parse(cp.stdout).seconds;
+let cpython = [];
+if (iteration) {
+  const py = existsSync(join(ROOT, ".venv", "bin", "python")) ? join(ROOT, ".venv", "bin", "python") : "python3";
+  const cp = spawnSync(py, [join(ROOT, "scripts", "bench_cpython.py"), String(POP), String(STEPS), String(runs)], { cwd: ROOT, encoding: "utf8", env: { ...process.env, PYTHONPATH: ROOT } });
+  if (cp.status !== 0) throw new Error(`CPython benchmark failed:\n${cp.stderr}`);
+  cpython = JSON.parse(cp.stdout).seconds;
+}
 
-console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, fresh cache each run`);
-console.log(`navigation -> Python ready:        ${fmt(ready)}`);
+const ratio = (a, b) => `${(median(a) / median(b)).toFixed(2)}x`;
+console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, each page in a fresh context (empty cache), app and bare interleaved`);
+console.log(`app: navigation -> ready:          ${fmt(app)}`);
 for (const [name, xs] of Object.entries(stageTimes)) console.log(`  stage ${name.padEnd(7)}                   ${fmt(xs)}`);
+console.log(`bare boot (bare.html) -> ready:    ${fmt(bare)}`);
+console.log(`app / bare boot:                   ${ratio(app, bare)}   (goal <= 1.15)`);
+console.log(`longest main-thread task in load:  ${fmt(longest, "ms", 1000)}   (goal <= 200 ms)`);
+console.log(`second visit (service worker):     ${fmt(second)}`);
+console.log(`second visit / first:              ${ratio(second, app)}   (goal <= 0.8)`);
+console.log(`reload -> ready:                   ${fmt(reload)}   (${ratio(reload, app)} the first visit)`);
 console.log(`navigation -> first swim:          ${fmt(swim)}`);
-console.log(`one iteration ${POP}x4x${STEPS} in the worker: ${fmt(worker)}`);
-console.log(`one iteration ${POP}x4x${STEPS} in CPython:    ${fmt(cpython)}`);
-console.log(`worker / CPython:                  ${(median(worker) / median(cpython)).toFixed(2)}x`);
+if (iteration) {
+  console.log(`one iteration ${POP}x4x${STEPS} in the worker: ${fmt(worker)}`);
+  console.log(`one iteration ${POP}x4x${STEPS} in CPython:    ${fmt(cpython)}`);
+  console.log(`worker / CPython:                  ${ratio(worker, cpython)}`);
+}
+if (why) {
+  console.log("\nlongest animation frames during load (ms; the scripts in each):");
+  for (const f of longFrames.sort((a, b) => b.duration - a.duration).slice(0, 8)) {
+    console.log(`  ${Math.round(f.duration)} ms at ${(f.start / 1000).toFixed(2)} s: ${f.scripts.sort((a, b) => b.d - a.d).slice(0, 4).map((s) => `${s.d} ${s.src}`).join(" | ")}`);
+  }
+}
