@@ -41,7 +41,10 @@ test("loads Python, numpy and the engine in stages, in order", async () => {
 
 test("a travelling wave swims the fish forward and the scene is drawn", async () => {
   // The swim plays in the notebook's springs cell (scenes off screen are not drawn).
-  await page.locator("#cell-springs .scene").scrollIntoViewIfNeeded();
+  // Cells mount near the viewport: scroll to it and wait for its mount.
+  const springs = page.locator("#cell-springs");
+  await springs.scrollIntoViewIfNeeded();
+  await expect(springs).toHaveAttribute("data-mount", "done", { timeout: 180_000 });
   const before = await page.evaluate(() => window.fishApp.view.countNonBackgroundPixels());
   await page.locator("#swim").click();
   await expect(page.locator("#swim-result")).toContainText("head moved");

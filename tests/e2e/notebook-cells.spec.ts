@@ -2,7 +2,7 @@
 // out-of-range input, and a screenshot of each checked for content.
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
-import { contentFraction, openSharedNotebook, typeInto } from "./notebook-helpers";
+import { contentFraction, openSharedNotebook, showCell, typeInto } from "./notebook-helpers";
 import type { Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
@@ -21,16 +21,18 @@ test("cells appear in the paper's order with prose and typeset equations", async
   const ids = await page.locator("section.cell").evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset["cell"]));
   expect(ids.slice(0, 4)).toEqual(["fish", "springs", "water", "brain"]);
   expect(ids).toContain("evolution");
+  await showCell(page.locator("#cell-springs"));
   await expect(page.locator("#cell-springs .prose .katex-display")).toHaveCount(2);
   await expect(page.locator("#cell-springs .prose .katex").first()).toBeVisible();
   // Every number's source is marked.
   await expect(page.locator('#cell-springs .control[data-param="k"] .source')).toHaveText("paper");
+  await showCell(page.locator("#cell-water"));
   await expect(page.locator('#cell-water .control[data-param="c_lateral"] .source')).toHaveText("our choice");
 });
 
 test("fish: hovering a body shows its size and mass from pysim; bending stops at the joint limit", async () => {
   const cell = page.locator("#cell-fish");
-  await cell.scrollIntoViewIfNeeded();
+  await showCell(cell);
   const { x, y, mass, length } = await page.evaluate(() => {
     const api = window.fishApp.cells["fish"] as { pointOf(i: number): { x: number; y: number } };
     const b = window.fishApp.description!.model.bodies[1]!;
@@ -55,7 +57,7 @@ test("fish: hovering a body shows its size and mass from pysim; bending stops at
 
 test("springs: the wave generator swims, z by hand bends, plots fill, out-of-range input is refused", async () => {
   const cell = page.locator("#cell-springs");
-  await cell.scrollIntoViewIfNeeded();
+  await showCell(cell);
   await expect(page.locator("#swim-result")).toContainText("head moved");
   const full = Number(/moved (-?[\d.]+) m/.exec((await page.locator("#swim-result").textContent())!)![1]);
   expect(full).toBeGreaterThan(2);
@@ -85,7 +87,7 @@ test("springs: the wave generator swims, z by hand bends, plots fill, out-of-ran
 
 test("water: density sinks or floats the fish, water off stops it swimming", async () => {
   const cell = page.locator("#cell-water");
-  await cell.scrollIntoViewIfNeeded();
+  await showCell(cell);
   const status = cell.locator(".cell-status");
   await expect(status).toContainText("stays at its depth");
   await typeInto(cell, "fish_density", "1100");
@@ -104,7 +106,7 @@ test("water: density sinks or floats the fish, water off stops it swimming", asy
 
 test("brain: the network is drawn by weight, activations change during the replay, θ1 and θ2 are shown", async () => {
   const cell = page.locator("#cell-brain");
-  await cell.scrollIntoViewIfNeeded();
+  await showCell(cell);
   await expect(cell.locator("svg.network line")).toHaveCount(10 * 8 + 8 * 3);
   expect(await cell.locator('svg.network line[data-sign="+"]').count()).toBeGreaterThan(10);
   expect(await cell.locator('svg.network line[data-sign="-"]').count()).toBeGreaterThan(10);
@@ -126,7 +128,7 @@ test("brain: the network is drawn by weight, activations change during the repla
 test("a screenshot of each of cells 1-4 has content (not blank, not the background)", async () => {
   for (const id of ["fish", "springs", "water", "brain"]) {
     const cell = page.locator(`#cell-${id}`);
-    await cell.scrollIntoViewIfNeeded();
+    await showCell(cell);
     const widget = cell.locator(".widget");
     const f = await contentFraction(page, widget, "#0d4468");
     expect(f, `cell ${id}: share of the widget's pixels that are not background`).toBeGreaterThan(0.2);

@@ -4,7 +4,7 @@
 // reset, and a screenshot checked for content.
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
-import { contentFraction, openSharedNotebook } from "./notebook-helpers";
+import { contentFraction, openSharedNotebook, showCell } from "./notebook-helpers";
 import type { Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
@@ -46,7 +46,7 @@ test.afterAll(async () => { await context.close(); });
 
 test("Table 2's parameters come from pysim, out-of-range values are refused with the range", async () => {
   const cell = page.locator("#cell-evolution");
-  await cell.scrollIntoViewIfNeeded();
+  await showCell(cell);
   await expect(cell.locator('input[name="pso.w"]')).toHaveValue("0.9");
   await expect(cell.locator('.evo-field[data-field="pso.w"] .source')).toHaveText("paper");
   await expect(cell.locator('.evo-field[data-field="ga.blx_alpha"] .source')).toHaveText("our choice");
@@ -118,6 +118,7 @@ test("a reload in the middle of a run offers the checkpoint; resume continues it
   await page.reload();
   await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
   const cell = page.locator("#cell-evolution");
+  await showCell(cell);
   const banner = cell.locator(".evo-resume");
   await expect(banner).toBeVisible();
   const saved = (await savedCheckpoint())!;

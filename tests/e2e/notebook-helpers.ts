@@ -53,3 +53,12 @@ export async function typeInto(cell: Locator, param: string, value: string): Pro
   await box.fill(value);
   await box.press("Enter");
 }
+
+/**
+ * Scroll a cell (section#cell-ID) into view and wait until it has mounted: cells mount
+ * as they come near the viewport (web/src/notebook/layout.ts), not all at load.
+ */
+export async function showCell(cell: Locator): Promise<void> {
+  await cell.scrollIntoViewIfNeeded();
+  await expect(cell, "waiting for the cell to mount once it is near the viewport").toHaveAttribute("data-mount", "done", { timeout: 180_000 });
+}

@@ -5,7 +5,7 @@
 import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
-import { contentFraction, openNotebook, openSharedNotebook } from "./notebook-helpers";
+import { contentFraction, openNotebook, openSharedNotebook, showCell } from "./notebook-helpers";
 import { watch, type Watch } from "./watch";
 
 test.describe.configure({ mode: "serial" });
@@ -23,13 +23,14 @@ test.afterAll(async () => { await context.close(); });
 
 test("the gallery plays a pre-evolved genome at once and the results cell shows it", async () => {
   const share = page.locator("#cell-share");
-  await share.scrollIntoViewIfNeeded();
+  await showCell(share);
   await expect(share.locator(".widget")).toHaveAttribute("data-gallery", "3", { timeout: 180_000 });
   await share.locator('button[name="gallery-exp1"]').click();
   // simulated in advance: playing on the click, no request to wait for
   expect(await page.evaluate(() => (window.fishApp.cells["share"] as { view: { player: { playing: boolean } } }).view.player.playing)).toBe(true);
   await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
   const results = page.locator("#cell-results");
+  await showCell(results);
   await expect(results.locator(".widget")).toHaveAttribute("data-shown", "gallery: Experiment 1", { timeout: 180_000 });
   await expect(results.locator("table.values tbody tr")).toHaveCount(5); // 4 goals + product
   await expect(results.locator("table.claims tbody tr")).toHaveCount(7);
@@ -62,8 +63,10 @@ test("Copy link, then open it: configuration restored, genome re-simulated, fitn
   await expect(check).toHaveAttribute("data-match", "true", { timeout: 180_000 });
   await expect(check).toContainText("matches");
   const evo = other.locator("#cell-evolution");
+  await showCell(evo);
   await expect(evo.locator(".evo-form")).toHaveAttribute("data-genome-length", "126");
   await expect(evo.locator('input[name="seed"]')).toHaveValue("0");
+  await showCell(other.locator("#cell-results"));
   await expect(other.locator("#cell-results .widget")).toHaveAttribute("data-shown", "shared link", { timeout: 180_000 });
   expect(seen2.errors).toEqual([]);
   await other.close();
@@ -77,9 +80,11 @@ test("a corrupted or truncated link shows a clear message and the page stays usa
   await expect(msg).toContainText("This link could not be used");
   await expect(msg).toContainText(/cut short|truncated|checksum/);
   // the rest of the page works with its own settings
+  await showCell(other.locator("#cell-evolution"));
   await expect(other.locator('#cell-evolution input[name="population"]')).toHaveValue("50");
   await expect(other.locator('#cell-evolution button[name="run"]')).toBeEnabled();
   await other.locator("#cell-share .widget[data-gallery='3'] button[name='gallery-exp2']").click();
+  await showCell(other.locator("#cell-results"));
   await expect(other.locator("#cell-results .widget")).toHaveAttribute("data-shown", "gallery: Experiment 2", { timeout: 180_000 });
   await other.close();
 });

@@ -17,6 +17,8 @@ test("?hide=water,brain&prose=0&controls=0 hides those cells, the prose and the 
   await expect(page.locator("#cell-water")).toHaveCount(0);
   await expect(page.locator("#cell-brain")).toHaveCount(0);
   await expect(page.locator("#cell-fish")).toBeVisible();
+  // cells mount (prose, widget) as they come near the viewport
+  await page.locator("#cell-springs").scrollIntoViewIfNeeded();
   await expect(page.locator("#cell-springs .widget")).toBeVisible();
   await expect(page.locator("#cell-springs .prose")).toBeHidden();
   await expect(page.locator("#cell-springs .controls")).toBeHidden();
@@ -39,6 +41,7 @@ test("bad URL values name the field and the allowed values, and fall back to def
   await expect(box.locator('li[data-field="colour"]')).toContainText("not known");
   // Defaults: nothing hidden, prose shown, normal type; the page works.
   await expect(page.locator("#cell-water")).toBeVisible();
+  await page.locator("#cell-water").scrollIntoViewIfNeeded();
   await expect(page.locator("#cell-water .prose")).toBeVisible();
   await expect(page.locator("html")).not.toHaveClass(/large/);
   await expect(page.locator("body")).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
@@ -47,6 +50,7 @@ test("bad URL values name the field and the allowed values, and fall back to def
 
 test("large type: ?large=1 and the toggle (which writes the URL)", async ({ page }) => {
   await open(page, "?large=1");
+  await page.locator("#cell-springs").scrollIntoViewIfNeeded();
   const size = (): Promise<number> => page.locator("#cell-springs .prose p").first().evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
   await expect(page.locator("html")).toHaveClass(/large/);
   const big = await size();
