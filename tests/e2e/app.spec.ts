@@ -69,6 +69,9 @@ test("a travelling wave swims the fish forward and the scene is drawn", async ()
   expect(after.differing / after.total).toBeGreaterThan(0.05);
   // A second swim replaces the trails and disposes the old ones: GPU memory is flat.
   const geometries = await page.evaluate(async () => {
+    // The cell has just mounted (near the viewport): let its first swims land and draw.
+    await window.fishApp.swim();
+    await new Promise((r) => setTimeout(r, 200));
     const before = window.fishApp.view.renderer.info.memory.geometries;
     await window.fishApp.swim();
     await new Promise((r) => setTimeout(r, 200));

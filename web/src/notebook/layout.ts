@@ -54,15 +54,24 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
       return m ?? undefined;
     };
     const failed = (e: unknown): undefined => { report(e); parts.root.dataset["mount"] = "done"; return undefined; };
-    let p: Promise<MountedCell | undefined>;
-    try {
-      p = Promise.resolve(cell.mount(parts, { ...ctx, report })).then(done, failed);
-    } catch (e) {
-      p = Promise.resolve(failed(e));
-    }
+    // Each cell's mount starts in a task of its own (scene, plots, controls are a few
+    // hundred ms of main thread on a slow laptop: several in one task would block).
+    const begun = queue.then(nextTask).then(() => {
+      try {
+        // describe() reaches every cell at once: each cell's continuation gets a task of
+        // its own too (together they blocked the page ~400 ms at ready).
+        const description = ctx.description.then(async (d) => { await nextTask(); return d; });
+        return { p: Promise.resolve(cell.mount(parts, { ...ctx, description, report })).then(done, failed) };
+      } catch (e) {
+        return { p: Promise.resolve(failed(e)) };
+      }
+    });
+    queue = begun.then(() => undefined);
+    const p = begun.then((s) => s.p);
     work.set(id, p);
     return p;
   };
+  let queue: Promise<void> = Promise.resolve();
 
   // No IntersectionObserver (very old browsers): mount everything, as before.
   const observer = typeof IntersectionObserver === "undefined" ? null : new IntersectionObserver((entries) => {
@@ -93,6 +102,8 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
   };
   return { mounted, settled, mount };
 }
+
+const nextTask = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
 
 function frame(cell: Cell, n: number): CellParts {
   const root = document.createElement("section");

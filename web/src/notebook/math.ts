@@ -1,12 +1,38 @@
 // Typeset equations with KaTeX (bundled from npm with its fonts; nothing from a CDN).
+// Typesetting is queued and done a few equations per task (TYPESET_BUDGET_MS), not in
+// the cell's mount: a cell's prose of a dozen formulas took ~100 ms of one task on a slow
+// laptop, and the page must never block for long while it loads. Until its turn an
+// equation shows its TeX source, dimmed (.tex-pending).
 import katex from "katex";
 import "katex/dist/katex.min.css";
+
+const TYPESET_BUDGET_MS = 15;
+const queue: (() => void)[] = [];
+let scheduled = false;
+
+function typesetLater(job: () => void): void {
+  queue.push(job);
+  if (scheduled) return;
+  scheduled = true;
+  setTimeout(drain, 0);
+}
+
+function drain(): void {
+  const start = performance.now();
+  while (queue.length > 0 && performance.now() - start < TYPESET_BUDGET_MS) queue.shift()!();
+  scheduled = queue.length > 0;
+  if (scheduled) setTimeout(drain, 0);
+}
 
 /** A display equation, optionally numbered like the paper's "(1)". */
 export function equation(tex: string, number?: string): HTMLElement {
   const el = document.createElement("div");
-  el.className = "equation";
-  el.innerHTML = katex.renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
+  el.className = "equation tex-pending";
+  el.textContent = tex;
+  typesetLater(() => {
+    el.innerHTML = katex.renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
+    el.classList.remove("tex-pending");
+  });
   return el;
 }
 
@@ -21,8 +47,18 @@ export function inline(tex: string): string {
  */
 export function para(text: string): HTMLParagraphElement {
   const p = document.createElement("p");
-  p.innerHTML = text.split(/(\$[^$]+\$)/).map((part) =>
-    part.startsWith("$") && part.endsWith("$") && part.length > 2 ? inline(part.slice(1, -1)) : escapeHtml(part)).join("");
+  const parts = text.split(/(\$[^$]+\$)/);
+  const isMath = (part: string): boolean => part.startsWith("$") && part.endsWith("$") && part.length > 2;
+  if (!parts.some(isMath)) {
+    p.textContent = text;
+    return p;
+  }
+  p.textContent = text;
+  p.classList.add("tex-pending");
+  typesetLater(() => {
+    p.innerHTML = parts.map((part) => (isMath(part) ? inline(part.slice(1, -1)) : escapeHtml(part))).join("");
+    p.classList.remove("tex-pending");
+  });
   return p;
 }
 

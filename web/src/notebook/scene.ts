@@ -1,6 +1,7 @@
 // A cell's 3D scene: a FishView in the widget area, built from pysim's model once Python
 // is ready. Page scrolling stays page scrolling (no wheel zoom inside a notebook).
 import type { ModelDescription } from "../protocol";
+import { compileBeforeDraw } from "../render/compile";
 import { FishView } from "../render/view";
 
 export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView; el: HTMLElement } {
@@ -28,7 +29,7 @@ export function topDown(view: FishView, model: ModelDescription, distance = 5.5)
  */
 function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   let visible = true;
-  const draw = view.render.bind(view);
+  const draw = compileBeforeDraw(view.renderer, view.scene, view.camera, view.render.bind(view));
   view.render = () => { if (visible) draw(); };
   new IntersectionObserver((entries) => {
     visible = entries.some((e) => e.isIntersecting);

@@ -4,13 +4,18 @@
 // however many there are (Chromium allows about 16). Rendering is on demand: a plot
 // that changed asks for a frame; idle, nothing runs.
 import * as THREE from "three";
+import { hasNewMaterials } from "../render/compile";
 import { Plot, type PlotOptions } from "./plot";
+
+/** At most this much plot drawing per animation frame (ms); at least one plot is drawn. */
+const FRAME_BUDGET_MS = 30;
 
 export class PlotHub {
   readonly renderer: THREE.WebGLRenderer;
   private readonly plots = new Set<Plot>();
   private readonly dirty = new Set<Plot>();
   private queued = false;
+  private readonly seen = new WeakSet<THREE.Material>();
   /** plot frames drawn (tests check rendering stops when nothing changes) */
   renders = 0;
 
@@ -33,12 +38,26 @@ export class PlotHub {
     this.dirty.add(p);
     if (this.queued) return;
     this.queued = true;
-    requestAnimationFrame(() => {
-      this.queued = false;
-      const list = [...this.dirty];
-      this.dirty.clear();
-      for (const q of list) if (this.plots.has(q) && q.visible) this.draw(q);
-    });
+    requestAnimationFrame(() => this.drawDirty());
+  }
+
+  /**
+   * Draw the changed plots, but stop after FRAME_BUDGET_MS and leave the rest for the
+   * next frame: at load many plots change at once, and drawing them all in one frame
+   * blocked the page for half a second on a software-GL laptop.
+   */
+  private drawDirty(): void {
+    this.queued = false;
+    const start = performance.now();
+    for (const q of [...this.dirty]) {
+      if (performance.now() - start > FRAME_BUDGET_MS) break;
+      this.dirty.delete(q);
+      if (this.plots.has(q) && q.visible) this.draw(q);
+    }
+    if (this.dirty.size > 0 && !this.queued) {
+      this.queued = true;
+      requestAnimationFrame(() => this.drawDirty());
+    }
   }
 
   /** Draw one plot now (its scene -> the shared canvas -> the plot's own canvas). */
@@ -52,6 +71,11 @@ export class PlotHub {
     this.renderer.setViewport(0, 0, w, h);
     this.renderer.setScissor(0, 0, w, h);
     p.prepare(w, h);
+    // New line materials: compile them without blocking, draw once they are ready.
+    if (hasNewMaterials(p.scene, this.seen)) {
+      void this.renderer.compileAsync(p.scene, p.camera).catch(() => undefined).finally(() => this.request(p));
+      return;
+    }
     this.renderer.setClearColor(p.background, 1);
     this.renderer.clear();
     this.renderer.render(p.scene, p.camera);
