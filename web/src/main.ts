@@ -2,7 +2,7 @@
 // and build the notebook from the registered cells. Wiring only.
 import "./style.css";
 import type { FishApp } from "./app";
-import { createPythonClient } from "./client";
+import { client } from "./early";
 import { buildNotebook, showUrlProblems } from "./notebook/layout";
 import { createEventHub } from "./notebook/events";
 import { idleAfter } from "./notebook/idle";
@@ -23,7 +23,8 @@ const $ = <T extends HTMLElement>(sel: string): T => {
 
 const header = $<HTMLElement>("header");
 const errorBox = $<HTMLElement>("#error");
-const client = createPythonClient();
+// The worker started before this chunk loaded (./start.ts): show the stages so far.
+for (const s of client.stages) showStage(header, s);
 client.onStage((s) => showStage(header, s));
 client.onError((e) => showError(errorBox, e));
 

@@ -39,14 +39,16 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
   const work = new Map<string, Promise<MountedCell | undefined>>();
   const frames = new Map<string, { cell: Cell; parts: CellParts }>();
 
-  const mount = (id: string): Promise<MountedCell | undefined> => {
+  const mount = (id: string, seen = false): Promise<MountedCell | undefined> => {
     const started = work.get(id);
     if (started) return started;
     const f = frames.get(id);
     if (!f) return Promise.resolve(undefined); // hidden or unknown: never mounted
     const { cell, parts } = f;
     observer?.unobserve(parts.root);
-    parts.root.dataset["mount"] = "mounting";
+    // "queued" keeps the placeholder height until the cell's own content is in: cells
+    // queued together must not collapse and pull the ones below into view.
+    parts.root.dataset["mount"] = "queued";
     const report = (e: unknown): void => showStatus(parts.status, e);
     const done = (m: MountedCell | void): MountedCell | undefined => {
       if (m) mounted.set(cell.id, m);
@@ -57,6 +59,15 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
     // Each cell's mount starts in a task of its own (scene, plots, controls are a few
     // hundred ms of main thread on a slow laptop: several in one task would block).
     const begun = queue.then(nextTask).then(() => {
+      // Seen by the observer while the cells above were still empty, and pushed away
+      // since by their content: back to waiting.
+      if (seen && observer && !nearViewport(parts.root)) {
+        parts.root.dataset["mount"] = "waiting";
+        work.delete(id);
+        observer.observe(parts.root);
+        return { p: Promise.resolve(undefined) };
+      }
+      parts.root.dataset["mount"] = "mounting";
       try {
         // describe() reaches every cell at once: each cell's continuation gets a task of
         // its own too (together they blocked the page ~400 ms at ready).
@@ -75,7 +86,7 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
 
   // No IntersectionObserver (very old browsers): mount everything, as before.
   const observer = typeof IntersectionObserver === "undefined" ? null : new IntersectionObserver((entries) => {
-    for (const e of entries) if (e.isIntersecting) void mount((e.target as HTMLElement).dataset["cell"]!);
+    for (const e of entries) if (e.isIntersecting) void mount((e.target as HTMLElement).dataset["cell"]!, true);
   }, { rootMargin: MOUNT_MARGIN });
 
   cells.forEach((cell, i) => {
@@ -101,6 +112,12 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
     }
   };
   return { mounted, settled, mount };
+}
+
+/** Whether `el` is within MOUNT_MARGIN (half a screen) of the viewport now. */
+function nearViewport(el: HTMLElement): boolean {
+  const r = el.getBoundingClientRect(), h = window.innerHeight;
+  return r.top < h * 1.5 && r.bottom > -h * 0.5;
 }
 
 const nextTask = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
