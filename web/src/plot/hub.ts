@@ -4,7 +4,7 @@
 // however many there are (Chromium allows about 16). Rendering is on demand: a plot
 // that changed asks for a frame; idle, nothing runs.
 import * as THREE from "three";
-import { hasNewMaterials } from "../render/compile";
+import { compileFirst } from "../render/compile";
 import { Plot, type PlotOptions } from "./plot";
 
 /** At most this much plot drawing per animation frame (ms); at least one plot is drawn. */
@@ -72,8 +72,9 @@ export class PlotHub {
     this.renderer.setScissor(0, 0, w, h);
     p.prepare(w, h);
     // New line materials: compile them without blocking, draw once they are ready.
-    if (hasNewMaterials(p.scene, this.seen)) {
-      void this.renderer.compileAsync(p.scene, p.camera).catch(() => undefined).finally(() => this.request(p));
+    const wait = compileFirst(this.renderer, p.scene, p.camera, this.seen);
+    if (wait) {
+      void wait.finally(() => this.request(p));
       return;
     }
     this.renderer.setClearColor(p.background, 1);

@@ -1,11 +1,14 @@
-// Shader programs are compiled before their first draw, without blocking: three.js's
-// compileAsync starts the compile and polls (KHR_parallel_shader_compile where there is
-// one). A first draw that compiled in place blocked the page for 100-400 ms on a laptop
-// with software WebGL.
+// Shader programs are compiled before their first draw, without blocking the page: a
+// first draw that compiled and linked in place blocked it for 100-400 ms on a laptop with
+// software WebGL. compile() only issues the work (the GPU process does it meanwhile);
+// the draw waits until it is likely done: polled with KHR_parallel_shader_compile, or an
+// idle period where that extension is missing. Materials whose programs three.js already
+// has (the same shader again) draw at once.
 import type * as THREE from "three";
+import { whenIdle } from "../notebook/idle";
 
 /** Whether `scene` holds a material not in `seen` (and remember them all). */
-export function hasNewMaterials(scene: THREE.Object3D, seen: WeakSet<THREE.Material>): boolean {
+function hasNewMaterials(scene: THREE.Object3D, seen: WeakSet<THREE.Material>): boolean {
   let fresh = false;
   scene.traverse((o) => {
     const m = (o as THREE.Mesh).material as THREE.Material | THREE.Material[] | undefined;
@@ -16,16 +19,31 @@ export function hasNewMaterials(scene: THREE.Object3D, seen: WeakSet<THREE.Mater
 }
 
 /**
- * Wrap a draw function: when the scene has new materials, compile them asynchronously
- * first and draw when they are ready; otherwise draw now.
+ * null if `scene` can be drawn now; otherwise a promise that resolves when the new
+ * programs it needs (compiling from now on) are ready to draw.
  */
+export function compileFirst(
+  renderer: THREE.WebGLRenderer, scene: THREE.Object3D, camera: THREE.Camera, seen: WeakSet<THREE.Material>,
+): Promise<void> | null {
+  if (!hasNewMaterials(scene, seen)) return null;
+  const before = renderer.info.programs?.length ?? 0;
+  renderer.compile(scene, camera);
+  if ((renderer.info.programs?.length ?? 0) === before) return null; // all cached
+  if (renderer.extensions.has("KHR_parallel_shader_compile")) {
+    return renderer.compileAsync(scene, camera).then(() => undefined, () => undefined);
+  }
+  return whenIdle(500);
+}
+
+/** Wrap a draw function so that a first draw with new programs waits for compileFirst. */
 export function compileBeforeDraw(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera, draw: () => void): () => void {
   const seen = new WeakSet<THREE.Material>();
   let compiling = false;
   return () => {
     if (compiling) return; // drawn when the compile is done
-    if (!hasNewMaterials(scene, seen)) { draw(); return; }
+    const wait = compileFirst(renderer, scene, camera, seen);
+    if (!wait) { draw(); return; }
     compiling = true;
-    renderer.compileAsync(scene, camera).catch(() => undefined).finally(() => { compiling = false; draw(); });
+    void wait.finally(() => { compiling = false; draw(); });
   };
 }
