@@ -25,15 +25,25 @@ function hasNewMaterials(scene: THREE.Object3D, seen: WeakSet<THREE.Material>): 
 export function compileFirst(
   renderer: THREE.WebGLRenderer, scene: THREE.Object3D, camera: THREE.Camera, seen: WeakSet<THREE.Material>,
 ): Promise<void> | null {
-  if (!hasNewMaterials(scene, seen)) return null;
+  // Programs another scene or plot of this renderer started are cached but maybe not
+  // linked yet: drawing with them would wait for the link on the main thread too.
+  const started = pending.get(renderer) ?? null;
+  if (!hasNewMaterials(scene, seen)) return started;
   const before = renderer.info.programs?.length ?? 0;
   renderer.compile(scene, camera);
-  if ((renderer.info.programs?.length ?? 0) === before) return null; // all cached
-  if (renderer.extensions.has("KHR_parallel_shader_compile")) {
-    return renderer.compileAsync(scene, camera).then(() => undefined, () => undefined);
-  }
-  return whenIdle(500);
+  if ((renderer.info.programs?.length ?? 0) === before) return started; // all cached
+  const wait = renderer.extensions.has("KHR_parallel_shader_compile")
+    ? renderer.compileAsync(scene, camera).then(() => undefined, () => undefined)
+    : whenIdle(500);
+  const done: Promise<void> = Promise.all([wait, started]).then(() => {
+    if (pending.get(renderer) === done) pending.delete(renderer);
+  });
+  pending.set(renderer, done);
+  return done;
 }
+
+/** Per renderer, the compile wait in progress (if any). */
+const pending = new WeakMap<THREE.WebGLRenderer, Promise<void>>();
 
 /** Wrap a draw function so that a first draw with new programs waits for compileFirst. */
 export function compileBeforeDraw(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera, draw: () => void): () => void {
