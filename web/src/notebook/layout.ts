@@ -38,8 +38,11 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
   const mounted = new Map<string, MountedCell>();
   const work = new Map<string, Promise<MountedCell | undefined>>();
   const frames = new Map<string, { cell: Cell; parts: CellParts }>();
+  const wanted = new Set<string>();
 
+  /** `seen`: called by the observer (the cell came near the viewport). */
   const mount = (id: string, seen = false): Promise<MountedCell | undefined> => {
+    if (!seen) wanted.add(id); // asked for by code (or the URL): mounts wherever it is
     const started = work.get(id);
     if (started) return started;
     const f = frames.get(id);
@@ -61,7 +64,7 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
     const begun = queue.then(nextTask).then(() => {
       // Seen by the observer while the cells above were still empty, and pushed away
       // since by their content: back to waiting.
-      if (seen && observer && !nearViewport(parts.root)) {
+      if (!wanted.has(id) && observer && !nearViewport(parts.root)) {
         parts.root.dataset["mount"] = "waiting";
         work.delete(id);
         observer.observe(parts.root);
