@@ -73,7 +73,7 @@ async function timeReady(page, go) {
 
 const app = [], bare = [], second = [], reload = [], longest = [], swim = [], worker = [];
 const stageTimes = { python: [], numpy: [], engine: [] };
-const longFrames = [];
+const longFrames = [], longTasks = [];
 
 async function runBare() {
   const context = await newContext();
@@ -88,10 +88,11 @@ async function runApp() {
   const ready = await timeReady(page, () => page.goto(url));
   app.push(ready);
   const long = await page.evaluate((t) => ({
-    tasks: window.__long.tasks.filter(([s]) => s <= t * 1000).map(([, d]) => d),
+    tasks: window.__long.tasks.filter(([s]) => s <= t * 1000),
     frames: window.__long.frames.filter((f) => f.start <= t * 1000),
   }), ready);
-  longest.push(Math.max(0, ...long.tasks) / 1000);
+  longest.push(Math.max(0, ...long.tasks.map(([, d]) => d)) / 1000);
+  longTasks.push(...long.tasks);
   longFrames.push(...long.frames);
   const stages = await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at]));
   for (const name of Object.keys(stageTimes)) {
@@ -153,7 +154,8 @@ if (iteration) {
   console.log(`worker / CPython:                  ${ratio(worker, cpython)}`);
 }
 if (why) {
-  console.log("\nlongest animation frames during load (ms; the scripts in each):");
+  console.log(`\nlongest tasks during load (ms at s): ${longTasks.sort((a, b) => b[1] - a[1]).slice(0, 8).map(([t, d]) => `${Math.round(d)} at ${(t / 1000).toFixed(2)}`).join(", ")}`);
+  console.log("longest animation frames during load (ms; the scripts in each):");
   for (const f of longFrames.sort((a, b) => b.duration - a.duration).slice(0, 8)) {
     console.log(`  ${Math.round(f.duration)} ms at ${(f.start / 1000).toFixed(2)} s: ${f.scripts.sort((a, b) => b.d - a.d).slice(0, 4).map((s) => `${s.d} ${s.src}`).join(" | ")}`);
   }

@@ -3,8 +3,13 @@
 // the cell's mount: a cell's prose of a dozen formulas took ~100 ms of one task on a slow
 // laptop, and the page must never block for long while it loads. Until its turn an
 // equation shows its TeX source, dimmed (.tex-pending).
-import katex from "katex";
+// KaTeX itself is a chunk of its own, loaded with the first formula: parsing it with the
+// rest of the notebook's code made that one task ~100 ms longer.
+import type katexModule from "katex";
 import "katex/dist/katex.min.css";
+
+let katex: typeof katexModule | null = null;
+const loading = import("katex").then((m) => { katex = m.default; });
 
 const TYPESET_BUDGET_MS = 15;
 const queue: (() => void)[] = [];
@@ -14,7 +19,7 @@ function typesetLater(job: () => void): void {
   queue.push(job);
   if (scheduled) return;
   scheduled = true;
-  setTimeout(drain, 0);
+  void loading.then(() => setTimeout(drain, 0));
 }
 
 function drain(): void {
@@ -30,15 +35,15 @@ export function equation(tex: string, number?: string): HTMLElement {
   el.className = "equation tex-pending";
   el.textContent = tex;
   typesetLater(() => {
-    el.innerHTML = katex.renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
+    el.innerHTML = katex!.renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
     el.classList.remove("tex-pending");
   });
   return el;
 }
 
-/** Inline maths inside prose. */
-export function inline(tex: string): string {
-  return katex.renderToString(tex, { displayMode: false, throwOnError: false });
+/** Inline maths inside prose (only once KaTeX has loaded: called from the typeset queue). */
+function inline(tex: string): string {
+  return katex!.renderToString(tex, { displayMode: false, throwOnError: false });
 }
 
 /**
