@@ -69,13 +69,18 @@ test("a travelling wave swims the fish forward and the scene is drawn", async ()
   expect(after.differing / after.total).toBeGreaterThan(0.05);
   // A second swim replaces the trails and disposes the old ones: GPU memory is flat.
   const geometries = await page.evaluate(async () => {
-    // The cell has just mounted (near the viewport): let its first swims land and draw.
-    await window.fishApp.swim();
-    await new Promise((r) => setTimeout(r, 200));
-    const before = window.fishApp.view.renderer.info.memory.geometries;
-    await window.fishApp.swim();
-    await new Promise((r) => setTimeout(r, 200));
-    return { before, after: window.fishApp.view.renderer.info.memory.geometries };
+    const view = window.fishApp.view;
+    // A swim's geometries reach the GPU at its first draw: wait for two draws after it
+    // (a busy machine may delay frames), not for a fixed time.
+    const swimAndDraw = async (): Promise<void> => {
+      await window.fishApp.swim();
+      const r = view.renders;
+      while (view.renders < r + 2) await new Promise((res) => requestAnimationFrame(res));
+    };
+    await swimAndDraw(); // the cell has just mounted: let its first swims land and draw
+    const before = view.renderer.info.memory.geometries;
+    await swimAndDraw();
+    return { before, after: view.renderer.info.memory.geometries };
   });
   expect(geometries.after).toBe(geometries.before);
   // Playback ends and rendering stops (on demand, no idle loop).
