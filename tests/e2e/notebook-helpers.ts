@@ -1,5 +1,5 @@
 // Shared helpers for the notebook's Playwright tests.
-import { type Browser, type BrowserContext, type Locator, type Page } from "@playwright/test";
+import { expect, type Browser, type BrowserContext, type Locator, type Page } from "@playwright/test";
 import { waitReady } from "./wait";
 import { watch, type Watch } from "./watch";
 
@@ -53,4 +53,13 @@ export async function typeInto(cell: Locator, param: string, value: string): Pro
   const box = cell.locator(`.control[data-param="${param}"] input.number`);
   await box.fill(value);
   await box.press("Enter");
+}
+
+/**
+ * Scroll a cell (section#cell-ID) into view and wait until it has mounted: cells mount
+ * as they come near the viewport (web/src/notebook/layout.ts), not all at load.
+ */
+export async function showCell(cell: Locator): Promise<void> {
+  await cell.scrollIntoViewIfNeeded();
+  await expect(cell, "waiting for the cell to mount once it is near the viewport").toHaveAttribute("data-mount", "done", { timeout: 180_000 });
 }

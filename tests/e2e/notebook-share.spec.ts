@@ -6,7 +6,7 @@ import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
 import { encodeLink } from "../../web/src/share/link";
-import { contentFraction, openNotebook, openSharedNotebook } from "./notebook-helpers";
+import { contentFraction, openNotebook, openSharedNotebook, showCell } from "./notebook-helpers";
 import { waitAttr } from "./wait";
 import { watch, type Watch } from "./watch";
 
@@ -25,13 +25,14 @@ test.afterAll(async () => { await context.close(); });
 
 test("the gallery plays a pre-evolved genome at once and the results cell shows it", async () => {
   const share = page.locator("#cell-share");
-  await share.scrollIntoViewIfNeeded();
+  await showCell(share);
   await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
   await share.locator('button[name="gallery-exp1"]').click();
   // simulated in advance: playing on the click, no request to wait for
   expect(await page.evaluate(() => (window.fishApp.cells["share"] as { view: { player: { playing: boolean } } }).view.player.playing)).toBe(true);
   await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
   const results = page.locator("#cell-results");
+  await showCell(results);
   await waitAttr(results.locator(".widget"), "data-shown", "gallery: Experiment 1", "the results cell showing experiment 1");
   await expect(results.locator("table.values tbody tr")).toHaveCount(5); // 4 goals + product
   // the claim rows are pysim.claims' (the same definitions as docs/results.md), judged on
@@ -75,8 +76,10 @@ test("Copy link, then open it: configuration restored, genome re-simulated, fitn
   await waitAttr(check, "data-match", "true", "the shared genome re-simulated to its fitness");
   await expect(check).toContainText("matches");
   const evo = other.locator("#cell-evolution");
+  await showCell(evo);
   await expect(evo.locator(".evo-form")).toHaveAttribute("data-genome-length", "126");
   await expect(evo.locator('input[name="seed"]')).toHaveValue("0");
+  await showCell(other.locator("#cell-results"));
   await waitAttr(other.locator("#cell-results .widget"), "data-shown", "shared link", "the results cell showing the shared link");
   expect(seen2.errors).toEqual([]);
   await other.close();
@@ -90,9 +93,11 @@ test("a corrupted or truncated link shows a clear message and the page stays usa
   await expect(msg).toContainText("This link could not be used");
   await expect(msg).toContainText(/cut short|truncated|checksum/);
   // the rest of the page works with its own settings
+  await showCell(other.locator("#cell-evolution"));
   await expect(other.locator('#cell-evolution input[name="population"]')).toHaveValue("50");
   await expect(other.locator('#cell-evolution button[name="run"]')).toBeEnabled();
   await other.locator("#cell-share .widget[data-gallery='3'] button[name='gallery-exp2']").click();
+  await showCell(other.locator("#cell-results"));
   await waitAttr(other.locator("#cell-results .widget"), "data-shown", "gallery: Experiment 2", "the results cell showing experiment 2");
   await other.close();
 });
@@ -106,6 +111,7 @@ test("a well-formed link whose configuration pysim refuses shows FieldError's fi
   const msg = other.locator("#cell-share .share-message");
   await expect(msg).toHaveText(
     "This link could not be used: config.population = 1: allowed an integer in [2, 10000]. The page goes on with its own settings.");
+  await showCell(other.locator("#cell-evolution"));
   await expect(other.locator('#cell-evolution input[name="population"]')).toHaveValue("50");
   await other.close();
 });

@@ -1,18 +1,49 @@
 // Typeset equations with KaTeX (bundled from npm with its fonts; nothing from a CDN).
-import katex from "katex";
+// Typesetting is queued and done a few equations per task (TYPESET_BUDGET_MS), not in
+// the cell's mount: a cell's prose of a dozen formulas took ~100 ms of one task on a slow
+// laptop, and the page must never block for long while it loads. Until its turn an
+// equation shows its TeX source, dimmed (.tex-pending).
+// KaTeX itself is a chunk of its own, loaded with the first formula: parsing it with the
+// rest of the notebook's code made that one task ~100 ms longer.
+import type katexModule from "katex";
 import "katex/dist/katex.min.css";
+
+let katex: typeof katexModule | null = null;
+const loading = import("katex").then((m) => { katex = m.default; });
+
+const TYPESET_BUDGET_MS = 15;
+const queue: (() => void)[] = [];
+let scheduled = false;
+
+function typesetLater(job: () => void): void {
+  queue.push(job);
+  if (scheduled) return;
+  scheduled = true;
+  void loading.then(() => setTimeout(drain, 0));
+}
+
+function drain(): void {
+  const start = performance.now();
+  while (queue.length > 0 && performance.now() - start < TYPESET_BUDGET_MS) queue.shift()!();
+  scheduled = queue.length > 0;
+  if (scheduled) setTimeout(drain, 0);
+}
 
 /** A display equation, optionally numbered like the paper's "(1)". */
 export function equation(tex: string, number?: string): HTMLElement {
   const el = document.createElement("div");
-  el.className = "equation";
-  el.innerHTML = katex.renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
+  el.className = "equation tex-pending";
+  el.textContent = tex;
+  typesetLater(() => {
+    el.innerHTML = katex!.renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
+    el.classList.remove("tex-pending");
+  });
   return el;
 }
 
-/** Inline maths inside prose. */
-export function inline(tex: string): string {
-  return katex.renderToString(tex, { displayMode: false, throwOnError: false });
+/** Inline maths inside prose (only once KaTeX has loaded: called from the typeset queue). */
+function inline(tex: string): string {
+  return katex!.renderToString(tex, { displayMode: false, throwOnError: false });
 }
 
 /**
@@ -21,8 +52,18 @@ export function inline(tex: string): string {
  */
 export function para(text: string): HTMLParagraphElement {
   const p = document.createElement("p");
-  p.innerHTML = text.split(/(\$[^$]+\$)/).map((part) =>
-    part.startsWith("$") && part.endsWith("$") && part.length > 2 ? inline(part.slice(1, -1)) : escapeHtml(part)).join("");
+  const parts = text.split(/(\$[^$]+\$)/);
+  const isMath = (part: string): boolean => part.startsWith("$") && part.endsWith("$") && part.length > 2;
+  if (!parts.some(isMath)) {
+    p.textContent = text;
+    return p;
+  }
+  p.textContent = text;
+  p.classList.add("tex-pending");
+  typesetLater(() => {
+    p.innerHTML = parts.map((part) => (isMath(part) ? inline(part.slice(1, -1)) : escapeHtml(part))).join("");
+    p.classList.remove("tex-pending");
+  });
   return p;
 }
 

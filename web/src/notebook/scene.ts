@@ -3,6 +3,7 @@
 // pinch zooms on touch screens, + and − from the keyboard). Each scene has a play/pause
 // button: moving content can be stopped (WCAG 2.2.2) and, with reduced motion, started.
 import type { ModelDescription } from "../protocol";
+import { compileBeforeDraw } from "../render/compile";
 import { FishView } from "../render/view";
 
 export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView; el: HTMLElement } {
@@ -59,7 +60,7 @@ function playButton(view: FishView, el: HTMLElement): void {
  */
 function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   let visible = true;
-  const draw = view.render.bind(view);
+  const draw = compileBeforeDraw(view.renderer, view.scene, view.camera, view.render.bind(view));
   view.render = () => { if (visible) draw(); };
   new IntersectionObserver((entries) => {
     visible = entries.some((e) => e.isIntersecting);
