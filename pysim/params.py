@@ -97,6 +97,38 @@ PARAMS: dict[str, Param] = {p.name: p for p in [
 ]}
 
 
+@dataclass(frozen=True)
+class Solver:
+    """A named set of the time parameters: how the engine integrates one control step."""
+
+    name: str
+    params: dict
+    source: str  # "choice": the paper names its engine (PhysX), not its step
+    doc: str
+
+
+SOLVERS: dict[str, Solver] = {s.name: s for s in [
+    Solver("default", {"substeps": 4, "integrator": 2}, "choice",
+           "leapfrog, 4 sub-steps per 1/60 s control step: the engine's defaults (docs/choices.md)"),
+    Solver("physx-like", {"substeps": 1, "integrator": 1}, "choice",
+           "the paper's solver as we read it (PhysX): semi-implicit Euler, one step per 1/60 s "
+           "control step, joint limits and yaw drag as in the default; research only "
+           "(docs/results-why.md: it goes unstable above about k = 8 000 N/m)"),
+]}
+
+
+def solver_params(name: str) -> dict:
+    """The parameters of the named solver preset, or ParamError listing the names."""
+    if name not in SOLVERS:
+        raise ParamError("solver", f"one of {', '.join(SOLVERS)}", name)
+    return dict(SOLVERS[name].params)
+
+
+def solvers_json() -> list[dict]:
+    """The solver presets as plain JSON-able dicts (the web page, `pysim model`)."""
+    return [asdict(s) for s in SOLVERS.values()]
+
+
 def make_params(overrides: dict | None = None, **kw) -> dict:
     """Defaults with `overrides` applied; every value checked against its range.
 

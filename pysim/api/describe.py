@@ -11,7 +11,7 @@ from ..fish import make_fish
 from ..model import FRONT_BODY, describe_model
 from ..network import N_HIDDEN, N_OUT
 from ..optim import params_json as optim_params_json
-from ..params import Param, params_json
+from ..params import Param, params_json, solvers_json
 from ..physics import unit
 from ..state import initial_state
 from . import checks
@@ -54,6 +54,8 @@ def describe(params=None) -> dict:
             raw=checks.plain(raw),
         ),
         params=params_json(),
+        # named sets of the time parameters (the page's "the paper's solver" toggle)
+        solvers=solvers_json(),
         drives=drive_fields(),
         network=dict(
             inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(2 * len(FRONT_BODY))],

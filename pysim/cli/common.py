@@ -28,11 +28,14 @@ def add_env(p) -> None:
     g.add_argument("--substeps", type=float, help="integrator sub-steps per control step")
     g.add_argument("--steps", dest="trial_steps", type=float, help="control steps per trial (60 per s)")
     g.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", help="any model parameter, repeatable")
+    g.add_argument("--solver", help="a solver preset: default or physx-like (see `python -m pysim model`)")
 
 
 def env_params(a) -> dict:
     """Model parameter overrides from the environment flags (checked by build_model)."""
-    out = {}
+    from ..params import solver_params
+
+    out = solver_params(a.solver) if getattr(a, "solver", None) else {}
     for item in a.param:
         name, eq, value = item.partition("=")
         if not eq:

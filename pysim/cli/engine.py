@@ -9,6 +9,7 @@ import numpy as np
 
 from ..drives import WAVE, Z
 from ..errors import FieldError
+from ..params import solvers_json
 from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
@@ -99,6 +100,10 @@ def cmd_model(a) -> int:
     for p in desc["params"]:
         rng = f"[{p['range'][0]:g}, {p['range'][1]:g}]"
         print(f"{p['name']:22} {p['value']:>10.6g} {p['unit']:10} {rng:>20}  {p['source']:6}  {p['doc']}")
+    print("\nSolver presets (--solver NAME on the engine commands, or the same --param values)")
+    for sv in solvers_json():
+        flags = " ".join(f"--param {k}={v}" for k, v in sv["params"].items())
+        print(f"{sv['name']:12} {sv['source']:6}  {flags}: {sv['doc']}")
     return 0
 
 
