@@ -21,6 +21,7 @@ import numpy as np
 
 from . import genome as gen
 from .model import GOALS, Model, build_model
+from .params import solver_name
 from .rollout import Rollout, simulate_genome
 from .trajectory import derive
 
@@ -224,7 +225,7 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
 def analyse(g: dict, rep: Replay | None = None) -> dict:
     """Every measure of docs/results.md for one genome (files.load_genome output).
 
-    Keys: fitness (product of the 4 goals, re-simulated) and stored_fitness (the file's);
+    Keys: solver (the time parameters' preset, pysim.params.solver_name); fitness (product of the 4 goals, re-simulated) and stored_fitness (the file's);
     per_goal (4); k, b (3 per spring pair, N/m and N s/m; None where not evolved);
     u, v (3 pairs × [front, back]; None where not evolved); reach_time (s, per goal:
     rollout.reached_step × dt, None if not reached in the trial); trial (s);
@@ -261,6 +262,7 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
     d = rep.decoded
     return {
         "groups": list(lay.groups),
+        "solver": solver_name(g["model_params"]),    # the claims on k name it (issue 16)
         "fitness": float(np.prod(per_goal)) if not r.bad.any() else 0.0,
         "stored_fitness": g.get("fitness"),
         "per_goal": per_goal,

@@ -22,6 +22,8 @@ import statistics
 from dataclasses import dataclass
 from collections.abc import Callable
 
+from .params import SOLVERS
+
 # -- thresholds, each with the reason the docs and the page cite -----------------------
 
 DETOUR = 0.95
@@ -112,7 +114,13 @@ def _k_twice(m):
     k = statistics.median(m["k"])
     lo, hi = (2 * K_START * f for f in K_NEAR)
     return lo <= k <= hi, (f"k = {', '.join(f'{x:.0f}' for x in m['k'])} N/m (median {k:.0f} = "
-                           f"{k / K_START:.2f} × 5000); b = {', '.join(f'{x:.3g}' for x in m['b'])} N s/m")
+                           f"{k / K_START:.2f} × 5000); b = {', '.join(f'{x:.3g}' for x in m['b'])} N s/m"
+                           + _solver(m))
+
+
+def _solver(m):
+    """Where k goes depends on the solver (docs/results-why.md): name it."""
+    return f"; {m['solver']} solver" if m.get("solver") else ""
 
 
 def _reach(m):
@@ -327,6 +335,11 @@ def for_genome(m: dict, experiment: int | None) -> list[dict]:
     return out
 
 
+def _solver_doc(name):
+    s = SOLVERS.get(name)
+    return ", ".join(f"{k} {v}" for k, v in s.params.items()) if s else name
+
+
 def over_runs(rows: list) -> list[dict]:
     """Every claim judged over the runs (docs/results.md): {key, experiment, paper,
     measure, test (over runs), genome_test (on one genome; None if the claim is only
@@ -334,6 +347,10 @@ def over_runs(rows: list) -> list[dict]:
     out = []
     for c in CLAIMS:
         verdict, evidence = c.runs(rows) if c.runs else _majority(c, rows)
+        if c.key == "k-twice":   # where k goes depends on the solver (docs/results-why.md)
+            names = sorted({r["solver"] for r in _by(rows, c.experiment) if r.get("solver")})
+            evidence = (f"under the {' and '.join(names)} solver "
+                        f"({'; '.join(_solver_doc(n) for n in names)}): " if names else "") + evidence
         out.append(dict(key=c.key, experiment=c.experiment, paper=c.paper, measure=c.measure,
                         test=c.runs_test or c.test, genome_test=c.test if c.judge else None,
                         reason=c.reason, evidence=evidence,

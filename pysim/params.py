@@ -124,6 +124,16 @@ def solver_params(name: str) -> dict:
     return dict(SOLVERS[name].params)
 
 
+def solver_name(params: dict) -> str:
+    """The preset a parameter set's time parameters match ("default", "physx-like"), or
+    "substeps S, integrator I" for any other mix; missing names take their defaults."""
+    have = {k: params.get(k, PARAMS[k].default) for k in ("substeps", "integrator")}
+    for s in SOLVERS.values():
+        if all(float(have[k]) == float(v) for k, v in s.params.items()):
+            return s.name
+    return f"substeps {have['substeps']:g}, integrator {have['integrator']:g}"
+
+
 def solvers_json() -> list[dict]:
     """The solver presets as plain JSON-able dicts (the web page, `pysim model`)."""
     return [asdict(s) for s in SOLVERS.values()]
