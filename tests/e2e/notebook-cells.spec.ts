@@ -94,6 +94,15 @@ test("water: density sinks or floats the fish, water off stops it swimming", asy
   await expect(status).toContainText("floats up");
   await typeInto(cell, "fish_density", "1000");
   await expect(status).toContainText("stays at its depth");
+  // the paper's solver (pysim's physx-like preset): the same wave, integrated coarser
+  const solver = cell.locator('.control[data-param="solver"]');
+  await expect(solver.locator(".source")).toHaveText("our choice");
+  await solver.locator("input").check();
+  await expect(status).toContainText("(the paper's solver)");
+  const [coarse, fine] = /head swims (-?[\d.]+) m \(defaults: (-?[\d.]+) m\)/.exec((await status.textContent())!)!.slice(1).map(Number);
+  expect(Math.abs(coarse! - fine!)).toBeGreaterThan(0.01);
+  await solver.locator("input").uncheck();
+  await expect(status).not.toContainText("the paper's solver");
   await cell.locator('.control[data-param="water"] input').uncheck();
   await expect(status).toContainText("water off");
   const swum = Number(/head swims (-?[\d.]+) m/.exec((await status.textContent())!)![1]);

@@ -56,6 +56,8 @@ export interface Description {
   genomeLayoutsByGroups: { [groups: string]: Json };
   /** pysim.optim.params_json(): {defaults: {hybrid, pso, ga}, sources: {name: paper|choice}} */
   optimisers: Json;
+  /** pysim.params.solvers_json(): named sets of the time parameters [{name, params, source, doc}] */
+  solvers?: Json;
 }
 
 // ---------------------------------------------------------------- trajectories

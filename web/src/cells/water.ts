@@ -7,9 +7,22 @@ import { equation, para } from "../notebook/math";
 import { fmt } from "../notebook/params";
 import { cellScene } from "../notebook/scene";
 import { column, headDistance, times } from "../notebook/sim";
-import type { Trajectory } from "../protocol";
+import type { Json, Trajectory } from "../protocol";
 
 const NOW = 0x4cc9f0, DEFAULTS = 0xbcbcbc;
+
+/** The engine parameters of pysim's solver preset `name` (describe().solvers), e.g.
+ * {substeps: 1, integrator: 1}; throws naming it if pysim has no such preset. */
+function solverPreset(raw: Json | undefined, name: string): { params: Record<string, number>; source: "paper" | "choice" } {
+  const s = Array.isArray(raw) ? raw.find((x) => typeof x === "object" && x !== null && !Array.isArray(x) && x["name"] === name) : undefined;
+  const p = s && typeof s === "object" && !Array.isArray(s) ? s["params"] : undefined;
+  if (!s || typeof s !== "object" || Array.isArray(s) || !p || typeof p !== "object" || Array.isArray(p)) {
+    throw new Error(`describe().solvers: pysim has no solver preset "${name}"`);
+  }
+  const params: Record<string, number> = {};
+  for (const [k, v] of Object.entries(p)) if (typeof v === "number") params[k] = v;
+  return { params, source: s["source"] === "paper" ? "paper" : "choice" };
+}
 
 export const waterCell: Cell = {
   id: "water", title: "Water", covers: "eqs. 4–5",
@@ -54,12 +67,27 @@ export const waterCell: Cell = {
     const cAxial = numberControl(params.get("c_axial"), { symbol: "C", label: "drag along the body", onChange: later });
     const cLateral = numberControl(params.get("c_lateral"), { symbol: "C", label: "drag side-on", onChange: later });
     water.append(on.el, rho.el, cAxial.el, cLateral.el);
+    // issue 16: the paper's PhysX-like step, pysim's "physx-like" preset (its parameters
+    // and their ranges come from pysim; docs/results-why.md has what it does to evolution)
+    const physx = solverPreset(d.solvers, "physx-like");
+    const solver = fieldset("the solver");
+    const paperSolver = toggleControl(
+      { ...params.get("integrator"), name: "solver", default: 0, source: physx.source },
+      { label: "the paper's solver (one step per frame)", onChange: later },
+    );
+    const solverNote = document.createElement("p");
+    solverNote.className = "small";
+    solverNote.textContent = "One semi-implicit Euler step per 1/60 s frame instead of four finer leapfrog sub-steps: "
+      + "the springs are integrated more coarsely, so the same wave swims a little less far here, and above about "
+      + "k = 8 000 N/m the fast tail outruns the step and the fish can blow up, which stops evolution from stiffening the springs.";
+    solver.append(paperSolver.el, solverNote);
     const reset = button("defaults", () => {
       for (const c of [density, rho, cAxial, cLateral]) c.set(c.spec.default);
       on.set(params.get("water").default !== 0);
+      paperSolver.set(false);
       later();
     });
-    controls.append(body, water, reset);
+    controls.append(body, water, solver, reset);
 
     const wave = { kind: "wave" } as const;
     const simulate = (p: Record<string, number>): Promise<Trajectory> =>
@@ -85,7 +113,10 @@ export const waterCell: Cell = {
           defaults = await simulate({});
           show(1, defaults);
         }
-        const p = { fish_density: density.value, rho: rho.value, c_axial: cAxial.value, c_lateral: cLateral.value, water: on.value ? 1 : 0 };
+        const p = {
+          fish_density: density.value, rho: rho.value, c_axial: cAxial.value, c_lateral: cLateral.value, water: on.value ? 1 : 0,
+          ...(paperSolver.value ? physx.params : {}),
+        };
         const t = await simulate(p);
         last = t;
         show(0, t);
@@ -94,7 +125,7 @@ export const waterCell: Cell = {
         const dz = t.depth[t.frames - 1]! - t.depth[0]!;
         const secs = ((t.frames - 1) * t.dt).toFixed(1);
         const vertical = Math.abs(dz) < 0.01 ? "stays at its depth" : dz > 0 ? `sinks ${fmt(dz)} m` : `floats up ${fmt(-dz)} m`;
-        status.textContent = `In ${secs} s the head swims ${headDistance(t).toFixed(2)} m (defaults: ${headDistance(defaults).toFixed(2)} m) and the fish ${vertical}${on.value ? "" : " (water off: no drag)"}.`;
+        status.textContent = `In ${secs} s the head swims ${headDistance(t).toFixed(2)} m (defaults: ${headDistance(defaults).toFixed(2)} m) and the fish ${vertical}${on.value ? "" : " (water off: no drag)"}${paperSolver.value ? " (the paper's solver)" : ""}.`;
         return t;
       } catch (e) {
         ctx.report(e);
@@ -102,6 +133,6 @@ export const waterCell: Cell = {
       }
     }
     run().catch(() => {});
-    return { api: { view, run, distance, depth, controls: { density, rho, cAxial, cLateral, on } } };
+    return { api: { view, run, distance, depth, controls: { density, rho, cAxial, cLateral, on, paperSolver } } };
   },
 };
