@@ -114,13 +114,7 @@ def _k_twice(m):
     k = statistics.median(m["k"])
     lo, hi = (2 * K_START * f for f in K_NEAR)
     return lo <= k <= hi, (f"k = {', '.join(f'{x:.0f}' for x in m['k'])} N/m (median {k:.0f} = "
-                           f"{k / K_START:.2f} × 5000); b = {', '.join(f'{x:.3g}' for x in m['b'])} N s/m"
-                           + _solver(m))
-
-
-def _solver(m):
-    """Where k goes depends on the solver (docs/results-why.md): name it."""
-    return f"; {m['solver']} solver" if m.get("solver") else ""
+                           f"{k / K_START:.2f} × 5000); b = {', '.join(f'{x:.3g}' for x in m['b'])} N s/m")
 
 
 def _reach(m):

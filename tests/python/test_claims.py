@@ -116,3 +116,12 @@ def test_experiment_3_gallery_genome_swims_to_goal_0_without_detour():
     detour = {c["key"]: c for c in claims.for_genome(m, 3)}["detour"]
     assert detour["verdict"] is True and detour["indicative"] is True
     assert "until goal 0 is reached at 2.43 s" in detour["evidence"]
+
+
+def test_the_claim_on_k_names_the_solver_it_was_judged_under():
+    rs = rows()
+    assert not verdicts(rs)["k-twice"][1].startswith("under")          # rows without a solver
+    for r in rs:
+        r["solver"] = "physx-like"
+    ev = verdicts(rs)["k-twice"][1]
+    assert ev.startswith("under the physx-like solver (substeps 1, integrator 1): experiment 2: holds in 2 of 2")
