@@ -87,6 +87,7 @@ export function toDescription(v: unknown): Description {
     genomeLayoutsByGroups: obj(d["genomeLayoutsByGroups"] ?? {}, "genomeLayoutsByGroups") as
       Description["genomeLayoutsByGroups"],
     optimisers: (d["optimisers"] ?? null) as Json,
+    solvers: (d["solvers"] ?? null) as Json,
   };
 }
 
