@@ -225,7 +225,8 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
 def analyse(g: dict, rep: Replay | None = None) -> dict:
     """Every measure of docs/results.md for one genome (files.load_genome output).
 
-    Keys: solver (the time parameters' preset, pysim.params.solver_name); fitness (product of the 4 goals, re-simulated) and stored_fitness (the file's);
+    Keys: solver (the time parameters' preset, pysim.params.solver_name);
+    fitness (product of the 4 goals, re-simulated) and stored_fitness (the file's);
     per_goal (4); k, b (3 per spring pair, N/m and N s/m; None where not evolved);
     u, v (3 pairs × [front, back]; None where not evolved); reach_time (s, per goal:
     rollout.reached_step × dt, None if not reached in the trial); trial (s);

@@ -28,6 +28,13 @@ def rows_of(folder: str, experiment: int = 2) -> list[dict]:
     return sorted(out, key=lambda r: r["seed"])
 
 
+def _count(key: str, c: dict) -> str:
+    """"experiment 2: holds in n of m runs" out of a claim's evidence (the k claim's starts
+    with the solver it was judged under)."""
+    ev = c["evidence"].split(": ", 1)[-1] if key == "k-twice" else c["evidence"]
+    return ev.split(" (")[0]
+
+
 def main(argv: list[str]) -> int:
     folders = argv or ["docs/runs", "docs/runs-physx"]
     print("| solver | seed | iterations | k per pair (N/m) | median k (N/m) | b per pair (N s/m) | "
@@ -50,8 +57,7 @@ def main(argv: list[str]) -> int:
     print()
     for folder, solver, med, cs in verdicts:
         print(f"- {solver} ({folder}): median over the runs of each run's median k {med:.0f} N/m; "
-              + "; ".join(f"{c['paper'].rstrip('.')} {'holds' if c['verdict'] else 'does not hold'}"
-                          f" ({c['evidence'].split(': ', 1)[-1].split(' (')[0] if key == 'k-twice' else c['evidence'].split(' (')[0]})"
+              + "; ".join(f"{c['paper'].rstrip('.')} {'holds' if c['verdict'] else 'does not hold'} ({_count(key, c)})"
                           for key, c in cs))
     return 0
 
