@@ -127,6 +127,16 @@ export interface Description {
    * pysim's order ("network", "network,springs", "network,attachments", ...) */
   genomeLayoutsByGroups: { [groups: string]: GenomeLayout };
   optimisers: OptimiserTable;
+  /** pysim.params.solvers_json(): named sets of the time parameters (substeps, integrator) */
+  solvers: SolverPreset[];
+}
+
+/** A named set of the engine's time parameters (pysim.params.SOLVERS). */
+export interface SolverPreset {
+  name: string;
+  params: { [name: string]: number };
+  source: "paper" | "choice";
+  doc: string;
 }
 
 // ---------------------------------------------------------------- trajectories

@@ -83,6 +83,9 @@ export const description = v.strictObject({
   genomeLayouts: layouts,
   genomeLayoutsByGroups: layouts,
   optimisers: optimiserTable,
+  solvers: v.array(v.strictObject({
+    name: v.string(), params: v.record(v.string(), num), source, doc: v.string(),
+  })),
 });
 
 // ---------------------------------------------------------------- simulate (arrays)
