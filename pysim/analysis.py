@@ -12,6 +12,7 @@ as in the paper (engine index 0..4, joint j between body j and j + 1); joint ang
 rad, positions in m, times in s.  A measure that cannot be computed (the fish did not
 move, the trial is shorter than the window) is None.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -25,23 +26,24 @@ from .params import solver_name
 from .rollout import Rollout, simulate_genome
 from .trajectory import derive
 
-AMPLITUDE_FROM = 1.0        # s: lateral amplitudes skip the start-up (first second)
-WAVE_WINDOW = (2.0, 5.0)    # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
-MIN_WINDOW = 0.5            # s: shortest window a measure is computed on
-PAD = 16                    # zero-padding factor of the FFT that locates the peak
-MIN_AMPLITUDE = 1e-6        # rad: joints moving less than this have no wave
-HARMONICS = 3               # spectral concentration counts the dominant frequency and 2 harmonics
-FACING = np.pi / 4          # rad: turn_time's cone (the body axis swings with each tail beat)
+AMPLITUDE_FROM = 1.0  # s: lateral amplitudes skip the start-up (first second)
+WAVE_WINDOW = (2.0, 5.0)  # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
+MIN_WINDOW = 0.5  # s: shortest window a measure is computed on
+PAD = 16  # zero-padding factor of the FFT that locates the peak
+MIN_AMPLITUDE = 1e-6  # rad: joints moving less than this have no wave
+HARMONICS = 3  # spectral concentration counts the dominant frequency and 2 harmonics
+FACING = np.pi / 4  # rad: turn_time's cone (the body axis swings with each tail beat)
 
 
 @dataclass(frozen=True, eq=False)
 class Replay:
     """One genome simulated towards each goal (fish index = position in `goals`)."""
+
     model: Model
     decoded: gen.Decoded
     fish: object
     rollout: Rollout
-    traj: dict               # trajectory.derive output, batch = len(goals)
+    traj: dict  # trajectory.derive output, batch = len(goals)
     goals: tuple
 
 
@@ -84,17 +86,21 @@ def lateral_amplitudes(t, com, head, tail, t_start=AMPLITUDE_FROM, t_end=None) -
     t = np.asarray(t, float)
     t_end = t[-1] if t_end is None else t_end
     sel = _window(t, t_start, t_end)
-    none = {"head_amplitude": None, "tail_amplitude": None, "t": None,
-            "head_deviation": None, "tail_deviation": None}
+    none = {"head_amplitude": None, "tail_amplitude": None, "t": None, "head_deviation": None, "tail_deviation": None}
     if sel is None:
         return none
     c, d = swimming_line(np.asarray(com)[sel])
     if np.ptp(np.abs(np.asarray(com)[sel] - c)) < 1e-9:
         return none
-    dev = lambda p: ((np.asarray(p)[sel] - c) * d.conjugate()).imag   # left of the line +
+    dev = lambda p: ((np.asarray(p)[sel] - c) * d.conjugate()).imag  # left of the line +
     hd, td = dev(head), dev(tail)
-    return {"head_amplitude": float(np.ptp(hd)), "tail_amplitude": float(np.ptp(td)),
-            "t": t[sel], "head_deviation": hd, "tail_deviation": td}
+    return {
+        "head_amplitude": float(np.ptp(hd)),
+        "tail_amplitude": float(np.ptp(td)),
+        "t": t[sel],
+        "head_deviation": hd,
+        "tail_deviation": td,
+    }
 
 
 def straightness(t, path, t_end=None, period=None) -> float | None:
@@ -193,8 +199,15 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
     """
     t = np.asarray(t, float)
     q = np.asarray(joint_angle, float)
-    out: dict[str, Any] = {"frequency": None, "period": None, "amplitude": None, "phase_lag": None,
-           "phase_lag_cycles": None, "amplitude_ratio": None, "window": list(window)}
+    out: dict[str, Any] = {
+        "frequency": None,
+        "period": None,
+        "amplitude": None,
+        "phase_lag": None,
+        "phase_lag_cycles": None,
+        "amplitude_ratio": None,
+        "window": list(window),
+    }
     sel = _window(t, *window)
     if sel is None:
         return out
@@ -206,7 +219,7 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
     nfft = PAD * n
     power = (np.abs(np.fft.rfft(xw, n=nfft, axis=0)) ** 2).sum(axis=1)
     freqs = np.fft.rfftfreq(nfft, dt)
-    power[freqs < 1.0 / (n * dt)] = 0.0        # below one cycle in the window: drift, not a wave
+    power[freqs < 1.0 / (n * dt)] = 0.0  # below one cycle in the window: drift, not a wave
     k = int(np.argmax(power))
     f = float(freqs[k])
     # amplitude of a sinusoid in the window from its Hann-windowed projection
@@ -214,11 +227,16 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
     amp = np.abs(c)
     if f <= 0 or amp.max() < MIN_AMPLITUDE:
         return out
-    steps = np.angle(c[:-1] * c[1:].conjugate())          # wrap(arg c_j − arg c_{j+1})
+    steps = np.angle(c[:-1] * c[1:].conjugate())  # wrap(arg c_j − arg c_{j+1})
     lag = float(steps.sum())
-    out.update(frequency=f, period=1.0 / f, amplitude=amp.tolist(), phase_lag=lag,
-               phase_lag_cycles=lag / (2 * np.pi),
-               amplitude_ratio=float(amp[-1] / amp[0]) if amp[0] > 0 else None)
+    out.update(
+        frequency=f,
+        period=1.0 / f,
+        amplitude=amp.tolist(),
+        phase_lag=lag,
+        phase_lag_cycles=lag / (2 * np.pi),
+        amplitude_ratio=float(amp[-1] / amp[0]) if amp[0] > 0 else None,
+    )
     return out
 
 
@@ -248,22 +266,23 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
     reach = [None if s < 0 else float(s * dt) for s in r.reached_step.tolist()]
     per_goal = r.fitness.tolist()
     t = tr["t"]
-    amp = lateral_amplitudes(t, tr["com"][i0], tr["head"][i0], tr["tail"][i0],
-                             t_end=reach[i0])
+    amp = lateral_amplitudes(t, tr["com"][i0], tr["head"][i0], tr["tail"][i0], t_end=reach[i0])
     wave = joint_wave(t, tr["joint_angle"][i0])
-    clean = {tip: (spectral_concentration(amp["t"], amp[f"{tip}_deviation"])
-                   if amp["t"] is not None else spectral_concentration([], []))
-             for tip in ("head", "tail")}
+    clean = {
+        tip: (
+            spectral_concentration(amp["t"], amp[f"{tip}_deviation"]) if amp["t"] is not None else spectral_concentration([], [])
+        )
+        for tip in ("head", "tail")
+    }
     f_tail = clean["tail"]["frequency"]
     speed = swimming_speed(t, tr["com"][i0], t_end=reach[i0])
-    turn = [turn_time(t, tr["com"][i], tr["head"][i], tr["tail"][i], tr["goal"][i])
-            for i in range(len(rep.goals))]
+    turn = [turn_time(t, tr["com"][i], tr["head"][i], tr["tail"][i], tr["goal"][i]) for i in range(len(rep.goals))]
     springs = "springs" in lay.groups
     att = "attachments" in lay.groups
     d = rep.decoded
     return {
         "groups": list(lay.groups),
-        "solver": solver_name(g["model_params"]),    # the claims on k name it (issue 16)
+        "solver": solver_name(g["model_params"]),  # the claims on k name it (issue 16)
         "fitness": float(np.prod(per_goal)) if not r.bad.any() else 0.0,
         "stored_fitness": g.get("fitness"),
         "per_goal": per_goal,
@@ -276,16 +295,13 @@ def analyse(g: dict, rep: Replay | None = None) -> dict:
         "trial": float(t[-1]),
         "head_amplitude": amp["head_amplitude"],
         "tail_amplitude": amp["tail_amplitude"],
-        "straightness": straightness(t, tr["com"][i0], t_end=reach[i0],
-                                     period=1.0 / f_tail if f_tail else None),
+        "straightness": straightness(t, tr["com"][i0], t_end=reach[i0], period=1.0 / f_tail if f_tail else None),
         "head_concentration": clean["head"]["concentration"],
         "tail_concentration": clean["tail"]["concentration"],
         "head_frequency": clean["head"]["frequency"],
         "tail_frequency": f_tail,
         "speed": speed,
-        "head_amplitude_per_speed": (amp["head_amplitude"] / speed
-                                     if speed and amp["head_amplitude"] is not None else None),
+        "head_amplitude_per_speed": (amp["head_amplitude"] / speed if speed and amp["head_amplitude"] is not None else None),
         "turn_time": turn,
-        **{key: wave[key] for key in ("frequency", "period", "amplitude", "phase_lag",
-                                      "phase_lag_cycles", "amplitude_ratio")},
+        **{key: wave[key] for key in ("frequency", "period", "amplitude", "phase_lag", "phase_lag_cycles", "amplitude_ratio")},
     }

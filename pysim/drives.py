@@ -17,12 +17,23 @@ from .params import Param
 # --wave read them). z's range (−1, 1) is the paper's; the wave is our teaching tool (the
 # paper drives the springs only by the network).
 Z = Param("z", 0.0, "1", -1.0, 1.0, "paper", "controller value of a spring pair", group="drive")
-WAVE = {p.name: p for p in (
-    Param("amplitude", 1.0, "1", 0.0, 1.0, "choice", "travelling wave: amplitude of z", group="drive"),
-    Param("frequency", 3.0, "Hz", 0.0, 30.0, "choice", "travelling wave: frequency", group="drive"),
-    Param("phase_lag", 1.0, "rad", -2 * np.pi, 2 * np.pi, "choice",
-          "travelling wave: phase lag from each spring pair to the next, head to tail", group="drive"),
-)}
+WAVE = {
+    p.name: p
+    for p in (
+        Param("amplitude", 1.0, "1", 0.0, 1.0, "choice", "travelling wave: amplitude of z", group="drive"),
+        Param("frequency", 3.0, "Hz", 0.0, 30.0, "choice", "travelling wave: frequency", group="drive"),
+        Param(
+            "phase_lag",
+            1.0,
+            "rad",
+            -2 * np.pi,
+            2 * np.pi,
+            "choice",
+            "travelling wave: phase lag from each spring pair to the next, head to tail",
+            group="drive",
+        ),
+    )
+}
 
 
 @dataclass(frozen=True)

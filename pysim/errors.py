@@ -3,6 +3,7 @@ and what came. Every check of a user's input (CLI arguments, files, share links,
 requests, parameters) raises it, so the page can show `.field`, `.allowed` and `.got`
 instead of parsing a message, and the CLI prints `str(e)` on one line and exits 2.
 """
+
 from __future__ import annotations
 
 import math
@@ -43,12 +44,15 @@ class FieldError(ValueError):
 
     def to_json(self) -> dict:
         """Plain data for the worker protocol: {field, allowed, got, message}."""
-        return {"field": self.field, "allowed": self.allowed,
-                "got": short_repr(self.got) if self.has_got else None, "message": str(self)}
+        return {
+            "field": self.field,
+            "allowed": self.allowed,
+            "got": short_repr(self.got) if self.has_got else None,
+            "message": str(self),
+        }
 
 
-def check_number(value: object, field: str, lo: float, hi: float, *, unit: str = "",
-                 integer: bool = False) -> float | int:
+def check_number(value: object, field: str, lo: float, hi: float, *, unit: str = "", integer: bool = False) -> float | int:
     """`value` as a float (an int when `integer`) if it is a finite number in [lo, hi];
     else FieldError. Booleans and strings are refused: JSON and the page send numbers."""
     kind = "an integer" if integer else "a number"

@@ -10,6 +10,7 @@ The web page drives `step()` itself, one iteration per message, so it can pause,
 and checkpoint between iterations.  The same seed gives the same numbers, also across
 a checkpoint and resume (the optimiser's RNG state is part of the checkpoint).
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -39,21 +40,21 @@ class ConfigError(FieldError):
 
 
 def _nested(prefix: str, e: FieldError) -> ConfigError:
-    return ConfigError(f"{prefix}.{e.field}", e.allowed, e.got) if e.has_got else \
-        ConfigError(f"{prefix}.{e.field}", e.allowed)
+    return ConfigError(f"{prefix}.{e.field}", e.allowed, e.got) if e.has_got else ConfigError(f"{prefix}.{e.field}", e.allowed)
 
 
 @dataclass(frozen=True)
 class RunConfig:
     """What a run evolves and how.  `groups` wins over `experiment` when both are given."""
-    experiment: int | None = 1          # 1, 2, 3 (SPEC §10) or None for a custom mix
-    groups: tuple | None = None         # gene groups; None: the experiment's preset
-    optimizer: str = "hybrid"           # a key of pysim.optim.REGISTRY
-    population: int = 50                # paper, Table 2
-    iterations: int = 500               # paper, Table 2
+
+    experiment: int | None = 1  # 1, 2, 3 (SPEC §10) or None for a custom mix
+    groups: tuple | None = None  # gene groups; None: the experiment's preset
+    optimizer: str = "hybrid"  # a key of pysim.optim.REGISTRY
+    population: int = 50  # paper, Table 2
+    iterations: int = 500  # paper, Table 2
     seed: int = 0
     optimizer_params: dict = field(default_factory=dict)  # overrides of the params dataclass
-    model_params: dict = field(default_factory=dict)      # overrides of pysim.params
+    model_params: dict = field(default_factory=dict)  # overrides of pysim.params
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)
@@ -79,13 +80,11 @@ class RunConfig:
         if not isinstance(self.optimizer_params, dict):
             raise ConfigError("optimizer_params", "an object", self.optimizer_params)
         try:
-            opt = make_params(self.optimizer, {**self.optimizer_params,
-                                               "population": int(self.population)})
+            opt = make_params(self.optimizer, {**self.optimizer_params, "population": int(self.population)})
         except FieldError as e:
             raise _nested("optimizer_params", e) from None
         # store every parameter, not only the overrides, so a file says it all
-        set_("optimizer_params", {k: v for k, v in params_dict(opt).items()
-                                  if k != "population"})
+        set_("optimizer_params", {k: v for k, v in params_dict(opt).items() if k != "population"})
         if not isinstance(self.model_params, dict):
             raise ConfigError("model_params", "an object", self.model_params)
         try:
@@ -98,8 +97,7 @@ class RunConfig:
         return genome.layout(self.groups)
 
     def opt_params(self):
-        return make_params(self.optimizer, {**self.optimizer_params,
-                                            "population": self.population})
+        return make_params(self.optimizer, {**self.optimizer_params, "population": self.population})
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -109,6 +107,7 @@ class RunConfig:
 
 def default_evaluate(model, decoded):
     from .rollout import evaluate
+
     return evaluate(model, decoded)
 
 
@@ -120,13 +119,12 @@ class Run:
         self.layout = config.layout
         self.evaluate = default_evaluate if evaluate is None else evaluate
         self._model = model
-        self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(),
-                                              np.random.default_rng(config.seed))
+        self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(), np.random.default_rng(config.seed))
         self.iteration = 0
         self.history: dict[str, list] = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": []}
-        self.best_genome: Any = None      # (n,) once an iteration has a finite fitness
+        self.best_genome: Any = None  # (n,) once an iteration has a finite fitness
         self.best_fitness = -np.inf
-        self.best_per_goal: Any = None    # (4,)
+        self.best_per_goal: Any = None  # (4,)
         self._stop = False
 
     # the model is built on first use: a stand-in evaluate may not need the engine
@@ -134,6 +132,7 @@ class Run:
     def model(self):
         if self._model is None:
             from .model import build_model
+
             self._model = build_model(self.config.model_params)
         return self._model
 
@@ -164,15 +163,20 @@ class Run:
         mean = float(f[ok].mean()) if ok.any() else float("nan")
         secs = time.perf_counter() - t0
         best = float(np.asarray(res.fitness, dtype=float).reshape(-1)[i])
-        for key, val in (("iteration", self.iteration), ("phase", phase),
-                         ("best", best), ("mean", mean), ("seconds", secs)):
+        for key, val in (("iteration", self.iteration), ("phase", phase), ("best", best), ("mean", mean), ("seconds", secs)):
             self.history[key].append(val)
         return {
-            "iteration": self.iteration, "iterations": self.config.iterations,
-            "phase": phase, "best": best, "mean": mean,
-            "best_per_goal": per_goal[i].tolist(), "flags": int(flags.sum()),
-            "best_ever": self.best_fitness, "best_ever_per_goal": self.best_per_goal.tolist(),
-            "genome": self.best_genome.tolist(), "seconds": secs,
+            "iteration": self.iteration,
+            "iterations": self.config.iterations,
+            "phase": phase,
+            "best": best,
+            "mean": mean,
+            "best_per_goal": per_goal[i].tolist(),
+            "flags": int(flags.sum()),
+            "best_ever": self.best_fitness,
+            "best_ever_per_goal": self.best_per_goal.tolist(),
+            "genome": self.best_genome.tolist(),
+            "seconds": secs,
             "next_phase": self.opt.phase,
         }
 
@@ -192,9 +196,14 @@ class Run:
             "config": self.config.to_dict(),
             "iteration": self.iteration,
             "history": {k: list(v) for k, v in self.history.items()},
-            "best": None if self.best_genome is None else {
-                "names": list(self.layout.names), "values": arr(self.best_genome),
-                "fitness": fnum(self.best_fitness), "per_goal": arr(self.best_per_goal)},
+            "best": None
+            if self.best_genome is None
+            else {
+                "names": list(self.layout.names),
+                "values": arr(self.best_genome),
+                "fitness": fnum(self.best_fitness),
+                "per_goal": arr(self.best_per_goal),
+            },
             "optimizer_state": self.opt.state_dict(),
         }
 

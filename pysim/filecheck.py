@@ -9,6 +9,7 @@ value in the file ("config.groups[0]", "optimizer_state.rng.state.inc").
 Ranges that pysim defines elsewhere (RunConfig, pysim.params, the optimisers' params,
 the gene bounds) stay there; `wrapped` turns their errors into FileFormatError.
 """
+
 from __future__ import annotations
 
 import math
@@ -74,12 +75,19 @@ def fields(d, allowed, where, optional=()) -> dict:
         raise _err(root(where), f"an object with fields {names}", d)
     for k in allowed:
         if k not in d:
-            raise _err(f"{where}{k}", "a value (the field is required)",
-                       message=f"{root(where)}: missing field(s) {[k for k in allowed if k not in d]}")
+            raise _err(
+                f"{where}{k}",
+                "a value (the field is required)",
+                message=f"{root(where)}: missing field(s) {[k for k in allowed if k not in d]}",
+            )
     unknown = sorted(set(d) - set(names))
     if unknown:
-        raise _err(f"{where}{unknown[0]}", f"only the fields {names}", d[unknown[0]],
-                   message=f"{root(where)}: unknown field(s) {unknown}; allowed: {names}")
+        raise _err(
+            f"{where}{unknown[0]}",
+            f"only the fields {names}",
+            d[unknown[0]],
+            message=f"{root(where)}: unknown field(s) {unknown}; allowed: {names}",
+        )
     return d
 
 
@@ -91,8 +99,7 @@ def string(v, field, choices=None) -> str:
 
 def integer(v, field, lo, hi) -> int:
     """An int in [lo, hi] (bools and floats refused: files write integers as integers)."""
-    if isinstance(v, bool) or not isinstance(v, int) or v.bit_length() > MAX_INT_BITS \
-            or not lo <= v <= hi:
+    if isinstance(v, bool) or not isinstance(v, int) or v.bit_length() > MAX_INT_BITS or not lo <= v <= hi:
         raise _err(field, f"an integer in [{lo}, {hi}]", v)
     return v
 

@@ -9,6 +9,7 @@ NaN, integer sizes, the optimiser's state) before anything uses it, and raises
 FileFormatError (a pysim.errors.FieldError) whose `.field` names the field. A file that
 loads resumes or replays without an exception (tests/python/test_files_fuzz.py).
 """
+
 from __future__ import annotations
 
 import json
@@ -26,30 +27,33 @@ from .statecheck import optimizer_state
 
 VERSION = 1
 FORMATS = ("pysim-run", "pysim-genome")
-RUN_FIELDS = ("format", "version", "pysim_version", "config", "iteration", "history",
-              "best", "optimizer_state")
-GENOME_FIELDS = ("format", "version", "pysim_version", "groups", "model_params", "names",
-                 "values", "fitness", "per_goal")
-CONFIG_FIELDS = ("experiment", "groups", "optimizer", "population", "iterations", "seed",
-                 "optimizer_params", "model_params")
+RUN_FIELDS = ("format", "version", "pysim_version", "config", "iteration", "history", "best", "optimizer_state")
+GENOME_FIELDS = ("format", "version", "pysim_version", "groups", "model_params", "names", "values", "fitness", "per_goal")
+CONFIG_FIELDS = ("experiment", "groups", "optimizer", "population", "iterations", "seed", "optimizer_params", "model_params")
 BEST_FIELDS = ("names", "values", "fitness", "per_goal")
 HISTORY_FIELDS = ("iteration", "phase", "best", "mean", "seconds")
 
 
 # -- writing ------------------------------------------------------------------------------
 
+
 def run_to_dict(run: Run) -> dict:
-    return {"format": "pysim-run", "version": VERSION, "pysim_version": __version__,
-            **run.state_dict()}
+    return {"format": "pysim-run", "version": VERSION, "pysim_version": __version__, **run.state_dict()}
 
 
 def genome_to_dict(groups, values, model_params=None, fitness=None, per_goal=None) -> dict:
     lay = genome.layout(groups)
-    return {"format": "pysim-genome", "version": VERSION, "pysim_version": __version__,
-            "groups": list(lay.groups), "model_params": make_model_params(model_params),
-            "names": list(lay.names), "values": np.asarray(values, float).tolist(),
-            "fitness": None if fitness is None else float(fitness),
-            "per_goal": None if per_goal is None else np.asarray(per_goal, float).tolist()}
+    return {
+        "format": "pysim-genome",
+        "version": VERSION,
+        "pysim_version": __version__,
+        "groups": list(lay.groups),
+        "model_params": make_model_params(model_params),
+        "names": list(lay.names),
+        "values": np.asarray(values, float).tolist(),
+        "fitness": None if fitness is None else float(fitness),
+        "per_goal": None if per_goal is None else np.asarray(per_goal, float).tolist(),
+    }
 
 
 def write_json(path, d: dict) -> None:
@@ -66,6 +70,7 @@ def save_run(path, run: Run) -> None:
 
 
 # -- reading ------------------------------------------------------------------------------
+
 
 def read_json(path) -> dict:
     try:
@@ -90,20 +95,24 @@ def parse_json(text: str, path="file"):
 
 def _header(d, fmt, where):
     if not isinstance(d, dict):
-        raise FileFormatError("file", "a JSON object (a pysim-run or pysim-genome file)", d,
-                              message="file: expected a JSON object")
+        raise FileFormatError(
+            "file", "a JSON object (a pysim-run or pysim-genome file)", d, message="file: expected a JSON object"
+        )
     f = d.get("format")
     if f not in FORMATS:
-        raise FileFormatError(f"{where}format", f"{list(FORMATS)}", f,
-                              message=f"format = {short_repr(f)}; allowed: {list(FORMATS)}")
+        raise FileFormatError(
+            f"{where}format", f"{list(FORMATS)}", f, message=f"format = {short_repr(f)}; allowed: {list(FORMATS)}"
+        )
     if fmt is not None and f != fmt:
-        raise FileFormatError(f"{where}format", repr(fmt), f,
-                              message=f"format = {f!r}; expected {fmt!r}")
+        raise FileFormatError(f"{where}format", repr(fmt), f, message=f"format = {f!r}; expected {fmt!r}")
     v = d.get("version")
     if v != VERSION or isinstance(v, bool) or not isinstance(v, int):
-        raise FileFormatError(f"{where}version", f"[{VERSION}]", d.get("version"),
-                              message=f"version = {short_repr(d.get('version'))} is not "
-                                      f"supported; allowed: [{VERSION}]")
+        raise FileFormatError(
+            f"{where}version",
+            f"[{VERSION}]",
+            d.get("version"),
+            message=f"version = {short_repr(d.get('version'))} is not supported; allowed: [{VERSION}]",
+        )
     fc.string(d.get("pysim_version"), f"{where}pysim_version")
 
 
@@ -116,8 +125,7 @@ def _genome_values(lay, names, values, where):
     if fc.all_fit([values], lay.lo, lay.hi):
         return np.array(values, dtype=float)
     for i, (v, g) in enumerate(zip(values, lay.genes)):
-        fc.number(v, f"{where}values[{i}]", g.lo, g.hi, "" if g.unit == "1" else g.unit,
-                  f"gene {g.name}")
+        fc.number(v, f"{where}values[{i}]", g.lo, g.hi, "" if g.unit == "1" else g.unit, f"gene {g.name}")
     return np.array(values, dtype=float)
 
 
@@ -131,22 +139,21 @@ def _groups(v, field):
 
 def _model_params(v, field):
     fc.plain_numbers(v, f"{field}.", depth=0)
-    return fc.wrapped(f"{field}.", field, "engine parameters (python -m pysim model)",
-                      make_model_params, v)
+    return fc.wrapped(f"{field}.", field, "engine parameters (python -m pysim model)", make_model_params, v)
 
 
 def _config(c, where) -> RunConfig:
     fc.fields(c, CONFIG_FIELDS, where)
     if c["experiment"] is not None:
-        fc.integer(c["experiment"], f"{where}experiment", min(genome.EXPERIMENTS),
-                   max(genome.EXPERIMENTS))
+        fc.integer(c["experiment"], f"{where}experiment", min(genome.EXPERIMENTS), max(genome.EXPERIMENTS))
     groups = _groups(c["groups"], f"{where}groups")
     fc.string(c["optimizer"], f"{where}optimizer")
     fc.plain_numbers(c["optimizer_params"], f"{where}optimizer_params.")
     _model_params(c["model_params"], f"{where}model_params")
     # RunConfig owns the ranges (population, iterations, seed, optimiser parameters)
-    return fc.wrapped(where, fc.root(where), "a run configuration (docs/run-file-schema.md)",
-                      RunConfig, **{**c, "groups": groups})
+    return fc.wrapped(
+        where, fc.root(where), "a run configuration (docs/run-file-schema.md)", RunConfig, **{**c, "groups": groups}
+    )
 
 
 def validate_run(d: dict, where="") -> dict:
@@ -157,8 +164,7 @@ def validate_run(d: dict, where="") -> dict:
     lay = cfg.layout
     it = d["iteration"]
     if isinstance(it, bool) or not isinstance(it, int) or not 0 <= it <= cfg.iterations:
-        raise FileFormatError(f"{where}iteration", f"an integer in [0, {cfg.iterations}] "
-                              f"(config.iterations)", it)
+        raise FileFormatError(f"{where}iteration", f"an integer in [0, {cfg.iterations}] (config.iterations)", it)
     h = fc.fields(d["history"], HISTORY_FIELDS, f"{where}history.")
     for key in HISTORY_FIELDS:
         fc.listed(h[key], f"{where}history.{key}", it, "entries (one per iteration done)")
@@ -220,15 +226,25 @@ def load_genome(path) -> dict:
     if d["format"] == "pysim-run":
         _in_file(path, validate_run, d)
         if d["best"] is None:
-            raise FileFormatError("best", "a run with a best genome (1 iteration or more)", None,
-                                  message=f"{path}: best: the run has no genome yet (0 iterations)")
+            raise FileFormatError(
+                "best",
+                "a run with a best genome (1 iteration or more)",
+                None,
+                message=f"{path}: best: the run has no genome yet (0 iterations)",
+            )
         cfg = d["config"]
-        return {"groups": genome.normalise_groups(cfg["groups"]),
-                "model_params": make_model_params(cfg["model_params"]),
-                "values": np.array(d["best"]["values"], float),
-                "fitness": d["best"]["fitness"], "per_goal": d["best"]["per_goal"]}
+        return {
+            "groups": genome.normalise_groups(cfg["groups"]),
+            "model_params": make_model_params(cfg["model_params"]),
+            "values": np.array(d["best"]["values"], float),
+            "fitness": d["best"]["fitness"],
+            "per_goal": d["best"]["per_goal"],
+        }
     _in_file(path, validate_genome, d)
-    return {"groups": tuple(genome.normalise_groups(d["groups"])),
-            "model_params": make_model_params(d["model_params"]),
-            "values": np.array(d["values"], float),
-            "fitness": d["fitness"], "per_goal": d["per_goal"]}
+    return {
+        "groups": tuple(genome.normalise_groups(d["groups"])),
+        "model_params": make_model_params(d["model_params"]),
+        "values": np.array(d["values"], float),
+        "fitness": d["fitness"],
+        "per_goal": d["per_goal"],
+    }

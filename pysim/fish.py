@@ -21,21 +21,21 @@ from .model import BACK_BODY, FRONT_BODY, N_PAIRS, Model
 
 SPAN = 4  # bodies a spring spans (front body, two between, back body)
 SPRING_FRONT = np.concatenate((FRONT_BODY, FRONT_BODY))  # (6,)
-SPAN_INDEX = SPRING_FRONT[:, None] + np.arange(SPAN)     # (6, 4) bodies spanned by each spring
+SPAN_INDEX = SPRING_FRONT[:, None] + np.arange(SPAN)  # (6, 4) bodies spanned by each spring
 
 
 @dataclass(frozen=True, eq=False)
 class Fish:
     """Batched spring constants: B fish, 6 springs."""
 
-    k: np.ndarray     # (B, 6) N/m
-    b: np.ndarray     # (B, 6) N s/m
-    u: np.ndarray     # (B, 3, 2) attachment along the body [front end, back end]
-    v: np.ndarray     # (B, 3, 2) lateral attachment, fraction of half-width (left spring)
-    l0: np.ndarray    # (B, 6) basic natural length = length in the straight pose, m
-    per_fish: bool    # attachments differ between fish: per-fish matrices (slower path)
-    ET: np.ndarray    # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
-    EcS: np.ndarray   # (6, 7) or (B, 6, 7) complex [conj(E) | 0]: spring generalised forces
+    k: np.ndarray  # (B, 6) N/m
+    b: np.ndarray  # (B, 6) N s/m
+    u: np.ndarray  # (B, 3, 2) attachment along the body [front end, back end]
+    v: np.ndarray  # (B, 3, 2) lateral attachment, fraction of half-width (left spring)
+    l0: np.ndarray  # (B, 6) basic natural length = length in the straight pose, m
+    per_fish: bool  # attachments differ between fish: per-fish matrices (slower path)
+    ET: np.ndarray  # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
+    EcS: np.ndarray  # (6, 7) or (B, 6, 7) complex [conj(E) | 0]: spring generalised forces
     EDT: np.ndarray | None  # (6, 12) [ET | Dᵀ] (shared attachments only)
     GEN: np.ndarray | None  # (18, 7) [model.GEN; −EcS] (shared attachments only)
     inv_sigma_l0: np.ndarray  # (B, 6) 1/(σ l0), for the network's spring inputs
@@ -68,26 +68,26 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
     u = _broadcast(p["attach_u"] if u is None else u, (batch, N_PAIRS, 2), "u")
     v = _broadcast(p["attach_v"] if v is None else v, (batch, N_PAIRS, 2), "v")
 
-    bodies = np.stack((FRONT_BODY, BACK_BODY), axis=1)            # (3, 2)
-    L = model.length[bodies]                                      # (3, 2)
-    s = u * L                                                     # from each body's front, m
+    bodies = np.stack((FRONT_BODY, BACK_BODY), axis=1)  # (3, 2)
+    L = model.length[bodies]  # (3, 2)
+    s = u * L  # from each body's front, m
     w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * u
-    beta = 0.5 * w * v                                            # left spring's lateral offset, m
+    beta = 0.5 * w * v  # left spring's lateral offset, m
     # Δ = −((L_a − s_a) + iβ_a) e_a − Σ_{a<k<b} L_k e_k − (s_b − iβ_b) e_b  (see module doc)
     sides = []
-    for sign in (1.0, -1.0):                                      # left, right
+    for sign in (1.0, -1.0):  # left, right
         C = np.empty((batch, N_PAIRS, SPAN), dtype=complex)
         C[:, :, 0] = -((L[:, 0] - s[:, :, 0]) + 1j * sign * beta[:, :, 0])
         C[:, :, 1] = -model.length[FRONT_BODY + 1]
         C[:, :, 2] = -model.length[FRONT_BODY + 2]
         C[:, :, 3] = -(s[:, :, 1] - 1j * sign * beta[:, :, 1])
         sides.append(C)
-    C = np.concatenate(sides, axis=1)                             # (B, 6, 4)
+    C = np.concatenate(sides, axis=1)  # (B, 6, 4)
     for a in (k3, b3, u, v):
         a.setflags(write=False)
-    E = np.zeros((batch, 6, model.length.size), dtype=complex)    # Δ_j = Σ_k E_jk e_k
+    E = np.zeros((batch, 6, model.length.size), dtype=complex)  # Δ_j = Σ_k E_jk e_k
     np.put_along_axis(E, np.broadcast_to(SPAN_INDEX, (batch, 6, SPAN)), C, axis=2)
-    EcS = np.concatenate((E.conj(), np.zeros((batch, 6, 1))), axis=2)   # a zero column: no Σ fw part
+    EcS = np.concatenate((E.conj(), np.zeros((batch, 6, 1))), axis=2)  # a zero column: no Σ fw part
     if per_fish:
         ET, EDT, GEN = E.transpose(0, 2, 1).copy(), None, None
     else:
@@ -100,9 +100,19 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
     one = np.ones((batch, model.length.size), dtype=complex)
     l0 = np.abs(spring_kinematics(per_fish, ET, EDT, one, one * 0)[0])
     l0.setflags(write=False)
-    return Fish(k=np.concatenate((k3, k3), 1), b=np.concatenate((b3, b3), 1), u=u, v=v,
-                l0=l0, per_fish=bool(per_fish), ET=ET, EcS=EcS, EDT=EDT, GEN=GEN,
-                inv_sigma_l0=1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0))
+    return Fish(
+        k=np.concatenate((k3, k3), 1),
+        b=np.concatenate((b3, b3), 1),
+        u=u,
+        v=v,
+        l0=l0,
+        per_fish=bool(per_fish),
+        ET=ET,
+        EcS=EcS,
+        EDT=EDT,
+        GEN=GEN,
+        inv_sigma_l0=1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0),
+    )
 
 
 def spring_kinematics(per_fish: bool, ET, EDT, e, w):
@@ -114,9 +124,9 @@ def spring_kinematics(per_fish: bool, ET, EDT, e, w):
     """
     B = e.shape[0]
     if per_fish:
-        dd = np.stack((e, w), axis=1) @ ET           # (B, 2, 6), a product per fish
+        dd = np.stack((e, w), axis=1) @ ET  # (B, 2, 6), a product per fish
         return dd[:, 0], dd[:, 1], None
-    dd = np.concatenate((e, w)) @ EDT                # (2B, 12)
+    dd = np.concatenate((e, w)) @ EDT  # (2B, 12)
     return dd[:B, :6], dd[B:, :6], dd[B:, 6:]
 
 
@@ -135,4 +145,3 @@ def attachment_offsets(model: Model, fish: Fish) -> np.ndarray:
     left = alpha + 1j * beta
     right = alpha - 1j * beta
     return np.concatenate((left, right), axis=1)
-

@@ -38,9 +38,9 @@ def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.nda
     vision vectors to the goal; s_i = clip((l_i − l0)/(σ l0), −1, 1) (SPEC §6 Choice).
     """
     e = unit(s.th)
-    to_goal = goal - (s.X[:, None] + e @ points)          # (B, 7): bodies, head tip
+    to_goal = goal - (s.X[:, None] + e @ points)  # (B, 7): bodies, head tip
     dist = np.abs(to_goal)
-    u = to_goal * e.conj()[:, _FRAME] / dist              # unit goal directions, each in its body's frame
+    u = to_goal * e.conj()[:, _FRAME] / dist  # unit goal directions, each in its body's frame
     facing = u.real @ FACING + 0.5
     d = dist[:, N]
     if not need_obs:

@@ -7,6 +7,7 @@ genes (k_j, b_j per pair) and attachment genes (u, v per pair end) are appended 
 their group is switched on.  Everything a GA, a file loader or the web page needs to
 know about a gene (name, bounds, start range, unit, group, neuron block) is here.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
@@ -20,11 +21,10 @@ from .model import N_PAIRS
 from .network import N_HIDDEN, N_IN, N_OUT
 from .params import PARAMS
 
-ENDS = ("f", "b")                 # attachment ends: front body, back body
+ENDS = ("f", "b")  # attachment ends: front body, back body
 
 GROUPS = ("network", "springs", "attachments")
-EXPERIMENTS = {1: ("network",), 2: ("network", "springs"),
-               3: ("network", "springs", "attachments")}
+EXPERIMENTS = {1: ("network",), 2: ("network", "springs"), 3: ("network", "springs", "attachments")}
 
 # The bounds of the spring and attachment genes are their model parameters' ranges.
 _bounds = lambda name: (float(PARAMS[name].lo), float(PARAMS[name].hi))
@@ -32,20 +32,25 @@ _bounds = lambda name: (float(PARAMS[name].lo), float(PARAMS[name].hi))
 # Per kind of gene: (bounds lo, hi), (start range lo, hi), unit, paper|choice, doc.
 # SPEC §7 'Choice: ranges' and the experiment-2/3 gene ranges.
 KINDS: dict[str, dict[str, Any]] = {
-    "w":     dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network",
-                  doc="input weight of a neuron"),
-    "theta": dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network",
-                  doc="threshold θ of a neuron"),
-    "gain":  dict(bounds=(0.05, 20.0), start=(0.5, 5.0), unit="1", group="network",
-                  doc="sigmoid gain a of a neuron"),
-    "k":     dict(bounds=_bounds("k"), start=(4000.0, 6000.0), unit="N/m",
-                  group="springs", doc="stiffness of spring pair j"),
-    "b":     dict(bounds=_bounds("b"), start=(0.0, 1.0), unit="N s/m",
-                  group="springs", doc="viscosity of spring pair j"),
-    "u":     dict(bounds=_bounds("attach_u"), start=(0.4, 0.6), unit="1", group="attachments",
-                  doc="attachment position along the body (0 front, 1 back)"),
-    "v":     dict(bounds=_bounds("attach_v"), start=(0.8, 1.0), unit="1", group="attachments",
-                  doc="lateral attachment position, fraction of the half-width (left +v)"),
+    "w": dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network", doc="input weight of a neuron"),
+    "theta": dict(bounds=(-10.0, 10.0), start=(-1.0, 1.0), unit="1", group="network", doc="threshold θ of a neuron"),
+    "gain": dict(bounds=(0.05, 20.0), start=(0.5, 5.0), unit="1", group="network", doc="sigmoid gain a of a neuron"),
+    "k": dict(bounds=_bounds("k"), start=(4000.0, 6000.0), unit="N/m", group="springs", doc="stiffness of spring pair j"),
+    "b": dict(bounds=_bounds("b"), start=(0.0, 1.0), unit="N s/m", group="springs", doc="viscosity of spring pair j"),
+    "u": dict(
+        bounds=_bounds("attach_u"),
+        start=(0.4, 0.6),
+        unit="1",
+        group="attachments",
+        doc="attachment position along the body (0 front, 1 back)",
+    ),
+    "v": dict(
+        bounds=_bounds("attach_v"),
+        start=(0.8, 1.0),
+        unit="1",
+        group="attachments",
+        doc="lateral attachment position, fraction of the half-width (left +v)",
+    ),
 }
 
 # Values of genes that are not evolved: the model's parameters (SPEC §3 experiment 1,
@@ -57,6 +62,7 @@ DEFAULTS = {kind: PARAMS[name].default for kind, name in PARAM_OF_KIND.items()}
 def defaults_from_params(params: dict) -> dict:
     """Not-evolved gene values from a model parameter dict (pysim.params.make_params)."""
     return {kind: float(params[name]) for kind, name in PARAM_OF_KIND.items()}
+
 
 # SPEC §8 'Choices': network genes mutate within their start range, the others
 # within their bounds (else mutation would pull k back to 5 000).
@@ -99,6 +105,7 @@ class Layout:
     blocks: (start, stop) index ranges a GA must keep whole: one per neuron for the
             network, one per gene for springs and attachments.
     """
+
     groups: tuple
     genes: tuple
     blocks: tuple
@@ -145,21 +152,26 @@ class Layout:
 
     @cached_property
     def mutate_lo(self):
-        return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes],
-                        self.start_lo, self.lo)
+        return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes], self.start_lo, self.lo)
 
     @cached_property
     def mutate_hi(self):
-        return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes],
-                        self.start_hi, self.hi)
+        return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes], self.start_hi, self.hi)
 
     def space(self):
         """The search space an optimiser needs (see pysim.optim.Space)."""
         from .optim import Space
-        return Space(lo=self.lo, hi=self.hi, start_lo=self.start_lo,
-                     start_hi=self.start_hi, mutate_lo=self.mutate_lo,
-                     mutate_hi=self.mutate_hi, blocks=self.blocks,
-                     block_mask=self.network_mask)
+
+        return Space(
+            lo=self.lo,
+            hi=self.hi,
+            start_lo=self.start_lo,
+            start_hi=self.start_hi,
+            mutate_lo=self.mutate_lo,
+            mutate_hi=self.mutate_hi,
+            blocks=self.blocks,
+            block_mask=self.network_mask,
+        )
 
 
 def normalise_groups(groups, field: str = "groups") -> tuple:
@@ -173,15 +185,21 @@ def normalise_groups(groups, field: str = "groups") -> tuple:
     if isinstance(groups, str):
         groups = [g.strip() for g in groups.split(",") if g.strip()]
     if not isinstance(groups, (list, tuple, set, frozenset)):
-        raise FieldError(field, f"a list of gene groups from {list(GROUPS)}", groups,
-                         message=f"expected a list of gene groups from {list(GROUPS)}, "
-                                 f"got {short_repr(groups)}")
+        raise FieldError(
+            field,
+            f"a list of gene groups from {list(GROUPS)}",
+            groups,
+            message=f"expected a list of gene groups from {list(GROUPS)}, got {short_repr(groups)}",
+        )
     bad = [(i, g) for i, g in enumerate(groups) if not isinstance(g, str) or g not in GROUPS]
     if bad:
         at = field if isinstance(groups, (set, frozenset)) else f"{field}[{bad[0][0]}]"
-        raise FieldError(at, f"{list(GROUPS)}", bad[0][1],
-                         message=f"unknown gene group(s) {short_repr([g for _, g in bad])}; "
-                                 f"allowed: {list(GROUPS)}")
+        raise FieldError(
+            at,
+            f"{list(GROUPS)}",
+            bad[0][1],
+            message=f"unknown gene group(s) {short_repr([g for _, g in bad])}; allowed: {list(GROUPS)}",
+        )
     present = set(groups) | {"network"}
     return tuple(g for g in GROUPS if g in present)
 
@@ -222,12 +240,12 @@ def layout_json(groups=("network",)) -> dict:
     return {
         "groups": list(lay.groups),
         "n": lay.n,
-        "genes": [dict(name=g.name, kind=g.kind, group=g.group, lo=g.lo, hi=g.hi,
-                       start_lo=g.start_lo, start_hi=g.start_hi, unit=g.unit)
-                  for g in lay.genes],
+        "genes": [
+            dict(name=g.name, kind=g.kind, group=g.group, lo=g.lo, hi=g.hi, start_lo=g.start_lo, start_hi=g.start_hi, unit=g.unit)
+            for g in lay.genes
+        ],
         "blocks": [list(b) for b in lay.blocks],
-        "kinds": {k: dict(v, bounds=list(v["bounds"]), start=list(v["start"]))
-                  for k, v in KINDS.items()},
+        "kinds": {k: dict(v, bounds=list(v["bounds"]), start=list(v["start"])) for k, v in KINDS.items()},
         "defaults": dict(DEFAULTS),
         "mutate_from": dict(MUTATE_FROM),
         "experiments": {str(k): list(v) for k, v in EXPERIMENTS.items()},
@@ -260,17 +278,18 @@ N_NETWORK = N_HIDDEN * (N_IN + 2) + N_OUT * (N_HIDDEN + 2)  # 126 (paper)
 @dataclass(frozen=True, eq=False)
 class Decoded:
     """P decoded genomes: what rollout builds fish and networks from (batch first)."""
-    W1: np.ndarray    # (P, 10, 8) hidden layer: input weights [input, neuron]
-    th1: np.ndarray   # (P, 8) thresholds θ
-    a1: np.ndarray    # (P, 8) sigmoid gains a
-    W2: np.ndarray    # (P, 8, 3) output layer
-    th2: np.ndarray   # (P, 3)
-    a2: np.ndarray    # (P, 3)
-    k: np.ndarray     # (P, 3) N/m per spring pair (the model's k when not evolved)
-    b: np.ndarray     # (P, 3) N s/m
-    u: np.ndarray     # (P, 3, 2) per pair, [front end, back end]: along the body, 0 front .. 1 back
-    v: np.ndarray     # (P, 3, 2) lateral fraction of the half-width, left spring +v
-    per_fish: bool    # attachments evolve: the engine's per-fish spring path
+
+    W1: np.ndarray  # (P, 10, 8) hidden layer: input weights [input, neuron]
+    th1: np.ndarray  # (P, 8) thresholds θ
+    a1: np.ndarray  # (P, 8) sigmoid gains a
+    W2: np.ndarray  # (P, 8, 3) output layer
+    th2: np.ndarray  # (P, 3)
+    a2: np.ndarray  # (P, 3)
+    k: np.ndarray  # (P, 3) N/m per spring pair (the model's k when not evolved)
+    b: np.ndarray  # (P, 3) N s/m
+    u: np.ndarray  # (P, 3, 2) per pair, [front end, back end]: along the body, 0 front .. 1 back
+    v: np.ndarray  # (P, 3, 2) lateral fraction of the half-width, left spring +v
+    per_fish: bool  # attachments evolve: the engine's per-fish spring path
 
     @property
     def population(self) -> int:
@@ -278,8 +297,7 @@ class Decoded:
 
     def take(self, start: int, stop: int) -> "Decoded":
         """Genomes start..stop-1."""
-        return replace(self, **{f.name: getattr(self, f.name)[start:stop] for f in fields(self)
-                                if f.name != "per_fish"})
+        return replace(self, **{f.name: getattr(self, f.name)[start:stop] for f in fields(self) if f.name != "per_fish"})
 
 
 def decode(lay: Layout, genomes, defaults=None) -> Decoded:
@@ -291,9 +309,12 @@ def decode(lay: Layout, genomes, defaults=None) -> Decoded:
     if g.ndim == 1:
         g = g[None, :]
     if g.ndim != 2 or g.shape[1] != lay.n:
-        raise FieldError("genomes", f"an array of shape (P, {lay.n}) for groups {list(lay.groups)}",
-                         np.shape(genomes), message=f"genomes must have shape (P, {lay.n}) for "
-                         f"groups {list(lay.groups)}, got {np.shape(genomes)}")
+        raise FieldError(
+            "genomes",
+            f"an array of shape (P, {lay.n}) for groups {list(lay.groups)}",
+            np.shape(genomes),
+            message=f"genomes must have shape (P, {lay.n}) for groups {list(lay.groups)}, got {np.shape(genomes)}",
+        )
     d = dict(DEFAULTS, **(defaults or {}))
     P = g.shape[0]
     out = {key: g[:, idx] for key, idx in _NET_INDEX.items()}

@@ -11,15 +11,17 @@ from __future__ import annotations
 import numpy as np
 
 # Table 1 (mm): length, height front/back, width front/back. Paper.
-TABLE1_MM = np.array([
-    # L,    h0,   h1,   w0,  w1
-    [600.0, 0.0, 800.0, 0.0, 300.0],     # 1 head
-    [900.0, 800.0, 1000.0, 300.0, 400.0],
-    [500.0, 1000.0, 800.0, 400.0, 300.0],
-    [300.0, 800.0, 400.0, 300.0, 150.0],
-    [200.0, 400.0, 300.0, 150.0, 100.0],
-    [500.0, 300.0, 600.0, 100.0, 0.0],   # 6 tail
-])
+TABLE1_MM = np.array(
+    [
+        # L,    h0,   h1,   w0,  w1
+        [600.0, 0.0, 800.0, 0.0, 300.0],  # 1 head
+        [900.0, 800.0, 1000.0, 300.0, 400.0],
+        [500.0, 1000.0, 800.0, 400.0, 300.0],
+        [300.0, 800.0, 400.0, 300.0, 150.0],
+        [200.0, 400.0, 300.0, 150.0, 100.0],
+        [500.0, 300.0, 600.0, 100.0, 0.0],  # 6 tail
+    ]
+)
 N_BODIES = 6
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(5)
@@ -62,8 +64,7 @@ def com_offsets(tab: np.ndarray) -> np.ndarray:
 def yaw_inertias(tab: np.ndarray, density: float) -> np.ndarray:
     """I = ∫ ρ h w [(s − s_c)² + w²/12] ds about each body's centre of mass (kg m^2)."""
     sc = com_offsets(tab)[:, None]
-    return density * _quad(tab, lambda s: height(tab, s) * width(tab, s)
-                           * ((s - sc) ** 2 + width(tab, s) ** 2 / 12.0))
+    return density * _quad(tab, lambda s: height(tab, s) * width(tab, s) * ((s - sc) ** 2 + width(tab, s) ** 2 / 12.0))
 
 
 def side_areas(tab: np.ndarray) -> np.ndarray:

@@ -23,11 +23,11 @@ from .params import make_params
 
 N = geo.N_BODIES  # 6 bodies
 N_JOINTS = N - 1
-N_PAIRS = 3       # spring pairs, left and right (paper)
-N_GOALS = 4       # goals ahead, left, behind, right (SPEC §9)
+N_PAIRS = 3  # spring pairs, left and right (paper)
+N_GOALS = 4  # goals ahead, left, behind, right (SPEC §9)
 GOALS = tuple(range(N_GOALS))
 FRONT_BODY = np.array([0, 1, 2])  # spring pair j joins body j ...
-BACK_BODY = FRONT_BODY + 3        # ... to body j + 3 (spans three joints; SPEC §3 Choice)
+BACK_BODY = FRONT_BODY + 3  # ... to body j + 3 (spans three joints; SPEC §3 Choice)
 
 
 @dataclass(frozen=True, eq=False)
@@ -35,42 +35,42 @@ class Model:
     """Constants of the fish and its environment. Arrays are read-only."""
 
     params: dict
-    tab: np.ndarray        # (6, 5) Table 1 in m: L, h0, h1, w0, w1
-    length: np.ndarray     # (6,) m
-    com: np.ndarray        # (6,) centre of mass from each body's front end, m
-    volume: np.ndarray     # (6,) m^3
-    mass: np.ndarray       # (6,) kg
-    inertia: np.ndarray    # (6,) yaw inertia about each body's centre of mass, kg m^2
-    total_mass: float      # kg
-    total_volume: float    # m^3
-    D: np.ndarray          # (6, 6) p_i = X + Σ_k D_ik e_k
-    G: np.ndarray          # (6, 6) Dᵀ diag(m) D, kg m^2
-    J: np.ndarray          # (5, 6) joint angle φ = J θ, φ_j = θ_j − θ_{j+1}
-    head_tip: np.ndarray   # (6,) head tip = X + Σ_k head_tip_k e_k
-    tail_tip: np.ndarray   # (6,) tail tip = X + Σ_k tail_tip_k e_k
+    tab: np.ndarray  # (6, 5) Table 1 in m: L, h0, h1, w0, w1
+    length: np.ndarray  # (6,) m
+    com: np.ndarray  # (6,) centre of mass from each body's front end, m
+    volume: np.ndarray  # (6,) m^3
+    mass: np.ndarray  # (6,) kg
+    inertia: np.ndarray  # (6,) yaw inertia about each body's centre of mass, kg m^2
+    total_mass: float  # kg
+    total_volume: float  # m^3
+    D: np.ndarray  # (6, 6) p_i = X + Σ_k D_ik e_k
+    G: np.ndarray  # (6, 6) Dᵀ diag(m) D, kg m^2
+    J: np.ndarray  # (5, 6) joint angle φ = J θ, φ_j = θ_j − θ_{j+1}
+    head_tip: np.ndarray  # (6,) head tip = X + Σ_k head_tip_k e_k
+    tail_tip: np.ndarray  # (6,) tail tip = X + Σ_k tail_tip_k e_k
     strip_alpha: np.ndarray  # (6, n) strip centre ahead of its body's centre of mass, m
-    k_lat: np.ndarray      # (6, n) ½ ρ C_lat A_strip (N s^2/m^2), 0 without water
-    k_ax: np.ndarray       # (6,) ½ ρ C_ax A_exposed (N s^2/m^2)
-    k_heave: float         # ½ ρ C_heave A_top (N s^2/m^2)
+    k_lat: np.ndarray  # (6, n) ½ ρ C_lat A_strip (N s^2/m^2), 0 without water
+    k_ax: np.ndarray  # (6,) ½ ρ C_ax A_exposed (N s^2/m^2)
+    k_heave: float  # ½ ρ C_heave A_top (N s^2/m^2)
     axial_area: np.ndarray  # (6,) m^2
-    side_area: np.ndarray   # (6,) m^2
-    top_area: np.ndarray    # (6,) m^2
-    joint_limit: float     # rad
-    goals: np.ndarray      # (4,) complex goal positions, m
-    eyes: np.ndarray       # (2,) complex unit vectors of the vision vectors in the head frame
+    side_area: np.ndarray  # (6,) m^2
+    top_area: np.ndarray  # (6,) m^2
+    joint_limit: float  # rad
+    goals: np.ndarray  # (4,) complex goal positions, m
+    eyes: np.ndarray  # (2,) complex unit vectors of the vision vectors in the head frame
     # derived constants for the hot path (pysim/physics.py)
-    DTc: np.ndarray        # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
-    GEN: np.ndarray        # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
-    JT: np.ndarray         # (6, 5)
-    JJ: np.ndarray         # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
+    DTc: np.ndarray  # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
+    GEN: np.ndarray  # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
+    JT: np.ndarray  # (6, 5)
+    JJ: np.ndarray  # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
     yaw_damping: np.ndarray  # (6 + 6n, 6): |v| -> each body's yaw drag damping Σ 2 k_lat α² |v|, N m s
-    JJ_limit: np.ndarray   # (5, 36): joint on -> Jᵀ diag(h (k_limit h + d_limit)) J flattened, the
-                           # joint limits' implicit term of H (physics.py)
-    GI: np.ndarray         # (6, 6) G + diag(I): H = GI ∘ cos(θ_k − θ_l)
-    J_limit: np.ndarray    # (5, 6) −k_limit J: a joint's limit torque on the headings
-    JT_damp: np.ndarray    # (6, 5) (d_limit / k_limit) Jᵀ: joint rates scaled to the limit's damping
-    drag_in: np.ndarray    # (18, 6 + 6n): [body-frame velocities (interleaved re, im), θ̇] -> [axial, strip lateral]
-    drag_out: np.ndarray   # (6 + 6n, 24): v|v| of those -> [body-frame forces (interleaved), yaw torques, 0]
+    JJ_limit: np.ndarray  # (5, 36): joint on -> Jᵀ diag(h (k_limit h + d_limit)) J flattened, the
+    # joint limits' implicit term of H (physics.py)
+    GI: np.ndarray  # (6, 6) G + diag(I): H = GI ∘ cos(θ_k − θ_l)
+    J_limit: np.ndarray  # (5, 6) −k_limit J: a joint's limit torque on the headings
+    JT_damp: np.ndarray  # (6, 5) (d_limit / k_limit) Jᵀ: joint rates scaled to the limit's damping
+    drag_in: np.ndarray  # (18, 6 + 6n): [body-frame velocities (interleaved re, im), θ̇] -> [axial, strip lateral]
+    drag_out: np.ndarray  # (6 + 6n, 24): v|v| of those -> [body-frame forces (interleaved), yaw torques, 0]
 
     @property
     def dt(self) -> float:
@@ -104,7 +104,7 @@ def drag_matrices(alpha: np.ndarray, k_ax: np.ndarray, k_lat: np.ndarray):
     gives the same numbers alone as in any batch (tests/python/test_physics.py).
     """
     n_b, n = alpha.shape
-    lat = n_b + np.arange(n_b * n).reshape(n_b, n)          # column of strip (i, s)
+    lat = n_b + np.arange(n_b * n).reshape(n_b, n)  # column of strip (i, s)
     body = np.arange(n_b)
     A = np.zeros((3 * n_b, n_b + n_b * n))
     A[2 * body, body] = 1.0
@@ -122,7 +122,7 @@ def yaw_damping(alpha: np.ndarray, k_lat: np.ndarray) -> np.ndarray:
     −∂τ_i/∂θ̇_i = Σ_s 2 k_lat α² |v_lateral| (N m s), the stiff part of the drag."""
     n_b, n = alpha.shape
     Y = np.zeros((n_b + n_b * n, n_b))
-    Y[n_b + np.arange(n_b * n).reshape(n_b, n), np.arange(n_b)[:, None]] = 2.0 * k_lat * alpha ** 2
+    Y[n_b + np.arange(n_b * n).reshape(n_b, n), np.arange(n_b)[:, None]] = 2.0 * k_lat * alpha**2
     return Y
 
 
@@ -141,7 +141,7 @@ def build_model(params: dict | None = None) -> Model:
     J[np.arange(N_JOINTS), np.arange(1, N)] = -1.0
 
     head_tip = D[0].copy()
-    head_tip[0] += com[0]                     # front end of body 0
+    head_tip[0] += com[0]  # front end of body 0
     tail_tip = D[N - 1].copy()
     tail_tip[N - 1] -= length[N - 1] - com[N - 1]
 
@@ -156,28 +156,55 @@ def build_model(params: dict | None = None) -> Model:
     eye = np.deg2rad(p["eye_angle_deg"])
 
     arrays = dict(
-        tab=tab, length=length, com=com, volume=volume, mass=mass, inertia=inertia, D=D, G=G, J=J,
-        head_tip=head_tip, tail_tip=tail_tip, strip_alpha=com[:, None] - s_mid,
-        k_lat=half_rho * p["c_lateral"] * strip_side, k_ax=half_rho * p["c_axial"] * axial_area,
-        axial_area=axial_area, side_area=geo.side_areas(tab), top_area=top_area,
-        goals=L_goal * np.array([1, 1j, -1, -1j]),       # ahead, left, behind, right (SPEC §9 Choice)
-        eyes=np.exp(1j * np.array([eye, -eye])),          # forward-left, forward-right
+        tab=tab,
+        length=length,
+        com=com,
+        volume=volume,
+        mass=mass,
+        inertia=inertia,
+        D=D,
+        G=G,
+        J=J,
+        head_tip=head_tip,
+        tail_tip=tail_tip,
+        strip_alpha=com[:, None] - s_mid,
+        k_lat=half_rho * p["c_lateral"] * strip_side,
+        k_ax=half_rho * p["c_axial"] * axial_area,
+        axial_area=axial_area,
+        side_area=geo.side_areas(tab),
+        top_area=top_area,
+        goals=L_goal * np.array([1, 1j, -1, -1j]),  # ahead, left, behind, right (SPEC §9 Choice)
+        eyes=np.exp(1j * np.array([eye, -eye])),  # forward-left, forward-right
     )
     drag_in, drag_out = drag_matrices(arrays["strip_alpha"], arrays["k_ax"], arrays["k_lat"])
-    arrays.update(DTc=D.T.astype(complex), JT=J.T.copy(),
-                  JJ=np.einsum("ji,jk->jik", J, J).reshape(N_JOINTS, N * N),
-                  drag_in=drag_in, drag_out=drag_out)
+    arrays.update(
+        DTc=D.T.astype(complex),
+        JT=J.T.copy(),
+        JJ=np.einsum("ji,jk->jik", J, J).reshape(N_JOINTS, N * N),
+        drag_in=drag_in,
+        drag_out=drag_out,
+    )
     h = p["dt"] / p["substeps"]
     kl, dl = p["limit_stiffness"], p["limit_damping"]
     yaw = yaw_damping(arrays["strip_alpha"], arrays["k_lat"])
-    arrays.update(J_limit=-kl * J, JT_damp=(dl / kl) * J.T, yaw_damping=yaw, GI=G + np.diag(inertia),
-                  JJ_limit=arrays["JJ"] * (h * (kl * h + dl)),
-                  GEN=np.concatenate((np.c_[D, np.full(N, h / mass.sum())], np.c_[-1j * G, np.zeros(N)])))
+    arrays.update(
+        J_limit=-kl * J,
+        JT_damp=(dl / kl) * J.T,
+        yaw_damping=yaw,
+        GI=G + np.diag(inertia),
+        JJ_limit=arrays["JJ"] * (h * (kl * h + dl)),
+        GEN=np.concatenate((np.c_[D, np.full(N, h / mass.sum())], np.c_[-1j * G, np.zeros(N)])),
+    )
     for a in arrays.values():
         a.setflags(write=False)
-    return Model(params=p, total_mass=float(mass.sum()), total_volume=float(volume.sum()),
-                 k_heave=float(half_rho * p["c_heave"] * top_area.sum()),
-                 joint_limit=float(np.deg2rad(p["joint_limit_deg"])), **arrays)
+    return Model(
+        params=p,
+        total_mass=float(mass.sum()),
+        total_volume=float(volume.sum()),
+        k_heave=float(half_rho * p["c_heave"] * top_area.sum()),
+        joint_limit=float(np.deg2rad(p["joint_limit_deg"])),
+        **arrays,
+    )
 
 
 def describe_model(model: Model) -> dict:
@@ -186,20 +213,37 @@ def describe_model(model: Model) -> dict:
     bodies = []
     for i in range(N):
         L, h0, h1, w0, w1 = model.tab[i]
-        bodies.append(dict(
-            index=i, name=names[i], length=L, height_front=h0, height_back=h1,
-            width_front=w0, width_back=w1, com_from_front=float(model.com[i]),
-            volume=float(model.volume[i]), mass=float(model.mass[i]), inertia=float(model.inertia[i]),
-            axial_area=float(model.axial_area[i]), side_area=float(model.side_area[i]),
-            top_area=float(model.top_area[i])))
+        bodies.append(
+            dict(
+                index=i,
+                name=names[i],
+                length=L,
+                height_front=h0,
+                height_back=h1,
+                width_front=w0,
+                width_back=w1,
+                com_from_front=float(model.com[i]),
+                volume=float(model.volume[i]),
+                mass=float(model.mass[i]),
+                inertia=float(model.inertia[i]),
+                axial_area=float(model.axial_area[i]),
+                side_area=float(model.side_area[i]),
+                top_area=float(model.top_area[i]),
+            )
+        )
     return dict(
-        bodies=bodies, units=dict(length="m", mass="kg", inertia="kg m^2", area="m^2"),
-        total_mass=model.total_mass, total_volume=model.total_volume,
+        bodies=bodies,
+        units=dict(length="m", mass="kg", inertia="kg m^2", area="m^2"),
+        total_mass=model.total_mass,
+        total_volume=model.total_volume,
         total_length=float(model.length.sum()),
         frontal_area=float(model.axial_area.sum()),
         head_tip_ahead_of_com=float(model.head_tip.sum()),
         joint_limit_deg=float(np.rad2deg(model.joint_limit)),
-        springs=dict(front_body=FRONT_BODY.tolist(), back_body=BACK_BODY.tolist(),
-                     order="[left 0, left 1, left 2, right 0, right 1, right 2]"),
+        springs=dict(
+            front_body=FRONT_BODY.tolist(),
+            back_body=BACK_BODY.tolist(),
+            order="[left 0, left 1, left 2, right 0, right 1, right 2]",
+        ),
         goals=[[float(g.real), float(g.imag)] for g in model.goals],
     )

@@ -26,8 +26,12 @@ class Net:
 def make_net(W1, th1, a1, W2, th2, a2, repeat: int = 1) -> Net:
     """Fold gains into weights; `repeat` tiles the batch (one copy per goal: fish g*P + i)."""
     h1, h2 = 0.5 * np.asarray(a1, float), 0.5 * np.asarray(a2, float)
-    parts = (np.asarray(W1, float) * h1[:, None, :], h1 * np.asarray(th1, float),
-             np.asarray(W2, float) * h2[:, None, :], h2 * np.asarray(th2, float))
+    parts = (
+        np.asarray(W1, float) * h1[:, None, :],
+        h1 * np.asarray(th1, float),
+        np.asarray(W2, float) * h2[:, None, :],
+        h2 * np.asarray(th2, float),
+    )
     # C-contiguous whatever the genome's layout: numpy takes a different product routine
     # (different bits) for strided operands, and a fish must compute the same alone or in any batch
     reps = [np.ascontiguousarray(np.concatenate([a] * repeat, axis=0)) for a in parts]

@@ -15,6 +15,7 @@ CPython only (Pyodide has no processes; the page has its own worker pool). The p
 are spawned: a script that makes a pool needs the `if __name__ == "__main__":` guard
 (`python -m pysim` has it).
 """
+
 from __future__ import annotations
 
 import multiprocessing
@@ -31,7 +32,7 @@ from .model import Model
 MAX_WORKERS = 64
 
 _model: Model | None = None  # in a pool process: the model its initializer built
-_blas_limit = None   # in a pool process: threadpoolctl's limit, kept alive
+_blas_limit = None  # in a pool process: threadpoolctl's limit, kept alive
 
 
 def _start(model_params: dict) -> None:
@@ -39,13 +40,16 @@ def _start(model_params: dict) -> None:
     global _model, _blas_limit
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     from threadpoolctl import threadpool_limits
+
     _blas_limit = threadpool_limits(limits=1)
     from .model import build_model
+
     _model = build_model(model_params)
 
 
 def _evaluate(decoded: Decoded):
     from .rollout import evaluate
+
     assert _model is not None, "the pool's initializer builds the model"
     cpu = time.process_time()
     e = evaluate(_model, decoded)
@@ -55,6 +59,7 @@ def _evaluate(decoded: Decoded):
 def blas_threads() -> int:
     """This process's BLAS threads (for tests and the bench)."""
     from threadpoolctl import threadpool_info
+
     return max((i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"), default=1)
 
 
@@ -85,11 +90,13 @@ class EvaluationPool:
         self.workers = workers
         self.last_cpu_seconds: list[float] = []  # each chunk's CPU time in the last call
         # spawn: fresh interpreters (no forked threads or BLAS state from the caller)
-        self._ex = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                                       initializer=_start, initargs=(self.params,))
+        self._ex = ProcessPoolExecutor(
+            workers, mp_context=multiprocessing.get_context("spawn"), initializer=_start, initargs=(self.params,)
+        )
 
     def __call__(self, model, decoded: Decoded):
         from .rollout import Evaluation
+
         if model is not None and dict(model.params) != self.params:
             raise ValueError("EvaluationPool: the model's parameters differ from the pool's")
         chunk = chunks(decoded.population, self.workers)

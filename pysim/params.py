@@ -48,53 +48,144 @@ class ParamError(FieldError):
 
 
 _P = Param
-PARAMS: dict[str, Param] = {p.name: p for p in [
-    # water and body
-    _P("rho", 1000.0, "kg/m^3", 500.0, 2000.0, "paper", "water density", group="water"),
-    _P("g", 9.81, "m/s^2", 0.0, 30.0, "choice", "gravitational acceleration", group="water"),
-    _P("fish_density", 1000.0, "kg/m^3", 500.0, 2000.0, "paper",
-       "density of every body; equal to water density, gravity and buoyancy cancel", group="body"),
-    _P("water", 1.0, "on/off", 0.0, 1.0, "choice", "1: drag on; 0: no drag (vacuum-like test mode)",
-       integer=True, group="water"),
-    _P("c_axial", 0.2, "1", 0.0, 5.0, "choice", "drag coefficient along the body (exposed frontal area)", group="water"),
-    _P("c_lateral", 1.2, "1", 0.0, 5.0, "choice", "drag coefficient side-on (side area)", group="water"),
-    _P("c_heave", 1.2, "1", 0.0, 5.0, "choice", "drag coefficient of vertical (depth) motion, top area", group="water"),
-    _P("strips", 4, "per body", 1, 16, "choice", "drag strips along each body (captures rotation)",
-       integer=True, group="water"),
-    # springs
-    _P("k", 5000.0, "N/m", 1000.0, 20000.0, "paper", "spring stiffness (experiment 1)", group="springs"),
-    _P("b", 0.1, "N*s/m", 0.0, 200.0, "paper", "spring viscosity (experiment 1)", group="springs"),
-    _P("sigma", 0.15, "1", 0.0, 0.5, "paper", "maximum relative change of a spring's natural length", group="springs"),
-    _P("attach_u", 0.5, "1", 0.0, 1.0, "choice", "default attachment: fraction of body length from its front",
-       group="springs"),
-    _P("attach_v", 1.0, "1", -1.0, 1.0, "choice", "default attachment: fraction of half-width (left spring +v)",
-       group="springs"),
-    # joints
-    _P("joint_limit_deg", 60.0, "deg", 1.0, 90.0, "paper", "hinge angle limit (+-)", group="body"),
-    _P("limit_stiffness", 1.0e6, "N*m/rad", 1.0e3, 1.0e7, "choice",
-       "stiffness of the one-sided joint-limit spring (integrated implicitly)", group="body"),
-    _P("limit_damping", 2.0e3, "N*m*s/rad", 0.0, 1.0e6, "choice",
-       "damping of the joint-limit spring while a joint is past its limit", group="body"),
-    # sensing and goals
-    _P("eye_angle_deg", 30.0, "deg", 0.0, 90.0, "choice", "vision vectors at +- this angle from the head axis",
-       group="task"),
-    _P("goal_distance", 10.0, "m", 1.0, 100.0, "paper", "distance of each goal from the start centre of mass",
-       group="task"),
-    _P("goal_radius", 0.5, "m", 0.01, 5.0, "choice", "the goal counts as reached when the head tip is this close",
-       group="task"),
-    # time
-    _P("dt", 1.0 / 60.0, "s", 1.0 / 1000.0, 0.1, "paper", "control step (the network acts once per step)",
-       group="time"),
-    _P("steps", 300, "steps", 1, 100000, "paper", "control steps per trial (300 = 5 s)", integer=True, group="time"),
-    _P("substeps", 4, "per step", 1, 256, "choice", "integrator sub-steps inside one control step",
-       integer=True, group="time"),
-    _P("integrator", 2, "1", 1, 2, "choice",
-       "1: semi-implicit Euler; 2: leapfrog (velocities at half sub-steps, extrapolated by half "
-       "a sub-step for the velocity-dependent forces; second order between joint-limit contacts)",
-       integer=True, group="time"),
-    _P("max_speed", 50.0, "m/s", 1.0, 1.0e4, "choice",
-       "guard: a body faster than this (or NaN/inf) flags the fish as diverged; fitness 0", group="time"),
-]}
+PARAMS: dict[str, Param] = {
+    p.name: p
+    for p in [
+        # water and body
+        _P("rho", 1000.0, "kg/m^3", 500.0, 2000.0, "paper", "water density", group="water"),
+        _P("g", 9.81, "m/s^2", 0.0, 30.0, "choice", "gravitational acceleration", group="water"),
+        _P(
+            "fish_density",
+            1000.0,
+            "kg/m^3",
+            500.0,
+            2000.0,
+            "paper",
+            "density of every body; equal to water density, gravity and buoyancy cancel",
+            group="body",
+        ),
+        _P(
+            "water",
+            1.0,
+            "on/off",
+            0.0,
+            1.0,
+            "choice",
+            "1: drag on; 0: no drag (vacuum-like test mode)",
+            integer=True,
+            group="water",
+        ),
+        _P("c_axial", 0.2, "1", 0.0, 5.0, "choice", "drag coefficient along the body (exposed frontal area)", group="water"),
+        _P("c_lateral", 1.2, "1", 0.0, 5.0, "choice", "drag coefficient side-on (side area)", group="water"),
+        _P("c_heave", 1.2, "1", 0.0, 5.0, "choice", "drag coefficient of vertical (depth) motion, top area", group="water"),
+        _P(
+            "strips",
+            4,
+            "per body",
+            1,
+            16,
+            "choice",
+            "drag strips along each body (captures rotation)",
+            integer=True,
+            group="water",
+        ),
+        # springs
+        _P("k", 5000.0, "N/m", 1000.0, 20000.0, "paper", "spring stiffness (experiment 1)", group="springs"),
+        _P("b", 0.1, "N*s/m", 0.0, 200.0, "paper", "spring viscosity (experiment 1)", group="springs"),
+        _P("sigma", 0.15, "1", 0.0, 0.5, "paper", "maximum relative change of a spring's natural length", group="springs"),
+        _P(
+            "attach_u",
+            0.5,
+            "1",
+            0.0,
+            1.0,
+            "choice",
+            "default attachment: fraction of body length from its front",
+            group="springs",
+        ),
+        _P(
+            "attach_v",
+            1.0,
+            "1",
+            -1.0,
+            1.0,
+            "choice",
+            "default attachment: fraction of half-width (left spring +v)",
+            group="springs",
+        ),
+        # joints
+        _P("joint_limit_deg", 60.0, "deg", 1.0, 90.0, "paper", "hinge angle limit (+-)", group="body"),
+        _P(
+            "limit_stiffness",
+            1.0e6,
+            "N*m/rad",
+            1.0e3,
+            1.0e7,
+            "choice",
+            "stiffness of the one-sided joint-limit spring (integrated implicitly)",
+            group="body",
+        ),
+        _P(
+            "limit_damping",
+            2.0e3,
+            "N*m*s/rad",
+            0.0,
+            1.0e6,
+            "choice",
+            "damping of the joint-limit spring while a joint is past its limit",
+            group="body",
+        ),
+        # sensing and goals
+        _P("eye_angle_deg", 30.0, "deg", 0.0, 90.0, "choice", "vision vectors at +- this angle from the head axis", group="task"),
+        _P("goal_distance", 10.0, "m", 1.0, 100.0, "paper", "distance of each goal from the start centre of mass", group="task"),
+        _P(
+            "goal_radius",
+            0.5,
+            "m",
+            0.01,
+            5.0,
+            "choice",
+            "the goal counts as reached when the head tip is this close",
+            group="task",
+        ),
+        # time
+        _P("dt", 1.0 / 60.0, "s", 1.0 / 1000.0, 0.1, "paper", "control step (the network acts once per step)", group="time"),
+        _P("steps", 300, "steps", 1, 100000, "paper", "control steps per trial (300 = 5 s)", integer=True, group="time"),
+        _P(
+            "substeps",
+            4,
+            "per step",
+            1,
+            256,
+            "choice",
+            "integrator sub-steps inside one control step",
+            integer=True,
+            group="time",
+        ),
+        _P(
+            "integrator",
+            2,
+            "1",
+            1,
+            2,
+            "choice",
+            "1: semi-implicit Euler; 2: leapfrog (velocities at half sub-steps, extrapolated by half "
+            "a sub-step for the velocity-dependent forces; second order between joint-limit contacts)",
+            integer=True,
+            group="time",
+        ),
+        _P(
+            "max_speed",
+            50.0,
+            "m/s",
+            1.0,
+            1.0e4,
+            "choice",
+            "guard: a body faster than this (or NaN/inf) flags the fish as diverged; fitness 0",
+            group="time",
+        ),
+    ]
+}
 
 
 @dataclass(frozen=True)
@@ -107,14 +198,25 @@ class Solver:
     doc: str
 
 
-SOLVERS: dict[str, Solver] = {s.name: s for s in [
-    Solver("default", {"substeps": 4, "integrator": 2}, "choice",
-           "leapfrog, 4 sub-steps per 1/60 s control step: the engine's defaults (docs/choices.md)"),
-    Solver("physx-like", {"substeps": 1, "integrator": 1}, "choice",
-           "the paper's solver as we read it (PhysX): semi-implicit Euler, one step per 1/60 s "
-           "control step, joint limits and yaw drag as in the default; research only "
-           "(docs/results-why.md: it goes unstable above about k = 8 000 N/m)"),
-]}
+SOLVERS: dict[str, Solver] = {
+    s.name: s
+    for s in [
+        Solver(
+            "default",
+            {"substeps": 4, "integrator": 2},
+            "choice",
+            "leapfrog, 4 sub-steps per 1/60 s control step: the engine's defaults (docs/choices.md)",
+        ),
+        Solver(
+            "physx-like",
+            {"substeps": 1, "integrator": 1},
+            "choice",
+            "the paper's solver as we read it (PhysX): semi-implicit Euler, one step per 1/60 s "
+            "control step, joint limits and yaw drag as in the default; research only "
+            "(docs/results-why.md: it goes unstable above about k = 8 000 N/m)",
+        ),
+    ]
+}
 
 
 def solver_params(name: str) -> dict:
@@ -147,8 +249,12 @@ def make_params(overrides: dict | None = None, **kw) -> dict:
     out = {name: p.default for name, p in PARAMS.items()}
     for name, value in {**(overrides or {}), **kw}.items():
         if name not in PARAMS:
-            raise ParamError(name, f"a known parameter: {', '.join(PARAMS)}", name,
-                             message=f"unknown parameter {name!r}; known: {', '.join(PARAMS)}")
+            raise ParamError(
+                name,
+                f"a known parameter: {', '.join(PARAMS)}",
+                name,
+                message=f"unknown parameter {name!r}; known: {', '.join(PARAMS)}",
+            )
         out[name] = PARAMS[name].check(value)
     return out
 

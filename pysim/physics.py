@@ -59,7 +59,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base, ext=0.0,
     """
     e = unit(th)
     ec = e.conj()
-    w = e * (1j * thd)                                   # d/dt e
+    w = e * (1j * thd)  # d/dt e
     # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
     d, dv, pv = spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, w)
     if pv is None:
@@ -74,7 +74,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base, ext=0.0,
     v = np.concatenate((U.view(np.float64), thd), axis=1) @ model.drag_in
     av = np.abs(v)
     out = (v * av) @ model.drag_out
-    fw = out[:, :2 * N].view(np.complex128) * e          # world-frame force on each body
+    fw = out[:, : 2 * N].view(np.complex128) * e  # world-frame force on each body
     # generalised forces Q = Im(ē ∘ g) + τ with g = fw D − Σ conj(E) T n + (e θ̇²) G;
     # the product's 7th column is (h/M) Σ fw, the total external force's velocity change
     if fish.per_fish:
@@ -85,7 +85,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base, ext=0.0,
     # (N m s) is linearly implicit, c h/2 in H and c ext on the right (the torque at the
     # velocity the sub-step ends with, not at the extrapolated one)
     c = av @ model.yaw_damping
-    Q = (ec * g[:, :N]).imag + out[:, 2 * N:3 * N] + c * ext
+    Q = (ec * g[:, :N]).imag + out[:, 2 * N : 3 * N] + c * ext
     # joint limits: a stiff spring-damper on every joint that would pass its limit by
     # the end of the sub-step, its stiffness and damping folded into H (linearly implicit);
     # torque −k_lim (over + (d_lim/k_lim) φ̇0) through the model's scaled J matrices
@@ -116,12 +116,12 @@ def mass_matrix(model: Model, e, fold=None, diagonal=None):
     fish (exactly symmetric; in Pyodide faster than a complex outer product, in CPython
     slower); diag(I) rides on G's diagonal (model.GI), where cos² + sin² = 1 to round-off.
     """
-    ev = e.view(np.float64).reshape(e.shape + (2,))      # (B, 6, [cos, sin])
+    ev = e.view(np.float64).reshape(e.shape + (2,))  # (B, 6, [cos, sin])
     H = (ev @ ev.swapaxes(1, 2)) * model.GI
     if fold is None:
         return H
     if diagonal is not None:
-        fold[:, ::N + 1] += diagonal                     # its diagonal entries
+        fold[:, :: N + 1] += diagonal  # its diagonal entries
     return H + fold.reshape(H.shape)
 
 
@@ -154,7 +154,7 @@ def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
     lnat = natural_lengths(model, fish, z)
     leap = p["integrator"] == 2
     th, thd, Xd = state.th, state.thd, state.Xd[:, None]
-    ext = (0.5 * h) * state.acc if leap else 0.0          # the leapfrog's extrapolation h/2 θ̈
+    ext = (0.5 * h) * state.acc if leap else 0.0  # the leapfrog's extrapolation h/2 θ̈
     Xsum = 0.0
     slack = model.joint_limit + LIMIT_SLACK
     with np.errstate(all="ignore"):
@@ -163,11 +163,10 @@ def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
             thd1 = thd + h * acc
             th1 = th + h * thd1
             phi = th1 @ model.JT
-            if np.abs(phi).max() > slack:                  # rare (NaN is not: the guard's job)
+            if np.abs(phi).max() > slack:  # rare (NaN is not: the guard's job)
                 extra = (np.abs(phi) > slack) & ~on
                 if extra.any():
-                    acc, dXd, on = accelerations(model, fish, th, thd + ext, Xd, lnat, h, (th, thd), ext,
-                                                 force=(extra, phi))
+                    acc, dXd, on = accelerations(model, fish, th, thd + ext, Xd, lnat, h, (th, thd), ext, force=(extra, phi))
                     thd1 = thd + h * acc
                     th1 = th + h * thd1
             th, thd = th1, thd1

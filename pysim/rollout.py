@@ -21,31 +21,41 @@ from .physics import guard, heave, step
 from .state import State, initial_state
 
 MAX_BATCH = 1024  # fish per simulated batch in `evaluate`: OpenBLAS splits larger products
-                  # across threads, and then a fish's bits could depend on its batch (measured:
-                  # some of the engine's products from ~1,600 rows on)
+# across threads, and then a fish's bits could depend on its batch (measured:
+# some of the engine's products from ~1,600 rows on)
 GUARD_EVERY = 10  # control steps between divergence checks (Choice: diverging fish grow
-                  # exponentially, so a 1/6 s cadence catches them; the last step is checked too)
+# exponentially, so a 1/6 s cadence catches them; the last step is checked too)
 
 
 @dataclass(frozen=True, eq=False)
 class Rollout:
-    fitness: np.ndarray        # (B,) Σ_t (f_D + f_T); 0 for a diverged fish
-    reached_step: np.ndarray   # (B,) int: first step (1-based) the goal was reached, −1 if never
-    bad: np.ndarray            # (B,) bool: diverged (NaN, inf, too fast)
+    fitness: np.ndarray  # (B,) Σ_t (f_D + f_T); 0 for a diverged fish
+    reached_step: np.ndarray  # (B,) int: first step (1-based) the goal was reached, −1 if never
+    bad: np.ndarray  # (B,) bool: diverged (NaN, inf, too fast)
     final: State
-    record: dict | None        # per-step arrays (see trajectory.py) when record=True
+    record: dict | None  # per-step arrays (see trajectory.py) when record=True
 
 
-def simulate(model: Model, fish: Fish, controller, goal_index, steps: int | None = None,
-             record: bool = False, state: State | None = None) -> Rollout:
+def simulate(
+    model: Model, fish: Fish, controller, goal_index, steps: int | None = None, record: bool = False, state: State | None = None
+) -> Rollout:
     """Simulate B fish for `steps` control steps towards goals `goal_index` (int or (B,)).
 
     record=True keeps every step's state, controls, observations and fitness terms
     (record[...] arrays have the batch first, then time: T + 1 samples from t = 0).
     """
     if fish.batch == 1:
-        return _unpad(simulate(model, _pad(fish), controller, np.broadcast_to(goal_index, (2,)), steps, record,
-                               None if state is None else _pad(state)))
+        return _unpad(
+            simulate(
+                model,
+                _pad(fish),
+                controller,
+                np.broadcast_to(goal_index, (2,)),
+                steps,
+                record,
+                None if state is None else _pad(state),
+            )
+        )
     B = fish.batch
     steps = int(model.params["steps"] if steps is None else steps)
     goal = np.broadcast_to(model.goals[np.asarray(goal_index)], (B,)).copy()
@@ -93,6 +103,7 @@ def _pad(obj):
     """A batch of one as a batch of two equal fish: a 2-D BLAS product takes a different
     kernel for a single row, and a fish must give the same bits alone as in any batch."""
     from dataclasses import fields, replace
+
     kw = {}
     for f in fields(obj):
         a = getattr(obj, f.name)
@@ -103,6 +114,7 @@ def _pad(obj):
 
 def _unpad(r: "Rollout") -> "Rollout":
     from dataclasses import fields, replace
+
     final = replace(r.final, **{f.name: getattr(r.final, f.name)[:1] for f in fields(r.final)})
     rec = None if r.record is None else {k: v[:1] for k, v in r.record.items()}
     return Rollout(fitness=r.fitness[:1], reached_step=r.reached_step[:1], bad=r.bad[:1], final=final, record=rec)
@@ -116,22 +128,28 @@ def _keep(rec, s, obs):
 
 @dataclass(frozen=True, eq=False)
 class Evaluation:
-    fitness: np.ndarray    # (P,) product over the goals; 0 if any of its fish diverged
-    per_goal: np.ndarray   # (P, G)
-    flags: np.ndarray      # (P,) bool: some goal's fish diverged
+    fitness: np.ndarray  # (P,) product over the goals; 0 if any of its fish diverged
+    per_goal: np.ndarray  # (P, G)
+    flags: np.ndarray  # (P,) bool: some goal's fish diverged
     reached_step: np.ndarray  # (P, G)
 
 
-def fish_from_decoded(model: Model, decoded: genome.Decoded, repeat: int = 1,
-                      per_fish: bool | None = None) -> Fish:
+def fish_from_decoded(model: Model, decoded: genome.Decoded, repeat: int = 1, per_fish: bool | None = None) -> Fish:
     """Fish for P decoded genomes, tiled `repeat` times along the batch.
 
     per_fish defaults to decoded.per_fish (whether attachments evolve).
     """
     P = decoded.population
     tile = lambda a: np.concatenate([np.asarray(a, float)] * repeat, axis=0)
-    return make_fish(model, P * repeat, k=tile(decoded.k), b=tile(decoded.b), u=tile(decoded.u),
-                     v=tile(decoded.v), per_fish=decoded.per_fish if per_fish is None else per_fish)
+    return make_fish(
+        model,
+        P * repeat,
+        k=tile(decoded.k),
+        b=tile(decoded.b),
+        u=tile(decoded.u),
+        v=tile(decoded.v),
+        per_fish=decoded.per_fish if per_fish is None else per_fish,
+    )
 
 
 def controller_from_decoded(decoded: genome.Decoded, repeat: int = 1) -> Network:
@@ -139,28 +157,35 @@ def controller_from_decoded(decoded: genome.Decoded, repeat: int = 1) -> Network
     return Network(make_net(d.W1, d.th1, d.a1, d.W2, d.th2, d.a2, repeat=repeat))
 
 
-def evaluate(model: Model, decoded: genome.Decoded, goals=GOALS, steps: int | None = None,
-             per_fish: bool | None = None) -> Evaluation:
+def evaluate(
+    model: Model, decoded: genome.Decoded, goals=GOALS, steps: int | None = None, per_fish: bool | None = None
+) -> Evaluation:
     """Score P decoded genomes (genome.Decoded) on the goals, as one batch."""
     P = decoded.population
     G = len(goals)
     if P * G > MAX_BATCH:  # in chunks of genomes: each genome's fish stay in one batch
         n = max(1, MAX_BATCH // G)
         parts = [evaluate(model, decoded.take(i, i + n), goals, steps, per_fish) for i in range(0, P, n)]
-        return Evaluation(*(np.concatenate([getattr(e, f) for e in parts])
-                            for f in ("fitness", "per_goal", "flags", "reached_step")))
+        return Evaluation(
+            *(np.concatenate([getattr(e, f) for e in parts]) for f in ("fitness", "per_goal", "flags", "reached_step"))
+        )
     fish = fish_from_decoded(model, decoded, repeat=G, per_fish=per_fish)
     goal_index = np.repeat(np.asarray(goals), P)
     r = simulate(model, fish, controller_from_decoded(decoded, repeat=G), goal_index, steps)
     per_goal = r.fitness.reshape(G, P).T
     bad = r.bad.reshape(G, P).any(axis=0)
-    return Evaluation(fitness=np.where(bad, 0.0, per_goal.prod(axis=1)), per_goal=per_goal,
-                      flags=bad, reached_step=r.reached_step.reshape(G, P).T)
+    return Evaluation(
+        fitness=np.where(bad, 0.0, per_goal.prod(axis=1)),
+        per_goal=per_goal,
+        flags=bad,
+        reached_step=r.reached_step.reshape(G, P).T,
+    )
 
 
 @dataclass(frozen=True, eq=False)
 class GenomeRun:
     """One genome simulated towards each of `goals` (fish i swims to goals[i])."""
+
     decoded: genome.Decoded
     fish: Fish
     controller: Network
@@ -168,13 +193,13 @@ class GenomeRun:
     goals: tuple
 
 
-def simulate_genome(model: Model, lay: "genome.Layout", values, goals=GOALS, steps: int | None = None,
-                    record: bool = True) -> GenomeRun:
+def simulate_genome(
+    model: Model, lay: "genome.Layout", values, goals=GOALS, steps: int | None = None, record: bool = True
+) -> GenomeRun:
     """The one path from a genome to simulated fish: decode `values` (n,) with `lay` (genes
     not evolved take the model's parameters), one fish per goal, as evolution evaluates
     them (the same per-fish spring path), so the fitness matches the evolved one."""
-    decoded = genome.decode(lay, np.asarray(values, dtype=float)[None, :],
-                            genome.defaults_from_params(model.params))
+    decoded = genome.decode(lay, np.asarray(values, dtype=float)[None, :], genome.defaults_from_params(model.params))
     goals = tuple(int(g) for g in goals)
     fish = fish_from_decoded(model, decoded, repeat=len(goals))
     controller = controller_from_decoded(decoded, repeat=len(goals))

@@ -9,6 +9,7 @@ a finite number or null, every integer is bounded, and the state agrees with the
 configuration (same optimiser, same parameters, same iteration). A file that passes
 resumes without an exception.
 """
+
 from __future__ import annotations
 
 from . import filecheck as fc
@@ -43,8 +44,7 @@ def rng(v, where) -> None:
 
 def optimizer_state(st, cfg, iteration: int, where: str = "optimizer_state.") -> None:
     """Check a run file's optimizer_state against its RunConfig `cfg` and iteration."""
-    _state(st, cfg.optimizer, cfg.opt_params(), cfg.layout, cfg.population, iteration,
-           where, top=True)
+    _state(st, cfg.optimizer, cfg.opt_params(), cfg.layout, cfg.population, iteration, where, top=True)
 
 
 def _state(st, name, params, lay, P, it, where, top):
@@ -52,15 +52,25 @@ def _state(st, name, params, lay, P, it, where, top):
         raise FileFormatError(fc.root(where), f"the state of optimiser {name!r}", st)
     source = "config.optimizer" if top else "the last of optimizer_state.switches"
     if st.get("name") != name:
-        raise FileFormatError(f"{where}name", f"{name!r} ({source})", st.get("name"),
-                              message=f"{where}name = {short_repr(st.get('name'))}; expected "
-                                      f"{name!r} ({source})")
+        raise FileFormatError(
+            f"{where}name",
+            f"{name!r} ({source})",
+            st.get("name"),
+            message=f"{where}name = {short_repr(st.get('name'))}; expected {name!r} ({source})",
+        )
     fc.fields(st, FIELDS[name] + (("rng",) if top else ()), where)
-    given = fc.wrapped(f"{where}params.", f"{where}params", f"the parameters of {name!r}",
-                       make_params, name, fc.plain_numbers(st["params"], f"{where}params."))
+    given = fc.wrapped(
+        f"{where}params.",
+        f"{where}params",
+        f"the parameters of {name!r}",
+        make_params,
+        name,
+        fc.plain_numbers(st["params"], f"{where}params."),
+    )
     if given != params:
-        raise FileFormatError(f"{where}params", f"the parameters in config.optimizer_params "
-                              f"({params_dict(params)})", st["params"])
+        raise FileFormatError(
+            f"{where}params", f"the parameters in config.optimizer_params ({params_dict(params)})", st["params"]
+        )
     if top:
         fc.integer(st["iteration"], f"{where}iteration", it, it)
         rng(st["rng"], f"{where}rng.")
@@ -101,8 +111,7 @@ def _switches(v, field, it) -> str:
     running ("pso" first, then alternating)."""
     fc.listed(v, field, None, "[iteration, from phase, to phase] entries")
     if len(v) > it:
-        raise FileFormatError(field, f"at most {it} switches (one per iteration done)",
-                              f"a list of {len(v)}")
+        raise FileFormatError(field, f"at most {it} switches (one per iteration done)", f"a list of {len(v)}")
     now, last = "pso", 0
     for i, s in enumerate(v):
         fc.listed(s, f"{field}[{i}]", 3, "entries: iteration, from phase, to phase")
@@ -112,4 +121,3 @@ def _switches(v, field, it) -> str:
         fc.string(s[2], f"{field}[{i}][2]", (PHASE_OF[after],))
         now = after
     return now
-

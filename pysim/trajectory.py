@@ -53,7 +53,7 @@ def derive(model: Model, fish: Fish, record: dict) -> dict:
     Positions are complex x + iy (m); angles in rad; z, f_D and f_T have T samples
     (step 1..T), the rest T + 1.
     """
-    X, th, thd = record["X"], record["th"], record["thd"]       # (B, T+1), (B, T+1, 6)
+    X, th, thd = record["X"], record["th"], record["thd"]  # (B, T+1), (B, T+1, 6)
     B, T1 = X.shape
     e = unit(th)
     pos = body_positions(model, X, e)
@@ -63,12 +63,23 @@ def derive(model: Model, fish: Fish, record: dict) -> dict:
     length, force = spring_forces(model, frames, flat(e), flat(1j * thd * e), flat(z_in))
     ends = spring_ends(model, fish, pos, e)
     return dict(
-        t=np.arange(T1) * model.dt, com=X, body_pos=pos, body_heading=th,
-        head=X + e @ model.head_tip, tail=X + e @ model.tail_tip,
+        t=np.arange(T1) * model.dt,
+        com=X,
+        body_pos=pos,
+        body_heading=th,
+        head=X + e @ model.head_tip,
+        tail=X + e @ model.tail_tip,
         joint_angle=joint_angles(th),
-        spring_length=length.reshape(B, T1, -1), spring_force=force.reshape(B, T1, -1),
-        spring_ends=ends, depth=record["depth"], z=record["z"], f_D=record["fD"], f_T=record["fT"],
-        obs=record["obs"], goal=record["goal"])
+        spring_length=length.reshape(B, T1, -1),
+        spring_force=force.reshape(B, T1, -1),
+        spring_ends=ends,
+        depth=record["depth"],
+        z=record["z"],
+        f_D=record["fD"],
+        f_T=record["fT"],
+        obs=record["obs"],
+        goal=record["goal"],
+    )
 
 
 def spring_ends(model: Model, fish: Fish, pos, e) -> np.ndarray:
@@ -80,6 +91,7 @@ def spring_ends(model: Model, fish: Fish, pos, e) -> np.ndarray:
 def _repeat_fish(fish: Fish, T: int) -> Fish:
     """The fish with each repeated T times (so all frames go through one batched call)."""
     from dataclasses import replace
+
     rep = lambda a: None if a is None else np.repeat(a, T, axis=0)
     kw: dict[str, Any] = dict(k=rep(fish.k), b=rep(fish.b), l0=rep(fish.l0))
     if fish.per_fish:
@@ -97,13 +109,27 @@ def to_json(model: Model, fish: Fish, rollout, index: int = 0, meta: dict | None
     i = index
     r6 = lambda a: np.round(np.asarray(a, dtype=float), 6).tolist()
     return dict(
-        schema=SCHEMA, pysim_version=__version__, meta=meta or {},
-        dt=model.dt, steps=int(d["z"].shape[1]), goal=_xy(d["goal"][i]),
+        schema=SCHEMA,
+        pysim_version=__version__,
+        meta=meta or {},
+        dt=model.dt,
+        steps=int(d["z"].shape[1]),
+        goal=_xy(d["goal"][i]),
         units=dict(time="s", position="m", angle="rad", length="m", force="N", depth="m (down positive)"),
-        t=r6(d["t"]), com=_xy(d["com"][i]), head=_xy(d["head"][i]), tail=_xy(d["tail"][i]),
-        body_pos=_xy(d["body_pos"][i]), body_heading=r6(d["body_heading"][i]),
-        joint_angle=r6(d["joint_angle"][i]), spring_length=r6(d["spring_length"][i]),
-        spring_force=r6(d["spring_force"][i]), depth=r6(d["depth"][i]), z=r6(d["z"][i]),
-        f_D=r6(d["f_D"][i]), f_T=r6(d["f_T"][i]),
-        fitness=float(rollout.fitness[i]), reached_step=int(rollout.reached_step[i]),
-        flags=dict(diverged=bool(rollout.bad[i])))
+        t=r6(d["t"]),
+        com=_xy(d["com"][i]),
+        head=_xy(d["head"][i]),
+        tail=_xy(d["tail"][i]),
+        body_pos=_xy(d["body_pos"][i]),
+        body_heading=r6(d["body_heading"][i]),
+        joint_angle=r6(d["joint_angle"][i]),
+        spring_length=r6(d["spring_length"][i]),
+        spring_force=r6(d["spring_force"][i]),
+        depth=r6(d["depth"][i]),
+        z=r6(d["z"][i]),
+        f_D=r6(d["f_D"][i]),
+        f_T=r6(d["f_T"][i]),
+        fitness=float(rollout.fitness[i]),
+        reached_step=int(rollout.reached_step[i]),
+        flags=dict(diverged=bool(rollout.bad[i])),
+    )

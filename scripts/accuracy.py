@@ -18,8 +18,16 @@ from pysim.fish import make_fish
 from pysim.model import build_model
 from pysim.rollout import simulate
 
-WAVES = [(1.0, 3.0, 1.0), (1.0, 4.0, 1.0), (1.0, 5.0, 1.0), (1.0, 6.0, 1.0),
-         (0.5, 4.0, 1.0), (0.5, 6.0, 1.0), (1.0, 4.0, 0.5), (1.0, 5.0, 1.5)]
+WAVES = [
+    (1.0, 3.0, 1.0),
+    (1.0, 4.0, 1.0),
+    (1.0, 5.0, 1.0),
+    (1.0, 6.0, 1.0),
+    (0.5, 4.0, 1.0),
+    (0.5, 6.0, 1.0),
+    (1.0, 4.0, 0.5),
+    (1.0, 5.0, 1.5),
+]
 
 
 def speed(k: float, substeps: int, wave) -> float:
@@ -49,8 +57,10 @@ def main() -> int:
             print(f"{k:7.0f} {str(wave):>18} {ref:8.3f} " + " ".join(row))
     for n in ns:
         worst = max(errs[n])
-        print(f"{n} sub-steps: {sum(e < 3.0 for e, *_ in errs[n])} of {len(errs[n])} within 3 %; "
-              f"worst {worst[1]:+.2f}% (k {worst[2]:.0f}, wave {worst[3]})")
+        print(
+            f"{n} sub-steps: {sum(e < 3.0 for e, *_ in errs[n])} of {len(errs[n])} within 3 %; "
+            f"worst {worst[1]:+.2f}% (k {worst[2]:.0f}, wave {worst[3]})"
+        )
     return 0
 
 

@@ -2,6 +2,7 @@
 
 Used by scripts/bench-browser.mjs to compare against the same call in the worker.
 """
+
 import json
 import sys
 

@@ -19,6 +19,7 @@
 Prints the total time.  Ctrl-C: the run files keep their last checkpoints; run the same
 command again to continue.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -46,18 +47,20 @@ class UsageError(ValueError):
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog="scripts/reproduce.py",
-                                description=__doc__.split("\n\n")[0])
-    p.add_argument("--seeds", default="5", help="a count N (seeds 0..N-1) or a comma list "
-                                                "of seeds (default 5)")
+    p = argparse.ArgumentParser(prog="scripts/reproduce.py", description=__doc__.split("\n\n")[0])
+    p.add_argument("--seeds", default="5", help="a count N (seeds 0..N-1) or a comma list of seeds (default 5)")
     p.add_argument("--iterations", type=int, default=500, help="default 500 (paper)")
     p.add_argument("--population", type=int, default=50, help="default 50 (paper)")
     p.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
     p.add_argument("--only", default="1,2,3", help="experiments, comma separated (default 1,2,3)")
-    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                   help="model parameter override passed to every run (e.g. steps=60)")
-    p.add_argument("--root", default=REPO, help="where docs/ and public/genomes/ go "
-                                                "(default the repository)")
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="model parameter override passed to every run (e.g. steps=60)",
+    )
+    p.add_argument("--root", default=REPO, help="where docs/ and public/genomes/ go (default the repository)")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     a = p.parse_args(argv)
     try:
@@ -76,8 +79,9 @@ def parse_args(argv):
     except ValueError:
         ok = False
     if not ok:
-        raise UsageError(f"--seeds: {a.seeds!r}: allowed a count in [1, 1000] (seeds 0..N-1) "
-                         f"or a comma list of seeds >= 0 like 0,3")
+        raise UsageError(
+            f"--seeds: {a.seeds!r}: allowed a count in [1, 1000] (seeds 0..N-1) or a comma list of seeds >= 0 like 0,3"
+        )
     for name, lo, hi in (("iterations", 1, 10**7), ("population", 2, 10000), ("jobs", 1, 64)):
         v = getattr(a, name)
         if not lo <= v <= hi:
@@ -101,6 +105,7 @@ def parse_args(argv):
 
 # -- runs ---------------------------------------------------------------------------------
 
+
 def run_path(root, e, s):
     return os.path.join(root, "docs", "runs", f"exp{e}-seed{s}.json")
 
@@ -114,31 +119,51 @@ def run_status(path, a, e, s):
     except files.FileFormatError as e_:
         raise UsageError(f"{e_} (delete the file to redo that run)") from None
     c = d["config"]
-    want = {"experiment": e, "optimizer": "hybrid", "population": a.population, "seed": s,
-            "model_params": a.model_params}
+    want = {"experiment": e, "optimizer": "hybrid", "population": a.population, "seed": s, "model_params": a.model_params}
     for key, value in want.items():
         if c[key] != value:
             got = c[key]
             if key == "model_params":
                 k = next(k for k in value if got.get(k) != value[k])
-                raise UsageError(f"{path}: config.model_params.{k} = {got.get(k)!r} but the "
-                                 f"engine's value now (defaults and --param) is {value[k]!r}; "
-                                 f"delete the file to redo the run, or use another --root")
-            raise UsageError(f"{path}: config.{key} = {got!r} but this command asks for "
-                             f"{value!r}; delete the file or use another --root")
+                raise UsageError(
+                    f"{path}: config.model_params.{k} = {got.get(k)!r} but the "
+                    f"engine's value now (defaults and --param) is {value[k]!r}; "
+                    f"delete the file to redo the run, or use another --root"
+                )
+            raise UsageError(
+                f"{path}: config.{key} = {got!r} but this command asks for {value!r}; delete the file or use another --root"
+            )
     if c["iterations"] > a.iterations:
-        raise UsageError(f"{path}: config.iterations = {c['iterations']} is more than "
-                         f"--iterations {a.iterations}; delete the file or use another --root")
+        raise UsageError(
+            f"{path}: config.iterations = {c['iterations']} is more than "
+            f"--iterations {a.iterations}; delete the file or use another --root"
+        )
     return "complete" if d["iteration"] == a.iterations else "resume"
 
 
 def sweep_command(a):
     """`python -m pysim sweep` for the reproduction's grid: one Dask task per run on a
     LocalCluster of --jobs worker processes, run files in ROOT/docs/runs."""
-    cmd = [sys.executable, "-m", "pysim", "sweep", "--experiments", ",".join(map(str, a.experiments)),
-           "--seeds", ",".join(map(str, a.seed_list)), "--optimizer", "hybrid",
-           "--population", str(a.population), "--iterations", str(a.iterations),
-           "--workers", str(a.jobs), "--out", os.path.join(a.root, "docs", "runs")]
+    cmd = [
+        sys.executable,
+        "-m",
+        "pysim",
+        "sweep",
+        "--experiments",
+        ",".join(map(str, a.experiments)),
+        "--seeds",
+        ",".join(map(str, a.seed_list)),
+        "--optimizer",
+        "hybrid",
+        "--population",
+        str(a.population),
+        "--iterations",
+        str(a.iterations),
+        "--workers",
+        str(a.jobs),
+        "--out",
+        os.path.join(a.root, "docs", "runs"),
+    ]
     for name, value in a.overrides.items():
         cmd += ["--param", f"{name}={json.dumps(value)}"]
     return cmd
@@ -151,11 +176,14 @@ def run_all(a):
             path = run_path(a.root, e, s)
             todo.append((e, s, path, run_status(path, a, e, s)))
     pending = [t for t in todo if t[3] != "complete"]
-    print(f"reproduce: experiments {a.experiments}, seeds {a.seed_list}, population "
-          f"{a.population}, iterations {a.iterations}"
-          + (f", model overrides {a.overrides}" if a.overrides else "")
-          + f"; {len(todo) - len(pending)} run(s) complete, {len(pending)} to do, "
-            f"{a.jobs} at a time (python -m pysim sweep)", flush=True)
+    print(
+        f"reproduce: experiments {a.experiments}, seeds {a.seed_list}, population "
+        f"{a.population}, iterations {a.iterations}"
+        + (f", model overrides {a.overrides}" if a.overrides else "")
+        + f"; {len(todo) - len(pending)} run(s) complete, {len(pending)} to do, "
+        f"{a.jobs} at a time (python -m pysim sweep)",
+        flush=True,
+    )
     os.makedirs(os.path.join(a.root, "docs", "runs"), exist_ok=True)
     env = dict(os.environ, PYTHONPATH=REPO + os.pathsep + os.environ.get("PYTHONPATH", ""))
     proc = subprocess.Popen(sweep_command(a), env=env, cwd=REPO)
@@ -166,8 +194,11 @@ def run_all(a):
         if proc.poll() is None:
             proc.send_signal(signal.SIGINT)
         proc.wait()
-        print("\nreproduce: interrupted; the run files keep their last checkpoints in "
-              "docs/runs/; run the same command again to continue", file=sys.stderr)
+        print(
+            "\nreproduce: interrupted; the run files keep their last checkpoints in "
+            "docs/runs/; run the same command again to continue",
+            file=sys.stderr,
+        )
         raise SystemExit(EXIT_INTERRUPTED) from None
     if rc == EXIT_INTERRUPTED:
         raise SystemExit(EXIT_INTERRUPTED)
@@ -179,16 +210,27 @@ def run_all(a):
 
 # -- results, genomes, figures -------------------------------------------------------------
 
+
 def analyse_runs(runs):
     from pysim import analysis
+
     rows = []
     for e, s, path in runs:
         d = files.load_run(path)
         g = files.load_genome(path)
         m = analysis.analyse(g)
-        rows.append({"experiment": e, "seed": s, "path": path, "bytes": os.path.getsize(path),
-                     "evolve_seconds": sum(d["history"]["seconds"]),
-                     "iterations": d["iteration"], "genome": g, **m})
+        rows.append(
+            {
+                "experiment": e,
+                "seed": s,
+                "path": path,
+                "bytes": os.path.getsize(path),
+                "evolve_seconds": sum(d["history"]["seconds"]),
+                "iterations": d["iteration"],
+                "genome": g,
+                **m,
+            }
+        )
     return rows
 
 
@@ -201,17 +243,22 @@ def write_genomes(root, rows):
         best = max((r for r in rows if r["experiment"] == e), key=lambda r: r["fitness"])
         g = best["genome"]
         path = os.path.join(folder, f"exp{e}.json")
-        files.write_json(path, files.genome_to_dict(g["groups"], g["values"], g["model_params"],
-                                                    g["fitness"], g["per_goal"]))
+        files.write_json(path, files.genome_to_dict(g["groups"], g["values"], g["model_params"], g["fitness"], g["per_goal"]))
         paths.append(path)
-        index.append({"file": f"exp{e}.json", "experiment": e, "title": f"Experiment {e}",
-                      "name": f"exp{e}",
-                      "fitness": g["fitness"], "seed": best["seed"],
-                      "description": results_md.DESCRIPTION[e] + f" Best of {sum(r['experiment'] == e for r in rows)} "
-                                     f"run(s) (seed {best['seed']}, population "
-                                     f"{best['population']}, {best['iterations']} iterations)."})
-    files.write_json(os.path.join(folder, "index.json"),
-                     {"format": "pysim-gallery", "version": 1, "genomes": index})
+        index.append(
+            {
+                "file": f"exp{e}.json",
+                "experiment": e,
+                "title": f"Experiment {e}",
+                "name": f"exp{e}",
+                "fitness": g["fitness"],
+                "seed": best["seed"],
+                "description": results_md.DESCRIPTION[e] + f" Best of {sum(r['experiment'] == e for r in rows)} "
+                f"run(s) (seed {best['seed']}, population "
+                f"{best['population']}, {best['iterations']} iterations).",
+            }
+        )
+    files.write_json(os.path.join(folder, "index.json"), {"format": "pysim-gallery", "version": 1, "genomes": index})
     return paths
 
 
@@ -219,8 +266,7 @@ def make_figures(a, genome_paths, rows):
     if a.no_figures:
         return "skipped (--no-figures)"
     if importlib.util.find_spec("matplotlib") is None:
-        msg = ("skipped: matplotlib is not installed (pip install -c constraints-figures.txt "
-               "\".[figures]\")")
+        msg = 'skipped: matplotlib is not installed (pip install -c constraints-figures.txt ".[figures]")'
         print(f"reproduce: figures {msg}", file=sys.stderr)
         return msg
     labels = []
@@ -228,8 +274,7 @@ def make_figures(a, genome_paths, rows):
         e = int(os.path.basename(p)[3])
         best = max((r for r in rows if r["experiment"] == e), key=lambda r: r["fitness"])
         labels += ["--label", f"experiment {e} (seed {best['seed']})"]
-    cmd = [sys.executable, "-m", "pysim", "figures", *genome_paths, "--out",
-           os.path.join(a.root, "docs"), *labels]
+    cmd = [sys.executable, "-m", "pysim", "figures", *genome_paths, "--out", os.path.join(a.root, "docs"), *labels]
     env = dict(os.environ, PYTHONPATH=REPO + os.pathsep + os.environ.get("PYTHONPATH", ""))
     r = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
     if r.returncode:
@@ -243,10 +288,13 @@ def keep_large_out_of_git(root, rows):
     ignore = os.path.join(root, "docs", "runs", ".gitignore")
     if large:
         with open(ignore, "w") as fh:
-            fh.write("# run files over 1 MB, written by scripts/reproduce.py: kept out of git\n"
-                     + "".join(f"{n}\n" for n in large))
-        print(f"reproduce: {len(large)} run file(s) over 1 MB kept out of git (listed in "
-              f"{ignore}): {', '.join(large)}", file=sys.stderr)
+            fh.write(
+                "# run files over 1 MB, written by scripts/reproduce.py: kept out of git\n" + "".join(f"{n}\n" for n in large)
+            )
+        print(
+            f"reproduce: {len(large)} run file(s) over 1 MB kept out of git (listed in {ignore}): {', '.join(large)}",
+            file=sys.stderr,
+        )
     return large
 
 
@@ -267,14 +315,22 @@ def main(argv=None) -> int:
     large = keep_large_out_of_git(a.root, rows)
     total = time.perf_counter() - t0
     out = os.path.join(a.root, "docs", "results.md")
-    text = results_md.render(rows, a, figures=figures, large=large, total_seconds=total,
-                             genome_paths=[os.path.relpath(p, a.root) for p in genome_paths])
+    text = results_md.render(
+        rows,
+        a,
+        figures=figures,
+        large=large,
+        total_seconds=total,
+        genome_paths=[os.path.relpath(p, a.root) for p in genome_paths],
+    )
     with open(out, "w") as fh:
         fh.write(text)
     sizes = [r["bytes"] for r in rows]
-    print(f"reproduce: wrote {out}, {len(genome_paths)} genome(s) in "
-          f"{os.path.join(a.root, 'public', 'genomes')}; run files {min(sizes) / 1e3:.0f}-"
-          f"{max(sizes) / 1e3:.0f} kB; figures {figures}")
+    print(
+        f"reproduce: wrote {out}, {len(genome_paths)} genome(s) in "
+        f"{os.path.join(a.root, 'public', 'genomes')}; run files {min(sizes) / 1e3:.0f}-"
+        f"{max(sizes) / 1e3:.0f} kB; figures {figures}"
+    )
     print(f"reproduce: total time {total:.1f} s")
     return 0
 

@@ -56,11 +56,6 @@ function venv() {
   writeStamp(stamp, reqHash);
 }
 
-// Python files already in ruff's format. The tree is formatted once after the open
-// branches land; then this list goes and `ruff format --check` covers everything.
-const FORMATTED = ["pysim/api", "pysim/cli", "pysim/tools/__init__.py", "tests/python/test_imports.py",
-  "tests/python/test_one_home.py", "tests/python/test_run_files.py"];
-
 /** Lint and type checks, before any test. Python: ruff (lint, format) and mypy over
  *  pysim/ (settings in pyproject.toml). The web: ESLint over web/ and tests/
  *  (eslint.config.js) and madge, which fails on any import cycle in web/src. */
@@ -68,7 +63,7 @@ function lint() {
   const bin = (name) => join(ROOT, ".venv", "bin", name);
   const steps = [
     ["ruff check", bin("ruff"), ["check", "pysim", "scripts", "tests"]],
-    ["ruff format --check", bin("ruff"), ["format", "--check", ...FORMATTED]],
+    ["ruff format --check", bin("ruff"), ["format", "--check", "pysim", "scripts", "tests"]],
     ["mypy", bin("mypy"), []],
     ["eslint", npx, ["eslint", "."]],
     ["madge --circular", npx, ["madge", "--circular", "--extensions", "ts", "web/src"]],

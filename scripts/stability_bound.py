@@ -28,7 +28,7 @@ def omega_max(m, f, th, z) -> float:
     thd, Xd = np.zeros((1, 6)), np.zeros((1, 1), complex)
     ln = natural_lengths(m, f, z)
 
-    def acc(t):   # h → 0: the implicit joint-limit and drag terms vanish
+    def acc(t):  # h → 0: the implicit joint-limit and drag terms vanish
         return accelerations(m, f, t, thd, Xd, ln, 1e-12, (t, thd))[0][0]
 
     eps = 1e-6
@@ -50,10 +50,12 @@ def main() -> int:
         f = make_fish(m, 1)
         h = m.dt
         w0 = omega_max(m, f, np.zeros((1, 6)), np.zeros((1, 3)))
-        worst = max(omega_max(m, f, np.concatenate(([0.0], -np.cumsum(phi)))[None], z)
-                    for phi, z in zip(phis, zs))
-        print(f"{k:7.0f}   {w0 * h:16.3f}   {k * (2 / (w0 * h)) ** 2:16.0f}   {worst * h:23.3f}   "
-              f"{k * (2 / (worst * h)) ** 2:16.0f}", flush=True)
+        worst = max(omega_max(m, f, np.concatenate(([0.0], -np.cumsum(phi)))[None], z) for phi, z in zip(phis, zs))
+        print(
+            f"{k:7.0f}   {w0 * h:16.3f}   {k * (2 / (w0 * h)) ** 2:16.0f}   {worst * h:23.3f}   "
+            f"{k * (2 / (worst * h)) ** 2:16.0f}",
+            flush=True,
+        )
     return 0
 
 

@@ -34,7 +34,7 @@ def scan(k: float, b: float | None = None, params: dict | None = None) -> tuple[
     f, lag = (a.ravel() for a in np.meshgrid(FREQS, LAGS, indexing="ij"))
     steps = int(m.params["steps"])
     t = np.arange(steps)[:, None, None] * m.dt
-    z = np.sin(2 * np.pi * f[None, :, None] * t - lag[None, :, None] * np.arange(3))   # (steps, B, 3)
+    z = np.sin(2 * np.pi * f[None, :, None] * t - lag[None, :, None] * np.arange(3))  # (steps, B, 3)
     r = simulate(m, make_fish(m, f.size), Table(z), 0, record=True)
     X = r.record["X"]
     v = np.where(r.bad, -np.inf, (X[:, -1] - X[:, 0]).real / (steps * m.dt))
@@ -43,7 +43,7 @@ def scan(k: float, b: float | None = None, params: dict | None = None) -> tuple[
 
 
 def values(text: str) -> list[float]:
-    """"5000,10000" or "1000-20000:1000" (a range including both ends)."""
+    """ "5000,10000" or "1000-20000:1000" (a range including both ends)."""
     if ":" in text:
         span, step = text.split(":")
         lo, hi = (float(x) for x in span.split("-"))

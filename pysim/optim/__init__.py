@@ -10,6 +10,7 @@
 PARAMS[name] is the params dataclass of each optimiser (every number of Table 2 and
 every SPEC §8 choice, with its default).
 """
+
 import dataclasses
 
 from ..errors import FieldError
@@ -27,8 +28,7 @@ SOURCES = {k: v for cls in PARAMS.values() for k, v in sources(cls).items()}
 def params_json() -> dict:
     """Defaults of every optimiser's parameters and their source ("paper" | "choice", from
     each dataclass field's metadata), for the web page."""
-    return {"defaults": {name: dataclasses.asdict(cls()) for name, cls in PARAMS.items()},
-            "sources": SOURCES}
+    return {"defaults": {name: dataclasses.asdict(cls()) for name, cls in PARAMS.items()}, "sources": SOURCES}
 
 
 def make_params(name, d=None):
@@ -48,6 +48,21 @@ def from_state(space, state):
     return REGISTRY[name].from_state(space, state)
 
 
-__all__ = ["REGISTRY", "PARAMS", "Space", "PSO", "GA", "Hybrid", "PSOParams", "GAParams",
-           "HybridParams", "make_params", "params_json", "SOURCES", "from_state", "as_space", "rng_state",
-           "rng_from_state"]
+__all__ = [
+    "REGISTRY",
+    "PARAMS",
+    "Space",
+    "PSO",
+    "GA",
+    "Hybrid",
+    "PSOParams",
+    "GAParams",
+    "HybridParams",
+    "make_params",
+    "params_json",
+    "SOURCES",
+    "from_state",
+    "as_space",
+    "rng_state",
+    "rng_from_state",
+]

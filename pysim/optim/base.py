@@ -4,6 +4,7 @@ Every optimiser keeps its state as numpy arrays plus a numpy.random.Generator an
 can turn it into JSON-able plain data (state_dict) and back (from_state), RNG
 included, so a resumed run draws exactly the numbers an uninterrupted one would.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -27,6 +28,7 @@ class Space:
     blocks:             (start, stop) index ranges kept whole by block crossover.
     block_mask:         True where a gene uses block (uniform) crossover, else BLX-α.
     """
+
     lo: np.ndarray
     hi: np.ndarray
     start_lo: np.ndarray
@@ -164,8 +166,12 @@ def check_names(cls, d) -> None:
     names = {f.name for f in dataclasses.fields(cls)}
     unknown = sorted(set(d) - names)
     if unknown:
-        raise FieldError(str(unknown[0]), f"a {cls.__name__} field: {sorted(names)}", d[unknown[0]],
-                         message=f"unknown {cls.__name__} field(s) {unknown}; allowed: {sorted(names)}")
+        raise FieldError(
+            str(unknown[0]),
+            f"a {cls.__name__} field: {sorted(names)}",
+            d[unknown[0]],
+            message=f"unknown {cls.__name__} field(s) {unknown}; allowed: {sorted(names)}",
+        )
 
 
 def params_from(cls, d):
@@ -199,6 +205,7 @@ class Optimiser:
     `phase`, and implements `asked()` (the population last asked), `_tell`, `_fields()`
     (its state beyond name, params, iteration and RNG) and `_load(state)`.
     """
+
     name: str = ""
     phase: str = ""
     params_class: type = object

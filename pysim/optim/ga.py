@@ -9,6 +9,7 @@ the other genes get BLX-α (each child gene uniform in [min − α d, max + α d
 Then each child gene is, with mutation_prob, replaced by a uniform draw from the gene's
 mutation range; children are clipped to the bounds.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -22,8 +23,7 @@ from .base import Optimiser, arr, check_range, clean_fitness, fnum, param, unarr
 class GAParams:
     population: int = param(50, "paper", "population size (Table 2)")
     elite_frac: float = param(0.2, "paper", "fraction kept unchanged (Table 2)")
-    crossover_prob: float = param(0.6, "paper", "crossover rate per parent pair (the paper's rate; "
-                                                "per pair is our reading)")
+    crossover_prob: float = param(0.6, "paper", "crossover rate per parent pair (the paper's rate; per pair is our reading)")
     mutation_prob: float = param(0.05, "paper", "mutation rate per gene (Table 2)")
     blx_alpha: float = param(0.5, "choice", "BLX-α widening")
 
@@ -41,6 +41,7 @@ class GAParams:
 class GA(Optimiser):
     """Ask/tell GA.  `init` (P, n) is the first population; with `init_fitness` it is
     taken as evaluated and the first generation is bred at once."""
+
     name = "ga"
     phase = "GA"
     params_class = GAParams
@@ -49,8 +50,7 @@ class GA(Optimiser):
         self._start(space, params, rng)
         sp = self.space
         if init is None:
-            x = self.rng.uniform(sp.start_lo, sp.start_hi,
-                                 size=(self.params.population, sp.n))
+            x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(self.params.population, sp.n))
         else:
             x = np.array(init, dtype=float)
         self.x = np.clip(x, sp.lo, sp.hi)
@@ -112,8 +112,9 @@ class GA(Optimiser):
 
     # -- plain-data state -------------------------------------------------------------
     def _fields(self) -> dict:
-        return dict(x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f),
-                    best_x=arr(self.best_x), best_f=fnum(self.best_f))
+        return dict(
+            x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f), best_x=arr(self.best_x), best_f=fnum(self.best_f)
+        )
 
     def _load(self, state) -> None:
         self.x = unarr(state["x"])

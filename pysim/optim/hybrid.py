@@ -7,6 +7,7 @@ On a PSO stall the GA takes over with the particles' personal bests as its popul
 PSO takes over with a swarm of individuals drawn at random (with replacement) from the
 GA's elites, each its own personal best.  Repeat until the run's last iteration.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -103,21 +104,25 @@ class Hybrid(Optimiser):
         """Hand over to the other optimiser, building its population as SPEC §8 says."""
         old = self.inner
         if isinstance(old, PSO):
-            self.inner = GA(self.space, self.params.ga, self.rng,
-                            init=old.pbest_x, init_fitness=old.pbest_f)
+            self.inner = GA(self.space, self.params.ga, self.rng, init=old.pbest_x, init_fitness=old.pbest_f)
         else:
             idx = self.rng.integers(len(old.elite_x), size=self.params.population)
-            self.inner = PSO(self.space, self.params.pso, self.rng,
-                             init=old.elite_x[idx], init_fitness=old.elite_f[idx])
+            self.inner = PSO(self.space, self.params.pso, self.rng, init=old.elite_x[idx], init_fitness=old.elite_f[idx])
         self.switches.append([self.iteration, old.phase, self.inner.phase])
         self.stall = 0
         self.ref_best = self.ref_mean = -np.inf
 
     # -- plain-data state -------------------------------------------------------------
     def _fields(self) -> dict:
-        return dict(stall=self.stall, ref_best=fnum(self.ref_best), ref_mean=fnum(self.ref_mean),
-                    best_x=arr(self.best_x), best_f=fnum(self.best_f),
-                    switches=[list(s) for s in self.switches], inner=self.inner.state_dict(include_rng=False))
+        return dict(
+            stall=self.stall,
+            ref_best=fnum(self.ref_best),
+            ref_mean=fnum(self.ref_mean),
+            best_x=arr(self.best_x),
+            best_f=fnum(self.best_f),
+            switches=[list(s) for s in self.switches],
+            inner=self.inner.state_dict(include_rng=False),
+        )
 
     def _load(self, state) -> None:
         self.stall = int(state["stall"])

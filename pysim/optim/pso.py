@@ -4,6 +4,7 @@
 
 R1, R2 diagonal with uniform [0, 1) entries, drawn afresh per particle and gene.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -33,6 +34,7 @@ class PSOParams:
 class PSO(Optimiser):
     """Ask/tell PSO.  `init` (P, n) seeds the swarm; with `init_fitness` those positions
     are taken as already evaluated (personal bests), and the swarm moves at once."""
+
     name = "pso"
     phase = "PSO"
     params_class = PSOParams
@@ -79,15 +81,20 @@ class PSO(Optimiser):
         p, sp = self.params, self.space
         r1 = self.rng.random(self.x.shape)
         r2 = self.rng.random(self.x.shape)
-        v = (p.w * self.v + p.c1 * r1 * (self.pbest_x - self.x)
-             + p.c2 * r2 * (self.gbest_x - self.x))
+        v = p.w * self.v + p.c1 * r1 * (self.pbest_x - self.x) + p.c2 * r2 * (self.gbest_x - self.x)
         self.v = np.clip(v, -self.vmax, self.vmax)
         self.x = np.clip(self.x + self.v, sp.lo, sp.hi)
 
     # -- plain-data state: the swarm's best is the best so far ------------------------
     def _fields(self) -> dict:
-        return dict(x=arr(self.x), v=arr(self.v), pbest_x=arr(self.pbest_x), pbest_f=arr(self.pbest_f),
-                    gbest_x=arr(self.gbest_x), gbest_f=fnum(self.gbest_f))
+        return dict(
+            x=arr(self.x),
+            v=arr(self.v),
+            pbest_x=arr(self.pbest_x),
+            pbest_f=arr(self.pbest_f),
+            gbest_x=arr(self.gbest_x),
+            gbest_f=fnum(self.gbest_f),
+        )
 
     def _load(self, state) -> None:
         self.vmax = self.params.v_clamp * (self.space.start_hi - self.space.start_lo)

@@ -23,8 +23,8 @@ import sys
 
 M_TRIM_THRESHOLD = -1  # glibc <malloc.h>
 M_MMAP_THRESHOLD = -3
-KEEP = 256 << 20       # bytes free at the heap's top before glibc trims
-MMAP = 32 << 20        # allocations above this are mapped (glibc's largest allowed value)
+KEEP = 256 << 20  # bytes free at the heap's top before glibc trims
+MMAP = 32 << 20  # allocations above this are mapped (glibc's largest allowed value)
 
 
 def keep_freed_memory() -> bool:

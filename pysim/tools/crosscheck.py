@@ -26,12 +26,18 @@ def run(steps: int = 120) -> dict:
     assert wave.record is not None
     X = wave.record["X"][0]
     return dict(
-        wave_x=X.real.tolist(), wave_y=X.imag.tolist(), wave_th=wave.final.th[0].tolist(),
+        wave_x=X.real.tolist(),
+        wave_y=X.imag.tolist(),
+        wave_th=wave.final.th[0].tolist(),
         wave_fitness=float(wave.fitness[0]),
-        per_goal=ev.per_goal.tolist(), fitness=ev.fitness.tolist(), flags=ev.flags.tolist(),
-        numpy=np.__version__)
+        per_goal=ev.per_goal.tolist(),
+        fitness=ev.fitness.tolist(),
+        flags=ev.flags.tolist(),
+        numpy=np.__version__,
+    )
 
 
 def bench(batch: int = 200, steps: int = 60, repeat: int = 3) -> dict:
     from .bench import run_bench
+
     return run_bench(build_model(), [batch], steps, repeat)

@@ -35,9 +35,9 @@ def eliminate(A: np.ndarray) -> np.ndarray:
     (6, 7, B) (overwritten), by Gaussian elimination without pivoting; returns (6, B)."""
     n = A.shape[0]
     for k in range(n):
-        A[k, k + 1:] /= A[k, k]
+        A[k, k + 1 :] /= A[k, k]
         if k < n - 1:
-            A[k + 1:, k + 1:] -= A[k + 1:, k, None] * A[k, None, k + 1:]
+            A[k + 1 :, k + 1 :] -= A[k + 1 :, k, None] * A[k, None, k + 1 :]
     for k in range(n - 1, 0, -1):
         A[:k, n] -= A[:k, k] * A[k, n]
     return A[:, n]
@@ -70,7 +70,7 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
 
     def engine(b):
         fish = make_fish(model, b)
-        s = simulate(model, fish, Network(random_net(b)), 0, steps=30).final   # mid-swim
+        s = simulate(model, fish, Network(random_net(b)), 0, steps=30).final  # mid-swim
         z = np.full((b, 3), 0.5)
         return lambda: step(model, fish, s, z)
 
@@ -91,31 +91,46 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     calls = CALLS_PER_SUBSTEP * m["call"]
     fixed = round(min(m["lapack"], m["elim"]) + m["sincos"] + calls, 1)
     left = round(budget - fixed, 1)
-    rest = round(1e3 * (m["step"] - fixed) / B, 1)   # what the engine spends on the rest, ns per fish
+    rest = round(1e3 * (m["step"] - fixed) / B, 1)  # what the engine spends on the rest, ns per fish
     return dict(
-        runtime="pyodide" if pyodide else "cpython", batch=B, substeps=n_sub,
-        target_fish_steps_per_s=target, budget_us_per_substep=budget,
-        call_us=m["call"], ns_per_element=ns_per_element, sincos_us=m["sincos"],
-        solve_lapack_us=m["lapack"], solve_elimination_us=m["elim"],
-        engine_substep_us=m["step"], engine_substep_batch2_us=m["step2"],
-        calls_us=round(calls, 1), fixed_us=fixed, left_us=left, left_ns_per_fish=round(1e3 * left / B, 1),
-        engine_rest_ns_per_fish=rest)
+        runtime="pyodide" if pyodide else "cpython",
+        batch=B,
+        substeps=n_sub,
+        target_fish_steps_per_s=target,
+        budget_us_per_substep=budget,
+        call_us=m["call"],
+        ns_per_element=ns_per_element,
+        sincos_us=m["sincos"],
+        solve_lapack_us=m["lapack"],
+        solve_elimination_us=m["elim"],
+        engine_substep_us=m["step"],
+        engine_substep_batch2_us=m["step2"],
+        calls_us=round(calls, 1),
+        fixed_us=fixed,
+        left_us=left,
+        left_ns_per_fish=round(1e3 * left / B, 1),
+        engine_rest_ns_per_fish=rest,
+    )
 
 
 def format_report(f: dict) -> str:
-    return "\n".join([
-        f"speed floor ({f['runtime']}, batch {f['batch']}, {f['substeps']} sub-steps; medians)",
-        f"target {f['target_fish_steps_per_s']:,.0f} fish-steps/s leaves {f['budget_us_per_substep']} us "
-        f"per sub-step (nothing for network and fitness)",
-        f"engine sub-step now: {f['engine_substep_us']} us (batch 2: {f['engine_substep_batch2_us']} us)",
-        f"one numpy call {f['call_us']} us; one element of a multiply {f['ns_per_element']} ns",
-        f"6x6 solve: LAPACK {f['solve_lapack_us']} us, vectorised elimination {f['solve_elimination_us']} us; "
-        f"cos + sin {f['sincos_us']} us",
-        f"solve + cos/sin + {CALLS_PER_SUBSTEP} calls ({f['calls_us']} us) = {f['fixed_us']} us, leaving "
-        f"{f['left_us']} us ({f['left_ns_per_fish']} ns per fish) for springs, drag strips, mass matrix and limits",
-        f"the engine spends {f['engine_rest_ns_per_fish']} ns per fish on those"
-        + (f": {f['engine_rest_ns_per_fish'] / f['left_ns_per_fish']:.1f}x what is left" if f["left_ns_per_fish"] > 0 else ""),
-    ])
+    return "\n".join(
+        [
+            f"speed floor ({f['runtime']}, batch {f['batch']}, {f['substeps']} sub-steps; medians)",
+            f"target {f['target_fish_steps_per_s']:,.0f} fish-steps/s leaves {f['budget_us_per_substep']} us "
+            f"per sub-step (nothing for network and fitness)",
+            f"engine sub-step now: {f['engine_substep_us']} us (batch 2: {f['engine_substep_batch2_us']} us)",
+            f"one numpy call {f['call_us']} us; one element of a multiply {f['ns_per_element']} ns",
+            f"6x6 solve: LAPACK {f['solve_lapack_us']} us, vectorised elimination {f['solve_elimination_us']} us; "
+            f"cos + sin {f['sincos_us']} us",
+            f"solve + cos/sin + {CALLS_PER_SUBSTEP} calls ({f['calls_us']} us) = {f['fixed_us']} us, leaving "
+            f"{f['left_us']} us ({f['left_ns_per_fish']} ns per fish) for springs, drag strips, mass matrix and limits",
+            f"the engine spends {f['engine_rest_ns_per_fish']} ns per fish on those"
+            + (
+                f": {f['engine_rest_ns_per_fish'] / f['left_ns_per_fish']:.1f}x what is left" if f["left_ns_per_fish"] > 0 else ""
+            ),
+        ]
+    )
 
 
 def text(**kw) -> str:

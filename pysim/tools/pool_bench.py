@@ -10,6 +10,7 @@ CPU seconds of the single-threaded iteration against those of the busiest pool p
 bound the speed-up on free cores, whatever else the machine runs.
 CPython only.
 """
+
 from __future__ import annotations
 
 import time
@@ -24,8 +25,8 @@ def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
 
     from ..evolution import Run, RunConfig
     from ..parallel import EvaluationPool, blas_threads
-    cfg = RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0,
-                    model_params=dict(model.params))
+
+    cfg = RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params))
     default, single, pooled = (Run(cfg, model=model) for _ in range(3))
     times: dict[str, list[float]] = {"default": [], "one_thread": [], "pool": []}
     cpu_one: list[float] = []  # CPU seconds of the single-threaded iteration
@@ -51,30 +52,38 @@ def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
                         cpu_chunk.append(max(pool.last_cpu_seconds))
     assert default.best_fitness == pooled.best_fitness == single.best_fitness  # the same bits
     med = {k: float(np.median(v)) for k, v in times.items()}
-    return dict(workers=workers, repeat=repeat, population=50, goals=4,
-                steps=int(model.params["steps"]), blas_threads_default=blas_threads(),
-                blas_threads_pool=pool_threads,
-                default_s=round(med["default"], 4), one_thread_s=round(med["one_thread"], 4),
-                pool_s=round(med["pool"], 4),
-                speedup=round(med["default"] / med["pool"], 3),
-                speedup_vs_one_thread=round(med["one_thread"] / med["pool"], 3),
-                cpu_one_thread_s=round(float(np.median(cpu_one[1:])), 4),
-                cpu_busiest_process_s=round(float(np.median(cpu_chunk)), 4),
-                cpu_bound=round(float(np.median(cpu_one[1:]) / np.median(cpu_chunk)), 3))
+    return dict(
+        workers=workers,
+        repeat=repeat,
+        population=50,
+        goals=4,
+        steps=int(model.params["steps"]),
+        blas_threads_default=blas_threads(),
+        blas_threads_pool=pool_threads,
+        default_s=round(med["default"], 4),
+        one_thread_s=round(med["one_thread"], 4),
+        pool_s=round(med["pool"], 4),
+        speedup=round(med["default"] / med["pool"], 3),
+        speedup_vs_one_thread=round(med["one_thread"] / med["pool"], 3),
+        cpu_one_thread_s=round(float(np.median(cpu_one[1:])), 4),
+        cpu_busiest_process_s=round(float(np.median(cpu_chunk)), 4),
+        cpu_bound=round(float(np.median(cpu_one[1:]) / np.median(cpu_chunk)), 3),
+    )
 
 
 def format_report(r: dict) -> str:
     n = r["workers"]
-    return "\n".join([
-        f"one paper-scale iteration ({r['population']} genomes x {r['goals']} goals x {r['steps']} "
-        f"steps), median of {r['repeat']}, interleaved:",
-        f"  N = 1, this process, {r['blas_threads_default']} BLAS thread(s) (today's default): "
-        f"{r['default_s']:.3f} s",
-        f"  N = 1, this process, 1 BLAS thread:                  {r['one_thread_s']:.3f} s",
-        f"  N = {n}, evolve --workers {n} (1 BLAS thread each):     {r['pool_s']:.3f} s",
-        f"  ratio N = 1 / N = {n}: x{r['speedup']:.2f} against the default, "
-        f"x{r['speedup_vs_one_thread']:.2f} against one single-threaded process",
-        f"  CPU seconds (robust to other load): the single-threaded iteration {r['cpu_one_thread_s']:.3f}, "
-        f"the busiest of the {n} processes {r['cpu_busiest_process_s']:.3f}: on {n} free cores at most "
-        f"x{r['cpu_bound']:.2f} against one single-threaded process",
-    ])
+    return "\n".join(
+        [
+            f"one paper-scale iteration ({r['population']} genomes x {r['goals']} goals x {r['steps']} "
+            f"steps), median of {r['repeat']}, interleaved:",
+            f"  N = 1, this process, {r['blas_threads_default']} BLAS thread(s) (today's default): {r['default_s']:.3f} s",
+            f"  N = 1, this process, 1 BLAS thread:                  {r['one_thread_s']:.3f} s",
+            f"  N = {n}, evolve --workers {n} (1 BLAS thread each):     {r['pool_s']:.3f} s",
+            f"  ratio N = 1 / N = {n}: x{r['speedup']:.2f} against the default, "
+            f"x{r['speedup_vs_one_thread']:.2f} against one single-threaded process",
+            f"  CPU seconds (robust to other load): the single-threaded iteration {r['cpu_one_thread_s']:.3f}, "
+            f"the busiest of the {n} processes {r['cpu_busiest_process_s']:.3f}: on {n} free cores at most "
+            f"x{r['cpu_bound']:.2f} against one single-threaded process",
+        ]
+    )

@@ -1,4 +1,5 @@
 """pysim.api: the plain-data layer the web worker calls (shapes, numbers, errors)."""
+
 import json
 
 import numpy as np
@@ -63,21 +64,23 @@ def test_genome_on_four_goals_gives_one_fish_per_goal():
     assert np.all(t["fitness"] > 0)
 
 
-@pytest.mark.parametrize("req, field", [
-    ({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 0}, "simulate.steps"),
-    ({"source": {"kind": "drive", "drive": {"kind": "wave", "amplitude": 2}}}, "drive.amplitude"),
-    ({"source": {"kind": "drive", "drive": {"kind": "spin"}}}, "drive.kind"),
-    ({"source": {"kind": "genome", "genome": [0.0] * 5}}, "source.genome"),
-    ({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "params": {"k": -1}}, "k"),
-])
+@pytest.mark.parametrize(
+    "req, field",
+    [
+        ({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 0}, "simulate.steps"),
+        ({"source": {"kind": "drive", "drive": {"kind": "wave", "amplitude": 2}}}, "drive.amplitude"),
+        ({"source": {"kind": "drive", "drive": {"kind": "spin"}}}, "drive.kind"),
+        ({"source": {"kind": "genome", "genome": [0.0] * 5}}, "source.genome"),
+        ({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "params": {"k": -1}}, "k"),
+    ],
+)
 def test_bad_input_names_the_field(req, field):
     with pytest.raises(ValueError, match=field.replace(".", r"\.")):
         api.simulate(req)
 
 
 def test_evolution_three_iterations_best_never_decreases():
-    run = api.evolution_start({"optimiser": "hybrid", "groups": ["network"], "population": 6,
-                               "iterations": 3, "seed": 2})
+    run = api.evolution_start({"optimiser": "hybrid", "groups": ["network"], "population": 6, "iterations": 3, "seed": 2})
     assert run["genomeLength"] == 126
     recs = [api.evolution_step(run) for _ in range(3)]
     assert [r["iteration"] for r in recs] == [1, 2, 3]
@@ -115,14 +118,14 @@ def test_simulate_carries_lengths_angles_inputs_and_activations():
     """The notebook's extra arrays: drives get no activations, a genome gets the network's."""
     import numpy as np
     from pysim import api, genome
+
     t = api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 20})
     assert t["springLength"].shape == (21 * 6,) and t["jointAngle"].shape == (21 * 5,)
     assert t["z"].shape == (21 * 3,) and t["obs"].shape == (21 * 10,)
     assert t["hidden"].size == 0 and t["output"].size == 0
     lay = genome.layout(["network"])
     g = genome.random_genomes(lay, 1, np.random.default_rng(0))[0]
-    t = api.simulate({"source": {"kind": "genome", "genome": list(g), "groups": ["network"], "goals": [0, 2]},
-                      "steps": 20})
+    t = api.simulate({"source": {"kind": "genome", "genome": list(g), "groups": ["network"], "goals": [0, 2]}, "steps": 20})
     out, z = t["output"].reshape(21, 2, 3), t["z"].reshape(21, 2, 3)
     assert t["hidden"].shape == (21 * 2 * 8,)
     assert np.allclose(out[:-1], z[1:])  # what the network computes at frame t drives step t + 1
@@ -130,9 +133,11 @@ def test_simulate_carries_lengths_angles_inputs_and_activations():
 
 def test_describe_lists_drive_fields_with_ranges():
     from pysim import api
+
     fields = {f["name"]: f for f in api.describe()["drives"]}
     assert fields["z"]["lo"] == -1 and fields["z"]["hi"] == 1 and fields["z"]["source"] == "paper"
     assert fields["amplitude"]["source"] == "choice"
     import pytest
+
     with pytest.raises(ValueError, match=r"drive.frequency.*\[0, 30\]"):
         api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave", "frequency": 99}}})

@@ -1,4 +1,5 @@
 """pysim.api's run files: check, checkpoint, restore, imported files, layouts, optimisers."""
+
 import json
 
 import numpy as np
@@ -7,8 +8,14 @@ import pytest
 from pysim import api, claims, genome
 from pysim.errors import FieldError
 
-CFG = {"optimiser": "hybrid", "groups": ["network", "springs"], "population": 4,
-       "iterations": 4, "seed": 3, "params": {"k": 6000}}
+CFG = {
+    "optimiser": "hybrid",
+    "groups": ["network", "springs"],
+    "population": 4,
+    "iterations": 4,
+    "seed": 3,
+    "params": {"k": 6000},
+}
 
 
 def test_describe_has_every_group_mix_and_the_optimisers_table2():
@@ -16,8 +23,11 @@ def test_describe_has_every_group_mix_and_the_optimisers_table2():
     json.dumps(d)
     by = d["genomeLayoutsByGroups"]
     assert {k: v["n"] for k, v in by.items()} == {
-        "network": 126, "network,springs": 132, "network,attachments": 138,
-        "network,springs,attachments": 144}
+        "network": 126,
+        "network,springs": 132,
+        "network,attachments": 138,
+        "network,springs,attachments": 144,
+    }
     assert by["network,springs,attachments"] == d["genomeLayouts"]["3"]
     opt = d["optimisers"]
     assert opt["defaults"]["pso"]["w"] == 0.9 and opt["defaults"]["ga"]["elite_frac"] == 0.2
@@ -29,20 +39,22 @@ def test_check_normalises_and_names_bad_fields():
     out = api.evolution_check(CFG)
     assert out["genomeLength"] == 132 and out["experiment"] == 2
     c = out["config"]
-    assert c["params"] == {"k": 6000.0}                    # overrides only
-    assert c["optimiserParams"]["patience"] == 10          # every optimiser parameter
-    for bad, field in [({"population": 1}, "config.population"),
-                       ({"iterations": 0}, "config.iterations"),
-                       ({"seed": -1}, "config.seed"),
-                       ({"seed": 2**53}, "config.seed"),          # JavaScript's exact integers
-                       ({"optimiser": "sgd"}, "config.optimiser"),  # the protocol's name
-                       ({"groups": ["legs"]}, "config.groups"),
-                       ({"groups": "network"}, "config.groups"),  # not a list of letters
-                       ({"params": {"sigma": 9}}, "config.params.sigma"),
-                       ({"optimiserParams": {"patience": 0}}, "config.optimiserParams.patience"),
-                       ({"optimiserParams": {"pso": {"w": 11}}}, "config.optimiserParams.pso.w"),
-                       ({"colour": "red"}, "config.colour")]:
-        for check in (api.evolution_check, api.evolution_start):   # one parser for both
+    assert c["params"] == {"k": 6000.0}  # overrides only
+    assert c["optimiserParams"]["patience"] == 10  # every optimiser parameter
+    for bad, field in [
+        ({"population": 1}, "config.population"),
+        ({"iterations": 0}, "config.iterations"),
+        ({"seed": -1}, "config.seed"),
+        ({"seed": 2**53}, "config.seed"),  # JavaScript's exact integers
+        ({"optimiser": "sgd"}, "config.optimiser"),  # the protocol's name
+        ({"groups": ["legs"]}, "config.groups"),
+        ({"groups": "network"}, "config.groups"),  # not a list of letters
+        ({"params": {"sigma": 9}}, "config.params.sigma"),
+        ({"optimiserParams": {"patience": 0}}, "config.optimiserParams.patience"),
+        ({"optimiserParams": {"pso": {"w": 11}}}, "config.optimiserParams.pso.w"),
+        ({"colour": "red"}, "config.colour"),
+    ]:
+        for check in (api.evolution_check, api.evolution_start):  # one parser for both
             with pytest.raises(FieldError) as e:
                 check({**CFG, **bad})
             assert e.value.field == field, (bad, e.value)
@@ -53,7 +65,7 @@ def test_checkpoint_restore_continues_identically():
     for _ in range(2):
         api.evolution_step(a)
     ck = api.evolution_checkpoint(a)
-    json.dumps(ck, allow_nan=False)                      # strict JSON, what IndexedDB stores
+    json.dumps(ck, allow_nan=False)  # strict JSON, what IndexedDB stores
     assert ck["format"] == "pysim-run" and ck["iteration"] == 2
     straight = [api.evolution_step(a)["best"] for _ in range(2)]
     b = api.evolution_restore({"file": json.loads(json.dumps(ck))})
@@ -71,8 +83,15 @@ def test_file_check_of_run_and_genome_files_and_bad_files():
     s = api.file_check({"file": ck})
     assert s["kind"] == "run" and s["iteration"] == 1
     best = s["best"]
-    g = api.genome_file({"groups": CFG["groups"], "genome": best["genome"], "params": {"k": 6000},
-                         "fitness": best["fitness"], "perGoal": best["perGoal"]})
+    g = api.genome_file(
+        {
+            "groups": CFG["groups"],
+            "genome": best["genome"],
+            "params": {"k": 6000},
+            "fitness": best["fitness"],
+            "perGoal": best["perGoal"],
+        }
+    )
     gs = api.file_check({"file": g})
     assert gs["kind"] == "genome" and gs["genome"] == best["genome"] and gs["params"] == {"k": 6000.0}
     bad = json.loads(json.dumps(ck))
@@ -80,9 +99,11 @@ def test_file_check_of_run_and_genome_files_and_bad_files():
     msg = r"best\.values\[130\]: 25000\.0 is not allowed; allowed: a finite number in \[1000, 20000\] N/m \(gene k2\)"
     with pytest.raises(FieldError, match=msg):
         api.file_check({"file": bad})
-    for call, arg, field in ((api.file_check, {"file": {"format": "zip"}}, "file.format"),
-                             (api.file_check, {"file": [1, 2]}, "file"),
-                             (api.evolution_restore, {"file": g}, "file.format")):
+    for call, arg, field in (
+        (api.file_check, {"file": {"format": "zip"}}, "file.format"),
+        (api.file_check, {"file": [1, 2]}, "file"),
+        (api.evolution_restore, {"file": g}, "file.format"),
+    ):
         with pytest.raises(FieldError) as e:
             call(arg)
         assert e.value.field == field
@@ -103,20 +124,20 @@ def test_genome_analyse_matches_the_evolved_fitness():
     for _ in range(2):
         api.evolution_step(a)
     best = api.file_check({"file": api.evolution_checkpoint(a)})["best"]
-    m = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000},
-                            "fitness": best["fitness"]})
+    m = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000}, "fitness": best["fitness"]})
     json.dumps(m, allow_nan=False)
     assert m["fitnessMatches"] is True and m["storedFitness"] == best["fitness"]
     assert m["perGoal"] == pytest.approx(best["perGoal"], rel=1e-9)
     assert len(m["k"]) == 3 and len(m["u"]) == 3 and len(m["reachTime"]) == 4
     assert m["experiment"] == 3
-    by = {c["key"]: c for c in m["claims"]}                 # pysim.claims, judged here
+    by = {c["key"]: c for c in m["claims"]}  # pysim.claims, judged here
     assert list(by) == [c.key for c in claims.CLAIMS if c.judge]
     assert by["detour"]["indicative"] is True and by["head-steady"]["indicative"] is False
     assert by["k-twice"]["test"] == "within [8000, 12000] N/m"
     assert all(c["verdict"] in (True, False, None) and c["evidence"] for c in m["claims"])
-    off = api.genome_analyse({"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000},
-                              "fitness": best["fitness"] * 1.01})
+    off = api.genome_analyse(
+        {"groups": cfg["groups"], "genome": best["genome"], "params": {"k": 6000}, "fitness": best["fitness"] * 1.01}
+    )
     assert off["fitnessMatches"] is False
     api.evolution_stop(a)
 
@@ -124,7 +145,7 @@ def test_genome_analyse_matches_the_evolved_fitness():
 def test_call_answers_json_keeps_nulls_and_names_a_bad_field():
     a = json.loads(api.call("evolution_start", json.dumps(CFG)))["ok"]
     out = json.loads(api.call("evolution_checkpoint", json.dumps(a)))
-    assert out["ok"]["best"] is None                       # 0 iterations: best is null
+    assert out["ok"]["best"] is None  # 0 iterations: best is null
     err = json.loads(api.call("evolution_step", json.dumps({"runId": "run-0"})))["error"]
     assert err["type"] == "FieldError" and err["field"] == "runId" and err["got"] == "'run-0'"
     assert err["message"].startswith("runId: 'run-0' is not allowed")
@@ -135,9 +156,21 @@ def test_call_answers_json_keeps_nulls_and_names_a_bad_field():
 
 def test_every_worker_function_is_in_the_table_with_its_transport():
     assert set(api.FUNCTIONS) == {
-        "describe", "simulate", "evolution_start", "evolution_step", "evolution_best", "evolution_stop",
-        "bench_iteration", "evolution_check", "evolution_checkpoint", "file_check", "evolution_restore",
-        "genome_file", "layouts_by_groups", "genome_analyse"}
+        "describe",
+        "simulate",
+        "evolution_start",
+        "evolution_step",
+        "evolution_best",
+        "evolution_stop",
+        "bench_iteration",
+        "evolution_check",
+        "evolution_checkpoint",
+        "file_check",
+        "evolution_restore",
+        "genome_file",
+        "layouts_by_groups",
+        "genome_analyse",
+    }
     assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate"]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
 
@@ -161,6 +194,7 @@ def test_call_arrays_returns_numpy_arrays_or_the_error():
 def test_a_bug_is_not_turned_into_a_field_error(monkeypatch):
     def broken(_arg):
         raise ZeroDivisionError("a bug")
+
     monkeypatch.setitem(api.FUNCTIONS, "describe", (broken, "json"))
     with pytest.raises(ZeroDivisionError):
         api.call("describe", "null")

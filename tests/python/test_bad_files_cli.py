@@ -1,6 +1,7 @@
 """Issue 11's two bad files, through the real command line: exit status 2 and one line
 naming the field, never a traceback (the class behind them is fuzzed in
 test_files_fuzz.py)."""
+
 import json
 import pathlib
 import subprocess
@@ -15,8 +16,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def pysim(*args):
-    return subprocess.run([sys.executable, "-m", "pysim", *args], capture_output=True, text=True,
-                          cwd=ROOT, timeout=300)
+    return subprocess.run([sys.executable, "-m", "pysim", *args], capture_output=True, text=True, cwd=ROOT, timeout=300)
 
 
 def _one_line_error(r, command, field):
@@ -41,13 +41,12 @@ def test_resume_of_a_run_file_with_a_huge_integer_in_its_optimiser_state(tmp_pat
     run = Run(RunConfig(experiment=1, population=4, iterations=3, seed=0), evaluate=stand_in)
     run.step()
     d = files.run_to_dict(run)
-    d["optimizer_state"]["rng"]["state"]["state"] = "int:" + "9" * 39   # > 2**128
+    d["optimizer_state"]["rng"]["state"]["state"] = "int:" + "9" * 39  # > 2**128
     p = tmp_path / "r.json"
     files.write_json(p, d)
-    line = _one_line_error(pysim("evolve", "--resume", str(p), "--quiet"), "evolve",
-                           "optimizer_state.rng.state.state")
+    line = _one_line_error(pysim("evolve", "--resume", str(p), "--quiet"), "evolve", "optimizer_state.rng.state.state")
     assert "allowed: an integer in [0, 340282366920938463463374607431768211455]" in line
-    d["optimizer_state"]["rng"]["state"]["state"] = 2**64 + 1    # fine for PCG64's 128 bits
-    d["config"]["seed"] = 10**30                                  # a seed beyond 2**63 - 1
+    d["optimizer_state"]["rng"]["state"]["state"] = 2**64 + 1  # fine for PCG64's 128 bits
+    d["config"]["seed"] = 10**30  # a seed beyond 2**63 - 1
     files.write_json(p, d)
     _one_line_error(pysim("evolve", "--resume", str(p), "--quiet"), "evolve", "config.seed")

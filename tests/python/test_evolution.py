@@ -1,4 +1,5 @@
 """A run: progress records, pause/stop, checkpoint and resume, a real fish run."""
+
 import json
 from types import SimpleNamespace
 
@@ -8,18 +9,16 @@ import pytest
 from pysim.evolution import ConfigError, Run, RunConfig
 
 
-
 def stand_in(model, d):
     """Cheap evaluate: fitness >= 0 from the decoded arrays, shaped like rollout.evaluate."""
-    per_goal = np.stack([1.0 / (1.0 + np.sum((d.W1 - 0.1 * g) ** 2, axis=(1, 2)))
-                         + 1e-4 * d.k.sum(axis=1) / 5000 for g in range(4)], axis=1)
-    return SimpleNamespace(fitness=per_goal.prod(axis=1), per_goal=per_goal,
-                           flags=np.zeros(len(per_goal), bool))
+    per_goal = np.stack(
+        [1.0 / (1.0 + np.sum((d.W1 - 0.1 * g) ** 2, axis=(1, 2))) + 1e-4 * d.k.sum(axis=1) / 5000 for g in range(4)], axis=1
+    )
+    return SimpleNamespace(fitness=per_goal.prod(axis=1), per_goal=per_goal, flags=np.zeros(len(per_goal), bool))
 
 
 def _cfg(**kw):
-    base = dict(experiment=2, population=10, iterations=30, seed=3,
-                optimizer_params={"patience": 3})
+    base = dict(experiment=2, population=10, iterations=30, seed=3, optimizer_params={"patience": 3})
     return RunConfig(**{**base, **kw})
 
 
@@ -28,12 +27,11 @@ def test_progress_records_and_history():
     recs = list(run)
     assert [r["iteration"] for r in recs] == list(range(1, 31)) and run.done
     r = recs[-1]
-    assert set(r) >= {"iteration", "phase", "best", "mean", "best_per_goal", "best_ever",
-                      "genome", "seconds"}
+    assert set(r) >= {"iteration", "phase", "best", "mean", "best_per_goal", "best_ever", "genome", "seconds"}
     assert r["phase"] in ("PSO", "GA") and len(r["genome"]) == 132
     assert r["best_ever"] == max(x["best"] for x in recs) == run.best_fitness
     assert np.prod(r["best_ever_per_goal"]) == pytest.approx(r["best_ever"], rel=1e-12)
-    assert {x["phase"] for x in recs} == {"PSO", "GA"}   # patience 3 forces switches
+    assert {x["phase"] for x in recs} == {"PSO", "GA"}  # patience 3 forces switches
     assert run.history["best"] == [x["best"] for x in recs]
     assert recs[-1]["best_ever"] > recs[0]["best"]
 
@@ -60,8 +58,7 @@ def test_stop_pauses_between_iterations_and_iteration_continues():
 
 
 def _numbers(run):
-    return run.history["best"], run.history["mean"], run.history["phase"], \
-        run.best_genome.tolist()
+    return run.history["best"], run.history["mean"], run.history["phase"], run.best_genome.tolist()
 
 
 @pytest.mark.parametrize("optimizer", ["hybrid", "pso", "ga"])
@@ -102,8 +99,7 @@ def test_config_stores_every_parameter_and_checks_ranges():
 
 def test_a_30_iteration_fish_run_raises_the_best_fitness():
     # experiment 1, 8 genomes x 4 goals, 1 s trials (60 steps) to keep it quick
-    run = Run(RunConfig(experiment=1, population=8, iterations=30, seed=0,
-                        model_params={"steps": 60}))
+    run = Run(RunConfig(experiment=1, population=8, iterations=30, seed=0, model_params={"steps": 60}))
     recs = list(run)
     first, last = recs[0]["best"], recs[-1]["best_ever"]
     assert last > 1.3 * first, (first, last)
@@ -132,12 +128,26 @@ def cheap_engine(monkeypatch):
 
 def test_cli_evolve_writes_a_run_file_and_resumes(tmp_path, cheap_engine, capsys):
     out = tmp_path / "run.json"
-    args = ["evolve", "--experiment", "2", "--population", "6", "--iterations", "12",
-            "--seed", "4", "--opt", "patience=3", "--out", str(out)]
+    args = [
+        "evolve",
+        "--experiment",
+        "2",
+        "--population",
+        "6",
+        "--iterations",
+        "12",
+        "--seed",
+        "4",
+        "--opt",
+        "patience=3",
+        "--out",
+        str(out),
+    ]
     assert cli(args) == 0
     err = capsys.readouterr().err
     assert "12/12" in err and "ETA" in err and "total time" in err
     from pysim.files import load_run
+
     whole = load_run(out)
     assert whole["iteration"] == 12 and whole["config"]["optimizer_params"]["patience"] == 3
 
@@ -170,8 +180,10 @@ BAD_ARGS = [
     (["--population", "1"], "--population: 1 is not allowed; allowed: an integer in [2, 10000]"),
     (["--iterations", "0"], "--iterations: 0 is not allowed; allowed: an integer in [1, 10000000]"),
     (["--seed", "-1"], "--seed: -1 is not allowed; allowed: an integer in [0, "),
-    (["--evolve", "network,fins"],
-     "--evolve: 'network,fins' is not allowed; allowed: gene groups from ['network', 'springs', 'attachments']"),
+    (
+        ["--evolve", "network,fins"],
+        "--evolve: 'network,fins' is not allowed; allowed: gene groups from ['network', 'springs', 'attachments']",
+    ),
     (["--optimizer", "cma"], "--optimizer: 'cma' is not allowed; allowed: one of ['ga', 'hybrid', 'pso']"),
     (["--opt", "pso.w=-1"], "--opt pso.w: -1 is not allowed; allowed: a number in [0, 10]"),
     (["--opt", "inertia=1"], "--opt inertia: 1 is not allowed; allowed: a HybridParams field: ['ga', 'min_improvement', "),
@@ -200,8 +212,7 @@ def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
     assert cli(["evolve", "--resume", str(out), "--population", "8"]) == 2
     assert "--population: a resumed run keeps its configuration" in capsys.readouterr().err
     assert cli(["evolve", "--resume", str(out), "--iterations", "2"]) == 2
-    assert "--iterations: 2 is not allowed; allowed: an integer in [3, 1e+07]" in \
-        capsys.readouterr().err
+    assert "--iterations: 2 is not allowed; allowed: an integer in [3, 1e+07]" in capsys.readouterr().err
     assert cli(["evolve", "--resume", str(out), "--iterations", "5", "--quiet"]) == 0
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "pysim-run", "version": 9}')
@@ -209,17 +220,35 @@ def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
     assert "version = 9 is not supported; allowed: [1]" in capsys.readouterr().err
     assert cli(["replay", str(out), "--goal", "4"]) == 2
     assert "--goal: 4 is not allowed; allowed: an integer in [0, 3]" in capsys.readouterr().err
-    assert cli(["evolve", "--population", "x", "--out", str(out)]) == 2   # argparse
+    assert cli(["evolve", "--population", "x", "--out", str(out)]) == 2  # argparse
 
 
 def test_cli_replay_reproduces_the_stored_goal_fitness(tmp_path, capsys):
     out = tmp_path / "r.json"
-    assert cli(["evolve", "--experiment", "3", "--population", "4", "--iterations", "2",
-                "--param", "steps=30", "--out", str(out), "--quiet"]) == 0
+    assert (
+        cli(
+            [
+                "evolve",
+                "--experiment",
+                "3",
+                "--population",
+                "4",
+                "--iterations",
+                "2",
+                "--param",
+                "steps=30",
+                "--out",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     traj = tmp_path / "t.json"
     assert cli(["replay", str(out), "--goal", "2", "--out", str(traj)]) == 0
     from pysim.files import load_run
+
     stored = load_run(out)["best"]["per_goal"][2]
     _, fitness = cli_evolve.replay(__import__("pysim.files").files.load_genome(out), 2)
     assert fitness == pytest.approx(stored, rel=1e-9)
-    assert json.loads(traj.read_text())   # written, plain JSON
+    assert json.loads(traj.read_text())  # written, plain JSON

@@ -1,5 +1,6 @@
 """`python -m pysim figures`: PNGs of a tiny run (when matplotlib is installed), the message
 when it is not, and bad input."""
+
 import pathlib
 import subprocess
 import sys
@@ -14,8 +15,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 def pysim(*args, pre=""):
     code = pre + "import sys; from pysim.cli import main; sys.exit(main(sys.argv[1:]))"
-    return subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True,
-                          cwd=ROOT, timeout=120)
+    return subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True, cwd=ROOT, timeout=120)
 
 
 @pytest.fixture(scope="module")
@@ -29,8 +29,7 @@ def genome_file(tmp_path_factory):
 
 def test_figures_written(tmp_path, genome_file):
     # matplotlib is in the test venv (requirements-dev.txt pulls in constraints-figures.txt)
-    r = pysim("figures", str(genome_file), str(genome_file), "--out", str(tmp_path),
-              "--label", "a", "--label", "b")
+    r = pysim("figures", str(genome_file), str(genome_file), "--out", str(tmp_path), "--label", "a", "--label", "b")
     assert r.returncode == 0, r.stderr
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == ["compare-head.png", "tiny-joints.png", "tiny-path.png", "tiny-springs.png"]
@@ -39,18 +38,20 @@ def test_figures_written(tmp_path, genome_file):
 
 
 def test_missing_matplotlib_is_a_clear_message(tmp_path, genome_file):
-    r = pysim("figures", str(genome_file), "--out", str(tmp_path),
-              pre="import sys; sys.modules['matplotlib'] = None; ")
+    r = pysim("figures", str(genome_file), "--out", str(tmp_path), pre="import sys; sys.modules['matplotlib'] = None; ")
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert 'matplotlib is not installed; it is the optional extra "figures"' in r.stderr
     assert "constraints-figures.txt" in r.stderr and not list(tmp_path.iterdir())
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--name", "x", "a.json", "b.json"], "--name: only with one input file (got 2)"),
-    (["--dpi", "5"], "--dpi: 5 is not allowed"),
-    (["--label", "a", "--label", "b"], "--label: give one per file (1), got 2"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--name", "x", "a.json", "b.json"], "--name: only with one input file (got 2)"),
+        (["--dpi", "5"], "--dpi: 5 is not allowed"),
+        (["--label", "a", "--label", "b"], "--label: give one per file (1), got 2"),
+    ],
+)
 def test_bad_arguments(genome_file, args, message):
     files_ = [a for a in args if a.endswith(".json")] or [str(genome_file)]
     rest = [a for a in args if not a.endswith(".json")]

@@ -1,4 +1,5 @@
 """Run and genome files: round trip, and one test per kind of bad file."""
+
 import copy
 import json
 
@@ -12,11 +13,9 @@ from pysim.files import FileFormatError
 from test_evolution import stand_in
 
 
-
 @pytest.fixture(scope="module")
 def run_dict():
-    run = Run(RunConfig(experiment=3, population=6, iterations=8, seed=1,
-                        optimizer_params={"patience": 2}), evaluate=stand_in)
+    run = Run(RunConfig(experiment=3, population=6, iterations=8, seed=1, optimizer_params={"patience": 2}), evaluate=stand_in)
     for rec in run:
         if rec["iteration"] == 5:
             run.stop()
@@ -45,13 +44,12 @@ def test_run_file_round_trip_and_resume(tmp_path, run_dict):
 
 def test_genome_file_round_trip(tmp_path, run_dict):
     vals = run_dict["best"]["values"]
-    d = files.genome_to_dict(("network", "springs", "attachments"), vals, {"steps": 60},
-                             fitness=1.5, per_goal=[1, 1, 1.5, 1])
+    d = files.genome_to_dict(("network", "springs", "attachments"), vals, {"steps": 60}, fitness=1.5, per_goal=[1, 1, 1.5, 1])
     p = _write(tmp_path, d, "g.json")
     g = files.load_genome(p)
     assert g["groups"] == ("network", "springs", "attachments")
     assert g["values"].tolist() == vals and g["model_params"]["steps"] == 60
-    g2 = files.load_genome(_write(tmp_path, run_dict))      # a run file's best
+    g2 = files.load_genome(_write(tmp_path, run_dict))  # a run file's best
     assert g2["values"].tolist() == vals and g2["fitness"] == run_dict["best"]["fitness"]
 
 
@@ -69,6 +67,7 @@ def _set(path, value):
         for k in head:
             d = d[k]
         d[last] = value
+
     return change
 
 
@@ -78,66 +77,151 @@ def _delete(path):
         for k in head:
             d = d[k]
         del d[last]
+
     return change
 
 
 # (what, change, the error's .field, a part of its message)
 BAD = [
     ("unknown version", _set(["version"], 2), "version", "version = 2 is not supported; allowed: [1]"),
-    ("wrong format", _set(["format"], "pysim-fish"), "format",
-     "format = 'pysim-fish'; allowed: ['pysim-run', 'pysim-genome']"),
+    ("wrong format", _set(["format"], "pysim-fish"), "format", "format = 'pysim-fish'; allowed: ['pysim-run', 'pysim-genome']"),
     ("missing field", _delete(["history"]), "history", "missing field(s) ['history']"),
     ("unknown field", _set(["colour"], "red"), "colour", "unknown field(s) ['colour']"),
     ("missing config field", _delete(["config", "seed"]), "config.seed", "config: missing field(s) ['seed']"),
-    ("wrong genome length", lambda d: d["best"]["values"].pop(), "best.values",
-     "best.values: expected a list of 144 numbers for groups ['network', 'springs', 'attachments'], got 143"),
-    ("wrong gene name", _set(["best", "names", 126], "stiffness"), "best.names[126]",
-     "best.names[126]: 'stiffness' is not allowed; allowed: 'k0'"),
-    ("gene out of range", _set(["best", "values", 130], 25000.0), "best.values[130]",
-     "best.values[130]: 25000.0 is not allowed; allowed: a finite number in [1000, 20000] N/m (gene k2)"),
-    ("NaN gene", _set(["best", "values", 3], float("nan")), "best.values[3]",
-     "best.values[3]: nan is not allowed; allowed: a finite number in [-10, 10] (gene h0.w3)"),
-    ("negative fitness", _set(["best", "fitness"], -1.0), "best.fitness",
-     "best.fitness: -1.0 is not allowed; allowed: a finite number in [0, inf]"),
-    ("per-goal length", _set(["best", "per_goal"], [1.0, 2.0]), "best.per_goal",
-     "best.per_goal: expected a list of 4 numbers, got 2"),
-    ("history length", lambda d: d["history"]["best"].pop(), "history.best",
-     "history.best: expected a list of 5 entries"),
-    ("unknown phase", _set(["history", "phase", 0], "CMA"), "history.phase[0]",
-     "history.phase[0]: 'CMA' is not allowed; allowed: one of ['PSO', 'GA']"),
-    ("iteration past the end", _set(["iteration"], 99), "iteration",
-     "iteration: 99 is not allowed; allowed: an integer in [0, 8] (config.iterations)"),
-    ("unknown group", _set(["config", "groups"], ["network", "fins"]), "config.groups[1]",
-     "config.groups[1]: 'fins' is not allowed; allowed: one of ['network', 'springs', 'attachments']"),
-    ("a group that is not a string", _set(["config", "groups"], [{}]), "config.groups[0]",
-     "config.groups[0]: {} is not allowed"),
-    ("population out of range", _set(["config", "population"], 0), "config.population",
-     "config.population: 0 is not allowed; allowed: an integer in [2, 10000]"),
-    ("model parameter out of range", _set(["config", "model_params", "sigma"], 0.9),
-     "config.model_params.sigma", "config.model_params.sigma: 0.9 is not allowed; allowed: a number in [0, 0.5]"),
-    ("model parameter as a string", _set(["config", "model_params", "k"], "6000"),
-     "config.model_params.k", "config.model_params.k: '6000' is not allowed; allowed: a finite number"),
-    ("unknown optimizer parameter", _set(["config", "optimizer_params", "inertia"], 1),
-     "config.optimizer_params.inertia", "config.optimizer_params.inertia: 1 is not allowed; allowed: a HybridParams field"),
-    ("optimizer parameter out of range", _set(["config", "optimizer_params", "patience"], 0),
-     "config.optimizer_params.patience", "config.optimizer_params.patience: 0 is not allowed; allowed: an integer in [1, 100000]"),
-    ("optimizer parameter infinite", _set(["config", "optimizer_params", "patience"], float("inf")),
-     "config.optimizer_params.patience", "config.optimizer_params.patience: inf is not allowed"),
-    ("optimizer mismatch", _set(["optimizer_state", "name"], "ga"), "optimizer_state.name",
-     "optimizer_state.name = 'ga'; expected 'hybrid' (config.optimizer)"),
-    ("corrupt optimizer state", _delete(["optimizer_state", "inner", "x"]), "optimizer_state.inner.x",
-     "optimizer_state.inner: missing field(s) ['x']"),
-    ("population outside bounds", _set(["optimizer_state", "inner", "x", 0, 0], 50.0),
-     "optimizer_state.inner.x[0][0]", "optimizer_state.inner.x[0][0]: 50.0 is not allowed; "
-                                      "allowed: a finite number in [-10, 10]"),
-    ("huge RNG state", _set(["optimizer_state", "rng", "state", "state"], 2**200),
-     "optimizer_state.rng.state.state", "an integer of 201 bits is not allowed; allowed: an integer in [0, "),
-    ("RNG state as a float", _set(["optimizer_state", "rng", "state", "inc"], 1.5),
-     "optimizer_state.rng.state.inc", "1.5 is not allowed"),
-    ("optimizer state params differ", _set(["optimizer_state", "params", "patience"], 3),
-     "optimizer_state.params", "allowed: the parameters in config.optimizer_params"),
-    ("stall past patience", _set(["optimizer_state", "stall"], 2), "optimizer_state.stall",
-     "optimizer_state.stall: 2 is not allowed; allowed: an integer in [0, 1]"),
+    (
+        "wrong genome length",
+        lambda d: d["best"]["values"].pop(),
+        "best.values",
+        "best.values: expected a list of 144 numbers for groups ['network', 'springs', 'attachments'], got 143",
+    ),
+    (
+        "wrong gene name",
+        _set(["best", "names", 126], "stiffness"),
+        "best.names[126]",
+        "best.names[126]: 'stiffness' is not allowed; allowed: 'k0'",
+    ),
+    (
+        "gene out of range",
+        _set(["best", "values", 130], 25000.0),
+        "best.values[130]",
+        "best.values[130]: 25000.0 is not allowed; allowed: a finite number in [1000, 20000] N/m (gene k2)",
+    ),
+    (
+        "NaN gene",
+        _set(["best", "values", 3], float("nan")),
+        "best.values[3]",
+        "best.values[3]: nan is not allowed; allowed: a finite number in [-10, 10] (gene h0.w3)",
+    ),
+    (
+        "negative fitness",
+        _set(["best", "fitness"], -1.0),
+        "best.fitness",
+        "best.fitness: -1.0 is not allowed; allowed: a finite number in [0, inf]",
+    ),
+    (
+        "per-goal length",
+        _set(["best", "per_goal"], [1.0, 2.0]),
+        "best.per_goal",
+        "best.per_goal: expected a list of 4 numbers, got 2",
+    ),
+    ("history length", lambda d: d["history"]["best"].pop(), "history.best", "history.best: expected a list of 5 entries"),
+    (
+        "unknown phase",
+        _set(["history", "phase", 0], "CMA"),
+        "history.phase[0]",
+        "history.phase[0]: 'CMA' is not allowed; allowed: one of ['PSO', 'GA']",
+    ),
+    (
+        "iteration past the end",
+        _set(["iteration"], 99),
+        "iteration",
+        "iteration: 99 is not allowed; allowed: an integer in [0, 8] (config.iterations)",
+    ),
+    (
+        "unknown group",
+        _set(["config", "groups"], ["network", "fins"]),
+        "config.groups[1]",
+        "config.groups[1]: 'fins' is not allowed; allowed: one of ['network', 'springs', 'attachments']",
+    ),
+    ("a group that is not a string", _set(["config", "groups"], [{}]), "config.groups[0]", "config.groups[0]: {} is not allowed"),
+    (
+        "population out of range",
+        _set(["config", "population"], 0),
+        "config.population",
+        "config.population: 0 is not allowed; allowed: an integer in [2, 10000]",
+    ),
+    (
+        "model parameter out of range",
+        _set(["config", "model_params", "sigma"], 0.9),
+        "config.model_params.sigma",
+        "config.model_params.sigma: 0.9 is not allowed; allowed: a number in [0, 0.5]",
+    ),
+    (
+        "model parameter as a string",
+        _set(["config", "model_params", "k"], "6000"),
+        "config.model_params.k",
+        "config.model_params.k: '6000' is not allowed; allowed: a finite number",
+    ),
+    (
+        "unknown optimizer parameter",
+        _set(["config", "optimizer_params", "inertia"], 1),
+        "config.optimizer_params.inertia",
+        "config.optimizer_params.inertia: 1 is not allowed; allowed: a HybridParams field",
+    ),
+    (
+        "optimizer parameter out of range",
+        _set(["config", "optimizer_params", "patience"], 0),
+        "config.optimizer_params.patience",
+        "config.optimizer_params.patience: 0 is not allowed; allowed: an integer in [1, 100000]",
+    ),
+    (
+        "optimizer parameter infinite",
+        _set(["config", "optimizer_params", "patience"], float("inf")),
+        "config.optimizer_params.patience",
+        "config.optimizer_params.patience: inf is not allowed",
+    ),
+    (
+        "optimizer mismatch",
+        _set(["optimizer_state", "name"], "ga"),
+        "optimizer_state.name",
+        "optimizer_state.name = 'ga'; expected 'hybrid' (config.optimizer)",
+    ),
+    (
+        "corrupt optimizer state",
+        _delete(["optimizer_state", "inner", "x"]),
+        "optimizer_state.inner.x",
+        "optimizer_state.inner: missing field(s) ['x']",
+    ),
+    (
+        "population outside bounds",
+        _set(["optimizer_state", "inner", "x", 0, 0], 50.0),
+        "optimizer_state.inner.x[0][0]",
+        "optimizer_state.inner.x[0][0]: 50.0 is not allowed; allowed: a finite number in [-10, 10]",
+    ),
+    (
+        "huge RNG state",
+        _set(["optimizer_state", "rng", "state", "state"], 2**200),
+        "optimizer_state.rng.state.state",
+        "an integer of 201 bits is not allowed; allowed: an integer in [0, ",
+    ),
+    (
+        "RNG state as a float",
+        _set(["optimizer_state", "rng", "state", "inc"], 1.5),
+        "optimizer_state.rng.state.inc",
+        "1.5 is not allowed",
+    ),
+    (
+        "optimizer state params differ",
+        _set(["optimizer_state", "params", "patience"], 3),
+        "optimizer_state.params",
+        "allowed: the parameters in config.optimizer_params",
+    ),
+    (
+        "stall past patience",
+        _set(["optimizer_state", "stall"], 2),
+        "optimizer_state.stall",
+        "optimizer_state.stall: 2 is not allowed; allowed: an integer in [0, 1]",
+    ),
 ]
 
 
@@ -160,10 +244,12 @@ def test_bad_genome_file(tmp_path):
     good = files.genome_to_dict(("network",), (lay.start_lo + lay.start_hi) / 2)
     assert files.load_genome(_write(tmp_path, good, "g.json"))["values"].shape == (126,)
     for change, field, message in [
-        (_set(["values"], [0.0] * 132), "values",
-         "values: expected a list of 126 numbers for groups ['network'], got 132"),
-        (_set(["values", 11], 0.0), "values[11]",
-         ": values[11]: 0.0 is not allowed; allowed: a finite number in [0.05, 20] (gene h0.gain)"),
+        (_set(["values"], [0.0] * 132), "values", "values: expected a list of 126 numbers for groups ['network'], got 132"),
+        (
+            _set(["values", 11], 0.0),
+            "values[11]",
+            ": values[11]: 0.0 is not allowed; allowed: a finite number in [0.05, 20] (gene h0.gain)",
+        ),
         (_set(["model_params", "warp"], 1), "model_params.warp", "model_params.warp: unknown parameter 'warp'"),
         (_delete(["fitness"]), "fitness", "missing field(s) ['fitness']"),
         (_set(["groups"], [{}]), "groups[0]", "groups[0]: {} is not allowed"),
@@ -179,14 +265,15 @@ def test_bad_genome_file(tmp_path):
 def test_resimulating_a_loaded_genome_reproduces_its_fitness(tmp_path):
     from pysim.model import build_model
     from pysim.rollout import evaluate
-    run = Run(RunConfig(experiment=3, population=4, iterations=2, seed=2,
-                        model_params={"steps": 40}))
+
+    run = Run(RunConfig(experiment=3, population=4, iterations=2, seed=2, model_params={"steps": 40}))
     list(run)
     p = tmp_path / "run.json"
     files.save_run(p, run)
     g = files.load_genome(p)
     lay = genome.layout(g["groups"])
-    res = evaluate(build_model(g["model_params"]),
-                   genome.decode(lay, g["values"][None], genome.defaults_from_params(g["model_params"])))
+    res = evaluate(
+        build_model(g["model_params"]), genome.decode(lay, g["values"][None], genome.defaults_from_params(g["model_params"]))
+    )
     assert res.fitness[0] == pytest.approx(g["fitness"], rel=1e-9)
     np.testing.assert_allclose(res.per_goal[0], g["per_goal"], rtol=1e-9)

@@ -16,6 +16,7 @@ loaders as the CLI and the page use them. The contract, for every input:
 
 derandomize=True: the same inputs on every machine and every run (reproducible in CI).
 """
+
 import copy
 import json
 import math
@@ -37,16 +38,24 @@ from pysim.evolution import Run, RunConfig
 from test_evolution import stand_in
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-RUN_EXAMPLES, GENOME_EXAMPLES = 6000, 4000   # README quotes these (and the tallies printed)
-HANG_S = 20                                    # hard cap per input (a hang detector)
-DEEP = "__deep__"                              # placeholder replaced by deep nesting in the text
+RUN_EXAMPLES, GENOME_EXAMPLES = 6000, 4000  # README quotes these (and the tallies printed)
+HANG_S = 20  # hard cap per input (a hang detector)
+DEEP = "__deep__"  # placeholder replaced by deep nesting in the text
 
 
 def _run(optimizer, experiment, population, iterations, stop_at, patience=1):
     params = {"patience": patience} if optimizer == "hybrid" else {}
-    run = Run(RunConfig(experiment=experiment, optimizer=optimizer, population=population,
-                        iterations=iterations, seed=5, optimizer_params=params),
-              evaluate=stand_in)
+    run = Run(
+        RunConfig(
+            experiment=experiment,
+            optimizer=optimizer,
+            population=population,
+            iterations=iterations,
+            seed=5,
+            optimizer_params=params,
+        ),
+        evaluate=stand_in,
+    )
     for rec in run:
         if rec["iteration"] >= stop_at:
             run.stop()
@@ -54,15 +63,16 @@ def _run(optimizer, experiment, population, iterations, stop_at, patience=1):
 
 
 def _bases():
-    runs = [_run("hybrid", 3, 2, 9, 6),      # PSO -> GA -> PSO switches (patience 1)
-            _run("hybrid", 1, 2, 4, 0),      # iteration 0, no best yet
-            _run("pso", 2, 2, 5, 2),
-            _run("ga", 1, 3, 5, 0),          # a GA before its first generation
-            _run("ga", 3, 3, 5, 3)]
+    runs = [
+        _run("hybrid", 3, 2, 9, 6),  # PSO -> GA -> PSO switches (patience 1)
+        _run("hybrid", 1, 2, 4, 0),  # iteration 0, no best yet
+        _run("pso", 2, 2, 5, 2),
+        _run("ga", 1, 3, 5, 0),  # a GA before its first generation
+        _run("ga", 3, 3, 5, 3),
+    ]
     gens = [json.loads(p.read_text()) for p in sorted((ROOT / "public/genomes").glob("exp*.json"))]
     lay = genome.layout(("network", "springs"))
-    gens.append(files.genome_to_dict(lay.groups, (lay.start_lo + lay.start_hi) / 2, {"steps": 60},
-                                     fitness=None, per_goal=None))
+    gens.append(files.genome_to_dict(lay.groups, (lay.start_lo + lay.start_hi) / 2, {"steps": 60}, fitness=None, per_goal=None))
     return runs, gens
 
 
@@ -73,18 +83,47 @@ RUNS, GENOMES = _bases()
 
 HUGE = [2**53 + 1, 2**63, 2**64, 2**128, 2**200, -(2**64), 10**400, -1, 0, 1, 3]
 FLOATS = [float("nan"), float("inf"), float("-inf"), -0.0, 1e308, -1e308, 5e-324, 0.5, -2.5]
-STRINGS = ["", "int:1", "int:" + "9" * 39, "int:" + "9" * 400, "int:-5", "int:1_000", "PCG64",
-           "hybrid", "pso", "ga", "GA", "PSO", "network", "springs", "attachments", "k0",
-           "pysim-run", "pysim-genome", "\x00", "é" * 3, "x" * 20_000]
+STRINGS = [
+    "",
+    "int:1",
+    "int:" + "9" * 39,
+    "int:" + "9" * 400,
+    "int:-5",
+    "int:1_000",
+    "PCG64",
+    "hybrid",
+    "pso",
+    "ga",
+    "GA",
+    "PSO",
+    "network",
+    "springs",
+    "attachments",
+    "k0",
+    "pysim-run",
+    "pysim-genome",
+    "\x00",
+    "é" * 3,
+    "x" * 20_000,
+]
 scalars = st.one_of(
-    st.none(), st.booleans(), st.sampled_from(HUGE), st.integers(-(2**70), 2**70),
-    st.sampled_from(FLOATS), st.floats(allow_nan=True, allow_infinity=True),
-    st.sampled_from(STRINGS), st.text(max_size=12))
+    st.none(),
+    st.booleans(),
+    st.sampled_from(HUGE),
+    st.integers(-(2**70), 2**70),
+    st.sampled_from(FLOATS),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from(STRINGS),
+    st.text(max_size=12),
+)
 json_values = st.recursive(
-    scalars, lambda kids: st.one_of(st.lists(kids, max_size=4),
-                                    st.dictionaries(st.sampled_from(["name", "x", "state", "a", ""]) | st.text(max_size=4),
-                                                    kids, max_size=3)),
-    max_leaves=5)
+    scalars,
+    lambda kids: st.one_of(
+        st.lists(kids, max_size=4),
+        st.dictionaries(st.sampled_from(["name", "x", "state", "a", ""]) | st.text(max_size=4), kids, max_size=3),
+    ),
+    max_leaves=5,
+)
 
 
 def _paths(v, at=()):
@@ -103,9 +142,11 @@ def _places(doc):
     Mutations pick a field 3 times in 4: elements are most of a file (the population
     arrays) but fields are most of its structure."""
     paths = list(_paths(doc))[1:]
-    random.Random(0).shuffle(paths)     # hypothesis favours the first entries: not always "format"
-    return (st.sampled_from([p for p in paths if isinstance(p[-1], str)]),
-            st.sampled_from([p for p in paths if isinstance(p[-1], int)]))
+    random.Random(0).shuffle(paths)  # hypothesis favours the first entries: not always "format"
+    return (
+        st.sampled_from([p for p in paths if isinstance(p[-1], str)]),
+        st.sampled_from([p for p in paths if isinstance(p[-1], int)]),
+    )
 
 
 def _near(node):
@@ -133,15 +174,16 @@ def _mutate(data, doc, places):
     path = data.draw(pool, label="path")
     doc = copy.copy(doc)
     parent, node = None, doc
-    for k in path:                      # as far as the path still exists after earlier edits
+    for k in path:  # as far as the path still exists after earlier edits
         if not _children(node) or k not in (node if isinstance(node, dict) else range(len(node))):
             break
         parent, key = node, k
         node = parent[key] = copy.copy(parent[key])
     if parent is None:
         return doc
-    op = data.draw(st.sampled_from(["near", "near", "replace", "replace", "delete", "resize",
-                                    "add", "near", "deep", "replace"]), label="op")
+    op = data.draw(
+        st.sampled_from(["near", "near", "replace", "replace", "delete", "resize", "add", "near", "deep", "replace"]), label="op"
+    )
     if op == "add" and isinstance(node, dict):
         node[data.draw(st.sampled_from(EXTRA_FIELDS))] = data.draw(json_values)
     elif op == "resize" and isinstance(node, list) and node:
@@ -153,7 +195,7 @@ def _mutate(data, doc, places):
         del parent[key]
     elif op == "deep":
         parent[key] = DEEP
-        doc[DEEP] = True            # a marker for _as_read (text only, never a field)
+        doc[DEEP] = True  # a marker for _as_read (text only, never a field)
     elif op == "near":
         parent[key] = data.draw(_near(node), label="near value")
     else:
@@ -183,7 +225,7 @@ def _as_read(data, doc, deep):
         if edit == "cut":
             text = text[:at]
         else:
-            text = text[:at] + data.draw(st.sampled_from('{}[]",:0-9eE.n\\ ')) + text[at + 1:]
+            text = text[:at] + data.draw(st.sampled_from('{}[]",:0-9eE.n\\ ')) + text[at + 1 :]
     return files.parse_json(text)
 
 
@@ -200,7 +242,7 @@ def _field_named(e: FieldError, doc_fields) -> None:
     assert head == "file" or head in doc_fields, (e.field, str(e))
     last = re.split(r"[.\[\]]", e.field.rstrip("]"))[-1]
     assert last in str(e), (e.field, str(e))
-    assert "\n" not in str(e) and len(str(e)) < 2000, str(e)   # one readable line
+    assert "\n" not in str(e) and len(str(e)) < 2000, str(e)  # one readable line
 
 
 def _fuzz(bases, load, use, examples):
@@ -208,8 +250,13 @@ def _fuzz(bases, load, use, examples):
     allowed_fields = set(files.RUN_FIELDS) | set(files.GENOME_FIELDS) | set(EXTRA_FIELDS)
     places = [_places(b) for b in bases]
 
-    @settings(max_examples=examples, derandomize=True, database=None, deadline=None,
-              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @settings(
+        max_examples=examples,
+        derandomize=True,
+        database=None,
+        deadline=None,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+    )
     @given(st.data())
     def check(data):
         i = data.draw(st.integers(0, len(bases) - 1), label="base")
@@ -255,7 +302,7 @@ def _use_genome(d):
 
 def test_fuzz_run_files():
     tally = _fuzz(RUNS, files.validate_run, _use_run, RUN_EXAMPLES)
-    assert tally["accepted"] > 0 and len(tally) > 5     # both outcomes, many fields
+    assert tally["accepted"] > 0 and len(tally) > 5  # both outcomes, many fields
 
 
 def test_fuzz_genome_files():
@@ -272,11 +319,12 @@ def test_the_bases_are_valid_and_cover_every_optimiser():
         _use_genome(files.validate_genome(d))
 
 
-@pytest.mark.parametrize("key, value", [
-    (k, v) for k in ("state", "inc") for v in (2**128, 2**200, 10**400, -1, 1.5, "int:" + "9" * 400,
-                                                "int:-5", "12", True, None)
-] + [(k, v) for k in ("has_uint32", "uinteger") for v in (2**64, -1, 0.0, "int:1", None)] + [
-    ("has_uint32", 2), ("uinteger", 2**32)])
+@pytest.mark.parametrize(
+    "key, value",
+    [(k, v) for k in ("state", "inc") for v in (2**128, 2**200, 10**400, -1, 1.5, "int:" + "9" * 400, "int:-5", "12", True, None)]
+    + [(k, v) for k in ("has_uint32", "uinteger") for v in (2**64, -1, 0.0, "int:1", None)]
+    + [("has_uint32", 2), ("uinteger", 2**32)],
+)
 def test_every_integer_of_the_rng_state_is_bounded(key, value):
     """The OverflowError class: numpy's C code never sees an unbounded integer."""
     d = copy.deepcopy(RUNS[0])

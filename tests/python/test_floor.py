@@ -21,7 +21,7 @@ def test_the_vectorised_elimination_solves_like_lapack():
 def test_the_budget_is_the_target_spread_over_the_batch_and_its_substeps():
     f = floor.measure(build_model(dict(substeps=3)), batch=20, target=300000.0, repeat=1)
     assert f["substeps"] == 3
-    assert f["budget_us_per_substep"] == pytest.approx(1e6 * 20 / 300000 / 3, abs=0.05)   # 22.2 µs
+    assert f["budget_us_per_substep"] == pytest.approx(1e6 * 20 / 300000 / 3, abs=0.05)  # 22.2 µs
     solve = min(f["solve_lapack_us"], f["solve_elimination_us"])
     # the report adds up (to its own rounding, 0.1 µs)
     assert f["fixed_us"] == pytest.approx(solve + f["sincos_us"] + floor.CALLS_PER_SUBSTEP * f["call_us"], abs=0.06)

@@ -1,4 +1,5 @@
 """Gene layout of SPEC §7: sizes, order, ranges, decoding."""
+
 import dataclasses
 import json
 
@@ -19,8 +20,7 @@ def test_neuron_by_neuron_order_and_names():
     ix = lay.index
     assert len(set(lay.names)) == lay.n
     assert (ix["h0.w0"], ix["h0.w9"], ix["h0.theta"], ix["h0.gain"]) == (0, 9, 10, 11)
-    assert (ix["h7.gain"], ix["o0.w0"], ix["o0.w7"], ix["o0.theta"], ix["o2.gain"]) == \
-        (95, 96, 103, 104, 125)
+    assert (ix["h7.gain"], ix["o0.w0"], ix["o0.w7"], ix["o0.theta"], ix["o2.gain"]) == (95, 96, 103, 104, 125)
     assert lay.names[126:132] == ("k0", "b0", "k1", "b1", "k2", "b2")
     assert lay.names[132:136] == ("u0f", "v0f", "u0b", "v0b")
     assert lay.names[-1] == "v2b"
@@ -34,15 +34,18 @@ def test_blocks_are_neurons_then_single_genes():
     assert lay.network_mask.sum() == 126 and not lay.network_mask[126:].any()
 
 
-@pytest.mark.parametrize("name, bounds, start, unit", [
-    ("h3.w7", (-10, 10), (-1, 1), "1"),
-    ("o1.theta", (-10, 10), (-1, 1), "1"),
-    ("h3.gain", (0.05, 20), (0.5, 5), "1"),
-    ("k1", (1000, 20000), (4000, 6000), "N/m"),
-    ("b2", (0, 200), (0, 1), "N s/m"),
-    ("u0f", (0, 1), (0.4, 0.6), "1"),
-    ("v1b", (-1, 1), (0.8, 1.0), "1"),
-])
+@pytest.mark.parametrize(
+    "name, bounds, start, unit",
+    [
+        ("h3.w7", (-10, 10), (-1, 1), "1"),
+        ("o1.theta", (-10, 10), (-1, 1), "1"),
+        ("h3.gain", (0.05, 20), (0.5, 5), "1"),
+        ("k1", (1000, 20000), (4000, 6000), "N/m"),
+        ("b2", (0, 200), (0, 1), "N s/m"),
+        ("u0f", (0, 1), (0.4, 0.6), "1"),
+        ("v1b", (-1, 1), (0.8, 1.0), "1"),
+    ],
+)
 def test_ranges_of_spec_7(name, bounds, start, unit):
     lay = layout(EXPERIMENTS[3])
     g = lay.genes[lay.index[name]]
@@ -60,16 +63,25 @@ def test_decode_shapes_and_placement():
     lay = layout(EXPERIMENTS[3])
     g = np.arange(2 * lay.n, dtype=float).reshape(2, lay.n)
     d = decode(lay, g)
-    assert d.per_fish is True                          # evolved attachments: per-fish path
+    assert d.per_fish is True  # evolved attachments: per-fish path
     shapes = {f.name: getattr(d, f.name).shape for f in dataclasses.fields(d) if f.name != "per_fish"}
-    assert shapes == {"W1": (2, 10, 8), "th1": (2, 8), "a1": (2, 8), "W2": (2, 8, 3),
-                      "th2": (2, 3), "a2": (2, 3), "k": (2, 3), "b": (2, 3),
-                      "u": (2, 3, 2), "v": (2, 3, 2)}
+    assert shapes == {
+        "W1": (2, 10, 8),
+        "th1": (2, 8),
+        "a1": (2, 8),
+        "W2": (2, 8, 3),
+        "th2": (2, 3),
+        "a2": (2, 3),
+        "k": (2, 3),
+        "b": (2, 3),
+        "u": (2, 3, 2),
+        "v": (2, 3, 2),
+    }
     assert decode(layout(EXPERIMENTS[2]), g[:, :132]).per_fish is False
     n = lay.n
-    assert d.W1[1, 4, 3] == n + 3 * 12 + 4         # hidden neuron 3, input 4
+    assert d.W1[1, 4, 3] == n + 3 * 12 + 4  # hidden neuron 3, input 4
     assert d.th1[0, 5] == 5 * 12 + 10 and d.a1[0, 5] == 5 * 12 + 11
-    assert d.W2[0, 6, 2] == 96 + 2 * 10 + 6        # output neuron 2, hidden input 6
+    assert d.W2[0, 6, 2] == 96 + 2 * 10 + 6  # output neuron 2, hidden input 6
     assert d.th2[0, 1] == 96 + 10 + 8 and d.a2[0, 2] == 96 + 20 + 9
     assert d.k[0].tolist() == [126, 128, 130] and d.b[0].tolist() == [127, 129, 131]
     assert d.u[0, 1].tolist() == [136, 138] and d.v[0, 2].tolist() == [141, 143]

@@ -26,7 +26,7 @@ def test_inertia_matches_a_fine_riemann_sum():
         w = w0 + (w1 - w0) * s / L
         dm = 1000.0 * h * w * (L / 200000)
         sc = (s * dm).sum() / dm.sum()
-        assert I[i] == pytest.approx((dm * ((s - sc) ** 2 + w ** 2 / 12)).sum(), rel=1e-8)
+        assert I[i] == pytest.approx((dm * ((s - sc) ** 2 + w**2 / 12)).sum(), rel=1e-8)
     assert I == pytest.approx([0.864, 21.9085, 4.9086, 0.48986, 0.040712, 0.15219], rel=1e-4)
 
 
@@ -40,6 +40,6 @@ def test_exposed_frontal_area_is_the_fish_frontal_area():
 
 def test_chain_geometry_head_tip_and_centre_of_mass():
     m = build_model()
-    assert m.mass @ m.D == pytest.approx(np.zeros(6), abs=1e-12)   # X is the centre of mass
-    assert m.head_tip.sum() == pytest.approx(1.3444, abs=1e-4)     # ENGINE-NOTES: 1.34 m
+    assert m.mass @ m.D == pytest.approx(np.zeros(6), abs=1e-12)  # X is the centre of mass
+    assert m.head_tip.sum() == pytest.approx(1.3444, abs=1e-4)  # ENGINE-NOTES: 1.34 m
     assert m.head_tip.sum() - m.tail_tip.sum() == pytest.approx(3.0)

@@ -1,4 +1,5 @@
 """The PSO/GA hybrid of SPEC §8: stall detection and how each population is built."""
+
 import json
 
 import numpy as np
@@ -10,18 +11,17 @@ LAY = layout(EXPERIMENTS[2])
 
 
 def _hybrid(P=20, patience=4, seed=0):
-    return Hybrid(LAY, HybridParams(population=P, patience=patience),
-                  np.random.default_rng(seed))
+    return Hybrid(LAY, HybridParams(population=P, patience=patience), np.random.default_rng(seed))
 
 
 def test_pso_stall_switches_to_a_ga_of_the_personal_bests():
     h = _hybrid()
     assert h.phase == "PSO"
     first = h.ask()
-    f0 = np.linspace(1.0, 2.0, 20)          # distinct; never beaten later
+    f0 = np.linspace(1.0, 2.0, 20)  # distinct; never beaten later
     h.tell(f0)
     pbest_x, pbest_f = first, f0
-    for _ in range(4):                      # 4 = patience iterations without improvement
+    for _ in range(4):  # 4 = patience iterations without improvement
         assert h.phase == "PSO"
         h.tell(np.zeros(20))
     assert h.phase == "GA" and h.switches == [[5, "PSO", "GA"]]
@@ -40,17 +40,17 @@ def test_pso_stall_switches_to_a_ga_of_the_personal_bests():
 def test_ga_stall_switches_back_to_a_swarm_drawn_from_the_elites():
     h = _hybrid()
     for _ in range(5):
-        h.tell(np.ones(20))                 # PSO: first tell sets the reference, 4 stall
+        h.tell(np.ones(20))  # PSO: first tell sets the reference, 4 stall
     assert h.phase == "GA"
     x = h.ask()
-    h.tell(np.arange(20.0))                 # GA phase reference
+    h.tell(np.arange(20.0))  # GA phase reference
     elites_x = h.inner.elite_x.copy()
     np.testing.assert_array_equal(elites_x, x[[19, 18, 17, 16]])
     for _ in range(3):
         h.tell(np.zeros(20))
         assert h.phase == "GA"
     before = [e.copy() for e in (h.inner.elite_x, h.inner.elite_f)]
-    h.tell(np.zeros(20))                    # 4th stalled GA iteration -> PSO
+    h.tell(np.zeros(20))  # 4th stalled GA iteration -> PSO
     assert h.phase == "PSO" and h.switches[-1] == [10, "GA", "PSO"]
     pso = h.inner
     assert isinstance(pso, PSO) and pso.pbest_x.shape == (20, LAY.n)
@@ -67,8 +67,8 @@ def test_ga_stall_switches_back_to_a_swarm_drawn_from_the_elites():
 def test_improving_mean_alone_prevents_a_switch():
     h = _hybrid(patience=3)
     for i in range(20):
-        f = np.full(20, 0.1 * i)            # the mean rises every iteration ...
-        f[1] = 5.0 if i == 0 else 0.0       # ... the best stays 5.0 from iteration 0
+        f = np.full(20, 0.1 * i)  # the mean rises every iteration ...
+        f[1] = 5.0 if i == 0 else 0.0  # ... the best stays 5.0 from iteration 0
         h.tell(f)
     assert h.phase == "PSO" and h.switches == []
 
@@ -95,7 +95,7 @@ def test_resume_across_a_switch_is_identical():
     for _ in range(40):
         xa, xb = a.ask(), b.ask()
         np.testing.assert_array_equal(xa, xb)
-        fa = np.round(fn(xa), 2)            # rounding forces stalls and switches
+        fa = np.round(fn(xa), 2)  # rounding forces stalls and switches
         a.tell(fa)
         b.tell(fa)
     assert a.switches == b.switches and len(a.switches) >= 2

@@ -1,4 +1,5 @@
 """PSO and GA of SPEC §8: update rules, operators, benchmarks, state."""
+
 import json
 
 import numpy as np
@@ -6,16 +7,15 @@ import pytest
 
 from pysim.errors import FieldError
 from pysim.genome import EXPERIMENTS, layout
-from pysim.optim import (GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state,
-                         make_params)
+from pysim.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_params
 
 
 def sphere(x):
-    return np.sum(x ** 2, axis=1)
+    return np.sum(x**2, axis=1)
 
 
 def rastrigin(x):
-    return 10 * x.shape[1] + np.sum(x ** 2 - 10 * np.cos(2 * np.pi * x), axis=1)
+    return 10 * x.shape[1] + np.sum(x**2 - 10 * np.cos(2 * np.pi * x), axis=1)
 
 
 class FixedRandom:
@@ -30,14 +30,15 @@ class FixedRandom:
 
 # --- PSO ------------------------------------------------------------------------------
 
+
 def test_pso_update_matches_a_hand_computed_case():
-    sp = Space.box(2, -10, 10, -1, 1)                    # clamp = 0.5 * 2 = 1.0
+    sp = Space.box(2, -10, 10, -1, 1)  # clamp = 0.5 * 2 = 1.0
     opt = PSO(sp, PSOParams(population=2), np.random.default_rng(0))
     opt.x = np.array([[0.0, 0.0], [2.0, 2.0]])
     opt.v = np.array([[0.1, -0.1], [0.0, 0.0]])
     opt.pbest_x = np.array([[1.0, 0.0], [2.0, 2.0]])
     opt.pbest_f = np.array([5.0, 1.0])
-    opt.rng = FixedRandom(0.5, 0.25)                     # R1 = 0.5 I, R2 = 0.25 I
+    opt.rng = FixedRandom(0.5, 0.25)  # R1 = 0.5 I, R2 = 0.25 I
     opt.tell([3.0, 10.0])
     # particle 1 improves (10 > 1) and becomes the global best (2, 2); particle 0 keeps
     # its best (1, 0): v0 = 0.9*(0.1,-0.1) + 2*0.5*(1,0) + 2*0.25*(2,2) = (2.09, 0.91)
@@ -52,7 +53,7 @@ def test_pso_positions_are_clipped_to_bounds():
     opt = PSO(Space.box(1, -10, 10, -1, 1), PSOParams(population=1), np.random.default_rng(0))
     opt.x, opt.v = np.array([[9.8]]), np.array([[1.0]])
     opt.rng = FixedRandom(0.3, 0.7)
-    opt.tell([1.0])          # pbest = gbest = x, so v = 0.9 and x = 10.7 -> 10
+    opt.tell([1.0])  # pbest = gbest = x, so v = 0.9 and x = 10.7 -> 10
     assert opt.v[0, 0] == pytest.approx(0.9) and opt.x[0, 0] == 10.0
 
 
@@ -63,6 +64,7 @@ def test_pso_nan_fitness_never_becomes_a_best():
 
 
 # --- GA -------------------------------------------------------------------------------
+
 
 def _two_elite_ga(lay, P=40, **kw):
     """A GA whose two elites are known: rows 0 and 1 get the highest fitness."""
@@ -80,7 +82,7 @@ def test_elites_survive_unchanged_in_fitness_order():
     x = ga.ask()
     f = np.random.default_rng(2).random(50)
     ga.tell(f)
-    order = np.argsort(-f)[:10]                          # 20% of 50
+    order = np.argsort(-f)[:10]  # 20% of 50
     np.testing.assert_array_equal(ga.ask()[:10], x[order])
     np.testing.assert_array_equal(ga.elite_f, f[order])
 
@@ -90,14 +92,14 @@ def test_crossover_keeps_neuron_blocks_whole():
     ga, (pa, pb) = _two_elite_ga(lay, P=202, crossover_prob=1.0, mutation_prob=0.0)
     kids = ga.ask()[2:]
     from_a = np.zeros((len(kids), 11), bool)
-    for j, (s, e) in enumerate(lay.blocks[:11]):      # the 11 neurons
+    for j, (s, e) in enumerate(lay.blocks[:11]):  # the 11 neurons
         is_a = np.all(kids[:, s:e] == pa[s:e], axis=1)
         is_b = np.all(kids[:, s:e] == pb[s:e], axis=1)
         assert np.all(is_a ^ is_b), f"neuron block {j} was split"
         from_a[:, j] = is_a
     # the two children of a pair are complementary, blocks swapped with probability 1/2
     assert np.all(from_a[0::2] ^ from_a[1::2])
-    assert abs(from_a.mean() - 0.5) < 0.05              # 2200 draws: sd 0.011
+    assert abs(from_a.mean() - 0.5) < 0.05  # 2200 draws: sd 0.011
 
 
 def test_blx_children_lie_in_the_widened_interval():
@@ -111,7 +113,7 @@ def test_blx_children_lie_in_the_widened_interval():
     assert np.all(inside_widened | clipped)
     # uniform over [lo - d/2, hi + d/2]: half the mass lies outside [lo, hi]
     outside = ((kids < lo) | (kids > hi)).mean()
-    assert abs(outside - 0.5) < 0.03                    # 7200 draws: sd 0.006
+    assert abs(outside - 0.5) < 0.03  # 7200 draws: sd 0.006
 
 
 def test_no_crossover_gives_copies():
@@ -126,7 +128,7 @@ def test_mutation_rate_is_5_percent_and_draws_from_the_mutation_range():
     P = 1000
     ga = GA(lay, GAParams(population=P, crossover_prob=0.0), np.random.default_rng(4))
     x0 = ga.ask()[0]
-    ga.x = np.tile(x0, (P, 1))                         # every parent identical
+    ga.x = np.tile(x0, (P, 1))  # every parent identical
     ga.tell(np.zeros(P))
     kids = ga.ask()[200:]
     mutated = kids != x0
@@ -148,9 +150,9 @@ def test_elite_count_rounds_and_keeps_two_parents():
 
 # --- all optimisers -------------------------------------------------------------------
 
+
 def _run(name, fn, space, P, T, seed, **params):
-    opt = REGISTRY[name](space, make_params(name, dict(population=P, **params)),
-                         np.random.default_rng(seed))
+    opt = REGISTRY[name](space, make_params(name, dict(population=P, **params)), np.random.default_rng(seed))
     best = np.inf
     for _ in range(T):
         x = opt.ask()
@@ -161,8 +163,7 @@ def _run(name, fn, space, P, T, seed, **params):
 
 
 def _random_search(fn, space, evals, seed):
-    x = np.random.default_rng(1000 + seed).uniform(space.start_lo, space.start_hi,
-                                                    size=(evals, space.n))
+    x = np.random.default_rng(1000 + seed).uniform(space.start_lo, space.start_hi, size=(evals, space.n))
     return fn(x).min()
 
 
@@ -173,14 +174,16 @@ def _random_search(fn, space, evals, seed):
 # Rastrigin it only beats random search with the clamp the fish's network genes have
 # relative to their bounds (±1 in [-10, 10] = 0.05 of the width): ~130.
 CASES = [
-    ("ga", sphere, {}, 0.05), ("ga", rastrigin, {}, 0.2),
-    ("hybrid", sphere, {}, 0.05), ("hybrid", rastrigin, {}, 0.2),
-    ("pso", sphere, {}, 0.7), ("pso", rastrigin, {"v_clamp": 0.05}, 0.6),
+    ("ga", sphere, {}, 0.05),
+    ("ga", rastrigin, {}, 0.2),
+    ("hybrid", sphere, {}, 0.05),
+    ("hybrid", rastrigin, {}, 0.2),
+    ("pso", sphere, {}, 0.7),
+    ("pso", rastrigin, {"v_clamp": 0.05}, 0.6),
 ]
 
 
-@pytest.mark.parametrize("name, fn, params, margin", CASES,
-                         ids=[f"{c[0]}-{c[1].__name__}" for c in CASES])
+@pytest.mark.parametrize("name, fn, params, margin", CASES, ids=[f"{c[0]}-{c[1].__name__}" for c in CASES])
 def test_beats_random_search_with_the_same_evaluations(name, fn, params, margin):
     space = Space.box(30, -5.12, 5.12)
     P, T = 30, 200
@@ -201,7 +204,7 @@ def test_smoke_every_registered_optimiser(name):
         x = opt.ask()
         assert x.shape == (12, 144)
         assert np.all((x >= lay.lo) & (x <= lay.hi))
-        f = 1.0 / (1.0 + np.sum(((x - target) / scale) ** 2, axis=1))   # >= 0
+        f = 1.0 / (1.0 + np.sum(((x - target) / scale) ** 2, axis=1))  # >= 0
         firsts.append(f.max())
         opt.tell(f)
     assert opt.best()[1] >= max(firsts) - 1e-12 and opt.best()[1] > firsts[0]
@@ -213,8 +216,7 @@ def test_smoke_every_registered_optimiser(name):
 def test_resume_from_json_state_is_identical(name):
     lay = layout(EXPERIMENTS[2])
     fn = lambda x: 1.0 / (1.0 + rastrigin((x - lay.start_lo) / (lay.start_hi - lay.start_lo)))
-    params = make_params(name, {"population": 10, "patience": 3} if name == "hybrid"
-                         else {"population": 10})
+    params = make_params(name, {"population": 10, "patience": 3} if name == "hybrid" else {"population": 10})
     a = REGISTRY[name](lay, params, np.random.default_rng(7))
     b = REGISTRY[name](lay, params, np.random.default_rng(7))
     for _ in range(12):
@@ -229,12 +231,15 @@ def test_resume_from_json_state_is_identical(name):
     assert a.best()[1] == b.best()[1]
 
 
-@pytest.mark.parametrize("cls, kw, field, allowed", [
-    (PSOParams, {"w": -1.0}, "w", "a number in [0, 10]"),
-    (PSOParams, {"population": 2.5}, "population", "an integer in [1, 100000]"),
-    (GAParams, {"mutation_prob": 1.5}, "mutation_prob", "a number in [0, 1]"),
-    (GAParams, {"elite_frac": float("nan")}, "elite_frac", "a number in [0, 1]"),
-])
+@pytest.mark.parametrize(
+    "cls, kw, field, allowed",
+    [
+        (PSOParams, {"w": -1.0}, "w", "a number in [0, 10]"),
+        (PSOParams, {"population": 2.5}, "population", "an integer in [1, 100000]"),
+        (GAParams, {"mutation_prob": 1.5}, "mutation_prob", "a number in [0, 1]"),
+        (GAParams, {"elite_frac": float("nan")}, "elite_frac", "a number in [0, 1]"),
+    ],
+)
 def test_bad_params_name_the_field_and_range(cls, kw, field, allowed):
     with pytest.raises(FieldError) as e:
         cls(**kw)
@@ -250,11 +255,16 @@ def test_unknown_optimizer_and_param_names_are_refused():
 
 def test_every_optimiser_parameter_has_a_default_and_a_source():
     from pysim.optim import SOURCES, params_json
+
     d = json.loads(json.dumps(params_json()))
-    assert d["defaults"]["pso"] == {"population": 50, "w": 0.9, "c1": 2.0, "c2": 2.0,
-                                    "v_clamp": 0.5, "v_init": 0.0}
-    assert d["defaults"]["ga"] == {"population": 50, "elite_frac": 0.2, "crossover_prob": 0.6,
-                                   "mutation_prob": 0.05, "blx_alpha": 0.5}
+    assert d["defaults"]["pso"] == {"population": 50, "w": 0.9, "c1": 2.0, "c2": 2.0, "v_clamp": 0.5, "v_init": 0.0}
+    assert d["defaults"]["ga"] == {
+        "population": 50,
+        "elite_frac": 0.2,
+        "crossover_prob": 0.6,
+        "mutation_prob": 0.05,
+        "blx_alpha": 0.5,
+    }
     assert d["defaults"]["hybrid"]["patience"] == 10
     for params in d["defaults"].values():
         for key in params:

@@ -12,7 +12,7 @@ from pysim.physics import heave, mass_matrix, natural_lengths, unit
 from pysim.rollout import simulate
 from pysim.state import initial_state
 
-Z_SMALL = np.array([0.25, -0.1, 0.2])   # bends the fish without reaching a joint limit
+Z_SMALL = np.array([0.25, -0.1, 0.2])  # bends the fish without reaching a joint limit
 
 
 def test_straight_fish_at_z0_stays_exactly_at_rest():
@@ -27,9 +27,9 @@ def test_without_water_linear_momentum_is_conserved():
     f = make_fish(m, 1)
     s0 = initial_state(m, 1).replace(Xd=np.array([0.7 - 0.2j]))
     r = simulate(m, f, Wave(1.0, 3.0, 1.0), 0, record=True, state=s0)
-    assert np.abs(r.record["Xd"][0] - (0.7 - 0.2j)).max() == 0.0          # no external force
+    assert np.abs(r.record["Xd"][0] - (0.7 - 0.2j)).max() == 0.0  # no external force
     t = np.arange(301) / 60.0
-    assert np.abs(r.record["X"][0] - (0.7 - 0.2j) * t).max() < 1e-12       # centre of mass drifts uniformly
+    assert np.abs(r.record["X"][0] - (0.7 - 0.2j) * t).max() < 1e-12  # centre of mass drifts uniformly
 
 
 def _energy(m, f, rec, z):
@@ -51,7 +51,7 @@ def test_energy_without_water_or_damping_drifts_within_the_second_order_bound(su
     m = build_model(dict(water=0, b=0, substeps=substeps))
     f = make_fish(m, 1)
     r = simulate(m, f, Constant(Z_SMALL), 0, record=True)
-    assert max_joint_deg(r) < 58          # no joint-limit contact (it dissipates by design)
+    assert max_joint_deg(r) < 58  # no joint-limit contact (it dissipates by design)
     E = _energy(m, f, r.record, Z_SMALL)[1:]
     assert np.abs(E - E[0]).max() / E[0] < bound
 
@@ -63,7 +63,7 @@ def test_energy_error_shrinks_with_the_square_of_the_substep():
         f = make_fish(m, 1)
         E = _energy(m, f, simulate(m, f, Constant(Z_SMALL), 0, record=True).record, Z_SMALL)[1:]
         errs.append(np.abs(E - E[0]).max() / E[0])
-    assert errs[0] / errs[1] > 3.0 and errs[1] / errs[2] > 3.0   # ~4 for a second-order scheme
+    assert errs[0] / errs[1] > 3.0 and errs[1] / errs[2] > 3.0  # ~4 for a second-order scheme
 
 
 @pytest.mark.parametrize("freq", [1.0, 3.0, 6.0, 10.0, 15.0])
@@ -88,6 +88,7 @@ def test_wild_genomes_stay_finite_and_within_the_joint_limits(experiment):
 
     from pysim import genome
     from pysim.rollout import controller_from_decoded, fish_from_decoded
+
     m = build_model()
     lay = genome.layout(genome.EXPERIMENTS[experiment])
     rng = np.random.default_rng(11)
@@ -117,8 +118,9 @@ def test_a_lone_coasting_fish_slows_as_the_quadratic_drag_law_says():
     # pinned against a reference run at 64 sub-steps (measured: 1.43727 m/s here, 1.43770 m/s
     # there, 1.43773 m/s analytic): 3 m/s -> 1.44 m/s after 5 s
     m64 = build_model(dict(substeps=64))
-    ref = simulate(m64, make_fish(m64, 1), Constant(0.0), 0, record=True,
-                   state=initial_state(m64, 1).replace(Xd=np.array([v0 + 0j])))
+    ref = simulate(
+        m64, make_fish(m64, 1), Constant(0.0), 0, record=True, state=initial_state(m64, 1).replace(Xd=np.array([v0 + 0j]))
+    )
     assert v.real[-1] == pytest.approx(ref.record["Xd"][0].real[-1], rel=5e-4)
 
 
@@ -142,15 +144,16 @@ def test_mirroring_the_drive_mirrors_the_path():
     _, b = swim(drive=Wave(-0.8, 3.0, 0.9))
     assert np.abs(a.record["X"] - b.record["X"].conj()).max() < 1e-9
     assert np.abs(a.record["th"] + b.record["th"]).max() < 1e-9
-    assert abs(a.record["X"][0, -1].imag) > 0.01       # the path is not trivially on the axis
+    assert abs(a.record["X"][0, -1].imag) > 0.01  # the path is not trivially on the axis
 
 
 def _mixed_batch(m, B):
     """B fish that differ in drive (per-fish z table), k, b: a demanding batch."""
     rng = np.random.default_rng(3)
     steps = 120
-    z = np.clip(np.sin(np.arange(steps)[:, None, None] * rng.uniform(0.05, 0.4, (1, B, 3))
-                       + rng.uniform(0, 6, (1, B, 3))) * 1.2, -1, 1)
+    z = np.clip(
+        np.sin(np.arange(steps)[:, None, None] * rng.uniform(0.05, 0.4, (1, B, 3)) + rng.uniform(0, 6, (1, B, 3))) * 1.2, -1, 1
+    )
     k = rng.uniform(1000, 20000, (B, 3))
     b = rng.uniform(0, 200, (B, 3))
     return z, k, b
@@ -164,13 +167,24 @@ def test_fish_i_of_a_batch_equals_the_same_fish_alone_bit_for_bit(per_fish):
     rng = np.random.default_rng(5)
     u = rng.uniform(0, 1, (B, 3, 2)) if per_fish else None
     v = rng.uniform(-1, 1, (B, 3, 2)) if per_fish else None
-    batch = simulate(m, make_fish(m, B, k=k, b=b, u=u, v=v, per_fish=per_fish), Table(z), 0, steps=120,
-                     record=True)
+    batch = simulate(m, make_fish(m, B, k=k, b=b, u=u, v=v, per_fish=per_fish), Table(z), 0, steps=120, record=True)
     for i in (0, 3, 6):
-        alone = simulate(m, make_fish(m, 1, k=k[i:i + 1], b=b[i:i + 1],
-                                      u=None if u is None else u[i:i + 1], v=None if v is None else v[i:i + 1],
-                                      per_fish=per_fish),
-                         Table(z[:, i:i + 1]), 0, steps=120, record=True)
+        alone = simulate(
+            m,
+            make_fish(
+                m,
+                1,
+                k=k[i : i + 1],
+                b=b[i : i + 1],
+                u=None if u is None else u[i : i + 1],
+                v=None if v is None else v[i : i + 1],
+                per_fish=per_fish,
+            ),
+            Table(z[:, i : i + 1]),
+            0,
+            steps=120,
+            record=True,
+        )
         for key in ("X", "Xd", "th", "thd"):
             assert np.array_equal(alone.record[key][0], batch.record[key][i]), (i, key)
         assert alone.fitness[0] == batch.fitness[i]
@@ -179,6 +193,7 @@ def test_fish_i_of_a_batch_equals_the_same_fish_alone_bit_for_bit(per_fish):
 def test_network_fish_alone_equals_in_batch_and_runs_repeat_exactly():
     from pysim import genome
     from pysim.rollout import controller_from_decoded
+
     m = build_model()
     lay = genome.layout(("network",))
     net = controller_from_decoded(genome.decode(lay, genome.random_genomes(lay, 5, np.random.default_rng(2)))).net
@@ -187,6 +202,7 @@ def test_network_fish_alone_equals_in_batch_and_runs_repeat_exactly():
     b = simulate(m, f, Network(net), 0, steps=90)
     assert np.array_equal(a.fitness, b.fitness) and np.array_equal(a.final.th, b.final.th)
     from dataclasses import replace
+
     one = replace(net, **{k: getattr(net, k)[2:3] for k in ("W1", "c1", "W2", "c2")})
     alone = simulate(m, make_fish(m, 1), Network(one), 0, steps=90)
     assert alone.fitness[0] == a.fitness[2]
@@ -200,13 +216,14 @@ def test_a_genome_scores_the_same_alone_as_in_its_population(experiment):
     strided views, which once sent the network's products down another routine."""
     from pysim import genome
     from pysim.rollout import evaluate
+
     m = build_model(dict(steps=60))
     lay = genome.layout(genome.EXPERIMENTS[experiment])
     g = genome.random_genomes(lay, 5, np.random.default_rng(3))
     dec = lambda x: genome.decode(lay, x, genome.defaults_from_params(m.params))
     full = evaluate(m, dec(g)).per_goal
     for i in (0, 2, 4):
-        assert np.array_equal(evaluate(m, dec(g[i:i + 1])).per_goal[0], full[i]), i
+        assert np.array_equal(evaluate(m, dec(g[i : i + 1])).per_goal[0], full[i]), i
 
 
 def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
@@ -214,11 +231,23 @@ def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
     the batch has 2 or up to rollout.MAX_BATCH rows (OpenBLAS picks kernels by size)."""
     from pysim.fitness import FACING, points_matrix
     from pysim.rollout import MAX_BATCH
+
     m = build_model()
     f = make_fish(m, 2)
-    mats = {"drag_in": m.drag_in, "drag_out": m.drag_out, "yaw_damping": m.yaw_damping, "JT": m.JT,
-            "J_limit": m.J_limit, "JT_damp": m.JT_damp, "JJ_limit": m.JJ_limit, "EDT": f.EDT,
-            "GEN": f.GEN, "points": points_matrix(m), "facing": FACING, "DTc": m.DTc}
+    mats = {
+        "drag_in": m.drag_in,
+        "drag_out": m.drag_out,
+        "yaw_damping": m.yaw_damping,
+        "JT": m.JT,
+        "J_limit": m.J_limit,
+        "JT_damp": m.JT_damp,
+        "JJ_limit": m.JJ_limit,
+        "EDT": f.EDT,
+        "GEN": f.GEN,
+        "points": points_matrix(m),
+        "facing": FACING,
+        "DTc": m.DTc,
+    }
     rng = np.random.default_rng(0)
     sizes = list(range(2, 70)) + [97, 128, 200, 255, 256, 400, 512, 800, 1000, MAX_BATCH]
     for name, W in mats.items():
@@ -234,12 +263,12 @@ def test_a_large_population_is_scored_in_chunks_with_the_same_numbers(monkeypatc
     """evaluate splits a population of more than rollout.MAX_BATCH fish into chunks of
     whole genomes (OpenBLAS threads large products, which could change a fish's bits)."""
     from pysim import genome, rollout
+
     m = build_model(dict(steps=30))
     lay = genome.layout(genome.EXPERIMENTS[3])
-    dec = genome.decode(lay, genome.random_genomes(lay, 5, np.random.default_rng(4)),
-                        genome.defaults_from_params(m.params))
+    dec = genome.decode(lay, genome.random_genomes(lay, 5, np.random.default_rng(4)), genome.defaults_from_params(m.params))
     whole = rollout.evaluate(m, dec)
-    monkeypatch.setattr(rollout, "MAX_BATCH", 8)            # 2 genomes x 4 goals per chunk
+    monkeypatch.setattr(rollout, "MAX_BATCH", 8)  # 2 genomes x 4 goals per chunk
     chunked = rollout.evaluate(m, dec)
     for f in ("fitness", "per_goal", "flags", "reached_step"):
         assert np.array_equal(getattr(chunked, f), getattr(whole, f)), f
@@ -252,7 +281,7 @@ def test_the_guard_flags_a_blown_up_fish_and_leaves_its_batch_mates_untouched():
     z, k, b = _mixed_batch(m, B)
     healthy = simulate(m, make_fish(m, B, k=k, b=b), Table(z), 0, steps=120)
     s0 = initial_state(m, B)
-    for poison in (np.array([0, np.nan, 0.0]), np.array([0, 1e4, 0.0])):   # NaN, and far too fast
+    for poison in (np.array([0, np.nan, 0.0]), np.array([0, 1e4, 0.0])):  # NaN, and far too fast
         thd = s0.thd.copy()
         thd[:, 2] = poison
         r = simulate(m, make_fish(m, B, k=k, b=b), Table(z), 0, steps=120, state=s0.replace(thd=thd))
@@ -260,4 +289,4 @@ def test_the_guard_flags_a_blown_up_fish_and_leaves_its_batch_mates_untouched():
         assert r.fitness[1] == 0.0
         assert r.fitness[[0, 2]].tolist() == healthy.fitness[[0, 2]].tolist()
         assert np.array_equal(r.final.th[[0, 2]], healthy.final.th[[0, 2]])
-        assert np.isfinite(r.final.th).all()          # the bad fish is frozen at rest
+        assert np.isfinite(r.final.th).all()  # the bad fish is frozen at rest

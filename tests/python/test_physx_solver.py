@@ -12,7 +12,7 @@ from pysim.physics import mass_matrix, step, unit
 from pysim.state import initial_state
 
 PHYSX = solver_params("physx-like")
-BENT_DEG = np.array([20.0, 20.0, 20.0, 20.0, 20.0])   # joint angles, well inside the ±60° limits
+BENT_DEG = np.array([20.0, 20.0, 20.0, 20.0, 20.0])  # joint angles, well inside the ±60° limits
 
 
 def bent_state(m, phi_deg=BENT_DEG):
@@ -52,21 +52,28 @@ def test_one_control_step_is_one_hand_written_semi_implicit_euler_step():
     s = bent_state(m)
     h = 1.0 / 60.0
     th, thd = s.th[0].copy(), s.thd[0].copy()
-    for _ in range(3):                                    # from rest, then with θ̇ ≠ 0 (Coriolis)
+    for _ in range(3):  # from rest, then with θ̇ ≠ 0 (Coriolis)
         eps = 1e-6
-        Q = np.array([-(spring_energy(m, f, (th + eps * np.eye(6)[i])[None])[0]
-                        - spring_energy(m, f, (th - eps * np.eye(6)[i])[None])[0]) / (2 * eps)
-                      for i in range(6)])
+        Q = np.array(
+            [
+                -(
+                    spring_energy(m, f, (th + eps * np.eye(6)[i])[None])[0]
+                    - spring_energy(m, f, (th - eps * np.eye(6)[i])[None])[0]
+                )
+                / (2 * eps)
+                for i in range(6)
+            ]
+        )
         H = m.G * np.cos(th[:, None] - th[None, :]) + np.diag(m.inertia)
-        C = (m.G * np.sin(th[:, None] - th[None, :])) @ thd ** 2
+        C = (m.G * np.sin(th[:, None] - th[None, :])) @ thd**2
         acc = np.linalg.solve(H, Q - C)
         thd = thd + h * acc
         th = th + h * thd
         s = step(m, f, s, np.zeros((1, 3)))
         np.testing.assert_allclose(s.thd[0], thd, rtol=1e-6, atol=1e-6)
         np.testing.assert_allclose(s.th[0], th, rtol=0, atol=1e-9)
-        assert abs(s.Xd[0]) < 1e-12 and abs(s.X[0]) < 1e-12   # no external force in vacuum
-    assert np.abs(thd).max() > 1.0                        # it did move (rad/s)
+        assert abs(s.Xd[0]) < 1e-12 and abs(s.X[0]) < 1e-12  # no external force in vacuum
+    assert np.abs(thd).max() > 1.0  # it did move (rad/s)
 
 
 def released(k, solver, seconds=10.0):

@@ -1,5 +1,6 @@
 """scripts/reproduce.py end to end on a tiny run (seconds); the claims themselves are
 tested in test_claims.py."""
+
 import json
 import pathlib
 import subprocess
@@ -12,13 +13,13 @@ from pysim import claims, files
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
-TINY = ["--only", "1,2", "--seeds", "1", "--population", "4", "--iterations", "2",
-        "--param", "steps=60", "--no-figures"]
+TINY = ["--only", "1,2", "--seeds", "1", "--population", "4", "--iterations", "2", "--param", "steps=60", "--no-figures"]
 
 
 def reproduce(*args):
-    return subprocess.run([sys.executable, str(ROOT / "scripts" / "reproduce.py"), *args],
-                          capture_output=True, text=True, cwd=ROOT, timeout=120)
+    return subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "reproduce.py"), *args], capture_output=True, text=True, cwd=ROOT, timeout=120
+    )
 
 
 def test_tiny_reproduce_writes_runs_results_and_genomes(tmp_path):
@@ -61,12 +62,15 @@ def test_tiny_reproduce_writes_runs_results_and_genomes(tmp_path):
     assert "exp1-seed0.json: config.population = 4 but this command asks for 5" in other.stderr
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--only", "4"], "--only: '4': allowed experiments 1, 2, 3"),
-    (["--seeds", "0"], "--seeds: '0': allowed a count in [1, 1000]"),
-    (["--param", "steps=0"], "--param: steps: 0 is not allowed; allowed: an integer in [1, 100000] steps"),
-    (["--jobs", "0"], "--jobs: 0 is not allowed"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--only", "4"], "--only: '4': allowed experiments 1, 2, 3"),
+        (["--seeds", "0"], "--seeds: '0': allowed a count in [1, 1000]"),
+        (["--param", "steps=0"], "--param: steps: 0 is not allowed; allowed: an integer in [1, 100000] steps"),
+        (["--jobs", "0"], "--jobs: 0 is not allowed"),
+    ],
+)
 def test_bad_arguments_exit_2_naming_the_flag(tmp_path, args, message):
     r = reproduce(*args, "--root", str(tmp_path))
     assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr

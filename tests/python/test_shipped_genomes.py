@@ -1,5 +1,6 @@
 """Every genome shipped in public/genomes/ (the notebook's gallery) re-simulates to its
 stored fitness, and public/genomes/index.json lists exactly those files."""
+
 import json
 import pathlib
 
@@ -8,9 +9,7 @@ import pytest
 from pysim import analysis, files, genome
 
 FOLDER = pathlib.Path(__file__).resolve().parents[2] / "public" / "genomes"
-SHIPPED = sorted(p for p in FOLDER.glob("*.json") if p.name != "index.json") \
-    if FOLDER.is_dir() else []
-
+SHIPPED = sorted(p for p in FOLDER.glob("*.json") if p.name != "index.json") if FOLDER.is_dir() else []
 
 
 def test_the_gallery_genomes_are_shipped():
@@ -34,6 +33,6 @@ def test_index_lists_every_genome():
     assert sorted(entries) == [p.name for p in SHIPPED]
     for name, e in entries.items():
         g = files.load_genome(FOLDER / name)
-        assert e.get("fitness", g["fitness"]) == g["fitness"]   # optional in the index
+        assert e.get("fitness", g["fitness"]) == g["fitness"]  # optional in the index
         assert tuple(genome.EXPERIMENTS[e["experiment"]]) == g["groups"]
         assert e["title"]

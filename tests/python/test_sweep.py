@@ -1,5 +1,6 @@
 """`python -m pysim sweep` on Dask: a killed worker loses nothing, a rerun skips complete
 run files and resumes partial ones, the summaries hold one row per run."""
+
 import csv
 import json
 import os
@@ -44,10 +45,32 @@ def cluster():
 def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path, cluster):
     cluster, client = cluster
     out = tmp_path / "sweep"
-    proc = subprocess.Popen([sys.executable, "-m", "pysim", "sweep", "--quiet", "--experiments", "3",
-                             "--seeds", "0-2", "--iterations", "24", "--checkpoint-every", "1", *TINY,
-                             "--out", str(out), "--scheduler", cluster.scheduler_address],
-                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "pysim",
+            "sweep",
+            "--quiet",
+            "--experiments",
+            "3",
+            "--seeds",
+            "0-2",
+            "--iterations",
+            "24",
+            "--checkpoint-every",
+            "1",
+            *TINY,
+            "--out",
+            str(out),
+            "--scheduler",
+            cluster.scheduler_address,
+        ],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     # wait (minutes on a loaded machine) until both workers have a run half done
     deadline = time.monotonic() + 300
     while True:
@@ -57,20 +80,20 @@ def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path, cluster):
             try:
                 partial += [f] if 0 < json.loads(f.read_text())["iteration"] < 24 else []
             except (OSError, ValueError):
-                pass                      # being replaced right now
+                pass  # being replaced right now
         if len(partial) >= 2:
             break
         time.sleep(0.05)
     pids = client.run(os.getpid)
     busy = sorted(w for w, keys in client.processing().items() if keys)
-    os.kill(pids[busy[0]], signal.SIGKILL)          # a lost worker, mid-run
+    os.kill(pids[busy[0]], signal.SIGKILL)  # a lost worker, mid-run
     _, err = proc.communicate(timeout=600)
     assert proc.returncode == 0, err
     rows = summary(out)
     assert sorted(rows) == ["exp3-seed0", "exp3-seed1", "exp3-seed2"]
     assert all(r["iteration"] == "24" and float(r["fitness"]) > 0 for r in rows.values())
     resumed = [name for name, r in rows.items() if r["status"] == "resumed"]
-    assert resumed, rows                                # Dask re-ran the lost task on its checkpoint
+    assert resumed, rows  # Dask re-ran the lost task on its checkpoint
     # ... and it ends as an uninterrupted run does, bit for bit
     d = files.load_run(out / f"{resumed[0]}.json")
     cfg = {**d["config"], "groups": tuple(d["config"]["groups"])}
@@ -86,15 +109,26 @@ def test_a_rerun_skips_complete_runs_and_resumes_partial_ones(tmp_path, cluster,
     from pysim.cli.sweep import cmd_sweep
 
     out = tmp_path / "sweep"
-    args = ["sweep", "--quiet", "--experiments", "2", "--iterations", "3", *TINY, "--out", str(out),
-            "--scheduler", cluster[0].scheduler_address]
+    args = [
+        "sweep",
+        "--quiet",
+        "--experiments",
+        "2",
+        "--iterations",
+        "3",
+        *TINY,
+        "--out",
+        str(out),
+        "--scheduler",
+        cluster[0].scheduler_address,
+    ]
     assert cmd_sweep(build_parser().parse_args([*args, "--seeds", "0"])) == 0
     worker = summary(out)["exp2-seed0"]["worker"]
     assert worker.startswith("tcp://")
     partial = Run(RunConfig(experiment=2, seed=1, population=4, iterations=2, model_params={"steps": 30}))
     for _ in partial:
         pass
-    files.save_run(out / "exp2-seed1.json", partial)       # as a Ctrl-C'd evolve leaves it
+    files.save_run(out / "exp2-seed1.json", partial)  # as a Ctrl-C'd evolve leaves it
     capsys.readouterr()
     assert cmd_sweep(build_parser().parse_args([*args, "--seeds", "0-1"])) == 0
     assert "2 run(s) (1 complete, 1 to resume, 0 to start)" in capsys.readouterr().err
@@ -130,8 +164,16 @@ def test_only_the_sweep_imports_dask():
 
 
 def flags(**kw):
-    a = dict(experiments="1", seeds="0", optimizer="hybrid", param=[], population=4, iterations=2,
-             out="/nonexistent", checkpoint_every=10)
+    a = dict(
+        experiments="1",
+        seeds="0",
+        optimizer="hybrid",
+        param=[],
+        population=4,
+        iterations=2,
+        out="/nonexistent",
+        checkpoint_every=10,
+    )
     return Namespace(**{**a, **kw})
 
 
@@ -144,14 +186,17 @@ def test_the_grid_names_its_runs_by_the_axes_that_vary():
     assert int_list("0-2,7,1", "--seeds", 0, 9) == [0, 1, 2, 7]
 
 
-@pytest.mark.parametrize("kw,message", [
-    (dict(experiments="4"), "--experiments: '4' is not allowed; allowed: integers in [1, 3]"),
-    (dict(seeds="3-1"), "--seeds: '3-1' is not allowed"),
-    (dict(optimizer="pso,cmaes"), "--optimizer: 'pso,cmaes' is not allowed"),
-    (dict(param=["k=1,x"]), "--param k: '1,x' is not allowed; allowed: comma-separated numbers"),
-    (dict(param=["k=-5"]), "--param k: -5 is not allowed"),
-    (dict(population=1), "--population: 1 is not allowed"),
-])
+@pytest.mark.parametrize(
+    "kw,message",
+    [
+        (dict(experiments="4"), "--experiments: '4' is not allowed; allowed: integers in [1, 3]"),
+        (dict(seeds="3-1"), "--seeds: '3-1' is not allowed"),
+        (dict(optimizer="pso,cmaes"), "--optimizer: 'pso,cmaes' is not allowed"),
+        (dict(param=["k=1,x"]), "--param k: '1,x' is not allowed; allowed: comma-separated numbers"),
+        (dict(param=["k=-5"]), "--param k: -5 is not allowed"),
+        (dict(population=1), "--population: 1 is not allowed"),
+    ],
+)
 def test_bad_sweep_flags_name_the_flag(kw, message):
     with pytest.raises(FieldError) as e:
         grid(flags(**kw))

@@ -23,7 +23,7 @@ def test_the_best_wave_reaches_the_goal_ahead_within_5_s_at_k_10000():
     _, r = swim(dict(k=10000), drive=Wave(1.0, 4.0, 1.0))
     _, ref = swim(dict(k=10000, substeps=48), drive=Wave(1.0, 4.0, 1.0))
     assert mean_speed(r) == pytest.approx(mean_speed(ref), rel=0.02)
-    assert 1.9 < mean_speed(ref) < 2.3                      # about 2 m/s, as the prototype
+    assert 1.9 < mean_speed(ref) < 2.3  # about 2 m/s, as the prototype
     assert 0 < r.reached_step[0] <= 300
     _, slow = swim(dict(k=5000), drive=Wave(1.0, 3.0, 1.0))
-    assert 1.0 < mean_speed(slow) < mean_speed(r)           # softer springs swim slower
+    assert 1.0 < mean_speed(slow) < mean_speed(r)  # softer springs swim slower
