@@ -153,6 +153,8 @@ def _near(node):
     """A value close to `node` that may well be valid (so some inputs are accepted)."""
     if isinstance(node, bool) or node is None:
         return st.sampled_from([None, True, False, 0, 1])
+    if isinstance(node, int) and abs(node) > 2**1000:  # an earlier mutation's huge int: no float of it
+        return st.sampled_from([node, -node, node + 1, node - 1, node // 2, 0])
     if isinstance(node, (int, float)):
         return st.sampled_from([node, -node, node + 1, node - 1, node * (1 + 1e-12), node / 2, 0])
     if isinstance(node, str):
@@ -297,7 +299,7 @@ def _use_run(d):
 def _use_genome(d):
     lay = genome.layout(d["groups"])
     g = genome.decode(lay, np.array(d["values"], float))
-    assert g["W1"].shape == (1, genome.N_IN, genome.N_HIDDEN)
+    assert g.W1.shape == (1, genome.N_IN, genome.N_HIDDEN)
 
 
 def test_fuzz_run_files():
