@@ -1,6 +1,7 @@
 // The share-link codec (web/src/share/link.ts) on its own, in Node: round trip, size,
 // and every kind of bad link refused with a message naming the field. The layouts and
 // parameter table come from pysim (describe), as in the page.
+import { readFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import { deflateSync } from "fflate";
 import type { Description } from "../../web/src/protocol";
@@ -87,3 +88,19 @@ test("truncated, corrupted, foreign and hostile links are refused with a clear m
   expect(bad((p) => { p.v = 3; })).toContain("allowed: [1]");
   expect(fails(withPayload([1, 2, 3]))).toContain("expected an object");
 });
+
+test("a link made before the refactor of issue 15 (commit 7650dc7's codec) still opens, unchanged", () => {
+  // tests/e2e/fixtures/link-made-at-7650dc7.txt: encodeLink of 7650dc7's web/src/share/link.ts
+  // (bundled with esbuild) for the gallery's experiment-3 genome and a hybrid configuration
+  const text = readFileSync("tests/e2e/fixtures/link-made-at-7650dc7.txt", "utf8").trim();
+  const g = JSON.parse(readFileSync("public/genomes/exp3.json", "utf8")) as
+    { groups: string[]; values: number[]; fitness: number; per_goal: number[] };
+  expect(decodeLink(text, d)).toEqual({
+    config: {
+      optimiser: "hybrid", groups: g.groups, population: 50, iterations: 500, seed: 3,
+      optimiserParams: { patience: 12 }, params: { k: 6000 },
+    },
+    best: { genome: g.values, fitness: g.fitness, perGoal: g.per_goal },
+  });
+});
+
