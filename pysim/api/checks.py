@@ -21,19 +21,6 @@ def obj(x, field: str) -> dict:
     return x
 
 
-def validated(validate, f: dict) -> dict:
-    """pysim.files' validate_run / validate_genome of a file the page sent; a file error
-    that is not yet a FieldError becomes one on field "file", its message kept."""
-    from ..files import FileFormatError
-
-    try:
-        return validate(f)
-    except FileFormatError as e:
-        if isinstance(e, FieldError):
-            raise
-        raise FieldError("file", "a valid pysim-run or pysim-genome file", message=str(e)) from None
-
-
 def renamed(e: FieldError, field: str) -> FieldError:
     """The same error under another field name (the protocol's name of an engine field)."""
     return FieldError(field, e.allowed, e.got) if e.has_got else FieldError(field, e.allowed)

@@ -35,9 +35,9 @@ def file_check(d) -> dict:
         raise FieldError("file", "a JSON object (a pysim-run or pysim-genome file)", f)
     fmt = f.get("format")
     if fmt == "pysim-run":
-        return run_summary(checks.validated(files.validate_run, f))
+        return run_summary(files.validate_run(f))
     if fmt == "pysim-genome":
-        checks.validated(files.validate_genome, f)
+        files.validate_genome(f)
         groups = genome.normalise_groups(f["groups"])
         return dict(
             kind="genome",

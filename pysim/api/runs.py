@@ -191,6 +191,6 @@ def evolution_restore(d) -> dict:
     if not isinstance(f, dict) or f.get("format") != "pysim-run":
         got = f.get("format") if isinstance(f, dict) else f
         raise FieldError("file.format", "a 'pysim-run' file to resume", got)
-    checks.validated(files.validate_run, f)
+    files.validate_run(f)
     run = Run.from_state(f)
     return dict(runId=_register(run), genomeLength=int(run.layout.n), **run_summary(f))
