@@ -7,7 +7,7 @@
 import type {} from "../../web/src/app";
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
-import { openNotebook, openSharedNotebook } from "./notebook-helpers";
+import { openNotebook, openSharedNotebook, showCell } from "./notebook-helpers";
 
 test.describe.configure({ mode: "serial" });
 
@@ -41,7 +41,7 @@ async function axe(page: Page, include?: string): Promise<Found[]> {
 
 /** Scroll every cell into view once (cells may mount only near the viewport). */
 async function visitCells(page: Page): Promise<void> {
-  for (const c of await page.locator("section.cell").all()) await c.scrollIntoViewIfNeeded();
+  for (const c of await page.locator("section.cell").all()) await showCell(c);
 }
 
 async function sideways(page: Page): Promise<{ scrollWidth: number; clientWidth: number }> {
@@ -62,14 +62,14 @@ test.afterAll(async () => { await context.close(); });
 
 test("axe: the ready page has no serious or critical violation", async () => {
   await visitCells(page);
-  await page.locator("#cell-fish").scrollIntoViewIfNeeded();
+  await showCell(page.locator("#cell-fish"));
   expect(await axe(page)).toEqual([]);
 });
 
 test("axe after each cell's main interaction; scenes and plots describe what they show", async () => {
   // 1 fish: bend it
   const fish = page.locator("#cell-fish");
-  await fish.scrollIntoViewIfNeeded();
+  await showCell(fish);
   await fish.getByRole("button", { name: /S-bend/ }).click();
   await expect(fish.locator(".cell-status")).toContainText("largest joint angle");
   await expect.poll(() => label(fish.locator(".plot canvas"))).toMatch(/joint 1 -?[\d.]+ ° at time [\d.]+ s, from -?[\d.]+ to -?[\d.]+/);
@@ -77,7 +77,7 @@ test("axe after each cell's main interaction; scenes and plots describe what the
 
   // 2 springs: swim
   const springs = page.locator("#cell-springs");
-  await springs.scrollIntoViewIfNeeded();
+  await showCell(springs);
   await springs.locator("#swim").click();
   await expect(page.locator("#swim-result")).toContainText("head moved");
   await expect.poll(() => label(springs.locator(".scene canvas"))).toMatch(/^3D view, Springs as muscles: fish [\d.]+ m from (its start|goal 1), swimming at [\d.]+ m\/s; t = [\d.]+ of [\d.]+ s/);
@@ -86,7 +86,7 @@ test("axe after each cell's main interaction; scenes and plots describe what the
 
   // 3 water: turn the water off (a toggle)
   const water = page.locator("#cell-water");
-  await water.scrollIntoViewIfNeeded();
+  await showCell(water);
   await water.locator('.control[data-param="water"] input').uncheck();
   await expect(water.locator(".cell-status")).toContainText("water off");
   expect(await axe(page, "#cell-water")).toEqual([]);
@@ -94,7 +94,7 @@ test("axe after each cell's main interaction; scenes and plots describe what the
 
   // 4 brain: another goal
   const brain = page.locator("#cell-brain");
-  await brain.scrollIntoViewIfNeeded();
+  await showCell(brain);
   await brain.getByRole("combobox", { name: "goal" }).selectOption("2");
   await expect(brain.locator(".cell-status")).toContainText("fitness towards goal 3");
   await expect.poll(() => label(brain.locator(".scene canvas"))).toMatch(/fish [\d.]+ m from goal 3, swimming at [\d.]+ m\/s/);
@@ -103,7 +103,7 @@ test("axe after each cell's main interaction; scenes and plots describe what the
 
   // 5 evolution: a run started (tiny population)
   const evo = page.locator("#cell-evolution");
-  await evo.scrollIntoViewIfNeeded();
+  await showCell(evo);
   for (const [name, v] of [["population", "4"], ["iterations", "300"]] as const) {
     await evo.locator(`input[name="${name}"]`).fill(v);
     await evo.locator(`input[name="${name}"]`).press("Enter");
@@ -124,24 +124,24 @@ test("axe after each cell's main interaction; scenes and plots describe what the
 
   // 7 share, then 6 results: a genome picked in the gallery
   const share = page.locator("#cell-share");
-  await share.scrollIntoViewIfNeeded();
+  await showCell(share);
   await expect(share.locator(".widget")).toHaveAttribute("data-gallery", "3", { timeout: 180_000 });
   await share.locator('button[name="gallery-exp1"]').click();
   await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
   expect(await axe(page, "#cell-share")).toEqual([]);
   const results = page.locator("#cell-results");
-  await results.scrollIntoViewIfNeeded();
+  await showCell(results);
   await expect(results.locator(".widget")).toHaveAttribute("data-shown", "gallery: Experiment 1", { timeout: 180_000 });
   expect(await axe(page, "#cell-results")).toEqual([]);
 
   // a link opened
-  await share.scrollIntoViewIfNeeded();
+  await showCell(share);
   await share.locator('button[name="copy"]').click();
   const link = await share.locator('input[name="link"]').inputValue();
   const other = await context.newPage();
   await openNotebook(other, link.slice(link.indexOf("?")));
   await expect(other.locator("#cell-share .share-check")).toHaveAttribute("data-match", "true", { timeout: 180_000 });
-  await other.locator("#cell-share").scrollIntoViewIfNeeded();
+  await showCell(other.locator("#cell-share"));
   expect(await axe(other)).toEqual([]);
   await other.close();
 });
@@ -263,7 +263,7 @@ test("progress is polite, errors are assertive: a refused value and a cell's err
   await expect(page.locator("#cell-evolution .evo-progress")).toHaveAttribute("aria-live", "polite");
   await expect(page.locator("#cell-springs .cell-status")).toHaveAttribute("role", "status");
   const springs = page.locator("#cell-springs");
-  await springs.scrollIntoViewIfNeeded();
+  await showCell(springs);
   const box = springs.locator('.control[data-param="k"] input.number');
   await box.fill("50");
   await box.press("Enter");
@@ -308,7 +308,7 @@ test("touch: 44 px controls, a tap works, one finger orbits the view", async ({ 
   await openNotebook(p);
   expect(await p.evaluate(() => matchMedia("(pointer: coarse)").matches)).toBe(true);
   const fish = p.locator("#cell-fish");
-  await fish.scrollIntoViewIfNeeded();
+  await showCell(fish);
   const curl = fish.getByRole("button", { name: /curl/ });
   expect((await curl.boundingBox())!.height).toBeGreaterThanOrEqual(44);
   await curl.tap();
@@ -337,7 +337,7 @@ test("reduced motion: replays start paused, nothing moves until the play button"
   await openNotebook(p);
   await visitCells(p);
   const springs = p.locator("#cell-springs");
-  await springs.scrollIntoViewIfNeeded();
+  await showCell(springs);
   await expect(p.locator("#swim-result")).toContainText("head moved"); // the first swim was simulated...
   const players = (): Promise<{ id: string; playing: boolean; frame: number }[]> => p.evaluate(() =>
     Object.entries(window.fishApp.cells).flatMap(([id, api]) => {

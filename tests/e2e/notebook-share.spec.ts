@@ -125,8 +125,8 @@ test("importing a bad file shows pysim's message naming the field; nothing chang
   const g = JSON.parse(readFileSync("public/genomes/exp2.json", "utf8")) as { values: number[] };
   g.values[130] = 25000;
   await input.setInputFiles({ name: "bad-k.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(g)) });
-  await expect(msg).toContainText("values[130]: 25000 is not allowed");
-  await expect(msg).toContainText("a finite number in [1000, 20000] N/m (gene k2)");
+  // the page's line from FieldError's fields: field = value, then what is allowed
+  await expect(msg).toContainText("values[130] = 25000: allowed a finite number in [1000, 20000] N/m (gene k2)");
   await expect(msg).toContainText("Nothing was changed");
   await expect(page.locator("#cell-results .widget")).toHaveAttribute("data-shown", "gallery: Experiment 1");
   await input.setInputFiles({ name: "exp3.json", mimeType: "application/json", buffer: readFileSync("public/genomes/exp3.json") });

@@ -5,7 +5,7 @@
 import type {} from "../../web/src/app";
 import { readFile } from "node:fs/promises";
 import { expect, test, type Browser, type Page } from "@playwright/test";
-import { openNotebook } from "./notebook-helpers";
+import { openNotebook, showCell } from "./notebook-helpers";
 import { watch, type Watch } from "./watch";
 
 const CONFIG = { optimiser: "hybrid", groups: ["network"], population: 6, iterations: 3, seed: 2, params: { steps: 60 } };
@@ -21,7 +21,7 @@ async function open(browser: Browser, init: string | null): Promise<{ page: Page
   const page = await context.newPage();
   const seen = watch(context, page);
   await openNotebook(page);
-  await page.locator("#cell-evolution").scrollIntoViewIfNeeded();
+  await showCell(page.locator("#cell-evolution"));
   return { page, seen, close: () => context.close() };
 }
 

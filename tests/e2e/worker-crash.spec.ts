@@ -10,7 +10,7 @@
 // memory): the Web Lock the worker held is granted to the page (worker/alive.ts).
 import type {} from "../../web/src/app";
 import { expect, test } from "@playwright/test";
-import { openNotebook } from "./notebook-helpers";
+import { openNotebook, showCell } from "./notebook-helpers";
 import { watch } from "./watch";
 
 // Small and fast: 6 fish, 100 control steps per trial, 8 iterations.
@@ -33,7 +33,7 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   const seen = watch(context, page);
   await openNotebook(page);
   const cell = page.locator("#cell-evolution");
-  await cell.scrollIntoViewIfNeeded();
+  await showCell(cell);
   await page.evaluate((c) => (window.fishApp.cells["evolution"] as EvoApi).form.set(c), CONFIG);
   await expect(cell.locator('input[name="population"]')).toHaveValue("6");
   await cell.locator('button[name="run"]').click();

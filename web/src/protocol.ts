@@ -290,6 +290,9 @@ export interface GenomeAnalysis {
   headAmplitudePerSpeed: number | null;
   /** per goal: first time the body axis points within 45° of it, s (null: never) */
   turnTime: (number | null)[];
+  /** the solver preset the genome was simulated with ("default", "physx-like", or
+   *  "substeps S, integrator I"): pysim.params.solver_name */
+  solver: string;
   /** the genome's experiment (SPEC §10), null for a mix of gene groups no experiment uses */
   experiment: number | null;
   /** the paper's claims judged on this genome, defined in pysim.claims */

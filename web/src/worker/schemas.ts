@@ -167,7 +167,7 @@ export const genomeAnalysis = v.strictObject({
   phaseLagCycles: v.nullable(num), amplitudeRatio: v.nullable(num),
   straightness: v.nullable(num), headConcentration: v.nullable(num), tailConcentration: v.nullable(num),
   headFrequency: v.nullable(num), tailFrequency: v.nullable(num), speed: v.nullable(num),
-  headAmplitudePerSpeed: v.nullable(num), turnTime: v.array(v.nullable(num)),
+  headAmplitudePerSpeed: v.nullable(num), turnTime: v.array(v.nullable(num)), solver: v.string(),
   experiment: v.nullable(count),
   claims: v.array(v.strictObject({
     key: v.string(), experiment: count, paper: v.string(), measure: v.string(), test: v.string(),
