@@ -87,6 +87,8 @@ test("a travelling wave swims the fish forward and the scene is drawn", async ()
   // Playback ends and rendering stops (on demand, no idle loop).
   await page.evaluate(() => { window.fishApp.view.player.speed = 8; window.fishApp.view.player.play(); });
   await waitFor(() => page.evaluate(() => window.fishApp.view.player.playing), "the playback to end").toBe(false);
+  // the frame that draws the last pose may still be queued on a busy machine: let it land
+  await page.evaluate(() => new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res))));
   const r0 = await page.evaluate(() => window.fishApp.view.renders);
   await page.waitForTimeout(300);
   expect(await page.evaluate(() => window.fishApp.view.renders)).toBe(r0);
