@@ -4,7 +4,7 @@
 // reset, and a screenshot checked for content.
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
-import { contentFraction, openSharedNotebook, showCell } from "./notebook-helpers";
+import { contentFraction, openSharedNotebook, savedIteration, showCell } from "./notebook-helpers";
 import { waitFor, waitReady } from "./wait";
 import type { Watch } from "./watch";
 
@@ -28,16 +28,7 @@ async function setField(cell: Locator, name: string, value: string): Promise<voi
   await box.press("Enter");
 }
 
-const savedCheckpoint = (): Promise<number | null> => page.evaluate(() => new Promise<number | null>((resolve) => {
-  const req = indexedDB.open("fish-swim", 1);
-  req.onupgradeneeded = () => req.result.createObjectStore("checkpoints");
-  req.onsuccess = () => {
-    const g = req.result.transaction("checkpoints").objectStore("checkpoints").get("current");
-    g.onsuccess = () => resolve((g.result as { iteration?: number } | undefined)?.iteration ?? null);
-    g.onerror = () => resolve(null);
-  };
-  req.onerror = () => resolve(null);
-}));
+const savedCheckpoint = (): Promise<number | null> => savedIteration(page);
 
 test.beforeAll(async ({ browser }) => {
   ({ context, page, seen } = await openSharedNotebook(browser, { width: 1366, height: 900 }));

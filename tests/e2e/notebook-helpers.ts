@@ -63,3 +63,15 @@ export async function showCell(cell: Locator): Promise<void> {
   await cell.scrollIntoViewIfNeeded();
   await expect(cell, "waiting for the cell to mount once it is near the viewport").toHaveAttribute("data-mount", "done", { timeout: 180_000 });
 }
+
+/** The evolution cell's checkpoint in IndexedDB (its iteration), null if there is none. */
+export const savedIteration = (page: Page): Promise<number | null> => page.evaluate(() => new Promise<number | null>((resolve) => {
+  const req = indexedDB.open("fish-swim", 1);
+  req.onupgradeneeded = () => req.result.createObjectStore("checkpoints");
+  req.onsuccess = () => {
+    const g = req.result.transaction("checkpoints").objectStore("checkpoints").get("current");
+    g.onsuccess = () => resolve((g.result as { iteration?: number } | undefined)?.iteration ?? null);
+    g.onerror = () => resolve(null);
+  };
+  req.onerror = () => resolve(null);
+}));

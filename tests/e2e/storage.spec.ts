@@ -5,7 +5,7 @@
 import type {} from "../../web/src/app";
 import { readFile } from "node:fs/promises";
 import { expect, test, type Browser, type Page } from "@playwright/test";
-import { openNotebook, showCell } from "./notebook-helpers";
+import { openNotebook, savedIteration, showCell } from "./notebook-helpers";
 import { watch, type Watch } from "./watch";
 
 const CONFIG = { optimiser: "hybrid", groups: ["network"], population: 6, iterations: 3, seed: 2, params: { steps: 60 } };
@@ -36,17 +36,6 @@ async function runToEnd(page: Page): Promise<void> {
   expect(await page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).session.iteration)).toBe(CONFIG.iterations);
 }
 
-/** The checkpoint in IndexedDB (its iteration), null if there is none. */
-const savedIteration = (page: Page): Promise<number | null> => page.evaluate(() => new Promise<number | null>((resolve) => {
-  const req = indexedDB.open("fish-swim", 1);
-  req.onupgradeneeded = () => req.result.createObjectStore("checkpoints");
-  req.onsuccess = () => {
-    const g = req.result.transaction("checkpoints").objectStore("checkpoints").get("current");
-    g.onsuccess = () => resolve((g.result as { iteration?: number } | undefined)?.iteration ?? null);
-    g.onerror = () => resolve(null);
-  };
-  req.onerror = () => resolve(null);
-}));
 
 const NO_STORAGE = {
   "indexedDB missing": `Object.defineProperty(window, "indexedDB", { value: undefined, configurable: true });`,
