@@ -421,6 +421,11 @@ CLAIMS = (
 )
 
 
+def _described(c: Claim) -> dict:
+    """What a claim is, as plain data: the fields both views of it share."""
+    return dict(key=c.key, experiment=c.experiment, paper=c.paper, measure=c.measure, reason=c.reason)
+
+
 def for_genome(m: dict, experiment: int | None) -> list[dict]:
     """The claims one genome can show, judged on m (analysis.analyse output), as plain
     data for the page: {key, experiment, paper, measure, test, reason, evidence, verdict,
@@ -432,12 +437,8 @@ def for_genome(m: dict, experiment: int | None) -> list[dict]:
         verdict, evidence = c.judge(m)
         out.append(
             dict(
-                key=c.key,
-                experiment=c.experiment,
-                paper=c.paper,
-                measure=c.measure,
+                **_described(c),
                 test=c.test,
-                reason=c.reason,
                 evidence=evidence,
                 verdict=None if verdict is None else bool(verdict),
                 indicative=experiment != c.experiment,
@@ -465,13 +466,9 @@ def over_runs(rows: list) -> list[dict]:
             ) + evidence
         out.append(
             dict(
-                key=c.key,
-                experiment=c.experiment,
-                paper=c.paper,
-                measure=c.measure,
+                **_described(c),
                 test=c.runs_test or c.test,
                 genome_test=c.test if c.judge else None,
-                reason=c.reason,
                 evidence=evidence,
                 verdict=None if verdict is None else bool(verdict),
             )
