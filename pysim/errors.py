@@ -65,3 +65,66 @@ def check_number(value: object, field: str, lo: float, hi: float, *, unit: str =
     if not ok or not lo <= value <= hi:  # type: ignore[operator]
         raise FieldError(field, allowed, value)
     return int(value) if integer else float(value)  # type: ignore[arg-type, call-overload]
+
+
+CODE_KINDS = ("syntax", "runtime", "return")
+
+
+class UserCodeError(FieldError):
+    """A student's Python (the code cell, `--drive FILE`, `--fitness FILE`) failed.
+
+    kind       "syntax" (it does not compile, or lacks its entry point), "runtime" (it
+               raised), "return" (it returned what is not allowed: wrong shape, NaN)
+    line       1-based line in the student's code, or None when unknown
+    traceback  the traceback trimmed to the student's own frames ("" for a syntax error
+               without one), ready to print
+    stdout, stderr  what the code printed before it failed
+    """
+
+    def __init__(
+        self,
+        allowed: str,
+        got: object = _MISSING,
+        *,
+        kind: str,
+        line: int | None,
+        message: str,
+        traceback: str = "",
+        field: str = "code",
+        stdout: str = "",
+        stderr: str = "",
+    ):
+        assert kind in CODE_KINDS, kind
+        super().__init__(field, allowed, got, message=message)
+        self.kind = kind
+        self.line = line
+        self.traceback = traceback
+        self.stdout = stdout
+        self.stderr = stderr
+
+    def to_json(self) -> dict:
+        """FieldError.to_json() plus {line, kind, traceback, stdout, stderr}."""
+        return {
+            **super().to_json(),
+            "line": self.line,
+            "kind": self.kind,
+            "traceback": self.traceback,
+            "stdout": self.stdout,
+            "stderr": self.stderr,
+        }
+
+    def renamed(self, field: str) -> "UserCodeError":
+        """The same error under another field (e.g. "config.fitnessCode")."""
+        got = self.got if self.has_got else _MISSING
+        e = UserCodeError(
+            self.allowed,
+            got,
+            kind=self.kind,
+            line=self.line,
+            message=str(self),
+            traceback=self.traceback,
+            field=field,
+            stdout=self.stdout,
+            stderr=self.stderr,
+        )
+        return e

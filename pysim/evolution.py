@@ -55,6 +55,8 @@ class RunConfig:
     seed: int = 0
     optimizer_params: dict = field(default_factory=dict)  # overrides of the params dataclass
     model_params: dict = field(default_factory=dict)  # overrides of pysim.params
+    # a student's fitness(trace) in place of SPEC §9's (pysim/userfitness.py); None: SPEC's
+    fitness_code: str | None = None
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)
@@ -91,6 +93,12 @@ class RunConfig:
             set_("model_params", make_model_params(self.model_params))
         except FieldError as e:
             raise _nested("model_params", e) from None
+        if self.fitness_code is not None:
+            from .usercode import MAX_CODE_CHARS
+
+            if not isinstance(self.fitness_code, str) or len(self.fitness_code) > MAX_CODE_CHARS:
+                got = f"{len(self.fitness_code)} characters" if isinstance(self.fitness_code, str) else self.fitness_code
+                raise ConfigError("fitness_code", f"null or Python source text of at most {MAX_CODE_CHARS} characters", got)
 
     @property
     def layout(self) -> genome.Layout:
@@ -99,9 +107,17 @@ class RunConfig:
     def opt_params(self):
         return make_params(self.optimizer, {**self.optimizer_params, "population": self.population})
 
+    @property
+    def custom_fitness(self) -> bool:
+        return self.fitness_code is not None
+
     def to_dict(self) -> dict:
+        """The fields as plain data; fitness_code only when set (a run with SPEC §9's
+        fitness writes the same file as before the code cell existed)."""
         d = dataclasses.asdict(self)
         d["groups"] = list(self.groups or ())
+        if self.fitness_code is None:
+            del d["fitness_code"]
         return d
 
 
@@ -117,6 +133,10 @@ class Run:
     def __init__(self, config: RunConfig, evaluate=None, model=None):
         self.config = config
         self.layout = config.layout
+        if evaluate is None and config.fitness_code is not None:
+            from .userfitness import CustomFitness  # compiles the code at the first step, not here
+
+            evaluate = CustomFitness(config.fitness_code, field="fitness_code")
         self.evaluate = default_evaluate if evaluate is None else evaluate
         self._model = model
         self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(), np.random.default_rng(config.seed))
@@ -178,7 +198,14 @@ class Run:
             "genome": self.best_genome.tolist(),
             "seconds": secs,
             "next_phase": self.opt.phase,
+            "custom_fitness": self.config.custom_fitness,
+            **self._code_report(),
         }
+
+    def _code_report(self) -> dict:
+        """A custom fitness's printed output, notes and seconds of this iteration."""
+        report = getattr(self.evaluate, "report", None)
+        return {"code": report()} if self.config.custom_fitness and report is not None else {}
 
     def stop(self) -> None:
         """Ask iteration to end after the current iteration (pause: iterate again later)."""
@@ -193,6 +220,7 @@ class Run:
     def state_dict(self) -> dict:
         """Everything needed to continue: JSON-able (pysim.files wraps it in a run file)."""
         return {
+            **({"custom_fitness": True} if self.config.custom_fitness else {}),
             "config": self.config.to_dict(),
             "iteration": self.iteration,
             "history": {k: list(v) for k, v in self.history.items()},
@@ -211,6 +239,7 @@ class Run:
     def from_state(cls, state: dict, evaluate=None, model=None) -> "Run":
         cfg = dict(state["config"])
         cfg["groups"] = tuple(cfg["groups"])
+        # a file written before the code cell has no fitness_code: SPEC §9's fitness
         self = cls(RunConfig(**cfg), evaluate=evaluate, model=model)
         self.opt = from_state(self.layout, state["optimizer_state"])
         self.iteration = int(state["iteration"])

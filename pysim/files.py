@@ -30,6 +30,9 @@ FORMATS = ("pysim-run", "pysim-genome")
 RUN_FIELDS = ("format", "version", "pysim_version", "config", "iteration", "history", "best", "optimizer_state")
 GENOME_FIELDS = ("format", "version", "pysim_version", "groups", "model_params", "names", "values", "fitness", "per_goal")
 CONFIG_FIELDS = ("experiment", "groups", "optimizer", "population", "iterations", "seed", "optimizer_params", "model_params")
+# a run evolved with a student's fitness (pysim/userfitness.py) has both; others neither
+CUSTOM_RUN_FIELDS = ("custom_fitness",)
+CUSTOM_CONFIG_FIELDS = ("fitness_code",)
 BEST_FIELDS = ("names", "values", "fitness", "per_goal")
 HISTORY_FIELDS = ("iteration", "phase", "best", "mean", "seconds")
 
@@ -143,7 +146,9 @@ def _model_params(v, field):
 
 
 def _config(c, where) -> RunConfig:
-    fc.fields(c, CONFIG_FIELDS, where)
+    fc.fields(c, CONFIG_FIELDS, where, CUSTOM_CONFIG_FIELDS)
+    if c.get("fitness_code") is not None:
+        fc.string(c["fitness_code"], f"{where}fitness_code")
     if c["experiment"] is not None:
         fc.integer(c["experiment"], f"{where}experiment", min(genome.EXPERIMENTS), max(genome.EXPERIMENTS))
     groups = _groups(c["groups"], f"{where}groups")
@@ -159,8 +164,11 @@ def _config(c, where) -> RunConfig:
 def validate_run(d: dict, where="") -> dict:
     """Check a run file dict; returns it (unchanged) or raises FileFormatError."""
     _header(d, "pysim-run", where)
-    fc.fields(d, RUN_FIELDS, where)
+    fc.fields(d, RUN_FIELDS, where, CUSTOM_RUN_FIELDS)
     cfg = _config(d["config"], f"{where}config.")
+    if d.get("custom_fitness", False) is not cfg.custom_fitness:
+        allowed = "true with config.fitness_code, else absent or false"
+        raise FileFormatError(f"{where}custom_fitness", allowed, d.get("custom_fitness"))
     lay = cfg.layout
     it = d["iteration"]
     if isinstance(it, bool) or not isinstance(it, int) or not 0 <= it <= cfg.iterations:

@@ -69,11 +69,14 @@ def simulate(
     need = bool(controller.needs_obs) or record
     rec: Any = {k: [] for k in ("X", "Xd", "th", "thd", "acc", "z", "fD", "fT", "obs")} if record else None
     dt = model.dt
+    see = getattr(controller, "see", None)  # a controller that reads the state (pysim.userdrive)
     with np.errstate(all="ignore"):
         obs, d, facing = fit.observe(model, fish, s, goal_c, points, need)
         if record:
             _keep(rec, s, obs)
         for t in range(steps):
+            if see is not None:
+                see(s)
             z = controller(t, obs, B, dt)
             s = step(model, fish, s, z)
             if (t + 1) % GUARD_EVERY == 0 or t + 1 == steps:

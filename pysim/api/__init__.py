@@ -9,7 +9,9 @@ The dispatch contract (the worker's TypeScript implements exactly this):
   text; the result is JSON text, `{"ok": <result>}`, or, when the function raises
   pysim.errors.FieldError (bad input),
   `{"error": {"type": "FieldError", "field": ..., "allowed": ..., "got": ..., "message": ...}}`
-  (FieldError.to_json() plus the type). Strict JSON: null stays null, NaN is refused.
+  (FieldError.to_json() plus the type). An error in a student's code (the code cell) is
+  a UserCodeError: type "UserCodeError", with line, kind, traceback, stdout and stderr
+  too (docs/python-cell.md). Strict JSON: null stays null, NaN is refused.
 - `call_arrays(name, arg_json) -> dict` for "arrays" functions, those whose results hold
   numpy trajectory arrays (simulate): the Python dict `{"ok": result}` with the 1-D numpy
   arrays inside (the worker converts it with toJs; the arrays become typed arrays), or
@@ -22,7 +24,7 @@ Field names in requests and results are the protocol's (web/src/protocol.ts), ca
 because this package is the web's side of the engine; the engine keeps its own names.
 
 Modules: checks (argument checks), describe, simulate (and bench_iteration), runs
-(evolution runs), files (run and genome files, genome analysis).
+(evolution runs), files (run and genome files, genome analysis), code (the code cell).
 """
 
 from __future__ import annotations
@@ -32,7 +34,8 @@ from collections.abc import Callable
 from typing import Literal
 
 from .. import __version__
-from ..errors import FieldError
+from ..errors import FieldError, UserCodeError
+from .code import code_bench, code_check, code_drive
 from .describe import describe, layouts_by_groups
 from .files import MATCH_RTOL, file_check, genome_analyse, genome_file
 from .runs import (
@@ -65,6 +68,9 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
     "genome_file": (genome_file, "json"),
     "layouts_by_groups": (lambda _arg=None: layouts_by_groups(), "json"),
     "genome_analyse": (genome_analyse, "json"),
+    "code_check": (code_check, "json"),
+    "code_drive": (code_drive, "arrays"),
+    "code_bench": (code_bench, "json"),
 }
 
 
@@ -77,7 +83,8 @@ def _function(name: object, transport: Transport) -> Callable:
 
 
 def _error(e: FieldError) -> dict:
-    return {"error": {"type": "FieldError", **e.to_json()}}
+    kind = "UserCodeError" if isinstance(e, UserCodeError) else "FieldError"
+    return {"error": {"type": kind, **e.to_json()}}
 
 
 def _apply(name: str, arg_json: str, transport: Transport) -> dict:
@@ -118,6 +125,9 @@ __all__ = [
     "VERSION",
     "bench_iteration",
     "call",
+    "code_bench",
+    "code_check",
+    "code_drive",
     "call_arrays",
     "describe",
     "evolution_best",

@@ -15,6 +15,7 @@ from ..params import Param, params_json, solvers_json
 from ..physics import unit
 from ..state import initial_state
 from . import checks
+from .codeinfo import code_info
 from .names import camel_keys
 
 # the protocol's name of each wave setting (camelCase across the boundary)
@@ -70,6 +71,8 @@ def describe(params=None) -> dict:
         # parameters (defaults and paper|choice), for the evolution cell and share links
         genomeLayoutsByGroups=layouts_by_groups(),
         optimisers=optim_params_json(),
+        # the code cell: limits, entry points, starters, the fields of obs and trace
+        code=code_info(),
     )
 
 

@@ -2,7 +2,7 @@
 checkpoint, restore. The runs live here, keyed by runId, between the worker's calls.
 
 An evolution configuration comes in the protocol's names (web/src/protocol.ts):
-{optimiser, groups, population, iterations, seed, optimiserParams, params}, where
+{optimiser, groups, population, iterations, seed, optimiserParams, params, fitnessCode?}, where
 `params` holds only the engine parameters that differ from their defaults (what a share
 link carries). It is parsed once, by `run_config`, into a pysim.evolution.RunConfig;
 its errors name the protocol's fields ("config.optimiser", "config.optimiserParams.w").
@@ -15,10 +15,11 @@ import itertools
 from typing import Any
 
 from .. import files, genome
-from ..errors import FieldError
+from ..errors import FieldError, UserCodeError
 from ..evolution import ConfigError, Run, RunConfig
 from ..params import PARAMS
 from . import checks
+from .names import camel_keys
 
 # protocol field -> RunConfig field (the engine keeps its own names)
 CONFIG_FIELDS = {
@@ -29,6 +30,7 @@ CONFIG_FIELDS = {
     "seed": "seed",
     "optimiserParams": "optimizer_params",
     "params": "model_params",
+    "fitnessCode": "fitness_code",  # a student's fitness(trace), docs/python-cell.md
 }
 _PROTOCOL_NAME = {v: k for k, v in CONFIG_FIELDS.items()}
 DEFAULTS: dict[str, Any] = {
@@ -48,6 +50,7 @@ def run_config(c) -> RunConfig:
         "optimizer": checks.string(c, "optimiser", DEFAULTS["optimizer"], sorted(_optimisers()), "config"),
         "optimizer_params": dict(checks.obj(c.get("optimiserParams"), "config.optimiserParams")),
         "model_params": dict(checks.obj(c.get("params"), "config.params")),
+        "fitness_code": c.get("fitnessCode"),
     }
     for name in ("population", "iterations", "seed"):
         v = c.get(name, DEFAULTS[name])
@@ -81,6 +84,7 @@ def protocol_config(cfg) -> dict:
         seed=int(d["seed"]),
         optimiserParams=d["optimizer_params"],
         params=_overrides(d["model_params"]),
+        **({"fitnessCode": d["fitness_code"]} if d.get("fitness_code") is not None else {}),
     )
 
 
@@ -122,7 +126,10 @@ def evolution_step(d) -> dict:
     run = _run(d)
     if run.done:
         raise FieldError("runId", f"a run with iterations left (it has finished its {run.config.iterations})", d.get("runId"))
-    rec = run.step()
+    try:
+        rec = run.step()
+    except UserCodeError as e:  # the student's fitness failed: name the protocol's field
+        raise e.renamed("config.fitnessCode") from None
     return dict(
         iteration=int(rec["iteration"]),
         phase=str(rec["phase"]),
@@ -133,6 +140,8 @@ def evolution_step(d) -> dict:
         done=bool(run.done),
         genome=[float(v) for v in rec["genome"]],
         perGoal=[float(v) for v in rec["best_ever_per_goal"]],
+        customFitness=bool(rec["custom_fitness"]),
+        **({"codeOutput": camel_keys(checks.plain(rec["code"]))} if "code" in rec else {}),
         raw=checks.plain(rec),
     )
 
