@@ -227,7 +227,8 @@ def resume_run(path, evaluate=None, model=None) -> Run:
 def load_genome(path) -> dict:
     """Read a genome from a genome file or a run file's best, validated.
 
-    Returns {"groups", "model_params", "values" (n,) array, "fitness", "per_goal"}.
+    Returns {"groups", "model_params", "values" (n,) array, "fitness", "per_goal",
+    "fitness_code"} (fitness_code: a run's custom fitness, which scored it, or None).
     """
     d = read_json(path)
     _in_file(path, lambda d: _header(d, None, ""), d)
@@ -247,6 +248,7 @@ def load_genome(path) -> dict:
             "values": np.array(d["best"]["values"], float),
             "fitness": d["best"]["fitness"],
             "per_goal": d["best"]["per_goal"],
+            "fitness_code": cfg.get("fitness_code"),
         }
     _in_file(path, validate_genome, d)
     return {
@@ -255,4 +257,5 @@ def load_genome(path) -> dict:
         "values": np.array(d["values"], float),
         "fitness": d["fitness"],
         "per_goal": d["per_goal"],
+        "fitness_code": None,
     }

@@ -137,6 +137,10 @@ class CustomFitness:
             reached_step=r.reached_step.reshape(G, P).T,
         )
 
+    def score_rollout(self, model: Model, fish, rollout, goal_index) -> np.ndarray:
+        """(B,) the student's fitness of each fish of a recorded rollout (a replay)."""
+        return self.score(self.load(), traces(model, fish, rollout, goal_index), rollout.bad)
+
     def score(self, fn: UserFunction, fields: dict, bad: np.ndarray) -> np.ndarray:
         """(B,) per-fish fitness: vectorised if the function takes the batch, else per fish."""
         B = len(bad)
@@ -195,14 +199,14 @@ class CustomFitness:
         return rep
 
 
-def bench(model: Model, code: str, population: int = 10, steps: int | None = None, seed: int = 0) -> dict:
+def bench(model: Model, code: str, population: int = 10, steps: int | None = None, seed: int = 0, filename: str = CELL) -> dict:
     """Seconds of one evaluation of `population` random genomes on the 4 goals with the
     built-in fitness and with the student's (same genomes), and their ratio."""
     lay = genome.layout(("network",))
     decoded = genome.decode(
         lay, genome.random_genomes(lay, population, np.random.default_rng(seed)), genome.defaults_from_params(model.params)
     )
-    custom = CustomFitness(code)
+    custom = CustomFitness(code, filename)
     custom.load()
     t0 = time.perf_counter()
     evaluate(model, decoded, steps=steps)

@@ -10,6 +10,7 @@ from ..errors import FieldError, check_number
 from ..model import N_GOALS
 
 EXIT_USAGE = 2
+EXIT_CODE = 1  # the student's code (--drive, --fitness) failed
 EXIT_INTERRUPTED = 130
 GOAL_HELP = "goal 0 ahead, 1 left, 2 behind, 3 right (default 0)"
 
@@ -82,3 +83,28 @@ def numbers(text: str, flag: str, counts, names, lo, hi, units=None) -> list[flo
         if not (math.isfinite(v) and lo[i] <= v <= hi[i]):
             raise FieldError(f"{flag} {names[i]}", f"a number in [{lo[i]:g}, {hi[i]:g}]" + (f" {unit}" if unit else ""), v)
     return vals
+
+
+def read_code(path: str, flag: str) -> str:
+    """The text of a student's code file (`--drive FILE`, `--fitness FILE`)."""
+    from ..usercode import check_text
+
+    try:
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read()
+    except (OSError, UnicodeDecodeError) as e:
+        reason = e.strerror if isinstance(e, OSError) else "not UTF-8 text"
+        raise FieldError(flag, "a readable Python file", path, message=f"{flag}: cannot read {path} ({reason})") from None
+    return check_text(text, flag)
+
+
+def print_code_output(out: str, err: str, notes=()) -> None:
+    """What a student's code printed, and the notes about its returns, on stderr (stdout
+    may be the trajectory JSON)."""
+    import sys
+
+    for text in (out, err):
+        if text:
+            sys.stderr.write(text if text.endswith("\n") else text + "\n")
+    for note in notes:
+        print(f"note: {note}", file=sys.stderr)

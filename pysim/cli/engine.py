@@ -10,7 +10,7 @@ import numpy as np
 from ..drives import WAVE, Z
 from ..errors import FieldError
 from ..params import solvers_json
-from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers
+from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
 
@@ -31,6 +31,9 @@ def add_commands(sub) -> None:
         help=f"travelling wave z_j = AMP sin(2π FREQ t − j PHASE_LAG); default {DEFAULT_WAVE}",
     )
     src.add_argument("--z-table", metavar="FILE", help="JSON list of [z0, z1, z2] rows, one per step")
+    src.add_argument(
+        "--drive", metavar="FILE", help="a Python file defining drive(t, obs) -> z, as the page's code cell (docs/python-cell.md)"
+    )
     p.add_argument("--goal", type=int, default=0, help=GOAL_HELP)
     p.add_argument("--out", default="-", help="output file (default: standard output)")
     add_env(p)
@@ -55,6 +58,12 @@ def add_commands(sub) -> None:
         help="also time a paper-scale iteration at N = 1 and on N evaluation processes (evolve --workers N); "
         "0 skips it (default 2)",
     )
+    p.add_argument(
+        "--fitness",
+        metavar="FILE",
+        help="instead: time an evaluation with FILE's fitness(trace) against SPEC §9's (docs/python-cell.md)",
+    )
+    p.add_argument("--population", type=int, default=50, help="with --fitness: genomes evaluated on the 4 goals (default 50)")
     p.add_argument("--json", action="store_true")
     add_env(p)
     p.set_defaults(func=cmd_bench)
@@ -175,6 +184,15 @@ def cmd_simulate(a) -> int:
         run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [a.goal])
         fish, r = run.fish, run.rollout
         meta = dict(source="genome", file=a.genome, groups=list(g["groups"]))
+    elif a.drive is not None:
+        from ..userdrive import simulate_drive
+        from ..usercode import load_drive
+
+        model = model_from_args(a)
+        fn = load_drive(read_code(a.drive, "--drive"), filename=a.drive, field="--drive")
+        fish, r, info = simulate_drive(model, fn, [a.goal])
+        print_code_output(info["stdout"], info["stderr"], info["notes"])
+        meta = dict(source="drive", drive="python", file=a.drive, vectorised=info["vectorised"], notes=info["notes"])
     else:
         model = model_from_args(a)
         fish = make_fish(model, 1)
@@ -206,6 +224,8 @@ def cmd_bench(a) -> int:
     batches = numbers(a.batches, "--batches", range(1, 20), ["batch"] * n, [1] * n, [100000] * n)
     in_range(a.timing_steps, "--timing-steps", 1, 100000)
     in_range(a.repeat, "--repeat", 1, 1000)
+    if a.fitness is not None:
+        return bench_fitness(a)
     if a.floor:
         from ..tools import floor
 
@@ -222,4 +242,27 @@ def cmd_bench(a) -> int:
         report["workers"] = pool_bench.measure(model_from_args(a), a.workers, a.repeat)
         text += "\n" + pool_bench.format_report(report["workers"])
     print(json.dumps(report, indent=1) if a.json else text)
+    return 0
+
+
+def bench_fitness(a) -> int:
+    """`bench --fitness FILE`: the slowdown of a student's fitness against SPEC §9's."""
+    from ..userfitness import bench
+
+    in_range(a.population, "--population", 1, 1000)
+    model = model_from_args(a)
+    runs = [bench(model, read_code(a.fitness, "--fitness"), a.population, filename=a.fitness) for _ in range(a.repeat)]
+    b = min(runs, key=lambda r: r["custom_seconds"])
+    b["builtin_seconds"] = min(r["builtin_seconds"] for r in runs)
+    b["slowdown"] = b["custom_seconds"] / b["builtin_seconds"]
+    if a.json:
+        print(json.dumps(b, indent=1))
+        return 0
+    parts = ", ".join(f"{k} {v:.3f} s" for k, v in b["parts"].items())
+    print(
+        f"fitness {a.fitness} ({'vectorised' if b['vectorised'] else 'per fish'}): one evaluation of "
+        f"{a.population} genomes x 4 goals x {int(model.params['steps'])} steps, best of {a.repeat}: "
+        f"SPEC §9's {b['builtin_seconds']:.3f} s, this one {b['custom_seconds']:.3f} s "
+        f"({b['slowdown']:.2f}x; {parts})"
+    )
     return 0

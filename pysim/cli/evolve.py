@@ -3,6 +3,7 @@
     python -m pysim evolve --experiment 1 --out run.json          # the paper's scale
     python -m pysim evolve --resume run.json                      # continue a checkpoint
     python -m pysim replay run.json --goal 0 --out traj.json      # best genome's trajectory
+    python -m pysim evolve --fitness my_fitness.py --out run.json # a student's fitness(trace)
 
 Ctrl-C during `evolve` writes a checkpoint to --out and exits with status 130.  Wrong
 arguments or files: one line naming the field and the allowed values, exit status 2.
@@ -17,11 +18,13 @@ import sys
 import time
 from concurrent.futures.process import BrokenProcessPool
 
+import numpy as np
+
 from .. import genome, trajectory
 from ..errors import FieldError
 from ..evolution import INTEGER_FIELDS, ConfigError, Run, RunConfig
 from ..optim import REGISTRY
-from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range
+from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range, print_code_output, read_code
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
 FLAG_OF = {
@@ -33,6 +36,7 @@ FLAG_OF = {
     "seed": "--seed",
     "optimizer_params": "--opt",
     "model_params": "--param",
+    "fitness_code": "--fitness",
 }
 DEFAULTS: dict[str, Any] = {
     f.name: f.default
@@ -75,6 +79,12 @@ def add_commands(subparsers) -> None:
         default=[],
         metavar="NAME=VALUE",
         help="optimiser parameter, e.g. patience=5 or pso.w=0.7, repeatable",
+    )
+    p.add_argument(
+        "--fitness",
+        default=None,
+        metavar="FILE",
+        help="a Python file defining fitness(trace) -> float per goal, in place of SPEC §9's (docs/python-cell.md)",
     )
     p.add_argument("--out", default=None, help="run file to write (JSON)")
     p.add_argument(
@@ -139,6 +149,7 @@ def _config_from_args(a) -> RunConfig:
             seed=given("seed"),
             optimizer_params=_assignments(a.opt, "--opt"),
             model_params=_assignments(a.param, "--param"),
+            fitness_code=None if a.fitness is None else read_code(a.fitness, "--fitness"),
         )
     except ConfigError as e:  # name the flag the user typed, then the field under it
         head, _, rest = e.field.partition(".")
@@ -162,7 +173,7 @@ def _resume_from_args(a) -> Run:
     from ..files import load_run
 
     fixed = (
-        [n for n in ("experiment", "evolve", "optimizer", "population", "seed") if getattr(a, n) is not None]
+        [n for n in ("experiment", "evolve", "optimizer", "population", "seed", "fitness") if getattr(a, n) is not None]
         + (["param"] if a.param else [])
         + (["opt"] if a.opt else [])
     )
@@ -180,6 +191,15 @@ def _resume_from_args(a) -> Run:
         in_range(a.iterations, "--iterations", done, INTEGER_FIELDS["iterations"][1])
         state["config"] = {**state["config"], "iterations": a.iterations}
     return Run.from_state(state)
+
+
+def _custom_fitness(cfg: RunConfig, path: str | None):
+    """The student's fitness as the run's evaluate, its tracebacks naming the file."""
+    if path is None:
+        return None
+    from ..userfitness import CustomFitness
+
+    return CustomFitness(cfg.fitness_code or "", filename=path, field="--fitness")
 
 
 def _fmt_time(s):
@@ -218,13 +238,15 @@ def cmd_evolve(a) -> int:
                 "the run file to write (required unless --resume)",
                 message="--out: required (the run file to write), unless --resume",
             )
-        run = Run(_config_from_args(a))
+        cfg = _config_from_args(a)
+        run = Run(cfg, evaluate=_custom_fitness(cfg, a.fitness))
         out = a.out
     cfg = run.config
     print(
         f"evolve: groups {','.join(cfg.groups or ())} ({run.layout.n} genes), {cfg.optimizer}, "
         f"population {cfg.population}, iterations {cfg.iterations}, seed {cfg.seed}"
-        + (f", resumed at {run.iteration}" if a.resume else ""),
+        + (f", resumed at {run.iteration}" if a.resume else "")
+        + (", fitness: " + (a.fitness or "the run file's code") if cfg.custom_fitness else ""),
         file=sys.stderr,
     )
     tty = sys.stderr.isatty()
@@ -232,6 +254,9 @@ def cmd_evolve(a) -> int:
     pool = _pool(run, a.workers)
     try:
         for rec in run:
+            if "code" in rec:  # what the student's fitness printed; its notes once
+                c = rec["code"]
+                print_code_output(c["stdout"], c["stderr"], c["notes"] if rec["iteration"] == done_at_start + 1 else ())
             if not a.quiet:
                 _progress(rec, started, done_at_start, tty)
             if a.checkpoint_every and rec["iteration"] % a.checkpoint_every == 0:
@@ -274,6 +299,8 @@ def _pool(run: Run, workers: int):
     in_range(workers, "--workers", 1, MAX_WORKERS)
     if workers == 1:
         return None
+    if run.config.custom_fitness:
+        raise FieldError("--workers", "1 with a custom fitness (--fitness): it runs in this process", workers)
     pool = EvaluationPool(run.config.model_params, workers)
     run.evaluate = pool
     print(f"evolve: {workers} evaluation processes, one BLAS thread each", file=sys.stderr)
@@ -308,6 +335,14 @@ def replay(g: dict, goal: int):
 
     model = build_model(g["model_params"])
     run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
+    fitness = float(run.rollout.fitness[0])
+    if g.get("fitness_code") is not None:  # the run's own fitness scored it: replay with it
+        from ..userfitness import CustomFitness
+
+        custom = CustomFitness(g["fitness_code"], field="FILE config.fitness_code")
+        fitness = float(custom.score_rollout(model, run.fish, run.rollout, np.array([goal]))[0])
+        out, err = custom.fn.output.take() if custom.fn is not None else ("", "")
+        print_code_output(out, err)
     meta = {
         "source": "replay",
         "goal": goal,
@@ -315,5 +350,6 @@ def replay(g: dict, goal: int):
         "genome": g["values"].tolist(),
         "fitness": g["fitness"],
         "per_goal": g["per_goal"],
+        "custom_fitness": g.get("fitness_code") is not None,
     }
-    return trajectory.to_json(model, run.fish, run.rollout, index=0, meta=meta), float(run.rollout.fitness[0])
+    return trajectory.to_json(model, run.fish, run.rollout, index=0, meta=meta), fitness
