@@ -134,8 +134,10 @@ class UserDrive:
         expected = f"{N_PAIRS} numbers in [{Z.lo:g}, {Z.hi:g}]" + (f", an array of shape {shape}" if len(shape) > 1 else "")
         try:
             z = np.asarray(value, dtype=float)
+            if value is None or isinstance(value, str):
+                raise TypeError
         except (TypeError, ValueError):
-            raise self.fn.return_error(expected, value, f"{type(value).__name__} {who}") from None
+            raise self.fn.return_error(expected, value, f"{'None' if value is None else type(value).__name__} {who}") from None
         if z.shape != shape:
             raise self.fn.return_error(expected, value, f"an array of shape {z.shape} {who}")
         if not np.isfinite(z).all():
