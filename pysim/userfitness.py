@@ -199,29 +199,42 @@ class CustomFitness:
         return rep
 
 
-def bench(model: Model, code: str, population: int = 10, steps: int | None = None, seed: int = 0, filename: str = CELL) -> dict:
+def bench(
+    model: Model,
+    code: str,
+    population: int = 10,
+    steps: int | None = None,
+    seed: int = 0,
+    filename: str = CELL,
+    repeats: int = 1,
+) -> dict:
     """Seconds of one evaluation of `population` random genomes on the 4 goals with the
-    built-in fitness and with the student's (same genomes), and their ratio."""
+    built-in fitness and with the student's (same genomes), and their ratio. One untimed
+    evaluation of each first (caches warm; the student's decides vectorised or per
+    fish), then `repeats` timed pairs; the fastest of each counts."""
     lay = genome.layout(("network",))
     decoded = genome.decode(
         lay, genome.random_genomes(lay, population, np.random.default_rng(seed)), genome.defaults_from_params(model.params)
     )
     custom = CustomFitness(code, filename)
-    custom.load()
-    t0 = time.perf_counter()
     evaluate(model, decoded, steps=steps)
-    builtin = time.perf_counter() - t0
-    custom(model, decoded, steps=steps)  # decides vectorised or per fish (not timed)
-    custom.report()
-    t0 = time.perf_counter()
     custom(model, decoded, steps=steps)
-    seconds = time.perf_counter() - t0
-    rep = custom.report()
+    custom.report()
+    builtin, mine, parts = [], [], []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        evaluate(model, decoded, steps=steps)
+        builtin.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        custom(model, decoded, steps=steps)
+        mine.append(time.perf_counter() - t0)
+        parts.append(custom.report())
+    best = int(np.argmin(mine))
     return dict(
         population=population,
-        builtin_seconds=builtin,
-        custom_seconds=seconds,
-        slowdown=seconds / builtin if builtin > 0 else float("nan"),
-        vectorised=rep["vectorised"],
-        parts=rep["seconds"],
+        builtin_seconds=min(builtin),
+        custom_seconds=mine[best],
+        slowdown=mine[best] / min(builtin) if min(builtin) > 0 else float("nan"),
+        vectorised=parts[best]["vectorised"],
+        parts=parts[best]["seconds"],
     )

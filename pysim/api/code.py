@@ -74,12 +74,14 @@ def code_drive(req) -> dict:
 
 def code_bench(req) -> dict:
     """Seconds of one evaluation of `population` random genomes (default 10) on the 4 goals
-    with SPEC §9's fitness and with the student's, and the slowdown (their ratio)."""
+    with SPEC §9's fitness and with the student's, and the slowdown (their ratio); the
+    fastest of `repeats` (default 1) after one untimed evaluation of each."""
     req = checks.obj(req, "request")
     model = checks.model(req.get("params"))
     population = checks.integer(req, "population", 10, 1, MAX_BENCH_POPULATION, "request")
     steps = checks.integer(req, "steps", int(model.params["steps"]), 1, MAX_STEPS, "request")
-    b = bench_fitness(model, check_text(req.get("code")), population, steps)
+    repeats = checks.integer(req, "repeats", 1, 1, 10, "request")
+    b = bench_fitness(model, check_text(req.get("code")), population, steps, repeats=repeats)
     return dict(
         population=int(b["population"]),
         builtinSeconds=float(b["builtin_seconds"]),

@@ -251,17 +251,14 @@ def bench_fitness(a) -> int:
 
     in_range(a.population, "--population", 1, 1000)
     model = model_from_args(a)
-    runs = [bench(model, read_code(a.fitness, "--fitness"), a.population, filename=a.fitness) for _ in range(a.repeat)]
-    b = min(runs, key=lambda r: r["custom_seconds"])
-    b["builtin_seconds"] = min(r["builtin_seconds"] for r in runs)
-    b["slowdown"] = b["custom_seconds"] / b["builtin_seconds"]
+    b = bench(model, read_code(a.fitness, "--fitness"), a.population, filename=a.fitness, repeats=a.repeat)
     if a.json:
         print(json.dumps(b, indent=1))
         return 0
     parts = ", ".join(f"{k} {v:.3f} s" for k, v in b["parts"].items())
     print(
         f"fitness {a.fitness} ({'vectorised' if b['vectorised'] else 'per fish'}): one evaluation of "
-        f"{a.population} genomes x 4 goals x {int(model.params['steps'])} steps, best of {a.repeat}: "
+        f"{a.population} genomes x 4 goals x {int(model.params['steps'])} steps, fastest of {a.repeat}: "
         f"SPEC §9's {b['builtin_seconds']:.3f} s, this one {b['custom_seconds']:.3f} s "
         f"({b['slowdown']:.2f}x; {parts})"
     )
