@@ -17,6 +17,7 @@ from typing import Any
 from .. import files, genome
 from ..errors import FieldError, UserCodeError
 from ..evolution import ConfigError, Run, RunConfig
+from ..usercode import compile_code
 from ..params import PARAMS
 from . import checks
 from .names import camel_keys
@@ -56,10 +57,13 @@ def run_config(c) -> RunConfig:
         v = c.get(name, DEFAULTS[name])
         kw[name] = int(v) if isinstance(v, float) and v.is_integer() else v  # JSON 50.0 is 50
     try:
-        return RunConfig(experiment=None, **kw)
+        cfg = RunConfig(experiment=None, **kw)
     except ConfigError as e:  # RunConfig names its own fields; the page sent the protocol's
         head, dot, rest = e.field.partition(".")
         raise checks.renamed(e, "config." + _PROTOCOL_NAME.get(head, head) + dot + rest) from None
+    if cfg.fitness_code is not None:  # compile only (nothing runs): a syntax error at once, with its line
+        compile_code(cfg.fitness_code, field="config.fitnessCode")
+    return cfg
 
 
 def _optimisers():

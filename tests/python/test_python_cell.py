@@ -237,6 +237,14 @@ def test_an_evolution_with_a_custom_fitness_is_marked_and_resumes_identically():
         api.evolution_stop(run)
 
 
+def test_a_syntax_error_in_the_fitness_code_is_refused_at_start_with_its_line():
+    cfg = {"population": 2, "iterations": 1, "fitnessCode": "def fitness(trace):\n    return (\n"}
+    err = json.loads(api.call("evolution_start", json.dumps(cfg)))["error"]
+    assert (err["type"], err["field"], err["kind"], err["line"]) == ("UserCodeError", "config.fitnessCode", "syntax", 2)
+    err = json.loads(api.call("evolution_check", json.dumps({**cfg, "fitnessCode": 3})))["error"]
+    assert (err["type"], err["field"]) == ("FieldError", "config.fitnessCode")
+
+
 def test_code_in_a_run_file_never_runs_before_a_step():
     code = "raise RuntimeError('ran')\ndef fitness(trace):\n    return 1.0\n"
     cfg = {"population": 2, "iterations": 2, "params": SHORT, "fitnessCode": code}
