@@ -55,7 +55,11 @@ class UserDrive:
 
     def __init__(self, model: Model, fn: UserFunction, goals: np.ndarray, n: int):
         self.model, self.fn, self.n = model, fn, n
-        self.goal = np.broadcast_to(model.goals[goals], (n,))
+        # the rows the student sees: with 3 fish a batch (3, 3) returned for (pairs, fish)
+        # would pass unnoticed, so 3 fish are shown as 4 (fish 0 twice; the copy is dropped)
+        self.rows = np.r_[np.arange(n), 0] if n == N_PAIRS else np.arange(n)
+        self.m = len(self.rows)
+        self.goal = np.broadcast_to(model.goals[goals], (n,))[self.rows]
         self.vectorised: bool | None = None  # decided at the first call
         self.clipped = 0
         self.first_clip: tuple | None = None
@@ -65,12 +69,12 @@ class UserDrive:
         self.state = s
 
     def observation(self, t: int, obs: np.ndarray) -> dict:
-        n, s = self.n, self.state
+        rows, s = self.rows, self.state
         assert s is not None, "simulate calls see(s) before the controller"
-        inputs = obs[:n]
-        th = s.th[:n]
+        inputs = obs[rows]
+        th = s.th[rows]
         e = unit(th)
-        head = s.X[:n] + e @ self.model.head_tip
+        head = s.X[rows] + e @ self.model.head_tip
         to_goal = self.goal - head
         return dict(
             inputs=inputs,
@@ -86,20 +90,20 @@ class UserDrive:
             joint_angles=th[:, :-1] - th[:, 1:],
             heading=th[:, 0],
             position=np.stack((head.real, head.imag), axis=-1),
-            velocity=np.stack((s.Xd[:n].real, s.Xd[:n].imag), axis=-1),
-            step=np.full(n, t),
+            velocity=np.stack((s.Xd[rows].real, s.Xd[rows].imag), axis=-1),
+            step=np.full(self.m, t),
         )
 
     def __call__(self, t, obs, B, dt):
         fields = self.observation(t, obs)
         seconds = float(t * dt)
         if self.vectorised is None:
-            self.vectorised = self._try_batch(seconds, fields)
-            if self.vectorised is not None:
-                return self._rows(self.vectorised, B)
-            self.vectorised = False
-        if self.vectorised is not False:
-            z = self._checked(self.fn.call(seconds, Fields(fields, "inputs")), (self.n, N_PAIRS), seconds, None)
+            z = self._try_batch(seconds, fields)
+            self.vectorised = z is not None
+            if z is not None:
+                return self._rows(z, B)
+        if self.vectorised:
+            z = self._checked(self.fn.call(seconds, Fields(fields, "inputs")), (self.m, N_PAIRS), seconds, None)
         else:
             z = np.stack(
                 [
@@ -120,10 +124,10 @@ class UserDrive:
             z = np.asarray(z, dtype=float)
         except (UserCodeError, TypeError, ValueError):
             return None
-        if z.shape != (self.n, N_PAIRS):
+        if z.shape != (self.m, N_PAIRS):
             return None
         self.fn.output.add(*trial.take())
-        return self._checked(z, (self.n, N_PAIRS), seconds, None)
+        return self._checked(z, (self.m, N_PAIRS), seconds, None)
 
     def _rows(self, z, B):
         z = np.asarray(z, dtype=float)
@@ -140,6 +144,8 @@ class UserDrive:
             raise self.fn.return_error(expected, value, f"{'None' if value is None else type(value).__name__} {who}") from None
         if z.shape != shape:
             raise self.fn.return_error(expected, value, f"an array of shape {z.shape} {who}")
+        if len(shape) > 1:
+            z = z[: self.n]  # the rows of the fish (see `rows`)
         if not np.isfinite(z).all():
             raise self.fn.return_error(expected, value, f"a value that is not a finite number {who}")
         out = (z < Z.lo) | (z > Z.hi)
@@ -155,11 +161,7 @@ class UserDrive:
         if self.clipped and self.first_clip is not None:
             t, v = self.first_clip
             out.append(f"z clipped to [{Z.lo:g}, {Z.hi:g}]: {self.clipped} value(s) were outside, the first {v:g} at t = {t:g} s")
-        mode = (
-            "vectorised: one call per step for all fish"
-            if self.vectorised is not False
-            else "per fish: one call per fish and step"
-        )
+        mode = "vectorised: one call per step for all fish" if self.vectorised else "per fish: one call per fish and step"
         out.append(f"drive ran {mode}")
         return out
 
@@ -175,5 +177,5 @@ def simulate_drive(model: Model, fn: UserFunction, goals=(0,), steps: int | None
     ctrl = UserDrive(model, fn, goals, n)
     r: Rollout = simulate(model, fish, ctrl, goals, steps, record=True)
     out, err = fn.output.take()
-    info = dict(stdout=out, stderr=err, notes=ctrl.notes(), vectorised=ctrl.vectorised is not False)
+    info = dict(stdout=out, stderr=err, notes=ctrl.notes(), vectorised=bool(ctrl.vectorised))
     return fish, r, info

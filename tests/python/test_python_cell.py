@@ -68,6 +68,27 @@ def test_a_vectorised_and_a_per_fish_drive_give_the_same_trajectory():
     np.testing.assert_allclose(a["pose"], b["pose"], rtol=0, atol=1e-12)
 
 
+def test_three_fish_returning_pairs_first_are_not_taken_for_a_batch():
+    # [z0, z1, z2], each (batch,), is (3, batch): with 3 fish that would pass as (batch, 3)
+    # transposed, so 3 fish are shown to the drive as a batch of 4
+    pairs_first = "import numpy as np\ndef drive(t, obs):\n    return [np.sin(6*t - j) + 0 * obs.goal_angle for j in range(3)]\n"
+    per = "import math\ndef drive(t, obs):\n    return [math.sin(6*t - j) for j in range(3)]\n"
+    a = api.code_drive(drive_req(pairs_first, goals=[0, 1, 2]))
+    b = api.code_drive(drive_req(per, goals=[0, 1, 2]))
+    assert (a["vectorised"], b["vectorised"]) == (False, False) and a["fish"] == 3
+    np.testing.assert_allclose(a["z"], b["z"], rtol=0, atol=1e-15)
+    ok = (
+        "import numpy as np\n"
+        "def drive(t, obs):\n"
+        "    return np.stack([2 * np.sin(6*t - j) + 0 * obs.goal_angle for j in range(3)], -1)\n"
+    )
+    c = api.code_drive(drive_req(ok, goals=[0, 1, 2]))
+    assert c["vectorised"] is True and np.array_equal(c["z"].reshape(31, 3, 3)[1:, 0], c["z"].reshape(31, 3, 3)[1:, 2])
+    assert c["notes"][0].startswith("z clipped to [-1, 1]: ")
+    clipped = int(c["notes"][0].split(": ")[1].split(" ")[0])
+    assert clipped == 3 * int((np.abs(2 * np.sin(6 * np.arange(30) / 60 - np.arange(3)[:, None])) > 1).sum())
+
+
 def test_out_of_range_z_is_clipped_with_a_note():
     t = api.code_drive(drive_req("def drive(t, obs):\n    return [2.0, -3.0, 0.5]\n"))
     assert t["notes"][0] == "z clipped to [-1, 1]: 60 value(s) were outside, the first 2 at t = 0 s"
