@@ -89,6 +89,21 @@ def traces(model: Model, fish, rollout, goal_index) -> dict:
         )
 
 
+def padded(fields: dict, B: int) -> dict:
+    """The batch shown to a vectorised fitness: B fish, or more (copies of fish 0, their
+    values dropped) when B equals another axis of a trace (T, T + 1, 2, 3, 5, 6, 10), so
+    a per-fish `trace.distance[-1]` returning (T + 1,) is never taken for (B,)."""
+    T = int(fields["steps"])
+    axes = {T, T + 1, 2, 3, 5, 6, 10}
+    extra = 0
+    while B + extra in axes:
+        extra += 1
+    if not extra:
+        return fields
+    take = np.r_[np.arange(B), np.zeros(extra, dtype=int)]
+    return {k: (v if k in SHARED else np.asarray(v)[take]) for k, v in fields.items()}
+
+
 def one_fish(fields: dict, i: int) -> dict:
     return {k: (v if k in SHARED else v[i]) for k, v in fields.items()}
 
@@ -146,18 +161,21 @@ class CustomFitness:
         B = len(bad)
         f = None
         if self.vectorised is not False:
+            shown = padded(fields, B)
+            n = len(shown["diverged"])
             try:
-                f = np.asarray(fn.call(Fields(fields)), dtype=float)
+                f = np.asarray(fn.call(Fields(shown)), dtype=float)
             except (UserCodeError, TypeError, ValueError):
                 if self.vectorised:  # it took the batch before: this failure is the student's
                     raise
                 f = None
-            if f is not None and f.shape != (B,):
+            if f is not None and f.shape != (n,):
                 if self.vectorised:
-                    raise fn.return_error(f"an array of shape ({B},), one number per fish", f, f"shape {f.shape}") from None
+                    raise fn.return_error(f"an array of shape ({n},), one number per fish", f, f"shape {f.shape}") from None
                 f = None
             if f is not None:
                 self.vectorised = True
+                f = f[:B]
         if f is None:
             if self.vectorised is None:
                 fn.output.take()  # the failed batch try's output: the per-fish calls print it again

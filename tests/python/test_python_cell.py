@@ -226,6 +226,18 @@ def test_vectorised_and_per_fish_fitness_give_the_same_numbers():
     assert a.per_goal.min() > 0.01  # m/s: random networks wriggle a little
 
 
+def test_a_batch_as_long_as_a_trial_is_not_mistaken_for_the_time_axis():
+    # 2 genomes x 4 goals = 8 fish with 7 steps: a per-fish `distance[-1]` gives 8 numbers
+    model, decoded = population(2)
+    model = build_model({"steps": 7})
+    code = "def fitness(trace):\n    return trace.distance[-1]\n"  # per fish: the last distance
+    c = CustomFitness(code)
+    got = c(model, decoded)
+    assert c.report()["vectorised"] is False
+    ref = CustomFitness("def fitness(trace):\n    return trace.distance[..., -1]\n")
+    assert np.array_equal(got.per_goal, ref(model, decoded).per_goal) and ref.report()["vectorised"] is True
+
+
 def test_a_negative_fitness_is_clipped_to_0_with_a_note_and_nan_is_refused():
     model, decoded = population(2)
     c = CustomFitness("def fitness(trace):\n    return -trace.builtin\n")
