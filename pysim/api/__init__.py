@@ -22,7 +22,7 @@ Field names in requests and results are the protocol's (web/src/protocol.ts), ca
 because this package is the web's side of the engine; the engine keeps its own names.
 
 Modules: checks (argument checks), describe, simulate (and bench_iteration), runs
-(evolution runs), files (run and genome files, genome analysis).
+(evolution runs), files (run and genome files, genome analysis), exports (CSV).
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ from typing import Literal
 from .. import __version__
 from ..errors import FieldError
 from .describe import describe, layouts_by_groups
+from .exports import export_statistics, export_trajectory
 from .files import MATCH_RTOL, file_check, genome_analyse, genome_file
 from .runs import (
     evolution_best,
@@ -65,6 +66,8 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
     "genome_file": (genome_file, "json"),
     "layouts_by_groups": (lambda _arg=None: layouts_by_groups(), "json"),
     "genome_analyse": (genome_analyse, "json"),
+    "export_statistics": (export_statistics, "json"),
+    "export_trajectory": (export_trajectory, "json"),
 }
 
 
@@ -127,6 +130,8 @@ __all__ = [
     "evolution_start",
     "evolution_step",
     "evolution_stop",
+    "export_statistics",
+    "export_trajectory",
     "file_check",
     "genome_analyse",
     "genome_file",

@@ -7,6 +7,7 @@
     python -m pysim evolve / replay             see pysim/cli/evolve.py
     python -m pysim figures                     see pysim/cli/figures.py (needs matplotlib)
     python -m pysim sweep                       see pysim/cli/sweep.py (needs Dask: ".[sweep]")
+    python -m pysim export RUN.json --csv DIR   statistics.csv and trajectory.csv (docs/csv.md)
 
 Each subcommand sets `func(args) -> exit status`. Wrong arguments or files raise
 pysim.errors.FieldError; `main` prints it on one line (the field and what is allowed)
@@ -25,7 +26,7 @@ from .common import EXIT_USAGE, Parser
 
 # The modules that add subcommands (each has add_commands(subparsers)). Imported without
 # a fallback: a missing module is an error, never a silently missing subcommand.
-COMMAND_MODULES = ("engine", "evolve", "figures", "sweep")
+COMMAND_MODULES = ("engine", "evolve", "export", "figures", "sweep")
 
 
 def build_parser() -> argparse.ArgumentParser:

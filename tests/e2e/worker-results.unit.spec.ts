@@ -34,12 +34,14 @@ out["evolution_best"] = call("evolution_best", ref)
 out["evolution_checkpoint"] = cp = call("evolution_checkpoint", ref)
 out["file_check"] = call("file_check", {"file": cp})
 out["evolution_restore"] = call("evolution_restore", {"file": cp})
+out["export_statistics"] = call("export_statistics", {"file": cp, "bestPerGoal": None, "source": "a test"})
 out["evolution_stop"] = call("evolution_stop", ref)
 out["bench_iteration"] = call("bench_iteration", {"population": 2, "steps": 5, "repeats": 1})
 out["genome_file"] = gf = call("genome_file", {"groups": ["network"], "genome": genome})
 out["file_check genome"] = call("file_check", {"file": gf})
 out["layouts_by_groups"] = call("layouts_by_groups", None)
 out["genome_analyse"] = call("genome_analyse", {"groups": ["network"], "genome": genome, "fitness": None})
+out["export_trajectory"] = call("export_trajectory", {"groups": ["network"], "genome": genome, "source": "a test"})
 sim = api.call_arrays("simulate", json.dumps(
     {"steps": 5, "source": {"kind": "genome", "genome": genome, "groups": ["network"]}}))["ok"]
 out["simulate"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v

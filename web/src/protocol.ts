@@ -321,6 +321,10 @@ export interface ClaimVerdict {
  * validates its contents. */
 export interface RunFile { format: "pysim-run"; iteration: number; [field: string]: Json }
 
+/** A CSV file made by pysim.export (docs/csv.md): its text, a file name for it, the
+ * column names and the number of data rows. */
+export interface CsvExport { text: string; filename: string; columns: string[]; rows: number }
+
 /** A pysim-genome file, as exported. */
 export interface GenomeFile { format: "pysim-genome"; [field: string]: Json }
 
@@ -350,6 +354,14 @@ export type Request =
   | {
       id: number; type: "genome.analyse"; groups: string[]; genome: number[];
       params?: { [name: string]: number | string | boolean }; fitness?: number | null;
+    }
+  // CSV exports (pysim.export, docs/csv.md): a run file's per-iteration statistics (with
+  // the per-goal fitness of each iteration's best where the page recorded it), and a
+  // genome's trajectory towards the 4 goals; `source` is named in the file's first line
+  | { id: number; type: "export.statistics"; file: Json; bestPerGoal: (number[] | null)[] | null; source: string }
+  | {
+      id: number; type: "export.trajectory"; groups: string[]; genome: number[];
+      params?: { [name: string]: number | string | boolean }; source: string;
     };
 
 export type RequestType = Request["type"];
@@ -371,6 +383,8 @@ export interface ResultMap {
   "file.check": FileSummary;
   "genome.file": GenomeFile;
   "genome.analyse": GenomeAnalysis;
+  "export.statistics": CsvExport;
+  "export.trajectory": CsvExport;
 }
 
 // ---------------------------------------------------------------- worker -> page

@@ -26,6 +26,8 @@ export const FUNCTIONS = {
   genome_file: { transport: "json", result: s.genomeFile },
   layouts_by_groups: { transport: "json", result: s.results.layoutsByGroups },
   genome_analyse: { transport: "json", result: s.genomeAnalysis },
+  export_statistics: { transport: "json", result: s.results.exportCsv },
+  export_trajectory: { transport: "json", result: s.results.exportCsv },
 } as const satisfies Record<string, { transport: "json" | "arrays"; result: v.GenericSchema }>;
 
 export type FunctionName = keyof typeof FUNCTIONS;
@@ -46,6 +48,8 @@ export interface Args {
   genome_file: GenomeRef & { perGoal?: number[] | null };
   layouts_by_groups: null;
   genome_analyse: GenomeRef;
+  export_statistics: { file: Json; bestPerGoal: (number[] | null)[] | null; source: string };
+  export_trajectory: GenomeRef & { source: string };
 }
 
 export type Result<N extends FunctionName> = v.InferOutput<(typeof FUNCTIONS)[N]["result"]>;

@@ -6,7 +6,7 @@
 // schema that drifts from its protocol type, in either direction.
 import * as v from "valibot";
 import type {
-  BestGenome, BodyGeometry, Description, EvolutionConfig, FileSummary, Gene, GenomeAnalysis, GenomeFile,
+  BestGenome, BodyGeometry, CsvExport, Description, EvolutionConfig, FileSummary, Gene, GenomeAnalysis, GenomeFile,
   GenomeLayout, Json, ModelDescription, ModelTable, OptimiserTable, ParamSpec, ProgressRecord, ResultMap,
   RunFile, RunHistory, Trajectory,
 } from "../protocol";
@@ -183,6 +183,7 @@ export const results = {
   evolutionCheck: v.strictObject({ config: evolutionConfig, genomeLength: count, experiment }),
   evolutionRestore: v.strictObject({ ...runSummaryEntries, runId: v.string(), genomeLength: count }),
   layoutsByGroups: layouts,
+  exportCsv: v.strictObject({ text: v.string(), filename: v.string(), columns: names, rows: count }),
 };
 
 // ---------------------------------------------------------------- schema == protocol type
@@ -213,10 +214,11 @@ const same: {
   bench: Same<Out<typeof results.benchIteration>, ResultMap["bench.iteration"]>;
   check: Same<Out<typeof results.evolutionCheck>, ResultMap["evolve.check"]>;
   restore: Same<Out<typeof results.evolutionRestore>, ResultMap["evolve.restore"]>;
+  csv: Same<Out<typeof results.exportCsv>, CsvExport>;
 } = {
   paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
   description: true, trajectory: true, config: true, progress: true, history: true, best: true,
   summary: true, runFile: true, genomeFile: true, analysis: true, start: true, bestOf: true, bench: true,
-  check: true, restore: true,
+  check: true, restore: true, csv: true,
 };
 void same;

@@ -149,6 +149,12 @@ const handlers: Handlers = {
     const { id: _id, type: _type, ...body } = r;
     return call(py, "genome_analyse", body);
   },
+  "export.statistics": (py, r) =>
+    call(py, "export_statistics", { file: r.file, bestPerGoal: r.bestPerGoal, source: r.source }),
+  "export.trajectory": (py, r) => {
+    const { id: _id, type: _type, ...body } = r;
+    return call(py, "export_trajectory", body);
+  },
 };
 
 function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {
