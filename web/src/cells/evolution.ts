@@ -1,7 +1,8 @@
 // Cell 5, Evolution (eqs. 8–12, Table 2): configure a run (form.ts), run / pause / one
 // step / stop / reset it (session.ts, checkpointed to IndexedDB every iteration; where
 // the checkpoints live and the run file's export: storage.ts), watch its progress and
-// fitness chart (chart.ts) and its current best swim towards the four goals in the
+// fitness chart (chart.ts; earlier and imported runs overlaid, the optimiser shoot-out and
+// the statistics CSV: compare.ts) and its current best swim towards the four goals in the
 // scene. If the worker dies under the run, says so and offers to resume it (resume.ts).
 // Publishes the run ("run") and its best ("genome") to the notebook.
 import type { Cell, CellContext, CellParts } from "../notebook/cell";
@@ -9,6 +10,7 @@ import { equation, para } from "../notebook/math";
 import { cellScene } from "../notebook/scene";
 import type { BestGenome, Description, EvolutionConfig } from "../protocol";
 import { FitnessChart } from "../evolution/chart";
+import { RunComparison } from "../evolution/compare";
 import type { LoadRequest } from "../evolution/events";
 import "../evolution/evolution.css";
 import { ConfigForm } from "../evolution/form";
@@ -79,6 +81,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     status.classList.toggle("is-error", error);
     status.textContent = text;
   };
+  const compare = new RunComparison(d, ctx.client, session, chart, say);
+  chartBox.after(compare.el);
   const guard = (f: () => Promise<unknown>) => () => {
     f().catch((e: unknown) => say((e as Error).message, true));
   };
@@ -150,14 +154,16 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   b.run.addEventListener("click", guard(async () => {
     if (session.state === "paused") return session.resume();
     say("");
+    compare.keepCurrent();
     return session.start(form.config, true);
   }));
   b.pause.addEventListener("click", guard(() => session.pause()));
   b.step.addEventListener("click", guard(async () => {
-    if (session.state !== "paused") await session.start(form.config, false);
+    if (session.state !== "paused") { compare.keepCurrent(); await session.start(form.config, false); }
     await session.step();
   }));
   b.stop.addEventListener("click", guard(() => session.stop()));
+  compare.buttons.shootOut.addEventListener("click", guard(() => compare.shootOut(form.config)));
   b.reset.addEventListener("click", guard(async () => {
     await session.reset();
     shownBest = null;
@@ -214,7 +220,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   progress.update(session);
   publish();
   return {
-    api: { session, form, chart, view, replay },
+    api: { session, form, chart, view, replay, compare },
     dispose() { view.dispose(); chart.plot.dispose(); },
   };
 }

@@ -1,7 +1,8 @@
 // Cell 6, Results: the latest genome (evolution's best, a gallery pick, a link or an
 // imported file) replayed towards each of the 4 goals (Fig. 3), its head and tail paths
 // (Figs. 4, 6, 8), joint angles over a chosen window (Fig. 5, default 2–3 s), spring
-// attachments (Fig. 7), per-goal fitness and the paper's claims beside this genome.
+// attachments (Fig. 7), per-goal fitness and the paper's claims beside this genome, and
+// its trajectory as CSV (pysim.export, docs/csv.md).
 import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
 import { para } from "../notebook/math";
 import { fmt } from "../notebook/params";
@@ -11,6 +12,7 @@ import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { claimsTable } from "../results/claims";
+import { downloadText } from "../share/files";
 import { AttachmentsFigure, JointsFigure, PathsFigure } from "../results/figures";
 
 const GOAL_NAMES = ["ahead", "left", "behind", "right"];
@@ -61,7 +63,13 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   refused.className = "refused";
   refused.setAttribute("role", "alert");
   win.append(label("paths and joints towards", goalSel), label("joint window from", t0), label("to (s)", t1));
-  controls.append(win, refused);
+  const csvButton = document.createElement("button");
+  csvButton.type = "button";
+  csvButton.name = "trajectory-csv";
+  csvButton.textContent = "Trajectory CSV";
+  csvButton.title = "the shown genome re-simulated towards the 4 goals, one row per goal and 1/60 s (docs/csv.md)";
+  csvButton.disabled = true;
+  controls.append(win, csvButton, refused);
 
   let trajectory: Trajectory | null = null;
   let analysis: GenomeAnalysis | null = null;
@@ -125,6 +133,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         fitness.replaceChildren(fitnessTable(a));
         claimsBox.replaceChildren(claimsTable(a.claims), claimsNote());
         widget.dataset["shown"] = g.label;
+        csvButton.disabled = false;
       } catch (e) {
         ctx.report(e);
       }
@@ -137,6 +146,20 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     status.textContent = "";
     if (!busy) void drain();
   };
+  // the trajectory as CSV, made by pysim.export (the same columns as `python -m pysim export`)
+  csvButton.addEventListener("click", () => {
+    const g = shown;
+    if (!g) return;
+    ctx.client.request({ type: "export.trajectory", genome: g.genome, groups: g.groups, params: g.params ?? {}, source: g.label })
+      .then((out) => {
+        downloadText(out.filename, out.text, "text/csv");
+        status.classList.remove("is-error");
+        status.textContent = `Trajectory CSV downloaded: ${out.rows} rows (4 goals), columns ${out.columns.join(", ")} (docs/csv.md).`;
+      }, (e: unknown) => {
+        status.classList.add("is-error");
+        status.textContent = `Trajectory export failed: ${(e as Error).message}`;
+      });
+  });
   ctx.events.on("genome", take);
   const last = ctx.events.last("genome");
   if (last) take(last);

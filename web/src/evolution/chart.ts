@@ -1,40 +1,100 @@
 // The live fitness chart: best so far and the population's mean per iteration on a log
-// axis, with the iterations made by PSO and by the GA shaded (the hybrid's phases).
+// axis, with the iterations made by PSO and by the GA shaded (the hybrid's phases), and
+// up to MAX_RUNS − 1 other runs overlaid (their best so far; compare.ts chooses them).
+// Each run's legend entry shows its settings on hover.
 import type { Plot } from "../plot/plot";
 import type { PlotHub } from "../plot/hub";
+import { OKABE_ITO } from "../plot/palette";
 import type { RunHistory } from "../protocol";
 
 export const PHASE_COLOURS: Record<string, number> = { PSO: 0x2a9d8f, GA: 0xe9c46a };
 
-export class FitnessChart {
-  readonly plot: Plot;
+/** Runs in one chart, the current one included: more lines stop being readable. */
+export const MAX_RUNS = 4;
+const COMPARED_COLOURS = [OKABE_ITO.orange, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
 
-  constructor(container: HTMLElement, hub: PlotHub) {
-    this.plot = hub.create(container, {
-      title: "Fitness (product over the 4 goals)",
-      x: { label: "iteration", min: 0 },
-      y: { label: "fitness", log: true },
-      series: [
-        { name: "best so far", colour: 0xffffff, width: 2.5 },
-        { name: "population mean", colour: 0x8ecae6, width: 1.5 },
-      ],
-      height: "11rem",
-    });
+/** A run overlaid on the chart. */
+export interface ComparedRun {
+  /** the legend's name, e.g. "PSO, seed 0" */
+  label: string;
+  /** its settings in words (the legend entry's hover text) */
+  settings: string;
+  iteration: number[];
+  bestSoFar: number[];
+}
+
+export class FitnessChart {
+  private p: Plot;
+  private history: RunHistory = { iteration: [], phase: [], best: [], mean: [], seconds: [] };
+  private bestSoFar: number[] = [];
+  private compared: ComparedRun[] = [];
+  private current = { label: "", settings: "" };
+
+  constructor(private readonly container: HTMLElement, private readonly hub: PlotHub) {
+    this.p = this.make();
   }
+
+  /** The plot drawn now (a new one when the compared runs change). */
+  get plot(): Plot { return this.p; }
 
   /** Redraw from a whole history (after a reset, a resume or an import). */
   show(h: RunHistory, bestSoFar: number[]): void {
-    this.plot.clear();
-    this.plot.setData(0, h.iteration, bestSoFar);
-    this.plot.setData(1, h.iteration, h.mean);
-    this.plot.setBands(phaseBands(h));
+    this.history = h;
+    this.bestSoFar = bestSoFar;
+    this.p.clear();
+    this.p.setData(0, h.iteration, bestSoFar);
+    this.p.setData(1, h.iteration, h.mean);
+    this.p.setBands(phaseBands(h));
+    this.compared.forEach((r, i) => this.p.setData(2 + i, r.iteration, r.bestSoFar));
   }
 
   /** One more iteration (streaming). */
   append(h: RunHistory, iteration: number, bestSoFar: number, mean: number): void {
-    this.plot.append(0, iteration, bestSoFar);
-    this.plot.append(1, iteration, mean);
-    this.plot.setBands(phaseBands(h));
+    this.history = h;
+    this.p.append(0, iteration, bestSoFar);
+    this.p.append(1, iteration, mean);
+    this.p.setBands(phaseBands(h));
+  }
+
+  /** Overlay `runs` (the first MAX_RUNS − 1) beside the current run, named `label` in
+   * the legend when there are others, with `settings` on hover. */
+  compare(runs: readonly ComparedRun[], label: string, settings: string): void {
+    this.compared = runs.slice(0, MAX_RUNS - 1);
+    this.current = { label, settings };
+    this.p.dispose();
+    this.p = this.make();
+    this.show(this.history, this.bestSoFar);
+  }
+
+  /** The current run's legend name and hover text changed (a new run started). */
+  describeCurrent(label: string, settings: string): void {
+    this.current = { label, settings };
+    const key = this.p.root.querySelector<HTMLElement>('.plot-key[data-key="run-current"]');
+    if (!key) return;
+    key.title = settings;
+    key.lastChild!.textContent = this.currentName();
+  }
+
+  get comparedRuns(): readonly ComparedRun[] { return this.compared; }
+
+  private currentName(): string {
+    return this.compared.length && this.current.label ? `best so far: ${this.current.label}` : "best so far";
+  }
+
+  private make(): Plot {
+    return this.hub.create(this.container, {
+      title: "Fitness (product over the 4 goals)",
+      x: { label: "iteration", min: 0 },
+      y: { label: "fitness", log: true },
+      series: [
+        { name: this.currentName(), colour: 0xffffff, width: 2.5, key: "run-current", title: this.current.settings },
+        { name: "population mean", colour: 0x8ecae6, width: 1.5, key: "mean" },
+        ...this.compared.map((r, i) => ({
+          name: r.label, colour: COMPARED_COLOURS[i]!, width: 2, key: `run-${i + 1}`, title: r.settings,
+        })),
+      ],
+      height: "11rem",
+    });
   }
 }
 

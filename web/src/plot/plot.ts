@@ -35,6 +35,10 @@ export interface SeriesOptions {
   width?: number;
   /** line pattern; by default chosen so series differ in greyscale (palette.ts) */
   dash?: Dash;
+  /** shown on hovering the legend entry (e.g. a run's settings) */
+  title?: string;
+  /** the legend entry's data-key (tests and styles find it by that) */
+  key?: string;
 }
 
 export interface Band {
@@ -106,6 +110,8 @@ export class Plot {
       sw.style.background = swatchBackground(colour.getStyle(), dashes[i]!);
       item.dataset["colour"] = colour.getHexString();
       item.dataset["dash"] = dashes[i]!;
+      if (s.key !== undefined) item.dataset["key"] = s.key;
+      if (s.title !== undefined) item.title = s.title;
       item.append(sw, s.name);
       legend.append(item);
     });

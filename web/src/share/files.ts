@@ -1,4 +1,4 @@
-// Saving and opening JSON files in the browser: a download of a run or genome file
+// Saving and opening files in the browser: a download of a run or genome file or a CSV
 // (the evolution run's export, used by the share and evolution cells), and reading a
 // chosen file as JSON with a clear message when it is not JSON.
 import type { WorkerClient } from "../client";
@@ -10,7 +10,12 @@ import { loadCheckpoint } from "../store/checkpoints";
 export const MAX_FILE_BYTES = 50_000_000;
 
 export function download(name: string, value: Json): void {
-  const blob = new Blob([JSON.stringify(value)], { type: "application/json" });
+  downloadText(name, JSON.stringify(value), "application/json");
+}
+
+/** Download `text` as a file named `name` (e.g. a CSV export: type "text/csv"). */
+export function downloadText(name: string, text: string, type: string): void {
+  const blob = new Blob([text], { type });
   const a = document.createElement("a");
   a.href = URL.createObjectURL(blob);
   a.download = name;
