@@ -110,3 +110,9 @@ def test_bad_requests_name_the_field():
 def test_a_missing_file_is_one_line_and_status_2(tmp_path):
     rc, _, err = run("export", str(tmp_path / "nope.json"), "--csv", str(tmp_path))
     assert rc == 2 and err.count("\n") == 1 and "nope.json: cannot read" in err
+
+
+def test_docs_csv_documents_every_column_with_its_unit():
+    doc = (ROOT / "docs" / "csv.md").read_text(encoding="utf-8")
+    for name, unit, meaning in (*export.STATISTICS_COLUMNS, *export.TRAJECTORY_COLUMNS):
+        assert f"| `{name}` | {unit} | {meaning} |" in doc, name
