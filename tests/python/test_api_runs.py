@@ -170,6 +170,8 @@ def test_every_worker_function_is_in_the_table_with_its_transport():
         "genome_file",
         "layouts_by_groups",
         "genome_analyse",
+        "export_statistics",
+        "export_trajectory",
     }
     assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate"]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
