@@ -24,7 +24,8 @@ Field names in requests and results are the protocol's (web/src/protocol.ts), ca
 because this package is the web's side of the engine; the engine keeps its own names.
 
 Modules: checks (argument checks), describe, simulate (and bench_iteration), runs
-(evolution runs), files (run and genome files, genome analysis), code (the code cell).
+(evolution runs), files (run and genome files, genome analysis), code (the code cell),
+exports (CSV).
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ from .. import __version__
 from ..errors import FieldError, UserCodeError
 from .code import code_bench, code_check, code_drive
 from .describe import describe, layouts_by_groups
+from .exports import export_statistics, export_trajectory
 from .files import MATCH_RTOL, file_check, genome_analyse, genome_file
 from .runs import (
     evolution_best,
@@ -71,6 +73,8 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
     "code_check": (code_check, "json"),
     "code_drive": (code_drive, "arrays"),
     "code_bench": (code_bench, "json"),
+    "export_statistics": (export_statistics, "json"),
+    "export_trajectory": (export_trajectory, "json"),
 }
 
 
@@ -137,6 +141,8 @@ __all__ = [
     "evolution_start",
     "evolution_step",
     "evolution_stop",
+    "export_statistics",
+    "export_trajectory",
     "file_check",
     "genome_analyse",
     "genome_file",

@@ -173,6 +173,8 @@ def test_every_worker_function_is_in_the_table_with_its_transport():
         "code_check",
         "code_drive",
         "code_bench",
+        "export_statistics",
+        "export_trajectory",
     }
     assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate", "code_drive"]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
