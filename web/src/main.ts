@@ -6,6 +6,7 @@ import { client } from "./early";
 import { buildNotebook, showUrlProblems } from "./notebook/layout";
 import { createEventHub } from "./notebook/events";
 import { idleAfter } from "./notebook/idle";
+import { startLesson } from "./notebook/lesson";
 import { ParamTable } from "./notebook/params";
 import { CELLS, CELL_IDS } from "./notebook/registry";
 import { registerServiceWorker } from "./offline";
@@ -52,6 +53,8 @@ const idle = idleAfter(pageReady);
 void idle().then(registerServiceWorker);
 
 const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
+// A lesson link (?lock=, ?run=): locked controls and "Reset to the lesson".
+startLesson({ url, description, events, notebook: $<HTMLElement>("#notebook"), header, mount: (id) => notebook.mount(id) });
 
 interface SwimApi { view: FishView; swim(): Promise<Trajectory> }
 const springs = (): SwimApi => {

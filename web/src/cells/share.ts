@@ -17,6 +17,7 @@ import { download, exportRunFile, readJsonFile } from "../share/files";
 import { loadGallery, simulateAll, type GalleryEntry } from "../share/gallery";
 import { decodeLink, encodeLink, sharedBest } from "../share/link";
 import { el, namedButton } from "../notebook/dom";
+import { LOCK_GROUPS, SCHEMA } from "../url/state";
 
 export const shareCell: Cell = {
   id: "share",
@@ -61,7 +62,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   importLabel.append("Import a run or genome file ", importInput);
   const row = el("div", "button-row");
   row.append(copy, exportRun, exportGenome);
-  controls.append(row, linkField, importLabel);
+  const lockBox = lockChoices(ctx.url.get("lock"));
+  controls.append(row, lockBox.el, linkField, importLabel);
 
   const d: Description = await ctx.description;
   view.setModel(d.model);
@@ -125,12 +127,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     const token = encodeLink({ config, best });
     const q = new URLSearchParams(ctx.url.search());
     q.set("run", token);
+    const locks = lockBox.chosen();
+    if (locks.length) q.set("lock", SCHEMA.lock.format(locks)); else q.delete("lock");
     const link = `${location.origin}${location.pathname}?${q.toString()}`;
     linkField.value = link;
     linkField.select();
     ok();
     navigator.clipboard?.writeText(link).then(
-      () => { check.className = "share-check"; check.textContent = `Link copied (${link.length} characters).`; },
+      () => { check.className = "share-check"; check.textContent = `Link copied (${link.length} characters)${locks.length ? `; it locks ${locks.join(", ")}` : ""}.`; },
       () => { check.className = "share-check"; check.textContent = "Select the link above and copy it (the browser refused the clipboard)."; },
     );
   });
@@ -218,4 +222,31 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     api: { view, get gallery() { return gallery; }, galleryReady },
     dispose() { view.dispose(); },
   };
+}
+
+/**
+ * "Lock in the link": a checkbox per lock group (url/state.ts LOCK_GROUPS), and one per
+ * other name the page's own link locks (a pysim parameter such as k), checked as the
+ * page's ?lock= has them. The copied link carries the checked ones as ?lock=.
+ */
+function lockChoices(current: readonly string[]): { el: HTMLElement; chosen(): string[] } {
+  const box = document.createElement("fieldset");
+  box.className = "share-locks";
+  const legend = document.createElement("legend");
+  legend.textContent = "Lock in the link (a lesson: students see them locked; “Reset to the lesson” goes back to the link)";
+  box.append(legend);
+  const names = [...Object.keys(LOCK_GROUPS), ...current.filter((n) => !(n in LOCK_GROUPS))];
+  const boxes = names.map((n) => {
+    const label = document.createElement("label");
+    const cb = document.createElement("input");
+    cb.type = "checkbox";
+    cb.name = `lock-${n}`;
+    cb.value = n;
+    cb.checked = current.includes(n);
+    label.title = n in LOCK_GROUPS ? LOCK_GROUPS[n as keyof typeof LOCK_GROUPS] : `pysim's ${n}`;
+    label.append(cb, ` ${n} `);
+    box.append(label);
+    return cb;
+  });
+  return { el: box, chosen: () => boxes.filter((b) => b.checked).map((b) => b.value) };
 }

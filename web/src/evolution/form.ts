@@ -59,11 +59,12 @@ export class ConfigForm {
     this.accept(await this.check(c), true);
   }
 
-  /** While a run is going on its configuration cannot change. */
+  /** While a run is going on its configuration cannot change. What a lesson link locked
+   *  (data-locked, notebook/controls.ts applyLocks) stays locked after the run. */
   lock(on: boolean): void {
     this.locked = on;
     for (const i of this.el.querySelectorAll<HTMLInputElement | HTMLSelectElement | HTMLButtonElement>("input, select, button")) {
-      i.disabled = on || i.dataset["fixed"] === "true";
+      i.disabled = on || i.dataset["fixed"] === "true" || i.dataset["locked"] === "true";
     }
   }
 
@@ -116,6 +117,7 @@ export class ConfigForm {
   private presets(): HTMLElement {
     const box = fieldset("Presets (SPEC §10)");
     box.classList.add("evo-presets");
+    box.dataset["lock"] = "genes optimiser population iterations"; // a preset sets them all
     const current = experimentOf(this.d, this.cfg.groups);
     const ex = layoutFor(this.d, ["network"]).experiments;
     for (const [n, groups] of Object.entries(ex)) {
@@ -137,6 +139,7 @@ export class ConfigForm {
 
   private genes(): HTMLElement {
     const box = fieldset("Genes that evolve");
+    box.dataset["lock"] = "genes"; // lock names: url/state.ts LOCK_GROUPS
     const all = layoutFor(this.d, ["network"]).allGroups;
     for (const g of all) {
       const label = document.createElement("label");
@@ -170,14 +173,17 @@ export class ConfigForm {
     const box = fieldset("Run");
     box.classList.add("evo-sizes");
     for (const key of ["population", "iterations", "seed"] as const) {
-      box.append(this.numberBox(key, key, this.cfg[key], (cfg, v) => ({ ...cfg, [key]: v }),
-        key === "seed" ? "our choice" : "paper: Table 2"));
+      const row = this.numberBox(key, key, this.cfg[key], (cfg, v) => ({ ...cfg, [key]: v }),
+        key === "seed" ? "our choice" : "paper: Table 2");
+      row.dataset["lock"] = key;
+      box.append(row);
     }
     return box;
   }
 
   private optimiser(): HTMLElement {
     const box = fieldset("Optimiser (Table 2, eqs. 8–9)");
+    box.dataset["lock"] = "optimiser";
     const sel = document.createElement("select");
     sel.name = "optimiser";
     sel.setAttribute("aria-label", "optimiser"); // axe select-name: the legend does not name a bare <select>
@@ -212,7 +218,9 @@ export class ConfigForm {
         } else if (typeof v === "number") {
           const name = [...path, k].join(".");
           const src = sources[k] === "paper" ? "paper" : "our choice";
-          box.append(this.numberBox(name, LABELS[k] ?? k, v, (cfg, x) => withParam(cfg, [...path, k], x), src));
+          const row = this.numberBox(name, LABELS[k] ?? k, v, (cfg, x) => withParam(cfg, [...path, k], x), src);
+          row.dataset["lock"] = `optimiser ${k}`;
+          box.append(row);
         }
       }
     };
@@ -231,6 +239,7 @@ export class ConfigForm {
       const b = document.createElement("button");
       b.type = "button";
       b.textContent = "use defaults";
+      b.dataset["lock"] = names.join(" ");
       b.addEventListener("click", () => { void this.propose((cfg) => ({ ...cfg, params: {} })); });
       p.append(b);
     }

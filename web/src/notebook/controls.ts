@@ -1,6 +1,7 @@
 // Inputs for named numbers (pysim parameters and drive settings): a slider and a number
 // box kept in step, the unit, a "paper" or "our choice" badge, and refusal of values
 // outside the allowed range with the range shown. The previous value stays in force.
+// A lesson link (?lock=) locks controls by name: applyLocks / keepLocked at the end.
 import { fmt, prettyUnit, rangeText, type ParamSpec } from "./params";
 
 export interface NumberControl {
@@ -150,4 +151,70 @@ export function fieldset(title: string): HTMLFieldSetElement {
   l.textContent = title;
   f.append(l);
   return f;
+}
+
+// ---------------------------------------------------------------- lesson locks
+
+/** Why a locked control cannot be changed (shown beside it and as its tooltip). */
+export const LOCK_REASON = "locked by this lesson link";
+
+/**
+ * The names an element answers to for a lock: its data-lock (a space-separated list:
+ * locked if any is locked, e.g. a preset that sets genes and population) or else its
+ * data-param (a pysim name; "z2" also answers to "z").
+ */
+function lockNamesOf(el: HTMLElement): string[] {
+  const own = el.dataset["lock"];
+  if (own !== undefined) return own.split(" ").filter((s) => s !== "");
+  const p = el.dataset["param"];
+  if (p === undefined) return [];
+  const family = /^([A-Za-z_]+)\d+$/.exec(p)?.[1];
+  return family ? [p, family] : [p];
+}
+
+/** Lock one control: its inputs disabled (data-locked, which other code keeps), a mark. */
+function lockElement(el: HTMLElement, reason: string): void {
+  if (el.classList.contains("is-locked")) return;
+  el.classList.add("is-locked");
+  const inputs = el.matches("input, select, button, textarea")
+    ? [el] : [...el.querySelectorAll<HTMLElement>("input, select, button, textarea")];
+  for (const i of inputs) {
+    (i as HTMLInputElement).disabled = true;
+    i.dataset["locked"] = "true";
+    i.title = reason;
+  }
+  const mark = document.createElement("span");
+  mark.className = "lock-mark";
+  mark.title = reason;
+  const icon = document.createElement("span");
+  icon.setAttribute("aria-hidden", "true");
+  icon.textContent = "🔒 ";
+  mark.append(icon, reason);
+  if (el instanceof HTMLFieldSetElement && el.firstElementChild instanceof HTMLLegendElement) el.firstElementChild.append(" ", mark);
+  else if (inputs[0] === el) el.after(mark);
+  else el.append(mark);
+}
+
+/** Lock every control under `root` (and root itself) that answers to one of `locks`. */
+export function applyLocks(root: Element, locks: ReadonlySet<string>, reason = LOCK_REASON): void {
+  if (locks.size === 0) return;
+  const all = root.matches("[data-lock], [data-param]") ? [root] : [];
+  all.push(...root.querySelectorAll("[data-lock], [data-param]"));
+  for (const el of all) {
+    if (el instanceof HTMLElement && lockNamesOf(el).some((n) => locks.has(n))) lockElement(el, reason);
+  }
+}
+
+/**
+ * Keep `root`'s controls locked as cells mount and forms redraw: every element added
+ * under it is checked (only added elements, so a status line's text costs nothing).
+ */
+export function keepLocked(root: HTMLElement, locks: ReadonlySet<string>): () => void {
+  applyLocks(root, locks);
+  if (locks.size === 0) return () => {};
+  const obs = new MutationObserver((records) => {
+    for (const r of records) for (const n of r.addedNodes) if (n instanceof Element) applyLocks(n, locks);
+  });
+  obs.observe(root, { childList: true, subtree: true });
+  return () => obs.disconnect();
 }

@@ -175,8 +175,14 @@ export function showStatus(el: HTMLElement, e: unknown): void {
   el.textContent = e instanceof Error ? e.message : String(e);
 }
 
-/** The list of URL problems, above the notebook (nothing if the URL was fine). */
+/** The list of URL problems, above the notebook (nothing if the URL was fine); redrawn
+ *  when the URL is checked again (a lesson link's lock names, once pysim's are known). */
 export function showUrlProblems(el: HTMLElement, url: UrlState): void {
+  url.onProblems(() => drawUrlProblems(el, url));
+  drawUrlProblems(el, url);
+}
+
+function drawUrlProblems(el: HTMLElement, url: UrlState): void {
   if (url.problems.length === 0) { el.hidden = true; return; }
   el.hidden = false;
   el.replaceChildren();

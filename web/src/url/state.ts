@@ -4,20 +4,37 @@
 // UrlProblem naming the field and what is allowed, and the field keeps its default.
 //
 // To add a field: add one line to SCHEMA (the share-link fields go at the end). Its type
-// flows into UrlState.get/set from the field constructor.
+// flows into UrlState.get/set from the field constructor. The README's table of flags is
+// flagTable()'s output (a unit test keeps the two equal).
+import type { Description, Json } from "../protocol";
 
 /** What a field's parser may consult (e.g. the notebook's cell ids). */
 export interface StateContext {
   cellIds: readonly string[];
+  /**
+   * pysim's names a lesson link may lock besides LOCK_GROUPS (engine parameters, drives,
+   * optimiser parameters: lockableNames(describe())). Unknown until Python is ready:
+   * UrlState.recheck() supplies them, and only then are unknown names reported.
+   */
+  controlNames?: readonly string[];
 }
 
-export class FieldError extends Error {}
+/**
+ * A raw value that is not allowed. The message (optional) says what is wrong; `partial`,
+ * when given, is the part of the value that is usable (used instead of the default).
+ */
+export class FieldError extends Error {
+  constructor(message = "", readonly partial?: unknown) {
+    super(message);
+  }
+}
 
 export interface Field<T> {
   default: T;
   doc: string;
-  /** the allowed values, in words, for messages ("0 or 1", "an integer in [0, 99]") */
-  allowed(ctx: StateContext): string;
+  /** the allowed values, in words, for messages ("0 or 1", "an integer in [0, 99]");
+   *  without a context (the README's table) in general terms */
+  allowed(ctx?: Partial<StateContext>): string;
   /** read the raw URL text; throw FieldError (any message) when it is not allowed */
   parse(raw: string, ctx: StateContext): T;
   format(v: T): string;
@@ -81,12 +98,71 @@ export function oneOf<const V extends string>(def: V, values: readonly V[], doc:
 export function cellList(doc: string): Field<string[]> {
   return {
     default: [], doc,
-    allowed: (ctx) => `a comma-separated list of ${ctx.cellIds.join(", ")}`,
+    allowed: (ctx) => `a comma-separated list of ${ctx?.cellIds ? ctx.cellIds.join(", ") : "cell ids (the notebook table)"}`,
     parse(raw, ctx) {
       const ids = raw.split(",").map((s) => s.trim()).filter((s) => s !== "");
       const bad = ids.filter((id) => !ctx.cellIds.includes(id));
       if (bad.length > 0) throw new FieldError(`unknown cell ${bad.map((b) => `"${b}"`).join(", ")}`);
       return [...new Set(ids)];
+    },
+    format: (v) => v.join(","),
+    equal: (a, b) => a.length === b.length && a.every((x, i) => x === b[i]),
+  };
+}
+
+/** Lock groups: names for several inputs of the evolution cell at once. */
+export const LOCK_GROUPS = {
+  genes: "the gene groups that evolve",
+  optimiser: "the optimiser and its parameters (Table 2)",
+  population: "the population",
+  iterations: "the number of iterations",
+  seed: "the random seed",
+} as const;
+export type LockGroup = keyof typeof LOCK_GROUPS;
+
+const NAME = /^[A-Za-z][A-Za-z0-9_]*$/;
+
+/**
+ * pysim's names a lesson link may lock, from describe(): engine parameters (k, rho, …),
+ * drives (amplitude, z, …) and the optimisers' parameters (w, elite_frac, …; population
+ * is the "population" group). A control named by a drive plus a number (z1, z2, z3) is
+ * locked by the drive's name.
+ */
+export function lockableNames(d: Pick<Description, "params" | "drives" | "optimisers">): string[] {
+  const out = new Set<string>([...d.params.map((p) => p.name), ...d.drives.map((p) => p.name)]);
+  const walk = (o: { [k: string]: Json }): void => {
+    for (const [k, v] of Object.entries(o)) {
+      if (typeof v === "object" && v !== null && !Array.isArray(v)) walk(v);
+      else if (typeof v === "number" && k !== "population") out.add(k);
+    }
+  };
+  walk(d.optimisers.defaults);
+  return [...out].filter((n) => !(n in LOCK_GROUPS));
+}
+
+/**
+ * A comma-separated list of controls to lock (?lock=genes,optimiser,k): a group of
+ * LOCK_GROUPS or one of pysim's names (ctx.controlNames). Unknown names are reported and
+ * the known ones still locked. Before pysim's names are known any well-formed name is
+ * kept (UrlState.recheck reports the unknown ones once they are).
+ */
+export function lockList(doc: string): Field<string[]> {
+  const groups = Object.keys(LOCK_GROUPS);
+  return {
+    default: [], doc,
+    allowed: (ctx) => `a comma-separated list of ${groups.join(", ")}, or any of pysim's parameter names (${
+      ctx?.controlNames ? ctx.controlNames.join(", ") : "engine parameters such as k and b, drives such as amplitude, optimiser parameters such as w"
+    })`,
+    parse(raw, ctx) {
+      const names = [...new Set(raw.split(",").map((s) => s.trim()).filter((s) => s !== ""))];
+      const known = (n: string): boolean => NAME.test(n)
+        && (groups.includes(n) || (ctx.controlNames ? ctx.controlNames.includes(n) : true));
+      const bad = names.filter((n) => !known(n));
+      if (bad.length > 0) {
+        const good = names.filter(known);
+        throw new FieldError(`unknown control ${bad.map((b) => `"${b}"`).join(", ")}${good.length ? `; still locked: ${good.join(", ")}` : ""}`, good);
+      }
+      return names;
     },
     format: (v) => v.join(","),
     equal: (a, b) => a.length === b.length && a.every((x, i) => x === b[i]),
@@ -118,6 +194,8 @@ export const SCHEMA = {
   prose: bool(true, "show the cells' prose and equations"),
   controls: bool(true, "show the cells' controls"),
   large: bool(false, "large type for a projector"),
+  // lesson links (issue 13, item 6)
+  lock: lockList("controls a lesson link locks (shown disabled, with the reason); “Reset to the lesson” puts the link's state back"),
   // share-link fields (issue 5, item 7) go below
   run: token(/^[A-Za-z0-9._-]+$/, 20_000,
     "a link made by “Copy link” (cell 7)",
@@ -153,10 +231,12 @@ export function parseState(search: string, ctx: StateContext): { values: StateVa
       values[name] = f.parse(raw, ctx);
     } catch (e) {
       const why = e instanceof FieldError && e.message ? ` (${e.message})` : "";
+      const partial = e instanceof FieldError && e.partial !== undefined;
+      if (partial) values[name] = (e).partial;
       problems.push({
         field: name, raw,
         message: `URL field "${name}": "${raw}" is not allowed${why}; allowed: ${f.allowed(ctx)}. `
-          + `Using the default (${f.format(f.default) || "none"}).`,
+          + (partial ? `Using ${f.format(values[name]) || "none"}.` : `Using the default (${f.format(f.default) || "none"}).`),
       });
     }
   }
@@ -183,16 +263,53 @@ export function formatState(values: StateValues): string {
   return s ? `?${s}` : "";
 }
 
+/**
+ * The README's table of URL flags ("| flag | allowed | default | what it does |"), one
+ * row per schema field, in schema order (tests/e2e/url-state.unit.spec.ts keeps the
+ * README's copy equal to it).
+ */
+export function flagTable(): string {
+  const rows = Object.entries(fields).map(([name, f]) =>
+    `| \`${name}\` | ${f.allowed()} | ${f.format(f.default) || "none"} | ${f.doc} |`);
+  return ["| flag | allowed | default | what it does |", "|---|---|---|---|", ...rows].join("\n");
+}
+
 /** The live URL state: read once at start, written back (replaceState) on set. */
 export class UrlState {
-  readonly problems: UrlProblem[];
+  problems: UrlProblem[];
+  private start: StateValues;
   private values: StateValues;
   private readonly listeners = new Set<(name: FieldName) => void>();
+  private readonly problemListeners = new Set<() => void>();
+  private readonly changed = new Set<FieldName>();
 
-  constructor(search: string, readonly ctx: StateContext, private readonly writeUrl = true) {
-    const { values, problems } = parseState(search, ctx);
+  constructor(private readonly raw: string, public ctx: StateContext, private readonly writeUrl = true) {
+    const { values, problems } = parseState(raw, ctx);
     this.values = values;
+    this.start = values;
     this.problems = problems;
+  }
+
+  /** The values the page was opened with (a lesson link's state). */
+  get initial(): StateValues { return this.start; }
+
+  /**
+   * The context grew (pysim's names arrived): read the URL again with it. Fields set
+   * since the start keep their values; the problem list is replaced and listeners told.
+   */
+  recheck(more: Partial<StateContext>): void {
+    this.ctx = { ...this.ctx, ...more };
+    const { values, problems } = parseState(this.raw, this.ctx);
+    const kept = Object.fromEntries([...this.changed].map((n) => [n, this.values[n]]));
+    this.values = { ...values, ...kept };
+    this.start = values;
+    this.problems = problems;
+    for (const f of this.problemListeners) f();
+  }
+
+  onProblems(f: () => void): () => void {
+    this.problemListeners.add(f);
+    return () => this.problemListeners.delete(f);
   }
 
   get<K extends FieldName>(name: K): StateValues[K] {
@@ -201,6 +318,7 @@ export class UrlState {
 
   set<K extends FieldName>(name: K, value: StateValues[K]): void {
     this.values = { ...this.values, [name]: value };
+    this.changed.add(name);
     if (this.writeUrl) history.replaceState(history.state, "", location.pathname + formatState(this.values) + location.hash);
     for (const f of this.listeners) f(name);
   }

@@ -1,0 +1,90 @@
+// Lesson links (?lock=genes,optimiser,k and/or ?run=…): the controls the link names are
+// locked wherever they appear (notebook/controls.ts applyLocks, kept as cells mount), a
+// bar above the notebook says so, and its "Reset to the lesson" button puts the link's
+// state back after students changed things: the page flags the link set, and the
+// evolution cell's configuration (and genome) from the link, or else the configuration
+// the evolution cell started with.
+import type { Description, EvolutionConfig } from "../protocol";
+import "../evolution/events";
+import { decodeLink } from "../share/link";
+import { lockableNames, LOCK_GROUPS, type FieldName, type UrlState } from "../url/state";
+import type { EventHub } from "./cell";
+import { keepLocked, LOCK_REASON } from "./controls";
+import "./lesson.css";
+
+export interface LessonOptions {
+  url: UrlState;
+  description: Promise<Description>;
+  events: EventHub;
+  /** the notebook's root (cells mount under it) */
+  notebook: HTMLElement;
+  /** where the lesson bar goes (the page's sticky header: Reset stays in reach) */
+  header: HTMLElement;
+  /** mount a cell by id (the evolution cell must be there to take the configuration) */
+  mount(id: string): Promise<unknown>;
+}
+
+/** A page opened from a lesson link: what is locked, and how to go back to it. */
+export interface Lesson {
+  readonly locks: ReadonlySet<string>;
+  /** the link's state again (resolves when the evolution cell has taken it) */
+  reset(): Promise<void>;
+}
+
+/** Start the lesson the URL asks for; null when the page was not opened from one. */
+export function startLesson(o: LessonOptions): Lesson | null {
+  const { url, events } = o;
+  if (url.get("lock").length === 0 && !url.get("run")) return null;
+  const locks = new Set(url.get("lock"));
+  keepLocked(o.notebook, locks);
+  // pysim's names arrive with describe: only then can unknown lock names be listed
+  o.description.then((d) => url.recheck({ controlNames: lockableNames(d) }), () => {});
+
+  // Without a run= configuration, the lesson's is the one the evolution cell started with.
+  let started: EvolutionConfig | null = null;
+  const first = events.on("run", (r) => { started ??= structuredClone(r.config); first(); });
+
+  const bar = document.createElement("div");
+  bar.className = "lesson-bar";
+  bar.setAttribute("role", "region");
+  bar.setAttribute("aria-label", "lesson link");
+  const text = document.createElement("span");
+  const button = document.createElement("button");
+  button.type = "button";
+  button.name = "lesson-reset";
+  button.textContent = "Reset to the lesson";
+  const note = document.createElement("span");
+  note.className = "lesson-note";
+  note.setAttribute("role", "status");
+  bar.append(text, " ", button, " ", note);
+  o.header.append(bar);
+  const describe = (): void => {
+    const names = [...url.get("lock")];
+    text.textContent = names.length === 0
+      ? "Opened from a lesson link (nothing locked)."
+      : `Opened from a lesson link: ${names.map((n) => (n in LOCK_GROUPS ? `${n} (${LOCK_GROUPS[n as keyof typeof LOCK_GROUPS]})` : n)).join(", ")} ${LOCK_REASON.replace(/^locked/, names.length === 1 ? "is locked" : "are locked")}.`;
+  };
+  describe();
+  url.onProblems(describe); // unknown names dropped once pysim's names are known
+
+  const reset = async (): Promise<void> => {
+    // the page flags the link set (large type may have been toggled since)
+    const initial = url.initial;
+    for (const name of Object.keys(initial) as FieldName[]) {
+      if (JSON.stringify(url.get(name)) !== JSON.stringify(initial[name])) url.set(name, initial[name]);
+    }
+    await o.mount("evolution");
+    const d = await o.description;
+    const linkText = initial.run;
+    const run = linkText ? decodeLink(linkText, d) : started ? { config: started, best: null } : null;
+    if (run) events.emit("load", { kind: "link", run });
+  };
+  button.addEventListener("click", () => {
+    note.textContent = "";
+    reset().then(
+      () => { note.textContent = "Back to the lesson's settings."; },
+      (e: unknown) => { note.textContent = `Could not reset: ${e instanceof Error ? e.message : String(e)}`; },
+    );
+  });
+  return { locks, reset };
+}
