@@ -17,7 +17,7 @@ import { download, exportRunFile, readJsonFile } from "../share/files";
 import { loadGallery, simulateAll, type GalleryEntry } from "../share/gallery";
 import { decodeLink, encodeLink, sharedBest } from "../share/link";
 import { el, namedButton } from "../notebook/dom";
-import { LOCK_GROUPS, SCHEMA } from "../url/state";
+import { LOCK_GROUPS, SCHEMA, lockableNames } from "../url/state";
 
 export const shareCell: Cell = {
   id: "share",
@@ -62,10 +62,11 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   importLabel.append("Import a run or genome file ", importInput);
   const row = el("div", "button-row");
   row.append(copy, exportRun, exportGenome);
-  const lockBox = lockChoices(ctx.url.get("lock"));
-  controls.append(row, lockBox.el, linkField, importLabel);
+  controls.append(row, linkField, importLabel);
 
   const d: Description = await ctx.description;
+  const lockBox = lockChoices(ctx.url.get("lock"), lockableNames(d));
+  linkField.before(lockBox.el);
   view.setModel(d.model);
   view.follow = false;
   overview(view, d);
@@ -226,16 +227,16 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
 
 /**
  * "Lock in the link": a checkbox per lock group (url/state.ts LOCK_GROUPS), and one per
- * other name the page's own link locks (a pysim parameter such as k), checked as the
- * page's ?lock= has them. The copied link carries the checked ones as ?lock=.
+ * other name the page's own link locks (one of pysim's `known` names, such as k), checked
+ * as the page's ?lock= has them. The copied link carries the checked ones as ?lock=.
  */
-function lockChoices(current: readonly string[]): { el: HTMLElement; chosen(): string[] } {
+function lockChoices(current: readonly string[], known: readonly string[]): { el: HTMLElement; chosen(): string[] } {
   const box = document.createElement("fieldset");
   box.className = "share-locks";
   const legend = document.createElement("legend");
   legend.textContent = "Lock in the link (a lesson: students see them locked; “Reset to the lesson” goes back to the link)";
   box.append(legend);
-  const names = [...Object.keys(LOCK_GROUPS), ...current.filter((n) => !(n in LOCK_GROUPS))];
+  const names = [...Object.keys(LOCK_GROUPS), ...current.filter((n) => !(n in LOCK_GROUPS) && known.includes(n))];
   const boxes = names.map((n) => {
     const label = document.createElement("label");
     const cb = document.createElement("input");

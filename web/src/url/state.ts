@@ -232,7 +232,7 @@ export function parseState(search: string, ctx: StateContext): { values: StateVa
     } catch (e) {
       const why = e instanceof FieldError && e.message ? ` (${e.message})` : "";
       const partial = e instanceof FieldError && e.partial !== undefined;
-      if (partial) values[name] = (e).partial;
+      if (partial) values[name] = e.partial;
       problems.push({
         field: name, raw,
         message: `URL field "${name}": "${raw}" is not allowed${why}; allowed: ${f.allowed(ctx)}. `
