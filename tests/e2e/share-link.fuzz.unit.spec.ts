@@ -15,6 +15,11 @@
 //    payloads that inflate past 200,000 bytes before parsing, and the test itself is
 //    bounded by Playwright's test timeout.
 //
+//  * 2,000 share URLs: a generated link's ?run= beside a lesson's ?lock= (groups, pysim's
+//    names, near misses, any text), read by the URL schema (web/src/url/state.ts): the
+//    link decodes to its payload, only known names are locked, each unknown one is named
+//    in the one "lock" problem, and the state written back reads the same.
+//
 // Fixed seeds: the same inputs on every run. endOnFailure: a failure is reported as found
 // (shrinking a 144-gene payload can take longer than the test may). What the codec leaves to pysim (population,
 // iterations and seed ranges, optimiser parameter names and ranges) is checked by
@@ -24,6 +29,7 @@ import { expect, test } from "@playwright/test";
 import fc from "fast-check";
 import type { Description } from "../../web/src/protocol";
 import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
+import { LOCK_GROUPS, formatState, lockableNames, parseState } from "../../web/src/url/state";
 import { describePysim, layoutGenes, linkOfJson } from "./share-link-fixtures";
 
 const ROUND_TRIPS = 10_000;
@@ -175,6 +181,41 @@ test("10,000 mutated links are decoded to a valid payload or refused naming a fi
   expect(total).toBeGreaterThanOrEqual(MUTATIONS);
   expect(tally.get("accepted") ?? 0).toBeGreaterThan(0);
   console.log(`share link: ${total} mutated links: ${show(tally)}`);
+});
+
+test("2,000 share URLs with lock= are read with every unknown name reported and round-trip", () => {
+  // What a page gets: a share link's ?run= (generated payloads) with a lesson's ?lock= of
+  // groups, pysim's names, near misses and any text, read as the page reads it once
+  // pysim's names are known (url/state.ts parseState with controlNames).
+  const names = lockableNames(d);
+  const known = new Set([...Object.keys(LOCK_GROUPS), ...names]);
+  const ctx = { cellIds: ["fish", "springs", "water", "brain", "evolution", "results", "share"], controlNames: names };
+  const lockName = fc.oneof(fc.constantFrom(...known), fc.constantFrom("gills", "Genes", "k2", "population ", ""),
+    fc.string({ maxLength: 12 }), fc.stringMatching(/^[a-z_]{1,10}$/));
+  let n = 0;
+  let reported = 0;
+  fc.assert(fc.property(payload(), fc.array(lockName, { maxLength: 6 }), (run, locks) => {
+    n++;
+    const token = encodeLink(run);
+    const q = new URLSearchParams({ run: token, lock: locks.join(",") });
+    const { values, problems } = parseState(`?${q.toString()}`, ctx);
+    same(values.run, token, "the share link's text, changed by the URL");
+    same(decodeLink(values.run, d), run, "the share link beside a lock list does not decode to its payload");
+    // the names the page reads: a generated name may hold commas itself
+    const asked = [...new Set(locks.join(",").split(",").map((l) => l.trim()).filter((l) => l !== ""))];
+    const unknown = asked.filter((l) => !known.has(l));
+    same(values.lock, asked.filter((l) => known.has(l)), "the locked names are the known ones asked for");
+    if (unknown.length) {
+      reported++;
+      const p = problems.find((x) => x.field === "lock");
+      if (!p || problems.length !== 1) throw new Error(`lock=${locks.join(",")}: no single lock problem: ${JSON.stringify(problems)}`);
+      for (const u of unknown) if (!p.message.includes(`"${u}"`)) throw new Error(`lock problem does not name "${u}": ${p.message}`);
+    } else same(problems, [], "problems for known lock names");
+    // written back (formatState) and read again: the same values, nothing reported
+    same(parseState(formatState(values), ctx), { values, problems: [] }, "a URL state that does not round-trip");
+  }), { numRuns: 2_000, seed: SEED, endOnFailure: true });
+  expect(reported).toBeGreaterThan(0);
+  console.log(`share link with lock=: ${n} URLs read, ${reported} with unknown lock names reported`);
 });
 
 const DEEP = "\u0001deep:";
