@@ -3,6 +3,7 @@
 // the link's state back after a student changed things; an unknown lock name is listed
 // among the URL problems; the share cell's "Lock in the link" boxes make such a link.
 import type {} from "../../web/src/app";
+import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
 import { encodeLink } from "../../web/src/share/link";
 import { showCell } from "./notebook-helpers";
@@ -75,6 +76,10 @@ test("locked controls are disabled with the reason shown; the others are free", 
   const b = springs.locator('.control[data-param="b"]');
   await expect(b.locator("input.number")).toBeEnabled();
   await expect(b.locator(".lock-mark")).toHaveCount(0);
+  // the marks and the lesson bar pass axe (WCAG 2 A and AA: contrast, names)
+  const r = await new AxeBuilder({ page }).withTags(["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"])
+    .include(".lesson-bar").include("#cell-evolution").include("#cell-springs").analyze();
+  expect(r.violations.filter((v) => v.impact === "serious" || v.impact === "critical").map((v) => v.id)).toEqual([]);
 });
 
 test("Reset to the lesson brings the link's state back after a student's changes", async () => {

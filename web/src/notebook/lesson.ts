@@ -46,8 +46,6 @@ export function startLesson(o: LessonOptions): Lesson | null {
 
   const bar = document.createElement("div");
   bar.className = "lesson-bar";
-  bar.setAttribute("role", "region");
-  bar.setAttribute("aria-label", "lesson link");
   const text = document.createElement("span");
   const button = document.createElement("button");
   button.type = "button";
@@ -61,7 +59,7 @@ export function startLesson(o: LessonOptions): Lesson | null {
   const describe = (): void => {
     const names = [...url.get("lock")];
     text.textContent = names.length === 0
-      ? "Opened from a lesson link (nothing locked)."
+      ? "Opened from a shared link (nothing locked)."
       : `Opened from a lesson link: ${names.map((n) => (n in LOCK_GROUPS ? `${n} (${LOCK_GROUPS[n as keyof typeof LOCK_GROUPS]})` : n)).join(", ")} ${LOCK_REASON.replace(/^locked/, names.length === 1 ? "is locked" : "are locked")}.`;
   };
   describe();
