@@ -3,13 +3,17 @@
 // - the app's navigation -> ready (body[data-ready]) against the bare boot page's
 //   (bare.html: the worker's boot only: Pyodide, numpy, pysim.zip), and their ratio,
 //   each in a fresh browser context (empty cache, no service worker), interleaved;
-// - the longest main-thread task during the app's load (PerformanceObserver "longtask")
-//   and, with --why, the scripts of the longest animation frames;
+// - per page, navigation -> the worker's first stage, each stage, and engine ready -> page
+//   ready (the app's own work: describe() and mounting the cells near the viewport);
+// - the longest main-thread task during the app's load (PerformanceObserver "longtask"),
+//   and in the 5 s after ready (where the scenes' first draws went), and with --why, the
+//   scripts of the longest animation frames;
 // - a second visit (new tab, same profile, once the service worker controls the page)
-//   and a reload, against the first visit;
+//   and a reload, against the first visit, with their stages;
 // - navigation -> first swim, and one paper-scale iteration (50 genomes x 4 goals x 300
 //   steps) in the page's worker against the same call in CPython.
-//   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--why] [--port P]
+// --load-only times the first visits only (no swim, iteration or second visit): quick.
+//   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--load-only] [--why] [--port P]
 import { spawn, spawnSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { join } from "node:path";
@@ -20,7 +24,9 @@ const args = process.argv.slice(2);
 const opt = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? Number(args[i + 1]) || fallback : fallback; };
 const runs = opt("--runs", 3);
 const PORT = opt("--port", 4174);
-const iteration = !args.includes("--no-iteration");
+// --load-only: the first visits only (app and bare page), no swim, iteration or second visit.
+const loadOnly = args.includes("--load-only");
+const iteration = !args.includes("--no-iteration") && !loadOnly;
 const why = args.includes("--why");
 const POP = 50, STEPS = 300;
 const READY_WAIT_MS = 600_000; // generous: the machine may be busy
@@ -71,14 +77,38 @@ async function timeReady(page, go) {
   return page.evaluate(() => performance.getEntriesByName("python-ready")[0].startTime / 1000);
 }
 
-const app = [], bare = [], second = [], reload = [], longest = [], swim = [], worker = [];
-const stageTimes = { python: [], numpy: [], engine: [] };
+const app = [], bare = [], second = [], reload = [], longest = [], longestAfter = [], swim = [], worker = [];
+const AFTER_READY_S = 5;
+const stageNames = ["python", "numpy", "engine"];
+/** per stage, seconds from its start to its end, in the app's and in the bare page's worker */
+const stageTimes = Object.fromEntries(stageNames.map((n) => [n, []]));
+const bareStageTimes = Object.fromEntries(stageNames.map((n) => [n, []]));
+const secondStageTimes = Object.fromEntries(stageNames.map((n) => [n, []]));
+const reloadStageTimes = Object.fromEntries(stageNames.map((n) => [n, []]));
+const secondStart = [], secondTail = [], reloadStart = [], reloadTail = [];
+/** seconds from navigation to the worker's first stage, and from the engine ready to body[data-ready] */
+const appStart = [], bareStart = [], appTail = [], bareTail = [];
+/** the app's tail in two: engine ready -> describe() answered, and -> the cells mounted (ready) */
+const describeTimes = [], mountTimes = [];
+
+/** Stage durations and the start / tail of the boot, from [stage, progress, at ms] rows. */
+function readStages(stages, ready, into, start, tail) {
+  for (const name of stageNames) {
+    const s = stages.find(([n, p]) => n === name && p === 0), e = stages.find(([n, p]) => n === name && p === 1);
+    if (s && e) into[name].push((e[2] - s[2]) / 1000);
+  }
+  const first = stages.find(([n, p]) => n === "python" && p === 0), engine = stages.find(([n, p]) => n === "engine" && p === 1);
+  if (first) start.push(first[2] / 1000);
+  if (engine) tail.push(ready - engine[2] / 1000);
+}
 const longFrames = [], longTasks = [];
 
 async function runBare() {
   const context = await newContext();
   const page = await context.newPage();
-  bare.push(await timeReady(page, () => page.goto(url + "bare.html")));
+  const ready = await timeReady(page, () => page.goto(url + "bare.html"));
+  bare.push(ready);
+  readStages(await page.evaluate(() => window.bareStages), ready, bareStageTimes, bareStart, bareTail);
   await context.close();
 }
 
@@ -94,11 +124,16 @@ async function runApp() {
   longest.push(Math.max(0, ...long.tasks.map(([, d]) => d)) / 1000);
   longTasks.push(...long.tasks);
   longFrames.push(...long.frames);
+  // The work put off until after ready (scenes' first draws, idle work) must not block either.
+  await page.waitForTimeout(AFTER_READY_S * 1000);
+  longestAfter.push(await page.evaluate((t) => Math.max(0, ...window.__long.tasks
+    .filter(([s]) => s > t * 1000 && s <= (t + 5) * 1000).map(([, d]) => d)), ready) / 1000);
   const stages = await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at]));
-  for (const name of Object.keys(stageTimes)) {
-    const start = stages.find(([s, p]) => s === name && p === 0), end = stages.find(([s, p]) => s === name && p === 1);
-    if (start && end) stageTimes[name].push((end[2] - start[2]) / 1000);
-  }
+  readStages(stages, ready, stageTimes, appStart, appTail);
+  const described = await page.evaluate(() => performance.getEntriesByName("described")[0]?.startTime / 1000);
+  const engine = stages.find(([n, p]) => n === "engine" && p === 1);
+  if (described && engine) { describeTimes.push(described - engine[2] / 1000); mountTimes.push(ready - described); }
+  if (loadOnly) { await context.close(); return; }
   await page.evaluate(() => window.fishApp.swim());
   swim.push(await page.evaluate(() => performance.getEntriesByName("first-swim")[0].startTime / 1000));
   if (iteration) {
@@ -112,8 +147,12 @@ async function runApp() {
     : new Promise((r) => navigator.serviceWorker.addEventListener("controllerchange", r, { once: true }))));
   await page.close();
   page = await context.newPage();
-  second.push(await timeReady(page, () => page.goto(url)));
-  reload.push(await timeReady(page, () => page.reload()));
+  const t2 = await timeReady(page, () => page.goto(url));
+  second.push(t2);
+  readStages(await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at])), t2, secondStageTimes, secondStart, secondTail);
+  const t3 = await timeReady(page, () => page.reload());
+  reload.push(t3);
+  readStages(await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at])), t3, reloadStageTimes, reloadStart, reloadTail);
   await context.close();
 }
 
@@ -140,14 +179,27 @@ if (iteration) {
 const ratio = (a, b) => `${(median(a) / median(b)).toFixed(2)}x`;
 console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, each page in a fresh context (empty cache), app and bare interleaved`);
 console.log(`app: navigation -> ready:          ${fmt(app)}`);
-for (const [name, xs] of Object.entries(stageTimes)) console.log(`  stage ${name.padEnd(7)}                   ${fmt(xs)}`);
+const stageLines = (times, start, tail) => {
+  console.log(`  navigation -> worker's first stage ${fmt(start)}`);
+  for (const [name, xs] of Object.entries(times)) console.log(`  stage ${name.padEnd(7)}                   ${fmt(xs)}`);
+  console.log(`  engine ready -> page ready       ${fmt(tail)}`);
+};
+stageLines(stageTimes, appStart, appTail);
+console.log(`    of which describe() answered    ${fmt(describeTimes)}`);
+console.log(`    then the cells mounted          ${fmt(mountTimes)}`);
 console.log(`bare boot (bare.html) -> ready:    ${fmt(bare)}`);
+stageLines(bareStageTimes, bareStart, bareTail);
 console.log(`app / bare boot:                   ${ratio(app, bare)}   (goal <= 1.15)`);
 console.log(`longest main-thread task in load:  ${fmt(longest, "ms", 1000)}   (goal <= 200 ms)`);
+console.log(`longest task, ${AFTER_READY_S} s after ready:    ${fmt(longestAfter, "ms", 1000)}`);
+if (!loadOnly) {
 console.log(`second visit (service worker):     ${fmt(second)}`);
+stageLines(secondStageTimes, secondStart, secondTail);
 console.log(`second visit / first:              ${ratio(second, app)}   (goal <= 0.8)`);
 console.log(`reload -> ready:                   ${fmt(reload)}   (${ratio(reload, app)} the first visit)`);
+stageLines(reloadStageTimes, reloadStart, reloadTail);
 console.log(`navigation -> first swim:          ${fmt(swim)}`);
+}
 if (iteration) {
   console.log(`one iteration ${POP}x4x${STEPS} in the worker: ${fmt(worker)}`);
   console.log(`one iteration ${POP}x4x${STEPS} in CPython:    ${fmt(cpython)}`);

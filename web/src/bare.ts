@@ -5,10 +5,14 @@
 import type { WorkerMessage } from "./protocol";
 
 const text = document.getElementById("status-text")!;
+/** [stage, progress, performance.now() in ms] as they arrive: the benchmark reads them. */
+const stages: [string, number, number][] = [];
+(window as unknown as { bareStages: typeof stages }).bareStages = stages;
 const worker = new Worker(new URL("./worker/bare.ts", import.meta.url), { type: "module" });
 worker.onmessage = (ev: MessageEvent<WorkerMessage>) => {
   const m = ev.data;
   if (m.kind === "stage") {
+    stages.push([m.stage, m.progress, performance.now()]);
     text.textContent = m.text;
     if (m.stage === "ready") {
       performance.mark("python-ready");

@@ -7,6 +7,7 @@ import { buildNotebook, showUrlProblems } from "./notebook/layout";
 import { createEventHub } from "./notebook/events";
 import { idleAfter } from "./notebook/idle";
 import { ParamTable } from "./notebook/params";
+import { openScenes } from "./notebook/scene";
 import { CELLS, CELL_IDS } from "./notebook/registry";
 import { registerServiceWorker } from "./offline";
 import { PlotHub } from "./plot/hub";
@@ -39,6 +40,7 @@ url.onChange(showLarge);
 showLarge();
 
 const description = client.ready.then(() => client.request({ type: "describe" }));
+void description.then(() => performance.mark("described"), () => {});
 description.catch((e: unknown) => showError(errorBox, e));
 const params = description.then((d) => new ParamTable(d.params));
 params.catch(() => {});
@@ -50,6 +52,7 @@ let pageIsReady!: () => void;
 const pageReady = new Promise<void>((r) => { pageIsReady = r; });
 const idle = idleAfter(pageReady);
 void idle().then(registerServiceWorker);
+void idle().then(openScenes);
 
 const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
 

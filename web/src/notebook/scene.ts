@@ -5,6 +5,7 @@
 import type { ModelDescription } from "../protocol";
 import { compileBeforeDraw } from "../render/compile";
 import { FishView } from "../render/view";
+import { whenIdle } from "./idle";
 
 export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView; el: HTMLElement } {
   const el = document.createElement("div");
@@ -54,14 +55,43 @@ function playButton(view: FishView, el: HTMLElement): void {
   show();
 }
 
+// Scenes draw nothing until the page is ready (openScenes): a scene's first draws (its
+// WebGL context's shaders, on the CPU with software WebGL) took main-thread and GPU-process
+// time from Python's boot on two cores, and before Python a scene shows only water
+// (the canvas's CSS background is the water's colour). After ready, the scenes that
+// asked to draw get their turn one by one, each in an idle period of its own.
+let scenesOpen = false;
+const held = new Set<FishView>();
+
+/** Let scenes draw from now on (main.ts, once the page is ready). */
+export async function openScenes(): Promise<void> {
+  scenesOpen = true;
+  for (const view of held) {
+    await whenIdle();
+    view.requestRender();
+  }
+  held.clear();
+}
+
 /**
  * A notebook has several scenes; only those on screen are drawn (WebGL on the CPU is
  * slow and playback goes on everywhere). Coming into view draws the current frame.
  */
 function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   let visible = true;
-  const draw = compileBeforeDraw(view.renderer, view.scene, view.camera, view.render.bind(view));
-  view.render = () => { if (visible) draw(); };
+  // Never drawn, a WebGL canvas is black: see-through until its first draw (the water
+  // colour behind it), still there for focus and its label.
+  const canvas = view.canvas;
+  canvas.style.opacity = "0";
+  const render = view.render.bind(view);
+  // Made at the first draw, with the view's renderer (and its WebGL context) then.
+  let draw: (() => void) | null = null;
+  view.render = () => {
+    if (!scenesOpen) { held.add(view); return; }
+    if (!visible) return;
+    draw ??= compileBeforeDraw(view.renderer, view.scene, view.camera, () => { render(); canvas.style.opacity = ""; });
+    draw();
+  };
   new IntersectionObserver((entries) => {
     visible = entries.some((e) => e.isIntersecting);
     if (visible) view.requestRender();

@@ -16,7 +16,9 @@ import { WATER_COLOUR, Water } from "./water";
 interface FishParts { mesh: FishMesh; springs: SpringLines; head: Trail; tail: Trail }
 
 export class FishView {
-  readonly renderer: THREE.WebGLRenderer;
+  /** the view's canvas on the page (its WebGL context comes with the first draw) */
+  readonly canvas = document.createElement("canvas");
+  private gl: THREE.WebGLRenderer | null = null;
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(45, 1, 0.1, 200);
   readonly controls: OrbitControls;
@@ -31,6 +33,8 @@ export class FishView {
   private forceScale = 1;
   private renderQueued = false;
   private readonly resize: ResizeObserver;
+  /** the container's size in CSS pixels, as last fitted */
+  private size: [number, number] = [1, 1];
   /** number of frames rendered (for tests and the benchmark) */
   renders = 0;
   private readonly frameListeners = new Set<(frame: number) => void>();
@@ -42,16 +46,14 @@ export class FishView {
   private describeTimer: ReturnType<typeof setTimeout> | null = null;
 
   constructor(private readonly container: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true });
-    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio));
-    container.appendChild(this.renderer.domElement);
+    container.appendChild(this.canvas);
     this.water = new Water(this.scene);
     this.camera.position.set(-5, 5, 8);
-    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.target.set(0, 0, 0);
     this.controls.addEventListener("change", () => this.requestRender());
     // Keyboard: focusable, named, and orbited with the arrow keys (+ and − zoom).
-    const canvas = this.renderer.domElement;
+    const canvas = this.canvas;
     canvas.tabIndex = 0;
     canvas.setAttribute("role", "img");
     canvas.addEventListener("keydown", (e) => this.onKey(e));
@@ -114,7 +116,7 @@ export class FishView {
     const t = this.trajectory, m = this.model;
     const what = t && m ? describeFrame(t, m, this.player.frame, this.player.playing) : m ? describeRest(m) : "loading";
     this.description = what;
-    this.renderer.domElement.setAttribute("aria-label", `${this.label}: ${what}. Arrow keys turn the view, + and − zoom.`);
+    this.canvas.setAttribute("aria-label", `${this.label}: ${what}. Arrow keys turn the view, + and − zoom.`);
   }
 
   private onKey(e: KeyboardEvent): void {
@@ -143,7 +145,7 @@ export class FishView {
   pickBody(clientX: number, clientY: number): number | null {
     const fish = this.fish[0];
     if (!fish) return null;
-    const r = this.renderer.domElement.getBoundingClientRect();
+    const r = this.canvas.getBoundingClientRect();
     const ndc = new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
     this.raycaster.setFromCamera(ndc, this.camera);
     const hit = this.raycaster.intersectObject(fish.mesh.group, true)[0];
@@ -154,6 +156,20 @@ export class FishView {
   highlightBody(i: number | null): void {
     this.fish[0]?.mesh.highlight(i);
     this.requestRender();
+  }
+
+  /**
+   * The view's WebGL renderer, created at the first use (the first draw): a context and
+   * its shaders cost main thread and GPU-process time, which a scene that has not drawn
+   * yet (the page still loading, the cell far away) should not take.
+   */
+  get renderer(): THREE.WebGLRenderer {
+    if (!this.gl) {
+      this.gl = new THREE.WebGLRenderer({ canvas: this.canvas, antialias: true });
+      this.gl.setPixelRatio(Math.min(2, window.devicePixelRatio));
+      this.gl.setSize(this.size[0], this.size[1], false);
+    }
+    return this.gl;
   }
 
   requestRender(): void {
@@ -197,8 +213,8 @@ export class FishView {
     this.fish = [];
     this.goals?.dispose();
     this.water.dispose();
-    this.renderer.dispose();
-    this.renderer.domElement.remove();
+    this.gl?.dispose();
+    this.canvas.remove();
   }
 
   private showFrame(frame: number): void {
@@ -251,9 +267,10 @@ export class FishView {
 
   private fit(): void {
     const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
-    this.renderer.setSize(w, h, false);
-    this.renderer.domElement.style.width = "100%";
-    this.renderer.domElement.style.height = "100%";
+    this.size = [w, h];
+    this.gl?.setSize(w, h, false);
+    this.canvas.style.width = "100%";
+    this.canvas.style.height = "100%";
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     this.requestRender();

@@ -33,6 +33,12 @@ const PYSIM_DIR = "/home/pyodide/app";
 
 export async function boot(report: Report): Promise<Python> {
   report("python", 0, "loading Python…");
+  // Fetched while Pyodide boots (the network is idle then; Python's start is CPU).
+  const zip = fetch(assetURL("pysim.zip")).then(async (res) => {
+    if (!res.ok) throw new Error(`could not fetch pysim.zip: HTTP ${res.status}`);
+    return res.arrayBuffer();
+  });
+  zip.catch(() => {}); // awaited below; not an unhandled rejection meanwhile
   const indexURL = assetURL("pyodide/");
   // Imported at run time from our origin, not bundled: pyodide.mjs locates its
   // .wasm and stdlib relative to indexURL.
@@ -52,12 +58,10 @@ export async function boot(report: Report): Promise<Python> {
   report("numpy", 1, "numpy ready");
 
   report("engine", 0, "loading engine…");
-  const res = await fetch(assetURL("pysim.zip"));
-  if (!res.ok) throw new Error(`could not fetch pysim.zip: HTTP ${res.status}`);
-  const zip = await res.arrayBuffer();
+  const archive = await zip;
   report("engine", 0.5, "unpacking engine…");
   py.FS.mkdirTree(PYSIM_DIR);
-  py.unpackArchive(zip, "zip", { extractDir: PYSIM_DIR });
+  py.unpackArchive(archive, "zip", { extractDir: PYSIM_DIR });
   const sys = py.pyimport("sys") as PyProxy & { path: { insert(i: number, p: string): void } };
   sys.path.insert(0, PYSIM_DIR);
   sys.destroy();
