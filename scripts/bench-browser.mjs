@@ -13,7 +13,7 @@
 // - navigation -> first swim, and one paper-scale iteration (50 genomes x 4 goals x 300
 //   steps) in the page's worker against the same call in CPython.
 // --load-only times the first visits only (no swim, iteration or second visit): quick.
-//   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--load-only] [--why] [--port P]
+//   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--load-only] [--why] [--port P] [--out DIR]
 import { spawn, spawnSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { join } from "node:path";
@@ -24,6 +24,9 @@ const args = process.argv.slice(2);
 const opt = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? Number(args[i + 1]) || fallback : fallback; };
 const runs = opt("--runs", 3);
 const PORT = opt("--port", 4174);
+// --out DIR: serve another build than dist/ (e.g. to compare two builds; relative to web/,
+// as vite's outDir: `npx vite build --outDir ../dist-b` then `--out ../dist-b`)
+const outDir = args.includes("--out") ? ["--outDir", args[args.indexOf("--out") + 1]] : [];
 // --load-only: the first visits only (app and bare page), no swim, iteration or second visit.
 const loadOnly = args.includes("--load-only");
 const iteration = !args.includes("--no-iteration") && !loadOnly;
@@ -39,7 +42,7 @@ if (!args.includes("--no-build")) {
   if (r.status !== 0) process.exit(r.status ?? 1);
 }
 
-const server = spawn(join(ROOT, "node_modules", ".bin", "vite"), ["preview", "--port", String(PORT), "--strictPort", "--host", "127.0.0.1"], { cwd: ROOT, stdio: "ignore" });
+const server = spawn(join(ROOT, "node_modules", ".bin", "vite"), ["preview", ...outDir, "--port", String(PORT), "--strictPort", "--host", "127.0.0.1"], { cwd: ROOT, stdio: "ignore" });
 const url = `http://127.0.0.1:${PORT}/`;
 for (let i = 0; ; i++) {
   try { if ((await fetch(url)).ok) break; } catch { /* not up yet */ }
