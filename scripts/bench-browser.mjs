@@ -104,7 +104,7 @@ function readStages(stages, ready, into, start, tail) {
   if (first) start.push(first[2] / 1000);
   if (engine) tail.push(ready - engine[2] / 1000);
 }
-const longFrames = [], longTasks = [];
+const longFrames = [], longTasks = [], afterFrames = [];
 
 async function runBare() {
   const context = await newContext();
@@ -129,8 +129,12 @@ async function runApp() {
   longFrames.push(...long.frames);
   // The work put off until after ready (scenes' first draws, idle work) must not block either.
   await page.waitForTimeout(AFTER_READY_S * 1000);
-  longestAfter.push(await page.evaluate((t) => Math.max(0, ...window.__long.tasks
-    .filter(([s]) => s > t * 1000 && s <= (t + 5) * 1000).map(([, d]) => d)), ready) / 1000);
+  const after = await page.evaluate((t) => ({
+    tasks: window.__long.tasks.filter(([s]) => s > t * 1000 && s <= (t + 5) * 1000),
+    frames: window.__long.frames.filter((f) => f.start > t * 1000 && f.start <= (t + 5) * 1000),
+  }), ready);
+  longestAfter.push(Math.max(0, ...after.tasks.map(([, d]) => d)) / 1000);
+  afterFrames.push(...after.frames);
   const stages = await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at]));
   readStages(stages, ready, stageTimes, appStart, appTail);
   const described = await page.evaluate(() => performance.getEntriesByName("described")[0]?.startTime / 1000);
@@ -211,7 +215,12 @@ if (iteration) {
 if (why) {
   console.log(`\nlongest tasks during load (ms at s): ${longTasks.sort((a, b) => b[1] - a[1]).slice(0, 8).map(([t, d]) => `${Math.round(d)} at ${(t / 1000).toFixed(2)}`).join(", ")}`);
   console.log("longest animation frames during load (ms; the scripts in each):");
-  for (const f of longFrames.sort((a, b) => b.duration - a.duration).slice(0, 8)) {
-    console.log(`  ${Math.round(f.duration)} ms at ${(f.start / 1000).toFixed(2)} s: ${f.scripts.sort((a, b) => b.d - a.d).slice(0, 4).map((s) => `${s.d} ${s.src}`).join(" | ")}`);
-  }
+  const show = (frames) => {
+    for (const f of frames.sort((a, b) => b.duration - a.duration).slice(0, 8)) {
+      console.log(`  ${Math.round(f.duration)} ms at ${(f.start / 1000).toFixed(2)} s: ${f.scripts.sort((a, b) => b.d - a.d).slice(0, 4).map((s) => `${s.d} ${s.src}`).join(" | ")}`);
+    }
+  };
+  show(longFrames);
+  console.log(`longest animation frames in the ${AFTER_READY_S} s after ready:`);
+  show(afterFrames);
 }

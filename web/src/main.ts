@@ -53,6 +53,7 @@ const pageReady = new Promise<void>((r) => { pageIsReady = r; });
 const idle = idleAfter(pageReady);
 void idle().then(registerServiceWorker);
 void idle().then(openScenes);
+plots.holdUntil(idle());
 
 const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
 

@@ -11,20 +11,25 @@ import { Plot, type PlotOptions, type PlotRenderer } from "./plot";
 const FRAME_BUDGET_MS = 30;
 
 export class PlotHub implements PlotRenderer {
-  readonly renderer: THREE.WebGLRenderer;
+  private gl: THREE.WebGLRenderer | null = null;
   private readonly plots = new Set<Plot>();
   private readonly dirty = new Set<Plot>();
   private queued = false;
+  private held = false;
   private readonly seen = new WeakSet<THREE.Material>();
   /** plot frames drawn (tests check rendering stops when nothing changes) */
   renders = 0;
 
-  constructor() {
-    const canvas = document.createElement("canvas");
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: false });
-    this.renderer.setPixelRatio(1); // the hub sizes in device pixels itself
-    this.renderer.setSize(1, 1, false);
-    this.renderer.setScissorTest(true);
+  /** The shared renderer, made at the first draw (no WebGL context while the page loads). */
+  get renderer(): THREE.WebGLRenderer {
+    if (!this.gl) {
+      const canvas = document.createElement("canvas");
+      this.gl = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: false });
+      this.gl.setPixelRatio(1); // the hub sizes in device pixels itself
+      this.gl.setSize(1, 1, false);
+      this.gl.setScissorTest(true);
+    }
+    return this.gl;
   }
 
   create(container: HTMLElement, options: PlotOptions): Plot {
@@ -33,10 +38,26 @@ export class PlotHub implements PlotRenderer {
     return p;
   }
 
+  /**
+   * Hold every draw until `until` resolves (main.ts: idle time after ready), then draw
+   * what changed meanwhile: a plot's first draws (its line shaders) took main-thread and
+   * GPU-process time from Python's boot on two cores.
+   */
+  holdUntil(until: Promise<unknown>): void {
+    this.held = true;
+    void until.finally(() => {
+      this.held = false;
+      if (this.dirty.size > 0 && !this.queued) {
+        this.queued = true;
+        requestAnimationFrame(() => this.drawDirty());
+      }
+    });
+  }
+
   /** Called by a plot that changed. */
   request(p: Plot): void {
     this.dirty.add(p);
-    if (this.queued) return;
+    if (this.queued || this.held) return;
     this.queued = true;
     requestAnimationFrame(() => this.drawDirty());
   }
@@ -97,6 +118,6 @@ export class PlotHub implements PlotRenderer {
 
   dispose(): void {
     for (const p of [...this.plots]) p.dispose();
-    this.renderer.dispose();
+    this.gl?.dispose();
   }
 }
