@@ -105,6 +105,12 @@ class RunConfig:
         return d
 
 
+def decode(config: RunConfig, genomes) -> genome.Decoded:
+    """Genomes (P, n) of this configuration's layout -> Decoded (genes not evolved take
+    the configuration's engine parameters)."""
+    return genome.decode(config.layout, genomes, genome.defaults_from_params(config.model_params))
+
+
 def default_evaluate(model, decoded):
     from .rollout import evaluate
 
@@ -126,6 +132,7 @@ class Run:
         self.best_fitness = -np.inf
         self.best_per_goal: Any = None  # (4,)
         self._stop = False
+        self._pending: Any = None  # (x, phase, t0, optimiser state before) between ask and tell
 
     # the model is built on first use: a stand-in evaluate may not need the engine
     @property
@@ -141,16 +148,47 @@ class Run:
         return self.iteration >= self.config.iterations
 
     def decode(self, genomes) -> genome.Decoded:
-        p = self.config.model_params
-        return genome.decode(self.layout, genomes, genome.defaults_from_params(p))
+        return decode(self.config, genomes)
 
     def step(self) -> dict:
-        """One iteration; returns its progress record."""
+        """One iteration; returns its progress record (ask, evaluate, tell in one call)."""
+        x = self.ask()
+        return self.tell(self.evaluate_genomes(x))
+
+    # The three parts of step(), for a pool that evaluates chunks of the population
+    # elsewhere (the page's workers): a genome scores the same bits alone as in any batch,
+    # so evaluating whole-genome chunks and joining them in order gives step()'s bits.
+    def ask(self):
+        """The population to evaluate this iteration, (P, n). The optimiser's state before
+        the ask is kept until tell(), so a checkpoint taken in between is the one before."""
+        if self._pending is not None:
+            raise RuntimeError("Run.ask: the previous population has not been told yet")
+        before = self.opt.state_dict()
         t0 = time.perf_counter()
         phase = self.opt.phase  # the phase that made this population
         x = self.opt.ask()
-        res = self.evaluate(self.model, self.decode(x))
+        self._pending = (x, phase, t0, before)
+        return x
+
+    def evaluate_genomes(self, x):
+        """Evaluate genomes (P, n) on the four goals: an Evaluation (fitness, per_goal, flags)."""
+        return self.evaluate(self.model, self.decode(x))
+
+    @property
+    def pending(self):
+        """The population asked and not told yet, (P, n), or None."""
+        return None if self._pending is None else self._pending[0]
+
+    def tell(self, res) -> dict:
+        """Give the asked population's evaluation (fitness (P,), per_goal (P, 4), flags (P,))
+        back; returns the iteration's progress record. `seconds` runs from ask() to here."""
+        if self._pending is None:
+            raise RuntimeError("Run.tell: nothing asked")
+        x, phase, t0, _ = self._pending
         f = clean_fitness(res.fitness)
+        if len(f) != len(x):
+            raise ValueError(f"Run.tell: {len(f)} fitness values for a population of {len(x)}")
+        self._pending = None
         per_goal = np.asarray(res.per_goal, dtype=float).reshape(len(x), N_GOALS)
         flags = np.asarray(getattr(res, "flags", np.zeros(len(x), bool)), bool)
         ok = np.isfinite(f)
@@ -204,7 +242,8 @@ class Run:
                 "fitness": fnum(self.best_fitness),
                 "per_goal": arr(self.best_per_goal),
             },
-            "optimizer_state": self.opt.state_dict(),
+            # between ask and tell: the state before the ask (a resume asks the same again)
+            "optimizer_state": self.opt.state_dict() if self._pending is None else self._pending[3],
         }
 
     @classmethod

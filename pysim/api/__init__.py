@@ -36,6 +36,8 @@ from ..errors import FieldError
 from .describe import describe, layouts_by_groups
 from .files import MATCH_RTOL, file_check, genome_analyse, genome_file
 from .runs import (
+    evaluate_genomes,
+    evolution_ask,
     evolution_best,
     evolution_check,
     evolution_checkpoint,
@@ -43,6 +45,7 @@ from .runs import (
     evolution_start,
     evolution_step,
     evolution_stop,
+    evolution_tell,
 )
 from .simulate import MAX_STEPS, bench_iteration, simulate
 
@@ -55,6 +58,9 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
     "simulate": (simulate, "arrays"),
     "evolution_start": (evolution_start, "json"),
     "evolution_step": (evolution_step, "json"),
+    "evolution_ask": (evolution_ask, "arrays"),
+    "evaluate_genomes": (evaluate_genomes, "arrays"),
+    "evolution_tell": (evolution_tell, "json"),
     "evolution_best": (evolution_best, "json"),
     "evolution_stop": (evolution_stop, "json"),
     "bench_iteration": (bench_iteration, "json"),
@@ -127,6 +133,9 @@ __all__ = [
     "evolution_start",
     "evolution_step",
     "evolution_stop",
+    "evolution_tell",
+    "evolution_ask",
+    "evaluate_genomes",
     "file_check",
     "genome_analyse",
     "genome_file",

@@ -14,10 +14,14 @@ import dataclasses
 import itertools
 from typing import Any
 
+import numpy as np
+
 from .. import files, genome
 from ..errors import FieldError
-from ..evolution import ConfigError, Run, RunConfig
+from ..evolution import ConfigError, Run, RunConfig, decode
+from ..model import N_GOALS
 from ..params import PARAMS
+from ..rollout import Evaluation, evaluate
 from . import checks
 
 # protocol field -> RunConfig field (the engine keeps its own names)
@@ -117,12 +121,89 @@ def evolution_start(config) -> dict:
     return dict(runId=_register(run), genomeLength=int(run.layout.n))
 
 
-def evolution_step(d) -> dict:
-    """One iteration; the protocol's ProgressRecord, with pysim's own record as `raw`."""
+def _stepping(d) -> Run:
     run = _run(d)
     if run.done:
         raise FieldError("runId", f"a run with iterations left (it has finished its {run.config.iterations})", d.get("runId"))
-    rec = run.step()
+    return run
+
+
+def evolution_step(d) -> dict:
+    """One iteration; the protocol's ProgressRecord, with pysim's own record as `raw`.
+    The same as evolution_ask, evaluate_genomes of the whole population, evolution_tell."""
+    run = _stepping(d)
+    if run.pending is not None:
+        raise FieldError("runId", "a run whose asked population has been told (evolution_tell)", d.get("runId"))
+    return _record(run, run.step())
+
+
+# -- the pool's split of evolution_step (web/src/evolution/pool.ts) ------------------------
+# ask -> the population as one flat float64 array ("arrays" transport: a Float64Array in the
+# page); evaluate_genomes(chunk) on any worker -> fitness, perGoal, flags as float64 arrays;
+# tell(all chunks joined in order) -> the ProgressRecord evolution_step would have returned.
+# Arrays go into Python as JSON text (shortest repr: exact; non-finite numbers as the
+# strings "NaN", "Infinity", "-Infinity").
+
+
+def evolution_ask(d) -> dict:
+    """The next population of a run, flat (population x genomeLength, row-major). A run asked
+    again before it is told gets the same population."""
+    run = _stepping(d)
+    x = run.pending if run.pending is not None else run.ask()
+    x = np.ascontiguousarray(x, dtype=np.float64)
+    return dict(genomes=x.reshape(-1), population=int(x.shape[0]), genomeLength=int(x.shape[1]), iteration=run.iteration + 1)
+
+
+def _floats(value, field: str, n: int | None = None) -> np.ndarray:
+    """A JSON list of numbers (or "NaN", "Infinity", "-Infinity") -> float64 array."""
+    if not isinstance(value, list) or (n is not None and len(value) != n):
+        raise FieldError(field, "a list of numbers" + ("" if n is None else f" of length {n}"), type(value).__name__)
+    try:
+        if any(isinstance(v, bool) for v in value):
+            raise ValueError
+        return np.array([float(v) for v in value], dtype=np.float64)
+    except (TypeError, ValueError):
+        raise FieldError(field, "numbers (or 'NaN', 'Infinity', '-Infinity')", "a list with other values") from None
+
+
+def evaluate_genomes(d) -> dict:
+    """Evaluate whole genomes: {genomes (flat, population x genomeLength), population, and
+    runId (a run in this worker) or config (a protocol EvolutionConfig)} -> {fitness,
+    perGoal (flat, population x 4), flags (1.0: some goal's fish diverged)} as float64
+    arrays. A genome scores the same bits here as in its whole population."""
+    d = checks.obj(d, "request")
+    if d.get("runId") is not None:
+        run = _run(d)
+        cfg, model = run.config, run.model
+    else:
+        cfg = run_config(d.get("config"))
+        model = checks.model(cfg.model_params)
+    population = checks.integer(d, "population", 1, 1, 10000, "request")
+    n = int(cfg.layout.n)
+    x = _floats(d.get("genomes"), "genomes", population * n).reshape(population, n)
+    res = evaluate(model, decode(cfg, x))
+    return dict(
+        fitness=np.asarray(res.fitness, dtype=np.float64).reshape(-1),
+        perGoal=np.asarray(res.per_goal, dtype=np.float64).reshape(-1),
+        flags=np.asarray(res.flags, dtype=np.float64).reshape(-1),
+    )
+
+
+def evolution_tell(d) -> dict:
+    """Finish the asked iteration with its evaluation {runId, fitness, perGoal, flags}
+    (every genome, in the asked order): the ProgressRecord evolution_step returns."""
+    run = _stepping(d)
+    x = run.pending
+    if x is None:
+        raise FieldError("runId", "a run with an asked population (evolution_ask first)", d.get("runId"))
+    P = len(x)
+    fitness = _floats(d.get("fitness"), "fitness", P)
+    per_goal = _floats(d.get("perGoal"), "perGoal", P * N_GOALS).reshape(P, N_GOALS)
+    flags = _floats(d.get("flags"), "flags", P) != 0
+    return _record(run, run.tell(Evaluation(fitness, per_goal, flags, np.zeros((P, N_GOALS)))))
+
+
+def _record(run: Run, rec: dict) -> dict:
     return dict(
         iteration=int(rec["iteration"]),
         phase=str(rec["phase"]),

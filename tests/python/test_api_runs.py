@@ -170,8 +170,11 @@ def test_every_worker_function_is_in_the_table_with_its_transport():
         "genome_file",
         "layouts_by_groups",
         "genome_analyse",
+        "evolution_ask",
+        "evaluate_genomes",
+        "evolution_tell",
     }
-    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate"]
+    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate", "evolution_ask", "evaluate_genomes"]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
 
 
