@@ -146,12 +146,18 @@ def evolution_step(d) -> dict:
 
 
 def evolution_ask(d) -> dict:
-    """The next population of a run, flat (population x genomeLength, row-major). A run asked
-    again before it is told gets the same population."""
+    """The next population of a run, flat (population x genomeLength, row-major), and the
+    run's configuration. A run asked again before it is told gets the same population."""
     run = _stepping(d)
     x = run.pending if run.pending is not None else run.ask()
     x = np.ascontiguousarray(x, dtype=np.float64)
-    return dict(genomes=x.reshape(-1), population=int(x.shape[0]), genomeLength=int(x.shape[1]), iteration=run.iteration + 1)
+    return dict(
+        genomes=x.reshape(-1),
+        population=int(x.shape[0]),
+        genomeLength=int(x.shape[1]),
+        iteration=run.iteration + 1,
+        config=protocol_config(run.config),  # what another worker evaluates it for
+    )
 
 
 def _floats(value, field: str, n: int | None = None) -> np.ndarray:

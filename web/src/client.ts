@@ -4,7 +4,7 @@
 // a fatal Python error, a failed boot, or killed without a word, as by running out of
 // memory) is noticed, reported and replaced by a new one, booted in stages again.
 import type {
-  EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, RequestBody, RequestType, ResultMap, WorkerMessage,
+  AskedPopulation, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, RequestBody, RequestType, ResultMap, WorkerMessage,
 } from "./protocol";
 
 /** A Python (or worker) error, with the exception's text. */
@@ -118,6 +118,7 @@ export class WorkerClient {
   private evolutionListeners = new Set<Listener<{ runId: string; state: EvolutionState; message?: string }>>();
   private errorListeners = new Set<Listener<PythonError>>();
   private deathListeners = new Set<Listener<WorkerDeath>>();
+  private evaluateListeners = new Set<Listener<{ runId: string; asked: AskedPopulation }>>();
   /** every stage reported since the last (re)start, in order */
   readonly stages: StageEvent[] = [];
 
@@ -142,6 +143,9 @@ export class WorkerClient {
   onError(f: Listener<PythonError>): () => void { return add(this.errorListeners, f); }
   /** a worker died on its own; its runs are gone, a new worker is starting */
   onDeath(f: Listener<WorkerDeath>): () => void { return add(this.deathListeners, f); }
+  /** the running loop asked a population for the page's pool to evaluate (evolution/pool.ts
+   * answers with evolve.tell); only sent while the worker was told a pool size above 1 */
+  onEvaluate(f: Listener<{ runId: string; asked: AskedPopulation }>): () => void { return add(this.evaluateListeners, f); }
 
   /**
    * Send a request; its promise settles with the worker's answer. If the worker dies
@@ -318,6 +322,9 @@ export class WorkerClient {
         for (const f of this.evolutionListeners) {
           f({ runId: msg.runId, state: msg.state, ...(msg.message === undefined ? {} : { message: msg.message }) });
         }
+        return;
+      case "evaluate":
+        for (const f of this.evaluateListeners) f({ runId: msg.runId, asked: msg.asked });
         return;
     }
   }

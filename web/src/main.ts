@@ -10,6 +10,7 @@ import { ParamTable } from "./notebook/params";
 import { CELLS, CELL_IDS } from "./notebook/registry";
 import { registerServiceWorker } from "./offline";
 import { PlotHub } from "./plot/hub";
+import { pagePool } from "./evolution/pool";
 import type { Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
 import { showError, showStage, watchDeaths } from "./ui/loading";
@@ -50,6 +51,8 @@ let pageIsReady!: () => void;
 const pageReady = new Promise<void>((r) => { pageIsReady = r; });
 const idle = idleAfter(pageReady);
 void idle().then(registerServiceWorker);
+// The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).
+void idle().then(() => { pagePool(client).start(); });
 
 const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
 

@@ -324,6 +324,24 @@ export interface RunFile { format: "pysim-run"; iteration: number; [field: strin
 /** A pysim-genome file, as exported. */
 export interface GenomeFile { format: "pysim-genome"; [field: string]: Json }
 
+// ---------------------------------------------------------------- the evaluation pool
+
+/** A run's next population, flat (population x genomeLength, row-major), and the run's
+ * configuration (what another worker evaluates it for). */
+export interface AskedPopulation {
+  genomes: Float64Array; population: number; genomeLength: number; iteration: number; config: EvolutionConfig;
+}
+
+/** What a chunk of genomes is evaluated for: a run in this worker, or a configuration
+ * (any worker: it builds the model from the configuration's parameters). */
+export type EvaluateRef = { runId: string } | { config: EvolutionConfig };
+
+/** Per genome: fitness, per-goal fitness (flat, population x 4), flags (1: diverged). */
+export interface ChunkEvaluation { fitness: Float64Array; perGoal: Float64Array; flags: Float64Array }
+
+/** A worker's memory: the size of its Wasm heap (Pyodide's linear memory), bytes. */
+export interface WorkerMemory { wasmHeapBytes: number }
+
 // ---------------------------------------------------------------- page -> worker
 
 export type Request =
@@ -336,6 +354,15 @@ export type Request =
   | { id: number; type: "evolve.stop"; runId: string }
   | { id: number; type: "evolve.best"; runId: string }
   | { id: number; type: "bench.iteration"; population: number; steps: number; repeats: number }
+  // the evaluation pool (web/src/evolution/pool.ts): how many workers evaluate (> 1: the
+  // running loop posts each population as an "evaluate" message and waits for
+  // evolve.tell), one iteration split (ask, evaluate chunks anywhere, tell), and the
+  // worker's memory
+  | { id: number; type: "evolve.pool"; size: number }
+  | { id: number; type: "evolve.ask"; runId: string }
+  | { id: number; type: "evolve.evaluate"; ref: EvaluateRef; genomes: Float64Array; population: number }
+  | { id: number; type: "evolve.tell"; runId: string; evaluation: ChunkEvaluation }
+  | { id: number; type: "memory" }
   // run files: validate a configuration, checkpoint a run as a pysim-run file, resume one
   // (checkpoint or imported file; the run comes back paused), validate an imported file,
   // write a pysim-genome file
@@ -365,6 +392,11 @@ export interface ResultMap {
   "evolve.stop": { state: EvolutionState };
   "evolve.best": { genome: number[]; fitness: number; groups: string[] };
   "bench.iteration": { seconds: number[]; fishSteps: number };
+  "evolve.pool": { size: number };
+  "evolve.ask": AskedPopulation;
+  "evolve.evaluate": ChunkEvaluation;
+  "evolve.tell": ProgressRecord;
+  "memory": WorkerMemory;
   "evolve.check": { config: EvolutionConfig; genomeLength: number; experiment: number | null };
   "evolve.checkpoint": RunFile;
   "evolve.restore": RunSummary & { runId: string; genomeLength: number };
@@ -396,7 +428,9 @@ export type WorkerMessage =
   // checkpoint: the run as a pysim-run file right after this iteration, for iterations
   // made while running (taken before the next one starts, so a crash loses at most one)
   | { kind: "progress"; runId: string; record: ProgressRecord; checkpoint?: Json }
-  | { kind: "evolution"; runId: string; state: EvolutionState; message?: string };
+  | { kind: "evolution"; runId: string; state: EvolutionState; message?: string }
+  // the running loop's population, for the page's pool to evaluate (answered by evolve.tell)
+  | { kind: "evaluate"; runId: string; asked: AskedPopulation };
 
 /** Request without its id, as the client's callers write it. */
 export type RequestBody<T extends RequestType> = Omit<Extract<Request, { type: T }>, "id">;

@@ -13,6 +13,8 @@ import type { LoadRequest } from "../evolution/events";
 import "../evolution/evolution.css";
 import { ConfigForm } from "../evolution/form";
 import { EvolutionSession, type SessionState } from "../evolution/session";
+import { pagePool } from "../evolution/pool";
+import { PoolControl } from "../evolution/poolview";
 import { ProgressLine } from "../evolution/progress";
 import { ReplayScene } from "../evolution/replay";
 import { crashOffer, resumeOffer } from "../evolution/resume";
@@ -73,7 +75,9 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   }, () => {});
   const form = new ConfigForm(d, (config) => ctx.client.request({ type: "evolve.check", config }));
   await form.init();
-  controls.append(form.el);
+  const pool = pagePool(ctx.client);
+  const workers = new PoolControl(pool);
+  controls.append(form.el, workers.el);
 
   const say = (text: string, error = false): void => {
     status.classList.toggle("is-error", error);
@@ -214,7 +218,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   progress.update(session);
   publish();
   return {
-    api: { session, form, chart, view, replay },
+    api: { session, form, chart, view, replay, pool },
     dispose() { view.dispose(); chart.plot.dispose(); },
   };
 }

@@ -9,6 +9,9 @@ import * as s from "./schemas";
 
 type Overrides = { [name: string]: number | string | boolean };
 type RunRef = { runId: string };
+/** A float64 array on its way into pysim: numbers, and the non-finite ones as "NaN",
+ * "Infinity", "-Infinity" (JSON has no literal for them; Python's float() reads these). */
+export type Wire = (number | string)[];
 type GenomeRef = { groups: string[]; genome: number[]; params?: Overrides; fitness?: number | null };
 
 export const FUNCTIONS = {
@@ -16,6 +19,9 @@ export const FUNCTIONS = {
   simulate: { transport: "arrays", result: s.trajectory },
   evolution_start: { transport: "json", result: s.results.evolutionStart },
   evolution_step: { transport: "json", result: s.progressRecord },
+  evolution_ask: { transport: "arrays", result: s.results.evolutionAsk },
+  evaluate_genomes: { transport: "arrays", result: s.results.evaluateGenomes },
+  evolution_tell: { transport: "json", result: s.progressRecord },
   evolution_best: { transport: "json", result: s.results.evolutionBest },
   evolution_stop: { transport: "json", result: s.results.evolutionStop },
   bench_iteration: { transport: "json", result: s.results.benchIteration },
@@ -28,6 +34,11 @@ export const FUNCTIONS = {
   genome_analyse: { transport: "json", result: s.genomeAnalysis },
 } as const satisfies Record<string, { transport: "json" | "arrays"; result: v.GenericSchema }>;
 
+/** A float64 array -> Wire: exact (JSON writes each double in its shortest round-trip form). */
+export function wire(a: Float64Array): Wire {
+  return Array.from(a, (x) => (Number.isFinite(x) ? x : String(x)));
+}
+
 export type FunctionName = keyof typeof FUNCTIONS;
 
 /** What each function takes (pysim checks every field and raises FieldError). */
@@ -36,6 +47,10 @@ export interface Args {
   simulate: SimulateRequest;
   evolution_start: EvolutionConfig;
   evolution_step: RunRef;
+  evolution_ask: RunRef;
+  // float64 arrays go in as lists (JSON text; non-finite numbers as strings, see call.ts)
+  evaluate_genomes: ({ runId: string } | { config: EvolutionConfig }) & { genomes: Wire; population: number };
+  evolution_tell: RunRef & { fitness: Wire; perGoal: Wire; flags: Wire };
   evolution_best: RunRef;
   evolution_stop: RunRef;
   bench_iteration: { population: number; steps: number; repeats: number };

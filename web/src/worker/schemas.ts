@@ -183,6 +183,8 @@ export const results = {
   evolutionCheck: v.strictObject({ config: evolutionConfig, genomeLength: count, experiment }),
   evolutionRestore: v.strictObject({ ...runSummaryEntries, runId: v.string(), genomeLength: count }),
   layoutsByGroups: layouts,
+  evolutionAsk: v.strictObject({ genomes: f64, population: count, genomeLength: count, iteration: count, config: evolutionConfig }),
+  evaluateGenomes: v.strictObject({ fitness: f64, perGoal: f64, flags: f64 }),
 };
 
 // ---------------------------------------------------------------- schema == protocol type
@@ -213,10 +215,12 @@ const same: {
   bench: Same<Out<typeof results.benchIteration>, ResultMap["bench.iteration"]>;
   check: Same<Out<typeof results.evolutionCheck>, ResultMap["evolve.check"]>;
   restore: Same<Out<typeof results.evolutionRestore>, ResultMap["evolve.restore"]>;
+  ask: Same<Out<typeof results.evolutionAsk>, ResultMap["evolve.ask"]>;
+  evaluate: Same<Out<typeof results.evaluateGenomes>, ResultMap["evolve.evaluate"]>;
 } = {
   paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
   description: true, trajectory: true, config: true, progress: true, history: true, best: true,
   summary: true, runFile: true, genomeFile: true, analysis: true, start: true, bestOf: true, bench: true,
-  check: true, restore: true,
+  check: true, restore: true, ask: true, evaluate: true,
 };
 void same;

@@ -8,6 +8,7 @@ import type {
 import { die, holdLifeLock, isFatal } from "./alive";
 import { boot, type Python } from "./boot";
 import { callPysim as call, describeError, transferables } from "./call";
+import { wire } from "./functions";
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -38,8 +39,12 @@ const booting: Promise<Python> = holdLifeLock().then(() => boot(reportStage)).th
 interface Run {
   state: EvolutionState;
   timer: ReturnType<typeof setTimeout> | null;
+  /** the running loop asked a population and waits for the page's pool to tell it */
+  awaiting: boolean;
 }
 const runs = new Map<string, Run>();
+/** How many workers the page's pool evaluates with (evolve.pool); 1: this one, in one call. */
+let poolSize = 1;
 
 function getRun(runId: string): Run {
   const run = runs.get(runId);
@@ -54,7 +59,11 @@ function setState(runId: string, run: Run, state: EvolutionState, message?: stri
 
 /** One iteration in Python; posts its progress record (with the run's checkpoint). */
 function stepOnce(py: Python, runId: string, run: Run, withCheckpoint = false): ProgressRecord {
-  const record = call(py, "evolution_step", { runId });
+  return finish(py, runId, run, call(py, "evolution_step", { runId }), withCheckpoint);
+}
+
+/** After an iteration: post its record (and the checkpoint); done when it was the last. */
+function finish(py: Python, runId: string, run: Run, record: ProgressRecord, withCheckpoint: boolean): ProgressRecord {
   const checkpoint = withCheckpoint ? call(py, "evolution_checkpoint", { runId }) : undefined;
   post({ kind: "progress", runId, record, ...(checkpoint === undefined ? {} : { checkpoint }) });
   if (record.done) setState(runId, run, "done");
@@ -63,11 +72,18 @@ function stepOnce(py: Python, runId: string, run: Run, withCheckpoint = false): 
 
 /** Iterate while running; each iteration is its own task so messages interleave. */
 function schedule(py: Python, runId: string, run: Run): void {
-  if (run.timer !== null) return;
+  if (run.timer !== null || run.awaiting) return;
   run.timer = setTimeout(() => {
     run.timer = null;
     if (run.state !== "running") return;
     try {
+      if (poolSize > 1) {
+        // the page's pool evaluates it, in chunks on its workers; evolve.tell continues
+        const asked = call(py, "evolution_ask", { runId });
+        run.awaiting = true;
+        post({ kind: "evaluate", runId, asked }, transferables(asked));
+        return;
+      }
       stepOnce(py, runId, run, true);
     } catch (e) {
       if (isFatal(e)) { die(e); return; } // the page replaces this worker and offers the checkpoint
@@ -98,7 +114,7 @@ const handlers: Handlers = {
   simulate: (py, r) => call(py, "simulate", r.req),
   "evolve.start": (py, r) => {
     const out = call(py, "evolution_start", r.config);
-    const run: Run = { state: r.run ? "running" : "paused", timer: null };
+    const run: Run = { state: r.run ? "running" : "paused", timer: null, awaiting: false };
     runs.set(out.runId, run);
     setState(out.runId, run, run.state);
     if (r.run) schedule(py, out.runId, run);
@@ -108,7 +124,33 @@ const handlers: Handlers = {
     const run = getRun(r.runId);
     if (run.state === "running") throw new Error("pause the run before stepping it by hand");
     if (run.state !== "paused") throw new Error(`run ${r.runId} is ${run.state}`);
+    if (run.awaiting) throw new Error("the last iteration is still being evaluated; step again in a moment");
     return stepOnce(py, r.runId, run);
+  },
+  "evolve.pool": (_py, r) => {
+    poolSize = Math.max(1, Math.floor(r.size));
+    return { size: poolSize };
+  },
+  "evolve.ask": (py, r) => {
+    const run = getRun(r.runId);
+    if (run.state === "running" && !run.awaiting) throw new Error("pause the run before stepping it by hand");
+    return call(py, "evolution_ask", { runId: r.runId });
+  },
+  "evolve.evaluate": (py, r) => call(py, "evaluate_genomes", { ...r.ref, genomes: wire(r.genomes), population: r.population }),
+  "evolve.tell": (py, r) => {
+    const run = getRun(r.runId);
+    const e = r.evaluation;
+    const record = call(py, "evolution_tell", { runId: r.runId, fitness: wire(e.fitness), perGoal: wire(e.perGoal), flags: wire(e.flags) });
+    const loop = run.awaiting; // the running loop asked it (not a step by hand)
+    run.awaiting = false;
+    finish(py, r.runId, run, record, loop);
+    if (run.state === "running") schedule(py, r.runId, run);
+    return record;
+  },
+  memory: (py) => {
+    // the Wasm heap: Pyodide's linear memory, nearly all of a worker's footprint
+    const heap = (py as unknown as { _module?: { HEAP8?: Int8Array } })._module?.HEAP8;
+    return { wasmHeapBytes: heap?.length ?? 0 };
   },
   "evolve.pause": (_py, r) => {
     const run = getRun(r.runId);
@@ -135,7 +177,7 @@ const handlers: Handlers = {
   "evolve.checkpoint": (py, r) => call(py, "evolution_checkpoint", { runId: r.runId }),
   "evolve.restore": (py, r) => {
     const out = call(py, "evolution_restore", { file: r.file });
-    const run: Run = { state: "paused", timer: null };
+    const run: Run = { state: "paused", timer: null, awaiting: false };
     runs.set(out.runId, run);
     setState(out.runId, run, run.state);
     return out;

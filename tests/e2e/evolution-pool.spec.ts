@@ -1,0 +1,103 @@
+// The page's evaluation pool (web/src/evolution/pool.ts): a tiny evolution at W = 2 gives
+// the fitness and best genome of W = 1 bit for bit, and so does one whose second worker is
+// killed in the middle of a chunk (the chunk is run again on the notebook's worker).
+import type {} from "../../web/src/app";
+import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
+import type { EvaluationPool } from "../../web/src/evolution/pool";
+import { openSharedNotebook, showCell } from "./notebook-helpers";
+import { waitAttr, waitFor } from "./wait";
+
+test.describe.configure({ mode: "serial" });
+
+let context: BrowserContext;
+let page: Page;
+let cell: Locator;
+
+interface EvoApi {
+  session: {
+    state: string; history: { best: number[]; mean: number[]; phase: string[] }; bestSoFar: number[];
+    best: { genome: number[]; fitness: number; perGoal: number[] } | null;
+  };
+  pool: EvaluationPool;
+}
+type Outcome = { best: number[]; mean: number[]; phase: string[]; bestSoFar: number[]; genome: number[]; perGoal: number[]; fitness: number };
+
+async function setField(name: string, value: string): Promise<void> {
+  const box = cell.locator(`input[name="${name}"]`);
+  await box.fill(value);
+  await box.press("Enter");
+  await expect(box).toHaveValue(value);
+}
+
+/** Set W, wait until that many workers are in use, run the configured evolution to its end. */
+async function evolve(workers: number, before?: () => Promise<void>): Promise<Outcome> {
+  await setField("workers", String(workers));
+  await waitAttr(cell.locator(".evo-pool"), "data-using", String(workers), `${workers} worker(s) started and ready`);
+  await before?.();
+  return runToEnd();
+}
+
+/** Reset (so "done" is this run's), run, wait for the end; the run's numbers. */
+async function runToEnd(): Promise<Outcome> {
+  const reset = cell.locator('button[name="reset"]');
+  if (await reset.isEnabled()) await reset.click();
+  await waitAttr(cell.locator(".widget"), "data-state", "idle", "the reset");
+  await cell.locator('button[name="run"]').click();
+  const state = (): Promise<string> => page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).session.state);
+  await waitFor(state, "the tiny evolution to finish").toBe("done");
+  return page.evaluate(() => {
+    const s = (window.fishApp.cells["evolution"] as EvoApi).session;
+    return {
+      best: s.history.best, mean: s.history.mean, phase: s.history.phase, bestSoFar: s.bestSoFar,
+      genome: s.best!.genome, perGoal: s.best!.perGoal, fitness: s.best!.fitness,
+    };
+  });
+}
+
+const chunks = (): Promise<number[]> =>
+  page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).pool.status.chunks);
+
+let alone: Outcome;
+
+test.beforeAll(async ({ browser }) => {
+  ({ context, page } = await openSharedNotebook(browser, { width: 1366, height: 900 }));
+  cell = page.locator("#cell-evolution");
+  await showCell(cell);
+  await setField("population", "4");
+  await setField("iterations", "3");
+  await setField("seed", "5");
+});
+
+test.afterAll(async () => { await context.close(); });
+
+test("a tiny evolution at W = 2 gives W = 1's fitness and best genome bit for bit", async () => {
+  alone = await evolve(1);
+  expect(alone.best).toHaveLength(3);
+  await page.evaluate(() => { window.__evaluateMessages = 0; window.fishApp.client.onEvaluate(() => { window.__evaluateMessages++; }); });
+  const pooled = await evolve(2);
+  // the pool did the work: every iteration went out for evaluation, the second worker took chunks
+  expect(await page.evaluate(() => window.__evaluateMessages)).toBe(3);
+  expect((await chunks())[1]).toBeGreaterThanOrEqual(3);
+  expect(pooled).toEqual(alone); // numbers compared exactly
+  await expect(cell.locator(".evo-pool-using")).toHaveText("using 2 workers");
+  await expect(cell.locator(".evo-pool-worker")).toHaveCount(2);
+});
+
+test("a pool worker killed in the middle of a chunk: the chunk is run again, the same bits", async () => {
+  const killOnFirstChunk = (): Promise<void> => page.evaluate(() => {
+    const pool = (window.fishApp.cells["evolution"] as EvoApi).pool;
+    const off = pool.onChange((s) => {
+      if (s.states[1] === "busy") { off(); pool.killForTest(1); }
+    });
+  });
+  const out = await evolve(2, killOnFirstChunk);
+  const status = await page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).pool.status);
+  expect(status.reruns).toBeGreaterThanOrEqual(1); // the killed worker's chunk went elsewhere
+  expect(out).toEqual(alone);
+  // the killed worker is replaced by a fresh one, which joins the pool again
+  await waitAttr(cell.locator(".evo-pool"), "data-using", "2", "the killed worker restarted");
+});
+
+declare global {
+  interface Window { __evaluateMessages: number }
+}

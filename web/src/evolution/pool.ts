@@ -1,0 +1,314 @@
+// The page's evaluation pool: W Pyodide workers evaluating each iteration's population in
+// chunks of whole genomes. The primary worker (the notebook's, web/src/client.ts) keeps
+// the run: its optimiser, RNG and checkpoints; it asks a population, the pool splits it
+// (the primary evaluates the first chunk itself), joins the chunks in order and tells
+// the primary, which makes the same progress record evolution_step would have: a genome
+// scores the same bits alone as in its population, so the results do not depend on W.
+// The extra workers start one after another (pyodide#5044: several loadPyodide at once
+// can hang), each loading its own Pyodide, only once the page is ready. A chunk whose
+// worker fails or is ended is run again on another; Stop ends every busy worker.
+import { WorkerClient, WorkerDiedError, createPythonClient } from "../client";
+import type { AskedPopulation, ChunkEvaluation, EvaluateRef, EvolutionConfig, ProgressRecord } from "../protocol";
+
+/** The control's range (the page's hardware, not the model's: pysim has no say in it). */
+export const MAX_WORKERS = 8;
+
+export type MemberState = "starting" | "ready" | "busy" | "failed";
+
+export interface PoolStatus {
+  /** the number of workers asked for (the control) */
+  target: number;
+  /** how many evaluate the next iteration: the primary and the extra workers ready */
+  using: number;
+  /** each worker's state, the primary first */
+  states: MemberState[];
+  /** chunks each worker has evaluated since it joined */
+  chunks: number[];
+  /** chunks run again on another worker because theirs died or was ended */
+  reruns: number;
+  /** why fewer workers are used than asked for, or null */
+  note: string | null;
+  /** seconds of the last iteration (ask to tell, as pysim measured it), or null */
+  iterationSeconds: number | null;
+}
+
+/** min(cores − 1, 4), at least 1; 1 where the device reports less than 4 GB (each worker
+ * holds its own Pyodide, a few hundred MB). */
+export function defaultWorkers(nav: { hardwareConcurrency?: number; deviceMemory?: number } = navigator): number {
+  if (nav.deviceMemory !== undefined && nav.deviceMemory < 4) return 1;
+  return Math.max(1, Math.min((nav.hardwareConcurrency ?? 1) - 1, 4));
+}
+
+/** [start, stop) of `parts` near-equal chunks of range(n), the first ones one larger
+ * (the same rule as pysim.parallel.chunks). */
+export function chunks(n: number, parts: number): [number, number][] {
+  const p = Math.max(1, Math.min(parts, n));
+  const q = Math.floor(n / p), r = n % p;
+  const out: [number, number][] = [];
+  let start = 0;
+  for (let i = 0; i < p; i++) {
+    const stop = start + q + (i < r ? 1 : 0);
+    out.push([start, stop]);
+    start = stop;
+  }
+  return out;
+}
+
+interface Member {
+  client: WorkerClient;
+  primary: boolean;
+  state: MemberState;
+  /** chunks in flight on it, and evaluated */
+  busy: number;
+  done: number;
+  /** removed from the pool (the control went down): its client is terminated */
+  gone: boolean;
+}
+
+/** An iteration the pool gave up (Stop, or the primary died): nothing to tell. */
+class Cancelled extends Error {}
+
+export class EvaluationPool {
+  private readonly members: Member[];
+  private target: number;
+  private started = false;
+  private growing = false;
+  private note: string | null = null;
+  private iterationSeconds: number | null = null;
+  /** bumped by Stop and by the primary's death: chunks of older iterations are not re-run */
+  private epoch = 0;
+  private toldSize = 1;
+  private reruns = 0;
+  private readonly listeners = new Set<(s: PoolStatus) => void>();
+
+  constructor(
+    private readonly primary: WorkerClient,
+    private readonly makeClient: () => WorkerClient = createPythonClient,
+    target = defaultWorkers(),
+  ) {
+    this.target = clampWorkers(target);
+    const p: Member = { client: primary, primary: true, state: "starting", busy: 0, done: 0, gone: false };
+    this.members = [p];
+    primary.ready.then(() => { p.state = "ready"; this.changed(); }, () => { p.state = "failed"; this.changed(); });
+    primary.onDeath((d) => {
+      p.state = d.restarting ? "starting" : "failed";
+      this.epoch++;
+      this.toldSize = 1; // the new primary starts with a pool size of 1
+      this.changed();
+    });
+    primary.onStage((s) => { if (s.stage === "ready") { p.state = "ready"; this.changed(); } });
+    primary.onEvaluate(({ runId, asked }) => { void this.iterate(runId, asked); });
+    primary.onProgress(({ record }) => { this.iterationSeconds = record.seconds; this.changed(); });
+    primary.onEvolution(({ state }) => { if (state === "stopped") this.stopAll(); });
+  }
+
+  get status(): PoolStatus {
+    const live = this.members.filter((m) => !m.gone);
+    return {
+      target: this.target, using: this.usable().length, states: live.map((m) => m.state), chunks: live.map((m) => m.done), reruns: this.reruns,
+      note: this.note, iterationSeconds: this.iterationSeconds,
+    };
+  }
+
+  onChange(f: (s: PoolStatus) => void): () => void {
+    this.listeners.add(f);
+    return () => this.listeners.delete(f);
+  }
+
+  /** Start the extra workers (once the page is ready: they must not delay it). */
+  start(): void {
+    this.started = true;
+    void this.grow();
+  }
+
+  /** Ask for W workers (1..8): extra workers start one after another, or end. */
+  setTarget(w: number): void {
+    this.target = clampWorkers(w);
+    this.note = null;
+    const extras = this.members.filter((m) => !m.primary && !m.gone);
+    for (const m of extras.slice(this.target - 1)) {
+      m.gone = true;
+      m.client.terminate(); // a chunk in flight on it is re-run on another worker
+    }
+    this.changed();
+    void this.grow();
+  }
+
+  /**
+   * Evaluate a population (flat, population x genomeLength) on up to `limit` workers:
+   * one chunk of whole genomes per worker, joined in order. A chunk whose worker dies is
+   * run again on another one.
+   */
+  async evaluate(runId: string, asked: AskedPopulation, limit = MAX_WORKERS): Promise<ChunkEvaluation> {
+    const epoch = this.epoch;
+    const members = this.usable().slice(0, Math.max(1, limit));
+    const n = asked.genomeLength;
+    const parts = chunks(asked.population, members.length);
+    const results = await Promise.all(parts.map(([a, b], i) =>
+      this.chunk(members[i] ?? this.members[0]!, runId, asked.config, asked.genomes.slice(a * n, b * n), b - a, epoch)));
+    return join(results);
+  }
+
+  /** One iteration by hand: ask the primary, evaluate on up to `limit` workers, tell. */
+  async step(runId: string, limit = MAX_WORKERS): Promise<ProgressRecord> {
+    const asked = await this.primary.request({ type: "evolve.ask", runId });
+    const evaluation = await this.evaluate(runId, asked, limit);
+    return this.primary.request({ type: "evolve.tell", runId, evaluation });
+  }
+
+  /** Each worker's Wasm heap, bytes, the primary first (null: no answer). */
+  memory(): Promise<(number | null)[]> {
+    return Promise.all(this.members.filter((m) => !m.gone).map((m) =>
+      m.state === "failed" ? null : m.client.request({ type: "memory" }).then((r) => r.wasmHeapBytes, () => null)));
+  }
+
+  /** Tests only: kill an extra worker (1 = the first extra) the way a crash would. */
+  killForTest(index: number): void {
+    this.members.filter((m) => !m.gone)[index]?.client.killForTest();
+  }
+
+  // ---------------------------------------------------------------- internals
+
+  /** The running loop's population: evaluate it and tell the primary. */
+  private async iterate(runId: string, asked: AskedPopulation): Promise<void> {
+    let evaluation: ChunkEvaluation;
+    try {
+      evaluation = await this.evaluate(runId, asked);
+    } catch (e) {
+      if (e instanceof Cancelled || e instanceof WorkerDiedError) return; // Stop, or the primary died
+      this.note = `an evaluation failed: ${(e as Error).message}`;
+      this.changed();
+      void this.primary.stopEvolution(runId).catch(() => {});
+      return;
+    }
+    await this.primary.request({ type: "evolve.tell", runId, evaluation }).catch(() => {}); // stopped meanwhile
+  }
+
+  private async chunk(
+    first: Member, runId: string, config: EvolutionConfig, genomes: Float64Array, population: number, epoch: number,
+  ): Promise<ChunkEvaluation> {
+    for (let m = first; ;) {
+      if (epoch !== this.epoch) throw new Cancelled("the iteration was stopped");
+      const ref: EvaluateRef = m.primary ? { runId } : { config };
+      const on = m;
+      on.busy++;
+      if (on.state === "ready") on.state = "busy";
+      this.changed();
+      try {
+        const out = await on.client.request({ type: "evolve.evaluate", ref, genomes, population });
+        on.done++;
+        return out;
+      } catch (e) {
+        // An extra worker that died (or was ended): its chunk goes to another worker.
+        if (on.primary || !(e instanceof WorkerDiedError)) throw e;
+        m = this.replacement(on);
+        this.reruns++;
+      } finally {
+        on.busy = Math.max(0, on.busy - 1);
+        if (on.state === "busy" && on.busy === 0) on.state = "ready";
+        this.changed();
+      }
+    }
+  }
+
+  /** Another worker for a chunk whose worker died: the least busy ready one. */
+  private replacement(dead: Member): Member {
+    const others = this.usable().filter((m) => m !== dead);
+    return others.reduce((a, b) => (b.busy < a.busy ? b : a), others[0] ?? this.members[0]!);
+  }
+
+  /** The primary and the extra workers able to take a chunk now, within the target. */
+  private usable(): Member[] {
+    return this.members.filter((m) => !m.gone && (m.primary || m.state === "ready" || m.state === "busy")).slice(0, this.target);
+  }
+
+  /** Start missing extra workers, one at a time, each once the one before is ready. */
+  private async grow(): Promise<void> {
+    if (!this.started || this.growing) return;
+    this.growing = true;
+    try {
+      await this.primary.ready.catch(() => {});
+      for (;;) {
+        const live = this.members.filter((m) => !m.primary && !m.gone);
+        if (live.length >= this.target - 1) break;
+        const m = this.add();
+        try {
+          await m.client.ready;
+        } catch (e) {
+          m.state = "failed";
+          m.gone = true;
+          const ok = this.usable().length;
+          this.note = `worker ${live.length + 2} could not start (${(e as Error).message}); using ${ok} worker${ok === 1 ? "" : "s"}`;
+          this.changed();
+          break;
+        }
+      }
+    } finally {
+      this.growing = false;
+    }
+  }
+
+  private add(): Member {
+    const client = this.makeClient();
+    const m: Member = { client, primary: false, state: "starting", busy: 0, done: 0, gone: false };
+    this.members.push(m);
+    client.onStage((s) => { if (s.stage === "ready" && !m.gone) { m.state = m.busy ? "busy" : "ready"; this.changed(); } });
+    client.onDeath((d) => { if (!m.gone) { m.state = d.restarting ? "starting" : "failed"; this.changed(); } });
+    this.changed();
+    return m;
+  }
+
+  /** Stop: the iteration in flight is dropped and every busy extra worker is ended and
+   * started again (its Python may be deep in a chunk). */
+  private stopAll(): void {
+    this.epoch++;
+    for (const m of this.members) {
+      if (!m.primary && !m.gone && m.busy > 0) { m.state = "starting"; m.client.restart(); }
+    }
+    this.changed();
+  }
+
+  private changed(): void {
+    // forget the ended ones; tell the primary how many evaluate (1: it steps alone, as ever)
+    for (let i = this.members.length - 1; i > 0; i--) {
+      const m = this.members[i]!;
+      if (m.gone && m.busy === 0) this.members.splice(i, 1);
+    }
+    const size = this.usable().length;
+    if (size !== this.toldSize) {
+      this.toldSize = size;
+      this.primary.ready.then(() => this.primary.request({ type: "evolve.pool", size })).catch(() => {});
+    }
+    const s = this.status;
+    for (const f of this.listeners) f(s);
+  }
+}
+
+function clampWorkers(w: number): number {
+  return Math.max(1, Math.min(MAX_WORKERS, Math.round(Number.isFinite(w) ? w : 1)));
+}
+
+function join(parts: ChunkEvaluation[]): ChunkEvaluation {
+  const cat = (key: keyof ChunkEvaluation): Float64Array => {
+    const out = new Float64Array(parts.reduce((n, p) => n + p[key].length, 0));
+    let at = 0;
+    for (const p of parts) { out.set(p[key], at); at += p[key].length; }
+    return out;
+  };
+  return { fitness: cat("fitness"), perGoal: cat("perGoal"), flags: cat("flags") };
+}
+
+const pools = new WeakMap<WorkerClient, EvaluationPool>();
+
+/** The page's pool around its primary worker (one per client). */
+export function pagePool(primary: WorkerClient): EvaluationPool {
+  let p = pools.get(primary);
+  if (!p) { p = new EvaluationPool(primary); pools.set(primary, p); }
+  return p;
+}
+
+/** For other features (the run's time estimate): the page's current pool status, or null
+ * before the pool exists. */
+export function poolStatus(primary: WorkerClient): PoolStatus | null {
+  return pools.get(primary)?.status ?? null;
+}
