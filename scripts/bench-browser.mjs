@@ -8,8 +8,11 @@
 // - a second visit (new tab, same profile, once the service worker controls the page)
 //   and a reload, against the first visit;
 // - navigation -> first swim, and one paper-scale iteration (50 genomes x 4 goals x 300
-//   steps) in the page's worker against the same call in CPython.
-//   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--why] [--port P]
+//   steps) in the page's worker against the same call in CPython;
+// - the page's evaluation pool (web/src/evolution/pool.ts): one paper-scale iteration's
+//   population evaluated at W = 1 and W = 2 on the same page, interleaved, their ratio,
+//   whether both gave the same bits, and each worker's memory (--pool-only: only this).
+//   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--no-pool] [--pool-only] [--why] [--port P]
 import { spawn, spawnSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { join } from "node:path";
@@ -22,6 +25,8 @@ const runs = opt("--runs", 3);
 const PORT = opt("--port", 4174);
 const iteration = !args.includes("--no-iteration");
 const why = args.includes("--why");
+const poolOnly = args.includes("--pool-only");
+const poolPart = poolOnly || !args.includes("--no-pool");
 const POP = 50, STEPS = 300;
 const READY_WAIT_MS = 600_000; // generous: the machine may be busy
 
@@ -117,8 +122,55 @@ async function runApp() {
   await context.close();
 }
 
+/**
+ * The pool: W = 2 workers on one page; the same asked population (50 genomes of a default
+ * run) evaluated on 1 and on 2 of them, `runs` times each, interleaved with the order
+ * swapped every run. Returns seconds per W, whether every evaluation gave the same bits,
+ * and each worker's memory.
+ */
+async function runPool() {
+  const context = await newContext();
+  const page = await context.newPage();
+  await timeReady(page, () => page.goto(url));
+  const out = await page.evaluate(async ([population, reps]) => {
+    const pool = (await window.fishApp.cell("evolution")).pool;
+    pool.setTarget(2);
+    await new Promise((resolve) => {
+      if (pool.status.using === 2) resolve();
+      const off = pool.onChange((s) => { if (s.using === 2) { off(); resolve(); } });
+    });
+    const client = window.fishApp.client;
+    const config = { optimiser: "hybrid", groups: ["network"], population, iterations: 10, seed: 0 };
+    const { runId } = await client.request({ type: "evolve.start", config, run: false });
+    const asked = await client.request({ type: "evolve.ask", runId });
+    const seconds = { 1: [], 2: [] };
+    let reference = null, same = true;
+    for (let i = 0; i < reps; i++) {
+      for (const w of i % 2 === 0 ? [1, 2] : [2, 1]) {
+        const t0 = performance.now();
+        const ev = await pool.evaluate(runId, asked, w);
+        seconds[w].push((performance.now() - t0) / 1000);
+        const bits = Array.from(ev.fitness).concat(Array.from(ev.perGoal));
+        if (reference === null) reference = bits;
+        else same &&= bits.length === reference.length && bits.every((x, j) => Object.is(x, reference[j]));
+      }
+    }
+    await client.request({ type: "evolve.stop", runId });
+    let uaMemory = null;
+    if (self.crossOriginIsolated && performance.measureUserAgentSpecificMemory) {
+      const m = await performance.measureUserAgentSpecificMemory();
+      uaMemory = m.breakdown.filter((b) => b.bytes > 0).map((b) => ({ bytes: b.bytes, scope: b.attribution.map((a) => a.scope).join(",") }));
+    }
+    return { seconds, same, heaps: await pool.memory(), uaMemory, cores: navigator.hardwareConcurrency };
+  }, [POP, runs]);
+  await context.close();
+  return out;
+}
+
+let pool = null;
 try {
-  for (let i = 0; i < runs; i++) {
+  if (poolPart) pool = await runPool();
+  for (let i = 0; i < (poolOnly ? 0 : runs); i++) {
     // interleaved, and the order swapped every run, so a slow patch of the machine
     // falls on both pages alike
     if (i % 2 === 0) { await runApp(); await runBare(); } else { await runBare(); await runApp(); }
@@ -129,8 +181,21 @@ try {
   server.kill();
 }
 
+const printPool = () => {
+  if (!pool) return;
+  const mb = (b) => (b === null ? "no answer" : `${(b / 2 ** 20).toFixed(0)} MB`);
+  console.log(`\npage pool (web/src/evolution/pool.ts), one page, ${runs} run(s) interleaved, navigator.hardwareConcurrency = ${pool.cores}`);
+  console.log(`one iteration ${POP}x4x${STEPS}, W = 1:       ${fmt(pool.seconds[1])}`);
+  console.log(`one iteration ${POP}x4x${STEPS}, W = 2:       ${fmt(pool.seconds[2])}`);
+  console.log(`W = 1 / W = 2:                     ${ratio(pool.seconds[1], pool.seconds[2])}   (goal >= 1.3 on 2 cores)`);
+  console.log(`same bits at W = 1 and W = 2:      ${pool.same ? "yes" : "NO"}`);
+  console.log(`memory per worker (Wasm heap):     ${pool.heaps.map((b, i) => `worker ${i + 1}${i === 0 ? " (notebook)" : ""} ${mb(b)}`).join(", ")}`);
+  if (pool.uaMemory) console.log(`measureUserAgentSpecificMemory:    ${pool.uaMemory.map((m) => `${m.scope || "?"} ${mb(m.bytes)}`).join(", ")}`);
+  else console.log("measureUserAgentSpecificMemory:    not available (the page is not cross-origin isolated): the Wasm heaps above");
+};
+
 let cpython = [];
-if (iteration) {
+if (iteration && !poolOnly) {
   const py = existsSync(join(ROOT, ".venv", "bin", "python")) ? join(ROOT, ".venv", "bin", "python") : "python3";
   const cp = spawnSync(py, [join(ROOT, "scripts", "bench_cpython.py"), String(POP), String(STEPS), String(runs)], { cwd: ROOT, encoding: "utf8", env: { ...process.env, PYTHONPATH: ROOT } });
   if (cp.status !== 0) throw new Error(`CPython benchmark failed:\n${cp.stderr}`);
@@ -138,6 +203,7 @@ if (iteration) {
 }
 
 const ratio = (a, b) => `${(median(a) / median(b)).toFixed(2)}x`;
+if (poolOnly) { printPool(); process.exit(0); }
 console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, each page in a fresh context (empty cache), app and bare interleaved`);
 console.log(`app: navigation -> ready:          ${fmt(app)}`);
 for (const [name, xs] of Object.entries(stageTimes)) console.log(`  stage ${name.padEnd(7)}                   ${fmt(xs)}`);
@@ -153,6 +219,7 @@ if (iteration) {
   console.log(`one iteration ${POP}x4x${STEPS} in CPython:    ${fmt(cpython)}`);
   console.log(`worker / CPython:                  ${ratio(worker, cpython)}`);
 }
+printPool();
 if (why) {
   console.log(`\nlongest tasks during load (ms at s): ${longTasks.sort((a, b) => b[1] - a[1]).slice(0, 8).map(([t, d]) => `${Math.round(d)} at ${(t / 1000).toFixed(2)}`).join(", ")}`);
   console.log("longest animation frames during load (ms; the scripts in each):");

@@ -30,6 +30,12 @@ out["evolution_check"] = call("evolution_check", cfg)
 out["evolution_start"] = start = call("evolution_start", cfg)
 ref = {"runId": start["runId"]}
 out["evolution_step"] = call("evolution_step", ref)
+# the pool's split of an iteration (arrays: {dtype, values}, as for simulate)
+arrays = lambda name, arg: {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v
+                            for k, v in api.call_arrays(name, json.dumps(arg))["ok"].items()}
+out["evolution_ask"] = asked = arrays("evolution_ask", ref)
+out["evaluate_genomes"] = ev = arrays("evaluate_genomes", {"config": cfg, "genomes": asked["genomes"]["values"], "population": 4})
+out["evolution_tell"] = call("evolution_tell", {**ref, **{k: ev[k]["values"] for k in ("fitness", "perGoal", "flags")}})
 out["evolution_best"] = call("evolution_best", ref)
 out["evolution_checkpoint"] = cp = call("evolution_checkpoint", ref)
 out["file_check"] = call("file_check", {"file": cp})
@@ -63,7 +69,7 @@ function typed(sim: Sample): Sample {
 
 test.beforeAll(() => {
   real = JSON.parse(execFileSync(PY, ["-c", SCRIPT], { maxBuffer: 64 << 20 }).toString()) as Sample;
-  real["simulate"] = typed(real["simulate"] as Sample);
+  for (const name of ["simulate", "evolution_ask", "evaluate_genomes"]) real[name] = typed(real[name] as Sample);
 });
 
 const copy = <T>(name: string): T => structuredClone(real[name]) as T;

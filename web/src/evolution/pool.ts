@@ -159,7 +159,8 @@ export class EvaluationPool {
   /** Each worker's Wasm heap, bytes, the primary first (null: no answer). */
   memory(): Promise<(number | null)[]> {
     return Promise.all(this.members.filter((m) => !m.gone).map((m) =>
-      m.state === "failed" ? null : m.client.request({ type: "memory" }).then((r) => r.wasmHeapBytes, () => null)));
+      m.state === "failed" ? Promise.resolve(null)
+        : m.client.request({ type: "memory" }).then((r) => r.wasmHeapBytes, () => null)));
   }
 
   /** Tests only: kill an extra worker (1 = the first extra) the way a crash would. */

@@ -149,7 +149,7 @@ const handlers: Handlers = {
   },
   memory: (py) => {
     // the Wasm heap: Pyodide's linear memory, nearly all of a worker's footprint
-    const heap = (py as unknown as { _module?: { HEAP8?: Int8Array } })._module?.HEAP8;
+    const heap = (py.py as unknown as { _module?: { HEAP8?: Int8Array } })._module?.HEAP8;
     return { wasmHeapBytes: heap?.length ?? 0 };
   },
   "evolve.pause": (_py, r) => {
