@@ -98,6 +98,39 @@ test("a pool worker killed in the middle of a chunk: the chunk is run again, the
   await waitAttr(cell.locator(".evo-pool"), "data-using", "2", "the killed worker restarted");
 });
 
+test("Stop in the middle of a pooled iteration stops every worker; the busy one starts again", async () => {
+  await setField("iterations", "200");
+  await setField("workers", "2");
+  await waitAttr(cell.locator(".evo-pool"), "data-using", "2", "2 workers ready");
+  const reruns = await page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).pool.status.reruns);
+  // Stop the moment the second worker takes a chunk of iteration 2
+  await page.evaluate(() => {
+    const { pool, session } = window.fishApp.cells["evolution"] as EvoApi;
+    const off = pool.onChange((s) => {
+      if (s.states[1] === "busy" && session.history.best.length >= 1) {
+        off();
+        document.querySelector<HTMLButtonElement>('#cell-evolution button[name="stop"]')!.click();
+      }
+    });
+  });
+  const reset = cell.locator('button[name="reset"]');
+  if (await reset.isEnabled()) await reset.click();
+  await waitAttr(cell.locator(".widget"), "data-state", "idle", "the reset");
+  await cell.locator('button[name="run"]').click();
+  await waitAttr(cell.locator(".widget"), "data-state", "stopped", "Stop pressed during iteration 2");
+  const progress = (): Promise<number> =>
+    page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).session.history.best.length);
+  const stoppedAt = await progress();
+  expect(stoppedAt).toBeLessThan(200);
+  // a worker still busy with the stopped iteration was ended and starts again (or had
+  // just finished): either way every worker is idle and ready again, none busy
+  await waitFor(() => page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).pool.status.states),
+    "both workers idle and ready after Stop").toEqual(["ready", "ready"]);
+  expect(await progress()).toBe(stoppedAt); // nothing went on after Stop
+  const status = await page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).pool.status);
+  expect(status.reruns).toBe(reruns); // the stopped iteration's chunk was not run again
+});
+
 declare global {
   interface Window { __evaluateMessages: number }
 }

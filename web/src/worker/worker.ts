@@ -140,9 +140,16 @@ const handlers: Handlers = {
   "evolve.tell": (py, r) => {
     const run = getRun(r.runId);
     const e = r.evaluation;
-    const record = call(py, "evolution_tell", { runId: r.runId, fitness: wire(e.fitness), perGoal: wire(e.perGoal), flags: wire(e.flags) });
     const loop = run.awaiting; // the running loop asked it (not a step by hand)
     run.awaiting = false;
+    let record: ProgressRecord;
+    try {
+      record = call(py, "evolution_tell", { runId: r.runId, fitness: wire(e.fitness), perGoal: wire(e.perGoal), flags: wire(e.flags) });
+    } catch (err) {
+      // the loop cannot go on without this iteration: stop it, saying why (as schedule does)
+      if (loop && !isFatal(err)) setState(r.runId, run, "stopped", describeError(py, err).message);
+      throw err;
+    }
     finish(py, r.runId, run, record, loop);
     if (run.state === "running") schedule(py, r.runId, run);
     return record;
