@@ -202,6 +202,7 @@ export class EvaluationPool {
       } catch (e) {
         // An extra worker that died (or was ended): its chunk goes to another worker.
         if (on.primary || !(e instanceof WorkerDiedError)) throw e;
+        if (epoch !== this.epoch) throw new Cancelled("the iteration was stopped");
         m = this.replacement(on);
         this.reruns++;
       } finally {
