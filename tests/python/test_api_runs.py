@@ -175,8 +175,11 @@ def test_every_worker_function_is_in_the_table_with_its_transport():
         "code_bench",
         "export_statistics",
         "export_trajectory",
+        "evolution_ask",
+        "evaluate_genomes",
+        "evolution_tell",
     }
-    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate", "code_drive"]
+    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate", "evolution_ask", "evaluate_genomes", "code_drive"]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
 
 

@@ -12,6 +12,7 @@ import { openScenes } from "./notebook/scene";
 import { CELLS, CELL_IDS } from "./notebook/registry";
 import { registerServiceWorker } from "./offline";
 import { PlotHub } from "./plot/hub";
+import { pagePool } from "./evolution/pool";
 import type { Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
 import { showError, showStage, watchDeaths } from "./ui/loading";
@@ -55,6 +56,8 @@ const idle = idleAfter(pageReady);
 void idle().then(registerServiceWorker);
 void idle().then(openScenes);
 plots.holdUntil(idle());
+// The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).
+void idle().then(() => { pagePool(client).start(); });
 
 const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
 // A lesson link (?lock=, ?run=): locked controls and "Reset to the lesson".

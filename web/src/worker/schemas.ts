@@ -184,6 +184,8 @@ export const results = {
   evolutionRestore: v.strictObject({ ...runSummaryEntries, runId: v.string(), genomeLength: count }),
   layoutsByGroups: layouts,
   exportCsv: v.strictObject({ text: v.string(), filename: v.string(), columns: names, rows: count }),
+  evolutionAsk: v.strictObject({ genomes: f64, population: count, genomeLength: count, iteration: count, config: evolutionConfig }),
+  evaluateGenomes: v.strictObject({ fitness: f64, perGoal: f64, flags: f64 }),
 };
 
 // ---------------------------------------------------------------- schema == protocol type
@@ -215,10 +217,12 @@ const same: {
   check: Same<Out<typeof results.evolutionCheck>, ResultMap["evolve.check"]>;
   restore: Same<Out<typeof results.evolutionRestore>, ResultMap["evolve.restore"]>;
   csv: Same<Out<typeof results.exportCsv>, CsvExport>;
+  ask: Same<Out<typeof results.evolutionAsk>, ResultMap["evolve.ask"]>;
+  evaluate: Same<Out<typeof results.evaluateGenomes>, ResultMap["evolve.evaluate"]>;
 } = {
   paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
   description: true, trajectory: true, config: true, progress: true, history: true, best: true,
   summary: true, runFile: true, genomeFile: true, analysis: true, start: true, bestOf: true, bench: true,
-  check: true, restore: true, csv: true,
+  check: true, restore: true, csv: true, ask: true, evaluate: true,
 };
 void same;
