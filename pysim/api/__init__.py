@@ -22,7 +22,8 @@ Field names in requests and results are the protocol's (web/src/protocol.ts), ca
 because this package is the web's side of the engine; the engine keeps its own names.
 
 Modules: checks (argument checks), describe, simulate (and bench_iteration), runs
-(evolution runs), files (run and genome files, genome analysis).
+(evolution runs), files (run and genome files, genome analysis), race (several genomes
+towards one goal).
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ from .runs import (
     evolution_step,
     evolution_stop,
 )
+from .race import race_score, race_trajectory
 from .simulate import MAX_STEPS, bench_iteration, simulate
 
 VERSION = __version__  # read by the worker at boot
@@ -65,6 +67,8 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
     "genome_file": (genome_file, "json"),
     "layouts_by_groups": (lambda _arg=None: layouts_by_groups(), "json"),
     "genome_analyse": (genome_analyse, "json"),
+    "race_score": (race_score, "json"),
+    "race_trajectory": (race_trajectory, "arrays"),
 }
 
 
@@ -131,5 +135,7 @@ __all__ = [
     "genome_analyse",
     "genome_file",
     "layouts_by_groups",
+    "race_score",
+    "race_trajectory",
     "simulate",
 ]
