@@ -44,6 +44,11 @@ sim = api.call_arrays("simulate", json.dumps(
     {"steps": 5, "source": {"kind": "genome", "genome": genome, "groups": ["network"]}}))["ok"]
 out["simulate"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v
                    for k, v in sim.items()}
+racer = {"genome": genome, "groups": ["network"], "fitness": None}
+out["race_score"] = call("race_score", {"racers": [racer, {"groups": ["gills"]}]})
+race = api.call_arrays("race_trajectory", json.dumps({"racers": [racer, racer]}))["ok"]
+out["race_trajectory"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v
+                          for k, v in race.items()}
 out["refused"] = json.loads(api.call("evolution_check", json.dumps({**cfg, "population": 1})))
 out["FUNCTIONS"] = {name: transport for name, (_, transport) in api.FUNCTIONS.items()}
 print(json.dumps(out))
@@ -64,6 +69,7 @@ function typed(sim: Sample): Sample {
 test.beforeAll(() => {
   real = JSON.parse(execFileSync(PY, ["-c", SCRIPT], { maxBuffer: 64 << 20 }).toString()) as Sample;
   real["simulate"] = typed(real["simulate"] as Sample);
+  real["race_trajectory"] = typed(real["race_trajectory"] as Sample);
 });
 
 const copy = <T>(name: string): T => structuredClone(real[name]) as T;

@@ -83,7 +83,7 @@ type Listener<T> = (v: T) => void;
 
 /** Requests that ask nothing of a worker's memory (no run id): safe to send again to
  * the next worker when theirs died, so scenes, gallery and forms just wait for it. */
-const RESENDABLE = new Set<RequestType>(["describe", "simulate", "evolve.check", "file.check", "genome.file", "genome.analyse"]);
+const RESENDABLE = new Set<RequestType>(["describe", "simulate", "evolve.check", "file.check", "genome.file", "genome.analyse", "race.score", "race.trajectory"]);
 
 /** A worker that fails to reach "ready" this many times in a row is not started again. */
 const MAX_BOOT_FAILURES = 2;

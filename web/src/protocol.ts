@@ -324,6 +324,47 @@ export interface RunFile { format: "pysim-run"; iteration: number; [field: strin
 /** A pysim-genome file, as exported. */
 export interface GenomeFile { format: "pysim-genome"; [field: string]: Json }
 
+// ---------------------------------------------------------------- races
+
+/** One genome in a race (pysim.api.race): `fitness` is the one it claims (a link's or a
+ * file's), verified by re-simulation; null claims nothing. */
+export interface Racer {
+  genome: number[];
+  groups: string[];
+  params?: { [name: string]: number | string | boolean };
+  fitness?: number | null;
+}
+
+export interface RaceRequest {
+  racers: Racer[];
+  /** the race goal's index (SPEC §9; default 0, ahead) */
+  goal?: number;
+}
+
+/** pysim.api.race_score: each racer re-simulated towards the 4 goals. Indices are the
+ * request's racer positions. */
+export interface RaceScore {
+  goal: number;
+  racers: {
+    index: number;
+    fitness: number;
+    perGoal: number[];
+    /** s towards the race goal; null: not reached in the trial */
+    reachTime: number | null;
+    diverged: boolean;
+    claimed: number | null;
+    /** re-simulated fitness equals the claimed one to MATCH_RTOL; null: none claimed */
+    verified: boolean | null;
+    relDiff: number | null;
+  }[];
+  /** racers that could not be scored: pysim's FieldError for each */
+  problems: ({ index: number; message: string } & FieldProblem)[];
+  /** racer indices by fitness, best first */
+  rank: number[];
+  /** finish order towards the race goal (those that reach it, earliest first) */
+  order: number[];
+}
+
 // ---------------------------------------------------------------- page -> worker
 
 export type Request =
@@ -350,7 +391,10 @@ export type Request =
   | {
       id: number; type: "genome.analyse"; groups: string[]; genome: number[];
       params?: { [name: string]: number | string | boolean }; fitness?: number | null;
-    };
+    }
+  // races (pysim.api.race): score many racers; swim up to 4 in lanes as one trajectory
+  | { id: number; type: "race.score"; race: RaceRequest }
+  | { id: number; type: "race.trajectory"; race: RaceRequest };
 
 export type RequestType = Request["type"];
 
@@ -371,6 +415,8 @@ export interface ResultMap {
   "file.check": FileSummary;
   "genome.file": GenomeFile;
   "genome.analyse": GenomeAnalysis;
+  "race.score": RaceScore;
+  "race.trajectory": Trajectory;
 }
 
 // ---------------------------------------------------------------- worker -> page

@@ -7,6 +7,7 @@ import { waterCell } from "../cells/water";
 import { brainCell } from "../cells/brain";
 import { evolutionCell } from "../cells/evolution";
 import { resultsCell } from "../cells/results";
+import { raceCell } from "../cells/race";
 import { shareCell } from "../cells/share";
 
 export const CELLS: readonly Cell[] = [
@@ -16,7 +17,8 @@ export const CELLS: readonly Cell[] = [
   brainCell, // 4 Brain (eqs. 6–7)
   evolutionCell, // 5 Evolution (eqs. 8–12, Table 2)
   resultsCell, // 6 Results
-  shareCell, // 7 Share and save
+  raceCell, // 7 Race (several genomes, one goal; the class race)
+  shareCell, // 8 Share and save
 ];
 
 export const CELL_IDS: readonly string[] = CELLS.map((c) => c.id);

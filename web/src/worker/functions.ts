@@ -4,7 +4,7 @@
 // in as JSON text; results come back as JSON text ("json") or, for trajectories, as a
 // dict whose numpy arrays become typed arrays ("arrays").
 import * as v from "valibot";
-import type { EvolutionConfig, FieldProblem, Json, SimulateRequest } from "../protocol";
+import type { EvolutionConfig, FieldProblem, Json, RaceRequest, SimulateRequest } from "../protocol";
 import * as s from "./schemas";
 
 type Overrides = { [name: string]: number | string | boolean };
@@ -26,6 +26,8 @@ export const FUNCTIONS = {
   genome_file: { transport: "json", result: s.genomeFile },
   layouts_by_groups: { transport: "json", result: s.results.layoutsByGroups },
   genome_analyse: { transport: "json", result: s.genomeAnalysis },
+  race_score: { transport: "json", result: s.raceScore },
+  race_trajectory: { transport: "arrays", result: s.trajectory },
 } as const satisfies Record<string, { transport: "json" | "arrays"; result: v.GenericSchema }>;
 
 export type FunctionName = keyof typeof FUNCTIONS;
@@ -46,6 +48,8 @@ export interface Args {
   genome_file: GenomeRef & { perGoal?: number[] | null };
   layouts_by_groups: null;
   genome_analyse: GenomeRef;
+  race_score: RaceRequest;
+  race_trajectory: RaceRequest;
 }
 
 export type Result<N extends FunctionName> = v.InferOutput<(typeof FUNCTIONS)[N]["result"]>;

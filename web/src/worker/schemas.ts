@@ -7,8 +7,8 @@
 import * as v from "valibot";
 import type {
   BestGenome, BodyGeometry, Description, EvolutionConfig, FileSummary, Gene, GenomeAnalysis, GenomeFile,
-  GenomeLayout, Json, ModelDescription, ModelTable, OptimiserTable, ParamSpec, ProgressRecord, ResultMap,
-  RunFile, RunHistory, Trajectory,
+  GenomeLayout, Json, ModelDescription, ModelTable, OptimiserTable, ParamSpec, ProgressRecord, RaceScore,
+  ResultMap, RunFile, RunHistory, Trajectory,
 } from "../protocol";
 
 // ---------------------------------------------------------------- building blocks
@@ -175,6 +175,21 @@ export const genomeAnalysis = v.strictObject({
   })),
 });
 
+// ---------------------------------------------------------------- races
+
+export const raceScore = v.strictObject({
+  goal: count,
+  racers: v.array(v.strictObject({
+    index: count, fitness: num, perGoal: nums, reachTime: v.nullable(num), diverged: v.boolean(),
+    claimed: v.nullable(num), verified: v.nullable(v.boolean()), relDiff: v.nullable(num),
+  })),
+  problems: v.array(v.strictObject({
+    index: count, field: v.string(), allowed: v.string(), got: v.nullable(v.string()), message: v.string(),
+  })),
+  rank: v.array(count),
+  order: v.array(count),
+});
+
 export const results = {
   evolutionStart: v.strictObject({ runId: v.string(), genomeLength: count }),
   evolutionBest: v.strictObject({ genome: nums, fitness: num, groups: names }),
@@ -208,6 +223,7 @@ const same: {
   runFile: Same<Out<typeof runFile>, RunFile>;
   genomeFile: Same<Out<typeof genomeFile>, GenomeFile>;
   analysis: Same<Out<typeof genomeAnalysis>, GenomeAnalysis>;
+  race: Same<Out<typeof raceScore>, RaceScore>;
   start: Same<Out<typeof results.evolutionStart>, ResultMap["evolve.start"]>;
   bestOf: Same<Out<typeof results.evolutionBest>, ResultMap["evolve.best"]>;
   bench: Same<Out<typeof results.benchIteration>, ResultMap["bench.iteration"]>;
@@ -216,7 +232,7 @@ const same: {
 } = {
   paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
   description: true, trajectory: true, config: true, progress: true, history: true, best: true,
-  summary: true, runFile: true, genomeFile: true, analysis: true, start: true, bestOf: true, bench: true,
+  summary: true, runFile: true, genomeFile: true, analysis: true, race: true, start: true, bestOf: true, bench: true,
   check: true, restore: true,
 };
 void same;

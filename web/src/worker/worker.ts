@@ -149,6 +149,8 @@ const handlers: Handlers = {
     const { id: _id, type: _type, ...body } = r;
     return call(py, "genome_analyse", body);
   },
+  "race.score": (py, r) => call(py, "race_score", r.race),
+  "race.trajectory": (py, r) => call(py, "race_trajectory", r.race),
 };
 
 function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {

@@ -1,0 +1,89 @@
+// Where racers come from: the gallery, the evolution's current best, a pasted share link
+// (a whole URL with ?run=… or the token alone) and imported run or genome files. Every
+// racer is re-simulated by pysim (pysim.api.race); what it claims (the link's or the
+// file's fitness) is only compared with that.
+import type { WorkerClient } from "../client";
+import type { SharedGenome } from "../notebook/cell";
+import type { Description, FileSummary, Json, Racer } from "../protocol";
+import "../evolution/events";
+import { LinkError, decodeLink } from "../share/link";
+import { SCHEMA } from "../url/state";
+
+/** A racer with the name the page shows for it. */
+export interface Entry {
+  label: string;
+  racer: Racer;
+}
+
+/** A line of the class race that cannot race, and why (the field named first). */
+export interface BadLine {
+  line: number;
+  text: string;
+  reason: string;
+}
+
+export function fromGenome(g: SharedGenome, label = g.label): Entry {
+  return { label, racer: { genome: g.genome, groups: g.groups, params: g.params ?? {}, fitness: finite(g.fitness) } };
+}
+
+/** A checked file (pysim.api.file_check): a genome file's genome, a run file's best. */
+export function fromFile(s: FileSummary, name: string): Entry {
+  if (s.kind === "genome") {
+    return { label: name, racer: { genome: s.genome, groups: s.groups, params: s.params, fitness: finite(s.fitness) } };
+  }
+  if (!s.best) throw new Error(`${name}: best: the run has no best genome yet; allowed: a run file of at least one iteration`);
+  return {
+    label: `${name} (iteration ${s.iteration})`,
+    racer: { genome: s.best.genome, groups: s.config.groups, params: s.config.params ?? {}, fitness: finite(s.best.fitness) },
+  };
+}
+
+/** The link token in a pasted line: the `run` field of a URL (…?run=1.x.y), or the
+ *  line itself when it is the token alone. Checked with the URL schema's `run` field. */
+export function linkToken(line: string): string {
+  const text = line.trim();
+  const at = text.search(/[?&]run=/);
+  const token = at >= 0 ? (new URLSearchParams(text.slice(at + 1).split("#")[0]).get("run") ?? "") : text;
+  try {
+    return SCHEMA.run.parse(token, { cellIds: [] });
+  } catch {
+    throw new LinkError("run", `run: not a share link; allowed: ${SCHEMA.run.allowed({ cellIds: [] })} (a URL with ?run=… or its token)`);
+  }
+}
+
+/** A pasted share link -> a racer (its best genome and the fitness it claims). Throws
+ *  LinkError naming the field. */
+export function fromLink(line: string, d: Description, label: string): Entry {
+  const run = decodeLink(linkToken(line), d);
+  if (!run.best) throw new LinkError("best", "best: null, the link carries no genome; allowed: a link made after a run (cell 7's Copy link)");
+  return {
+    label,
+    racer: { genome: run.best.genome, groups: run.config.groups, params: run.config.params ?? {}, fitness: run.best.fitness },
+  };
+}
+
+/** The class race box: one link per line (blank lines skipped). Lines that cannot be
+ *  decoded come back in `bad` with the decoder's reason; the rest race. */
+export function classLines(text: string, d: Description): { entries: (Entry & { line: number })[]; bad: BadLine[] } {
+  const entries: (Entry & { line: number })[] = [];
+  const bad: BadLine[] = [];
+  text.split(/\r?\n/).forEach((raw, i) => {
+    if (!raw.trim()) return;
+    try {
+      entries.push({ ...fromLink(raw, d, `line ${i + 1}`), line: i + 1 });
+    } catch (e) {
+      bad.push({ line: i + 1, text: raw.trim(), reason: (e as Error).message });
+    }
+  });
+  return { entries, bad };
+}
+
+/** Read and check an imported file through the worker (pysim.api.file_check). */
+export async function checkedFile(client: WorkerClient, json: Json, name: string): Promise<Entry> {
+  const s = await client.request({ type: "file.check", file: json });
+  return fromFile(s, name);
+}
+
+function finite(x: number | null | undefined): number | null {
+  return x === null || x === undefined || !Number.isFinite(x) ? null : x;
+}
