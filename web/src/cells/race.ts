@@ -40,7 +40,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const { widget, controls, status } = parts;
   const message = el("div", "race-message");
   message.setAttribute("role", "alert");
-  const lineup = el("ol", "race-entries");
+  const lineup = el("ul", "race-entries");
   const { view, el: sceneEl } = cellScene(widget);
   const overlay = new RaceOverlay(view, sceneEl);
   const finish = el("p", "race-finish");
@@ -109,7 +109,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       const remove = namedButton("✕", `race-remove-${i}`);
       remove.setAttribute("aria-label", `remove ${e.label}`);
       remove.addEventListener("click", () => { entries.splice(i, 1); showLineup(); });
-      li.append(sw, ` ${e.label} `, remove);
+      li.append(`lane ${i + 1} `, sw, ` ${e.label} `, remove);
       return li;
     }));
     widget.dataset["entries"] = String(entries.length);
@@ -253,7 +253,7 @@ function frame(view: CellScene, d: Description, goal: number): void {
   const [ux, uy] = [gx / len, gy / len]; // along the course
   const [nx, ny] = [-uy, ux]; // to its left
   const [mx, my] = [gx / 2, gy / 2];
-  const back = len * 0.75, up = len * 0.8; // m
+  const back = len * 0.45, up = len * 0.95; // m: steep enough that the lanes stay apart
   view.controls.target.copy(planeToThree(mx, my, 0));
   view.camera.position.copy(planeToThree(mx - nx * back, my - ny * back, -up));
   view.controls.update();

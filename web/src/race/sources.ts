@@ -55,7 +55,7 @@ export function linkToken(line: string): string {
  *  LinkError naming the field. */
 export function fromLink(line: string, d: Description, label: string): Entry {
   const run = decodeLink(linkToken(line), d);
-  if (!run.best) throw new LinkError("best", "best: null, the link carries no genome; allowed: a link made after a run (cell 7's Copy link)");
+  if (!run.best) throw new LinkError("best", "best: null, the link carries no genome; allowed: a link made after a run (Copy link in “Share and save”)");
   return {
     label,
     racer: { genome: run.best.genome, groups: run.config.groups, params: run.config.params ?? {}, fitness: run.best.fitness },

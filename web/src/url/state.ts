@@ -120,7 +120,7 @@ export const SCHEMA = {
   large: bool(false, "large type for a projector"),
   // share-link fields (issue 5, item 7) go below
   run: token(/^[A-Za-z0-9._-]+$/, 20_000,
-    "a link made by “Copy link” (cell 7)",
+    "a link made by “Copy link” (cell 8)",
     "configuration, seed and best genome (web/src/share/link.ts)"),
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- each field keeps its own T
 } satisfies Record<string, Field<any>>;
