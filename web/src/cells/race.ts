@@ -59,6 +59,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const linkInput = document.createElement("input");
   linkInput.name = "race-link";
   linkInput.placeholder = "paste a share link";
+  linkInput.setAttribute("aria-label", "a share link to add to the race");
   const addLink = namedButton("Add", "race-add-link");
   const fileInput = document.createElement("input");
   fileInput.type = "file";
