@@ -101,3 +101,20 @@ test("a class race ranks the good links, verifies them and names the corrupted l
   await cell.locator('button[name="class-top"]').click();
   await waitAttr(cell.locator(".widget"), "data-order", "line 3|line 4", "the class's top racers swum");
 });
+
+test("an imported genome file and a pasted link race too", async () => {
+  const cell = page.locator("#cell-race");
+  await showCell(cell);
+  await cell.locator('button[name="race-clear"]').click();
+  await cell.locator('input[name="race-import"]').setInputFiles("public/genomes/exp2.json");
+  await expect(cell.locator(".race-entries li")).toHaveCount(1);
+  await cell.locator('input[name="race-link"]').fill(`http://localhost/?large=1&run=${token("exp3")}#cell-share`);
+  await cell.locator('button[name="race-add-link"]').click();
+  await cell.locator('input[name="race-link"]').fill("http://localhost/?run=1.abc");
+  await cell.locator('button[name="race-add-link"]').click();
+  await expect(cell.locator(".race-message")).toHaveText(
+    "This link cannot race: link: incomplete (its checksum is missing: was it cut short?)");
+  await expect(cell.locator(".race-entries li")).toHaveText([/exp2\.json/, /link 1/]);
+  await cell.locator('button[name="race-start"]').click();
+  await waitAttr(cell.locator(".widget"), "data-order", "link 1|exp2.json", "the file and the link raced");
+});
