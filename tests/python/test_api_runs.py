@@ -170,8 +170,10 @@ def test_every_worker_function_is_in_the_table_with_its_transport():
         "genome_file",
         "layouts_by_groups",
         "genome_analyse",
+        "race_score",
+        "race_trajectory",
     }
-    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate"]
+    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate", "race_trajectory"]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
 
 
