@@ -204,7 +204,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   fileInput.addEventListener("change", () => {
     const f = fileInput.files?.[0];
     if (!f) return;
-    run(async () => add(await checkedFile(ctx.client, await readJsonFile(f), f.name)));
+    checkedFile(ctx.client, readJsonFile(f), f.name).then(add, (e: unknown) => say(`Import refused: ${problemText(e)}. The race is unchanged.`));
     fileInput.value = "";
   });
 
@@ -220,6 +220,9 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     top.disabled = true;
     ranking.replaceChildren(badList(bad));
     if (!ok.length) { ranking.dataset["ranked"] = "0"; return; }
+    const busy = el("p", "race-finish");
+    busy.textContent = `Re-simulating ${ok.length} link${ok.length > 1 ? "s" : ""} towards the 4 goals…`;
+    ranking.prepend(busy);
     const s = await ctx.client.request({ type: "race.score", race: { racers: ok.map((e) => e.racer), goal: Number(goalSel.value) } });
     // pysim refused some (a range only it checks): they join the bad lines
     classBad = [...bad, ...s.problems.map((p) => ({ line: ok[p.index]!.line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);

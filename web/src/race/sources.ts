@@ -79,8 +79,8 @@ export function classLines(text: string, d: Description): { entries: (Entry & { 
 }
 
 /** Read and check an imported file through the worker (pysim.api.file_check). */
-export async function checkedFile(client: WorkerClient, json: Json, name: string): Promise<Entry> {
-  const s = await client.request({ type: "file.check", file: json });
+export async function checkedFile(client: WorkerClient, json: Promise<Json>, name: string): Promise<Entry> {
+  const s = await client.request({ type: "file.check", file: await json });
   return fromFile(s, name);
 }
 
