@@ -25,7 +25,7 @@ because this package is the web's side of the engine; the engine keeps its own n
 
 Modules: checks (argument checks), describe, simulate (and bench_iteration), runs
 (evolution runs), files (run and genome files, genome analysis), code (the code cell),
-exports (CSV).
+exports (CSV), race (several genomes towards one goal).
 """
 
 from __future__ import annotations
@@ -52,6 +52,7 @@ from .runs import (
     evolution_stop,
     evolution_tell,
 )
+from .race import race_score, race_trajectory
 from .simulate import MAX_STEPS, bench_iteration, simulate
 
 VERSION = __version__  # read by the worker at boot
@@ -81,6 +82,8 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
     "code_bench": (code_bench, "json"),
     "export_statistics": (export_statistics, "json"),
     "export_trajectory": (export_trajectory, "json"),
+    "race_score": (race_score, "json"),
+    "race_trajectory": (race_trajectory, "arrays"),
 }
 
 
@@ -156,5 +159,7 @@ __all__ = [
     "genome_analyse",
     "genome_file",
     "layouts_by_groups",
+    "race_score",
+    "race_trajectory",
     "simulate",
 ]

@@ -198,7 +198,7 @@ export const SCHEMA = {
   lock: lockList("controls a lesson link locks (shown disabled, with the reason); “Reset to the lesson” puts the link's state back"),
   // share-link fields (issue 5, item 7) go below
   run: token(/^[A-Za-z0-9._-]+$/, 20_000,
-    "a link made by “Copy link” (cell 7)",
+    "a link made by “Copy link” (cell 8)",
     "configuration, seed and best genome (web/src/share/link.ts)"),
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- each field keeps its own T
 } satisfies Record<string, Field<any>>;

@@ -4,7 +4,7 @@
 // in as JSON text; results come back as JSON text ("json") or, for trajectories, as a
 // dict whose numpy arrays become typed arrays ("arrays").
 import * as v from "valibot";
-import type { EvolutionConfig, FieldProblem, Json, SimulateRequest } from "../protocol";
+import type { EvolutionConfig, FieldProblem, Json, RaceRequest, SimulateRequest } from "../protocol";
 import * as s from "./schemas";
 
 type Overrides = { [name: string]: number | string | boolean };
@@ -34,6 +34,8 @@ export const FUNCTIONS = {
   genome_analyse: { transport: "json", result: s.genomeAnalysis },
   export_statistics: { transport: "json", result: s.results.exportCsv },
   export_trajectory: { transport: "json", result: s.results.exportCsv },
+  race_score: { transport: "json", result: s.raceScore },
+  race_trajectory: { transport: "arrays", result: s.trajectory },
 } as const satisfies Record<string, { transport: "json" | "arrays"; result: v.GenericSchema }>;
 
 /** A float64 array -> Wire: exact (JSON writes each double in its shortest round-trip form). */
@@ -65,6 +67,8 @@ export interface Args {
   genome_analyse: GenomeRef;
   export_statistics: { file: Json; bestPerGoal: (number[] | null)[] | null; source: string };
   export_trajectory: GenomeRef & { source: string };
+  race_score: RaceRequest;
+  race_trajectory: RaceRequest;
 }
 
 export type Result<N extends FunctionName> = v.InferOutput<(typeof FUNCTIONS)[N]["result"]>;
