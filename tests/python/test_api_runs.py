@@ -181,7 +181,13 @@ def test_every_worker_function_is_in_the_table_with_its_transport():
         "race_score",
         "race_trajectory",
     }
-    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == ["simulate", "evolution_ask", "evaluate_genomes", "code_drive", "race_trajectory"]
+    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == [
+        "simulate",
+        "evolution_ask",
+        "evaluate_genomes",
+        "code_drive",
+        "race_trajectory",
+    ]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
 
 

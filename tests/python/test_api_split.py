@@ -64,9 +64,9 @@ def test_a_checkpoint_between_ask_and_tell_is_the_one_before_the_ask():
     assert np.array_equal(asked["genomes"], again["genomes"])
     resumed = api.evolution_restore({"file": before})["runId"]
     assert np.array_equal(api.evolution_ask({"runId": resumed})["genomes"], asked["genomes"])
-    with pytest.raises(FieldError) as e:
-        api.evolution_step({"runId": rid})  # the asked population must be told first
-    assert e.value.field == "runId"
+    # a step after an ask (a pool that fell back to one worker, or a failed evaluation)
+    # evaluates the asked population: the record the split would have given
+    _same(api.evolution_step({"runId": rid}), _split_step(resumed, 1, False))
     for r in (rid, resumed):
         api.evolution_stop({"runId": r})
 
