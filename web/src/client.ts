@@ -4,7 +4,8 @@
 // a fatal Python error, a failed boot, or killed without a word, as by running out of
 // memory) is noticed, reported and replaced by a new one, booted in stages again.
 import type {
-  EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, RequestBody, RequestType, ResultMap, WorkerMessage,
+  CodeProblem, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, RequestBody, RequestType, ResultMap,
+  WorkerMessage,
 } from "./protocol";
 
 /** A Python (or worker) error, with the exception's text. */
@@ -38,6 +39,24 @@ export class FieldError extends PythonError implements FieldProblem {
     this.field = problem.field;
     this.allowed = problem.allowed;
     this.got = problem.got;
+  }
+}
+
+/** The student's code failed (pysim.usercode.UserCodeError): the message, its line, its kind. */
+export class UserCodeError extends FieldError {
+  readonly line: number | null;
+  readonly kind: CodeProblem["kind"];
+  readonly stdout: string;
+  readonly stderr: string;
+  readonly codeTraceback: string;
+
+  constructor(message: string, pythonType: string | null, problem: FieldProblem, code: CodeProblem) {
+    super(message, pythonType, problem);
+    this.line = code.line;
+    this.kind = code.kind;
+    this.stdout = code.stdout;
+    this.stderr = code.stderr;
+    this.codeTraceback = code.traceback;
   }
 }
 
@@ -120,6 +139,8 @@ export class WorkerClient {
   private deathListeners = new Set<Listener<WorkerDeath>>();
   /** every stage reported since the last (re)start, in order */
   readonly stages: StageEvent[] = [];
+  /** the current worker's interrupt buffer (cross-origin isolated pages only): 2 = SIGINT */
+  private interruptBuffer: Int32Array | null = null;
 
   /** `makeWorker(name)`: a new worker with that name (it holds a Web Lock of the name
    * while it lives; see worker/alive.ts). */
@@ -185,6 +206,28 @@ export class WorkerClient {
     this.replace(new WorkerDiedError("the worker was restarted", false));
   }
 
+  /** Whether Python can be interrupted in place (the page is cross-origin isolated). */
+  get canInterrupt(): boolean {
+    return this.interruptBuffer !== null;
+  }
+
+  /** Ask Python to raise KeyboardInterrupt (false: no interrupt buffer on this page). */
+  interrupt(): boolean {
+    if (!this.interruptBuffer) return false;
+    Atomics.store(this.interruptBuffer, 0, 2);
+    return true;
+  }
+
+  /**
+   * End a worker that is stuck in Python (a student's endless loop, where it cannot be
+   * interrupted) and start a new one. The page hears of it as of a death (onDeath, with
+   * `reason`), so an evolution run in it offers its checkpoint, as after a crash.
+   */
+  stopPython(reason: string): void {
+    this.worker.terminate();
+    this.died(this.generation, reason);
+  }
+
   /** End the worker for good (the page is going away). */
   terminate(): void {
     this.closed = new WorkerDiedError("the worker was terminated", false);
@@ -213,6 +256,16 @@ export class WorkerClient {
     const name = `fish-worker-${gen}-${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
     const worker = this.makeWorker(name);
     this.worker = worker;
+    this.interruptBuffer = null;
+    // Stop for student code: with SharedArrayBuffer (cross-origin isolated) Python is
+    // interrupted in place; otherwise stopPython ends the worker.
+    if (typeof SharedArrayBuffer !== "undefined" && globalThis.crossOriginIsolated) {
+      const buffer = new SharedArrayBuffer(4);
+      const view = new Int32Array(buffer);
+      this.send({ type: "code.interrupt", buffer }, 0).then(() => {
+        if (gen === this.generation) this.interruptBuffer = view;
+      }, () => {});
+    }
     let watching = false;
     worker.onmessage = (ev: MessageEvent<WorkerMessage>) => {
       if (gen !== this.generation) return;
@@ -295,9 +348,11 @@ export class WorkerClient {
         return;
       }
       case "error": {
-        const e = msg.field
-          ? new FieldError(msg.message, msg.pythonType, msg.field)
-          : new PythonError(msg.message, msg.pythonType, msg.traceback);
+        const e = msg.field && msg.code
+          ? new UserCodeError(msg.message, msg.pythonType, msg.field, msg.code)
+          : msg.field
+            ? new FieldError(msg.message, msg.pythonType, msg.field)
+            : new PythonError(msg.message, msg.pythonType, msg.traceback);
         if (msg.id === null) {
           // before "ready": start-up failed, this worker can do nothing
           if (!this.booted) { this.died(gen, `Python could not start (${msg.message})`); return; }

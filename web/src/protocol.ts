@@ -129,6 +129,8 @@ export interface Description {
   optimisers: OptimiserTable;
   /** pysim.params.solvers_json(): named sets of the time parameters (substeps, integrator) */
   solvers: SolverPreset[];
+  /** the Python cell's entry points, starters and limits (pysim.usercode) */
+  code: CodeDescription;
 }
 
 /** A named set of the engine's time parameters (pysim.params.SOLVERS). */
@@ -201,6 +203,8 @@ export interface EvolutionConfig {
   seed: number;
   params?: { [name: string]: number | string | boolean };
   optimiserParams?: { [name: string]: Json };
+  /** the student's `fitness(trace)` source (the Python cell), in place of SPEC §9's */
+  fitnessCode?: string;
 }
 
 /** One record per iteration, as pysim.evolution writes it. */
@@ -324,6 +328,63 @@ export interface RunFile { format: "pysim-run"; iteration: number; [field: strin
 /** A pysim-genome file, as exported. */
 export interface GenomeFile { format: "pysim-genome"; [field: string]: Json }
 
+// ---------------------------------------------------------------- the Python cell
+
+/** The two functions a student may write (pysim.usercode). */
+export type CodeEntry = "drive" | "fitness";
+
+/** What describe() says of the Python cell. */
+export interface CodeDescription {
+  /** the entry points, each with its starter source and what it must return */
+  entries: { [entry: string]: { starter: string; signature: string; returns: string } };
+  /** the longest code a share link may carry, in characters */
+  maxLinkChars: number;
+}
+
+/** Student code for one entry point; pysim compiles it and checks what it returns. */
+export interface CodeRequest {
+  entry: CodeEntry;
+  code: string;
+  params?: { [name: string]: number | string | boolean };
+  steps?: number;
+}
+
+/** What the student's code printed, and pysim's notes on its returns (clipped values…). */
+export interface CodeOutput {
+  stdout: string;
+  stderr: string;
+  notes: string[];
+}
+
+/** pysim.api.code_check: the code compiled and, for a fitness, tried on one trial. */
+export interface CodeCheck extends CodeOutput {
+  entry: CodeEntry;
+  /** the fitness returned on the sample trial (null for a drive) */
+  value: number | null;
+  /** the built-in fitness of the same trial, to compare (null for a drive) */
+  builtinValue: number | null;
+  /** seconds per batch the custom fitness took, and the built-in's (null for a drive) */
+  seconds: number | null;
+  builtinSeconds: number | null;
+  /** true if the fitness ran once over the whole batch, false if once per fish */
+  vectorised: boolean | null;
+}
+
+/** pysim.api.code_drive: the trajectory the student's drive made, and its output. */
+export type CodeDrive = Trajectory & CodeOutput;
+
+/** A student's code failed (pysim.usercode.UserCodeError): where and how. */
+export interface CodeProblem {
+  /** line in the student's code (1-based), null if none applies */
+  line: number | null;
+  kind: "syntax" | "runtime" | "return";
+  /** the traceback trimmed to the student's own frames ("" if none) */
+  traceback: string;
+  /** what the code printed before it failed */
+  stdout: string;
+  stderr: string;
+}
+
 // ---------------------------------------------------------------- page -> worker
 
 export type Request =
@@ -350,7 +411,11 @@ export type Request =
   | {
       id: number; type: "genome.analyse"; groups: string[]; genome: number[];
       params?: { [name: string]: number | string | boolean }; fitness?: number | null;
-    };
+    }
+  // the Python cell: check or run student code; hand the worker the interrupt buffer
+  | { id: number; type: "code.check"; req: CodeRequest }
+  | { id: number; type: "code.drive"; req: CodeRequest }
+  | { id: number; type: "code.interrupt"; buffer: SharedArrayBuffer };
 
 export type RequestType = Request["type"];
 
@@ -371,6 +436,9 @@ export interface ResultMap {
   "file.check": FileSummary;
   "genome.file": GenomeFile;
   "genome.analyse": GenomeAnalysis;
+  "code.check": CodeCheck;
+  "code.drive": CodeDrive;
+  "code.interrupt": { installed: boolean };
 }
 
 // ---------------------------------------------------------------- worker -> page
@@ -392,6 +460,8 @@ export type WorkerMessage =
       traceback: string | null; // null for a FieldError (bad input, not a bug)
       /** set when pysim refused an input (pysim.errors.FieldError): what the page shows */
       field: FieldProblem | null;
+      /** set when the student's code failed (the Python cell) */
+      code?: CodeProblem;
     }
   // checkpoint: the run as a pysim-run file right after this iteration, for iterations
   // made while running (taken before the next one starts, so a crash loses at most one)

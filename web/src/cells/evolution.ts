@@ -11,6 +11,7 @@ import type { BestGenome, Description, EvolutionConfig } from "../protocol";
 import { FitnessChart } from "../evolution/chart";
 import type { LoadRequest } from "../evolution/events";
 import "../evolution/evolution.css";
+import "../code/events";
 import { ConfigForm } from "../evolution/form";
 import { EvolutionSession, type SessionState } from "../evolution/session";
 import { ProgressLine } from "../evolution/progress";
@@ -75,6 +76,18 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   await form.init();
   controls.append(form.el);
 
+  // "use my fitness": the Python cell's fitness, once the student ran it there
+  ctx.events.on("fitnessCode", (f) => form.offerFitness(f));
+  const offered = ctx.events.last("fitnessCode");
+  if (offered) form.offerFitness(offered);
+  /** A run with the student's fitness is marked as such (chart, labels of its genomes). */
+  const custom = (): boolean => (session.config ?? form.config).fitnessCode !== undefined;
+  const markChart = (): void => chart.mark(custom());
+  /** A link or file that brings fitness code: the Python cell shows it (it is not run). */
+  const showCode = (config: EvolutionConfig, from: string): void => {
+    if (config.fitnessCode !== undefined) ctx.events.emit("showCode", { entry: "fitness", code: config.fitnessCode, from });
+  };
+
   const say = (text: string, error = false): void => {
     status.classList.toggle("is-error", error);
     status.textContent = text;
@@ -117,6 +130,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     switch (e.kind) {
       case "state":
         refreshButtons(e.state);
+        markChart();
         progress.state(e.state, session);
         if (e.state === "crashed") say(`The Python worker stopped under the run: ${e.message ?? "no reason given"}.`, true);
         else if (e.message) say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
@@ -130,7 +144,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         break;
       }
       case "best":
-        showBest(e.best, session.config ?? form.config, `evolution, iteration ${session.iteration}`);
+        showBest(e.best, session.config ?? form.config,
+          `evolution${custom() ? " with YOUR fitness (not the paper's)" : ""}, iteration ${session.iteration}`);
         break;
       case "reset":
         chart.show(session.history, session.bestSoFar);
@@ -165,7 +180,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     say("Reset: the run, its chart and its saved checkpoint are gone.");
     publish();
   }));
-  form.onChange(() => publish());
+  form.onChange(() => { if (!session.active) markChart(); publish(); });
 
   // ---------------------------------------------------------------- loading
   const load = (req: LoadRequest): void => {
@@ -174,6 +189,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         // the saved checkpoint stays (it is offered for resume as usual)
         if (session.active) await session.stop();
         await form.set(req.run.config);
+        showCode(req.run.config, "This link's run");
+        markChart();
         if (req.run.best) {
           const best = { genome: req.run.best.genome, fitness: req.run.best.fitness ?? NaN, perGoal: req.run.best.perGoal ?? [] };
           showBest(best, form.config, "shared link");
@@ -182,6 +199,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       } else {
         const out = await session.restore(req.file);
         await form.set(out.config);
+        showCode(out.config, `The ${req.label}`);
+        markChart();
         form.lock(session.active);
         chart.show(session.history, session.bestSoFar);
         progress.update(session);

@@ -4,14 +4,17 @@ import type { Plot } from "../plot/plot";
 import type { PlotHub } from "../plot/hub";
 import type { RunHistory } from "../protocol";
 
+const PAPER_TITLE = "Fitness (product over the 4 goals)";
+const CUSTOM_TITLE = "YOUR fitness(trace) from the Python cell (product over the 4 goals): not the paper's";
+
 export const PHASE_COLOURS: Record<string, number> = { PSO: 0x2a9d8f, GA: 0xe9c46a };
 
 export class FitnessChart {
   readonly plot: Plot;
 
-  constructor(container: HTMLElement, hub: PlotHub) {
+  constructor(private readonly container: HTMLElement, hub: PlotHub) {
     this.plot = hub.create(container, {
-      title: "Fitness (product over the 4 goals)",
+      title: PAPER_TITLE,
       x: { label: "iteration", min: 0 },
       y: { label: "fitness", log: true },
       series: [
@@ -20,6 +23,13 @@ export class FitnessChart {
       ],
       height: "11rem",
     });
+  }
+
+  /** Say whose fitness the chart shows: SPEC §9's, or the student's (the Python cell). */
+  mark(custom: boolean): void {
+    this.container.dataset["fitness"] = custom ? "custom" : "paper";
+    const title = this.container.querySelector(".plot-title");
+    if (title) title.textContent = custom ? CUSTOM_TITLE : PAPER_TITLE;
   }
 
   /** Redraw from a whole history (after a reset, a resume or an import). */

@@ -106,7 +106,8 @@ export class ConfigForm {
     const c = this.cfg;
     this.message.hidden = true;
     this.el.replaceChildren(
-      this.presets(), this.genes(), this.sizes(), this.optimiser(), this.optimiserParams(), this.engine(), this.message,
+      this.presets(), this.genes(), this.sizes(), this.optimiser(), this.optimiserParams(), this.engine(), this.fitness(),
+      this.message,
     );
     this.lock(this.locked);
     this.el.dataset["genomeLength"] = String(this.checked.genomeLength);
@@ -235,6 +236,47 @@ export class ConfigForm {
       p.append(b);
     }
     return p;
+  }
+
+  // ---------------------------------------------------------------- "use my fitness"
+
+  /** The student's fitness(trace) from the Python cell, once they ran it (null: none). */
+  private myFitness: { code: string; slowdown: number | null } | null = null;
+
+  /** The Python cell ran a fitness: offer it; a run already set to use it takes the new code. */
+  offerFitness(f: { code: string; slowdown: number | null }): void {
+    this.myFitness = f;
+    if (this.cfg.fitnessCode !== undefined && this.cfg.fitnessCode !== f.code && !this.locked) {
+      void this.propose((cfg) => ({ ...cfg, fitnessCode: f.code }));
+    } else this.render();
+  }
+
+  private fitness(): HTMLElement {
+    const box = fieldset("Fitness");
+    const label = document.createElement("label");
+    const cb = document.createElement("input");
+    cb.type = "checkbox";
+    cb.name = "use-my-fitness";
+    const mine = this.cfg.fitnessCode !== undefined;
+    cb.checked = mine;
+    if (!mine && !this.myFitness) { cb.dataset["fixed"] = "true"; cb.disabled = true; }
+    cb.addEventListener("change", () => {
+      const code = this.myFitness?.code;
+      void this.propose((cfg) => {
+        const { fitnessCode: _old, ...rest } = cfg;
+        return cb.checked && code !== undefined ? { ...rest, fitnessCode: code } : rest;
+      });
+    });
+    label.append(cb, " use my fitness(trace) (the Python cell) in place of SPEC §9's");
+    const note = document.createElement("small");
+    note.className = "evo-fitness-note";
+    const slow = this.myFitness?.slowdown;
+    note.textContent = mine
+      ? ` A run with it is marked “your fitness”, not the paper's${slow ? `; it takes ${slow.toFixed(1)}× the built-in fitness's time` : ""}.`
+      : this.myFitness ? "" : " Write one and press Run in the Python cell first.";
+    box.append(label, note);
+    box.dataset["fitness"] = mine ? "custom" : "paper";
+    return box;
   }
 
   private defaults(): Obj {

@@ -6,6 +6,7 @@ import { springsCell } from "../cells/springs";
 import { waterCell } from "../cells/water";
 import { brainCell } from "../cells/brain";
 import { evolutionCell } from "../cells/evolution";
+import { codeCell } from "../cells/code";
 import { resultsCell } from "../cells/results";
 import { shareCell } from "../cells/share";
 
@@ -15,6 +16,7 @@ export const CELLS: readonly Cell[] = [
   waterCell, // 3 Water (eqs. 4–5)
   brainCell, // 4 Brain (eqs. 6–7)
   evolutionCell, // 5 Evolution (eqs. 8–12, Table 2)
+  codeCell, // Your own drive / fitness (Python)
   resultsCell, // 6 Results
   shareCell, // 7 Share and save
 ];

@@ -122,6 +122,8 @@ export const SCHEMA = {
   run: token(/^[A-Za-z0-9._-]+$/, 20_000,
     "a link made by “Copy link” (cell 7)",
     "configuration, seed and best genome (web/src/share/link.ts)"),
+  code: token(/^1\.[A-Za-z0-9_-]+$/, 40_000, "code put in the link by the Python cell (Run)",
+    "Python code for the Python cell, compressed (web/src/code/link.ts); shown, never run before Run"),
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- each field keeps its own T
 } satisfies Record<string, Field<any>>;
 

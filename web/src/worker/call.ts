@@ -2,7 +2,7 @@
 // goes in as JSON text, the reply comes back as JSON text, or for the "arrays" transport
 // as a dict converted with toJs (1-D numpy arrays arrive as typed arrays). Every result
 // is checked against its schema before it is used. No Python source here.
-import type { FieldProblem } from "../protocol";
+import type { CodeProblem, FieldProblem } from "../protocol";
 import type { Python } from "./boot";
 import { FUNCTIONS, PysimFieldError, unwrapReply, type Args, type FunctionName, type Result } from "./functions";
 
@@ -11,6 +11,8 @@ export interface ErrorInfo {
   pythonType: string | null;
   traceback: string | null;
   field: FieldProblem | null;
+  /** the student's code failed (the Python cell): its line and kind */
+  code?: CodeProblem;
 }
 
 /** Call pysim.api function `name` with `arg`; its checked result, or a thrown error. */
@@ -33,7 +35,9 @@ export function callPysim<N extends FunctionName>(python: Python, name: N, arg: 
  */
 export function describeError(python: Python | null, e: unknown): ErrorInfo {
   if (e instanceof PysimFieldError) {
-    return { message: e.message, pythonType: e.pythonType, traceback: null, field: e.problem };
+    return {
+      message: e.message, pythonType: e.pythonType, traceback: null, field: e.problem, ...(e.code ? { code: e.code } : {}),
+    };
   }
   if (python && e instanceof python.py.ffi.PythonError) {
     const tb = e.message.trimEnd();

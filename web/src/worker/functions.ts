@@ -4,7 +4,7 @@
 // in as JSON text; results come back as JSON text ("json") or, for trajectories, as a
 // dict whose numpy arrays become typed arrays ("arrays").
 import * as v from "valibot";
-import type { EvolutionConfig, FieldProblem, Json, SimulateRequest } from "../protocol";
+import type { CodeProblem, CodeRequest, EvolutionConfig, FieldProblem, Json, SimulateRequest } from "../protocol";
 import * as s from "./schemas";
 
 type Overrides = { [name: string]: number | string | boolean };
@@ -26,6 +26,8 @@ export const FUNCTIONS = {
   genome_file: { transport: "json", result: s.genomeFile },
   layouts_by_groups: { transport: "json", result: s.results.layoutsByGroups },
   genome_analyse: { transport: "json", result: s.genomeAnalysis },
+  code_check: { transport: "json", result: s.codeCheck },
+  code_drive: { transport: "arrays", result: s.codeDrive },
 } as const satisfies Record<string, { transport: "json" | "arrays"; result: v.GenericSchema }>;
 
 export type FunctionName = keyof typeof FUNCTIONS;
@@ -46,6 +48,8 @@ export interface Args {
   genome_file: GenomeRef & { perGoal?: number[] | null };
   layouts_by_groups: null;
   genome_analyse: GenomeRef;
+  code_check: CodeRequest;
+  code_drive: CodeRequest;
 }
 
 export type Result<N extends FunctionName> = v.InferOutput<(typeof FUNCTIONS)[N]["result"]>;
@@ -55,9 +59,10 @@ export class ProtocolError extends Error {
   override name = "ProtocolError";
 }
 
-/** pysim refused an input: its FieldError, with the fields the page shows. */
+/** pysim refused an input: its FieldError, with the fields the page shows (and, for a
+ * student's code that failed, pysim.usercode.UserCodeError's line and kind). */
 export class PysimFieldError extends Error {
-  constructor(readonly pythonType: string, readonly problem: FieldProblem, message: string) {
+  constructor(readonly pythonType: string, readonly problem: FieldProblem, message: string, readonly code?: CodeProblem) {
     super(message);
     this.name = pythonType;
   }
@@ -80,6 +85,10 @@ const reply = v.union([
     error: v.strictObject({
       // got: null when the value was missing (undefined through the arrays transport's toJs)
       type: v.string(), field: v.string(), allowed: v.string(), got: v.nullish(v.string()), message: v.string(),
+      // a UserCodeError (the Python cell) adds where the student's code failed, and how
+      line: v.exactOptional(v.nullable(v.pipe(v.number(), v.safeInteger()))),
+      kind: v.exactOptional(v.picklist(["syntax", "runtime", "return"])),
+      traceback: v.exactOptional(v.string()), stdout: v.exactOptional(v.string()), stderr: v.exactOptional(v.string()),
     }),
   }),
 ]);
@@ -91,8 +100,10 @@ export function unwrapReply<N extends FunctionName>(name: N, value: unknown): Re
     throw new ProtocolError(`pysim.api.call("${name}") answered neither {ok} nor {error}: ${r.issues[0].message}`);
   }
   if ("error" in r.output) {
-    const { type, field, allowed, got, message } = r.output.error;
-    throw new PysimFieldError(type, { field, allowed, got: got ?? null }, message);
+    const { type, field, allowed, got, message, line, kind, traceback, stdout, stderr } = r.output.error;
+    const code = kind === undefined
+      ? undefined : { line: line ?? null, kind, traceback: traceback ?? "", stdout: stdout ?? "", stderr: stderr ?? "" };
+    throw new PysimFieldError(type, { field, allowed, got: got ?? null }, message, code);
   }
   return checkResult(name, r.output.ok);
 }

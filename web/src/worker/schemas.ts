@@ -8,7 +8,7 @@ import * as v from "valibot";
 import type {
   BestGenome, BodyGeometry, Description, EvolutionConfig, FileSummary, Gene, GenomeAnalysis, GenomeFile,
   GenomeLayout, Json, ModelDescription, ModelTable, OptimiserTable, ParamSpec, ProgressRecord, ResultMap,
-  RunFile, RunHistory, Trajectory,
+  RunFile, RunHistory, Trajectory, CodeCheck, CodeDrive,
 } from "../protocol";
 
 // ---------------------------------------------------------------- building blocks
@@ -86,6 +86,10 @@ export const description = v.strictObject({
   solvers: v.array(v.strictObject({
     name: v.string(), params: v.record(v.string(), num), source, doc: v.string(),
   })),
+  code: v.strictObject({
+    entries: v.record(v.string(), v.strictObject({ starter: v.string(), signature: v.string(), returns: v.string() })),
+    maxLinkChars: count,
+  }),
 });
 
 // ---------------------------------------------------------------- simulate (arrays)
@@ -103,29 +107,47 @@ function expectedLengths(t: { frames: number; fish: number; bodies: number; spri
   };
 }
 
-export const trajectory = v.pipe(
-  v.strictObject({
-    dt: num, frames: count, fish: count, bodies: count, springs: count,
-    pose: f64, depth: f64, head: f64, tail: f64, springEnds: f32, springForce: f32, goals: f64, fitness: f64,
-    springLength: f32, jointAngle: f32, z: f32, obs: f32, hidden: f32, output: f32,
-  }),
-  v.rawCheck(({ dataset, addIssue }) => {
+const trajectoryEntries = {
+  dt: num, frames: count, fish: count, bodies: count, springs: count,
+  pose: f64, depth: f64, head: f64, tail: f64, springEnds: f32, springForce: f32, goals: f64, fitness: f64,
+  springLength: f32, jointAngle: f32, z: f32, obs: f32, hidden: f32, output: f32,
+};
+
+type Sizes = { frames: number; fish: number; bodies: number; springs: number };
+
+/** Each array's length matches the trajectory's sizes (hidden/output may be empty). */
+function lengthsMatch<T extends Sizes>() {
+  return v.rawCheck<T>(({ dataset, addIssue }) => {
     if (!dataset.typed) return;
-    const t = dataset.value;
+    const t = dataset.value as T & Record<string, unknown>;
     for (const [name, n] of Object.entries(expectedLengths(t))) {
-      const got = (t[name as keyof typeof t] as Float64Array | Float32Array).length;
+      const got = (t[name] as Float64Array | Float32Array).length;
       if (got !== n && !(got === 0 && (name === "hidden" || name === "output"))) {
         addIssue({ message: `${name}: expected ${n} values, got ${got}`, path: undefined });
       }
     }
-  }),
-);
+  });
+}
+
+export const trajectory = v.pipe(v.strictObject(trajectoryEntries), lengthsMatch());
+
+// ---------------------------------------------------------------- the Python cell
+
+const codeOutput = { stdout: v.string(), stderr: v.string(), notes: names };
+const nullableNum = v.nullable(num);
+
+export const codeCheck = v.strictObject({
+  ...codeOutput, entry: v.picklist(["drive", "fitness"]), value: nullableNum, builtinValue: nullableNum,
+  seconds: nullableNum, builtinSeconds: nullableNum, vectorised: v.nullable(v.boolean()),
+});
+export const codeDrive = v.pipe(v.strictObject({ ...trajectoryEntries, ...codeOutput }), lengthsMatch());
 
 // ---------------------------------------------------------------- evolution
 
 const evolutionConfig = v.strictObject({
   optimiser: v.string(), groups: names, population: count, iterations: count, seed: count,
   params: v.exactOptional(overrides), optimiserParams: v.exactOptional(jsonObject),
+  fitnessCode: v.exactOptional(v.string()),
 });
 
 export const progressRecord = v.strictObject({
@@ -213,10 +235,12 @@ const same: {
   bench: Same<Out<typeof results.benchIteration>, ResultMap["bench.iteration"]>;
   check: Same<Out<typeof results.evolutionCheck>, ResultMap["evolve.check"]>;
   restore: Same<Out<typeof results.evolutionRestore>, ResultMap["evolve.restore"]>;
+  codeCheck: Same<Out<typeof codeCheck>, CodeCheck>;
+  codeDrive: Same<Out<typeof codeDrive>, CodeDrive>;
 } = {
   paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
   description: true, trajectory: true, config: true, progress: true, history: true, best: true,
   summary: true, runFile: true, genomeFile: true, analysis: true, start: true, bestOf: true, bench: true,
-  check: true, restore: true,
+  check: true, restore: true, codeCheck: true, codeDrive: true,
 };
 void same;

@@ -149,7 +149,23 @@ const handlers: Handlers = {
     const { id: _id, type: _type, ...body } = r;
     return call(py, "genome_analyse", body);
   },
+  // The Python cell. A Stop writes SIGINT (2) into the interrupt buffer: Python raises
+  // KeyboardInterrupt in the student's loop. Cleared before each run so an old Stop
+  // does not stop the next one.
+  "code.check": (py, r) => { clearInterrupt(); return call(py, "code_check", r.req); },
+  "code.drive": (py, r) => { clearInterrupt(); return call(py, "code_drive", r.req); },
+  "code.interrupt": (py, r) => {
+    interrupt = new Int32Array(r.buffer);
+    py.py.setInterruptBuffer(interrupt);
+    return { installed: true };
+  },
 };
+
+/** The buffer the page writes 2 into to stop student code (cross-origin isolated pages only). */
+let interrupt: Int32Array | null = null;
+function clearInterrupt(): void {
+  if (interrupt) Atomics.store(interrupt, 0, 0);
+}
 
 function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {
   const value = (handlers[req.type] as Handler<T>)(py, req);

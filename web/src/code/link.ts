@@ -1,0 +1,59 @@
+// Student code in a share link (URL field "code", web/src/url/state.ts):
+//
+//   "1." + base64url(deflate(JSON {e: entry, c: code}))
+//
+// Decoding checks the entry and the code's length against pysim's limit (describe's
+// code.maxLinkChars) and never runs anything: the page shows the code with a notice and
+// waits for Run.
+import { Inflate, deflateSync, strFromU8, strToU8 } from "fflate";
+import type { CodeEntry } from "../protocol";
+
+export interface LinkedCode { entry: CodeEntry; code: string }
+
+const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
+
+export function encodeCode(c: LinkedCode): string {
+  const bytes = deflateSync(strToU8(JSON.stringify({ e: c.entry, c: c.code })), { level: 9 });
+  let s = "";
+  for (const b of bytes) s += String.fromCharCode(b);
+  return `1.${btoa(s).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "")}`;
+}
+
+/** The link's code; throws an Error saying what is wrong (`maxChars`: pysim's limit). */
+export function decodeCode(text: string, maxChars: number): LinkedCode {
+  const [version, body, ...rest] = text.split(".");
+  if (version !== "1" || body === undefined || rest.length) throw new Error(`code: expected "1.<data>", version 1`);
+  let bytes: Uint8Array;
+  try {
+    const s = atob(body.replace(/-/g, "+").replace(/_/g, "/") + "===".slice((body.length + 3) % 4));
+    bytes = Uint8Array.from(s, (ch) => ch.charCodeAt(0));
+  } catch {
+    throw new Error("code: not valid base64 (cut short or changed?)");
+  }
+  // UTF-8 takes at most 4 bytes a character, and the JSON a little more: a hostile link
+  // must not inflate to more than that
+  const limit = maxChars * 4 + 64;
+  const chunks: Uint8Array[] = [];
+  let total = 0;
+  const stream = new Inflate((chunk) => {
+    total += chunk.length;
+    if (total > limit) throw new Error(`code: longer than ${maxChars} characters; refused`);
+    chunks.push(chunk);
+  });
+  try {
+    stream.push(bytes, true);
+  } catch (e) {
+    throw e instanceof Error && e.message.startsWith("code:") ? e : new Error("code: cannot be decompressed (cut short or changed?)");
+  }
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const c of chunks) { out.set(c, at); at += c.length; }
+  let v: unknown;
+  try { v = JSON.parse(strFromU8(out)); } catch { throw new Error("code: the payload is not JSON"); }
+  const o = v as { e?: unknown; c?: unknown };
+  if (typeof o !== "object" || o === null || !ENTRIES.includes(o.e as CodeEntry) || typeof o.c !== "string") {
+    throw new Error(`code: expected {e: ${ENTRIES.join(" | ")}, c: text}`);
+  }
+  if (o.c.length > maxChars) throw new Error(`code: ${o.c.length} characters; a link may carry at most ${maxChars}`);
+  return { entry: o.e as CodeEntry, code: o.c };
+}
