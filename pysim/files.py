@@ -30,6 +30,9 @@ FORMATS = ("pysim-run", "pysim-genome")
 RUN_FIELDS = ("format", "version", "pysim_version", "config", "iteration", "history", "best", "optimizer_state")
 GENOME_FIELDS = ("format", "version", "pysim_version", "groups", "model_params", "names", "values", "fitness", "per_goal")
 CONFIG_FIELDS = ("experiment", "groups", "optimizer", "population", "iterations", "seed", "optimizer_params", "model_params")
+# a run evolved with a student's fitness (pysim/userfitness.py) has both; others neither
+CUSTOM_RUN_FIELDS = ("custom_fitness",)
+CUSTOM_CONFIG_FIELDS = ("fitness_code",)
 BEST_FIELDS = ("names", "values", "fitness", "per_goal")
 HISTORY_FIELDS = ("iteration", "phase", "best", "mean", "seconds")
 
@@ -143,7 +146,9 @@ def _model_params(v, field):
 
 
 def _config(c, where) -> RunConfig:
-    fc.fields(c, CONFIG_FIELDS, where)
+    fc.fields(c, CONFIG_FIELDS, where, CUSTOM_CONFIG_FIELDS)
+    if c.get("fitness_code") is not None:
+        fc.string(c["fitness_code"], f"{where}fitness_code")
     if c["experiment"] is not None:
         fc.integer(c["experiment"], f"{where}experiment", min(genome.EXPERIMENTS), max(genome.EXPERIMENTS))
     groups = _groups(c["groups"], f"{where}groups")
@@ -159,8 +164,11 @@ def _config(c, where) -> RunConfig:
 def validate_run(d: dict, where="") -> dict:
     """Check a run file dict; returns it (unchanged) or raises FileFormatError."""
     _header(d, "pysim-run", where)
-    fc.fields(d, RUN_FIELDS, where)
+    fc.fields(d, RUN_FIELDS, where, CUSTOM_RUN_FIELDS)
     cfg = _config(d["config"], f"{where}config.")
+    if d.get("custom_fitness", False) is not cfg.custom_fitness:
+        allowed = "true with config.fitness_code, else absent or false"
+        raise FileFormatError(f"{where}custom_fitness", allowed, d.get("custom_fitness"))
     lay = cfg.layout
     it = d["iteration"]
     if isinstance(it, bool) or not isinstance(it, int) or not 0 <= it <= cfg.iterations:
@@ -219,7 +227,8 @@ def resume_run(path, evaluate=None, model=None) -> Run:
 def load_genome(path) -> dict:
     """Read a genome from a genome file or a run file's best, validated.
 
-    Returns {"groups", "model_params", "values" (n,) array, "fitness", "per_goal"}.
+    Returns {"groups", "model_params", "values" (n,) array, "fitness", "per_goal",
+    "fitness_code"} (fitness_code: a run's custom fitness, which scored it, or None).
     """
     d = read_json(path)
     _in_file(path, lambda d: _header(d, None, ""), d)
@@ -239,6 +248,7 @@ def load_genome(path) -> dict:
             "values": np.array(d["best"]["values"], float),
             "fitness": d["best"]["fitness"],
             "per_goal": d["best"]["per_goal"],
+            "fitness_code": cfg.get("fitness_code"),
         }
     _in_file(path, validate_genome, d)
     return {
@@ -247,4 +257,5 @@ def load_genome(path) -> dict:
         "values": np.array(d["values"], float),
         "fitness": d["fitness"],
         "per_goal": d["per_goal"],
+        "fitness_code": None,
     }
