@@ -222,6 +222,10 @@ export interface ProgressRecord {
   /** the best genome so far and its fitness per goal (what `best` is the product of) */
   genome: number[];
   perGoal: number[];
+  /** the run scores with the student's fitness(trace), not SPEC §9's */
+  customFitness: boolean;
+  /** with a custom fitness: what it printed this iteration, notes, timings */
+  codeOutput?: FitnessOutput;
   /** the record exactly as pysim wrote it (the notebook shows more fields) */
   raw: Json;
 }
@@ -333,20 +337,41 @@ export interface GenomeFile { format: "pysim-genome"; [field: string]: Json }
 /** The two functions a student may write (pysim.usercode). */
 export type CodeEntry = "drive" | "fitness";
 
-/** What describe() says of the Python cell. */
+/** One named field of `obs` (drive) or `trace` (fitness): shape like "(T+1, 2)". */
+export interface CodeField { name: string; shape: string; unit: string; doc: string }
+
+/** What describe() says of the Python cell (pysim.api.codeinfo; docs/python-cell.md). */
 export interface CodeDescription {
-  /** the entry points, each with its starter source and what it must return */
-  entries: { [entry: string]: { starter: string; signature: string; returns: string } };
-  /** the longest code a share link may carry, in characters */
+  /** longest code pysim accepts, characters */
+  maxChars: number;
+  /** longest code a share link carries, characters of the code */
+  maxLinkChars: number;
+  /** printed characters returned per call (stdout, stderr each) */
+  maxOutputChars: number;
+  /** the entry points: signature, what it must return, its starter, its argument's fields */
+  entries: { [entry: string]: { signature: string; returns: string; starter: string; fields: CodeField[] } };
+}
+
+/** code_check: compile only, nothing of the code runs. */
+export interface CodeCheckRequest { entry: CodeEntry; code: string }
+export interface CodeCheck {
+  entry: CodeEntry;
+  chars: number;
+  lines: number;
+  /** the line of the entry point's def */
+  line: number;
+  /** fits in a share link (chars <= maxLinkChars) */
+  linkable: boolean;
+  maxChars: number;
   maxLinkChars: number;
 }
 
-/** Student code for one entry point; pysim compiles it and checks what it returns. */
-export interface CodeRequest {
-  entry: CodeEntry;
+/** code_drive: the student's drive(t, obs) on one fish per goal. */
+export interface CodeDriveRequest {
   code: string;
-  params?: { [name: string]: number | string | boolean };
+  goals?: number[];
   steps?: number;
+  params?: { [name: string]: number | string | boolean };
 }
 
 /** What the student's code printed, and pysim's notes on its returns (clipped values…). */
@@ -354,24 +379,35 @@ export interface CodeOutput {
   stdout: string;
   stderr: string;
   notes: string[];
-}
-
-/** pysim.api.code_check: the code compiled and, for a fitness, tried on one trial. */
-export interface CodeCheck extends CodeOutput {
-  entry: CodeEntry;
-  /** the fitness returned on the sample trial (null for a drive) */
-  value: number | null;
-  /** the built-in fitness of the same trial, to compare (null for a drive) */
-  builtinValue: number | null;
-  /** seconds per batch the custom fitness took, and the built-in's (null for a drive) */
-  seconds: number | null;
-  builtinSeconds: number | null;
-  /** true if the fitness ran once over the whole batch, false if once per fish */
-  vectorised: boolean | null;
+  /** the function ran once over the whole batch (else once per fish) */
+  vectorised: boolean;
 }
 
 /** pysim.api.code_drive: the trajectory the student's drive made, and its output. */
 export type CodeDrive = Trajectory & CodeOutput;
+
+/** code_bench: one evaluation of random genomes with SPEC §9's fitness, then the student's. */
+export interface CodeBenchRequest {
+  code: string;
+  population?: number;
+  steps?: number;
+  params?: { [name: string]: number | string | boolean };
+}
+export interface CodeBench {
+  population: number;
+  builtinSeconds: number;
+  customSeconds: number;
+  /** customSeconds / builtinSeconds */
+  slowdown: number;
+  vectorised: boolean;
+  /** seconds of the custom evaluation's parts */
+  parts: { simulate: number; trace: number; fitness: number };
+}
+
+/** An iteration's output of the student's fitness (ProgressRecord.codeOutput). */
+export interface FitnessOutput extends CodeOutput {
+  seconds: { simulate: number; trace: number; fitness: number };
+}
 
 /** A student's code failed (pysim.usercode.UserCodeError): where and how. */
 export interface CodeProblem {
@@ -413,8 +449,9 @@ export type Request =
       params?: { [name: string]: number | string | boolean }; fitness?: number | null;
     }
   // the Python cell: check or run student code; hand the worker the interrupt buffer
-  | { id: number; type: "code.check"; req: CodeRequest }
-  | { id: number; type: "code.drive"; req: CodeRequest }
+  | { id: number; type: "code.check"; req: CodeCheckRequest }
+  | { id: number; type: "code.drive"; req: CodeDriveRequest }
+  | { id: number; type: "code.bench"; req: CodeBenchRequest }
   | { id: number; type: "code.interrupt"; buffer: SharedArrayBuffer };
 
 export type RequestType = Request["type"];
@@ -438,6 +475,7 @@ export interface ResultMap {
   "genome.analyse": GenomeAnalysis;
   "code.check": CodeCheck;
   "code.drive": CodeDrive;
+  "code.bench": CodeBench;
   "code.interrupt": { installed: boolean };
 }
 

@@ -18,12 +18,14 @@ import { fmt } from "../notebook/params";
 import { cellScene, topDown } from "../notebook/scene";
 import { column, headDistance, times } from "../notebook/sim";
 import { OKABE_ITO } from "../plot/palette";
-import type { CodeCheck, CodeDrive, CodeEntry, CodeOutput } from "../protocol";
+import type { CodeBench, CodeDrive, CodeEntry, CodeOutput } from "../protocol";
 
 const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
 const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple];
 /** How long an interrupted run may take to answer before its worker is ended (ms). */
 const INTERRUPT_GRACE_MS = 3_000;
+/** Random genomes the fitness is tried on (× 4 goals) to measure its slowdown. */
+const BENCH_POPULATION = 4;
 
 export const codeCell: Cell = {
   id: "code", title: "Your own drive / fitness", covers: "Python",
@@ -132,7 +134,7 @@ export const codeCell: Cell = {
     // ---- running
     let running = 0; // id of the run in progress (0: none)
     let nextRun = 1;
-    const setOutput = (o: CodeOutput | null): void => {
+    const setOutput = (o: Partial<CodeOutput> | null): void => {
       stdout.textContent = o?.stdout ?? "";
       stdout.hidden = !o?.stdout;
       stderr.textContent = o?.stderr ?? "";
@@ -165,8 +167,10 @@ export const codeCell: Cell = {
       delete widget.dataset["foreign"];
       shareable(which, code);
       try {
-        if (which === "drive") showDrive(await ctx.client.request({ type: "code.drive", req: { entry: "drive", code } }));
-        else showFitness(await ctx.client.request({ type: "code.check", req: { entry: "fitness", code } }), code);
+        // compile first (nothing runs): a syntax error comes back at once, with its line
+        await ctx.client.request({ type: "code.check", req: { entry: which, code } });
+        if (which === "drive") showDrive(await ctx.client.request({ type: "code.drive", req: { code } }));
+        else showFitness(await ctx.client.request({ type: "code.bench", req: { code, population: BENCH_POPULATION } }), code);
         widget.dataset["state"] = "done";
       } catch (e) {
         result.textContent = "";
@@ -183,7 +187,7 @@ export const codeCell: Cell = {
         const where = e.line === null ? "" : ` (line ${e.line})`;
         const what = e.kind === "syntax" ? "Syntax error" : e.kind === "return" ? "Refused return" : "Error";
         fail(`${what}${where}: ${e.message}`, e.line, e.kind);
-        setOutput({ stdout: e.stdout, stderr: [e.codeTraceback, e.stderr].filter(Boolean).join("\n"), notes: [] });
+        setOutput({ stdout: e.stdout, stderr: [e.codeTraceback, e.stderr].filter(Boolean).join("\n") });
       } else if (e instanceof WorkerDiedError) {
         fail(`Stopped. ${e.message}. The page started a new Python worker; the other cells wait for it`
           + " (an evolution run that was in the old one can be resumed from its checkpoint).", null, "stopped");
@@ -207,17 +211,29 @@ export const codeCell: Cell = {
       ctx.events.emit("trajectory", { cell: "code", trajectory: t });
     };
 
-    const showFitness = (c: CodeCheck, code: string): void => {
-      setOutput(c);
-      const slowdown = c.seconds !== null && c.builtinSeconds ? c.seconds / c.builtinSeconds : null;
-      const how = c.vectorised === null ? "" : c.vectorised ? " It ran once over the whole batch (vectorised)." : " It ran once per fish (not vectorised: slower).";
-      result.textContent = `your fitness on one trial: ${c.value === null ? "–" : fmt(c.value)}`
-        + (c.builtinValue === null ? "" : ` (SPEC §9's: ${fmt(c.builtinValue)})`) + "."
-        + (slowdown === null ? "" : ` It takes ${slowdown.toFixed(1)}× the built-in fitness's time.`) + how
-        + " The evolution cell can now use it (“use my fitness”).";
-      widget.dataset["slowdown"] = slowdown === null ? "" : String(slowdown);
-      ctx.events.emit("fitnessCode", { code, slowdown });
+    const showFitness = (b: CodeBench, code: string): void => {
+      setOutput(null);
+      const how = b.vectorised ? "once over the whole batch (vectorised)" : "once per fish (not vectorised: slower)";
+      result.textContent = `your fitness ran on ${b.population} random genomes × 4 goals, ${how}: `
+        + `${fmt(b.customSeconds)} s against ${fmt(b.builtinSeconds)} s for SPEC §9's, ${b.slowdown.toFixed(1)}× its time. `
+        + "The evolution cell can now use it (“use my fitness”).";
+      widget.dataset["slowdown"] = String(b.slowdown);
+      ctx.events.emit("fitnessCode", { code, slowdown: b.slowdown });
     };
+
+    // An evolution with the student's fitness: its output and errors show here.
+    ctx.client.onProgress(({ record }) => {
+      const o = record.codeOutput;
+      if (!o || entry !== "fitness" || running) return;
+      setOutput(o);
+      result.textContent = `your fitness in the evolution, iteration ${record.iteration}: ${fmt(o.seconds.fitness)} s in it `
+        + `(${o.vectorised ? "vectorised" : "per fish"}).`;
+    });
+    ctx.client.onError((e) => {
+      if (!(e instanceof UserCodeError) || e.field !== "config.fitnessCode") return;
+      choose("fitness");
+      explain(e);
+    });
 
     /** The code just run goes into the page's URL (so into share links), within pysim's limit. */
     const shareable = (which: CodeEntry, code: string): void => {

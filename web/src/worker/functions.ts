@@ -4,7 +4,7 @@
 // in as JSON text; results come back as JSON text ("json") or, for trajectories, as a
 // dict whose numpy arrays become typed arrays ("arrays").
 import * as v from "valibot";
-import type { CodeProblem, CodeRequest, EvolutionConfig, FieldProblem, Json, SimulateRequest } from "../protocol";
+import type { CodeBenchRequest, CodeCheckRequest, CodeDriveRequest, CodeProblem, EvolutionConfig, FieldProblem, Json, SimulateRequest } from "../protocol";
 import * as s from "./schemas";
 
 type Overrides = { [name: string]: number | string | boolean };
@@ -28,6 +28,7 @@ export const FUNCTIONS = {
   genome_analyse: { transport: "json", result: s.genomeAnalysis },
   code_check: { transport: "json", result: s.codeCheck },
   code_drive: { transport: "arrays", result: s.codeDrive },
+  code_bench: { transport: "json", result: s.codeBench },
 } as const satisfies Record<string, { transport: "json" | "arrays"; result: v.GenericSchema }>;
 
 export type FunctionName = keyof typeof FUNCTIONS;
@@ -48,8 +49,9 @@ export interface Args {
   genome_file: GenomeRef & { perGoal?: number[] | null };
   layouts_by_groups: null;
   genome_analyse: GenomeRef;
-  code_check: CodeRequest;
-  code_drive: CodeRequest;
+  code_check: CodeCheckRequest;
+  code_drive: CodeDriveRequest;
+  code_bench: CodeBenchRequest;
 }
 
 export type Result<N extends FunctionName> = v.InferOutput<(typeof FUNCTIONS)[N]["result"]>;

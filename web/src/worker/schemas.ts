@@ -8,7 +8,7 @@ import * as v from "valibot";
 import type {
   BestGenome, BodyGeometry, Description, EvolutionConfig, FileSummary, Gene, GenomeAnalysis, GenomeFile,
   GenomeLayout, Json, ModelDescription, ModelTable, OptimiserTable, ParamSpec, ProgressRecord, ResultMap,
-  RunFile, RunHistory, Trajectory, CodeCheck, CodeDrive,
+  RunFile, RunHistory, Trajectory, CodeBench, CodeCheck, CodeDrive,
 } from "../protocol";
 
 // ---------------------------------------------------------------- building blocks
@@ -87,8 +87,11 @@ export const description = v.strictObject({
     name: v.string(), params: v.record(v.string(), num), source, doc: v.string(),
   })),
   code: v.strictObject({
-    entries: v.record(v.string(), v.strictObject({ starter: v.string(), signature: v.string(), returns: v.string() })),
-    maxLinkChars: count,
+    maxChars: count, maxLinkChars: count, maxOutputChars: count,
+    entries: v.record(v.string(), v.strictObject({
+      signature: v.string(), returns: v.string(), starter: v.string(),
+      fields: v.array(v.strictObject({ name: v.string(), shape: v.string(), unit: v.string(), doc: v.string() })),
+    })),
   }),
 });
 
@@ -133,14 +136,18 @@ export const trajectory = v.pipe(v.strictObject(trajectoryEntries), lengthsMatch
 
 // ---------------------------------------------------------------- the Python cell
 
-const codeOutput = { stdout: v.string(), stderr: v.string(), notes: names };
-const nullableNum = v.nullable(num);
+const codeOutput = { stdout: v.string(), stderr: v.string(), notes: names, vectorised: v.boolean() };
+const codeSeconds = v.strictObject({ simulate: num, trace: num, fitness: num });
 
 export const codeCheck = v.strictObject({
-  ...codeOutput, entry: v.picklist(["drive", "fitness"]), value: nullableNum, builtinValue: nullableNum,
-  seconds: nullableNum, builtinSeconds: nullableNum, vectorised: v.nullable(v.boolean()),
+  entry: v.picklist(["drive", "fitness"]), chars: count, lines: count, line: count, linkable: v.boolean(),
+  maxChars: count, maxLinkChars: count,
 });
 export const codeDrive = v.pipe(v.strictObject({ ...trajectoryEntries, ...codeOutput }), lengthsMatch());
+export const codeBench = v.strictObject({
+  population: count, builtinSeconds: num, customSeconds: num, slowdown: num, vectorised: v.boolean(), parts: codeSeconds,
+});
+const fitnessOutput = v.strictObject({ ...codeOutput, seconds: codeSeconds });
 
 // ---------------------------------------------------------------- evolution
 
@@ -152,7 +159,8 @@ const evolutionConfig = v.strictObject({
 
 export const progressRecord = v.strictObject({
   iteration: count, phase: v.string(), best: num, iterationBest: num, mean: num, seconds: num,
-  done: v.boolean(), genome: nums, perGoal: nums, raw: json,
+  done: v.boolean(), genome: nums, perGoal: nums, customFitness: v.boolean(),
+  codeOutput: v.exactOptional(fitnessOutput), raw: json,
 });
 
 const runHistory = v.strictObject({
@@ -237,10 +245,11 @@ const same: {
   restore: Same<Out<typeof results.evolutionRestore>, ResultMap["evolve.restore"]>;
   codeCheck: Same<Out<typeof codeCheck>, CodeCheck>;
   codeDrive: Same<Out<typeof codeDrive>, CodeDrive>;
+  codeBench: Same<Out<typeof codeBench>, CodeBench>;
 } = {
   paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
   description: true, trajectory: true, config: true, progress: true, history: true, best: true,
   summary: true, runFile: true, genomeFile: true, analysis: true, start: true, bestOf: true, bench: true,
-  check: true, restore: true, codeCheck: true, codeDrive: true,
+  check: true, restore: true, codeCheck: true, codeDrive: true, codeBench: true,
 };
 void same;

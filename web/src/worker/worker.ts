@@ -154,6 +154,7 @@ const handlers: Handlers = {
   // does not stop the next one.
   "code.check": (py, r) => { clearInterrupt(); return call(py, "code_check", r.req); },
   "code.drive": (py, r) => { clearInterrupt(); return call(py, "code_drive", r.req); },
+  "code.bench": (py, r) => { clearInterrupt(); return call(py, "code_bench", r.req); },
   "code.interrupt": (py, r) => {
     interrupt = new Int32Array(r.buffer);
     py.py.setInterruptBuffer(interrupt);
