@@ -7,7 +7,6 @@
 // notice and never runs before Run. Stop interrupts Python where the page is cross-origin
 // isolated, and otherwise ends the worker (the page replaces it, as after a crash).
 import { PythonError, UserCodeError, WorkerDiedError, problemText } from "../client";
-import { CodeEditor } from "../code/editor";
 import "../code/code.css";
 import "../code/events";
 import { decodeCode, encodeCode } from "../code/link";
@@ -66,6 +65,8 @@ export const codeCell: Cell = {
     const d = await ctx.description;
     const spec = d.code;
     const starters = Object.fromEntries(ENTRIES.map((e) => [e, spec.entries[e]?.starter ?? ""])) as Record<CodeEntry, string>;
+    // CodeMirror comes with this cell (its own chunk), not with the page's first load
+    const { CodeEditor } = await import("../code/editor");
     const editor = new CodeEditor(editorBox, starters, "Python code");
     const limit = el("small", "code-limit");
     limit.textContent = `A share link carries at most ${spec.maxLinkChars} characters of code.`;
