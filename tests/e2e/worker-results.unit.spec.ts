@@ -44,6 +44,13 @@ sim = api.call_arrays("simulate", json.dumps(
     {"steps": 5, "source": {"kind": "genome", "genome": genome, "groups": ["network"]}}))["ok"]
 out["simulate"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v
                    for k, v in sim.items()}
+drive = "def drive(t, obs):\n    print('hi')\n    return [2.0, 0.0, 0.0]\n"
+out["code_check"] = call("code_check", {"entry": "drive", "code": drive})
+cd = api.call_arrays("code_drive", json.dumps({"steps": 5, "code": drive}))["ok"]
+out["code_drive"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v
+                     for k, v in cd.items()}
+out["code_bench"] = call("code_bench", {"code": "def fitness(trace):\n    return trace.builtin\n", "population": 1, "steps": 5})
+out["code_error"] = json.loads(api.call("code_check", json.dumps({"entry": "drive", "code": "def drive(t, obs)\n"})))
 out["refused"] = json.loads(api.call("evolution_check", json.dumps({**cfg, "population": 1})))
 out["FUNCTIONS"] = {name: transport for name, (_, transport) in api.FUNCTIONS.items()}
 print(json.dumps(out))
@@ -64,6 +71,7 @@ function typed(sim: Sample): Sample {
 test.beforeAll(() => {
   real = JSON.parse(execFileSync(PY, ["-c", SCRIPT], { maxBuffer: 64 << 20 }).toString()) as Sample;
   real["simulate"] = typed(real["simulate"] as Sample);
+  real["code_drive"] = typed(real["code_drive"] as Sample);
 });
 
 const copy = <T>(name: string): T => structuredClone(real[name]) as T;
@@ -91,6 +99,20 @@ test("every function's real result passes its schema", () => {
   const t = checkResult("simulate", real["simulate"]);
   expect([t.frames, t.fish, t.pose.length]).toEqual([6, 4, 6 * 4 * 6 * 3]);
   expect(checkResult("evolution_step", real["evolution_step"]).perGoal).toHaveLength(4);
+  const d = checkResult("code_drive", real["code_drive"]);
+  expect([d.frames, d.fish, d.stdout.startsWith("hi"), d.notes.some((n) => n.includes("clipped"))]).toEqual([6, 1, true, true]);
+});
+
+test("a student's code error (UserCodeError) keeps its line and kind across the boundary", () => {
+  let err: unknown;
+  try {
+    unwrapReply("code_check", real["code_error"]);
+  } catch (e) {
+    err = e;
+  }
+  expect(err).toBeInstanceOf(PysimFieldError);
+  const f = err as PysimFieldError;
+  expect([f.pythonType, f.problem.field, f.code?.kind, f.code?.line]).toEqual(["UserCodeError", "code", "syntax", 1]);
 });
 
 test("a malformed result is refused, naming the function and the field", () => {
