@@ -22,6 +22,10 @@ import { exportRunFile, savedRunFile } from "../share/files";
 import { storageProblem } from "../store/checkpoints";
 import { el, namedButton } from "../notebook/dom";
 
+/** Said when a link or a run file brings a fitness(trace) of its own. */
+const FOREIGN_FITNESS = " It carries Python code, its own fitness(trace) (shown in the Python cell):"
+  + " it runs only when you press Run or Continue here. Read it first.";
+
 export const evolutionCell: Cell = {
   id: "evolution",
   title: "Evolution",
@@ -193,9 +197,10 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         markChart();
         if (req.run.best) {
           const best = { genome: req.run.best.genome, fitness: req.run.best.fitness ?? NaN, perGoal: req.run.best.perGoal ?? [] };
-          showBest(best, form.config, "shared link");
+          showBest(best, form.config, custom() ? "shared link (evolved with YOUR fitness, not the paper's)" : "shared link");
         } else publish();
-        say("Configuration taken from the link; press Run to evolve it again with the same seed.");
+        say("Configuration taken from the link; press Run to evolve it again with the same seed."
+          + (req.run.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
       } else {
         const out = await session.restore(req.file);
         await form.set(out.config);
@@ -204,7 +209,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         form.lock(session.active);
         chart.show(session.history, session.bestSoFar);
         progress.update(session);
-        say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`);
+        say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`
+          + (out.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
         publish();
       }
     })().catch((e: unknown) => say(`Could not load it: ${(e as Error).message}. Your settings are unchanged.`, true));

@@ -101,7 +101,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       if (run.best) {
         const g: SharedGenome = {
           genome: run.best.genome, groups: run.config.groups, fitness: run.best.fitness,
-          perGoal: run.best.perGoal, params: run.config.params ?? {}, label: "shared link",
+          perGoal: run.best.perGoal, params: run.config.params ?? {},
+          label: run.config.fitnessCode === undefined ? "shared link" : "shared link (evolved with YOUR fitness, not the paper's)",
         };
         play(await sim(g));
         await verify(g);

@@ -48,6 +48,8 @@ export function encodeLink(run: SharedRun): string {
   };
   if (c.optimiserParams && Object.keys(c.optimiserParams).length) config["optimiserParams"] = c.optimiserParams;
   if (c.params && Object.keys(c.params).length) config["params"] = c.params;
+  // a run with the student's fitness (the Python cell) carries its code: never run on opening
+  if (c.fitnessCode !== undefined) config["fitnessCode"] = c.fitnessCode;
   const payload = { v: LINK_VERSION, config, best: run.best };
   const json = JSON.stringify(payload);
   const packed = deflateSync(strToU8(json), { level: 9 });
@@ -203,7 +205,7 @@ function validate(value: unknown, d: Description): SharedRun {
     throw new LinkError("v", `v = ${shown(root["v"])} is not supported; allowed: [${LINK_VERSION}]`);
   }
   const c = fields(root["config"], "config", ["optimiser", "groups", "population", "iterations", "seed"],
-    ["optimiserParams", "params"]);
+    ["optimiserParams", "params", "fitnessCode"]);
   const optimisers = Object.keys(d.optimisers.defaults);
   if (typeof c["optimiser"] !== "string" || !optimisers.includes(c["optimiser"])) {
     throw new LinkError("config.optimiser", `config.optimiser = ${shown(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
@@ -231,6 +233,14 @@ function validate(value: unknown, d: Description): SharedRun {
   if ("params" in c) {
     const params = engineParams(c["params"], d, "config.params");
     if (Object.keys(params).length) config.params = params;
+  }
+  if ("fitnessCode" in c) {
+    const code = c["fitnessCode"];
+    if (typeof code !== "string") throw new LinkError("config.fitnessCode", "config.fitnessCode: expected Python source text");
+    if (code.length > d.code.maxLinkChars) {
+      throw new LinkError("config.fitnessCode", `config.fitnessCode: ${code.length} characters; a link carries at most ${d.code.maxLinkChars}`);
+    }
+    config.fitnessCode = code;
   }
   let best: SharedRun["best"] = null;
   if (root["best"] !== null) {
