@@ -162,3 +162,36 @@ test("a link that carries code shows it with a notice and does not run it until 
   await expect(cell.locator(".code-stdout")).toContainText("RAN");
   await ctx.close();
 });
+
+test("where the page is cross-origin isolated, Stop interrupts Python in place (no new worker)", async ({ browser }) => {
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 900 } });
+  // the headers that make a page cross-origin isolated (SharedArrayBuffer, the interrupt buffer)
+  await ctx.route("**/*", async (route) => {
+    const response = await route.fetch();
+    await route.fulfill({
+      response,
+      headers: { ...response.headers(), "cross-origin-opener-policy": "same-origin", "cross-origin-embedder-policy": "require-corp" },
+    });
+  });
+  const p = await ctx.newPage();
+  await openNotebook(p);
+  expect(await p.evaluate(() => self.crossOriginIsolated)).toBe(true);
+  await waitFor(() => p.evaluate(() => window.fishApp.client.canInterrupt), "the worker to take the interrupt buffer").toBe(true);
+  const cell = p.locator("#cell-code");
+  await showCell(cell);
+  await p.evaluate(() => (window.fishApp.cells["code"] as { editor: { setText(e: string, t: string): void } })
+    .editor.setText("drive", "def drive(t, obs):\n    while True:\n        pass\n"));
+  const stagesBefore = await p.evaluate(() => window.fishApp.client.stages.length);
+  await cell.locator('button[name="code-run"]').click();
+  await waitAttr(cell.locator(".widget"), "data-state", "running", "the endless loop started");
+  await cell.locator('button[name="code-stop"]').click();
+  await waitAttr(cell.locator(".widget"), "data-state", "stopped", "the loop interrupted");
+  await expect(cell.locator(".code-error")).toContainText("KeyboardInterrupt");
+  // the same worker goes on: no new start-up stages, and a drive runs at once
+  expect(await p.evaluate(() => window.fishApp.client.stages.length)).toBe(stagesBefore);
+  await p.evaluate(() => (window.fishApp.cells["code"] as { editor: { setText(e: string, t: string): void } })
+    .editor.setText("drive", "def drive(t, obs):\n    return [0.5, 0, -0.5]\n"));
+  await cell.locator('button[name="code-run"]').click();
+  await waitAttr(cell.locator(".widget"), "data-state", "done", "a drive after the interrupt");
+  await ctx.close();
+});
