@@ -3,6 +3,7 @@
 // goes on working; a link's code is shown but not run before Run; an evolution with a
 // custom fitness (speed only) is marked as such in the chart.
 import type {} from "../../web/src/app";
+import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
 import { encodeCode } from "../../web/src/code/link";
 import { openNotebook, openSharedNotebook, showCell } from "./notebook-helpers";
@@ -61,6 +62,9 @@ test("a drive written in the cell swims the fish: the head moves, the joint angl
   await expect(cell.locator(".code-notes")).toContainText("clipped");
   const points = await page.evaluate(() => (window.fishApp.cells["code"] as { angles: { length(i: number): number } }).angles.length(0));
   expect(points).toBe(head.frames);
+  // the cell, editor included, has no serious or critical axe violation (WCAG 2 A, AA)
+  const r = await new AxeBuilder({ page }).withTags(["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]).include("#cell-code").analyze();
+  expect(r.violations.filter((v) => v.impact === "serious" || v.impact === "critical").map((v) => v.id)).toEqual([]);
 });
 
 test("a syntax error and a runtime error show their line, highlighted in the editor; a wrong return is refused", async () => {
