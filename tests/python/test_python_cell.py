@@ -68,6 +68,27 @@ def test_a_vectorised_and_a_per_fish_drive_give_the_same_trajectory():
     np.testing.assert_allclose(a["pose"], b["pose"], rtol=0, atol=1e-12)
 
 
+def test_three_fish_returning_pairs_first_are_not_taken_for_a_batch():
+    # [z0, z1, z2], each (batch,), is (3, batch): with 3 fish that would pass as (batch, 3)
+    # transposed, so 3 fish are shown to the drive as a batch of 4
+    pairs_first = "import numpy as np\ndef drive(t, obs):\n    return [np.sin(6*t - j) + 0 * obs.goal_angle for j in range(3)]\n"
+    per = "import math\ndef drive(t, obs):\n    return [math.sin(6*t - j) for j in range(3)]\n"
+    a = api.code_drive(drive_req(pairs_first, goals=[0, 1, 2]))
+    b = api.code_drive(drive_req(per, goals=[0, 1, 2]))
+    assert (a["vectorised"], b["vectorised"]) == (False, False) and a["fish"] == 3
+    np.testing.assert_allclose(a["z"], b["z"], rtol=0, atol=1e-15)
+    ok = (
+        "import numpy as np\n"
+        "def drive(t, obs):\n"
+        "    return np.stack([2 * np.sin(6*t - j) + 0 * obs.goal_angle for j in range(3)], -1)\n"
+    )
+    c = api.code_drive(drive_req(ok, goals=[0, 1, 2]))
+    assert c["vectorised"] is True and np.array_equal(c["z"].reshape(31, 3, 3)[1:, 0], c["z"].reshape(31, 3, 3)[1:, 2])
+    assert c["notes"][0].startswith("z clipped to [-1, 1]: ")
+    clipped = int(c["notes"][0].split(": ")[1].split(" ")[0])
+    assert clipped == 3 * int((np.abs(2 * np.sin(6 * np.arange(30) / 60 - np.arange(3)[:, None])) > 1).sum())
+
+
 def test_out_of_range_z_is_clipped_with_a_note():
     t = api.code_drive(drive_req("def drive(t, obs):\n    return [2.0, -3.0, 0.5]\n"))
     assert t["notes"][0] == "z clipped to [-1, 1]: 60 value(s) were outside, the first 2 at t = 0 s"
@@ -205,6 +226,18 @@ def test_vectorised_and_per_fish_fitness_give_the_same_numbers():
     assert a.per_goal.min() > 0.01  # m/s: random networks wriggle a little
 
 
+def test_a_batch_as_long_as_a_trial_is_not_mistaken_for_the_time_axis():
+    # 2 genomes x 4 goals = 8 fish with 7 steps: a per-fish `distance[-1]` gives 8 numbers
+    model, decoded = population(2)
+    model = build_model({"steps": 7})
+    code = "def fitness(trace):\n    return trace.distance[-1]\n"  # per fish: the last distance
+    c = CustomFitness(code)
+    got = c(model, decoded)
+    assert c.report()["vectorised"] is False
+    ref = CustomFitness("def fitness(trace):\n    return trace.distance[..., -1]\n")
+    assert np.array_equal(got.per_goal, ref(model, decoded).per_goal) and ref.report()["vectorised"] is True
+
+
 def test_a_negative_fitness_is_clipped_to_0_with_a_note_and_nan_is_refused():
     model, decoded = population(2)
     c = CustomFitness("def fitness(trace):\n    return -trace.builtin\n")
@@ -235,6 +268,14 @@ def test_an_evolution_with_a_custom_fitness_is_marked_and_resumes_identically():
     assert "custom_fitness" not in api.evolution_checkpoint(plain)  # SPEC §9's runs write the same files
     for run in (a, b, plain):
         api.evolution_stop(run)
+
+
+def test_a_syntax_error_in_the_fitness_code_is_refused_at_start_with_its_line():
+    cfg = {"population": 2, "iterations": 1, "fitnessCode": "def fitness(trace):\n    return (\n"}
+    err = json.loads(api.call("evolution_start", json.dumps(cfg)))["error"]
+    assert (err["type"], err["field"], err["kind"], err["line"]) == ("UserCodeError", "config.fitnessCode", "syntax", 2)
+    err = json.loads(api.call("evolution_check", json.dumps({**cfg, "fitnessCode": 3})))["error"]
+    assert (err["type"], err["field"]) == ("FieldError", "config.fitnessCode")
 
 
 def test_code_in_a_run_file_never_runs_before_a_step():
