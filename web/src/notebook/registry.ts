@@ -16,9 +16,9 @@ export const CELLS: readonly Cell[] = [
   waterCell, // 3 Water (eqs. 4–5)
   brainCell, // 4 Brain (eqs. 6–7)
   evolutionCell, // 5 Evolution (eqs. 8–12, Table 2)
-  codeCell, // Your own drive / fitness (Python)
   resultsCell, // 6 Results
   shareCell, // 7 Share and save
+  codeCell, // 8 Your own drive / fitness (Python): the evolution cell's "use my fitness"
 ];
 
 export const CELL_IDS: readonly string[] = CELLS.map((c) => c.id);
