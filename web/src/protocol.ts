@@ -129,6 +129,8 @@ export interface Description {
   optimisers: OptimiserTable;
   /** pysim.params.solvers_json(): named sets of the time parameters (substeps, integrator) */
   solvers: SolverPreset[];
+  /** the Python cell's entry points, starters and limits (pysim.usercode) */
+  code: CodeDescription;
 }
 
 /** A named set of the engine's time parameters (pysim.params.SOLVERS). */
@@ -201,6 +203,8 @@ export interface EvolutionConfig {
   seed: number;
   params?: { [name: string]: number | string | boolean };
   optimiserParams?: { [name: string]: Json };
+  /** the student's `fitness(trace)` source (the Python cell), in place of SPEC §9's */
+  fitnessCode?: string;
 }
 
 /** One record per iteration, as pysim.evolution writes it. */
@@ -218,6 +222,10 @@ export interface ProgressRecord {
   /** the best genome so far and its fitness per goal (what `best` is the product of) */
   genome: number[];
   perGoal: number[];
+  /** the run scores with the student's fitness(trace), not SPEC §9's */
+  customFitness: boolean;
+  /** with a custom fitness: what it printed this iteration, notes, timings */
+  codeOutput?: FitnessOutput;
   /** the record exactly as pysim wrote it (the notebook shows more fields) */
   raw: Json;
 }
@@ -386,6 +394,95 @@ export interface RaceScore {
   order: number[];
 }
 
+// ---------------------------------------------------------------- the Python cell
+
+/** The two functions a student may write (pysim.usercode). */
+export type CodeEntry = "drive" | "fitness";
+
+/** One named field of `obs` (drive) or `trace` (fitness): shape like "(T+1, 2)". */
+export interface CodeField { name: string; shape: string; unit: string; doc: string }
+
+/** What describe() says of the Python cell (pysim.api.codeinfo; docs/python-cell.md). */
+export interface CodeDescription {
+  /** longest code pysim accepts, characters */
+  maxChars: number;
+  /** longest code a share link carries, characters of the code */
+  maxLinkChars: number;
+  /** printed characters returned per call (stdout, stderr each) */
+  maxOutputChars: number;
+  /** the entry points: signature, what it must return, its starter, its argument's fields */
+  entries: { [entry: string]: { signature: string; returns: string; starter: string; fields: CodeField[] } };
+}
+
+/** code_check: compile only, nothing of the code runs. */
+export interface CodeCheckRequest { entry: CodeEntry; code: string }
+export interface CodeCheck {
+  entry: CodeEntry;
+  chars: number;
+  lines: number;
+  /** the line of the entry point's def */
+  line: number;
+  /** fits in a share link (chars <= maxLinkChars) */
+  linkable: boolean;
+  maxChars: number;
+  maxLinkChars: number;
+}
+
+/** code_drive: the student's drive(t, obs) on one fish per goal. */
+export interface CodeDriveRequest {
+  code: string;
+  goals?: number[];
+  steps?: number;
+  params?: { [name: string]: number | string | boolean };
+}
+
+/** What the student's code printed, and pysim's notes on its returns (clipped values…). */
+export interface CodeOutput {
+  stdout: string;
+  stderr: string;
+  notes: string[];
+  /** the function ran once over the whole batch (else once per fish) */
+  vectorised: boolean;
+}
+
+/** pysim.api.code_drive: the trajectory the student's drive made, and its output. */
+export type CodeDrive = Trajectory & CodeOutput;
+
+/** code_bench: one evaluation of random genomes with SPEC §9's fitness, then the student's. */
+export interface CodeBenchRequest {
+  code: string;
+  population?: number;
+  steps?: number;
+  params?: { [name: string]: number | string | boolean };
+}
+export interface CodeBench {
+  population: number;
+  builtinSeconds: number;
+  customSeconds: number;
+  /** customSeconds / builtinSeconds */
+  slowdown: number;
+  vectorised: boolean;
+  /** seconds of the custom evaluation's parts */
+  parts: { simulate: number; trace: number; fitness: number };
+}
+
+/** An iteration's output of the student's fitness (ProgressRecord.codeOutput). */
+export interface FitnessOutput extends CodeOutput {
+  seconds: { simulate: number; trace: number; fitness: number };
+}
+
+/** A student's code failed (pysim.usercode.UserCodeError): where and how. */
+export interface CodeProblem {
+  /** line in the student's code (1-based), null if none applies */
+  line: number | null;
+  kind: "syntax" | "runtime" | "return";
+  /** the traceback trimmed to the student's own frames ("" if none) */
+  traceback: string;
+  /** what the code printed before it failed */
+  stdout: string;
+  stderr: string;
+}
+
 // ---------------------------------------------------------------- page -> worker
 
 export type Request =
@@ -432,7 +529,12 @@ export type Request =
     }
   // races (pysim.api.race): score many racers; swim up to 4 in lanes as one trajectory
   | { id: number; type: "race.score"; race: RaceRequest }
-  | { id: number; type: "race.trajectory"; race: RaceRequest };
+  | { id: number; type: "race.trajectory"; race: RaceRequest }
+  // the Python cell: check or run student code; hand the worker the interrupt buffer
+  | { id: number; type: "code.check"; req: CodeCheckRequest }
+  | { id: number; type: "code.drive"; req: CodeDriveRequest }
+  | { id: number; type: "code.bench"; req: CodeBenchRequest }
+  | { id: number; type: "code.interrupt"; buffer: SharedArrayBuffer };
 
 export type RequestType = Request["type"];
 
@@ -462,6 +564,10 @@ export interface ResultMap {
   "export.trajectory": CsvExport;
   "race.score": RaceScore;
   "race.trajectory": Trajectory;
+  "code.check": CodeCheck;
+  "code.drive": CodeDrive;
+  "code.bench": CodeBench;
+  "code.interrupt": { installed: boolean };
 }
 
 // ---------------------------------------------------------------- worker -> page
@@ -483,6 +589,8 @@ export type WorkerMessage =
       traceback: string | null; // null for a FieldError (bad input, not a bug)
       /** set when pysim refused an input (pysim.errors.FieldError): what the page shows */
       field: FieldProblem | null;
+      /** set when the student's code failed (the Python cell) */
+      code?: CodeProblem;
     }
   // checkpoint: the run as a pysim-run file right after this iteration, for iterations
   // made while running (taken before the next one starts, so a crash loses at most one)

@@ -13,6 +13,7 @@ import { FitnessChart } from "../evolution/chart";
 import { RunComparison } from "../evolution/compare";
 import type { LoadRequest } from "../evolution/events";
 import "../evolution/evolution.css";
+import "../code/events";
 import { ConfigForm } from "../evolution/form";
 import { EvolutionSession, type SessionState } from "../evolution/session";
 import { pagePool } from "../evolution/pool";
@@ -24,6 +25,10 @@ import { StorageNote } from "../evolution/storage";
 import { exportRunFile, savedRunFile } from "../share/files";
 import { storageProblem } from "../store/checkpoints";
 import { el, namedButton } from "../notebook/dom";
+
+/** Said when a link or a run file brings a fitness(trace) of its own. */
+const FOREIGN_FITNESS = " It carries Python code, its own fitness(trace) (shown in the Python cell):"
+  + " it runs only when you press Run or Continue here. Read it first.";
 
 export const evolutionCell: Cell = {
   id: "evolution",
@@ -81,6 +86,18 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const workers = new PoolControl(pool);
   controls.append(form.el, workers.el);
 
+  // "use my fitness": the Python cell's fitness, once the student ran it there
+  ctx.events.on("fitnessCode", (f) => form.offerFitness(f));
+  const offered = ctx.events.last("fitnessCode");
+  if (offered) form.offerFitness(offered);
+  /** A run with the student's fitness is marked as such (chart, labels of its genomes). */
+  const custom = (): boolean => (session.config ?? form.config).fitnessCode !== undefined;
+  const markChart = (): void => chart.mark(custom());
+  /** A link or file that brings fitness code: the Python cell shows it (it is not run). */
+  const showCode = (config: EvolutionConfig, from: string): void => {
+    if (config.fitnessCode !== undefined) ctx.events.emit("showCode", { entry: "fitness", code: config.fitnessCode, from });
+  };
+
   const say = (text: string, error = false): void => {
     status.classList.toggle("is-error", error);
     status.textContent = text;
@@ -125,6 +142,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     switch (e.kind) {
       case "state":
         refreshButtons(e.state);
+        markChart();
         progress.state(e.state, session);
         if (e.state === "crashed") say(`The Python worker stopped under the run: ${e.message ?? "no reason given"}.`, true);
         else if (e.message) say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
@@ -138,7 +156,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         break;
       }
       case "best":
-        showBest(e.best, session.config ?? form.config, `evolution, iteration ${session.iteration}`);
+        showBest(e.best, session.config ?? form.config,
+          `evolution${custom() ? " with YOUR fitness (not the paper's)" : ""}, iteration ${session.iteration}`);
         break;
       case "reset":
         chart.show(session.history, session.bestSoFar);
@@ -175,7 +194,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     say("Reset: the run, its chart and its saved checkpoint are gone.");
     publish();
   }));
-  form.onChange(() => publish());
+  form.onChange(() => { if (!session.active) markChart(); publish(); });
 
   // ---------------------------------------------------------------- loading
   const load = (req: LoadRequest): void => {
@@ -184,18 +203,24 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         // the saved checkpoint stays (it is offered for resume as usual)
         if (session.active) await session.stop();
         await form.set(req.run.config);
+        showCode(req.run.config, "This link's run");
+        markChart();
         if (req.run.best) {
           const best = { genome: req.run.best.genome, fitness: req.run.best.fitness ?? NaN, perGoal: req.run.best.perGoal ?? [] };
-          showBest(best, form.config, "shared link");
+          showBest(best, form.config, custom() ? "shared link (evolved with YOUR fitness, not the paper's)" : "shared link");
         } else publish();
-        say("Configuration taken from the link; press Run to evolve it again with the same seed.");
+        say("Configuration taken from the link; press Run to evolve it again with the same seed."
+          + (req.run.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
       } else {
         const out = await session.restore(req.file);
         await form.set(out.config);
+        showCode(out.config, `The ${req.label}`);
+        markChart();
         form.lock(session.active);
         chart.show(session.history, session.bestSoFar);
         progress.update(session);
-        say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`);
+        say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`
+          + (out.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
         publish();
       }
     })().catch((e: unknown) => say(`Could not load it: ${(e as Error).message}. Your settings are unchanged.`, true));

@@ -7,6 +7,9 @@ import type { PlotHub } from "../plot/hub";
 import { OKABE_ITO } from "../plot/palette";
 import type { RunHistory } from "../protocol";
 
+const PAPER_TITLE = "Fitness (product over the 4 goals)";
+const CUSTOM_TITLE = "YOUR fitness(trace) from the Python cell (product over the 4 goals): not the paper's";
+
 export const PHASE_COLOURS: Record<string, number> = { PSO: 0x2a9d8f, GA: 0xe9c46a };
 
 /** Runs in one chart, the current one included: more lines stop being readable. */
@@ -29,6 +32,7 @@ export class FitnessChart {
   private bestSoFar: number[] = [];
   private compared: ComparedRun[] = [];
   private current = { label: "", settings: "" };
+  private custom = false;
 
   constructor(private readonly container: HTMLElement, private readonly hub: PlotHub) {
     this.p = this.make();
@@ -36,6 +40,14 @@ export class FitnessChart {
 
   /** The plot drawn now (a new one when the compared runs change). */
   get plot(): Plot { return this.p; }
+
+  /** Say whose fitness the chart shows: SPEC §9's, or the student's (the Python cell). */
+  mark(custom: boolean): void {
+    this.custom = custom;
+    this.container.dataset["fitness"] = custom ? "custom" : "paper";
+    const title = this.container.querySelector(".plot-title");
+    if (title) title.textContent = custom ? CUSTOM_TITLE : PAPER_TITLE;
+  }
 
   /** Redraw from a whole history (after a reset, a resume or an import). */
   show(h: RunHistory, bestSoFar: number[]): void {
@@ -83,7 +95,7 @@ export class FitnessChart {
 
   private make(): Plot {
     return this.hub.create(this.container, {
-      title: "Fitness (product over the 4 goals)",
+      title: this.custom ? CUSTOM_TITLE : PAPER_TITLE,
       x: { label: "iteration", min: 0 },
       y: { label: "fitness", log: true },
       series: [

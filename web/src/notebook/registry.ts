@@ -6,6 +6,7 @@ import { springsCell } from "../cells/springs";
 import { waterCell } from "../cells/water";
 import { brainCell } from "../cells/brain";
 import { evolutionCell } from "../cells/evolution";
+import { codeCell } from "../cells/code";
 import { resultsCell } from "../cells/results";
 import { raceCell } from "../cells/race";
 import { shareCell } from "../cells/share";
@@ -19,6 +20,7 @@ export const CELLS: readonly Cell[] = [
   resultsCell, // 6 Results
   raceCell, // 7 Race (several genomes, one goal; the class race)
   shareCell, // 8 Share and save
+  codeCell, // 9 Your own drive / fitness (Python): the evolution cell's "use my fitness"
 ];
 
 export const CELL_IDS: readonly string[] = CELLS.map((c) => c.id);

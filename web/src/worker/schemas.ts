@@ -8,7 +8,7 @@ import * as v from "valibot";
 import type {
   BestGenome, BodyGeometry, CsvExport, Description, EvolutionConfig, FileSummary, Gene, GenomeAnalysis, GenomeFile,
   GenomeLayout, Json, ModelDescription, ModelTable, OptimiserTable, ParamSpec, ProgressRecord, RaceScore, ResultMap,
-  RunFile, RunHistory, Trajectory,
+  RunFile, RunHistory, Trajectory, CodeBench, CodeCheck, CodeDrive,
 } from "../protocol";
 
 // ---------------------------------------------------------------- building blocks
@@ -86,6 +86,13 @@ export const description = v.strictObject({
   solvers: v.array(v.strictObject({
     name: v.string(), params: v.record(v.string(), num), source, doc: v.string(),
   })),
+  code: v.strictObject({
+    maxChars: count, maxLinkChars: count, maxOutputChars: count,
+    entries: v.record(v.string(), v.strictObject({
+      signature: v.string(), returns: v.string(), starter: v.string(),
+      fields: v.array(v.strictObject({ name: v.string(), shape: v.string(), unit: v.string(), doc: v.string() })),
+    })),
+  }),
 });
 
 // ---------------------------------------------------------------- simulate (arrays)
@@ -103,34 +110,57 @@ function expectedLengths(t: { frames: number; fish: number; bodies: number; spri
   };
 }
 
-export const trajectory = v.pipe(
-  v.strictObject({
-    dt: num, frames: count, fish: count, bodies: count, springs: count,
-    pose: f64, depth: f64, head: f64, tail: f64, springEnds: f32, springForce: f32, goals: f64, fitness: f64,
-    springLength: f32, jointAngle: f32, z: f32, obs: f32, hidden: f32, output: f32,
-  }),
-  v.rawCheck(({ dataset, addIssue }) => {
+const trajectoryEntries = {
+  dt: num, frames: count, fish: count, bodies: count, springs: count,
+  pose: f64, depth: f64, head: f64, tail: f64, springEnds: f32, springForce: f32, goals: f64, fitness: f64,
+  springLength: f32, jointAngle: f32, z: f32, obs: f32, hidden: f32, output: f32,
+};
+
+type Sizes = { frames: number; fish: number; bodies: number; springs: number };
+
+/** Each array's length matches the trajectory's sizes (hidden/output may be empty). */
+function lengthsMatch<T extends Sizes>() {
+  return v.rawCheck<T>(({ dataset, addIssue }) => {
     if (!dataset.typed) return;
-    const t = dataset.value;
+    const t = dataset.value as T & Record<string, unknown>;
     for (const [name, n] of Object.entries(expectedLengths(t))) {
-      const got = (t[name as keyof typeof t] as Float64Array | Float32Array).length;
+      const got = (t[name] as Float64Array | Float32Array).length;
       if (got !== n && !(got === 0 && (name === "hidden" || name === "output"))) {
         addIssue({ message: `${name}: expected ${n} values, got ${got}`, path: undefined });
       }
     }
-  }),
-);
+  });
+}
+
+export const trajectory = v.pipe(v.strictObject(trajectoryEntries), lengthsMatch());
+
+// ---------------------------------------------------------------- the Python cell
+
+const codeOutput = { stdout: v.string(), stderr: v.string(), notes: names, vectorised: v.boolean() };
+const codeSeconds = v.strictObject({ simulate: num, trace: num, fitness: num });
+
+export const codeCheck = v.strictObject({
+  entry: v.picklist(["drive", "fitness"]), chars: count, lines: count, line: count, linkable: v.boolean(),
+  maxChars: count, maxLinkChars: count,
+});
+export const codeDrive = v.pipe(v.strictObject({ ...trajectoryEntries, ...codeOutput }), lengthsMatch());
+export const codeBench = v.strictObject({
+  population: count, builtinSeconds: num, customSeconds: num, slowdown: num, vectorised: v.boolean(), parts: codeSeconds,
+});
+const fitnessOutput = v.strictObject({ ...codeOutput, seconds: codeSeconds });
 
 // ---------------------------------------------------------------- evolution
 
 const evolutionConfig = v.strictObject({
   optimiser: v.string(), groups: names, population: count, iterations: count, seed: count,
   params: v.exactOptional(overrides), optimiserParams: v.exactOptional(jsonObject),
+  fitnessCode: v.exactOptional(v.string()),
 });
 
 export const progressRecord = v.strictObject({
   iteration: count, phase: v.string(), best: num, iterationBest: num, mean: num, seconds: num,
-  done: v.boolean(), genome: nums, perGoal: nums, raw: json,
+  done: v.boolean(), genome: nums, perGoal: nums, customFitness: v.boolean(),
+  codeOutput: v.exactOptional(fitnessOutput), raw: json,
 });
 
 const runHistory = v.strictObject({
@@ -235,10 +265,13 @@ const same: {
   csv: Same<Out<typeof results.exportCsv>, CsvExport>;
   ask: Same<Out<typeof results.evolutionAsk>, ResultMap["evolve.ask"]>;
   evaluate: Same<Out<typeof results.evaluateGenomes>, ResultMap["evolve.evaluate"]>;
+  codeCheck: Same<Out<typeof codeCheck>, CodeCheck>;
+  codeDrive: Same<Out<typeof codeDrive>, CodeDrive>;
+  codeBench: Same<Out<typeof codeBench>, CodeBench>;
 } = {
   paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
   description: true, trajectory: true, config: true, progress: true, history: true, best: true,
   summary: true, runFile: true, genomeFile: true, analysis: true, race: true, start: true, bestOf: true, bench: true,
-  check: true, restore: true, csv: true, ask: true, evaluate: true,
+  check: true, restore: true, csv: true, ask: true, evaluate: true, codeCheck: true, codeDrive: true, codeBench: true,
 };
 void same;
