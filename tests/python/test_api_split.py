@@ -19,13 +19,13 @@ def _wire(a) -> list:
     return json.loads(text)
 
 
-def _split_step(run_id: str, parts: int, by_config: bool) -> dict:
+def _split_step(run_id: str, parts: int, by_config: bool, cfg: dict = CFG) -> dict:
     asked = api.evolution_ask({"runId": run_id})
     P, n = asked["population"], asked["genomeLength"]
     x = asked["genomes"].reshape(P, n)
     out = {"fitness": [], "perGoal": [], "flags": []}
     for a, b in chunks(P, parts):  # each chunk on "another worker": by config, not by run
-        ref = {"config": CFG} if by_config else {"runId": run_id}
+        ref = {"config": asked["config"] if cfg is not CFG else CFG} if by_config else {"runId": run_id}
         r = api.evaluate_genomes({**ref, "genomes": _wire(x[a:b].reshape(-1)), "population": b - a})
         for k in out:
             out[k].append(r[k])
@@ -89,3 +89,23 @@ def test_tell_and_evaluate_name_bad_fields():
     )
     assert rec["iterationBest"] == 2.0 and rec["mean"] == pytest.approx(3.5 / 3)
     api.evolution_stop({"runId": rid})
+
+
+def test_a_students_fitness_is_scored_alike_by_every_worker_of_the_pool():
+    # a pool worker gets the run's configuration from evolution_ask, fitnessCode included,
+    # and scores with the student's fitness, not SPEC §9's
+    from pysim.starters import __file__ as starters
+
+    code = open(starters.replace("__init__.py", "fitness.py")).read()
+    cfg = {**CFG, "iterations": 2, "fitnessCode": code}
+    whole = api.evolution_start(cfg)["runId"]
+    split = api.evolution_start(cfg)["runId"]
+    assert api.evolution_ask({"runId": split})["config"]["fitnessCode"] == code
+    for _ in range(2):
+        a, b = api.evolution_step({"runId": whole}), _split_step(split, 2, True, cfg)
+        a.pop("codeOutput", None), b.pop("codeOutput", None)
+        a["raw"].pop("code", None), b["raw"].pop("code", None)
+        assert a["customFitness"] and b["customFitness"]
+        _same(a, b)
+    for r in (whole, split):
+        api.evolution_stop({"runId": r})
