@@ -14,6 +14,7 @@ import "../evolution/evolution.css";
 import { ConfigForm } from "../evolution/form";
 import { EvolutionSession, type SessionState } from "../evolution/session";
 import { ProgressLine } from "../evolution/progress";
+import { RunSizing } from "../evolution/sizing";
 import { ReplayScene } from "../evolution/replay";
 import { crashOffer, resumeOffer } from "../evolution/resume";
 import { StorageNote } from "../evolution/storage";
@@ -73,6 +74,11 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   }, () => {});
   const form = new ConfigForm(d, (config) => ctx.client.request({ type: "evolve.check", config }));
   await form.init();
+  // beside Run: the run's time on this device and the device-sized presets (issue 13)
+  const sizing = new RunSizing(d, (population, iterations) => { void form.setSize(population, iterations); });
+  sizing.update(form.config);
+  buttons.after(sizing.el);
+  ctx.idle().then(() => sizing.calibrate(ctx.client)).catch((e: unknown) => ctx.report(e));
   controls.append(form.el);
 
   const say = (text: string, error = false): void => {
@@ -110,6 +116,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     b.stop.disabled = !active;
     b.reset.disabled = s === "running" || (s === "idle" && session.iteration === 0);
     form.lock(active);
+    sizing.lock(active);
     widget.dataset["state"] = s;
   };
 
@@ -125,6 +132,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       case "progress": {
         const h = session.history;
         chart.append(h, e.record.iteration, e.record.best, e.record.mean);
+        if (session.config) sizing.observe(e.record.seconds, session.config);
         progress.update(session);
         publish();
         break;
@@ -165,7 +173,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     say("Reset: the run, its chart and its saved checkpoint are gone.");
     publish();
   }));
-  form.onChange(() => publish());
+  form.onChange((c) => { sizing.update(c); publish(); });
 
   // ---------------------------------------------------------------- loading
   const load = (req: LoadRequest): void => {
@@ -214,7 +222,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   progress.update(session);
   publish();
   return {
-    api: { session, form, chart, view, replay },
+    api: { session, form, chart, view, replay, sizing },
     dispose() { view.dispose(); chart.plot.dispose(); },
   };
 }

@@ -2,11 +2,15 @@
 // imported file) replayed towards each of the 4 goals (Fig. 3), its head and tail paths
 // (Figs. 4, 6, 8), joint angles over a chosen window (Fig. 5, default 2–3 s), spring
 // attachments (Fig. 7), per-goal fitness and the paper's claims beside this genome.
+// Until a genome is picked it shows the gallery's best experiment-3 genome ("first
+// sight", loaded and simulated in idle time after ready, never before), and a strip of
+// the gallery at its top picks another.
 import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
 import { para } from "../notebook/math";
 import { fmt } from "../notebook/params";
 import { cellScene } from "../notebook/scene";
 import type { Description, GenomeAnalysis, Trajectory } from "../protocol";
+import { loadGallery, type GalleryEntry } from "../share/gallery";
 import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
@@ -23,7 +27,7 @@ export const resultsCell: Cell = {
   mount(parts, ctx) {
     parts.prose.append(
       para("The paper's figures for one genome: the fish swims towards each of the four goals (Fig. 3), its head and tail draw paths (Figs. 4, 6, 8), its joints bend in a wave (Fig. 5), and its springs sit where evolution put them (Fig. 7)."),
-      para("Pick a genome in the gallery (cell 7), open a shared link, or run an evolution (cell 5): its best appears here. Every number is re-simulated by pysim; the table compares them with what the paper reports."),
+      para("Until you pick one, the best fish of experiment 3 in the gallery (the paper's reproduction) swims here. Pick another in the gallery strip below or in cell 7, open a shared link, or run an evolution (cell 5): its best appears here. Every number is re-simulated by pysim; the table compares them with what the paper reports."),
     );
     return mountWidget(parts, ctx);
   },
@@ -33,13 +37,18 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const { widget, controls, status } = parts;
   const source = document.createElement("p");
   source.className = "res-source";
-  source.textContent = "No genome yet: pick one in the gallery (cell 7) or run an evolution (cell 5).";
+  source.textContent = "No genome yet: the gallery's best fish comes once the page is ready; or pick one in the gallery (cell 7) or run an evolution (cell 5).";
+  const strip = document.createElement("div");
+  strip.className = "res-gallery";
+  strip.id = "results-gallery";
+  strip.setAttribute("aria-label", "gallery of evolved genomes");
+  strip.textContent = "Gallery: loading once the page is ready…";
   const { view } = cellScene(widget);
   const grid = document.createElement("div");
   grid.className = "res-grid";
   const fitness = document.createElement("div");
   const claimsBox = document.createElement("div");
-  widget.prepend(source);
+  widget.prepend(strip, source);
   widget.append(grid, fitness, claimsBox);
   const d: Description = await ctx.description;
   view.setModel(d.model);
@@ -90,7 +99,10 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   t1.addEventListener("change", takeWindow);
 
   // ---------------------------------------------------------------- a genome arrives
-  let next: SharedGenome | null = null;
+  // firstSight: the gallery's exp-3 genome shown until another comes (not published to
+  // the notebook: the brain and the share link keep to what the user picked)
+  interface Item { g: SharedGenome; firstSight: boolean; simulate: (() => Promise<Trajectory>) | undefined }
+  let next: Item | null = null;
   let busy = false;
   let shown: SharedGenome | null = null;
   // While an evolution runs its best changes often; re-simulating each would slow the
@@ -99,15 +111,16 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const drain = async (): Promise<void> => {
     busy = true;
     while (next) {
-      const wait = next.label.startsWith("evolution") ? lastEvolution + EVOLUTION_EVERY_MS - performance.now() : 0;
+      const wait = next.g.label.startsWith("evolution") ? lastEvolution + EVOLUTION_EVERY_MS - performance.now() : 0;
       if (wait > 0) await new Promise((r) => setTimeout(r, wait));
-      const g = next;
-      if (!g) break;
+      const item = next;
+      if (!item) break;
       next = null;
+      const g = item.g;
       if (g.label.startsWith("evolution")) lastEvolution = performance.now();
       try {
         const params = g.params ?? {};
-        const t = await ctx.client.request({
+        const t = item.simulate ? await item.simulate() : await ctx.client.request({
           type: "simulate",
           req: { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params },
         });
@@ -116,7 +129,11 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         trajectory = t;
         analysis = a;
         shown = g;
-        source.textContent = `Showing: ${g.label} (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}).`;
+        source.textContent = item.firstSight
+          ? `Gallery: experiment 3, the best of the paper's reproduction (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}). Pick another genome (the strip above, cell 7, a link or an evolution) to replace it.`
+          : `Showing: ${g.label} (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}).`;
+        if (item.firstSight) source.dataset["firstSight"] = "true";
+        else delete source.dataset["firstSight"];
         view.setTrajectory(t);
         view.player.loop = true;
         view.player.play();
@@ -131,23 +148,58 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     }
     busy = false;
   };
-  const take = (g: SharedGenome): void => {
-    next = g;
+  const take = (g: SharedGenome, firstSight = false, simulate?: () => Promise<Trajectory>): void => {
+    next = { g, firstSight, simulate };
     status.classList.remove("is-error");
     status.textContent = "";
     if (!busy) void drain();
   };
-  ctx.events.on("genome", take);
+  ctx.events.on("genome", (g) => take(g));
   const last = ctx.events.last("genome");
   if (last) take(last);
+
+  // ---------------------------------------------------------------- first sight
+  // In idle time after ready (ctx.idle): the gallery (shared with cell 7, loaded once)
+  // and the best experiment-3 genome, unless a genome came meanwhile.
+  const firstSight = ctx.idle().then(() => loadGallery(ctx.client)).then(({ entries }) => {
+    fillStrip(strip, entries, (e) => ctx.events.emit("genome", galleryGenome(e)));
+    const best = entries.filter((e) => e.experiment === 3)
+      .reduce<GalleryEntry | null>((b, e) => (b === null || (e.genome.fitness ?? 0) > (b.genome.fitness ?? 0) ? e : b), null);
+    if (best && !shown && !next && !busy && !ctx.events.last("genome")) take(galleryGenome(best), true, () => best.simulate());
+  }).catch((e: unknown) => ctx.report(e));
 
   return {
     api: {
       view, paths, joints, springs,
       get trajectory() { return trajectory; }, get analysis() { return analysis; }, get shown() { return shown; },
+      firstSight,
     },
     dispose() { view.dispose(); paths.plot.dispose(); joints.plot.dispose(); springs.plot.dispose(); },
   };
+}
+
+/** A gallery entry as the notebook shares genomes (the same label as cell 7's pick). */
+function galleryGenome(e: GalleryEntry): SharedGenome {
+  const s = e.genome;
+  return { genome: s.genome, groups: s.groups, fitness: s.fitness, perGoal: s.perGoal, params: s.params, label: `gallery: ${e.title}` };
+}
+
+/** The gallery strip at the top of the cell: one button per entry; a click picks it. */
+function fillStrip(strip: HTMLElement, entries: GalleryEntry[], pick: (e: GalleryEntry) => void): void {
+  strip.replaceChildren("Gallery:");
+  for (const e of entries) {
+    const b = document.createElement("button");
+    b.type = "button";
+    b.name = `results-gallery-${e.file.replace(/\.json$/, "")}`;
+    b.textContent = e.title;
+    b.title = `${e.genome.groups.join(" + ")}; fitness ${e.genome.fitness === null ? "–" : fmt(e.genome.fitness)}`;
+    b.addEventListener("click", () => pick(e));
+    strip.append(b);
+  }
+  const more = document.createElement("a");
+  more.href = "#cell-share";
+  more.textContent = "more in cell 7";
+  strip.append(entries.length ? more : "the gallery is empty (see cell 7)");
 }
 
 function fitnessTable(a: GenomeAnalysis): HTMLTableElement {

@@ -59,6 +59,11 @@ export class ConfigForm {
     this.accept(await this.check(c), true);
   }
 
+  /** Population and iterations at once (the device-sized presets, ./sizing.ts); checked by pysim. */
+  setSize(population: number, iterations: number): Promise<void> {
+    return this.propose((cfg) => ({ ...cfg, population, iterations }));
+  }
+
   /** While a run is going on its configuration cannot change. */
   lock(on: boolean): void {
     this.locked = on;

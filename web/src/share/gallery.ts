@@ -2,6 +2,8 @@
 // files (pysim/files.py). Each is fetched and validated by pysim (file.check); it is
 // simulated towards the 4 goals when picked, or in idle time after the page is ready
 // (simulateAll), never before: nothing the page needs at ready waits for the gallery.
+// It is loaded once per worker client: the results cell (its first-sight fish and strip)
+// and the share cell (cell 7) get the same entries, so each simulates once.
 import type { WorkerClient } from "../client";
 import type { FileSummary, Json, Trajectory } from "../protocol";
 
@@ -24,7 +26,19 @@ export interface GalleryLoad {
 
 const base = (): string => `${import.meta.env.BASE_URL}genomes/`;
 
-export async function loadGallery(client: WorkerClient): Promise<GalleryLoad> {
+const loads = new WeakMap<WorkerClient, Promise<GalleryLoad>>();
+
+/** The gallery, fetched and checked once per client (later calls share the first). */
+export function loadGallery(client: WorkerClient): Promise<GalleryLoad> {
+  let p = loads.get(client);
+  if (!p) {
+    p = fetchGallery(client);
+    loads.set(client, p);
+  }
+  return p;
+}
+
+async function fetchGallery(client: WorkerClient): Promise<GalleryLoad> {
   const problems: string[] = [];
   let index: unknown;
   try {

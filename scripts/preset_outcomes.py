@@ -1,0 +1,93 @@
+"""What the page's run presets reach: median fitness and how often goal 0 is reached.
+
+Runs `python -m pysim evolve` (CPython, --workers 1, one run at a time) for each preset at
+a fixed reference size and each seed, then replays each run's best (pysim.analysis) for
+the time it reaches goal 0. The page sizes its presets to the device
+(web/src/evolution/estimate.ts); the reference sizes are what they give on the 2-core
+development machine (see README, "Runs sized to the device").
+
+    python scripts/preset_outcomes.py [--quick 20x110] [--five 30x450] [--seeds 5]
+        [--experiment 1] [--dir /tmp/preset-runs] [--only quick|five]
+
+Complete run files already in --dir are reused (not re-run), so the table can be
+reprinted. Prints a Markdown table; times are CPU seconds of the evolve processes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+from pysim import analysis, files
+
+PRESETS = {"quick": "quick demo (about 1 min)", "five": "5-minute"}
+
+
+def size(text: str) -> tuple[int, int]:
+    """'20x110' -> (population 20, iterations 110)."""
+    p, i = text.lower().split("x")
+    return int(p), int(i)
+
+
+def run_one(path: Path, experiment: int, population: int, iterations: int, seed: int) -> float:
+    """Evolve one run into `path` unless a complete one is there; CPU seconds spent (0 if reused)."""
+    if path.exists():
+        d = json.loads(path.read_text())
+        if d.get("iteration") == iterations:
+            return 0.0
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cmd = [sys.executable, "-m", "pysim", "evolve", "--experiment", str(experiment), "--population", str(population),
+           "--iterations", str(iterations), "--seed", str(seed), "--workers", "1", "--quiet",
+           "--checkpoint-every", "0", "--out", str(path)]  # fmt: skip
+    subprocess.run(cmd, check=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def outcome(path: Path) -> dict:
+    """The run's best: fitness (product of 4 goals), per-goal fitness, reach time of goal 0 (s or None)."""
+    g = files.load_genome(path)
+    rep = analysis.replay(g, goals=(0,))
+    step = int(rep.rollout.reached_step[0])
+    return {"fitness": float(g["fitness"]), "reach0": None if step < 0 else step * float(rep.model.dt)}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", type=size, default=(20, 110), help="population x iterations (default 20x110)")
+    ap.add_argument("--five", type=size, default=(30, 450), help="population x iterations (default 30x450)")
+    ap.add_argument("--seeds", type=int, default=5)
+    ap.add_argument("--experiment", type=int, default=1)
+    ap.add_argument("--dir", type=Path, default=Path("/tmp/preset-runs"))
+    ap.add_argument("--only", choices=sorted(PRESETS), action="append")
+    a = ap.parse_args(argv)
+    a.dir.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for key in a.only or list(PRESETS):
+        population, iterations = getattr(a, key)
+        outs, cpu = [], 0.0
+        for seed in range(a.seeds):
+            path = a.dir / f"{key}-exp{a.experiment}-p{population}-i{iterations}-seed{seed}.json"
+            cpu += run_one(path, a.experiment, population, iterations, seed)
+            outs.append(outcome(path))
+            o = outs[-1]
+            print(f"{key} seed {seed}: fitness {o['fitness']:.4g}, goal 0 reached at {o['reach0']} s", file=sys.stderr)
+        reached = [o["reach0"] for o in outs if o["reach0"] is not None]
+        rows.append(
+            f"| {PRESETS[key]} | {population} | {iterations} | {len(outs)} | {statistics.median(o['fitness'] for o in outs):.3g} "
+            f"| {len(reached)} of {len(outs)} | {f'{statistics.median(reached):.2f} s' if reached else '–'} | {cpu:.0f} s |"
+        )
+    print(f"experiment {a.experiment}, hybrid PSO/GA, seeds 0–{a.seeds - 1}, CPython, --workers 1")
+    print("| preset | population | iterations | seeds | median fitness | goal 0 reached | median reach time | CPU |")
+    print("|---|---|---|---|---|---|---|---|")
+    print("\n".join(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,156 @@
+// Runs sized to the device, beside Run: "about N min on this device" for the chosen
+// population and iterations, and two presets sized to this device's speed (a quick demo
+// of about 1 minute and a 5-minute run). The speed is measured in idle time after ready
+// (two short pysim evaluations, bench_iteration, of 8 and 48 fish) and refined by every
+// real iteration's seconds; the arithmetic is ./estimate.ts. The presets' populations and
+// budgets are our choice (docs/choices.md); what they reach was measured in CPython by
+// scripts/preset_outcomes.py at the sizes they give on the 2-core development machine.
+import type { WorkerClient } from "../client";
+import { el, namedButton } from "../notebook/dom";
+import type { Description, EvolutionConfig } from "../protocol";
+import {
+  aboutDuration, fitSpeed, iterationSeconds, iterationsFor, refine, runSeconds, type Parallel, type RunSize, type Speed,
+} from "./estimate";
+
+/** The presets (our choice): population and the time budget the iterations fill on this device. */
+export const PRESETS = [
+  {
+    key: "quick", label: "Quick demo", population: 20, budget: 60,
+    // scripts/preset_outcomes.py, README "Runs sized to the device"
+    reference: "20 × 110", outcome: "median fitness 1.5e9, goal 0 reached in 0 of 5",
+  },
+  {
+    key: "five", label: "5 minutes", population: 30, budget: 300,
+    reference: "30 × 450", outcome: "median fitness 5.1e9, goal 0 reached in 2 of 5",
+  },
+] as const;
+
+/** Calibration: `population` genomes × 4 goals for `steps` steps, best of `repeats`. */
+const CALIBRATION = [{ population: 2, steps: 60 }, { population: 12, steps: 60 }] as const;
+const REPEATS = 2;
+
+export class RunSizing {
+  readonly el = el("div", "evo-sizing");
+  private readonly estimate = el("span", "evo-estimate");
+  private readonly note = el("p", "evo-preset-note");
+  private readonly buttons = new Map<string, HTMLButtonElement>();
+  private calibrated: Speed | null = null;
+  private readonly observed: { size: RunSize; seconds: number; parallel: Parallel }[] = [];
+  private parallel: Parallel = {};
+  private config: EvolutionConfig | null = null;
+  private locked = false;
+
+  constructor(private readonly d: Description, private readonly setSize: (population: number, iterations: number) => void) {
+    this.estimate.setAttribute("aria-live", "polite");
+    this.estimate.dataset["state"] = "measuring";
+    const row = el("div", "evo-preset-buttons");
+    for (const p of PRESETS) {
+      const b = namedButton(p.label, `preset-${p.key}`);
+      b.dataset["preset"] = p.key;
+      b.disabled = true;
+      b.addEventListener("click", () => {
+        const n = this.presetIterations(p.population, p.budget);
+        if (n !== null) this.setSize(p.population, n);
+      });
+      this.buttons.set(p.key, b);
+      row.append(b);
+    }
+    this.el.append(this.estimate, row, this.note);
+    this.show();
+  }
+
+  /** Measure this device (call in idle time after ready: it occupies the worker ~0.5 s). */
+  async calibrate(client: WorkerClient): Promise<void> {
+    const samples = [];
+    for (const c of CALIBRATION) {
+      const r = await client.request({ type: "bench.iteration", population: c.population, steps: c.steps, repeats: REPEATS });
+      samples.push({ batch: r.fishSteps / c.steps, steps: c.steps, seconds: Math.min(...r.seconds) });
+    }
+    this.calibrated = fitSpeed(samples);
+    this.show();
+  }
+
+  /** A real iteration took `seconds` with `config` (its progress record). */
+  observe(seconds: number, config: EvolutionConfig): void {
+    this.observed.push({ size: this.size(config), seconds, parallel: this.parallel });
+    if (this.observed.length > 50) this.observed.shift();
+    this.show();
+  }
+
+  /** The configuration shown in the form changed. */
+  update(config: EvolutionConfig): void {
+    this.config = config;
+    this.show();
+  }
+
+  /** How the evaluation is spread (a worker pool: W workers, or a measured speed-up). */
+  setParallel(p: Parallel): void {
+    this.parallel = p;
+    this.show();
+  }
+
+  /** While a run is going on its size cannot change. */
+  lock(on: boolean): void {
+    this.locked = on;
+    for (const b of this.buttons.values()) b.disabled = on || this.calibrated === null;
+  }
+
+  /** The device's speed: calibration refined by the real iterations (null before any). */
+  get speed(): Speed | null {
+    return this.calibrated ? refine(this.calibrated, this.observed) : null;
+  }
+
+  /** Seconds the current configuration takes here (NaN before calibration). */
+  get seconds(): number {
+    const s = this.speed;
+    return s && this.config ? runSeconds(this.size(this.config), s, this.parallel) : NaN;
+  }
+
+  private presetIterations(population: number, budget: number): number | null {
+    const s = this.speed;
+    if (!s) return null;
+    return iterationsFor(budget, this.size({ population, iterations: 1, params: this.config?.params ?? {} }), s, this.parallel);
+  }
+
+  private size(c: Pick<EvolutionConfig, "population" | "iterations" | "params">): RunSize {
+    const num = (name: string): number => {
+      const v = c.params?.[name];
+      return typeof v === "number" ? v : this.d.params.find((p) => p.name === name)?.default ?? NaN;
+    };
+    const defaultSubsteps = this.d.params.find((p) => p.name === "substeps")?.default ?? 1;
+    const steps = typeof c.params?.["steps"] === "number" ? c.params["steps"] : this.d.model.steps;
+    return {
+      population: c.population, iterations: c.iterations, steps, goals: this.d.model.goals.length,
+      // calibration runs at the default substeps; a run with more costs more per step
+      stepCost: Number.isFinite(num("substeps")) ? num("substeps") / defaultSubsteps : 1,
+    };
+  }
+
+  private show(): void {
+    const s = this.speed;
+    const c = this.config;
+    if (!s || !c) {
+      this.estimate.textContent = "Measuring this device's speed for an estimate of the run time…";
+      return;
+    }
+    const secs = this.seconds;
+    const per = iterationSeconds(this.size(c), s, this.parallel);
+    const w = this.parallel.workers ?? 1;
+    this.estimate.textContent = `${aboutDuration(secs)} on this device for ${c.population} × ${c.iterations} iterations`
+      + ` (${per.toFixed(2)} s per iteration${w > 1 ? ` on ${w} workers` : ""}; ${this.observed.length ? `measured on ${this.observed.length} real iteration${this.observed.length > 1 ? "s" : ""}` : "from a short calibration"}).`;
+    this.estimate.dataset["state"] = this.observed.length ? "refined" : "calibrated";
+    this.estimate.dataset["seconds"] = String(Math.round(secs));
+    const texts: string[] = [];
+    for (const p of PRESETS) {
+      const n = this.presetIterations(p.population, p.budget)!;
+      const b = this.buttons.get(p.key)!;
+      b.textContent = `${p.label}: ${p.population} × ${n}`;
+      b.title = `population ${p.population}, ${n} iterations: about ${aboutDuration(p.budget).replace("about ", "")} here (our choice)`;
+      b.dataset["population"] = String(p.population);
+      b.dataset["iterations"] = String(n);
+      texts.push(`${p.label}: population ${p.population}, ${n} iterations (${p.reference} on the 2-core development machine: ${p.outcome} over 5 seeds, experiment 1 in CPython)`);
+    }
+    this.lock(this.locked);
+    this.note.textContent = `Presets sized to this device, our choice (docs/choices.md). ${texts.join("; ")}.`;
+  }
+}
