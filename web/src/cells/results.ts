@@ -41,6 +41,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const strip = document.createElement("div");
   strip.className = "res-gallery";
   strip.id = "results-gallery";
+  strip.setAttribute("role", "group");
   strip.setAttribute("aria-label", "gallery of evolved genomes");
   strip.textContent = "Gallery: loading once the page is ready…";
   const { view } = cellScene(widget);
