@@ -10,7 +10,9 @@ development machine (see README, "Runs sized to the device").
         [--experiment 1] [--dir /tmp/preset-runs] [--only quick|five]
 
 Complete run files already in --dir are reused (not re-run), so the table can be
-reprinted. Prints a Markdown table; times are CPU seconds of the evolve processes.
+reprinted. Prints a Markdown table; "run time" is the median over seeds of a run's wall
+time (the sum of its iterations' `seconds` in the run file: on a shared machine, more
+than its CPU time, which goes to stderr for the runs made by this call).
 """
 
 from __future__ import annotations
@@ -54,7 +56,13 @@ def outcome(path: Path) -> dict:
     g = files.load_genome(path)
     rep = analysis.replay(g, goals=(0,))
     step = int(rep.rollout.reached_step[0])
-    return {"fitness": float(g["fitness"]), "reach0": None if step < 0 else step * float(rep.model.dt)}
+    wall = float(sum(json.loads(path.read_text())["history"]["seconds"]))
+    return {
+        "fitness": float(g["fitness"]),
+        "reach0": None if step < 0 else step * float(rep.model.dt),
+        "wall": wall,
+        "goal0": float(g["per_goal"][0]),
+    }
 
 
 def main(argv=None) -> int:
@@ -70,21 +78,28 @@ def main(argv=None) -> int:
     rows = []
     for key in a.only or list(PRESETS):
         population, iterations = getattr(a, key)
-        outs, cpu = [], 0.0
+        outs = []
         for seed in range(a.seeds):
             path = a.dir / f"{key}-exp{a.experiment}-p{population}-i{iterations}-seed{seed}.json"
-            cpu += run_one(path, a.experiment, population, iterations, seed)
+            cpu = run_one(path, a.experiment, population, iterations, seed)
             outs.append(outcome(path))
             o = outs[-1]
-            print(f"{key} seed {seed}: fitness {o['fitness']:.4g}, goal 0 reached at {o['reach0']} s", file=sys.stderr)
+            ran = f", CPU {cpu:.0f} s" if cpu else " (run file reused)"
+            print(
+                f"{key} seed {seed}: fitness {o['fitness']:.4g}, goal 0 reached at {o['reach0']} s, wall {o['wall']:.0f} s{ran}",
+                file=sys.stderr,
+            )
         reached = [o["reach0"] for o in outs if o["reach0"] is not None]
-        rows.append(
-            f"| {PRESETS[key]} | {population} | {iterations} | {len(outs)} | {statistics.median(o['fitness'] for o in outs):.3g} "
-            f"| {len(reached)} of {len(outs)} | {f'{statistics.median(reached):.2f} s' if reached else '–'} | {cpu:.0f} s |"
-        )
+        med = {k: statistics.median(o[k] for o in outs) for k in ("fitness", "goal0", "wall")}
+        reach = f"{statistics.median(reached):.2f} s" if reached else "–"
+        cells = [PRESETS[key], population, iterations, len(outs), f"{med['fitness']:.3g}", f"{med['goal0']:.0f}"]
+        cells += [f"{len(reached)} of {len(outs)}", reach, f"{med['wall']:.0f} s"]
+        rows.append("| " + " | ".join(map(str, cells)) + " |")
     print(f"experiment {a.experiment}, hybrid PSO/GA, seeds 0–{a.seeds - 1}, CPython, --workers 1")
-    print("| preset | population | iterations | seeds | median fitness | goal 0 reached | median reach time | CPU |")
-    print("|---|---|---|---|---|---|---|---|")
+    head = ["preset", "population", "iterations", "seeds", "median fitness", "median goal-0 fitness", "goal 0 reached"]
+    head += ["median reach time", "run time"]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
     print("\n".join(rows))
     return 0
 
