@@ -16,12 +16,12 @@ import {
 export const PRESETS = [
   {
     key: "quick", label: "Quick demo", population: 20, budget: 60,
-    // scripts/preset_outcomes.py, README "Runs sized to the device"
-    reference: "20 × 110", outcome: "median fitness 1.5e9, goal 0 reached in 0 of 5",
+    // what it reached at the reference size: scripts/preset_outcomes.py, README "Runs sized to the device"
+    reference: "20 × 110", measured: { seeds: 5, fitness: "1.1e9", goal0: 0 },
   },
   {
     key: "five", label: "5 minutes", population: 30, budget: 300,
-    reference: "30 × 450", outcome: "median fitness 5.1e9, goal 0 reached in 2 of 5",
+    reference: "30 × 450", measured: { seeds: 5, fitness: "5.8e8", goal0: 0 },
   },
 ] as const;
 
@@ -148,7 +148,9 @@ export class RunSizing {
       b.title = `population ${p.population}, ${n} iterations: about ${aboutDuration(p.budget).replace("about ", "")} here (our choice)`;
       b.dataset["population"] = String(p.population);
       b.dataset["iterations"] = String(n);
-      texts.push(`${p.label}: population ${p.population}, ${n} iterations (${p.reference} on the 2-core development machine: ${p.outcome} over 5 seeds, experiment 1 in CPython)`);
+      const m = p.measured;
+      texts.push(`${p.label}: population ${p.population}, ${n} iterations here (at ${p.reference}, its size on the 2-core development machine, `
+        + `experiment 1 in CPython over ${m.seeds} seeds: median fitness ${m.fitness}, goal 0 reached in ${m.goal0} of ${m.seeds})`);
     }
     this.lock(this.locked);
     this.note.textContent = `Presets sized to this device, our choice (docs/choices.md). ${texts.join("; ")}.`;
