@@ -19,6 +19,7 @@ import { EvolutionSession, type SessionState } from "../evolution/session";
 import { pagePool } from "../evolution/pool";
 import { PoolControl } from "../evolution/poolview";
 import { ProgressLine } from "../evolution/progress";
+import { RunSizing } from "../evolution/sizing";
 import { ReplayScene } from "../evolution/replay";
 import { crashOffer, resumeOffer } from "../evolution/resume";
 import { StorageNote } from "../evolution/storage";
@@ -97,6 +98,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const showCode = (config: EvolutionConfig, from: string): void => {
     if (config.fitnessCode !== undefined) ctx.events.emit("showCode", { entry: "fitness", code: config.fitnessCode, from });
   };
+  // beside Run: the run's time on this device and the device-sized presets (issue 13),
+  // spread over the pool's workers in use
+  const sizing = new RunSizing(d, (population, iterations) => { void form.setSize(population, iterations); });
+  sizing.update(form.config);
+  buttons.after(sizing.el);
+  ctx.idle().then(() => sizing.calibrate(ctx.client)).catch((e: unknown) => ctx.report(e));
+  const lanes = Math.max(1, navigator.hardwareConcurrency || 1);
+  pool.onChange((s) => sizing.setParallel({ workers: s.using, lanes }));
 
   const say = (text: string, error = false): void => {
     status.classList.toggle("is-error", error);
@@ -135,6 +144,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     b.stop.disabled = !active;
     b.reset.disabled = s === "running" || (s === "idle" && session.iteration === 0);
     form.lock(active);
+    sizing.lock(active);
     widget.dataset["state"] = s;
   };
 
@@ -151,6 +161,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       case "progress": {
         const h = session.history;
         chart.append(h, e.record.iteration, e.record.best, e.record.mean);
+        if (session.config) sizing.observe(e.record.seconds, session.config);
         progress.update(session);
         publish();
         break;
@@ -194,7 +205,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     say("Reset: the run, its chart and its saved checkpoint are gone.");
     publish();
   }));
-  form.onChange(() => { if (!session.active) markChart(); publish(); });
+  form.onChange((c) => { sizing.update(c); if (!session.active) markChart(); publish(); });
 
   // ---------------------------------------------------------------- loading
   const load = (req: LoadRequest): void => {
@@ -249,7 +260,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   progress.update(session);
   publish();
   return {
-    api: { session, form, chart, view, replay, compare, pool },
+    api: { session, form, chart, view, replay, compare, pool, sizing },
     dispose() { view.dispose(); chart.plot.dispose(); },
   };
 }
