@@ -29,7 +29,7 @@ export const resultsCell: Cell = {
   mount(parts, ctx) {
     parts.prose.append(
       para("The paper's figures for one genome: the fish swims towards each of the four goals (Fig. 3), its head and tail draw paths (Figs. 4, 6, 8), its joints bend in a wave (Fig. 5), and its springs sit where evolution put them (Fig. 7)."),
-      para("Until you pick one, the best fish of experiment 3 in the gallery (the paper's reproduction) swims here. Pick another in the gallery strip below or in cell 7, open a shared link, or run an evolution (cell 5): its best appears here. Every number is re-simulated by pysim; the table compares them with what the paper reports."),
+      para("Until you pick one, the best fish of experiment 3 in the gallery (the paper's reproduction) swims here. Pick another in the gallery strip below or in cell 8, open a shared link, or run an evolution (cell 5): its best appears here. Every number is re-simulated by pysim; the table compares them with what the paper reports."),
     );
     return mountWidget(parts, ctx);
   },
@@ -39,7 +39,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const { widget, controls, status } = parts;
   const source = document.createElement("p");
   source.className = "res-source";
-  source.textContent = "No genome yet: the gallery's best fish comes once the page is ready; or pick one in the gallery (cell 7) or run an evolution (cell 5).";
+  source.textContent = "No genome yet: the gallery's best fish comes once the page is ready; or pick one in the gallery (cell 8) or run an evolution (cell 5).";
   const strip = document.createElement("div");
   strip.className = "res-gallery";
   strip.id = "results-gallery";
@@ -139,7 +139,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         analysis = a;
         shown = g;
         source.textContent = item.firstSight
-          ? `Gallery: experiment 3, the best of the paper's reproduction (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}). Pick another genome (the strip above, cell 7, a link or an evolution) to replace it.`
+          ? `Gallery: experiment 3, the best of the paper's reproduction (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}). Pick another genome (the strip above, cell 8, a link or an evolution) to replace it.`
           : `Showing: ${g.label} (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}).`;
         if (item.firstSight) source.dataset["firstSight"] = "true";
         else delete source.dataset["firstSight"];
@@ -183,7 +183,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   if (last) take(last);
 
   // ---------------------------------------------------------------- first sight
-  // In idle time after ready (ctx.idle): the gallery (shared with cell 7, loaded once)
+  // In idle time after ready (ctx.idle): the gallery (shared with cell 8, loaded once)
   // and the best experiment-3 genome, unless a genome came meanwhile.
   const firstSight = ctx.idle().then(() => loadGallery(ctx.client)).then(({ entries }) => {
     fillStrip(strip, entries, (e) => ctx.events.emit("genome", galleryGenome(e)));
@@ -202,7 +202,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   };
 }
 
-/** A gallery entry as the notebook shares genomes (the same label as cell 7's pick). */
+/** A gallery entry as the notebook shares genomes (the same label as cell 8's pick). */
 function galleryGenome(e: GalleryEntry): SharedGenome {
   const s = e.genome;
   return { genome: s.genome, groups: s.groups, fitness: s.fitness, perGoal: s.perGoal, params: s.params, label: `gallery: ${e.title}` };
@@ -222,8 +222,8 @@ function fillStrip(strip: HTMLElement, entries: GalleryEntry[], pick: (e: Galler
   }
   const more = document.createElement("a");
   more.href = "#cell-share";
-  more.textContent = "more in cell 7";
-  strip.append(entries.length ? more : "the gallery is empty (see cell 7)");
+  more.textContent = "more in cell 8";
+  strip.append(entries.length ? more : "the gallery is empty (see cell 8)");
 }
 
 function fitnessTable(a: GenomeAnalysis): HTMLTableElement {

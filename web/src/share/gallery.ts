@@ -3,7 +3,7 @@
 // simulated towards the 4 goals when picked, or in idle time after the page is ready
 // (simulateAll), never before: nothing the page needs at ready waits for the gallery.
 // It is loaded once per worker client: the results cell (its first-sight fish and strip)
-// and the share cell (cell 7) get the same entries, so each simulates once.
+// and the share cell (cell 8) get the same entries, so each simulates once.
 import type { WorkerClient } from "../client";
 import type { FileSummary, Json, Trajectory } from "../protocol";
 
