@@ -153,7 +153,8 @@ class Run:
         self._model = model
         self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(), np.random.default_rng(config.seed))
         self.iteration = 0
-        self.history: dict[str, list] = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": []}
+        # best_per_goal: the 4 per-goal values of each iteration's best (None if not finite)
+        self.history: dict[str, list] = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": [], "best_per_goal": []}
         self.best_genome: Any = None  # (n,) once an iteration has a finite fitness
         self.best_fitness = -np.inf
         self.best_per_goal: Any = None  # (4,)
@@ -231,6 +232,8 @@ class Run:
         best = float(np.asarray(res.fitness, dtype=float).reshape(-1)[i])
         for key, val in (("iteration", self.iteration), ("phase", phase), ("best", best), ("mean", mean), ("seconds", secs)):
             self.history[key].append(val)
+        goals = per_goal[i]
+        self.history["best_per_goal"].append(goals.tolist() if np.isfinite(goals).all() else None)
         return {
             "iteration": self.iteration,
             "iterations": self.config.iterations,
@@ -291,6 +294,8 @@ class Run:
         self.opt = from_state(self.layout, state["optimizer_state"])
         self.iteration = int(state["iteration"])
         self.history = {k: list(v) for k, v in state["history"].items()}
+        # a file written before history.best_per_goal existed: not recorded for those iterations
+        self.history.setdefault("best_per_goal", [None] * len(self.history["iteration"]))
         best = state.get("best")
         if best is not None:
             self.best_genome = np.array(best["values"], dtype=float)

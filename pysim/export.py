@@ -89,10 +89,12 @@ def _text(columns: Sequence[Column], rows: Iterable[Sequence], source: str, what
 def statistics_rows(run: dict, best_per_goal: Sequence | None = None) -> list[list]:
     """One row per iteration of a validated run file (pysim.files.validate_run), in
     STATISTICS_COLUMNS order. `best_per_goal`: per iteration, the 4 per-goal fitness
-    values of that iteration's best genome, or None where not recorded (run files do not
-    store them; the page's live run does)."""
+    values of that iteration's best genome, or None where not recorded; by default the run
+    file's history.best_per_goal (files written before it existed leave the columns empty)."""
     h = run["history"]
     n = len(h["iteration"])
+    if best_per_goal is None:  # the run file's own record (files since history.best_per_goal)
+        best_per_goal = h.get("best_per_goal")
     per = list(best_per_goal) if best_per_goal is not None else []
     rows, so_far = [], -np.inf
     for i in range(n):

@@ -35,6 +35,9 @@ CUSTOM_RUN_FIELDS = ("custom_fitness",)
 CUSTOM_CONFIG_FIELDS = ("fitness_code",)
 BEST_FIELDS = ("names", "values", "fitness", "per_goal")
 HISTORY_FIELDS = ("iteration", "phase", "best", "mean", "seconds")
+# per iteration, the per-goal fitness of its best genome (null: not finite); files written
+# before it existed lack it (docs/run-file-schema.md)
+OPTIONAL_HISTORY_FIELDS = ("best_per_goal",)
 
 
 # -- writing ------------------------------------------------------------------------------
@@ -173,9 +176,12 @@ def validate_run(d: dict, where="") -> dict:
     it = d["iteration"]
     if isinstance(it, bool) or not isinstance(it, int) or not 0 <= it <= cfg.iterations:
         raise FileFormatError(f"{where}iteration", f"an integer in [0, {cfg.iterations}] (config.iterations)", it)
-    h = fc.fields(d["history"], HISTORY_FIELDS, f"{where}history.")
-    for key in HISTORY_FIELDS:
+    h = fc.fields(d["history"], HISTORY_FIELDS, f"{where}history.", OPTIONAL_HISTORY_FIELDS)
+    for key in HISTORY_FIELDS + tuple(k for k in OPTIONAL_HISTORY_FIELDS if k in h):
         fc.listed(h[key], f"{where}history.{key}", it, "entries (one per iteration done)")
+    for i, goals in enumerate(h.get("best_per_goal", ())):
+        if goals is not None:
+            fc.numbers(goals, f"{where}history.best_per_goal[{i}]", N_GOALS, 0.0)
     for i, v in enumerate(h["iteration"]):
         fc.integer(v, f"{where}history.iteration[{i}]", i + 1, i + 1)
     for i, p in enumerate(h["phase"]):

@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from pysim import api, export
@@ -57,7 +58,7 @@ def test_statistics_csv_has_the_documented_columns_units_and_the_run_files_numbe
     so_far = [float(r["best_so_far"]) for r in rows]
     assert so_far == sorted(so_far) and so_far[-1] == max(h["best"])
     assert so_far[-1] == json.loads(RUN.read_text())["best"]["fitness"]
-    assert rows[0]["best_goal0"] == ""  # a run file does not record them
+    assert rows[0]["best_goal0"] == ""  # a file written before history.best_per_goal
 
 
 def test_trajectory_csv_is_the_best_genome_resimulated_towards_the_4_goals(exported):
@@ -116,3 +117,21 @@ def test_docs_csv_documents_every_column_with_its_unit():
     doc = (ROOT / "docs" / "csv.md").read_text(encoding="utf-8")
     for name, unit, meaning in (*export.STATISTICS_COLUMNS, *export.TRAJECTORY_COLUMNS):
         assert f"| `{name}` | {unit} | {meaning} |" in doc, name
+
+
+def test_a_new_run_files_statistics_carry_each_iterations_best_per_goal(tmp_path):
+    # evolve writes history.best_per_goal; the CSV's best_goal columns are those numbers,
+    # and their product is the iteration's best (SPEC §9: fitness = product over goals)
+    rc, _, err = run(
+        "evolve", "--experiment", "1", "--population", "4", "--iterations", "3", "--seed", "2", "--out", str(tmp_path / "r.json")
+    )
+    assert rc == 0, err
+    d = json.loads((tmp_path / "r.json").read_text())
+    per = d["history"]["best_per_goal"]
+    assert len(per) == 3 and all(len(g) == 4 for g in per)
+    rc, _, err = run("export", str(tmp_path / "r.json"), "--csv", str(tmp_path / "csv"))
+    assert rc == 0, err
+    _, _, _, rows = read(tmp_path / "csv" / "statistics.csv")
+    for r, g, best in zip(rows, per, d["history"]["best"], strict=True):
+        assert [float(r[f"best_goal{k}"]) for k in range(4)] == g
+        assert float(np.prod(g)) == pytest.approx(best, rel=1e-12)
