@@ -29,6 +29,8 @@ VERSION = 1
 FORMATS = ("pysim-run", "pysim-genome")
 RUN_FIELDS = ("format", "version", "pysim_version", "config", "iteration", "history", "best", "optimizer_state")
 GENOME_FIELDS = ("format", "version", "pysim_version", "groups", "model_params", "names", "values", "fitness", "per_goal")
+# a genome evolved with a student's fitness says so, and carries the code its fitness is of
+CUSTOM_GENOME_FIELDS = ("custom_fitness", "fitness_code")
 CONFIG_FIELDS = ("experiment", "groups", "optimizer", "population", "iterations", "seed", "optimizer_params", "model_params")
 # a run evolved with a student's fitness (pysim/userfitness.py) has both; others neither
 CUSTOM_RUN_FIELDS = ("custom_fitness",)
@@ -47,9 +49,12 @@ def run_to_dict(run: Run) -> dict:
     return {"format": "pysim-run", "version": VERSION, "pysim_version": __version__, **run.state_dict()}
 
 
-def genome_to_dict(groups, values, model_params=None, fitness=None, per_goal=None) -> dict:
+def genome_to_dict(groups, values, model_params=None, fitness=None, per_goal=None, fitness_code=None) -> dict:
+    """A pysim-genome file; `fitness_code`: the student's fitness that `fitness` is of
+    (marked custom_fitness), or None for SPEC §9's."""
     lay = genome.layout(groups)
-    return {
+    custom = {} if fitness_code is None else {"custom_fitness": True, "fitness_code": fitness_code}
+    return custom | {
         "format": "pysim-genome",
         "version": VERSION,
         "pysim_version": __version__,
@@ -203,7 +208,16 @@ def validate_run(d: dict, where="") -> dict:
 
 def validate_genome(d: dict, where="") -> dict:
     _header(d, "pysim-genome", where)
-    fc.fields(d, GENOME_FIELDS, where)
+    fc.fields(d, GENOME_FIELDS, where, CUSTOM_GENOME_FIELDS)
+    if ("custom_fitness" in d) != ("fitness_code" in d) or d.get("custom_fitness", True) is not True:
+        raise FileFormatError(f"{where}custom_fitness", "true with fitness_code, or both absent", d.get("custom_fitness"))
+    if "fitness_code" in d:
+        from .usercode import MAX_CODE_CHARS
+
+        code = d["fitness_code"]
+        if not isinstance(code, str) or len(code) > MAX_CODE_CHARS:
+            got = f"{len(code)} characters" if isinstance(code, str) else code
+            raise FileFormatError(f"{where}fitness_code", f"Python source text of at most {MAX_CODE_CHARS} characters", got)
     lay = genome.layout(_groups(d["groups"], f"{where}groups"))
     _model_params(d["model_params"], f"{where}model_params")
     _genome_values(lay, d["names"], d["values"], where)

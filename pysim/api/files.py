@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import analysis, claims, files, genome
 from ..errors import FieldError
+from ..usercode import MAX_CODE_CHARS
 from ..params import make_params
 from . import checks
 from .names import camel
@@ -28,7 +29,8 @@ def file_check(d) -> dict:
     """Validate an imported run or genome file (a parsed JSON value) with pysim.files.
 
     Returns {kind: "run", config, iteration, experiment, history, best} or
-    {kind: "genome", groups, params, experiment, genome, fitness, perGoal}.
+    {kind: "genome", groups, params, experiment, genome, fitness, perGoal, and fitnessCode
+    when the genome was evolved with a student's fitness}.
     """
     f = checks.obj(d, "request").get("file")
     if not isinstance(f, dict):
@@ -47,6 +49,8 @@ def file_check(d) -> dict:
             genome=[float(v) for v in f["values"]],
             fitness=None if f["fitness"] is None else float(f["fitness"]),
             perGoal=None if f["per_goal"] is None else [float(v) for v in f["per_goal"]],
+            # evolved with a student's fitness: `fitness` is of that code, not SPEC §9's
+            **({"fitnessCode": f["fitness_code"]} if "fitness_code" in f else {}),
         )
     raise FieldError("file.format", f"one of {list(files.FORMATS)}", fmt)
 
@@ -55,7 +59,11 @@ def genome_file(d) -> dict:
     """A pysim-genome file for a genome the page holds (export of the best)."""
     d = checks.obj(d, "request")
     lay, g = checks.checked_genome(d)
-    out = files.genome_to_dict(lay.groups, g, checks.obj(d.get("params"), "params"), d.get("fitness"), d.get("perGoal"))
+    code = d.get("fitnessCode")  # the student's fitness the genome was evolved with, or None
+    if code is not None and (not isinstance(code, str) or len(code) > MAX_CODE_CHARS):
+        raise FieldError("fitnessCode", f"null or Python source text of at most {MAX_CODE_CHARS} characters", code)
+    params = checks.obj(d.get("params"), "params")
+    out = files.genome_to_dict(lay.groups, g, params, d.get("fitness"), d.get("perGoal"), fitness_code=code)
     return files.validate_genome(out)
 
 

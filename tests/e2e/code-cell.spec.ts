@@ -3,6 +3,7 @@
 // goes on working; a link's code is shown but not run before Run; an evolution with a
 // custom fitness (speed only) is marked as such in the chart.
 import type {} from "../../web/src/app";
+import { readFileSync } from "node:fs";
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
 import { encodeCode } from "../../web/src/code/link";
@@ -145,6 +146,14 @@ test("a custom fitness (speed only) is tried, then an evolution with it is marke
     return s.history.best.length;
   });
   expect(record).toBe(2);
+
+  // its best, saved as a genome file, says whose fitness it is (and never passes as the paper's)
+  const share = page.locator("#cell-share");
+  await showCell(share);
+  const [download] = await Promise.all([page.waitForEvent("download"), share.locator('button[name="export-genome"]').click()]);
+  const file = JSON.parse(readFileSync((await download.path())!, "utf8")) as { custom_fitness?: boolean; fitness_code?: string };
+  expect(file.custom_fitness).toBe(true);
+  expect(file.fitness_code).toContain("def fitness(trace)");
 });
 
 test("a link that carries code shows it with a notice and does not run it until Run", async ({ browser }) => {

@@ -309,3 +309,28 @@ def test_code_bench_reports_the_slowdown():
     assert b["population"] == 2 and b["vectorised"] is True
     assert b["slowdown"] == pytest.approx(b["customSeconds"] / b["builtinSeconds"])
     assert set(b["parts"]) == {"simulate", "trace", "fitness"}
+
+
+def test_a_genome_evolved_with_a_students_fitness_is_marked_in_its_file():
+    # genome_file with fitnessCode writes custom_fitness and the code; file_check gives the
+    # code back (the page keeps such a genome out of the gallery); half a mark is refused
+    from pysim import api, files
+    from pysim.errors import FieldError
+
+    code = "def fitness(trace):\n    return 1.0\n"
+    from pysim import genome
+
+    lay = genome.layout(("network",))
+    mid = [float(v) for v in (np.asarray(lay.lo) + np.asarray(lay.hi)) / 2]
+    f = api.genome_file({"groups": ["network"], "genome": mid, "fitness": 3.0, "fitnessCode": code})
+    assert f["custom_fitness"] is True and f["fitness_code"] == code
+    assert api.file_check({"file": f})["fitnessCode"] == code
+    plain = api.genome_file({"groups": ["network"], "genome": mid})
+    assert "custom_fitness" not in plain and "fitnessCode" not in api.file_check({"file": plain})
+    half = {k: v for k, v in f.items() if k != "fitness_code"}
+    with pytest.raises(FieldError) as e:
+        files.validate_genome(half)
+    assert e.value.field == "custom_fitness"
+    with pytest.raises(FieldError) as e:
+        api.genome_file({"groups": ["network"], "genome": mid, "fitnessCode": 5})
+    assert e.value.field == "fitnessCode"

@@ -255,6 +255,8 @@ export type FileSummary =
       kind: "genome"; groups: string[]; experiment: number | null;
       params: { [name: string]: number | string | boolean };
       genome: number[]; fitness: number | null; perGoal: number[] | null;
+      /** evolved with a student's fitness (the Python cell): `fitness` is of this code */
+      fitnessCode?: string;
     };
 
 export type RunSummary = Extract<FileSummary, { kind: "run" }>;
@@ -514,6 +516,8 @@ export type Request =
   | {
       id: number; type: "genome.file"; groups: string[]; genome: number[];
       params?: { [name: string]: number | string | boolean }; fitness?: number | null; perGoal?: number[] | null;
+      /** the student's fitness the genome was evolved with (the file is marked custom_fitness) */
+      fitnessCode?: string;
     }
   | {
       id: number; type: "genome.analyse"; groups: string[]; genome: number[];

@@ -131,6 +131,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     ctx.events.emit("genome", {
       genome: best.genome, groups: config.groups, fitness: best.fitness, perGoal: best.perGoal,
       params: config.params ?? {}, label,
+      ...(config.fitnessCode === undefined ? {} : { fitnessCode: config.fitnessCode }),
     });
     publish();
   };

@@ -152,6 +152,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       const file = await ctx.client.request({
         type: "genome.file", genome: g.genome, groups: g.groups, params: g.params ?? {},
         fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null,
+        ...(g.fitnessCode === undefined ? {} : { fitnessCode: g.fitnessCode }), // marked custom_fitness
       });
       download("fish-genome.json", file);
       ok();
@@ -172,7 +173,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         check.textContent = `${f.name}: a run at iteration ${s.iteration} of ${s.config.iterations}, taken into the evolution cell.`;
         if (s.best) play(await sim({ genome: s.best.genome, groups: s.config.groups, fitness: s.best.fitness, params: s.config.params ?? {}, label: f.name }));
       } else {
-        const g: SharedGenome = { genome: s.genome, groups: s.groups, fitness: s.fitness, perGoal: s.perGoal, params: s.params, label: f.name };
+        // a genome evolved with a student's fitness: its stored fitness is not SPEC §9's, so
+        // nothing compares it with the paper's; the label says whose it is
+        const custom = s.fitnessCode !== undefined;
+        const g: SharedGenome = {
+          genome: s.genome, groups: s.groups, fitness: custom ? null : s.fitness, perGoal: custom ? null : s.perGoal, params: s.params,
+          label: custom ? `${f.name} (evolved with YOUR fitness, not the paper's)` : f.name,
+          ...(custom ? { fitnessCode: s.fitnessCode } : {}),
+        };
         ctx.events.emit("genome", g);
         play(await sim(g));
         await verify(g);

@@ -29,5 +29,7 @@ declare module "../notebook/cell" {
     /** engine parameter overrides the genome was evolved with (pysim names) */
     params?: { [name: string]: number | string | boolean };
     perGoal?: number[] | null;
+    /** evolved with a student's fitness (the Python cell): `fitness` is of this code */
+    fitnessCode?: string;
   }
 }

@@ -29,12 +29,20 @@ export function fromGenome(g: SharedGenome, label = g.label): Entry {
 /** A checked file (pysim.api.file_check): a genome file's genome, a run file's best. */
 export function fromFile(s: FileSummary, name: string): Entry {
   if (s.kind === "genome") {
-    return { label: name, racer: { genome: s.genome, groups: s.groups, params: s.params, fitness: finite(s.fitness) } };
+    // a student's fitness is not what the race verifies (SPEC §9's): nothing is claimed
+    const custom = s.fitnessCode !== undefined;
+    return {
+      label: custom ? `${name} (YOUR fitness)` : name,
+      racer: { genome: s.genome, groups: s.groups, params: s.params, fitness: custom ? null : finite(s.fitness) },
+    };
   }
   if (!s.best) throw new Error(`${name}: best: the run has no best genome yet; allowed: a run file of at least one iteration`);
   return {
     label: `${name} (iteration ${s.iteration})`,
-    racer: { genome: s.best.genome, groups: s.config.groups, params: s.config.params ?? {}, fitness: finite(s.best.fitness) },
+    racer: {
+      genome: s.best.genome, groups: s.config.groups, params: s.config.params ?? {},
+      fitness: s.config.fitnessCode === undefined ? finite(s.best.fitness) : null,
+    },
   };
 }
 

@@ -63,6 +63,8 @@ async function fetchGallery(client: WorkerClient): Promise<GalleryLoad> {
       const json = (await r.json()) as Json;
       const s = await client.request({ type: "file.check", file: json });
       if (s.kind !== "genome") throw new Error("expected a pysim-genome file");
+      // the gallery is the paper's: a genome evolved with a student's fitness never enters it
+      if (s.fitnessCode !== undefined) throw new Error("custom_fitness: allowed only genomes evolved with the paper's fitness (SPEC §9)");
       let pending: Promise<Trajectory> | null = null;
       const entry: GalleryEntry = {
         file: it.file, title: typeof it.title === "string" ? it.title : it.file,

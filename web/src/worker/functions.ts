@@ -68,7 +68,7 @@ export interface Args {
   evolution_checkpoint: RunRef;
   file_check: { file: Json };
   evolution_restore: { file: Json };
-  genome_file: GenomeRef & { perGoal?: number[] | null };
+  genome_file: GenomeRef & { perGoal?: number[] | null; fitnessCode?: string };
   layouts_by_groups: null;
   genome_analyse: GenomeRef;
   export_statistics: { file: Json; bestPerGoal: (number[] | null)[] | null; source: string };

@@ -179,7 +179,7 @@ export const fileSummary = v.variant("kind", [
   v.strictObject(runSummaryEntries),
   v.strictObject({
     kind: v.literal("genome"), groups: names, experiment, params: overrides, genome: nums,
-    fitness: v.nullable(num), perGoal: v.nullable(nums),
+    fitness: v.nullable(num), perGoal: v.nullable(nums), fitnessCode: v.exactOptional(v.string()),
   }),
 ]);
 
