@@ -4,7 +4,7 @@
 // population; the presets set population and iterations from this device's speed).
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
-import { openNotebook, showCell } from "./notebook-helpers";
+import { fetchedBeforeReady, openNotebook, recordFetchesBeforeReady, showCell } from "./notebook-helpers";
 import { waitAttr, waitFor, WORK_MS } from "./wait";
 
 test.describe.configure({ mode: "serial" });
@@ -17,13 +17,9 @@ const beforeReady: string[] = [];
 test.beforeAll(async ({ browser }) => {
   context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
   page = await context.newPage();
-  let ready = false;
-  context.on("request", (r) => {
-    const path = new URL(r.url()).pathname;
-    if (!ready && path.startsWith("/genomes/")) beforeReady.push(path);
-  });
+  await recordFetchesBeforeReady(page);
   await openNotebook(page);
-  ready = true;
+  beforeReady.push(...(await fetchedBeforeReady(page)).filter((p) => p.startsWith("/genomes/")));
 });
 
 test.afterAll(async () => { await context.close(); });

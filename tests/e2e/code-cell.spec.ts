@@ -151,7 +151,7 @@ test("a custom fitness (speed only) is tried, then an evolution with it is marke
   const share = page.locator("#cell-share");
   await showCell(share);
   const [download] = await Promise.all([page.waitForEvent("download"), share.locator('button[name="export-genome"]').click()]);
-  const file = JSON.parse(readFileSync((await download.path())!, "utf8")) as { custom_fitness?: boolean; fitness_code?: string };
+  const file = JSON.parse(readFileSync(await download.path(), "utf8")) as { custom_fitness?: boolean; fitness_code?: string };
   expect(file.custom_fitness).toBe(true);
   expect(file.fitness_code).toContain("def fitness(trace)");
 });

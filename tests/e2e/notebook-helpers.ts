@@ -75,3 +75,25 @@ export const savedIteration = (page: Page): Promise<number | null> => page.evalu
   };
   req.onerror = () => resolve(null);
 }));
+
+/**
+ * Record, in the page, the paths it fetches before body[data-ready] is set: judged at the
+ * moment of each fetch. (A flag the test flips when Playwright sees data-ready comes late
+ * on a busy machine, after the page's own idle-time work after ready has begun.) Call
+ * before the page opens; read with fetchedBeforeReady.
+ */
+export async function recordFetchesBeforeReady(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const early: string[] = [];
+    (window as unknown as { __fetchedBeforeReady: string[] }).__fetchedBeforeReady = early;
+    const original = window.fetch.bind(window);
+    window.fetch = (input: RequestInfo | URL, init?: RequestInit) => {
+      const url = new URL(input instanceof Request ? input.url : String(input), location.href);
+      if (document.body?.dataset["ready"] === undefined) early.push(url.pathname);
+      return original(input, init);
+    };
+  });
+}
+
+export const fetchedBeforeReady = (page: Page): Promise<string[]> =>
+  page.evaluate(() => (window as unknown as { __fetchedBeforeReady: string[] }).__fetchedBeforeReady);

@@ -2,19 +2,16 @@
 // mounts the share cell at once; the gallery is read and simulated only after ready.
 import type {} from "../../web/src/app";
 import { expect, test, type Page } from "@playwright/test";
-import { showCell } from "./notebook-helpers";
+import { fetchedBeforeReady, recordFetchesBeforeReady, showCell } from "./notebook-helpers";
 
 test.use({ viewport: { width: 1366, height: 768 } });
 
 /** Open the page, recording the paths requested before body[data-ready] was set. */
 async function openRecording(page: Page, search: string): Promise<string[]> {
-  const before: string[] = [];
-  let ready = false;
-  page.context().on("request", (r) => { if (!ready) before.push(new URL(r.url()).pathname); });
+  await recordFetchesBeforeReady(page);
   await page.goto(`/${search}`);
   await expect(page.locator("body"), "waiting for Python and the cells near the top").toHaveAttribute("data-ready", "true", { timeout: 180_000 });
-  ready = true;
-  return before;
+  return fetchedBeforeReady(page);
 }
 
 const mountState = (page: Page, id: string): Promise<string | null> => page.locator(`#cell-${id}`).getAttribute("data-mount");

@@ -22,7 +22,11 @@ import type { CodeBench, CodeDrive, CodeEntry, CodeOutput } from "../protocol";
 const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
 const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple];
 /** How long an interrupted run may take to answer before its worker is ended (ms). */
-const INTERRUPT_GRACE_MS = 3_000;
+// How long Stop waits for Python to answer an interrupt before it ends the worker: the
+// code's request may be queued behind other work (idle-time simulations), so the
+// interrupt is written again every INTERRUPT_REPEAT_MS until the request settles.
+const INTERRUPT_GRACE_MS = 10_000;
+const INTERRUPT_REPEAT_MS = 200;
 /** Random genomes the fitness is tried on (× 4 goals) to measure its slowdown. */
 const BENCH_POPULATION = 4;
 
@@ -253,7 +257,12 @@ export const codeCell: Cell = {
       stopButton.disabled = true;
       if (ctx.client.interrupt()) {
         result.textContent = "stopping (KeyboardInterrupt sent to Python)…";
+        const again = setInterval(() => {
+          if (running === id) ctx.client.interrupt();
+          else clearInterval(again);
+        }, INTERRUPT_REPEAT_MS);
         setTimeout(() => {
+          clearInterval(again);
           if (running === id) ctx.client.stopPython("it did not answer an interrupt, so it was ended");
         }, INTERRUPT_GRACE_MS);
         return;

@@ -190,15 +190,15 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     if (session.state === "paused") return session.resume();
     say("");
     compare.keepCurrent();
-    return session.start(form.config, true);
+    return session.start(await form.settled(), true);
   }));
   b.pause.addEventListener("click", guard(() => session.pause()));
   b.step.addEventListener("click", guard(async () => {
-    if (session.state !== "paused") { compare.keepCurrent(); await session.start(form.config, false); }
+    if (session.state !== "paused") { compare.keepCurrent(); await session.start(await form.settled(), false); }
     await session.step();
   }));
   b.stop.addEventListener("click", guard(() => session.stop()));
-  compare.buttons.shootOut.addEventListener("click", guard(() => compare.shootOut(form.config)));
+  compare.buttons.shootOut.addEventListener("click", guard(async () => compare.shootOut(await form.settled())));
   b.reset.addEventListener("click", guard(async () => {
     await session.reset();
     shownBest = null;

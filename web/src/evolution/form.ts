@@ -47,6 +47,14 @@ export class ConfigForm {
   }
 
   get config(): EvolutionConfig { return this.cfg; }
+
+  /** The configuration once every edit made so far is checked by pysim: what Run starts.
+   * (A value typed just before Run is checked in the worker first; on a slow machine that
+   * check may still be on its way when Run is pressed.) */
+  async settled(): Promise<EvolutionConfig> {
+    await this.queue;
+    return this.cfg;
+  }
   get genomeLength(): number { return this.checked.genomeLength; }
 
   onChange(f: (c: EvolutionConfig) => void): () => void {

@@ -207,22 +207,33 @@ const handlers: Handlers = {
   "race.score": (py, r) => call(py, "race_score", r.race),
   "race.trajectory": (py, r) => call(py, "race_trajectory", r.race),
   // The Python cell. A Stop writes SIGINT (2) into the interrupt buffer: Python raises
-  // KeyboardInterrupt in the student's loop. Cleared before each run so an old Stop
-  // does not stop the next one.
-  "code.check": (py, r) => { clearInterrupt(); return call(py, "code_check", r.req); },
-  "code.drive": (py, r) => { clearInterrupt(); return call(py, "code_drive", r.req); },
-  "code.bench": (py, r) => { clearInterrupt(); return call(py, "code_bench", r.req); },
-  "code.interrupt": (py, r) => {
+  // KeyboardInterrupt in the student's loop. Python watches the buffer only while the
+  // student's code runs, so a Stop that comes while other work is ahead of it in the queue
+  // (a gallery simulation in idle time) stops nothing else; the page writes it again
+  // until the code's request settles.
+  "code.check": (py, r) => interruptible(py, () => call(py, "code_check", r.req)),
+  "code.drive": (py, r) => interruptible(py, () => call(py, "code_drive", r.req)),
+  "code.bench": (py, r) => interruptible(py, () => call(py, "code_bench", r.req)),
+  "code.interrupt": (_py, r) => {
     interrupt = new Int32Array(r.buffer);
-    py.py.setInterruptBuffer(interrupt);
     return { installed: true };
   },
 };
 
 /** The buffer the page writes 2 into to stop student code (cross-origin isolated pages only). */
 let interrupt: Int32Array | null = null;
-function clearInterrupt(): void {
-  if (interrupt) Atomics.store(interrupt, 0, 0);
+/** Run the student's code with Python watching the interrupt buffer (cleared first, so an
+ * old Stop does not stop this run; the page writes a Stop again while it waits). */
+function interruptible<T>(py: Python, f: () => T): T {
+  if (!interrupt) return f();
+  Atomics.store(interrupt, 0, 0);
+  py.py.setInterruptBuffer(interrupt);
+  try {
+    return f();
+  } finally {
+    py.py.setInterruptBuffer(undefined as unknown as Int32Array); // documented: undefined disables
+    Atomics.store(interrupt, 0, 0);
+  }
 }
 
 function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {
