@@ -175,13 +175,19 @@ def evaluate(
     fish = fish_from_decoded(model, decoded, repeat=G, per_fish=per_fish)
     goal_index = np.repeat(np.asarray(goals), P)
     r = simulate(model, fish, controller_from_decoded(decoded, repeat=G), goal_index, steps)
-    per_goal = r.fitness.reshape(G, P).T
-    bad = r.bad.reshape(G, P).any(axis=0)
+    return per_genome(r.fitness, r.bad, r.reached_step, G, P)
+
+
+def per_genome(fitness, bad, reached_step, G: int, P: int) -> "Evaluation":
+    """A batch of G*P fish (fish index = goal * P + genome) -> each genome's Evaluation:
+    the product of its goals' fitness (SPEC §9), 0 where any of its fish diverged."""
+    per_goal = np.asarray(fitness).reshape(G, P).T
+    flags = np.asarray(bad).reshape(G, P).any(axis=0)
     return Evaluation(
-        fitness=np.where(bad, 0.0, per_goal.prod(axis=1)),
+        fitness=np.where(flags, 0.0, per_goal.prod(axis=1)),
         per_goal=per_goal,
-        flags=bad,
-        reached_step=r.reached_step.reshape(G, P).T,
+        flags=flags,
+        reached_step=np.asarray(reached_step).reshape(G, P).T,
     )
 
 

@@ -25,7 +25,7 @@ import numpy as np
 from . import genome, trajectory
 from .errors import UserCodeError
 from .model import GOALS, Model
-from .rollout import MAX_BATCH, Evaluation, controller_from_decoded, evaluate, fish_from_decoded, simulate
+from .rollout import MAX_BATCH, Evaluation, controller_from_decoded, evaluate, fish_from_decoded, per_genome, simulate
 from .usercode import CELL, Fields, UserFunction, load_fitness
 
 # name -> (shape per fish, unit, meaning); T control steps, T + 1 samples from t = 0
@@ -143,14 +143,7 @@ class CustomFitness:
         self.seconds["simulate"] += t1 - t0
         self.seconds["trace"] += t2 - t1
         self.seconds["fitness"] += time.perf_counter() - t2
-        per_goal = f.reshape(G, P).T
-        bad = r.bad.reshape(G, P).any(axis=0)
-        return Evaluation(
-            fitness=np.where(bad, 0.0, per_goal.prod(axis=1)),
-            per_goal=per_goal,
-            flags=bad,
-            reached_step=r.reached_step.reshape(G, P).T,
-        )
+        return per_genome(f, r.bad, r.reached_step, G, P)
 
     def score_rollout(self, model: Model, fish, rollout, goal_index) -> np.ndarray:
         """(B,) the student's fitness of each fish of a recorded rollout (a replay)."""
