@@ -15,11 +15,15 @@
 // - the page's evaluation pool (web/src/evolution/pool.ts): one paper-scale iteration's
 //   population evaluated at W = 1 and W = 2 on the same page, interleaved, their ratio,
 //   whether both gave the same bits, and each worker's memory (--pool-only: only this).
+// --profile runs each visit in a new on-disk profile (as a user's browser) instead of an
+//   off-the-record context, and --linger S keeps the first tab open S s before the second
+//   visit (as a lesson would): what a returning student's second visit meets.
 // --load-only times the first visits only (no swim, iteration, pool or second visit): quick.
 //   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--no-pool] [--pool-only]
-//                                  [--load-only] [--why] [--port P] [--out DIR]
+//                                  [--load-only] [--profile] [--linger S] [--why] [--port P] [--out DIR]
 import { spawn, spawnSync } from "node:child_process";
-import { existsSync } from "node:fs";
+import { existsSync, mkdtempSync } from "node:fs";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
@@ -35,6 +39,9 @@ const outDir = args.includes("--out") ? ["--outDir", args[args.indexOf("--out") 
 const loadOnly = args.includes("--load-only");
 const iteration = !args.includes("--no-iteration") && !loadOnly;
 const why = args.includes("--why");
+// --linger S: keep the first visit's tab open S seconds before the second visit (a lesson's
+// use of the page, during which V8 optimises the wasm it may then cache)
+const lingerS = opt("--linger", 0);
 const poolOnly = args.includes("--pool-only");
 const poolPart = poolOnly || (!args.includes("--no-pool") && !loadOnly);
 const POP = 50, STEPS = 300;
@@ -56,11 +63,15 @@ for (let i = 0; ; i++) {
   await new Promise((r) => setTimeout(r, 100));
 }
 
-const browser = await chromium.launch({
+const LAUNCH = {
   executablePath: "/usr/bin/chromium",
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
     "--disable-sync", "--no-first-run", "--enable-unsafe-swiftshader"],
-});
+};
+const browser = await chromium.launch(LAUNCH);
+// --profile: each visit in a new on-disk profile (a user's browser) instead of an
+// off-the-record context: Chromium keeps compiled wasm in the profile's code cache only
+const profile = args.includes("--profile");
 
 /** Record long tasks and long animation frames from the very start of every page. */
 function recordLongTasks() {
@@ -74,7 +85,9 @@ function recordLongTasks() {
 }
 
 async function newContext() {
-  const context = await browser.newContext({ serviceWorkers: "allow" }); // fresh cache and profile
+  const context = profile // fresh cache and profile either way
+    ? await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), "bench-profile-")), { ...LAUNCH, serviceWorkers: "allow" })
+    : await browser.newContext({ serviceWorkers: "allow" });
   await context.addInitScript(recordLongTasks);
   return context;
 }
@@ -158,6 +171,7 @@ async function runApp() {
   // is a new tab once it controls the page (the first tab closed: one Pyodide at a time).
   await page.evaluate(() => navigator.serviceWorker.ready.then(() => navigator.serviceWorker.controller ? null
     : new Promise((r) => navigator.serviceWorker.addEventListener("controllerchange", r, { once: true }))));
+  if (lingerS > 0) await page.waitForTimeout(lingerS * 1000);
   await page.close();
   page = await context.newPage();
   const t2 = await timeReady(page, () => page.goto(url));
