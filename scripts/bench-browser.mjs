@@ -22,7 +22,7 @@
 //   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--no-pool] [--pool-only]
 //                                  [--load-only] [--profile] [--linger S] [--why] [--port P] [--out DIR]
 import { spawn, spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync } from "node:fs";
+import { existsSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "@playwright/test";
@@ -84,9 +84,12 @@ function recordLongTasks() {
   }));
 }
 
+const profiles = [];
+const profileDir = () => { const d = mkdtempSync(join(tmpdir(), "bench-profile-")); profiles.push(d); return d; };
+
 async function newContext() {
   const context = profile // fresh cache and profile either way
-    ? await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), "bench-profile-")), { ...LAUNCH, serviceWorkers: "allow" })
+    ? await chromium.launchPersistentContext(profileDir(), { ...LAUNCH, serviceWorkers: "allow" })
     : await browser.newContext({ serviceWorkers: "allow" });
   await context.addInitScript(recordLongTasks);
   return context;
@@ -240,6 +243,7 @@ try {
 } finally {
   await browser.close();
   server.kill();
+  for (const d of profiles) rmSync(d, { recursive: true, force: true });
 }
 
 const printPool = () => {
