@@ -269,7 +269,7 @@ if (iteration && !poolOnly) {
 
 const ratio = (a, b) => `${(median(a) / median(b)).toFixed(2)}x`;
 if (poolOnly) { printPool(); process.exit(0); }
-console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, each page in a fresh context (empty cache), app and bare interleaved`);
+console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, each page in a fresh ${profile ? "on-disk profile" : "context"} (empty cache), app and bare interleaved${lingerS ? `, first tab kept ${lingerS} s` : ""}`);
 console.log(`app: navigation -> ready:          ${fmt(app)}`);
 const stageLines = (times, start, tail) => {
   console.log(`  navigation -> worker's first stage ${fmt(start)}`);
