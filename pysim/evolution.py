@@ -133,14 +133,14 @@ def default_evaluate(model, decoded):
     return evaluate(model, decoded)
 
 
-def evaluator(config: RunConfig):
-    """The configuration's evaluate(model, decoded): SPEC §9's fitness, or the student's
+def evaluator(fitness_code: str | None):
+    """A run's evaluate(model, decoded): SPEC §9's fitness (None), or the student's
     fitness_code (pysim/userfitness.py; compiled at its first call, not here)."""
-    if config.fitness_code is None:
+    if fitness_code is None:
         return default_evaluate
     from .userfitness import CustomFitness
 
-    return CustomFitness(config.fitness_code, field="fitness_code")
+    return CustomFitness(fitness_code, field="fitness_code")
 
 
 class Run:
@@ -149,7 +149,7 @@ class Run:
     def __init__(self, config: RunConfig, evaluate=None, model=None):
         self.config = config
         self.layout = config.layout
-        self.evaluate = evaluator(config) if evaluate is None else evaluate
+        self.evaluate = evaluator(config.fitness_code) if evaluate is None else evaluate
         self._model = model
         self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(), np.random.default_rng(config.seed))
         self.iteration = 0

@@ -11,6 +11,7 @@ its errors name the protocol's fields ("config.optimiser", "config.optimiserPara
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 from typing import Any
 
@@ -182,6 +183,11 @@ def _floats(value, field: str, n: int | None = None) -> np.ndarray:
         raise FieldError(field, "numbers (or 'NaN', 'Infinity', '-Infinity')", "a list with other values") from None
 
 
+# A pool worker evaluates a chunk of the same run every iteration: keep its student's
+# fitness compiled (and its vectorised-or-per-fish choice made) across iterations.
+_chunk_evaluator = functools.lru_cache(maxsize=4)(evaluator)
+
+
 def evaluate_genomes(d) -> dict:
     """Evaluate whole genomes: {genomes (flat, population x genomeLength), population, and
     runId (a run in this worker) or config (a protocol EvolutionConfig)} -> {fitness,
@@ -193,7 +199,7 @@ def evaluate_genomes(d) -> dict:
         cfg, model, score = run.config, run.model, run.evaluate
     else:
         cfg = run_config(d.get("config"))
-        model, score = checks.model(cfg.model_params), evaluator(cfg)  # a student's fitness too
+        model, score = checks.model(cfg.model_params), _chunk_evaluator(cfg.fitness_code)
     population = checks.integer(d, "population", 1, 1, 10000, "request")
     n = int(cfg.layout.n)
     x = _floats(d.get("genomes"), "genomes", population * n).reshape(population, n)
