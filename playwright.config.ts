@@ -48,7 +48,7 @@ export default defineConfig({
     },
     viewport: { width: 960, height: 640 },
     // The service worker (dist/sw.js) precaches ~17 MB after ready: blocked in every
-    // spec but the one that tests it (offline.spec.ts allows it).
+    // spec but those that test it (offline.spec.ts, snapshot.spec.ts allow it).
     serviceWorkers: "block",
   },
   webServer: {

@@ -8,8 +8,9 @@
 // - the longest main-thread task during the app's load (PerformanceObserver "longtask"),
 //   and in the 5 s after ready (where the scenes' first draws went), and with --why, the
 //   scripts of the longest animation frames;
-// - a second visit (new tab, same profile, once the service worker controls the page)
-//   and a reload, against the first visit, with their stages;
+// - a second visit (new tab, same profile, once the service worker controls the page and
+//   the page has kept Python's snapshot) and a reload, against the first visit, with their
+//   stages, the snapshot's size and how each second visit's Python started;
 // - navigation -> first swim, and one paper-scale iteration (50 genomes x 4 goals x 300
 //   steps) in the page's worker against the same call in CPython;
 // - the page's evaluation pool (web/src/evolution/pool.ts): one paper-scale iteration's
@@ -111,6 +112,8 @@ const bareStageTimes = Object.fromEntries(stageNames.map((n) => [n, []]));
 const secondStageTimes = Object.fromEntries(stageNames.map((n) => [n, []]));
 const reloadStageTimes = Object.fromEntries(stageNames.map((n) => [n, []]));
 const secondStart = [], secondTail = [], reloadStart = [], reloadTail = [];
+/** the first visit's snapshot outcome, and how each second visit's Python started */
+const snapshots = [], secondFrom = [];
 /** seconds from navigation to the worker's first stage, and from the engine ready to body[data-ready] */
 const appStart = [], bareStart = [], appTail = [], bareTail = [];
 /** the app's tail in two: engine ready -> describe() answered, and -> the cells mounted (ready) */
@@ -174,11 +177,15 @@ async function runApp() {
   // is a new tab once it controls the page (the first tab closed: one Pyodide at a time).
   await page.evaluate(() => navigator.serviceWorker.ready.then(() => navigator.serviceWorker.controller ? null
     : new Promise((r) => navigator.serviceWorker.addEventListener("controllerchange", r, { once: true }))));
+  // ... and once the page has kept Python's snapshot (web/src/offline.ts), which the
+  // second visit restores instead of starting Python from scratch
+  snapshots.push(await page.evaluate(() => window.fishApp.snapshot));
   if (lingerS > 0) await page.waitForTimeout(lingerS * 1000);
   await page.close();
   page = await context.newPage();
   const t2 = await timeReady(page, () => page.goto(url));
   second.push(t2);
+  secondFrom.push(await page.evaluate(() => window.fishApp.client.pythonStart?.from ?? "?"));
   readStages(await page.evaluate(() => window.fishApp.client.stages.map((s) => [s.stage, s.progress, s.at])), t2, secondStageTimes, secondStart, secondTail);
   const t3 = await timeReady(page, () => page.reload());
   reload.push(t3);
@@ -285,7 +292,9 @@ console.log(`app / bare boot:                   ${ratio(app, bare)}   (goal <= 1
 console.log(`longest main-thread task in load:  ${fmt(longest, "ms", 1000)}   (goal <= 200 ms)`);
 console.log(`longest task, ${AFTER_READY_S} s after ready:    ${fmt(longestAfter, "ms", 1000)}`);
 if (!loadOnly) {
-console.log(`second visit (service worker):     ${fmt(second)}`);
+const saved = snapshots.filter((o) => o.kind === "saved");
+console.log(`python snapshot, first visit:      ${snapshots.map((o) => o.kind).join(", ")}${saved.length ? `; ${(median(saved.map((o) => o.bytes)) / 2 ** 20).toFixed(1)} MB, its worker took ${fmt(saved.map((o) => o.seconds))}` : ""}`);
+console.log(`second visit (service worker):     ${fmt(second)}   (python from: ${secondFrom.join(", ")})`);
 stageLines(secondStageTimes, secondStart, secondTail);
 console.log(`second visit / first:              ${ratio(second, app)}   (goal <= 0.8)`);
 console.log(`reload -> ready:                   ${fmt(reload)}   (${ratio(reload, app)} the first visit)`);

@@ -1,6 +1,7 @@
 // Offline: after one visit the service worker (dist/sw.js, vite-plugin-pwa/Workbox) has
 // precached the app, Pyodide, the numpy wheel and pysim.zip, so with the network off a
-// reload reaches ready again. The only spec that lets the service worker run.
+// reload reaches ready again, Python restored from the snapshot the first visit kept.
+// With snapshot.spec.ts, the only specs that let the service worker run.
 import type {} from "../../web/src/app";
 import { expect, test } from "@playwright/test";
 import { foreign, watch } from "./watch";
@@ -26,11 +27,14 @@ test("after one visit the page reloads and reaches ready with the network off", 
     expect(cached.some((u) => u === path), `${path} precached`).toBe(true);
   }
   expect(cached.some((u) => /^\/pyodide\/numpy-.*\.whl$/.test(u)), "the numpy wheel precached").toBe(true);
+  // then Python's snapshot (web/src/worker/snapshot.ts), which the offline visit restores
+  expect((await page.evaluate(() => window.fishApp.snapshot)).kind).toBe("saved");
 
   await context.setOffline(true);
   await page.reload();
   await expect(page.locator("body"), "waiting for ready with the network off").toHaveAttribute("data-ready", "true", { timeout: 300_000 });
   await expect(page.locator("#status-text")).toContainText("Python ready");
+  expect(await page.evaluate(() => window.fishApp.client.pythonStart)).toEqual({ from: "snapshot" });
   // and it still computes: a swim from the worker
   const moved = await page.evaluate(async () => {
     const t = await window.fishApp.swim();

@@ -4,6 +4,7 @@ import type { PlotHub } from "./plot/hub";
 import type { Description, Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
 import type { UrlState } from "./url/state";
+import type { SnapshotOutcome } from "./worker/snapshot";
 
 export interface FishApp {
   client: WorkerClient;
@@ -19,6 +20,8 @@ export interface FishApp {
   cell(id: string): Promise<unknown>;
   plots: PlotHub;
   url: UrlState;
+  /** this browser's Python snapshot (worker/snapshot.ts), once the page has kept it in idle time */
+  snapshot: Promise<SnapshotOutcome>;
 }
 
 declare global {

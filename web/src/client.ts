@@ -4,8 +4,8 @@
 // a fatal Python error, a failed boot, or killed without a word, as by running out of
 // memory) is noticed, reported and replaced by a new one, booted in stages again.
 import type {
-  AskedPopulation, CodeProblem, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, RequestBody, RequestType,
-  ResultMap, WorkerMessage,
+  AskedPopulation, CodeProblem, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, PythonStart, RequestBody,
+  RequestType, ResultMap, WorkerMessage,
 } from "./protocol";
 
 /** A Python (or worker) error, with the exception's text. */
@@ -141,6 +141,8 @@ export class WorkerClient {
   private evaluateListeners = new Set<Listener<{ runId: string; asked: AskedPopulation }>>();
   /** every stage reported since the last (re)start, in order */
   readonly stages: StageEvent[] = [];
+  /** how the current worker's Python started (set at ready; null before) */
+  pythonStart: PythonStart | null = null;
   /** the current worker's interrupt buffer (cross-origin isolated pages only): 2 = SIGINT */
   private interruptBuffer: Int32Array | null = null;
 
@@ -253,6 +255,7 @@ export class WorkerClient {
 
   private start(): void {
     this.stages.length = 0;
+    this.pythonStart = null;
     this.booted = false;
     const gen = ++this.generation;
     // A worker that died before it was ready leaves the same `ready` pending: callers
@@ -340,6 +343,7 @@ export class WorkerClient {
         this.stages.push(s);
         for (const f of this.stageListeners) f(s);
         if (msg.stage === "ready") {
+          this.pythonStart = msg.start ?? null;
           this.booted = true;
           this.bootFailures = 0;
           this.readyState!.resolve();

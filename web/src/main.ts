@@ -10,7 +10,7 @@ import { startLesson } from "./notebook/lesson";
 import { ParamTable } from "./notebook/params";
 import { openScenes } from "./notebook/scene";
 import { CELLS, CELL_IDS } from "./notebook/registry";
-import { registerServiceWorker } from "./offline";
+import { keepForNextVisit } from "./offline";
 import { PlotHub } from "./plot/hub";
 import { pagePool } from "./evolution/pool";
 import type { Trajectory } from "./protocol";
@@ -53,7 +53,8 @@ const events = createEventHub();
 let pageIsReady!: () => void;
 const pageReady = new Promise<void>((r) => { pageIsReady = r; });
 const idle = idleAfter(pageReady);
-void idle().then(registerServiceWorker);
+// Kept for next time (offline use, a faster start), in idle time after ready.
+const snapshot = idle().then(() => keepForNextVisit(client));
 void idle().then(openScenes);
 plots.holdUntil(idle());
 // The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).
@@ -70,7 +71,7 @@ const springs = (): SwimApi => {
   return s;
 };
 const app: FishApp = {
-  client, url, plots, description: null, trajectory: null,
+  client, url, plots, description: null, trajectory: null, snapshot,
   // Cells mount as they come near the viewport: this is whatever has mounted so far.
   get cells() { return Object.fromEntries([...notebook.mounted].map(([id, m]) => [id, m.api])); },
   async cell(id) { return (await notebook.mount(id))?.api; },

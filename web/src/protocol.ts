@@ -582,8 +582,12 @@ export interface FieldProblem { field: string; allowed: string; got: string | nu
 
 export type LoadStage = "python" | "numpy" | "engine" | "ready";
 
+/** How a worker's Python started (worker/boot.ts): restored from this browser's snapshot
+ * (worker/snapshot.ts), or from scratch, with why a stored snapshot was not used. */
+export type PythonStart = { from: "snapshot" } | { from: "scratch"; note: string | null };
+
 export type WorkerMessage =
-  | { kind: "stage"; stage: LoadStage; progress: number; text: string }
+  | { kind: "stage"; stage: LoadStage; progress: number; text: string; /** on "ready" */ start?: PythonStart }
   | { [T in RequestType]: { kind: "result"; id: number; type: T; value: ResultMap[T] } }[RequestType]
   | {
       kind: "error";

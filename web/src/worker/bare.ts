@@ -7,7 +7,8 @@ import { boot } from "./boot";
 declare const self: DedicatedWorkerGlobalScope;
 const post = (m: WorkerMessage): void => self.postMessage(m);
 
-boot((stage, progress, text) => post({ kind: "stage", stage, progress, text })).then(
+// Pyodide's own speed: never from a stored snapshot (worker/snapshot.ts).
+boot((stage, progress, text) => post({ kind: "stage", stage, progress, text }), { useSnapshot: false }).then(
   (p) => post({ kind: "stage", stage: "ready", progress: 1, text: `Python ready (pysim ${p.version})` }),
   (e: unknown) => post({ kind: "error", id: null, message: String(e), pythonType: null, traceback: null, field: null }),
 );

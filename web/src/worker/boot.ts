@@ -2,8 +2,9 @@
 // Every asset comes from our own origin (public/ in the build): no CDN, ever.
 import type { PyodideInterface } from "pyodide";
 import type { PyProxy } from "pyodide/ffi";
-import type { LoadStage } from "../protocol";
+import type { LoadStage, PythonStart } from "../protocol";
 import { tableMismatches } from "./functions";
+import { dropSnapshot, readSnapshot, snapshotKey, snapshotProblem } from "./snapshot";
 
 export type Report = (stage: LoadStage, progress: number, text: string) => void;
 
@@ -26,12 +27,72 @@ export interface Python {
   py: PyodideInterface;
   api: PysimApi;
   version: string;
+  start: PythonStart;
 }
 
 // pysim is unpacked here and put first on sys.path.
 const PYSIM_DIR = "/home/pyodide/app";
 
-export async function boot(report: Report): Promise<Python> {
+/** Pyodide's module, imported at run time from our origin, not bundled: pyodide.mjs
+ * locates its .wasm and stdlib relative to indexURL. */
+export async function importPyodide(): Promise<{ mod: typeof import("pyodide"); indexURL: string }> {
+  const indexURL = assetURL("pyodide/");
+  const mod = (await import(/* @vite-ignore */ indexURL + "pyodide.mjs")) as typeof import("pyodide");
+  return { mod, indexURL };
+}
+
+/** loadPyodide's options: the same for a start from scratch, for making the snapshot
+ * (./snapshot-maker.ts) and for restoring it (a snapshot holds what they set up). */
+export function pyodideOptions(indexURL: string): Parameters<typeof import("pyodide").loadPyodide>[0] {
+  return {
+    indexURL,
+    lockFileURL: indexURL + "pyodide-lock.json",
+    stdout: (line) => console.log(`[python] ${line}`),
+    stderr: (line) => console.warn(`[python] ${line}`),
+  };
+}
+
+/**
+ * Start Python: from this browser's snapshot when `useSnapshot` and one is stored (about
+ * 1 s less on the 2-core machine), else from scratch. A snapshot that fails to restore is
+ * deleted and Python starts from scratch, saying why in `start.note`.
+ */
+async function startPython(useSnapshot: boolean): Promise<{ py: PyodideInterface; start: PythonStart }> {
+  const { mod, indexURL } = await importPyodide();
+  const key = snapshotKey(indexURL, mod.version);
+  const snapshot = useSnapshot ? await readSnapshot(key).catch(() => null) : null;
+  let problem = snapshot && snapshotProblem(snapshot);
+  if (snapshot && !problem) {
+    try {
+      const py = await mod.loadPyodide({ ...pyodideOptions(indexURL), _loadSnapshot: snapshot });
+      reseedRandom(py);
+      return { py, start: { from: "snapshot" } };
+    } catch (e) {
+      problem = e instanceof Error ? e.message : String(e);
+    }
+  }
+  const note = problem ? `the stored Python snapshot did not restore (${problem}); it was deleted` : null;
+  if (note) {
+    console.warn(note);
+    await dropSnapshot(key);
+  }
+  return { py: await mod.loadPyodide(pyodideOptions(indexURL)), start: { from: "scratch", note } };
+}
+
+/** A snapshot freezes the random module's state if start-up imported it: every restored
+ * visit would draw the same numbers. Reseed it from the OS (Python's own default). */
+function reseedRandom(py: PyodideInterface): void {
+  type Modules = PyProxy & { get(name: string): (PyProxy & { seed(): void }) | undefined };
+  const sys = py.pyimport("sys") as PyProxy & { modules: Modules };
+  const modules = sys.modules;
+  const random = modules.get("random");
+  random?.seed();
+  random?.destroy();
+  modules.destroy();
+  sys.destroy();
+}
+
+export async function boot(report: Report, { useSnapshot = true } = {}): Promise<Python> {
   report("python", 0, "loading Python…");
   // Fetched while Pyodide boots (the network is idle then; Python's start is CPU).
   const zip = fetch(assetURL("pysim.zip")).then(async (res) => {
@@ -39,17 +100,8 @@ export async function boot(report: Report): Promise<Python> {
     return res.arrayBuffer();
   });
   zip.catch(() => {}); // awaited below; not an unhandled rejection meanwhile
-  const indexURL = assetURL("pyodide/");
-  // Imported at run time from our origin, not bundled: pyodide.mjs locates its
-  // .wasm and stdlib relative to indexURL.
-  const mod = (await import(/* @vite-ignore */ indexURL + "pyodide.mjs")) as typeof import("pyodide");
-  const py = await mod.loadPyodide({
-    indexURL,
-    lockFileURL: indexURL + "pyodide-lock.json",
-    stdout: (line) => console.log(`[python] ${line}`),
-    stderr: (line) => console.warn(`[python] ${line}`),
-  });
-  report("python", 1, "Python ready");
+  const { py, start } = await startPython(useSnapshot);
+  report("python", 1, start.from === "snapshot" ? "Python ready (restored from this browser's snapshot)" : "Python ready");
 
   report("numpy", 0, "loading numpy…");
   // The wheel sits next to pyodide-lock.json, which names it and its sha256;
@@ -71,7 +123,7 @@ export async function boot(report: Report): Promise<Python> {
   const version = String(pysim.__version__ ?? "unknown");
   pysim.destroy();
   report("engine", 1, "engine ready");
-  return { py, api, version };
+  return { py, api, version, start };
 }
 
 /** Start-up fails, listing the differences, if pysim.api.FUNCTIONS and ./functions.ts disagree. */

@@ -3,7 +3,7 @@
 // an evolution yields to the event loop between iterations so pause/stop get through.
 /// <reference lib="webworker" />
 import type {
-  EvolutionState, LoadStage, ProgressRecord, Request, RequestType, ResultMap, WorkerMessage,
+  EvolutionState, LoadStage, ProgressRecord, PythonStart, Request, RequestType, ResultMap, WorkerMessage,
 } from "../protocol";
 import { die, holdLifeLock, isFatal } from "./alive";
 import { boot, type Python } from "./boot";
@@ -16,8 +16,8 @@ function post(msg: WorkerMessage, transfer: Transferable[] = []): void {
   self.postMessage(msg, transfer);
 }
 
-function reportStage(stage: LoadStage, progress: number, text: string): void {
-  post({ kind: "stage", stage, progress, text });
+function reportStage(stage: LoadStage, progress: number, text: string, start?: PythonStart): void {
+  post({ kind: "stage", stage, progress, text, ...(start ? { start } : {}) });
 }
 
 let python: Python | null = null;
@@ -25,7 +25,8 @@ let python: Python | null = null;
 const booting: Promise<Python> = holdLifeLock().then(() => boot(reportStage)).then(
   (p) => {
     python = p;
-    reportStage("ready", 1, `Python ready (pysim ${p.version})`);
+    const from = p.start.from === "snapshot" ? "; started from this browser's snapshot" : "";
+    reportStage("ready", 1, `Python ready (pysim ${p.version}${from})`, p.start);
     return p;
   },
   (e: unknown) => {
