@@ -4,7 +4,7 @@
 // with what is wrong with it.
 import { join } from "node:path";
 import { expect, test } from "@playwright/test";
-import { snapshotKey, snapshotProblem } from "../../web/src/worker/snapshot";
+import { reseedRandom, snapshotKey, snapshotProblem } from "../../web/src/worker/snapshot";
 
 const INDEX = join(process.cwd(), "node_modules", "pyodide") + "/";
 
@@ -27,4 +27,20 @@ test("a real snapshot passes; short, foreign and ragged ones are refused", async
 
   expect(snapshotKey("https://example.org/fish/pyodide/", version))
     .toBe("https://example.org/fish/python-snapshot/pyodide-0.27.7-format1.bin");
+});
+
+test("restored twice, Python draws the same random numbers until reseedRandom reseeds it", async () => {
+  const { loadPyodide } = (await import(join(INDEX, "pyodide.mjs"))) as typeof import("pyodide");
+  const quiet = { indexURL: INDEX, stdout: () => {}, stderr: () => {} };
+  const snapshot = (await loadPyodide({ ...quiet, _makeSnapshot: true })).makeMemorySnapshot();
+  const draws = [];
+  for (let i = 0; i < 2; i++) {
+    const py = await loadPyodide({ ...quiet, _loadSnapshot: snapshot.slice() });
+    const frozen = py.runPython("import random; random.random()") as number;
+    reseedRandom(py);
+    draws.push({ frozen, reseeded: py.runPython("random.random()") as number });
+  }
+  // start-up imports random, so its state is in the snapshot
+  expect(draws[0]!.frozen).toBe(draws[1]!.frozen);
+  expect(draws[0]!.reseeded).not.toBe(draws[1]!.reseeded);
 });

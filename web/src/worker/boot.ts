@@ -4,7 +4,7 @@ import type { PyodideInterface } from "pyodide";
 import type { PyProxy } from "pyodide/ffi";
 import type { LoadStage, PythonStart } from "../protocol";
 import { tableMismatches } from "./functions";
-import { dropSnapshot, readSnapshot, snapshotKey, snapshotProblem } from "./snapshot";
+import { dropSnapshot, readSnapshot, reseedRandom, snapshotKey, snapshotProblem } from "./snapshot";
 
 export type Report = (stage: LoadStage, progress: number, text: string) => void;
 
@@ -77,19 +77,6 @@ async function startPython(useSnapshot: boolean): Promise<{ py: PyodideInterface
     await dropSnapshot(key);
   }
   return { py: await mod.loadPyodide(pyodideOptions(indexURL)), start: { from: "scratch", note } };
-}
-
-/** A snapshot freezes the random module's state if start-up imported it: every restored
- * visit would draw the same numbers. Reseed it from the OS (Python's own default). */
-function reseedRandom(py: PyodideInterface): void {
-  type Modules = PyProxy & { get(name: string): (PyProxy & { seed(): void }) | undefined };
-  const sys = py.pyimport("sys") as PyProxy & { modules: Modules };
-  const modules = sys.modules;
-  const random = modules.get("random");
-  random?.seed();
-  random?.destroy();
-  modules.destroy();
-  sys.destroy();
 }
 
 export async function boot(report: Report, { useSnapshot = true } = {}): Promise<Python> {

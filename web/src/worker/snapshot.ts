@@ -5,6 +5,9 @@
 // ./boot.ts at the next start. It lives in Cache Storage under one key per Pyodide
 // release, and any snapshot that fails to restore is deleted and Python starts as usual.
 
+import type { PyodideInterface } from "pyodide";
+import type { PyProxy } from "pyodide/ffi";
+
 /** Cache Storage's cache for it (not the service worker's precache: Workbox owns that). */
 export const SNAPSHOT_CACHE = "fish-python-snapshot";
 /** Bumped when what goes into a snapshot changes (./boot.ts's pyodideOptions). */
@@ -88,4 +91,17 @@ export async function writeSnapshot(key: string, bytes: Uint8Array<ArrayBuffer>)
 export async function dropSnapshot(key: string): Promise<void> {
   const cache = await openCache(false);
   await cache?.delete(key).catch(() => false);
+}
+
+/** A snapshot freezes the random module's state if start-up imported it: every restored
+ * visit would draw the same numbers. Reseed it from the OS (Python's own default). */
+export function reseedRandom(py: PyodideInterface): void {
+  type Modules = PyProxy & { get(name: string): (PyProxy & { seed(): void }) | undefined };
+  const sys = py.pyimport("sys") as PyProxy & { modules: Modules };
+  const modules = sys.modules;
+  const random = modules.get("random");
+  random?.seed();
+  random?.destroy();
+  modules.destroy();
+  sys.destroy();
 }
