@@ -12,7 +12,7 @@ import type { SnapshotOutcome } from "./worker/snapshot";
 /**
  * Keep the app in this browser for the next visit, from idle time after ready: register
  * the service worker, and once it has precached and controls the page (I/O first, so the
- * snapshot's ≈ 2 s of CPU does not meet the scenes' first draws), Python's snapshot,
+ * snapshot's 1.3-2 s of CPU does not meet the scenes' first draws), Python's snapshot,
  * unless this visit's Python started from one. Resolves with the snapshot's outcome.
  */
 export async function keepForNextVisit(client: WorkerClient): Promise<SnapshotOutcome> {

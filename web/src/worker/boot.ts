@@ -53,8 +53,8 @@ export function pyodideOptions(indexURL: string): Parameters<typeof import("pyod
 }
 
 /**
- * Start Python: from this browser's snapshot when `useSnapshot` and one is stored (about
- * 1 s less on the 2-core machine), else from scratch. A snapshot that fails to restore is
+ * Start Python: from this browser's snapshot when `useSnapshot` and one is stored (its
+ * python stage 0.5 s instead of 2.1 s on the 2-core machine), else from scratch. A snapshot that fails to restore is
  * deleted and Python starts from scratch, saying why in `start.note`.
  */
 async function startPython(useSnapshot: boolean): Promise<{ py: PyodideInterface; start: PythonStart }> {
@@ -88,7 +88,7 @@ export async function boot(report: Report, { useSnapshot = true } = {}): Promise
   });
   zip.catch(() => {}); // awaited below; not an unhandled rejection meanwhile
   const { py, start } = await startPython(useSnapshot);
-  report("python", 1, start.from === "snapshot" ? "Python ready (restored from this browser's snapshot)" : "Python ready");
+  report("python", 1, "Python ready"); // how it started: the "ready" stage (worker.ts)
 
   report("numpy", 0, "loading numpy…");
   // The wheel sits next to pyodide-lock.json, which names it and its sha256;
