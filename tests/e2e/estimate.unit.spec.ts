@@ -27,6 +27,15 @@ test("fitSpeed with one batch is proportional; a negative overhead falls back to
   expect(() => fitSpeed([{ batch: 0, steps: 1, seconds: 1 }])).toThrow(/no usable sample/);
 });
 
+test("fitSpeed on a busy machine (the small batch as slow as the large one) still grows with the batch", () => {
+  // seen in `npm test` with a second checkout testing: a flat fit made 10 and 50 genomes cost the same
+  const samples = [{ batch: 8, steps: 60, seconds: 0.05 }, { batch: 48, steps: 60, seconds: 0.049 }];
+  const s = fitSpeed(samples);
+  expect(s.overhead).toBe(0);
+  expect(s.perFish).toBeCloseTo((8 * 0.05 / 60 + 48 * 0.049 / 60) / (64 + 2304), 15);
+  expect(runSeconds({ ...paper, population: 10 }, s)).toBeLessThan(runSeconds(paper, s));
+});
+
 test("one iteration is steps × (overhead + perFish × population × goals)", () => {
   expect(iterationSeconds(paper, speed)).toBeCloseTo(300 * (1e-3 + 200e-5), 12); // 0.9 s
   expect(runSeconds(paper, speed)).toBeCloseTo(450, 9);

@@ -49,10 +49,11 @@ export function fitSpeed(samples: readonly Sample[]): Speed {
   const sxx = pts.reduce((a, [x]) => a + (x - mx) ** 2, 0);
   if (sxx === 0) return { overhead: 0, perFish: my / mx };
   const slope = pts.reduce((a, [x, y]) => a + (x - mx) * (y - my), 0) / sxx;
-  // noise can tilt the line below zero at either end: keep both parts physical
-  if (slope <= 0) return { overhead: my, perFish: 0 };
   const overhead = my - slope * mx;
-  if (overhead < 0) return { overhead: 0, perFish: pts.reduce((a, [x, y]) => a + x * y, 0) / pts.reduce((a, [x]) => a + x * x, 0) };
+  // Noise (a busy machine) can tilt the line below zero at either end. Either way the
+  // samples did not separate the two parts: fit a line through zero, whose cost still
+  // grows with the batch (a flat line would make the estimate ignore the population).
+  if (slope <= 0 || overhead < 0) return { overhead: 0, perFish: pts.reduce((a, [x, y]) => a + x * y, 0) / pts.reduce((a, [x]) => a + x * x, 0) };
   return { overhead, perFish: slope };
 }
 
