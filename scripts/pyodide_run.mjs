@@ -20,10 +20,11 @@ if (!existsSync(join(INDEX, "pyodide.asm.wasm")) || !wheel) {
   process.exit(2);
 }
 const { loadPyodide } = await import(join(ROOT, "node_modules", "pyodide", "pyodide.mjs"));
-const py = await loadPyodide({ indexURL: INDEX, stdout: () => {}, stderr: (s) => console.error(s) });
+const py = await loadPyodide({ indexURL: INDEX, stdout: () => {}, stderr: (/** @type {string} */ s) => { console.error(s); } });
 await py.loadPackage(join(WHEELS, wheel), { messageCallback: () => {} });
 
 const site = "/lib/python3.12/site-packages/pysim";
+/** Copy pysim's .py files below dir into Pyodide's file system. @param {string} dir */
 function copyTree(dir) {
   for (const name of readdirSync(dir)) {
     const p = join(dir, name);

@@ -47,12 +47,12 @@ function venv() {
     mustRun("python3", ["-m", "venv", join(ROOT, ".venv")]);
   }
   log("venv", "installing requirements-dev.txt (exact pins)");
-  const pip = [py, "-m", "pip", "install", "--disable-pip-version-check", "-q"];
-  mustRun(pip[0], [...pip.slice(1), "-r", req]);
+  const pip = ["-m", "pip", "install", "--disable-pip-version-check", "-q"];
+  mustRun(py, [...pip, "-r", req]);
   // pysim itself, editable: tests and scripts import it without sys.path edits. No build
   // isolation: the build uses the setuptools pinned in requirements-dev.txt, nothing else.
   log("venv", "installing pysim editable (pip install -e .)");
-  mustRun(pip[0], [...pip.slice(1), "--no-deps", "--no-build-isolation", "-e", ROOT]);
+  mustRun(py, [...pip, "--no-deps", "--no-build-isolation", "-e", ROOT]);
   writeStamp(stamp, reqHash);
 }
 
@@ -60,7 +60,8 @@ function venv() {
  *  pysim/ (settings in pyproject.toml). The web: ESLint over web/ and tests/
  *  (eslint.config.js) and madge, which fails on any import cycle in web/src. */
 function lint() {
-  const bin = (name) => join(ROOT, ".venv", "bin", name);
+  const bin = (/** @type {string} */ name) => join(ROOT, ".venv", "bin", name);
+  /** @type {[string, string, string[]][]} */
   const steps = [
     ["ruff check", bin("ruff"), ["check", "pysim", "scripts", "tests"]],
     ["ruff format --check", bin("ruff"), ["format", "--check", "pysim", "scripts", "tests"]],
@@ -104,6 +105,7 @@ function playwright() {
   if (status !== 0) throw new Error(`Playwright failed (exit ${status})`);
 }
 
+/** @type {Record<string, () => void | Promise<void>>} */
 const commands = {
   assets,
   lint() { venv(); lint(); },
@@ -137,6 +139,6 @@ if (!cmd) {
 try {
   await cmd();
 } catch (e) {
-  console.error(`\n[setup:${name}] FAILED: ${e instanceof Error ? e.message : e}`);
+  console.error(`\n[setup:${name}] FAILED: ${e instanceof Error ? e.message : String(e)}`);
   process.exit(1);
 }

@@ -8,6 +8,7 @@ import type {} from "../../web/src/app";
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
 import { openNotebook, openSharedNotebook, showCell } from "./notebook-helpers";
+import { must } from "./must";
 
 test.describe.configure({ mode: "serial" });
 
@@ -33,7 +34,7 @@ async function axe(page: Page, include?: string): Promise<Found[]> {
   return r.violations
     .filter((v) => v.impact === "serious" || v.impact === "critical")
     .map((v) => ({
-      rule: v.id, impact: v.impact!,
+      rule: v.id, impact: v.impact ?? "none",
       targets: v.nodes.map((n) => n.target.join(" ")).filter((t) => !ALLOWED.some((a) => a.rule === v.id && a.target.test(t))),
     }))
     .filter((v) => v.targets.length > 0);
@@ -149,13 +150,14 @@ test("axe after each cell's main interaction; scenes and plots describe what the
 test("plot series differ in greyscale: similar lightness means another dash", async () => {
   const plots = await page.locator("figure.plot").evaluateAll((figs) => figs.map((f) => ({
     title: f.querySelector(".plot-title")?.textContent ?? "",
-    keys: Array.from(f.querySelectorAll<HTMLElement>(".plot-key")).map((k) => ({ name: k.textContent ?? "", colour: k.dataset["colour"]!, dash: k.dataset["dash"]! })),
+    keys: Array.from(f.querySelectorAll<HTMLElement>(".plot-key")).map((k) => ({ name: k.textContent, colour: k.dataset["colour"] ?? "", dash: k.dataset["dash"] ?? "" })),
   })));
   expect(plots.length).toBeGreaterThanOrEqual(8);
   // CIE L* from sRGB hex (computed here, independently of the page's palette code)
   const lightness = (hex: string): number => {
     const lin = [0, 2, 4].map((i) => parseInt(hex.slice(i, i + 2), 16) / 255).map((c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4));
-    const y = 0.2126 * lin[0]! + 0.7152 * lin[1]! + 0.0722 * lin[2]!;
+    const [rl = NaN, gl = NaN, bl = NaN] = lin;
+    const y = 0.2126 * rl + 0.7152 * gl + 0.0722 * bl;
     return y > 216 / 24389 ? 116 * Math.cbrt(y) - 16 : (24389 / 27) * y;
   };
   const clashes: string[] = [];
@@ -182,7 +184,7 @@ test("keyboard: tab through the springs cell and operate it without the mouse", 
       const e = document.activeElement as HTMLElement;
       const s = getComputedStyle(e);
       return {
-        what: `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ""}[${e.getAttribute("aria-label") ?? e.textContent?.trim().slice(0, 20) ?? ""}]`,
+        what: `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ""}[${e.getAttribute("aria-label") ?? e.textContent.trim().slice(0, 20)}]`,
         outline: `${s.outlineStyle} ${s.outlineWidth}`, inCell: !!e.closest("#cell-springs"),
       };
     });
@@ -198,7 +200,8 @@ test("keyboard: tab through the springs cell and operate it without the mouse", 
   expect(reachedSwim).toBe(true);
   const order = seen.map((s) => s.what);
   expect(order.some((w) => w.startsWith("input[amplitude (slider)"))).toBe(true);
-  expect(order.indexOf(order.find((w) => w.startsWith("input[amplitude (slider)"))!)).toBeLessThan(order.findIndex((w) => w.startsWith("button#swim")));
+  expect(order.findIndex((w) => w.startsWith("input[amplitude (slider)"))).toBeGreaterThanOrEqual(0);
+  expect(order.findIndex((w) => w.startsWith("input[amplitude (slider)"))).toBeLessThan(order.findIndex((w) => w.startsWith("button#swim")));
   for (const s of seen.filter((x) => x.inCell)) expect(s.outline, `focus ring on ${s.what}`).toMatch(/^solid [3-9]/);
 
   await page.keyboard.press("Enter"); // swim
@@ -215,7 +218,7 @@ test("keyboard: tab through the springs cell and operate it without the mouse", 
   await page.keyboard.press("ArrowLeft");
   await page.keyboard.press("ArrowUp");
   const after = await camera();
-  expect(Math.hypot(...after.map((v, i) => v - before[i]!))).toBeGreaterThan(0.2);
+  expect(Math.hypot(...after.map((v, i) => v - (before[i] ?? NaN)))).toBeGreaterThan(0.2);
   // the scene's play/pause button comes next
   await page.keyboard.press("Tab");
   await expect(cell.locator(".scene-play")).toBeFocused();
@@ -272,7 +275,8 @@ test("progress is polite, errors are assertive: a refused value and a cell's err
   await box.press("Enter");
   // a cell's error (the path ctx.report takes): copied into the alert region beside the status
   await page.evaluate(() => {
-    const s = document.querySelector<HTMLElement>("#cell-water .cell-status")!;
+    const s = document.querySelector<HTMLElement>("#cell-water .cell-status");
+    if (!s) throw new Error("no #cell-water .cell-status");
     s.classList.add("is-error");
     s.textContent = "water: a test error";
   });
@@ -310,13 +314,13 @@ test("touch: 44 px controls, a tap works, one finger orbits the view", async ({ 
   const fish = p.locator("#cell-fish");
   await showCell(fish);
   const curl = fish.getByRole("button", { name: /curl/ });
-  expect((await curl.boundingBox())!.height).toBeGreaterThanOrEqual(44);
+  expect(must(await curl.boundingBox(), "the curl button's box").height).toBeGreaterThanOrEqual(44);
   await curl.tap();
   await expect(fish.locator(".cell-status")).toContainText("curl: the largest joint angle");
   // OrbitControls' touch rotation is on: a one-finger drag turns the camera.
   const canvas = fish.locator(".scene canvas");
   await canvas.scrollIntoViewIfNeeded();
-  const box = (await canvas.boundingBox())!;
+  const box = must(await canvas.boundingBox(), "the canvas's box");
   const camera = (): Promise<number[]> => p.evaluate(() => (window.fishApp.cells["fish"] as { view: { camera: { position: { toArray(): number[] } } } }).view.camera.position.toArray());
   const before = await camera();
   const cdp = await ctx.newCDPSession(p);
@@ -324,7 +328,7 @@ test("touch: 44 px controls, a tap works, one finger orbits the view", async ({ 
   await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
   for (let dx = 10; dx <= 120; dx += 10) await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(dx) });
   await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-  await expect.poll(async () => { const a = await camera(); return Math.hypot(...a.map((v, i) => v - before[i]!)); }).toBeGreaterThan(0.2);
+  await expect.poll(async () => { const a = await camera(); return Math.hypot(...a.map((v, i) => v - (before[i] ?? NaN))); }).toBeGreaterThan(0.2);
   const small = await p.locator("section.cell button:visible, section.cell select:visible, section.cell input.number:visible").evaluateAll((els) =>
     els.filter((e) => e.getBoundingClientRect().height < 44).map((e) => e.getAttribute("name") ?? e.textContent));
   expect(small).toEqual([]);
@@ -351,7 +355,7 @@ test("reduced motion: replays start paused, nothing moves until the play button"
   await expect(play).toHaveAttribute("data-state", "held");
   await expect(play).toHaveAccessibleName("play the replay");
   await play.click();
-  await expect.poll(async () => (await players()).find((s) => s.id === "springs")!.playing).toBe(true);
+  await expect.poll(async () => (await players()).find((s) => s.id === "springs")?.playing).toBe(true);
   await expect(play).toHaveAccessibleName("pause the replay");
   await ctx.close();
 });

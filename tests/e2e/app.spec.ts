@@ -5,6 +5,7 @@ import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
 import { waitFor, waitReady } from "./wait";
 import { foreign, watch, type Watch } from "./watch";
+import { must } from "./must";
 
 test.describe.configure({ mode: "serial" });
 
@@ -17,7 +18,7 @@ test.beforeAll(async ({ browser, baseURL }) => {
   context = await browser.newContext();
   page = await context.newPage();
   seen = watch(context, page);
-  origin = new URL(baseURL!).origin;
+  origin = new URL(must(baseURL, "baseURL")).origin;
   await page.goto("/");
   await waitReady(page, "the app");
 });
@@ -36,7 +37,7 @@ test("loads Python, numpy and the engine in stages, in order", async () => {
   await expect(page.locator("#stages li.done")).toHaveCount(3);
   await expect(page.locator("#status-text")).toContainText("Python ready");
   // The model came from pysim through the worker.
-  const bodies = await page.evaluate(() => window.fishApp.description!.model.bodies.map((b) => b.length));
+  const bodies = await page.evaluate(() => window.fishApp.description?.model.bodies.map((b) => b.length) ?? []);
   expect(bodies.map((x) => Math.round(x * 1000))).toEqual([600, 900, 500, 300, 200, 500]);
 });
 
@@ -50,12 +51,13 @@ test("a travelling wave swims the fish forward and the scene is drawn", async ()
   await page.locator("#swim").click();
   await expect(page.locator("#swim-result")).toContainText("head moved");
   const t = await page.evaluate(() => {
-    const t = window.fishApp.trajectory!;
+    const t = window.fishApp.trajectory;
+    if (!t) throw new Error("no trajectory");
     const last = (t.frames - 1) * t.fish;
     return {
       frames: t.frames, dt: t.dt,
-      headStart: t.head[0]!, headEnd: t.head[last * 2]!,
-      comStart: t.pose[0]!, comEnd: t.pose[last * t.bodies * 3]!,
+      headStart: t.head[0] ?? NaN, headEnd: t.head[last * 2] ?? NaN,
+      comStart: t.pose[0] ?? NaN, comEnd: t.pose[last * t.bodies * 3] ?? NaN,
       isF64: t.pose instanceof Float64Array, maxForce: Math.max(...Array.from(t.springForce, Math.abs)),
     };
   });
@@ -104,8 +106,8 @@ test("a Python error reaches the page with its text", async () => {
     }
   });
   expect(err).not.toBeNull();
-  expect(err!.message).toContain("simulate.steps");
-  expect(err!.message).toContain("[1, 3600]");
+  expect(err?.message).toContain("simulate.steps");
+  expect(err?.message).toContain("[1, 3600]");
 });
 
 test("a 3-iteration evolution delivers 3 progress records with non-decreasing best", async () => {
@@ -126,7 +128,7 @@ test("a 3-iteration evolution delivers 3 progress records with non-decreasing be
   expect(out.records.map((r) => r.iteration)).toEqual([1, 2, 3]);
   const best = out.records.map((r) => r.best);
   expect(best[0]).toBeGreaterThan(0);
-  for (let i = 1; i < best.length; i++) expect(best[i]).toBeGreaterThanOrEqual(best[i - 1]!);
+  for (let i = 1; i < best.length; i++) expect(best[i]).toBeGreaterThanOrEqual(best[i - 1] ?? NaN);
   expect(out.bestGenes).toBe(126);
   expect(out.bestFitness).toBe(best[2]);
 });

@@ -6,6 +6,7 @@ import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
 import { fetchedBeforeReady, openNotebook, recordFetchesBeforeReady, showCell } from "./notebook-helpers";
 import { waitAttr, waitFor, WORK_MS } from "./wait";
+import { must } from "./must";
 
 test.describe.configure({ mode: "serial" });
 
@@ -83,7 +84,7 @@ test("the estimate beside Run is measured on this device and follows the populat
   await expect(quick).toHaveText(`Quick demo: 20 × ${n}`);
   await quick.click();
   await expect(cell.locator('input[name="population"]')).toHaveValue("20");
-  await expect(cell.locator('input[name="iterations"]')).toHaveValue(n!);
+  await expect(cell.locator('input[name="iterations"]')).toHaveValue(must(n, "the iterations the link set"));
   await expect(estimate).toContainText(`for 20 × ${n} iterations`);
   await expect(cell.locator(".evo-preset-note")).toContainText("our choice");
   await expect(cell.locator(".evo-preset-note")).toContainText("over 5 seeds");

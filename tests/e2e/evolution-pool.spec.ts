@@ -109,7 +109,7 @@ test("Stop in the middle of a pooled iteration stops every worker; the busy one 
     const off = pool.onChange((s) => {
       if (s.states[1] === "busy" && session.history.best.length >= 1) {
         off();
-        document.querySelector<HTMLButtonElement>('#cell-evolution button[name="stop"]')!.click();
+        document.querySelector<HTMLButtonElement>('#cell-evolution button[name="stop"]')?.click();
       }
     });
   });

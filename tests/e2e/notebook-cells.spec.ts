@@ -4,6 +4,7 @@ import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
 import { contentFraction, openSharedNotebook, showCell, typeInto } from "./notebook-helpers";
 import type { Watch } from "./watch";
+import { groups } from "./must";
 
 test.describe.configure({ mode: "serial" });
 
@@ -35,7 +36,8 @@ test("fish: hovering a body shows its size and mass from pysim; bending stops at
   await showCell(cell);
   const { x, y, mass, length } = await page.evaluate(() => {
     const api = window.fishApp.cells["fish"] as { pointOf(i: number): { x: number; y: number } };
-    const b = window.fishApp.description!.model.bodies[1]!;
+    const b = window.fishApp.description?.model.bodies[1];
+    if (!b) throw new Error("no body 2 in the description");
     return { ...api.pointOf(1), mass: b.mass, length: b.length };
   });
   await page.mouse.move(x, y);
@@ -50,7 +52,7 @@ test("fish: hovering a body shows its size and mass from pysim; bending stops at
 
   await cell.getByRole("button", { name: /S-bend/ }).click();
   await expect(cell.locator(".cell-status")).toContainText("largest joint angle");
-  const worst = Number(/largest joint angle is ([\d.]+)°/.exec((await cell.locator(".cell-status").textContent())!)![1]);
+  const [worst = NaN] = groups(/largest joint angle is ([\d.]+)°/, await cell.locator(".cell-status").textContent()).map(Number);
   expect(worst).toBeGreaterThan(40);
   expect(worst).toBeLessThanOrEqual(61);
 });
@@ -59,7 +61,7 @@ test("springs: the wave generator swims, z by hand bends, plots fill, out-of-ran
   const cell = page.locator("#cell-springs");
   await showCell(cell);
   await expect(page.locator("#swim-result")).toContainText("head moved");
-  const full = Number(/moved (-?[\d.]+) m/.exec((await page.locator("#swim-result").textContent())!)![1]);
+  const [full = NaN] = groups(/moved (-?[\d.]+) m/, await page.locator("#swim-result").textContent()).map(Number);
   expect(full).toBeGreaterThan(2);
   const points = await page.evaluate(() => (window.fishApp.cells["springs"] as { forces: { length(i: number): number } }).forces.length(0));
   expect(points).toBe(301);
@@ -67,7 +69,7 @@ test("springs: the wave generator swims, z by hand bends, plots fill, out-of-ran
   await typeInto(cell, "amplitude", "0.3");
   await expect(page.locator("#swim-result")).not.toContainText(`${full.toFixed(2)} m`);
   await expect(cell.locator(".cell-status")).toContainText("A = 0.3");
-  const weak = Number(/moved (-?[\d.]+) m/.exec((await page.locator("#swim-result").textContent())!)![1]);
+  const [weak = NaN] = groups(/moved (-?[\d.]+) m/, await page.locator("#swim-result").textContent()).map(Number);
   expect(weak).toBeLessThan(full);
 
   // Refused: the range comes from pysim, the old value stays.
@@ -101,13 +103,13 @@ test("water: density sinks or floats the fish, water off stops it swimming", asy
   await expect(solver.locator(".source")).toHaveText("our choice");
   await solver.locator("input").check();
   await expect(status).toContainText("(the paper's solver)");
-  const [coarse, fine] = /head swims (-?[\d.]+) m \(defaults: (-?[\d.]+) m\)/.exec((await status.textContent())!)!.slice(1).map(Number);
-  expect(Math.abs(coarse! - fine!)).toBeGreaterThan(0.01);
+  const [coarse = NaN, fine = NaN] = groups(/head swims (-?[\d.]+) m \(defaults: (-?[\d.]+) m\)/, await status.textContent()).map(Number);
+  expect(Math.abs(coarse - fine)).toBeGreaterThan(0.01);
   await solver.locator("input").uncheck();
   await expect(status).not.toContainText("the paper's solver");
   await cell.locator('.control[data-param="water"] input').uncheck();
   await expect(status).toContainText("water off");
-  const swum = Number(/head swims (-?[\d.]+) m/.exec((await status.textContent())!)![1]);
+  const [swum = NaN] = groups(/head swims (-?[\d.]+) m/, await status.textContent()).map(Number);
   expect(Math.abs(swum)).toBeLessThan(0.5);
   await typeInto(cell, "c_lateral", "9");
   await expect(cell.locator('.control[data-param="c_lateral"] .refused')).toContainText("[0, 5]");

@@ -8,6 +8,7 @@ import { expect, test, type BrowserContext, type Download, type Locator, type Pa
 import { openSharedNotebook, showCell } from "./notebook-helpers";
 import { waitAttr, waitFor } from "./wait";
 import type { Watch } from "./watch";
+import { must } from "./must";
 
 test.describe.configure({ mode: "serial" });
 
@@ -32,9 +33,9 @@ async function setField(cell: Locator, name: string, value: string): Promise<voi
 /** A downloaded CSV: its two comment lines, the header and the rows as records. */
 async function csv(download: Download) {
   const lines = (await readFile(await download.path(), "utf8")).trimEnd().split("\n");
-  const header = lines[2]!.split(",");
-  const rows = lines.slice(3).map((l) => Object.fromEntries(l.split(",").map((v, i) => [header[i]!, v])));
-  return { comment: lines[0]!, units: lines[1]!.replace(/^# units: /, "").split(","), header, rows };
+  const header = must(lines[2], "the CSV header").split(",");
+  const rows = lines.slice(3).map((l) => Object.fromEntries(l.split(",").map((v, i) => [header[i] ?? `column ${i}`, v])));
+  return { comment: must(lines[0], "the CSV comment"), units: must(lines[1], "the CSV units").replace(/^# units: /, "").split(","), header, rows };
 }
 
 const legend = (cell: Locator): Locator => cell.locator('.evo-chart .plot-key[data-key^="run-"]');
@@ -104,13 +105,13 @@ test("the trajectory CSV of the genome shown in the results cell parses with the
   expect(header).toHaveLength(25);
   expect(units.slice(17, 23)).toEqual(["N", "N", "N", "N", "N", "N"]);
   expect(rows).toHaveLength(4 * 301);
-  expect(rows[0]!["f_D"]).toBe("");
+  expect(rows[0]?.["f_D"]).toBe("");
   // per goal, the sum of f_D + f_T is that goal's fitness (eq. 10), as the results cell shows it
   const perGoal = await page.evaluate(() =>
     (window.fishApp.cells["results"] as { analysis: { perGoal: number[] } }).analysis.perGoal);
   for (const g of [0, 1, 2, 3]) {
     const sum = rows.filter((r) => r["goal"] === String(g)).slice(1).reduce((s, r) => s + Number(r["f_D"]) + Number(r["f_T"]), 0);
-    expect(sum / perGoal[g]!).toBeCloseTo(1, 9);
+    expect(sum / (perGoal[g] ?? NaN)).toBeCloseTo(1, 9);
   }
 });
 

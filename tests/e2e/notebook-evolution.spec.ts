@@ -7,6 +7,7 @@ import { expect, test, type BrowserContext, type Locator, type Page } from "@pla
 import { contentFraction, openSharedNotebook, savedIteration, showCell } from "./notebook-helpers";
 import { waitFor, waitReady } from "./wait";
 import type { Watch } from "./watch";
+import { must } from "./must";
 
 test.describe.configure({ mode: "serial" });
 
@@ -116,7 +117,7 @@ test("a reload in the middle of a run offers the checkpoint; resume continues it
   await showCell(cell);
   const banner = cell.locator(".evo-resume");
   await expect(banner).toBeVisible();
-  const saved = (await savedCheckpoint())!;
+  const saved = must(await savedCheckpoint(), "the saved checkpoint");
   await expect(banner).toContainText(`iteration ${saved} of 300`);
   await banner.locator('button[name="resume"]').click();
   await expect(banner).toBeHidden();

@@ -34,15 +34,17 @@ export async function contentFraction(page: Page, el: Locator, background: strin
     const c = document.createElement("canvas");
     c.width = img.width;
     c.height = img.height;
-    const ctx = c.getContext("2d")!;
+    const ctx = c.getContext("2d");
+    if (!ctx) throw new Error("no 2d context");
     ctx.fillStyle = bg;
     ctx.fillRect(0, 0, 1, 1);
-    const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
+    const [r = NaN, g = NaN, b = NaN] = ctx.getImageData(0, 0, 1, 1).data;
     ctx.drawImage(img, 0, 0);
     const px = ctx.getImageData(0, 0, c.width, c.height).data;
     let differ = 0;
     for (let i = 0; i < px.length; i += 4) {
-      if (Math.abs(px[i]! - r!) + Math.abs(px[i + 1]! - g!) + Math.abs(px[i + 2]! - b!) > 30) differ++;
+      const [pr = NaN, pg = NaN, pb = NaN] = px.subarray(i, i + 3);
+      if (Math.abs(pr - r) + Math.abs(pg - g) + Math.abs(pb - b) > 30) differ++;
     }
     return differ / (px.length / 4);
   }, { b64: png.toString("base64"), bg: background });
@@ -89,7 +91,7 @@ export async function recordFetchesBeforeReady(page: Page): Promise<void> {
     const original = window.fetch.bind(window);
     window.fetch = (input: RequestInfo | URL, init?: RequestInit) => {
       const url = new URL(input instanceof Request ? input.url : String(input), location.href);
-      if (document.body?.dataset["ready"] === undefined) early.push(url.pathname);
+      if (document.body.dataset["ready"] === undefined) early.push(url.pathname);
       return original(input, init);
     };
   });

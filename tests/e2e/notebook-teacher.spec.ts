@@ -5,6 +5,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { waitReady } from "./wait";
 import { watch } from "./watch";
+import { must } from "./must";
 
 test.use({ viewport: { width: 1366, height: 768 } });
 
@@ -73,6 +74,7 @@ test("the notebook fits a 1366 × 768 screen: no sideways scrolling, a cell's wi
     await cell.locator("h2").evaluate((h) => h.scrollIntoView({ block: "start" }));
     const w = await cell.locator(".widget").boundingBox();
     expect(w, id).not.toBeNull();
-    expect(w!.y + Math.min(w!.height, 300), `${id}: the widget's top 300 px are on screen`).toBeLessThanOrEqual(768);
+    const box = must(w, `${id}: the widget's box`);
+    expect(box.y + Math.min(box.height, 300), `${id}: the widget's top 300 px are on screen`).toBeLessThanOrEqual(768);
   }
 });

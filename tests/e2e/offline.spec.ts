@@ -5,6 +5,7 @@
 import type {} from "../../web/src/app";
 import { expect, test } from "@playwright/test";
 import { foreign, watch } from "./watch";
+import { must } from "./must";
 
 test.use({ serviceWorkers: "allow" });
 
@@ -39,10 +40,10 @@ test("after one visit the page reloads and reaches ready with the network off", 
   const moved = await page.evaluate(async () => {
     const t = await window.fishApp.swim();
     const last = (t.frames - 1) * t.fish;
-    return t.head[last * 2]! - t.head[0]!;
+    return (t.head[last * 2] ?? NaN) - (t.head[0] ?? NaN);
   });
   expect(moved).toBeGreaterThan(2); // metres in 5 s, as in app.spec
-  expect(foreign(seen.requests, new URL(baseURL!).origin)).toEqual([]);
+  expect(foreign(seen.requests, new URL(must(baseURL, "baseURL")).origin)).toEqual([]);
   expect(seen.errors).toEqual([]);
   await context.close();
 });

@@ -5,8 +5,9 @@ import { execFileSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { deflateSync, strToU8 } from "fflate";
 import type { Description, Gene } from "../../web/src/protocol";
+import { must } from "./must";
 
-const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => p === "python3" || existsSync(p))!;
+const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => existsSync(p)) ?? "python3";
 
 export function describePysim(): Description {
   const out = execFileSync(PY, ["-c", "import json; from pysim import api; print(json.dumps(api.describe()))"]);
@@ -14,7 +15,7 @@ export function describePysim(): Description {
 }
 
 export function layoutGenes(d: Description, groups: string): Gene[] {
-  return d.genomeLayoutsByGroups[groups]!.genes;
+  return must(d.genomeLayoutsByGroups[groups], `the layout of ${groups}`).genes;
 }
 
 const b64url = (bytes: Uint8Array): string => {

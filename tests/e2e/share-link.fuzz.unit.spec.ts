@@ -71,7 +71,7 @@ function payload(): fc.Arbitrary<SharedRun> {
         fc.oneof(number(-1e6, 1e6), fc.dictionary(fc.string({ minLength: 1, maxLength: 8 }), number(-1e3, 1e3), { maxKeys: 3, noNullPrototype: true })),
         { minKeys: 1, maxKeys: 4, noNullPrototype: true }),
       params: fc.subarray(table, { minLength: 1, maxLength: 5 }).chain((ps) =>
-        fc.tuple(...ps.map(engineParam)).map((vs) => Object.fromEntries(ps.map((p, i) => [p.name, vs[i]!])))),
+        fc.tuple(...ps.map(engineParam)).map((vs) => Object.fromEntries(ps.map((p, i) => [p.name, vs[i] ?? NaN])))),
     }, { requiredKeys: ["optimiser", "groups", "population", "iterations", "seed"], noNullPrototype: true });
     const fitness = fc.option(number(0, Number.MAX_VALUE), { nil: null });
     const best = fc.option(fc.record({
@@ -92,12 +92,12 @@ function decodedOrRefused(text: string, tally: Map<string, number>): void {
     if (!(e instanceof LinkError)) throw new Error(`not a LinkError: ${String(e)} for ${text.slice(0, 200)}`, { cause: e });
     // the message leads with the field or the object holding it ("config: missing field(s)
     // optimiser" for config.optimiser; "link: ..." for the text or the payload's root)
-    const lead = e.message.split(/[:=\s]/)[0]!;
+    const lead = e.message.split(/[:=\s]/)[0] ?? "";
     const named = typeof e.field === "string" && e.field.length > 0 && e.message.length < 1000
       && (e.message.startsWith(e.field) || lead === "link" || e.field === lead
         || e.field.startsWith(`${lead}.`) || e.field.startsWith(`${lead}[`));
     if (!named) throw new Error(`a LinkError that does not name its field: field ${JSON.stringify(e.field)}, message ${e.message.slice(0, 300)}`, { cause: e });
-    const key = `refused ${e.field.split(/[.[]/)[0]!}`;
+    const key = `refused ${e.field.split(/[.[]/)[0] ?? ""}`;
     tally.set(key, (tally.get(key) ?? 0) + 1);
     return;
   }
@@ -233,7 +233,7 @@ function edit(root: unknown, op: string, path: number[], value: unknown): unknow
     const keys: (string | number)[] = Array.isArray(node) ? node.map((_, i) => i) : Object.keys(node);
     if (!keys.length) break;
     parent = node as Record<string, unknown> | unknown[];
-    key = keys[step % keys.length]!;
+    key = keys[step % keys.length] ?? key;
     node = (parent as Record<string | number, unknown>)[key];
   }
   if (parent === null) return op === "set" ? value : root;
@@ -241,9 +241,9 @@ function edit(root: unknown, op: string, path: number[], value: unknown): unknow
   if (op === "set") p[key] = value;
   else if (op === "delete") {
     if (Array.isArray(parent)) parent.splice(key as number, 1);
-    else delete p[key];
+    else Reflect.deleteProperty(p, key);
   } else if (op === "add" && node !== null && typeof node === "object" && !Array.isArray(node)) {
-    (node as Record<string, unknown>)[["colour", "__proto__", "v", "genome", "k"][path.length % 5]!] = value;
+    (node as Record<string, unknown>)[["colour", "__proto__", "v", "genome", "k"][path.length % 5] ?? "k"] = value;
   } else if (op === "grow" && Array.isArray(node)) node.push(node.length ? node[node.length - 1] : value);
   else if (op === "shrink" && Array.isArray(node)) node.pop();
   else p[key] = value;

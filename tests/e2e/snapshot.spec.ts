@@ -6,6 +6,7 @@ import type {} from "../../web/src/app";
 import { expect, test, type Page } from "@playwright/test";
 import { waitReady } from "./wait";
 import { foreign, watch } from "./watch";
+import { must } from "./must";
 
 test.use({ serviceWorkers: "allow" });
 
@@ -66,7 +67,8 @@ test("a second visit restores Python's snapshot and computes the same bits; a ba
       const head = new Uint32Array(junk.buffer, 0, 2);
       head[0] = 1886286592; // Pyodide's magic number
       head[1] = 64; // header length: the heap follows, whole pages; no build id
-      await cache.put(key!, new Response(junk, { headers: { "x-snapshot-bytes": String(junk.length) } }));
+      if (key === undefined) throw new Error("no snapshot in the cache");
+    await cache.put(key, new Response(junk, { headers: { "x-snapshot-bytes": String(junk.length) } }));
     }, spoil);
     await page.reload();
     await waitReady(page, `the visit after the snapshot was spoilt (${spoil})`);
@@ -77,7 +79,7 @@ test("a second visit restores Python's snapshot and computes the same bits; a ba
     expect((await snapshotKept(page)).kind, spoil).toBe("saved");
   }
 
-  expect(foreign(seen.requests, new URL(baseURL!).origin)).toEqual([]);
+  expect(foreign(seen.requests, new URL(must(baseURL, "baseURL")).origin)).toEqual([]);
   expect(seen.errors).toEqual([]);
   await context.close();
 });

@@ -5,6 +5,7 @@
 import { join } from "node:path";
 import { expect, test } from "@playwright/test";
 import { reseedRandom, snapshotKey, snapshotProblem } from "../../web/src/worker/snapshot";
+import { must } from "./must";
 
 const INDEX = join(process.cwd(), "node_modules", "pyodide") + "/";
 
@@ -20,7 +21,7 @@ test("a real snapshot passes; short, foreign and ragged ones are refused", async
 
   expect(snapshotProblem(real.subarray(0, 4096))).toBe("4096 bytes, fewer than Pyodide's initial memory");
   const foreign = real.slice();
-  foreign[0] = foreign[0]! ^ 0xff;
+  foreign[0] = must(foreign[0], "the first byte") ^ 0xff;
   expect(snapshotProblem(foreign)).toBe("not a Pyodide snapshot (no magic number)");
   const ragged = real.subarray(0, real.length - 100);
   expect(snapshotProblem(ragged)).toMatch(/^its heap of \d+ bytes is not whole Wasm pages of at least 20971520$/);
@@ -41,6 +42,6 @@ test("restored twice, Python draws the same random numbers until reseedRandom re
     draws.push({ frozen, reseeded: py.runPython("random.random()") as number });
   }
   // start-up imports random, so its state is in the snapshot
-  expect(draws[0]!.frozen).toBe(draws[1]!.frozen);
-  expect(draws[0]!.reseeded).not.toBe(draws[1]!.reseeded);
+  expect(draws[0]?.frozen).toBe(draws[1]?.frozen);
+  expect(draws[0]?.reseeded).not.toBe(draws[1]?.reseeded);
 });

@@ -6,6 +6,7 @@ import { readFileSync, writeFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import { LOCK_GROUPS, SCHEMA, UrlState, flagTable, formatState, lockableNames, parseState } from "../../web/src/url/state";
 import { describePysim } from "./share-link-fixtures";
+import { must } from "./must";
 
 const cellIds = ["fish", "springs", "water", "brain", "evolution", "results", "share"];
 let names: string[];
@@ -28,7 +29,7 @@ test("?lock= keeps known names and lists unknown ones among the URL problems", (
   const bad = parseState("?lock=genes,gills,k,genes", { cellIds, controlNames: names });
   expect(bad.values.lock).toEqual(["genes", "k"]); // the rest still locked, duplicates dropped
   expect(bad.problems).toHaveLength(1);
-  const p = bad.problems[0]!;
+  const p = must(bad.problems[0], "a problem");
   expect(p.field).toBe("lock");
   expect(p.raw).toBe("genes,gills,k,genes");
   expect(p.message).toContain('URL field "lock": "genes,gills,k,genes" is not allowed (unknown control "gills"; still locked: genes, k)');
@@ -37,8 +38,8 @@ test("?lock= keeps known names and lists unknown ones among the URL problems", (
 
   const none = parseState("?lock=gills", { cellIds, controlNames: names });
   expect(none.values.lock).toEqual([]);
-  expect(none.problems[0]!.message).toMatch(/Using none\.$/);
-  expect(parseState("?lock=a%20b", { cellIds, controlNames: names }).problems[0]!.field).toBe("lock");
+  expect(none.problems[0]?.message).toMatch(/Using none\.$/);
+  expect(parseState("?lock=a%20b", { cellIds, controlNames: names }).problems[0]?.field).toBe("lock");
 });
 
 test("before pysim's names are known, well-formed names wait; recheck lists the unknown", () => {
@@ -56,7 +57,7 @@ test("before pysim's names are known, well-formed names wait; recheck lists the 
   expect(url.initial.large).toBe(true); // the link's state, for "Reset to the lesson"
   expect(url.initial.lock).toEqual(["seed"]);
   // a bad character is refused at once, names or not
-  expect(new UrlState("?lock=seed,<b>", { cellIds }, false).problems[0]!.field).toBe("lock");
+  expect(new UrlState("?lock=seed,<b>", { cellIds }, false).problems[0]?.field).toBe("lock");
 });
 
 test("the lock list round-trips through the query string, with a share link", () => {
@@ -74,6 +75,6 @@ test("the README's table of URL flags is the schema's (flagTable)", () => {
   }
   const m = TABLE.exec(readFileSync("README.md", "utf8"));
   expect(m, "README.md has the url-flags table between its markers").not.toBeNull();
-  expect(m![2], "README.md's table is flagTable()'s output (UPDATE_README=1 writes it)").toBe(`${flagTable()}\n`);
-  for (const name of Object.keys(SCHEMA)) expect(m![2]).toContain(`| \`${name}\` |`);
+  expect(m?.[2], "README.md's table is flagTable()'s output (UPDATE_README=1 writes it)").toBe(`${flagTable()}\n`);
+  for (const name of Object.keys(SCHEMA)) expect(m?.[2]).toContain(`| \`${name}\` |`);
 });

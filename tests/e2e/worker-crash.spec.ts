@@ -48,9 +48,9 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
     const w = window as unknown as { inflight: Record<string, Promise<unknown>> };
     w.inflight = {
       simulate: app.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "wave" } }, steps: 10 } })
-        .then((t) => ({ ok: true, frames: t.frames }), (e: Error) => ({ ok: false, name: e.name, message: e.message })),
+        .then((t) => ({ ok: true, frames: t.frames }), (e: unknown) => ({ ok: false, name: e instanceof Error ? e.name : "?", message: String(e instanceof Error ? e.message : e) })),
       best: app.client.request({ type: "evolve.best", runId: (s as unknown as { runId: string }).runId })
-        .then(() => ({ ok: true }), (e: Error) => ({ ok: false, name: e.name, message: e.message })),
+        .then(() => ({ ok: true }), (e: unknown) => ({ ok: false, name: e instanceof Error ? e.name : "?", message: String(e instanceof Error ? e.message : e) })),
     };
     const it = s.iteration;
     app.client.killForTest();
@@ -119,7 +119,7 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   // ...what the page shows of it...
   expect(crashed.history.iteration).toEqual(Array.from({ length: CONFIG.iterations }, (_, i) => i + 1));
   expect(crashed.history.best).toEqual(b.history["best"]);
-  expect(crashed.best!.genome).toEqual(b.best.values);
+  expect(crashed.best?.genome).toEqual(b.best.values);
   // ...and the whole file, optimiser state and RNG included, but for wall-clock seconds.
   const noSeconds = (f: RunFile): unknown => ({ ...f, history: { ...f.history, seconds: null } });
   expect(noSeconds(a)).toEqual(noSeconds(b));
@@ -141,7 +141,7 @@ test("a failed start-up is reported and retried once in a new worker; cells wait
   await expect(note).toContainText("Python could not start");
   await expect(note).toContainText("A new one took over");
   // the notebook came up on the second worker: its description and a cell's scene
-  expect(await page.evaluate(() => window.fishApp.description!.model.bodies.length)).toBe(6);
+  expect(await page.evaluate(() => window.fishApp.description?.model.bodies.length)).toBe(6);
   await context.close();
 });
 

@@ -10,7 +10,7 @@ import {
 } from "../../web/src/worker/functions";
 import { FieldError, PythonError, problemText } from "../../web/src/client";
 
-const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => p === "python3" || existsSync(p))!;
+const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => existsSync(p)) ?? "python3";
 
 // One real call of every function, answered by pysim.api.call / call_arrays (a 5-step
 // simulation; numpy arrays sent as {dtype, values}).
