@@ -3,8 +3,9 @@
 // It marks "python-ready" and sets body[data-ready] like the app, so scripts/bench-browser.mjs
 // can time the app's ready against Pyodide's own speed on the same build and machine.
 import type { WorkerMessage } from "./protocol";
+import { must } from "./must";
 
-const text = document.getElementById("status-text")!;
+const text = must(document.getElementById("status-text"), "#status-text");
 /** [stage, progress, performance.now() in ms] as they arrive: the benchmark reads them. */
 const stages: [string, number, number][] = [];
 (window as unknown as { bareStages: typeof stages }).bareStages = stages;

@@ -5,6 +5,7 @@ import { python } from "@codemirror/lang-python";
 import { EditorState, StateEffect, StateField, type Extension } from "@codemirror/state";
 import { Decoration, type DecorationSet } from "@codemirror/view";
 import { EditorView, basicSetup } from "codemirror";
+import { must } from "../must";
 
 /** Set (a 1-based line) or clear (null) the highlighted error line. */
 const setErrorLine = StateEffect.define<number | null>();
@@ -37,7 +38,7 @@ export class CodeEditor {
     if (first === undefined) throw new Error("CodeEditor: no document");
     this.current = first;
     for (const [name, text] of Object.entries(docs)) this.states.set(name, this.newState(text));
-    this.view = new EditorView({ state: this.states.get(first)!, parent });
+    this.view = new EditorView({ state: this.stateOf(first), parent });
     this.view.contentDOM.setAttribute("aria-label", label);
   }
 
@@ -69,12 +70,16 @@ export class CodeEditor {
       this.view.dispatch({ changes: { from: 0, to: this.view.state.doc.length, insert: text } });
       return;
     }
-    const s = this.states.get(name)!;
+    const s = this.stateOf(name);
     this.states.set(name, s.update({ changes: { from: 0, to: s.doc.length, insert: text } }).state);
   }
 
   textOf(name: string): string {
-    return name === this.current ? this.text : this.states.get(name)!.doc.toString();
+    return name === this.current ? this.text : this.stateOf(name).doc.toString();
+  }
+
+  private stateOf(name: string): EditorState {
+    return must(this.states.get(name), `the editor's document "${name}"`);
   }
 
   /** Highlight `line` (1-based; null clears) and scroll it into view. */

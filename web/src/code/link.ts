@@ -50,8 +50,8 @@ export function decodeCode(text: string, maxChars: number): LinkedCode {
   for (const c of chunks) { out.set(c, at); at += c.length; }
   let v: unknown;
   try { v = JSON.parse(strFromU8(out)); } catch { throw new Error("code: the payload is not JSON"); }
-  const o = v as { e?: unknown; c?: unknown };
-  if (typeof o !== "object" || o === null || !ENTRIES.includes(o.e as CodeEntry) || typeof o.c !== "string") {
+  const o: { e?: unknown; c?: unknown } | null = typeof v === "object" ? v : null;
+  if (o === null || !ENTRIES.includes(o.e as CodeEntry) || typeof o.c !== "string") {
     throw new Error(`code: expected {e: ${ENTRIES.join(" | ")}, c: text}`);
   }
   if (o.c.length > maxChars) throw new Error(`code: ${o.c.length} characters; a link may carry at most ${maxChars}`);

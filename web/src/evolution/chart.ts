@@ -6,6 +6,7 @@ import type { Plot } from "../plot/plot";
 import type { PlotHub } from "../plot/hub";
 import { OKABE_ITO } from "../plot/palette";
 import type { RunHistory } from "../protocol";
+import { must, cycle } from "../must";
 
 const PAPER_TITLE = "Fitness (product over the 4 goals)";
 const CUSTOM_TITLE = "YOUR fitness(trace) from the Python cell (product over the 4 goals): not the paper's";
@@ -14,7 +15,7 @@ export const PHASE_COLOURS: Record<string, number> = { PSO: 0x2a9d8f, GA: 0xe9c4
 
 /** Runs in one chart, the current one included: more lines stop being readable. */
 export const MAX_RUNS = 4;
-const COMPARED_COLOURS = [OKABE_ITO.orange, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
+const COMPARED_COLOURS = [OKABE_ITO.orange, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen] as const;
 
 /** A run overlaid on the chart. */
 export interface ComparedRun {
@@ -84,7 +85,7 @@ export class FitnessChart {
     const key = this.p.root.querySelector<HTMLElement>('.plot-key[data-key="run-current"]');
     if (!key) return;
     key.title = settings;
-    key.lastChild!.textContent = this.currentName();
+    must(key.lastChild, "the chart key's label").textContent = this.currentName();
   }
 
   get comparedRuns(): readonly ComparedRun[] { return this.compared; }
@@ -102,7 +103,7 @@ export class FitnessChart {
         { name: this.currentName(), colour: 0xffffff, width: 2.5, key: "run-current", title: this.current.settings },
         { name: "population mean", colour: 0x8ecae6, width: 1.5, key: "mean" },
         ...this.compared.map((r, i) => ({
-          name: r.label, colour: COMPARED_COLOURS[i]!, width: 2, key: `run-${i + 1}`, title: r.settings,
+          name: r.label, colour: cycle(COMPARED_COLOURS, i), width: 2, key: `run-${i + 1}`, title: r.settings,
         })),
       ],
       height: "11rem",
@@ -114,7 +115,7 @@ export class FitnessChart {
 export function phaseBands(h: RunHistory): { from: number; to: number; colour: number; label: string }[] {
   const out: { from: number; to: number; colour: number; label: string }[] = [];
   h.phase.forEach((p, k) => {
-    const it = h.iteration[k]!;
+    const it = h.iteration[k] ?? k + 1;
     const last = out.at(-1);
     if (last && last.label === p && last.to === it - 1) last.to = it;
     else out.push({ from: it - 1, to: it, colour: PHASE_COLOURS[p] ?? 0x888888, label: p });

@@ -189,7 +189,7 @@ function label(c: EvolutionConfig): string {
 function settings(d: Description, c: EvolutionConfig, done: number, source: string): string {
   const ex = experimentOf(d, c.groups);
   return [
-    `${source}`,
+    source,
     `optimiser: ${c.optimiser}`,
     `${ex === null ? "genes" : `experiment ${ex}, genes`}: ${c.groups.join(" + ")}`,
     `population: ${c.population}`,

@@ -85,7 +85,7 @@ export function refine(speed: Speed, observed: readonly { size: RunSize; seconds
     .sort((a, b) => a - b);
   if (!ratios.length) return speed;
   const m = ratios.length >> 1;
-  const k = ratios.length % 2 ? ratios[m]! : (ratios[m - 1]! + ratios[m]!) / 2;
+  const k = ratios.length % 2 ? (ratios[m] ?? NaN) : ((ratios[m - 1] ?? NaN) + (ratios[m] ?? NaN)) / 2;
   return { overhead: speed.overhead * k, perFish: speed.perFish * k };
 }
 

@@ -6,6 +6,7 @@
 import { experimentOf, layoutFor } from "../genome/layout";
 import { FieldError, problemText } from "../client";
 import type { Description, EvolutionConfig, Json, ResultMap } from "../protocol";
+import { must } from "../must";
 
 type Checked = ResultMap["evolve.check"];
 export type Check = (c: EvolutionConfig) => Promise<Checked>;
@@ -341,7 +342,7 @@ function withParam(cfg: EvolutionConfig, path: string[], v: number): EvolutionCo
   const root: Obj = structuredClone(cfg.optimiserParams ?? {});
   let o = root;
   for (const k of path.slice(0, -1)) o = o[k] as Obj;
-  o[path.at(-1)!] = v;
+  o[must(path.at(-1), "the parameter's path")] = v;
   return { ...cfg, optimiserParams: root };
 }
 

@@ -9,6 +9,7 @@
 // worker fails or is ended is run again on another; Stop ends every busy worker.
 import { WorkerClient, WorkerDiedError, createPythonClient } from "../client";
 import type { AskedPopulation, ChunkEvaluation, EvaluateRef, EvolutionConfig, ProgressRecord } from "../protocol";
+import { must } from "../must";
 
 /** The control's range (the page's hardware, not the model's: pysim has no say in it). */
 export const MAX_WORKERS = 8;
@@ -145,7 +146,7 @@ export class EvaluationPool {
     const n = asked.genomeLength;
     const parts = chunks(asked.population, members.length);
     const results = await Promise.all(parts.map(([a, b], i) =>
-      this.chunk(members[i] ?? this.members[0]!, runId, asked.config, asked.genomes.slice(a * n, b * n), b - a, epoch)));
+      this.chunk(members[i] ?? this.first, runId, asked.config, asked.genomes.slice(a * n, b * n), b - a, epoch)));
     return join(results);
   }
 
@@ -213,10 +214,15 @@ export class EvaluationPool {
     }
   }
 
+  /** The notebook's own worker, members[0]: always there (the pool never removes it). */
+  private get first(): Member {
+    return must(this.members[0], "the pool's primary worker");
+  }
+
   /** Another worker for a chunk whose worker died: the least busy ready one. */
   private replacement(dead: Member): Member {
     const others = this.usable().filter((m) => m !== dead);
-    return others.reduce((a, b) => (b.busy < a.busy ? b : a), others[0] ?? this.members[0]!);
+    return others.reduce((a, b) => (b.busy < a.busy ? b : a), others[0] ?? this.first);
   }
 
   /** The primary and the extra workers able to take a chunk now, within the target. */
@@ -273,8 +279,8 @@ export class EvaluationPool {
   private changed(): void {
     // forget the ended ones; tell the primary how many evaluate (1: it steps alone, as ever)
     for (let i = this.members.length - 1; i > 0; i--) {
-      const m = this.members[i]!;
-      if (m.gone && m.busy === 0) this.members.splice(i, 1);
+      const m = this.members[i];
+      if (m?.gone && m.busy === 0) this.members.splice(i, 1);
     }
     const size = this.usable().length;
     if (size !== this.toldSize) {

@@ -2,10 +2,11 @@
 // iteration, ETA, and whether the last checkpoint was saved.
 import type { EvolutionSession, SessionState } from "./session";
 import { fmt } from "../notebook/params";
+import { must } from "../must";
 
 export class ProgressLine {
   readonly el = document.createElement("div");
-  private readonly cells: Record<string, HTMLElement> = {};
+  private readonly cells: Partial<Record<string, HTMLElement>> = {};
   private readonly saved = document.createElement("span");
 
   constructor() {
@@ -29,7 +30,7 @@ export class ProgressLine {
   }
 
   state(s: SessionState, session: EvolutionSession): void {
-    this.cells["state"]!.textContent = s;
+    must(this.cells["state"], "the state field").textContent = s;
     this.update(session);
   }
 
@@ -37,12 +38,12 @@ export class ProgressLine {
     const h = session.history;
     const n = h.iteration.length;
     const total = session.config?.iterations;
-    const set = (k: string, v: string): void => { this.cells[k]!.textContent = v; };
+    const set = (k: string, v: string): void => { must(this.cells[k], `the ${k} field`).textContent = v; };
     set("state", session.state);
     set("iteration", total ? `${n} / ${total}` : String(n));
     set("phase", h.phase.at(-1) ?? "–");
-    set("best", n ? fmt(session.bestSoFar.at(-1)!) : "–");
-    set("mean", n ? fmt(h.mean.at(-1)!) : "–");
+    set("best", n ? fmt(session.bestSoFar.at(-1) ?? NaN) : "–");
+    set("mean", n ? fmt(h.mean.at(-1) ?? NaN) : "–");
     const recent = h.seconds.slice(-5);
     const secs = recent.length ? recent.reduce((a, b) => a + b, 0) / recent.length : NaN;
     set("secs", Number.isFinite(secs) ? secs.toFixed(2) : "–");

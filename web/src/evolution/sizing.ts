@@ -11,6 +11,7 @@ import type { Description, EvolutionConfig } from "../protocol";
 import {
   aboutDuration, fitSpeed, iterationSeconds, iterationsFor, refine, runSeconds, type Parallel, type RunSize, type Speed,
 } from "./estimate";
+import { must } from "../must";
 
 /** The presets (our choice): population and the time budget the iterations fill on this device. */
 export const PRESETS = [
@@ -144,8 +145,8 @@ export class RunSizing {
     this.estimate.dataset["seconds"] = String(Math.round(secs));
     const texts: string[] = [];
     for (const p of PRESETS) {
-      const n = this.presetIterations(p.population, p.budget)!;
-      const b = this.buttons.get(p.key)!;
+      const n = must(this.presetIterations(p.population, p.budget), "a preset's iterations (known once calibrated)");
+      const b = must(this.buttons.get(p.key), `the ${p.key} preset's button`);
       b.textContent = `${p.label}: ${p.population} × ${n}`;
       if (b.dataset["locked"] === undefined) b.title = `population ${p.population}, ${n} iterations: about ${aboutDuration(p.budget).replace("about ", "")} here (our choice)`;
       b.dataset["population"] = String(p.population);

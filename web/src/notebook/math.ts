@@ -7,6 +7,7 @@
 // rest of the notebook's code made that one task ~100 ms longer.
 import type katexModule from "katex";
 import "katex/dist/katex.min.css";
+import { must } from "../must";
 
 let katex: typeof katexModule | null = null;
 const loading = import("katex").then((m) => { katex = m.default; });
@@ -24,7 +25,7 @@ function typesetLater(job: () => void): void {
 
 function drain(): void {
   const start = performance.now();
-  while (queue.length > 0 && performance.now() - start < TYPESET_BUDGET_MS) queue.shift()!();
+  for (let job = queue.shift(); job; job = performance.now() - start < TYPESET_BUDGET_MS ? queue.shift() : undefined) job();
   scheduled = queue.length > 0;
   if (scheduled) setTimeout(drain, 0);
 }
@@ -35,7 +36,7 @@ export function equation(tex: string, number?: string): HTMLElement {
   el.className = "equation tex-pending";
   el.textContent = tex;
   typesetLater(() => {
-    el.innerHTML = katex!.renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
+    el.innerHTML = loaded().renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
     el.classList.remove("tex-pending");
   });
   return el;
@@ -43,7 +44,12 @@ export function equation(tex: string, number?: string): HTMLElement {
 
 /** Inline maths inside prose (only once KaTeX has loaded: called from the typeset queue). */
 function inline(tex: string): string {
-  return katex!.renderToString(tex, { displayMode: false, throwOnError: false });
+  return loaded().renderToString(tex, { displayMode: false, throwOnError: false });
+}
+
+/** KaTeX, which the typeset queue waits for before it runs a job. */
+function loaded(): typeof katexModule {
+  return must(katex, "KaTeX (typeset jobs run once it has loaded)");
 }
 
 /**
@@ -68,5 +74,5 @@ export function para(text: string): HTMLParagraphElement {
 }
 
 function escapeHtml(s: string): string {
-  return s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
+  return s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c] ?? c);
 }

@@ -8,13 +8,13 @@ export function times(t: Trajectory): number[] {
 
 /** Column `j` of a frames × fish × n array for fish f. */
 export function column(a: ArrayLike<number>, t: Trajectory, n: number, j: number, f = 0, scale = 1): number[] {
-  return Array.from({ length: t.frames }, (_, k) => a[(k * t.fish + f) * n + j]! * scale);
+  return Array.from({ length: t.frames }, (_, k) => (a[(k * t.fish + f) * n + j] ?? NaN) * scale);
 }
 
 /** How far the head tip moved along +x (m), frame 0 to the last, for fish f. */
 export function headDistance(t: Trajectory, f = 0): number {
   const last = ((t.frames - 1) * t.fish + f) * 2;
-  return t.head[last]! - t.head[f * 2]!;
+  return (t.head[last] ?? NaN) - (t.head[f * 2] ?? NaN);
 }
 
 /** A drive setting from describe().drives (same shape as params); throws naming it. */

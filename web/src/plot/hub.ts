@@ -47,17 +47,19 @@ export class PlotHub implements PlotRenderer {
     this.held = true;
     void until.finally(() => {
       this.held = false;
-      if (this.dirty.size > 0 && !this.queued) {
-        this.queued = true;
-        requestAnimationFrame(() => this.drawDirty());
-      }
+      this.schedule();
     });
   }
 
   /** Called by a plot that changed. */
   request(p: Plot): void {
     this.dirty.add(p);
-    if (this.queued || this.held) return;
+    if (!this.held) this.schedule();
+  }
+
+  /** A frame for the changed plots, unless one is already queued. */
+  private schedule(): void {
+    if (this.dirty.size === 0 || this.queued) return;
     this.queued = true;
     requestAnimationFrame(() => this.drawDirty());
   }
@@ -75,10 +77,7 @@ export class PlotHub implements PlotRenderer {
       this.dirty.delete(q);
       if (this.plots.has(q) && q.visible) this.draw(q);
     }
-    if (this.dirty.size > 0 && !this.queued) {
-      this.queued = true;
-      requestAnimationFrame(() => this.drawDirty());
-    }
+    this.schedule(); // what the budget left, unless a draw asked for a frame itself
   }
 
   /** Draw one plot now (its scene -> the shared canvas -> the plot's own canvas). */

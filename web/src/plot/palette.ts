@@ -35,10 +35,10 @@ export function assignDashes(series: readonly { colour: string | number; dash?: 
     if (s.dash) { out.push(s.dash); return; }
     const hex = new THREE.Color(s.colour).getHex();
     const twin = series.findIndex((t, j) => j < i && new THREE.Color(t.colour).getHex() === hex);
-    if (twin >= 0) { out.push(out[twin]!); return; }
+    if (twin >= 0) { out.push(out[twin] ?? "solid"); return; }
     const L = lightness(s.colour);
     const taken = new Set(series.slice(0, i).flatMap((t, j) =>
-      new THREE.Color(t.colour).getHex() !== hex && Math.abs(lightness(t.colour) - L) < MIN_LIGHTNESS_GAP ? [out[j]!] : []));
+      new THREE.Color(t.colour).getHex() !== hex && Math.abs(lightness(t.colour) - L) < MIN_LIGHTNESS_GAP ? [out[j] ?? "solid"] : []));
     out.push(ORDER.find((d) => !taken.has(d)) ?? "solid");
   });
   return out;

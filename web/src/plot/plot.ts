@@ -104,12 +104,13 @@ export class Plot {
     const legend = el("div", "plot-legend");
     const dashes = assignDashes(o.series);
     o.series.forEach((s, i) => {
+      const dash = dashes[i] ?? "solid";
       const item = el("span", "plot-key");
       const sw = el("i", "plot-swatch");
       const colour = new THREE.Color(s.colour);
-      sw.style.background = swatchBackground(colour.getStyle(), dashes[i]!);
+      sw.style.background = swatchBackground(colour.getStyle(), dash);
       item.dataset["colour"] = colour.getHexString();
-      item.dataset["dash"] = dashes[i]!;
+      item.dataset["dash"] = dash;
       if (s.key !== undefined) item.dataset["key"] = s.key;
       if (s.title !== undefined) item.title = s.title;
       item.append(sw, s.name);
@@ -127,7 +128,7 @@ export class Plot {
     container.append(this.root);
 
     this.series = o.series.map((s, i) => {
-      const d = DASHES[dashes[i]!];
+      const d = DASHES[dashes[i] ?? "solid"];
       const material = new LineMaterial({ color: new THREE.Color(s.colour).getHex(), linewidth: s.width ?? 2 });
       if (d) Object.assign(material, { dashed: true, dashSize: d[0], gapSize: d[1] });
       return { opts: s, xs: [], ys: [], line: null, material };
@@ -263,7 +264,7 @@ export class Plot {
       if (!n || !s.opts.name) continue;
       let lo = Infinity, hi = -Infinity;
       for (const v of s.ys) if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
-      parts.push(`${s.opts.name} ${num(s.ys[n - 1]!)}${yu} at ${this.o.x.label} ${num(s.xs[n - 1]!)}${xu}`
+      parts.push(`${s.opts.name} ${num(s.ys[n - 1] ?? NaN)}${yu} at ${this.o.x.label} ${num(s.xs[n - 1] ?? NaN)}${xu}`
         + (n > 1 && hi > lo ? `, from ${num(lo)} to ${num(hi)}` : ""));
     }
     const what = `${this.o.title ?? "plot"}: ${this.o.y.label} against ${this.o.x.label}`;
@@ -319,7 +320,7 @@ export class Plot {
       s.line = null;
       const pts: number[] = [];
       for (let k = 0; k < s.xs.length; k++) {
-        const x = nx(s.xs[k]!), y = ny(s.ys[k]!);
+        const x = nx(s.xs[k] ?? NaN), y = ny(s.ys[k] ?? NaN);
         if (Number.isFinite(x) && Number.isFinite(y)) pts.push(x, y, 0);
       }
       if (pts.length < 6) continue; // a line needs two points

@@ -9,6 +9,7 @@ import { planeToThree } from "../render/coords";
 import { GOAL_COLOURS } from "../render/goals";
 import { Trail } from "../render/trails";
 import type { FishView } from "../render/view";
+import { must, cycle } from "../must";
 
 export const RACER_COLOURS = GOAL_COLOURS;
 const LIFT = 0.9; // m above the head tip, where the label sits
@@ -51,11 +52,11 @@ export class RaceOverlay {
     const mid = Math.floor(t.bodies / 2);
     const xy = new Float64Array(t.frames * t.fish * 2);
     for (let i = 0; i < t.frames * t.fish; i++) {
-      xy[i * 2] = t.pose[(i * t.bodies + mid) * 3]!;
-      xy[i * 2 + 1] = t.pose[(i * t.bodies + mid) * 3 + 1]!;
+      xy[i * 2] = (t.pose[(i * t.bodies + mid) * 3] ?? NaN);
+      xy[i * 2 + 1] = (t.pose[(i * t.bodies + mid) * 3 + 1] ?? NaN);
     }
     lanes.forEach((lane, f) => {
-      const colour = RACER_COLOURS[f % RACER_COLOURS.length]!;
+      const colour = cycle(RACER_COLOURS, f);
       const trail = new Trail(xy, t.frames, t.fish, f, t.depth, colour);
       this.view.scene.add(trail.line);
       this.trails.push(trail);
@@ -81,14 +82,14 @@ export class RaceOverlay {
       const i = frame * t.fish + f;
       const trail = this.trails[f];
       trail?.showUpTo(frame);
-      planeToThree(t.head[i * 2]!, t.head[i * 2 + 1]!, t.depth[i]! - LIFT, p).project(this.view.camera);
+      planeToThree(t.head[i * 2] ?? NaN, t.head[i * 2 + 1] ?? NaN, (t.depth[i] ?? NaN) - LIFT, p).project(this.view.camera);
       label.style.left = `${((p.x + 1) / 2) * w}px`;
       label.style.top = `${((1 - p.y) / 2) * h}px`;
       label.hidden = p.z > 1;
-      const lane = this.lanes[f]!;
-      const done = lane.place !== null && lane.reachTime !== null && lane.reachTime <= now + 1e-9;
-      label.textContent = done ? `${lane.name} · ${ordinal(lane.place!)}` : lane.name;
-      label.dataset["place"] = done ? String(lane.place) : "";
+      const lane = must(this.lanes[f], `race lane ${f}`);
+      const place = lane.reachTime !== null && lane.reachTime <= now + 1e-9 ? lane.place : null;
+      label.textContent = place !== null ? `${lane.name} · ${ordinal(place)}` : lane.name;
+      label.dataset["place"] = place !== null ? String(place) : "";
     });
     this.view.requestRender();
   }
@@ -96,7 +97,7 @@ export class RaceOverlay {
   /** The racers that have reached the goal by the frame shown, in finish order. */
   finished(): string[] {
     return this.labels.filter((l) => l.dataset["place"]).sort((a, b) => Number(a.dataset["place"]) - Number(b.dataset["place"]))
-      .map((l) => this.lanes[Number(l.dataset["lane"])]!.name);
+      .map((l) => must(this.lanes[Number(l.dataset["lane"])], `race lane ${l.dataset["lane"] ?? "?"}`).name);
   }
 
   clear(): void {

@@ -5,6 +5,7 @@ import { fmt } from "../notebook/params";
 import type { RaceScore } from "../protocol";
 import { RACER_COLOURS, css, ordinal } from "./overlay";
 import type { BadLine, Entry } from "./sources";
+import { must, cycle } from "../must";
 
 type Scored = RaceScore["racers"][number];
 
@@ -29,7 +30,7 @@ function row(body: HTMLTableSectionElement, cells: (string | Node)[]): HTMLTable
 function swatch(i: number): HTMLElement {
   const s = document.createElement("span");
   s.className = "race-swatch";
-  s.style.background = css(RACER_COLOURS[i % RACER_COLOURS.length]!);
+  s.style.background = css(cycle(RACER_COLOURS, i));
   return s;
 }
 
@@ -38,7 +39,7 @@ export function lineupTable(entries: Entry[], score: RaceScore, goalName: string
   const { t, body } = table("race-lineup", ["lane", "racer", "fitness (4 goals)", `reached ${goalName}`, "place", "verified"]);
   score.racers.forEach((s) => {
     const place = score.order.indexOf(s.index);
-    const tr = row(body, [swatch(s.index), entries[s.index]!.label, fmt(s.fitness), seconds(s.reachTime),
+    const tr = row(body, [swatch(s.index), must(entries[s.index], `racer ${s.index}`).label, fmt(s.fitness), seconds(s.reachTime),
       place < 0 ? "did not finish" : ordinal(place + 1), verified(s)]);
     tr.dataset["place"] = place < 0 ? "" : String(place + 1);
   });
@@ -50,8 +51,8 @@ export function rankingTable(lines: string[], score: RaceScore): HTMLTableElemen
   const { t, body } = table("race-ranking", ["rank", "line", "fitness (4 goals)", "reach time", "verified"]);
   const byIndex = new Map(score.racers.map((s) => [s.index, s]));
   score.rank.forEach((i, r) => {
-    const s = byIndex.get(i)!;
-    const tr = row(body, [String(r + 1), lines[i]!, fmt(s.fitness), seconds(s.reachTime), verified(s)]);
+    const s = must(byIndex.get(i), `racer ${i}'s score`);
+    const tr = row(body, [String(r + 1), lines[i] ?? `racer ${i + 1}`, fmt(s.fitness), seconds(s.reachTime), verified(s)]);
     tr.dataset["verified"] = String(s.verified);
   });
   return t;

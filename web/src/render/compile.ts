@@ -11,7 +11,7 @@ import { whenIdle } from "../notebook/idle";
 function hasNewMaterials(scene: THREE.Object3D, seen: WeakSet<THREE.Material>): boolean {
   let fresh = false;
   scene.traverse((o) => {
-    const m = (o as THREE.Mesh).material as THREE.Material | THREE.Material[] | undefined;
+    const m = "material" in o ? (o as { material?: THREE.Material | THREE.Material[] }).material : undefined;
     if (!m) return;
     for (const x of Array.isArray(m) ? m : [m]) if (!seen.has(x)) { seen.add(x); fresh = true; }
   });

@@ -20,16 +20,16 @@ export function describeFrame(t: Trajectory, model: ModelDescription, frame: num
   const parts: string[] = [];
   for (let k = 0; k < Math.min(4, t.fish); k++) {
     const i = f * t.fish + k, j = back * t.fish + k;
-    const x = t.head[i * 2]!, y = t.head[i * 2 + 1]!;
-    const speed = f > back ? Math.hypot(x - t.head[j * 2]!, y - t.head[j * 2 + 1]!) / ((f - back) * t.dt) : 0;
+    const x = (t.head[i * 2] ?? NaN), y = (t.head[i * 2 + 1] ?? NaN);
+    const speed = f > back ? Math.hypot(x - (t.head[j * 2] ?? NaN), y - (t.head[j * 2 + 1] ?? NaN)) / ((f - back) * t.dt) : 0;
     const name = t.fish > 1 ? `fish ${k + 1}` : "fish";
     const moving = `swimming at ${speed.toFixed(1)} m/s`;
     if (t.goals.length >= 2 * (k + 1)) {
-      const gx = t.goals[k * 2]!, gy = t.goals[k * 2 + 1]!;
+      const gx = (t.goals[k * 2] ?? NaN), gy = (t.goals[k * 2 + 1] ?? NaN);
       const g = model.goals.findIndex(([a, b]) => Math.abs(a - gx) < 1e-6 && Math.abs(b - gy) < 1e-6);
       parts.push(`${name} ${Math.hypot(gx - x, gy - y).toFixed(1)} m from goal ${g >= 0 ? g + 1 : "?"}, ${moving}`);
     } else {
-      const x0 = t.head[k * 2]!, y0 = t.head[k * 2 + 1]!;
+      const x0 = (t.head[k * 2] ?? NaN), y0 = (t.head[k * 2 + 1] ?? NaN);
       parts.push(`${name} ${Math.hypot(x - x0, y - y0).toFixed(1)} m from its start, ${moving}`);
     }
   }

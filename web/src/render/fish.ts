@@ -45,7 +45,7 @@ export class FishMesh {
   readonly group = new THREE.Group();
   private readonly bodies: THREE.Object3D[] = [];
   private readonly geometries: THREE.BufferGeometry[] = [];
-  private readonly materials: THREE.Material[] = [];
+  private readonly materials: THREE.MeshStandardMaterial[] = [];
 
   constructor(bodies: BodyGeometry[], tint = 0) {
     const sphere = new THREE.SphereGeometry(1, 20, 14);
@@ -84,7 +84,7 @@ export class FishMesh {
   /** Light up body i (null: none), e.g. under the mouse. */
   highlight(i: number | null): void {
     this.materials.forEach((m, b) => {
-      (m as THREE.MeshStandardMaterial).emissive.setHex(b === i ? 0x553311 : 0x000000);
+      m.emissive.setHex(b === i ? 0x553311 : 0x000000);
     });
   }
 
@@ -92,8 +92,8 @@ export class FishMesh {
   setPose(pose: ArrayLike<number>, offset: number, depth: number): void {
     this.bodies.forEach((body, b) => {
       const o = offset + b * 3;
-      planeToThree(pose[o]!, pose[o + 1]!, depth, body.position);
-      body.rotation.set(0, headingToRotationY(pose[o + 2]!), 0);
+      planeToThree(pose[o] ?? NaN, pose[o + 1] ?? NaN, depth, body.position);
+      body.rotation.set(0, headingToRotationY(pose[o + 2] ?? NaN), 0);
     });
   }
 

@@ -2,8 +2,9 @@
 // one colour per goal.
 import * as THREE from "three";
 import { planeToThree } from "./coords";
+import { cycle } from "../must";
 
-export const GOAL_COLOURS = [0x3ddc97, 0xffd166, 0xef476f, 0x7aa2ff];
+export const GOAL_COLOURS = [0x3ddc97, 0xffd166, 0xef476f, 0x7aa2ff] as const;
 
 export class Goals {
   readonly group = new THREE.Group();
@@ -15,7 +16,7 @@ export class Goals {
     const buoy = new THREE.SphereGeometry(radius * 0.35, 20, 12);
     this.geometries.push(ring, buoy);
     goals.forEach(([x, y], i) => {
-      const colour = GOAL_COLOURS[i % GOAL_COLOURS.length]!;
+      const colour = cycle(GOAL_COLOURS, i);
       const ringMat = new THREE.MeshBasicMaterial({ color: colour, side: THREE.DoubleSide, transparent: true, opacity: 0.8 });
       const buoyMat = new THREE.MeshStandardMaterial({ color: colour, emissive: colour, emissiveIntensity: 0.6 });
       this.materials.push(ringMat, buoyMat);

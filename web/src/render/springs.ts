@@ -3,6 +3,7 @@
 // bodies (no depth test) because they lie on the bodies' side surfaces.
 import * as THREE from "three";
 import { planeToThree } from "./coords";
+import { must } from "../must";
 
 const PULL = new THREE.Color(0xff3b30);
 const PUSH = new THREE.Color(0x2f8cff);
@@ -34,17 +35,17 @@ export class SpringLines {
   update(ends: ArrayLike<number>, o: number, forces: ArrayLike<number>, f: number, depth: number, scale: number): void {
     for (let s = 0; s < this.count; s++) {
       const e = o + s * 4;
-      planeToThree(ends[e]!, ends[e + 1]!, depth, this.tmp).toArray(this.positions, s * 6);
-      planeToThree(ends[e + 2]!, ends[e + 3]!, depth, this.tmp).toArray(this.positions, s * 6 + 3);
-      const force = forces[f + s]!;
+      planeToThree(ends[e] ?? NaN, ends[e + 1] ?? NaN, depth, this.tmp).toArray(this.positions, s * 6);
+      planeToThree(ends[e + 2] ?? NaN, ends[e + 3] ?? NaN, depth, this.tmp).toArray(this.positions, s * 6 + 3);
+      const force = (forces[f + s] ?? NaN);
       const t = scale > 0 ? Math.min(1, Math.abs(force) / scale) : 0;
       this.colour.copy(SLACK).lerp(force >= 0 ? PULL : PUSH, t);
       this.colour.toArray(this.colours, s * 6);
       this.colour.toArray(this.colours, s * 6 + 3);
     }
     const g = this.lines.geometry;
-    g.attributes["position"]!.needsUpdate = true;
-    g.attributes["color"]!.needsUpdate = true;
+    must(g.attributes["position"], "the springs' positions").needsUpdate = true;
+    must(g.attributes["color"], "the springs' colours").needsUpdate = true;
   }
 
   dispose(): void {

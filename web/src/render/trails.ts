@@ -12,7 +12,7 @@ export class Trail {
     const v = new THREE.Vector3();
     for (let t = 0; t < frames; t++) {
       const k = (t * stride + offset) * 2;
-      planeToThree(xy[k]!, xy[k + 1]!, depth[t * stride + offset], v).toArray(pos, t * 3);
+      planeToThree(xy[k] ?? NaN, xy[k + 1] ?? NaN, depth[t * stride + offset], v).toArray(pos, t * 3);
     }
     const g = new THREE.BufferGeometry();
     g.setAttribute("position", new THREE.BufferAttribute(pos, 3));

@@ -12,6 +12,7 @@ import { Player } from "./player";
 import { SpringLines } from "./springs";
 import { Trail } from "./trails";
 import { WATER_COLOUR, Water } from "./water";
+import { must } from "../must";
 
 interface FishParts { mesh: FishMesh; springs: SpringLines; head: Trail; tail: Trail }
 
@@ -76,9 +77,10 @@ export class FishView {
     this.fish = [];
     this.trajectory = null;
     this.player.load(0, model.dt);
-    this.setFishCount(1);
-    this.fish[0]!.mesh.setPose(model.restPose, 0, 0);
-    this.fish[0]!.springs.update(model.restSpringEnds, 0, new Float32Array(model.nSprings), 0, 0, 1);
+    this.setFishCount(model, 1);
+    const first = must(this.fish[0], "the first fish");
+    first.mesh.setPose(model.restPose, 0, 0);
+    first.springs.update(model.restSpringEnds, 0, new Float32Array(model.nSprings), 0, 0, 1);
     this.requestRender();
     this.describe(true);
   }
@@ -87,7 +89,7 @@ export class FishView {
   setTrajectory(t: Trajectory): void {
     if (!this.model) throw new Error("setModel before setTrajectory");
     this.trajectory = t;
-    this.setFishCount(t.fish);
+    this.setFishCount(this.model, t.fish);
     this.fish.forEach((parts, f) => {
       parts.head.dispose();
       parts.tail.dispose();
@@ -199,7 +201,7 @@ export class FishView {
     const [r, g, b] = [bg.r * 255, bg.g * 255, bg.b * 255];
     let differing = 0;
     for (let i = 0; i < px.length; i += 4) {
-      if (Math.abs(px[i]! - r) + Math.abs(px[i + 1]! - g) + Math.abs(px[i + 2]! - b) > 24) differing++;
+      if (Math.abs((px[i] ?? NaN) - r) + Math.abs((px[i + 1] ?? NaN) - g) + Math.abs((px[i + 2] ?? NaN) - b) > 24) differing++;
     }
     return { total: w * h, differing };
   }
@@ -223,13 +225,13 @@ export class FishView {
     const target = new THREE.Vector3();
     this.fish.forEach((parts, f) => {
       const i = frame * t.fish + f;
-      const depth = t.depth[i]!;
+      const depth = t.depth[i] ?? NaN;
       parts.mesh.setPose(t.pose, i * t.bodies * 3, depth);
       parts.springs.update(t.springEnds, i * t.springs * 4, t.springForce, i * t.springs, depth, this.forceScale);
       parts.head.showUpTo(frame);
       parts.tail.showUpTo(frame);
       // The head's tip is a stable point to follow.
-      target.add(planeToThree(t.head[i * 2]!, t.head[i * 2 + 1]!, depth));
+      target.add(planeToThree(t.head[i * 2] ?? NaN, t.head[i * 2 + 1] ?? NaN, depth));
     });
     if (this.follow && this.fish.length > 0) {
       target.divideScalar(this.fish.length);
@@ -243,9 +245,8 @@ export class FishView {
     this.describe();
   }
 
-  private setFishCount(n: number): void {
-    const model = this.model!;
-    while (this.fish.length > n) this.disposeFish(this.fish.pop()!);
+  private setFishCount(model: ModelDescription, n: number): void {
+    for (let p = this.fish.length > n ? this.fish.pop() : undefined; p; p = this.fish.length > n ? this.fish.pop() : undefined) this.disposeFish(p);
     while (this.fish.length < n) {
       const f = this.fish.length;
       const mesh = new FishMesh(model.bodies, f * 0.07);

@@ -5,9 +5,10 @@ import type { Plot } from "../plot/plot";
 import type { PlotHub } from "../plot/hub";
 import type { ModelDescription, Trajectory } from "../protocol";
 import { OKABE_ITO } from "../plot/palette";
+import { cycle } from "../must";
 
 // colour-blind safe (plot/palette.ts); similar lightnesses get dashes there
-const JOINT_COLOURS = [OKABE_ITO.white, OKABE_ITO.skyBlue, OKABE_ITO.bluishGreen, OKABE_ITO.orange, OKABE_ITO.vermillion];
+const JOINT_COLOURS = [OKABE_ITO.white, OKABE_ITO.skyBlue, OKABE_ITO.bluishGreen, OKABE_ITO.orange, OKABE_ITO.vermillion] as const;
 
 export class PathsFigure {
   readonly plot: Plot;
@@ -22,7 +23,7 @@ export class PathsFigure {
 
   show(t: Trajectory, f: number): void {
     const pick = (a: Float64Array, c: number): number[] =>
-      Array.from({ length: t.frames }, (_, k) => a[(k * t.fish + f) * 2 + c]!);
+      Array.from({ length: t.frames }, (_, k) => (a[(k * t.fish + f) * 2 + c] ?? NaN));
     this.plot.setData(0, pick(t.head, 0), pick(t.head, 1));
     this.plot.setData(1, pick(t.tail, 0), pick(t.tail, 1));
   }
@@ -34,7 +35,7 @@ export class JointsFigure {
     this.plot = hub.create(el, {
       title: "Joint angles (Fig. 5)",
       x: { label: "time", unit: "s" }, y: { label: "φ", unit: "°" },
-      series: Array.from({ length: joints }, (_, j) => ({ name: `joint ${j + 1}`, colour: JOINT_COLOURS[j % 5]! })),
+      series: Array.from({ length: joints }, (_, j) => ({ name: `joint ${j + 1}`, colour: cycle(JOINT_COLOURS, j) })),
       height: "11rem",
     });
   }
@@ -46,7 +47,7 @@ export class JointsFigure {
     const ts: number[] = [];
     for (let k = k0; k <= k1; k++) ts.push(k * t.dt);
     for (let j = 0; j < J; j++) {
-      const ys = ts.map((_, i) => (t.jointAngle[((k0 + i) * t.fish + f) * J + j]! * 180) / Math.PI);
+      const ys = ts.map((_, i) => ((t.jointAngle[((k0 + i) * t.fish + f) * J + j] ?? NaN) * 180) / Math.PI);
       this.plot.setData(j, ts, ys);
     }
     this.plot.setRange("x", t0, t1);
@@ -55,7 +56,7 @@ export class JointsFigure {
 
 export class AttachmentsFigure {
   readonly plot: Plot;
-  constructor(el: HTMLElement, hub: PlotHub, private readonly model: ModelDescription) {
+  constructor(el: HTMLElement, hub: PlotHub, model: ModelDescription) {
     const springs = model.nSprings;
     this.plot = hub.create(el, {
       title: "Spring attachment points (Fig. 7), straight fish from above",
@@ -78,9 +79,8 @@ export class AttachmentsFigure {
   show(t: Trajectory): void {
     for (let s = 0; s < t.springs; s++) {
       const o = s * 4;
-      this.plot.setData(1 + s, [t.springEnds[o]!, t.springEnds[o + 2]!], [t.springEnds[o + 1]!, t.springEnds[o + 3]!]);
+      this.plot.setData(1 + s, [t.springEnds[o] ?? NaN, t.springEnds[o + 2] ?? NaN], [t.springEnds[o + 1] ?? NaN, t.springEnds[o + 3] ?? NaN]);
     }
-    void this.model;
   }
 }
 
@@ -88,11 +88,11 @@ export class AttachmentsFigure {
 export function outline(model: ModelDescription): [number[], number[]] {
   const left: [number, number][] = [];
   model.bodies.forEach((b, i) => {
-    const x = model.restPose[i * 3]!, y = model.restPose[i * 3 + 1]!;
+    const x = model.restPose[i * 3] ?? NaN, y = model.restPose[i * 3 + 1] ?? NaN;
     const front = x + b.comFromFront, back = front - b.length;
     left.push([front, y + b.width[0] / 2], [back, y + b.width[1] / 2]);
   });
   const right = left.map(([x, y]) => [x, -y] as [number, number]).reverse();
-  const all = [...left, ...right, left[0]!];
+  const all = [...left, ...right, ...left.slice(0, 1)];
   return [all.map((p) => p[0]), all.map((p) => p[1])];
 }

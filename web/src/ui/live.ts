@@ -8,7 +8,7 @@ export function announceErrors(status: HTMLElement): HTMLElement {
   status.after(alert);
   let said = "";
   new MutationObserver(() => {
-    const text = status.classList.contains("is-error") ? status.textContent ?? "" : "";
+    const text = status.classList.contains("is-error") ? status.textContent : "";
     if (text === said) return;
     said = text;
     alert.textContent = text;

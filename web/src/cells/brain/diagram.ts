@@ -9,14 +9,14 @@ export function colourOf(v: number): string {
   const t = Math.max(-1, Math.min(1, v));
   const [a, b] = t >= 0 ? [MID, POS] : [MID, NEG];
   const u = Math.abs(t);
-  return `rgb(${a.map((x, i) => Math.round(x + (b[i]! - x) * u)).join(",")})`;
+  return `rgb(${a.map((x, i) => Math.round(x + ((b[i] ?? NaN) - x) * u)).join(",")})`;
 }
 
 export class NetworkDiagram {
   readonly svg: SVGSVGElement;
   private readonly nodes: SVGCircleElement[][] = [[], [], []];
   private readonly edges = document.createElementNS(NS, "g");
-  private readonly cols: number[] = [95, 215, 330];
+  private readonly cols = [95, 215, 330] as const;
   private readonly counts: number[];
 
   constructor(container: HTMLElement, inputs: string[], hidden: number, outputs: string[]) {
@@ -38,14 +38,15 @@ export class NetworkDiagram {
         c.setAttribute("stroke-width", "1");
         c.dataset["layer"] = String(layer);
         this.svg.append(c);
-        this.nodes[layer]!.push(c);
+        this.nodes[layer]?.push(c);
       }
     });
-    inputs.forEach((name, i) => this.text(this.cols[0]! - 12, this.y(0, i) + 4, name, "end"));
-    outputs.forEach((name, i) => this.text(this.cols[2]! + 14, this.y(2, i) + 4, name, "start"));
-    this.text(this.cols[0]!, 12, "inputs", "middle", true);
-    this.text(this.cols[1]!, 12, "hidden", "middle", true);
-    this.text(this.cols[2]!, 12, "outputs", "middle", true);
+    const [inX, hiddenX, outX] = this.cols;
+    inputs.forEach((name, i) => this.text(inX - 12, this.y(0, i) + 4, name, "end"));
+    outputs.forEach((name, i) => this.text(outX + 14, this.y(2, i) + 4, name, "start"));
+    this.text(inX, 12, "inputs", "middle", true);
+    this.text(hiddenX, 12, "hidden", "middle", true);
+    this.text(outX, 12, "outputs", "middle", true);
     container.append(this.svg);
   }
 
@@ -79,7 +80,7 @@ export class NetworkDiagram {
   }
 
   private y(layer: number, i: number): number {
-    const total = this.counts[layer]!;
+    const total = this.counts[layer] ?? 1;
     const top = 30, bottom = 240;
     return total === 1 ? (top + bottom) / 2 : top + ((bottom - top) * i) / (total - 1);
   }

@@ -3,6 +3,7 @@
 import * as THREE from "three";
 import type { Trajectory } from "../../protocol";
 import { planeToThree } from "../../render/coords";
+import { must } from "../../must";
 
 const EYE_LENGTH = 1.6; // m, drawing only
 
@@ -25,8 +26,8 @@ export class VisionLines {
   /** θ1, θ2 (rad) at frame `frame` of fish f, with the lines placed there. */
   show(t: Trajectory, frame: number, eyeAngle: number, f = 0): { theta1: number; theta2: number } {
     const i = frame * t.fish + f;
-    const hx = t.head[i * 2]!, hy = t.head[i * 2 + 1]!, depth = t.depth[i]!;
-    const heading = t.pose[i * t.bodies * 3 + 2]!;
+    const hx = (t.head[i * 2] ?? NaN), hy = (t.head[i * 2 + 1] ?? NaN), depth = (t.depth[i] ?? NaN);
+    const heading = (t.pose[i * t.bodies * 3 + 2] ?? NaN);
     const tmp = new THREE.Vector3();
     const put = (k: number, x: number, y: number): void => { planeToThree(x, y, depth, tmp).toArray(this.pos, k * 3); };
     [heading + eyeAngle, heading - eyeAngle].forEach((a, e) => {
@@ -34,11 +35,11 @@ export class VisionLines {
       put(e * 2 + 1, hx + EYE_LENGTH * Math.cos(a), hy + EYE_LENGTH * Math.sin(a));
     });
     put(4, hx, hy);
-    put(5, t.goals[f * 2]!, t.goals[f * 2 + 1]!);
-    this.lines.geometry.attributes["position"]!.needsUpdate = true;
+    put(5, t.goals[f * 2] ?? NaN, t.goals[f * 2 + 1] ?? NaN);
+    must(this.lines.geometry.attributes["position"], "the sight lines' positions").needsUpdate = true;
     this.lines.visible = true;
     const o = i * 10;
-    return { theta1: Math.atan2(t.obs[o + 1]!, t.obs[o]!), theta2: Math.atan2(t.obs[o + 3]!, t.obs[o + 2]!) };
+    return { theta1: Math.atan2(t.obs[o + 1] ?? NaN, t.obs[o] ?? NaN), theta2: Math.atan2(t.obs[o + 3] ?? NaN, t.obs[o + 2] ?? NaN) };
   }
 
   dispose(): void {

@@ -22,7 +22,8 @@ export function weightsOf(genes: Gene[], genome: number[], nIn: number, nHidden:
     const m = /^([ho])(\d+)\.(?:w(\d+)|(theta)|(gain))$/.exec(g.name);
     if (!m) return; // spring or attachment genes
     const layer = m[1] === "h" ? 1 : 2, n = Number(m[2]);
-    if (m[3] !== undefined) (layer === 1 ? w.w1 : w.w2)[Number(m[3])]![n] = v;
+    const row = m[3] === undefined ? undefined : (layer === 1 ? w.w1 : w.w2)[Number(m[3])];
+    if (row) row[n] = v;
     else if (m[4]) (layer === 1 ? w.theta1 : w.theta2)[n] = v;
     else (layer === 1 ? w.gain1 : w.gain2)[n] = v;
   });
