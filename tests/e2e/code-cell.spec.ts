@@ -6,7 +6,7 @@ import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
-import { encodeCode } from "../../web/src/code/link";
+import { encodeCode } from "../../web/src/features/code/link";
 import { openNotebook, openSharedNotebook, showCell } from "./notebook-helpers";
 import { waitAttr, waitFor } from "./wait";
 

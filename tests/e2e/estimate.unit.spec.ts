@@ -4,7 +4,7 @@
 import { expect, test } from "@playwright/test";
 import {
   aboutDuration, fitSpeed, iterationSeconds, iterationsFor, refine, runSeconds, type RunSize, type Speed,
-} from "../../web/src/evolution/estimate";
+} from "../../web/src/features/evolution/estimate";
 
 // 1 ms per step plus 10 µs per fish per step
 const speed: Speed = { overhead: 1e-3, perFish: 1e-5 };

@@ -3,7 +3,7 @@
 // killed in the middle of a chunk (the chunk is run again on the notebook's worker).
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
-import type { EvaluationPool } from "../../web/src/evolution/pool";
+import type { EvaluationPool } from "../../web/src/features/evolution/pool";
 import { openSharedNotebook, showCell } from "./notebook-helpers";
 import { waitAttr, waitFor } from "./wait";
 

@@ -5,7 +5,7 @@
 import type {} from "../../web/src/app";
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
-import { encodeLink } from "../../web/src/share/link";
+import { encodeLink } from "../../web/src/features/share/link";
 import { showCell } from "./notebook-helpers";
 import { waitReady } from "./wait";
 import { watch, type Watch } from "./watch";

@@ -1,7 +1,7 @@
 // The page pool's two rules, in Node: the default number of workers from the device, and
 // the chunks of whole genomes (the same as pysim.parallel.chunks).
 import { expect, test } from "@playwright/test";
-import { chunks, defaultWorkers } from "../../web/src/evolution/pool";
+import { chunks, defaultWorkers } from "../../web/src/features/evolution/pool";
 
 test("default W: min(cores - 1, 4), at least 1; 1 below 4 GB of device memory", () => {
   const w = (hardwareConcurrency?: number, deviceMemory?: number): number =>

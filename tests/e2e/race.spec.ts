@@ -6,7 +6,7 @@
 import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
-import { encodeLink } from "../../web/src/share/link";
+import { encodeLink } from "../../web/src/features/share/link";
 import { openSharedNotebook, showCell } from "./notebook-helpers";
 import { waitAttr } from "./wait";
 

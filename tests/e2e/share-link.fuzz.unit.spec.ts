@@ -28,7 +28,7 @@ import { isDeepStrictEqual } from "node:util";
 import { expect, test } from "@playwright/test";
 import fc from "fast-check";
 import type { Description } from "../../web/src/protocol";
-import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
+import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/features/share/link";
 import { LOCK_GROUPS, formatState, lockableNames, parseState } from "../../web/src/url/state";
 import { describePysim, layoutGenes, linkOfJson } from "./share-link-fixtures";
 

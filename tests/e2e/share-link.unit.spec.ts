@@ -5,7 +5,7 @@ import { readFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import { deflateSync } from "fflate";
 import type { Description } from "../../web/src/protocol";
-import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
+import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/features/share/link";
 import { describePysim, layoutGenes as genesOf, withPayload } from "./share-link-fixtures";
 
 let d: Description;

@@ -1,15 +1,15 @@
 // The notebook's cells, in the paper's order. To add a cell: write it in
-// web/src/cells/<name>.ts (export a Cell) and list it here, one line.
-import type { Cell } from "./cell";
-import { fishCell } from "../cells/fish";
-import { springsCell } from "../cells/springs";
-import { waterCell } from "../cells/water";
-import { brainCell } from "../cells/brain";
-import { evolutionCell } from "../cells/evolution";
-import { codeCell } from "../cells/code";
-import { resultsCell } from "../cells/results";
-import { raceCell } from "../cells/race";
-import { shareCell } from "../cells/share";
+// web/src/features/<name>/cell.ts (export a Cell) and list it here, one line.
+import type { Cell } from "./notebook/cell";
+import { fishCell } from "./features/fish/cell";
+import { springsCell } from "./features/springs/cell";
+import { waterCell } from "./features/water/cell";
+import { brainCell } from "./features/brain/cell";
+import { evolutionCell } from "./features/evolution/cell";
+import { codeCell } from "./features/code/cell";
+import { resultsCell } from "./features/results/cell";
+import { raceCell } from "./features/race/cell";
+import { shareCell } from "./features/share/cell";
 
 export const CELLS: readonly Cell[] = [
   fishCell, // 1 The fish (Table 1)

@@ -1,7 +1,7 @@
 // What a notebook cell is, and what the notebook hands it when it mounts.
 //
 // A cell is one section of the paper (prose, equations, a live widget). It lives in its
-// own file under web/src/cells/ and is listed once in ./registry.ts. The notebook builds
+// own folder web/src/features/<name>/ and is listed once in web/src/registry.ts. The notebook builds
 // the cell's frame (heading, prose, widget and controls areas) at once and calls mount()
 // with it when the cell comes near the viewport (./layout.ts), which may be before Python
 // is ready: prose and equations show while the engine loads; anything that needs pysim

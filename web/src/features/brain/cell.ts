@@ -2,16 +2,16 @@
 // live while a genome is replayed, and θ1, θ2 drawn on the fish as it sees the goal.
 // The genome is random at first (a note says so), or a quick evolution's best, or
 // whatever another cell publishes (events "genome": evolution's best, the gallery).
-import { layoutFor } from "../genome/layout";
-import type { Cell, SharedGenome } from "../notebook/cell";
-import { button, fieldset, valueBadge } from "../notebook/controls";
-import { equation, para } from "../notebook/math";
-import { fmt } from "../notebook/params";
-import { cellScene, topDown } from "../notebook/scene";
-import type { Trajectory } from "../protocol";
-import { NetworkDiagram } from "./brain/diagram";
-import { VisionLines } from "./brain/vision";
-import { randomGenome, weightsOf } from "./brain/weights";
+import { layoutFor } from "../../genome/layout";
+import type { Cell, SharedGenome } from "../../notebook/cell";
+import { button, fieldset, valueBadge } from "../../notebook/controls";
+import { equation, para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene, topDown } from "../../notebook/scene";
+import type { Trajectory } from "../../protocol";
+import { NetworkDiagram } from "./diagram";
+import { VisionLines } from "./vision";
+import { randomGenome, weightsOf } from "./weights";
 
 const QUICK = { population: 12, iterations: 6 };
 

@@ -6,18 +6,18 @@
 // limit come from pysim (describe().code). Code from a link or a run file is shown with a
 // notice and never runs before Run. Stop interrupts Python where the page is cross-origin
 // isolated, and otherwise ends the worker (the page replaces it, as after a crash).
-import { PythonError, UserCodeError, WorkerDiedError, problemText } from "../client";
-import "../code/code.css";
-import "../code/events";
-import { decodeCode, encodeCode } from "../code/link";
-import type { Cell } from "../notebook/cell";
-import { el, namedButton } from "../notebook/dom";
-import { para } from "../notebook/math";
-import { fmt } from "../notebook/params";
-import { cellScene, topDown } from "../notebook/scene";
-import { column, headDistance, times } from "../notebook/sim";
-import { OKABE_ITO } from "../plot/palette";
-import type { CodeBench, CodeDrive, CodeEntry, CodeOutput } from "../protocol";
+import { PythonError, UserCodeError, WorkerDiedError, problemText } from "../../client";
+import "./code.css";
+import "./events";
+import { decodeCode, encodeCode } from "./link";
+import type { Cell } from "../../notebook/cell";
+import { el, namedButton } from "../../notebook/dom";
+import { para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene, topDown } from "../../notebook/scene";
+import { column, headDistance, times } from "../../notebook/sim";
+import { OKABE_ITO } from "../../plot/palette";
+import type { CodeBench, CodeDrive, CodeEntry, CodeOutput } from "../../protocol";
 
 const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
 const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple];
@@ -70,7 +70,7 @@ export const codeCell: Cell = {
     const spec = d.code;
     const starters = Object.fromEntries(ENTRIES.map((e) => [e, spec.entries[e]?.starter ?? ""])) as Record<CodeEntry, string>;
     // CodeMirror comes with this cell (its own chunk), not with the page's first load
-    const { CodeEditor } = await import("../code/editor");
+    const { CodeEditor } = await import("./editor");
     const editor = new CodeEditor(editorBox, starters, "Python code");
     const limit = el("small", "code-limit");
     limit.textContent = `A share link carries at most ${spec.maxLinkChars} characters of code.`;

@@ -1,6 +1,6 @@
 // The Python cell's notebook events (added to notebook/cell.ts's NotebookEvents by
 // declaration merging, as web/src/evolution/events.ts does).
-import type { CodeEntry } from "../protocol";
+import type { CodeEntry } from "../../protocol";
 
 /** The student's fitness, once it has been run (checked) in the Python cell. */
 export interface FitnessCode {
@@ -9,7 +9,7 @@ export interface FitnessCode {
   slowdown: number | null;
 }
 
-declare module "../notebook/cell" {
+declare module "../../notebook/cell" {
   interface NotebookEvents {
     /** published by the Python cell after the user ran a fitness(trace) */
     fitnessCode: FitnessCode;

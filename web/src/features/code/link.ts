@@ -6,7 +6,7 @@
 // code.maxLinkChars) and never runs anything: the page shows the code with a notice and
 // waits for Run.
 import { Inflate, deflateSync, strFromU8, strToU8 } from "fflate";
-import type { CodeEntry } from "../protocol";
+import type { CodeEntry } from "../../protocol";
 
 export interface LinkedCode { entry: CodeEntry; code: string }
 

@@ -5,27 +5,27 @@
 // the statistics CSV: compare.ts) and its current best swim towards the four goals in the
 // scene. If the worker dies under the run, says so and offers to resume it (resume.ts).
 // Publishes the run ("run") and its best ("genome") to the notebook.
-import type { Cell, CellContext, CellParts } from "../notebook/cell";
-import { equation, para } from "../notebook/math";
-import { cellScene } from "../notebook/scene";
-import type { BestGenome, Description, EvolutionConfig } from "../protocol";
-import { FitnessChart } from "../evolution/chart";
-import { RunComparison } from "../evolution/compare";
-import type { LoadRequest } from "../evolution/events";
-import "../evolution/evolution.css";
+import type { Cell, CellContext, CellParts } from "../../notebook/cell";
+import { equation, para } from "../../notebook/math";
+import { cellScene } from "../../notebook/scene";
+import type { BestGenome, Description, EvolutionConfig } from "../../protocol";
+import { FitnessChart } from "./chart";
+import { RunComparison } from "./compare";
+import type { LoadRequest } from "./events";
+import "./evolution.css";
 import "../code/events";
-import { ConfigForm } from "../evolution/form";
-import { EvolutionSession, type SessionState } from "../evolution/session";
-import { pagePool } from "../evolution/pool";
-import { PoolControl } from "../evolution/poolview";
-import { ProgressLine } from "../evolution/progress";
-import { RunSizing } from "../evolution/sizing";
-import { ReplayScene } from "../evolution/replay";
-import { crashOffer, resumeOffer } from "../evolution/resume";
-import { StorageNote } from "../evolution/storage";
+import { ConfigForm } from "./form";
+import { EvolutionSession, type SessionState } from "./session";
+import { pagePool } from "./pool";
+import { PoolControl } from "./poolview";
+import { ProgressLine } from "./progress";
+import { RunSizing } from "./sizing";
+import { ReplayScene } from "./replay";
+import { crashOffer, resumeOffer } from "./resume";
+import { StorageNote } from "./storage";
 import { exportRunFile, savedRunFile } from "../share/files";
-import { storageProblem } from "../store/checkpoints";
-import { el, namedButton } from "../notebook/dom";
+import { storageProblem } from "../../store/checkpoints";
+import { el, namedButton } from "../../notebook/dom";
 
 /** Said when a link or a run file brings a fitness(trace) of its own. */
 const FOREIGN_FITNESS = " It carries Python code, its own fitness(trace) (shown in the Python cell):"

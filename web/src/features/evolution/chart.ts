@@ -2,10 +2,10 @@
 // axis, with the iterations made by PSO and by the GA shaded (the hybrid's phases), and
 // up to MAX_RUNS − 1 other runs overlaid (their best so far; compare.ts chooses them).
 // Each run's legend entry shows its settings on hover.
-import type { Plot } from "../plot/plot";
-import type { PlotHub } from "../plot/hub";
-import { OKABE_ITO } from "../plot/palette";
-import type { RunHistory } from "../protocol";
+import type { Plot } from "../../plot/plot";
+import type { PlotHub } from "../../plot/hub";
+import { OKABE_ITO } from "../../plot/palette";
+import type { RunHistory } from "../../protocol";
 
 const PAPER_TITLE = "Fitness (product over the 4 goals)";
 const CUSTOM_TITLE = "YOUR fitness(trace) from the Python cell (product over the 4 goals): not the paper's";

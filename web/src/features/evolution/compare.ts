@@ -4,10 +4,10 @@
 // population and iterations, one after another through the one evolution session, the
 // same number of fitness evaluations each: docs/choices.md); and the statistics CSV of
 // the current run (pysim.export through the worker: docs/csv.md).
-import type { WorkerClient } from "../client";
-import { experimentOf } from "../genome/layout";
-import { el, namedButton } from "../notebook/dom";
-import type { Description, EvolutionConfig, Json, RunHistory } from "../protocol";
+import type { WorkerClient } from "../../client";
+import { experimentOf } from "../../genome/layout";
+import { el, namedButton } from "../../notebook/dom";
+import type { Description, EvolutionConfig, Json, RunHistory } from "../../protocol";
 import { downloadText, readJsonFile } from "../share/files";
 import { MAX_RUNS, type ComparedRun, type FitnessChart } from "./chart";
 import type { EvolutionSession, SessionState } from "./session";

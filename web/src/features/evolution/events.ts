@@ -1,6 +1,6 @@
 // The notebook events the evolution, results and share cells exchange (added to
 // notebook/cell.ts's NotebookEvents by declaration merging, so that file stays as is).
-import type { BestGenome, EvolutionConfig, EvolutionState, Json, RunSummary } from "../protocol";
+import type { BestGenome, EvolutionConfig, EvolutionState, Json, RunSummary } from "../../protocol";
 import type { SharedRun } from "../share/link";
 
 /** The evolution cell's configuration and its run's best so far. */
@@ -18,7 +18,7 @@ export type LoadRequest =
   | { kind: "link"; run: SharedRun }
   | { kind: "runFile"; file: Json; summary: RunSummary; label: string };
 
-declare module "../notebook/cell" {
+declare module "../../notebook/cell" {
   interface NotebookEvents {
     /** published by the evolution cell whenever its configuration or best changes */
     run: RunSnapshot;

@@ -3,9 +3,9 @@
 // experiments, population, iterations and seed. Every value is checked by pysim
 // (evolve.check): a refused value shows pysim's message (field and allowed range) and
 // the previous value stays. Defaults and paper|choice marks come from describe.
-import { experimentOf, layoutFor } from "../genome/layout";
-import { FieldError, problemText } from "../client";
-import type { Description, EvolutionConfig, Json, ResultMap } from "../protocol";
+import { experimentOf, layoutFor } from "../../genome/layout";
+import { FieldError, problemText } from "../../client";
+import type { Description, EvolutionConfig, Json, ResultMap } from "../../protocol";
 
 type Checked = ResultMap["evolve.check"];
 export type Check = (c: EvolutionConfig) => Promise<Checked>;

@@ -7,8 +7,8 @@
 // The extra workers start one after another (pyodide#5044: several loadPyodide at once
 // can hang), each loading its own Pyodide, only once the page is ready. A chunk whose
 // worker fails or is ended is run again on another; Stop ends every busy worker.
-import { WorkerClient, WorkerDiedError, createPythonClient } from "../client";
-import type { AskedPopulation, ChunkEvaluation, EvaluateRef, EvolutionConfig, ProgressRecord } from "../protocol";
+import { WorkerClient, WorkerDiedError, createPythonClient } from "../../client";
+import type { AskedPopulation, ChunkEvaluation, EvaluateRef, EvolutionConfig, ProgressRecord } from "../../protocol";
 
 /** The control's range (the page's hardware, not the model's: pysim has no say in it). */
 export const MAX_WORKERS = 8;

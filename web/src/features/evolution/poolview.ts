@@ -1,7 +1,7 @@
 // The evolution cell's worker control: how many Pyodide workers evaluate each iteration
 // (1..8; the default from the device, see pool.ts), "using N workers", each worker's state
 // (starting / ready / busy / failed) and why fewer are used than asked for.
-import { el } from "../notebook/dom";
+import { el } from "../../notebook/dom";
 import { MAX_WORKERS, type EvaluationPool, type PoolStatus } from "./pool";
 
 export class PoolControl {

@@ -1,7 +1,7 @@
 // The evolution cell's progress line: iteration, phase, best, mean, seconds per
 // iteration, ETA, and whether the last checkpoint was saved.
 import type { EvolutionSession, SessionState } from "./session";
-import { fmt } from "../notebook/params";
+import { fmt } from "../../notebook/params";
 
 export class ProgressLine {
   readonly el = document.createElement("div");

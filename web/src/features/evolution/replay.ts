@@ -1,9 +1,9 @@
 // The evolution cell's scene: the current best swims towards the four goals at once
 // (one fish per goal, seen from above), looping, while the evolution goes on. A new
 // best replaces the replay; simulations never pile up (only the latest is waited for).
-import type { WorkerClient } from "../client";
-import type { BestGenome, Description, EvolutionConfig, Trajectory } from "../protocol";
-import type { FishView } from "../render/view";
+import type { WorkerClient } from "../../client";
+import type { BestGenome, Description, EvolutionConfig, Trajectory } from "../../protocol";
+import type { FishView } from "../../render/view";
 
 export class ReplayScene {
   /** the trajectory shown (tests) */

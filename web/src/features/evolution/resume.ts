@@ -1,7 +1,7 @@
 // Offers to resume a run: "A run was saved in this browser" when the page opens (issue 5,
 // item 9), and "the Python worker stopped" after a worker died under a run (issue 11).
 // Resume hands the pysim-run file to pysim (validated again); Discard deletes it.
-import { clearCheckpoint, loadCheckpoint, type Checkpoint } from "../store/checkpoints";
+import { clearCheckpoint, loadCheckpoint, type Checkpoint } from "../../store/checkpoints";
 import type { SessionEvent, EvolutionSession } from "./session";
 
 type Say = (text: string, error?: boolean) => void;

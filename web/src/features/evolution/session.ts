@@ -3,11 +3,11 @@
 // is checkpointed (the worker's pysim-run file -> memory and IndexedDB) so a reload, or
 // a worker that died, can resume it. Holds the run's history (for the chart) and its
 // best (for the scene, results and share link).
-import type { WorkerClient, WorkerDeath } from "../client";
+import type { WorkerClient, WorkerDeath } from "../../client";
 import type {
   BestGenome, EvolutionConfig, EvolutionState, Json, ProgressRecord, RunHistory, RunSummary,
-} from "../protocol";
-import { CheckpointWriter, clearCheckpoint, type Checkpoint } from "../store/checkpoints";
+} from "../../protocol";
+import { CheckpointWriter, clearCheckpoint, type Checkpoint } from "../../store/checkpoints";
 
 /** "crashed": the worker died under the run; resume it from `lastCheckpoint`. */
 export type SessionState = EvolutionState | "idle" | "crashed";

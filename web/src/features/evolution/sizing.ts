@@ -5,9 +5,9 @@
 // real iteration's seconds; the arithmetic is ./estimate.ts. The presets' populations and
 // budgets are our choice (docs/choices.md); what they reach was measured in CPython by
 // scripts/preset_outcomes.py at the sizes they give on the 2-core development machine.
-import type { WorkerClient } from "../client";
-import { el, namedButton } from "../notebook/dom";
-import type { Description, EvolutionConfig } from "../protocol";
+import type { WorkerClient } from "../../client";
+import { el, namedButton } from "../../notebook/dom";
+import type { Description, EvolutionConfig } from "../../protocol";
 import {
   aboutDuration, fitSpeed, iterationSeconds, iterationsFor, refine, runSeconds, type Parallel, type RunSize, type Speed,
 } from "./estimate";

@@ -2,7 +2,7 @@
 // deletes a site's storage after 7 days without a visit), with the run file's export
 // beside it; or, when the browser keeps nothing (no IndexedDB, storage full), that
 // checkpoints are off and why, while the run goes on.
-import { namedButton } from "../notebook/dom";
+import { namedButton } from "../../notebook/dom";
 
 export class StorageNote {
   readonly el = document.createElement("p");

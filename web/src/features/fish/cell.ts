@@ -1,14 +1,14 @@
 // Cell 1, The fish (Table 1): the six bodies in 3D, their sizes and masses on hover (all
 // from pysim's describe), and the ±60° joint limit shown by bending the fish hard.
 import * as THREE from "three";
-import type { Cell } from "../notebook/cell";
-import { button, valueBadge } from "../notebook/controls";
-import { equation, para } from "../notebook/math";
-import { fmt, prettyUnit } from "../notebook/params";
-import { cellScene } from "../notebook/scene";
-import type { Trajectory } from "../protocol";
-import { planeToThree } from "../render/coords";
-import { OKABE_ITO } from "../plot/palette";
+import type { Cell } from "../../notebook/cell";
+import { button, valueBadge } from "../../notebook/controls";
+import { equation, para } from "../../notebook/math";
+import { fmt, prettyUnit } from "../../notebook/params";
+import { cellScene } from "../../notebook/scene";
+import type { Trajectory } from "../../protocol";
+import { planeToThree } from "../../render/coords";
+import { OKABE_ITO } from "../../plot/palette";
 
 const JOINT_COLOURS = [OKABE_ITO.yellow, OKABE_ITO.skyBlue, OKABE_ITO.vermillion, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
 

@@ -4,19 +4,19 @@
 // class race box takes many links, one per line: each is decoded, re-simulated and
 // verified by pysim (pysim.api.race), ranked in a table; bad lines are listed with their
 // reason and the rest still race. The top 4 can be raced in the scene.
-import { problemText } from "../client";
-import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
-import { el, namedButton } from "../notebook/dom";
-import { para } from "../notebook/math";
-import { fmt } from "../notebook/params";
-import { cellScene } from "../notebook/scene";
-import type { Description, RaceScore, Trajectory } from "../protocol";
+import { problemText } from "../../client";
+import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
+import { el, namedButton } from "../../notebook/dom";
+import { para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene } from "../../notebook/scene";
+import type { Description, RaceScore, Trajectory } from "../../protocol";
 import "../evolution/events";
-import "../race/race.css";
-import { RACER_COLOURS, RaceOverlay, css, type Lane } from "../race/overlay";
-import { checkedFile, classLines, fromGenome, fromLink, type BadLine, type Entry } from "../race/sources";
-import { badList, lineupTable, rankingTable } from "../race/tables";
-import { planeToThree } from "../render/coords";
+import "./race.css";
+import { RACER_COLOURS, RaceOverlay, css, type Lane } from "./overlay";
+import { checkedFile, classLines, fromGenome, fromLink, type BadLine, type Entry } from "./sources";
+import { badList, lineupTable, rankingTable } from "./tables";
+import { planeToThree } from "../../render/coords";
 import { readJsonFile } from "../share/files";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
 

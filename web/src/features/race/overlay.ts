@@ -4,11 +4,11 @@
 // goal, its place. Lane i's fish, path, label and goal ring share GOAL_COLOURS[i] (the
 // view draws goal i in that colour, and the race gives it lane i's goal).
 import * as THREE from "three";
-import type { Trajectory } from "../protocol";
-import { planeToThree } from "../render/coords";
-import { GOAL_COLOURS } from "../render/goals";
-import { Trail } from "../render/trails";
-import type { FishView } from "../render/view";
+import type { Trajectory } from "../../protocol";
+import { planeToThree } from "../../render/coords";
+import { GOAL_COLOURS } from "../../render/goals";
+import { Trail } from "../../render/trails";
+import type { FishView } from "../../render/view";
 
 export const RACER_COLOURS = GOAL_COLOURS;
 const LIFT = 0.9; // m above the head tip, where the label sits

@@ -2,12 +2,12 @@
 // (a whole URL with ?run=… or the token alone) and imported run or genome files. Every
 // racer is re-simulated by pysim (pysim.api.race); what it claims (the link's or the
 // file's fitness) is only compared with that.
-import type { WorkerClient } from "../client";
-import type { SharedGenome } from "../notebook/cell";
-import type { Description, FileSummary, Json, Racer } from "../protocol";
+import type { WorkerClient } from "../../client";
+import type { SharedGenome } from "../../notebook/cell";
+import type { Description, FileSummary, Json, Racer } from "../../protocol";
 import "../evolution/events";
 import { LinkError, decodeLink } from "../share/link";
-import { SCHEMA } from "../url/state";
+import { SCHEMA } from "../../url/state";
 
 /** A racer with the name the page shows for it. */
 export interface Entry {

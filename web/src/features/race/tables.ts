@@ -1,8 +1,8 @@
 // The race's tables: the lineup of the scene (colour, racer, fitness, reach time, place)
 // and the class race's ranking (rank, line, fitness, reach time, verified), with the
 // lines that could not race and why.
-import { fmt } from "../notebook/params";
-import type { RaceScore } from "../protocol";
+import { fmt } from "../../notebook/params";
+import type { RaceScore } from "../../protocol";
 import { RACER_COLOURS, css, ordinal } from "./overlay";
 import type { BadLine, Entry } from "./sources";
 

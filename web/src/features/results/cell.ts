@@ -6,18 +6,18 @@
 // Until a genome is picked it shows the gallery's best experiment-3 genome ("first
 // sight", loaded and simulated in idle time after ready, never before), and a strip of
 // the gallery at its top picks another.
-import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
-import { para } from "../notebook/math";
-import { fmt } from "../notebook/params";
-import { cellScene } from "../notebook/scene";
-import type { Description, GenomeAnalysis, Trajectory } from "../protocol";
+import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
+import { para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene } from "../../notebook/scene";
+import type { Description, GenomeAnalysis, Trajectory } from "../../protocol";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
 import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
-import { claimsTable } from "../results/claims";
+import { claimsTable } from "./claims";
 import { downloadText } from "../share/files";
-import { AttachmentsFigure, JointsFigure, PathsFigure } from "../results/figures";
+import { AttachmentsFigure, JointsFigure, PathsFigure } from "./figures";
 
 const GOAL_NAMES = ["ahead", "left", "behind", "right"];
 const EVOLUTION_EVERY_MS = 8_000;

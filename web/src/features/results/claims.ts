@@ -2,7 +2,7 @@
 // threshold and reason come from pysim (pysim.claims via genome.analyse), the same
 // definitions docs/results.md reads; this module only draws them. A claim of another
 // experiment than the genome's says so, and its verdict is marked indicative.
-import type { ClaimVerdict } from "../protocol";
+import type { ClaimVerdict } from "../../protocol";
 
 export type Verdict = "yes" | "no" | "–";
 

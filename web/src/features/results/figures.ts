@@ -1,10 +1,10 @@
 // The results cell's plots, drawn with the shared plot module: head and tail paths
 // (Figs. 4, 6, 8), joint angles over a time window (Fig. 5), and the springs'
 // attachment points on the straight fish seen from above (Fig. 7).
-import type { Plot } from "../plot/plot";
-import type { PlotHub } from "../plot/hub";
-import type { ModelDescription, Trajectory } from "../protocol";
-import { OKABE_ITO } from "../plot/palette";
+import type { Plot } from "../../plot/plot";
+import type { PlotHub } from "../../plot/hub";
+import type { ModelDescription, Trajectory } from "../../protocol";
+import { OKABE_ITO } from "../../plot/palette";
 
 // colour-blind safe (plot/palette.ts); similar lightnesses get dashes there
 const JOINT_COLOURS = [OKABE_ITO.white, OKABE_ITO.skyBlue, OKABE_ITO.bluishGreen, OKABE_ITO.orange, OKABE_ITO.vermillion];

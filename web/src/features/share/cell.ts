@@ -4,20 +4,20 @@
 // run and genome files (validated by pysim.files), and a gallery of pre-evolved genomes
 // that plays at once. Bad links and files show pysim's or the decoder's message; what the
 // page had stays.
-import { problemText } from "../client";
-import type { Cell, CellContext, CellParts, SharedGenome } from "../notebook/cell";
-import { para } from "../notebook/math";
-import { fmt } from "../notebook/params";
-import { cellScene } from "../notebook/scene";
-import type { Description, Trajectory } from "../protocol";
+import { problemText } from "../../client";
+import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
+import { para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene } from "../../notebook/scene";
+import type { Description, Trajectory } from "../../protocol";
 import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
-import { download, exportRunFile, readJsonFile } from "../share/files";
-import { loadGallery, simulateAll, type GalleryEntry } from "../share/gallery";
-import { decodeLink, encodeLink, sharedBest } from "../share/link";
-import { el, namedButton } from "../notebook/dom";
-import { LOCK_GROUPS, SCHEMA, lockableNames } from "../url/state";
+import { download, exportRunFile, readJsonFile } from "./files";
+import { loadGallery, simulateAll, type GalleryEntry } from "./gallery";
+import { decodeLink, encodeLink, sharedBest } from "./link";
+import { el, namedButton } from "../../notebook/dom";
+import { LOCK_GROUPS, SCHEMA, lockableNames } from "../../url/state";
 
 export const shareCell: Cell = {
   id: "share",

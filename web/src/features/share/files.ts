@@ -1,10 +1,10 @@
 // Saving and opening files in the browser: a download of a run or genome file or a CSV
 // (the evolution run's export, used by the share and evolution cells), and reading a
 // chosen file as JSON with a clear message when it is not JSON.
-import type { WorkerClient } from "../client";
+import type { WorkerClient } from "../../client";
 import type { RunSnapshot } from "../evolution/events";
-import type { Json } from "../protocol";
-import { loadCheckpoint } from "../store/checkpoints";
+import type { Json } from "../../protocol";
+import { loadCheckpoint } from "../../store/checkpoints";
 
 /** Largest file accepted for import (a paper-scale run file is ≈ 1 MB). */
 export const MAX_FILE_BYTES = 50_000_000;

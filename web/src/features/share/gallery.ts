@@ -4,8 +4,8 @@
 // (simulateAll), never before: nothing the page needs at ready waits for the gallery.
 // It is loaded once per worker client: the results cell (its first-sight fish and strip)
 // and the share cell (cell 8) get the same entries, so each simulates once.
-import type { WorkerClient } from "../client";
-import type { FileSummary, Json, Trajectory } from "../protocol";
+import type { WorkerClient } from "../../client";
+import type { FileSummary, Json, Trajectory } from "../../protocol";
 
 export interface GalleryEntry {
   file: string;

@@ -11,10 +11,10 @@
 // pysim's parameter table, the optimiser's parameters for their type (numbers, or groups
 // of numbers). Ranges of population, iterations, seed and the optimiser's parameters are
 // pysim's to check: the page sends the decoded configuration to evolve.check before use
-// (web/src/cells/share.ts). Fuzzed in tests/e2e/share-link.fuzz.unit.spec.ts.
+// (web/src/features/share/cell.ts). Fuzzed in tests/e2e/share-link.fuzz.unit.spec.ts.
 import { Inflate, deflateSync, strFromU8, strToU8 } from "fflate";
-import { genomeProblem, layoutFor } from "../genome/layout";
-import type { BestGenome, Description, EvolutionConfig, Json } from "../protocol";
+import { genomeProblem, layoutFor } from "../../genome/layout";
+import type { BestGenome, Description, EvolutionConfig, Json } from "../../protocol";
 
 export const LINK_VERSION = 1;
 /** Longest link text accepted (a paper-scale genome takes ≈ 2 000 characters). */

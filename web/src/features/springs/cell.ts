@@ -1,14 +1,14 @@
 // Cell 2, Springs as muscles (eqs. 1–3): drive each spring pair by hand or with a
 // travelling wave; the worker simulates the drive; the fish bends and swims; spring
 // lengths and forces are plotted; k and b are editable. Ranges come from pysim.
-import type { Cell } from "../notebook/cell";
-import { button, fieldset, numberControl, type NumberControl } from "../notebook/controls";
-import { equation, para } from "../notebook/math";
-import { fmt } from "../notebook/params";
-import { cellScene, topDown } from "../notebook/scene";
-import { column, driveSpec, headDistance, times } from "../notebook/sim";
-import type { DriveSpec, Trajectory } from "../protocol";
-import { OKABE_ITO } from "../plot/palette";
+import type { Cell } from "../../notebook/cell";
+import { button, fieldset, numberControl, type NumberControl } from "../../notebook/controls";
+import { equation, para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene, topDown } from "../../notebook/scene";
+import { column, driveSpec, headDistance, times } from "../../notebook/sim";
+import type { DriveSpec, Trajectory } from "../../protocol";
+import { OKABE_ITO } from "../../plot/palette";
 
 // One colour per spring pair (colour-blind safe); the right spring of a pair is dashed.
 const PAIR_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow];

@@ -1,13 +1,13 @@
 // Cell 3, Water (eqs. 4–5): buoyancy and drag; the fish's density (it sinks or floats),
 // the drag coefficients and water on/off, each changing what the same travelling wave
 // does (distance swum, depth), beside the defaults' swim.
-import type { Cell } from "../notebook/cell";
-import { button, fieldset, numberControl, toggleControl } from "../notebook/controls";
-import { equation, para } from "../notebook/math";
-import { fmt } from "../notebook/params";
-import { cellScene } from "../notebook/scene";
-import { column, headDistance, times } from "../notebook/sim";
-import type { SolverPreset, Trajectory } from "../protocol";
+import type { Cell } from "../../notebook/cell";
+import { button, fieldset, numberControl, toggleControl } from "../../notebook/controls";
+import { equation, para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene } from "../../notebook/scene";
+import { column, headDistance, times } from "../../notebook/sim";
+import type { SolverPreset, Trajectory } from "../../protocol";
 
 const NOW = 0x4cc9f0, DEFAULTS = 0xbcbcbc;
 
