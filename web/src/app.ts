@@ -18,6 +18,8 @@ export interface FishApp {
   readonly cells: Record<string, unknown>;
   /** mount cell `id` now if it has not yet, and resolve with its api (undefined if hidden) */
   cell(id: string): Promise<unknown>;
+  /** requests the page's client has sent, by type (WorkerClient.sent) */
+  readonly requests: WorkerClient["sent"];
   plots: PlotHub;
   url: UrlState;
   /** this browser's Python snapshot (worker/snapshot.ts), once the page has kept it in idle time */

@@ -145,6 +145,8 @@ export class WorkerClient {
   pythonStart: PythonStart | null = null;
   /** the current worker's interrupt buffer (cross-origin isolated pages only): 2 = SIGINT */
   private interruptBuffer: Int32Array | null = null;
+  /** requests sent so far, by type (resends included): window.fishApp.requests, for tests */
+  readonly sent: Partial<Record<RequestType, number>> = {};
 
   /** `makeWorker(name)`: a new worker with that name (it holds a Web Lock of the name
    * while it lives; see worker/alive.ts). */
@@ -183,6 +185,7 @@ export class WorkerClient {
   private send<T extends RequestType>(body: RequestBody<T> & { type: T }, resends: number): Promise<ResultMap[T]> {
     if (this.closed) return Promise.reject(this.closed);
     const id = this.nextId++;
+    this.sent[body.type] = (this.sent[body.type] ?? 0) + 1;
     return new Promise<ResultMap[T]>((resolve, reject) => {
       const retry = (e: Error): void => {
         if (e instanceof WorkerDiedError && resends > 0 && !this.closed) this.send(body, resends - 1).then(resolve, reject);

@@ -71,7 +71,7 @@ const springs = (): SwimApi => {
   return s;
 };
 const app: FishApp = {
-  client, url, plots, description: null, trajectory: null, snapshot,
+  client, url, plots, description: null, trajectory: null, snapshot, requests: client.sent,
   // Cells mount as they come near the viewport: this is whatever has mounted so far.
   get cells() { return Object.fromEntries([...notebook.mounted].map(([id, m]) => [id, m.api])); },
   async cell(id) { return (await notebook.mount(id))?.api; },

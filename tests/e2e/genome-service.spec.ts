@@ -1,0 +1,94 @@
+// A genome simulated once (web/src/genome/service.ts): a shared link whose genome was
+// evolved with a changed engine (a softer k; the PhysX-like solver) shows the same
+// fitness in the share, results, brain and race cells, all re-simulated under the link's
+// parameters, and opening the link simulates each (genome, goals) once
+// (window.fishApp.requests counts the requests the page's client sent, by type).
+import type {} from "../../web/src/app";
+import { readFileSync } from "node:fs";
+import { expect, test, type BrowserContext, type Page } from "@playwright/test";
+import { encodeLink } from "../../web/src/features/share/link";
+import { fmt } from "../../web/src/notebook/params";
+import { openNotebook, openSharedNotebook, showCell } from "./notebook-helpers";
+import { waitAttr } from "./wait";
+
+test.describe.configure({ mode: "serial" });
+
+let context: BrowserContext;
+let page: Page;
+
+test.beforeAll(async ({ browser }) => {
+  ({ context, page } = await openSharedNotebook(browser, { width: 1366, height: 900 }));
+});
+
+test.afterAll(async () => { await context.close(); });
+
+interface GenomeFile { groups: string[]; values: number[] }
+const exp1 = JSON.parse(readFileSync("public/genomes/exp1.json", "utf8")) as GenomeFile;
+type Params = Record<string, number>;
+
+/** The genome's fitness under `params`, from pysim (in the first page: not counted). */
+async function fitnessUnder(params: Params): Promise<{ fitness: number; perGoal: number[] }> {
+  return page.evaluate(async ({ genome, groups, params }) => {
+    const a = await window.fishApp.client.request({ type: "genome.analyse", genome, groups, params, fitness: null });
+    return { fitness: a.fitness, perGoal: a.perGoal };
+  }, { genome: exp1.values, groups: exp1.groups, params });
+}
+
+/** Cells that do not show the genome are hidden: their own simulations are not counted. */
+const HIDE = "fish,springs,water,code";
+const GALLERY = 3; // public/genomes/index.json: the share cell simulates each in idle time
+
+for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solver", { substeps: 1, integrator: 1 }]] as const) {
+  test(`a shared genome evolved with ${name}: one fitness in share, results, brain and race; one simulate per (genome, goals)`, async () => {
+    const want = await fitnessUnder(params);
+    const token = encodeLink({
+      config: { optimiser: "hybrid", groups: exp1.groups, population: 50, iterations: 500, seed: 1, params },
+      best: { genome: exp1.values, fitness: want.fitness, perGoal: want.perGoal },
+    });
+    const other = await context.newPage();
+    await openNotebook(other, `?run=${token}&hide=${HIDE}`);
+    const share = other.locator("#cell-share");
+    await waitAttr(share.locator(".share-check"), "data-match", "true", "the shared genome re-simulated to its fitness");
+    await expect(share.locator(".share-check")).toContainText(`re-simulated fitness ${fmt(want.fitness)}`);
+
+    for (const id of ["evolution", "results", "brain"]) await showCell(other.locator(`#cell-${id}`));
+    await waitAttr(other.locator("#cell-results .widget"), "data-shown", "shared link", "the results cell showing the link's genome");
+    const brain = other.locator("#cell-brain");
+    await expect(brain.locator(".genome-source")).toContainText("shared link");
+    await expect(brain.locator(".cell-status")).toContainText(`fitness towards goal 1: ${fmt(want.perGoal[0]!)}`);
+    await waitAttr(share.locator(".widget"), "data-gallery", String(GALLERY), "the gallery simulated");
+    const seen = await other.evaluate(() => {
+      const results = window.fishApp.cells["results"] as { analysis: { fitness: number; perGoal: number[] } };
+      const brainApi = window.fishApp.cells["brain"] as { last(): { fitness: Float64Array } };
+      const evolution = window.fishApp.cells["evolution"] as { replay: { trajectory: { fitness: Float64Array } | null } };
+      return {
+        results: results.analysis.fitness, resultsGoal0: results.analysis.perGoal[0],
+        brainGoal0: brainApi.last().fitness[0],
+        evolution: Array.from(evolution.replay.trajectory?.fitness ?? []).reduce((x, y) => x * y, 1),
+        requests: { ...window.fishApp.requests },
+      };
+    });
+    console.log(`opening a link (${name}): requests sent ${JSON.stringify(seen.requests)}`);
+    expect(seen.results).toBe(want.fitness);
+    expect(seen.resultsGoal0).toBe(want.perGoal[0]);
+    expect(seen.brainGoal0).toBeCloseTo(want.perGoal[0]!, 6);
+    expect(seen.evolution / want.fitness).toBeCloseTo(1, 12);
+    // the link's genome towards the 4 goals (share, results, evolution) and towards the
+    // brain's goal: one simulate each; its analysis once; the gallery's own
+    expect(seen.requests.simulate).toBe(GALLERY + 2);
+    expect(seen.requests["genome.analyse"]).toBe(1);
+
+    // the race re-simulates it (pysim.api.race) to the same fitness, verified
+    const race = other.locator("#cell-race");
+    await showCell(race);
+    await race.locator('input[name="race-link"]').fill(`http://localhost/?run=${token}`);
+    await race.locator('button[name="race-add-link"]').click();
+    await expect(race.locator(".widget")).toHaveAttribute("data-entries", "1");
+    await race.locator('button[name="race-start"]').click();
+    const row = race.locator("table.race-lineup tbody tr");
+    await expect(row).toHaveCount(1);
+    await expect(row.locator("td").nth(2)).toHaveText(fmt(want.fitness));
+    await expect(row.locator("td").last()).toHaveText("yes");
+    await other.close();
+  });
+}
