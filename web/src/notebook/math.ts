@@ -47,24 +47,31 @@ function inline(tex: string): string {
 }
 
 /**
- * A paragraph from a small template: text with $…$ for inline maths. The text is
- * ours (not user input), but it is escaped anyway.
+ * A paragraph from a small template: text with $…$ for inline maths and `…` for code
+ * (a name the student types, shown as <code>). The text is ours (not user input), but
+ * it is escaped anyway: markup in it shows as text, never as tags.
  */
 export function para(text: string): HTMLParagraphElement {
   const p = document.createElement("p");
-  const parts = text.split(/(\$[^$]+\$)/);
+  const parts = text.split(/(\$[^$]+\$|`[^`]+`)/);
   const isMath = (part: string): boolean => part.startsWith("$") && part.endsWith("$") && part.length > 2;
-  if (!parts.some(isMath)) {
-    p.textContent = text;
-    return p;
-  }
-  p.textContent = text;
+  p.append(...parts.map((part) => (isCode(part) ? codeSpan(part) : part)));
+  if (!parts.some(isMath)) return p;
   p.classList.add("tex-pending");
   typesetLater(() => {
-    p.innerHTML = parts.map((part) => (isMath(part) ? inline(part.slice(1, -1)) : escapeHtml(part))).join("");
+    p.innerHTML = parts.map((part) => (isMath(part) ? inline(part.slice(1, -1))
+      : isCode(part) ? `<code>${escapeHtml(part.slice(1, -1))}</code>` : escapeHtml(part))).join("");
     p.classList.remove("tex-pending");
   });
   return p;
+}
+
+const isCode = (part: string): boolean => part.startsWith("`") && part.endsWith("`") && part.length > 2;
+
+function codeSpan(part: string): HTMLElement {
+  const c = document.createElement("code");
+  c.textContent = part.slice(1, -1);
+  return c;
 }
 
 function escapeHtml(s: string): string {
