@@ -3,6 +3,7 @@
 import "./style.css";
 import type { FishApp } from "./app";
 import { client } from "./early";
+import { GenomeService } from "./genome/service";
 import { buildNotebook, showUrlProblems } from "./notebook/layout";
 import { createEventHub } from "./notebook/events";
 import { idleAfter } from "./notebook/idle";
@@ -48,6 +49,7 @@ const params = description.then((d) => new ParamTable(d.params));
 params.catch(() => {});
 const plots = new PlotHub();
 const events = createEventHub();
+const genomes = new GenomeService(client);
 
 // Resolved once body[data-ready] is set; cells' idle() work waits for it.
 let pageIsReady!: () => void;
@@ -60,7 +62,7 @@ plots.holdUntil(idle());
 // The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).
 void idle().then(() => { pagePool(client).start(); });
 
-const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
+const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, genomes, description, params, url, plots, events, idle });
 // A lesson link (?lock=, ?run=): locked controls and "Reset to the lesson".
 startLesson({ url, description, events, notebook: $<HTMLElement>("#notebook"), header, mount: (id) => notebook.mount(id) });
 

@@ -7,10 +7,14 @@
 // is ready: prose and equations show while the engine loads; anything that needs pysim
 // awaits `ctx.description`. Work nobody looks at yet waits for `ctx.idle()`.
 import type { WorkerClient } from "../client";
-import type { Description, Trajectory } from "../protocol";
+import type { GenomeService } from "../genome/service";
+import type { Description } from "../protocol";
 import type { PlotHub } from "../plot/hub";
 import type { UrlState } from "../url/state";
+import type { EventHub } from "./events";
 import type { ParamTable } from "./params";
+
+export type { EventHub, NotebookEvents, SharedGenome } from "./events";
 
 /** The areas of a cell's frame. Teacher mode may hide `prose` and `controls`. */
 export interface CellParts {
@@ -26,32 +30,10 @@ export interface CellParts {
   status: HTMLElement;
 }
 
-/** A genome some cell has and others may show (the brain replays it; results use it). */
-export interface SharedGenome {
-  genome: number[];
-  groups: string[];
-  fitness: number | null;
-  /** where it came from, shown to the user ("random weights", "evolution run-1, iteration 40") */
-  label: string;
-}
-
-/** Typed notebook-wide events: a cell publishes, others listen. Add events here. */
-export interface NotebookEvents {
-  /** a genome to replay (evolution's current best, a gallery pick, a shared link) */
-  genome: SharedGenome;
-  /** a trajectory a cell has just simulated (cell id and the trajectory) */
-  trajectory: { cell: string; trajectory: Trajectory };
-}
-
-export interface EventHub {
-  on<K extends keyof NotebookEvents>(name: K, f: (v: NotebookEvents[K]) => void): () => void;
-  emit<K extends keyof NotebookEvents>(name: K, v: NotebookEvents[K]): void;
-  /** the last value emitted for `name`, if any (a cell mounted later can catch up) */
-  last<K extends keyof NotebookEvents>(name: K): NotebookEvents[K] | undefined;
-}
-
 export interface CellContext {
   client: WorkerClient;
+  /** a genome's trajectory and analysis, simulated once for every cell that shows it */
+  genomes: GenomeService;
   /** pysim's describe(), once Python is ready (rejects if start-up failed) */
   description: Promise<Description>;
   /** the parameter table from the same describe() (names, units, ranges, paper|choice) */

@@ -5,7 +5,6 @@
 // evolution cell's configuration (and genome) from the link, or else the configuration
 // the evolution cell started with.
 import type { Description, EvolutionConfig } from "../protocol";
-import "../features/evolution/events";
 import { decodeLink } from "../features/share/link";
 import { lockableNames, LOCK_GROUPS, type FieldName, type UrlState } from "../url/state";
 import type { EventHub } from "./cell";

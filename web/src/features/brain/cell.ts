@@ -104,9 +104,8 @@ export const brainCell: Cell = {
       status.classList.remove("is-error");
       replayButton.disabled = true;
       try {
-        const t = await ctx.client.request({
-          type: "simulate", req: { source: { kind: "genome", genome: current.genome, groups: current.groups, goals: [Number(goal.value)] } },
-        });
+        // under the genome's own engine parameters (a link's changed k, water or solver)
+        const t = await ctx.genomes.trajectory(current, [Number(goal.value)]);
         last = t;
         view.setTrajectory(t);
         view.player.play();

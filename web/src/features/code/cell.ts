@@ -8,7 +8,6 @@
 // isolated, and otherwise ends the worker (the page replaces it, as after a crash).
 import { PythonError, UserCodeError, WorkerDiedError, problemText } from "../../client";
 import "./code.css";
-import "./events";
 import { decodeCode, encodeCode } from "./link";
 import type { Cell } from "../../notebook/cell";
 import { el, namedButton } from "../../notebook/dom";
@@ -35,7 +34,7 @@ export const codeCell: Cell = {
   eager: (url) => Boolean(url.get("code")),
   async mount({ prose, widget, status }, ctx) {
     prose.append(
-      para("Write the fish's brain or its reward yourself, in Python. <code>drive(t, obs)</code> gets the time (s) and the network's inputs (SPEC §6, by name) and returns three values $z \\in [-1, 1]$, one per spring pair. <code>fitness(trace)</code> gets one trial's recorded quantities (head position, distances, $f_D$, $f_T$, joint angles, spring forces) and returns a number; the evolution cell can use it in place of eq. 10."),
+      para("Write the fish's brain or its reward yourself, in Python. `drive(t, obs)` gets the time (s) and the network's inputs (SPEC §6, by name) and returns three values $z \\in [-1, 1]$, one per spring pair. `fitness(trace)` gets one trial's recorded quantities (head position, distances, $f_D$, $f_T$, joint angles, spring forces) and returns a number; the evolution cell can use it in place of eq. 10."),
       para("Reward only speed, only facing the goal, or punish bending, and watch what evolves: an optimiser finds whatever your fitness pays for, including what you did not mean (“specification gaming”)."),
     );
     const tabs = el("div", "code-tabs");

@@ -1,5 +1,5 @@
-// The Python cell's notebook events (added to notebook/cell.ts's NotebookEvents by
-// declaration merging, as web/src/evolution/events.ts does).
+// What the Python cell publishes and takes (the "fitnessCode" and "showCode" events of
+// the notebook's event map, web/src/notebook/events.ts).
 import type { CodeEntry } from "../../protocol";
 
 /** The student's fitness, once it has been run (checked) in the Python cell. */
@@ -9,11 +9,5 @@ export interface FitnessCode {
   slowdown: number | null;
 }
 
-declare module "../../notebook/cell" {
-  interface NotebookEvents {
-    /** published by the Python cell after the user ran a fitness(trace) */
-    fitnessCode: FitnessCode;
-    /** asks the Python cell to show code (a run file or link brought it); it is not run */
-    showCode: { entry: CodeEntry; code: string; from: string };
-  }
-}
+/** Code for the Python cell to show (a run file or link brought it); it is not run. */
+export interface ShowCode { entry: CodeEntry; code: string; from: string }

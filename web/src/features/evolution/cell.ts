@@ -13,7 +13,6 @@ import { FitnessChart } from "./chart";
 import { RunComparison } from "./compare";
 import type { LoadRequest } from "./events";
 import "./evolution.css";
-import "../code/events";
 import { ConfigForm } from "./form";
 import { EvolutionSession, type SessionState } from "./session";
 import { pagePool } from "./pool";
@@ -76,7 +75,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   controls.append(buttons);
 
   const d: Description = await ctx.description;
-  const replay = new ReplayScene(view, d, ctx.client, (e) => ctx.report(e));
+  const replay = new ReplayScene(view, d, ctx.genomes, (e) => ctx.report(e));
   const session = new EvolutionSession(ctx.client);
   storageProblem().then((problem) => {
     if (problem) { session.writer.disable(problem); storage.off(problem); }

@@ -1,5 +1,5 @@
-// The notebook events the evolution, results and share cells exchange (added to
-// notebook/cell.ts's NotebookEvents by declaration merging, so that file stays as is).
+// What the evolution cell publishes and takes (the "run" and "load" events of the
+// notebook's event map, web/src/notebook/events.ts).
 import type { BestGenome, EvolutionConfig, EvolutionState, Json, RunSummary } from "../../protocol";
 import type { SharedRun } from "../share/link";
 
@@ -17,19 +17,3 @@ export interface RunSnapshot {
 export type LoadRequest =
   | { kind: "link"; run: SharedRun }
   | { kind: "runFile"; file: Json; summary: RunSummary; label: string };
-
-declare module "../../notebook/cell" {
-  interface NotebookEvents {
-    /** published by the evolution cell whenever its configuration or best changes */
-    run: RunSnapshot;
-    /** asks the evolution cell to take a link's configuration or an imported run file */
-    load: LoadRequest;
-  }
-  interface SharedGenome {
-    /** engine parameter overrides the genome was evolved with (pysim names) */
-    params?: { [name: string]: number | string | boolean };
-    perGoal?: number[] | null;
-    /** evolved with a student's fitness (the Python cell): `fitness` is of this code */
-    fitnessCode?: string;
-  }
-}

@@ -1,7 +1,7 @@
 // The evolution cell's scene: the current best swims towards the four goals at once
 // (one fish per goal, seen from above), looping, while the evolution goes on. A new
 // best replaces the replay; simulations never pile up (only the latest is waited for).
-import type { WorkerClient } from "../../client";
+import type { GenomeService } from "../../genome/service";
 import type { BestGenome, Description, EvolutionConfig, Trajectory } from "../../protocol";
 import type { FishView } from "../../render/view";
 
@@ -12,7 +12,7 @@ export class ReplayScene {
   private next: { best: BestGenome; config: EvolutionConfig } | null = null;
 
   constructor(private readonly view: FishView, private readonly d: Description,
-    private readonly client: WorkerClient, private readonly report: (e: unknown) => void) {
+    private readonly genomes: GenomeService, private readonly report: (e: unknown) => void) {
     view.setModel(d.model);
     view.follow = false;
     overview(view, d);
@@ -37,10 +37,7 @@ export class ReplayScene {
       const { best, config } = this.next;
       this.next = null;
       try {
-        const t = await this.client.request({
-          type: "simulate",
-          req: { source: { kind: "genome", genome: best.genome, groups: config.groups, goals: [0, 1, 2, 3] }, params: config.params ?? {} },
-        });
+        const t = await this.genomes.trajectory({ genome: best.genome, groups: config.groups, params: config.params });
         if (this.next) continue; // a newer best arrived meanwhile
         this.trajectory = t;
         this.view.setTrajectory(t);

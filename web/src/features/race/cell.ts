@@ -11,7 +11,6 @@ import { para } from "../../notebook/math";
 import { fmt } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
 import type { Description, RaceScore, Trajectory } from "../../protocol";
-import "../evolution/events";
 import "./race.css";
 import { RACER_COLOURS, RaceOverlay, css, type Lane } from "./overlay";
 import { checkedFile, classLines, fromGenome, fromLink, type BadLine, type Entry } from "./sources";
@@ -170,7 +169,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
 
   // ---------------------------------------------------------------- sources
   let gallery: GalleryEntry[] = [];
-  const galleryReady = ctx.idle().then(() => loadGallery(ctx.client)).then(({ entries: list, problems }) => {
+  const galleryReady = ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries: list, problems }) => {
     gallery = list;
     gallerySel.replaceChildren(...list.map((g, i) => new Option(g.title, String(i))));
     if (problems.length) say(`Gallery: ${problems.join("; ")}`);

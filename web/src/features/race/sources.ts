@@ -5,7 +5,6 @@
 import type { WorkerClient } from "../../client";
 import type { SharedGenome } from "../../notebook/cell";
 import type { Description, FileSummary, Json, Racer } from "../../protocol";
-import "../evolution/events";
 import { LinkError, decodeLink } from "../share/link";
 import { SCHEMA } from "../../url/state";
 

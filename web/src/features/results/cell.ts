@@ -12,7 +12,6 @@ import { fmt } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
 import type { Description, GenomeAnalysis, Trajectory } from "../../protocol";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
-import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { claimsTable } from "./claims";
@@ -110,7 +109,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   // ---------------------------------------------------------------- a genome arrives
   // firstSight: the gallery's exp-3 genome shown until another comes (not published to
   // the notebook: the brain and the share link keep to what the user picked)
-  interface Item { g: SharedGenome; firstSight: boolean; simulate: (() => Promise<Trajectory>) | undefined }
+  interface Item { g: SharedGenome; firstSight: boolean }
   let next: Item | null = null;
   let busy = false;
   let shown: SharedGenome | null = null;
@@ -128,12 +127,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       const g = item.g;
       if (g.label.startsWith("evolution")) lastEvolution = performance.now();
       try {
-        const params = g.params ?? {};
-        const t = item.simulate ? await item.simulate() : await ctx.client.request({
-          type: "simulate",
-          req: { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params },
-        });
-        const a = await ctx.client.request({ type: "genome.analyse", genome: g.genome, groups: g.groups, params, fitness: g.fitness });
+        const t = await ctx.genomes.trajectory(g);
+        const a = await ctx.genomes.analysis(g, g.fitness);
         if (next) continue; // a newer genome came meanwhile
         trajectory = t;
         analysis = a;
@@ -158,8 +153,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     }
     busy = false;
   };
-  const take = (g: SharedGenome, firstSight = false, simulate?: () => Promise<Trajectory>): void => {
-    next = { g, firstSight, simulate };
+  const take = (g: SharedGenome, firstSight = false): void => {
+    next = { g, firstSight };
     status.classList.remove("is-error");
     status.textContent = "";
     if (!busy) void drain();
@@ -185,11 +180,11 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   // ---------------------------------------------------------------- first sight
   // In idle time after ready (ctx.idle): the gallery (shared with cell 8, loaded once)
   // and the best experiment-3 genome, unless a genome came meanwhile.
-  const firstSight = ctx.idle().then(() => loadGallery(ctx.client)).then(({ entries }) => {
+  const firstSight = ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries }) => {
     fillStrip(strip, entries, (e) => ctx.events.emit("genome", galleryGenome(e)));
     const best = entries.filter((e) => e.experiment === 3)
       .reduce<GalleryEntry | null>((b, e) => (b === null || (e.genome.fitness ?? 0) > (b.genome.fitness ?? 0) ? e : b), null);
-    if (best && !shown && !next && !busy && !ctx.events.last("genome")) take(galleryGenome(best), true, () => best.simulate());
+    if (best && !shown && !next && !busy && !ctx.events.last("genome")) take(galleryGenome(best), true);
   }).catch((e: unknown) => ctx.report(e));
 
   return {

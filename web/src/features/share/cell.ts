@@ -10,7 +10,6 @@ import { para } from "../../notebook/math";
 import { fmt } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
 import type { Description, Trajectory } from "../../protocol";
-import "../evolution/events";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { download, exportRunFile, readJsonFile } from "./files";
@@ -82,7 +81,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const verify = async (g: SharedGenome): Promise<void> => {
     check.className = "share-check";
     check.textContent = "Re-simulating the genome…";
-    const a = await ctx.client.request({ type: "genome.analyse", genome: g.genome, groups: g.groups, params: g.params ?? {}, fitness: g.fitness });
+    const a = await ctx.genomes.analysis(g, g.fitness);
     const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
     const diff = a.fitnessRelDiff === null ? "" : ` (relative difference ${a.fitnessRelDiff.toExponential(1)})`;
     const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? "matches" : "does NOT match"}${diff}`;
@@ -90,9 +89,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     check.dataset["match"] = String(a.fitnessMatches);
     check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;
   };
-  const sim = (g: SharedGenome): Promise<Trajectory> => ctx.client.request({
-    type: "simulate", req: { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params: g.params ?? {} },
-  });
+  const sim = (g: SharedGenome): Promise<Trajectory> => ctx.genomes.trajectory(g);
 
   // ---------------------------------------------------------------- opening a link
   const linkText = ctx.url.get("run");
@@ -209,7 +206,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     check.textContent = `${g.label}: fitness ${fmt(simulated)} (stored ${e.genome.fitness === null ? "none" : fmt(e.genome.fitness)}).`;
     widget.dataset["playing"] = e.file;
   };
-  const galleryReady = ctx.idle().then(() => loadGallery(ctx.client)).then(async ({ entries, problems }) => {
+  const galleryReady = ctx.idle().then(() => loadGallery(ctx.genomes)).then(async ({ entries, problems }) => {
     gallery = entries;
     galleryBox.replaceChildren();
     for (const e of entries) {

@@ -2,9 +2,9 @@
 // files (pysim/files.py). Each is fetched and validated by pysim (file.check); it is
 // simulated towards the 4 goals when picked, or in idle time after the page is ready
 // (simulateAll), never before: nothing the page needs at ready waits for the gallery.
-// It is loaded once per worker client: the results cell (its first-sight fish and strip)
+// It is loaded once per genome service (one per page): the results cell (its first-sight fish and strip)
 // and the share cell (cell 8) get the same entries, so each simulates once.
-import type { WorkerClient } from "../../client";
+import type { GenomeService } from "../../genome/service";
 import type { FileSummary, Json, Trajectory } from "../../protocol";
 
 export interface GalleryEntry {
@@ -14,7 +14,7 @@ export interface GalleryEntry {
   genome: Extract<FileSummary, { kind: "genome" }>;
   /** the 4-goal trajectory once simulated (null before) */
   trajectory: Trajectory | null;
-  /** simulate once (later calls share the first); resolves with the trajectory */
+  /** the trajectory towards the 4 goals, simulated once by the genome service */
   simulate(): Promise<Trajectory>;
 }
 
@@ -26,19 +26,19 @@ export interface GalleryLoad {
 
 const base = (): string => `${import.meta.env.BASE_URL}genomes/`;
 
-const loads = new WeakMap<WorkerClient, Promise<GalleryLoad>>();
+const loads = new WeakMap<GenomeService, Promise<GalleryLoad>>();
 
-/** The gallery, fetched and checked once per client (later calls share the first). */
-export function loadGallery(client: WorkerClient): Promise<GalleryLoad> {
-  let p = loads.get(client);
+/** The gallery, fetched and checked once per page (later calls share the first). */
+export function loadGallery(genomes: GenomeService): Promise<GalleryLoad> {
+  let p = loads.get(genomes);
   if (!p) {
-    p = fetchGallery(client);
-    loads.set(client, p);
+    p = fetchGallery(genomes);
+    loads.set(genomes, p);
   }
   return p;
 }
 
-async function fetchGallery(client: WorkerClient): Promise<GalleryLoad> {
+async function fetchGallery(genomes: GenomeService): Promise<GalleryLoad> {
   const problems: string[] = [];
   let index: unknown;
   try {
@@ -61,17 +61,14 @@ async function fetchGallery(client: WorkerClient): Promise<GalleryLoad> {
       const r = await fetch(base() + it.file);
       if (!r.ok) throw new Error(`HTTP ${r.status}`);
       const json = (await r.json()) as Json;
-      const s = await client.request({ type: "file.check", file: json });
+      const s = await genomes.client.request({ type: "file.check", file: json });
       if (s.kind !== "genome") throw new Error("expected a pysim-genome file");
       // the gallery is the paper's: a genome evolved with a student's fitness never enters it
       if (s.fitnessCode !== undefined) throw new Error("custom_fitness: allowed only genomes evolved with the paper's fitness (SPEC §9)");
-      let pending: Promise<Trajectory> | null = null;
       const entry: GalleryEntry = {
         file: it.file, title: typeof it.title === "string" ? it.title : it.file,
         experiment: s.experiment, genome: s, trajectory: null,
-        simulate: () => (pending ??= client.request({
-          type: "simulate", req: { source: { kind: "genome", genome: s.genome, groups: s.groups, goals: [0, 1, 2, 3] }, params: s.params },
-        }).then((t) => (entry.trajectory = t), (e: unknown) => { pending = null; throw e; })),
+        simulate: () => genomes.trajectory(s).then((t) => (entry.trajectory = t)), // once: the service keeps it
       };
       entries.push(entry);
     } catch (e) {
