@@ -3,16 +3,17 @@
 import "./style.css";
 import type { FishApp } from "./app";
 import { client } from "./early";
+import { GenomeService } from "./genome/service";
 import { buildNotebook, showUrlProblems } from "./notebook/layout";
 import { createEventHub } from "./notebook/events";
 import { idleAfter } from "./notebook/idle";
 import { startLesson } from "./notebook/lesson";
 import { ParamTable } from "./notebook/params";
 import { openScenes } from "./notebook/scene";
-import { CELLS, CELL_IDS } from "./notebook/registry";
+import { CELLS, CELL_IDS } from "./registry";
 import { keepForNextVisit } from "./offline";
 import { PlotHub } from "./plot/hub";
-import { pagePool } from "./evolution/pool";
+import { pagePool } from "./features/evolution/pool";
 import type { Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
 import { showError, showStage, watchDeaths } from "./ui/loading";
@@ -48,6 +49,7 @@ const params = description.then((d) => new ParamTable(d.params));
 params.catch(() => {});
 const plots = new PlotHub();
 const events = createEventHub();
+const genomes = new GenomeService(client);
 
 // Resolved once body[data-ready] is set; cells' idle() work waits for it.
 let pageIsReady!: () => void;
@@ -60,7 +62,7 @@ plots.holdUntil(idle());
 // The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).
 void idle().then(() => { pagePool(client).start(); });
 
-const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, description, params, url, plots, events, idle });
+const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, genomes, description, params, url, plots, events, idle });
 // A lesson link (?lock=, ?run=): locked controls and "Reset to the lesson".
 startLesson({ url, description, events, notebook: $<HTMLElement>("#notebook"), header, mount: (id) => notebook.mount(id) });
 
@@ -71,7 +73,7 @@ const springs = (): SwimApi => {
   return s;
 };
 const app: FishApp = {
-  client, url, plots, description: null, trajectory: null, snapshot,
+  client, url, plots, description: null, trajectory: null, snapshot, requests: client.sent,
   // Cells mount as they come near the viewport: this is whatever has mounted so far.
   get cells() { return Object.fromEntries([...notebook.mounted].map(([id, m]) => [id, m.api])); },
   async cell(id) { return (await notebook.mount(id))?.api; },

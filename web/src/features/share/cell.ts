@@ -1,0 +1,259 @@
+// Cell 7, Share and save: "Copy link" (the URL carries the configuration, seed and best
+// genome; share/link.ts), opening such a link (restores the configuration, re-simulates
+// the genome and says whether its fitness matches the stored one), export and import of
+// run and genome files (validated by pysim.files), and a gallery of pre-evolved genomes
+// that plays at once. Bad links and files show pysim's or the decoder's message; what the
+// page had stays.
+import { problemText } from "../../client";
+import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
+import { para } from "../../notebook/math";
+import { fmt } from "../../notebook/params";
+import { cellScene } from "../../notebook/scene";
+import type { Description, Trajectory } from "../../protocol";
+import "../evolution/evolution.css";
+import { overview } from "../evolution/replay";
+import { download, exportRunFile, readJsonFile } from "./files";
+import { loadGallery, simulateAll, type GalleryEntry } from "./gallery";
+import { decodeLink, encodeLink, sharedBest } from "./link";
+import { el, namedButton } from "../../notebook/dom";
+import { LOCK_GROUPS, SCHEMA, lockableNames } from "../../url/state";
+
+export const shareCell: Cell = {
+  id: "share",
+  title: "Share and save",
+  covers: "links, run files, gallery",
+  // A shared link (?run=) is opened by this cell, wherever it is on the page.
+  eager: (url) => Boolean(url.get("run")),
+  mount(parts, ctx) {
+    parts.prose.append(
+      para("A link carries the whole configuration (genes, optimiser and its parameters, population, iterations, seed, changed engine parameters) and the best genome, compressed. Opening it restores the settings, re-simulates the genome and checks its fitness against the stored one."),
+      para("Run files (pysim-run) hold everything needed to continue a run; genome files (pysim-genome) hold one genome. Both are the files of the command line: python -m pysim replay FILE plays them."),
+    );
+    return mountWidget(parts, ctx);
+  },
+};
+
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
+  const { widget, controls } = parts;
+  const message = el("div", "share-message");
+  message.setAttribute("role", "alert");
+  const check = el("p", "share-check");
+  check.setAttribute("role", "status");
+  const galleryBox = el("div", "gallery");
+  galleryBox.textContent = "Loading the gallery…";
+  const { view } = cellScene(widget);
+  widget.prepend(message, check);
+  widget.append(galleryBox);
+
+  const copy = namedButton("Copy link", "copy");
+  const linkField = document.createElement("input");
+  linkField.className = "share-link";
+  linkField.readOnly = true;
+  linkField.name = "link";
+  linkField.placeholder = "the link appears here";
+  const exportRun = namedButton("Export run file", "export-run");
+  const exportGenome = namedButton("Export genome file", "export-genome");
+  const importInput = document.createElement("input");
+  importInput.type = "file";
+  importInput.accept = ".json,application/json";
+  importInput.name = "import";
+  const importLabel = document.createElement("label");
+  importLabel.append("Import a run or genome file ", importInput);
+  const row = el("div", "button-row");
+  row.append(copy, exportRun, exportGenome);
+  controls.append(row, linkField, importLabel);
+
+  const d: Description = await ctx.description;
+  const lockBox = lockChoices(ctx.url.get("lock"), lockableNames(d));
+  linkField.before(lockBox.el);
+  view.setModel(d.model);
+  view.follow = false;
+  overview(view, d);
+
+  const fail = (text: string): void => { message.textContent = text; };
+  const ok = (): void => { message.textContent = ""; };
+  const play = (t: Trajectory): void => {
+    view.setTrajectory(t);
+    view.player.loop = true;
+    view.player.play();
+  };
+  /** Re-simulate (pysim.analysis) and say whether the stored fitness is matched. */
+  const verify = async (g: SharedGenome): Promise<void> => {
+    check.className = "share-check";
+    check.textContent = "Re-simulating the genome…";
+    const a = await ctx.genomes.analysis(g, g.fitness);
+    const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
+    const diff = a.fitnessRelDiff === null ? "" : ` (relative difference ${a.fitnessRelDiff.toExponential(1)})`;
+    const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? "matches" : "does NOT match"}${diff}`;
+    check.classList.add(a.fitnessMatches === false ? "is-mismatch" : "is-match");
+    check.dataset["match"] = String(a.fitnessMatches);
+    check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;
+  };
+  const sim = (g: SharedGenome): Promise<Trajectory> => ctx.genomes.trajectory(g);
+
+  // ---------------------------------------------------------------- opening a link
+  const linkText = ctx.url.get("run");
+  if (linkText) {
+    try {
+      const run = decodeLink(linkText, d);
+      await ctx.client.request({ type: "evolve.check", config: run.config }); // pysim's ranges
+      ctx.events.emit("load", { kind: "link", run });
+      if (run.best) {
+        const g: SharedGenome = {
+          genome: run.best.genome, groups: run.config.groups, fitness: run.best.fitness,
+          perGoal: run.best.perGoal, params: run.config.params ?? {},
+          label: run.config.fitnessCode === undefined ? "shared link" : "shared link (evolved with YOUR fitness, not the paper's)",
+        };
+        play(await sim(g));
+        await verify(g);
+      }
+    } catch (e) {
+      fail(`This link could not be used: ${problemText(e)}. The page goes on with its own settings.`);
+    }
+  }
+
+  // ---------------------------------------------------------------- copy link
+  copy.addEventListener("click", () => {
+    // The evolution cell's configuration, with the genome shown last (the run's best, a
+    // gallery pick or an imported genome: what the results cell shows) and its groups.
+    const run = ctx.events.last("run");
+    if (!run) { fail("Nothing to share yet: the evolution cell is still loading (or hidden)."); return; }
+    const g = ctx.events.last("genome");
+    const config = g ? { ...run.config, groups: g.groups, params: g.params ?? run.config.params ?? {} } : run.config;
+    const best = g
+      ? { genome: g.genome, fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null }
+      : sharedBest(run.best);
+    const token = encodeLink({ config, best });
+    const q = new URLSearchParams(ctx.url.search());
+    q.set("run", token);
+    const locks = lockBox.chosen();
+    if (locks.length) q.set("lock", SCHEMA.lock.format(locks)); else q.delete("lock");
+    const link = `${location.origin}${location.pathname}?${q.toString()}`;
+    linkField.value = link;
+    linkField.select();
+    ok();
+    navigator.clipboard?.writeText(link).then(
+      () => { check.className = "share-check"; check.textContent = `Link copied (${link.length} characters)${locks.length ? `; it locks ${locks.join(", ")}` : ""}.`; },
+      () => { check.className = "share-check"; check.textContent = "Select the link above and copy it (the browser refused the clipboard)."; },
+    );
+  });
+
+  // ---------------------------------------------------------------- export
+  exportRun.addEventListener("click", () => {
+    exportRunFile(ctx.client, ctx.events.last("run")).then(ok, (e: unknown) => fail(`Export failed: ${problemText(e)}`));
+  });
+  exportGenome.addEventListener("click", () => {
+    void (async () => {
+      const g = ctx.events.last("genome");
+      if (!g) { fail("No genome yet: pick one in the gallery or run an evolution."); return; }
+      const file = await ctx.client.request({
+        type: "genome.file", genome: g.genome, groups: g.groups, params: g.params ?? {},
+        fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null,
+        ...(g.fitnessCode === undefined ? {} : { fitnessCode: g.fitnessCode }), // marked custom_fitness
+      });
+      download("fish-genome.json", file);
+      ok();
+    })().catch((e: unknown) => fail(`Export failed: ${problemText(e)}`));
+  });
+
+  // ---------------------------------------------------------------- import
+  importInput.addEventListener("change", () => {
+    const f = importInput.files?.[0];
+    if (!f) return;
+    void (async () => {
+      const json = await readJsonFile(f);
+      const s = await ctx.client.request({ type: "file.check", file: json });
+      ok();
+      if (s.kind === "run") {
+        ctx.events.emit("load", { kind: "runFile", file: json, summary: s, label: `run file ${f.name}` });
+        check.className = "share-check";
+        check.textContent = `${f.name}: a run at iteration ${s.iteration} of ${s.config.iterations}, taken into the evolution cell.`;
+        if (s.best) play(await sim({ genome: s.best.genome, groups: s.config.groups, fitness: s.best.fitness, params: s.config.params ?? {}, label: f.name }));
+      } else {
+        // a genome evolved with a student's fitness: its stored fitness is not SPEC §9's, so
+        // nothing compares it with the paper's; the label says whose it is
+        const custom = s.fitnessCode !== undefined;
+        const g: SharedGenome = {
+          genome: s.genome, groups: s.groups, fitness: custom ? null : s.fitness, perGoal: custom ? null : s.perGoal, params: s.params,
+          label: custom ? `${f.name} (evolved with YOUR fitness, not the paper's)` : f.name,
+          ...(custom ? { fitnessCode: s.fitnessCode } : {}),
+        };
+        ctx.events.emit("genome", g);
+        play(await sim(g));
+        await verify(g);
+      }
+    })().catch((e: unknown) => fail(`Import refused: ${problemText(e)}. Nothing was changed.`))
+      .finally(() => { importInput.value = ""; });
+  });
+
+  // ---------------------------------------------------------------- gallery
+  // Loaded and simulated in idle time after ready; a pick before its simulation is done
+  // simulates it then. data-gallery = how many entries play at once (all simulated).
+  let gallery: GalleryEntry[] = [];
+  let picked: GalleryEntry | null = null;
+  const pick = async (e: GalleryEntry): Promise<void> => {
+    picked = e;
+    const t = e.trajectory ?? await e.simulate();
+    if (picked !== e) return; // another pick came meanwhile
+    play(t);
+    const g: SharedGenome = {
+      genome: e.genome.genome, groups: e.genome.groups, fitness: e.genome.fitness, perGoal: e.genome.perGoal,
+      params: e.genome.params, label: `gallery: ${e.title}`,
+    };
+    ctx.events.emit("genome", g);
+    const simulated = Array.from(t.fitness).reduce((x, y) => x * y, 1);
+    check.className = "share-check";
+    check.textContent = `${g.label}: fitness ${fmt(simulated)} (stored ${e.genome.fitness === null ? "none" : fmt(e.genome.fitness)}).`;
+    widget.dataset["playing"] = e.file;
+  };
+  const galleryReady = ctx.idle().then(() => loadGallery(ctx.genomes)).then(async ({ entries, problems }) => {
+    gallery = entries;
+    galleryBox.replaceChildren();
+    for (const e of entries) {
+      const b = namedButton("", `gallery-${e.file.replace(/\.json$/, "")}`);
+      const title = document.createElement("strong");
+      title.textContent = e.title;
+      const sub = document.createElement("small");
+      sub.textContent = `${e.genome.groups.join(" + ")}; fitness ${e.genome.fitness === null ? "–" : fmt(e.genome.fitness)}`;
+      b.append(title, sub);
+      b.addEventListener("click", () => { pick(e).catch((err: unknown) => fail(`Gallery: ${problemText(err)}`)); });
+      galleryBox.append(b);
+    }
+    if (problems.length) fail(`Gallery: ${problems.join("; ")}`);
+    if (!entries.length && !problems.length) galleryBox.textContent = "The gallery is empty.";
+    await simulateAll(entries, () => ctx.idle());
+    widget.dataset["gallery"] = String(entries.length);
+  }).catch((e: unknown) => fail(`Gallery: ${problemText(e)}`));
+
+  return {
+    api: { view, get gallery() { return gallery; }, galleryReady },
+    dispose() { view.dispose(); },
+  };
+}
+
+/**
+ * "Lock in the link": a checkbox per lock group (url/state.ts LOCK_GROUPS), and one per
+ * other name the page's own link locks (one of pysim's `known` names, such as k), checked
+ * as the page's ?lock= has them. The copied link carries the checked ones as ?lock=.
+ */
+function lockChoices(current: readonly string[], known: readonly string[]): { el: HTMLElement; chosen(): string[] } {
+  const box = document.createElement("fieldset");
+  box.className = "share-locks";
+  const legend = document.createElement("legend");
+  legend.textContent = "Lock in the link (a lesson: students see them locked; “Reset to the lesson” goes back to the link)";
+  box.append(legend);
+  const names = [...Object.keys(LOCK_GROUPS), ...current.filter((n) => !(n in LOCK_GROUPS) && known.includes(n))];
+  const boxes = names.map((n) => {
+    const label = document.createElement("label");
+    const cb = document.createElement("input");
+    cb.type = "checkbox";
+    cb.name = `lock-${n}`;
+    cb.value = n;
+    cb.checked = current.includes(n);
+    label.title = n in LOCK_GROUPS ? LOCK_GROUPS[n as keyof typeof LOCK_GROUPS] : `pysim's ${n}`;
+    label.append(cb, ` ${n} `);
+    box.append(label);
+    return cb;
+  });
+  return { el: box, chosen: () => boxes.filter((b) => b.checked).map((b) => b.value) };
+}

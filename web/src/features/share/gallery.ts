@@ -1,0 +1,87 @@
+// The gallery of pre-evolved genomes: public/genomes/index.json lists pysim-genome
+// files (pysim/files.py). Each is fetched and validated by pysim (file.check); it is
+// simulated towards the 4 goals when picked, or in idle time after the page is ready
+// (simulateAll), never before: nothing the page needs at ready waits for the gallery.
+// It is loaded once per genome service (one per page): the results cell (its first-sight fish and strip)
+// and the share cell (cell 8) get the same entries, so each simulates once.
+import type { GenomeService } from "../../genome/service";
+import type { FileSummary, Json, Trajectory } from "../../protocol";
+
+export interface GalleryEntry {
+  file: string;
+  title: string;
+  experiment: number | null;
+  genome: Extract<FileSummary, { kind: "genome" }>;
+  /** the 4-goal trajectory once simulated (null before) */
+  trajectory: Trajectory | null;
+  /** the trajectory towards the 4 goals, simulated once by the genome service */
+  simulate(): Promise<Trajectory>;
+}
+
+export interface GalleryLoad {
+  entries: GalleryEntry[];
+  /** files that could not be used, with the reason */
+  problems: string[];
+}
+
+const base = (): string => `${import.meta.env.BASE_URL}genomes/`;
+
+const loads = new WeakMap<GenomeService, Promise<GalleryLoad>>();
+
+/** The gallery, fetched and checked once per page (later calls share the first). */
+export function loadGallery(genomes: GenomeService): Promise<GalleryLoad> {
+  let p = loads.get(genomes);
+  if (!p) {
+    p = fetchGallery(genomes);
+    loads.set(genomes, p);
+  }
+  return p;
+}
+
+async function fetchGallery(genomes: GenomeService): Promise<GalleryLoad> {
+  const problems: string[] = [];
+  let index: unknown;
+  try {
+    const r = await fetch(`${base()}index.json`);
+    if (!r.ok) throw new Error(`HTTP ${r.status}`);
+    index = await r.json();
+  } catch (e) {
+    return { entries: [], problems: [`genomes/index.json: cannot be read (${(e as Error).message})`] };
+  }
+  const list = (index as { genomes?: unknown }).genomes;
+  if (!Array.isArray(list)) return { entries: [], problems: ["genomes/index.json: expected {genomes: [...]}"] };
+  const entries: GalleryEntry[] = [];
+  for (const [i, item] of list.entries()) {
+    const it = item as { file?: unknown; title?: unknown; experiment?: unknown };
+    if (typeof it.file !== "string" || !/^[\w.-]+\.json$/.test(it.file)) {
+      problems.push(`genomes/index.json: genomes[${i}].file: expected a file name like exp1.json`);
+      continue;
+    }
+    try {
+      const r = await fetch(base() + it.file);
+      if (!r.ok) throw new Error(`HTTP ${r.status}`);
+      const json = (await r.json()) as Json;
+      const s = await genomes.client.request({ type: "file.check", file: json });
+      if (s.kind !== "genome") throw new Error("expected a pysim-genome file");
+      // the gallery is the paper's: a genome evolved with a student's fitness never enters it
+      if (s.fitnessCode !== undefined) throw new Error("custom_fitness: allowed only genomes evolved with the paper's fitness (SPEC §9)");
+      const entry: GalleryEntry = {
+        file: it.file, title: typeof it.title === "string" ? it.title : it.file,
+        experiment: s.experiment, genome: s, trajectory: null,
+        simulate: () => genomes.trajectory(s).then((t) => (entry.trajectory = t)), // once: the service keeps it
+      };
+      entries.push(entry);
+    } catch (e) {
+      problems.push(`genomes/${it.file}: ${(e as Error).message}`);
+    }
+  }
+  return { entries, problems };
+}
+
+/** Simulate every entry, one per idle period (each waits for `idle`), in list order. */
+export async function simulateAll(entries: GalleryEntry[], idle: () => Promise<void>): Promise<void> {
+  for (const e of entries) {
+    await idle();
+    await e.simulate();
+  }
+}
