@@ -13,10 +13,10 @@ from __future__ import annotations
 import argparse
 import sys
 
-from pysim.drives import Wave
-from pysim.fish import make_fish
-from pysim.model import build_model
-from pysim.rollout import simulate
+from pysim.engine.drives import Wave
+from pysim.engine.fish import make_fish
+from pysim.engine.model import build_model
+from pysim.engine.rollout import simulate
 
 WAVES = [
     (1.0, 3.0, 1.0),

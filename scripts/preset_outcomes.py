@@ -1,7 +1,7 @@
 """What the page's run presets reach: median fitness and how often goal 0 is reached.
 
 Runs `python -m pysim evolve` (CPython, --workers 1, one run at a time) for each preset at
-a fixed reference size and each seed, then replays each run's best (pysim.analysis) for
+a fixed reference size and each seed, then replays each run's best (pysim.results.analysis) for
 the time it reaches goal 0. The page sizes its presets to the device
 (web/src/evolution/estimate.ts); the reference sizes are what they give on the 2-core
 development machine (see README, "Runs sized to the device").
@@ -25,7 +25,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from pysim import analysis, files
+from pysim.results import analysis, files
 
 PRESETS = {"quick": "quick demo (about 1 min)", "five": "5-minute"}
 

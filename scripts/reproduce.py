@@ -11,7 +11,7 @@
    ROOT/docs/runs/summary.csv and summary.md.
    Resumable: a complete run file is kept, a partial one is resumed (also to a larger
    --iterations); a run file made with other settings stops the script (exit 2).
-2. Analyses each run's best genome (pysim.analysis) and writes ROOT/docs/results.md:
+2. Analyses each run's best genome (pysim.results.analysis) and writes ROOT/docs/results.md:
    per-experiment tables and the paper's claims, each marked holds / does not hold.
 3. Copies each experiment's best genome to ROOT/public/genomes/expE.json (pysim-genome)
    with public/genomes/index.json, and draws the figures (`python -m pysim figures`) of
@@ -33,8 +33,8 @@ import time
 
 import results_md  # scripts/ is on sys.path: it holds this script
 
-from pysim import files
-from pysim.params import ParamError, make_params
+from pysim.results import files
+from pysim.engine.params import ParamError, make_params
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -212,7 +212,7 @@ def run_all(a):
 
 
 def analyse_runs(runs):
-    from pysim import analysis
+    from pysim.results import analysis
 
     rows = []
     for e, s, path in runs:

@@ -1,9 +1,9 @@
 """docs/results.md from the analysed runs of scripts/reproduce.py: tables and claims.
 
-`render(rows, args, ...)` takes one row per run (pysim.analysis.analyse output plus
+`render(rows, args, ...)` takes one row per run (pysim.results.analysis.analyse output plus
 experiment, seed, path, bytes, evolve_seconds, iterations) and returns the Markdown.
 The claims of SPEC §10 (their measures, thresholds and the reasons for them) are
-pysim.claims', the same the notebook's results cell shows; this module only lays them out.
+pysim.results.claims', the same the notebook's results cell shows; this module only lays them out.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 import statistics
 
-from pysim import claims
+from pysim.results import claims
 
 PAPER = {"population": 50, "iterations": 500, "seeds": 5, "steps": 300}
 
@@ -178,7 +178,7 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
     L += [
         f"Settings: hybrid optimiser, population {a.population}, {a.iterations} iterations, "
         f"seeds {', '.join(map(str, seeds))}, trial {rows[0]['trial']:.2f} s. Each run's best "
-        f"genome was re-simulated (pysim.analysis.replay); largest relative difference from "
+        f"genome was re-simulated (pysim.results.analysis.replay); largest relative difference from "
         f"its stored fitness: {worst:.1e}."
         + (f" Total time of the command: {total_seconds / 60:.1f} min" if total_seconds else "")
         + (
@@ -194,7 +194,7 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
         "",
     ]
     L += [
-        "Each claim is judged for the experiment the paper makes it for (pysim/claims.py, "
+        "Each claim is judged for the experiment the paper makes it for (pysim/results/claims.py, "
         "the same definitions the notebook's results cell shows): a claim about one fish "
         "holds when its test holds in most runs (more than half) of that experiment; the "
         "other experiments' counts are indicative. Measures, thresholds and their reasons: "
@@ -221,7 +221,7 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
     L += [
         "## Definitions",
         "",
-        "Measured on each run's best genome, re-simulated towards goal 0 (pysim/analysis.py has the exact definitions):",
+        "Measured on each run's best genome, re-simulated towards goal 0 (pysim/results/analysis.py has the exact definitions):",
         "- fitness: the product of the four goals' fitness (SPEC §9), as stored in the run file.",
         "- goal 0 at: the first step the head tip is within the goal radius, × 1/60 s.",
         "- head / tail amplitude: peak-to-peak of the tip's distance from the mean swimming "
@@ -240,7 +240,7 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
         "speed: the head's amplitude per metre swum each second.",
         "- faces goal 2 at: the first time the body axis (tail tip → head tip) points within 45° of goal 2 (behind).",
         "",
-        "Each claim's measure, test and the reason for its threshold (pysim/claims.py):",
+        "Each claim's measure, test and the reason for its threshold (pysim/results/claims.py):",
         "",
         *[
             f"{i}. {c['paper']} Measure: {c['measure']}. Test: {c['test']}"

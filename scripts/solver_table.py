@@ -3,8 +3,8 @@
     python scripts/solver_table.py [DIR ...]     (default: docs/runs docs/runs-physx)
 
 Each DIR holds run files expE-seedS.json (pysim-run). For every experiment-2 run it
-re-simulates the best genome (pysim.analysis.analyse) and prints one Markdown row per
-run, then per folder the claims on k and on goal 0 judged by pysim.claims over those runs.
+re-simulates the best genome (pysim.results.analysis.analyse) and prints one Markdown row per
+run, then per folder the claims on k and on goal 0 judged by pysim.results.claims over those runs.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import os
 import statistics
 import sys
 
-from pysim import analysis, claims, files
+from pysim.results import analysis, claims, files
 
 KEYS = ("k-twice", "reach")
 

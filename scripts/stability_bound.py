@@ -3,7 +3,7 @@
     python scripts/stability_bound.py [--k 1000,5000,10000,20000] [--poses 300]
 
 Linearises the undriven, undamped fish in vacuum (z = 0, b = 0, water off) about a pose:
-the springs' stiffness K = −∂θ̈/∂θ (central differences of pysim.physics.accelerations,
+the springs' stiffness K = −∂θ̈/∂θ (central differences of pysim.engine.physics.accelerations,
 which solves H(θ) θ̈ = Q) gives the oscillation frequencies ω = sqrt(eig K), rad/s, the
 tail bodies' small yaw inertia against the springs' lever arms. Semi-implicit Euler with
 one step h = 1/60 s per control step is stable for ω h < 2 (x'' = −ω² x). Printed: the
@@ -18,9 +18,9 @@ import sys
 
 import numpy as np
 
-from pysim.fish import make_fish
-from pysim.model import build_model
-from pysim.physics import accelerations, natural_lengths
+from pysim.engine.fish import make_fish
+from pysim.engine.model import build_model
+from pysim.engine.physics import accelerations, natural_lengths
 
 
 def omega_max(m, f, th, z) -> float:

@@ -4,7 +4,7 @@
 
 For each (k, b) it swims one batch of fish, one per (frequency, phase lag) of a grid
 (amplitude 1; 1-8 Hz by 0.5 Hz; phase lag 0.25-2.5 rad by 0.25), each with the wave
-z_j = sin(2 pi f t - j phi) of pysim.drives.Wave, and prints the best mean forward speed
+z_j = sin(2 pi f t - j phi) of pysim.engine.drives.Wave, and prints the best mean forward speed
 over the 5 s trial with its frequency and phase lag, and how many of the grid's fish the
 guard flagged (diverged: NaN or a body faster than max_speed). `--param` sets any other
 model parameter, e.g. the paper-like solver: --param substeps=1 --param integrator=1.
@@ -18,10 +18,10 @@ import sys
 
 import numpy as np
 
-from pysim.drives import Table
-from pysim.fish import make_fish
-from pysim.model import build_model
-from pysim.rollout import simulate
+from pysim.engine.drives import Table
+from pysim.engine.fish import make_fish
+from pysim.engine.model import build_model
+from pysim.engine.rollout import simulate
 
 FREQS = np.arange(1.0, 8.01, 0.5)
 LAGS = np.arange(0.25, 2.51, 0.25)

@@ -7,9 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import genome
+from ..engine import genome
 from ..errors import FieldError, check_number
-from ..model import Model, build_model
+from ..engine.model import Model, build_model
 
 
 def obj(x, field: str) -> dict:
@@ -51,7 +51,7 @@ def string(d: dict, key: str, default: str | None, allowed, where: str) -> str:
 
 
 def groups(value, field: str) -> tuple:
-    """Gene groups: a list of names from pysim.genome.GROUPS ('network' is always on).
+    """Gene groups: a list of names from pysim.engine.genome.GROUPS ('network' is always on).
     A string is refused: the page sends lists, and "network" must not be read as letters."""
     allowed = f"a list of gene groups from {list(genome.GROUPS)}"
     if not isinstance(value, (list, tuple)) or not all(isinstance(g, str) for g in value) or not set(value) <= set(genome.GROUPS):
@@ -95,7 +95,7 @@ _MODELS: dict = {}
 
 
 def model(params) -> Model:
-    """The model for these parameter overrides (checked by pysim.params; a ParamError is a
+    """The model for these parameter overrides (checked by pysim.engine.params; a ParamError is a
     FieldError naming the parameter). Models are immutable: the last few are cached."""
     params = obj(params, "params")
     key = tuple(sorted((str(k), repr(v)) for k, v in params.items()))

@@ -10,10 +10,10 @@ from __future__ import annotations
 import ast
 
 from ..errors import UserCodeError
-from ..model import N_GOALS
-from ..userdrive import simulate_drive
-from ..userfitness import bench as bench_fitness
-from ..usercode import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, check_text, compile_code, load_drive
+from ..engine.model import N_GOALS
+from ..usercode.drive import simulate_drive
+from ..usercode.fitness import bench as bench_fitness
+from ..usercode.load import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, check_text, compile_code, load_drive
 from . import checks
 from .codeinfo import code_info
 from .simulate import MAX_STEPS, _trajectory

@@ -3,10 +3,10 @@ the limits, the entry points with their starters, and the fields of obs and trac
 
 from __future__ import annotations
 
-from .. import starters
-from ..userdrive import OBS_FIELDS
-from ..userfitness import TRACE_FIELDS
-from ..usercode import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, MAX_OUTPUT_CHARS
+from ..usercode import starters
+from ..usercode.drive import OBS_FIELDS
+from ..usercode.fitness import TRACE_FIELDS
+from ..usercode.load import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, MAX_OUTPUT_CHARS
 
 
 def _fields(table: dict) -> list[dict]:

@@ -5,15 +5,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import __version__, genome, trajectory
-from ..drives import WAVE, Z
-from ..fish import make_fish
-from ..model import FRONT_BODY, describe_model
-from ..network import N_HIDDEN, N_OUT
-from ..optim import params_json as optim_params_json
-from ..params import Param, params_json, solvers_json
-from ..physics import unit
-from ..state import initial_state
+from .. import __version__
+from ..engine import genome, trajectory
+from ..engine.drives import WAVE, Z
+from ..engine.fish import make_fish
+from ..engine.model import FRONT_BODY, describe_model
+from ..engine.network import N_HIDDEN, N_OUT
+from ..evolution.optim import params_json as optim_params_json
+from ..engine.params import Param, params_json, solvers_json
+from ..engine.physics import unit
+from ..engine.state import initial_state
 from . import checks
 from .codeinfo import code_info
 from .names import camel_keys
@@ -91,12 +92,12 @@ def _field(p: Param, name: str) -> dict:
 
 
 def drive_fields() -> list[dict]:
-    """The prescribed drives' settings (pysim.drives.Z and WAVE), in params_json's shape."""
+    """The prescribed drives' settings (pysim.engine.drives.Z and WAVE), in params_json's shape."""
     return [_field(Z, "z")] + [_field(WAVE[k], name) for k, name in WAVE_NAMES.items()]
 
 
 def layouts_by_groups() -> dict:
-    """Gene layout (pysim.genome.layout_json) of every mix of groups, keyed "network,springs"."""
+    """Gene layout (pysim.engine.genome.layout_json) of every mix of groups, keyed "network,springs"."""
     extra = [g for g in genome.GROUPS if g != "network"]
     out = {}
     for mask in range(2 ** len(extra)):

@@ -1,4 +1,4 @@
-"""CSV exports for the page (pysim.export defines the columns; the CLI uses the same).
+"""CSV exports for the page (pysim.results.export defines the columns; the CLI uses the same).
 
 export_statistics({file, bestPerGoal, source}) and export_trajectory({groups, genome,
 params, source}) return {text, filename, columns, rows}: the CSV text to download, a file
@@ -7,10 +7,10 @@ name for it, the column names and the number of data rows.
 
 from __future__ import annotations
 
-from .. import export, files
+from ..results import export, files
 from ..errors import FieldError
-from ..model import N_GOALS
-from ..params import make_params
+from ..engine.model import N_GOALS
+from ..engine.params import make_params
 from . import checks
 
 MAX_SOURCE = 200  # characters of the source named in the header line

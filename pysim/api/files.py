@@ -1,17 +1,18 @@
 """The page's files: validate an imported run or genome file, write a genome file, and
 re-simulate a genome to measure it (the gallery and imported genomes).
 
-Files are validated by pysim.files (its errors name the field inside the file).
+Files are validated by pysim.results.files (its errors name the field inside the file).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .. import analysis, claims, files, genome
+from ..results import analysis, claims, files
+from ..engine import genome
 from ..errors import FieldError
-from ..usercode import MAX_CODE_CHARS
-from ..params import make_params
+from ..usercode.load import MAX_CODE_CHARS
+from ..engine.params import make_params
 from . import checks
 from .names import camel
 from .runs import _overrides, experiment_of, run_summary
@@ -26,7 +27,7 @@ MATCH_RTOL = 1e-6
 
 
 def file_check(d) -> dict:
-    """Validate an imported run or genome file (a parsed JSON value) with pysim.files.
+    """Validate an imported run or genome file (a parsed JSON value) with pysim.results.files.
 
     Returns {kind: "run", config, iteration, experiment, history, best} or
     {kind: "genome", groups, params, experiment, genome, fitness, perGoal, and fitnessCode
@@ -68,15 +69,15 @@ def genome_file(d) -> dict:
 
 
 def genome_analyse(d) -> dict:
-    """Re-simulate a genome towards the 4 goals (pysim.analysis.replay, as evolution
-    evaluates it) and measure it (pysim.analysis.analyse: per-goal fitness, reach times,
+    """Re-simulate a genome towards the 4 goals (pysim.results.analysis.replay, as evolution
+    evaluates it) and measure it (pysim.results.analysis.analyse: per-goal fitness, reach times,
     head and tail amplitudes, the joint wave, the spring genes).
 
     d = {groups, genome, params (overrides), fitness (the stored one, or None)}.
     The result adds `fitnessMatches`: whether the re-simulated fitness equals the stored
     one to a relative MATCH_RTOL (None when nothing was stored), `fitnessRelDiff`, the
     genome's `experiment` (None for a mix of groups no experiment uses) and `claims`
-    (pysim.claims.for_genome: each claim one genome can show, its test, reason, evidence
+    (pysim.results.claims.for_genome: each claim one genome can show, its test, reason, evidence
     and verdict, `indicative` when the claim is another experiment's).
     """
     d = checks.obj(d, "request")
@@ -91,7 +92,7 @@ def genome_analyse(d) -> dict:
     out = {camel(k): v for k, v in checks.plain(m).items()}
     out["fitnessMatches"] = None if stored is None else bool(np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))
     out["fitnessRelDiff"] = None if not stored else float(abs(m["fitness"] / float(stored) - 1.0))
-    # the paper's claims judged on this genome (pysim.claims, which docs/results.md reads too)
+    # the paper's claims judged on this genome (pysim.results.claims, which docs/results.md reads too)
     out["experiment"] = experiment_of(lay.groups)
     out["claims"] = claims.for_genome(m, out["experiment"])
     return out

@@ -24,11 +24,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import genome
+from ..engine import genome
 from ..errors import FieldError
-from ..model import N_GOALS
-from ..rollout import controller_from_decoded, evaluate, fish_from_decoded
-from ..rollout import simulate as run_simulation
+from ..engine.model import N_GOALS
+from ..engine.rollout import controller_from_decoded, evaluate, fish_from_decoded
+from ..engine.rollout import simulate as run_simulation
 from . import checks
 from .files import MATCH_RTOL
 from .simulate import _trajectory

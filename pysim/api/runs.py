@@ -4,7 +4,7 @@ checkpoint, restore. The runs live here, keyed by runId, between the worker's ca
 An evolution configuration comes in the protocol's names (web/src/protocol.ts):
 {optimiser, groups, population, iterations, seed, optimiserParams, params, fitnessCode?}, where
 `params` holds only the engine parameters that differ from their defaults (what a share
-link carries). It is parsed once, by `run_config`, into a pysim.evolution.RunConfig;
+link carries). It is parsed once, by `run_config`, into a pysim.evolution.run.RunConfig;
 its errors name the protocol's fields ("config.optimiser", "config.optimiserParams.w").
 """
 
@@ -17,13 +17,14 @@ from typing import Any
 
 import numpy as np
 
-from .. import files, genome
+from ..results import files
+from ..engine import genome
 from ..errors import FieldError, UserCodeError
-from ..evolution import ConfigError, Run, RunConfig, decode, evaluator
-from ..model import N_GOALS
-from ..usercode import compile_code
-from ..params import PARAMS
-from ..rollout import Evaluation
+from ..evolution.run import ConfigError, Run, RunConfig, decode, evaluator
+from ..engine.model import N_GOALS
+from ..usercode.load import compile_code
+from ..engine.params import PARAMS
+from ..engine.rollout import Evaluation
 from . import checks
 from .names import camel_keys
 
@@ -72,13 +73,13 @@ def run_config(c) -> RunConfig:
 
 
 def _optimisers():
-    from ..optim import REGISTRY
+    from ..evolution.optim import REGISTRY
 
     return REGISTRY
 
 
 def _overrides(model_params: dict) -> dict:
-    """Engine parameters that differ from their defaults (pysim.params)."""
+    """Engine parameters that differ from their defaults (pysim.engine.params)."""
     return {k: v for k, v in model_params.items() if k in PARAMS and v != PARAMS[k].default}
 
 

@@ -10,13 +10,13 @@ import time
 
 import numpy as np
 
-from .. import genome, trajectory
-from ..drives import WAVE, Z, Constant, Table, Wave
-from ..fish import make_fish
-from ..model import GOALS, N_GOALS, N_PAIRS, Model
-from ..network import Net, forward_layers
-from ..rollout import evaluate, simulate_genome
-from ..rollout import simulate as run_simulation
+from ..engine import genome, trajectory
+from ..engine.drives import WAVE, Z, Constant, Table, Wave
+from ..engine.fish import make_fish
+from ..engine.model import GOALS, N_GOALS, N_PAIRS, Model
+from ..engine.network import Net, forward_layers
+from ..engine.rollout import evaluate, simulate_genome
+from ..engine.rollout import simulate as run_simulation
 from . import checks
 from .describe import WAVE_NAMES
 

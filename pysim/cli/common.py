@@ -7,7 +7,7 @@ import argparse
 import math
 
 from ..errors import FieldError, check_number
-from ..model import N_GOALS
+from ..engine.model import N_GOALS
 
 EXIT_USAGE = 2
 EXIT_CODE = 1  # the student's code (--drive, --fitness) failed
@@ -34,7 +34,7 @@ def add_env(p) -> None:
 
 def env_params(a) -> dict:
     """Model parameter overrides from the environment flags (checked by build_model)."""
-    from ..params import solver_params
+    from ..engine.params import solver_params
 
     out = solver_params(a.solver) if getattr(a, "solver", None) else {}
     for item in a.param:
@@ -54,7 +54,7 @@ def env_params(a) -> dict:
 def model_from_args(a, base: dict | None = None):
     """The model for the environment flags (over `base` parameters, e.g. a genome file's);
     a bad parameter is a ParamError, a FieldError naming it."""
-    from ..model import build_model
+    from ..engine.model import build_model
 
     return build_model({**(base or {}), **env_params(a)})
 
@@ -87,7 +87,7 @@ def numbers(text: str, flag: str, counts, names, lo, hi, units=None) -> list[flo
 
 def read_code(path: str, flag: str) -> str:
     """The text of a student's code file (`--drive FILE`, `--fitness FILE`)."""
-    from ..usercode import check_text
+    from ..usercode.load import check_text
 
     try:
         with open(path, encoding="utf-8") as fh:

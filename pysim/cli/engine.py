@@ -7,9 +7,9 @@ import sys
 
 import numpy as np
 
-from ..drives import WAVE, Z
+from ..engine.drives import WAVE, Z
 from ..errors import FieldError
-from ..params import solvers_json
+from ..engine.params import solvers_json
 from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
@@ -73,9 +73,9 @@ def add_commands(sub) -> None:
 
 
 def cmd_model(a) -> int:
-    from ..fish import make_fish
-    from ..model import describe_model
-    from ..params import PARAMS
+    from ..engine.fish import make_fish
+    from ..engine.model import describe_model
+    from ..engine.params import PARAMS
 
     m = model_from_args(a)
     desc = describe_model(m)
@@ -121,7 +121,7 @@ def cmd_model(a) -> int:
 
 def drive_from_args(a):
     """The drive a simulate command asks for, and its kind."""
-    from ..drives import Constant, Table, Wave
+    from ..engine.drives import Constant, Table, Wave
 
     if a.z is not None:
         v = numbers(a.z, "--z", (1, 3), ["z0", "z1", "z2"], [Z.lo] * 3, [Z.hi] * 3)
@@ -167,14 +167,14 @@ def load_z_table(path) -> np.ndarray:
 
 
 def cmd_simulate(a) -> int:
-    from .. import trajectory
-    from ..files import FileFormatError, load_genome
-    from ..fish import make_fish
-    from ..rollout import simulate, simulate_genome
+    from ..engine import trajectory
+    from ..results.files import FileFormatError, load_genome
+    from ..engine.fish import make_fish
+    from ..engine.rollout import simulate, simulate_genome
 
     goal(a.goal)
     if a.genome is not None:
-        from .. import genome
+        from ..engine import genome
 
         try:
             g = load_genome(a.genome)
@@ -185,8 +185,8 @@ def cmd_simulate(a) -> int:
         fish, r = run.fish, run.rollout
         meta = dict(source="genome", file=a.genome, groups=list(g["groups"]))
     elif a.drive is not None:
-        from ..userdrive import simulate_drive
-        from ..usercode import load_drive
+        from ..usercode.drive import simulate_drive
+        from ..usercode.load import load_drive
 
         model = model_from_args(a)
         fn = load_drive(read_code(a.drive, "--drive"), filename=a.drive, field="--drive")
@@ -247,7 +247,7 @@ def cmd_bench(a) -> int:
 
 def bench_fitness(a) -> int:
     """`bench --fitness FILE`: the slowdown of a student's fitness against SPEC §9's."""
-    from ..userfitness import bench
+    from ..usercode.fitness import bench
 
     in_range(a.population, "--population", 1, 1000)
     model = model_from_args(a)

@@ -20,10 +20,10 @@ from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
 
-from .. import genome, trajectory
+from ..engine import genome, trajectory
 from ..errors import FieldError
-from ..evolution import INTEGER_FIELDS, ConfigError, Run, RunConfig
-from ..optim import REGISTRY
+from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
+from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range, print_code_output, read_code
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
@@ -103,7 +103,7 @@ def add_commands(subparsers) -> None:
         type=int,
         default=1,
         metavar="N",
-        help="evaluation processes, one BLAS thread each (pysim/parallel.py); the "
+        help="evaluation processes, one BLAS thread each (pysim/evolution/parallel.py); the "
         "run is bit-identical for every N (default 1: in this process)",
     )
     p.set_defaults(func=cmd_evolve)
@@ -160,8 +160,8 @@ def _config_from_args(a) -> RunConfig:
 
 
 def _load(path: str, flag: str, load):
-    """load(path) (pysim.files), its error as a FieldError on `flag`, message kept."""
-    from ..files import FileFormatError
+    """load(path) (pysim.results.files), its error as a FieldError on `flag`, message kept."""
+    from ..results.files import FileFormatError
 
     try:
         return load(path)
@@ -170,7 +170,7 @@ def _load(path: str, flag: str, load):
 
 
 def _resume_from_args(a) -> Run:
-    from ..files import load_run
+    from ..results.files import load_run
 
     fixed = (
         [n for n in ("experiment", "evolve", "optimizer", "population", "seed", "fitness") if getattr(a, n) is not None]
@@ -197,7 +197,7 @@ def _custom_fitness(cfg: RunConfig, path: str | None):
     """The student's fitness as the run's evaluate, its tracebacks naming the file."""
     if path is None:
         return None
-    from ..userfitness import CustomFitness
+    from ..usercode.fitness import CustomFitness
 
     return CustomFitness(cfg.fitness_code or "", filename=path, field="--fitness")
 
@@ -224,7 +224,7 @@ def _progress(rec, started, done_at_start, tty):
 
 
 def cmd_evolve(a) -> int:
-    from ..files import save_run
+    from ..results.files import save_run
 
     if a.checkpoint_every < 0:
         raise FieldError("--checkpoint-every", "an integer >= 0", a.checkpoint_every)
@@ -294,7 +294,7 @@ def cmd_evolve(a) -> int:
 
 def _pool(run: Run, workers: int):
     """With --workers N > 1: a pool of N evaluation processes as the run's evaluate."""
-    from ..parallel import MAX_WORKERS, EvaluationPool
+    from ..evolution.parallel import MAX_WORKERS, EvaluationPool
 
     in_range(workers, "--workers", 1, MAX_WORKERS)
     if workers == 1:
@@ -308,7 +308,7 @@ def _pool(run: Run, workers: int):
 
 
 def cmd_replay(a) -> int:
-    from ..files import load_genome
+    from ..results.files import load_genome
 
     goal(a.goal)
     g = _load(a.file, "FILE", load_genome)
@@ -330,14 +330,14 @@ def replay(g: dict, goal: int):
     """Simulate a loaded genome (files.load_genome) towards one goal, recording.
 
     Returns (trajectory dict, that goal's fitness)."""
-    from ..model import build_model
-    from ..rollout import simulate_genome
+    from ..engine.model import build_model
+    from ..engine.rollout import simulate_genome
 
     model = build_model(g["model_params"])
     run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
     fitness = float(run.rollout.fitness[0])
     if g.get("fitness_code") is not None:  # the run's own fitness scored it: replay with it
-        from ..userfitness import CustomFitness
+        from ..usercode.fitness import CustomFitness
 
         custom = CustomFitness(g["fitness_code"], field="FILE config.fitness_code")
         fitness = float(custom.score_rollout(model, run.fish, run.rollout, np.array([goal]))[0])

@@ -4,7 +4,7 @@
 
 writes out/statistics.csv (one row per iteration) and out/trajectory.csv (the run's best
 genome re-simulated towards the 4 goals); a genome file gives the trajectory only. The
-columns and units: docs/csv.md (defined in pysim/export.py).
+columns and units: docs/csv.md (defined in pysim/results/export.py).
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ def add_commands(subparsers) -> None:
 
 
 def cmd_export(a) -> int:
-    from .. import export, files
+    from ..results import export, files
     from .evolve import _load
 
     d = _load(a.file, "FILE", files.read_json)

@@ -54,7 +54,7 @@ def _pyplot():
 
 
 def cmd_figures(a) -> int:
-    from ..files import FileFormatError, load_genome
+    from ..results.files import FileFormatError, load_genome
 
     if a.name is not None and len(a.files) != 1:
         raise FieldError(
@@ -91,7 +91,7 @@ def cmd_figures(a) -> int:
 
 def make_figures(plt, g, base, label, dpi, heads=None) -> list:
     """Write BASE-path.png, BASE-joints.png, BASE-springs.png for one loaded genome."""
-    from .. import analysis
+    from ..results import analysis
 
     rep = analysis.replay(g)
     m = analysis.analyse(g, rep)
@@ -116,7 +116,7 @@ def _title(label, m):
 
 
 def fig_path(plt, rep, m, label, path, dpi):
-    from .. import analysis
+    from ..results import analysis
 
     tr, i = rep.traj, rep.goals.index(0)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.3, 1]})
@@ -186,8 +186,8 @@ def body_outlines(model):
 
 
 def fig_springs(plt, rep, label, path, dpi):
-    from ..fish import attachment_offsets, make_fish
-    from ..model import BACK_BODY, FRONT_BODY
+    from ..engine.fish import attachment_offsets, make_fish
+    from ..engine.model import BACK_BODY, FRONT_BODY
 
     model = rep.model
     centre = model.D.sum(axis=1)
@@ -231,7 +231,7 @@ def fig_springs(plt, rep, label, path, dpi):
 
 
 def compare_head(plt, heads, path, dpi):
-    from .. import analysis
+    from ..results import analysis
 
     fig, ax = plt.subplots(figsize=(8, 4))
     for label, m, rep in heads:

@@ -26,10 +26,10 @@ import sys
 import time
 import uuid
 
-from .. import genome
+from ..engine import genome
 from ..errors import FieldError
-from ..evolution import ConfigError, RunConfig
-from ..optim import REGISTRY
+from ..evolution.run import ConfigError, RunConfig
+from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, in_range
 
 SUMMARY = ("summary.csv", "summary.md")
@@ -173,7 +173,7 @@ def grid(a) -> list[dict]:
 def existing(points) -> dict[str, int]:
     """Check the run files already in DIR against the grid: {name: iterations done};
     FieldError when one is malformed or was made with another configuration."""
-    from ..files import FileFormatError, load_run
+    from ..results.files import FileFormatError, load_run
 
     done = {}
     for p in points:

@@ -4,7 +4,7 @@ row. Runs wherever Dask puts it (a worker process); imports no Dask itself.
 A task finds its run file as it is when it starts: missing (evolve from the start), partial
 (resume from its checkpoint: also after a lost worker, whose task Dask starts again) or
 complete (only the row). Checkpoints every `checkpoint_every` iterations, atomically
-(pysim.files.write_json), so a killed worker loses at most that many iterations.
+(pysim.results.files.write_json), so a killed worker loses at most that many iterations.
 """
 
 from __future__ import annotations
@@ -12,14 +12,14 @@ from __future__ import annotations
 import os
 import socket
 
-from ..model import N_PAIRS
+from ..engine.model import N_PAIRS
 
 
 def run_point(point: dict) -> dict:
     """point: {"path", "config" (RunConfig.to_dict()), "checkpoint_every", "columns"
     (the row's parameter columns)}. Returns the summary row (see SUMMARY_COLUMNS)."""
-    from .. import files
-    from ..evolution import Run, RunConfig
+    from ..results import files
+    from ..evolution.run import Run, RunConfig
 
     path, cfg = point["path"], dict(point["config"])
     status = "ran"
@@ -45,7 +45,7 @@ def run_point(point: dict) -> dict:
 def summary(run) -> dict:
     """The row's results: fitness and per goal, k and b per pair (of the best genome;
     the model's where springs do not evolve), goal 0's reach time, the evolve seconds."""
-    from ..rollout import simulate_genome
+    from ..engine.rollout import simulate_genome
 
     g = simulate_genome(run.model, run.layout, run.best_genome, goals=[0], record=False)
     step = int(g.rollout.reached_step[0])

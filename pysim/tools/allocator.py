@@ -6,7 +6,7 @@ top of its heap (and maps anything larger than 128 kB afresh), so, depending on 
 heap happens to lie, the next sub-step page-faults it back in: 82 minor faults per
 control step in one layout (between 1 and 210 in others), ~10 % of the time at batch 200
 (three paired runs: 134 k, 127 k, 128 k fish-steps/s plain against 150 k, 138 k, 143 k;
-`python -c "from pysim.tools.bench import time_batch; from pysim.model import build_model;
+`python -c "from pysim.tools.bench import time_batch; from pysim.engine.model import build_model;
 m = build_model(); time_batch(m, 200, 10, 1); f = {}; print(time_batch(m, 200, 60, 7, f), f)"`,
 with `from pysim.tools.allocator import keep_freed_memory; keep_freed_memory()` first for the
 second of each pair).

@@ -18,21 +18,21 @@ import numpy as np
 
 from .. import __version__
 from .counting import Counted, counted
-from ..drives import Network
-from ..fish import make_fish
-from ..model import Model
-from ..network import forward
-from ..physics import step
-from ..rollout import simulate
+from ..engine.drives import Network
+from ..engine.fish import make_fish
+from ..engine.model import Model
+from ..engine.network import forward
+from ..engine.physics import step
+from ..engine.rollout import simulate
 
 PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 
 
 def random_net(batch: int, seed: int = 0):
-    """Networks drawn from the genome's start ranges (pysim.genome.KINDS: weights and
+    """Networks drawn from the genome's start ranges (pysim.engine.genome.KINDS: weights and
     thresholds, gains), drawn layer by layer (the benchmarks' fixed workload)."""
-    from ..genome import KINDS
-    from ..network import N_HIDDEN, N_IN, N_OUT, make_net
+    from ..engine.genome import KINDS
+    from ..engine.network import N_HIDDEN, N_IN, N_OUT, make_net
 
     r = np.random.default_rng(seed)
     draw = lambda kind, *shape: r.uniform(KINDS[kind]["start"][0], KINDS[kind]["start"][1], shape)
@@ -63,7 +63,7 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
         return Counted.calls
 
     z = np.full((batch, 3), 0.5).view(Counted)
-    from ..fitness import observe, points_matrix, step_terms
+    from ..engine.fitness import observe, points_matrix, step_terms
 
     goal = np.full((batch, 1), model.goals[0]).view(Counted)
     pts = points_matrix(model).view(Counted)
@@ -115,7 +115,7 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
     """Seconds of one paper-scale evolution iteration (hybrid, experiment 1, 50 genomes x 4
     goals x the trial's steps: ask, evaluate, tell, bookkeeping) against the engine's
     evaluation of the same batch of 200 fish alone; medians of `repeat`."""
-    from ..evolution import Run, RunConfig
+    from ..evolution.run import Run, RunConfig
 
     run = Run(RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params)), model=model)
     x = run.opt.ask()
@@ -123,7 +123,7 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
     alone, whole = [], []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        from ..rollout import evaluate
+        from ..engine.rollout import evaluate
 
         evaluate(model, decoded)
         alone.append(time.perf_counter() - t0)

@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import json
 
-from .. import api, starters
+from .. import api
+from ..usercode import starters
 
 
 def run() -> dict:

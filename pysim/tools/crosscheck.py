@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import genome
-from ..drives import Wave
-from ..fish import make_fish
-from ..model import build_model
-from ..rollout import evaluate, simulate
+from ..engine import genome
+from ..engine.drives import Wave
+from ..engine.fish import make_fish
+from ..engine.model import build_model
+from ..engine.rollout import evaluate, simulate
 
 
 def run(steps: int = 120) -> dict:

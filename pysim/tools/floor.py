@@ -47,11 +47,11 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     """The floor's numbers (µs) for `model` (default: the default model); target
     fish-steps/s defaults to the issue's: 300 000 in CPython, 100 000 in Pyodide."""
     from .bench import random_net
-    from ..drives import Network
-    from ..fish import make_fish
-    from ..model import build_model
-    from ..physics import step
-    from ..rollout import simulate
+    from ..engine.drives import Network
+    from ..engine.fish import make_fish
+    from ..engine.model import build_model
+    from ..engine.physics import step
+    from ..engine.rollout import simulate
 
     pyodide = sys.platform == "emscripten"
     target = float(target or (100000.0 if pyodide else 300000.0))

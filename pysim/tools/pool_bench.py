@@ -1,7 +1,7 @@
 """`python -m pysim bench`'s last lines: one paper-scale evolution iteration (hybrid,
 experiment 1, 50 genomes x 4 goals x the trial's steps: ask, evaluate, tell) in this
 process as today (OpenBLAS with its default threads), in this process with one BLAS thread,
-and on a pool of N evaluation processes (pysim/parallel.py, one BLAS thread each).
+and on a pool of N evaluation processes (pysim/evolution/parallel.py, one BLAS thread each).
 
 The three runs have the same seed and so evaluate the same populations (the pool is
 bit-identical); their iterations are interleaved so that a machine whose load changes
@@ -17,14 +17,14 @@ import time
 
 import numpy as np
 
-from ..model import Model
+from ..engine.model import Model
 
 
 def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
     from threadpoolctl import threadpool_limits
 
-    from ..evolution import Run, RunConfig
-    from ..parallel import EvaluationPool, blas_threads
+    from ..evolution.run import Run, RunConfig
+    from ..evolution.parallel import EvaluationPool, blas_threads
 
     cfg = RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params))
     default, single, pooled = (Run(cfg, model=model) for _ in range(3))

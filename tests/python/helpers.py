@@ -2,10 +2,10 @@
 
 import numpy as np
 
-from pysim.drives import Wave
-from pysim.fish import make_fish
-from pysim.model import build_model
-from pysim.rollout import simulate
+from pysim.engine.drives import Wave
+from pysim.engine.fish import make_fish
+from pysim.engine.model import build_model
+from pysim.engine.rollout import simulate
 
 
 def swim(params=None, drive=None, steps=None, goal=0, batch=1, state=None, **fish_kw):

@@ -1,11 +1,12 @@
-"""pysim.analysis: the measures on synthetic signals with known answers, and the replay."""
+"""pysim.results.analysis: the measures on synthetic signals with known answers, and the replay."""
 
 import numpy as np
 import pytest
 
-from pysim import analysis, genome
-from pysim.model import build_model
-from pysim.rollout import evaluate
+from pysim.results import analysis
+from pysim.engine import genome
+from pysim.engine.model import build_model
+from pysim.engine.rollout import evaluate
 
 T = np.arange(301) / 60.0  # a 5 s trial sampled at 60 Hz, as the engine's
 
@@ -111,7 +112,7 @@ def test_analyse_network_only_has_no_spring_genes():
     assert m["head_amplitude"] is not None and m["head_amplitude"] >= 0
 
 
-# -- the claims' measures (pysim.claims) on paths with known answers -------------------------
+# -- the claims' measures (pysim.results.claims) on paths with known answers -------------------------
 
 
 def test_straightness_of_a_straight_line_is_one():

@@ -5,7 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from pysim import api, genome
+from pysim import api
+from pysim.engine import genome
 
 
 def test_describe_is_plain_json_and_matches_table1():
@@ -117,7 +118,8 @@ def test_rest_spring_ends_match_the_first_frame_of_a_trajectory():
 def test_simulate_carries_lengths_angles_inputs_and_activations():
     """The notebook's extra arrays: drives get no activations, a genome gets the network's."""
     import numpy as np
-    from pysim import api, genome
+    from pysim import api
+    from pysim.engine import genome
 
     t = api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave"}}, "steps": 20})
     assert t["springLength"].shape == (21 * 6,) and t["jointAngle"].shape == (21 * 5,)

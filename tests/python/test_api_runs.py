@@ -5,7 +5,9 @@ import json
 import numpy as np
 import pytest
 
-from pysim import api, claims, genome
+from pysim import api
+from pysim.results import claims
+from pysim.engine import genome
 from pysim.errors import FieldError
 
 CFG = {
@@ -130,7 +132,7 @@ def test_genome_analyse_matches_the_evolved_fitness():
     assert m["perGoal"] == pytest.approx(best["perGoal"], rel=1e-9)
     assert len(m["k"]) == 3 and len(m["u"]) == 3 and len(m["reachTime"]) == 4
     assert m["experiment"] == 3
-    by = {c["key"]: c for c in m["claims"]}  # pysim.claims, judged here
+    by = {c["key"]: c for c in m["claims"]}  # pysim.results.claims, judged here
     assert list(by) == [c.key for c in claims.CLAIMS if c.judge]
     assert by["detour"]["indicative"] is True and by["head-steady"]["indicative"] is False
     assert by["k-twice"]["test"] == "within [8000, 12000] N/m"

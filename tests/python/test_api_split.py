@@ -8,7 +8,7 @@ import pytest
 
 from pysim import api
 from pysim.errors import FieldError
-from pysim.parallel import chunks
+from pysim.evolution.parallel import chunks
 
 CFG = {"optimiser": "hybrid", "groups": ["network", "springs"], "population": 5, "iterations": 3, "seed": 7}
 
@@ -94,7 +94,7 @@ def test_tell_and_evaluate_name_bad_fields():
 def test_a_students_fitness_is_scored_alike_by_every_worker_of_the_pool():
     # a pool worker gets the run's configuration from evolution_ask, fitnessCode included,
     # and scores with the student's fitness, not SPEC §9's
-    from pysim.starters import __file__ as starters
+    from pysim.usercode.starters import __file__ as starters
 
     code = open(starters.replace("__init__.py", "fitness.py")).read()
     cfg = {**CFG, "iterations": 2, "fitnessCode": code}

@@ -7,8 +7,8 @@ import pathlib
 import subprocess
 import sys
 
-from pysim import files
-from pysim.evolution import Run, RunConfig
+from pysim.results import files
+from pysim.evolution.run import Run, RunConfig
 
 from test_evolution import stand_in
 

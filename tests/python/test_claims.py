@@ -1,11 +1,11 @@
-"""pysim.claims: each claim of SPEC §10 judged on one genome and over runs, on made-up
+"""pysim.results.claims: each claim of SPEC §10 judged on one genome and over runs, on made-up
 analysis rows with known verdicts, and the experiment-3 gallery genome's detour."""
 
 import pathlib
 
 import pytest
 
-from pysim import analysis, claims, files
+from pysim.results import analysis, claims, files
 
 GALLERY = pathlib.Path(__file__).resolve().parents[2] / "public" / "genomes"
 

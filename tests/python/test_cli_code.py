@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from pysim import files, starters
+from pysim.results import files
+from pysim.usercode import starters
 
 ROOT = Path(__file__).resolve().parents[2]
 DRIVE, FITNESS = str(starters.STARTERS["drive"]), str(starters.STARTERS["fitness"])

@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from pysim.evolution import ConfigError, Run, RunConfig
+from pysim.evolution.run import ConfigError, Run, RunConfig
 
 
 def stand_in(model, d):
@@ -108,7 +108,7 @@ def test_a_30_iteration_fish_run_raises_the_best_fitness():
 
 # --- command line: evolve / replay ----------------------------------------------------
 
-from pysim import evolution  # noqa: E402
+from pysim.evolution import run as evolution  # noqa: E402
 from pysim.cli import evolve as cli_evolve  # noqa: E402
 from pysim.cli import main  # noqa: E402
 
@@ -146,7 +146,7 @@ def test_cli_evolve_writes_a_run_file_and_resumes(tmp_path, cheap_engine, capsys
     assert cli(args) == 0
     err = capsys.readouterr().err
     assert "12/12" in err and "ETA" in err and "total time" in err
-    from pysim.files import load_run
+    from pysim.results.files import load_run
 
     whole = load_run(out)
     assert whole["iteration"] == 12 and whole["config"]["optimizer_params"]["patience"] == 3
@@ -246,9 +246,9 @@ def test_cli_replay_reproduces_the_stored_goal_fitness(tmp_path, capsys):
     )
     traj = tmp_path / "t.json"
     assert cli(["replay", str(out), "--goal", "2", "--out", str(traj)]) == 0
-    from pysim.files import load_run
+    from pysim.results.files import load_genome, load_run
 
     stored = load_run(out)["best"]["per_goal"][2]
-    _, fitness = cli_evolve.replay(__import__("pysim.files").files.load_genome(out), 2)
+    _, fitness = cli_evolve.replay(load_genome(out), 2)
     assert fitness == pytest.approx(stored, rel=1e-9)
     assert json.loads(traj.read_text())  # written, plain JSON

@@ -1,4 +1,4 @@
-"""`python -m pysim export RUN.json --csv DIR` (pysim/export.py, docs/csv.md): the two
+"""`python -m pysim export RUN.json --csv DIR` (pysim/results/export.py, docs/csv.md): the two
 files' header lines, columns and units, and numbers equal to the run file's."""
 
 import csv
@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pysim import api, export
+from pysim import api
+from pysim.results import export
 
 ROOT = Path(__file__).resolve().parents[2]
 RUN = ROOT / "docs" / "runs" / "exp1-seed0.json"

@@ -6,9 +6,11 @@ import json
 import numpy as np
 import pytest
 
-from pysim import __version__, files, genome
-from pysim.evolution import Run, RunConfig
-from pysim.files import FileFormatError
+from pysim import __version__
+from pysim.results import files
+from pysim.engine import genome
+from pysim.evolution.run import Run, RunConfig
+from pysim.results.files import FileFormatError
 
 from test_evolution import stand_in
 
@@ -263,8 +265,8 @@ def test_bad_genome_file(tmp_path):
 
 
 def test_resimulating_a_loaded_genome_reproduces_its_fitness(tmp_path):
-    from pysim.model import build_model
-    from pysim.rollout import evaluate
+    from pysim.engine.model import build_model
+    from pysim.engine.rollout import evaluate
 
     run = Run(RunConfig(experiment=3, population=4, iterations=2, seed=2, model_params={"steps": 40}))
     list(run)

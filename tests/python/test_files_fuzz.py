@@ -1,6 +1,6 @@
-"""Fuzzing pysim.files with hypothesis: 10,000 mutated run and genome files.
+"""Fuzzing pysim.results.files with hypothesis: 10,000 mutated run and genome files.
 
-Each input starts from a valid file (tiny runs of every optimiser written by pysim.files,
+Each input starts from a valid file (tiny runs of every optimiser written by pysim.results.files,
 and the committed public/genomes/*.json), gets 1-3 mutations (a field deleted, a value
 replaced by another JSON value: other types, huge, negative, NaN/Infinity, long strings,
 deep nesting; a list made longer or shorter; an unknown field added) and is written as
@@ -31,9 +31,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from pysim import files, genome
+from pysim.results import files
+from pysim.engine import genome
 from pysim.errors import FieldError
-from pysim.evolution import Run, RunConfig
+from pysim.evolution.run import Run, RunConfig
 
 from test_evolution import stand_in
 

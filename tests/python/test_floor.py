@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from pysim.tools import floor
-from pysim.model import build_model
+from pysim.engine.model import build_model
 
 
 def test_the_vectorised_elimination_solves_like_lapack():

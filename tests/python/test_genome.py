@@ -6,8 +6,8 @@ import json
 import numpy as np
 import pytest
 
-from pysim import genome
-from pysim.genome import EXPERIMENTS, decode, encode, layout, layout_json
+from pysim.engine import genome
+from pysim.engine.genome import EXPERIMENTS, decode, encode, layout, layout_json
 
 
 def test_sizes_of_the_three_experiments():

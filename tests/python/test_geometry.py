@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from pysim import geometry as geo
-from pysim.model import build_model
+from pysim.engine import geometry as geo
+from pysim.engine.model import build_model
 
 
 def test_volumes_match_the_closed_form_and_the_spec_masses():

@@ -4,8 +4,8 @@ import json
 
 import numpy as np
 
-from pysim.genome import EXPERIMENTS, layout
-from pysim.optim import GA, PSO, Hybrid, HybridParams, from_state
+from pysim.engine.genome import EXPERIMENTS, layout
+from pysim.evolution.optim import GA, PSO, Hybrid, HybridParams, from_state
 
 LAY = layout(EXPERIMENTS[2])
 

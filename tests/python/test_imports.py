@@ -40,7 +40,7 @@ def import_graph() -> dict[str, set[str]]:
 def test_the_import_graph_of_pysim_has_no_cycle():
     graph = import_graph()
     assert len(graph) > 30 and "pysim.api.runs" in graph  # the walk found the tree
-    assert "pysim.evolution" in graph["pysim.api.runs"]  # and its edges
+    assert "pysim.evolution.run" in graph["pysim.api.runs"]  # and its edges
     try:
         list(graphlib.TopologicalSorter(graph).static_order())
     except graphlib.CycleError as e:

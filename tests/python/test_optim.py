@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from pysim.errors import FieldError
-from pysim.genome import EXPERIMENTS, layout
-from pysim.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_params
+from pysim.engine.genome import EXPERIMENTS, layout
+from pysim.evolution.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_params
 
 
 def sphere(x):
@@ -254,7 +254,7 @@ def test_unknown_optimizer_and_param_names_are_refused():
 
 
 def test_every_optimiser_parameter_has_a_default_and_a_source():
-    from pysim.optim import SOURCES, params_json
+    from pysim.evolution.optim import SOURCES, params_json
 
     d = json.loads(json.dumps(params_json()))
     assert d["defaults"]["pso"] == {"population": 50, "w": 0.9, "c1": 2.0, "c2": 2.0, "v_clamp": 0.5, "v_init": 0.0}

@@ -1,4 +1,4 @@
-"""`evolve --workers N` (pysim/parallel.py): a pool of evaluation processes gives the same
+"""`evolve --workers N` (pysim/evolution/parallel.py): a pool of evaluation processes gives the same
 run file as one process, bit for bit; each process has one BLAS thread."""
 
 import json
@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pysim import genome
-from pysim.model import build_model
-from pysim.parallel import EvaluationPool, chunks
-from pysim.rollout import evaluate
+from pysim.engine import genome
+from pysim.engine.model import build_model
+from pysim.evolution.parallel import EvaluationPool, chunks
+from pysim.engine.rollout import evaluate
 
 ROOT = Path(__file__).resolve().parents[2]
 

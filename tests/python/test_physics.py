@@ -5,12 +5,12 @@ import numpy as np
 import pytest
 from helpers import max_joint_deg, swim
 
-from pysim.drives import Constant, Network, Table, Wave
-from pysim.fish import make_fish
-from pysim.model import build_model
-from pysim.physics import heave, mass_matrix, natural_lengths, unit
-from pysim.rollout import simulate
-from pysim.state import initial_state
+from pysim.engine.drives import Constant, Network, Table, Wave
+from pysim.engine.fish import make_fish
+from pysim.engine.model import build_model
+from pysim.engine.physics import heave, mass_matrix, natural_lengths, unit
+from pysim.engine.rollout import simulate
+from pysim.engine.state import initial_state
 
 Z_SMALL = np.array([0.25, -0.1, 0.2])  # bends the fish without reaching a joint limit
 
@@ -86,8 +86,8 @@ def test_wild_genomes_stay_finite_and_within_the_joint_limits(experiment):
     the others reached 68.5° and 63.1°)."""
     from dataclasses import replace
 
-    from pysim import genome
-    from pysim.rollout import controller_from_decoded, fish_from_decoded
+    from pysim.engine import genome
+    from pysim.engine.rollout import controller_from_decoded, fish_from_decoded
 
     m = build_model()
     lay = genome.layout(genome.EXPERIMENTS[experiment])
@@ -191,8 +191,8 @@ def test_fish_i_of_a_batch_equals_the_same_fish_alone_bit_for_bit(per_fish):
 
 
 def test_network_fish_alone_equals_in_batch_and_runs_repeat_exactly():
-    from pysim import genome
-    from pysim.rollout import controller_from_decoded
+    from pysim.engine import genome
+    from pysim.engine.rollout import controller_from_decoded
 
     m = build_model()
     lay = genome.layout(("network",))
@@ -214,8 +214,8 @@ def test_a_genome_scores_the_same_alone_as_in_its_population(experiment):
     """As evolution scores it (P genomes x 4 goals in one batch) and as a replay or a share
     link does (the genome alone): the same fitness, bit for bit. Decoded genomes are
     strided views, which once sent the network's products down another routine."""
-    from pysim import genome
-    from pysim.rollout import evaluate
+    from pysim.engine import genome
+    from pysim.engine.rollout import evaluate
 
     m = build_model(dict(steps=60))
     lay = genome.layout(genome.EXPERIMENTS[experiment])
@@ -229,8 +229,8 @@ def test_a_genome_scores_the_same_alone_as_in_its_population(experiment):
 def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
     """Every constant matrix the step multiplies by: a row's product is the same whether
     the batch has 2 or up to rollout.MAX_BATCH rows (OpenBLAS picks kernels by size)."""
-    from pysim.fitness import FACING, points_matrix
-    from pysim.rollout import MAX_BATCH
+    from pysim.engine.fitness import FACING, points_matrix
+    from pysim.engine.rollout import MAX_BATCH
 
     m = build_model()
     f = make_fish(m, 2)
@@ -262,7 +262,7 @@ def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
 def test_a_large_population_is_scored_in_chunks_with_the_same_numbers(monkeypatch):
     """evaluate splits a population of more than rollout.MAX_BATCH fish into chunks of
     whole genomes (OpenBLAS threads large products, which could change a fish's bits)."""
-    from pysim import genome, rollout
+    from pysim.engine import genome, rollout
 
     m = build_model(dict(steps=30))
     lay = genome.layout(genome.EXPERIMENTS[3])

@@ -5,11 +5,11 @@ above its stability bound (none with the default solver)."""
 import numpy as np
 import pytest
 
-from pysim.fish import make_fish, spring_kinematics
-from pysim.model import build_model
-from pysim.params import PARAMS, SOLVERS, ParamError, solver_params
-from pysim.physics import mass_matrix, step, unit
-from pysim.state import initial_state
+from pysim.engine.fish import make_fish, spring_kinematics
+from pysim.engine.model import build_model
+from pysim.engine.params import PARAMS, SOLVERS, ParamError, solver_params
+from pysim.engine.physics import mass_matrix, step, unit
+from pysim.engine.state import initial_state
 
 PHYSX = solver_params("physx-like")
 BENT_DEG = np.array([20.0, 20.0, 20.0, 20.0, 20.0])  # joint angles, well inside the ±60° limits

@@ -6,14 +6,16 @@ import json
 import numpy as np
 import pytest
 
-from pysim import api, files, starters
+from pysim import api
+from pysim.results import files
+from pysim.usercode import starters
 from pysim.errors import FieldError, UserCodeError
-from pysim.evolution import Run, RunConfig
-from pysim.model import build_model
-from pysim.rollout import evaluate
-from pysim.userdrive import OBS_FIELDS, simulate_drive
-from pysim.userfitness import TRACE_FIELDS, CustomFitness
-from pysim.usercode import MAX_LINK_CODE_CHARS, load_drive, load_fitness
+from pysim.evolution.run import Run, RunConfig
+from pysim.engine.model import build_model
+from pysim.engine.rollout import evaluate
+from pysim.usercode.drive import OBS_FIELDS, simulate_drive
+from pysim.usercode.fitness import TRACE_FIELDS, CustomFitness
+from pysim.usercode.load import MAX_LINK_CODE_CHARS, load_drive, load_fitness
 
 SHORT = {"steps": 40}  # model params: short trials
 
@@ -176,7 +178,7 @@ def test_printed_output_is_returned():
 
 
 def population(n=6, seed=3):
-    from pysim import genome
+    from pysim.engine import genome
 
     lay = genome.layout(("network",))
     model = build_model(SHORT)
@@ -314,11 +316,12 @@ def test_code_bench_reports_the_slowdown():
 def test_a_genome_evolved_with_a_students_fitness_is_marked_in_its_file():
     # genome_file with fitnessCode writes custom_fitness and the code; file_check gives the
     # code back (the page keeps such a genome out of the gallery); half a mark is refused
-    from pysim import api, files
+    from pysim import api
+    from pysim.results import files
     from pysim.errors import FieldError
 
     code = "def fitness(trace):\n    return 1.0\n"
-    from pysim import genome
+    from pysim.engine import genome
 
     lay = genome.layout(("network",))
     mid = [float(v) for v in (np.asarray(lay.lo) + np.asarray(lay.hi)) / 2]

@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from pysim import claims, files
+from pysim.results import claims, files
 
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -45,7 +45,7 @@ def test_tiny_reproduce_writes_runs_results_and_genomes(tmp_path):
     assert "| measure | experiment 1 | experiment 2 |" in md
     f1, f2 = runs[1]["best"]["fitness"], runs[2]["best"]["fitness"]
     verdict = "**holds**" if f2 > f1 else "**does not hold**"
-    # the claims are pysim.claims', each under its experiment, with its test and reason
+    # the claims are pysim.results.claims', each under its experiment, with its test and reason
     assert f"4. Experiment 2: Every run beats experiment 1's fitness: {verdict}. " in md
     assert f"seed 0: {f2:.4g} vs {f1:.4g}" in md
     assert "9. Experiment 3: Every run beats experiments 1 and 2: not checked." in md

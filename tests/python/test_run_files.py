@@ -5,8 +5,8 @@ import pathlib
 
 import pytest
 
-from pysim import analysis, files
-from pysim.evolution import Run
+from pysim.results import analysis, files
+from pysim.evolution.run import Run
 
 RUNS = sorted((pathlib.Path(__file__).resolve().parents[2] / "docs" / "runs").glob("*.json"))
 

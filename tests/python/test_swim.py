@@ -3,7 +3,7 @@
 import pytest
 from helpers import mean_speed, swim
 
-from pysim.drives import Wave
+from pysim.engine.drives import Wave
 
 
 @pytest.mark.parametrize("wave", [(1.0, 4.0, 1.0), (1.0, 5.0, 1.0), (0.5, 4.0, 1.0)])

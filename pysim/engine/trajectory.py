@@ -2,7 +2,7 @@
 
 `derive` turns `Rollout.record` (states per step) into per-step quantities of every
 fish; `to_json` writes one fish as the documented JSON trajectory
-(docs/trajectory-schema.md, schema "pysim.trajectory/1").
+(docs/trajectory-schema.md, schema "pysim.engine.trajectory/1").
 """
 
 from __future__ import annotations
@@ -11,12 +11,12 @@ from typing import Any
 
 import numpy as np
 
-from . import __version__
+from .. import __version__
 from .fish import Fish, attachment_offsets, spring_kinematics
 from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
 
-SCHEMA = "pysim.trajectory/1"
+SCHEMA = "pysim.engine.trajectory/1"
 _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)  # (6, 2)
 
 

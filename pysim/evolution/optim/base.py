@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import FieldError
+from ...errors import FieldError
 
 
 @dataclass(frozen=True)
@@ -54,8 +54,20 @@ class Space:
 
 
 def as_space(space) -> Space:
-    """Accept a Space or a genome Layout."""
-    return space if isinstance(space, Space) else space.space()
+    """Accept a Space or a genome Layout (pysim.engine.genome.Layout: its bounds, start
+    and mutation ranges and neuron blocks; the engine does not know the optimisers)."""
+    if isinstance(space, Space):
+        return space
+    return Space(
+        lo=space.lo,
+        hi=space.hi,
+        start_lo=space.start_lo,
+        start_hi=space.start_hi,
+        mutate_lo=space.mutate_lo,
+        mutate_hi=space.mutate_hi,
+        blocks=space.blocks,
+        block_mask=space.network_mask,
+    )
 
 
 # numpy's PCG64 state holds 128-bit integers; JavaScript numbers would round them, so

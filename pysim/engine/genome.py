@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import FieldError, short_repr
+from ..errors import FieldError, short_repr
 from .model import N_PAIRS
 from .network import N_HIDDEN, N_IN, N_OUT
 from .params import PARAMS
@@ -60,7 +60,7 @@ DEFAULTS = {kind: PARAMS[name].default for kind, name in PARAM_OF_KIND.items()}
 
 
 def defaults_from_params(params: dict) -> dict:
-    """Not-evolved gene values from a model parameter dict (pysim.params.make_params)."""
+    """Not-evolved gene values from a model parameter dict (pysim.engine.params.make_params)."""
     return {kind: float(params[name]) for kind, name in PARAM_OF_KIND.items()}
 
 
@@ -157,21 +157,6 @@ class Layout:
     @cached_property
     def mutate_hi(self):
         return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes], self.start_hi, self.hi)
-
-    def space(self):
-        """The search space an optimiser needs (see pysim.optim.Space)."""
-        from .optim import Space
-
-        return Space(
-            lo=self.lo,
-            hi=self.hi,
-            start_lo=self.start_lo,
-            start_hi=self.start_hi,
-            mutate_lo=self.mutate_lo,
-            mutate_hi=self.mutate_hi,
-            blocks=self.blocks,
-            block_mask=self.network_mask,
-        )
 
 
 def normalise_groups(groups, field: str = "groups") -> tuple:

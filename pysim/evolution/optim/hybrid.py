@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .base import Optimiser, arr, check_names, check_range, fnum, param, params_from, unarr, unfnum
-from ..errors import FieldError
+from ...errors import FieldError
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
 

@@ -1,6 +1,6 @@
 """A student's fitness(trace) -> float per goal, in place of SPEC §9's, for evolution.
 
-`CustomFitness(code)` is an evaluate for pysim.evolution.Run: it simulates the
+`CustomFitness(code)` is an evaluate for pysim.evolution.run.Run: it simulates the
 population on the 4 goals as rollout.evaluate does, but recording every step, builds
 the trace of each fish (TRACE_FIELDS, with units) and scores each goal by the student's
 function; a genome's fitness is the product over its goals, as in SPEC §9. The built-in
@@ -22,11 +22,11 @@ import time
 
 import numpy as np
 
-from . import genome, trajectory
-from .errors import UserCodeError
-from .model import GOALS, Model
-from .rollout import MAX_BATCH, Evaluation, controller_from_decoded, evaluate, fish_from_decoded, per_genome, simulate
-from .usercode import CELL, Fields, UserFunction, load_fitness
+from ..engine import genome, trajectory
+from ..errors import UserCodeError
+from ..engine.model import GOALS, Model
+from ..engine.rollout import MAX_BATCH, Evaluation, controller_from_decoded, evaluate, fish_from_decoded, per_genome, simulate
+from .load import CELL, Fields, UserFunction, load_fitness
 
 # name -> (shape per fish, unit, meaning); T control steps, T + 1 samples from t = 0
 TRACE_FIELDS = {
@@ -109,7 +109,7 @@ def one_fish(fields: dict, i: int) -> dict:
 
 
 class CustomFitness:
-    """An evaluate for pysim.evolution.Run scoring each goal with the student's fitness."""
+    """An evaluate for pysim.evolution.run.Run scoring each goal with the student's fitness."""
 
     def __init__(self, code: str, filename: str = CELL, field: str = "code"):
         self.code, self.filename, self.field = code, filename, field

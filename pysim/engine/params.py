@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
-from .errors import FieldError
+from ..errors import FieldError
 
 
 @dataclass(frozen=True)

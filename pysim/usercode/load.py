@@ -1,8 +1,8 @@
 """A student's Python (the page's code cell, `--drive FILE`, `--fitness FILE`) compiled
 into its entry point, with what it printed and its errors in the student's own lines.
 
-    fn = load_drive(code)        # drive(t, obs) -> z: see pysim/userdrive.py
-    fn = load_fitness(code)      # fitness(trace) -> float: see pysim/userfitness.py
+    fn = load_drive(code)        # drive(t, obs) -> z: see pysim/usercode/drive.py
+    fn = load_fitness(code)      # fitness(trace) -> float: see pysim/usercode/fitness.py
     fn.call(args)                # the student's function, stdout/stderr captured
     fn.output.take()             # (stdout, stderr) printed since the last take
 
@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import FieldError, UserCodeError
+from ..errors import FieldError, UserCodeError
 
 CELL = "<cell>"  # the file name of code that came as a string (the page's cell)
 # Limits (describe's `code`): what pysim accepts at all, what a share link carries

@@ -1,4 +1,4 @@
-"""Type checks of plain JSON values read from run and genome files (pysim.files).
+"""Type checks of plain JSON values read from run and genome files (pysim.results.files).
 
 Every value of a file is checked here before anything uses it: the kind of value (an
 object, a list, a string, an integer, a finite number), how many there are, and for
@@ -6,7 +6,7 @@ integers a bound, so that no later step meets a dict where it wanted a string or
 integer too large for C (numpy's RNG state, seeds, counts). Each check raises
 FileFormatError, a pysim.errors.FieldError whose `.field` is the dotted path of the
 value in the file ("config.groups[0]", "optimizer_state.rng.state.inc").
-Ranges that pysim defines elsewhere (RunConfig, pysim.params, the optimisers' params,
+Ranges that pysim defines elsewhere (RunConfig, pysim.engine.params, the optimisers' params,
 the gene bounds) stay there; `wrapped` turns their errors into FileFormatError.
 """
 
@@ -17,7 +17,7 @@ import re
 
 import numpy as np
 
-from .errors import FieldError, short_repr
+from ..errors import FieldError, short_repr
 
 # An integer in a file never needs more bits than this (the RNG's 128-bit state is the
 # largest); a longer one is refused before Python converts or compares it.
@@ -179,7 +179,7 @@ def matrix(v, field, rows, lo, hi) -> list:
 def plain_numbers(d, where, depth=1) -> dict:
     """An object whose values are numbers, or (up to `depth` levels) such objects:
     what optimiser and model parameter overrides look like. Names and ranges are
-    checked by their owners (pysim.optim.make_params, pysim.params.make_params)."""
+    checked by their owners (pysim.evolution.optim.make_params, pysim.engine.params.make_params)."""
     if not isinstance(d, dict):
         raise _err(root(where), "an object of named numbers", d)
     for k, v in d.items():
@@ -194,7 +194,7 @@ _BIG_INT = re.compile(r"int:[0-9]{1,40}")
 
 
 def big_integer(v, field, lo, hi) -> int:
-    """An integer stored as pysim.optim.base writes it: a JSON integer up to 2**53, or a
+    """An integer stored as pysim.evolution.optim.base writes it: a JSON integer up to 2**53, or a
     decimal string "int:<digits>" beyond (JavaScript numbers would round it)."""
     if isinstance(v, str) and _BIG_INT.fullmatch(v):
         v = int(v[4:])

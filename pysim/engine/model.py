@@ -58,7 +58,7 @@ class Model:
     joint_limit: float  # rad
     goals: np.ndarray  # (4,) complex goal positions, m
     eyes: np.ndarray  # (2,) complex unit vectors of the vision vectors in the head frame
-    # derived constants for the hot path (pysim/physics.py)
+    # derived constants for the hot path (pysim/engine/physics.py)
     DTc: np.ndarray  # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
     GEN: np.ndarray  # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
     JT: np.ndarray  # (6, 5)

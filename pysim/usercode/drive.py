@@ -1,4 +1,4 @@
-"""A student's drive(t, obs) -> z as a controller of pysim.rollout.simulate.
+"""A student's drive(t, obs) -> z as a controller of pysim.engine.rollout.simulate.
 
 obs holds the network's inputs as SPEC §6 defines them (obs.inputs, the 10 numbers the
 evolved network sees; obs[i] and np.asarray(obs) read them too), by name, and a few
@@ -16,13 +16,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .drives import Z
-from .errors import UserCodeError
-from .fish import make_fish
-from .model import N_PAIRS, Model
-from .physics import unit
-from .rollout import Rollout, simulate
-from .usercode import Fields, Output, UserFunction
+from ..engine.drives import Z
+from ..errors import UserCodeError
+from ..engine.fish import make_fish
+from ..engine.model import N_PAIRS, Model
+from ..engine.physics import unit
+from ..engine.rollout import Rollout, simulate
+from .load import Fields, Output, UserFunction
 
 # name -> (shape per fish, unit, meaning): the one list of what `obs` holds
 OBS_FIELDS = {

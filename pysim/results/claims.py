@@ -1,5 +1,5 @@
 """The paper's claims (SPEC §10), each defined once: what the paper says, the experiment
-it is made for, the measure (a number of pysim.analysis.analyse), the threshold that
+it is made for, the measure (a number of pysim.results.analysis.analyse), the threshold that
 turns it into a yes or no, and why that threshold.
 
 Two readers, one definition:
@@ -23,7 +23,7 @@ import statistics
 from dataclasses import dataclass
 from collections.abc import Callable
 
-from .params import SOLVERS
+from ..engine.params import SOLVERS
 
 # -- thresholds, each with the reason the docs and the page cite -----------------------
 
@@ -78,7 +78,7 @@ class Claim:
     key: str
     experiment: int  # the experiment SPEC §10 makes the claim for
     paper: str  # the claim in SPEC §10's words
-    measure: str  # what is measured (pysim.analysis names)
+    measure: str  # what is measured (pysim.results.analysis names)
     test: str  # the threshold, in words (on one genome, or over runs if no judge)
     reason: str  # why that threshold
     judge: Callable[[dict], tuple] | None = None  # one genome -> (verdict, evidence)

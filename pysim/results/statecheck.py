@@ -1,7 +1,7 @@
 """The optimiser state of a run file ("optimizer_state"), checked field by field before
-pysim.optim rebuilds the optimiser from it (docs/run-file-schema.md).
+pysim.evolution.optim rebuilds the optimiser from it (docs/run-file-schema.md).
 
-The state is what `state_dict()` of pysim.optim.PSO, GA or Hybrid wrote: its name,
+The state is what `state_dict()` of pysim.evolution.optim.PSO, GA or Hybrid wrote: its name,
 params and iteration, the population arrays, the best so far and (at the top level)
 numpy's PCG64 state. Every array has the run's population and genome length, every
 position lies inside the gene bounds, every velocity inside the clamp, every fitness is
@@ -13,10 +13,10 @@ resumes without an exception.
 from __future__ import annotations
 
 from . import filecheck as fc
-from .errors import short_repr
+from ..errors import short_repr
 from .filecheck import FileFormatError
-from .optim import make_params
-from .optim.base import params_dict
+from ..evolution.optim import make_params
+from ..evolution.optim.base import params_dict
 
 PHASE_OF = {"pso": "PSO", "ga": "GA"}
 U128 = 2**128 - 1
@@ -30,7 +30,7 @@ FIELDS = {
 
 
 def rng(v, where) -> None:
-    """numpy's PCG64 state (pysim.optim.base.rng_state): 128-bit state and odd increment."""
+    """numpy's PCG64 state (pysim.evolution.optim.base.rng_state): 128-bit state and odd increment."""
     fc.fields(v, RNG_FIELDS, where)
     fc.string(v["bit_generator"], f"{where}bit_generator", ("PCG64",))
     s = fc.fields(v["state"], ("state", "inc"), f"{where}state.")

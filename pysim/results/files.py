@@ -17,12 +17,13 @@ import os
 
 import numpy as np
 
-from . import __version__, genome
+from .. import __version__
+from ..engine import genome
 from . import filecheck as fc
-from .errors import FieldError, short_repr
-from .evolution import PHASES, N_GOALS, Run, RunConfig
+from ..errors import FieldError, short_repr
+from ..evolution.run import PHASES, N_GOALS, Run, RunConfig
 from .filecheck import FileFormatError
-from .params import make_params as make_model_params
+from ..engine.params import make_params as make_model_params
 from .statecheck import optimizer_state
 
 VERSION = 1
@@ -32,7 +33,7 @@ GENOME_FIELDS = ("format", "version", "pysim_version", "groups", "model_params",
 # a genome evolved with a student's fitness says so, and carries the code its fitness is of
 CUSTOM_GENOME_FIELDS = ("custom_fitness", "fitness_code")
 CONFIG_FIELDS = ("experiment", "groups", "optimizer", "population", "iterations", "seed", "optimizer_params", "model_params")
-# a run evolved with a student's fitness (pysim/userfitness.py) has both; others neither
+# a run evolved with a student's fitness (pysim/usercode/fitness.py) has both; others neither
 CUSTOM_RUN_FIELDS = ("custom_fitness",)
 CUSTOM_CONFIG_FIELDS = ("fitness_code",)
 BEST_FIELDS = ("names", "values", "fitness", "per_goal")
@@ -212,7 +213,7 @@ def validate_genome(d: dict, where="") -> dict:
     if ("custom_fitness" in d) != ("fitness_code" in d) or d.get("custom_fitness", True) is not True:
         raise FileFormatError(f"{where}custom_fitness", "true with fitness_code, or both absent", d.get("custom_fitness"))
     if "fitness_code" in d:
-        from .usercode import MAX_CODE_CHARS
+        from ..usercode.load import MAX_CODE_CHARS
 
         code = d["fitness_code"]
         if not isinstance(code, str) or len(code) > MAX_CODE_CHARS:

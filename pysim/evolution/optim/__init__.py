@@ -13,7 +13,7 @@ every SPEC §8 choice, with its default).
 
 import dataclasses
 
-from ..errors import FieldError
+from ...errors import FieldError
 from .base import Space, as_space, params_from, rng_from_state, rng_state, sources
 from .ga import GA, GAParams
 from .hybrid import Hybrid, HybridParams, hybrid_params

@@ -1,7 +1,7 @@
 """One control step of the fish: springs, drag, joint limits, heave (SPEC §2–5).
 
 `step(model, fish, state, z)` advances every fish of the batch by one control step
-(model.dt = 1/60 s) in `substeps` sub-steps. Equations: see pysim/model.py.
+(model.dt = 1/60 s) in `substeps` sub-steps. Equations: see pysim/engine/model.py.
 
 Integrator (Choice, parameter `integrator`):
   2 (default) leapfrog: velocities live at half sub-steps; the velocity-dependent forces

@@ -20,12 +20,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import genome
+from ..engine import genome
 from .optim import REGISTRY, from_state, make_params
-from .errors import FieldError
-from .model import N_GOALS
+from ..errors import FieldError
+from ..engine.model import N_GOALS
 from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
-from .params import make_params as make_model_params
+from ..engine.params import make_params as make_model_params
 
 PHASES = ("PSO", "GA")
 # Seeds stay exact JavaScript numbers (the page's JSON and share links carry them).
@@ -49,13 +49,13 @@ class RunConfig:
 
     experiment: int | None = 1  # 1, 2, 3 (SPEC §10) or None for a custom mix
     groups: tuple | None = None  # gene groups; None: the experiment's preset
-    optimizer: str = "hybrid"  # a key of pysim.optim.REGISTRY
+    optimizer: str = "hybrid"  # a key of pysim.evolution.optim.REGISTRY
     population: int = 50  # paper, Table 2
     iterations: int = 500  # paper, Table 2
     seed: int = 0
     optimizer_params: dict = field(default_factory=dict)  # overrides of the params dataclass
-    model_params: dict = field(default_factory=dict)  # overrides of pysim.params
-    # a student's fitness(trace) in place of SPEC §9's (pysim/userfitness.py); None: SPEC's
+    model_params: dict = field(default_factory=dict)  # overrides of pysim.engine.params
+    # a student's fitness(trace) in place of SPEC §9's (pysim/usercode/fitness.py); None: SPEC's
     fitness_code: str | None = None
 
     def __post_init__(self):
@@ -94,7 +94,7 @@ class RunConfig:
         except FieldError as e:
             raise _nested("model_params", e) from None
         if self.fitness_code is not None:
-            from .usercode import MAX_CODE_CHARS
+            from ..usercode.load import MAX_CODE_CHARS
 
             if not isinstance(self.fitness_code, str) or len(self.fitness_code) > MAX_CODE_CHARS:
                 got = f"{len(self.fitness_code)} characters" if isinstance(self.fitness_code, str) else self.fitness_code
@@ -128,17 +128,17 @@ def decode(config: RunConfig, genomes) -> genome.Decoded:
 
 
 def default_evaluate(model, decoded):
-    from .rollout import evaluate
+    from ..engine.rollout import evaluate
 
     return evaluate(model, decoded)
 
 
 def evaluator(fitness_code: str | None):
     """A run's evaluate(model, decoded): SPEC §9's fitness (None), or the student's
-    fitness_code (pysim/userfitness.py; compiled at its first call, not here)."""
+    fitness_code (pysim/usercode/fitness.py; compiled at its first call, not here)."""
     if fitness_code is None:
         return default_evaluate
-    from .userfitness import CustomFitness
+    from ..usercode.fitness import CustomFitness
 
     return CustomFitness(fitness_code, field="fitness_code")
 
@@ -165,7 +165,7 @@ class Run:
     @property
     def model(self):
         if self._model is None:
-            from .model import build_model
+            from ..engine.model import build_model
 
             self._model = build_model(self.config.model_params)
         return self._model
@@ -267,7 +267,7 @@ class Run:
 
     # -- checkpoint -----------------------------------------------------------------------
     def state_dict(self) -> dict:
-        """Everything needed to continue: JSON-able (pysim.files wraps it in a run file)."""
+        """Everything needed to continue: JSON-able (pysim.results.files wraps it in a run file)."""
         return {
             **({"custom_fitness": True} if self.config.custom_fitness else {}),
             "config": self.config.to_dict(),

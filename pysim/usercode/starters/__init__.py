@@ -1,5 +1,5 @@
 """The code cell's starters: one copy, read by the page (describe's `code.starters`),
-the CLI (`python -m pysim simulate --drive pysim/starters/drive.py`) and the tests.
+the CLI (`python -m pysim simulate --drive pysim/usercode/starters/drive.py`) and the tests.
 Each works as written."""
 
 from __future__ import annotations

@@ -69,7 +69,7 @@ def simulate(
     need = bool(controller.needs_obs) or record
     rec: Any = {k: [] for k in ("X", "Xd", "th", "thd", "acc", "z", "fD", "fT", "obs")} if record else None
     dt = model.dt
-    see = getattr(controller, "see", None)  # a controller that reads the state (pysim.userdrive)
+    see = getattr(controller, "see", None)  # a controller that reads the state (pysim.usercode.drive)
     with np.errstate(all="ignore"):
         obs, d, facing = fit.observe(model, fish, s, goal_c, points, need)
         if record:

@@ -1,7 +1,7 @@
 """Measures of an evolved fish, for `python -m pysim figures`, docs/results.md and tests.
 
 Pure numpy (runs in Pyodide too).  `replay` re-simulates a genome (a run file's best or a
-genome file, as loaded by pysim.files.load_genome) towards the four goals with
+genome file, as loaded by pysim.results.files.load_genome) towards the four goals with
 record=True; `analyse` turns that into the numbers of docs/results.md:
 
     g = files.load_genome("docs/runs/exp2-seed0.json")
@@ -20,11 +20,11 @@ from typing import Any
 
 import numpy as np
 
-from . import genome as gen
-from .model import GOALS, Model, build_model
-from .params import solver_name
-from .rollout import Rollout, simulate_genome
-from .trajectory import derive
+from ..engine import genome as gen
+from ..engine.model import GOALS, Model, build_model
+from ..engine.params import solver_name
+from ..engine.rollout import Rollout, simulate_genome
+from ..engine.trajectory import derive
 
 AMPLITUDE_FROM = 1.0  # s: lateral amplitudes skip the start-up (first second)
 WAVE_WINDOW = (2.0, 5.0)  # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
@@ -243,7 +243,7 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
 def analyse(g: dict, rep: Replay | None = None) -> dict:
     """Every measure of docs/results.md for one genome (files.load_genome output).
 
-    Keys: solver (the time parameters' preset, pysim.params.solver_name);
+    Keys: solver (the time parameters' preset, pysim.engine.params.solver_name);
     fitness (product of the 4 goals, re-simulated) and stored_fitness (the file's);
     per_goal (4); k, b (3 per spring pair, N/m and N s/m; None where not evolved);
     u, v (3 pairs × [front, back]; None where not evolved); reach_time (s, per goal:

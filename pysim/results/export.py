@@ -20,8 +20,8 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from . import __version__
-from .model import N_GOALS
+from .. import __version__
+from ..engine.model import N_GOALS
 
 SCHEMA = "csv-1"
 
@@ -40,7 +40,7 @@ STATISTICS_COLUMNS: tuple[Column, ...] = (
     ),
 )
 
-_SPRINGS = ("L0", "L1", "L2", "R0", "R1", "R2")  # pysim.trajectory's spring order
+_SPRINGS = ("L0", "L1", "L2", "R0", "R1", "R2")  # pysim.engine.trajectory's spring order
 _JOINTS = 5
 
 TRAJECTORY_COLUMNS: tuple[Column, ...] = (
@@ -87,7 +87,7 @@ def _text(columns: Sequence[Column], rows: Iterable[Sequence], source: str, what
 
 
 def statistics_rows(run: dict, best_per_goal: Sequence | None = None) -> list[list]:
-    """One row per iteration of a validated run file (pysim.files.validate_run), in
+    """One row per iteration of a validated run file (pysim.results.files.validate_run), in
     STATISTICS_COLUMNS order. `best_per_goal`: per iteration, the 4 per-goal fitness
     values of that iteration's best genome, or None where not recorded; by default the run
     file's history.best_per_goal (files written before it existed leave the columns empty)."""
@@ -110,8 +110,8 @@ def statistics_csv(run: dict, source: str, best_per_goal: Sequence | None = None
 
 
 def trajectory_rows(g: dict) -> list[list]:
-    """Re-simulate genome `g` (pysim.files.load_genome's dict) towards the 4 goals, as
-    evolution scores it (pysim.analysis.replay), and return one row per goal and sample
+    """Re-simulate genome `g` (pysim.results.files.load_genome's dict) towards the 4 goals, as
+    evolution scores it (pysim.results.analysis.replay), and return one row per goal and sample
     in TRAJECTORY_COLUMNS order."""
     from .analysis import replay
 

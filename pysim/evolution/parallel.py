@@ -25,9 +25,9 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
-from .errors import FieldError
-from .genome import Decoded
-from .model import Model
+from ..errors import FieldError
+from ..engine.genome import Decoded
+from ..engine.model import Model
 
 MAX_WORKERS = 64
 
@@ -42,13 +42,13 @@ def _start(model_params: dict) -> None:
     from threadpoolctl import threadpool_limits
 
     _blas_limit = threadpool_limits(limits=1)
-    from .model import build_model
+    from ..engine.model import build_model
 
     _model = build_model(model_params)
 
 
 def _evaluate(decoded: Decoded):
-    from .rollout import evaluate
+    from ..engine.rollout import evaluate
 
     assert _model is not None, "the pool's initializer builds the model"
     cpu = time.process_time()
@@ -95,7 +95,7 @@ class EvaluationPool:
         )
 
     def __call__(self, model, decoded: Decoded):
-        from .rollout import Evaluation
+        from ..engine.rollout import Evaluation
 
         if model is not None and dict(model.params) != self.params:
             raise ValueError("EvaluationPool: the model's parameters differ from the pool's")
