@@ -2,11 +2,12 @@
 
 `derive` turns `Rollout.record` (states per step) into per-step quantities of every
 fish; `to_json` writes one fish as the documented JSON trajectory
-(docs/trajectory-schema.md, schema "pysim.engine.trajectory/1").
+(docs/trajectory-schema.md, schema "pysim.trajectory/1").
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -16,7 +17,7 @@ from .fish import Fish, attachment_offsets, spring_kinematics
 from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
 
-SCHEMA = "pysim.engine.trajectory/1"
+SCHEMA = "pysim.trajectory/1"
 _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)  # (6, 2)
 
 
@@ -90,8 +91,6 @@ def spring_ends(model: Model, fish: Fish, pos, e) -> np.ndarray:
 
 def _repeat_fish(fish: Fish, T: int) -> Fish:
     """The fish with each repeated T times (so all frames go through one batched call)."""
-    from dataclasses import replace
-
     rep = lambda a: None if a is None else np.repeat(a, T, axis=0)
     kw: dict[str, Any] = dict(k=rep(fish.k), b=rep(fish.b), l0=rep(fish.l0))
     if fish.per_fish:

@@ -33,7 +33,7 @@ def test_simulate_writes_the_documented_trajectory(tmp_path):
     rc, _, err = run("simulate", "--wave", "1,4,1", "--k", "10000", "--steps", "120", "--out", str(out))
     assert rc == 0, err
     t = json.loads(out.read_text())
-    assert t["schema"] == "pysim.engine.trajectory/1" and t["steps"] == 120
+    assert t["schema"] == "pysim.trajectory/1" and t["steps"] == 120
     for key, n in (
         ("t", 121),
         ("com", 121),
