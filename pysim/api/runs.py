@@ -27,6 +27,7 @@ from ..engine.params import PARAMS
 from ..engine.rollout import Evaluation
 from . import checks
 from .names import camel_keys
+from ..evolution.optim import REGISTRY
 
 # protocol field -> RunConfig field (the engine keeps its own names)
 CONFIG_FIELDS = {
@@ -73,8 +74,6 @@ def run_config(c) -> RunConfig:
 
 
 def _optimisers():
-    from ..evolution.optim import REGISTRY
-
     return REGISTRY
 
 

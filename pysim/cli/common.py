@@ -5,9 +5,12 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 
 from ..errors import FieldError, check_number
-from ..engine.model import N_GOALS
+from ..engine.model import N_GOALS, build_model
+from ..engine.params import solver_params
+from ..usercode.load import check_text
 
 EXIT_USAGE = 2
 EXIT_CODE = 1  # the student's code (--drive, --fitness) failed
@@ -34,8 +37,6 @@ def add_env(p) -> None:
 
 def env_params(a) -> dict:
     """Model parameter overrides from the environment flags (checked by build_model)."""
-    from ..engine.params import solver_params
-
     out = solver_params(a.solver) if getattr(a, "solver", None) else {}
     for item in a.param:
         name, eq, value = item.partition("=")
@@ -54,8 +55,6 @@ def env_params(a) -> dict:
 def model_from_args(a, base: dict | None = None):
     """The model for the environment flags (over `base` parameters, e.g. a genome file's);
     a bad parameter is a ParamError, a FieldError naming it."""
-    from ..engine.model import build_model
-
     return build_model({**(base or {}), **env_params(a)})
 
 
@@ -87,8 +86,6 @@ def numbers(text: str, flag: str, counts, names, lo, hi, units=None) -> list[flo
 
 def read_code(path: str, flag: str) -> str:
     """The text of a student's code file (`--drive FILE`, `--fitness FILE`)."""
-    from ..usercode.load import check_text
-
     try:
         with open(path, encoding="utf-8") as fh:
             text = fh.read()
@@ -101,8 +98,6 @@ def read_code(path: str, flag: str) -> str:
 def print_code_output(out: str, err: str, notes=()) -> None:
     """What a student's code printed, and the notes about its returns, on stderr (stdout
     may be the trajectory JSON)."""
-    import sys
-
     for text in (out, err):
         if text:
             sys.stderr.write(text if text.endswith("\n") else text + "\n")

@@ -7,10 +7,20 @@ import sys
 
 import numpy as np
 
-from ..engine.drives import WAVE, Z
+from ..engine.drives import WAVE, Z, Constant, Table, Wave
 from ..errors import FieldError
-from ..engine.params import solvers_json
+from ..engine.params import solvers_json, PARAMS
 from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
+from ..engine.fish import make_fish
+from ..engine.model import describe_model
+from ..engine import trajectory, genome
+from ..results.files import FileFormatError, load_genome
+from ..engine.rollout import simulate, simulate_genome
+from ..usercode.drive import simulate_drive
+from ..usercode.load import load_drive
+from ..tools.bench import format_report, run_bench
+from ..tools import floor, pool_bench
+from ..usercode.fitness import bench
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
 
@@ -73,10 +83,6 @@ def add_commands(sub) -> None:
 
 
 def cmd_model(a) -> int:
-    from ..engine.fish import make_fish
-    from ..engine.model import describe_model
-    from ..engine.params import PARAMS
-
     m = model_from_args(a)
     desc = describe_model(m)
     fish = make_fish(m, 1)
@@ -121,8 +127,6 @@ def cmd_model(a) -> int:
 
 def drive_from_args(a):
     """The drive a simulate command asks for, and its kind."""
-    from ..engine.drives import Constant, Table, Wave
-
     if a.z is not None:
         v = numbers(a.z, "--z", (1, 3), ["z0", "z1", "z2"], [Z.lo] * 3, [Z.hi] * 3)
         return Constant(np.array(v * 3 if len(v) == 1 else v)[:3]), "constant"
@@ -167,15 +171,8 @@ def load_z_table(path) -> np.ndarray:
 
 
 def cmd_simulate(a) -> int:
-    from ..engine import trajectory
-    from ..results.files import FileFormatError, load_genome
-    from ..engine.fish import make_fish
-    from ..engine.rollout import simulate, simulate_genome
-
     goal(a.goal)
     if a.genome is not None:
-        from ..engine import genome
-
         try:
             g = load_genome(a.genome)
         except FileFormatError as e:
@@ -185,9 +182,6 @@ def cmd_simulate(a) -> int:
         fish, r = run.fish, run.rollout
         meta = dict(source="genome", file=a.genome, groups=list(g["groups"]))
     elif a.drive is not None:
-        from ..usercode.drive import simulate_drive
-        from ..usercode.load import load_drive
-
         model = model_from_args(a)
         fn = load_drive(read_code(a.drive, "--drive"), filename=a.drive, field="--drive")
         fish, r, info = simulate_drive(model, fn, [a.goal])
@@ -218,8 +212,6 @@ def cmd_simulate(a) -> int:
 
 
 def cmd_bench(a) -> int:
-    from ..tools.bench import format_report, run_bench
-
     n = len(a.batches.split(","))
     batches = numbers(a.batches, "--batches", range(1, 20), ["batch"] * n, [1] * n, [100000] * n)
     in_range(a.timing_steps, "--timing-steps", 1, 100000)
@@ -227,8 +219,6 @@ def cmd_bench(a) -> int:
     if a.fitness is not None:
         return bench_fitness(a)
     if a.floor:
-        from ..tools import floor
-
         in_range(a.target, "--target", 1000.0, 1.0e8, integer=False)
         f = floor.measure(model_from_args(a), target=a.target)
         print(json.dumps(f, indent=1) if a.json else floor.format_report(f))
@@ -237,8 +227,6 @@ def cmd_bench(a) -> int:
     report = run_bench(model_from_args(a), [int(b) for b in batches], a.timing_steps, a.repeat, not a.no_iteration)
     text = format_report(report)
     if a.workers:
-        from ..tools import pool_bench
-
         report["workers"] = pool_bench.measure(model_from_args(a), a.workers, a.repeat)
         text += "\n" + pool_bench.format_report(report["workers"])
     print(json.dumps(report, indent=1) if a.json else text)
@@ -247,8 +235,6 @@ def cmd_bench(a) -> int:
 
 def bench_fitness(a) -> int:
     """`bench --fitness FILE`: the slowdown of a student's fitness against SPEC §9's."""
-    from ..usercode.fitness import bench
-
     in_range(a.population, "--population", 1, 1000)
     model = model_from_args(a)
     b = bench(model, read_code(a.fitness, "--fitness"), a.population, filename=a.fitness, repeats=a.repeat)

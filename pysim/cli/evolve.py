@@ -25,6 +25,11 @@ from ..errors import FieldError
 from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
 from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range, print_code_output, read_code
+from ..results.files import FileFormatError, load_run, save_run, load_genome
+from ..usercode.fitness import CustomFitness
+from ..evolution.parallel import MAX_WORKERS, EvaluationPool
+from ..engine.model import build_model
+from ..engine.rollout import simulate_genome
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
 FLAG_OF = {
@@ -161,8 +166,6 @@ def _config_from_args(a) -> RunConfig:
 
 def _load(path: str, flag: str, load):
     """load(path) (pysim.results.files), its error as a FieldError on `flag`, message kept."""
-    from ..results.files import FileFormatError
-
     try:
         return load(path)
     except FileFormatError as e:
@@ -170,8 +173,6 @@ def _load(path: str, flag: str, load):
 
 
 def _resume_from_args(a) -> Run:
-    from ..results.files import load_run
-
     fixed = (
         [n for n in ("experiment", "evolve", "optimizer", "population", "seed", "fitness") if getattr(a, n) is not None]
         + (["param"] if a.param else [])
@@ -197,8 +198,6 @@ def _custom_fitness(cfg: RunConfig, path: str | None):
     """The student's fitness as the run's evaluate, its tracebacks naming the file."""
     if path is None:
         return None
-    from ..usercode.fitness import CustomFitness
-
     return CustomFitness(cfg.fitness_code or "", filename=path, field="--fitness")
 
 
@@ -224,8 +223,6 @@ def _progress(rec, started, done_at_start, tty):
 
 
 def cmd_evolve(a) -> int:
-    from ..results.files import save_run
-
     if a.checkpoint_every < 0:
         raise FieldError("--checkpoint-every", "an integer >= 0", a.checkpoint_every)
     if a.resume:
@@ -294,8 +291,6 @@ def cmd_evolve(a) -> int:
 
 def _pool(run: Run, workers: int):
     """With --workers N > 1: a pool of N evaluation processes as the run's evaluate."""
-    from ..evolution.parallel import MAX_WORKERS, EvaluationPool
-
     in_range(workers, "--workers", 1, MAX_WORKERS)
     if workers == 1:
         return None
@@ -308,8 +303,6 @@ def _pool(run: Run, workers: int):
 
 
 def cmd_replay(a) -> int:
-    from ..results.files import load_genome
-
     goal(a.goal)
     g = _load(a.file, "FILE", load_genome)
     out = a.out or (a.file[:-5] if a.file.endswith(".json") else a.file) + f".goal{a.goal}.traj.json"
@@ -330,15 +323,10 @@ def replay(g: dict, goal: int):
     """Simulate a loaded genome (files.load_genome) towards one goal, recording.
 
     Returns (trajectory dict, that goal's fitness)."""
-    from ..engine.model import build_model
-    from ..engine.rollout import simulate_genome
-
     model = build_model(g["model_params"])
     run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
     fitness = float(run.rollout.fitness[0])
     if g.get("fitness_code") is not None:  # the run's own fitness scored it: replay with it
-        from ..usercode.fitness import CustomFitness
-
         custom = CustomFitness(g["fitness_code"], field="FILE config.fitness_code")
         fitness = float(custom.score_rollout(model, run.fish, run.rollout, np.array([goal]))[0])
         out, err = custom.fn.output.take() if custom.fn is not None else ("", "")

@@ -13,6 +13,8 @@ import os
 import sys
 
 from ..errors import FieldError
+from ..results import export, files
+from .evolve import _load
 
 
 def add_commands(subparsers) -> None:
@@ -25,9 +27,6 @@ def add_commands(subparsers) -> None:
 
 
 def cmd_export(a) -> int:
-    from ..results import export, files
-    from .evolve import _load
-
     d = _load(a.file, "FILE", files.read_json)
     source = os.path.basename(a.file)
     try:

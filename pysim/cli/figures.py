@@ -21,6 +21,10 @@ import numpy as np
 
 from ..errors import FieldError
 from .common import in_range
+from ..results.files import FileFormatError, load_genome
+from ..results import analysis
+from ..engine.fish import attachment_offsets, make_fish
+from ..engine.model import BACK_BODY, FRONT_BODY
 
 INSTALL_HINT = (
     'matplotlib is not installed; it is the optional extra "figures": '
@@ -44,18 +48,16 @@ def add_commands(subparsers) -> None:
 
 def _pyplot():
     try:
-        import matplotlib
+        import matplotlib  # lazy: the optional "figures" extra; absent, the command says how to install it
     except ImportError:
         return None
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: after matplotlib.use("Agg"), which must come first
 
     return plt
 
 
 def cmd_figures(a) -> int:
-    from ..results.files import FileFormatError, load_genome
-
     if a.name is not None and len(a.files) != 1:
         raise FieldError(
             "--name", "a name only with one input file", a.name, message=f"--name: only with one input file (got {len(a.files)})"
@@ -91,8 +93,6 @@ def cmd_figures(a) -> int:
 
 def make_figures(plt, g, base, label, dpi, heads=None) -> list:
     """Write BASE-path.png, BASE-joints.png, BASE-springs.png for one loaded genome."""
-    from ..results import analysis
-
     rep = analysis.replay(g)
     m = analysis.analyse(g, rep)
     if heads is not None:
@@ -116,8 +116,6 @@ def _title(label, m):
 
 
 def fig_path(plt, rep, m, label, path, dpi):
-    from ..results import analysis
-
     tr, i = rep.traj, rep.goals.index(0)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.3, 1]})
     ax.plot(*_xy(tr["com"][i]), color="0.5", lw=1, ls="--", label="centre of mass")
@@ -186,9 +184,6 @@ def body_outlines(model):
 
 
 def fig_springs(plt, rep, label, path, dpi):
-    from ..engine.fish import attachment_offsets, make_fish
-    from ..engine.model import BACK_BODY, FRONT_BODY
-
     model = rep.model
     centre = model.D.sum(axis=1)
     bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), 1)
@@ -231,8 +226,6 @@ def fig_springs(plt, rep, label, path, dpi):
 
 
 def compare_head(plt, heads, path, dpi):
-    from ..results import analysis
-
     fig, ax = plt.subplots(figsize=(8, 4))
     for label, m, rep in heads:
         tr, i = rep.traj, rep.goals.index(0)

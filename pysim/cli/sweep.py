@@ -31,6 +31,8 @@ from ..errors import FieldError
 from ..evolution.run import ConfigError, RunConfig
 from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, in_range
+from ..results.files import FileFormatError, load_run
+from .sweep_run import run_point
 
 SUMMARY = ("summary.csv", "summary.md")
 RESULT_COLUMNS = (
@@ -173,8 +175,6 @@ def grid(a) -> list[dict]:
 def existing(points) -> dict[str, int]:
     """Check the run files already in DIR against the grid: {name: iterations done};
     FieldError when one is malformed or was made with another configuration."""
-    from ..results.files import FileFormatError, load_run
-
     done = {}
     for p in points:
         if not os.path.exists(p["path"]):
@@ -261,7 +261,7 @@ def _client(a):
     """(client, cluster or None): a LocalCluster of one-thread worker processes, or the
     scheduler at --scheduler. Nannies give their workers OMP/OPENBLAS_NUM_THREADS=1."""
     try:
-        from distributed import Client, LocalCluster
+        from distributed import Client, LocalCluster  # lazy: the optional "sweep" extra (Dask)
     except ImportError:
         raise FieldError(
             "sweep",
@@ -296,8 +296,6 @@ def _bar(done, running, total, tty, final=False):
 
 
 def cmd_sweep(a) -> int:
-    from .sweep_run import run_point
-
     points = grid(a)
     os.makedirs(a.out, exist_ok=True)
     done_before = existing(points)

@@ -13,14 +13,14 @@ import os
 import socket
 
 from ..engine.model import N_PAIRS
+from ..results import files
+from ..evolution.run import Run, RunConfig
+from ..engine.rollout import simulate_genome
 
 
 def run_point(point: dict) -> dict:
     """point: {"path", "config" (RunConfig.to_dict()), "checkpoint_every", "columns"
     (the row's parameter columns)}. Returns the summary row (see SUMMARY_COLUMNS)."""
-    from ..results import files
-    from ..evolution.run import Run, RunConfig
-
     path, cfg = point["path"], dict(point["config"])
     status = "ran"
     if os.path.exists(path):
@@ -45,8 +45,6 @@ def run_point(point: dict) -> dict:
 def summary(run) -> dict:
     """The row's results: fitness and per goal, k and b per pair (of the best genome;
     the model's where springs do not evolve), goal 0's reach time, the evolve seconds."""
-    from ..engine.rollout import simulate_genome
-
     g = simulate_genome(run.model, run.layout, run.best_genome, goals=[0], record=False)
     step = int(g.rollout.reached_step[0])
     row = {"iteration": run.iteration, "fitness": float(run.best_fitness)}
@@ -61,7 +59,7 @@ def summary(run) -> dict:
 def worker_name() -> str:
     """The Dask worker's address (host:port), else this host and process."""
     try:
-        from distributed import get_worker
+        from distributed import get_worker  # lazy: the optional "sweep" extra; absent outside a Dask worker
 
         return get_worker().address
     except (ImportError, ValueError):

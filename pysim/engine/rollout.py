@@ -6,7 +6,7 @@ genomes on the 4 goals as one batch of 4P fish (fish index = goal * P + genome).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 from typing import Any
 
 import numpy as np
@@ -105,8 +105,6 @@ def simulate(
 def _pad(obj):
     """A batch of one as a batch of two equal fish: a 2-D BLAS product takes a different
     kernel for a single row, and a fish must give the same bits alone as in any batch."""
-    from dataclasses import fields, replace
-
     kw = {}
     for f in fields(obj):
         a = getattr(obj, f.name)
@@ -116,8 +114,6 @@ def _pad(obj):
 
 
 def _unpad(r: "Rollout") -> "Rollout":
-    from dataclasses import fields, replace
-
     final = replace(r.final, **{f.name: getattr(r.final, f.name)[:1] for f in fields(r.final)})
     rec = None if r.record is None else {k: v[:1] for k, v in r.record.items()}
     return Rollout(fitness=r.fitness[:1], reached_step=r.reached_step[:1], bad=r.bad[:1], final=final, record=rec)

@@ -24,10 +24,12 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
+from threadpoolctl import threadpool_info, threadpool_limits
 
 from ..errors import FieldError
 from ..engine.genome import Decoded
-from ..engine.model import Model
+from ..engine.model import Model, build_model
+from ..engine.rollout import evaluate, Evaluation
 
 MAX_WORKERS = 64
 
@@ -39,17 +41,11 @@ def _start(model_params: dict) -> None:
     """Pool process initializer: one BLAS thread, the model built once, no SIGINT."""
     global _model, _blas_limit
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    from threadpoolctl import threadpool_limits
-
     _blas_limit = threadpool_limits(limits=1)
-    from ..engine.model import build_model
-
     _model = build_model(model_params)
 
 
 def _evaluate(decoded: Decoded):
-    from ..engine.rollout import evaluate
-
     assert _model is not None, "the pool's initializer builds the model"
     cpu = time.process_time()
     e = evaluate(_model, decoded)
@@ -58,8 +54,6 @@ def _evaluate(decoded: Decoded):
 
 def blas_threads() -> int:
     """This process's BLAS threads (for tests and the bench)."""
-    from threadpoolctl import threadpool_info
-
     return max((i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"), default=1)
 
 
@@ -95,8 +89,6 @@ class EvaluationPool:
         )
 
     def __call__(self, model, decoded: Decoded):
-        from ..engine.rollout import Evaluation
-
         if model is not None and dict(model.params) != self.params:
             raise ValueError("EvaluationPool: the model's parameters differ from the pool's")
         chunk = chunks(decoded.population, self.workers)

@@ -23,9 +23,12 @@ import numpy as np
 from ..engine import genome
 from .optim import REGISTRY, from_state, make_params
 from ..errors import FieldError
-from ..engine.model import N_GOALS
+from ..engine.model import N_GOALS, build_model
 from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
 from ..engine.params import make_params as make_model_params
+from ..usercode.load import MAX_CODE_CHARS
+from ..engine.rollout import evaluate
+from ..usercode.fitness import CustomFitness
 
 PHASES = ("PSO", "GA")
 # Seeds stay exact JavaScript numbers (the page's JSON and share links carry them).
@@ -94,8 +97,6 @@ class RunConfig:
         except FieldError as e:
             raise _nested("model_params", e) from None
         if self.fitness_code is not None:
-            from ..usercode.load import MAX_CODE_CHARS
-
             if not isinstance(self.fitness_code, str) or len(self.fitness_code) > MAX_CODE_CHARS:
                 got = f"{len(self.fitness_code)} characters" if isinstance(self.fitness_code, str) else self.fitness_code
                 raise ConfigError("fitness_code", f"null or Python source text of at most {MAX_CODE_CHARS} characters", got)
@@ -128,8 +129,6 @@ def decode(config: RunConfig, genomes) -> genome.Decoded:
 
 
 def default_evaluate(model, decoded):
-    from ..engine.rollout import evaluate
-
     return evaluate(model, decoded)
 
 
@@ -138,8 +137,6 @@ def evaluator(fitness_code: str | None):
     fitness_code (pysim/usercode/fitness.py; compiled at its first call, not here)."""
     if fitness_code is None:
         return default_evaluate
-    from ..usercode.fitness import CustomFitness
-
     return CustomFitness(fitness_code, field="fitness_code")
 
 
@@ -165,8 +162,6 @@ class Run:
     @property
     def model(self):
         if self._model is None:
-            from ..engine.model import build_model
-
             self._model = build_model(self.config.model_params)
         return self._model
 

@@ -22,6 +22,7 @@ import numpy as np
 
 from .. import __version__
 from ..engine.model import N_GOALS
+from .analysis import replay
 
 SCHEMA = "csv-1"
 
@@ -113,8 +114,6 @@ def trajectory_rows(g: dict) -> list[list]:
     """Re-simulate genome `g` (pysim.results.files.load_genome's dict) towards the 4 goals, as
     evolution scores it (pysim.results.analysis.replay), and return one row per goal and sample
     in TRAJECTORY_COLUMNS order."""
-    from .analysis import replay
-
     d = replay(g).traj
     rows: list[list] = []
     for k in range(d["com"].shape[0]):

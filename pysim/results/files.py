@@ -25,6 +25,7 @@ from ..evolution.run import PHASES, N_GOALS, Run, RunConfig
 from .filecheck import FileFormatError
 from ..engine.params import make_params as make_model_params
 from .statecheck import optimizer_state
+from ..usercode.load import MAX_CODE_CHARS
 
 VERSION = 1
 FORMATS = ("pysim-run", "pysim-genome")
@@ -213,8 +214,6 @@ def validate_genome(d: dict, where="") -> dict:
     if ("custom_fitness" in d) != ("fitness_code" in d) or d.get("custom_fitness", True) is not True:
         raise FileFormatError(f"{where}custom_fitness", "true with fitness_code, or both absent", d.get("custom_fitness"))
     if "fitness_code" in d:
-        from ..usercode.load import MAX_CODE_CHARS
-
         code = d["fitness_code"]
         if not isinstance(code, str) or len(code) > MAX_CODE_CHARS:
             got = f"{len(code)} characters" if isinstance(code, str) else code

@@ -21,9 +21,12 @@ from .counting import Counted, counted
 from ..engine.drives import Network
 from ..engine.fish import make_fish
 from ..engine.model import Model
-from ..engine.network import forward
+from ..engine.network import forward, N_HIDDEN, N_IN, N_OUT, make_net
 from ..engine.physics import step
-from ..engine.rollout import simulate
+from ..engine.rollout import simulate, evaluate
+from ..engine.genome import KINDS
+from ..engine.fitness import observe, points_matrix, step_terms
+from ..evolution.run import Run, RunConfig
 
 PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 
@@ -31,9 +34,6 @@ PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 def random_net(batch: int, seed: int = 0):
     """Networks drawn from the genome's start ranges (pysim.engine.genome.KINDS: weights and
     thresholds, gains), drawn layer by layer (the benchmarks' fixed workload)."""
-    from ..engine.genome import KINDS
-    from ..engine.network import N_HIDDEN, N_IN, N_OUT, make_net
-
     r = np.random.default_rng(seed)
     draw = lambda kind, *shape: r.uniform(KINDS[kind]["start"][0], KINDS[kind]["start"][1], shape)
     w = lambda *s: draw("w", *s)
@@ -63,8 +63,6 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
         return Counted.calls
 
     z = np.full((batch, 3), 0.5).view(Counted)
-    from ..engine.fitness import observe, points_matrix, step_terms
-
     goal = np.full((batch, 1), model.goals[0]).view(Counted)
     pts = points_matrix(model).view(Counted)
     obs, d, facing = observe(cm, cf, cs, goal, pts, True)
@@ -87,8 +85,8 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
 
 def _minor_faults() -> int | None:
     try:
-        import resource
-    except ImportError:  # Pyodide
+        import resource  # lazy: POSIX only; Pyodide (tools.crosscheck.bench) has none
+    except ImportError:
         return None
     return resource.getrusage(resource.RUSAGE_SELF).ru_minflt
 
@@ -115,16 +113,12 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
     """Seconds of one paper-scale evolution iteration (hybrid, experiment 1, 50 genomes x 4
     goals x the trial's steps: ask, evaluate, tell, bookkeeping) against the engine's
     evaluation of the same batch of 200 fish alone; medians of `repeat`."""
-    from ..evolution.run import Run, RunConfig
-
     run = Run(RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params)), model=model)
     x = run.opt.ask()
     decoded = run.decode(x)
     alone, whole = [], []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        from ..engine.rollout import evaluate
-
         evaluate(model, decoded)
         alone.append(time.perf_counter() - t0)
         t0 = time.perf_counter()

@@ -15,6 +15,7 @@ from ..engine.drives import Wave
 from ..engine.fish import make_fish
 from ..engine.model import build_model
 from ..engine.rollout import evaluate, simulate
+from .bench import run_bench
 
 
 def run(steps: int = 120) -> dict:
@@ -38,6 +39,4 @@ def run(steps: int = 120) -> dict:
 
 
 def bench(batch: int = 200, steps: int = 60, repeat: int = 3) -> dict:
-    from .bench import run_bench
-
     return run_bench(build_model(), [batch], steps, repeat)

@@ -19,6 +19,13 @@ import time
 
 import numpy as np
 
+from .bench import random_net
+from ..engine.drives import Network
+from ..engine.fish import make_fish
+from ..engine.model import build_model
+from ..engine.physics import step
+from ..engine.rollout import simulate
+
 CALLS_PER_SUBSTEP = 48  # what 250 calls per step leave a sub-step at 4 sub-steps (network, fitness: ~46)
 
 
@@ -46,13 +53,6 @@ def eliminate(A: np.ndarray) -> np.ndarray:
 def measure(model=None, batch: int = 200, target: float | None = None, repeat: int = 7) -> dict:
     """The floor's numbers (µs) for `model` (default: the default model); target
     fish-steps/s defaults to the issue's: 300 000 in CPython, 100 000 in Pyodide."""
-    from .bench import random_net
-    from ..engine.drives import Network
-    from ..engine.fish import make_fish
-    from ..engine.model import build_model
-    from ..engine.physics import step
-    from ..engine.rollout import simulate
-
     pyodide = sys.platform == "emscripten"
     target = float(target or (100000.0 if pyodide else 300000.0))
 

@@ -16,16 +16,14 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from ..engine.model import Model
+from ..evolution.run import Run, RunConfig
+from ..evolution.parallel import EvaluationPool, blas_threads
 
 
 def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
-    from threadpoolctl import threadpool_limits
-
-    from ..evolution.run import Run, RunConfig
-    from ..evolution.parallel import EvaluationPool, blas_threads
-
     cfg = RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params))
     default, single, pooled = (Run(cfg, model=model) for _ in range(3))
     times: dict[str, list[float]] = {"default": [], "one_thread": [], "pool": []}

@@ -3,6 +3,8 @@ that closes a cycle only hides it). The walk here is shared by test_layers.py.""
 
 import ast
 import graphlib
+import subprocess
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -58,3 +60,49 @@ def test_the_import_graph_of_pysim_has_no_cycle():
         list(graphlib.TopologicalSorter(graph).static_order())
     except graphlib.CycleError as e:
         raise AssertionError(f"import cycle: {' -> '.join(e.args[1])}") from None
+
+
+def function_level_imports(root: Path = PYSIM) -> Iterator[tuple[str, int, str]]:
+    """(file, line, source line) of every import inside a function, at any depth."""
+    for path in sorted(root.rglob("*.py")):
+        lines = path.read_text().splitlines()
+
+        def visit(node: ast.AST, in_function: bool) -> Iterator[ast.stmt]:
+            for child in ast.iter_child_nodes(node):
+                if in_function and isinstance(child, (ast.Import, ast.ImportFrom)):
+                    yield child
+                yield from visit(child, in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)))
+
+        for node in visit(ast.parse("\n".join(lines), str(path)), False):
+            yield str(path.relative_to(root.parent)), node.lineno, lines[node.lineno - 1]
+
+
+def test_imports_sit_at_module_level_unless_a_comment_says_why_they_wait():
+    """An import inside a function hides the module's dependencies; the few that must wait
+    (an optional extra, a platform-only module) say so with `# lazy: <why>` on their line."""
+    bare = [f"{f}:{n}: {text.strip()}" for f, n, text in function_level_imports() if "# lazy: " not in text]
+    assert not bare, "imports inside functions without `# lazy: <why>`:\n" + "\n".join(bare)
+    assert len(list(function_level_imports())) <= 5  # matplotlib (2), distributed (2), resource
+
+
+def test_the_pages_boot_imports_only_the_engine_side():
+    """The worker boots with `import pysim.api`: no command line, tools, process pool or
+    optional extra comes with it (each costs Pyodide start-up time, or is not there)."""
+    code = "import sys, pysim.api; print(' '.join(sorted(sys.modules)))"
+    loaded = set(
+        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=PYSIM.parent).stdout.split()
+    )
+    assert "pysim.api" in loaded and "pysim.results.claims" in loaded
+    unwanted = (
+        "pysim.cli",
+        "pysim.tools",
+        "pysim.evolution.parallel",
+        "multiprocessing",
+        "concurrent",
+        "threadpoolctl",
+        "matplotlib",
+        "distributed",
+        "dask",
+        "argparse",
+    )
+    assert not {m for m in loaded if m.split(".")[0] in unwanted or m.startswith(unwanted)}
