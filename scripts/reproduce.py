@@ -34,7 +34,7 @@ import time
 import results_md  # scripts/ is on sys.path: it holds this script
 
 from pysim.results import files
-from pysim.engine.params import ParamError, make_params
+from pysim.engine.params import ParamError, make_model_params
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -96,7 +96,7 @@ def parse_args(argv):
         except json.JSONDecodeError:
             raise UsageError(f"--param {item!r}: the value must be a number") from None
     try:
-        a.model_params = make_params(overrides)
+        a.model_params = make_model_params(overrides)
     except ParamError as e:
         raise UsageError(f"--param: {e}") from None
     a.overrides = overrides

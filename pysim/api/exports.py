@@ -10,7 +10,7 @@ from __future__ import annotations
 from ..results import export, files
 from ..errors import FieldError
 from ..engine.model import N_GOALS
-from ..engine.params import make_params
+from ..engine.params import make_model_params
 from . import checks
 
 MAX_SOURCE = 200  # characters of the source named in the header line
@@ -61,7 +61,7 @@ def export_trajectory(d) -> dict:
     """A genome re-simulated towards the 4 goals, its trajectory as CSV."""
     d = checks.obj(d, "request")
     lay, g = checks.checked_genome(d)
-    params = make_params(checks.obj(d.get("params"), "params"))
+    params = make_model_params(checks.obj(d.get("params"), "params"))
     text = export.trajectory_csv(
         {"groups": lay.groups, "values": g, "model_params": params, "fitness": None, "per_goal": None},
         _source(d, "a genome shown on the page"),

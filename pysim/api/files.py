@@ -12,7 +12,7 @@ from ..results import analysis, claims, files
 from ..engine import genome
 from ..errors import FieldError
 from ..usercode.load import MAX_CODE_CHARS
-from ..engine.params import make_params
+from ..engine.params import make_model_params
 from . import checks
 from .names import camel
 from .runs import _overrides, experiment_of, run_summary
@@ -46,7 +46,7 @@ def file_check(d) -> dict:
             kind="genome",
             groups=list(groups),
             experiment=experiment_of(groups),
-            params=_overrides(make_params(f["model_params"])),
+            params=_overrides(make_model_params(f["model_params"])),
             genome=[float(v) for v in f["values"]],
             fitness=None if f["fitness"] is None else float(f["fitness"]),
             perGoal=None if f["per_goal"] is None else [float(v) for v in f["per_goal"]],
@@ -86,7 +86,12 @@ def genome_analyse(d) -> dict:
     if stored is not None and (isinstance(stored, bool) or not isinstance(stored, (int, float))):
         raise FieldError("fitness", "a number or null", stored)
     m = analysis.analyse(
-        {"groups": lay.groups, "values": g, "fitness": stored, "model_params": make_params(checks.obj(d.get("params"), "params"))}
+        {
+            "groups": lay.groups,
+            "values": g,
+            "fitness": stored,
+            "model_params": make_model_params(checks.obj(d.get("params"), "params")),
+        }
     )
     # the protocol's names are camelCase (per_goal -> perGoal, reach_time -> reachTime, ...)
     out = {camel(k): v for k, v in checks.plain(m).items()}

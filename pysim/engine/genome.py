@@ -60,7 +60,7 @@ DEFAULTS = {kind: PARAMS[name].default for kind, name in PARAM_OF_KIND.items()}
 
 
 def defaults_from_params(params: dict) -> dict:
-    """Not-evolved gene values from a model parameter dict (pysim.engine.params.make_params)."""
+    """Not-evolved gene values from a model parameter dict (pysim.engine.params.make_model_params)."""
     return {kind: float(params[name]) for kind, name in PARAM_OF_KIND.items()}
 
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import geometry as geo
-from .params import make_params
+from .params import make_model_params
 
 N = geo.N_BODIES  # 6 bodies
 N_JOINTS = N - 1
@@ -128,7 +128,7 @@ def yaw_damping(alpha: np.ndarray, k_lat: np.ndarray) -> np.ndarray:
 
 def build_model(params: dict | None = None) -> Model:
     """Build the frozen model; `params` overrides defaults (checked against their ranges)."""
-    p = make_params(params)
+    p = make_model_params(params)
     tab = geo.table_m()
     length, com = tab[:, 0].copy(), geo.com_offsets(tab)
     volume = geo.volumes(tab)

@@ -241,7 +241,7 @@ def solvers_json() -> list[dict]:
     return [asdict(s) for s in SOLVERS.values()]
 
 
-def make_params(overrides: dict | None = None, **kw) -> dict:
+def make_model_params(overrides: dict | None = None, **kw) -> dict:
     """Defaults with `overrides` applied; every value checked against its range.
 
     Unknown names raise ParamError listing the known ones.

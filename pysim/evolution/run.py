@@ -21,11 +21,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..engine import genome
-from .optim import REGISTRY, from_state, make_params
+from .optim import REGISTRY, from_state, make_optimiser_params
 from ..errors import FieldError
 from ..engine.model import N_GOALS, build_model
 from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
-from ..engine.params import make_params as make_model_params
+from ..engine.params import make_model_params
 from ..usercode.load import MAX_CODE_CHARS
 from ..engine.rollout import evaluate
 from ..usercode.fitness import CustomFitness
@@ -85,7 +85,7 @@ class RunConfig:
         if not isinstance(self.optimizer_params, dict):
             raise ConfigError("optimizer_params", "an object", self.optimizer_params)
         try:
-            opt = make_params(self.optimizer, {**self.optimizer_params, "population": int(self.population)})
+            opt = make_optimiser_params(self.optimizer, {**self.optimizer_params, "population": int(self.population)})
         except FieldError as e:
             raise _nested("optimizer_params", e) from None
         # store every parameter, not only the overrides, so a file says it all
@@ -106,7 +106,7 @@ class RunConfig:
         return genome.layout(self.groups)
 
     def opt_params(self):
-        return make_params(self.optimizer, {**self.optimizer_params, "population": self.population})
+        return make_optimiser_params(self.optimizer, {**self.optimizer_params, "population": self.population})
 
     @property
     def custom_fitness(self) -> bool:

@@ -179,7 +179,7 @@ def matrix(v, field, rows, lo, hi) -> list:
 def plain_numbers(d, where, depth=1) -> dict:
     """An object whose values are numbers, or (up to `depth` levels) such objects:
     what optimiser and model parameter overrides look like. Names and ranges are
-    checked by their owners (pysim.evolution.optim.make_params, pysim.engine.params.make_params)."""
+    checked by their owners (pysim.evolution.optim.make_optimiser_params, pysim.engine.params.make_model_params)."""
     if not isinstance(d, dict):
         raise _err(root(where), "an object of named numbers", d)
     for k, v in d.items():

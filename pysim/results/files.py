@@ -23,8 +23,8 @@ from . import filecheck as fc
 from ..errors import FieldError, short_repr
 from ..evolution.run import PHASES, N_GOALS, Run, RunConfig
 from .filecheck import FileFormatError
-from ..engine.params import make_params as make_model_params
-from .statecheck import optimizer_state
+from ..engine.params import make_model_params
+from .statecheck import check_optimiser_state
 from ..usercode.load import MAX_CODE_CHARS
 
 VERSION = 1
@@ -204,7 +204,7 @@ def validate_run(d: dict, where="") -> dict:
         _genome_values(lay, best["names"], best["values"], f"{where}best.")
         fc.number(best["fitness"], f"{where}best.fitness", 0.0)
         fc.numbers(best["per_goal"], f"{where}best.per_goal", N_GOALS, 0.0)
-    optimizer_state(d["optimizer_state"], cfg, it, f"{where}optimizer_state.")
+    check_optimiser_state(d["optimizer_state"], cfg, it, f"{where}optimizer_state.")
     return d
 
 

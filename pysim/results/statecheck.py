@@ -15,7 +15,7 @@ from __future__ import annotations
 from . import filecheck as fc
 from ..errors import short_repr
 from .filecheck import FileFormatError
-from ..evolution.optim import make_params
+from ..evolution.optim import make_optimiser_params
 from ..evolution.optim.base import params_dict
 
 PHASE_OF = {"pso": "PSO", "ga": "GA"}
@@ -42,8 +42,8 @@ def rng(v, where) -> None:
     fc.integer(v["uinteger"], f"{where}uinteger", 0, 2**32 - 1)
 
 
-def optimizer_state(st, cfg, iteration: int, where: str = "optimizer_state.") -> None:
-    """Check a run file's optimizer_state against its RunConfig `cfg` and iteration."""
+def check_optimiser_state(st, cfg, iteration: int, where: str = "optimizer_state.") -> None:
+    """Check a run file's optimiser state (key "optimizer_state") against its RunConfig `cfg` and iteration."""
     _state(st, cfg.optimizer, cfg.opt_params(), cfg.layout, cfg.population, iteration, where, top=True)
 
 
@@ -63,7 +63,7 @@ def _state(st, name, params, lay, P, it, where, top):
         f"{where}params.",
         f"{where}params",
         f"the parameters of {name!r}",
-        make_params,
+        make_optimiser_params,
         name,
         fc.plain_numbers(st["params"], f"{where}params."),
     )

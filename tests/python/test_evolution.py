@@ -61,11 +61,11 @@ def _numbers(run):
     return run.history["best"], run.history["mean"], run.history["phase"], run.best_genome.tolist()
 
 
-@pytest.mark.parametrize("optimizer", ["hybrid", "pso", "ga"])
-def test_checkpoint_and_resume_equal_an_uninterrupted_run(optimizer):
-    whole = Run(_cfg(optimizer=optimizer, optimizer_params={}), evaluate=stand_in)
+@pytest.mark.parametrize("optimiser", ["hybrid", "pso", "ga"])
+def test_checkpoint_and_resume_equal_an_uninterrupted_run(optimiser):
+    whole = Run(_cfg(optimizer=optimiser, optimizer_params={}), evaluate=stand_in)
     list(whole)
-    part = Run(_cfg(optimizer=optimizer, optimizer_params={}), evaluate=stand_in)
+    part = Run(_cfg(optimizer=optimiser, optimizer_params={}), evaluate=stand_in)
     for rec in part:
         if rec["iteration"] == 13:
             part.stop()

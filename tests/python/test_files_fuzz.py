@@ -44,12 +44,12 @@ HANG_S = 20  # hard cap per input (a hang detector)
 DEEP = "__deep__"  # placeholder replaced by deep nesting in the text
 
 
-def _run(optimizer, experiment, population, iterations, stop_at, patience=1):
-    params = {"patience": patience} if optimizer == "hybrid" else {}
+def _run(optimiser, experiment, population, iterations, stop_at, patience=1):
+    params = {"patience": patience} if optimiser == "hybrid" else {}
     run = Run(
         RunConfig(
             experiment=experiment,
-            optimizer=optimizer,
+            optimizer=optimiser,
             population=population,
             iterations=iterations,
             seed=5,

@@ -7,7 +7,7 @@ import pytest
 
 from pysim.errors import FieldError
 from pysim.engine.genome import EXPERIMENTS, layout
-from pysim.evolution.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_params
+from pysim.evolution.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_optimiser_params
 
 
 def sphere(x):
@@ -152,7 +152,7 @@ def test_elite_count_rounds_and_keeps_two_parents():
 
 
 def _run(name, fn, space, P, T, seed, **params):
-    opt = REGISTRY[name](space, make_params(name, dict(population=P, **params)), np.random.default_rng(seed))
+    opt = REGISTRY[name](space, make_optimiser_params(name, dict(population=P, **params)), np.random.default_rng(seed))
     best = np.inf
     for _ in range(T):
         x = opt.ask()
@@ -196,7 +196,7 @@ def test_beats_random_search_with_the_same_evaluations(name, fn, params, margin)
 @pytest.mark.parametrize("name", sorted(REGISTRY))
 def test_smoke_every_registered_optimiser(name):
     lay = layout(EXPERIMENTS[3])
-    opt = REGISTRY[name](lay, make_params(name, {"population": 12}), np.random.default_rng(0))
+    opt = REGISTRY[name](lay, make_optimiser_params(name, {"population": 12}), np.random.default_rng(0))
     target = (lay.start_lo + lay.start_hi) / 2
     scale = lay.start_hi - lay.start_lo
     firsts = []
@@ -216,7 +216,7 @@ def test_smoke_every_registered_optimiser(name):
 def test_resume_from_json_state_is_identical(name):
     lay = layout(EXPERIMENTS[2])
     fn = lambda x: 1.0 / (1.0 + rastrigin((x - lay.start_lo) / (lay.start_hi - lay.start_lo)))
-    params = make_params(name, {"population": 10, "patience": 3} if name == "hybrid" else {"population": 10})
+    params = make_optimiser_params(name, {"population": 10, "patience": 3} if name == "hybrid" else {"population": 10})
     a = REGISTRY[name](lay, params, np.random.default_rng(7))
     b = REGISTRY[name](lay, params, np.random.default_rng(7))
     for _ in range(12):
@@ -246,11 +246,11 @@ def test_bad_params_name_the_field_and_range(cls, kw, field, allowed):
     assert (e.value.field, e.value.allowed) == (field, allowed)
 
 
-def test_unknown_optimizer_and_param_names_are_refused():
+def test_unknown_optimiser_and_param_names_are_refused():
     with pytest.raises(FieldError, match="allowed: one of \\['ga', 'hybrid', 'pso'\\]"):
-        make_params("cmaes")
+        make_optimiser_params("cmaes")
     with pytest.raises(FieldError, match="unknown PSOParams field\\(s\\) \\['inertia'\\]"):
-        make_params("pso", {"inertia": 0.5})
+        make_optimiser_params("pso", {"inertia": 0.5})
 
 
 def test_every_optimiser_parameter_has_a_default_and_a_source():

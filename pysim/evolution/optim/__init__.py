@@ -31,7 +31,7 @@ def params_json() -> dict:
     return {"defaults": {name: dataclasses.asdict(cls()) for name, cls in PARAMS.items()}, "sources": SOURCES}
 
 
-def make_params(name, d=None):
+def make_optimiser_params(name, d=None):
     """Params dataclass of optimiser `name` from a dict (unknown fields refused)."""
     if name not in REGISTRY:
         raise FieldError("optimizer", f"one of {sorted(REGISTRY)}", name)
@@ -58,7 +58,7 @@ __all__ = [
     "PSOParams",
     "GAParams",
     "HybridParams",
-    "make_params",
+    "make_optimiser_params",
     "params_json",
     "SOURCES",
     "from_state",
