@@ -6,7 +6,7 @@
 
 The grid is the product of --experiments, --seeds, --optimizer and every --param's values.
 Each run writes DIR/NAME.json (a pysim run file, checkpointed every --checkpoint-every
-iterations); NAME is expE-seedS, then -OPTIMIZER unless hybrid, then -NAME=VALUE for each
+iterations); NAME is expE-seedS, then -OPTIMISER unless hybrid, then -NAME=VALUE for each
 --param with more than one value. By default the runs go to a LocalCluster with one worker
 process per core (--workers), one thread each; --scheduler uses a running cluster instead.
 A rerun skips complete run files and resumes partial ones; a run file made with another
@@ -26,11 +26,13 @@ import sys
 import time
 import uuid
 
-from .. import genome
+from ..engine import genome
 from ..errors import FieldError
-from ..evolution import ConfigError, RunConfig
-from ..optim import REGISTRY
+from ..evolution.run import ConfigError, RunConfig
+from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, in_range
+from ..results.files import FileFormatError, load_run
+from .sweep_run import run_point
 
 SUMMARY = ("summary.csv", "summary.md")
 RESULT_COLUMNS = (
@@ -119,7 +121,7 @@ def param_axes(items) -> dict[str, list]:
     return axes
 
 
-def run_name(point: dict, optimizers, axes) -> str:
+def run_name(point: dict, optimisers, axes) -> str:
     name = f"exp{point['experiment']}-seed{point['seed']}"
     if point["optimizer"] != "hybrid":
         name += f"-{point['optimizer']}"
@@ -133,13 +135,13 @@ def grid(a) -> list[dict]:
     """Every run of the sweep: {"name", "path", "config", "columns"}, checked (FieldError)."""
     experiments = int_list(a.experiments, "--experiments", min(genome.EXPERIMENTS), max(genome.EXPERIMENTS))
     seeds = int_list(a.seeds, "--seeds", 0, 2**53 - 1)
-    optimizers = list(dict.fromkeys(o.strip() for o in a.optimizer.split(",")))
-    for o in optimizers:
+    optimisers = list(dict.fromkeys(o.strip() for o in a.optimizer.split(",")))
+    for o in optimisers:
         if o not in REGISTRY:
             raise FieldError("--optimizer", f"comma-separated names from {', '.join(REGISTRY)}", a.optimizer)
     axes = param_axes(a.param)
     in_range(a.checkpoint_every, "--checkpoint-every", 0, 10**7)
-    combos = list(itertools.product(experiments, seeds, optimizers, itertools.product(*axes.values())))
+    combos = list(itertools.product(experiments, seeds, optimisers, itertools.product(*axes.values())))
     if len(combos) > MAX_RUNS:
         raise FieldError("the grid", f"at most {MAX_RUNS} runs", len(combos))
     points = []
@@ -156,7 +158,7 @@ def grid(a) -> list[dict]:
             ) + (f" {rest}" if rest else "")
             raise FieldError(flag, err.allowed, err.got) if err.has_got else FieldError(flag, err.allowed) from None
         point = {"experiment": e, "seed": s, "optimizer": o, "params": params}
-        name = run_name(point, optimizers, axes)
+        name = run_name(point, optimisers, axes)
         columns = {
             "run": name,
             "experiment": e,
@@ -173,8 +175,6 @@ def grid(a) -> list[dict]:
 def existing(points) -> dict[str, int]:
     """Check the run files already in DIR against the grid: {name: iterations done};
     FieldError when one is malformed or was made with another configuration."""
-    from ..files import FileFormatError, load_run
-
     done = {}
     for p in points:
         if not os.path.exists(p["path"]):
@@ -261,7 +261,7 @@ def _client(a):
     """(client, cluster or None): a LocalCluster of one-thread worker processes, or the
     scheduler at --scheduler. Nannies give their workers OMP/OPENBLAS_NUM_THREADS=1."""
     try:
-        from distributed import Client, LocalCluster
+        from distributed import Client, LocalCluster  # lazy: the optional "sweep" extra (Dask)
     except ImportError:
         raise FieldError(
             "sweep",
@@ -296,8 +296,6 @@ def _bar(done, running, total, tty, final=False):
 
 
 def cmd_sweep(a) -> int:
-    from .sweep_run import run_point
-
     points = grid(a)
     os.makedirs(a.out, exist_ok=True)
     done_before = existing(points)

@@ -6,9 +6,11 @@ import json
 import numpy as np
 import pytest
 
-from pysim import __version__, files, genome
-from pysim.evolution import Run, RunConfig
-from pysim.files import FileFormatError
+from pysim import __version__
+from pysim.results import files
+from pysim.engine import genome
+from pysim.evolution.run import Run, RunConfig
+from pysim.results.files import FileFormatError
 
 from test_evolution import stand_in
 
@@ -163,31 +165,31 @@ BAD = [
         "config.model_params.k: '6000' is not allowed; allowed: a finite number",
     ),
     (
-        "unknown optimizer parameter",
+        "unknown optimiser parameter",
         _set(["config", "optimizer_params", "inertia"], 1),
         "config.optimizer_params.inertia",
         "config.optimizer_params.inertia: 1 is not allowed; allowed: a HybridParams field",
     ),
     (
-        "optimizer parameter out of range",
+        "optimiser parameter out of range",
         _set(["config", "optimizer_params", "patience"], 0),
         "config.optimizer_params.patience",
         "config.optimizer_params.patience: 0 is not allowed; allowed: an integer in [1, 100000]",
     ),
     (
-        "optimizer parameter infinite",
+        "optimiser parameter infinite",
         _set(["config", "optimizer_params", "patience"], float("inf")),
         "config.optimizer_params.patience",
         "config.optimizer_params.patience: inf is not allowed",
     ),
     (
-        "optimizer mismatch",
+        "optimiser mismatch",
         _set(["optimizer_state", "name"], "ga"),
         "optimizer_state.name",
         "optimizer_state.name = 'ga'; expected 'hybrid' (config.optimizer)",
     ),
     (
-        "corrupt optimizer state",
+        "corrupt optimiser state",
         _delete(["optimizer_state", "inner", "x"]),
         "optimizer_state.inner.x",
         "optimizer_state.inner: missing field(s) ['x']",
@@ -211,7 +213,7 @@ BAD = [
         "1.5 is not allowed",
     ),
     (
-        "optimizer state params differ",
+        "optimiser state params differ",
         _set(["optimizer_state", "params", "patience"], 3),
         "optimizer_state.params",
         "allowed: the parameters in config.optimizer_params",
@@ -263,8 +265,8 @@ def test_bad_genome_file(tmp_path):
 
 
 def test_resimulating_a_loaded_genome_reproduces_its_fitness(tmp_path):
-    from pysim.model import build_model
-    from pysim.rollout import evaluate
+    from pysim.engine.model import build_model
+    from pysim.engine.rollout import evaluate
 
     run = Run(RunConfig(experiment=3, population=4, iterations=2, seed=2, model_params={"steps": 40}))
     list(run)

@@ -7,11 +7,12 @@ fish; `to_json` writes one fish as the documented JSON trajectory
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
-from . import __version__
+from .. import __version__
 from .fish import Fish, attachment_offsets, spring_kinematics
 from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
@@ -90,8 +91,6 @@ def spring_ends(model: Model, fish: Fish, pos, e) -> np.ndarray:
 
 def _repeat_fish(fish: Fish, T: int) -> Fish:
     """The fish with each repeated T times (so all frames go through one batched call)."""
-    from dataclasses import replace
-
     rep = lambda a: None if a is None else np.repeat(a, T, axis=0)
     kw: dict[str, Any] = dict(k=rep(fish.k), b=rep(fish.b), l0=rep(fish.l0))
     if fish.per_fish:

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import geometry as geo
-from .params import make_params
+from .params import make_model_params
 
 N = geo.N_BODIES  # 6 bodies
 N_JOINTS = N - 1
@@ -58,7 +58,7 @@ class Model:
     joint_limit: float  # rad
     goals: np.ndarray  # (4,) complex goal positions, m
     eyes: np.ndarray  # (2,) complex unit vectors of the vision vectors in the head frame
-    # derived constants for the hot path (pysim/physics.py)
+    # derived constants for the hot path (pysim/engine/physics.py)
     DTc: np.ndarray  # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
     GEN: np.ndarray  # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
     JT: np.ndarray  # (6, 5)
@@ -128,7 +128,7 @@ def yaw_damping(alpha: np.ndarray, k_lat: np.ndarray) -> np.ndarray:
 
 def build_model(params: dict | None = None) -> Model:
     """Build the frozen model; `params` overrides defaults (checked against their ranges)."""
-    p = make_params(params)
+    p = make_model_params(params)
     tab = geo.table_m()
     length, com = tab[:, 0].copy(), geo.com_offsets(tab)
     volume = geo.volumes(tab)
