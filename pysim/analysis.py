@@ -25,6 +25,7 @@ from .model import GOALS, Model, build_model
 from .params import solver_name
 from .rollout import Rollout, simulate_genome
 from .trajectory import derive
+from .arrays import FloatArray
 
 AMPLITUDE_FROM = 1.0  # s: lateral amplitudes skip the start-up (first second)
 WAVE_WINDOW = (2.0, 5.0)  # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
@@ -62,7 +63,7 @@ def _window(t, t0, t1):
     return sel if t[sel][-1:].size and t[sel][-1] - t[sel][0] >= MIN_WINDOW - 1e-9 else None
 
 
-def swimming_line(points: np.ndarray):
+def swimming_line(points: FloatArray):
     """Mean swimming line of complex positions (m): the total-least-squares line through
     them.  Returns (a point on it, its unit direction), both complex."""
     c = points.mean()

@@ -7,11 +7,13 @@ observation; `needs_obs` tells the rollout whether to compute it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
 from .network import Net, forward
 from .params import Param
+from .arrays import ArrayLike, FloatArray
 
 # The prescribed drives' settings, defined once (the API's describe and the CLI's --z and
 # --wave read them). z's range (−1, 1) is the paper's; the wave is our teaching tool (the
@@ -36,15 +38,26 @@ WAVE = {
 }
 
 
+class Controller(Protocol):
+    """What rollout.simulate calls at every control step t (0-based): z (B, 3) in [−1, 1]
+    from the observation (B, 10), which is None unless `needs_obs`; dt in s."""
+
+    @property
+    def needs_obs(self) -> bool: ...
+
+    def __call__(self, t: int, obs: FloatArray | None, batch: int, dt: float) -> FloatArray: ...
+
+
 @dataclass(frozen=True)
 class Constant:
     """z_j = value for every pair and step (value per pair or a scalar)."""
 
-    value: object = 0.0
+    value: ArrayLike = 0.0
     needs_obs = False
 
-    def __call__(self, t, obs, batch, dt):
-        return np.broadcast_to(np.asarray(self.value, float), (batch, 3))
+    def __call__(self, t: int, obs: FloatArray | None, batch: int, dt: float) -> FloatArray:
+        out: FloatArray = np.broadcast_to(np.asarray(self.value, float), (batch, 3))
+        return out
 
 
 @dataclass(frozen=True)
@@ -57,21 +70,23 @@ class Wave:
     phase_lag: float = WAVE["phase_lag"].default
     needs_obs = False
 
-    def __call__(self, t, obs, batch, dt):
+    def __call__(self, t: int, obs: FloatArray | None, batch: int, dt: float) -> FloatArray:
         z = self.amplitude * np.sin(2 * np.pi * self.frequency * t * dt - self.phase_lag * np.arange(3))
-        return np.broadcast_to(z, (batch, 3))
+        out: FloatArray = np.broadcast_to(z, (batch, 3))
+        return out
 
 
 @dataclass(frozen=True)
 class Table:
     """An explicit table of z, shape (steps, 3) or (steps, B, 3); the last row repeats."""
 
-    z: np.ndarray
+    z: FloatArray
     needs_obs = False
 
-    def __call__(self, t, obs, batch, dt):
+    def __call__(self, t: int, obs: FloatArray | None, batch: int, dt: float) -> FloatArray:
         row = self.z[min(t, len(self.z) - 1)]
-        return np.broadcast_to(row, (batch, 3))
+        out: FloatArray = np.broadcast_to(row, (batch, 3))
+        return out
 
 
 @dataclass(frozen=True)
@@ -81,5 +96,6 @@ class Network:
     net: Net
     needs_obs = True
 
-    def __call__(self, t, obs, batch, dt):
+    def __call__(self, t: int, obs: FloatArray | None, batch: int, dt: float) -> FloatArray:
+        assert obs is not None  # needs_obs: simulate computes it
         return forward(self.net, obs)

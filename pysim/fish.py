@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .model import BACK_BODY, FRONT_BODY, N_PAIRS, Model
+from .arrays import ArrayLike, ComplexArray, FloatArray
 
 SPAN = 4  # bodies a spring spans (front body, two between, back body)
 SPRING_FRONT = np.concatenate((FRONT_BODY, FRONT_BODY))  # (6,)
@@ -28,32 +29,41 @@ SPAN_INDEX = SPRING_FRONT[:, None] + np.arange(SPAN)  # (6, 4) bodies spanned by
 class Fish:
     """Batched spring constants: B fish, 6 springs."""
 
-    k: np.ndarray  # (B, 6) N/m
-    b: np.ndarray  # (B, 6) N s/m
-    u: np.ndarray  # (B, 3, 2) attachment along the body [front end, back end]
-    v: np.ndarray  # (B, 3, 2) lateral attachment, fraction of half-width (left spring)
-    l0: np.ndarray  # (B, 6) basic natural length = length in the straight pose, m
+    k: FloatArray  # (B, 6) N/m
+    b: FloatArray  # (B, 6) N s/m
+    u: FloatArray  # (B, 3, 2) attachment along the body [front end, back end]
+    v: FloatArray  # (B, 3, 2) lateral attachment, fraction of half-width (left spring)
+    l0: FloatArray  # (B, 6) basic natural length = length in the straight pose, m
     per_fish: bool  # attachments differ between fish: per-fish matrices (slower path)
-    ET: np.ndarray  # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
-    EcS: np.ndarray  # (6, 7) or (B, 6, 7) complex [conj(E) | 0]: spring generalised forces
-    EDT: np.ndarray | None  # (6, 12) [ET | Dᵀ] (shared attachments only)
-    GEN: np.ndarray | None  # (18, 7) [model.GEN; −EcS] (shared attachments only)
-    inv_sigma_l0: np.ndarray  # (B, 6) 1/(σ l0), for the network's spring inputs
+    ET: ComplexArray  # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
+    EcS: ComplexArray  # (6, 7) or (B, 6, 7) complex [conj(E) | 0]: spring generalised forces
+    EDT: ComplexArray | None  # (6, 12) complex [ET | Dᵀ] (shared attachments only)
+    GEN: ComplexArray | None  # (18, 7) complex [model.GEN; −EcS] (shared attachments only)
+    inv_sigma_l0: FloatArray  # (B, 6) 1/(σ l0), for the network's spring inputs
 
     @property
     def batch(self) -> int:
         return self.k.shape[0]
 
 
-def _broadcast(x, shape, name):
+def _broadcast(x: ArrayLike, shape: tuple[int, ...], name: str) -> FloatArray:
     a = np.asarray(x, dtype=float)
     try:
-        return np.broadcast_to(a, shape).copy()
+        out: FloatArray = np.broadcast_to(a, shape).copy()
+        return out
     except ValueError:
         raise ValueError(f"{name}: expected shape broadcastable to {shape}, got {a.shape}") from None
 
 
-def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish=None) -> Fish:
+def make_fish(
+    model: Model,
+    batch: int,
+    k: ArrayLike | None = None,
+    b: ArrayLike | None = None,
+    u: ArrayLike | None = None,
+    v: ArrayLike | None = None,
+    per_fish: bool | None = None,
+) -> Fish:
     """Build B fish. k, b: per pair (B, 3) or scalars; u, v: (B, 3, 2) or scalars.
 
     Unset values take the model's parameters (k, b, attach_u, attach_v). `per_fish`
@@ -97,7 +107,7 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
         GEN = np.concatenate((model.GEN, -EcS))
     # l0 by the very product the integrator uses, so that a straight fish at z = 0 feels
     # exactly no force (not a round-off's worth)
-    one = np.ones((batch, model.length.size), dtype=complex)
+    one: ComplexArray = np.ones((batch, model.length.size), dtype=complex)
     l0 = np.abs(spring_kinematics(per_fish, ET, EDT, one, one * 0)[0])
     l0.setflags(write=False)
     return Fish(
@@ -115,7 +125,9 @@ def make_fish(model: Model, batch: int, k=None, b=None, u=None, v=None, per_fish
     )
 
 
-def spring_kinematics(per_fish: bool, ET, EDT, e, w):
+def spring_kinematics(
+    per_fish: bool, ET: ComplexArray, EDT: ComplexArray | None, e: ComplexArray, w: ComplexArray
+) -> tuple[ComplexArray, ComplexArray, ComplexArray | None]:
     """Spring vectors d, their rates dv (B, 6) and, with shared attachments, the body
     velocities relative to Ẋ, pv (B, 6), from e = exp(iθ) and w = iθ̇e — in one product.
 
@@ -126,11 +138,12 @@ def spring_kinematics(per_fish: bool, ET, EDT, e, w):
     if per_fish:
         dd = np.stack((e, w), axis=1) @ ET  # (B, 2, 6), a product per fish
         return dd[:, 0], dd[:, 1], None
+    assert EDT is not None  # make_fish builds it for shared attachments
     dd = np.concatenate((e, w)) @ EDT  # (2B, 12)
     return dd[:B, :6], dd[B:, :6], dd[B:, 6:]
 
 
-def attachment_offsets(model: Model, fish: Fish) -> np.ndarray:
+def attachment_offsets(model: Model, fish: Fish) -> ComplexArray:
     """Local offsets of the 12 attachment points from their body's centre of mass.
 
     Returns complex (B, 6 springs, 2 ends) α + iβ in the body frame (α ahead of the
@@ -144,4 +157,5 @@ def attachment_offsets(model: Model, fish: Fish) -> np.ndarray:
     alpha = model.com[bodies] - s
     left = alpha + 1j * beta
     right = alpha - 1j * beta
-    return np.concatenate((left, right), axis=1)
+    out: ComplexArray = np.concatenate((left, right), axis=1)
+    return out

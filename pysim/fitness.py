@@ -15,11 +15,13 @@ from .fish import Fish
 from .model import N, Model
 from .physics import unit
 from .state import State
+from .arrays import BoolArray, ComplexArray, FloatArray
 
 
-def points_matrix(model: Model) -> np.ndarray:
+def points_matrix(model: Model) -> ComplexArray:
     """(6, 7) complex: e @ it gives the 6 body centres and the head tip, relative to X."""
-    return np.concatenate((model.D.T, model.head_tip[:, None]), axis=1).astype(complex)
+    out: ComplexArray = np.concatenate((model.D.T, model.head_tip[:, None]), axis=1).astype(complex)
+    return out
 
 
 # columns of `observe`'s product: the 6 bodies, then the head tip (seen from body 0's frame)
@@ -28,7 +30,9 @@ _FRAME = np.r_[np.arange(N), 0]
 FACING = np.r_[np.full(N, 0.5 / N), 0.0]
 
 
-def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.ndarray, need_obs: bool):
+def observe(
+    model: Model, fish: Fish, s: State, goal: ComplexArray, points: ComplexArray, need_obs: bool
+) -> tuple[FloatArray | None, FloatArray, FloatArray]:
     """What the network and the fitness need after a control step.
 
     goal (B, 1) complex. Returns (obs (B, 10) or None, d (B,) head-tip distance to the
@@ -39,9 +43,9 @@ def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.nda
     """
     e = unit(s.th)
     to_goal = goal - (s.X[:, None] + e @ points)  # (B, 7): bodies, head tip
-    dist = np.abs(to_goal)
+    dist: FloatArray = np.abs(to_goal)
     u = to_goal * e.conj()[:, _FRAME] / dist  # unit goal directions, each in its body's frame
-    facing = u.real @ FACING + 0.5
+    facing: FloatArray = u.real @ FACING + 0.5
     d = dist[:, N]
     if not need_obs:
         return None, d, facing
@@ -49,16 +53,22 @@ def observe(model: Model, fish: Fish, s: State, goal: np.ndarray, points: np.nda
     seen = (u[:, N:] * model.eyes.conj()).view(np.float64)
     springs = (e[:, None, :] @ fish.ET)[:, 0] if fish.per_fish else e @ fish.ET
     stretch = np.clip((np.abs(springs) - fish.l0) * fish.inv_sigma_l0, -1.0, 1.0)
-    return np.concatenate((seen, stretch), axis=1), d, facing
+    obs: FloatArray = np.concatenate((seen, stretch), axis=1)
+    return obs, d, facing
 
 
-def initial_distance(model: Model, goal: np.ndarray) -> np.ndarray:
+def initial_distance(model: Model, goal: ComplexArray) -> FloatArray:
     """d_0: head tip of the straight start pose to the goal (m)."""
-    return np.abs(goal - model.head_tip.sum())
+    out: FloatArray = np.abs(goal - model.head_tip.sum())
+    return out
 
 
-def step_terms(model: Model, d, facing, inv_d0, reached):
+def step_terms(
+    model: Model, d: FloatArray, facing: FloatArray, inv_d0: FloatArray, reached: BoolArray
+) -> tuple[FloatArray, FloatArray, BoolArray]:
     """(f_D, f_T, reached) after one step; `reached` (B,) bool is carried along."""
     reached = reached | (d < model.params["goal_radius"])
     fD = np.maximum(0.0, 1.0 - d * inv_d0)
-    return np.where(reached, 1.0, fD), np.where(reached, 1.0, facing), reached
+    f_D: FloatArray = np.where(reached, 1.0, fD)
+    f_T: FloatArray = np.where(reached, 1.0, facing)
+    return f_D, f_T, reached

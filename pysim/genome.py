@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -20,14 +20,22 @@ from .errors import FieldError, short_repr
 from .model import N_PAIRS
 from .network import N_HIDDEN, N_IN, N_OUT
 from .params import PARAMS
+from .arrays import ArrayLike, BoolArray, FloatArray, IntArray, Json
+from collections.abc import Mapping
+
+if TYPE_CHECKING:  # optim imports genome's layouts at run time; genome needs its Space only here
+    from .optim import Space
 
 ENDS = ("f", "b")  # attachment ends: front body, back body
 
 GROUPS = ("network", "springs", "attachments")
 EXPERIMENTS = {1: ("network",), 2: ("network", "springs"), 3: ("network", "springs", "attachments")}
 
+
 # The bounds of the spring and attachment genes are their model parameters' ranges.
-_bounds = lambda name: (float(PARAMS[name].lo), float(PARAMS[name].hi))
+def _bounds(name: str) -> tuple[float, float]:
+    return (float(PARAMS[name].lo), float(PARAMS[name].hi))
+
 
 # Per kind of gene: (bounds lo, hi), (start range lo, hi), unit, paper|choice, doc.
 # SPEC §7 'Choice: ranges' and the experiment-2/3 gene ranges.
@@ -59,7 +67,7 @@ PARAM_OF_KIND = {"k": "k", "b": "b", "u": "attach_u", "v": "attach_v"}
 DEFAULTS = {kind: PARAMS[name].default for kind, name in PARAM_OF_KIND.items()}
 
 
-def defaults_from_params(params: dict) -> dict:
+def defaults_from_params(params: Mapping[str, float]) -> dict[str, float]:
     """Not-evolved gene values from a model parameter dict (pysim.params.make_params)."""
     return {kind: float(params[name]) for kind, name in PARAM_OF_KIND.items()}
 
@@ -81,7 +89,7 @@ class Gene:
     unit: str
 
 
-def _network_genes():
+def _network_genes() -> list[tuple[str, list[tuple[str, str]]]]:
     """Neuron blocks of the network, in genome order: list of (block name, genes)."""
     blocks = []
     for layer, n_neurons, n_inputs in (("h", N_HIDDEN, N_IN), ("o", N_OUT, N_HIDDEN)):
@@ -92,9 +100,10 @@ def _network_genes():
     return blocks
 
 
-def _gene(name, kind):
+def _gene(name: str, kind: str) -> Gene:
     k = KINDS[kind]
-    return Gene(name, kind, k["group"], *k["bounds"], *k["start"], k["unit"])
+    (lo, hi), (start_lo, start_hi) = k["bounds"], k["start"]
+    return Gene(name, kind, k["group"], lo, hi, start_lo, start_hi, k["unit"])
 
 
 @dataclass(frozen=True)
@@ -106,59 +115,59 @@ class Layout:
             network, one per gene for springs and attachments.
     """
 
-    groups: tuple
-    genes: tuple
-    blocks: tuple
+    groups: tuple[str, ...]
+    genes: tuple[Gene, ...]
+    blocks: tuple[tuple[int, int], ...]
 
     @property
     def n(self) -> int:
         return len(self.genes)
 
     @cached_property
-    def names(self) -> tuple:
+    def names(self) -> tuple[str, ...]:
         return tuple(g.name for g in self.genes)
 
     @cached_property
-    def index(self) -> dict:
+    def index(self) -> dict[str, int]:
         return {g.name: i for i, g in enumerate(self.genes)}
 
-    def _arr(self, attr):
-        a = np.array([getattr(g, attr) for g in self.genes], dtype=float)
+    def _arr(self, attr: str) -> FloatArray:
+        a: FloatArray = np.array([getattr(g, attr) for g in self.genes], dtype=float)
         a.flags.writeable = False
         return a
 
     @cached_property
-    def lo(self):
+    def lo(self) -> FloatArray:
         return self._arr("lo")
 
     @cached_property
-    def hi(self):
+    def hi(self) -> FloatArray:
         return self._arr("hi")
 
     @cached_property
-    def start_lo(self):
+    def start_lo(self) -> FloatArray:
         return self._arr("start_lo")
 
     @cached_property
-    def start_hi(self):
+    def start_hi(self) -> FloatArray:
         return self._arr("start_hi")
 
     @cached_property
-    def network_mask(self):
+    def network_mask(self) -> BoolArray:
         """True for network genes (neuron-block crossover), False for BLX-α genes."""
-        m = np.array([g.group == "network" for g in self.genes])
+        m: BoolArray = np.array([g.group == "network" for g in self.genes])
         m.flags.writeable = False
         return m
 
     @cached_property
-    def mutate_lo(self):
+    def mutate_lo(self) -> FloatArray:
         return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes], self.start_lo, self.lo)
 
     @cached_property
-    def mutate_hi(self):
+    def mutate_hi(self) -> FloatArray:
         return np.where([MUTATE_FROM[g.group] == "start" for g in self.genes], self.start_hi, self.hi)
 
-    def space(self):
+    def space(self) -> Space:
         """The search space an optimiser needs (see pysim.optim.Space)."""
         from .optim import Space
 
@@ -174,7 +183,7 @@ class Layout:
         )
 
 
-def normalise_groups(groups, field: str = "groups") -> tuple:
+def normalise_groups(groups: object, field: str = "groups") -> tuple[str, ...]:
     """Validated groups in canonical order; 'network' is always included.
 
     `groups`: a list, tuple or set of names, or one comma-separated string. Anything else,
@@ -204,10 +213,10 @@ def normalise_groups(groups, field: str = "groups") -> tuple:
     return tuple(g for g in GROUPS if g in present)
 
 
-_CACHE: dict = {}
+_CACHE: dict[tuple[str, ...], Layout] = {}
 
 
-def layout(groups=("network",)) -> Layout:
+def layout(groups: object = ("network",)) -> Layout:
     """The layout for these gene groups (cached; Layout is immutable)."""
     groups = normalise_groups(groups)
     if groups in _CACHE:
@@ -234,7 +243,7 @@ def layout(groups=("network",)) -> Layout:
     return lay
 
 
-def layout_json(groups=("network",)) -> dict:
+def layout_json(groups: object = ("network",)) -> Json:
     """Plain-data description of a layout, for the web page and files."""
     lay = layout(groups)
     return {
@@ -253,7 +262,7 @@ def layout_json(groups=("network",)) -> dict:
     }
 
 
-def _network_index():
+def _network_index() -> dict[str, IntArray]:
     """Index arrays mapping the network genes onto W1, th1, a1, W2, th2, a2."""
     w1 = np.zeros((N_IN, N_HIDDEN), int)
     w2 = np.zeros((N_HIDDEN, N_OUT), int)
@@ -279,28 +288,28 @@ N_NETWORK = N_HIDDEN * (N_IN + 2) + N_OUT * (N_HIDDEN + 2)  # 126 (paper)
 class Decoded:
     """P decoded genomes: what rollout builds fish and networks from (batch first)."""
 
-    W1: np.ndarray  # (P, 10, 8) hidden layer: input weights [input, neuron]
-    th1: np.ndarray  # (P, 8) thresholds θ
-    a1: np.ndarray  # (P, 8) sigmoid gains a
-    W2: np.ndarray  # (P, 8, 3) output layer
-    th2: np.ndarray  # (P, 3)
-    a2: np.ndarray  # (P, 3)
-    k: np.ndarray  # (P, 3) N/m per spring pair (the model's k when not evolved)
-    b: np.ndarray  # (P, 3) N s/m
-    u: np.ndarray  # (P, 3, 2) per pair, [front end, back end]: along the body, 0 front .. 1 back
-    v: np.ndarray  # (P, 3, 2) lateral fraction of the half-width, left spring +v
+    W1: FloatArray  # (P, 10, 8) hidden layer: input weights [input, neuron]
+    th1: FloatArray  # (P, 8) thresholds θ
+    a1: FloatArray  # (P, 8) sigmoid gains a
+    W2: FloatArray  # (P, 8, 3) output layer
+    th2: FloatArray  # (P, 3)
+    a2: FloatArray  # (P, 3)
+    k: FloatArray  # (P, 3) N/m per spring pair (the model's k when not evolved)
+    b: FloatArray  # (P, 3) N s/m
+    u: FloatArray  # (P, 3, 2) per pair, [front end, back end]: along the body, 0 front .. 1 back
+    v: FloatArray  # (P, 3, 2) lateral fraction of the half-width, left spring +v
     per_fish: bool  # attachments evolve: the engine's per-fish spring path
 
     @property
     def population(self) -> int:
         return int(self.k.shape[0])
 
-    def take(self, start: int, stop: int) -> "Decoded":
+    def take(self, start: int, stop: int) -> Decoded:
         """Genomes start..stop-1."""
         return replace(self, **{f.name: getattr(self, f.name)[start:stop] for f in fields(self) if f.name != "per_fish"})
 
 
-def decode(lay: Layout, genomes, defaults=None) -> Decoded:
+def decode(lay: Layout, genomes: ArrayLike, defaults: Mapping[str, float] | None = None) -> Decoded:
     """Genomes (P, n) -> Decoded.
 
     Genes not evolved take `defaults` (DEFAULTS: k=5000 N/m, b=0.1 N s/m, u=0.5, v=1.0).
@@ -338,7 +347,7 @@ def decode(lay: Layout, genomes, defaults=None) -> Decoded:
     return Decoded(**out, per_fish="attachments" in lay.groups)
 
 
-def encode(lay: Layout, decoded: Decoded) -> np.ndarray:
+def encode(lay: Layout, decoded: Decoded) -> FloatArray:
     """Inverse of decode for the genes in `lay` (used by tests and tools)."""
     P = decoded.population
     g = np.zeros((P, lay.n))
@@ -357,6 +366,6 @@ def encode(lay: Layout, decoded: Decoded) -> np.ndarray:
     return g
 
 
-def random_genomes(lay: Layout, P: int, rng: np.random.Generator) -> np.ndarray:
+def random_genomes(lay: Layout, P: int, rng: np.random.Generator) -> FloatArray:
     """P genomes uniform in the start ranges."""
     return rng.uniform(lay.start_lo, lay.start_hi, size=(P, lay.n))

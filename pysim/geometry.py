@@ -9,6 +9,9 @@ which is exact for these polynomials (degree <= 4).
 from __future__ import annotations
 
 import numpy as np
+from collections.abc import Callable
+
+from .arrays import FloatArray
 
 # Table 1 (mm): length, height front/back, width front/back. Paper.
 TABLE1_MM = np.array(
@@ -24,60 +27,63 @@ TABLE1_MM = np.array(
 )
 N_BODIES = 6
 
-_GL_X, _GL_W = np.polynomial.legendre.leggauss(5)
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(5)  # type: ignore[no-untyped-call]  # numpy ships this untyped
 
 
-def table_m() -> np.ndarray:
+def table_m() -> FloatArray:
     """Table 1 in metres, shape (6, 5): L, h0, h1, w0, w1."""
     return TABLE1_MM / 1000.0
 
 
-def height(tab: np.ndarray, s):
+def height(tab: FloatArray, s: FloatArray) -> FloatArray:
     """h(s) of each body (m); `s` broadcasts against the body axis (6,) or (6, n)."""
     L, h0, h1 = (tab[:, i, None] for i in range(3))
-    return h0 + (h1 - h0) * (s / L)
+    out: FloatArray = h0 + (h1 - h0) * (s / L)
+    return out
 
 
-def width(tab: np.ndarray, s):
+def width(tab: FloatArray, s: FloatArray) -> FloatArray:
     """w(s) of each body (m)."""
     L, w0, w1 = tab[:, 0, None], tab[:, 3, None], tab[:, 4, None]
-    return w0 + (w1 - w0) * (s / L)
+    out: FloatArray = w0 + (w1 - w0) * (s / L)
+    return out
 
 
-def _quad(tab: np.ndarray, f) -> np.ndarray:
+def _quad(tab: FloatArray, f: Callable[[FloatArray], FloatArray]) -> FloatArray:
     """∫_0^L f(s) ds for each body, f taking s of shape (6, 5)."""
     L = tab[:, 0, None]
     s = 0.5 * L * (_GL_X[None, :] + 1.0)
-    return (f(s) * _GL_W).sum(axis=1) * 0.5 * L[:, 0]
+    out: FloatArray = (f(s) * _GL_W).sum(axis=1) * 0.5 * L[:, 0]
+    return out
 
 
-def volumes(tab: np.ndarray) -> np.ndarray:
+def volumes(tab: FloatArray) -> FloatArray:
     """V = ∫ h w ds (m^3)."""
     return _quad(tab, lambda s: height(tab, s) * width(tab, s))
 
 
-def com_offsets(tab: np.ndarray) -> np.ndarray:
+def com_offsets(tab: FloatArray) -> FloatArray:
     """Distance of each body's centre of mass from its front end, s_c (m)."""
     return _quad(tab, lambda s: s * height(tab, s) * width(tab, s)) / volumes(tab)
 
 
-def yaw_inertias(tab: np.ndarray, density: float) -> np.ndarray:
+def yaw_inertias(tab: FloatArray, density: float) -> FloatArray:
     """I = ∫ ρ h w [(s − s_c)² + w²/12] ds about each body's centre of mass (kg m^2)."""
     sc = com_offsets(tab)[:, None]
     return density * _quad(tab, lambda s: height(tab, s) * width(tab, s) * ((s - sc) ** 2 + width(tab, s) ** 2 / 12.0))
 
 
-def side_areas(tab: np.ndarray) -> np.ndarray:
+def side_areas(tab: FloatArray) -> FloatArray:
     """Side (lateral) area ∫ h ds of each body (m^2)."""
     return _quad(tab, lambda s: height(tab, s))
 
 
-def top_areas(tab: np.ndarray) -> np.ndarray:
+def top_areas(tab: FloatArray) -> FloatArray:
     """Top area ∫ w ds of each body (m^2), for the heave drag."""
     return _quad(tab, lambda s: width(tab, s))
 
 
-def max_cross_sections(tab: np.ndarray) -> np.ndarray:
+def max_cross_sections(tab: FloatArray) -> FloatArray:
     """Largest cross-section max_s h(s) w(s) of each body (m^2).
 
     h w is quadratic in s; its maximum is at an end or at the vertex of a concave parabola.
@@ -90,17 +96,19 @@ def max_cross_sections(tab: np.ndarray) -> np.ndarray:
     inside = (t > 0) & (t < 1)
     tv = np.clip(t, 0, 1)
     vertex = (h0 + dh * tv) * (w0 + dw * tv)
-    return np.where(inside, np.maximum(ends, vertex), ends)
+    out: FloatArray = np.where(inside, np.maximum(ends, vertex), ends)
+    return out
 
 
-def exposed_frontal_areas(tab: np.ndarray) -> np.ndarray:
+def exposed_frontal_areas(tab: FloatArray) -> FloatArray:
     """Axial drag area of each body: the part of its largest cross-section not covered by
     the body in front, max(0, A_i − A_{i−1}); the head's is its whole A_1 (SPEC §4 Choice)."""
     a = max_cross_sections(tab)
-    return np.maximum(0.0, a - np.concatenate(([0.0], a[:-1])))
+    out: FloatArray = np.maximum(0.0, a - np.concatenate(([0.0], a[:-1])))
+    return out
 
 
-def strip_geometry(tab: np.ndarray, n: int):
+def strip_geometry(tab: FloatArray, n: int) -> tuple[FloatArray, FloatArray]:
     """Split each body into `n` equal strips along its length.
 
     Returns (s_mid (6, n) strip mid-points from the body front, side (6, n) strip side
@@ -111,4 +119,5 @@ def strip_geometry(tab: np.ndarray, n: int):
     edges = L * np.linspace(0.0, 1.0, n + 1)[None, :]
     s_mid = 0.5 * (edges[:, 1:] + edges[:, :-1])
     h_mid = height(tab, s_mid)
-    return s_mid, h_mid * (L / n)  # h is linear, so the midpoint rule is exact
+    side: FloatArray = h_mid * (L / n)
+    return s_mid, side  # h is linear, so the midpoint rule is exact

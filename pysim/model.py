@@ -20,6 +20,8 @@ import numpy as np
 
 from . import geometry as geo
 from .params import make_params
+from .arrays import ComplexArray, FloatArray, Json
+from collections.abc import Mapping
 
 N = geo.N_BODIES  # 6 bodies
 N_JOINTS = N - 1
@@ -34,50 +36,50 @@ BACK_BODY = FRONT_BODY + 3  # ... to body j + 3 (spans three joints; SPEC §3 Ch
 class Model:
     """Constants of the fish and its environment. Arrays are read-only."""
 
-    params: dict
-    tab: np.ndarray  # (6, 5) Table 1 in m: L, h0, h1, w0, w1
-    length: np.ndarray  # (6,) m
-    com: np.ndarray  # (6,) centre of mass from each body's front end, m
-    volume: np.ndarray  # (6,) m^3
-    mass: np.ndarray  # (6,) kg
-    inertia: np.ndarray  # (6,) yaw inertia about each body's centre of mass, kg m^2
+    params: dict[str, float]
+    tab: FloatArray  # (6, 5) Table 1 in m: L, h0, h1, w0, w1
+    length: FloatArray  # (6,) m
+    com: FloatArray  # (6,) centre of mass from each body's front end, m
+    volume: FloatArray  # (6,) m^3
+    mass: FloatArray  # (6,) kg
+    inertia: FloatArray  # (6,) yaw inertia about each body's centre of mass, kg m^2
     total_mass: float  # kg
     total_volume: float  # m^3
-    D: np.ndarray  # (6, 6) p_i = X + Σ_k D_ik e_k
-    G: np.ndarray  # (6, 6) Dᵀ diag(m) D, kg m^2
-    J: np.ndarray  # (5, 6) joint angle φ = J θ, φ_j = θ_j − θ_{j+1}
-    head_tip: np.ndarray  # (6,) head tip = X + Σ_k head_tip_k e_k
-    tail_tip: np.ndarray  # (6,) tail tip = X + Σ_k tail_tip_k e_k
-    strip_alpha: np.ndarray  # (6, n) strip centre ahead of its body's centre of mass, m
-    k_lat: np.ndarray  # (6, n) ½ ρ C_lat A_strip (N s^2/m^2), 0 without water
-    k_ax: np.ndarray  # (6,) ½ ρ C_ax A_exposed (N s^2/m^2)
+    D: FloatArray  # (6, 6) p_i = X + Σ_k D_ik e_k
+    G: FloatArray  # (6, 6) Dᵀ diag(m) D, kg m^2
+    J: FloatArray  # (5, 6) joint angle φ = J θ, φ_j = θ_j − θ_{j+1}
+    head_tip: FloatArray  # (6,) head tip = X + Σ_k head_tip_k e_k
+    tail_tip: FloatArray  # (6,) tail tip = X + Σ_k tail_tip_k e_k
+    strip_alpha: FloatArray  # (6, n) strip centre ahead of its body's centre of mass, m
+    k_lat: FloatArray  # (6, n) ½ ρ C_lat A_strip (N s^2/m^2), 0 without water
+    k_ax: FloatArray  # (6,) ½ ρ C_ax A_exposed (N s^2/m^2)
     k_heave: float  # ½ ρ C_heave A_top (N s^2/m^2)
-    axial_area: np.ndarray  # (6,) m^2
-    side_area: np.ndarray  # (6,) m^2
-    top_area: np.ndarray  # (6,) m^2
+    axial_area: FloatArray  # (6,) m^2
+    side_area: FloatArray  # (6,) m^2
+    top_area: FloatArray  # (6,) m^2
     joint_limit: float  # rad
-    goals: np.ndarray  # (4,) complex goal positions, m
-    eyes: np.ndarray  # (2,) complex unit vectors of the vision vectors in the head frame
+    goals: ComplexArray  # (4,) complex goal positions, m
+    eyes: ComplexArray  # (2,) complex unit vectors of the vision vectors in the head frame
     # derived constants for the hot path (pysim/physics.py)
-    DTc: np.ndarray  # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
-    GEN: np.ndarray  # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
-    JT: np.ndarray  # (6, 5)
-    JJ: np.ndarray  # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
-    yaw_damping: np.ndarray  # (6 + 6n, 6): |v| -> each body's yaw drag damping Σ 2 k_lat α² |v|, N m s
-    JJ_limit: np.ndarray  # (5, 36): joint on -> Jᵀ diag(h (k_limit h + d_limit)) J flattened, the
+    DTc: ComplexArray  # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
+    GEN: ComplexArray  # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
+    JT: FloatArray  # (6, 5)
+    JJ: FloatArray  # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
+    yaw_damping: FloatArray  # (6 + 6n, 6): |v| -> each body's yaw drag damping Σ 2 k_lat α² |v|, N m s
+    JJ_limit: FloatArray  # (5, 36): joint on -> Jᵀ diag(h (k_limit h + d_limit)) J flattened, the
     # joint limits' implicit term of H (physics.py)
-    GI: np.ndarray  # (6, 6) G + diag(I): H = GI ∘ cos(θ_k − θ_l)
-    J_limit: np.ndarray  # (5, 6) −k_limit J: a joint's limit torque on the headings
-    JT_damp: np.ndarray  # (6, 5) (d_limit / k_limit) Jᵀ: joint rates scaled to the limit's damping
-    drag_in: np.ndarray  # (18, 6 + 6n): [body-frame velocities (interleaved re, im), θ̇] -> [axial, strip lateral]
-    drag_out: np.ndarray  # (6 + 6n, 24): v|v| of those -> [body-frame forces (interleaved), yaw torques, 0]
+    GI: FloatArray  # (6, 6) G + diag(I): H = GI ∘ cos(θ_k − θ_l)
+    J_limit: FloatArray  # (5, 6) −k_limit J: a joint's limit torque on the headings
+    JT_damp: FloatArray  # (6, 5) (d_limit / k_limit) Jᵀ: joint rates scaled to the limit's damping
+    drag_in: FloatArray  # (18, 6 + 6n): [body-frame velocities (interleaved re, im), θ̇] -> [axial, strip lateral]
+    drag_out: FloatArray  # (6 + 6n, 24): v|v| of those -> [body-frame forces (interleaved), yaw torques, 0]
 
     @property
     def dt(self) -> float:
         return float(self.params["dt"])
 
 
-def chain_matrix(length: np.ndarray, com: np.ndarray, mass: np.ndarray) -> np.ndarray:
+def chain_matrix(length: FloatArray, com: FloatArray, mass: FloatArray) -> FloatArray:
     """D with p_i = X + Σ_k D_ik e_k (X = centre of mass of the whole fish).
 
     Walking from body 0's centre back along the chain: the joint behind body k is
@@ -88,10 +90,11 @@ def chain_matrix(length: np.ndarray, com: np.ndarray, mass: np.ndarray) -> np.nd
         A[i, 0] = -(length[0] - com[0])
         A[i, 1:i] = -length[1:i]
         A[i, i] = -com[i]
-    return A - (mass @ A) / mass.sum()
+    D: FloatArray = A - (mass @ A) / mass.sum()
+    return D
 
 
-def drag_matrices(alpha: np.ndarray, k_ax: np.ndarray, k_lat: np.ndarray):
+def drag_matrices(alpha: FloatArray, k_ax: FloatArray, k_lat: FloatArray) -> tuple[FloatArray, FloatArray]:
     """The drag of eq. 5 as two constant matrices around one elementwise v|v| (physics.py).
 
     In: a body's velocity in its own frame (axial re, lateral im) and its θ̇. Out of the
@@ -117,7 +120,7 @@ def drag_matrices(alpha: np.ndarray, k_ax: np.ndarray, k_lat: np.ndarray):
     return A, W
 
 
-def yaw_damping(alpha: np.ndarray, k_lat: np.ndarray) -> np.ndarray:
+def yaw_damping(alpha: FloatArray, k_lat: FloatArray) -> FloatArray:
     """(6 + 6n, 6): from |v| (model.drag_in's speeds) to each body's yaw drag damping
     −∂τ_i/∂θ̇_i = Σ_s 2 k_lat α² |v_lateral| (N m s), the stiff part of the drag."""
     n_b, n = alpha.shape
@@ -126,7 +129,7 @@ def yaw_damping(alpha: np.ndarray, k_lat: np.ndarray) -> np.ndarray:
     return Y
 
 
-def build_model(params: dict | None = None) -> Model:
+def build_model(params: Mapping[str, object] | None = None) -> Model:
     """Build the frozen model; `params` overrides defaults (checked against their ranges)."""
     p = make_params(params)
     tab = geo.table_m()
@@ -207,7 +210,7 @@ def build_model(params: dict | None = None) -> Model:
     )
 
 
-def describe_model(model: Model) -> dict:
+def describe_model(model: Model) -> Json:
     """The model as JSON-able data: the body table and derived numbers, for UI and CLI."""
     names = ["head", "body 2", "body 3", "body 4", "body 5", "tail"]
     bodies = []

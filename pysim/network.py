@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from .arrays import ArrayLike, FloatArray
 
 N_IN, N_HIDDEN, N_OUT = 10, 8, 3
 
@@ -17,13 +18,13 @@ N_IN, N_HIDDEN, N_OUT = 10, 8, 3
 class Net:
     """Weights folded with the half-gains: z = tanh(y·W' − c), W' = W a/2, c = θ a/2."""
 
-    W1: np.ndarray  # (B, 10, 8)
-    c1: np.ndarray  # (B, 8)
-    W2: np.ndarray  # (B, 8, 3)
-    c2: np.ndarray  # (B, 3)
+    W1: FloatArray  # (B, 10, 8)
+    c1: FloatArray  # (B, 8)
+    W2: FloatArray  # (B, 8, 3)
+    c2: FloatArray  # (B, 3)
 
 
-def make_net(W1, th1, a1, W2, th2, a2, repeat: int = 1) -> Net:
+def make_net(W1: ArrayLike, th1: ArrayLike, a1: ArrayLike, W2: ArrayLike, th2: ArrayLike, a2: ArrayLike, repeat: int = 1) -> Net:
     """Fold gains into weights; `repeat` tiles the batch (one copy per goal: fish g*P + i)."""
     h1, h2 = 0.5 * np.asarray(a1, float), 0.5 * np.asarray(a2, float)
     parts = (
@@ -38,14 +39,15 @@ def make_net(W1, th1, a1, W2, th2, a2, repeat: int = 1) -> Net:
     return Net(*reps)
 
 
-def forward_layers(net: Net, x: np.ndarray):
+def forward_layers(net: Net, x: FloatArray) -> tuple[FloatArray, FloatArray]:
     """(hidden (B, 8), output (B, 3)) activations for inputs x (B, 10)."""
     # a (1, n) @ (n, m) product per fish: several times faster than a broadcast and a sum
     # over the middle axis, in CPython and in Pyodide alike
-    hidden = np.tanh((x[:, None, :] @ net.W1)[:, 0] - net.c1)
-    return hidden, np.tanh((hidden[:, None, :] @ net.W2)[:, 0] - net.c2)
+    hidden: FloatArray = np.tanh((x[:, None, :] @ net.W1)[:, 0] - net.c1)
+    out: FloatArray = np.tanh((hidden[:, None, :] @ net.W2)[:, 0] - net.c2)
+    return hidden, out
 
 
-def forward(net: Net, x: np.ndarray) -> np.ndarray:
+def forward(net: Net, x: FloatArray) -> FloatArray:
     """Outputs z (B, 3) in (−1, 1) for inputs x (B, 10)."""
     return forward_layers(net, x)[1]

@@ -11,6 +11,8 @@ import math
 from dataclasses import asdict, dataclass
 
 from .errors import FieldError
+from typing import Any
+from collections.abc import Mapping
 
 
 @dataclass(frozen=True)
@@ -31,7 +33,7 @@ class Param:
         kind = "an integer" if self.integer else "a number"
         return f"{kind} in [{self.lo:g}, {self.hi:g}]" + (f" {self.unit}" if self.unit != "1" else "")
 
-    def check(self, value, field: str | None = None) -> float | int:
+    def check(self, value: Any, field: str | None = None) -> float | int:
         """Return `value` converted, or raise ParamError naming `field` (default: the
         parameter's name) and the range. Numeric strings pass (CLI flags are text)."""
         try:
@@ -193,7 +195,7 @@ class Solver:
     """A named set of the time parameters: how the engine integrates one control step."""
 
     name: str
-    params: dict
+    params: dict[str, float]
     source: str  # "choice": the paper names its engine (PhysX), not its step
     doc: str
 
@@ -219,14 +221,14 @@ SOLVERS: dict[str, Solver] = {
 }
 
 
-def solver_params(name: str) -> dict:
+def solver_params(name: str) -> dict[str, float]:
     """The parameters of the named solver preset, or ParamError listing the names."""
     if name not in SOLVERS:
         raise ParamError("solver", f"one of {', '.join(SOLVERS)}", name)
     return dict(SOLVERS[name].params)
 
 
-def solver_name(params: dict) -> str:
+def solver_name(params: Mapping[str, float]) -> str:
     """The preset a parameter set's time parameters match ("default", "physx-like"), or
     "substeps S, integrator I" for any other mix; missing names take their defaults."""
     have = {k: params.get(k, PARAMS[k].default) for k in ("substeps", "integrator")}
@@ -236,12 +238,12 @@ def solver_name(params: dict) -> str:
     return f"substeps {have['substeps']:g}, integrator {have['integrator']:g}"
 
 
-def solvers_json() -> list[dict]:
+def solvers_json() -> list[dict[str, Any]]:
     """The solver presets as plain JSON-able dicts (the web page, `pysim model`)."""
     return [asdict(s) for s in SOLVERS.values()]
 
 
-def make_params(overrides: dict | None = None, **kw) -> dict:
+def make_params(overrides: Mapping[str, object] | None = None, **kw: object) -> dict[str, float]:
     """Defaults with `overrides` applied; every value checked against its range.
 
     Unknown names raise ParamError listing the known ones.
@@ -259,6 +261,6 @@ def make_params(overrides: dict | None = None, **kw) -> dict:
     return out
 
 
-def params_json() -> list[dict]:
+def params_json() -> list[dict[str, Any]]:
     """The parameter table as plain JSON-able dicts (for the web page and `pysim model`)."""
     return [asdict(p) for p in PARAMS.values()]

@@ -30,24 +30,37 @@ import numpy as np
 from .fish import Fish, spring_kinematics
 from .model import N, Model
 from .state import State
+from .arrays import AnyArray, BoolArray, ComplexArray, FloatArray
 
 
-def natural_lengths(model: Model, fish: Fish, z: np.ndarray) -> np.ndarray:
+def natural_lengths(model: Model, fish: Fish, z: FloatArray) -> FloatArray:
     """l1 = l0(1 + σz), l2 = l0(1 − σz) (eqs. 2, 3) for [left, right] springs, (B, 6) m."""
-    return fish.l0 * (1.0 + model.params["sigma"] * np.concatenate((z, -z), axis=1))
+    out: FloatArray = fish.l0 * (1.0 + model.params["sigma"] * np.concatenate((z, -z), axis=1))
+    return out
 
 
-def unit(th: np.ndarray) -> np.ndarray:
+def unit(th: FloatArray) -> ComplexArray:
     """exp(iθ) as cos θ + i sin θ written into one complex array: 1.5–5x faster than
     np.exp(1j θ) (CPython, Pyodide), which evaluates a complex exponential."""
-    out = np.empty_like(th, dtype=complex)
+    out: ComplexArray = np.empty_like(th, dtype=complex)
     v = out.view(np.float64)
     np.cos(th, out=v[..., 0::2])
     np.sin(th, out=v[..., 1::2])
     return out
 
 
-def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base, ext=0.0, force=None):
+def accelerations(
+    model: Model,
+    fish: Fish,
+    th: FloatArray,
+    thd: FloatArray,
+    Xd: ComplexArray,
+    lnat: FloatArray,
+    h: float,
+    base: tuple[FloatArray, FloatArray],
+    ext: FloatArray | float = 0.0,
+    force: tuple[BoolArray, FloatArray] | None = None,
+) -> tuple[FloatArray, ComplexArray, BoolArray]:
     """θ̈ (B, 6); the total external force on each fish, scaled by h/M (B, 1) complex, m/s;
     and which joints (B, 5) bool were held by their limit in this sub-step.
 
@@ -107,7 +120,7 @@ def accelerations(model: Model, fish: Fish, th, thd, Xd, lnat, h, base, ext=0.0,
     return acc, g[:, N:], on
 
 
-def mass_matrix(model: Model, e, fold=None, diagonal=None):
+def mass_matrix(model: Model, e: ComplexArray, fold: FloatArray | None = None, diagonal: FloatArray | None = None) -> FloatArray:
     """H = G ∘ cos(θ_k − θ_l) + diag(I), (B, 6, 6) kg m^2, from e = exp(iθ); plus the
     implicit terms: fold (B, 36) flattened (updated in place: pass a temporary) and
     diagonal (B, 6).
@@ -117,18 +130,19 @@ def mass_matrix(model: Model, e, fold=None, diagonal=None):
     slower); diag(I) rides on G's diagonal (model.GI), where cos² + sin² = 1 to round-off.
     """
     ev = e.view(np.float64).reshape(e.shape + (2,))  # (B, 6, [cos, sin])
-    H = (ev @ ev.swapaxes(1, 2)) * model.GI
+    H: FloatArray = (ev @ ev.swapaxes(1, 2)) * model.GI
     if fold is None:
         return H
     if diagonal is not None:
         fold[:, :: N + 1] += diagonal  # its diagonal entries
-    return H + fold.reshape(H.shape)
+    out: FloatArray = H + fold.reshape(H.shape)
+    return out
 
 
-def _solve_isolating(H, Q):
+def _solve_isolating(H: FloatArray, Q: FloatArray) -> FloatArray:
     """Solve fish by fish where the batched solve failed; a singular fish gets NaN (the
     guard then flags it) and its batch-mates their exact solution."""
-    out = np.full(Q.shape, np.nan)
+    out: FloatArray = np.full(Q.shape, np.nan)
     for i in range(Q.shape[0]):  # rare path: only after some fish has already diverged
         try:
             out[i] = np.linalg.solve(H[i], Q[i])
@@ -140,7 +154,7 @@ def _solve_isolating(H, Q):
 LIMIT_SLACK = np.deg2rad(0.5)  # rad a joint may pass its limit before its sub-step is redone
 
 
-def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
+def step(model: Model, fish: Fish, state: State, z: FloatArray) -> State:
     """Advance one control step with controller values z (B, 3) in [−1, 1].
 
     A joint limit switches on when the joint would pass it at its start-of-sub-step
@@ -155,7 +169,7 @@ def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
     leap = p["integrator"] == 2
     th, thd, Xd = state.th, state.thd, state.Xd[:, None]
     ext = (0.5 * h) * state.acc if leap else 0.0  # the leapfrog's extrapolation h/2 θ̈
-    Xsum = 0.0
+    Xsum: ComplexArray | float = 0.0
     slack = model.joint_limit + LIMIT_SLACK
     with np.errstate(all="ignore"):
         for _ in range(n):
@@ -182,7 +196,7 @@ def step(model: Model, fish: Fish, state: State, z: np.ndarray) -> State:
     return State(X=X, Xd=Xd[:, 0], th=th, thd=thd, bad=state.bad, acc=acc)
 
 
-def heave(model: Model, steps: int) -> tuple[np.ndarray, np.ndarray]:
+def heave(model: Model, steps: int) -> tuple[FloatArray, FloatArray]:
     """Depth (down positive) and its rate after each of `steps` control steps, (steps,) m, m/s.
 
     Gravity minus buoyancy (eq. 4) with quadratic drag on the top area; it does not
@@ -201,9 +215,10 @@ def heave(model: Model, steps: int) -> tuple[np.ndarray, np.ndarray]:
     return depth, v
 
 
-def body_speeds(model: Model, s: State) -> np.ndarray:
+def body_speeds(model: Model, s: State) -> FloatArray:
     """Speed of each body's centre of mass, (B, 6) m/s."""
-    return np.abs(s.Xd[:, None] + (1j * s.thd * np.exp(1j * s.th)) @ model.D.T)
+    out: FloatArray = np.abs(s.Xd[:, None] + (1j * s.thd * np.exp(1j * s.th)) @ model.D.T)
+    return out
 
 
 def guard(model: Model, s: State) -> State:
@@ -216,7 +231,7 @@ def guard(model: Model, s: State) -> State:
     bad = s.bad | fast
     keep = ~bad
 
-    def fix(a):
+    def fix(a: AnyArray) -> AnyArray:
         return np.where(keep.reshape((-1,) + (1,) * (a.ndim - 1)), a, 0.0)
 
     return State(X=fix(s.X), Xd=fix(s.Xd), th=fix(s.th), thd=fix(s.thd), bad=bad, acc=fix(s.acc))

@@ -7,18 +7,20 @@ genomes on the 4 goals as one batch of 4P fish (fish index = goal * P + genome).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from . import fitness as fit
 from . import genome
-from .drives import Network
+from .drives import Controller, Network
 from .fish import Fish, make_fish
 from .model import GOALS, Model
 from .network import make_net
 from .physics import guard, heave, step
 from .state import State, initial_state
+from .arrays import AnyArray, ArrayLike, BoolArray, FloatArray, IntArray
+from collections.abc import Iterable, Sequence
 
 MAX_BATCH = 1024  # fish per simulated batch in `evaluate`: OpenBLAS splits larger products
 # across threads, and then a fish's bits could depend on its batch (measured:
@@ -29,15 +31,21 @@ GUARD_EVERY = 10  # control steps between divergence checks (Choice: diverging f
 
 @dataclass(frozen=True, eq=False)
 class Rollout:
-    fitness: np.ndarray  # (B,) Σ_t (f_D + f_T); 0 for a diverged fish
-    reached_step: np.ndarray  # (B,) int: first step (1-based) the goal was reached, −1 if never
-    bad: np.ndarray  # (B,) bool: diverged (NaN, inf, too fast)
+    fitness: FloatArray  # (B,) Σ_t (f_D + f_T); 0 for a diverged fish
+    reached_step: IntArray  # (B,) int: first step (1-based) the goal was reached, −1 if never
+    bad: BoolArray  # (B,) bool: diverged (NaN, inf, too fast)
     final: State
-    record: dict | None  # per-step arrays (see trajectory.py) when record=True
+    record: dict[str, AnyArray] | None  # per-step arrays (see trajectory.py) when record=True
 
 
 def simulate(
-    model: Model, fish: Fish, controller, goal_index, steps: int | None = None, record: bool = False, state: State | None = None
+    model: Model,
+    fish: Fish,
+    controller: Controller,
+    goal_index: ArrayLike,
+    steps: int | None = None,
+    record: bool = False,
+    state: State | None = None,
 ) -> Rollout:
     """Simulate B fish for `steps` control steps towards goals `goal_index` (int or (B,)).
 
@@ -102,12 +110,15 @@ def simulate(
     return Rollout(fitness=total, reached_step=reached_step, bad=s.bad.copy(), final=s, record=rec)
 
 
-def _pad(obj):
+_Batched = TypeVar("_Batched", Fish, State)
+
+
+def _pad(obj: _Batched) -> _Batched:
     """A batch of one as a batch of two equal fish: a 2-D BLAS product takes a different
     kernel for a single row, and a fish must give the same bits alone as in any batch."""
     from dataclasses import fields, replace
 
-    kw = {}
+    kw: dict[str, Any] = {}  # field -> its padded array (replace() checks each name's type)
     for f in fields(obj):
         a = getattr(obj, f.name)
         if isinstance(a, np.ndarray) and a.ndim and a.shape[0] == 1:
@@ -123,7 +134,7 @@ def _unpad(r: "Rollout") -> "Rollout":
     return Rollout(fitness=r.fitness[:1], reached_step=r.reached_step[:1], bad=r.bad[:1], final=final, record=rec)
 
 
-def _keep(rec, s, obs):
+def _keep(rec: dict[str, list[AnyArray | None]], s: State, obs: FloatArray | None) -> None:
     for k in ("X", "Xd", "th", "thd", "acc"):
         rec[k].append(getattr(s, k))
     rec["obs"].append(obs)
@@ -131,10 +142,10 @@ def _keep(rec, s, obs):
 
 @dataclass(frozen=True, eq=False)
 class Evaluation:
-    fitness: np.ndarray  # (P,) product over the goals; 0 if any of its fish diverged
-    per_goal: np.ndarray  # (P, G)
-    flags: np.ndarray  # (P,) bool: some goal's fish diverged
-    reached_step: np.ndarray  # (P, G)
+    fitness: FloatArray  # (P,) product over the goals; 0 if any of its fish diverged
+    per_goal: FloatArray  # (P, G)
+    flags: BoolArray  # (P,) bool: some goal's fish diverged
+    reached_step: IntArray  # (P, G)
 
 
 def fish_from_decoded(model: Model, decoded: genome.Decoded, repeat: int = 1, per_fish: bool | None = None) -> Fish:
@@ -143,7 +154,11 @@ def fish_from_decoded(model: Model, decoded: genome.Decoded, repeat: int = 1, pe
     per_fish defaults to decoded.per_fish (whether attachments evolve).
     """
     P = decoded.population
-    tile = lambda a: np.concatenate([np.asarray(a, float)] * repeat, axis=0)
+
+    def tile(a: ArrayLike) -> FloatArray:
+        out: FloatArray = np.concatenate([np.asarray(a, float)] * repeat, axis=0)
+        return out
+
     return make_fish(
         model,
         P * repeat,
@@ -161,7 +176,7 @@ def controller_from_decoded(decoded: genome.Decoded, repeat: int = 1) -> Network
 
 
 def evaluate(
-    model: Model, decoded: genome.Decoded, goals=GOALS, steps: int | None = None, per_fish: bool | None = None
+    model: Model, decoded: genome.Decoded, goals: Sequence[int] = GOALS, steps: int | None = None, per_fish: bool | None = None
 ) -> Evaluation:
     """Score P decoded genomes (genome.Decoded) on the goals, as one batch."""
     P = decoded.population
@@ -178,7 +193,7 @@ def evaluate(
     return per_genome(r.fitness, r.bad, r.reached_step, G, P)
 
 
-def per_genome(fitness, bad, reached_step, G: int, P: int) -> "Evaluation":
+def per_genome(fitness: ArrayLike, bad: ArrayLike, reached_step: ArrayLike, G: int, P: int) -> Evaluation:
     """A batch of G*P fish (fish index = goal * P + genome) -> each genome's Evaluation:
     the product of its goals' fitness (SPEC §9), 0 where any of its fish diverged."""
     per_goal = np.asarray(fitness).reshape(G, P).T
@@ -199,18 +214,23 @@ class GenomeRun:
     fish: Fish
     controller: Network
     rollout: Rollout
-    goals: tuple
+    goals: tuple[int, ...]
 
 
 def simulate_genome(
-    model: Model, lay: "genome.Layout", values, goals=GOALS, steps: int | None = None, record: bool = True
+    model: Model,
+    lay: genome.Layout,
+    values: ArrayLike,
+    goals: Iterable[int] = GOALS,
+    steps: int | None = None,
+    record: bool = True,
 ) -> GenomeRun:
     """The one path from a genome to simulated fish: decode `values` (n,) with `lay` (genes
     not evolved take the model's parameters), one fish per goal, as evolution evaluates
     them (the same per-fish spring path), so the fitness matches the evolved one."""
     decoded = genome.decode(lay, np.asarray(values, dtype=float)[None, :], genome.defaults_from_params(model.params))
-    goals = tuple(int(g) for g in goals)
-    fish = fish_from_decoded(model, decoded, repeat=len(goals))
-    controller = controller_from_decoded(decoded, repeat=len(goals))
-    r = simulate(model, fish, controller, np.asarray(goals), steps=steps, record=record)
-    return GenomeRun(decoded, fish, controller, r, goals)
+    goal_tuple = tuple(int(g) for g in goals)
+    fish = fish_from_decoded(model, decoded, repeat=len(goal_tuple))
+    controller = controller_from_decoded(decoded, repeat=len(goal_tuple))
+    r = simulate(model, fish, controller, np.asarray(goal_tuple), steps=steps, record=record)
+    return GenomeRun(decoded, fish, controller, r, goal_tuple)

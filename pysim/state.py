@@ -7,22 +7,23 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .model import N, Model
+from .arrays import AnyArray, BoolArray, ComplexArray, FloatArray
 
 
 @dataclass(frozen=True, eq=False)
 class State:
-    X: np.ndarray  # (B,) complex centre of mass of the whole fish, m
-    Xd: np.ndarray  # (B,) complex its velocity, m/s
-    th: np.ndarray  # (B, 6) body headings, rad
-    thd: np.ndarray  # (B, 6) their rates, rad/s
-    bad: np.ndarray  # (B,) bool: diverged (NaN, inf or too fast); frozen at rest since
-    acc: np.ndarray  # (B, 6) last θ̈, rad/s^2 (the leapfrog integrator's velocity estimate)
+    X: ComplexArray  # (B,) complex centre of mass of the whole fish, m
+    Xd: ComplexArray  # (B,) complex its velocity, m/s
+    th: FloatArray  # (B, 6) body headings, rad
+    thd: FloatArray  # (B, 6) their rates, rad/s
+    bad: BoolArray  # (B,) bool: diverged (NaN, inf or too fast); frozen at rest since
+    acc: FloatArray  # (B, 6) last θ̈, rad/s^2 (the leapfrog integrator's velocity estimate)
 
     @property
     def batch(self) -> int:
         return self.th.shape[0]
 
-    def replace(self, **kw) -> "State":
+    def replace(self, **kw: AnyArray) -> State:
         return replace(self, **kw)
 
 

@@ -15,6 +15,7 @@ from . import __version__
 from .fish import Fish, attachment_offsets, spring_kinematics
 from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
+from .arrays import FloatArray
 
 SCHEMA = "pysim.trajectory/1"
 _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)  # (6, 2)
@@ -41,7 +42,7 @@ def joint_angles(th):
     return th[..., :-1] - th[..., 1:]
 
 
-def body_poses(model: Model, X, th) -> np.ndarray:
+def body_poses(model: Model, X, th) -> FloatArray:
     """(..., 6, 3): x, y (m) and heading θ (rad) of each body's centre of mass."""
     p = body_positions(model, X, unit(th))
     return np.stack((p.real, p.imag, th), axis=-1)
@@ -82,7 +83,7 @@ def derive(model: Model, fish: Fish, record: dict) -> dict:
     )
 
 
-def spring_ends(model: Model, fish: Fish, pos, e) -> np.ndarray:
+def spring_ends(model: Model, fish: Fish, pos, e) -> FloatArray:
     """Attachment points in the plane, complex (B, T, 6 springs, 2 ends [front, back]),
     from body centres `pos` and headings e = exp(iθ), each (B, T, 6)."""
     return pos[:, :, _END_BODIES] + attachment_offsets(model, fish)[:, None] * e[:, :, _END_BODIES]

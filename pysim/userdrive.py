@@ -23,6 +23,7 @@ from .model import N_PAIRS, Model
 from .physics import unit
 from .rollout import Rollout, simulate
 from .usercode import Fields, Output, UserFunction
+from .arrays import FloatArray
 
 # name -> (shape per fish, unit, meaning): the one list of what `obs` holds
 OBS_FIELDS = {
@@ -53,7 +54,7 @@ class UserDrive:
 
     needs_obs = True
 
-    def __init__(self, model: Model, fn: UserFunction, goals: np.ndarray, n: int):
+    def __init__(self, model: Model, fn: UserFunction, goals: FloatArray, n: int):
         self.model, self.fn, self.n = model, fn, n
         # the rows the student sees: with 3 fish a batch (3, 3) returned for (pairs, fish)
         # would pass unnoticed, so 3 fish are shown as 4 (fish 0 twice; the copy is dropped)
@@ -68,7 +69,7 @@ class UserDrive:
     def see(self, s) -> None:
         self.state = s
 
-    def observation(self, t: int, obs: np.ndarray) -> dict:
+    def observation(self, t: int, obs: FloatArray) -> dict:
         rows, s = self.rows, self.state
         assert s is not None, "simulate calls see(s) before the controller"
         inputs = obs[rows]
@@ -133,7 +134,7 @@ class UserDrive:
         z = np.asarray(z, dtype=float)
         return z if B == self.n else np.repeat(z, B // self.n, axis=0)
 
-    def _checked(self, value, shape, seconds, fish) -> np.ndarray:
+    def _checked(self, value, shape, seconds, fish) -> FloatArray:
         who = f"at t = {seconds:g} s" + ("" if fish is None else f" for fish {fish}")
         expected = f"{N_PAIRS} numbers in [{Z.lo:g}, {Z.hi:g}]" + (f", an array of shape {shape}" if len(shape) > 1 else "")
         try:

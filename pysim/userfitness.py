@@ -27,6 +27,7 @@ from .errors import UserCodeError
 from .model import GOALS, Model
 from .rollout import MAX_BATCH, Evaluation, controller_from_decoded, evaluate, fish_from_decoded, per_genome, simulate
 from .usercode import CELL, Fields, UserFunction, load_fitness
+from .arrays import FloatArray
 
 # name -> (shape per fish, unit, meaning); T control steps, T + 1 samples from t = 0
 TRACE_FIELDS = {
@@ -145,11 +146,11 @@ class CustomFitness:
         self.seconds["fitness"] += time.perf_counter() - t2
         return per_genome(f, r.bad, r.reached_step, G, P)
 
-    def score_rollout(self, model: Model, fish, rollout, goal_index) -> np.ndarray:
+    def score_rollout(self, model: Model, fish, rollout, goal_index) -> FloatArray:
         """(B,) the student's fitness of each fish of a recorded rollout (a replay)."""
         return self.score(self.load(), traces(model, fish, rollout, goal_index), rollout.bad)
 
-    def score(self, fn: UserFunction, fields: dict, bad: np.ndarray) -> np.ndarray:
+    def score(self, fn: UserFunction, fields: dict, bad: FloatArray) -> FloatArray:
         """(B,) per-fish fitness: vectorised if the function takes the batch, else per fish."""
         B = len(bad)
         f = None

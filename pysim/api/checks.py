@@ -10,6 +10,7 @@ import numpy as np
 from .. import genome
 from ..errors import FieldError, check_number
 from ..model import Model, build_model
+from ..arrays import FloatArray
 
 
 def obj(x, field: str) -> dict:
@@ -80,7 +81,7 @@ def checked_genome(d: dict, where: str = "") -> tuple:
     return lay, g
 
 
-def goals(value, field: str, n_goals: int) -> np.ndarray:
+def goals(value, field: str, n_goals: int) -> FloatArray:
     """A non-empty list of goal indices in [0, n_goals)."""
     if (
         not isinstance(value, (list, tuple))

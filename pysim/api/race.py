@@ -32,6 +32,7 @@ from ..rollout import simulate as run_simulation
 from . import checks
 from .files import MATCH_RTOL
 from .simulate import _trajectory
+from ..arrays import FloatArray
 
 MAX_RACERS = 200  # lines of a class race scored in one request
 MAX_SWIMMERS = 4  # fish in one race scene
@@ -140,7 +141,7 @@ def race_score(req) -> dict:
     }
 
 
-def lane_offsets(model, goal: int, n: int) -> np.ndarray:
+def lane_offsets(model, goal: int, n: int) -> FloatArray:
     """(n,) complex: lane i's sideways offset (m), LANE apart across the start-goal line
     (to the left of it for positive), centred on it."""
     towards = model.goals[goal] / abs(model.goals[goal])

@@ -26,6 +26,7 @@ from ..params import PARAMS
 from ..rollout import Evaluation
 from . import checks
 from .names import camel_keys
+from ..arrays import FloatArray
 
 # protocol field -> RunConfig field (the engine keeps its own names)
 CONFIG_FIELDS = {
@@ -171,7 +172,7 @@ def evolution_ask(d) -> dict:
     )
 
 
-def _floats(value, field: str, n: int | None = None) -> np.ndarray:
+def _floats(value, field: str, n: int | None = None) -> FloatArray:
     """A JSON list of numbers (or "NaN", "Infinity", "-Infinity") -> float64 array."""
     if not isinstance(value, list) or (n is not None and len(value) != n):
         raise FieldError(field, "a list of numbers" + ("" if n is None else f" of length {n}"), type(value).__name__)

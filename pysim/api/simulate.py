@@ -19,13 +19,14 @@ from ..rollout import evaluate, simulate_genome
 from ..rollout import simulate as run_simulation
 from . import checks
 from .describe import WAVE_NAMES
+from ..arrays import FloatArray
 
 MAX_STEPS = 3600  # 60 s of 1/60 s steps: the page plays trajectories, not long runs
 DRIVE_KINDS = ("wave", "constant", "table")
 SOURCE_KINDS = ("drive", "genome")
 
 
-def _z_rows(value, field: str, table: bool) -> np.ndarray:
+def _z_rows(value, field: str, table: bool) -> FloatArray:
     """z for every spring pair: N_PAIRS numbers, or (table) rows of them, each in Z's range."""
     shape = f"rows of {N_PAIRS} numbers" if table else f"{N_PAIRS} numbers"
     allowed = f"{shape} in [{Z.lo:g}, {Z.hi:g}] (one per spring pair)"

@@ -11,6 +11,7 @@ from ..drives import WAVE, Z
 from ..errors import FieldError
 from ..params import solvers_json
 from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
+from ..arrays import FloatArray
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
 
@@ -141,7 +142,7 @@ def drive_from_args(a):
     return Wave(amp, freq, lag), "wave"
 
 
-def load_z_table(path) -> np.ndarray:
+def load_z_table(path) -> FloatArray:
     """A JSON list of [z0, z1, z2] rows, each z in Z's range."""
     allowed = f"a JSON list of [z0, z1, z2] rows of numbers in [{Z.lo:g}, {Z.hi:g}]"
     try:

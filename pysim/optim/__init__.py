@@ -12,26 +12,28 @@ every SPEC §8 choice, with its default).
 """
 
 import dataclasses
+from typing import Any
 
+from ..arrays import Json
 from ..errors import FieldError
-from .base import Space, as_space, params_from, rng_from_state, rng_state, sources
+from .base import HasSpace, Optimiser, Space, as_space, params_from, rng_from_state, rng_state, sources
 from .ga import GA, GAParams
 from .hybrid import Hybrid, HybridParams, hybrid_params
 from .pso import PSO, PSOParams
 
-REGISTRY = {"hybrid": Hybrid, "pso": PSO, "ga": GA}
-PARAMS = {"hybrid": HybridParams, "pso": PSOParams, "ga": GAParams}
+REGISTRY: dict[str, type[Hybrid | PSO | GA]] = {"hybrid": Hybrid, "pso": PSO, "ga": GA}
+PARAMS: dict[str, type[HybridParams | PSOParams | GAParams]] = {"hybrid": HybridParams, "pso": PSOParams, "ga": GAParams}
 # Where each number comes from (SPEC §8), read from the params dataclasses' field metadata.
 SOURCES = {k: v for cls in PARAMS.values() for k, v in sources(cls).items()}
 
 
-def params_json() -> dict:
+def params_json() -> Json:
     """Defaults of every optimiser's parameters and their source ("paper" | "choice", from
     each dataclass field's metadata), for the web page."""
     return {"defaults": {name: dataclasses.asdict(cls()) for name, cls in PARAMS.items()}, "sources": SOURCES}
 
 
-def make_params(name, d=None):
+def make_params(name: str, d: Any = None) -> HybridParams | PSOParams | GAParams:
     """Params dataclass of optimiser `name` from a dict (unknown fields refused)."""
     if name not in REGISTRY:
         raise FieldError("optimizer", f"one of {sorted(REGISTRY)}", name)
@@ -40,7 +42,7 @@ def make_params(name, d=None):
     return params_from(PARAMS[name], d)
 
 
-def from_state(space, state):
+def from_state(space: Space | HasSpace, state: Json) -> Optimiser:
     """Rebuild any optimiser from its state_dict."""
     name = state.get("name")
     if name not in REGISTRY:

@@ -10,11 +10,16 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-from typing import Any
+from typing import Any, Protocol, TypeVar, overload
 
 import numpy as np
 
 from ..errors import FieldError
+from ..arrays import ArrayLike, BoolArray, FloatArray, Json
+from collections.abc import Iterable, Sequence
+
+_T = TypeVar("_T")
+_O = TypeVar("_O", bound="Optimiser")
 
 
 @dataclass(frozen=True)
@@ -29,23 +34,35 @@ class Space:
     block_mask:         True where a gene uses block (uniform) crossover, else BLX-α.
     """
 
-    lo: np.ndarray
-    hi: np.ndarray
-    start_lo: np.ndarray
-    start_hi: np.ndarray
-    mutate_lo: np.ndarray
-    mutate_hi: np.ndarray
-    blocks: tuple
-    block_mask: np.ndarray
+    lo: FloatArray
+    hi: FloatArray
+    start_lo: FloatArray
+    start_hi: FloatArray
+    mutate_lo: FloatArray
+    mutate_hi: FloatArray
+    blocks: tuple[tuple[int, int], ...]
+    block_mask: BoolArray
 
     @property
     def n(self) -> int:
         return int(np.size(self.lo))
 
     @classmethod
-    def box(cls, n, lo, hi, start_lo=None, start_hi=None, blocks=None, block_mask=None):
+    def box(
+        cls,
+        n: int,
+        lo: float,
+        hi: float,
+        start_lo: float | None = None,
+        start_hi: float | None = None,
+        blocks: Iterable[tuple[int, int]] | None = None,
+        block_mask: ArrayLike | None = None,
+    ) -> Space:
         """Same range for every gene; default: one gene per block, all BLX-α."""
-        f = lambda x, d: np.full(n, float(d if x is None else x))
+
+        def f(x: float | None, d: float) -> FloatArray:
+            return np.full(n, float(d if x is None else x))
+
         lo_, hi_ = f(lo, 0), f(hi, 0)
         s_lo, s_hi = f(start_lo, lo), f(start_hi, hi)
         blocks = tuple((i, i + 1) for i in range(n)) if blocks is None else tuple(blocks)
@@ -53,14 +70,20 @@ class Space:
         return cls(lo_, hi_, s_lo, s_hi, s_lo.copy(), s_hi.copy(), blocks, mask)
 
 
-def as_space(space) -> Space:
+class HasSpace(Protocol):
+    """A genome Layout (pysim.genome, which imports this package): it makes its Space."""
+
+    def space(self) -> Space: ...
+
+
+def as_space(space: Space | HasSpace) -> Space:
     """Accept a Space or a genome Layout."""
     return space if isinstance(space, Space) else space.space()
 
 
 # numpy's PCG64 state holds 128-bit integers; JavaScript numbers would round them, so
 # integers beyond 2**53 are stored as decimal strings tagged with a leading "int:".
-def _to_plain(x):
+def _to_plain(x: Any) -> Any:
     if isinstance(x, dict):
         return {k: _to_plain(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
@@ -72,7 +95,7 @@ def _to_plain(x):
     return x
 
 
-def _from_plain(x):
+def _from_plain(x: Any) -> Any:
     if isinstance(x, dict):
         return {k: _from_plain(v) for k, v in x.items()}
     if isinstance(x, list):
@@ -82,48 +105,58 @@ def _from_plain(x):
     return x
 
 
-def rng_state(rng: np.random.Generator) -> dict:
-    return _to_plain(rng.bit_generator.state)
+def rng_state(rng: np.random.Generator) -> Json:
+    out: Json = _to_plain(rng.bit_generator.state)
+    return out
 
 
-def rng_from_state(state: dict) -> np.random.Generator:
+def rng_from_state(state: Json) -> np.random.Generator:
     state = _from_plain(state)
     bg = getattr(np.random, state["bit_generator"])()
     bg.state = state
     return np.random.Generator(bg)
 
 
-def arr(x):
+def arr(x: ArrayLike | None) -> list[Any] | float | None:
     """Array -> nested lists of Python floats (exact round trip through JSON);
     non-finite entries (-inf = 'no fitness yet') become None, which strict JSON allows."""
     if x is None:
         return None
     a = np.asarray(x, dtype=float)
     if np.all(np.isfinite(a)):
-        return a.tolist()
-    return np.where(np.isfinite(a), a, None).tolist() if a.ndim else None
+        out: list[Any] | float = a.tolist()
+        return out
+    # numpy's stubs do not allow None in where (the result is an object array)
+    return np.where(np.isfinite(a), a, None).tolist() if a.ndim else None  # type: ignore[call-overload]
 
 
-def unarr(x, fill=-np.inf):
+@overload
+def unarr(x: Sequence[Any], fill: float = ...) -> FloatArray: ...
+@overload
+def unarr(x: None, fill: float = ...) -> None: ...
+def unarr(x: Sequence[Any] | None, fill: float = -np.inf) -> FloatArray | None:
     """Inverse of arr: None entries become `fill` (1-D or 2-D lists)."""
     if x is None:
         return None
-    sub = lambda row: [fill if v is None else v for v in row]
+
+    def sub(row: Iterable[float | None]) -> list[float]:
+        return [fill if v is None else v for v in row]
+
     if len(x) and isinstance(x[0], list):
         return np.array([sub(row) for row in x], dtype=float)
     return np.array(sub(x), dtype=float)
 
 
-def fnum(x):
+def fnum(x: float | None) -> float | None:
     """Float -> JSON-able (None when not finite)."""
     return float(x) if x is not None and np.isfinite(x) else None
 
 
-def unfnum(x, fill=-np.inf):
+def unfnum(x: float | None, fill: float = -np.inf) -> float:
     return fill if x is None else float(x)
 
 
-def check_range(obj, name, lo, hi, integer=False):
+def check_range(obj: object, name: str, lo: float, hi: float, integer: bool = False) -> None:
     """Raise FieldError (field `name`, its allowed range) when obj.name is out of it."""
     v = getattr(obj, name)
     ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
@@ -134,7 +167,7 @@ def check_range(obj, name, lo, hi, integer=False):
         raise FieldError(name, f"{kind} in [{lo:g}, {hi:g}]", v)
 
 
-def plain_state(opt, include_rng: bool, **fields) -> dict:
+def plain_state(opt: Optimiser, include_rng: bool, **fields: Any) -> Json:
     """An optimiser's state_dict: its name, params and iteration, then `fields`, then its
     RNG's state (left out for an optimiser nested in another, which owns the RNG)."""
     d = dict(name=opt.name, params=params_dict(opt.params), iteration=opt.iteration, **fields)
@@ -143,23 +176,23 @@ def plain_state(opt, include_rng: bool, **fields) -> dict:
     return d
 
 
-def param(default, source: str, doc: str):
+def param(default: _T, source: str, doc: str) -> _T:
     """A params dataclass field with where its number comes from (SPEC §8): source
     "paper" (Table 2) or "choice" (ours), and what it means."""
     assert source in ("paper", "choice")
     return dataclasses.field(default=default, metadata={"source": source, "doc": doc})
 
 
-def sources(cls) -> dict:
+def sources(cls: type) -> dict[str, str]:
     """{field: "paper" | "choice"} of a params dataclass (fields made with `param`)."""
     return {f.name: f.metadata["source"] for f in dataclasses.fields(cls) if "source" in f.metadata}
 
 
-def params_dict(params) -> dict:
+def params_dict(params: Any) -> Json:
     return dataclasses.asdict(params)
 
 
-def check_names(cls, d) -> None:
+def check_names(cls: type, d: object) -> None:
     """Refuse names in `d` that are not fields of the params dataclass `cls`."""
     if not isinstance(d, dict):
         raise FieldError(cls.__name__, "an object", d)
@@ -174,21 +207,23 @@ def check_names(cls, d) -> None:
         )
 
 
-def params_from(cls, d):
+def params_from(cls: type[_T], d: object) -> _T:
     """Build a params dataclass from a dict, refusing unknown names."""
     if d is None:
         return cls()
     if isinstance(d, cls):
         return d
     check_names(cls, d)
+    assert isinstance(d, dict)  # check_names refused anything else
     return cls(**d)
 
 
-def clean_fitness(fitness) -> np.ndarray:
+def clean_fitness(fitness: ArrayLike) -> FloatArray:
     """Fitness as a flat float array in which NaN and ±inf are -inf: a fish whose score
     is not a number never wins, never counts as an improvement."""
     f = np.asarray(fitness, dtype=float).reshape(-1)
-    return np.where(np.isfinite(f), f, -np.inf)
+    out: FloatArray = np.where(np.isfinite(f), f, -np.inf)
+    return out
 
 
 class Optimiser:
@@ -214,10 +249,10 @@ class Optimiser:
     params: Any
     rng: np.random.Generator
     iteration: int
-    best_x: np.ndarray
+    best_x: FloatArray
     best_f: float
 
-    def _start(self, space, params, rng) -> None:
+    def _start(self, space: Space | HasSpace, params: object, rng: np.random.Generator | None) -> None:
         self.space = as_space(space)
         self.params = self._params(params)
         self.rng = np.random.default_rng(0) if rng is None else rng
@@ -225,44 +260,44 @@ class Optimiser:
         self.best_f = -np.inf
 
     @classmethod
-    def _params(cls, d):
+    def _params(cls, d: object) -> Any:
         return params_from(cls.params_class, d)
 
-    def asked(self) -> np.ndarray:
+    def asked(self) -> FloatArray:
         raise NotImplementedError
 
-    def ask(self) -> np.ndarray:
+    def ask(self) -> FloatArray:
         return self.asked().copy()
 
-    def tell(self, fitness) -> None:
+    def tell(self, fitness: ArrayLike) -> None:
         f = clean_fitness(fitness)
         self._track_best(self.asked(), f)
         self._tell(f)
         self.iteration += 1
 
-    def _track_best(self, x: np.ndarray, f: np.ndarray) -> None:
+    def _track_best(self, x: FloatArray, f: FloatArray) -> None:
         i = int(np.argmax(f))
         if f[i] > self.best_f:
             self.best_f, self.best_x = float(f[i]), x[i].copy()
 
-    def _tell(self, f: np.ndarray) -> None:
+    def _tell(self, f: FloatArray) -> None:
         raise NotImplementedError
 
-    def best(self) -> tuple[np.ndarray, float]:
+    def best(self) -> tuple[FloatArray, float]:
         return self.best_x.copy(), float(self.best_f)
 
     # -- plain-data state -------------------------------------------------------------
-    def _fields(self) -> dict:
+    def _fields(self) -> Json:
         raise NotImplementedError
 
-    def _load(self, state: dict) -> None:
+    def _load(self, state: Json) -> None:
         raise NotImplementedError
 
-    def state_dict(self, include_rng: bool = True) -> dict:
+    def state_dict(self, include_rng: bool = True) -> Json:
         return plain_state(self, include_rng, **self._fields())
 
     @classmethod
-    def from_state(cls, space, state: dict, rng=None):
+    def from_state(cls: type[_O], space: Space | HasSpace, state: Json, rng: np.random.Generator | None = None) -> _O:
         self = cls.__new__(cls)
         self.space = as_space(space)
         self.params = cls._params(state["params"])

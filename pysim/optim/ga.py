@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import Optimiser, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
+from .base import HasSpace, Optimiser, Space, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
+from ..arrays import ArrayLike, FloatArray, IntArray, Json
 
 
 @dataclass(frozen=True)
@@ -27,14 +28,14 @@ class GAParams:
     mutation_prob: float = param(0.05, "paper", "mutation rate per gene (Table 2)")
     blx_alpha: float = param(0.5, "choice", "BLX-α widening")
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         check_range(self, "population", 2, 100000, integer=True)
         check_range(self, "elite_frac", 0.0, 1.0)
         check_range(self, "crossover_prob", 0.0, 1.0)
         check_range(self, "mutation_prob", 0.0, 1.0)
         check_range(self, "blx_alpha", 0.0, 10.0)
 
-    def n_elite(self, P):
+    def n_elite(self, P: int) -> int:
         return int(min(P, max(2, round(self.elite_frac * P))))
 
 
@@ -45,8 +46,16 @@ class GA(Optimiser):
     name = "ga"
     phase = "GA"
     params_class = GAParams
+    params: GAParams
 
-    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
+    def __init__(
+        self,
+        space: Space | HasSpace,
+        params: object = None,
+        rng: np.random.Generator | None = None,
+        init: ArrayLike | None = None,
+        init_fitness: ArrayLike | None = None,
+    ) -> None:
         self._start(space, params, rng)
         sp = self.space
         if init is None:
@@ -62,20 +71,20 @@ class GA(Optimiser):
             self._track_best(self.x, f)
             self._breed(f)
 
-    def asked(self) -> np.ndarray:
+    def asked(self) -> FloatArray:
         return self.x
 
-    def _tell(self, f) -> None:
+    def _tell(self, f: FloatArray) -> None:
         self._breed(f)
 
     @property
-    def _gene_block(self):
-        gb = np.zeros(self.space.n, int)
+    def _gene_block(self) -> IntArray:
+        gb: IntArray = np.zeros(self.space.n, int)
         for i, (a, b) in enumerate(self.space.blocks):
             gb[a:b] = i
         return gb
 
-    def _breed(self, fitness):
+    def _breed(self, fitness: FloatArray) -> None:
         """The next generation from the population's (clean) fitness."""
         p, sp, rng = self.params, self.space, self.rng
         f = fitness
@@ -111,12 +120,12 @@ class GA(Optimiser):
         self.x = np.concatenate([self.elite_x, children])
 
     # -- plain-data state -------------------------------------------------------------
-    def _fields(self) -> dict:
+    def _fields(self) -> Json:
         return dict(
             x=arr(self.x), elite_x=arr(self.elite_x), elite_f=arr(self.elite_f), best_x=arr(self.best_x), best_f=fnum(self.best_f)
         )
 
-    def _load(self, state) -> None:
+    def _load(self, state: Json) -> None:
         self.x = unarr(state["x"])
         self.elite_x = unarr(state["elite_x"]).reshape(-1, self.space.n)
         self.elite_f = unarr(state["elite_f"])

@@ -15,10 +15,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .base import Optimiser, arr, check_names, check_range, fnum, param, params_from, unarr, unfnum
+from .base import HasSpace, Optimiser, Space, arr, check_names, check_range, fnum, param, params_from, unarr, unfnum
 from ..errors import FieldError
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
+from ..arrays import ArrayLike, FloatArray, Json
+from typing import Any, TypeVar
+
+_P = TypeVar("_P", PSOParams, GAParams)
 
 
 @dataclass(frozen=True)
@@ -29,7 +33,7 @@ class HybridParams:
     pso: PSOParams = field(default_factory=PSOParams)
     ga: GAParams = field(default_factory=GAParams)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         check_range(self, "population", 2, 100000, integer=True)
         check_range(self, "patience", 1, 100000, integer=True)
         check_range(self, "min_improvement", 0.0, float("inf"))
@@ -40,11 +44,11 @@ class HybridParams:
         object.__setattr__(self, "ga", _with(ga, population=self.population))
 
 
-def _with(p, **kw):
+def _with(p: _P, **kw: int) -> _P:
     return dataclasses.replace(p, **kw)
 
 
-def hybrid_params(d) -> HybridParams:
+def hybrid_params(d: Any) -> HybridParams:
     """HybridParams from a dict whose "pso" and "ga" entries may be dicts themselves
     (a population given there is ignored: the hybrid's own population rules)."""
     if d is None or isinstance(d, HybridParams):
@@ -65,27 +69,29 @@ def hybrid_params(d) -> HybridParams:
 
 class Hybrid(Optimiser):
     name = "hybrid"
+    params: HybridParams
+    inner: PSO | GA
 
-    def __init__(self, space, params=None, rng=None):
+    def __init__(self, space: Space | HasSpace, params: object = None, rng: np.random.Generator | None = None) -> None:
         self._start(space, params, rng)
         self.inner = PSO(self.space, self.params.pso, self.rng)
         self.stall = 0
         self.ref_best = self.ref_mean = -np.inf
         self.best_x = self.inner.x[0].copy()
-        self.switches = []  # [iteration after which we switched, from phase, to phase]
+        self.switches: list[list[Any]] = []  # [iteration after which we switched, from phase, to phase]
 
     @classmethod
-    def _params(cls, d):
+    def _params(cls, d: object) -> HybridParams:
         return hybrid_params(d)
 
     @property
     def phase(self) -> str:  # type: ignore[override]
         return self.inner.phase
 
-    def asked(self) -> np.ndarray:
+    def asked(self) -> FloatArray:
         return self.inner.asked()
 
-    def _tell(self, f) -> None:
+    def _tell(self, f: FloatArray) -> None:
         fin = f[np.isfinite(f)]
         best = float(fin.max()) if fin.size else -np.inf
         mean = float(fin.mean()) if fin.size else -np.inf
@@ -95,7 +101,7 @@ class Hybrid(Optimiser):
         self.ref_best, self.ref_mean = max(self.ref_best, best), max(self.ref_mean, mean)
         self.stall = 0 if improved else self.stall + 1
 
-    def tell(self, fitness) -> None:
+    def tell(self, fitness: ArrayLike) -> None:
         super().tell(fitness)
         if self.stall >= self.params.patience:
             self.switch()
@@ -113,7 +119,7 @@ class Hybrid(Optimiser):
         self.ref_best = self.ref_mean = -np.inf
 
     # -- plain-data state -------------------------------------------------------------
-    def _fields(self) -> dict:
+    def _fields(self) -> Json:
         return dict(
             stall=self.stall,
             ref_best=fnum(self.ref_best),
@@ -124,10 +130,11 @@ class Hybrid(Optimiser):
             inner=self.inner.state_dict(include_rng=False),
         )
 
-    def _load(self, state) -> None:
+    def _load(self, state: Json) -> None:
         self.stall = int(state["stall"])
         self.ref_best, self.ref_mean = unfnum(state["ref_best"]), unfnum(state["ref_mean"])
         self.best_x, self.best_f = unarr(state["best_x"]), unfnum(state["best_f"])
         self.switches = [list(s) for s in state["switches"]]
-        inner_cls = {"pso": PSO, "ga": GA}[state["inner"]["name"]]
+        classes: dict[str, type[PSO | GA]] = {"pso": PSO, "ga": GA}
+        inner_cls = classes[state["inner"]["name"]]
         self.inner = inner_cls.from_state(self.space, state["inner"], rng=self.rng)

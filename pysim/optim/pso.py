@@ -11,7 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import Optimiser, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
+from .base import HasSpace, Optimiser, Space, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
+from ..arrays import ArrayLike, FloatArray, Json
 
 
 @dataclass(frozen=True)
@@ -23,7 +24,7 @@ class PSOParams:
     v_clamp: float = param(0.5, "choice", "|v| <= v_clamp x the gene's start range width")
     v_init: float = param(0.0, "choice", "initial |v| uniform up to v_init x the clamp; 0 = at rest")
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         check_range(self, "population", 1, 100000, integer=True)
         for name in ("w", "c1", "c2"):
             check_range(self, name, 0.0, 10.0)
@@ -38,8 +39,16 @@ class PSO(Optimiser):
     name = "pso"
     phase = "PSO"
     params_class = PSOParams
+    params: PSOParams
 
-    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
+    def __init__(
+        self,
+        space: Space | HasSpace,
+        params: object = None,
+        rng: np.random.Generator | None = None,
+        init: ArrayLike | None = None,
+        init_fitness: ArrayLike | None = None,
+    ) -> None:
         self._start(space, params, rng)
         sp, P = self.space, self.params.population
         self.vmax = self.params.v_clamp * (sp.start_hi - sp.start_lo)
@@ -61,14 +70,14 @@ class PSO(Optimiser):
             self._record(f)
             self._move()
 
-    def asked(self) -> np.ndarray:
+    def asked(self) -> FloatArray:
         return self.x
 
-    def _tell(self, f) -> None:
+    def _tell(self, f: FloatArray) -> None:
         self._record(f)
         self._move()
 
-    def _record(self, f):
+    def _record(self, f: FloatArray) -> None:
         better = f > self.pbest_f
         self.pbest_x[better] = self.x[better]
         self.pbest_f[better] = f[better]
@@ -77,7 +86,7 @@ class PSO(Optimiser):
             self.gbest_f = float(self.pbest_f[g])
             self.gbest_x = self.pbest_x[g].copy()
 
-    def _move(self):
+    def _move(self) -> None:
         p, sp = self.params, self.space
         r1 = self.rng.random(self.x.shape)
         r2 = self.rng.random(self.x.shape)
@@ -86,7 +95,7 @@ class PSO(Optimiser):
         self.x = np.clip(self.x + self.v, sp.lo, sp.hi)
 
     # -- plain-data state: the swarm's best is the best so far ------------------------
-    def _fields(self) -> dict:
+    def _fields(self) -> Json:
         return dict(
             x=arr(self.x),
             v=arr(self.v),
@@ -96,7 +105,7 @@ class PSO(Optimiser):
             gbest_f=fnum(self.gbest_f),
         )
 
-    def _load(self, state) -> None:
+    def _load(self, state: Json) -> None:
         self.vmax = self.params.v_clamp * (self.space.start_hi - self.space.start_lo)
         self.x, self.v = unarr(state["x"]), unarr(state["v"])
         self.pbest_x, self.pbest_f = unarr(state["pbest_x"]), unarr(state["pbest_f"])

@@ -18,6 +18,7 @@ import sys
 import time
 
 import numpy as np
+from ..arrays import FloatArray
 
 CALLS_PER_SUBSTEP = 48  # what 250 calls per step leave a sub-step at 4 sub-steps (network, fitness: ~46)
 
@@ -30,7 +31,7 @@ def _us(fn, number: int) -> float:
     return (time.perf_counter() - t0) / number * 1e6
 
 
-def eliminate(A: np.ndarray) -> np.ndarray:
+def eliminate(A: FloatArray) -> FloatArray:
     """Solve B symmetric positive definite 6x6 systems stored batch-last as [H | q],
     (6, 7, B) (overwritten), by Gaussian elimination without pivoting; returns (6, B)."""
     n = A.shape[0]
