@@ -25,7 +25,9 @@ from .model import GOALS, Model, build_model
 from .params import solver_name
 from .rollout import Rollout, simulate_genome
 from .trajectory import derive
-from .arrays import FloatArray
+from .arrays import AnyArray, ArrayLike, BoolArray, ComplexArray, FloatArray, Json
+from collections.abc import Iterable
+from .fish import Fish
 
 AMPLITUDE_FROM = 1.0  # s: lateral amplitudes skip the start-up (first second)
 WAVE_WINDOW = (2.0, 5.0)  # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
@@ -42,13 +44,13 @@ class Replay:
 
     model: Model
     decoded: gen.Decoded
-    fish: object
+    fish: Fish
     rollout: Rollout
-    traj: dict  # trajectory.derive output, batch = len(goals)
-    goals: tuple
+    traj: dict[str, AnyArray]  # trajectory.derive output, batch = len(goals)
+    goals: tuple[int, ...]
 
 
-def replay(g: dict, goals=GOALS, steps: int | None = None) -> Replay:
+def replay(g: Json, goals: Iterable[int] = GOALS, steps: int | None = None) -> Replay:
     """Simulate genome `g` (files.load_genome output) towards `goals`, one fish per goal
     (rollout.simulate_genome: as evolution evaluates it, so the fitness matches the
     stored one to rounding)."""
@@ -58,15 +60,15 @@ def replay(g: dict, goals=GOALS, steps: int | None = None) -> Replay:
     return Replay(model, run.decoded, run.fish, run.rollout, derive(model, run.fish, run.rollout.record), run.goals)
 
 
-def _window(t, t0, t1):
+def _window(t: FloatArray, t0: float, t1: float) -> BoolArray | None:
     sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
     return sel if t[sel][-1:].size and t[sel][-1] - t[sel][0] >= MIN_WINDOW - 1e-9 else None
 
 
-def swimming_line(points: FloatArray):
+def swimming_line(points: ComplexArray) -> tuple[complex, complex]:
     """Mean swimming line of complex positions (m): the total-least-squares line through
     them.  Returns (a point on it, its unit direction), both complex."""
-    c = points.mean()
+    c: complex = points.mean()
     p = points - c
     cov = np.cov(np.stack((p.real, p.imag)))
     w, v = np.linalg.eigh(cov)
@@ -74,7 +76,14 @@ def swimming_line(points: FloatArray):
     return c, d
 
 
-def lateral_amplitudes(t, com, head, tail, t_start=AMPLITUDE_FROM, t_end=None) -> dict:
+def lateral_amplitudes(
+    t: ArrayLike,
+    com: ArrayLike,
+    head: ArrayLike,
+    tail: ArrayLike,
+    t_start: float = AMPLITUDE_FROM,
+    t_end: float | None = None,
+) -> Json:
     """Head and tail lateral amplitude, m.
 
     Window: t_start (default 1 s, skipping the start-up) to t_end (default the end of the
@@ -87,13 +96,17 @@ def lateral_amplitudes(t, com, head, tail, t_start=AMPLITUDE_FROM, t_end=None) -
     t = np.asarray(t, float)
     t_end = t[-1] if t_end is None else t_end
     sel = _window(t, t_start, t_end)
-    none = {"head_amplitude": None, "tail_amplitude": None, "t": None, "head_deviation": None, "tail_deviation": None}
+    none: Json = {"head_amplitude": None, "tail_amplitude": None, "t": None, "head_deviation": None, "tail_deviation": None}
     if sel is None:
         return none
     c, d = swimming_line(np.asarray(com)[sel])
     if np.ptp(np.abs(np.asarray(com)[sel] - c)) < 1e-9:
         return none
-    dev = lambda p: ((np.asarray(p)[sel] - c) * d.conjugate()).imag  # left of the line +
+
+    def dev(p: ArrayLike) -> FloatArray:
+        out: FloatArray = ((np.asarray(p)[sel] - c) * d.conjugate()).imag  # left of the line +
+        return out
+
     hd, td = dev(head), dev(tail)
     return {
         "head_amplitude": float(np.ptp(hd)),
@@ -104,7 +117,7 @@ def lateral_amplitudes(t, com, head, tail, t_start=AMPLITUDE_FROM, t_end=None) -
     }
 
 
-def straightness(t, path, t_end=None, period=None) -> float | None:
+def straightness(t: ArrayLike, path: ArrayLike, t_end: float | None = None, period: float | None = None) -> float | None:
     """Straight distance / path length of the complex path `path` (m) from t = 0 until
     `t_end` (s; default the end of the trial): 1 = no detour.
 
@@ -129,7 +142,7 @@ def straightness(t, path, t_end=None, period=None) -> float | None:
     return float(abs(p[-1] - p[0]) / length) if length > 1e-6 else None
 
 
-def spectral_concentration(t, x) -> dict:
+def spectral_concentration(t: ArrayLike, x: ArrayLike) -> Json:
     """How clean a wave the signal x(t) is (m or rad; sampled every dt s).
 
     The mean and linear trend are removed and a Hann window applied; `frequency` (Hz) is
@@ -141,7 +154,7 @@ def spectral_concentration(t, x) -> dict:
     signal is still (< 1e-9).
     """
     t, x = np.asarray(t, float), np.asarray(x, float)
-    none = {"concentration": None, "frequency": None}
+    none: Json = {"concentration": None, "frequency": None}
     if len(t) < 8 or t[-1] - t[0] < MIN_WINDOW - 1e-9:
         return none
     x = x - np.polyval(np.polyfit(t - t[0], x, 1), t - t[0])
@@ -160,7 +173,7 @@ def spectral_concentration(t, x) -> dict:
     return {"concentration": float(power[band].sum() / power.sum()), "frequency": f0}
 
 
-def swimming_speed(t, com, t_start=AMPLITUDE_FROM, t_end=None) -> float | None:
+def swimming_speed(t: ArrayLike, com: ArrayLike, t_start: float = AMPLITUDE_FROM, t_end: float | None = None) -> float | None:
     """Mean speed of the centre of mass (m/s): its path length from t_start (default 1 s)
     to t_end (default the end of the trial) over that time; None for a window shorter
     than MIN_WINDOW."""
@@ -172,7 +185,7 @@ def swimming_speed(t, com, t_start=AMPLITUDE_FROM, t_end=None) -> float | None:
     return float(np.abs(np.diff(np.asarray(com)[sel])).sum() / (ts[-1] - ts[0]))
 
 
-def turn_time(t, com, head, tail, goal) -> float | None:
+def turn_time(t: ArrayLike, com: ArrayLike, head: ArrayLike, tail: ArrayLike, goal: complex) -> float | None:
     """First time (s) the fish faces the goal: its body axis (tail tip → head tip) points
     within FACING (45°) of the direction from its centre of mass to `goal` (complex, m).
     None if it never does in the trial."""
@@ -182,7 +195,7 @@ def turn_time(t, com, head, tail, goal) -> float | None:
     return float(np.asarray(t, float)[hit[0]]) if hit.size else None
 
 
-def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
+def joint_wave(t: ArrayLike, joint_angle: ArrayLike, window: tuple[float, float] = WAVE_WINDOW) -> Json:
     """The joint wave over `window` (default 2-5 s, clipped to the trial).
 
     joint_angle: (T, 5) rad.  Each joint's mean is removed and a Hann window applied.
@@ -241,7 +254,7 @@ def joint_wave(t, joint_angle, window=WAVE_WINDOW) -> dict:
     return out
 
 
-def analyse(g: dict, rep: Replay | None = None) -> dict:
+def analyse(g: Json, rep: Replay | None = None) -> Json:
     """Every measure of docs/results.md for one genome (files.load_genome output).
 
     Keys: solver (the time parameters' preset, pysim.params.solver_name);

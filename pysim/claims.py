@@ -21,9 +21,13 @@ from __future__ import annotations
 import math
 import statistics
 from dataclasses import dataclass
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
+from typing import TypeAlias
 
+from .arrays import Json
 from .params import SOLVERS
+
+Verdict: TypeAlias = tuple[bool | None, str]  # (holds, or None when not measurable; the evidence)
 
 # -- thresholds, each with the reason the docs and the page cite -----------------------
 
@@ -81,34 +85,34 @@ class Claim:
     measure: str  # what is measured (pysim.analysis names)
     test: str  # the threshold, in words (on one genome, or over runs if no judge)
     reason: str  # why that threshold
-    judge: Callable[[dict], tuple] | None = None  # one genome -> (verdict, evidence)
-    runs: Callable[[list], tuple] | None = None  # rows -> (verdict, evidence)
+    judge: Callable[[Json], Verdict] | None = None  # one genome -> (verdict, evidence)
+    runs: Callable[[list[Json]], Verdict] | None = None  # rows -> (verdict, evidence)
     runs_test: str = ""  # the test over runs, in words, when `runs` is not the majority of `judge`
 
 
-def _f(x, fmt=".3g", none="n/a"):
+def _f(x: float | None, fmt: str = ".3g", none: str = "n/a") -> str:
     return none if x is None else format(x, fmt)
 
 
-def _by(rows, e):
+def _by(rows: Iterable[Json], e: int) -> list[Json]:
     return sorted((r for r in rows if r["experiment"] == e), key=lambda r: r["seed"])
 
 
-def _med(xs):
-    xs = [x for x in xs if x is not None]
-    return statistics.median(xs) if xs else None
+def _med(xs: Iterable[float | None]) -> float | None:
+    known = [x for x in xs if x is not None]
+    return statistics.median(known) if known else None
 
 
 # -- one genome ----------------------------------------------------------------------------
 
 
-def _detour(m):
+def _detour(m: Json) -> Verdict:
     s, r0 = m["straightness"], m["reach_time"][0]
     until = f"goal 0 is reached at {r0:.2f} s" if r0 is not None else "the trial ends (goal 0 not reached)"
     return (None if s is None else s >= DETOUR), f"straightness {_f(s, '.3f')} until {until}"
 
 
-def _tail_wave(m):
+def _tail_wave(m: Json) -> Verdict:
     h, t = m["head_concentration"], m["tail_concentration"]
     ok = None if h is None or t is None else t >= CLEAN > h
     return ok, (
@@ -117,7 +121,7 @@ def _tail_wave(m):
     )
 
 
-def _joint_wave(m):
+def _joint_wave(m: Json) -> Verdict:
     lag, ratio = m["phase_lag"], m["amplitude_ratio"]
     ok = None if lag is None or ratio is None else lag >= MIN_LAG and ratio > 1
     return ok, (
@@ -127,7 +131,7 @@ def _joint_wave(m):
     )
 
 
-def _k_twice(m):
+def _k_twice(m: Json) -> Verdict:
     if m["k"] is None:
         return None, "springs not evolved"
     k = statistics.median(m["k"])
@@ -138,14 +142,14 @@ def _k_twice(m):
     )
 
 
-def _reach(m):
+def _reach(m: Json) -> Verdict:
     r = m["reach_time"][0]
     return r is not None, (
         f"goal 0 reached at {r:.2f} s" if r is not None else f"goal 0 not reached in the {m['trial']:.2f} s trial"
     )
 
 
-def _head(m):
+def _head(m: Json) -> Verdict:
     h, t, hs = m["head_amplitude"], m["tail_amplitude"], m["head_amplitude_per_speed"]
     ok = None if hs is None or t is None else hs <= HEAD_PER_SPEED and t > h
     return ok, (
@@ -154,7 +158,7 @@ def _head(m):
     )
 
 
-def _turn(m):
+def _turn(m: Json) -> Verdict:
     tt = m["turn_time"][2]
     return tt is not None, (
         (
@@ -169,11 +173,12 @@ def _turn(m):
 # -- over runs -----------------------------------------------------------------------------
 
 
-def _majority(claim: Claim, rows):
+def _majority(claim: Claim, rows: list[Json]) -> Verdict:
     """The claim's test on each run of its experiment: holds when it holds in most."""
     judge = claim.judge
     assert judge is not None, f"{claim.key}: a majority claim needs a judge"
-    parts, verdict = [], None
+    parts: list[str] = []
+    verdict: bool | None = None
     for e in (claim.experiment, *(x for x in (1, 2, 3) if x != claim.experiment)):
         runs = _by(rows, e)
         if not runs:
@@ -195,7 +200,7 @@ def _majority(claim: Claim, rows):
     return verdict, "; ".join(parts)
 
 
-def _beats(rows, hi, lo):
+def _beats(rows: list[Json], hi: int, lo: int) -> Verdict:
     a, b = {r["seed"]: r for r in _by(rows, hi)}, {r["seed"]: r for r in _by(rows, lo)}
     seeds = sorted(set(a) & set(b))
     if not seeds:
@@ -207,11 +212,11 @@ def _beats(rows, hi, lo):
     return all(wins), f"experiment {hi} higher on {sum(wins)} of {len(seeds)} seeds: {ev}"
 
 
-def _beats_1(rows):
+def _beats_1(rows: list[Json]) -> Verdict:
     return _beats(rows, 2, 1)
 
 
-def _beats_2(rows):
+def _beats_2(rows: list[Json]) -> Verdict:
     v, ev = _beats(rows, 3, 2)
     v1, ev1 = _beats(rows, 3, 1)
     if v is None or v1 is None:
@@ -219,7 +224,7 @@ def _beats_2(rows):
     return v and v1, f"{ev}. Against experiment 1: {ev1}"
 
 
-def _b_differs(rows):
+def _b_differs(rows: list[Json]) -> Verdict:
     runs = _by(rows, 2)
     if len(runs) < 2:
         return None, "not checked: needs at least 2 runs of experiment 2"
@@ -233,7 +238,7 @@ def _b_differs(rows):
     )
 
 
-def _period(rows):
+def _period(rows: list[Json]) -> Verdict:
     if not _by(rows, 1) or not _by(rows, 2):
         return None, "not checked: needs experiments 1 and 2"
     p1, p2 = (_med([r["period"] for r in _by(rows, e)]) for e in (1, 2))
@@ -242,12 +247,14 @@ def _period(rows):
     return p2 < p1, f"median swimming period: experiment 1 {p1:.3f} s, experiment 2 {p2:.3f} s"
 
 
-def _smallest_in_3(rows, key, name, unit, fmt, never=None):
+def _smallest_in_3(
+    rows: list[Json], key: Callable[[Json], float | None], name: str, unit: str, fmt: str, never: str | None = None
+) -> Verdict:
     """Experiment 3's median of `key` is below those of experiments 1 and 2."""
     if not _by(rows, 3) or not (_by(rows, 1) or _by(rows, 2)):
         return None, "not checked: needs experiment 3 and experiment 1 or 2"
     inf = float("inf")
-    med = {}
+    med: dict[int, float | None] = {}
     for e in (1, 2, 3):
         xs = [key(r) for r in _by(rows, e)]
         if xs:
@@ -256,11 +263,14 @@ def _smallest_in_3(rows, key, name, unit, fmt, never=None):
     if med[3] is None or med[3] == inf:
         return False if med[3] == inf else None, f"experiment 3: median {name} {never or 'n/a'}"
     ok = all(m is None or med[3] < m for e, m in med.items() if e != 3)
-    text = lambda m: never if m == inf else _f(m, fmt, "n/a") + unit
+
+    def text(m: float | None) -> str | None:
+        return never if m == inf else _f(m, fmt, "n/a") + unit
+
     return ok, f"median {name}: " + ", ".join(f"experiment {e} {text(m)}" for e, m in med.items())
 
 
-def _head_runs(rows):
+def _head_runs(rows: list[Json]) -> Verdict:
     v, ev = _smallest_in_3(
         rows, lambda r: r["head_amplitude_per_speed"], "head amplitude per metre swum each second", " s", ".3f"
     )
@@ -274,13 +284,13 @@ def _head_runs(rows):
     return v, f"{ev}. Median amplitudes (peak to peak) and speed: {amps}"
 
 
-def _turn_runs(rows):
+def _turn_runs(rows: list[Json]) -> Verdict:
     return _smallest_in_3(
         rows, lambda r: r["turn_time"][2], "time to face goal 2 (behind)", " s", ".2f", never="never in the trial"
     )
 
 
-def _attachments(rows):
+def _attachments(rows: list[Json]) -> Verdict:
     runs = [r for r in _by(rows, 3) if r.get("u") is not None]
     if len(runs) < 2:
         return None, "not checked: needs at least 2 runs of experiment 3"
@@ -288,7 +298,10 @@ def _attachments(rows):
     pts = [[[[u, v / 2] for u, v in zip(r["u"][p], r["v"][p])] for p in range(len(r["u"]))] for r in runs]
     n_pairs = len(pts[0])
     med = [[[statistics.median(x[p][e][c] for x in pts) for c in (0, 1)] for e in (0, 1)] for p in range(n_pairs)]
-    near = lambda x, p: all(abs(x[p][e][c] - med[p][e][c]) <= ATTACH_NEAR for e in (0, 1) for c in (0, 1))
+
+    def near(x: list[list[list[float]]], p: int) -> bool:
+        return all(abs(x[p][e][c] - med[p][e][c]) <= ATTACH_NEAR for e in (0, 1) for c in (0, 1))
+
     alike = sum(all(near(x, p) for p in range(n_pairs)) for x in pts)
     per = "; ".join(
         f"pair {p}: {sum(near(x, p) for x in pts)} of {len(runs)} runs near the median "
@@ -421,12 +434,12 @@ CLAIMS = (
 )
 
 
-def _described(c: Claim) -> dict:
+def _described(c: Claim) -> Json:
     """What a claim is, as plain data: the fields both views of it share."""
     return dict(key=c.key, experiment=c.experiment, paper=c.paper, measure=c.measure, reason=c.reason)
 
 
-def for_genome(m: dict, experiment: int | None) -> list[dict]:
+def for_genome(m: Json, experiment: int | None) -> list[Json]:
     """The claims one genome can show, judged on m (analysis.analyse output), as plain
     data for the page: {key, experiment, paper, measure, test, reason, evidence, verdict,
     indicative}; indicative is True when the genome is not of the claim's experiment."""
@@ -447,12 +460,12 @@ def for_genome(m: dict, experiment: int | None) -> list[dict]:
     return out
 
 
-def _solver_doc(name):
+def _solver_doc(name: str) -> str:
     s = SOLVERS.get(name)
     return ", ".join(f"{k} {v}" for k, v in s.params.items()) if s else name
 
 
-def over_runs(rows: list) -> list[dict]:
+def over_runs(rows: list[Json]) -> list[Json]:
     """Every claim judged over the runs (docs/results.md): {key, experiment, paper,
     measure, test (over runs), genome_test (on one genome; None if the claim is only
     about runs), reason, verdict, evidence}."""

@@ -7,6 +7,7 @@ instead of parsing a message, and the CLI prints `str(e)` on one line and exits 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 _MISSING = object()
 _GOT_CHARS = 60  # a hostile input's repr is cut: messages stay one readable line
@@ -42,7 +43,7 @@ class FieldError(ValueError):
             message = f"{field}: {shown} is not allowed; allowed: {allowed}"
         super().__init__(message)
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         """Plain data for the worker protocol: {field, allowed, got, message}."""
         return {
             "field": self.field,
@@ -102,7 +103,7 @@ class UserCodeError(FieldError):
         self.stdout = stdout
         self.stderr = stderr
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         """FieldError.to_json() plus {line, kind, traceback, stdout, stderr}."""
         return {
             **super().to_json(),
@@ -113,7 +114,7 @@ class UserCodeError(FieldError):
             "stderr": self.stderr,
         }
 
-    def renamed(self, field: str) -> "UserCodeError":
+    def renamed(self, field: str) -> UserCodeError:
         """The same error under another field (e.g. "config.fitnessCode")."""
         got = self.got if self.has_got else _MISSING
         e = UserCodeError(

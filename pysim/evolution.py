@@ -15,17 +15,26 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import genome
-from .optim import REGISTRY, from_state, make_params
+from .optim import GAParams, HybridParams, PSOParams, REGISTRY, from_state, make_params
 from .errors import FieldError
 from .model import N_GOALS
 from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
 from .params import make_params as make_model_params
+from collections.abc import Callable, Iterator
+from .arrays import ArrayLike, FloatArray, Json
+
+if TYPE_CHECKING:  # built on first use (a stand-in evaluate may not need the engine)
+    from .model import Model
+    from .rollout import Evaluation
+
+# evaluate(model, decoded): the fitness of a population on the four goals
+Evaluate = Callable[["Model", genome.Decoded], "Evaluation"]
 
 PHASES = ("PSO", "GA")
 # Seeds stay exact JavaScript numbers (the page's JSON and share links carry them).
@@ -48,18 +57,20 @@ class RunConfig:
     """What a run evolves and how.  `groups` wins over `experiment` when both are given."""
 
     experiment: int | None = 1  # 1, 2, 3 (SPEC §10) or None for a custom mix
-    groups: tuple | None = None  # gene groups; None: the experiment's preset
+    groups: tuple[str, ...] | None = None  # gene groups; None: the experiment's preset
     optimizer: str = "hybrid"  # a key of pysim.optim.REGISTRY
     population: int = 50  # paper, Table 2
     iterations: int = 500  # paper, Table 2
     seed: int = 0
-    optimizer_params: dict = field(default_factory=dict)  # overrides of the params dataclass
-    model_params: dict = field(default_factory=dict)  # overrides of pysim.params
+    optimizer_params: dict[str, Any] = field(default_factory=dict)  # overrides of the params dataclass
+    model_params: dict[str, Any] = field(default_factory=dict)  # overrides of pysim.params
     # a student's fitness(trace) in place of SPEC §9's (pysim/userfitness.py); None: SPEC's
     fitness_code: str | None = None
 
-    def __post_init__(self):
-        set_ = lambda k, v: object.__setattr__(self, k, v)
+    def __post_init__(self) -> None:
+        def set_(k: str, v: object) -> None:
+            object.__setattr__(self, k, v)
+
         if self.experiment is not None and self.experiment not in genome.EXPERIMENTS:
             raise ConfigError("experiment", f"{sorted(genome.EXPERIMENTS)}", self.experiment)
         if self.groups is None:
@@ -104,14 +115,14 @@ class RunConfig:
     def layout(self) -> genome.Layout:
         return genome.layout(self.groups)
 
-    def opt_params(self):
+    def opt_params(self) -> HybridParams | PSOParams | GAParams:
         return make_params(self.optimizer, {**self.optimizer_params, "population": self.population})
 
     @property
     def custom_fitness(self) -> bool:
         return self.fitness_code is not None
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> Json:
         """The fields as plain data; fitness_code only when set (a run with SPEC §9's
         fitness writes the same file as before the code cell existed)."""
         d = dataclasses.asdict(self)
@@ -121,19 +132,19 @@ class RunConfig:
         return d
 
 
-def decode(config: RunConfig, genomes) -> genome.Decoded:
+def decode(config: RunConfig, genomes: ArrayLike) -> genome.Decoded:
     """Genomes (P, n) of this configuration's layout -> Decoded (genes not evolved take
     the configuration's engine parameters)."""
     return genome.decode(config.layout, genomes, genome.defaults_from_params(config.model_params))
 
 
-def default_evaluate(model, decoded):
+def default_evaluate(model: Model, decoded: genome.Decoded) -> Evaluation:
     from .rollout import evaluate
 
     return evaluate(model, decoded)
 
 
-def evaluator(fitness_code: str | None):
+def evaluator(fitness_code: str | None) -> Evaluate:
     """A run's evaluate(model, decoded): SPEC §9's fitness (None), or the student's
     fitness_code (pysim/userfitness.py; compiled at its first call, not here)."""
     if fitness_code is None:
@@ -146,7 +157,7 @@ def evaluator(fitness_code: str | None):
 class Run:
     """One evolution run; see the module docstring."""
 
-    def __init__(self, config: RunConfig, evaluate=None, model=None):
+    def __init__(self, config: RunConfig, evaluate: Evaluate | None = None, model: Model | None = None) -> None:
         self.config = config
         self.layout = config.layout
         self.evaluate = evaluator(config.fitness_code) if evaluate is None else evaluate
@@ -154,7 +165,14 @@ class Run:
         self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(), np.random.default_rng(config.seed))
         self.iteration = 0
         # best_per_goal: the 4 per-goal values of each iteration's best (None if not finite)
-        self.history: dict[str, list] = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": [], "best_per_goal": []}
+        self.history: dict[str, list[Any]] = {
+            "iteration": [],
+            "phase": [],
+            "best": [],
+            "mean": [],
+            "seconds": [],
+            "best_per_goal": [],
+        }
         self.best_genome: Any = None  # (n,) once an iteration has a finite fitness
         self.best_fitness = -np.inf
         self.best_per_goal: Any = None  # (4,)
@@ -163,7 +181,7 @@ class Run:
 
     # the model is built on first use: a stand-in evaluate may not need the engine
     @property
-    def model(self):
+    def model(self) -> Model:
         if self._model is None:
             from .model import build_model
 
@@ -174,20 +192,20 @@ class Run:
     def done(self) -> bool:
         return self.iteration >= self.config.iterations
 
-    def decode(self, genomes) -> genome.Decoded:
+    def decode(self, genomes: ArrayLike) -> genome.Decoded:
         return decode(self.config, genomes)
 
-    def step(self) -> dict:
+    def step(self) -> Json:
         """One iteration; returns its progress record (ask, evaluate, tell in one call)."""
         # a population asked and not told (a pool's, or one whose evaluation failed) is the
         # one evaluated: the optimiser asks once per iteration
-        x = self.pending if self._pending is not None else self.ask()
+        x = self._pending[0] if self._pending is not None else self.ask()
         return self.tell(self.evaluate_genomes(x))
 
     # The three parts of step(), for a pool that evaluates chunks of the population
     # elsewhere (the page's workers): a genome scores the same bits alone as in any batch,
     # so evaluating whole-genome chunks and joining them in order gives step()'s bits.
-    def ask(self):
+    def ask(self) -> FloatArray:
         """The population to evaluate this iteration, (P, n). The optimiser's state before
         the ask is kept until tell(), so a checkpoint taken in between is the one before."""
         if self._pending is not None:
@@ -199,16 +217,16 @@ class Run:
         self._pending = (x, phase, t0, before)
         return x
 
-    def evaluate_genomes(self, x):
+    def evaluate_genomes(self, x: FloatArray) -> Evaluation:
         """Evaluate genomes (P, n) on the four goals: an Evaluation (fitness, per_goal, flags)."""
         return self.evaluate(self.model, self.decode(x))
 
     @property
-    def pending(self):
+    def pending(self) -> FloatArray | None:
         """The population asked and not told yet, (P, n), or None."""
         return None if self._pending is None else self._pending[0]
 
-    def tell(self, res) -> dict:
+    def tell(self, res: Evaluation) -> Json:
         """Give the asked population's evaluation (fitness (P,), per_goal (P, 4), flags (P,))
         back; returns the iteration's progress record. `seconds` runs from ask() to here."""
         if self._pending is None:
@@ -251,7 +269,7 @@ class Run:
             **self._code_report(),
         }
 
-    def _code_report(self) -> dict:
+    def _code_report(self) -> Json:
         """A custom fitness's printed output, notes and seconds of this iteration."""
         report = getattr(self.evaluate, "report", None)
         return {"code": report()} if self.config.custom_fitness and report is not None else {}
@@ -260,13 +278,13 @@ class Run:
         """Ask iteration to end after the current iteration (pause: iterate again later)."""
         self._stop = True
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Json]:
         self._stop = False
         while not self.done and not self._stop:
             yield self.step()
 
     # -- checkpoint -----------------------------------------------------------------------
-    def state_dict(self) -> dict:
+    def state_dict(self) -> Json:
         """Everything needed to continue: JSON-able (pysim.files wraps it in a run file)."""
         return {
             **({"custom_fitness": True} if self.config.custom_fitness else {}),
@@ -286,7 +304,7 @@ class Run:
         }
 
     @classmethod
-    def from_state(cls, state: dict, evaluate=None, model=None) -> "Run":
+    def from_state(cls, state: Json, evaluate: Evaluate | None = None, model: Model | None = None) -> Run:
         cfg = dict(state["config"])
         cfg["groups"] = tuple(cfg["groups"])
         # a file written before the code cell has no fitness_code: SPEC §9's fitness

@@ -22,6 +22,8 @@ import numpy as np
 
 from . import __version__
 from .model import N_GOALS
+from typing import Any
+from .arrays import Json
 
 SCHEMA = "csv-1"
 
@@ -65,7 +67,7 @@ def names(columns: Sequence[Column]) -> list[str]:
     return [c[0] for c in columns]
 
 
-def _cell(v) -> str:
+def _cell(v: str | float | None) -> str:
     if v is None:
         return ""
     if isinstance(v, str):
@@ -75,7 +77,7 @@ def _cell(v) -> str:
     return repr(float(v))
 
 
-def _text(columns: Sequence[Column], rows: Iterable[Sequence], source: str, what: str) -> str:
+def _text(columns: Sequence[Column], rows: Iterable[Sequence[str | float | None]], source: str, what: str) -> str:
     """The CSV text: the two comment lines, the header, the rows (\\n line ends)."""
     lines = [
         f"# pysim {__version__} export of {source}, schema {SCHEMA}, {what}",
@@ -86,7 +88,7 @@ def _text(columns: Sequence[Column], rows: Iterable[Sequence], source: str, what
     return "\n".join(lines) + "\n"
 
 
-def statistics_rows(run: dict, best_per_goal: Sequence | None = None) -> list[list]:
+def statistics_rows(run: Json, best_per_goal: Sequence[Sequence[float] | None] | None = None) -> list[list[Any]]:
     """One row per iteration of a validated run file (pysim.files.validate_run), in
     STATISTICS_COLUMNS order. `best_per_goal`: per iteration, the 4 per-goal fitness
     values of that iteration's best genome, or None where not recorded; by default the run
@@ -104,19 +106,19 @@ def statistics_rows(run: dict, best_per_goal: Sequence | None = None) -> list[li
     return rows
 
 
-def statistics_csv(run: dict, source: str, best_per_goal: Sequence | None = None) -> str:
+def statistics_csv(run: Json, source: str, best_per_goal: Sequence[Sequence[float] | None] | None = None) -> str:
     """The statistics CSV of a validated run file (see `statistics_rows`)."""
     return _text(STATISTICS_COLUMNS, statistics_rows(run, best_per_goal), source, "statistics")
 
 
-def trajectory_rows(g: dict) -> list[list]:
+def trajectory_rows(g: Json) -> list[list[Any]]:
     """Re-simulate genome `g` (pysim.files.load_genome's dict) towards the 4 goals, as
     evolution scores it (pysim.analysis.replay), and return one row per goal and sample
     in TRAJECTORY_COLUMNS order."""
     from .analysis import replay
 
     d = replay(g).traj
-    rows: list[list] = []
+    rows: list[list[Any]] = []
     for k in range(d["com"].shape[0]):
         com, head = d["com"][k], d["head"][k]
         fD = np.concatenate(([np.nan], d["f_D"][k]))  # T samples for steps 1..T; none at t = 0
@@ -139,6 +141,6 @@ def trajectory_rows(g: dict) -> list[list]:
     return rows
 
 
-def trajectory_csv(g: dict, source: str) -> str:
+def trajectory_csv(g: Json, source: str) -> str:
     """The trajectory CSV of genome `g` (see `trajectory_rows`)."""
     return _text(TRAJECTORY_COLUMNS, trajectory_rows(g), source, "trajectory")

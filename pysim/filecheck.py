@@ -18,10 +18,14 @@ import re
 import numpy as np
 
 from .errors import FieldError, short_repr
+from typing import Any, TypeVar
+from collections.abc import Callable, Collection, Iterable, Sequence
+from .arrays import ArrayLike, FloatArray, Json, JsonValue
 
 # An integer in a file never needs more bits than this (the RNG's 128-bit state is the
 # largest); a longer one is refused before Python converts or compares it.
 MAX_INT_BITS = 128
+_T = TypeVar("_T")
 _NOT_GIVEN = object()  # no `got`: the field was missing
 
 
@@ -40,13 +44,13 @@ def prefixed(e: FieldError, where: str, message_prefix: str = "") -> FileFormatE
     return _err(field, e.allowed, e.got if e.has_got else _NOT_GIVEN, message_prefix + text)
 
 
-def _err(field, allowed, got=_NOT_GIVEN, message=None) -> FileFormatError:
+def _err(field: str, allowed: str, got: object = _NOT_GIVEN, message: str | None = None) -> FileFormatError:
     if got is _NOT_GIVEN:
         return FileFormatError(field, allowed, message=message)
     return FileFormatError(field, allowed, got, message=message)
 
 
-def wrapped(where: str, field: str, allowed: str, fn, *args, **kw):
+def wrapped(where: str, field: str, allowed: str, fn: Callable[..., _T], *args: Any, **kw: Any) -> _T:
     """fn(*args, **kw); its FieldError re-raised under `where`, any other ValueError or
     TypeError (a check written before FieldError existed) as FileFormatError(`field`)."""
     try:
@@ -68,7 +72,7 @@ def root(where: str) -> str:
     return where.rstrip(".") or "file"
 
 
-def fields(d, allowed, where, optional=()) -> dict:
+def fields(d: JsonValue, allowed: Iterable[str], where: str, optional: Iterable[str] = ()) -> Json:
     """`d` is an object with exactly the fields `allowed` (and maybe `optional`)."""
     names = list(allowed) + list(optional)
     if not isinstance(d, dict):
@@ -91,20 +95,20 @@ def fields(d, allowed, where, optional=()) -> dict:
     return d
 
 
-def string(v, field, choices=None) -> str:
+def string(v: JsonValue, field: str, choices: Collection[str] | None = None) -> str:
     if not isinstance(v, str) or (choices is not None and v not in choices):
         raise _err(field, f"one of {list(choices)}" if choices is not None else "a string", v)
     return v
 
 
-def integer(v, field, lo, hi) -> int:
+def integer(v: JsonValue, field: str, lo: int, hi: int) -> int:
     """An int in [lo, hi] (bools and floats refused: files write integers as integers)."""
     if isinstance(v, bool) or not isinstance(v, int) or v.bit_length() > MAX_INT_BITS or not lo <= v <= hi:
         raise _err(field, f"an integer in [{lo}, {hi}]", v)
     return v
 
 
-def number(v, field, lo=-math.inf, hi=math.inf, unit="", what="") -> float:
+def number(v: JsonValue, field: str, lo: float = -math.inf, hi: float = math.inf, unit: str = "", what: str = "") -> float:
     """A finite number in [lo, hi], as a float."""
     ok = isinstance(v, (int, float)) and not isinstance(v, bool)
     if ok and isinstance(v, int):
@@ -117,12 +121,12 @@ def number(v, field, lo=-math.inf, hi=math.inf, unit="", what="") -> float:
     return float(v)
 
 
-def number_or_null(v, field) -> float | None:
+def number_or_null(v: JsonValue, field: str) -> float | None:
     """A finite number, or null (a fitness not known yet, stored as null)."""
     return None if v is None else number(v, field)
 
 
-def listed(v, field, n=None, what="values") -> list:
+def listed(v: JsonValue, field: str, n: int | None = None, what: str = "values") -> list[Any]:
     """A list (of exactly `n` entries when n is given)."""
     if not isinstance(v, list) or (n is not None and len(v) != n):
         allowed = f"a list of {n} {what}" if n is not None else f"a list of {what}"
@@ -131,7 +135,7 @@ def listed(v, field, n=None, what="values") -> list:
     return v
 
 
-def all_fit(rows, lo, hi) -> bool:
+def all_fit(rows: Sequence[Sequence[Any]], lo: ArrayLike, hi: ArrayLike) -> bool:
     """Fast path for the population arrays: every entry a float within [lo, hi] (numpy
     broadcasts lo, hi per column). False sends the caller to the per-entry check, which
     finds and names the first bad entry."""
@@ -141,9 +145,9 @@ def all_fit(rows, lo, hi) -> bool:
     return bool(np.all((a >= lo) & (a <= hi)))  # NaN fails both comparisons
 
 
-def numbers(v, field, n, lo=-math.inf, hi=math.inf, null=False) -> list:
+def numbers(v: object, field: str, n: int | None, lo: float = -math.inf, hi: float = math.inf, null: bool = False) -> list[Any]:
     """A list of n finite numbers in [lo, hi] (or null, when `null`)."""
-    listed(v, field, n, "numbers")
+    v = listed(v, field, n, "numbers")
     if not null and all_fit([v], lo, hi) and all(map(math.isfinite, v)):
         return v
     for i, x in enumerate(v):
@@ -152,10 +156,10 @@ def numbers(v, field, n, lo=-math.inf, hi=math.inf, null=False) -> list:
     return v
 
 
-def genes(v, field, lo, hi) -> list:
+def genes(v: object, field: str, lo: FloatArray, hi: FloatArray) -> list[Any]:
     """A list of len(lo) numbers, entry i in [lo[i], hi[i]] (a genome, a velocity)."""
     n = len(lo)
-    listed(v, field, n, "numbers")
+    v = listed(v, field, n, "numbers")
     if all_fit([v], lo, hi):
         return v
     for i, x in enumerate(v):
@@ -163,20 +167,20 @@ def genes(v, field, lo, hi) -> list:
     return v
 
 
-def matrix(v, field, rows, lo, hi) -> list:
+def matrix(v: object, field: str, rows: int, lo: ArrayLike, hi: ArrayLike) -> list[Any]:
     """`rows` genomes (see genes); checked at once, then row by row to name a bad one."""
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    listed(v, field, rows, f"rows of {len(lo)} numbers")
+    lo_, hi_ = np.asarray(lo, float), np.asarray(hi, float)
+    v = listed(v, field, rows, f"rows of {len(lo_)} numbers")
     for r, row in enumerate(v):
-        listed(row, f"{field}[{r}]", len(lo), "numbers")
-    if rows and all_fit(v, lo, hi):
+        listed(row, f"{field}[{r}]", len(lo_), "numbers")
+    if rows and all_fit(v, lo_, hi_):
         return v
     for r, row in enumerate(v):
-        genes(row, f"{field}[{r}]", lo, hi)
+        genes(row, f"{field}[{r}]", lo_, hi_)
     return v
 
 
-def plain_numbers(d, where, depth=1) -> dict:
+def plain_numbers(d: JsonValue, where: str, depth: int = 1) -> Json:
     """An object whose values are numbers, or (up to `depth` levels) such objects:
     what optimiser and model parameter overrides look like. Names and ranges are
     checked by their owners (pysim.optim.make_params, pysim.params.make_params)."""
@@ -193,7 +197,7 @@ def plain_numbers(d, where, depth=1) -> dict:
 _BIG_INT = re.compile(r"int:[0-9]{1,40}")
 
 
-def big_integer(v, field, lo, hi) -> int:
+def big_integer(v: JsonValue, field: str, lo: int, hi: int) -> int:
     """An integer stored as pysim.optim.base writes it: a JSON integer up to 2**53, or a
     decimal string "int:<digits>" beyond (JavaScript numbers would round it)."""
     if isinstance(v, str) and _BIG_INT.fullmatch(v):

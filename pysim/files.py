@@ -20,10 +20,21 @@ import numpy as np
 from . import __version__, genome
 from . import filecheck as fc
 from .errors import FieldError, short_repr
-from .evolution import PHASES, N_GOALS, Run, RunConfig
+from .evolution import PHASES, Run, RunConfig
+from .model import N_GOALS
 from .filecheck import FileFormatError
 from .params import make_params as make_model_params
 from .statecheck import optimizer_state
+from typing import TYPE_CHECKING, TypeAlias, TypeVar
+from collections.abc import Callable, Mapping
+from .arrays import ArrayLike, FloatArray, Json, JsonValue
+
+if TYPE_CHECKING:
+    from .evolution import Evaluate
+    from .model import Model
+
+Path: TypeAlias = str | os.PathLike[str]  # a file name
+_T = TypeVar("_T")
 
 VERSION = 1
 FORMATS = ("pysim-run", "pysim-genome")
@@ -45,15 +56,22 @@ OPTIONAL_HISTORY_FIELDS = ("best_per_goal",)
 # -- writing ------------------------------------------------------------------------------
 
 
-def run_to_dict(run: Run) -> dict:
+def run_to_dict(run: Run) -> Json:
     return {"format": "pysim-run", "version": VERSION, "pysim_version": __version__, **run.state_dict()}
 
 
-def genome_to_dict(groups, values, model_params=None, fitness=None, per_goal=None, fitness_code=None) -> dict:
+def genome_to_dict(
+    groups: object,
+    values: ArrayLike,
+    model_params: Mapping[str, object] | None = None,
+    fitness: float | None = None,
+    per_goal: ArrayLike | None = None,
+    fitness_code: str | None = None,
+) -> Json:
     """A pysim-genome file; `fitness_code`: the student's fitness that `fitness` is of
     (marked custom_fitness), or None for SPEC §9's."""
     lay = genome.layout(groups)
-    custom = {} if fitness_code is None else {"custom_fitness": True, "fitness_code": fitness_code}
+    custom: Json = {} if fitness_code is None else {"custom_fitness": True, "fitness_code": fitness_code}
     return custom | {
         "format": "pysim-genome",
         "version": VERSION,
@@ -67,7 +85,7 @@ def genome_to_dict(groups, values, model_params=None, fitness=None, per_goal=Non
     }
 
 
-def write_json(path, d: dict) -> None:
+def write_json(path: Path, d: Json) -> None:
     """Write atomically (a Ctrl-C mid-write leaves the old file whole)."""
     text = json.dumps(d, allow_nan=False, separators=(",", ":"))
     tmp = f"{path}.tmp"
@@ -76,14 +94,14 @@ def write_json(path, d: dict) -> None:
     os.replace(tmp, path)
 
 
-def save_run(path, run: Run) -> None:
+def save_run(path: Path, run: Run) -> None:
     write_json(path, run_to_dict(run))
 
 
 # -- reading ------------------------------------------------------------------------------
 
 
-def read_json(path) -> dict:
+def read_json(path: Path) -> JsonValue:
     try:
         with open(path, encoding="utf-8") as fh:
             text = fh.read()
@@ -93,7 +111,7 @@ def read_json(path) -> dict:
     return parse_json(text, path)
 
 
-def parse_json(text: str, path="file"):
+def parse_json(text: str, path: Path = "file") -> JsonValue:
     """JSON text -> value. NaN / Infinity parse to floats so the range checks can name
     their field; nesting too deep for the parser and integers of more than 4300 digits
     (Python's limit) are refused as not JSON."""
@@ -104,7 +122,7 @@ def parse_json(text: str, path="file"):
         raise FileFormatError("file", "a JSON text", message=f"{path}: not a JSON file ({why})") from None
 
 
-def _header(d, fmt, where):
+def _header(d: JsonValue, fmt: str | None, where: str) -> None:
     if not isinstance(d, dict):
         raise FileFormatError(
             "file", "a JSON object (a pysim-run or pysim-genome file)", d, message="file: expected a JSON object"
@@ -127,7 +145,7 @@ def _header(d, fmt, where):
     fc.string(d.get("pysim_version"), f"{where}pysim_version")
 
 
-def _genome_values(lay, names, values, where):
+def _genome_values(lay: genome.Layout, names: JsonValue, values: JsonValue, where: str) -> FloatArray:
     fc.listed(names, f"{where}names", lay.n, f"gene names of groups {list(lay.groups)}")
     for i, (a, b) in enumerate(zip(names, lay.names)):
         if a != b:
@@ -140,7 +158,7 @@ def _genome_values(lay, names, values, where):
     return np.array(values, dtype=float)
 
 
-def _groups(v, field):
+def _groups(v: JsonValue, field: str) -> tuple[str, ...]:
     """Gene groups as a file stores them: a list of known group names."""
     fc.listed(v, field, None, f"gene groups from {list(genome.GROUPS)}")
     for i, g in enumerate(v):
@@ -148,12 +166,12 @@ def _groups(v, field):
     return genome.normalise_groups(v)
 
 
-def _model_params(v, field):
+def _model_params(v: JsonValue, field: str) -> dict[str, float]:
     fc.plain_numbers(v, f"{field}.", depth=0)
     return fc.wrapped(f"{field}.", field, "engine parameters (python -m pysim model)", make_model_params, v)
 
 
-def _config(c, where) -> RunConfig:
+def _config(c: JsonValue, where: str) -> RunConfig:
     fc.fields(c, CONFIG_FIELDS, where, CUSTOM_CONFIG_FIELDS)
     if c.get("fitness_code") is not None:
         fc.string(c["fitness_code"], f"{where}fitness_code")
@@ -169,7 +187,7 @@ def _config(c, where) -> RunConfig:
     )
 
 
-def validate_run(d: dict, where="") -> dict:
+def validate_run(d: Json, where: str = "") -> Json:
     """Check a run file dict; returns it (unchanged) or raises FileFormatError."""
     _header(d, "pysim-run", where)
     fc.fields(d, RUN_FIELDS, where, CUSTOM_RUN_FIELDS)
@@ -206,7 +224,7 @@ def validate_run(d: dict, where="") -> dict:
     return d
 
 
-def validate_genome(d: dict, where="") -> dict:
+def validate_genome(d: Json, where: str = "") -> Json:
     _header(d, "pysim-genome", where)
     fc.fields(d, GENOME_FIELDS, where, CUSTOM_GENOME_FIELDS)
     if ("custom_fitness" in d) != ("fitness_code" in d) or d.get("custom_fitness", True) is not True:
@@ -228,23 +246,23 @@ def validate_genome(d: dict, where="") -> dict:
     return d
 
 
-def _in_file(path, check, d):
+def _in_file(path: Path, check: Callable[[Json], _T], d: Json) -> _T:
     try:
         return check(d)
     except FieldError as e:
         raise fc.prefixed(e, "", f"{path}: ") from None
 
 
-def load_run(path) -> dict:
+def load_run(path: Path) -> Json:
     """Read and validate a run file."""
     return _in_file(path, validate_run, read_json(path))
 
 
-def resume_run(path, evaluate=None, model=None) -> Run:
+def resume_run(path: Path, evaluate: Evaluate | None = None, model: Model | None = None) -> Run:
     return Run.from_state(load_run(path), evaluate=evaluate, model=model)
 
 
-def load_genome(path) -> dict:
+def load_genome(path: Path) -> Json:
     """Read a genome from a genome file or a run file's best, validated.
 
     Returns {"groups", "model_params", "values" (n,) array, "fitness", "per_goal",

@@ -22,20 +22,26 @@ import multiprocessing
 import signal
 import time
 from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .arrays import BoolArray, FloatArray, IntArray
 from .errors import FieldError
 from .genome import Decoded
 from .model import Model
 
+if TYPE_CHECKING:  # imported where used: a pool process imports the engine in its initializer
+    from .rollout import Evaluation
+
 MAX_WORKERS = 64
 
 _model: Model | None = None  # in a pool process: the model its initializer built
-_blas_limit = None  # in a pool process: threadpoolctl's limit, kept alive
+_blas_limit: object = None  # in a pool process: threadpoolctl's limit, kept alive
 
 
-def _start(model_params: dict) -> None:
+def _start(model_params: Mapping[str, float]) -> None:
     """Pool process initializer: one BLAS thread, the model built once, no SIGINT."""
     global _model, _blas_limit
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -47,7 +53,7 @@ def _start(model_params: dict) -> None:
     _model = build_model(model_params)
 
 
-def _evaluate(decoded: Decoded):
+def _evaluate(decoded: Decoded) -> tuple[FloatArray, FloatArray, BoolArray, IntArray, float]:
     from .rollout import evaluate
 
     assert _model is not None, "the pool's initializer builds the model"
@@ -60,10 +66,11 @@ def blas_threads() -> int:
     """This process's BLAS threads (for tests and the bench)."""
     from threadpoolctl import threadpool_info
 
-    return max((i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"), default=1)
+    threads: int = max((i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"), default=1)
+    return threads
 
 
-def _pool_blas_threads(_) -> int:
+def _pool_blas_threads(_: int) -> int:
     return blas_threads()
 
 
@@ -71,7 +78,8 @@ def chunks(n: int, parts: int) -> list[tuple[int, int]]:
     """[start, stop) of `parts` near-equal chunks of range(n) (the first ones one larger)."""
     parts = max(1, min(parts, n))
     q, r = divmod(n, parts)
-    out, start = [], 0
+    out: list[tuple[int, int]] = []
+    start = 0
     for i in range(parts):
         stop = start + q + (i < r)
         out.append((start, stop))
@@ -83,7 +91,7 @@ class EvaluationPool:
     """`workers` processes evaluating chunks of a population for one model; callable as
     Run's `evaluate(model, decoded) -> Evaluation`."""
 
-    def __init__(self, model_params: dict, workers: int):
+    def __init__(self, model_params: Mapping[str, float], workers: int) -> None:
         if isinstance(workers, bool) or not isinstance(workers, int) or not 1 <= workers <= MAX_WORKERS:
             raise FieldError("--workers", f"an integer in [1, {MAX_WORKERS}]", workers)
         self.params = dict(model_params)
@@ -94,7 +102,7 @@ class EvaluationPool:
             workers, mp_context=multiprocessing.get_context("spawn"), initializer=_start, initargs=(self.params,)
         )
 
-    def __call__(self, model, decoded: Decoded):
+    def __call__(self, model: Model | None, decoded: Decoded) -> Evaluation:
         from .rollout import Evaluation
 
         if model is not None and dict(model.params) != self.params:
@@ -117,8 +125,8 @@ class EvaluationPool:
     def close(self) -> None:
         self._ex.shutdown(wait=True, cancel_futures=True)
 
-    def __enter__(self):
+    def __enter__(self) -> EvaluationPool:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()

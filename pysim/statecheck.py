@@ -17,6 +17,12 @@ from .errors import short_repr
 from .filecheck import FileFormatError
 from .optim import make_params
 from .optim.base import params_dict
+from typing import TYPE_CHECKING, Any
+from .arrays import JsonValue
+from .genome import Layout
+
+if TYPE_CHECKING:  # evolution checks its files with this module
+    from .evolution import RunConfig
 
 PHASE_OF = {"pso": "PSO", "ga": "GA"}
 U128 = 2**128 - 1
@@ -29,7 +35,7 @@ FIELDS = {
 }
 
 
-def rng(v, where) -> None:
+def rng(v: JsonValue, where: str) -> None:
     """numpy's PCG64 state (pysim.optim.base.rng_state): 128-bit state and odd increment."""
     fc.fields(v, RNG_FIELDS, where)
     fc.string(v["bit_generator"], f"{where}bit_generator", ("PCG64",))
@@ -42,12 +48,12 @@ def rng(v, where) -> None:
     fc.integer(v["uinteger"], f"{where}uinteger", 0, 2**32 - 1)
 
 
-def optimizer_state(st, cfg, iteration: int, where: str = "optimizer_state.") -> None:
+def optimizer_state(st: JsonValue, cfg: RunConfig, iteration: int, where: str = "optimizer_state.") -> None:
     """Check a run file's optimizer_state against its RunConfig `cfg` and iteration."""
     _state(st, cfg.optimizer, cfg.opt_params(), cfg.layout, cfg.population, iteration, where, top=True)
 
 
-def _state(st, name, params, lay, P, it, where, top):
+def _state(st: JsonValue, name: str, params: Any, lay: Layout, P: int, it: int, where: str, top: bool) -> None:
     if not isinstance(st, dict):
         raise FileFormatError(fc.root(where), f"the state of optimiser {name!r}", st)
     source = "config.optimizer" if top else "the last of optimizer_state.switches"
@@ -102,11 +108,11 @@ def _state(st, name, params, lay, P, it, where, top):
         _state(st["inner"], inner, getattr(params, inner), lay, P, it, f"{where}inner.", top=False)
 
 
-def _genome(v, field, lay) -> None:
+def _genome(v: JsonValue, field: str, lay: Layout) -> None:
     fc.genes(v, field, lay.lo, lay.hi)
 
 
-def _switches(v, field, it) -> str:
+def _switches(v: JsonValue, field: str, it: int) -> str:
     """The hybrid's phase changes [[iteration, from, to], ...]; returns the optimiser now
     running ("pso" first, then alternating)."""
     fc.listed(v, field, None, "[iteration, from phase, to phase] entries")

@@ -15,51 +15,61 @@ from . import __version__
 from .fish import Fish, attachment_offsets, spring_kinematics
 from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
-from .arrays import FloatArray
+from .arrays import AnyArray, ArrayLike, ComplexArray, FloatArray, Json
+from .rollout import Rollout
+from collections.abc import Mapping
 
 SCHEMA = "pysim.trajectory/1"
 _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)  # (6, 2)
 
 
-def spring_forces(model: Model, fish: Fish, e, w, z):
+def spring_forces(model: Model, fish: Fish, e: ComplexArray, w: ComplexArray, z: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Spring lengths (m), tensions (N, eq. 1: k x + b ẋ, positive when stretched) for
     headings e = exp(iθ) and their rates w = iθ̇e, each (B, 6), and controls z (B, 3)."""
     d, dv, _ = spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, w)
-    length = np.abs(d)
+    length: FloatArray = np.abs(d)
     rate = (d.conj() * dv).real / length
-    return length, fish.k * (length - natural_lengths(model, fish, z)) + fish.b * rate
+    force: FloatArray = fish.k * (length - natural_lengths(model, fish, z)) + fish.b * rate
+    return length, force
 
 
-def body_positions(model: Model, X, e):
+def body_positions(model: Model, X: ComplexArray, e: ComplexArray) -> ComplexArray:
     """Centre of mass of each body, complex (..., 6), m, from the fish's centre of mass
     X (...) and the body headings e = exp(iθ) (..., 6)."""
-    return X[..., None] + e @ model.D.T
+    out: ComplexArray = X[..., None] + e @ model.D.T
+    return out
 
 
-def joint_angles(th):
+def joint_angles(th: FloatArray) -> FloatArray:
     """φ_j = θ_j − θ_{j+1} (rad), (..., 5) from headings (..., 6): positive when the part
     behind turns clockwise."""
-    return th[..., :-1] - th[..., 1:]
+    out: FloatArray = th[..., :-1] - th[..., 1:]
+    return out
 
 
-def body_poses(model: Model, X, th) -> FloatArray:
+def body_poses(model: Model, X: ComplexArray, th: FloatArray) -> FloatArray:
     """(..., 6, 3): x, y (m) and heading θ (rad) of each body's centre of mass."""
     p = body_positions(model, X, unit(th))
-    return np.stack((p.real, p.imag, th), axis=-1)
+    out: FloatArray = np.stack((p.real, p.imag, th), axis=-1)
+    return out
 
 
-def derive(model: Model, fish: Fish, record: dict) -> dict:
+def derive(model: Model, fish: Fish, record: Mapping[str, AnyArray] | None) -> dict[str, AnyArray]:
     """Per-step arrays of every fish (batch first, then T + 1 samples from t = 0).
 
     Positions are complex x + iy (m); angles in rad; z, f_D and f_T have T samples
     (step 1..T), the rest T + 1.
     """
+    assert record is not None, "derive needs a rollout simulated with record=True"
     X, th, thd = record["X"], record["th"], record["thd"]  # (B, T+1), (B, T+1, 6)
     B, T1 = X.shape
     e = unit(th)
     pos = body_positions(model, X, e)
     z_in = np.concatenate((np.zeros((B, 1, 3)), record["z"]), axis=1)  # z acting into each sample
-    flat = lambda a: a.reshape(B * T1, *a.shape[2:])
+
+    def flat(a: AnyArray) -> AnyArray:
+        return a.reshape(B * T1, *a.shape[2:])
+
     frames = _repeat_fish(fish, T1)
     length, force = spring_forces(model, frames, flat(e), flat(1j * thd * e), flat(z_in))
     ends = spring_ends(model, fish, pos, e)
@@ -83,32 +93,40 @@ def derive(model: Model, fish: Fish, record: dict) -> dict:
     )
 
 
-def spring_ends(model: Model, fish: Fish, pos, e) -> FloatArray:
+def spring_ends(model: Model, fish: Fish, pos: ComplexArray, e: ComplexArray) -> ComplexArray:
     """Attachment points in the plane, complex (B, T, 6 springs, 2 ends [front, back]),
     from body centres `pos` and headings e = exp(iθ), each (B, T, 6)."""
-    return pos[:, :, _END_BODIES] + attachment_offsets(model, fish)[:, None] * e[:, :, _END_BODIES]
+    out: ComplexArray = pos[:, :, _END_BODIES] + attachment_offsets(model, fish)[:, None] * e[:, :, _END_BODIES]
+    return out
 
 
 def _repeat_fish(fish: Fish, T: int) -> Fish:
     """The fish with each repeated T times (so all frames go through one batched call)."""
     from dataclasses import replace
 
-    rep = lambda a: None if a is None else np.repeat(a, T, axis=0)
+    def rep(a: AnyArray | None) -> AnyArray | None:
+        return None if a is None else np.repeat(a, T, axis=0)
+
     kw: dict[str, Any] = dict(k=rep(fish.k), b=rep(fish.b), l0=rep(fish.l0))
     if fish.per_fish:
         kw.update(ET=rep(fish.ET), EcS=rep(fish.EcS))
     return replace(fish, **kw)
 
 
-def _xy(c) -> list:
-    return np.stack((np.real(c), np.imag(c)), axis=-1).round(6).tolist()
+def _xy(c: ComplexArray) -> list[Any]:
+    out: list[Any] = np.stack((np.real(c), np.imag(c)), axis=-1).round(6).tolist()
+    return out
 
 
-def to_json(model: Model, fish: Fish, rollout, index: int = 0, meta: dict | None = None) -> dict:
+def to_json(model: Model, fish: Fish, rollout: Rollout, index: int = 0, meta: Json | None = None) -> Json:
     """One fish's trajectory as JSON-able data (schema docs/trajectory-schema.md)."""
     d = derive(model, fish, rollout.record)
     i = index
-    r6 = lambda a: np.round(np.asarray(a, dtype=float), 6).tolist()
+
+    def r6(a: ArrayLike) -> list[Any]:
+        out: list[Any] = np.round(np.asarray(a, dtype=float), 6).tolist()
+        return out
+
     return dict(
         schema=SCHEMA,
         pysim_version=__version__,

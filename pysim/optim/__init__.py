@@ -16,7 +16,7 @@ from typing import Any
 
 from ..arrays import Json
 from ..errors import FieldError
-from .base import HasSpace, Optimiser, Space, as_space, params_from, rng_from_state, rng_state, sources
+from .base import HasSpace, Space, as_space, params_from, rng_from_state, rng_state, sources
 from .ga import GA, GAParams
 from .hybrid import Hybrid, HybridParams, hybrid_params
 from .pso import PSO, PSOParams
@@ -42,7 +42,7 @@ def make_params(name: str, d: Any = None) -> HybridParams | PSOParams | GAParams
     return params_from(PARAMS[name], d)
 
 
-def from_state(space: Space | HasSpace, state: Json) -> Optimiser:
+def from_state(space: Space | HasSpace, state: Json) -> Hybrid | PSO | GA:
     """Rebuild any optimiser from its state_dict."""
     name = state.get("name")
     if name not in REGISTRY:
