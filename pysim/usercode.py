@@ -28,6 +28,10 @@ from typing import Any
 import numpy as np
 
 from .errors import FieldError, UserCodeError
+from collections.abc import Iterator, KeysView, Mapping
+from types import CodeType
+from numpy.typing import DTypeLike
+from .arrays import AnyArray
 
 CELL = "<cell>"  # the file name of code that came as a string (the page's cell)
 # Limits (describe's `code`): what pysim accepts at all, what a share link carries
@@ -54,7 +58,7 @@ ENTRIES: dict[str, dict[str, Any]] = {
 class _Capped(io.StringIO):
     """A StringIO that keeps the first MAX_OUTPUT_CHARS characters."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         super().__init__()
         self.dropped = 0
 
@@ -70,11 +74,11 @@ class _Capped(io.StringIO):
 class Output:
     """What the student's code printed, collected across calls until `take`."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self._out, self._err = _Capped(), _Capped()
 
     @contextlib.contextmanager
-    def capture(self):
+    def capture(self) -> Iterator[None]:
         with contextlib.redirect_stdout(self._out), contextlib.redirect_stderr(self._err):
             yield
 
@@ -102,7 +106,7 @@ def check_text(code: object, field: str = "code") -> str:
     return code
 
 
-def compile_code(code: str, filename: str = CELL, field: str = "code"):
+def compile_code(code: str, filename: str = CELL, field: str = "code") -> CodeType:
     """Compile only (nothing runs): the code object, or a UserCodeError kind "syntax"."""
     check_text(code, field)
     _remember(code, filename)
@@ -144,9 +148,10 @@ class UserFunction:
         """The line of the function's `def` (where a wrong return is reported)."""
         return int(getattr(getattr(self.fn, "__code__", None), "co_firstlineno", 1))
 
-    def call(self, *args, output: Output | None = None):
+    def call(self, *args: object, output: Output | None = None) -> Any:
         with (output or self.output).capture():
             try:
+                # fn: the student's callable (load checked callable()); its result is checked by the caller
                 return self.fn(*args)  # type: ignore[operator]
             except (Exception, SystemExit) as e:  # noqa: BLE001 - the student's error, reported
                 raise self.runtime_error(e) from None
@@ -191,7 +196,7 @@ def load(code: str, entry: str, filename: str = CELL, field: str = "code") -> Us
     ("drive" or "fitness"): a function taking ENTRIES[entry]["args"] arguments."""
     spec = ENTRIES[entry]
     compiled = compile_code(code, filename, field)
-    namespace: dict = {"__name__": "__cell__", "__builtins__": builtins}
+    namespace: dict[str, Any] = {"__name__": "__cell__", "__builtins__": builtins}
     output = Output()
     top = UserFunction(entry, None, filename, output, field)
     with output.capture():
@@ -244,21 +249,23 @@ class Fields:
     """
 
     __slots__ = ("_d", "_index")
+    _d: Mapping[str, Any]
+    _index: str | None
 
-    def __init__(self, d: dict, index: str | None = None):
+    def __init__(self, d: Mapping[str, Any], index: str | None = None) -> None:
         object.__setattr__(self, "_d", d)
         object.__setattr__(self, "_index", index)
 
-    def __getattr__(self, name: str):
+    def __getattr__(self, name: str) -> Any:
         try:
             return self._d[name]
         except KeyError:
             raise AttributeError(f"no field {name!r}; the fields are: {', '.join(self._d)}") from None
 
-    def __setattr__(self, name, value):
+    def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError("the fields are read-only")
 
-    def __getitem__(self, key):
+    def __getitem__(self, key: str | int | slice) -> Any:
         if isinstance(key, str):
             return self.__getattr__(key)
         if self._index is None:
@@ -270,15 +277,16 @@ class Fields:
             return len(self._d)
         return int(np.shape(self._d[self._index])[-1])
 
-    def __array__(self, dtype=None, copy=None):
+    def __array__(self, dtype: DTypeLike = None, copy: bool | None = None) -> AnyArray:
         if self._index is None:
             raise TypeError("a trace is not one array: read its fields")
-        return np.asarray(self._d[self._index], dtype=dtype)
+        out: AnyArray = np.asarray(self._d[self._index], dtype=dtype)
+        return out
 
-    def __dir__(self):
+    def __dir__(self) -> list[str]:
         return list(self._d)
 
-    def keys(self):
+    def keys(self) -> KeysView[str]:
         return self._d.keys()
 
     def __repr__(self) -> str:

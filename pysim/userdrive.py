@@ -23,7 +23,9 @@ from .model import N_PAIRS, Model
 from .physics import unit
 from .rollout import Rollout, simulate
 from .usercode import Fields, Output, UserFunction
-from .arrays import FloatArray
+from .arrays import ArrayLike, FloatArray, IntArray, Json
+from .fish import Fish
+from .state import State
 
 # name -> (shape per fish, unit, meaning): the one list of what `obs` holds
 OBS_FIELDS = {
@@ -54,7 +56,7 @@ class UserDrive:
 
     needs_obs = True
 
-    def __init__(self, model: Model, fn: UserFunction, goals: FloatArray, n: int):
+    def __init__(self, model: Model, fn: UserFunction, goals: IntArray, n: int) -> None:
         self.model, self.fn, self.n = model, fn, n
         # the rows the student sees: with 3 fish a batch (3, 3) returned for (pairs, fish)
         # would pass unnoticed, so 3 fish are shown as 4 (fish 0 twice; the copy is dropped)
@@ -63,13 +65,13 @@ class UserDrive:
         self.goal = np.broadcast_to(model.goals[goals], (n,))[self.rows]
         self.vectorised: bool | None = None  # decided at the first call
         self.clipped = 0
-        self.first_clip: tuple | None = None
-        self.state = None
+        self.first_clip: tuple[float, float] | None = None
+        self.state: State | None = None
 
-    def see(self, s) -> None:
+    def see(self, s: State) -> None:
         self.state = s
 
-    def observation(self, t: int, obs: FloatArray) -> dict:
+    def observation(self, t: int, obs: FloatArray) -> dict[str, FloatArray]:
         rows, s = self.rows, self.state
         assert s is not None, "simulate calls see(s) before the controller"
         inputs = obs[rows]
@@ -95,7 +97,8 @@ class UserDrive:
             step=np.full(self.m, t),
         )
 
-    def __call__(self, t, obs, B, dt):
+    def __call__(self, t: int, obs: FloatArray | None, B: int, dt: float) -> FloatArray:
+        assert obs is not None  # needs_obs: simulate computes it
         fields = self.observation(t, obs)
         seconds = float(t * dt)
         if self.vectorised is None:
@@ -116,7 +119,7 @@ class UserDrive:
             )
         return self._rows(z, B)
 
-    def _try_batch(self, seconds, fields):
+    def _try_batch(self, seconds: float, fields: dict[str, FloatArray]) -> FloatArray | None:
         """z (n, 3) if drive takes the whole batch at once, else None (its output of the
         trial is dropped: the per-fish calls print it again)."""
         trial = Output()
@@ -130,11 +133,12 @@ class UserDrive:
         self.fn.output.add(*trial.take())
         return self._checked(z, (self.m, N_PAIRS), seconds, None)
 
-    def _rows(self, z, B):
+    def _rows(self, z: FloatArray, B: int) -> FloatArray:
         z = np.asarray(z, dtype=float)
-        return z if B == self.n else np.repeat(z, B // self.n, axis=0)
+        out: FloatArray = z if B == self.n else np.repeat(z, B // self.n, axis=0)
+        return out
 
-    def _checked(self, value, shape, seconds, fish) -> FloatArray:
+    def _checked(self, value: object, shape: tuple[int, ...], seconds: float, fish: int | None) -> FloatArray:
         who = f"at t = {seconds:g} s" + ("" if fish is None else f" for fish {fish}")
         expected = f"{N_PAIRS} numbers in [{Z.lo:g}, {Z.hi:g}]" + (f", an array of shape {shape}" if len(shape) > 1 else "")
         try:
@@ -167,16 +171,18 @@ class UserDrive:
         return out
 
 
-def simulate_drive(model: Model, fn: UserFunction, goals=(0,), steps: int | None = None):
+def simulate_drive(
+    model: Model, fn: UserFunction, goals: ArrayLike = (0,), steps: int | None = None
+) -> tuple[Fish, Rollout, Json]:
     """Fish driven by the student's drive, one per goal in `goals`, recorded.
 
     Returns (fish, rollout, info) with info = {stdout, stderr, notes, vectorised}.
     """
-    goals = np.asarray(goals, dtype=int).reshape(-1)
-    n = len(goals)
+    goal_index: IntArray = np.asarray(goals, dtype=int).reshape(-1)
+    n = len(goal_index)
     fish = make_fish(model, n)
-    ctrl = UserDrive(model, fn, goals, n)
-    r: Rollout = simulate(model, fish, ctrl, goals, steps, record=True)
+    ctrl = UserDrive(model, fn, goal_index, n)
+    r: Rollout = simulate(model, fish, ctrl, goal_index, steps, record=True)
     out, err = fn.output.take()
     info = dict(stdout=out, stderr=err, notes=ctrl.notes(), vectorised=bool(ctrl.vectorised))
     return fish, r, info

@@ -25,9 +25,12 @@ import numpy as np
 from . import genome, trajectory
 from .errors import UserCodeError
 from .model import GOALS, Model
-from .rollout import MAX_BATCH, Evaluation, controller_from_decoded, evaluate, fish_from_decoded, per_genome, simulate
+from .rollout import Evaluation, MAX_BATCH, Rollout, controller_from_decoded, evaluate, fish_from_decoded, per_genome, simulate
 from .usercode import CELL, Fields, UserFunction, load_fitness
-from .arrays import FloatArray
+from .arrays import ArrayLike, BoolArray, ComplexArray, FloatArray, Json
+from collections.abc import Sequence
+from typing import Any
+from .fish import Fish
 
 # name -> (shape per fish, unit, meaning); T control steps, T + 1 samples from t = 0
 TRACE_FIELDS = {
@@ -54,12 +57,18 @@ TRACE_FIELDS = {
     "diverged": ("()", "1", "True if the simulation blew up (the fish then scores 0)"),
 }
 SHARED = ("dt", "steps")
-XY = lambda c: np.stack((c.real, c.imag), axis=-1)  # noqa: E731 - complex (...) -> (..., 2)
 
 
-def traces(model: Model, fish, rollout, goal_index) -> dict:
+def XY(c: ComplexArray) -> FloatArray:
+    """complex (...) -> (..., 2)"""
+    out: FloatArray = np.stack((c.real, c.imag), axis=-1)
+    return out
+
+
+def traces(model: Model, fish: Fish, rollout: Rollout, goal_index: ArrayLike) -> Json:
     """The batched trace fields (TRACE_FIELDS) of a recorded rollout."""
     with np.errstate(all="ignore"):  # a diverged fish's numbers are inf or NaN
+        assert rollout.record is not None, "traces need a rollout simulated with record=True"
         d = trajectory.derive(model, fish, rollout.record)
         B, T1 = d["com"].shape
         goal = d["goal"]
@@ -90,7 +99,7 @@ def traces(model: Model, fish, rollout, goal_index) -> dict:
         )
 
 
-def padded(fields: dict, B: int) -> dict:
+def padded(fields: Json, B: int) -> Json:
     """The batch shown to a vectorised fitness: B fish, or more (copies of fish 0, their
     values dropped) when B equals another axis of a trace (T, T + 1, 2, 3, 5, 6, 10), so
     a per-fish `trace.distance[-1]` returning (T + 1,) is never taken for (B,)."""
@@ -105,14 +114,14 @@ def padded(fields: dict, B: int) -> dict:
     return {k: (v if k in SHARED else np.asarray(v)[take]) for k, v in fields.items()}
 
 
-def one_fish(fields: dict, i: int) -> dict:
+def one_fish(fields: Json, i: int) -> Json:
     return {k: (v if k in SHARED else v[i]) for k, v in fields.items()}
 
 
 class CustomFitness:
     """An evaluate for pysim.evolution.Run scoring each goal with the student's fitness."""
 
-    def __init__(self, code: str, filename: str = CELL, field: str = "code"):
+    def __init__(self, code: str, filename: str = CELL, field: str = "code") -> None:
         self.code, self.filename, self.field = code, filename, field
         self.fn: UserFunction | None = None
         self.vectorised: bool | None = None  # decided at the first batch
@@ -124,7 +133,9 @@ class CustomFitness:
             self.fn = load_fitness(self.code, self.filename, self.field)
         return self.fn
 
-    def __call__(self, model: Model, decoded: genome.Decoded, goals=GOALS, steps: int | None = None) -> Evaluation:
+    def __call__(
+        self, model: Model, decoded: genome.Decoded, goals: Sequence[int] = GOALS, steps: int | None = None
+    ) -> Evaluation:
         fn = self.load()
         P, G = decoded.population, len(goals)
         if P * G > MAX_BATCH:  # chunks of whole genomes, as rollout.evaluate does
@@ -146,11 +157,11 @@ class CustomFitness:
         self.seconds["fitness"] += time.perf_counter() - t2
         return per_genome(f, r.bad, r.reached_step, G, P)
 
-    def score_rollout(self, model: Model, fish, rollout, goal_index) -> FloatArray:
+    def score_rollout(self, model: Model, fish: Fish, rollout: Rollout, goal_index: ArrayLike) -> FloatArray:
         """(B,) the student's fitness of each fish of a recorded rollout (a replay)."""
         return self.score(self.load(), traces(model, fish, rollout, goal_index), rollout.bad)
 
-    def score(self, fn: UserFunction, fields: dict, bad: FloatArray) -> FloatArray:
+    def score(self, fn: UserFunction, fields: Json, bad: BoolArray) -> FloatArray:
         """(B,) per-fish fitness: vectorised if the function takes the batch, else per fish."""
         B = len(bad)
         f = None
@@ -186,7 +197,7 @@ class CustomFitness:
             f = np.maximum(f, 0.0)
         return f
 
-    def _number(self, fn: UserFunction, value, i: int) -> float:
+    def _number(self, fn: UserFunction, value: Any, i: int) -> float:
         try:
             v = np.asarray(value, dtype=float)
         except (TypeError, ValueError):
@@ -195,7 +206,7 @@ class CustomFitness:
             raise fn.return_error("one finite number >= 0", value, f"an array of shape {v.shape} for fish {i}")
         return float(v.reshape(()))
 
-    def report(self) -> dict:
+    def report(self) -> Json:
         """What the last evaluations printed, noted and cost (then reset)."""
         out, err = self.fn.output.take() if self.fn is not None else ("", "")
         notes = []
@@ -219,7 +230,7 @@ def bench(
     seed: int = 0,
     filename: str = CELL,
     repeats: int = 1,
-) -> dict:
+) -> Json:
     """Seconds of one evaluation of `population` random genomes on the 4 goals with the
     built-in fitness and with the student's (same genomes), and their ratio. One untimed
     evaluation of each first (caches warm; the student's decides vectorised or per

@@ -54,12 +54,18 @@ from .runs import (
 )
 from .race import race_score, race_trajectory
 from .simulate import MAX_STEPS, bench_iteration, simulate
+from ..arrays import Json, JsonValue
 
 VERSION = __version__  # read by the worker at boot
 
 Transport = Literal["json", "arrays"]
 
-FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
+
+def _layouts_by_groups(_arg: JsonValue = None) -> Json:
+    return layouts_by_groups()
+
+
+FUNCTIONS: dict[str, tuple[Callable[[JsonValue], Json], Transport]] = {
     "describe": (describe, "json"),
     "simulate": (simulate, "arrays"),
     "evolution_start": (evolution_start, "json"),
@@ -75,7 +81,7 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
     "file_check": (file_check, "json"),
     "evolution_restore": (evolution_restore, "json"),
     "genome_file": (genome_file, "json"),
-    "layouts_by_groups": (lambda _arg=None: layouts_by_groups(), "json"),
+    "layouts_by_groups": (_layouts_by_groups, "json"),
     "genome_analyse": (genome_analyse, "json"),
     "code_check": (code_check, "json"),
     "code_drive": (code_drive, "arrays"),
@@ -87,7 +93,7 @@ FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
 }
 
 
-def _function(name: object, transport: Transport) -> Callable:
+def _function(name: object, transport: Transport) -> Callable[[JsonValue], Json]:
     entry = FUNCTIONS.get(name) if isinstance(name, str) else None
     if entry is None or entry[1] != transport:
         names = sorted(n for n, (_, t) in FUNCTIONS.items() if t == transport)
@@ -95,12 +101,12 @@ def _function(name: object, transport: Transport) -> Callable:
     return entry[0]
 
 
-def _error(e: FieldError) -> dict:
+def _error(e: FieldError) -> Json:
     kind = "UserCodeError" if isinstance(e, UserCodeError) else "FieldError"
     return {"error": {"type": kind, **e.to_json()}}
 
 
-def _apply(name: str, arg_json: str, transport: Transport) -> dict:
+def _apply(name: str, arg_json: str, transport: Transport) -> Json:
     """{"ok": FUNCTIONS[name](json.loads(arg_json))} or {"error": ...} for a FieldError."""
     try:
         fn = _function(name, transport)
@@ -118,12 +124,12 @@ def call(name: str, arg_json: str) -> str:
     return json.dumps(_apply(name, arg_json, "json"), allow_nan=False, separators=(",", ":"))
 
 
-def call_arrays(name: str, arg_json: str) -> dict:
+def call_arrays(name: str, arg_json: str) -> Json:
     """Call an "arrays" function: JSON text in, a dict holding numpy arrays out."""
     return _apply(name, arg_json, "arrays")
 
 
-def as_json(d) -> str:
+def as_json(d: JsonValue) -> str:
     """Transitional, for the worker before it uses `call`: {fn, arg} -> the JSON text of
     fn(arg) for a "json" function (a FieldError raises). Delete once web/src/worker calls
     `call` and `call_arrays`."""

@@ -10,10 +10,11 @@ import numpy as np
 from .. import genome
 from ..errors import FieldError, check_number
 from ..model import Model, build_model
-from ..arrays import FloatArray
+from ..arrays import FloatArray, IntArray, Json, JsonValue
+from collections.abc import Collection
 
 
-def obj(x, field: str) -> dict:
+def obj(x: JsonValue, field: str) -> Json:
     """A request object; None (a field left out) is {}."""
     if x is None:
         return {}
@@ -27,7 +28,7 @@ def renamed(e: FieldError, field: str) -> FieldError:
     return FieldError(field, e.allowed, e.got) if e.has_got else FieldError(field, e.allowed)
 
 
-def known_fields(d: dict, field: str, known) -> dict:
+def known_fields(d: Json, field: str, known: Collection[str]) -> Json:
     """Refuse fields of `d` not in `known` (a typo must not pass silently)."""
     unknown = sorted(str(k) for k in set(d) - set(known))
     if unknown:
@@ -35,15 +36,15 @@ def known_fields(d: dict, field: str, known) -> dict:
     return d
 
 
-def number(d: dict, key: str, default: float, lo: float, hi: float, where: str, unit: str = "") -> float:
+def number(d: Json, key: str, default: float, lo: float, hi: float, where: str, unit: str = "") -> float:
     return float(check_number(d.get(key, default), f"{where}.{key}", lo, hi, unit=unit))
 
 
-def integer(d: dict, key: str, default: int, lo: int, hi: int, where: str) -> int:
+def integer(d: Json, key: str, default: int, lo: int, hi: int, where: str) -> int:
     return int(check_number(d.get(key, default), f"{where}.{key}", lo, hi, integer=True))
 
 
-def string(d: dict, key: str, default: str | None, allowed, where: str) -> str:
+def string(d: Json, key: str, default: str | None, allowed: Collection[str], where: str) -> str:
     """One of `allowed` (strings)."""
     v = d.get(key, default)
     if not isinstance(v, str) or v not in allowed:
@@ -51,7 +52,7 @@ def string(d: dict, key: str, default: str | None, allowed, where: str) -> str:
     return v
 
 
-def groups(value, field: str) -> tuple:
+def groups(value: JsonValue, field: str) -> tuple[str, ...]:
     """Gene groups: a list of names from pysim.genome.GROUPS ('network' is always on).
     A string is refused: the page sends lists, and "network" must not be read as letters."""
     allowed = f"a list of gene groups from {list(genome.GROUPS)}"
@@ -60,7 +61,7 @@ def groups(value, field: str) -> tuple:
     return genome.normalise_groups(value)
 
 
-def checked_genome(d: dict, where: str = "") -> tuple:
+def checked_genome(d: Json, where: str = "") -> tuple[genome.Layout, FloatArray]:
     """(layout, genome (n,)) from a request's `groups` and `genome`, or FieldError naming
     the field: unknown groups, a wrong length, or a gene outside its bounds."""
     lay = genome.layout(groups(d.get("groups", ["network"]), f"{where}groups"))
@@ -81,7 +82,7 @@ def checked_genome(d: dict, where: str = "") -> tuple:
     return lay, g
 
 
-def goals(value, field: str, n_goals: int) -> FloatArray:
+def goals(value: JsonValue, field: str, n_goals: int) -> IntArray:
     """A non-empty list of goal indices in [0, n_goals)."""
     if (
         not isinstance(value, (list, tuple))
@@ -92,10 +93,10 @@ def goals(value, field: str, n_goals: int) -> FloatArray:
     return np.asarray(value, dtype=int)
 
 
-_MODELS: dict = {}
+_MODELS: dict[tuple[tuple[str, str], ...], Model] = {}
 
 
-def model(params) -> Model:
+def model(params: JsonValue) -> Model:
     """The model for these parameter overrides (checked by pysim.params; a ParamError is a
     FieldError naming the parameter). Models are immutable: the last few are cached."""
     params = obj(params, "params")
@@ -107,7 +108,7 @@ def model(params) -> Model:
     return _MODELS[key]
 
 
-def plain(x):
+def plain(x: JsonValue) -> JsonValue:
     """numpy scalars and arrays inside a result -> plain Python (for JSON)."""
     if isinstance(x, dict):
         return {str(k): plain(v) for k, v in x.items()}

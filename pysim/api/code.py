@@ -17,11 +17,12 @@ from ..usercode import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, check_text,
 from . import checks
 from .codeinfo import code_info
 from .simulate import MAX_STEPS, _trajectory
+from ..arrays import Json, JsonValue
 
 MAX_BENCH_POPULATION = 50
 
 
-def _entry(req: dict) -> str:
+def _entry(req: Json) -> str:
     return checks.string(req, "entry", None, tuple(ENTRIES), "request")
 
 
@@ -36,7 +37,7 @@ def _defines(tree: ast.Module, entry: str) -> int | None:
     return None
 
 
-def code_check(req) -> dict:
+def code_check(req: JsonValue) -> Json:
     """Compile only (nothing of the code runs): {entry, chars, lines, line (of its def),
     linkable (fits in a share link), maxChars, maxLinkChars}; null: code_info()."""
     if req is None:
@@ -60,7 +61,7 @@ def code_check(req) -> dict:
     )
 
 
-def code_drive(req) -> dict:
+def code_drive(req: JsonValue) -> Json:
     """The student's drive(t, obs) on one fish per goal (protocol `Trajectory`, as
     simulate), plus {stdout, stderr, notes, vectorised}."""
     req = checks.obj(req, "request")
@@ -72,7 +73,7 @@ def code_drive(req) -> dict:
     return dict(**_trajectory(model, fish, r, None), **info)
 
 
-def code_bench(req) -> dict:
+def code_bench(req: JsonValue) -> Json:
     """Seconds of one evaluation of `population` random genomes (default 10) on the 4 goals
     with SPEC §9's fitness and with the student's, and the slowdown (their ratio); the
     fastest of `repeats` (default 1) after one untimed evaluation of each."""

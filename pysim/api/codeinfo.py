@@ -7,13 +7,14 @@ from .. import starters
 from ..userdrive import OBS_FIELDS
 from ..userfitness import TRACE_FIELDS
 from ..usercode import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, MAX_OUTPUT_CHARS
+from ..arrays import Json
 
 
-def _fields(table: dict) -> list[dict]:
+def _fields(table: Json) -> list[Json]:
     return [dict(name=k, shape=shape, unit=unit, doc=doc) for k, (shape, unit, doc) in table.items()]
 
 
-def code_info() -> dict:
+def code_info() -> Json:
     """The limits, the entry points with their starters and the fields of obs and trace
     (describe's `code`)."""
     fields = {"drive": _fields(OBS_FIELDS), "fitness": _fields(TRACE_FIELDS)}

@@ -17,12 +17,13 @@ from ..state import initial_state
 from . import checks
 from .codeinfo import code_info
 from .names import camel_keys
+from ..arrays import Json, JsonValue
 
 # the protocol's name of each wave setting (camelCase across the boundary)
 WAVE_NAMES = {"amplitude": "amplitude", "frequency": "frequency", "phase_lag": "phaseLag"}
 
 
-def describe(params=None) -> dict:
+def describe(params: JsonValue = None) -> Json:
     """The model, every named parameter and the genome layouts, for the page."""
     model = checks.model(params)
     raw = describe_model(model)
@@ -76,7 +77,7 @@ def describe(params=None) -> dict:
     )
 
 
-def _field(p: Param, name: str) -> dict:
+def _field(p: Param, name: str) -> Json:
     return dict(
         name=name,
         default=float(p.default),
@@ -90,12 +91,12 @@ def _field(p: Param, name: str) -> dict:
     )
 
 
-def drive_fields() -> list[dict]:
+def drive_fields() -> list[Json]:
     """The prescribed drives' settings (pysim.drives.Z and WAVE), in params_json's shape."""
     return [_field(Z, "z")] + [_field(WAVE[k], name) for k, name in WAVE_NAMES.items()]
 
 
-def layouts_by_groups() -> dict:
+def layouts_by_groups() -> Json:
     """Gene layout (pysim.genome.layout_json) of every mix of groups, keyed "network,springs"."""
     extra = [g for g in genome.GROUPS if g != "network"]
     out = {}

@@ -12,22 +12,24 @@ from ..errors import FieldError
 from ..model import N_GOALS
 from ..params import make_params
 from . import checks
+from ..arrays import Json, JsonValue
+from collections.abc import Sequence
 
 MAX_SOURCE = 200  # characters of the source named in the header line
 
 
-def _source(d: dict, default: str) -> str:
+def _source(d: Json, default: str) -> str:
     s = d.get("source", default)
     if not isinstance(s, str) or not s.strip() or len(s) > MAX_SOURCE or "\n" in s or "\r" in s:
         raise FieldError("source", f"one line of text, 1 to {MAX_SOURCE} characters", s)
     return s.strip()
 
 
-def _result(text: str, filename: str, columns) -> dict:
+def _result(text: str, filename: str, columns: Sequence[export.Column]) -> Json:
     return dict(text=text, filename=filename, columns=export.names(columns), rows=text.count("\n") - 3)
 
 
-def _per_goal(value, iterations: int) -> list | None:
+def _per_goal(value: JsonValue, iterations: int) -> list[list[float] | None] | None:
     """bestPerGoal: null, or per iteration null or 4 finite numbers >= 0."""
     if value is None:
         return None
@@ -44,7 +46,7 @@ def _per_goal(value, iterations: int) -> list | None:
     return value
 
 
-def export_statistics(d) -> dict:
+def export_statistics(d: JsonValue) -> Json:
     """The per-iteration statistics of a pysim-run file (validated first) as CSV."""
     d = checks.obj(d, "request")
     f = d.get("file")
@@ -57,7 +59,7 @@ def export_statistics(d) -> dict:
     return _result(text, f"statistics-{cfg['optimizer']}-seed{cfg['seed']}-it{run['iteration']}.csv", export.STATISTICS_COLUMNS)
 
 
-def export_trajectory(d) -> dict:
+def export_trajectory(d: JsonValue) -> Json:
     """A genome re-simulated towards the 4 goals, its trajectory as CSV."""
     d = checks.obj(d, "request")
     lay, g = checks.checked_genome(d)

@@ -15,6 +15,7 @@ from ..params import make_params
 from . import checks
 from .names import camel
 from .runs import _overrides, experiment_of, run_summary
+from ..arrays import Json, JsonValue
 
 # How close a re-simulation must come to a stored fitness to "match". Measured on the
 # experiment-1 gallery genome (300 steps, 4 goals): CPython and Pyodide under Node agree
@@ -25,7 +26,7 @@ from .runs import _overrides, experiment_of, run_summary
 MATCH_RTOL = 1e-6
 
 
-def file_check(d) -> dict:
+def file_check(d: JsonValue) -> Json:
     """Validate an imported run or genome file (a parsed JSON value) with pysim.files.
 
     Returns {kind: "run", config, iteration, experiment, history, best} or
@@ -55,7 +56,7 @@ def file_check(d) -> dict:
     raise FieldError("file.format", f"one of {list(files.FORMATS)}", fmt)
 
 
-def genome_file(d) -> dict:
+def genome_file(d: JsonValue) -> Json:
     """A pysim-genome file for a genome the page holds (export of the best)."""
     d = checks.obj(d, "request")
     lay, g = checks.checked_genome(d)
@@ -67,7 +68,7 @@ def genome_file(d) -> dict:
     return files.validate_genome(out)
 
 
-def genome_analyse(d) -> dict:
+def genome_analyse(d: JsonValue) -> Json:
     """Re-simulate a genome towards the 4 goals (pysim.analysis.replay, as evolution
     evaluates it) and measure it (pysim.analysis.analyse: per-goal fitness, reach times,
     head and tail amplitudes, the joint wave, the spring genes).

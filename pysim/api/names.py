@@ -3,6 +3,8 @@ snake_case. These helpers rename a dict's keys at the boundary, leaving values a
 
 from __future__ import annotations
 
+from ..arrays import JsonValue
+
 
 def camel(name: str) -> str:
     """snake_case -> camelCase: "phase_lag_cycles" -> "phaseLagCycles"; "k" stays "k"."""
@@ -10,7 +12,7 @@ def camel(name: str) -> str:
     return head + "".join(w[:1].upper() + w[1:] for w in rest)
 
 
-def camel_keys(x):
+def camel_keys(x: JsonValue) -> JsonValue:
     """`x` with every dict key (at any depth) in camelCase. For engine dicts whose keys are
     field names (describe_model, layout_json); not for dicts keyed by parameter names."""
     if isinstance(x, dict):

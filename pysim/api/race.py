@@ -32,7 +32,13 @@ from ..rollout import simulate as run_simulation
 from . import checks
 from .files import MATCH_RTOL
 from .simulate import _trajectory
-from ..arrays import FloatArray
+from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
+from ..model import Model
+from collections.abc import Callable
+from typing import TypeAlias
+
+# a checked racer: (layout, genome (n,), model, claimed fitness or None)
+Racer: TypeAlias = tuple[genome.Layout, FloatArray, Model, float | None]
 
 MAX_RACERS = 200  # lines of a class race scored in one request
 MAX_SWIMMERS = 4  # fish in one race scene
@@ -40,7 +46,7 @@ LANE = 1.5  # m between lanes (Choice: about two fish lengths, so neighbours' ta
 RACER_FIELDS = ("genome", "groups", "params", "fitness")
 
 # Each frame-major trajectory array's shape after (frames, fish): see simulate._trajectory.
-_FRAME_SHAPES = {
+_FRAME_SHAPES: dict[str, Callable[[int, int], tuple[int, ...]]] = {
     "pose": lambda B, S: (B, 3),
     "depth": lambda B, S: (),
     "head": lambda B, S: (2,),
@@ -56,7 +62,7 @@ _FRAME_SHAPES = {
 }
 
 
-def _request(req, most: int) -> tuple[list, int]:
+def _request(req: JsonValue, most: int) -> tuple[list[JsonValue], int]:
     req = checks.known_fields(checks.obj(req, "race"), "race", ("racers", "goal"))
     racers = req.get("racers")
     if not isinstance(racers, list) or not 1 <= len(racers) <= most:
@@ -65,7 +71,7 @@ def _request(req, most: int) -> tuple[list, int]:
     return racers, goal
 
 
-def _racer(r, i: int) -> tuple:
+def _racer(r: JsonValue, i: int) -> Racer:
     """(layout, genome, model, claimed fitness or None) of racer i, or FieldError naming
     its field ("racers[2].genome[130]")."""
     where = f"racers[{i}]"
@@ -81,22 +87,22 @@ def _racer(r, i: int) -> tuple:
     return lay, g, model, None if claimed is None else float(claimed)
 
 
-def _batches(checked: dict) -> dict:
+def _batches(checked: dict[int, Racer]) -> dict[tuple[tuple[str, ...], tuple[tuple[str, str], ...]], list[int]]:
     """Racer indices grouped by (gene groups, engine parameters): one batch each."""
-    out: dict = {}
+    out: dict[tuple[tuple[str, ...], tuple[tuple[str, str], ...]], list[int]] = {}
     for i, (lay, _g, model, _c) in checked.items():
         key = (lay.groups, tuple(sorted((k, repr(v)) for k, v in model.params.items())))
         out.setdefault(key, []).append(i)
     return out
 
 
-def _decoded(checked: dict, idx: list):
+def _decoded(checked: dict[int, Racer], idx: list[int]) -> tuple[Model, genome.Decoded]:
     lay, _g, model, _c = checked[idx[0]]
     values = np.stack([checked[i][1] for i in idx])
     return model, genome.decode(lay, values, genome.defaults_from_params(model.params))
 
 
-def race_score(req) -> dict:
+def race_score(req: JsonValue) -> Json:
     """Score every racer (see the module docstring). Returns {goal, racers, problems, rank,
     order}: racers[k] = {index, fitness, perGoal, reachTime (s towards the race goal, null
     if not reached in the trial), diverged, claimed, verified (null: nothing claimed),
@@ -104,13 +110,14 @@ def race_score(req) -> dict:
     fitness, best first (ties: the earlier finisher, then the input order); order = the
     finish order towards the race goal (those that reach it, earliest first)."""
     racers, goal = _request(req, MAX_RACERS)
-    checked, problems = {}, []
+    checked: dict[int, Racer] = {}
+    problems: list[Json] = []
     for i, r in enumerate(racers):
         try:
             checked[i] = _racer(r, i)
         except FieldError as e:
             problems.append({"index": i, **e.to_json()})
-    scored = {}
+    scored: dict[int, Json] = {}
     for idx in _batches(checked).values():
         model, decoded = _decoded(checked, idx)
         ev = evaluate(model, decoded)
@@ -129,7 +136,10 @@ def race_score(req) -> dict:
                 "relDiff": None if not claimed else abs(fitness / claimed - 1.0),
             }
     out = [scored[i] for i in sorted(scored)]
-    late = lambda s: np.inf if s["reachTime"] is None else s["reachTime"]
+
+    def late(s: Json) -> float:
+        return np.inf if s["reachTime"] is None else s["reachTime"]
+
     rank = sorted(out, key=lambda s: (-s["fitness"], late(s), s["index"]))
     order = sorted((s for s in out if s["reachTime"] is not None), key=lambda s: (s["reachTime"], -s["fitness"], s["index"]))
     return {
@@ -141,20 +151,23 @@ def race_score(req) -> dict:
     }
 
 
-def lane_offsets(model, goal: int, n: int) -> FloatArray:
+def lane_offsets(model: Model, goal: int, n: int) -> ComplexArray:
     """(n,) complex: lane i's sideways offset (m), LANE apart across the start-goal line
     (to the left of it for positive), centred on it."""
     towards = model.goals[goal] / abs(model.goals[goal])
-    return (np.arange(n) - (n - 1) / 2) * LANE * (1j * towards)
+    out: ComplexArray = (np.arange(n) - (n - 1) / 2) * LANE * (1j * towards)
+    return out
 
 
-def race_trajectory(req) -> dict:
+def race_trajectory(req: JsonValue) -> Json:
     """The racers' trials towards the race goal, one lane each, as one Trajectory of N
     fish (see the module docstring). Any bad racer refuses the whole race (FieldError
     naming it): race_score first lists which ones can swim."""
     racers, goal = _request(req, MAX_SWIMMERS)
     checked = {i: _racer(r, i) for i, r in enumerate(racers)}
-    parts: dict = {}  # racer index -> (dt, frames-major arrays of that racer)
+    parts: dict[
+        int, tuple[float, int, dict[str, AnyArray], int, int]
+    ] = {}  # racer index -> (dt, frames-major arrays of that racer)
     for idx in _batches(checked).values():
         model, decoded = _decoded(checked, idx)
         fish = fish_from_decoded(model, decoded)
@@ -175,7 +188,7 @@ def race_trajectory(req) -> dict:
     times = np.arange(frames) * dt
     offsets = lane_offsets(checks.model(None), goal, n)
     shift = np.array([[o.real, o.imag] for o in offsets])  # (n, 2) m
-    out: dict = {}
+    out: dict[str, AnyArray] = {}
     for name in _FRAME_SHAPES:
         rows = []
         for i in range(n):

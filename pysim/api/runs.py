@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import itertools
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -26,7 +26,10 @@ from ..params import PARAMS
 from ..rollout import Evaluation
 from . import checks
 from .names import camel_keys
-from ..arrays import FloatArray
+from ..arrays import FloatArray, Json, JsonValue
+
+if TYPE_CHECKING:
+    from ..optim import GA, PSO, Hybrid
 
 # protocol field -> RunConfig field (the engine keeps its own names)
 CONFIG_FIELDS = {
@@ -48,7 +51,7 @@ _RUNS: dict[str, Run] = {}
 _IDS = itertools.count(1)
 
 
-def run_config(c) -> RunConfig:
+def run_config(c: JsonValue) -> RunConfig:
     """A protocol EvolutionConfig -> a validated RunConfig, or FieldError naming the
     protocol's field ("config.population", "config.optimiserParams.pso.w")."""
     c = checks.known_fields(checks.obj(c, "config"), "config", CONFIG_FIELDS)
@@ -72,18 +75,18 @@ def run_config(c) -> RunConfig:
     return cfg
 
 
-def _optimisers():
+def _optimisers() -> dict[str, type[Hybrid | PSO | GA]]:
     from ..optim import REGISTRY
 
     return REGISTRY
 
 
-def _overrides(model_params: dict) -> dict:
+def _overrides(model_params: Json) -> Json:
     """Engine parameters that differ from their defaults (pysim.params)."""
     return {k: v for k, v in model_params.items() if k in PARAMS and v != PARAMS[k].default}
 
 
-def protocol_config(cfg) -> dict:
+def protocol_config(cfg: JsonValue) -> Json:
     """A RunConfig (or a run file's config dict) in the protocol's names."""
     d = cfg if isinstance(cfg, dict) else cfg.to_dict()
     return dict(
@@ -98,7 +101,7 @@ def protocol_config(cfg) -> dict:
     )
 
 
-def experiment_of(groups) -> int | None:
+def experiment_of(groups: JsonValue) -> int | None:
     """The paper's experiment (1, 2, 3) whose preset these gene groups are, else None."""
     groups = genome.normalise_groups(groups)
     return next((k for k, v in genome.EXPERIMENTS.items() if v == groups), None)
@@ -110,35 +113,35 @@ def _register(run: Run) -> str:
     return run_id
 
 
-def _run(d) -> Run:
+def _run(d: JsonValue) -> Run:
     run_id = checks.obj(d, "request").get("runId")
     if run_id not in _RUNS:
         raise FieldError("runId", f"a running evolution: {', '.join(sorted(_RUNS)) or 'none'}", run_id)
     return _RUNS[run_id]
 
 
-def evolution_check(config) -> dict:
+def evolution_check(config: JsonValue) -> Json:
     """Validate a configuration without starting a run: the normalised configuration
     (every optimiser parameter filled in), its genome length and preset."""
     cfg = run_config(config)
     return dict(config=protocol_config(cfg), genomeLength=int(cfg.layout.n), experiment=experiment_of(cfg.groups))
 
 
-def evolution_start(config) -> dict:
+def evolution_start(config: JsonValue) -> Json:
     """Create a run from a protocol EvolutionConfig (checked as evolution_check does);
     the worker steps it."""
     run = Run(run_config(config))
     return dict(runId=_register(run), genomeLength=int(run.layout.n))
 
 
-def _stepping(d) -> Run:
+def _stepping(d: JsonValue) -> Run:
     run = _run(d)
     if run.done:
         raise FieldError("runId", f"a run with iterations left (it has finished its {run.config.iterations})", d.get("runId"))
     return run
 
 
-def evolution_step(d) -> dict:
+def evolution_step(d: JsonValue) -> Json:
     """One iteration; the protocol's ProgressRecord, with pysim's own record as `raw`.
     The same as evolution_ask, evaluate_genomes of the whole population, evolution_tell."""
     run = _stepping(d)
@@ -157,7 +160,7 @@ def evolution_step(d) -> dict:
 # strings "NaN", "Infinity", "-Infinity").
 
 
-def evolution_ask(d) -> dict:
+def evolution_ask(d: JsonValue) -> Json:
     """The next population of a run, flat (population x genomeLength, row-major), and the
     run's configuration. A run asked again before it is told gets the same population."""
     run = _stepping(d)
@@ -172,7 +175,7 @@ def evolution_ask(d) -> dict:
     )
 
 
-def _floats(value, field: str, n: int | None = None) -> FloatArray:
+def _floats(value: JsonValue, field: str, n: int | None = None) -> FloatArray:
     """A JSON list of numbers (or "NaN", "Infinity", "-Infinity") -> float64 array."""
     if not isinstance(value, list) or (n is not None and len(value) != n):
         raise FieldError(field, "a list of numbers" + ("" if n is None else f" of length {n}"), type(value).__name__)
@@ -189,7 +192,7 @@ def _floats(value, field: str, n: int | None = None) -> FloatArray:
 _chunk_evaluator = functools.lru_cache(maxsize=4)(evaluator)
 
 
-def evaluate_genomes(d) -> dict:
+def evaluate_genomes(d: JsonValue) -> Json:
     """Evaluate whole genomes: {genomes (flat, population x genomeLength), population, and
     runId (a run in this worker) or config (a protocol EvolutionConfig)} -> {fitness,
     perGoal (flat, population x 4), flags (1.0: some goal's fish diverged)} as float64
@@ -215,7 +218,7 @@ def evaluate_genomes(d) -> dict:
     )
 
 
-def evolution_tell(d) -> dict:
+def evolution_tell(d: JsonValue) -> Json:
     """Finish the asked iteration with its evaluation {runId, fitness, perGoal, flags}
     (every genome, in the asked order): the ProgressRecord evolution_step returns."""
     run = _stepping(d)
@@ -226,10 +229,11 @@ def evolution_tell(d) -> dict:
     fitness = _floats(d.get("fitness"), "fitness", P)
     per_goal = _floats(d.get("perGoal"), "perGoal", P * N_GOALS).reshape(P, N_GOALS)
     flags = _floats(d.get("flags"), "flags", P) != 0
-    return _record(run, run.tell(Evaluation(fitness, per_goal, flags, np.zeros((P, N_GOALS)))))
+    # reached_step: not sent by the page, and Run.tell does not read it
+    return _record(run, run.tell(Evaluation(fitness, per_goal, flags, np.zeros((P, N_GOALS), dtype=np.int64))))
 
 
-def _record(run: Run, rec: dict) -> dict:
+def _record(run: Run, rec: Json) -> Json:
     return dict(
         iteration=int(rec["iteration"]),
         phase=str(rec["phase"]),
@@ -246,24 +250,24 @@ def _record(run: Run, rec: dict) -> dict:
     )
 
 
-def evolution_best(d) -> dict:
+def evolution_best(d: JsonValue) -> Json:
     run = _run(d)
     if run.best_genome is None:
         raise FieldError("runId", "a run stepped at least once (it has no best genome yet)", d.get("runId"))
     return dict(genome=[float(x) for x in run.best_genome], fitness=float(run.best_fitness), groups=list(run.layout.groups))
 
 
-def evolution_stop(d) -> dict:
+def evolution_stop(d: JsonValue) -> Json:
     _RUNS.pop(str(checks.obj(d, "request").get("runId")), None)
     return dict(state="stopped")
 
 
-def evolution_checkpoint(d) -> dict:
+def evolution_checkpoint(d: JsonValue) -> Json:
     """The run as a pysim-run file (docs/run-file-schema.md): checkpoint and export."""
     return files.run_to_dict(_run(d))
 
 
-def _best(best) -> dict | None:
+def _best(best: JsonValue) -> Json | None:
     if best is None:
         return None
     return dict(
@@ -271,7 +275,7 @@ def _best(best) -> dict | None:
     )
 
 
-def run_summary(d: dict) -> dict:
+def run_summary(d: Json) -> Json:
     """A validated run file in the protocol's names (see pysim.api.files.file_check)."""
     h = d["history"]
     return dict(
@@ -290,7 +294,7 @@ def run_summary(d: dict) -> dict:
     )
 
 
-def evolution_restore(d) -> dict:
+def evolution_restore(d: JsonValue) -> Json:
     """Continue a run from a pysim-run file (a checkpoint or an imported file).
 
     The file is validated first; the restored run then steps exactly as the original

@@ -11,36 +11,38 @@ import time
 import numpy as np
 
 from .. import genome, trajectory
-from ..drives import WAVE, Z, Constant, Table, Wave
-from ..fish import make_fish
+from ..drives import Constant, Network, Table, WAVE, Wave, Z
+from ..fish import Fish, make_fish
 from ..model import GOALS, N_GOALS, N_PAIRS, Model
 from ..network import Net, forward_layers
-from ..rollout import evaluate, simulate_genome
+from ..rollout import Rollout, evaluate, simulate_genome
 from ..rollout import simulate as run_simulation
 from . import checks
 from .describe import WAVE_NAMES
-from ..arrays import FloatArray
+from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
+from numpy.typing import NDArray
+from ..errors import FieldError
 
 MAX_STEPS = 3600  # 60 s of 1/60 s steps: the page plays trajectories, not long runs
 DRIVE_KINDS = ("wave", "constant", "table")
 SOURCE_KINDS = ("drive", "genome")
 
 
-def _z_rows(value, field: str, table: bool) -> FloatArray:
+def _z_rows(value: JsonValue, field: str, table: bool) -> FloatArray:
     """z for every spring pair: N_PAIRS numbers, or (table) rows of them, each in Z's range."""
     shape = f"rows of {N_PAIRS} numbers" if table else f"{N_PAIRS} numbers"
     allowed = f"{shape} in [{Z.lo:g}, {Z.hi:g}] (one per spring pair)"
     try:
         z = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise checks.FieldError(field, allowed, value) from None
+        raise FieldError(field, allowed, value) from None
     ok = z.ndim == 2 and len(z) > 0 and z.shape[1] == N_PAIRS if table else z.shape == (N_PAIRS,)
     if not ok or not np.all((z >= Z.lo) & (z <= Z.hi)):
-        raise checks.FieldError(field, allowed, value)
+        raise FieldError(field, allowed, value)
     return z
 
 
-def _drive(spec):
+def _drive(spec: JsonValue) -> Wave | Constant | Table:
     spec = checks.obj(spec, "drive")
     kind = checks.string(spec, "kind", None, DRIVE_KINDS, "drive")
     if kind == "wave":
@@ -56,7 +58,7 @@ def _drive(spec):
     return Table(_z_rows(spec.get("z", []), "drive.z", table=True))
 
 
-def simulate(req) -> dict:
+def simulate(req: JsonValue) -> Json:
     """One trajectory (protocol `Trajectory`): a prescribed drive, or a genome on goals."""
     req = checks.obj(req, "simulate")
     model = checks.model(req.get("params"))
@@ -73,13 +75,19 @@ def simulate(req) -> dict:
     return _trajectory(model, run.fish, run.rollout, run.controller)
 
 
-def _trajectory(model: Model, fish, r, network=None) -> dict:
+def _trajectory(model: Model, fish: Fish, r: Rollout, network: Network | None = None) -> Json:
     d = trajectory.derive(model, fish, r.record)
     pos, th, ends = d["body_pos"], d["body_heading"], d["spring_ends"]
     F, T1 = d["com"].shape
-    frame_major = lambda a: np.ascontiguousarray(np.swapaxes(a, 0, 1))  # (T+1, F, ...)
+
+    def frame_major(a: AnyArray) -> AnyArray:  # (T+1, F, ...)
+        return np.ascontiguousarray(np.swapaxes(a, 0, 1))
+
     pose = np.stack((pos.real, pos.imag, th), axis=-1)
-    xy = lambda c: np.stack((c.real, c.imag), axis=-1)
+
+    def xy(c: ComplexArray) -> FloatArray:
+        return np.stack((c.real, c.imag), axis=-1)
+
     ends_xy = np.stack((ends[..., 0].real, ends[..., 0].imag, ends[..., 1].real, ends[..., 1].imag), axis=-1)
     goal = d["goal"]
     fitness = np.where(r.bad, np.nan, r.fitness)
@@ -105,20 +113,26 @@ def _trajectory(model: Model, fish, r, network=None) -> dict:
     )
 
 
-def _activations(network, obs) -> dict:
+def _activations(network: Network | None, obs: FloatArray) -> Json:
     """Hidden and output activations of the network at every frame (what it computes
     seeing frame t; its output drives the step after), or empty arrays for a drive."""
     if network is None:
         return dict(hidden=np.zeros(0, np.float32), output=np.zeros(0, np.float32))
     F, T1, n_in = obs.shape
     net = network.net
-    tile = lambda a: np.repeat(a, T1, axis=0)  # fish f's weights for each of its T1 frames
+
+    def tile(a: FloatArray) -> FloatArray:  # fish f's weights for each of its T1 frames
+        return np.repeat(a, T1, axis=0)
+
     hidden, output = forward_layers(Net(tile(net.W1), tile(net.c1), tile(net.W2), tile(net.c2)), obs.reshape(F * T1, n_in))
-    fm = lambda a: np.ascontiguousarray(np.swapaxes(a.reshape(F, T1, -1), 0, 1)).ravel().astype(np.float32)
+
+    def fm(a: FloatArray) -> NDArray[np.float32]:
+        return np.ascontiguousarray(np.swapaxes(a.reshape(F, T1, -1), 0, 1)).ravel().astype(np.float32)
+
     return dict(hidden=fm(hidden), output=fm(output))
 
 
-def bench_iteration(d=None) -> dict:
+def bench_iteration(d: JsonValue = None) -> Json:
     """Seconds for one paper-scale evaluation (P random genomes x 4 goals x steps)."""
     d = checks.obj(d, "bench")
     P = checks.integer(d, "population", 50, 1, 1000, "bench")
