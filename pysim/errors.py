@@ -33,7 +33,7 @@ class FieldError(ValueError):
     got     the value given (omitted when the field was missing)
     """
 
-    def __init__(self, field: str, allowed: str, got: object = _MISSING, *, message: str | None = None):
+    def __init__(self, field: str, allowed: str, got: object = _MISSING, *, message: str | None = None) -> None:
         self.field = field
         self.allowed = allowed
         self.got = None if got is _MISSING else got
@@ -63,6 +63,7 @@ def check_number(value: object, field: str, lo: float, hi: float, *, unit: str =
         ok = abs(value) < 2**1000  # float() of a longer int overflows; no range needs one
     if ok and isinstance(value, float):
         ok = math.isfinite(value) and (not integer or value.is_integer())
+    # past `ok`, value is an int or a float: mypy cannot follow that through the flag
     if not ok or not lo <= value <= hi:  # type: ignore[operator]
         raise FieldError(field, allowed, value)
     return int(value) if integer else float(value)  # type: ignore[arg-type, call-overload]
@@ -94,7 +95,7 @@ class UserCodeError(FieldError):
         field: str = "code",
         stdout: str = "",
         stderr: str = "",
-    ):
+    ) -> None:
         assert kind in CODE_KINDS, kind
         super().__init__(field, allowed, got, message=message)
         self.kind = kind

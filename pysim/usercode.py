@@ -151,7 +151,7 @@ class UserFunction:
     def call(self, *args: object, output: Output | None = None) -> Any:
         with (output or self.output).capture():
             try:
-                # fn: the student's callable (load checked callable()); its result is checked by the caller
+                # fn: the student's callable (load checked callable()); the caller checks its result
                 return self.fn(*args)  # type: ignore[operator]
             except (Exception, SystemExit) as e:  # noqa: BLE001 - the student's error, reported
                 raise self.runtime_error(e) from None

@@ -25,6 +25,7 @@ import sys
 from .. import __version__
 from ..errors import FieldError, UserCodeError
 from .common import EXIT_CODE, EXIT_USAGE, Parser, print_code_output
+from collections.abc import Sequence
 
 # The modules that add subcommands (each has add_commands(subparsers)). Imported without
 # a fallback: a missing module is an error, never a silently missing subcommand.
@@ -40,7 +41,7 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv=None) -> int:
+def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     from ..tools.allocator import keep_freed_memory
 

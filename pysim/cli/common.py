@@ -7,20 +7,25 @@ import argparse
 import math
 
 from ..errors import FieldError, check_number
-from ..model import N_GOALS
+from ..model import N_GOALS, Model
+from collections.abc import Collection, Iterable, Mapping, Sequence
+from typing import NoReturn, TypeAlias
 
 EXIT_USAGE = 2
 EXIT_CODE = 1  # the student's code (--drive, --fitness) failed
 EXIT_INTERRUPTED = 130
+# what add_subparsers() returns: each command module's add_commands adds its parsers to it
+Subparsers: TypeAlias = "argparse._SubParsersAction[argparse.ArgumentParser]"
+
 GOAL_HELP = "goal 0 ahead, 1 left, 2 behind, 3 right (default 0)"
 
 
 class Parser(argparse.ArgumentParser):
-    def error(self, message):  # argparse's own errors: one line, status 2
+    def error(self, message: str) -> NoReturn:  # argparse's own errors: one line, status 2
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
-def add_env(p) -> None:
+def add_env(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("environment (see `python -m pysim model` for every parameter)")
     g.add_argument("--no-water", action="store_true", help="drag off")
     g.add_argument("--density", type=float, help="fish density, kg/m^3 (water: 1000)")
@@ -32,11 +37,13 @@ def add_env(p) -> None:
     g.add_argument("--solver", help="a solver preset: default or physx-like (see `python -m pysim model`)")
 
 
-def env_params(a) -> dict:
+def env_params(a: argparse.Namespace) -> dict[str, object]:
     """Model parameter overrides from the environment flags (checked by build_model)."""
     from ..params import solver_params
 
-    out = solver_params(a.solver) if getattr(a, "solver", None) else {}
+    out: dict[str, object] = {}
+    if getattr(a, "solver", None):
+        out.update(solver_params(a.solver))
     for item in a.param:
         name, eq, value = item.partition("=")
         if not eq:
@@ -51,7 +58,7 @@ def env_params(a) -> dict:
     return out
 
 
-def model_from_args(a, base: dict | None = None):
+def model_from_args(a: argparse.Namespace, base: Mapping[str, object] | None = None) -> Model:
     """The model for the environment flags (over `base` parameters, e.g. a genome file's);
     a bad parameter is a ParamError, a FieldError naming it."""
     from ..model import build_model
@@ -63,12 +70,20 @@ def goal(value: int, flag: str = "--goal") -> int:
     return int(check_number(value, flag, 0, N_GOALS - 1, integer=True))
 
 
-def in_range(value, flag: str, lo: float, hi: float, integer: bool = True):
+def in_range(value: object, flag: str, lo: float, hi: float, integer: bool = True) -> float | int:
     """A flag's number in [lo, hi]."""
     return check_number(value, flag, lo, hi, integer=integer)
 
 
-def numbers(text: str, flag: str, counts, names, lo, hi, units=None) -> list[float]:
+def numbers(
+    text: str,
+    flag: str,
+    counts: Collection[int],
+    names: Sequence[str],
+    lo: Sequence[float],
+    hi: Sequence[float],
+    units: Sequence[str] | None = None,
+) -> list[float]:
     """Comma-separated numbers: `counts` allowed lengths; the i-th named names[i] and in
     [lo[i], hi[i]] (units[i])."""
     shape = " or ".join(map(str, counts))
@@ -98,7 +113,7 @@ def read_code(path: str, flag: str) -> str:
     return check_text(text, flag)
 
 
-def print_code_output(out: str, err: str, notes=()) -> None:
+def print_code_output(out: str, err: str, notes: Iterable[str] = ()) -> None:
     """What a student's code printed, and the notes about its returns, on stderr (stdout
     may be the trajectory JSON)."""
     import sys

@@ -2,21 +2,23 @@
 
 from __future__ import annotations
 
+import argparse
+
 import json
 import sys
 
 import numpy as np
 
-from ..drives import WAVE, Z
+from ..drives import WAVE, Constant, Table, Wave, Z
 from ..errors import FieldError
 from ..params import solvers_json
-from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
+from .common import GOAL_HELP, Subparsers, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 from ..arrays import FloatArray
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
 
 
-def add_commands(sub) -> None:
+def add_commands(sub: Subparsers) -> None:
     p = sub.add_parser("model", help="the model table (masses, inertias, areas, l0) and the parameters")
     p.add_argument("--json", action="store_true", help="print JSON instead of tables")
     add_env(p)
@@ -73,7 +75,7 @@ def add_commands(sub) -> None:
 # ---------------------------------------------------------------- model
 
 
-def cmd_model(a) -> int:
+def cmd_model(a: argparse.Namespace) -> int:
     from ..fish import make_fish
     from ..model import describe_model
     from ..params import PARAMS
@@ -120,10 +122,8 @@ def cmd_model(a) -> int:
 # ---------------------------------------------------------------- simulate
 
 
-def drive_from_args(a):
+def drive_from_args(a: argparse.Namespace) -> tuple[Constant | Table | Wave, str]:
     """The drive a simulate command asks for, and its kind."""
-    from ..drives import Constant, Table, Wave
-
     if a.z is not None:
         v = numbers(a.z, "--z", (1, 3), ["z0", "z1", "z2"], [Z.lo] * 3, [Z.hi] * 3)
         return Constant(np.array(v * 3 if len(v) == 1 else v)[:3]), "constant"
@@ -142,7 +142,7 @@ def drive_from_args(a):
     return Wave(amp, freq, lag), "wave"
 
 
-def load_z_table(path) -> FloatArray:
+def load_z_table(path: str) -> FloatArray:
     """A JSON list of [z0, z1, z2] rows, each z in Z's range."""
     allowed = f"a JSON list of [z0, z1, z2] rows of numbers in [{Z.lo:g}, {Z.hi:g}]"
     try:
@@ -167,9 +167,10 @@ def load_z_table(path) -> FloatArray:
     return z
 
 
-def cmd_simulate(a) -> int:
+def cmd_simulate(a: argparse.Namespace) -> int:
     from .. import trajectory
-    from ..files import FileFormatError, load_genome
+    from ..filecheck import FileFormatError
+    from ..files import load_genome
     from ..fish import make_fish
     from ..rollout import simulate, simulate_genome
 
@@ -218,7 +219,7 @@ def cmd_simulate(a) -> int:
 # ---------------------------------------------------------------- bench
 
 
-def cmd_bench(a) -> int:
+def cmd_bench(a: argparse.Namespace) -> int:
     from ..tools.bench import format_report, run_bench
 
     n = len(a.batches.split(","))
@@ -246,7 +247,7 @@ def cmd_bench(a) -> int:
     return 0
 
 
-def bench_fitness(a) -> int:
+def bench_fitness(a: argparse.Namespace) -> int:
     """`bench --fitness FILE`: the slowdown of a student's fitness against SPEC §9's."""
     from ..userfitness import bench
 

@@ -11,9 +11,11 @@ arguments or files: one line naming the field and the allowed values, exit statu
 
 from __future__ import annotations
 
+import argparse
+
 import dataclasses
 import json
-from typing import Any
+from typing import Any, TYPE_CHECKING
 import sys
 import time
 from concurrent.futures.process import BrokenProcessPool
@@ -24,7 +26,14 @@ from .. import genome, trajectory
 from ..errors import FieldError
 from ..evolution import INTEGER_FIELDS, ConfigError, Run, RunConfig
 from ..optim import REGISTRY
-from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range, print_code_output, read_code
+from .common import EXIT_INTERRUPTED, GOAL_HELP, Subparsers, goal, in_range, print_code_output, read_code
+
+from collections.abc import Callable, Iterable
+from ..arrays import Json
+
+if TYPE_CHECKING:  # imported where used: a command imports only what it runs
+    from ..parallel import EvaluationPool
+    from ..userfitness import CustomFitness
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
 FLAG_OF = {
@@ -45,7 +54,7 @@ DEFAULTS: dict[str, Any] = {
 }
 
 
-def add_commands(subparsers) -> None:
+def add_commands(subparsers: Subparsers) -> None:
     """Add the evolve and replay subcommands; each sets `func(args) -> exit status`."""
     p = subparsers.add_parser("evolve", help="evolve a fish (PSO, GA or their hybrid)", description=__doc__.split("\n\n")[0])
     p.add_argument(
@@ -115,9 +124,9 @@ def add_commands(subparsers) -> None:
     r.set_defaults(func=cmd_replay)
 
 
-def _assignments(items, what):
+def _assignments(items: Iterable[str], what: str) -> dict[str, Any]:
     """['a=1', 'pso.w=0.7'] -> {'a': 1, 'pso': {'w': 0.7}} (values parsed as JSON)."""
-    out = {}
+    out: dict[str, Any] = {}
     for item in items:
         if "=" not in item:
             raise FieldError(what, "NAME=VALUE", item)
@@ -134,11 +143,14 @@ def _assignments(items, what):
     return out
 
 
-def _config_from_args(a) -> RunConfig:
+def _config_from_args(a: argparse.Namespace) -> RunConfig:
     groups = None
     if a.evolve is not None:
         groups = tuple(g.strip() for g in a.evolve.split(",") if g.strip())
-    given = lambda name: DEFAULTS[name] if getattr(a, name) is None else getattr(a, name)
+
+    def given(name: str) -> Any:
+        return DEFAULTS[name] if getattr(a, name) is None else getattr(a, name)
+
     try:
         return RunConfig(
             experiment=given("experiment"),
@@ -159,9 +171,9 @@ def _config_from_args(a) -> RunConfig:
         raise FieldError(field, e.allowed, e.got) if e.has_got else FieldError(field, e.allowed) from None
 
 
-def _load(path: str, flag: str, load):
+def _load(path: str, flag: str, load: Callable[[str], Json]) -> Json:
     """load(path) (pysim.files), its error as a FieldError on `flag`, message kept."""
-    from ..files import FileFormatError
+    from ..filecheck import FileFormatError
 
     try:
         return load(path)
@@ -169,7 +181,7 @@ def _load(path: str, flag: str, load):
         raise FieldError(flag, "a valid pysim file", path, message=str(e)) from None
 
 
-def _resume_from_args(a) -> Run:
+def _resume_from_args(a: argparse.Namespace) -> Run:
     from ..files import load_run
 
     fixed = (
@@ -193,7 +205,7 @@ def _resume_from_args(a) -> Run:
     return Run.from_state(state)
 
 
-def _custom_fitness(cfg: RunConfig, path: str | None):
+def _custom_fitness(cfg: RunConfig, path: str | None) -> CustomFitness | None:
     """The student's fitness as the run's evaluate, its tracebacks naming the file."""
     if path is None:
         return None
@@ -202,12 +214,12 @@ def _custom_fitness(cfg: RunConfig, path: str | None):
     return CustomFitness(cfg.fitness_code or "", filename=path, field="--fitness")
 
 
-def _fmt_time(s):
-    s = int(round(s))
+def _fmt_time(seconds: float) -> str:
+    s = int(round(seconds))
     return f"{s // 3600}h{s // 60 % 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
 
 
-def _progress(rec, started, done_at_start, tty):
+def _progress(rec: Json, started: float, done_at_start: int, tty: bool) -> None:
     n, total = rec["iteration"], rec["iterations"]
     per = (time.perf_counter() - started) / max(1, n - done_at_start)
     width = 20
@@ -223,7 +235,7 @@ def _progress(rec, started, done_at_start, tty):
     sys.stderr.flush()
 
 
-def cmd_evolve(a) -> int:
+def cmd_evolve(a: argparse.Namespace) -> int:
     from ..files import save_run
 
     if a.checkpoint_every < 0:
@@ -292,7 +304,7 @@ def cmd_evolve(a) -> int:
     return 0
 
 
-def _pool(run: Run, workers: int):
+def _pool(run: Run, workers: int) -> EvaluationPool | None:
     """With --workers N > 1: a pool of N evaluation processes as the run's evaluate."""
     from ..parallel import MAX_WORKERS, EvaluationPool
 
@@ -307,7 +319,7 @@ def _pool(run: Run, workers: int):
     return pool
 
 
-def cmd_replay(a) -> int:
+def cmd_replay(a: argparse.Namespace) -> int:
     from ..files import load_genome
 
     goal(a.goal)
@@ -326,7 +338,7 @@ def cmd_replay(a) -> int:
     return 0
 
 
-def replay(g: dict, goal: int):
+def replay(g: Json, goal: int) -> tuple[Json, float]:
     """Simulate a loaded genome (files.load_genome) towards one goal, recording.
 
     Returns (trajectory dict, that goal's fitness)."""

@@ -9,13 +9,16 @@ columns and units: docs/csv.md (defined in pysim/export.py).
 
 from __future__ import annotations
 
+import argparse
+
 import os
 import sys
 
 from ..errors import FieldError
+from .common import Subparsers
 
 
-def add_commands(subparsers) -> None:
+def add_commands(subparsers: Subparsers) -> None:
     p = subparsers.add_parser(
         "export", help="a run's statistics and best trajectory as CSV", description=__doc__.split("\n\n")[0]
     )
@@ -24,7 +27,7 @@ def add_commands(subparsers) -> None:
     p.set_defaults(func=cmd_export)
 
 
-def cmd_export(a) -> int:
+def cmd_export(a: argparse.Namespace) -> int:
     from .. import export, files
     from .evolve import _load
 

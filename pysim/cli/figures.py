@@ -14,13 +14,25 @@ pysim itself and the web app never import it.
 
 from __future__ import annotations
 
+import argparse
+
 import os
 import sys
 
 import numpy as np
 
 from ..errors import FieldError
-from .common import in_range
+from .common import Subparsers, in_range
+from types import ModuleType
+from typing import TYPE_CHECKING, TypeAlias
+from ..arrays import ArrayLike, ComplexArray, FloatArray, Json
+
+if TYPE_CHECKING:  # imported where used: the figures command imports the engine when it runs
+    from ..analysis import Replay
+    from ..model import Model
+
+# what compare_head draws of each genome: (label, its analyse() measures, its replay)
+Head: TypeAlias = "tuple[str, Json, Replay]"
 
 INSTALL_HINT = (
     'matplotlib is not installed; it is the optional extra "figures": '
@@ -29,7 +41,7 @@ INSTALL_HINT = (
 JOINT_WINDOW = (2.0, 3.0)  # s, as the paper's Fig. 5
 
 
-def add_commands(subparsers) -> None:
+def add_commands(subparsers: Subparsers) -> None:
     p = subparsers.add_parser(
         "figures", help="PNG figures of runs (paper Figs. 4-8; needs matplotlib)", description=__doc__.split("\n\n")[0]
     )
@@ -42,7 +54,8 @@ def add_commands(subparsers) -> None:
     p.set_defaults(func=cmd_figures)
 
 
-def _pyplot():
+def _pyplot() -> ModuleType | None:
+    """matplotlib.pyplot on the Agg backend, or None without the "figures" extra."""
     try:
         import matplotlib
     except ImportError:
@@ -53,8 +66,9 @@ def _pyplot():
     return plt
 
 
-def cmd_figures(a) -> int:
-    from ..files import FileFormatError, load_genome
+def cmd_figures(a: argparse.Namespace) -> int:
+    from ..filecheck import FileFormatError
+    from ..files import load_genome
 
     if a.name is not None and len(a.files) != 1:
         raise FieldError(
@@ -77,7 +91,7 @@ def cmd_figures(a) -> int:
         raise FieldError("figures", "matplotlib installed", message=INSTALL_HINT)
     os.makedirs(a.out, exist_ok=True)
     written: list[str] = []
-    heads: list = []
+    heads: list[Head] = []
     for i, (path, g) in enumerate(zip(a.files, genomes)):
         stem = a.name or os.path.basename(path).removesuffix(".json")
         label = a.label[i] if a.label else stem
@@ -89,7 +103,7 @@ def cmd_figures(a) -> int:
     return 0
 
 
-def make_figures(plt, g, base, label, dpi, heads=None) -> list:
+def make_figures(plt: ModuleType, g: Json, base: str, label: str, dpi: int, heads: list[Head] | None = None) -> list[str]:
     """Write BASE-path.png, BASE-joints.png, BASE-springs.png for one loaded genome."""
     from .. import analysis
 
@@ -104,18 +118,18 @@ def make_figures(plt, g, base, label, dpi, heads=None) -> list:
     return out
 
 
-def _xy(c):
+def _xy(c: ArrayLike) -> tuple[FloatArray, FloatArray]:
     return np.real(c), np.imag(c)
 
 
-def _title(label, m):
+def _title(label: str, m: Json) -> str:
     reach = m["reach_time"][0]
     return f"{label}: fitness {m['fitness']:.4g}; goal 0 " + (
         f"reached at {reach:.2f} s" if reach is not None else f"not reached in {m['trial']:.1f} s"
     )
 
 
-def fig_path(plt, rep, m, label, path, dpi):
+def fig_path(plt: ModuleType, rep: Replay, m: Json, label: str, path: str, dpi: int) -> None:
     from .. import analysis
 
     tr, i = rep.traj, rep.goals.index(0)
@@ -152,7 +166,7 @@ def fig_path(plt, rep, m, label, path, dpi):
     plt.close(fig)
 
 
-def fig_joints(plt, rep, label, path, dpi):
+def fig_joints(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -> None:
     tr, i = rep.traj, rep.goals.index(0)
     t = tr["t"]
     t0, t1 = JOINT_WINDOW
@@ -176,16 +190,17 @@ def fig_joints(plt, rep, label, path, dpi):
     plt.close(fig)
 
 
-def body_outlines(model):
+def body_outlines(model: Model) -> ComplexArray:
     """Top-view outline of each body in the straight pose (x ahead, y left, m): (6, 4) complex."""
     centre = model.D.sum(axis=1)  # every e = 1
     front = centre + model.com
     back = front - model.length
     w0, w1 = model.tab[:, 3] / 2, model.tab[:, 4] / 2
-    return np.stack((front + 1j * w0, back + 1j * w1, back - 1j * w1, front - 1j * w0), axis=1)
+    out: ComplexArray = np.stack((front + 1j * w0, back + 1j * w1, back - 1j * w1, front - 1j * w0), axis=1)
+    return out
 
 
-def fig_springs(plt, rep, label, path, dpi):
+def fig_springs(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -> None:
     from ..fish import attachment_offsets, make_fish
     from ..model import BACK_BODY, FRONT_BODY
 
@@ -230,7 +245,7 @@ def fig_springs(plt, rep, label, path, dpi):
     plt.close(fig)
 
 
-def compare_head(plt, heads, path, dpi):
+def compare_head(plt: ModuleType, heads: list[Head], path: str, dpi: int) -> str:
     from .. import analysis
 
     fig, ax = plt.subplots(figsize=(8, 4))

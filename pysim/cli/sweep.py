@@ -18,6 +18,8 @@ per run (rewritten as runs finish). Dask is the optional extra "sweep":
 
 from __future__ import annotations
 
+import argparse
+
 import csv
 import itertools
 import json
@@ -30,7 +32,14 @@ from .. import genome
 from ..errors import FieldError
 from ..evolution import ConfigError, RunConfig
 from ..optim import REGISTRY
-from .common import EXIT_INTERRUPTED, in_range
+from .common import EXIT_INTERRUPTED, Subparsers, in_range
+
+from collections.abc import Collection, Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+from ..arrays import Json
+
+if TYPE_CHECKING:  # Dask distributed is the optional "sweep" extra, imported when a sweep runs
+    from distributed import Client, LocalCluster
 
 SUMMARY = ("summary.csv", "summary.md")
 RESULT_COLUMNS = (
@@ -43,7 +52,7 @@ RESULT_COLUMNS = (
 MAX_RUNS = 100000
 
 
-def add_commands(subparsers) -> None:
+def add_commands(subparsers: Subparsers) -> None:
     p = subparsers.add_parser(
         "sweep", help='a grid of evolution runs on Dask (pip install ".[sweep]")', description=__doc__.split("\n\n")[0]
     )
@@ -103,9 +112,9 @@ def int_list(text: str, flag: str, lo: int, hi: int) -> list[int]:
     return sorted(out)
 
 
-def param_axes(items) -> dict[str, list]:
+def param_axes(items: Iterable[str]) -> dict[str, list[Any]]:
     """['k=2500,5000'] -> {'k': [2500, 5000]} (values parsed as JSON numbers)."""
-    axes = {}
+    axes: dict[str, list[Any]] = {}
     for item in items:
         name, eq, text = item.partition("=")
         name = name.strip()
@@ -119,7 +128,7 @@ def param_axes(items) -> dict[str, list]:
     return axes
 
 
-def run_name(point: dict, optimizers, axes) -> str:
+def run_name(point: Json, optimizers: Sequence[str], axes: Mapping[str, Sequence[object]]) -> str:
     name = f"exp{point['experiment']}-seed{point['seed']}"
     if point["optimizer"] != "hybrid":
         name += f"-{point['optimizer']}"
@@ -129,7 +138,7 @@ def run_name(point: dict, optimizers, axes) -> str:
     return name
 
 
-def grid(a) -> list[dict]:
+def grid(a: argparse.Namespace) -> list[Json]:
     """Every run of the sweep: {"name", "path", "config", "columns"}, checked (FieldError)."""
     experiments = int_list(a.experiments, "--experiments", min(genome.EXPERIMENTS), max(genome.EXPERIMENTS))
     seeds = int_list(a.seeds, "--seeds", 0, 2**53 - 1)
@@ -170,12 +179,13 @@ def grid(a) -> list[dict]:
     return points
 
 
-def existing(points) -> dict[str, int]:
+def existing(points: Iterable[Json]) -> dict[str, int]:
     """Check the run files already in DIR against the grid: {name: iterations done};
     FieldError when one is malformed or was made with another configuration."""
-    from ..files import FileFormatError, load_run
+    from ..filecheck import FileFormatError
+    from ..files import load_run
 
-    done = {}
+    done: dict[str, int] = {}
     for p in points:
         if not os.path.exists(p["path"]):
             continue
@@ -214,13 +224,16 @@ def existing(points) -> dict[str, int]:
 # -- the summaries -------------------------------------------------------------------------
 
 
-def write_summaries(out: str, points, rows: dict) -> None:
+def write_summaries(out: str, points: Sequence[Json], rows: Mapping[str, Json]) -> None:
     """DIR/summary.csv and DIR/summary.md: one row per finished run, in grid order."""
     have = [rows[p["name"]] for p in points if p["name"] in rows]
     if not have:
         return
     cols = list(points[0]["columns"]) + RESULT_COLUMNS
-    fmt = lambda v: "" if v is None else (f"{v:.6g}" if isinstance(v, float) else str(v))
+
+    def fmt(v: object) -> str:
+        return "" if v is None else (f"{v:.6g}" if isinstance(v, float) else str(v))
+
     tmp = os.path.join(out, "summary.csv.tmp")
     with open(tmp, "w", newline="") as fh:
         w = csv.writer(fh)
@@ -257,7 +270,7 @@ def earlier_workers(out: str) -> dict[str, str]:
 # -- running -------------------------------------------------------------------------------
 
 
-def _client(a):
+def _client(a: argparse.Namespace) -> tuple[Client, LocalCluster | None]:
     """(client, cluster or None): a LocalCluster of one-thread worker processes, or the
     scheduler at --scheduler. Nannies give their workers OMP/OPENBLAS_NUM_THREADS=1."""
     try:
@@ -277,14 +290,14 @@ def _client(a):
     return Client(cluster), cluster
 
 
-def _running(client, keys) -> int:
+def _running(client: Client, keys: Collection[str]) -> int:
     """This sweep's tasks running now: a worker's processing list also holds the tasks
     queued behind its threads."""
     threads = client.nthreads()
     return sum(min(sum(k in keys for k in ks), threads.get(w, 1)) for w, ks in client.processing().items())
 
 
-def _bar(done, running, total, tty, final=False):
+def _bar(done: int, running: int, total: int, tty: bool, final: bool = False) -> None:
     width = 20
     fill = int(width * done / max(total, 1))
     line = f"[{'#' * fill}{'-' * (width - fill)}] {done} done, {running} running, {total - done - running} left"
@@ -295,7 +308,7 @@ def _bar(done, running, total, tty, final=False):
     sys.stderr.flush()
 
 
-def cmd_sweep(a) -> int:
+def cmd_sweep(a: argparse.Namespace) -> int:
     from .sweep_run import run_point
 
     points = grid(a)
@@ -305,7 +318,11 @@ def cmd_sweep(a) -> int:
     partial = len(done_before) - complete
     old_workers = earlier_workers(a.out)
     client, cluster = _client(a)
-    where = a.scheduler or f"a LocalCluster of {len(cluster.workers)} worker process(es)"
+    if a.scheduler:
+        where = a.scheduler
+    else:
+        assert cluster is not None  # without --scheduler, _client starts a LocalCluster
+        where = f"a LocalCluster of {len(cluster.workers)} worker process(es)"
     print(
         f"sweep: {len(points)} run(s) ({complete} complete, {partial} to resume, "
         f"{len(points) - complete - partial} to start) on {where}; run files in {a.out}",

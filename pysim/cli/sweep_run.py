@@ -13,9 +13,14 @@ import os
 import socket
 
 from ..model import N_PAIRS
+from typing import TYPE_CHECKING
+from ..arrays import Json
+
+if TYPE_CHECKING:  # a sweep task imports the engine when it runs
+    from ..evolution import Run
 
 
-def run_point(point: dict) -> dict:
+def run_point(point: Json) -> Json:
     """point: {"path", "config" (RunConfig.to_dict()), "checkpoint_every", "columns"
     (the row's parameter columns)}. Returns the summary row (see SUMMARY_COLUMNS)."""
     from .. import files
@@ -42,14 +47,14 @@ def run_point(point: dict) -> dict:
     return {**point["columns"], "status": status, **summary(run), "worker": worker_name()}
 
 
-def summary(run) -> dict:
+def summary(run: Run) -> Json:
     """The row's results: fitness and per goal, k and b per pair (of the best genome;
     the model's where springs do not evolve), goal 0's reach time, the evolve seconds."""
     from ..rollout import simulate_genome
 
     g = simulate_genome(run.model, run.layout, run.best_genome, goals=[0], record=False)
     step = int(g.rollout.reached_step[0])
-    row = {"iteration": run.iteration, "fitness": float(run.best_fitness)}
+    row: Json = {"iteration": run.iteration, "fitness": float(run.best_fitness)}
     row.update({f"fitness_goal{i}": float(v) for i, v in enumerate(run.best_per_goal)})
     row.update({f"k{j}": float(g.decoded.k[0, j]) for j in range(N_PAIRS)})
     row.update({f"b{j}": float(g.decoded.b[0, j]) for j in range(N_PAIRS)})
@@ -63,6 +68,7 @@ def worker_name() -> str:
     try:
         from distributed import get_worker
 
-        return get_worker().address
+        address: str = get_worker().address
+        return address
     except (ImportError, ValueError):
         return f"{socket.gethostname()}:{os.getpid()}"

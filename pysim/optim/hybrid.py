@@ -84,7 +84,7 @@ class Hybrid(Optimiser):
     def _params(cls, d: object) -> HybridParams:
         return hybrid_params(d)
 
-    @property
+    @property  # the phase of the optimiser inside (a class attribute of PSO and GA)
     def phase(self) -> str:  # type: ignore[override]
         return self.inner.phase
 

@@ -21,24 +21,35 @@ from .counting import Counted, counted
 from ..drives import Network
 from ..fish import make_fish
 from ..model import Model
-from ..network import forward
+from ..network import Net, forward
 from ..physics import step
 from ..rollout import simulate
+from collections.abc import Callable, Iterable
+from ..arrays import FloatArray, Json
 
 PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 
 
-def random_net(batch: int, seed: int = 0):
+def random_net(batch: int, seed: int = 0) -> Net:
     """Networks drawn from the genome's start ranges (pysim.genome.KINDS: weights and
     thresholds, gains), drawn layer by layer (the benchmarks' fixed workload)."""
     from ..genome import KINDS
     from ..network import N_HIDDEN, N_IN, N_OUT, make_net
 
     r = np.random.default_rng(seed)
-    draw = lambda kind, *shape: r.uniform(KINDS[kind]["start"][0], KINDS[kind]["start"][1], shape)
-    w = lambda *s: draw("w", *s)
-    th = lambda *s: draw("theta", *s)
-    g = lambda *s: draw("gain", *s)
+
+    def draw(kind: str, *shape: int) -> FloatArray:
+        return r.uniform(KINDS[kind]["start"][0], KINDS[kind]["start"][1], shape)
+
+    def w(*s: int) -> FloatArray:
+        return draw("w", *s)
+
+    def th(*s: int) -> FloatArray:
+        return draw("theta", *s)
+
+    def g(*s: int) -> FloatArray:
+        return draw("gain", *s)
+
     return make_net(
         w(batch, N_IN, N_HIDDEN),
         th(batch, N_HIDDEN),
@@ -49,7 +60,7 @@ def random_net(batch: int, seed: int = 0):
     )
 
 
-def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
+def count_calls(model: Model, batch: int = 200, steps: int = 20) -> Json:
     """Numpy calls per control step, counted on a network-driven batch mid-swim."""
     fish = make_fish(model, batch)
     ctrl = Network(random_net(batch))
@@ -57,7 +68,7 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
     cm, cf, cs = counted(model), counted(fish), counted(warm)
     cnet = Network(counted(ctrl.net))
 
-    def per_step(fn):
+    def per_step(fn: Callable[[], object]) -> int:
         Counted.calls = 0
         fn()
         return Counted.calls
@@ -68,6 +79,7 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
     goal = np.full((batch, 1), model.goals[0]).view(Counted)
     pts = points_matrix(model).view(Counted)
     obs, d, facing = observe(cm, cf, cs, goal, pts, True)
+    assert obs is not None  # observe(..., need_obs=True)
     physics = per_step(lambda: step(cm, cf, cs, z))
     network = per_step(lambda: forward(cnet.net, obs))
     inv_d0 = np.full(batch, 0.1).view(Counted)
@@ -76,7 +88,7 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
     )
 
     # the whole loop, per step, by difference of two rollout lengths (removes set-up calls)
-    def loop(n):
+    def loop(n: int) -> int:
         Counted.calls = 0
         simulate(cm, cf, cnet, 0, steps=n, state=cs)
         return Counted.calls
@@ -93,7 +105,7 @@ def _minor_faults() -> int | None:
     return resource.getrusage(resource.RUSAGE_SELF).ru_minflt
 
 
-def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict | None = None) -> float:
+def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict[str, float] | None = None) -> float:
     """Median fish-steps per second of a network-driven batch; `faults`, if given, gets
     "per_step": the process's minor page faults per control step during the timings."""
     fish = make_fish(model, batch)
@@ -111,7 +123,7 @@ def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict |
     return batch * steps / float(np.median(times))
 
 
-def time_iteration(model: Model, repeat: int = 3) -> dict:
+def time_iteration(model: Model, repeat: int = 3) -> Json:
     """Seconds of one paper-scale evolution iteration (hybrid, experiment 1, 50 genomes x 4
     goals x the trial's steps: ask, evaluate, tell, bookkeeping) against the engine's
     evaluation of the same batch of 200 fish alone; medians of `repeat`."""
@@ -134,7 +146,9 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
     return dict(iteration_s=round(w, 4), batch_200_alone_s=round(a, 4), ratio=round(w / a, 4))
 
 
-def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat: int = 5, iteration: bool = True) -> dict:
+def run_bench(
+    model: Model, batches: Iterable[int] = (1, 50, 200, 1000), steps: int = 60, repeat: int = 5, iteration: bool = True
+) -> Json:
     calls = count_calls(model)
     faults: dict[str, float] = {}
     rates = {int(b): time_batch(model, int(b), steps, repeat, faults if int(b) == 200 else None) for b in batches}
@@ -157,7 +171,7 @@ def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat:
     )
 
 
-def format_report(r: dict) -> str:
+def format_report(r: Json) -> str:
     c = r["calls_per_step"]
     lines = [
         f"pysim {r['pysim_version']} bench ({r['runtime']}, Python {r['python']}, numpy {r['numpy']}; "

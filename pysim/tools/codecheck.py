@@ -7,9 +7,10 @@ from __future__ import annotations
 import json
 
 from .. import api, starters
+from ..arrays import Json
 
 
-def run() -> dict:
+def run() -> Json:
     t = api.code_drive({"code": starters.text("drive"), "goals": [0, 1], "steps": 60})
     cfg = {"population": 3, "iterations": 1, "seed": 4, "params": {"steps": 30}, "fitnessCode": starters.text("fitness")}
     a = api.evolution_start(cfg)

@@ -10,14 +10,21 @@ therefore counts the numpy calls the hot path makes (each costs ~1 µs in CPytho
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable, Iterable, Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
+if TYPE_CHECKING:
+    from _typeshed import DataclassInstance
 
-class Counted(np.ndarray):
+_D = TypeVar("_D", bound="DataclassInstance")
+
+
+class Counted(np.ndarray[Any, np.dtype[Any]]):
     calls = 0
 
-    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
+    def __array_ufunc__(self, ufunc: np.ufunc, method: str, *inputs: Any, **kwargs: Any) -> Any:
         Counted.calls += 1
         args = [i.view(np.ndarray) if isinstance(i, Counted) else i for i in inputs]
         if "out" in kwargs:
@@ -25,48 +32,51 @@ class Counted(np.ndarray):
         out = getattr(ufunc, method)(*args, **kwargs)
         return _wrap(out)
 
-    def __array_function__(self, func, types, args, kwargs):
+    def __array_function__(
+        self, func: Callable[..., Any], types: Iterable[Any], args: Iterable[Any], kwargs: Mapping[str, Any]
+    ) -> Any:
         Counted.calls += 1
         out = func(*_unwrap(args), **_unwrap(kwargs))
         return _wrap(out)
 
-    def __getitem__(self, key):
+    def __getitem__(self, key: Any) -> Any:
         Counted.calls += 1
         return _wrap(np.asarray(self)[key])
 
+    # ndarray's real and imag are settable properties; these read-only ones count a read
     @property  # type: ignore[misc]
-    def real(self):
+    def real(self) -> Any:
         Counted.calls += 1
         return _wrap(np.asarray(self).real)
 
     @property  # type: ignore[misc]
-    def imag(self):
+    def imag(self) -> Any:
         Counted.calls += 1
         return _wrap(np.asarray(self).imag)
 
     @property
-    def T(self):
+    def T(self) -> Any:
         Counted.calls += 1
         return _wrap(np.asarray(self).T)
 
-    def view(self, *a, **kw):
+    def view(self, *a: Any, **kw: Any) -> Any:
         if a and isinstance(a[0], type) and issubclass(a[0], np.ndarray):
             return np.ndarray.view(self, *a, **kw)
         Counted.calls += 1
         return _wrap(np.asarray(self).view(*a, **kw))
 
-    def conj(self):
+    def conj(self) -> Any:
         Counted.calls += 1
         return _wrap(np.asarray(self).conj())
 
     conjugate = conj
 
-    def reshape(self, *a, **kw):
+    def reshape(self, *a: Any, **kw: Any) -> Any:
         Counted.calls += 1
         return _wrap(np.asarray(self).reshape(*a, **kw))
 
 
-def _unwrap(x):
+def _unwrap(x: Any) -> Any:
     if isinstance(x, Counted):
         return x.view(np.ndarray)
     if isinstance(x, (list, tuple)):
@@ -76,7 +86,7 @@ def _unwrap(x):
     return x
 
 
-def _wrap(x):
+def _wrap(x: Any) -> Any:
     if isinstance(x, np.ndarray) and not isinstance(x, Counted):
         return x.view(Counted)
     if isinstance(x, tuple):
@@ -84,9 +94,9 @@ def _wrap(x):
     return x
 
 
-def counted(obj):
+def counted(obj: _D) -> _D:
     """A copy of a frozen dataclass (model, fish, state, net) with its arrays counted."""
-    changes = {}
+    changes: dict[str, Counted] = {}
     for f in dataclasses.fields(obj):
         v = getattr(obj, f.name)
         if isinstance(v, np.ndarray):

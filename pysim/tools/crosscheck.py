@@ -15,9 +15,10 @@ from ..drives import Wave
 from ..fish import make_fish
 from ..model import build_model
 from ..rollout import evaluate, simulate
+from ..arrays import Json
 
 
-def run(steps: int = 120) -> dict:
+def run(steps: int = 120) -> Json:
     m = build_model(dict(k=10000))
     wave = simulate(m, make_fish(m, 1), Wave(1.0, 4.0, 1.0), 0, steps=steps, record=True)
     lay = genome.layout(genome.EXPERIMENTS[3])
@@ -37,7 +38,7 @@ def run(steps: int = 120) -> dict:
     )
 
 
-def bench(batch: int = 200, steps: int = 60, repeat: int = 3) -> dict:
+def bench(batch: int = 200, steps: int = 60, repeat: int = 3) -> Json:
     from .bench import run_bench
 
     return run_bench(build_model(), [batch], steps, repeat)

@@ -18,12 +18,16 @@ import sys
 import time
 
 import numpy as np
-from ..arrays import FloatArray
+from ..arrays import FloatArray, Json
+from ..model import Model
+from ..state import State
+from collections.abc import Callable
+from typing import Any
 
 CALLS_PER_SUBSTEP = 48  # what 250 calls per step leave a sub-step at 4 sub-steps (network, fitness: ~46)
 
 
-def _us(fn, number: int) -> float:
+def _us(fn: Callable[[], object], number: int) -> float:
     """Mean µs of `number` calls of fn (measure takes the median over its repeats)."""
     t0 = time.perf_counter()
     for _ in range(number):
@@ -44,7 +48,7 @@ def eliminate(A: FloatArray) -> FloatArray:
     return A[:, n]
 
 
-def measure(model=None, batch: int = 200, target: float | None = None, repeat: int = 7) -> dict:
+def measure(model: Model | None = None, batch: int = 200, target: float | None = None, repeat: int = 7) -> Json:
     """The floor's numbers (µs) for `model` (default: the default model); target
     fish-steps/s defaults to the issue's: 300 000 in CPython, 100 000 in Pyodide."""
     from .bench import random_net
@@ -69,7 +73,7 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     model = build_model() if model is None else model
     n_sub = int(model.params["substeps"])
 
-    def engine(b):
+    def engine(b: int) -> Callable[[], State]:
         fish = make_fish(model, b)
         s = simulate(model, fish, Network(random_net(b)), 0, steps=30).final  # mid-swim
         z = np.full((b, 3), 0.5)
@@ -114,7 +118,7 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     )
 
 
-def format_report(f: dict) -> str:
+def format_report(f: Json) -> str:
     return "\n".join(
         [
             f"speed floor ({f['runtime']}, batch {f['batch']}, {f['substeps']} sub-steps; medians)",
@@ -134,6 +138,6 @@ def format_report(f: dict) -> str:
     )
 
 
-def text(**kw) -> str:
+def text(**kw: Any) -> str:
     """The report as text (for scripts/pyodide_run.mjs, which prints a function's JSON)."""
     return format_report(measure(**kw))

@@ -18,9 +18,10 @@ import time
 import numpy as np
 
 from ..model import Model
+from ..arrays import Json
 
 
-def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
+def measure(model: Model, workers: int = 2, repeat: int = 3) -> Json:
     from threadpoolctl import threadpool_limits
 
     from ..evolution import Run, RunConfig
@@ -35,7 +36,7 @@ def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
         pool_threads = pool.warm_up()
         pooled.evaluate = pool
 
-        def one_thread_step():
+        def one_thread_step() -> None:
             with threadpool_limits(limits=1):
                 c0 = time.process_time()
                 single.step()
@@ -71,7 +72,7 @@ def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
     )
 
 
-def format_report(r: dict) -> str:
+def format_report(r: Json) -> str:
     n = r["workers"]
     return "\n".join(
         [
