@@ -71,7 +71,7 @@ def swimming_line(points: ComplexArray) -> tuple[complex, complex]:
     c: complex = points.mean()
     p = points - c
     cov = np.cov(np.stack((p.real, p.imag)))
-    w, v = np.linalg.eigh(cov)
+    _w, v = np.linalg.eigh(cov)
     d = complex(v[0, -1], v[1, -1])
     return c, d
 
@@ -132,7 +132,7 @@ def straightness(t: ArrayLike, path: ArrayLike, t_end: float | None = None, peri
         keep = t <= t_end + 1e-9
         t, p = t[keep], p[keep]
     dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
-    n = int(round(period / dt)) if period and dt > 0 else 1
+    n = round(period / dt) if period and dt > 0 else 1
     if n > 1:
         c = np.concatenate(([0.0], np.cumsum(p)))
         p = (c[n:] - c[:-n]) / n

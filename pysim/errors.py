@@ -20,7 +20,7 @@ def short_repr(value: object) -> str:
         return f"an integer of {value.bit_length()} bits"
     try:
         text = repr(value)
-    except Exception:  # noqa: BLE001 - a value whose repr fails is still reported
+    except Exception:  # a value whose repr fails is still reported
         text = f"<{type(value).__name__}>"
     return text if len(text) <= _GOT_CHARS else text[: _GOT_CHARS - 1] + "…"
 

@@ -88,7 +88,7 @@ def max_cross_sections(tab: FloatArray) -> FloatArray:
 
     h w is quadratic in s; its maximum is at an end or at the vertex of a concave parabola.
     """
-    L, h0, h1, w0, w1 = tab.T
+    _L, h0, h1, w0, w1 = tab.T
     dh, dw = h1 - h0, w1 - w0
     ends = np.maximum(h0 * w0, h1 * w1)
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -31,6 +31,7 @@ from .fish import Fish, spring_kinematics
 from .model import N, Model
 from .state import State
 from .arrays import AnyArray, BoolArray, ComplexArray, FloatArray
+import contextlib
 
 
 def natural_lengths(model: Model, fish: Fish, z: FloatArray) -> FloatArray:
@@ -129,7 +130,7 @@ def mass_matrix(model: Model, e: ComplexArray, fold: FloatArray | None = None, d
     fish (exactly symmetric; in Pyodide faster than a complex outer product, in CPython
     slower); diag(I) rides on G's diagonal (model.GI), where cos² + sin² = 1 to round-off.
     """
-    ev = e.view(np.float64).reshape(e.shape + (2,))  # (B, 6, [cos, sin])
+    ev = e.view(np.float64).reshape((*e.shape, 2))  # (B, 6, [cos, sin])
     H: FloatArray = (ev @ ev.swapaxes(1, 2)) * model.GI
     if fold is None:
         return H
@@ -144,10 +145,8 @@ def _solve_isolating(H: FloatArray, Q: FloatArray) -> FloatArray:
     guard then flags it) and its batch-mates their exact solution."""
     out: FloatArray = np.full(Q.shape, np.nan)
     for i in range(Q.shape[0]):  # rare path: only after some fish has already diverged
-        try:
+        with contextlib.suppress(np.linalg.LinAlgError):
             out[i] = np.linalg.solve(H[i], Q[i])
-        except np.linalg.LinAlgError:
-            pass
     return out
 
 

@@ -29,9 +29,9 @@ U128 = 2**128 - 1
 RNG_FIELDS = ("bit_generator", "state", "has_uint32", "uinteger")
 COMMON = ("name", "params", "iteration")
 FIELDS = {
-    "pso": COMMON + ("x", "v", "pbest_x", "pbest_f", "gbest_x", "gbest_f"),
-    "ga": COMMON + ("x", "elite_x", "elite_f", "best_x", "best_f"),
-    "hybrid": COMMON + ("stall", "ref_best", "ref_mean", "best_x", "best_f", "switches", "inner"),
+    "pso": (*COMMON, "x", "v", "pbest_x", "pbest_f", "gbest_x", "gbest_f"),
+    "ga": (*COMMON, "x", "elite_x", "elite_f", "best_x", "best_f"),
+    "hybrid": (*COMMON, "stall", "ref_best", "ref_mean", "best_x", "best_f", "switches", "inner"),
 }
 
 

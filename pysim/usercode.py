@@ -153,7 +153,7 @@ class UserFunction:
             try:
                 # fn: the student's callable (load checked callable()); the caller checks its result
                 return self.fn(*args)  # type: ignore[operator]
-            except (Exception, SystemExit) as e:  # noqa: BLE001 - the student's error, reported
+            except (Exception, SystemExit) as e:  # the student's error, reported
                 raise self.runtime_error(e) from None
 
     def runtime_error(self, e: BaseException) -> UserCodeError:
@@ -202,7 +202,7 @@ def load(code: str, entry: str, filename: str = CELL, field: str = "code") -> Us
     with output.capture():
         try:
             exec(compiled, namespace)
-        except (Exception, SystemExit) as e:  # noqa: BLE001 - the student's error, reported
+        except (Exception, SystemExit) as e:  # the student's error, reported
             raise top.runtime_error(e) from None
     fn = namespace.get(entry)
     allowed = f"Python that defines {spec['signature']}"

@@ -135,7 +135,7 @@ class UserDrive:
 
     def _rows(self, z: FloatArray, B: int) -> FloatArray:
         z = np.asarray(z, dtype=float)
-        out: FloatArray = z if B == self.n else np.repeat(z, B // self.n, axis=0)
+        out: FloatArray = z if self.n == B else np.repeat(z, B // self.n, axis=0)
         return out
 
     def _checked(self, value: object, shape: tuple[int, ...], seconds: float, fish: int | None) -> FloatArray:

@@ -54,7 +54,7 @@ def main() -> int:
                 e = 100.0 * (speed(k, n, wave) / ref - 1.0)
                 errs[n].append((abs(e), e, k, wave))
                 row.append(f"{e:+6.2f}%")
-            print(f"{k:7.0f} {str(wave):>18} {ref:8.3f} " + " ".join(row))
+            print(f"{k:7.0f} {wave!s:>18} {ref:8.3f} " + " ".join(row))
     for n in ns:
         worst = max(errs[n])
         print(

@@ -101,7 +101,7 @@ def layouts_by_groups() -> Json:
     extra = [g for g in genome.GROUPS if g != "network"]
     out = {}
     for mask in range(2 ** len(extra)):
-        groups = ("network",) + tuple(g for i, g in enumerate(extra) if mask >> i & 1)
+        groups = ("network", *(g for i, g in enumerate(extra) if mask >> i & 1))
         lay = camel_keys(genome.layout_json(groups))  # the protocol's names: startLo, allGroups
         out[",".join(lay["groups"])] = lay
     return out

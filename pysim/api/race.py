@@ -175,7 +175,7 @@ def race_trajectory(req: JsonValue) -> Json:
         r = run_simulation(model, fish, ctrl, np.full(len(idx), goal), record=True)
         t = _trajectory(model, fish, r, ctrl)
         T1, F, B, S = t["frames"], t["fish"], t["bodies"], t["springs"]
-        shaped = {k: t[k].reshape((T1, F) + shape(B, S)) for k, shape in _FRAME_SHAPES.items()}
+        shaped = {k: t[k].reshape((T1, F, *shape(B, S))) for k, shape in _FRAME_SHAPES.items()}
         for k, i in enumerate(idx):
             per = {name: a[:, k] for name, a in shaped.items()}
             per["goals"] = t["goals"].reshape(F, 2)[k]
@@ -184,7 +184,7 @@ def race_trajectory(req: JsonValue) -> Json:
     n = len(racers)
     dt = min(p[0] for p in parts.values())
     length = max(p[0] * (p[1] - 1) for p in parts.values())  # s: the longest trial
-    frames = int(round(length / dt)) + 1
+    frames = round(length / dt) + 1
     times = np.arange(frames) * dt
     offsets = lane_offsets(checks.model(None), goal, n)
     shift = np.array([[o.real, o.imag] for o in offsets])  # (n, 2) m

@@ -215,7 +215,7 @@ def _custom_fitness(cfg: RunConfig, path: str | None) -> CustomFitness | None:
 
 
 def _fmt_time(seconds: float) -> str:
-    s = int(round(seconds))
+    s = round(seconds)
     return f"{s // 3600}h{s // 60 % 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
 
 

@@ -96,7 +96,8 @@ def test_a_students_fitness_is_scored_alike_by_every_worker_of_the_pool():
     # and scores with the student's fitness, not SPEC §9's
     from pysim.starters import __file__ as starters
 
-    code = open(starters.replace("__init__.py", "fitness.py")).read()
+    with open(starters.replace("__init__.py", "fitness.py")) as fh:
+        code = fh.read()
     cfg = {**CFG, "iterations": 2, "fitnessCode": code}
     whole = api.evolution_start(cfg)["runId"]
     split = api.evolution_start(cfg)["runId"]

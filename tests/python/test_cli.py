@@ -83,7 +83,7 @@ def test_simulate_constant_z_table_and_no_water(tmp_path):
     ],
 )
 def test_every_bad_argument_gets_a_one_line_message_and_status_2(args, needle):
-    rc, out, err = run(*args)
+    rc, _out, err = run(*args)
     assert rc == 2
     assert needle in err
     assert "Traceback" not in err
@@ -135,8 +135,8 @@ def test_a_missing_subcommand_module_fails_loudly(monkeypatch):
 
     with monkeypatch.context() as m:
         m.setitem(sys.modules, "pysim.cli.figures", None)  # as if the file were gone
-        with pytest.raises(ModuleNotFoundError, match="pysim.cli.figures"):
+        with pytest.raises(ModuleNotFoundError, match=r"pysim\.cli\.figures"):
             cli.build_parser()
     monkeypatch.setattr(cli, "COMMAND_MODULES", (*cli.COMMAND_MODULES, "nosuch"))
-    with pytest.raises(ModuleNotFoundError, match="pysim.cli.nosuch"):
+    with pytest.raises(ModuleNotFoundError, match=r"pysim\.cli\.nosuch"):
         cli.build_parser()

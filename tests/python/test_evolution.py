@@ -163,7 +163,7 @@ def test_cli_evolve_writes_a_run_file_and_resumes(tmp_path, cheap_engine, capsys
     evolution.default_evaluate, saved = interrupted, evolution.default_evaluate
     part = tmp_path / "part.json"
     try:
-        assert cli(args[:-1] + [str(part)]) == 130
+        assert cli([*args[:-1], str(part)]) == 130
     finally:
         evolution.default_evaluate = saved
     assert "checkpoint written" in capsys.readouterr().err
@@ -195,7 +195,7 @@ BAD_ARGS = [
 
 @pytest.mark.parametrize("extra, message", BAD_ARGS, ids=[b[0][0] + b[0][1] for b in BAD_ARGS])
 def test_cli_bad_argument_names_the_flag(tmp_path, capsys, extra, message):
-    assert cli(["evolve", "--out", str(tmp_path / "x.json")] + extra) == 2
+    assert cli(["evolve", "--out", str(tmp_path / "x.json"), *extra]) == 2
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
     assert not (tmp_path / "x.json").exists()

@@ -131,10 +131,10 @@ def _paths(v, at=()):
     yield at
     if isinstance(v, dict):
         for k, x in v.items():
-            yield from _paths(x, at + (k,))
+            yield from _paths(x, (*at, k))
     elif isinstance(v, list):
         for i, x in enumerate(v):
-            yield from _paths(x, at + (i,))
+            yield from _paths(x, (*at, i))
 
 
 def _places(doc):
@@ -158,7 +158,7 @@ def _near(node):
     if isinstance(node, (int, float)):
         return st.sampled_from([node, -node, node + 1, node - 1, node * (1 + 1e-12), node / 2, 0])
     if isinstance(node, str):
-        return st.sampled_from(STRINGS[:17] + [node.upper(), node + " "])
+        return st.sampled_from([*STRINGS[:17], node.upper(), node + " "])
     if isinstance(node, list) and len(node) > 1:
         return st.permutations(node).map(list)
     return json_values
@@ -224,10 +224,7 @@ def _as_read(data, doc, deep):
     edit = data.draw(st.sampled_from(["none", "cut", "none", "flip"]), label="text edit")
     if edit != "none" and text:
         at = data.draw(st.integers(0, len(text) - 1), label="at")
-        if edit == "cut":
-            text = text[:at]
-        else:
-            text = text[:at] + data.draw(st.sampled_from('{}[]",:0-9eE.n\\ ')) + text[at + 1 :]
+        text = text[:at] if edit == "cut" else text[:at] + data.draw(st.sampled_from('{}[]",:0-9eE.n\\ ')) + text[at + 1 :]
     return files.parse_json(text)
 
 

@@ -27,7 +27,7 @@ def test_inertia_matches_a_fine_riemann_sum():
         dm = 1000.0 * h * w * (L / 200000)
         sc = (s * dm).sum() / dm.sum()
         assert I[i] == pytest.approx((dm * ((s - sc) ** 2 + w**2 / 12)).sum(), rel=1e-8)
-    assert I == pytest.approx([0.864, 21.9085, 4.9086, 0.48986, 0.040712, 0.15219], rel=1e-4)
+    assert I == pytest.approx([0.864, 21.9085, 4.9086, 0.48986, 0.040712, 0.15219], rel=1e-4)  # noqa: SIM300 - I: inertias, not a constant
 
 
 def test_exposed_frontal_area_is_the_fish_frontal_area():

@@ -33,7 +33,7 @@ def test_the_benchmark_networks_are_drawn_from_the_genome_start_ranges(monkeypat
     monkeypatch.setitem(genome.KINDS["gain"], "start", (2.0, 2.0))
     monkeypatch.setitem(genome.KINDS["w"], "start", (3.0, 4.0))
     net = random_net(50, seed=1)
-    assert 3.0 <= net.W1.min() and net.W2.max() <= 4.0
+    assert net.W1.min() >= 3.0 and net.W2.max() <= 4.0
     lo, hi = genome.KINDS["theta"]["start"]
     assert lo <= net.c1.min() and net.c2.max() <= hi
 

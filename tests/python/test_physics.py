@@ -16,7 +16,7 @@ Z_SMALL = np.array([0.25, -0.1, 0.2])  # bends the fish without reaching a joint
 
 
 def test_straight_fish_at_z0_stays_exactly_at_rest():
-    m, r = swim(drive=Constant(0.0))
+    _m, r = swim(drive=Constant(0.0))
     for k in ("X", "Xd", "th", "thd"):
         assert np.abs(r.record[k]).max() == 0.0
     assert r.record["depth"].max() == 0.0
@@ -73,7 +73,7 @@ def test_joint_limits_hold_within_a_degree_under_the_maximal_drive(freq):
     steps = 300
     t = np.arange(steps) / 60.0
     sq = np.sign(np.sin(2 * np.pi * freq * t))[:, None] * np.array([1.0, -1.0, 1.0])
-    m, r = swim(dict(k=20000), drive=Table(sq))
+    _m, r = swim(dict(k=20000), drive=Table(sq))
     assert 59.0 < max_joint_deg(r) < 61.0
     assert not r.bad.any()
 
@@ -108,7 +108,7 @@ def test_a_lone_coasting_fish_slows_as_the_quadratic_drag_law_says():
     v0 = 3.0
     r = simulate(m, f, Constant(0.0), 0, record=True, state=initial_state(m, 1).replace(Xd=np.array([v0 + 0j])))
     K = m.k_ax.sum()
-    assert K == pytest.approx(0.5 * 1000 * 0.2 * 0.40)
+    assert K == pytest.approx(0.5 * 1000 * 0.2 * 0.40)  # noqa: SIM300 - K: a drag constant of the model, not a literal
     t = np.arange(301) / 60.0
     v = r.record["Xd"][0]
     assert np.abs(v.imag).max() == 0.0 and np.abs(r.record["th"]).max() == 0.0
@@ -249,7 +249,7 @@ def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
         "DTc": m.DTc,
     }
     rng = np.random.default_rng(0)
-    sizes = list(range(2, 70)) + [97, 128, 200, 255, 256, 400, 512, 800, 1000, MAX_BATCH]
+    sizes = [*range(2, 70), 97, 128, 200, 255, 256, 400, 512, 800, 1000, MAX_BATCH]
     for name, W in mats.items():
         A = rng.normal(size=(MAX_BATCH, W.shape[0]))
         if np.iscomplexobj(W):

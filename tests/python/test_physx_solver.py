@@ -84,7 +84,7 @@ def released(k, solver, seconds=10.0):
     s = bent_state(m)
     e0 = top = energy(m, f, s)[0]
     with np.errstate(all="ignore"):
-        for _ in range(int(round(seconds / m.dt))):
+        for _ in range(round(seconds / m.dt)):
             s = step(m, f, s, np.zeros((1, 3)))
             e = energy(m, f, s)[0]
             if not np.isfinite(e):

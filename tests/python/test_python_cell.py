@@ -46,7 +46,7 @@ def test_obs_holds_the_network_inputs_and_named_fields():
     fn = load_drive(code)
     fn.fn.__globals__["seen"] = seen  # type: ignore[attr-defined]
     model = build_model()
-    fish, r, info = simulate_drive(model, fn, [1], steps=3)
+    _fish, r, _info = simulate_drive(model, fn, [1], steps=3)
     t0, obs = seen[0]
     assert t0 == 0.0 and seen[1][0] == pytest.approx(1 / 60)
     assert set(obs.keys()) == set(OBS_FIELDS)

@@ -89,5 +89,5 @@ def test_racers_with_other_time_steps_share_one_clock(three):
     assert t["frames"] == 301
     pose = t["pose"].reshape(301, 2, 6, 3)
     assert np.array_equal(pose[150:, 1], np.broadcast_to(pose[150, 1], pose[150:, 1].shape))  # held at its end
-    with pytest.raises(FieldError, match="race.racers"):
+    with pytest.raises(FieldError, match=r"race\.racers"):
         race_trajectory({"racers": three + three[:2]})

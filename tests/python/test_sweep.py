@@ -1,6 +1,7 @@
 """`python -m pysim sweep` on Dask: a killed worker loses nothing, a rerun skips complete
 run files and resumes partial ones, the summaries hold one row per run."""
 
+import contextlib
 import csv
 import json
 import os
@@ -77,10 +78,8 @@ def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path, cluster):
         assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
         partial = []
         for f in out.glob("exp*.json"):
-            try:
+            with contextlib.suppress(OSError, ValueError):  # being replaced right now
                 partial += [f] if 0 < json.loads(f.read_text())["iteration"] < 24 else []
-            except (OSError, ValueError):
-                pass  # being replaced right now
         if len(partial) >= 2:
             break
         time.sleep(0.05)
