@@ -7,9 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import genome
+from ..engine import genome
 from ..errors import FieldError, check_number
-from ..model import Model, build_model
+from ..engine.model import Model, build_model
 from ..arrays import FloatArray, IntArray, Json, JsonValue
 from collections.abc import Collection
 
@@ -53,7 +53,7 @@ def string(d: Json, key: str, default: str | None, allowed: Collection[str], whe
 
 
 def groups(value: JsonValue, field: str) -> tuple[str, ...]:
-    """Gene groups: a list of names from pysim.genome.GROUPS ('network' is always on).
+    """Gene groups: a list of names from pysim.engine.genome.GROUPS ('network' is always on).
     A string is refused: the page sends lists, and "network" must not be read as letters."""
     allowed = f"a list of gene groups from {list(genome.GROUPS)}"
     if not isinstance(value, (list, tuple)) or not all(isinstance(g, str) for g in value) or not set(value) <= set(genome.GROUPS):
@@ -97,7 +97,7 @@ _MODELS: dict[tuple[tuple[str, str], ...], Model] = {}
 
 
 def model(params: JsonValue) -> Model:
-    """The model for these parameter overrides (checked by pysim.params; a ParamError is a
+    """The model for these parameter overrides (checked by pysim.engine.params; a ParamError is a
     FieldError naming the parameter). Models are immutable: the last few are cached."""
     params = obj(params, "params")
     key = tuple(sorted((str(k), repr(v)) for k, v in params.items()))

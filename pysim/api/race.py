@@ -24,16 +24,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import genome
+from ..engine import genome
 from ..errors import FieldError
-from ..model import N_GOALS
-from ..rollout import controller_from_decoded, evaluate, fish_from_decoded
-from ..rollout import simulate as run_simulation
+from ..engine.model import N_GOALS
+from ..engine.rollout import controller_from_decoded, evaluate, fish_from_decoded
+from ..engine.rollout import simulate as run_simulation
 from . import checks
 from .files import MATCH_RTOL
 from .simulate import _trajectory
 from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
-from ..model import Model
+from ..engine.model import Model
 from collections.abc import Callable
 from typing import TypeAlias
 

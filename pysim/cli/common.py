@@ -7,7 +7,7 @@ import argparse
 import math
 
 from ..errors import FieldError, check_number
-from ..model import N_GOALS, Model
+from ..engine.model import N_GOALS, Model
 from collections.abc import Collection, Iterable, Mapping, Sequence
 from typing import NoReturn, TypeAlias
 
@@ -39,7 +39,7 @@ def add_env(p: argparse.ArgumentParser) -> None:
 
 def env_params(a: argparse.Namespace) -> dict[str, object]:
     """Model parameter overrides from the environment flags (checked by build_model)."""
-    from ..params import solver_params
+    from ..engine.params import solver_params
 
     out: dict[str, object] = {}
     if getattr(a, "solver", None):
@@ -61,7 +61,7 @@ def env_params(a: argparse.Namespace) -> dict[str, object]:
 def model_from_args(a: argparse.Namespace, base: Mapping[str, object] | None = None) -> Model:
     """The model for the environment flags (over `base` parameters, e.g. a genome file's);
     a bad parameter is a ParamError, a FieldError naming it."""
-    from ..model import build_model
+    from ..engine.model import build_model
 
     return build_model({**(base or {}), **env_params(a)})
 
@@ -102,7 +102,7 @@ def numbers(
 
 def read_code(path: str, flag: str) -> str:
     """The text of a student's code file (`--drive FILE`, `--fitness FILE`)."""
-    from ..usercode import check_text
+    from ..usercode.load import check_text
 
     try:
         with open(path, encoding="utf-8") as fh:

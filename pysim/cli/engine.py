@@ -9,9 +9,9 @@ import sys
 
 import numpy as np
 
-from ..drives import WAVE, Constant, Table, Wave, Z
+from ..engine.drives import WAVE, Constant, Table, Wave, Z
 from ..errors import FieldError
-from ..params import solvers_json
+from ..engine.params import solvers_json
 from .common import GOAL_HELP, Subparsers, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 from ..arrays import FloatArray
 
@@ -76,9 +76,9 @@ def add_commands(sub: Subparsers) -> None:
 
 
 def cmd_model(a: argparse.Namespace) -> int:
-    from ..fish import make_fish
-    from ..model import describe_model
-    from ..params import PARAMS
+    from ..engine.fish import make_fish
+    from ..engine.model import describe_model
+    from ..engine.params import PARAMS
 
     m = model_from_args(a)
     desc = describe_model(m)
@@ -168,15 +168,15 @@ def load_z_table(path: str) -> FloatArray:
 
 
 def cmd_simulate(a: argparse.Namespace) -> int:
-    from .. import trajectory
-    from ..filecheck import FileFormatError
-    from ..files import load_genome
-    from ..fish import make_fish
-    from ..rollout import simulate, simulate_genome
+    from ..engine import trajectory
+    from ..engine.fish import make_fish
+    from ..engine.rollout import simulate, simulate_genome
+    from ..results.filecheck import FileFormatError
+    from ..results.files import load_genome
 
     goal(a.goal)
     if a.genome is not None:
-        from .. import genome
+        from ..engine import genome
 
         try:
             g = load_genome(a.genome)
@@ -187,8 +187,8 @@ def cmd_simulate(a: argparse.Namespace) -> int:
         fish, r = run.fish, run.rollout
         meta = dict(source="genome", file=a.genome, groups=list(g["groups"]))
     elif a.drive is not None:
-        from ..userdrive import simulate_drive
-        from ..usercode import load_drive
+        from ..usercode.drive import simulate_drive
+        from ..usercode.load import load_drive
 
         model = model_from_args(a)
         fn = load_drive(read_code(a.drive, "--drive"), filename=a.drive, field="--drive")
@@ -249,7 +249,7 @@ def cmd_bench(a: argparse.Namespace) -> int:
 
 def bench_fitness(a: argparse.Namespace) -> int:
     """`bench --fitness FILE`: the slowdown of a student's fitness against SPEC §9's."""
-    from ..userfitness import bench
+    from ..usercode.fitness import bench
 
     in_range(a.population, "--population", 1, 1000)
     model = model_from_args(a)

@@ -15,25 +15,25 @@ import argparse
 
 import dataclasses
 import json
-from typing import Any, TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 import sys
 import time
 from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
 
-from .. import genome, trajectory
+from ..engine import genome, trajectory
 from ..errors import FieldError
-from ..evolution import INTEGER_FIELDS, ConfigError, Run, RunConfig
-from ..optim import REGISTRY
+from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
+from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, GOAL_HELP, Subparsers, goal, in_range, print_code_output, read_code
-
 from collections.abc import Callable, Iterable
 from ..arrays import Json
 
 if TYPE_CHECKING:  # imported where used: a command imports only what it runs
-    from ..parallel import EvaluationPool
-    from ..userfitness import CustomFitness
+    from ..evolution.parallel import EvaluationPool
+    from ..usercode.fitness import CustomFitness
+
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
 FLAG_OF = {
@@ -112,7 +112,7 @@ def add_commands(subparsers: Subparsers) -> None:
         type=int,
         default=1,
         metavar="N",
-        help="evaluation processes, one BLAS thread each (pysim/parallel.py); the "
+        help="evaluation processes, one BLAS thread each (pysim/evolution/parallel.py); the "
         "run is bit-identical for every N (default 1: in this process)",
     )
     p.set_defaults(func=cmd_evolve)
@@ -172,8 +172,8 @@ def _config_from_args(a: argparse.Namespace) -> RunConfig:
 
 
 def _load(path: str, flag: str, load: Callable[[str], Json]) -> Json:
-    """load(path) (pysim.files), its error as a FieldError on `flag`, message kept."""
-    from ..filecheck import FileFormatError
+    """load(path) (pysim.results.files), its error as a FieldError on `flag`, message kept."""
+    from ..results.filecheck import FileFormatError
 
     try:
         return load(path)
@@ -182,7 +182,7 @@ def _load(path: str, flag: str, load: Callable[[str], Json]) -> Json:
 
 
 def _resume_from_args(a: argparse.Namespace) -> Run:
-    from ..files import load_run
+    from ..results.files import load_run
 
     fixed = (
         [n for n in ("experiment", "evolve", "optimizer", "population", "seed", "fitness") if getattr(a, n) is not None]
@@ -209,7 +209,7 @@ def _custom_fitness(cfg: RunConfig, path: str | None) -> CustomFitness | None:
     """The student's fitness as the run's evaluate, its tracebacks naming the file."""
     if path is None:
         return None
-    from ..userfitness import CustomFitness
+    from ..usercode.fitness import CustomFitness
 
     return CustomFitness(cfg.fitness_code or "", filename=path, field="--fitness")
 
@@ -236,7 +236,7 @@ def _progress(rec: Json, started: float, done_at_start: int, tty: bool) -> None:
 
 
 def cmd_evolve(a: argparse.Namespace) -> int:
-    from ..files import save_run
+    from ..results.files import save_run
 
     if a.checkpoint_every < 0:
         raise FieldError("--checkpoint-every", "an integer >= 0", a.checkpoint_every)
@@ -306,7 +306,7 @@ def cmd_evolve(a: argparse.Namespace) -> int:
 
 def _pool(run: Run, workers: int) -> EvaluationPool | None:
     """With --workers N > 1: a pool of N evaluation processes as the run's evaluate."""
-    from ..parallel import MAX_WORKERS, EvaluationPool
+    from ..evolution.parallel import MAX_WORKERS, EvaluationPool
 
     in_range(workers, "--workers", 1, MAX_WORKERS)
     if workers == 1:
@@ -320,7 +320,7 @@ def _pool(run: Run, workers: int) -> EvaluationPool | None:
 
 
 def cmd_replay(a: argparse.Namespace) -> int:
-    from ..files import load_genome
+    from ..results.files import load_genome
 
     goal(a.goal)
     g = _load(a.file, "FILE", load_genome)
@@ -342,14 +342,14 @@ def replay(g: Json, goal: int) -> tuple[Json, float]:
     """Simulate a loaded genome (files.load_genome) towards one goal, recording.
 
     Returns (trajectory dict, that goal's fitness)."""
-    from ..model import build_model
-    from ..rollout import simulate_genome
+    from ..engine.model import build_model
+    from ..engine.rollout import simulate_genome
 
     model = build_model(g["model_params"])
     run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
     fitness = float(run.rollout.fitness[0])
     if g.get("fitness_code") is not None:  # the run's own fitness scored it: replay with it
-        from ..userfitness import CustomFitness
+        from ..usercode.fitness import CustomFitness
 
         custom = CustomFitness(g["fitness_code"], field="FILE config.fitness_code")
         fitness = float(custom.score_rollout(model, run.fish, run.rollout, np.array([goal]))[0])

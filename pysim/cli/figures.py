@@ -28,8 +28,8 @@ from typing import TYPE_CHECKING, TypeAlias
 from ..arrays import ArrayLike, ComplexArray, FloatArray, Json
 
 if TYPE_CHECKING:  # imported where used: the figures command imports the engine when it runs
-    from ..analysis import Replay
-    from ..model import Model
+    from ..engine.model import Model
+    from ..results.analysis import Replay
 
 # what compare_head draws of each genome: (label, its analyse() measures, its replay)
 Head: TypeAlias = "tuple[str, Json, Replay]"
@@ -67,8 +67,8 @@ def _pyplot() -> ModuleType | None:
 
 
 def cmd_figures(a: argparse.Namespace) -> int:
-    from ..filecheck import FileFormatError
-    from ..files import load_genome
+    from ..results.filecheck import FileFormatError
+    from ..results.files import load_genome
 
     if a.name is not None and len(a.files) != 1:
         raise FieldError(
@@ -105,7 +105,7 @@ def cmd_figures(a: argparse.Namespace) -> int:
 
 def make_figures(plt: ModuleType, g: Json, base: str, label: str, dpi: int, heads: list[Head] | None = None) -> list[str]:
     """Write BASE-path.png, BASE-joints.png, BASE-springs.png for one loaded genome."""
-    from .. import analysis
+    from ..results import analysis
 
     rep = analysis.replay(g)
     m = analysis.analyse(g, rep)
@@ -130,7 +130,7 @@ def _title(label: str, m: Json) -> str:
 
 
 def fig_path(plt: ModuleType, rep: Replay, m: Json, label: str, path: str, dpi: int) -> None:
-    from .. import analysis
+    from ..results import analysis
 
     tr, i = rep.traj, rep.goals.index(0)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.3, 1]})
@@ -201,8 +201,8 @@ def body_outlines(model: Model) -> ComplexArray:
 
 
 def fig_springs(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -> None:
-    from ..fish import attachment_offsets, make_fish
-    from ..model import BACK_BODY, FRONT_BODY
+    from ..engine.fish import attachment_offsets, make_fish
+    from ..engine.model import BACK_BODY, FRONT_BODY
 
     model = rep.model
     centre = model.D.sum(axis=1)
@@ -246,7 +246,7 @@ def fig_springs(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -
 
 
 def compare_head(plt: ModuleType, heads: list[Head], path: str, dpi: int) -> str:
-    from .. import analysis
+    from ..results import analysis
 
     fig, ax = plt.subplots(figsize=(8, 4))
     for label, m, rep in heads:

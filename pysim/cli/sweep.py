@@ -28,10 +28,10 @@ import sys
 import time
 import uuid
 
-from .. import genome
+from ..engine import genome
 from ..errors import FieldError
-from ..evolution import ConfigError, RunConfig
-from ..optim import REGISTRY
+from ..evolution.run import ConfigError, RunConfig
+from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, Subparsers, in_range
 
 from collections.abc import Collection, Iterable, Mapping, Sequence
@@ -40,6 +40,7 @@ from ..arrays import Json
 
 if TYPE_CHECKING:  # Dask distributed is the optional "sweep" extra, imported when a sweep runs
     from distributed import Client, LocalCluster
+
 
 SUMMARY = ("summary.csv", "summary.md")
 RESULT_COLUMNS = (
@@ -182,8 +183,8 @@ def grid(a: argparse.Namespace) -> list[Json]:
 def existing(points: Iterable[Json]) -> dict[str, int]:
     """Check the run files already in DIR against the grid: {name: iterations done};
     FieldError when one is malformed or was made with another configuration."""
-    from ..filecheck import FileFormatError
-    from ..files import load_run
+    from ..results.filecheck import FileFormatError
+    from ..results.files import load_run
 
     done: dict[str, int] = {}
     for p in points:
