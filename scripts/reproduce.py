@@ -32,9 +32,8 @@ import sys
 import time
 
 import results_md  # scripts/ is on sys.path: it holds this script
-
-from pysim.results import files
 from pysim.engine.params import ParamError, make_params
+from pysim.results import files
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 

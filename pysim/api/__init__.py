@@ -35,11 +35,13 @@ from collections.abc import Callable
 from typing import Literal
 
 from .. import __version__
+from ..arrays import Json, JsonValue
 from ..errors import FieldError, UserCodeError
 from .code import code_bench, code_check, code_drive
 from .describe import describe, layouts_by_groups
 from .exports import export_statistics, export_trajectory
 from .files import MATCH_RTOL, file_check, genome_analyse, genome_file
+from .race import race_score, race_trajectory
 from .runs import (
     evaluate_genomes,
     evolution_ask,
@@ -52,9 +54,7 @@ from .runs import (
     evolution_stop,
     evolution_tell,
 )
-from .race import race_score, race_trajectory
 from .simulate import MAX_STEPS, bench_iteration, simulate
-from ..arrays import Json, JsonValue
 
 VERSION = __version__  # read by the worker at boot
 

@@ -5,13 +5,14 @@ pysim.errors.FieldError naming the field by its protocol path ("config.populatio
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 import numpy as np
 
-from ..engine import genome
-from ..errors import FieldError, check_number
-from ..engine.model import Model, build_model
 from ..arrays import FloatArray, IntArray, Json, JsonValue
-from collections.abc import Collection
+from ..engine import genome
+from ..engine.model import Model, build_model
+from ..errors import FieldError, check_number
 
 
 def obj(x: JsonValue, field: str) -> Json:

@@ -9,15 +9,15 @@ from __future__ import annotations
 
 import ast
 
-from ..errors import UserCodeError
+from ..arrays import Json, JsonValue
 from ..engine.model import N_GOALS
+from ..errors import UserCodeError
 from ..usercode.drive import simulate_drive
 from ..usercode.fitness import bench as bench_fitness
 from ..usercode.load import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, check_text, compile_code, load_drive
 from . import checks
 from .codeinfo import code_info
 from .simulate import MAX_STEPS, _trajectory
-from ..arrays import Json, JsonValue
 
 MAX_BENCH_POPULATION = 50
 

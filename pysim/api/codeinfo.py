@@ -3,11 +3,11 @@ the limits, the entry points with their starters, and the fields of obs and trac
 
 from __future__ import annotations
 
+from ..arrays import Json
 from ..usercode import starters
 from ..usercode.drive import OBS_FIELDS
 from ..usercode.fitness import TRACE_FIELDS
 from ..usercode.load import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, MAX_OUTPUT_CHARS
-from ..arrays import Json
 
 
 def _fields(table: Json) -> list[Json]:

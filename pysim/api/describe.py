@@ -6,19 +6,19 @@ from __future__ import annotations
 import numpy as np
 
 from .. import __version__
+from ..arrays import Json, JsonValue
 from ..engine import genome, trajectory
 from ..engine.drives import WAVE, Z
 from ..engine.fish import make_fish
 from ..engine.model import FRONT_BODY, describe_model
 from ..engine.network import N_HIDDEN, N_OUT
-from ..evolution.optim import params_json as optim_params_json
 from ..engine.params import Param, params_json, solvers_json
 from ..engine.physics import unit
 from ..engine.state import initial_state
+from ..evolution.optim import params_json as optim_params_json
 from . import checks
 from .codeinfo import code_info
 from .names import camel_keys
-from ..arrays import Json, JsonValue
 
 # the protocol's name of each wave setting (camelCase across the boundary)
 WAVE_NAMES = {"amplitude": "amplitude", "frequency": "frequency", "phase_lag": "phaseLag"}

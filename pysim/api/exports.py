@@ -7,13 +7,14 @@ name for it, the column names and the number of data rows.
 
 from __future__ import annotations
 
-from ..results import export, files
-from ..errors import FieldError
+from collections.abc import Sequence
+
+from ..arrays import Json, JsonValue
 from ..engine.model import N_GOALS
 from ..engine.params import make_params
+from ..errors import FieldError
+from ..results import export, files
 from . import checks
-from ..arrays import Json, JsonValue
-from collections.abc import Sequence
 
 MAX_SOURCE = 200  # characters of the source named in the header line
 

@@ -8,15 +8,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..results import analysis, claims, files
+from ..arrays import Json, JsonValue
 from ..engine import genome
-from ..errors import FieldError
-from ..usercode.load import MAX_CODE_CHARS
 from ..engine.params import make_params
+from ..errors import FieldError
+from ..results import analysis, claims, files
+from ..usercode.load import MAX_CODE_CHARS
 from . import checks
 from .names import camel
 from .runs import _overrides, experiment_of, run_summary
-from ..arrays import Json, JsonValue
 
 # How close a re-simulation must come to a stored fitness to "match". Measured on the
 # experiment-1 gallery genome (300 steps, 4 goals): CPython and Pyodide under Node agree

@@ -22,20 +22,20 @@ Request: {racers: [...], goal: race goal index (default 0)}.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TypeAlias
+
 import numpy as np
 
+from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
 from ..engine import genome
-from ..errors import FieldError
-from ..engine.model import N_GOALS
+from ..engine.model import N_GOALS, Model
 from ..engine.rollout import controller_from_decoded, evaluate, fish_from_decoded
 from ..engine.rollout import simulate as run_simulation
+from ..errors import FieldError
 from . import checks
 from .files import MATCH_RTOL
 from .simulate import _trajectory
-from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
-from ..engine.model import Model
-from collections.abc import Callable
-from typing import TypeAlias
 
 # a checked racer: (layout, genome (n,), model, claimed fitness or None)
 Racer: TypeAlias = tuple[genome.Layout, FloatArray, Model, float | None]

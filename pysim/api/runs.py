@@ -17,17 +17,17 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..results import files
+from ..arrays import FloatArray, Json, JsonValue
 from ..engine import genome
-from ..errors import FieldError, UserCodeError
-from ..evolution.run import ConfigError, Run, RunConfig, decode, evaluator
 from ..engine.model import N_GOALS
-from ..usercode.load import compile_code
 from ..engine.params import PARAMS
 from ..engine.rollout import Evaluation
+from ..errors import FieldError, UserCodeError
+from ..evolution.run import ConfigError, Run, RunConfig, decode, evaluator
+from ..results import files
+from ..usercode.load import compile_code
 from . import checks
 from .names import camel_keys
-from ..arrays import FloatArray, Json, JsonValue
 
 if TYPE_CHECKING:
     from ..evolution.optim import GA, PSO, Hybrid

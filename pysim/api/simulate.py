@@ -9,19 +9,19 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from numpy.typing import NDArray
 
+from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
 from ..engine import genome, trajectory
-from ..engine.drives import WAVE, Z, Constant, Network, Table, Wave
+from ..engine.drives import WAVE, Constant, Network, Table, Wave, Z
 from ..engine.fish import Fish, make_fish
 from ..engine.model import GOALS, N_GOALS, N_PAIRS, Model
 from ..engine.network import Net, forward_layers
 from ..engine.rollout import Rollout, evaluate, simulate_genome
 from ..engine.rollout import simulate as run_simulation
+from ..errors import FieldError
 from . import checks
 from .describe import WAVE_NAMES
-from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
-from numpy.typing import NDArray
-from ..errors import FieldError
 
 MAX_STEPS = 3600  # 60 s of 1/60 s steps: the page plays trajectories, not long runs
 DRIVE_KINDS = ("wave", "constant", "table")

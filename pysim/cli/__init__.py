@@ -21,11 +21,11 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+from collections.abc import Sequence
 
 from .. import __version__
 from ..errors import FieldError, UserCodeError
 from .common import EXIT_CODE, EXIT_USAGE, Parser, print_code_output
-from collections.abc import Sequence
 
 # The modules that add subcommands (each has add_commands(subparsers)). Imported without
 # a fallback: a missing module is an error, never a silently missing subcommand.

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import argparse
 import math
-
-from ..errors import FieldError, check_number
-from ..engine.model import N_GOALS, Model
 from collections.abc import Collection, Iterable, Mapping, Sequence
 from typing import NoReturn, TypeAlias
+
+from ..engine.model import N_GOALS, Model
+from ..errors import FieldError, check_number
 
 EXIT_USAGE = 2
 EXIT_CODE = 1  # the student's code (--drive, --fitness) failed

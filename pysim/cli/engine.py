@@ -3,17 +3,16 @@
 from __future__ import annotations
 
 import argparse
-
 import json
 import sys
 
 import numpy as np
 
-from ..engine.drives import WAVE, Constant, Table, Wave, Z
-from ..errors import FieldError
-from ..engine.params import solvers_json
-from .common import GOAL_HELP, Subparsers, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 from ..arrays import FloatArray
+from ..engine.drives import WAVE, Constant, Table, Wave, Z
+from ..engine.params import solvers_json
+from ..errors import FieldError
+from .common import GOAL_HELP, Subparsers, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
 

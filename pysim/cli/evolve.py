@@ -12,23 +12,22 @@ arguments or files: one line naming the field and the allowed values, exit statu
 from __future__ import annotations
 
 import argparse
-
 import dataclasses
 import json
-from typing import TYPE_CHECKING, Any
 import sys
 import time
+from collections.abc import Callable, Iterable
 from concurrent.futures.process import BrokenProcessPool
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..arrays import Json
 from ..engine import genome, trajectory
 from ..errors import FieldError
-from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
 from ..evolution.optim import REGISTRY
+from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
 from .common import EXIT_INTERRUPTED, GOAL_HELP, Subparsers, goal, in_range, print_code_output, read_code
-from collections.abc import Callable, Iterable
-from ..arrays import Json
 
 if TYPE_CHECKING:  # imported where used: a command imports only what it runs
     from ..evolution.parallel import EvaluationPool

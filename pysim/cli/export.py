@@ -10,7 +10,6 @@ columns and units: docs/csv.md (defined in pysim/results/export.py).
 from __future__ import annotations
 
 import argparse
-
 import os
 import sys
 

@@ -15,17 +15,16 @@ pysim itself and the web app never import it.
 from __future__ import annotations
 
 import argparse
-
 import os
 import sys
+from types import ModuleType
+from typing import TYPE_CHECKING, TypeAlias
 
 import numpy as np
 
+from ..arrays import ArrayLike, ComplexArray, FloatArray, Json
 from ..errors import FieldError
 from .common import Subparsers, in_range
-from types import ModuleType
-from typing import TYPE_CHECKING, TypeAlias
-from ..arrays import ArrayLike, ComplexArray, FloatArray, Json
 
 if TYPE_CHECKING:  # imported where used: the figures command imports the engine when it runs
     from ..engine.model import Model

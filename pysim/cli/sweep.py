@@ -19,7 +19,6 @@ per run (rewritten as runs finish). Dask is the optional extra "sweep":
 from __future__ import annotations
 
 import argparse
-
 import csv
 import itertools
 import json
@@ -27,16 +26,15 @@ import os
 import sys
 import time
 import uuid
-
-from ..engine import genome
-from ..errors import FieldError
-from ..evolution.run import ConfigError, RunConfig
-from ..evolution.optim import REGISTRY
-from .common import EXIT_INTERRUPTED, Subparsers, in_range
-
 from collections.abc import Collection, Iterable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
+
 from ..arrays import Json
+from ..engine import genome
+from ..errors import FieldError
+from ..evolution.optim import REGISTRY
+from ..evolution.run import ConfigError, RunConfig
+from .common import EXIT_INTERRUPTED, Subparsers, in_range
 
 if TYPE_CHECKING:  # Dask distributed is the optional "sweep" extra, imported when a sweep runs
     from distributed import Client, LocalCluster

@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import os
 import socket
-
-from ..engine.model import N_PAIRS
 from typing import TYPE_CHECKING
+
 from ..arrays import Json
+from ..engine.model import N_PAIRS
 
 if TYPE_CHECKING:  # a sweep task imports the engine when it runs
     from ..evolution.run import Run
@@ -23,8 +23,8 @@ if TYPE_CHECKING:  # a sweep task imports the engine when it runs
 def run_point(point: Json) -> Json:
     """point: {"path", "config" (RunConfig.to_dict()), "checkpoint_every", "columns"
     (the row's parameter columns)}. Returns the summary row (see SUMMARY_COLUMNS)."""
-    from ..results import files
     from ..evolution.run import Run, RunConfig
+    from ..results import files
 
     path, cfg = point["path"], dict(point["config"])
     status = "ran"

@@ -11,9 +11,9 @@ from typing import Protocol
 
 import numpy as np
 
+from ..arrays import ArrayLike, FloatArray
 from .network import Net, forward
 from .params import Param
-from ..arrays import ArrayLike, FloatArray
 
 # The prescribed drives' settings, defined once (the API's describe and the CLI's --z and
 # --wave read them). z's range (−1, 1) is the paper's; the wave is our teaching tool (the

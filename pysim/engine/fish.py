@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .model import BACK_BODY, FRONT_BODY, N_PAIRS, Model
 from ..arrays import ArrayLike, ComplexArray, FloatArray
+from .model import BACK_BODY, FRONT_BODY, N_PAIRS, Model
 
 SPAN = 4  # bodies a spring spans (front body, two between, back body)
 SPRING_FRONT = np.concatenate((FRONT_BODY, FRONT_BODY))  # (6,)

@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import BoolArray, ComplexArray, FloatArray
 from .fish import Fish
-from .model import N, Model
+from .model import Model, N
 from .physics import unit
 from .state import State
-from ..arrays import BoolArray, ComplexArray, FloatArray
 
 
 def points_matrix(model: Model) -> ComplexArray:

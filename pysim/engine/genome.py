@@ -10,18 +10,18 @@ know about a gene (name, bounds, start range, unit, group, neuron block) is here
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
 from functools import cached_property
 from typing import Any
 
 import numpy as np
 
+from ..arrays import ArrayLike, BoolArray, FloatArray, IntArray, Json
 from ..errors import FieldError, short_repr
 from .model import N_PAIRS
 from .network import N_HIDDEN, N_IN, N_OUT
 from .params import PARAMS
-from ..arrays import ArrayLike, BoolArray, FloatArray, IntArray, Json
-from collections.abc import Mapping
 
 ENDS = ("f", "b")  # attachment ends: front body, back body
 

@@ -8,8 +8,9 @@ which is exact for these polynomials (degree <= 4).
 
 from __future__ import annotations
 
-import numpy as np
 from collections.abc import Callable
+
+import numpy as np
 
 from ..arrays import FloatArray
 

@@ -14,14 +14,14 @@ Depth (heave) is a separate coordinate carrying gravity, buoyancy and its own dr
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..arrays import ComplexArray, FloatArray, Json
 from . import geometry as geo
 from .params import make_params
-from ..arrays import ComplexArray, FloatArray, Json
-from collections.abc import Mapping
 
 N = geo.N_BODIES  # 6 bodies
 N_JOINTS = N - 1

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
 from ..arrays import ArrayLike, FloatArray
 
 N_IN, N_HIDDEN, N_OUT = 10, 8, 3

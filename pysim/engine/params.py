@@ -8,11 +8,11 @@ The web page and the CLI read this table instead of repeating it.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
+from typing import Any
 
 from ..errors import FieldError
-from typing import Any
-from collections.abc import Mapping
 
 
 @dataclass(frozen=True)

@@ -25,13 +25,14 @@ and 3 µs in Pyodide, whatever the batch size.
 
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 
-from .fish import Fish, spring_kinematics
-from .model import N, Model
-from .state import State
 from ..arrays import AnyArray, BoolArray, ComplexArray, FloatArray
-import contextlib
+from .fish import Fish, spring_kinematics
+from .model import Model, N
+from .state import State
 
 
 def natural_lengths(model: Model, fish: Fish, z: FloatArray) -> FloatArray:

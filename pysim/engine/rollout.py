@@ -6,11 +6,13 @@ genomes on the 4 goals as one batch of 4P fish (fish index = goal * P + genome).
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, TypeVar
 
 import numpy as np
 
+from ..arrays import AnyArray, ArrayLike, BoolArray, FloatArray, IntArray
 from . import fitness as fit
 from . import genome
 from .drives import Controller, Network
@@ -19,8 +21,6 @@ from .model import GOALS, Model
 from .network import make_net
 from .physics import guard, heave, step
 from .state import State, initial_state
-from ..arrays import AnyArray, ArrayLike, BoolArray, FloatArray, IntArray
-from collections.abc import Iterable, Sequence
 
 MAX_BATCH = 1024  # fish per simulated batch in `evaluate`: OpenBLAS splits larger products
 # across threads, and then a fish's bits could depend on its batch (measured:

@@ -6,8 +6,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .model import N, Model
 from ..arrays import AnyArray, BoolArray, ComplexArray, FloatArray
+from .model import Model, N
 
 
 @dataclass(frozen=True, eq=False)

@@ -7,17 +7,17 @@ fish; `to_json` writes one fish as the documented JSON trajectory
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
 from .. import __version__
+from ..arrays import AnyArray, ArrayLike, ComplexArray, FloatArray, Json
 from .fish import Fish, attachment_offsets, spring_kinematics
 from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
-from ..arrays import AnyArray, ArrayLike, ComplexArray, FloatArray, Json
 from .rollout import Rollout
-from collections.abc import Mapping
 
 SCHEMA = "pysim.engine.trajectory/1"
 _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)  # (6, 2)

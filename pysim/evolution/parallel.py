@@ -21,16 +21,16 @@ from __future__ import annotations
 import multiprocessing
 import signal
 import time
-from concurrent.futures import ProcessPoolExecutor
 from collections.abc import Mapping
+from concurrent.futures import ProcessPoolExecutor
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import FieldError
+from ..arrays import BoolArray, FloatArray, IntArray
 from ..engine.genome import Decoded
 from ..engine.model import Model
-from ..arrays import BoolArray, FloatArray, IntArray
+from ..errors import FieldError
 
 if TYPE_CHECKING:  # imported where used: a pool process imports the engine in its initializer
     from ..engine.rollout import Evaluation

@@ -15,19 +15,19 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from typing import TYPE_CHECKING, Any
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..engine import genome
-from .optim import GAParams, HybridParams, PSOParams, REGISTRY, from_state, make_params
-from ..errors import FieldError
-from ..engine.model import N_GOALS, Model
-from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
-from ..engine.params import make_params as make_model_params
-from collections.abc import Callable, Iterator
 from ..arrays import ArrayLike, FloatArray, Json
+from ..engine import genome
+from ..engine.model import N_GOALS, Model
+from ..engine.params import make_params as make_model_params
+from ..errors import FieldError
+from .optim import REGISTRY, GAParams, HybridParams, PSOParams, from_state, make_params
+from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
 
 if TYPE_CHECKING:  # imported where used (a stand-in evaluate may not need the rollout)
     from ..engine.rollout import Evaluation

@@ -15,19 +15,19 @@ move, the trial is shorter than the window) is None.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from ..arrays import AnyArray, ArrayLike, BoolArray, ComplexArray, FloatArray, Json
 from ..engine import genome as gen
+from ..engine.fish import Fish
 from ..engine.model import GOALS, Model, build_model
 from ..engine.params import solver_name
 from ..engine.rollout import Rollout, simulate_genome
 from ..engine.trajectory import derive
-from ..arrays import AnyArray, ArrayLike, BoolArray, ComplexArray, FloatArray, Json
-from collections.abc import Iterable
-from ..engine.fish import Fish
 
 AMPLITUDE_FROM = 1.0  # s: lateral amplitudes skip the start-up (first second)
 WAVE_WINDOW = (2.0, 5.0)  # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)

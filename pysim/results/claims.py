@@ -20,12 +20,12 @@ from __future__ import annotations
 
 import math
 import statistics
-from dataclasses import dataclass
 from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from typing import TypeAlias
 
-from ..engine.params import SOLVERS
 from ..arrays import Json
+from ..engine.params import SOLVERS
 
 Verdict: TypeAlias = tuple[bool | None, str]  # (holds, or None when not measurable; the evidence)
 

@@ -17,13 +17,13 @@ is a value the source did not record.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
 from .. import __version__
-from ..engine.model import N_GOALS
-from typing import Any
 from ..arrays import Json
+from ..engine.model import N_GOALS
 
 SCHEMA = "csv-1"
 

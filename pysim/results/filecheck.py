@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable, Collection, Iterable, Sequence
+from typing import Any, TypeVar
 
 import numpy as np
 
-from ..errors import FieldError, short_repr
-from typing import Any, TypeVar
-from collections.abc import Callable, Collection, Iterable, Sequence
 from ..arrays import ArrayLike, FloatArray, Json, JsonValue
+from ..errors import FieldError, short_repr
 
 # An integer in a file never needs more bits than this (the RNG's 128-bit state is the
 # largest); a longer one is refused before Python converts or compares it.

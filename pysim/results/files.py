@@ -14,21 +14,21 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, TypeAlias, TypeVar
 
 import numpy as np
 
 from .. import __version__
-from ..engine import genome
-from . import filecheck as fc
-from ..errors import FieldError, short_repr
-from ..engine.model import N_GOALS
-from ..evolution.run import PHASES, Run, RunConfig
-from .filecheck import FileFormatError
-from ..engine.params import make_params as make_model_params
-from .statecheck import optimizer_state
-from typing import TYPE_CHECKING, TypeAlias, TypeVar
-from collections.abc import Callable, Mapping
 from ..arrays import ArrayLike, FloatArray, Json, JsonValue
+from ..engine import genome
+from ..engine.model import N_GOALS
+from ..engine.params import make_params as make_model_params
+from ..errors import FieldError, short_repr
+from ..evolution.run import PHASES, Run, RunConfig
+from . import filecheck as fc
+from .filecheck import FileFormatError
+from .statecheck import optimizer_state
 
 if TYPE_CHECKING:
     from ..engine.model import Model

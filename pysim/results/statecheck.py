@@ -12,18 +12,18 @@ resumes without an exception.
 
 from __future__ import annotations
 
-from . import filecheck as fc
+from typing import TYPE_CHECKING, Any
+
+from ..arrays import JsonValue
 from ..errors import short_repr
-from .filecheck import FileFormatError
 from ..evolution.optim import make_params
 from ..evolution.optim.base import params_dict
-from typing import TYPE_CHECKING, Any
-from ..arrays import JsonValue
+from . import filecheck as fc
+from .filecheck import FileFormatError
 
 if TYPE_CHECKING:  # the run imports this module to check its files
     from ..evolution.run import RunConfig
 from ..engine.genome import Layout
-
 
 PHASE_OF = {"pso": "PSO", "ga": "GA"}
 U128 = 2**128 - 1

@@ -13,19 +13,19 @@ from __future__ import annotations
 import platform
 import sys
 import time
+from collections.abc import Callable, Iterable
 
 import numpy as np
 
 from .. import __version__
-from .counting import Counted, counted
+from ..arrays import FloatArray, Json
 from ..engine.drives import Network
 from ..engine.fish import make_fish
 from ..engine.model import Model
 from ..engine.network import Net, forward
 from ..engine.physics import step
 from ..engine.rollout import simulate
-from collections.abc import Callable, Iterable
-from ..arrays import FloatArray, Json
+from .counting import Counted, counted
 
 PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 

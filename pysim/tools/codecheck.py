@@ -7,8 +7,8 @@ from __future__ import annotations
 import json
 
 from .. import api
-from ..usercode import starters
 from ..arrays import Json
+from ..usercode import starters
 
 
 def run() -> Json:

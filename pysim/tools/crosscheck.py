@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import Json
 from ..engine import genome
 from ..engine.drives import Wave
 from ..engine.fish import make_fish
 from ..engine.model import build_model
 from ..engine.rollout import evaluate, simulate
-from ..arrays import Json
 
 
 def run(steps: int = 120) -> Json:

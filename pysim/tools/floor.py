@@ -16,13 +16,14 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
+
 from ..arrays import FloatArray, Json
 from ..engine.model import Model
 from ..engine.state import State
-from collections.abc import Callable
-from typing import Any
 
 CALLS_PER_SUBSTEP = 48  # what 250 calls per step leave a sub-step at 4 sub-steps (network, fitness: ~46)
 
@@ -51,12 +52,12 @@ def eliminate(A: FloatArray) -> FloatArray:
 def measure(model: Model | None = None, batch: int = 200, target: float | None = None, repeat: int = 7) -> Json:
     """The floor's numbers (µs) for `model` (default: the default model); target
     fish-steps/s defaults to the issue's: 300 000 in CPython, 100 000 in Pyodide."""
-    from .bench import random_net
     from ..engine.drives import Network
     from ..engine.fish import make_fish
     from ..engine.model import build_model
     from ..engine.physics import step
     from ..engine.rollout import simulate
+    from .bench import random_net
 
     pyodide = sys.platform == "emscripten"
     target = float(target or (100000.0 if pyodide else 300000.0))

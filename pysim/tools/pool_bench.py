@@ -17,15 +17,15 @@ import time
 
 import numpy as np
 
-from ..engine.model import Model
 from ..arrays import Json
+from ..engine.model import Model
 
 
 def measure(model: Model, workers: int = 2, repeat: int = 3) -> Json:
     from threadpoolctl import threadpool_limits
 
-    from ..evolution.run import Run, RunConfig
     from ..evolution.parallel import EvaluationPool, blas_threads
+    from ..evolution.run import Run, RunConfig
 
     cfg = RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params))
     default, single, pooled = (Run(cfg, model=model) for _ in range(3))

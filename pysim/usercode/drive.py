@@ -16,15 +16,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import ArrayLike, FloatArray, IntArray, Json
 from ..engine.drives import Z
-from ..errors import UserCodeError
 from ..engine.fish import Fish, make_fish
 from ..engine.model import N_PAIRS, Model
 from ..engine.physics import unit
 from ..engine.rollout import Rollout, simulate
-from .load import Fields, Output, UserFunction
-from ..arrays import ArrayLike, FloatArray, IntArray, Json
 from ..engine.state import State
+from ..errors import UserCodeError
+from .load import Fields, Output, UserFunction
 
 # name -> (shape per fish, unit, meaning): the one list of what `obs` holds
 OBS_FIELDS = {

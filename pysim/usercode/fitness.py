@@ -19,11 +19,14 @@ or a link that carries code does not run it by being opened).
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
+from ..arrays import ArrayLike, BoolArray, ComplexArray, FloatArray, Json
 from ..engine import genome, trajectory
-from ..errors import UserCodeError
+from ..engine.fish import Fish
 from ..engine.model import GOALS, Model
 from ..engine.rollout import (
     MAX_BATCH,
@@ -35,11 +38,8 @@ from ..engine.rollout import (
     per_genome,
     simulate,
 )
+from ..errors import UserCodeError
 from .load import CELL, Fields, UserFunction, load_fitness
-from ..arrays import ArrayLike, BoolArray, ComplexArray, FloatArray, Json
-from collections.abc import Sequence
-from typing import Any
-from ..engine.fish import Fish
 
 # name -> (shape per fish, unit, meaning); T control steps, T + 1 samples from t = 0
 TRACE_FIELDS = {

@@ -22,16 +22,16 @@ import inspect
 import io
 import linecache
 import traceback
+from collections.abc import Iterator, KeysView, Mapping
 from dataclasses import dataclass
+from types import CodeType
 from typing import Any
 
 import numpy as np
-
-from ..errors import FieldError, UserCodeError
-from collections.abc import Iterator, KeysView, Mapping
-from types import CodeType
 from numpy.typing import DTypeLike
+
 from ..arrays import AnyArray
+from ..errors import FieldError, UserCodeError
 
 CELL = "<cell>"  # the file name of code that came as a string (the page's cell)
 # Limits (describe's `code`): what pysim accepts at all, what a share link carries

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from pysim.results import analysis
 from pysim.engine import genome
 from pysim.engine.model import build_model
 from pysim.engine.rollout import evaluate
+from pysim.results import analysis
 
 T = np.arange(301) / 60.0  # a 5 s trial sampled at 60 Hz, as the engine's
 

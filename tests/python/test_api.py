@@ -118,6 +118,7 @@ def test_rest_spring_ends_match_the_first_frame_of_a_trajectory():
 def test_simulate_carries_lengths_angles_inputs_and_activations():
     """The notebook's extra arrays: drives get no activations, a genome gets the network's."""
     import numpy as np
+
     from pysim import api
     from pysim.engine import genome
 

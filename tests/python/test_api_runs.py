@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from pysim import api
-from pysim.results import claims
 from pysim.engine import genome
 from pysim.errors import FieldError
+from pysim.results import claims
 
 CFG = {
     "optimiser": "hybrid",

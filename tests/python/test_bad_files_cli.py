@@ -7,9 +7,8 @@ import pathlib
 import subprocess
 import sys
 
-from pysim.results import files
 from pysim.evolution.run import Run, RunConfig
-
+from pysim.results import files
 from test_evolution import stand_in
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]

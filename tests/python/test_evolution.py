@@ -108,9 +108,9 @@ def test_a_30_iteration_fish_run_raises_the_best_fitness():
 
 # --- command line: evolve / replay ----------------------------------------------------
 
-from pysim.evolution import run as evolution  # noqa: E402
 from pysim.cli import evolve as cli_evolve  # noqa: E402
 from pysim.cli import main  # noqa: E402
+from pysim.evolution import run as evolution  # noqa: E402
 
 
 def cli(argv):

@@ -8,8 +8,8 @@ import sys
 import numpy as np
 import pytest
 
-from pysim.results import files
 from pysim.engine import genome
+from pysim.results import files
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 

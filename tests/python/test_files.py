@@ -7,11 +7,10 @@ import numpy as np
 import pytest
 
 from pysim import __version__
-from pysim.results import files
 from pysim.engine import genome
 from pysim.evolution.run import Run, RunConfig
+from pysim.results import files
 from pysim.results.files import FileFormatError
-
 from test_evolution import stand_in
 
 

@@ -31,11 +31,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from pysim.results import files
 from pysim.engine import genome
 from pysim.errors import FieldError
 from pysim.evolution.run import Run, RunConfig
-
+from pysim.results import files
 from test_evolution import stand_in
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]

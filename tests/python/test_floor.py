@@ -4,8 +4,8 @@ Its timings are printed by the command, never asserted."""
 import numpy as np
 import pytest
 
-from pysim.tools import floor
 from pysim.engine.model import build_model
+from pysim.tools import floor
 
 
 def test_the_vectorised_elimination_solves_like_lapack():

@@ -2,12 +2,11 @@
 
 import dataclasses
 
-
 from pysim import api
 from pysim.engine import drives, genome, model, network
+from pysim.engine.params import PARAMS
 from pysim.evolution.optim import PARAMS as OPT_PARAMS
 from pysim.evolution.optim import SOURCES
-from pysim.engine.params import PARAMS
 from pysim.tools.bench import random_net
 
 

@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from pysim.errors import FieldError
 from pysim.engine.genome import EXPERIMENTS, layout
+from pysim.errors import FieldError
 from pysim.evolution.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_params
 
 

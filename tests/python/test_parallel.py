@@ -11,8 +11,8 @@ import pytest
 
 from pysim.engine import genome
 from pysim.engine.model import build_model
-from pysim.evolution.parallel import EvaluationPool, chunks
 from pysim.engine.rollout import evaluate
+from pysim.evolution.parallel import EvaluationPool, chunks
 
 ROOT = Path(__file__).resolve().parents[2]
 

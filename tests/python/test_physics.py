@@ -3,8 +3,8 @@ batching and the divergence guard. Every test asserts numbers."""
 
 import numpy as np
 import pytest
-from helpers import max_joint_deg, swim
 
+from helpers import max_joint_deg, swim
 from pysim.engine.drives import Constant, Network, Table, Wave
 from pysim.engine.fish import make_fish
 from pysim.engine.model import build_model

@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 
 from pysim.tools import codecheck
-
 from test_pyodide import READY
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -7,12 +7,12 @@ import numpy as np
 import pytest
 
 from pysim import api
-from pysim.results import files
-from pysim.usercode import starters
-from pysim.errors import FieldError, UserCodeError
-from pysim.evolution.run import Run, RunConfig
 from pysim.engine.model import build_model
 from pysim.engine.rollout import evaluate
+from pysim.errors import FieldError, UserCodeError
+from pysim.evolution.run import Run, RunConfig
+from pysim.results import files
+from pysim.usercode import starters
 from pysim.usercode.drive import OBS_FIELDS, simulate_drive
 from pysim.usercode.fitness import TRACE_FIELDS, CustomFitness
 from pysim.usercode.load import MAX_LINK_CODE_CHARS, load_drive, load_fitness
@@ -317,8 +317,8 @@ def test_a_genome_evolved_with_a_students_fitness_is_marked_in_its_file():
     # genome_file with fitnessCode writes custom_fitness and the code; file_check gives the
     # code back (the page keeps such a genome out of the gallery); half a mark is refused
     from pysim import api
-    from pysim.results import files
     from pysim.errors import FieldError
+    from pysim.results import files
 
     code = "def fitness(trace):\n    return 1.0\n"
     from pysim.engine import genome

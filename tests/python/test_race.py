@@ -8,8 +8,8 @@ import pytest
 
 from pysim import api
 from pysim.api.files import file_check
-from pysim.errors import FieldError
 from pysim.api.race import LANE, race_score, race_trajectory
+from pysim.errors import FieldError
 
 GENOMES = Path(__file__).resolve().parents[2] / "public" / "genomes"
 

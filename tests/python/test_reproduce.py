@@ -10,7 +10,6 @@ import pytest
 
 from pysim.results import claims, files
 
-
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 TINY = ["--only", "1,2", "--seeds", "1", "--population", "4", "--iterations", "2", "--param", "steps=60", "--no-figures"]

@@ -5,8 +5,8 @@ import pathlib
 
 import pytest
 
-from pysim.results import analysis, files
 from pysim.evolution.run import Run
+from pysim.results import analysis, files
 
 RUNS = sorted((pathlib.Path(__file__).resolve().parents[2] / "docs" / "runs").glob("*.json"))
 

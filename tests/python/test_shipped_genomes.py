@@ -6,8 +6,8 @@ import pathlib
 
 import pytest
 
-from pysim.results import analysis, files
 from pysim.engine import genome
+from pysim.results import analysis, files
 
 FOLDER = pathlib.Path(__file__).resolve().parents[2] / "public" / "genomes"
 SHIPPED = sorted(p for p in FOLDER.glob("*.json") if p.name != "index.json") if FOLDER.is_dir() else []

@@ -14,10 +14,10 @@ from pathlib import Path
 
 import pytest
 
-from pysim.results import files
 from pysim.cli.sweep import grid, int_list
 from pysim.errors import FieldError
 from pysim.evolution.run import Run, RunConfig
+from pysim.results import files
 
 ROOT = Path(__file__).resolve().parents[2]
 TINY = ["--population", "4", "--param", "steps=30"]

@@ -1,8 +1,8 @@
 """A travelling wave swims (SPEC §3–5), and the default integrator is accurate for it."""
 
 import pytest
-from helpers import mean_speed, swim
 
+from helpers import mean_speed, swim
 from pysim.engine.drives import Wave
 
 

@@ -14,13 +14,13 @@ every SPEC §8 choice, with its default).
 import dataclasses
 from typing import Any
 
+from ...arrays import Json
+from ...engine.genome import Layout
 from ...errors import FieldError
 from .base import Space, as_space, params_from, rng_from_state, rng_state, sources
-from ...arrays import Json
 from .ga import GA, GAParams
 from .hybrid import Hybrid, HybridParams, hybrid_params
 from .pso import PSO, PSOParams
-from ...engine.genome import Layout
 
 REGISTRY: dict[str, type[Hybrid | PSO | GA]] = {"hybrid": Hybrid, "pso": PSO, "ga": GA}
 PARAMS: dict[str, type[HybridParams | PSOParams | GAParams]] = {"hybrid": HybridParams, "pso": PSOParams, "ga": GAParams}

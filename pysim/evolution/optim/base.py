@@ -8,16 +8,15 @@ included, so a resumed run draws exactly the numbers an uninterrupted one would.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-
 from typing import Any, TypeVar, overload
 
 import numpy as np
 
-from ...errors import FieldError
 from ...arrays import ArrayLike, BoolArray, FloatArray, Json
-from collections.abc import Iterable, Sequence
 from ...engine.genome import Layout
+from ...errors import FieldError
 
 _T = TypeVar("_T")
 _O = TypeVar("_O", bound="Optimiser")

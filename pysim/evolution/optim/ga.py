@@ -16,9 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import Optimiser, Space, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
 from ...arrays import ArrayLike, FloatArray, IntArray, Json
 from ...engine.genome import Layout
+from .base import Optimiser, Space, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
 
 
 @dataclass(frozen=True)

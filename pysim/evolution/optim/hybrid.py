@@ -12,16 +12,16 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from typing import Any, TypeVar
 
 import numpy as np
 
-from .base import Optimiser, Space, arr, check_names, check_range, fnum, param, params_from, unarr, unfnum
+from ...arrays import ArrayLike, FloatArray, Json
+from ...engine.genome import Layout
 from ...errors import FieldError
+from .base import Optimiser, Space, arr, check_names, check_range, fnum, param, params_from, unarr, unfnum
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
-from ...arrays import ArrayLike, FloatArray, Json
-from typing import Any, TypeVar
-from ...engine.genome import Layout
 
 _P = TypeVar("_P", PSOParams, GAParams)
 
