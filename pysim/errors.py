@@ -7,6 +7,7 @@ instead of parsing a message, and the CLI prints `str(e)` on one line and exits 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 _MISSING = object()
 _GOT_CHARS = 60  # a hostile input's repr is cut: messages stay one readable line
@@ -19,7 +20,7 @@ def short_repr(value: object) -> str:
         return f"an integer of {value.bit_length()} bits"
     try:
         text = repr(value)
-    except Exception:  # noqa: BLE001 - a value whose repr fails is still reported
+    except Exception:  # a value whose repr fails is still reported
         text = f"<{type(value).__name__}>"
     return text if len(text) <= _GOT_CHARS else text[: _GOT_CHARS - 1] + "…"
 
@@ -32,7 +33,7 @@ class FieldError(ValueError):
     got     the value given (omitted when the field was missing)
     """
 
-    def __init__(self, field: str, allowed: str, got: object = _MISSING, *, message: str | None = None):
+    def __init__(self, field: str, allowed: str, got: object = _MISSING, *, message: str | None = None) -> None:
         self.field = field
         self.allowed = allowed
         self.got = None if got is _MISSING else got
@@ -42,7 +43,7 @@ class FieldError(ValueError):
             message = f"{field}: {shown} is not allowed; allowed: {allowed}"
         super().__init__(message)
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         """Plain data for the worker protocol: {field, allowed, got, message}."""
         return {
             "field": self.field,
@@ -62,6 +63,7 @@ def check_number(value: object, field: str, lo: float, hi: float, *, unit: str =
         ok = abs(value) < 2**1000  # float() of a longer int overflows; no range needs one
     if ok and isinstance(value, float):
         ok = math.isfinite(value) and (not integer or value.is_integer())
+    # past `ok`, value is an int or a float: mypy cannot follow that through the flag
     if not ok or not lo <= value <= hi:  # type: ignore[operator]
         raise FieldError(field, allowed, value)
     return int(value) if integer else float(value)  # type: ignore[arg-type, call-overload]
@@ -93,7 +95,7 @@ class UserCodeError(FieldError):
         field: str = "code",
         stdout: str = "",
         stderr: str = "",
-    ):
+    ) -> None:
         assert kind in CODE_KINDS, kind
         super().__init__(field, allowed, got, message=message)
         self.kind = kind
@@ -102,7 +104,7 @@ class UserCodeError(FieldError):
         self.stdout = stdout
         self.stderr = stderr
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         """FieldError.to_json() plus {line, kind, traceback, stdout, stderr}."""
         return {
             **super().to_json(),
@@ -113,7 +115,7 @@ class UserCodeError(FieldError):
             "stderr": self.stderr,
         }
 
-    def renamed(self, field: str) -> "UserCodeError":
+    def renamed(self, field: str) -> UserCodeError:
         """The same error under another field (e.g. "config.fitnessCode")."""
         got = self.got if self.has_got else _MISSING
         e = UserCodeError(

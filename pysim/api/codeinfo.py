@@ -3,17 +3,18 @@ the limits, the entry points with their starters, and the fields of obs and trac
 
 from __future__ import annotations
 
+from ..arrays import Json
 from ..usercode import starters
 from ..usercode.drive import OBS_FIELDS
 from ..usercode.fitness import TRACE_FIELDS
 from ..usercode.load import ENTRIES, MAX_CODE_CHARS, MAX_LINK_CODE_CHARS, MAX_OUTPUT_CHARS
 
 
-def _fields(table: dict) -> list[dict]:
+def _fields(table: Json) -> list[Json]:
     return [dict(name=k, shape=shape, unit=unit, doc=doc) for k, (shape, unit, doc) in table.items()]
 
 
-def code_info() -> dict:
+def code_info() -> Json:
     """The limits, the entry points with their starters and the fields of obs and trace
     (describe's `code`)."""
     fields = {"drive": _fields(OBS_FIELDS), "fitness": _fields(TRACE_FIELDS)}

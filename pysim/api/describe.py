@@ -6,15 +6,16 @@ from __future__ import annotations
 import numpy as np
 
 from .. import __version__
+from ..arrays import Json, JsonValue
 from ..engine import genome, trajectory
 from ..engine.drives import WAVE, Z
 from ..engine.fish import make_fish
 from ..engine.model import FRONT_BODY, describe_model
 from ..engine.network import N_HIDDEN, N_OUT
-from ..evolution.optim import params_json as optim_params_json
 from ..engine.params import Param, params_json, solvers_json
 from ..engine.physics import unit
 from ..engine.state import initial_state
+from ..evolution.optim import params_json as optim_params_json
 from . import checks
 from .codeinfo import code_info
 from .names import camel_keys
@@ -23,7 +24,7 @@ from .names import camel_keys
 WAVE_NAMES = {"amplitude": "amplitude", "frequency": "frequency", "phase_lag": "phaseLag"}
 
 
-def describe(params=None) -> dict:
+def describe(params: JsonValue = None) -> Json:
     """The model, every named parameter and the genome layouts, for the page."""
     model = checks.model(params)
     raw = describe_model(model)
@@ -77,7 +78,7 @@ def describe(params=None) -> dict:
     )
 
 
-def _field(p: Param, name: str) -> dict:
+def _field(p: Param, name: str) -> Json:
     return dict(
         name=name,
         default=float(p.default),
@@ -91,17 +92,17 @@ def _field(p: Param, name: str) -> dict:
     )
 
 
-def drive_fields() -> list[dict]:
+def drive_fields() -> list[Json]:
     """The prescribed drives' settings (pysim.engine.drives.Z and WAVE), in params_json's shape."""
     return [_field(Z, "z")] + [_field(WAVE[k], name) for k, name in WAVE_NAMES.items()]
 
 
-def layouts_by_groups() -> dict:
+def layouts_by_groups() -> Json:
     """Gene layout (pysim.engine.genome.layout_json) of every mix of groups, keyed "network,springs"."""
     extra = [g for g in genome.GROUPS if g != "network"]
     out = {}
     for mask in range(2 ** len(extra)):
-        groups = ("network",) + tuple(g for i, g in enumerate(extra) if mask >> i & 1)
+        groups = ("network", *(g for i, g in enumerate(extra) if mask >> i & 1))
         lay = camel_keys(genome.layout_json(groups))  # the protocol's names: startLo, allGroups
         out[",".join(lay["groups"])] = lay
     return out

@@ -8,11 +8,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..results import analysis, claims, files
+from ..arrays import Json, JsonValue
 from ..engine import genome
-from ..errors import FieldError
-from ..usercode.load import MAX_CODE_CHARS
 from ..engine.params import make_model_params
+from ..errors import FieldError
+from ..results import analysis, claims, files
+from ..usercode.load import MAX_CODE_CHARS
 from . import checks
 from .names import camel
 from .runs import _overrides, experiment_of, run_summary
@@ -26,7 +27,7 @@ from .runs import _overrides, experiment_of, run_summary
 MATCH_RTOL = 1e-6
 
 
-def file_check(d) -> dict:
+def file_check(d: JsonValue) -> Json:
     """Validate an imported run or genome file (a parsed JSON value) with pysim.results.files.
 
     Returns {kind: "run", config, iteration, experiment, history, best} or
@@ -56,7 +57,7 @@ def file_check(d) -> dict:
     raise FieldError("file.format", f"one of {list(files.FORMATS)}", fmt)
 
 
-def genome_file(d) -> dict:
+def genome_file(d: JsonValue) -> Json:
     """A pysim-genome file for a genome the page holds (export of the best)."""
     d = checks.obj(d, "request")
     lay, g = checks.checked_genome(d)
@@ -68,7 +69,7 @@ def genome_file(d) -> dict:
     return files.validate_genome(out)
 
 
-def genome_analyse(d) -> dict:
+def genome_analyse(d: JsonValue) -> Json:
     """Re-simulate a genome towards the 4 goals (pysim.results.analysis.replay, as evolution
     evaluates it) and measure it (pysim.results.analysis.analyse: per-goal fitness, reach times,
     head and tail amplitudes, the joint wave, the spring genes).

@@ -2,30 +2,33 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 
 import numpy as np
 
-from ..engine.drives import WAVE, Z, Constant, Table, Wave
-from ..errors import FieldError
-from ..engine.params import solvers_json, PARAMS
-from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
+from ..arrays import FloatArray
+from ..engine import genome, trajectory
+from ..engine.drives import WAVE, Constant, Table, Wave, Z
 from ..engine.fish import make_fish
 from ..engine.model import describe_model
-from ..engine import trajectory, genome
-from ..results.files import FileFormatError, load_genome
+from ..engine.params import PARAMS, solvers_json
 from ..engine.rollout import simulate, simulate_genome
-from ..usercode.drive import simulate_drive
-from ..usercode.load import load_drive
-from ..tools.bench import format_report, run_bench
+from ..errors import FieldError
+from ..results.filecheck import FileFormatError
+from ..results.files import load_genome
 from ..tools import floor, pool_bench
+from ..tools.bench import format_report, run_bench
+from ..usercode.drive import simulate_drive
 from ..usercode.fitness import bench
+from ..usercode.load import load_drive
+from .common import GOAL_HELP, Subparsers, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
 
 
-def add_commands(sub) -> None:
+def add_commands(sub: Subparsers) -> None:
     p = sub.add_parser("model", help="the model table (masses, inertias, areas, l0) and the parameters")
     p.add_argument("--json", action="store_true", help="print JSON instead of tables")
     add_env(p)
@@ -82,7 +85,8 @@ def add_commands(sub) -> None:
 # ---------------------------------------------------------------- model
 
 
-def cmd_model(a) -> int:
+def cmd_model(a: argparse.Namespace) -> int:
+
     m = model_from_args(a)
     desc = describe_model(m)
     fish = make_fish(m, 1)
@@ -125,7 +129,7 @@ def cmd_model(a) -> int:
 # ---------------------------------------------------------------- simulate
 
 
-def drive_from_args(a):
+def drive_from_args(a: argparse.Namespace) -> tuple[Constant | Table | Wave, str]:
     """The drive a simulate command asks for, and its kind."""
     if a.z is not None:
         v = numbers(a.z, "--z", (1, 3), ["z0", "z1", "z2"], [Z.lo] * 3, [Z.hi] * 3)
@@ -145,7 +149,7 @@ def drive_from_args(a):
     return Wave(amp, freq, lag), "wave"
 
 
-def load_z_table(path) -> np.ndarray:
+def load_z_table(path: str) -> FloatArray:
     """A JSON list of [z0, z1, z2] rows, each z in Z's range."""
     allowed = f"a JSON list of [z0, z1, z2] rows of numbers in [{Z.lo:g}, {Z.hi:g}]"
     try:
@@ -170,7 +174,8 @@ def load_z_table(path) -> np.ndarray:
     return z
 
 
-def cmd_simulate(a) -> int:
+def cmd_simulate(a: argparse.Namespace) -> int:
+
     goal(a.goal)
     if a.genome is not None:
         try:
@@ -211,7 +216,8 @@ def cmd_simulate(a) -> int:
 # ---------------------------------------------------------------- bench
 
 
-def cmd_bench(a) -> int:
+def cmd_bench(a: argparse.Namespace) -> int:
+
     n = len(a.batches.split(","))
     batches = numbers(a.batches, "--batches", range(1, 20), ["batch"] * n, [1] * n, [100000] * n)
     in_range(a.timing_steps, "--timing-steps", 1, 100000)
@@ -233,8 +239,9 @@ def cmd_bench(a) -> int:
     return 0
 
 
-def bench_fitness(a) -> int:
+def bench_fitness(a: argparse.Namespace) -> int:
     """`bench --fitness FILE`: the slowdown of a student's fitness against SPEC §9's."""
+
     in_range(a.population, "--population", 1, 1000)
     model = model_from_args(a)
     b = bench(model, read_code(a.fitness, "--fitness"), a.population, filename=a.fitness, repeats=a.repeat)

@@ -11,25 +11,34 @@ arguments or files: one line naming the field and the allowed values, exit statu
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
 import json
-from typing import Any
 import sys
 import time
+from collections.abc import Callable, Iterable
 from concurrent.futures.process import BrokenProcessPool
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..arrays import Json
 from ..engine import genome, trajectory
-from ..errors import FieldError
-from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
-from ..evolution.optim import REGISTRY
-from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range, print_code_output, read_code
-from ..results.files import FileFormatError, load_run, save_run, load_genome
-from ..usercode.fitness import CustomFitness
-from ..evolution.parallel import MAX_WORKERS, EvaluationPool
 from ..engine.model import build_model
 from ..engine.rollout import simulate_genome
+from ..errors import FieldError
+from ..evolution.optim import REGISTRY
+from ..evolution.parallel import MAX_WORKERS, EvaluationPool
+from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
+from ..results.filecheck import FileFormatError
+from ..results.files import load_genome, load_run, save_run
+from ..usercode.fitness import CustomFitness
+from .common import EXIT_INTERRUPTED, GOAL_HELP, Subparsers, goal, in_range, print_code_output, read_code
+
+if TYPE_CHECKING:  # imported where used: a command imports only what it runs
+    from ..evolution.parallel import EvaluationPool
+    from ..usercode.fitness import CustomFitness
+
 
 # RunConfig field -> the flag that sets it, so messages name what the user typed
 FLAG_OF = {
@@ -50,7 +59,7 @@ DEFAULTS: dict[str, Any] = {
 }
 
 
-def add_commands(subparsers) -> None:
+def add_commands(subparsers: Subparsers) -> None:
     """Add the evolve and replay subcommands; each sets `func(args) -> exit status`."""
     p = subparsers.add_parser("evolve", help="evolve a fish (PSO, GA or their hybrid)", description=__doc__.split("\n\n")[0])
     p.add_argument(
@@ -120,9 +129,9 @@ def add_commands(subparsers) -> None:
     r.set_defaults(func=cmd_replay)
 
 
-def _assignments(items, what):
+def _assignments(items: Iterable[str], what: str) -> dict[str, Any]:
     """['a=1', 'pso.w=0.7'] -> {'a': 1, 'pso': {'w': 0.7}} (values parsed as JSON)."""
-    out = {}
+    out: dict[str, Any] = {}
     for item in items:
         if "=" not in item:
             raise FieldError(what, "NAME=VALUE", item)
@@ -139,11 +148,14 @@ def _assignments(items, what):
     return out
 
 
-def _config_from_args(a) -> RunConfig:
+def _config_from_args(a: argparse.Namespace) -> RunConfig:
     groups = None
     if a.evolve is not None:
         groups = tuple(g.strip() for g in a.evolve.split(",") if g.strip())
-    given = lambda name: DEFAULTS[name] if getattr(a, name) is None else getattr(a, name)
+
+    def given(name: str) -> Any:
+        return DEFAULTS[name] if getattr(a, name) is None else getattr(a, name)
+
     try:
         return RunConfig(
             experiment=given("experiment"),
@@ -164,15 +176,17 @@ def _config_from_args(a) -> RunConfig:
         raise FieldError(field, e.allowed, e.got) if e.has_got else FieldError(field, e.allowed) from None
 
 
-def _load(path: str, flag: str, load):
+def _load(path: str, flag: str, load: Callable[[str], Json]) -> Json:
     """load(path) (pysim.results.files), its error as a FieldError on `flag`, message kept."""
+
     try:
         return load(path)
     except FileFormatError as e:
         raise FieldError(flag, "a valid pysim file", path, message=str(e)) from None
 
 
-def _resume_from_args(a) -> Run:
+def _resume_from_args(a: argparse.Namespace) -> Run:
+
     fixed = (
         [n for n in ("experiment", "evolve", "optimizer", "population", "seed", "fitness") if getattr(a, n) is not None]
         + (["param"] if a.param else [])
@@ -194,19 +208,20 @@ def _resume_from_args(a) -> Run:
     return Run.from_state(state)
 
 
-def _custom_fitness(cfg: RunConfig, path: str | None):
+def _custom_fitness(cfg: RunConfig, path: str | None) -> CustomFitness | None:
     """The student's fitness as the run's evaluate, its tracebacks naming the file."""
     if path is None:
         return None
+
     return CustomFitness(cfg.fitness_code or "", filename=path, field="--fitness")
 
 
-def _fmt_time(s):
-    s = int(round(s))
+def _fmt_time(seconds: float) -> str:
+    s = round(seconds)
     return f"{s // 3600}h{s // 60 % 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
 
 
-def _progress(rec, started, done_at_start, tty):
+def _progress(rec: Json, started: float, done_at_start: int, tty: bool) -> None:
     n, total = rec["iteration"], rec["iterations"]
     per = (time.perf_counter() - started) / max(1, n - done_at_start)
     width = 20
@@ -222,7 +237,8 @@ def _progress(rec, started, done_at_start, tty):
     sys.stderr.flush()
 
 
-def cmd_evolve(a) -> int:
+def cmd_evolve(a: argparse.Namespace) -> int:
+
     if a.checkpoint_every < 0:
         raise FieldError("--checkpoint-every", "an integer >= 0", a.checkpoint_every)
     if a.resume:
@@ -289,8 +305,9 @@ def cmd_evolve(a) -> int:
     return 0
 
 
-def _pool(run: Run, workers: int):
+def _pool(run: Run, workers: int) -> EvaluationPool | None:
     """With --workers N > 1: a pool of N evaluation processes as the run's evaluate."""
+
     in_range(workers, "--workers", 1, MAX_WORKERS)
     if workers == 1:
         return None
@@ -302,7 +319,8 @@ def _pool(run: Run, workers: int):
     return pool
 
 
-def cmd_replay(a) -> int:
+def cmd_replay(a: argparse.Namespace) -> int:
+
     goal(a.goal)
     g = _load(a.file, "FILE", load_genome)
     out = a.out or (a.file[:-5] if a.file.endswith(".json") else a.file) + f".goal{a.goal}.traj.json"
@@ -319,10 +337,11 @@ def cmd_replay(a) -> int:
     return 0
 
 
-def replay(g: dict, goal: int):
+def replay(g: Json, goal: int) -> tuple[Json, float]:
     """Simulate a loaded genome (files.load_genome) towards one goal, recording.
 
     Returns (trajectory dict, that goal's fitness)."""
+
     model = build_model(g["model_params"])
     run = simulate_genome(model, genome.layout(g["groups"]), g["values"], [goal])
     fitness = float(run.rollout.fitness[0])

@@ -9,15 +9,17 @@ columns and units: docs/csv.md (defined in pysim/results/export.py).
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 
 from ..errors import FieldError
 from ..results import export, files
+from .common import Subparsers
 from .evolve import _load
 
 
-def add_commands(subparsers) -> None:
+def add_commands(subparsers: Subparsers) -> None:
     p = subparsers.add_parser(
         "export", help="a run's statistics and best trajectory as CSV", description=__doc__.split("\n\n")[0]
     )
@@ -26,7 +28,8 @@ def add_commands(subparsers) -> None:
     p.set_defaults(func=cmd_export)
 
 
-def cmd_export(a) -> int:
+def cmd_export(a: argparse.Namespace) -> int:
+
     d = _load(a.file, "FILE", files.read_json)
     source = os.path.basename(a.file)
     try:

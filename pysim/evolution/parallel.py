@@ -21,31 +21,40 @@ from __future__ import annotations
 import multiprocessing
 import signal
 import time
+from collections.abc import Mapping
 from concurrent.futures import ProcessPoolExecutor
+from typing import TYPE_CHECKING
 
 import numpy as np
 from threadpoolctl import threadpool_info, threadpool_limits
 
-from ..errors import FieldError
+from ..arrays import BoolArray, FloatArray, IntArray
 from ..engine.genome import Decoded
 from ..engine.model import Model, build_model
-from ..engine.rollout import evaluate, Evaluation
+from ..engine.rollout import Evaluation, evaluate
+from ..errors import FieldError
+
+if TYPE_CHECKING:  # imported where used: a pool process imports the engine in its initializer
+    from ..engine.rollout import Evaluation
 
 MAX_WORKERS = 64
 
 _model: Model | None = None  # in a pool process: the model its initializer built
-_blas_limit = None  # in a pool process: threadpoolctl's limit, kept alive
+_blas_limit: object = None  # in a pool process: threadpoolctl's limit, kept alive
 
 
-def _start(model_params: dict) -> None:
+def _start(model_params: Mapping[str, float]) -> None:
     """Pool process initializer: one BLAS thread, the model built once, no SIGINT."""
     global _model, _blas_limit
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
     _blas_limit = threadpool_limits(limits=1)
+
     _model = build_model(model_params)
 
 
-def _evaluate(decoded: Decoded):
+def _evaluate(decoded: Decoded) -> tuple[FloatArray, FloatArray, BoolArray, IntArray, float]:
+
     assert _model is not None, "the pool's initializer builds the model"
     cpu = time.process_time()
     e = evaluate(_model, decoded)
@@ -54,10 +63,12 @@ def _evaluate(decoded: Decoded):
 
 def blas_threads() -> int:
     """This process's BLAS threads (for tests and the bench)."""
-    return max((i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"), default=1)
+
+    threads: int = max((i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"), default=1)
+    return threads
 
 
-def _pool_blas_threads(_) -> int:
+def _pool_blas_threads(_: int) -> int:
     return blas_threads()
 
 
@@ -65,7 +76,8 @@ def chunks(n: int, parts: int) -> list[tuple[int, int]]:
     """[start, stop) of `parts` near-equal chunks of range(n) (the first ones one larger)."""
     parts = max(1, min(parts, n))
     q, r = divmod(n, parts)
-    out, start = [], 0
+    out: list[tuple[int, int]] = []
+    start = 0
     for i in range(parts):
         stop = start + q + (i < r)
         out.append((start, stop))
@@ -77,7 +89,7 @@ class EvaluationPool:
     """`workers` processes evaluating chunks of a population for one model; callable as
     Run's `evaluate(model, decoded) -> Evaluation`."""
 
-    def __init__(self, model_params: dict, workers: int):
+    def __init__(self, model_params: Mapping[str, float], workers: int) -> None:
         if isinstance(workers, bool) or not isinstance(workers, int) or not 1 <= workers <= MAX_WORKERS:
             raise FieldError("--workers", f"an integer in [1, {MAX_WORKERS}]", workers)
         self.params = dict(model_params)
@@ -88,7 +100,8 @@ class EvaluationPool:
             workers, mp_context=multiprocessing.get_context("spawn"), initializer=_start, initargs=(self.params,)
         )
 
-    def __call__(self, model, decoded: Decoded):
+    def __call__(self, model: Model | None, decoded: Decoded) -> Evaluation:
+
         if model is not None and dict(model.params) != self.params:
             raise ValueError("EvaluationPool: the model's parameters differ from the pool's")
         chunk = chunks(decoded.population, self.workers)
@@ -109,8 +122,8 @@ class EvaluationPool:
     def close(self) -> None:
         self._ex.shutdown(wait=True, cancel_futures=True)
 
-    def __enter__(self):
+    def __enter__(self) -> EvaluationPool:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()

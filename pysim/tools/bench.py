@@ -13,32 +13,44 @@ from __future__ import annotations
 import platform
 import sys
 import time
+from collections.abc import Callable, Iterable
 
 import numpy as np
 
 from .. import __version__
-from .counting import Counted, counted
+from ..arrays import FloatArray, Json
 from ..engine.drives import Network
 from ..engine.fish import make_fish
-from ..engine.model import Model
-from ..engine.network import forward, N_HIDDEN, N_IN, N_OUT, make_net
-from ..engine.physics import step
-from ..engine.rollout import simulate, evaluate
-from ..engine.genome import KINDS
 from ..engine.fitness import observe, points_matrix, step_terms
+from ..engine.genome import KINDS
+from ..engine.model import Model
+from ..engine.network import N_HIDDEN, N_IN, N_OUT, Net, forward, make_net
+from ..engine.physics import step
+from ..engine.rollout import evaluate, simulate
 from ..evolution.run import Run, RunConfig
+from .counting import Counted, counted
 
 PAPER_FISH_STEPS = 50 * 4 * 300 * 500
 
 
-def random_net(batch: int, seed: int = 0):
+def random_net(batch: int, seed: int = 0) -> Net:
     """Networks drawn from the genome's start ranges (pysim.engine.genome.KINDS: weights and
     thresholds, gains), drawn layer by layer (the benchmarks' fixed workload)."""
+
     r = np.random.default_rng(seed)
-    draw = lambda kind, *shape: r.uniform(KINDS[kind]["start"][0], KINDS[kind]["start"][1], shape)
-    w = lambda *s: draw("w", *s)
-    th = lambda *s: draw("theta", *s)
-    g = lambda *s: draw("gain", *s)
+
+    def draw(kind: str, *shape: int) -> FloatArray:
+        return r.uniform(KINDS[kind]["start"][0], KINDS[kind]["start"][1], shape)
+
+    def w(*s: int) -> FloatArray:
+        return draw("w", *s)
+
+    def th(*s: int) -> FloatArray:
+        return draw("theta", *s)
+
+    def g(*s: int) -> FloatArray:
+        return draw("gain", *s)
+
     return make_net(
         w(batch, N_IN, N_HIDDEN),
         th(batch, N_HIDDEN),
@@ -49,7 +61,7 @@ def random_net(batch: int, seed: int = 0):
     )
 
 
-def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
+def count_calls(model: Model, batch: int = 200, steps: int = 20) -> Json:
     """Numpy calls per control step, counted on a network-driven batch mid-swim."""
     fish = make_fish(model, batch)
     ctrl = Network(random_net(batch))
@@ -57,15 +69,17 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
     cm, cf, cs = counted(model), counted(fish), counted(warm)
     cnet = Network(counted(ctrl.net))
 
-    def per_step(fn):
+    def per_step(fn: Callable[[], object]) -> int:
         Counted.calls = 0
         fn()
         return Counted.calls
 
     z = np.full((batch, 3), 0.5).view(Counted)
+
     goal = np.full((batch, 1), model.goals[0]).view(Counted)
     pts = points_matrix(model).view(Counted)
     obs, d, facing = observe(cm, cf, cs, goal, pts, True)
+    assert obs is not None  # observe(..., need_obs=True)
     physics = per_step(lambda: step(cm, cf, cs, z))
     network = per_step(lambda: forward(cnet.net, obs))
     inv_d0 = np.full(batch, 0.1).view(Counted)
@@ -74,7 +88,7 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
     )
 
     # the whole loop, per step, by difference of two rollout lengths (removes set-up calls)
-    def loop(n):
+    def loop(n: int) -> int:
         Counted.calls = 0
         simulate(cm, cf, cnet, 0, steps=n, state=cs)
         return Counted.calls
@@ -85,13 +99,13 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> dict:
 
 def _minor_faults() -> int | None:
     try:
-        import resource  # lazy: POSIX only; Pyodide (tools.crosscheck.bench) has none
-    except ImportError:
+        import resource
+    except ImportError:  # Pyodide
         return None
     return resource.getrusage(resource.RUSAGE_SELF).ru_minflt
 
 
-def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict | None = None) -> float:
+def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict[str, float] | None = None) -> float:
     """Median fish-steps per second of a network-driven batch; `faults`, if given, gets
     "per_step": the process's minor page faults per control step during the timings."""
     fish = make_fish(model, batch)
@@ -109,16 +123,18 @@ def time_batch(model: Model, batch: int, steps: int, repeat: int, faults: dict |
     return batch * steps / float(np.median(times))
 
 
-def time_iteration(model: Model, repeat: int = 3) -> dict:
+def time_iteration(model: Model, repeat: int = 3) -> Json:
     """Seconds of one paper-scale evolution iteration (hybrid, experiment 1, 50 genomes x 4
     goals x the trial's steps: ask, evaluate, tell, bookkeeping) against the engine's
     evaluation of the same batch of 200 fish alone; medians of `repeat`."""
+
     run = Run(RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params)), model=model)
     x = run.opt.ask()
     decoded = run.decode(x)
     alone, whole = [], []
     for _ in range(repeat):
         t0 = time.perf_counter()
+
         evaluate(model, decoded)
         alone.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
@@ -128,7 +144,9 @@ def time_iteration(model: Model, repeat: int = 3) -> dict:
     return dict(iteration_s=round(w, 4), batch_200_alone_s=round(a, 4), ratio=round(w / a, 4))
 
 
-def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat: int = 5, iteration: bool = True) -> dict:
+def run_bench(
+    model: Model, batches: Iterable[int] = (1, 50, 200, 1000), steps: int = 60, repeat: int = 5, iteration: bool = True
+) -> Json:
     calls = count_calls(model)
     faults: dict[str, float] = {}
     rates = {int(b): time_batch(model, int(b), steps, repeat, faults if int(b) == 200 else None) for b in batches}
@@ -151,7 +169,7 @@ def run_bench(model: Model, batches=(1, 50, 200, 1000), steps: int = 60, repeat:
     )
 
 
-def format_report(r: dict) -> str:
+def format_report(r: Json) -> str:
     c = r["calls_per_step"]
     lines = [
         f"pysim {r['pysim_version']} bench ({r['runtime']}, Python {r['python']}, numpy {r['numpy']}; "

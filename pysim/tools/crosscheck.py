@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import Json
 from ..engine import genome
 from ..engine.drives import Wave
 from ..engine.fish import make_fish
@@ -18,7 +19,7 @@ from ..engine.rollout import evaluate, simulate
 from .bench import run_bench
 
 
-def run(steps: int = 120) -> dict:
+def run(steps: int = 120) -> Json:
     m = build_model(dict(k=10000))
     wave = simulate(m, make_fish(m, 1), Wave(1.0, 4.0, 1.0), 0, steps=steps, record=True)
     lay = genome.layout(genome.EXPERIMENTS[3])
@@ -38,5 +39,6 @@ def run(steps: int = 120) -> dict:
     )
 
 
-def bench(batch: int = 200, steps: int = 60, repeat: int = 3) -> dict:
+def bench(batch: int = 200, steps: int = 60, repeat: int = 3) -> Json:
+
     return run_bench(build_model(), [batch], steps, repeat)

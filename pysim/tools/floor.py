@@ -16,20 +16,24 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
-from .bench import random_net
+from ..arrays import FloatArray, Json
 from ..engine.drives import Network
 from ..engine.fish import make_fish
-from ..engine.model import build_model
+from ..engine.model import Model, build_model
 from ..engine.physics import step
 from ..engine.rollout import simulate
+from ..engine.state import State
+from .bench import random_net
 
 CALLS_PER_SUBSTEP = 48  # what 250 calls per step leave a sub-step at 4 sub-steps (network, fitness: ~46)
 
 
-def _us(fn, number: int) -> float:
+def _us(fn: Callable[[], object], number: int) -> float:
     """Mean µs of `number` calls of fn (measure takes the median over its repeats)."""
     t0 = time.perf_counter()
     for _ in range(number):
@@ -37,7 +41,7 @@ def _us(fn, number: int) -> float:
     return (time.perf_counter() - t0) / number * 1e6
 
 
-def eliminate(A: np.ndarray) -> np.ndarray:
+def eliminate(A: FloatArray) -> FloatArray:
     """Solve B symmetric positive definite 6x6 systems stored batch-last as [H | q],
     (6, 7, B) (overwritten), by Gaussian elimination without pivoting; returns (6, B)."""
     n = A.shape[0]
@@ -50,9 +54,10 @@ def eliminate(A: np.ndarray) -> np.ndarray:
     return A[:, n]
 
 
-def measure(model=None, batch: int = 200, target: float | None = None, repeat: int = 7) -> dict:
+def measure(model: Model | None = None, batch: int = 200, target: float | None = None, repeat: int = 7) -> Json:
     """The floor's numbers (µs) for `model` (default: the default model); target
     fish-steps/s defaults to the issue's: 300 000 in CPython, 100 000 in Pyodide."""
+
     pyodide = sys.platform == "emscripten"
     target = float(target or (100000.0 if pyodide else 300000.0))
 
@@ -68,7 +73,7 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     model = build_model() if model is None else model
     n_sub = int(model.params["substeps"])
 
-    def engine(b):
+    def engine(b: int) -> Callable[[], State]:
         fish = make_fish(model, b)
         s = simulate(model, fish, Network(random_net(b)), 0, steps=30).final  # mid-swim
         z = np.full((b, 3), 0.5)
@@ -113,7 +118,7 @@ def measure(model=None, batch: int = 200, target: float | None = None, repeat: i
     )
 
 
-def format_report(f: dict) -> str:
+def format_report(f: Json) -> str:
     return "\n".join(
         [
             f"speed floor ({f['runtime']}, batch {f['batch']}, {f['substeps']} sub-steps; medians)",
@@ -133,6 +138,6 @@ def format_report(f: dict) -> str:
     )
 
 
-def text(**kw) -> str:
+def text(**kw: Any) -> str:
     """The report as text (for scripts/pyodide_run.mjs, which prints a function's JSON)."""
     return format_report(measure(**kw))

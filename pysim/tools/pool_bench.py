@@ -18,12 +18,14 @@ import time
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from ..arrays import Json
 from ..engine.model import Model
-from ..evolution.run import Run, RunConfig
 from ..evolution.parallel import EvaluationPool, blas_threads
+from ..evolution.run import Run, RunConfig
 
 
-def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
+def measure(model: Model, workers: int = 2, repeat: int = 3) -> Json:
+
     cfg = RunConfig(experiment=1, population=50, iterations=repeat + 1, seed=0, model_params=dict(model.params))
     default, single, pooled = (Run(cfg, model=model) for _ in range(3))
     times: dict[str, list[float]] = {"default": [], "one_thread": [], "pool": []}
@@ -33,7 +35,7 @@ def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
         pool_threads = pool.warm_up()
         pooled.evaluate = pool
 
-        def one_thread_step():
+        def one_thread_step() -> None:
             with threadpool_limits(limits=1):
                 c0 = time.process_time()
                 single.step()
@@ -69,7 +71,7 @@ def measure(model: Model, workers: int = 2, repeat: int = 3) -> dict:
     )
 
 
-def format_report(r: dict) -> str:
+def format_report(r: Json) -> str:
     n = r["workers"]
     return "\n".join(
         [

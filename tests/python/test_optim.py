@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from pysim.errors import FieldError
 from pysim.engine.genome import EXPERIMENTS, layout
+from pysim.errors import FieldError
 from pysim.evolution.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_optimiser_params
 
 
@@ -246,7 +246,7 @@ def test_bad_params_name_the_field_and_range(cls, kw, field, allowed):
     assert (e.value.field, e.value.allowed) == (field, allowed)
 
 
-def test_unknown_optimiser_and_param_names_are_refused():
+def test_unknown_optimizer_and_param_names_are_refused():
     with pytest.raises(FieldError, match="allowed: one of \\['ga', 'hybrid', 'pso'\\]"):
         make_optimiser_params("cmaes")
     with pytest.raises(FieldError, match="unknown PSOParams field\\(s\\) \\['inertia'\\]"):

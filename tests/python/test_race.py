@@ -8,8 +8,8 @@ import pytest
 
 from pysim import api
 from pysim.api.files import file_check
-from pysim.errors import FieldError
 from pysim.api.race import LANE, race_score, race_trajectory
+from pysim.errors import FieldError
 
 GENOMES = Path(__file__).resolve().parents[2] / "public" / "genomes"
 
@@ -89,5 +89,5 @@ def test_racers_with_other_time_steps_share_one_clock(three):
     assert t["frames"] == 301
     pose = t["pose"].reshape(301, 2, 6, 3)
     assert np.array_equal(pose[150:, 1], np.broadcast_to(pose[150, 1], pose[150:, 1].shape))  # held at its end
-    with pytest.raises(FieldError, match="race.racers"):
+    with pytest.raises(FieldError, match=r"race\.racers"):
         race_trajectory({"racers": three + three[:2]})
