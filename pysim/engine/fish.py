@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..arrays import ArrayLike, ComplexArray, FloatArray
+from .cproduct import cmatmul, real_form
 from .model import BACK_BODY, FRONT_BODY, N_PAIRS, Model
 
 SPAN = 4  # bodies a spring spans (front body, two between, back body)
@@ -37,8 +38,10 @@ class Fish:
     per_fish: bool  # attachments differ between fish: per-fish matrices (slower path)
     ET: ComplexArray  # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
     EcS: ComplexArray  # (6, 7) or (B, 6, 7) complex [conj(E) | 0]: spring generalised forces
-    EDT: ComplexArray | None  # (6, 12) complex [ET | Dᵀ] (shared attachments only)
-    GEN: ComplexArray | None  # (18, 7) complex [model.GEN; −EcS] (shared attachments only)
+    # shared attachments only, as real forms (cproduct.real_form: bits independent of the batch):
+    ET_real: FloatArray | None  # (12, 12) ET
+    EDT_real: FloatArray | None  # (12, 24) [ET | Dᵀ]
+    GEN_real: FloatArray | None  # (36, 14) [model's GEN; −EcS]
     inv_sigma_l0: FloatArray  # (B, 6) 1/(σ l0), for the network's spring inputs
 
     @property
@@ -99,16 +102,17 @@ def make_fish(
     np.put_along_axis(E, np.broadcast_to(SPAN_INDEX, (batch, 6, SPAN)), C, axis=2)
     EcS = np.concatenate((E.conj(), np.zeros((batch, 6, 1))), axis=2)  # a zero column: no Σ fw part
     if per_fish:
-        ET, EDT, GEN = E.transpose(0, 2, 1).copy(), None, None
+        ET, ET_real, EDT_real, GEN_real = E.transpose(0, 2, 1).copy(), None, None, None
     else:
         E0, EcS = E[0], EcS[0]
         ET = E0.T.copy()
-        EDT = np.concatenate((ET, model.DTc), axis=1)
-        GEN = np.concatenate((model.GEN, -EcS))
+        ET_real = real_form(ET)
+        EDT_real = np.concatenate((ET_real, model.DT_real), axis=1)
+        GEN_real = np.concatenate((model.GEN_real, real_form(-EcS)))
     # l0 by the very product the integrator uses, so that a straight fish at z = 0 feels
     # exactly no force (not a round-off's worth)
     one: ComplexArray = np.ones((batch, model.length.size), dtype=complex)
-    l0 = np.abs(spring_kinematics(per_fish, ET, EDT, one, one * 0)[0])
+    l0 = np.abs(spring_kinematics(per_fish, ET, EDT_real, one, one * 0)[0])
     l0.setflags(write=False)
     return Fish(
         k=np.concatenate((k3, k3), 1),
@@ -119,27 +123,28 @@ def make_fish(
         per_fish=bool(per_fish),
         ET=ET,
         EcS=EcS,
-        EDT=EDT,
-        GEN=GEN,
+        ET_real=ET_real,
+        EDT_real=EDT_real,
+        GEN_real=GEN_real,
         inv_sigma_l0=1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0),
     )
 
 
 def spring_kinematics(
-    per_fish: bool, ET: ComplexArray, EDT: ComplexArray | None, e: ComplexArray, w: ComplexArray
+    per_fish: bool, ET: ComplexArray, EDT_real: FloatArray | None, e: ComplexArray, w: ComplexArray
 ) -> tuple[ComplexArray, ComplexArray, ComplexArray | None]:
     """Spring vectors d, their rates dv (B, 6) and, with shared attachments, the body
     velocities relative to Ẋ, pv (B, 6), from e = exp(iθ) and w = iθ̇e — in one product.
 
-    (The 2-D product is computed for 2B rows at once; a 2-D BLAS product gives every row
-    the same bits whatever the number of rows, as long as there are at least two.)
+    (The 2-D product is computed for 2B rows at once, as a real one (pysim.engine.cproduct):
+    a real 2-D BLAS product gives every row the same bits for any even number of rows.)
     """
     B = e.shape[0]
     if per_fish:
         dd = np.stack((e, w), axis=1) @ ET  # (B, 2, 6), a product per fish
         return dd[:, 0], dd[:, 1], None
-    assert EDT is not None  # make_fish builds it for shared attachments
-    dd = np.concatenate((e, w)) @ EDT  # (2B, 12)
+    assert EDT_real is not None  # make_fish builds it for shared attachments
+    dd = cmatmul(np.concatenate((e, w)), EDT_real)  # (2B, 12)
     return dd[:B, :6], dd[B:, :6], dd[B:, 6:]
 
 

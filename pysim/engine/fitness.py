@@ -12,16 +12,17 @@ from __future__ import annotations
 import numpy as np
 
 from ..arrays import BoolArray, ComplexArray, FloatArray
+from .cproduct import cmatmul, real_form
 from .fish import Fish
 from .model import Model, N
 from .physics import unit
 from .state import State
 
 
-def points_matrix(model: Model) -> ComplexArray:
-    """(6, 7) complex: e @ it gives the 6 body centres and the head tip, relative to X."""
-    out: ComplexArray = np.concatenate((model.D.T, model.head_tip[:, None]), axis=1).astype(complex)
-    return out
+def points_matrix(model: Model) -> FloatArray:
+    """(12, 14): the real form (cproduct.real_form) of the (6, 7) complex matrix that takes
+    e to the 6 body centres and the head tip, relative to X."""
+    return real_form(np.concatenate((model.D.T, model.head_tip[:, None]), axis=1))
 
 
 # columns of `observe`'s product: the 6 bodies, then the head tip (seen from body 0's frame)
@@ -31,7 +32,7 @@ FACING = np.r_[np.full(N, 0.5 / N), 0.0]
 
 
 def observe(
-    model: Model, fish: Fish, s: State, goal: ComplexArray, points: ComplexArray, need_obs: bool
+    model: Model, fish: Fish, s: State, goal: ComplexArray, points: FloatArray, need_obs: bool
 ) -> tuple[FloatArray | None, FloatArray, FloatArray]:
     """What the network and the fitness need after a control step.
 
@@ -42,7 +43,7 @@ def observe(
     vision vectors to the goal; s_i = clip((l_i − l0)/(σ l0), −1, 1) (SPEC §6 Choice).
     """
     e = unit(s.th)
-    to_goal = goal - (s.X[:, None] + e @ points)  # (B, 7): bodies, head tip
+    to_goal = goal - (s.X[:, None] + cmatmul(e, points))  # (B, 7): bodies, head tip
     dist: FloatArray = np.abs(to_goal)
     u = to_goal * e.conj()[:, _FRAME] / dist  # unit goal directions, each in its body's frame
     facing: FloatArray = u.real @ FACING + 0.5
@@ -51,7 +52,8 @@ def observe(
         return None, d, facing
     # the goal's direction in the head frame, seen from each vision vector
     seen = (u[:, N:] * model.eyes.conj()).view(np.float64)
-    springs = (e[:, None, :] @ fish.ET)[:, 0] if fish.per_fish else e @ fish.ET
+    # per-fish attachments (no ET_real): a product per fish
+    springs = (e[:, None, :] @ fish.ET)[:, 0] if fish.ET_real is None else cmatmul(e, fish.ET_real)
     stretch = np.clip((np.abs(springs) - fish.l0) * fish.inv_sigma_l0, -1.0, 1.0)
     obs: FloatArray = np.concatenate((seen, stretch), axis=1)
     return obs, d, facing

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..arrays import ComplexArray, FloatArray, Json
 from . import geometry as geo
+from .cproduct import real_form
 from .params import make_model_params
 
 N = geo.N_BODIES  # 6 bodies
@@ -61,8 +62,9 @@ class Model:
     goals: ComplexArray  # (4,) complex goal positions, m
     eyes: ComplexArray  # (2,) complex unit vectors of the vision vectors in the head frame
     # derived constants for the hot path (pysim/engine/physics.py)
-    DTc: ComplexArray  # (6, 6) complex Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
-    GEN: ComplexArray  # (12, 7) complex [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
+    # (the complex ones as real forms, cproduct.real_form: bits independent of the batch)
+    DT_real: FloatArray  # (12, 12) real form of Dᵀ: body velocities ṗ − Ẋ = (iθ̇ e) Dᵀ
+    GEN_real: FloatArray  # (24, 14) real form of [D | h/M; −iG | 0]: generalised forces and (h/M) Σ fw
     JT: FloatArray  # (6, 5)
     JJ: FloatArray  # (5, 36): row j is J_jᵀ J_j flattened, so Jᵀ diag(c) J = (c @ JJ).reshape(6, 6)
     yaw_damping: FloatArray  # (6 + 6n, 6): |v| -> each body's yaw drag damping Σ 2 k_lat α² |v|, N m s
@@ -181,7 +183,7 @@ def build_model(params: Mapping[str, object] | None = None) -> Model:
     )
     drag_in, drag_out = drag_matrices(arrays["strip_alpha"], arrays["k_ax"], arrays["k_lat"])
     arrays.update(
-        DTc=D.T.astype(complex),
+        DT_real=real_form(D.T),
         JT=J.T.copy(),
         JJ=np.einsum("ji,jk->jik", J, J).reshape(N_JOINTS, N * N),
         drag_in=drag_in,
@@ -196,7 +198,7 @@ def build_model(params: Mapping[str, object] | None = None) -> Model:
         yaw_damping=yaw,
         GI=G + np.diag(inertia),
         JJ_limit=arrays["JJ"] * (h * (kl * h + dl)),
-        GEN=np.concatenate((np.c_[D, np.full(N, h / mass.sum())], np.c_[-1j * G, np.zeros(N)])),
+        GEN_real=real_form(np.concatenate((np.c_[D, np.full(N, h / mass.sum())], np.c_[-1j * G, np.zeros(N)]))),
     )
     for a in arrays.values():
         a.setflags(write=False)

@@ -30,6 +30,7 @@ import contextlib
 import numpy as np
 
 from ..arrays import AnyArray, BoolArray, ComplexArray, FloatArray
+from .cproduct import cmatmul
 from .fish import Fish, spring_kinematics
 from .model import Model, N
 from .state import State
@@ -76,9 +77,9 @@ def accelerations(
     ec = e.conj()
     w = e * (1j * thd)  # d/dt e
     # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
-    d, dv, pv = spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, w)
+    d, dv, pv = spring_kinematics(fish.per_fish, fish.ET, fish.EDT_real, e, w)
     if pv is None:
-        pv = w @ model.DTc
+        pv = cmatmul(w, model.DT_real)
     # springs (eq. 1): tension T = k(l − l_nat) + b l̇ pulls the attachment points together;
     # T/l = k (1 − l_nat / l) + b Re(ḋ/d), and the force on the front end is (T/l) d.
     tn = (fish.k * (1.0 - lnat / np.abs(d)) + fish.b * (dv / d).real) * d
@@ -93,9 +94,10 @@ def accelerations(
     # generalised forces Q = Im(ē ∘ g) + τ with g = fw D − Σ conj(E) T n + (e θ̇²) G;
     # the product's 7th column is (h/M) Σ fw, the total external force's velocity change
     if fish.per_fish:
-        g = np.concatenate((fw, w * thd), axis=1) @ model.GEN - (tn[:, None, :] @ fish.EcS)[:, 0]
+        g = cmatmul(np.concatenate((fw, w * thd), axis=1), model.GEN_real) - (tn[:, None, :] @ fish.EcS)[:, 0]
     else:
-        g = np.concatenate((fw, w * thd, tn), axis=1) @ fish.GEN
+        assert fish.GEN_real is not None  # make_fish builds it for shared attachments
+        g = cmatmul(np.concatenate((fw, w * thd, tn), axis=1), fish.GEN_real)
     # each body's yaw drag is stiff for the light tail bodies: its damping c = Σ 2 k α² |v|
     # (N m s) is linearly implicit, c h/2 in H and c ext on the right (the torque at the
     # velocity the sub-step ends with, not at the extrapolated one)
@@ -217,7 +219,7 @@ def heave(model: Model, steps: int) -> tuple[FloatArray, FloatArray]:
 
 def body_speeds(model: Model, s: State) -> FloatArray:
     """Speed of each body's centre of mass, (B, 6) m/s."""
-    out: FloatArray = np.abs(s.Xd[:, None] + (1j * s.thd * np.exp(1j * s.th)) @ model.D.T)
+    out: FloatArray = np.abs(s.Xd[:, None] + cmatmul(1j * s.thd * np.exp(1j * s.th), model.DT_real))
     return out
 
 

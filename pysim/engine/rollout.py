@@ -52,18 +52,19 @@ def simulate(
     record=True keeps every step's state, controls, observations and fitness terms
     (record[...] arrays have the batch first, then time: T + 1 samples from t = 0).
     """
-    if fish.batch == 1:
-        return _unpad(
-            simulate(
-                model,
-                _pad(fish),
-                controller,
-                np.broadcast_to(goal_index, (2,)),
-                steps,
-                record,
-                None if state is None else _pad(state),
-            )
+    if fish.batch % 2:  # an odd batch runs with a copy of its last fish (see _pad)
+        B = fish.batch
+        gi = np.broadcast_to(goal_index, (B,))
+        r = simulate(
+            model,
+            _pad(fish),
+            _OneMore(controller),
+            np.concatenate((gi, gi[-1:])),
+            steps,
+            record,
+            None if state is None else _pad(state),
         )
+        return _unpad(r, B)
     B = fish.batch
     steps = int(model.params["steps"] if steps is None else steps)
     goal = np.broadcast_to(model.goals[np.asarray(goal_index)], (B,)).copy()
@@ -114,22 +115,41 @@ _Batched = TypeVar("_Batched", Fish, State)
 
 
 def _pad(obj: _Batched) -> _Batched:
-    """A batch of one as a batch of two equal fish: a 2-D BLAS product takes a different
-    kernel for a single row, and a fish must give the same bits alone as in any batch."""
-
+    """An odd batch with a copy of its last fish appended: a real 2-D BLAS product takes
+    another kernel for the last row of an odd number of rows (measured on AMD Zen and
+    elsewhere for a single row), and a fish must give the same bits alone as in any batch.
+    The batched fields are the arrays whose first axis is the batch (the shared matrices'
+    first axes are even)."""
+    B = obj.batch if isinstance(obj, Fish) else obj.X.shape[0]
     kw: dict[str, Any] = {}  # field -> its padded array (replace() checks each name's type)
     for f in fields(obj):
         a = getattr(obj, f.name)
-        if isinstance(a, np.ndarray) and a.ndim and a.shape[0] == 1:
-            kw[f.name] = np.concatenate((a, a))
+        if isinstance(a, np.ndarray) and a.ndim and a.shape[0] == B:
+            kw[f.name] = np.concatenate((a, a[-1:]))
     return replace(obj, **kw)
 
 
-def _unpad(r: "Rollout") -> "Rollout":
+@dataclass(frozen=True)
+class _OneMore:
+    """The controller of a padded batch: the real one for the first B − 1 fish, and the
+    last fish's controls again for its copy."""
 
-    final = replace(r.final, **{f.name: getattr(r.final, f.name)[:1] for f in fields(r.final)})
-    rec = None if r.record is None else {k: v[:1] for k, v in r.record.items()}
-    return Rollout(fitness=r.fitness[:1], reached_step=r.reached_step[:1], bad=r.bad[:1], final=final, record=rec)
+    inner: Controller
+
+    @property
+    def needs_obs(self) -> bool:
+        return self.inner.needs_obs
+
+    def __call__(self, t: int, obs: FloatArray | None, batch: int, dt: float) -> FloatArray:
+        z = self.inner(t, None if obs is None else obs[:-1], batch - 1, dt)
+        return np.concatenate((z, z[-1:]))
+
+
+def _unpad(r: Rollout, B: int) -> Rollout:
+    """The first B fish of a padded batch's rollout."""
+    final = replace(r.final, **{f.name: getattr(r.final, f.name)[:B] for f in fields(r.final)})
+    rec = None if r.record is None else {k: v[:B] for k, v in r.record.items()}
+    return Rollout(fitness=r.fitness[:B], reached_step=r.reached_step[:B], bad=r.bad[:B], final=final, record=rec)
 
 
 def _keep(rec: dict[str, list[AnyArray | None]], s: State, obs: FloatArray | None) -> None:

@@ -27,7 +27,7 @@ _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_
 def spring_forces(model: Model, fish: Fish, e: ComplexArray, w: ComplexArray, z: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Spring lengths (m), tensions (N, eq. 1: k x + b ẋ, positive when stretched) for
     headings e = exp(iθ) and their rates w = iθ̇e, each (B, 6), and controls z (B, 3)."""
-    d, dv, _ = spring_kinematics(fish.per_fish, fish.ET, fish.EDT, e, w)
+    d, dv, _ = spring_kinematics(fish.per_fish, fish.ET, fish.EDT_real, e, w)
     length: FloatArray = np.abs(d)
     rate = (d.conj() * dv).real / length
     force: FloatArray = fish.k * (length - natural_lengths(model, fish, z)) + fish.b * rate

@@ -228,7 +228,8 @@ def test_a_genome_scores_the_same_alone_as_in_its_population(experiment):
 
 def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
     """Every constant matrix the step multiplies by: a row's product is the same whether
-    the batch has 2 or up to rollout.MAX_BATCH rows (OpenBLAS picks kernels by size)."""
+    the batch has 2 or up to rollout.MAX_BATCH rows (OpenBLAS picks kernels by size). The
+    complex products are real ones (pysim.engine.cproduct): every matrix here is real."""
     from pysim.engine.fitness import FACING, points_matrix
     from pysim.engine.rollout import MAX_BATCH
 
@@ -242,18 +243,19 @@ def test_the_hot_paths_products_give_a_row_the_same_bits_in_any_batch():
         "J_limit": m.J_limit,
         "JT_damp": m.JT_damp,
         "JJ_limit": m.JJ_limit,
-        "EDT": f.EDT,
-        "GEN": f.GEN,
+        "EDT_real": f.EDT_real,
+        "GEN_real": f.GEN_real,
+        "ET_real": f.ET_real,
         "points": points_matrix(m),
         "facing": FACING,
-        "DTc": m.DTc,
+        "DT_real": m.DT_real,
+        "GEN_real (model)": m.GEN_real,
     }
     rng = np.random.default_rng(0)
     sizes = [*range(2, 70), 97, 128, 200, 255, 256, 400, 512, 800, 1000, MAX_BATCH]
     for name, W in mats.items():
+        assert W is not None and not np.iscomplexobj(W), name
         A = rng.normal(size=(MAX_BATCH, W.shape[0]))
-        if np.iscomplexobj(W):
-            A = A + 1j * rng.normal(size=A.shape)
         first = A[:2] @ W
         for b in sizes:
             assert np.array_equal((A[:b] @ W)[:2], first), (name, b)
