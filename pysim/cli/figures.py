@@ -61,11 +61,11 @@ def add_commands(subparsers: Subparsers) -> None:
 def _pyplot() -> ModuleType | None:
     """matplotlib.pyplot on the Agg backend, or None without the "figures" extra."""
     try:
-        import matplotlib
+        import matplotlib  # lazy: the optional "figures" extra; absent, the command says how to install it
     except ImportError:
         return None
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: after matplotlib.use("Agg"), which must come first
 
     return plt
 

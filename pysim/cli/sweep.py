@@ -6,7 +6,7 @@
 
 The grid is the product of --experiments, --seeds, --optimizer and every --param's values.
 Each run writes DIR/NAME.json (a pysim run file, checkpointed every --checkpoint-every
-iterations); NAME is expE-seedS, then -OPTIMIZER unless hybrid, then -NAME=VALUE for each
+iterations); NAME is expE-seedS, then -OPTIMISER unless hybrid, then -NAME=VALUE for each
 --param with more than one value. By default the runs go to a LocalCluster with one worker
 process per core (--workers), one thread each; --scheduler uses a running cluster instead.
 A rerun skips complete run files and resumes partial ones; a run file made with another
@@ -40,7 +40,7 @@ from .common import EXIT_INTERRUPTED, Subparsers, in_range
 from .sweep_run import run_point
 
 if TYPE_CHECKING:  # Dask distributed is the optional "sweep" extra, imported when a sweep runs
-    from distributed import Client, LocalCluster
+    from distributed import Client, LocalCluster  # lazy: the optional "sweep" extra (Dask)
 
 
 SUMMARY = ("summary.csv", "summary.md")
@@ -130,7 +130,7 @@ def param_axes(items: Iterable[str]) -> dict[str, list[Any]]:
     return axes
 
 
-def run_name(point: Json, optimizers: Sequence[str], axes: Mapping[str, Sequence[object]]) -> str:
+def run_name(point: Json, optimisers: Sequence[str], axes: Mapping[str, Sequence[object]]) -> str:
     name = f"exp{point['experiment']}-seed{point['seed']}"
     if point["optimizer"] != "hybrid":
         name += f"-{point['optimizer']}"
@@ -144,13 +144,13 @@ def grid(a: argparse.Namespace) -> list[Json]:
     """Every run of the sweep: {"name", "path", "config", "columns"}, checked (FieldError)."""
     experiments = int_list(a.experiments, "--experiments", min(genome.EXPERIMENTS), max(genome.EXPERIMENTS))
     seeds = int_list(a.seeds, "--seeds", 0, 2**53 - 1)
-    optimizers = list(dict.fromkeys(o.strip() for o in a.optimizer.split(",")))
-    for o in optimizers:
+    optimisers = list(dict.fromkeys(o.strip() for o in a.optimizer.split(",")))
+    for o in optimisers:
         if o not in REGISTRY:
             raise FieldError("--optimizer", f"comma-separated names from {', '.join(REGISTRY)}", a.optimizer)
     axes = param_axes(a.param)
     in_range(a.checkpoint_every, "--checkpoint-every", 0, 10**7)
-    combos = list(itertools.product(experiments, seeds, optimizers, itertools.product(*axes.values())))
+    combos = list(itertools.product(experiments, seeds, optimisers, itertools.product(*axes.values())))
     if len(combos) > MAX_RUNS:
         raise FieldError("the grid", f"at most {MAX_RUNS} runs", len(combos))
     points = []
@@ -167,7 +167,7 @@ def grid(a: argparse.Namespace) -> list[Json]:
             ) + (f" {rest}" if rest else "")
             raise FieldError(flag, err.allowed, err.got) if err.has_got else FieldError(flag, err.allowed) from None
         point = {"experiment": e, "seed": s, "optimizer": o, "params": params}
-        name = run_name(point, optimizers, axes)
+        name = run_name(point, optimisers, axes)
         columns = {
             "run": name,
             "experiment": e,
@@ -274,7 +274,7 @@ def _client(a: argparse.Namespace) -> tuple[Client, LocalCluster | None]:
     """(client, cluster or None): a LocalCluster of one-thread worker processes, or the
     scheduler at --scheduler. Nannies give their workers OMP/OPENBLAS_NUM_THREADS=1."""
     try:
-        from distributed import Client, LocalCluster
+        from distributed import Client, LocalCluster  # lazy: the optional "sweep" extra (Dask)
     except ImportError:
         raise FieldError(
             "sweep",

@@ -66,7 +66,7 @@ def summary(run: Run) -> Json:
 def worker_name() -> str:
     """The Dask worker's address (host:port), else this host and process."""
     try:
-        from distributed import get_worker
+        from distributed import get_worker  # lazy: the optional "sweep" extra; absent outside a Dask worker
 
         address: str = get_worker().address
         return address

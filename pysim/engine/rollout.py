@@ -144,6 +144,12 @@ class _OneMore:
         z = self.inner(t, None if obs is None else obs[:-1], batch - 1, dt)
         return np.concatenate((z, z[-1:]))
 
+    def see(self, s: State) -> None:
+        """Pass the (padded) state on to a controller that reads it (pysim.usercode.drive)."""
+        see = getattr(self.inner, "see", None)
+        if see is not None:
+            see(s)
+
 
 def _unpad(r: Rollout, B: int) -> Rollout:
     """The first B fish of a padded batch's rollout."""

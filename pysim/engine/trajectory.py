@@ -2,7 +2,7 @@
 
 `derive` turns `Rollout.record` (states per step) into per-step quantities of every
 fish; `to_json` writes one fish as the documented JSON trajectory
-(docs/trajectory-schema.md, schema "pysim.engine.trajectory/1").
+(docs/trajectory-schema.md, schema "pysim.trajectory/1").
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from .model import BACK_BODY, FRONT_BODY, Model
 from .physics import natural_lengths, unit
 from .rollout import Rollout
 
-SCHEMA = "pysim.engine.trajectory/1"
+SCHEMA = "pysim.trajectory/1"  # a file format's name, not a module path
 _END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)  # (6, 2)
 
 

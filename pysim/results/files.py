@@ -29,7 +29,7 @@ from ..evolution.run import PHASES, Run, RunConfig
 from ..usercode.load import MAX_CODE_CHARS
 from . import filecheck as fc
 from .filecheck import FileFormatError
-from .statecheck import optimizer_state
+from .statecheck import check_optimiser_state
 
 if TYPE_CHECKING:
     from ..engine.model import Model
@@ -222,7 +222,7 @@ def validate_run(d: Json, where: str = "") -> Json:
         _genome_values(lay, best["names"], best["values"], f"{where}best.")
         fc.number(best["fitness"], f"{where}best.fitness", 0.0)
         fc.numbers(best["per_goal"], f"{where}best.per_goal", N_GOALS, 0.0)
-    optimizer_state(d["optimizer_state"], cfg, it, f"{where}optimizer_state.")
+    check_optimiser_state(d["optimizer_state"], cfg, it, f"{where}optimizer_state.")
     return d
 
 

@@ -49,8 +49,8 @@ def rng(v: JsonValue, where: str) -> None:
     fc.integer(v["uinteger"], f"{where}uinteger", 0, 2**32 - 1)
 
 
-def optimizer_state(st: JsonValue, cfg: RunConfig, iteration: int, where: str = "optimizer_state.") -> None:
-    """Check a run file's optimizer_state against its RunConfig `cfg` and iteration."""
+def check_optimiser_state(st: JsonValue, cfg: RunConfig, iteration: int, where: str = "optimizer_state.") -> None:
+    """Check a run file's optimiser state (key "optimizer_state") against its RunConfig `cfg` and iteration."""
     _state(st, cfg.optimizer, cfg.opt_params(), cfg.layout, cfg.population, iteration, where, top=True)
 
 

@@ -99,7 +99,7 @@ def count_calls(model: Model, batch: int = 200, steps: int = 20) -> Json:
 
 def _minor_faults() -> int | None:
     try:
-        import resource
+        import resource  # lazy: POSIX only; Pyodide (tools.crosscheck.bench) has none
     except ImportError:  # Pyodide
         return None
     return resource.getrusage(resource.RUSAGE_SELF).ru_minflt

@@ -246,7 +246,7 @@ def test_bad_params_name_the_field_and_range(cls, kw, field, allowed):
     assert (e.value.field, e.value.allowed) == (field, allowed)
 
 
-def test_unknown_optimizer_and_param_names_are_refused():
+def test_unknown_optimiser_and_param_names_are_refused():
     with pytest.raises(FieldError, match="allowed: one of \\['ga', 'hybrid', 'pso'\\]"):
         make_optimiser_params("cmaes")
     with pytest.raises(FieldError, match="unknown PSOParams field\\(s\\) \\['inertia'\\]"):

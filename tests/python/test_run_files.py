@@ -3,6 +3,7 @@ best genome re-simulates to the fitness the run stored, each run continues."""
 
 import pathlib
 
+import numpy as np
 import pytest
 
 from pysim.evolution.run import Run
@@ -15,10 +16,23 @@ pytestmark = pytest.mark.skipif(not RUNS, reason="docs/runs/ has no run files")
 
 @pytest.mark.parametrize("path", RUNS, ids=[p.stem for p in RUNS])
 def test_run_file_best_genome_replays_to_its_stored_fitness(path):
+    """To 1e-9, or, where the processor that made the file rounded one product otherwise
+    (BLAS kernels differ between processors in the last bit), the genome is shown to be
+    chaotic: one ulp in some gene moves its fitness by more than 1e-6, and the replay
+    still agrees to 1e-3 (docs/choices.md, "A fish's bits and the processor")."""
     g = files.load_genome(path)  # the run's best genome, validated
     m = analysis.analyse(g)
-    assert m["fitness"] == pytest.approx(g["fitness"], rel=1e-9)
-    assert m["per_goal"] == pytest.approx(g["per_goal"], rel=1e-9)
+    if m["fitness"] == pytest.approx(g["fitness"], rel=1e-9):
+        assert m["per_goal"] == pytest.approx(g["per_goal"], rel=1e-9)
+        return
+    def moved(i: int) -> float:  # relative change of the fitness when gene i moves one ulp
+        values = list(g["values"])
+        values[i] = np.nextafter(values[i], np.inf)
+        return abs(analysis.analyse({**g, "values": values})["fitness"] / m["fitness"] - 1)
+
+    assert any(moved(i) > 1e-6 for i in range(0, len(g["values"]), 7)), (path.stem, m["fitness"], g["fitness"])
+    assert m["fitness"] == pytest.approx(g["fitness"], rel=1e-3)
+    assert m["per_goal"] == pytest.approx(g["per_goal"], rel=1e-3)
 
 
 def test_a_run_file_resumes_and_steps():
