@@ -35,8 +35,8 @@ const field = (name: string): ReturnType<Page["locator"]> => evo().locator(`inpu
 
 test("an unknown lock name is listed among the URL problems; the known ones stay locked", async () => {
   const li = page.locator('#url-problems li[data-field="lock"]');
-  await expect(li).toContainText('URL field "lock": "genes,optimiser,population,k,gills" is not allowed (unknown control "gills"; still locked: genes, optimiser, population, k)');
-  await expect(li).toContainText("allowed: a comma-separated list of genes, optimiser, population, iterations, seed, or any of pysim's parameter names (rho, g,");
+  await expect(li).toContainText('URL field "lock" = "genes,optimiser,population,k,gills" (unknown control "gills"; still locked: genes, optimiser, population, k): allowed ');
+  await expect(li).toContainText("allowed a comma-separated list of genes, optimiser, population, iterations, seed, or any of pysim's parameter names (rho, g,");
   await expect(page.locator("#url-problems li")).toHaveCount(1);
   const bar = page.locator(".lesson-bar");
   await expect(bar).toContainText("Opened from a lesson link: genes (the gene groups that evolve), optimiser (the optimiser and its parameters (Table 2)), population (the population), k are locked by this lesson link.");

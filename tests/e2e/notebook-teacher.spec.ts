@@ -35,7 +35,7 @@ test("bad URL values name the field and the allowed values, and fall back to def
   await open(page, "?large=huge&hide=water,gills&prose=maybe&colour=red");
   const box = page.locator("#url-problems");
   await expect(box).toBeVisible();
-  await expect(box.locator('li[data-field="large"]')).toContainText('"huge" is not allowed; allowed: 0 or 1');
+  await expect(box.locator('li[data-field="large"]')).toContainText('URL field "large" = "huge": allowed 0 or 1');
   await expect(box.locator('li[data-field="hide"]')).toContainText('unknown cell "gills"');
   await expect(box.locator('li[data-field="hide"]')).toContainText("fish, springs, water, brain");
   await expect(box.locator('li[data-field="prose"]')).toContainText("Using the default (1)");

@@ -95,7 +95,7 @@ test("a class race ranks the good links, verifies them and names the corrupted l
   const bad = box.locator(".race-bad li");
   await expect(bad).toHaveCount(1);
   await expect(bad).toHaveAttribute("data-line", "2");
-  await expect(bad).toHaveText("line 2: best.genome[130] (k2, N/m) = 1000000000: allowed a number in [1000, 20000]");
+  await expect(bad).toHaveText("line 2: best.genome[130] = 1000000000: allowed a number in [1000, 20000] N/m (gene k2)");
 
   // the top 4 (here the 3 good ones) race in the scene
   await cell.locator('button[name="class-top"]').click();

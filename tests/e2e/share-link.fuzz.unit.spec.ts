@@ -10,7 +10,7 @@
 //    nested, long strings; lists made longer or shorter) and re-encoded with a correct
 //    checksum, so the payload checks are reached; and arbitrary text.
 //    Each is decoded to a valid payload (it re-encodes and decodes to itself) or refused
-//    with a LinkError whose .field names a field and leads its message; nothing else is
+//    with a FieldError whose .field names a field and leads its message; nothing else is
 //    thrown. No input can hang: the codec refuses text over 20,000 characters and
 //    payloads that inflate past 200,000 bytes before parsing, and the test itself is
 //    bounded by Playwright's test timeout.
@@ -28,7 +28,8 @@ import { isDeepStrictEqual } from "node:util";
 import { expect, test } from "@playwright/test";
 import fc from "fast-check";
 import type { Description } from "../../web/src/protocol";
-import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
+import { FieldError } from "../../web/src/fields/error";
+import { decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
 import { LOCK_GROUPS, formatState, lockableNames, parseState } from "../../web/src/url/state";
 import { describePysim, layoutGenes, linkOfJson } from "./share-link-fixtures";
 
@@ -83,20 +84,20 @@ function payload(): fc.Arbitrary<SharedRun> {
   });
 }
 
-/** Decoded to a valid payload, or refused with a LinkError naming a field: nothing else. */
+/** Decoded to a valid payload, or refused with a FieldError naming a field: nothing else. */
 function decodedOrRefused(text: string, tally: Map<string, number>): void {
   let run: SharedRun;
   try {
     run = decodeLink(text, d);
   } catch (e) {
-    if (!(e instanceof LinkError)) throw new Error(`not a LinkError: ${String(e)} for ${text.slice(0, 200)}`, { cause: e });
+    if (!(e instanceof FieldError)) throw new Error(`not a FieldError: ${String(e)} for ${text.slice(0, 200)}`, { cause: e });
     // the message leads with the field or the object holding it ("config: missing field(s)
     // optimiser" for config.optimiser; "link: ..." for the text or the payload's root)
     const lead = e.message.split(/[:=\s]/)[0]!;
     const named = typeof e.field === "string" && e.field.length > 0 && e.message.length < 1000
       && (e.message.startsWith(e.field) || lead === "link" || e.field === lead
         || e.field.startsWith(`${lead}.`) || e.field.startsWith(`${lead}[`));
-    if (!named) throw new Error(`a LinkError that does not name its field: field ${JSON.stringify(e.field)}, message ${e.message.slice(0, 300)}`, { cause: e });
+    if (!named) throw new Error(`a FieldError that does not name its field: field ${JSON.stringify(e.field)}, message ${e.message.slice(0, 300)}`, { cause: e });
     const key = `refused ${e.field.split(/[.[]/)[0]!}`;
     tally.set(key, (tally.get(key) ?? 0) + 1);
     return;

@@ -5,7 +5,8 @@ import { readFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import { deflateSync } from "fflate";
 import type { Description } from "../../web/src/protocol";
-import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
+import { FieldError } from "../../web/src/fields/error";
+import { decodeLink, encodeLink, type SharedRun } from "../../web/src/share/link";
 import { describePysim, layoutGenes as genesOf, withPayload } from "./share-link-fixtures";
 
 let d: Description;
@@ -31,7 +32,7 @@ function fails(text: string): string {
   try {
     decodeLink(text, d);
   } catch (e) {
-    expect(e).toBeInstanceOf(LinkError);
+    expect(e).toBeInstanceOf(FieldError);
     return (e as Error).message;
   }
   throw new Error("decoded a bad link");
@@ -76,7 +77,7 @@ test("truncated, corrupted, foreign and hostile links are refused with a clear m
     return fails(withPayload(p));
   };
   expect(bad((p) => { p.best.genome[130] = 25000; })).toBe(
-    "best.genome[130] (k2, N/m) = 25000: allowed a number in [1000, 20000]");
+    "best.genome[130] = 25000: allowed a number in [1000, 20000] N/m (gene k2)");
   expect(bad((p) => { p.best.genome.pop(); })).toContain("expected 144 numbers");
   expect(bad((p) => { p.config["optimiser"] = "sgd"; })).toContain("config.optimiser");
   expect(bad((p) => { p.config["groups"] = ["legs"]; })).toContain("config.groups");

@@ -31,8 +31,8 @@ test("?lock= keeps known names and lists unknown ones among the URL problems", (
   const p = bad.problems[0]!;
   expect(p.field).toBe("lock");
   expect(p.raw).toBe("genes,gills,k,genes");
-  expect(p.message).toContain('URL field "lock": "genes,gills,k,genes" is not allowed (unknown control "gills"; still locked: genes, k)');
-  expect(p.message).toContain("allowed: a comma-separated list of genes, optimiser, population, iterations, seed, or any of pysim's parameter names (rho, g,");
+  expect(p.message).toContain('URL field "lock" = "genes,gills,k,genes" (unknown control "gills"; still locked: genes, k): allowed ');
+  expect(p.message).toContain("allowed a comma-separated list of genes, optimiser, population, iterations, seed, or any of pysim's parameter names (rho, g,");
   expect(p.message).toMatch(/Using genes,k\.$/);
 
   const none = parseState("?lock=gills", { cellIds, controlNames: names });

@@ -9,6 +9,7 @@ import {
   FUNCTIONS, ProtocolError, PysimFieldError, checkResult, tableMismatches, unwrapReply, type FunctionName,
 } from "../../web/src/worker/functions";
 import { FieldError, PythonError, problemText } from "../../web/src/client";
+import { fieldText } from "../../web/src/fields/error";
 
 const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => p === "python3" || existsSync(p))!;
 
@@ -167,12 +168,13 @@ test("pysim's FieldError reply becomes an error carrying field, allowed and got"
   expect(unwrapReply("evolution_stop", { ok: { state: "stopped" } })).toEqual({ state: "stopped" });
 });
 
-test("the page's line for a FieldError is built from its fields; pysim's own wording when it says more", () => {
+test("a FieldError's line is pysim's, in the page's words (fieldText); pysim's own wording when it says more", () => {
   const r = (real["refused"] as { error: { field: string; allowed: string; got: string | null; message: string } }).error;
-  const e = new FieldError(r.message, "FieldError", r);
+  const e = new FieldError(r, { message: r.message, pythonType: "FieldError" });
   expect(problemText(e)).toBe("config.population = 1: allowed an integer in [2, 10000]");
-  const file = new FieldError("values[130] (k2, N/m) = 25000: allowed [1000.0, 20000.0]", "FieldError",
-    { field: "file", allowed: "a valid pysim-run or pysim-genome file", got: null });
+  expect(fieldText(r)).toBe(r.message); // pysim.errors.field_text and the page's fieldText say the same
+  const file = new FieldError({ field: "file", allowed: "a valid pysim-run or pysim-genome file", got: null },
+    { message: "values[130] (k2, N/m) = 25000: allowed [1000.0, 20000.0]", pythonType: "FieldError" });
   expect(problemText(file)).toBe("values[130] (k2, N/m) = 25000: allowed [1000.0, 20000.0]");
   expect(problemText(new PythonError("KeyError: 'x'", "KeyError", "Traceback ..."))).toBe("KeyError: 'x'");
 });

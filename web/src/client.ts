@@ -7,6 +7,10 @@ import type {
   AskedPopulation, CodeProblem, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, PythonStart, RequestBody,
   RequestType, ResultMap, WorkerMessage,
 } from "./protocol";
+import { FieldError } from "./fields/error";
+
+// the one FieldError and its renderer live in fields/error.ts (imported from here too)
+export { FieldError, problemText } from "./fields/error";
 
 /** A Python (or worker) error, with the exception's text. */
 export class PythonError extends Error {
@@ -28,20 +32,6 @@ export class WorkerDiedError extends PythonError {
   }
 }
 
-/** pysim refused an input (pysim.errors.FieldError): the field, what is allowed, what came. */
-export class FieldError extends PythonError implements FieldProblem {
-  readonly field: string;
-  readonly allowed: string;
-  readonly got: string | null;
-
-  constructor(message: string, pythonType: string | null, problem: FieldProblem) {
-    super(message, pythonType, null);
-    this.field = problem.field;
-    this.allowed = problem.allowed;
-    this.got = problem.got;
-  }
-}
-
 /** The student's code failed (pysim.usercode.UserCodeError): the message, its line, its kind. */
 export class UserCodeError extends FieldError {
   readonly line: number | null;
@@ -51,29 +41,13 @@ export class UserCodeError extends FieldError {
   readonly codeTraceback: string;
 
   constructor(message: string, pythonType: string | null, problem: FieldProblem, code: CodeProblem) {
-    super(message, pythonType, problem);
+    super(problem, { message, pythonType });
     this.line = code.line;
     this.kind = code.kind;
     this.stdout = code.stdout;
     this.stderr = code.stderr;
     this.codeTraceback = code.traceback;
   }
-}
-
-/**
- * One line for the user about an error: a refused input from its fields ("config.population
- * = 1: allowed an integer in [2, 10000]"), anything else by its message. A FieldError whose
- * message pysim wrote itself (not the one FieldError builds from the fields, e.g. a file's
- * "values[130] (k2, N/m) = 25000: ...", on field "file") shows that message: it says more.
- */
-export function problemText(e: unknown): string {
-  if (e instanceof FieldError) {
-    // pysim.errors.FieldError's own message for these fields, word for word
-    const built = `${e.field}: ${e.got ?? "missing"} is not allowed; allowed: ${e.allowed}`;
-    if (e.message !== built) return e.message;
-    return e.got === null ? `${e.field} is missing; allowed ${e.allowed}` : `${e.field} = ${e.got}: allowed ${e.allowed}`;
-  }
-  return e instanceof Error ? e.message : String(e);
 }
 
 /** A start-up stage as the page saw it; `at` = performance.now() on arrival (ms). */
@@ -136,7 +110,7 @@ export class WorkerClient {
   private stageListeners = new Set<Listener<StageEvent>>();
   private progressListeners = new Set<Listener<ProgressEvent>>();
   private evolutionListeners = new Set<Listener<{ runId: string; state: EvolutionState; message?: string }>>();
-  private errorListeners = new Set<Listener<PythonError>>();
+  private errorListeners = new Set<Listener<PythonError | FieldError>>();
   private deathListeners = new Set<Listener<WorkerDeath>>();
   private evaluateListeners = new Set<Listener<{ runId: string; asked: AskedPopulation }>>();
   /** every stage reported since the last (re)start, in order */
@@ -164,7 +138,7 @@ export class WorkerClient {
     return add(this.evolutionListeners, f);
   }
   /** errors not tied to a request (the evolution loop, start-up that failed for good) */
-  onError(f: Listener<PythonError>): () => void { return add(this.errorListeners, f); }
+  onError(f: Listener<PythonError | FieldError>): () => void { return add(this.errorListeners, f); }
   /** a worker died on its own; its runs are gone, a new worker is starting */
   onDeath(f: Listener<WorkerDeath>): () => void { return add(this.deathListeners, f); }
   /** the running loop asked a population for the page's pool to evaluate (evolution/pool.ts
@@ -360,7 +334,7 @@ export class WorkerClient {
         const e = msg.field && msg.code
           ? new UserCodeError(msg.message, msg.pythonType, msg.field, msg.code)
           : msg.field
-            ? new FieldError(msg.message, msg.pythonType, msg.field)
+            ? new FieldError(msg.field, { message: msg.message, pythonType: msg.pythonType })
             : new PythonError(msg.message, msg.pythonType, msg.traceback);
         if (msg.id === null) {
           // before "ready": start-up failed, this worker can do nothing

@@ -119,6 +119,9 @@ export interface Description {
   params: ParamSpec[];
   /** pysim.api.drive_fields(): the prescribed drives' settings, in the same shape as params */
   drives: ParamSpec[];
+  /** pysim.api.config_fields(): the evolution configuration's range-checked fields
+   * (population, iterations, seed; pysim.evolution.RunConfig), in the same shape */
+  config: ParamSpec[];
   /** the network's shape: input names (in order), hidden count, output names */
   network: { inputs: string[]; hidden: number; outputs: string[]; inputsDoc: string };
   /** pysim.genome.layout_json() per experiment ("1", "2", "3") */

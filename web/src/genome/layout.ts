@@ -2,6 +2,8 @@
 // checked in the worker): names, bounds and units of every gene for a mix of gene
 // groups. Nothing here repeats a range; this module finds a layout and checks a genome
 // against it.
+import { allowedText, checkNumber } from "../fields/check";
+import { FieldError } from "../fields/error";
 import type { Description, Gene, GenomeLayout } from "../protocol";
 
 export type { Gene, GenomeLayout };
@@ -40,22 +42,23 @@ export function experimentOf(d: Description, groups: readonly string[]): number 
 }
 
 /**
- * The first gene of `genome` outside its bounds: its field and a message naming it, e.g.
- * "best.genome[130] (k2, N/m) = 25000: allowed a number in [1000, 20000]"; null if all fit.
+ * The first gene of `genome` outside its bounds, as a FieldError naming it, e.g.
+ * "best.genome[130] = 25000: allowed a number in [1000, 20000] N/m (gene k2)"; null if all fit.
  */
-export function genomeProblem(layout: GenomeLayout, genome: unknown, where: string): { field: string; message: string } | null {
+export function genomeProblem(layout: GenomeLayout, genome: unknown, where: string): FieldError | null {
   if (!Array.isArray(genome) || genome.length !== layout.n) {
     const got = Array.isArray(genome) ? `${genome.length} values` : typeof genome;
-    return { field: where, message: `${where}: expected ${layout.n} numbers for groups ${layout.groups.join(", ")}, got ${got}` };
+    const allowed = `${layout.n} numbers for groups ${layout.groups.join(", ")}`;
+    return new FieldError({ field: where, allowed, got }, { message: `${where}: expected ${allowed}, got ${got}` });
   }
   for (let i = 0; i < layout.n; i++) {
-    const v: unknown = genome[i];
     const g = layout.genes[i]!;
-    if (typeof v !== "number" || !Number.isFinite(v) || v < g.lo || v > g.hi) {
-      // never String() of a list or object: a deeply nested one would overflow the stack
-      const shown = typeof v === "number" || typeof v === "boolean" || v === null ? String(v)
-        : typeof v === "string" ? JSON.stringify(v.slice(0, 40)) : Array.isArray(v) ? "a list" : typeof v;
-      return { field: `${where}[${i}]`, message: `${where}[${i}] (${g.name}, ${g.unit}) = ${shown}: allowed a number in [${g.lo}, ${g.hi}]` };
+    const spec = { lo: g.lo, hi: g.hi, unit: g.unit, integer: false };
+    try {
+      checkNumber(genome[i], spec, `${where}[${i}]`, `${allowedText(spec)} (gene ${g.name})`);
+    } catch (e) {
+      if (e instanceof FieldError) return e;
+      throw e;
     }
   }
   return null;

@@ -2,7 +2,9 @@
 // box kept in step, the unit, a "paper" or "our choice" badge, and refusal of values
 // outside the allowed range with the range shown. The previous value stays in force.
 // A lesson link (?lock=) locks controls by name: applyLocks / keepLocked at the end.
-import { fmt, prettyUnit, rangeText, type ParamSpec } from "./params";
+import { allowedText, parseNumber } from "../fields/check";
+import { problemText } from "../fields/error";
+import { fmt, prettyUnit, type ParamSpec } from "./params";
 
 export interface NumberControl {
   readonly el: HTMLElement;
@@ -57,7 +59,7 @@ export function numberControl(spec: ParamSpec, o: ControlOptions): NumberControl
   box.inputMode = "decimal";
   box.id = id;
   box.className = "number";
-  box.title = `allowed ${rangeText(spec)}`;
+  box.title = `allowed ${allowedText(spec)}`;
   const unit = document.createElement("span");
   unit.className = "unit";
   unit.textContent = spec.unit && spec.unit !== "1" ? prettyUnit(spec.unit) : "";
@@ -82,10 +84,11 @@ export function numberControl(spec: ParamSpec, o: ControlOptions): NumberControl
     set(v: number) { value = v; show(); },
   };
   const accept = (text: string, fromSlider: boolean): void => {
-    const v = Number(text.trim());
-    const ok = text.trim() !== "" && Number.isFinite(v) && v >= spec.lo && v <= spec.hi && (!spec.integer || Number.isInteger(v));
-    if (!ok) {
-      msg.textContent = `${spec.name}: "${text}" refused; allowed ${spec.integer ? "a whole number in " : ""}${rangeText(spec)}. Kept ${fmt(value)}.`;
+    let v: number;
+    try {
+      v = parseNumber(text, spec, spec.name); // pysim's range (describe), the page's one check
+    } catch (e) {
+      msg.textContent = `${problemText(e)}. Kept ${fmt(value)}.`;
       msg.hidden = false;
       el.classList.add("is-refused");
       show();

@@ -23,12 +23,6 @@ export class ParamTable {
   all(): ParamSpec[] { return [...this.byName.values()]; }
 }
 
-/** "[1000, 20000] N/m" — a parameter's allowed range as the UI shows it. */
-export function rangeText(p: Pick<ParamSpec, "lo" | "hi" | "unit">): string {
-  const unit = p.unit && p.unit !== "1" ? ` ${prettyUnit(p.unit)}` : "";
-  return `[${fmt(p.lo)}, ${fmt(p.hi)}]${unit}`;
-}
-
 /** pysim writes units in ASCII ("N*s/m", "kg/m^3"); show them typeset-ish. */
 export function prettyUnit(u: string): string {
   return u.replace(/\*/g, "·").replace(/\^3/g, "³").replace(/\^2/g, "²");

@@ -6,7 +6,8 @@ import type { WorkerClient } from "../client";
 import type { SharedGenome } from "../notebook/cell";
 import type { Description, FileSummary, Json, Racer } from "../protocol";
 import "../evolution/events";
-import { LinkError, decodeLink } from "../share/link";
+import { FieldError } from "../fields/error";
+import { decodeLink } from "../share/link";
 import { SCHEMA } from "../url/state";
 
 /** A racer with the name the page shows for it. */
@@ -55,15 +56,19 @@ export function linkToken(line: string): string {
   try {
     return SCHEMA.run.parse(token, { cellIds: [] });
   } catch {
-    throw new LinkError("run", `run: not a share link; allowed: ${SCHEMA.run.allowed({ cellIds: [] })} (a URL with ?run=… or its token)`);
+    const allowed = `${SCHEMA.run.allowed({ cellIds: [] })} (a URL with ?run=… or its token)`;
+    throw new FieldError({ field: "run", allowed, got: null }, { message: `run: not a share link; allowed: ${allowed}` });
   }
 }
 
 /** A pasted share link -> a racer (its best genome and the fitness it claims). Throws
- *  LinkError naming the field. */
+ *  FieldError naming the field. */
 export function fromLink(line: string, d: Description, label: string): Entry {
   const run = decodeLink(linkToken(line), d);
-  if (!run.best) throw new LinkError("best", "best: null, the link carries no genome; allowed: a link made after a run (Copy link in “Share and save”)");
+  if (!run.best) {
+    const allowed = "a link made after a run (Copy link in “Share and save”)";
+    throw new FieldError({ field: "best", allowed, got: "null" }, { message: `best: null, the link carries no genome; allowed: ${allowed}` });
+  }
   return {
     label,
     racer: { genome: run.best.genome, groups: run.config.groups, params: run.config.params ?? {}, fitness: run.best.fitness },

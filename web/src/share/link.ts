@@ -6,13 +6,17 @@
 //
 // The leading "1" is the format version (v = 1 inside the JSON too); the checksum
 // catches a link cut short or mistyped (deflate itself has none). Decoding validates
-// every field and throws LinkError naming it (`.field`) and what is allowed; genome values
-// are checked against the layout bounds pysim describes, engine parameters against
-// pysim's parameter table, the optimiser's parameters for their type (numbers, or groups
-// of numbers). Ranges of population, iterations, seed and the optimiser's parameters are
-// pysim's to check: the page sends the decoded configuration to evolve.check before use
-// (web/src/cells/share.ts). Fuzzed in tests/e2e/share-link.fuzz.unit.spec.ts.
+// every field and throws FieldError (web/src/fields/error.ts) naming it (`.field`) and what
+// is allowed; numbers go through the page's one check (fields/check.ts) against pysim's
+// specs from describe: genome values against the layout's bounds, engine parameters against
+// pysim's parameter table, population, iterations and seed against the run configuration's
+// fields (describe().config). The optimiser's parameters are checked for their type here
+// (numbers, or groups of numbers) and for their ranges by pysim: the page sends the decoded
+// configuration to evolve.check before use (web/src/cells/share.ts). Fuzzed in
+// tests/e2e/share-link.fuzz.unit.spec.ts.
 import { Inflate, deflateSync, strFromU8, strToU8 } from "fflate";
+import { checkNumber } from "../fields/check";
+import { FieldError, shown } from "../fields/error";
 import { genomeProblem, layoutFor } from "../genome/layout";
 import type { BestGenome, Description, EvolutionConfig, Json } from "../protocol";
 
@@ -28,15 +32,13 @@ export interface SharedRun {
   best: { genome: number[]; fitness: number | null; perGoal: number[] | null } | null;
 }
 
-/** A link that cannot be used. `field`: where, dotted ("link" for the text itself,
- *  "v", "config.population", "best.genome[130]"); the message starts with it. */
-export class LinkError extends Error {
-  readonly field: string;
-  constructor(field: string, message: string) {
-    super(message);
-    this.name = "LinkError";
-    this.field = field;
-  }
+/** What a link may be, for a refusal that says more in its own words. */
+const LINK_ALLOWED = "a link made by “Copy link” (cell 8)";
+
+/** A link that cannot be used: a FieldError whose `field` says where, dotted ("link" for
+ *  the text itself, "v", "config.population", "best.genome[130]"); the message starts with it. */
+function refuse(field: string, message: string, allowed = LINK_ALLOWED): FieldError {
+  return new FieldError({ field, allowed, got: null }, { message });
 }
 
 // ---------------------------------------------------------------- encode
@@ -58,43 +60,43 @@ export function encodeLink(run: SharedRun): string {
 
 // ---------------------------------------------------------------- decode
 
-/** Text of a link -> its validated payload; throws LinkError naming what is wrong. */
+/** Text of a link -> its validated payload; throws FieldError naming what is wrong. */
 export function decodeLink(text: string, d: Description): SharedRun {
   const json = unpack(text);
   let value: unknown;
   try {
     value = JSON.parse(json);
   } catch {
-    throw new LinkError("link", "link: the payload is not JSON (corrupted)");
+    throw refuse("link", "link: the payload is not JSON (corrupted)");
   }
   return validate(value, d);
 }
 
 function unpack(text: string): string {
-  if (typeof text !== "string" || text.length === 0) throw new LinkError("link", "link: empty");
+  if (typeof text !== "string" || text.length === 0) throw refuse("link", "link: empty");
   if (text.length > MAX_LINK_CHARS) {
-    throw new LinkError("link", `link: ${text.length} characters; allowed at most ${MAX_LINK_CHARS}`);
+    throw refuse("link", `link: ${text.length} characters; allowed at most ${MAX_LINK_CHARS}`);
   }
   const parts = text.split(".");
   const version = parts[0] ?? "";
   if (!/^\d+$/.test(version) || Number(version) !== LINK_VERSION) {
-    throw new LinkError("v", `v = ${shown(version)} is not supported; allowed: [${LINK_VERSION}]`);
+    throw refuse("v", `v = ${shown(version)} is not supported; allowed: [${LINK_VERSION}]`);
   }
   if (parts.length !== 3 || !/^[0-9a-f]{8}$/.test(parts[2]!)) {
-    throw new LinkError("link", "link: incomplete (its checksum is missing: was it cut short?)");
+    throw refuse("link", "link: incomplete (its checksum is missing: was it cut short?)");
   }
   const body = parts[1]!;
   if (!/^[A-Za-z0-9_-]+$/.test(body)) {
-    throw new LinkError("link", "link: contains characters that are not URL-safe base64 (A-Z a-z 0-9 - _)");
+    throw refuse("link", "link: contains characters that are not URL-safe base64 (A-Z a-z 0-9 - _)");
   }
   let bytes: Uint8Array;
   try {
     bytes = fromBase64Url(body);
   } catch {
-    throw new LinkError("link", "link: not valid base64 (truncated or corrupted)");
+    throw refuse("link", "link: not valid base64 (truncated or corrupted)");
   }
   const json = inflateLimited(bytes);
-  if (fnv1a(json) !== parts[2]) throw new LinkError("link", "link: checksum mismatch (the link was changed or cut short)");
+  if (fnv1a(json) !== parts[2]) throw refuse("link", "link: checksum mismatch (the link was changed or cut short)");
   return json;
 }
 
@@ -104,24 +106,24 @@ function inflateLimited(bytes: Uint8Array): string {
   let ended = false;
   const stream = new Inflate((chunk, final) => {
     total += chunk.length;
-    if (total > MAX_JSON_BYTES) throw new LinkError("link", `link: inflates to more than ${MAX_JSON_BYTES} bytes; refused`);
+    if (total > MAX_JSON_BYTES) throw refuse("link", `link: inflates to more than ${MAX_JSON_BYTES} bytes; refused`);
     chunks.push(chunk);
     if (final) ended = true;
   });
   try {
     stream.push(bytes, true);
   } catch (e) {
-    if (e instanceof LinkError) throw e;
-    throw new LinkError("link", "link: cannot be decompressed (truncated or corrupted)");
+    if (e instanceof FieldError) throw e;
+    throw refuse("link", "link: cannot be decompressed (truncated or corrupted)");
   }
-  if (!ended) throw new LinkError("link", "link: cannot be decompressed (truncated)");
+  if (!ended) throw refuse("link", "link: cannot be decompressed (truncated)");
   const out = new Uint8Array(total);
   let at = 0;
   for (const c of chunks) { out.set(c, at); at += c.length; }
   try {
     return strFromU8(out);
   } catch {
-    throw new LinkError("link", "link: the payload is not UTF-8 text (corrupted)");
+    throw refuse("link", "link: the payload is not UTF-8 text (corrupted)");
   }
 }
 
@@ -132,69 +134,53 @@ const isObj = (v: unknown): v is Obj => typeof v === "object" && v !== null && !
 const at = (where: string, key: string): string => (where === "link" ? key : `${where}.${key}`);
 
 function fields(o: unknown, where: string, required: string[], optional: string[] = []): Obj {
-  if (!isObj(o)) throw new LinkError(where, `${where}: expected an object with fields ${required.join(", ")}`);
+  if (!isObj(o)) throw refuse(where, `${where}: expected an object with fields ${required.join(", ")}`);
   const missing = required.filter((k) => !Object.hasOwn(o, k));
-  if (missing.length) throw new LinkError(at(where, missing[0]!), `${where}: missing field(s) ${missing.join(", ")}`);
+  if (missing.length) throw refuse(at(where, missing[0]!), `${where}: missing field(s) ${missing.join(", ")}`);
   const unknown = Object.keys(o).filter((k) => !required.includes(k) && !optional.includes(k));
   if (unknown.length) {
-    throw new LinkError(at(where, unknown[0]!), `${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
+    throw refuse(at(where, unknown[0]!), `${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
   }
   return o;
 }
 
-function integer(o: Obj, key: string, where: string): number {
-  const v = o[key];
-  if (typeof v !== "number" || !Number.isSafeInteger(v) || v < 0) {
-    throw new LinkError(`${where}.${key}`, `${where}.${key} = ${shown(v)}: allowed a whole number ≥ 0 (pysim checks its range)`);
-  }
-  return v;
+/** A field of the run configuration (population, iterations, seed), in pysim's range. */
+function configField(o: Obj, key: string, d: Description): number {
+  const spec = d.config.find((p) => p.name === key);
+  if (!spec) throw new Error(`describe().config has no "${key}"`); // a bug: pysim names them
+  return checkNumber(o[key], spec, `config.${key}`);
 }
 
 function fitnessValue(v: unknown, where: string): number | null {
   if (v === null) return null;
   if (typeof v !== "number" || !Number.isFinite(v) || v < 0) {
-    throw new LinkError(where, `${where} = ${shown(v)}: allowed a finite number ≥ 0 or null`);
+    throw refuse(where, `${where} = ${shown(v)}: allowed a finite number ≥ 0 or null`);
   }
   return v;
-}
-
-/** A value as a message shows it: JSON, cut to a readable length. */
-function shown(v: unknown): string {
-  let text: string;
-  try {
-    text = JSON.stringify(v) ?? typeof v;
-  } catch {
-    text = Array.isArray(v) ? "a list" : typeof v; // nested too deeply to print
-  }
-  return text.length <= 60 ? text : `${text.slice(0, 59)}…`;
 }
 
 /** The optimiser's parameters as pysim takes them: names with finite numbers, or (up to
  *  `depth` levels, the hybrid's "pso" and "ga") objects of such; names and ranges are
  *  pysim's to check (evolve.check), as for a run file's optimizer_params. */
 function plainNumbers(v: unknown, where: string, depth: number): { [name: string]: Json } {
-  if (!isObj(v)) throw new LinkError(where, `${where}: expected an object of named numbers`);
+  if (!isObj(v)) throw refuse(where, `${where}: expected an object of named numbers`);
   for (const [k, x] of Object.entries(v)) {
     if (isObj(x) && depth > 0) plainNumbers(x, `${where}.${k}`, depth - 1);
     else if (typeof x !== "number" || !Number.isFinite(x)) {
-      throw new LinkError(`${where}.${k}`, `${where}.${k} = ${shown(x)}: allowed a finite number`);
+      throw refuse(`${where}.${k}`, `${where}.${k} = ${shown(x)}: allowed a finite number`);
     }
   }
   return v as { [name: string]: Json };
 }
 
 function engineParams(v: unknown, d: Description, where: string): { [name: string]: number } {
-  if (!isObj(v)) throw new LinkError(where, `${where}: expected an object of engine parameters`);
+  if (!isObj(v)) throw refuse(where, `${where}: expected an object of engine parameters`);
   const table = d.params;
   const out: { [name: string]: number } = {};
   for (const [name, value] of Object.entries(v)) {
     const p = table.find((q) => q.name === name);
-    if (!p) throw new LinkError(`${where}.${name}`, `${where}.${name}: unknown engine parameter; known: ${table.map((q) => q.name).join(", ")}`);
-    if (typeof value !== "number" || !Number.isFinite(value) || value < p.lo || value > p.hi
-      || (p.integer && !Number.isInteger(value))) {
-      throw new LinkError(`${where}.${name}`, `${where}.${name} = ${shown(value)}: allowed ${p.integer ? "a whole number" : "a number"} in [${p.lo}, ${p.hi}] ${p.unit}`);
-    }
-    out[name] = value;
+    if (!p) throw refuse(`${where}.${name}`, `${where}.${name}: unknown engine parameter; known: ${table.map((q) => q.name).join(", ")}`);
+    out[name] = checkNumber(value, p, `${where}.${name}`);
   }
   return out;
 }
@@ -202,28 +188,28 @@ function engineParams(v: unknown, d: Description, where: string): { [name: strin
 function validate(value: unknown, d: Description): SharedRun {
   const root = fields(value, "link", ["v", "config", "best"]);
   if (root["v"] !== LINK_VERSION) {
-    throw new LinkError("v", `v = ${shown(root["v"])} is not supported; allowed: [${LINK_VERSION}]`);
+    throw refuse("v", `v = ${shown(root["v"])} is not supported; allowed: [${LINK_VERSION}]`);
   }
   const c = fields(root["config"], "config", ["optimiser", "groups", "population", "iterations", "seed"],
     ["optimiserParams", "params", "fitnessCode"]);
   const optimisers = Object.keys(d.optimisers.defaults);
   if (typeof c["optimiser"] !== "string" || !optimisers.includes(c["optimiser"])) {
-    throw new LinkError("config.optimiser", `config.optimiser = ${shown(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
+    throw refuse("config.optimiser", `config.optimiser = ${shown(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
   }
   const groups = c["groups"];
   if (!Array.isArray(groups) || !groups.every((g) => typeof g === "string")) {
-    throw new LinkError("config.groups", "config.groups: expected a list of gene group names");
+    throw refuse("config.groups", "config.groups: expected a list of gene group names");
   }
   let layout;
   try {
     layout = layoutFor(d, groups);
   } catch (e) {
-    throw new LinkError("config.groups", `config.${(e as Error).message}`);
+    throw refuse("config.groups", `config.${(e as Error).message}`);
   }
   const config: EvolutionConfig = {
     optimiser: c["optimiser"], groups: layout.groups,
-    population: integer(c, "population", "config"), iterations: integer(c, "iterations", "config"),
-    seed: integer(c, "seed", "config"),
+    population: configField(c, "population", d), iterations: configField(c, "iterations", d),
+    seed: configField(c, "seed", d),
   };
   // an empty object is left out, as encodeLink does: a decoded link re-encodes to itself
   if ("optimiserParams" in c) {
@@ -236,9 +222,9 @@ function validate(value: unknown, d: Description): SharedRun {
   }
   if ("fitnessCode" in c) {
     const code = c["fitnessCode"];
-    if (typeof code !== "string") throw new LinkError("config.fitnessCode", "config.fitnessCode: expected Python source text");
+    if (typeof code !== "string") throw refuse("config.fitnessCode", "config.fitnessCode: expected Python source text");
     if (code.length > d.code.maxLinkChars) {
-      throw new LinkError("config.fitnessCode", `config.fitnessCode: ${code.length} characters; a link carries at most ${d.code.maxLinkChars}`);
+      throw refuse("config.fitnessCode", `config.fitnessCode: ${code.length} characters; a link carries at most ${d.code.maxLinkChars}`);
     }
     config.fitnessCode = code;
   }
@@ -246,14 +232,14 @@ function validate(value: unknown, d: Description): SharedRun {
   if (root["best"] !== null) {
     const b = fields(root["best"], "best", ["genome", "fitness", "perGoal"]);
     const problem = genomeProblem(layout, b["genome"], "best.genome");
-    if (problem) throw new LinkError(problem.field, problem.message);
+    if (problem) throw problem;
     const perGoal = b["perGoal"];
     if (perGoal !== null && (!Array.isArray(perGoal) || perGoal.length !== d.model.goals.length)) {
-      throw new LinkError("best.perGoal", `best.perGoal: expected ${d.model.goals.length} numbers ≥ 0 or null`);
+      throw refuse("best.perGoal", `best.perGoal: expected ${d.model.goals.length} numbers ≥ 0 or null`);
     }
     const goals = perGoal === null ? null : (perGoal as unknown[]).map((x, i) => {
       const v = fitnessValue(x, `best.perGoal[${i}]`);
-      if (v === null) throw new LinkError(`best.perGoal[${i}]`, `best.perGoal[${i}] = null: allowed a finite number ≥ 0`);
+      if (v === null) throw refuse(`best.perGoal[${i}]`, `best.perGoal[${i}] = null: allowed a finite number ≥ 0`);
       return v;
     });
     best = { genome: b["genome"] as number[], fitness: fitnessValue(b["fitness"], "best.fitness"), perGoal: goals };

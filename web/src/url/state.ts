@@ -6,6 +6,8 @@
 // To add a field: add one line to SCHEMA (the share-link fields go at the end). Its type
 // flows into UrlState.get/set from the field constructor. The README's table of flags is
 // flagTable()'s output (a unit test keeps the two equal).
+import { allowedText, parseNumber, type RangeSpec } from "../fields/check";
+import { FieldError, fieldText, shown } from "../fields/error";
 import type { Description, Json } from "../protocol";
 
 /** What a field's parser may consult (e.g. the notebook's cell ids). */
@@ -19,14 +21,10 @@ export interface StateContext {
   controlNames?: readonly string[];
 }
 
-/**
- * A raw value that is not allowed. The message (optional) says what is wrong; `partial`,
- * when given, is the part of the value that is usable (used instead of the default).
- */
-export class FieldError extends Error {
-  constructor(message = "", readonly partial?: unknown) {
-    super(message);
-  }
+/** A raw value that is not allowed: the one FieldError, `reason` saying what is wrong
+ *  beyond the allowed values and `partial` the usable part (kept instead of the default). */
+function refused(raw: string, field: string, allowed: string, o: { reason?: string; partial?: unknown } = {}): FieldError {
+  return new FieldError({ field, allowed, got: shown(raw) }, o);
 }
 
 export interface Field<T> {
@@ -35,8 +33,9 @@ export interface Field<T> {
   /** the allowed values, in words, for messages ("0 or 1", "an integer in [0, 99]");
    *  without a context (the README's table) in general terms */
   allowed(ctx?: Partial<StateContext>): string;
-  /** read the raw URL text; throw FieldError (any message) when it is not allowed */
-  parse(raw: string, ctx: StateContext): T;
+  /** read the raw URL text; throw FieldError (its reason and partial value are used)
+   *  when it is not allowed; `field` names it (the URL field's name) */
+  parse(raw: string, ctx: StateContext, field?: string): T;
   format(v: T): string;
   equal?(a: T, b: T): boolean;
 }
@@ -47,47 +46,33 @@ export function bool(def: boolean, doc: string): Field<boolean> {
   return {
     default: def, doc,
     allowed: () => "0 or 1",
-    parse(raw) {
+    parse(raw, _ctx, field = "value") {
       if (raw === "1" || raw === "true") return true;
       if (raw === "0" || raw === "false") return false;
-      throw new FieldError();
+      throw refused(raw, field, "0 or 1");
     },
     format: (v) => (v ? "1" : "0"),
   };
 }
 
-export function int(def: number, lo: number, hi: number, doc: string): Field<number> {
+/** A number in a spec's range (integer or not), checked by the page's one checker; the
+ *  spec is pysim's (describe) or, for a flag read before Python is up, the flag's own. */
+export function number(def: number, spec: RangeSpec, doc: string): Field<number> {
   return {
     default: def, doc,
-    allowed: () => `an integer in [${lo}, ${hi}]`,
-    parse(raw) {
-      const v = Number(raw);
-      if (raw.trim() === "" || !Number.isInteger(v) || v < lo || v > hi) throw new FieldError();
-      return v;
-    },
-    format: (v) => String(v),
-  };
-}
-
-export function num(def: number, lo: number, hi: number, doc: string): Field<number> {
-  return {
-    default: def, doc,
-    allowed: () => `a number in [${lo}, ${hi}]`,
-    parse(raw) {
-      const v = Number(raw);
-      if (raw.trim() === "" || !Number.isFinite(v) || v < lo || v > hi) throw new FieldError();
-      return v;
-    },
+    allowed: () => allowedText(spec),
+    parse: (raw, _ctx, field = "value") => parseNumber(raw, spec, field),
     format: (v) => String(v),
   };
 }
 
 export function oneOf<const V extends string>(def: V, values: readonly V[], doc: string): Field<V> {
+  const allowed = values.map((v) => `"${v}"`).join(", ");
   return {
     default: def, doc,
-    allowed: () => values.map((v) => `"${v}"`).join(", "),
-    parse(raw) {
-      if (!(values as readonly string[]).includes(raw)) throw new FieldError();
+    allowed: () => allowed,
+    parse(raw, _ctx, field = "value") {
+      if (!(values as readonly string[]).includes(raw)) throw refused(raw, field, allowed);
       return raw as V;
     },
     format: (v) => v,
@@ -96,13 +81,14 @@ export function oneOf<const V extends string>(def: V, values: readonly V[], doc:
 
 /** A comma-separated list of the notebook's cell ids (?hide=water,brain). */
 export function cellList(doc: string): Field<string[]> {
+  const allowed = (ctx?: Partial<StateContext>): string =>
+    `a comma-separated list of ${ctx?.cellIds ? ctx.cellIds.join(", ") : "cell ids (the notebook table)"}`;
   return {
-    default: [], doc,
-    allowed: (ctx) => `a comma-separated list of ${ctx?.cellIds ? ctx.cellIds.join(", ") : "cell ids (the notebook table)"}`,
-    parse(raw, ctx) {
+    default: [], doc, allowed,
+    parse(raw, ctx, field = "value") {
       const ids = raw.split(",").map((s) => s.trim()).filter((s) => s !== "");
       const bad = ids.filter((id) => !ctx.cellIds.includes(id));
-      if (bad.length > 0) throw new FieldError(`unknown cell ${bad.map((b) => `"${b}"`).join(", ")}`);
+      if (bad.length > 0) throw refused(raw, field, allowed(ctx), { reason: `unknown cell ${bad.map((b) => `"${b}"`).join(", ")}` });
       return [...new Set(ids)];
     },
     format: (v) => v.join(","),
@@ -148,19 +134,20 @@ export function lockableNames(d: Pick<Description, "params" | "drives" | "optimi
  */
 export function lockList(doc: string): Field<string[]> {
   const groups = Object.keys(LOCK_GROUPS);
+  const allowed = (ctx?: Partial<StateContext>): string => `a comma-separated list of ${groups.join(", ")}, or any of pysim's parameter names (${
+    ctx?.controlNames ? ctx.controlNames.join(", ") : "engine parameters such as k and b, drives such as amplitude, optimiser parameters such as w"
+  })`;
   return {
-    default: [], doc,
-    allowed: (ctx) => `a comma-separated list of ${groups.join(", ")}, or any of pysim's parameter names (${
-      ctx?.controlNames ? ctx.controlNames.join(", ") : "engine parameters such as k and b, drives such as amplitude, optimiser parameters such as w"
-    })`,
-    parse(raw, ctx) {
+    default: [], doc, allowed,
+    parse(raw, ctx, field = "value") {
       const names = [...new Set(raw.split(",").map((s) => s.trim()).filter((s) => s !== ""))];
       const known = (n: string): boolean => NAME.test(n)
         && (groups.includes(n) || (ctx.controlNames ? ctx.controlNames.includes(n) : true));
       const bad = names.filter((n) => !known(n));
       if (bad.length > 0) {
         const good = names.filter(known);
-        throw new FieldError(`unknown control ${bad.map((b) => `"${b}"`).join(", ")}${good.length ? `; still locked: ${good.join(", ")}` : ""}`, good);
+        const reason = `unknown control ${bad.map((b) => `"${b}"`).join(", ")}${good.length ? `; still locked: ${good.join(", ")}` : ""}`;
+        throw refused(raw, field, allowed(ctx), { reason, partial: good });
       }
       return names;
     },
@@ -177,9 +164,9 @@ export function token(pattern: RegExp, maxLength: number, allowed: string, doc: 
   return {
     default: "", doc,
     allowed: () => allowed,
-    parse(raw) {
-      if (raw.length > maxLength) throw new FieldError(`${raw.length} characters, at most ${maxLength}`);
-      if (!pattern.test(raw)) throw new FieldError();
+    parse(raw, _ctx, field = "value") {
+      if (raw.length > maxLength) throw refused(raw, field, allowed, { reason: `${raw.length} characters, at most ${maxLength}` });
+      if (!pattern.test(raw)) throw refused(raw, field, allowed);
       return raw;
     },
     format: (v) => v,
@@ -213,7 +200,7 @@ export type StateValues = { [K in FieldName]: ValueOf<Schema[K]> };
 export interface UrlProblem {
   field: string;
   raw: string;
-  /** the whole message, e.g. `URL field "large": "abc" is not allowed; allowed: 0 or 1. Using the default (0).` */
+  /** the whole message, e.g. `URL field "large" = "abc": allowed 0 or 1. Using the default (0).` */
   message: string;
 }
 
@@ -230,15 +217,16 @@ export function parseState(search: string, ctx: StateContext): { values: StateVa
     const raw = q.get(name);
     if (raw === null) continue;
     try {
-      values[name] = f.parse(raw, ctx);
+      values[name] = f.parse(raw, ctx, name);
     } catch (e) {
-      const why = e instanceof FieldError && e.message ? ` (${e.message})` : "";
-      const partial = e instanceof FieldError && e.partial !== undefined;
-      if (partial) values[name] = e.partial;
+      const refusal = e instanceof FieldError ? e : new FieldError({ field: name, allowed: f.allowed(ctx), got: shown(raw) });
+      const partial = refusal.partial !== undefined;
+      if (partial) values[name] = refusal.partial;
+      // the field's refusal, shown under the URL's name (URL field "large")
+      const line = fieldText({ field: `URL field "${name}"`, allowed: refusal.allowed, got: refusal.got, reason: refusal.reason });
       problems.push({
         field: name, raw,
-        message: `URL field "${name}": "${raw}" is not allowed${why}; allowed: ${f.allowed(ctx)}. `
-          + (partial ? `Using ${f.format(values[name]) || "none"}.` : `Using the default (${f.format(f.default) || "none"}).`),
+        message: `${line}. ${partial ? `Using ${f.format(values[name]) || "none"}.` : `Using the default (${f.format(f.default) || "none"}).`}`,
       });
     }
   }

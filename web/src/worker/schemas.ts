@@ -79,6 +79,7 @@ export const description = v.strictObject({
   model: modelDescription,
   params: v.array(paramSpec),
   drives: v.array(paramSpec),
+  config: v.array(paramSpec),
   network: v.strictObject({ inputs: names, hidden: count, outputs: names, inputsDoc: v.string() }),
   genomeLayouts: layouts,
   genomeLayoutsByGroups: layouts,
