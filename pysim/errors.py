@@ -2,11 +2,12 @@
 and what came. Every check of a user's input (CLI arguments, files, share links, worker
 requests, parameters) raises it, so the page can show `.field`, `.allowed` and `.got`
 instead of parsing a message, and the CLI prints `str(e)` on one line and exits 2.
+`field_text` renders one (the page's fieldText, web/src/fields/error.ts, in the same
+words); ranges are checked by pysim.spec.Spec.check.
 """
 
 from __future__ import annotations
 
-import math
 
 _MISSING = object()
 _GOT_CHARS = 60  # a hostile input's repr is cut: messages stay one readable line
@@ -24,6 +25,12 @@ def short_repr(value: object) -> str:
     return text if len(text) <= _GOT_CHARS else text[: _GOT_CHARS - 1] + "…"
 
 
+def field_text(field: str, allowed: str, got: str | None) -> str:
+    """The one line for a refused value: "config.population = 1: allowed an integer in
+    [lo, hi]", or "field is missing; allowed ..." (`got`: the value shown, None if missing)."""
+    return f"{field} is missing; allowed {allowed}" if got is None else f"{field} = {got}: allowed {allowed}"
+
+
 class FieldError(ValueError):
     """A value the user gave is not allowed.
 
@@ -38,8 +45,7 @@ class FieldError(ValueError):
         self.got = None if got is _MISSING else got
         self.has_got = got is not _MISSING
         if message is None:
-            shown = short_repr(got) if self.has_got else "missing"
-            message = f"{field}: {shown} is not allowed; allowed: {allowed}"
+            message = field_text(field, allowed, short_repr(got) if self.has_got else None)
         super().__init__(message)
 
     def to_json(self) -> dict:
@@ -50,21 +56,6 @@ class FieldError(ValueError):
             "got": short_repr(self.got) if self.has_got else None,
             "message": str(self),
         }
-
-
-def check_number(value: object, field: str, lo: float, hi: float, *, unit: str = "", integer: bool = False) -> float | int:
-    """`value` as a float (an int when `integer`) if it is a finite number in [lo, hi];
-    else FieldError. Booleans and strings are refused: JSON and the page send numbers."""
-    kind = "an integer" if integer else "a number"
-    allowed = f"{kind} in [{lo:g}, {hi:g}]" + (f" {unit}" if unit else "")
-    ok = isinstance(value, (int, float)) and not isinstance(value, bool)
-    if ok and isinstance(value, int):
-        ok = abs(value) < 2**1000  # float() of a longer int overflows; no range needs one
-    if ok and isinstance(value, float):
-        ok = math.isfinite(value) and (not integer or value.is_integer())
-    if not ok or not lo <= value <= hi:  # type: ignore[operator]
-        raise FieldError(field, allowed, value)
-    return int(value) if integer else float(value)  # type: ignore[arg-type, call-overload]
 
 
 CODE_KINDS = ("syntax", "runtime", "return")

@@ -35,6 +35,9 @@ import results_md  # scripts/ is on sys.path: it holds this script
 
 from pysim.results import files
 from pysim.engine.params import ParamError, make_params
+from pysim.errors import FieldError
+from pysim.evolution.run import RunConfig
+from pysim.spec import Spec, specs
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -82,10 +85,12 @@ def parse_args(argv):
         raise UsageError(
             f"--seeds: {a.seeds!r}: allowed a count in [1, 1000] (seeds 0..N-1) or a comma list of seeds >= 0 like 0,3"
         )
-    for name, lo, hi in (("iterations", 1, 10**7), ("population", 2, 10000), ("jobs", 1, 64)):
-        v = getattr(a, name)
-        if not lo <= v <= hi:
-            raise UsageError(f"--{name}: {v} is not allowed; allowed: an integer in [{lo}, {hi}]")
+    run = specs(RunConfig)  # a run's sizes are RunConfig's to bound
+    for name, spec in (("iterations", run["iterations"]), ("population", run["population"]), ("jobs", Spec(1, 64, integer=True))):
+        try:
+            spec.check(getattr(a, name), f"--{name}")
+        except FieldError as e:
+            raise UsageError(str(e)) from None
     overrides = {}
     for item in a.param:
         name, eq, text = item.partition("=")

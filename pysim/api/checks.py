@@ -8,7 +8,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..engine import genome
-from ..errors import FieldError, check_number
+from ..errors import FieldError
+from ..spec import Spec
 from ..engine.model import Model, build_model
 
 
@@ -35,11 +36,16 @@ def known_fields(d: dict, field: str, known) -> dict:
 
 
 def number(d: dict, key: str, default: float, lo: float, hi: float, where: str, unit: str = "") -> float:
-    return float(check_number(d.get(key, default), f"{where}.{key}", lo, hi, unit=unit))
+    return float(Spec(lo, hi, unit=unit).check(d.get(key, default), f"{where}.{key}"))
 
 
 def integer(d: dict, key: str, default: int, lo: int, hi: int, where: str) -> int:
-    return int(check_number(d.get(key, default), f"{where}.{key}", lo, hi, integer=True))
+    return int(Spec(lo, hi, integer=True).check(d.get(key, default), f"{where}.{key}"))
+
+
+def spec_value(d: dict, key: str, default, spec: Spec, where: str):
+    """d[key] (or `default`) checked against a field's spec, named "where.key"."""
+    return spec.check(d.get(key, default), f"{where}.{key}")
 
 
 def string(d: dict, key: str, default: str | None, allowed, where: str) -> str:

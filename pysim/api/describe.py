@@ -3,6 +3,8 @@ layouts, for the page (which reads every name, range and default from here)."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from .. import __version__
@@ -12,10 +14,12 @@ from ..engine.fish import make_fish
 from ..engine.model import FRONT_BODY, describe_model
 from ..engine.network import N_HIDDEN, N_OUT
 from ..evolution.optim import params_json as optim_params_json
-from ..engine.params import Param, params_json, solvers_json
+from ..engine.params import params_json, solvers_json
 from ..engine.physics import unit
 from ..engine.state import initial_state
 from . import checks
+from ..evolution.run import RunConfig
+from ..spec import spec_json, specs
 from .codeinfo import code_info
 from .names import camel_keys
 
@@ -60,6 +64,8 @@ def describe(params=None) -> dict:
         # named sets of the time parameters (the page's "the paper's solver" toggle)
         solvers=solvers_json(),
         drives=drive_fields(),
+        # the evolution configuration's range-checked fields (RunConfig's specs)
+        config=config_fields(),
         network=dict(
             inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(2 * len(FRONT_BODY))],
             hidden=N_HIDDEN,
@@ -77,23 +83,17 @@ def describe(params=None) -> dict:
     )
 
 
-def _field(p: Param, name: str) -> dict:
-    return dict(
-        name=name,
-        default=float(p.default),
-        unit=p.unit,
-        lo=float(p.lo),
-        hi=float(p.hi),
-        source=p.source,
-        doc=p.doc,
-        integer=False,
-        group="drive",
-    )
-
-
 def drive_fields() -> list[dict]:
     """The prescribed drives' settings (pysim.engine.drives.Z and WAVE), in params_json's shape."""
-    return [_field(Z, "z")] + [_field(WAVE[k], name) for k, name in WAVE_NAMES.items()]
+    wave = [spec_json(name, WAVE[k].default, WAVE[k], "drive") for k, name in WAVE_NAMES.items()]
+    return [spec_json("z", Z.default, Z, "drive"), *wave]
+
+
+def config_fields() -> list[dict]:
+    """RunConfig's population, iterations and seed (their specs), in params_json's shape:
+    the page checks a share link's against them (web/src/share/link.ts)."""
+    defaults = {f.name: f.default for f in dataclasses.fields(RunConfig)}
+    return [spec_json(name, defaults[name], s, "config") for name, s in specs(RunConfig).items()]
 
 
 def layouts_by_groups() -> dict:

@@ -25,6 +25,7 @@ from ..engine.model import N_GOALS
 from ..usercode.load import compile_code
 from ..engine.params import PARAMS
 from ..engine.rollout import Evaluation
+from ..spec import specs
 from . import checks
 from .names import camel_keys
 
@@ -43,6 +44,8 @@ _PROTOCOL_NAME = {v: k for k, v in CONFIG_FIELDS.items()}
 DEFAULTS: dict[str, Any] = {
     f.name: f.default for f in dataclasses.fields(RunConfig) if f.name in ("optimizer", "population", "iterations", "seed")
 }
+
+_POPULATION = specs(RunConfig)["population"]
 
 _RUNS: dict[str, Run] = {}
 _IDS = itertools.count(1)
@@ -201,7 +204,8 @@ def evaluate_genomes(d) -> dict:
     else:
         cfg = run_config(d.get("config"))
         model, score = checks.model(cfg.model_params), _chunk_evaluator(cfg.fitness_code)
-    population = checks.integer(d, "population", 1, 1, 10000, "request")
+    # a chunk: from one genome to a whole population (RunConfig's largest)
+    population = checks.spec_value(d, "population", 1, dataclasses.replace(_POPULATION, lo=1), "request")
     n = int(cfg.layout.n)
     x = _floats(d.get("genomes"), "genomes", population * n).reshape(population, n)
     try:

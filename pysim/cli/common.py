@@ -6,7 +6,8 @@ from __future__ import annotations
 import argparse
 import math
 
-from ..errors import FieldError, check_number
+from ..errors import FieldError
+from ..spec import Spec
 from ..engine.model import N_GOALS
 
 EXIT_USAGE = 2
@@ -60,12 +61,12 @@ def model_from_args(a, base: dict | None = None):
 
 
 def goal(value: int, flag: str = "--goal") -> int:
-    return int(check_number(value, flag, 0, N_GOALS - 1, integer=True))
+    return int(Spec(0, N_GOALS - 1, integer=True).check(value, flag))
 
 
 def in_range(value, flag: str, lo: float, hi: float, integer: bool = True):
     """A flag's number in [lo, hi]."""
-    return check_number(value, flag, lo, hi, integer=integer)
+    return Spec(lo, hi, integer=integer).check(value, flag)
 
 
 def numbers(text: str, flag: str, counts, names, lo, hi, units=None) -> list[float]:

@@ -9,7 +9,7 @@ import numpy as np
 
 from ..engine.drives import WAVE, Z
 from ..errors import FieldError
-from ..engine.params import solvers_json
+from ..engine.params import PARAMS, solvers_json
 from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
@@ -222,7 +222,8 @@ def cmd_bench(a) -> int:
 
     n = len(a.batches.split(","))
     batches = numbers(a.batches, "--batches", range(1, 20), ["batch"] * n, [1] * n, [100000] * n)
-    in_range(a.timing_steps, "--timing-steps", 1, 100000)
+    # control steps per timing: the engine's own bound on a trial's steps
+    PARAMS["steps"].check(a.timing_steps, "--timing-steps", text=False)
     in_range(a.repeat, "--repeat", 1, 1000)
     if a.fitness is not None:
         return bench_fitness(a)

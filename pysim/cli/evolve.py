@@ -22,7 +22,8 @@ import numpy as np
 
 from ..engine import genome, trajectory
 from ..errors import FieldError
-from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
+from ..evolution.run import ConfigError, Run, RunConfig
+from ..spec import specs
 from ..evolution.optim import REGISTRY
 from .common import EXIT_INTERRUPTED, GOAL_HELP, goal, in_range, print_code_output, read_code
 
@@ -188,7 +189,7 @@ def _resume_from_args(a) -> Run:
     state = _load(a.resume, "--resume", load_run)
     if a.iterations is not None:
         done = state["iteration"]
-        in_range(a.iterations, "--iterations", done, INTEGER_FIELDS["iterations"][1])
+        in_range(a.iterations, "--iterations", done, int(specs(RunConfig)["iterations"].hi))
         state["config"] = {**state["config"], "iterations": a.iterations}
     return Run.from_state(state)
 

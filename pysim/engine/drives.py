@@ -10,19 +10,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..spec import spec_field
 from .network import Net, forward
-from .params import Param
+from .params import param
 
 # The prescribed drives' settings, defined once (the API's describe and the CLI's --z and
 # --wave read them). z's range (−1, 1) is the paper's; the wave is our teaching tool (the
 # paper drives the springs only by the network).
-Z = Param("z", 0.0, "1", -1.0, 1.0, "paper", "controller value of a spring pair", group="drive")
+Z = param("z", 0.0, "1", -1.0, 1.0, "paper", "controller value of a spring pair", group="drive")
 WAVE = {
     p.name: p
     for p in (
-        Param("amplitude", 1.0, "1", 0.0, 1.0, "choice", "travelling wave: amplitude of z", group="drive"),
-        Param("frequency", 3.0, "Hz", 0.0, 30.0, "choice", "travelling wave: frequency", group="drive"),
-        Param(
+        param("amplitude", 1.0, "1", 0.0, 1.0, "choice", "travelling wave: amplitude of z", group="drive"),
+        param("frequency", 3.0, "Hz", 0.0, 30.0, "choice", "travelling wave: frequency", group="drive"),
+        param(
             "phase_lag",
             1.0,
             "rad",
@@ -52,9 +53,9 @@ class Wave:
     """Travelling wave z_j = A sin(2π f t − j φ): amplitude A ≤ 1, f in Hz, phase lag φ
     (rad) from each pair to the next, head to tail."""
 
-    amplitude: float = WAVE["amplitude"].default
-    frequency: float = WAVE["frequency"].default
-    phase_lag: float = WAVE["phase_lag"].default
+    amplitude: float = spec_field(WAVE["amplitude"])
+    frequency: float = spec_field(WAVE["frequency"])
+    phase_lag: float = spec_field(WAVE["phase_lag"])
     needs_obs = False
 
     def __call__(self, t, obs, batch, dt):

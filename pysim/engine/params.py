@@ -7,47 +7,38 @@ The web page and the CLI read this table instead of repeating it.
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass
 
 from ..errors import FieldError
+from ..spec import Spec, spec_json
 
 
 @dataclass(frozen=True)
-class Param:
-    name: str
-    default: float
-    unit: str
-    lo: float
-    hi: float
-    source: str  # "paper" | "choice"
-    doc: str
-    integer: bool = False
+class Param(Spec):
+    """A named engine parameter: its spec (range, unit, paper|choice, doc), its default
+    and the group the page shows it in."""
+
+    name: str = ""
+    default: float = 0.0
     group: str = "environment"
 
-    @property
-    def allowed(self) -> str:
-        """The allowed values in words, e.g. "a number in [1000, 20000] N/m"."""
-        kind = "an integer" if self.integer else "a number"
-        return f"{kind} in [{self.lo:g}, {self.hi:g}]" + (f" {self.unit}" if self.unit != "1" else "")
-
-    def check(self, value, field: str | None = None) -> float | int:
+    def check(self, value, field: str | None = None, *, text: bool = True, error: type[FieldError] | None = None):
         """Return `value` converted, or raise ParamError naming `field` (default: the
         parameter's name) and the range. Numeric strings pass (CLI flags are text)."""
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
-            raise ParamError(field or self.name, self.allowed, value) from None
-        if not math.isfinite(v) or not (self.lo <= v <= self.hi) or (self.integer and v != int(v)):
-            raise ParamError(field or self.name, self.allowed, value)
-        return int(v) if self.integer else v
+        return super().check(value, field or self.name, text=text, error=error or ParamError)
 
 
 class ParamError(FieldError):
     """A parameter value outside its allowed range (a FieldError: .field, .allowed, .got)."""
 
 
-_P = Param
+def param(name, default, unit, lo, hi, source, doc, integer=False, group="environment") -> Param:
+    """A Param, its numbers in the order the table below reads: default, unit, lo, hi."""
+    assert source in ("paper", "choice"), source
+    return Param(lo, hi, integer=integer, unit=unit, source=source, doc=doc, name=name, default=default, group=group)
+
+
+_P = param
 PARAMS: dict[str, Param] = {
     p.name: p
     for p in [
@@ -261,4 +252,4 @@ def make_params(overrides: dict | None = None, **kw) -> dict:
 
 def params_json() -> list[dict]:
     """The parameter table as plain JSON-able dicts (for the web page and `pysim model`)."""
-    return [asdict(p) for p in PARAMS.values()]
+    return [spec_json(p.name, p.default, p, p.group) for p in PARAMS.values()]

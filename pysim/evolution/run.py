@@ -26,12 +26,11 @@ from ..errors import FieldError
 from ..engine.model import N_GOALS
 from .optim.base import arr, clean_fitness, fnum, params_dict, unfnum
 from ..engine.params import make_params as make_model_params
+from ..spec import check_fields, spec
 
 PHASES = ("PSO", "GA")
 # Seeds stay exact JavaScript numbers (the page's JSON and share links carry them).
 MAX_SEED = 2**53 - 1
-# the range of each integer field: (lo, hi)
-INTEGER_FIELDS = {"population": (2, 10000), "iterations": (1, 10**7), "seed": (0, MAX_SEED)}
 
 
 class ConfigError(FieldError):
@@ -50,9 +49,12 @@ class RunConfig:
     experiment: int | None = 1  # 1, 2, 3 (SPEC §10) or None for a custom mix
     groups: tuple | None = None  # gene groups; None: the experiment's preset
     optimizer: str = "hybrid"  # a key of pysim.evolution.optim.REGISTRY
-    population: int = 50  # paper, Table 2
-    iterations: int = 500  # paper, Table 2
-    seed: int = 0
+    # the run's sizes and seed, each with its spec (pysim.spec; describe's "config")
+    population: int = spec(50, 2, 10000, integer=True, source="paper", doc="genomes per iteration, for every optimiser (Table 2)")
+    iterations: int = spec(500, 1, 10**7, integer=True, source="paper", doc="iterations of the run (Table 2)")
+    seed: int = spec(
+        0, 0, MAX_SEED, integer=True, hi_text="2^53 − 1", source="choice", doc="seed of the optimiser's random numbers"
+    )
     optimizer_params: dict = field(default_factory=dict)  # overrides of the params dataclass
     model_params: dict = field(default_factory=dict)  # overrides of pysim.engine.params
     # a student's fitness(trace) in place of SPEC §9's (pysim/usercode/fitness.py); None: SPEC's
@@ -74,19 +76,15 @@ class RunConfig:
             set_("experiment", None)  # a custom mix, not the preset
         if self.optimizer not in REGISTRY:
             raise ConfigError("optimizer", f"one of {sorted(REGISTRY)}", self.optimizer)
-        for name, (lo, hi) in INTEGER_FIELDS.items():
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not lo <= v <= hi:
-                hi_text = "2^53 − 1" if hi == MAX_SEED else f"{hi}"
-                raise ConfigError(name, f"an integer in [{lo}, {hi_text}]", v)
+        check_fields(self, ConfigError)
         if not isinstance(self.optimizer_params, dict):
             raise ConfigError("optimizer_params", "an object", self.optimizer_params)
         try:
-            opt = make_params(self.optimizer, {**self.optimizer_params, "population": int(self.population)})
+            opt = make_params(self.optimizer, self.optimizer_params)
         except FieldError as e:
             raise _nested("optimizer_params", e) from None
         # store every parameter, not only the overrides, so a file says it all
-        set_("optimizer_params", {k: v for k, v in params_dict(opt).items() if k != "population"})
+        set_("optimizer_params", params_dict(opt))
         if not isinstance(self.model_params, dict):
             raise ConfigError("model_params", "an object", self.model_params)
         try:
@@ -105,7 +103,13 @@ class RunConfig:
         return genome.layout(self.groups)
 
     def opt_params(self):
-        return make_params(self.optimizer, {**self.optimizer_params, "population": self.population})
+        return make_params(self.optimizer, self.optimizer_params)
+
+    def optimiser(self):
+        """A new optimiser for this run: its parameters, the run's population and seed."""
+        return REGISTRY[self.optimizer](
+            self.layout, self.opt_params(), np.random.default_rng(self.seed), population=self.population
+        )
 
     @property
     def custom_fitness(self) -> bool:
@@ -151,7 +155,7 @@ class Run:
         self.layout = config.layout
         self.evaluate = evaluator(config.fitness_code) if evaluate is None else evaluate
         self._model = model
-        self.opt = REGISTRY[config.optimizer](self.layout, config.opt_params(), np.random.default_rng(config.seed))
+        self.opt = config.optimiser()
         self.iteration = 0
         # best_per_goal: the 4 per-goal values of each iteration's best (None if not finite)
         self.history: dict[str, list] = {"iteration": [], "phase": [], "best": [], "mean": [], "seconds": [], "best_per_goal": []}

@@ -98,7 +98,7 @@ def test_file_check_of_run_and_genome_files_and_bad_files():
     assert gs["kind"] == "genome" and gs["genome"] == best["genome"] and gs["params"] == {"k": 6000.0}
     bad = json.loads(json.dumps(ck))
     bad["best"]["values"][130] = 25000.0
-    msg = r"best\.values\[130\]: 25000\.0 is not allowed; allowed: a finite number in \[1000, 20000\] N/m \(gene k2\)"
+    msg = r"best\.values\[130\] = 25000\.0: allowed a finite number in \[1000, 20000\] N/m \(gene k2\)"
     with pytest.raises(FieldError, match=msg):
         api.file_check({"file": bad})
     for call, arg, field in (
@@ -150,7 +150,7 @@ def test_call_answers_json_keeps_nulls_and_names_a_bad_field():
     assert out["ok"]["best"] is None  # 0 iterations: best is null
     err = json.loads(api.call("evolution_step", json.dumps({"runId": "run-0"})))["error"]
     assert err["type"] == "FieldError" and err["field"] == "runId" and err["got"] == "'run-0'"
-    assert err["message"].startswith("runId: 'run-0' is not allowed")
+    assert err["message"].startswith("runId = 'run-0': allowed")
     err = json.loads(api.call("evolution_check", json.dumps({**CFG, "population": 1})))["error"]
     assert (err["field"], err["allowed"], err["got"]) == ("config.population", "an integer in [2, 10000]", "1")
     api.evolution_stop(a)

@@ -34,7 +34,7 @@ def test_replay_of_a_genome_file_whose_groups_hold_an_object(tmp_path):
     p = tmp_path / "g.json"
     p.write_text(json.dumps(g))
     line = _one_line_error(pysim("replay", str(p)), "replay", "groups[0]")
-    assert "{} is not allowed; allowed: one of ['network', 'springs', 'attachments']" in line
+    assert " = {}: allowed one of ['network', 'springs', 'attachments']" in line
 
 
 def test_resume_of_a_run_file_with_a_huge_integer_in_its_optimiser_state(tmp_path):
@@ -45,7 +45,7 @@ def test_resume_of_a_run_file_with_a_huge_integer_in_its_optimiser_state(tmp_pat
     p = tmp_path / "r.json"
     files.write_json(p, d)
     line = _one_line_error(pysim("evolve", "--resume", str(p), "--quiet"), "evolve", "optimizer_state.rng.state.state")
-    assert "allowed: an integer in [0, 340282366920938463463374607431768211455]" in line
+    assert "allowed an integer in [0, 340282366920938463463374607431768211455]" in line
     d["optimizer_state"]["rng"]["state"]["state"] = 2**64 + 1  # fine for PCG64's 128 bits
     d["config"]["seed"] = 10**30  # a seed beyond 2**63 - 1
     files.write_json(p, d)

@@ -70,7 +70,7 @@ def test_errors_in_a_code_file_print_the_trimmed_traceback_and_exit_1(tmp_path):
 
 def test_fitness_flags_that_cannot_go_together_are_refused(tmp_path):
     rc, _, err = run("evolve", "--fitness", FITNESS, "--workers", "2", "--out", str(tmp_path / "r.json"))
-    assert rc == 2 and "--workers: 2 is not allowed; allowed: 1 with a custom fitness (--fitness)" in err
+    assert rc == 2 and "--workers = 2: allowed 1 with a custom fitness (--fitness)" in err
     rc, _, err = run("evolve", "--resume", str(tmp_path / "r.json"), "--fitness", FITNESS)
     assert rc == 2 and "--fitness: a resumed run keeps its configuration" in err
     rc, _, err = run("simulate", "--drive", str(tmp_path / "missing.py"))

@@ -88,9 +88,9 @@ def test_config_stores_every_parameter_and_checks_ranges():
     assert cfg.optimizer_params["patience"] == 3 and cfg.optimizer_params["ga"]["blx_alpha"] == 0.5
     assert cfg.model_params["k"] == 5000.0 and cfg.model_params["steps"] == 300
     assert RunConfig(experiment=1, groups=("network", "attachments")).experiment is None
-    with pytest.raises(ConfigError, match=r"population: 1 is not allowed; allowed: an integer in \[2, 10000\]"):
+    with pytest.raises(ConfigError, match=r"population = 1: allowed an integer in \[2, 10000\]"):
         _cfg(population=1)
-    with pytest.raises(ConfigError, match=r"experiment: 4 is not allowed; allowed: \[1, 2, 3\]"):
+    with pytest.raises(ConfigError, match=r"experiment = 4: allowed \[1, 2, 3\]"):
         _cfg(experiment=4)
     with pytest.raises(ConfigError) as e:
         _cfg(model_params={"steps": 0})
@@ -176,20 +176,20 @@ def test_cli_evolve_writes_a_run_file_and_resumes(tmp_path, cheap_engine, capsys
 
 
 BAD_ARGS = [
-    (["--experiment", "4"], "--experiment: 4 is not allowed; allowed: [1, 2, 3]"),
-    (["--population", "1"], "--population: 1 is not allowed; allowed: an integer in [2, 10000]"),
-    (["--iterations", "0"], "--iterations: 0 is not allowed; allowed: an integer in [1, 10000000]"),
-    (["--seed", "-1"], "--seed: -1 is not allowed; allowed: an integer in [0, "),
+    (["--experiment", "4"], "--experiment = 4: allowed [1, 2, 3]"),
+    (["--population", "1"], "--population = 1: allowed an integer in [2, 10000]"),
+    (["--iterations", "0"], "--iterations = 0: allowed an integer in [1, 10000000]"),
+    (["--seed", "-1"], "--seed = -1: allowed an integer in [0, "),
     (
         ["--evolve", "network,fins"],
-        "--evolve: 'network,fins' is not allowed; allowed: gene groups from ['network', 'springs', 'attachments']",
+        "--evolve = 'network,fins': allowed gene groups from ['network', 'springs', 'attachments']",
     ),
-    (["--optimizer", "cma"], "--optimizer: 'cma' is not allowed; allowed: one of ['ga', 'hybrid', 'pso']"),
-    (["--opt", "pso.w=-1"], "--opt pso.w: -1 is not allowed; allowed: a number in [0, 10]"),
-    (["--opt", "inertia=1"], "--opt inertia: 1 is not allowed; allowed: a HybridParams field: ['ga', 'min_improvement', "),
-    (["--param", "sigma=2"], "--param sigma: 2 is not allowed; allowed: a number in [0, 0.5]"),
-    (["--param", "warp=1"], "--param warp: 'warp' is not allowed; allowed: a known parameter: rho, g, "),
-    (["--checkpoint-every", "-1"], "--checkpoint-every: -1 is not allowed"),
+    (["--optimizer", "cma"], "--optimizer = 'cma': allowed one of ['ga', 'hybrid', 'pso']"),
+    (["--opt", "pso.w=-1"], "--opt pso.w = -1: allowed a number in [0, 10]"),
+    (["--opt", "inertia=1"], "--opt inertia = 1: allowed a HybridParams field: ['ga', 'min_improvement', "),
+    (["--param", "sigma=2"], "--param sigma = 2: allowed a number in [0, 0.5]"),
+    (["--param", "warp=1"], "--param warp = 'warp': allowed a known parameter: rho, g, "),
+    (["--checkpoint-every", "-1"], "--checkpoint-every = -1: allowed"),
 ]
 
 
@@ -212,14 +212,14 @@ def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
     assert cli(["evolve", "--resume", str(out), "--population", "8"]) == 2
     assert "--population: a resumed run keeps its configuration" in capsys.readouterr().err
     assert cli(["evolve", "--resume", str(out), "--iterations", "2"]) == 2
-    assert "--iterations: 2 is not allowed; allowed: an integer in [3, 1e+07]" in capsys.readouterr().err
+    assert "--iterations = 2: allowed an integer in [3, 10000000]" in capsys.readouterr().err
     assert cli(["evolve", "--resume", str(out), "--iterations", "5", "--quiet"]) == 0
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "pysim-run", "version": 9}')
     assert cli(["replay", str(bad)]) == 2
     assert "version = 9 is not supported; allowed: [1]" in capsys.readouterr().err
     assert cli(["replay", str(out), "--goal", "4"]) == 2
-    assert "--goal: 4 is not allowed; allowed: an integer in [0, 3]" in capsys.readouterr().err
+    assert "--goal = 4: allowed an integer in [0, 3]" in capsys.readouterr().err
     assert cli(["evolve", "--population", "x", "--out", str(out)]) == 2  # argparse
 
 

@@ -49,7 +49,7 @@ def test_missing_matplotlib_is_a_clear_message(tmp_path, genome_file):
     "args, message",
     [
         (["--name", "x", "a.json", "b.json"], "--name: only with one input file (got 2)"),
-        (["--dpi", "5"], "--dpi: 5 is not allowed"),
+        (["--dpi", "5"], "--dpi = 5: allowed"),
         (["--label", "a", "--label", "b"], "--label: give one per file (1), got 2"),
     ],
 )

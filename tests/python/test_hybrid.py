@@ -11,7 +11,7 @@ LAY = layout(EXPERIMENTS[2])
 
 
 def _hybrid(P=20, patience=4, seed=0):
-    return Hybrid(LAY, HybridParams(population=P, patience=patience), np.random.default_rng(seed))
+    return Hybrid(LAY, HybridParams(patience=patience), np.random.default_rng(seed), population=P)
 
 
 def test_pso_stall_switches_to_a_ga_of_the_personal_bests():

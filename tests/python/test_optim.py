@@ -7,7 +7,7 @@ import pytest
 
 from pysim.errors import FieldError
 from pysim.engine.genome import EXPERIMENTS, layout
-from pysim.evolution.optim import GA, PSO, REGISTRY, GAParams, PSOParams, Space, from_state, make_params
+from pysim.evolution.optim import GA, PSO, REGISTRY, GAParams, HybridParams, PSOParams, Space, from_state, make_params
 
 
 def sphere(x):
@@ -33,7 +33,7 @@ class FixedRandom:
 
 def test_pso_update_matches_a_hand_computed_case():
     sp = Space.box(2, -10, 10, -1, 1)  # clamp = 0.5 * 2 = 1.0
-    opt = PSO(sp, PSOParams(population=2), np.random.default_rng(0))
+    opt = PSO(sp, PSOParams(), np.random.default_rng(0), population=2)
     opt.x = np.array([[0.0, 0.0], [2.0, 2.0]])
     opt.v = np.array([[0.1, -0.1], [0.0, 0.0]])
     opt.pbest_x = np.array([[1.0, 0.0], [2.0, 2.0]])
@@ -50,7 +50,7 @@ def test_pso_update_matches_a_hand_computed_case():
 
 
 def test_pso_positions_are_clipped_to_bounds():
-    opt = PSO(Space.box(1, -10, 10, -1, 1), PSOParams(population=1), np.random.default_rng(0))
+    opt = PSO(Space.box(1, -10, 10, -1, 1), PSOParams(), np.random.default_rng(0), population=1)
     opt.x, opt.v = np.array([[9.8]]), np.array([[1.0]])
     opt.rng = FixedRandom(0.3, 0.7)
     opt.tell([1.0])  # pbest = gbest = x, so v = 0.9 and x = 10.7 -> 10
@@ -58,7 +58,7 @@ def test_pso_positions_are_clipped_to_bounds():
 
 
 def test_pso_nan_fitness_never_becomes_a_best():
-    opt = PSO(Space.box(3, -1, 1), PSOParams(population=4), np.random.default_rng(0))
+    opt = PSO(Space.box(3, -1, 1), PSOParams(), np.random.default_rng(0), population=4)
     opt.tell([np.nan, 1.0, np.nan, 0.5])
     assert opt.best()[1] == 1.0 and np.isneginf(opt.pbest_f[0])
 
@@ -69,7 +69,7 @@ def test_pso_nan_fitness_never_becomes_a_best():
 def _two_elite_ga(lay, P=40, **kw):
     """A GA whose two elites are known: rows 0 and 1 get the highest fitness."""
     rng = np.random.default_rng(3)
-    ga = GA(lay, GAParams(population=P, elite_frac=2 / P, **kw), rng)
+    ga = GA(lay, GAParams(elite_frac=2 / P, **kw), rng, population=P)
     f = np.zeros(P)
     f[:2] = [2.0, 1.0]
     parents = ga.ask()[:2]
@@ -78,7 +78,7 @@ def _two_elite_ga(lay, P=40, **kw):
 
 
 def test_elites_survive_unchanged_in_fitness_order():
-    ga = GA(layout(EXPERIMENTS[3]), GAParams(population=50), np.random.default_rng(1))
+    ga = GA(layout(EXPERIMENTS[3]), GAParams(), np.random.default_rng(1), population=50)
     x = ga.ask()
     f = np.random.default_rng(2).random(50)
     ga.tell(f)
@@ -126,7 +126,7 @@ def test_no_crossover_gives_copies():
 def test_mutation_rate_is_5_percent_and_draws_from_the_mutation_range():
     lay = layout(EXPERIMENTS[3])
     P = 1000
-    ga = GA(lay, GAParams(population=P, crossover_prob=0.0), np.random.default_rng(4))
+    ga = GA(lay, GAParams(crossover_prob=0.0), np.random.default_rng(4), population=P)
     x0 = ga.ask()[0]
     ga.x = np.tile(x0, (P, 1))  # every parent identical
     ga.tell(np.zeros(P))
@@ -152,7 +152,7 @@ def test_elite_count_rounds_and_keeps_two_parents():
 
 
 def _run(name, fn, space, P, T, seed, **params):
-    opt = REGISTRY[name](space, make_params(name, dict(population=P, **params)), np.random.default_rng(seed))
+    opt = REGISTRY[name](space, make_params(name, params), np.random.default_rng(seed), population=P)
     best = np.inf
     for _ in range(T):
         x = opt.ask()
@@ -196,7 +196,7 @@ def test_beats_random_search_with_the_same_evaluations(name, fn, params, margin)
 @pytest.mark.parametrize("name", sorted(REGISTRY))
 def test_smoke_every_registered_optimiser(name):
     lay = layout(EXPERIMENTS[3])
-    opt = REGISTRY[name](lay, make_params(name, {"population": 12}), np.random.default_rng(0))
+    opt = REGISTRY[name](lay, make_params(name), np.random.default_rng(0), population=12)
     target = (lay.start_lo + lay.start_hi) / 2
     scale = lay.start_hi - lay.start_lo
     firsts = []
@@ -216,9 +216,9 @@ def test_smoke_every_registered_optimiser(name):
 def test_resume_from_json_state_is_identical(name):
     lay = layout(EXPERIMENTS[2])
     fn = lambda x: 1.0 / (1.0 + rastrigin((x - lay.start_lo) / (lay.start_hi - lay.start_lo)))
-    params = make_params(name, {"population": 10, "patience": 3} if name == "hybrid" else {"population": 10})
-    a = REGISTRY[name](lay, params, np.random.default_rng(7))
-    b = REGISTRY[name](lay, params, np.random.default_rng(7))
+    params = make_params(name, {"patience": 3} if name == "hybrid" else {})
+    a = REGISTRY[name](lay, params, np.random.default_rng(7), population=10)
+    b = REGISTRY[name](lay, params, np.random.default_rng(7), population=10)
     for _ in range(12):
         a.tell(fn(a.ask()))
         b.tell(fn(b.ask()))
@@ -235,7 +235,7 @@ def test_resume_from_json_state_is_identical(name):
     "cls, kw, field, allowed",
     [
         (PSOParams, {"w": -1.0}, "w", "a number in [0, 10]"),
-        (PSOParams, {"population": 2.5}, "population", "an integer in [1, 100000]"),
+        (HybridParams, {"patience": 2.5}, "patience", "an integer in [1, 100000]"),
         (GAParams, {"mutation_prob": 1.5}, "mutation_prob", "a number in [0, 1]"),
         (GAParams, {"elite_frac": float("nan")}, "elite_frac", "a number in [0, 1]"),
     ],
@@ -247,7 +247,7 @@ def test_bad_params_name_the_field_and_range(cls, kw, field, allowed):
 
 
 def test_unknown_optimizer_and_param_names_are_refused():
-    with pytest.raises(FieldError, match="allowed: one of \\['ga', 'hybrid', 'pso'\\]"):
+    with pytest.raises(FieldError, match="allowed one of \\['ga', 'hybrid', 'pso'\\]"):
         make_params("cmaes")
     with pytest.raises(FieldError, match="unknown PSOParams field\\(s\\) \\['inertia'\\]"):
         make_params("pso", {"inertia": 0.5})
@@ -257,9 +257,9 @@ def test_every_optimiser_parameter_has_a_default_and_a_source():
     from pysim.evolution.optim import SOURCES, params_json
 
     d = json.loads(json.dumps(params_json()))
-    assert d["defaults"]["pso"] == {"population": 50, "w": 0.9, "c1": 2.0, "c2": 2.0, "v_clamp": 0.5, "v_init": 0.0}
+    # the population is the run's (RunConfig), not an optimiser's parameter
+    assert d["defaults"]["pso"] == {"w": 0.9, "c1": 2.0, "c2": 2.0, "v_clamp": 0.5, "v_init": 0.0}
     assert d["defaults"]["ga"] == {
-        "population": 50,
         "elite_frac": 0.2,
         "crossover_prob": 0.6,
         "mutation_prob": 0.05,

@@ -79,8 +79,8 @@ def test_the_pool_splits_whole_genomes_and_each_process_has_one_blas_thread():
 @pytest.mark.parametrize(
     "value,needle",
     [
-        ("0", "--workers: 0 is not allowed; allowed: an integer in [1, 64]"),
-        ("65", "--workers: 65 is not allowed"),
+        ("0", "--workers = 0: allowed an integer in [1, 64]"),
+        ("65", "--workers = 65: allowed"),
         ("x", "argument --workers: invalid int value: 'x'"),
     ],
 )

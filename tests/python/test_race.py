@@ -57,7 +57,7 @@ def test_bad_racers_are_listed_and_the_rest_still_scored(three):
 
 
 def test_the_request_itself_is_checked(three):
-    with pytest.raises(FieldError, match=r"^race\.racers: \[\] is not allowed; allowed: a list of 1 to 200 racers"):
+    with pytest.raises(FieldError, match=r"^race\.racers = \[\]: allowed a list of 1 to 200 racers"):
         race_score({"racers": []})
     reply = json.loads(api.call("race_score", json.dumps({"racers": three, "goal": 4})))
     assert reply["error"]["field"] == "race.goal"

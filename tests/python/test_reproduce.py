@@ -67,8 +67,8 @@ def test_tiny_reproduce_writes_runs_results_and_genomes(tmp_path):
     [
         (["--only", "4"], "--only: '4': allowed experiments 1, 2, 3"),
         (["--seeds", "0"], "--seeds: '0': allowed a count in [1, 1000]"),
-        (["--param", "steps=0"], "--param: steps: 0 is not allowed; allowed: an integer in [1, 100000] steps"),
-        (["--jobs", "0"], "--jobs: 0 is not allowed"),
+        (["--param", "steps=0"], "--param: steps = 0: allowed an integer in [1, 100000] steps"),
+        (["--jobs", "0"], "--jobs = 0: allowed"),
     ],
 )
 def test_bad_arguments_exit_2_naming_the_flag(tmp_path, args, message):

@@ -189,12 +189,12 @@ def test_the_grid_names_its_runs_by_the_axes_that_vary():
 @pytest.mark.parametrize(
     "kw,message",
     [
-        (dict(experiments="4"), "--experiments: '4' is not allowed; allowed: integers in [1, 3]"),
-        (dict(seeds="3-1"), "--seeds: '3-1' is not allowed"),
-        (dict(optimizer="pso,cmaes"), "--optimizer: 'pso,cmaes' is not allowed"),
-        (dict(param=["k=1,x"]), "--param k: '1,x' is not allowed; allowed: comma-separated numbers"),
-        (dict(param=["k=-5"]), "--param k: -5 is not allowed"),
-        (dict(population=1), "--population: 1 is not allowed"),
+        (dict(experiments="4"), "--experiments = '4': allowed integers in [1, 3]"),
+        (dict(seeds="3-1"), "--seeds = '3-1': allowed"),
+        (dict(optimizer="pso,cmaes"), "--optimizer = 'pso,cmaes': allowed"),
+        (dict(param=["k=1,x"]), "--param k = '1,x': allowed comma-separated numbers"),
+        (dict(param=["k=-5"]), "--param k = -5: allowed"),
+        (dict(population=1), "--population = 1: allowed"),
     ],
 )
 def test_bad_sweep_flags_name_the_flag(kw, message):

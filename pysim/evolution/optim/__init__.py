@@ -1,6 +1,6 @@
 """Ask/tell optimisers over plain, JSON-serialisable state (evosax style).
 
-    opt = REGISTRY[name](space_or_layout, params, rng)
+    opt = REGISTRY[name](space_or_layout, params, rng, population=P)
     x = opt.ask()            # (population, n) genomes to evaluate
     opt.tell(fitness)        # (population,) fitness, higher is better
     opt.best()               # (genome, fitness) best seen so far

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from ...errors import FieldError
+from ...spec import spec, specs
 
 
 @dataclass(frozen=True)
@@ -135,17 +136,6 @@ def unfnum(x, fill=-np.inf):
     return fill if x is None else float(x)
 
 
-def check_range(obj, name, lo, hi, integer=False):
-    """Raise FieldError (field `name`, its allowed range) when obj.name is out of it."""
-    v = getattr(obj, name)
-    ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
-    if ok and integer:
-        ok = float(v) == int(v)
-    if not ok or not (lo <= v <= hi) or v != v:
-        kind = "an integer" if integer else "a number"
-        raise FieldError(name, f"{kind} in [{lo:g}, {hi:g}]", v)
-
-
 def plain_state(opt, include_rng: bool, **fields) -> dict:
     """An optimiser's state_dict: its name, params and iteration, then `fields`, then its
     RNG's state (left out for an optimiser nested in another, which owns the RNG)."""
@@ -155,16 +145,28 @@ def plain_state(opt, include_rng: bool, **fields) -> dict:
     return d
 
 
-def param(default, source: str, doc: str):
-    """A params dataclass field with where its number comes from (SPEC §8): source
-    "paper" (Table 2) or "choice" (ours), and what it means."""
-    assert source in ("paper", "choice")
-    return dataclasses.field(default=default, metadata={"source": source, "doc": doc})
+def param(default, lo, hi, source: str, doc: str, integer: bool = False):
+    """A params dataclass field with its spec (pysim.spec): range, where its number comes
+    from (SPEC §8: "paper", Table 2, or "choice", ours) and what it means."""
+    return spec(default, lo, hi, source=source, doc=doc, integer=integer)
 
 
 def sources(cls) -> dict:
     """{field: "paper" | "choice"} of a params dataclass (fields made with `param`)."""
-    return {f.name: f.metadata["source"] for f in dataclasses.fields(cls) if "source" in f.metadata}
+    return {name: s.source for name, s in specs(cls).items()}
+
+
+# The run's population is RunConfig's (pysim.evolution.run). Files and links made before
+# it lived there alone carry one among the optimiser's parameters (also nested, the
+# hybrid's "pso" and "ga"): it is dropped here, the one place that knows of it.
+LEGACY = ("population",)
+
+
+def without_legacy(d):
+    """`d` (a params dict) without the legacy names, at its top and one level down."""
+    if not isinstance(d, dict):
+        return d
+    return {k: without_legacy(v) if isinstance(v, dict) else v for k, v in d.items() if k not in LEGACY}
 
 
 def params_dict(params) -> dict:
@@ -192,8 +194,17 @@ def params_from(cls, d):
         return cls()
     if isinstance(d, cls):
         return d
+    d = without_legacy(d)
     check_names(cls, d)
     return cls(**d)
+
+
+def population_size(population) -> int:
+    """The number of genomes an optimiser starts with: the run's population (RunConfig
+    checks its range), given by the caller when no initial population is."""
+    if population is None:
+        raise TypeError("an optimiser without `init` needs `population` (RunConfig's)")
+    return int(population)
 
 
 def clean_fitness(fitness) -> np.ndarray:

@@ -16,41 +16,41 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import Optimiser, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
+from ...spec import check_fields
+from .base import Optimiser, arr, clean_fitness, fnum, param, population_size, unarr, unfnum
 
 
 @dataclass(frozen=True)
 class GAParams:
-    population: int = param(50, "paper", "population size (Table 2)")
-    elite_frac: float = param(0.2, "paper", "fraction kept unchanged (Table 2)")
-    crossover_prob: float = param(0.6, "paper", "crossover rate per parent pair (the paper's rate; per pair is our reading)")
-    mutation_prob: float = param(0.05, "paper", "mutation rate per gene (Table 2)")
-    blx_alpha: float = param(0.5, "choice", "BLX-α widening")
+    """The GA's parameters (its population is the run's: RunConfig)."""
+
+    elite_frac: float = param(0.2, 0.0, 1.0, "paper", "fraction kept unchanged (Table 2)")
+    crossover_prob: float = param(
+        0.6, 0.0, 1.0, "paper", "crossover rate per parent pair (the paper's rate; per pair is our reading)"
+    )
+    mutation_prob: float = param(0.05, 0.0, 1.0, "paper", "mutation rate per gene (Table 2)")
+    blx_alpha: float = param(0.5, 0.0, 10.0, "choice", "BLX-α widening")
 
     def __post_init__(self):
-        check_range(self, "population", 2, 100000, integer=True)
-        check_range(self, "elite_frac", 0.0, 1.0)
-        check_range(self, "crossover_prob", 0.0, 1.0)
-        check_range(self, "mutation_prob", 0.0, 1.0)
-        check_range(self, "blx_alpha", 0.0, 10.0)
+        check_fields(self)
 
     def n_elite(self, P):
         return int(min(P, max(2, round(self.elite_frac * P))))
 
 
 class GA(Optimiser):
-    """Ask/tell GA.  `init` (P, n) is the first population; with `init_fitness` it is
-    taken as evaluated and the first generation is bred at once."""
+    """Ask/tell GA of `population` genomes.  `init` (P, n) is the first population instead;
+    with `init_fitness` it is taken as evaluated and the first generation is bred at once."""
 
     name = "ga"
     phase = "GA"
     params_class = GAParams
 
-    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
+    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None, *, population=None):
         self._start(space, params, rng)
         sp = self.space
         if init is None:
-            x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(self.params.population, sp.n))
+            x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(population_size(population), sp.n))
         else:
             x = np.array(init, dtype=float)
         self.x = np.clip(x, sp.lo, sp.hi)

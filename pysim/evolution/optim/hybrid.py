@@ -10,46 +10,39 @@ GA's elites, each its own personal best.  Repeat until the run's last iteration.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .base import Optimiser, arr, check_names, check_range, fnum, param, params_from, unarr, unfnum
 from ...errors import FieldError
+from ...spec import check_fields
+from .base import Optimiser, arr, check_names, fnum, param, params_from, population_size, unarr, unfnum, without_legacy
 from .ga import GA, GAParams
 from .pso import PSO, PSOParams
 
 
 @dataclass(frozen=True)
 class HybridParams:
-    population: int = param(50, "paper", "population size (Table 2; overrides pso/ga population)")
-    patience: int = param(10, "choice", "stall length in iterations")
-    min_improvement: float = param(0.0, "choice", "an improvement must exceed this (0: any)")
+    """The hybrid's parameters and its PSO's and GA's (one population for both: the run's,
+    RunConfig's)."""
+
+    patience: int = param(10, 1, 100000, "choice", "stall length in iterations", integer=True)
+    min_improvement: float = param(0.0, 0.0, float("inf"), "choice", "an improvement must exceed this (0: any)")
     pso: PSOParams = field(default_factory=PSOParams)
     ga: GAParams = field(default_factory=GAParams)
 
     def __post_init__(self):
-        check_range(self, "population", 2, 100000, integer=True)
-        check_range(self, "patience", 1, 100000, integer=True)
-        check_range(self, "min_improvement", 0.0, float("inf"))
-        # frozen: set the nested populations to ours
-        pso = self.pso if isinstance(self.pso, PSOParams) else PSOParams(**self.pso)
-        ga = self.ga if isinstance(self.ga, GAParams) else GAParams(**self.ga)
-        object.__setattr__(self, "pso", _with(pso, population=self.population))
-        object.__setattr__(self, "ga", _with(ga, population=self.population))
-
-
-def _with(p, **kw):
-    return dataclasses.replace(p, **kw)
+        check_fields(self)
+        # frozen: nested parameters given as dicts become their dataclasses
+        object.__setattr__(self, "pso", self.pso if isinstance(self.pso, PSOParams) else PSOParams(**self.pso))
+        object.__setattr__(self, "ga", self.ga if isinstance(self.ga, GAParams) else GAParams(**self.ga))
 
 
 def hybrid_params(d) -> HybridParams:
-    """HybridParams from a dict whose "pso" and "ga" entries may be dicts themselves
-    (a population given there is ignored: the hybrid's own population rules)."""
+    """HybridParams from a dict whose "pso" and "ga" entries may be dicts themselves."""
     if d is None or isinstance(d, HybridParams):
         return params_from(HybridParams, d)
-    d = dict(d)
+    d = without_legacy(dict(d))
     check_names(HybridParams, d)
     for key, cls in (("pso", PSOParams), ("ga", GAParams)):
         if key not in d or isinstance(d[key], cls):
@@ -57,7 +50,7 @@ def hybrid_params(d) -> HybridParams:
         if not isinstance(d[key], dict):
             raise FieldError(key, f"an object of {cls.__name__} fields", d[key])
         try:
-            d[key] = params_from(cls, {k: v for k, v in d[key].items() if k != "population"})
+            d[key] = params_from(cls, d[key])
         except FieldError as e:  # name the nested field: "pso.w"
             raise FieldError(f"{key}.{e.field}", e.allowed, e.got) from None
     return HybridParams(**d)
@@ -66,9 +59,9 @@ def hybrid_params(d) -> HybridParams:
 class Hybrid(Optimiser):
     name = "hybrid"
 
-    def __init__(self, space, params=None, rng=None):
+    def __init__(self, space, params=None, rng=None, *, population=None):
         self._start(space, params, rng)
-        self.inner = PSO(self.space, self.params.pso, self.rng)
+        self.inner = PSO(self.space, self.params.pso, self.rng, population=population_size(population))
         self.stall = 0
         self.ref_best = self.ref_mean = -np.inf
         self.best_x = self.inner.x[0].copy()
@@ -106,7 +99,8 @@ class Hybrid(Optimiser):
         if isinstance(old, PSO):
             self.inner = GA(self.space, self.params.ga, self.rng, init=old.pbest_x, init_fitness=old.pbest_f)
         else:
-            idx = self.rng.integers(len(old.elite_x), size=self.params.population)
+            # a swarm as large as the population (the run's; the GA's is as large)
+            idx = self.rng.integers(len(old.elite_x), size=len(old.asked()))
             self.inner = PSO(self.space, self.params.pso, self.rng, init=old.elite_x[idx], init_fitness=old.elite_f[idx])
         self.switches.append([self.iteration, old.phase, self.inner.phase])
         self.stall = 0

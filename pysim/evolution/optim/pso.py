@@ -11,39 +11,39 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .base import Optimiser, arr, check_range, clean_fitness, fnum, param, unarr, unfnum
+from ...spec import check_fields
+from .base import Optimiser, arr, clean_fitness, fnum, param, population_size, unarr, unfnum
 
 
 @dataclass(frozen=True)
 class PSOParams:
-    population: int = param(50, "paper", "swarm size (Table 2)")
-    w: float = param(0.9, "paper", "φw, inertia (Table 2)")
-    c1: float = param(2.0, "paper", "φ1, pull to the particle's own best (Table 2)")
-    c2: float = param(2.0, "paper", "φ2, pull to the swarm's best (Table 2)")
-    v_clamp: float = param(0.5, "choice", "|v| <= v_clamp x the gene's start range width")
-    v_init: float = param(0.0, "choice", "initial |v| uniform up to v_init x the clamp; 0 = at rest")
+    """PSO's parameters (the swarm's size is the run's population: RunConfig)."""
+
+    w: float = param(0.9, 0.0, 10.0, "paper", "φw, inertia (Table 2)")
+    c1: float = param(2.0, 0.0, 10.0, "paper", "φ1, pull to the particle's own best (Table 2)")
+    c2: float = param(2.0, 0.0, 10.0, "paper", "φ2, pull to the swarm's best (Table 2)")
+    v_clamp: float = param(0.5, 0.0, 100.0, "choice", "|v| <= v_clamp x the gene's start range width")
+    v_init: float = param(0.0, 0.0, 1.0, "choice", "initial |v| uniform up to v_init x the clamp; 0 = at rest")
 
     def __post_init__(self):
-        check_range(self, "population", 1, 100000, integer=True)
-        for name in ("w", "c1", "c2"):
-            check_range(self, name, 0.0, 10.0)
-        check_range(self, "v_clamp", 0.0, 100.0)
-        check_range(self, "v_init", 0.0, 1.0)
+        check_fields(self)
 
 
 class PSO(Optimiser):
-    """Ask/tell PSO.  `init` (P, n) seeds the swarm; with `init_fitness` those positions
-    are taken as already evaluated (personal bests), and the swarm moves at once."""
+    """Ask/tell PSO of `population` particles.  `init` (P, n) seeds the swarm instead;
+    with `init_fitness` those positions are taken as already evaluated (personal bests),
+    and the swarm moves at once."""
 
     name = "pso"
     phase = "PSO"
     params_class = PSOParams
 
-    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None):
+    def __init__(self, space, params=None, rng=None, init=None, init_fitness=None, *, population=None):
         self._start(space, params, rng)
-        sp, P = self.space, self.params.population
+        sp = self.space
         self.vmax = self.params.v_clamp * (sp.start_hi - sp.start_lo)
         if init is None:
+            P = population_size(population)
             x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(P, sp.n))
         else:
             x = np.array(init, dtype=float)
