@@ -21,9 +21,10 @@
 //    in the one "lock" problem, and the state written back reads the same.
 //
 // Fixed seeds: the same inputs on every run. endOnFailure: a failure is reported as found
-// (shrinking a 144-gene payload can take longer than the test may). What the codec leaves to pysim (population,
-// iterations and seed ranges, optimiser parameter names and ranges) is checked by
-// evolve.check in the page, which pytest covers.
+// (shrinking a 144-gene payload can take longer than the test may). Population,
+// iterations and seed are checked against pysim's specs (describe().config); what the codec
+// leaves to pysim (optimiser parameter names and ranges) is checked by evolve.check in the
+// page, which pytest covers.
 import { isDeepStrictEqual } from "node:util";
 import { expect, test } from "@playwright/test";
 import fc from "fast-check";
@@ -52,6 +53,11 @@ interface ParamInfo { name: string; lo: number; hi: number; integer?: boolean }
 function payload(): fc.Arbitrary<SharedRun> {
   const optimisers = Object.keys((d.optimisers as { defaults: Record<string, unknown> }).defaults);
   const table = d.params as unknown as ParamInfo[];
+  const configSpec = (name: string): ParamInfo => {
+    const p = d.config.find((q) => q.name === name);
+    if (!p) throw new Error(`describe().config has no ${name}`);
+    return p;
+  };
   const extra = ["springs", "attachments"];
   const goals = d.model.goals.length;
   const number = (lo: number, hi: number): fc.Arbitrary<number> =>
@@ -64,9 +70,10 @@ function payload(): fc.Arbitrary<SharedRun> {
     const config = fc.record({
       optimiser: fc.constantFrom(...optimisers),
       groups: fc.constant(groups),
-      population: fc.nat({ max: Number.MAX_SAFE_INTEGER }),
-      iterations: fc.nat({ max: Number.MAX_SAFE_INTEGER }),
-      seed: fc.nat({ max: Number.MAX_SAFE_INTEGER }),
+      // the run configuration's fields, in pysim's ranges (describe().config)
+      population: engineParam(configSpec("population")),
+      iterations: engineParam(configSpec("iterations")),
+      seed: engineParam(configSpec("seed")),
       // pysim checks names and ranges; the codec carries numbers and groups of numbers
       optimiserParams: fc.dictionary(fc.string({ minLength: 1, maxLength: 12 }),
         fc.oneof(number(-1e6, 1e6), fc.dictionary(fc.string({ minLength: 1, maxLength: 8 }), number(-1e3, 1e3), { maxKeys: 3, noNullPrototype: true })),

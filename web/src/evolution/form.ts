@@ -222,7 +222,6 @@ export class ConfigForm {
     const sources = this.d.optimisers.sources;
     const walk = (o: Obj, path: string[]): void => {
       for (const [k, v] of Object.entries(o)) {
-        if (k === "population") continue; // one population for the whole run (above)
         if (isObj(v)) {
           const h = document.createElement("div");
           h.className = "evo-param-group";

@@ -110,8 +110,8 @@ const NAME = /^[A-Za-z][A-Za-z0-9_]*$/;
 
 /**
  * pysim's names a lesson link may lock, from describe(): engine parameters (k, rho, …),
- * drives (amplitude, z, …) and the optimisers' parameters (w, elite_frac, …; population
- * is the "population" group). A control named by a drive plus a number (z1, z2, z3) is
+ * drives (amplitude, z, …) and the optimisers' parameters (w, elite_frac, …; the
+ * population is the run's, the "population" group). A control named by a drive plus a number (z1, z2, z3) is
  * locked by the drive's name.
  */
 export function lockableNames(d: Pick<Description, "params" | "drives" | "optimisers">): string[] {
@@ -119,7 +119,7 @@ export function lockableNames(d: Pick<Description, "params" | "drives" | "optimi
   const walk = (o: { [k: string]: Json }): void => {
     for (const [k, v] of Object.entries(o)) {
       if (typeof v === "object" && v !== null && !Array.isArray(v)) walk(v);
-      else if (typeof v === "number" && k !== "population") out.add(k);
+      else if (typeof v === "number") out.add(k);
     }
   };
   walk(d.optimisers.defaults);
