@@ -51,8 +51,7 @@ export function genomeProblem(layout: GenomeLayout, genome: unknown, where: stri
     const allowed = `${layout.n} numbers for groups ${layout.groups.join(", ")}`;
     return new FieldError({ field: where, allowed, got }, { message: `${where}: expected ${allowed}, got ${got}` });
   }
-  for (let i = 0; i < layout.n; i++) {
-    const g = layout.genes[i]!;
+  for (const [i, g] of layout.genes.entries()) {
     const spec = { lo: g.lo, hi: g.hi, unit: g.unit, integer: false };
     try {
       checkNumber(genome[i], spec, `${where}[${i}]`, `${allowedText(spec)} (gene ${g.name})`);
