@@ -54,7 +54,7 @@ def wrapped(where: str, field: str, allowed: str, fn, *args, **kw):
     except FieldError as e:
         raise prefixed(e, where) from None
     except (TypeError, ValueError) as e:
-        # such messages start with the field's name ("population: 0 is not allowed; ...")
+        # such messages may start with the field's name ("population: must be ...")
         head = _LEADING_NAME.match(str(e))
         if head:
             raise _err(where + head[1], allowed, message=f"{where}{e}") from None

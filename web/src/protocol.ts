@@ -595,7 +595,7 @@ export type WorkerMessage =
   | {
       kind: "error";
       id: number | null; // null: not tied to a request (start-up failure, evolution loop)
-      message: string; // "simulate.steps: 0 is not allowed; allowed: an integer in [1, 3600]"
+      message: string; // "simulate.steps = 0: allowed an integer in [1, 3600]"
       pythonType: string | null; // the Python exception's type name, null for JS errors
       traceback: string | null; // null for a FieldError (bad input, not a bug)
       /** set when pysim refused an input (pysim.errors.FieldError): what the page shows */
