@@ -12,7 +12,8 @@ import numpy as np
 from ..arrays import FloatArray, IntArray, Json, JsonValue
 from ..engine import genome
 from ..engine.model import Model, build_model
-from ..errors import FieldError, check_number
+from ..errors import FieldError
+from ..spec import Spec
 
 
 def obj(x: JsonValue, field: str) -> Json:
@@ -38,11 +39,16 @@ def known_fields(d: Json, field: str, known: Collection[str]) -> Json:
 
 
 def number(d: Json, key: str, default: float, lo: float, hi: float, where: str, unit: str = "") -> float:
-    return float(check_number(d.get(key, default), f"{where}.{key}", lo, hi, unit=unit))
+    return float(Spec(lo, hi, unit=unit).check(d.get(key, default), f"{where}.{key}"))
 
 
 def integer(d: Json, key: str, default: int, lo: int, hi: int, where: str) -> int:
-    return int(check_number(d.get(key, default), f"{where}.{key}", lo, hi, integer=True))
+    return int(Spec(lo, hi, integer=True).check(d.get(key, default), f"{where}.{key}"))
+
+
+def spec_value(d: Json, key: str, default: float, spec: Spec, where: str) -> float | int:
+    """d[key] (or `default`) checked against a field's spec, named "where.key"."""
+    return spec.check(d.get(key, default), f"{where}.{key}")
 
 
 def string(d: Json, key: str, default: str | None, allowed: Collection[str], where: str) -> str:

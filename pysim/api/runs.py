@@ -26,6 +26,7 @@ from ..errors import FieldError, UserCodeError
 from ..evolution.optim import REGISTRY
 from ..evolution.run import ConfigError, Run, RunConfig, decode, evaluator
 from ..results import files
+from ..spec import specs
 from ..usercode.load import compile_code
 from . import checks
 from .names import camel_keys
@@ -48,6 +49,8 @@ _PROTOCOL_NAME = {v: k for k, v in CONFIG_FIELDS.items()}
 DEFAULTS: dict[str, Any] = {
     f.name: f.default for f in dataclasses.fields(RunConfig) if f.name in ("optimizer", "population", "iterations", "seed")
 }
+
+_POPULATION = specs(RunConfig)["population"]
 
 _RUNS: dict[str, Run] = {}
 _IDS = itertools.count(1)
@@ -205,7 +208,8 @@ def evaluate_genomes(d: JsonValue) -> Json:
     else:
         cfg = run_config(d.get("config"))
         model, score = checks.model(cfg.model_params), _chunk_evaluator(cfg.fitness_code)
-    population = checks.integer(d, "population", 1, 1, 10000, "request")
+    # a chunk: from one genome to a whole population (RunConfig's largest)
+    population = int(checks.spec_value(d, "population", 1, dataclasses.replace(_POPULATION, lo=1), "request"))
     n = int(cfg.layout.n)
     x = _floats(d.get("genomes"), "genomes", population * n).reshape(population, n)
     try:

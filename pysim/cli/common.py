@@ -11,7 +11,8 @@ from typing import NoReturn, TypeAlias
 
 from ..engine.model import N_GOALS, Model, build_model
 from ..engine.params import solver_params
-from ..errors import FieldError, check_number
+from ..errors import FieldError
+from ..spec import Spec
 from ..usercode.load import check_text
 
 EXIT_USAGE = 2
@@ -68,12 +69,12 @@ def model_from_args(a: argparse.Namespace, base: Mapping[str, object] | None = N
 
 
 def goal(value: int, flag: str = "--goal") -> int:
-    return int(check_number(value, flag, 0, N_GOALS - 1, integer=True))
+    return int(Spec(0, N_GOALS - 1, integer=True).check(value, flag))
 
 
 def in_range(value: object, flag: str, lo: float, hi: float, integer: bool = True) -> float | int:
     """A flag's number in [lo, hi]."""
-    return check_number(value, flag, lo, hi, integer=integer)
+    return Spec(lo, hi, integer=integer).check(value, flag)
 
 
 def numbers(

@@ -220,7 +220,8 @@ def cmd_bench(a: argparse.Namespace) -> int:
 
     n = len(a.batches.split(","))
     batches = numbers(a.batches, "--batches", range(1, 20), ["batch"] * n, [1] * n, [100000] * n)
-    in_range(a.timing_steps, "--timing-steps", 1, 100000)
+    # control steps per timing: the engine's own bound on a trial's steps
+    PARAMS["steps"].check(a.timing_steps, "--timing-steps", text=False)
     in_range(a.repeat, "--repeat", 1, 1000)
     if a.fitness is not None:
         return bench_fitness(a)

@@ -29,9 +29,10 @@ from ..engine.rollout import simulate_genome
 from ..errors import FieldError
 from ..evolution.optim import REGISTRY
 from ..evolution.parallel import MAX_WORKERS, EvaluationPool
-from ..evolution.run import INTEGER_FIELDS, ConfigError, Run, RunConfig
+from ..evolution.run import ConfigError, Run, RunConfig
 from ..results.filecheck import FileFormatError
 from ..results.files import load_genome, load_run, save_run
+from ..spec import specs
 from ..usercode.fitness import CustomFitness
 from .common import EXIT_INTERRUPTED, GOAL_HELP, Subparsers, goal, in_range, print_code_output, read_code
 
@@ -203,7 +204,7 @@ def _resume_from_args(a: argparse.Namespace) -> Run:
     state = _load(a.resume, "--resume", load_run)
     if a.iterations is not None:
         done = state["iteration"]
-        in_range(a.iterations, "--iterations", done, INTEGER_FIELDS["iterations"][1])
+        in_range(a.iterations, "--iterations", done, int(specs(RunConfig)["iterations"].hi))
         state["config"] = {**state["config"], "iterations": a.iterations}
     return Run.from_state(state)
 

@@ -10,7 +10,7 @@
 //    nested, long strings; lists made longer or shorter) and re-encoded with a correct
 //    checksum, so the payload checks are reached; and arbitrary text.
 //    Each is decoded to a valid payload (it re-encodes and decodes to itself) or refused
-//    with a LinkError whose .field names a field and leads its message; nothing else is
+//    with a FieldError whose .field names a field and leads its message; nothing else is
 //    thrown. No input can hang: the codec refuses text over 20,000 characters and
 //    payloads that inflate past 200,000 bytes before parsing, and the test itself is
 //    bounded by Playwright's test timeout.
@@ -21,14 +21,16 @@
 //    in the one "lock" problem, and the state written back reads the same.
 //
 // Fixed seeds: the same inputs on every run. endOnFailure: a failure is reported as found
-// (shrinking a 144-gene payload can take longer than the test may). What the codec leaves to pysim (population,
-// iterations and seed ranges, optimiser parameter names and ranges) is checked by
-// evolve.check in the page, which pytest covers.
+// (shrinking a 144-gene payload can take longer than the test may). Population,
+// iterations and seed are checked against pysim's specs (describe().config); what the codec
+// leaves to pysim (optimiser parameter names and ranges) is checked by evolve.check in the
+// page, which pytest covers.
 import { isDeepStrictEqual } from "node:util";
 import { expect, test } from "@playwright/test";
 import fc from "fast-check";
 import type { Description } from "../../web/src/protocol";
-import { LinkError, decodeLink, encodeLink, type SharedRun } from "../../web/src/features/share/link";
+import { FieldError } from "../../web/src/fields/error";
+import { decodeLink, encodeLink, type SharedRun } from "../../web/src/features/share/link";
 import { LOCK_GROUPS, formatState, lockableNames, parseState } from "../../web/src/url/state";
 import { describePysim, layoutGenes, linkOfJson } from "./share-link-fixtures";
 
@@ -51,6 +53,11 @@ interface ParamInfo { name: string; lo: number; hi: number; integer?: boolean }
 function payload(): fc.Arbitrary<SharedRun> {
   const optimisers = Object.keys((d.optimisers as { defaults: Record<string, unknown> }).defaults);
   const table = d.params as unknown as ParamInfo[];
+  const configSpec = (name: string): ParamInfo => {
+    const p = d.config.find((q) => q.name === name);
+    if (!p) throw new Error(`describe().config has no ${name}`);
+    return p;
+  };
   const extra = ["springs", "attachments"];
   const goals = d.model.goals.length;
   const number = (lo: number, hi: number): fc.Arbitrary<number> =>
@@ -63,9 +70,10 @@ function payload(): fc.Arbitrary<SharedRun> {
     const config = fc.record({
       optimiser: fc.constantFrom(...optimisers),
       groups: fc.constant(groups),
-      population: fc.nat({ max: Number.MAX_SAFE_INTEGER }),
-      iterations: fc.nat({ max: Number.MAX_SAFE_INTEGER }),
-      seed: fc.nat({ max: Number.MAX_SAFE_INTEGER }),
+      // the run configuration's fields, in pysim's ranges (describe().config)
+      population: engineParam(configSpec("population")),
+      iterations: engineParam(configSpec("iterations")),
+      seed: engineParam(configSpec("seed")),
       // pysim checks names and ranges; the codec carries numbers and groups of numbers
       optimiserParams: fc.dictionary(fc.string({ minLength: 1, maxLength: 12 }),
         fc.oneof(number(-1e6, 1e6), fc.dictionary(fc.string({ minLength: 1, maxLength: 8 }), number(-1e3, 1e3), { maxKeys: 3, noNullPrototype: true })),
@@ -83,20 +91,20 @@ function payload(): fc.Arbitrary<SharedRun> {
   });
 }
 
-/** Decoded to a valid payload, or refused with a LinkError naming a field: nothing else. */
+/** Decoded to a valid payload, or refused with a FieldError naming a field: nothing else. */
 function decodedOrRefused(text: string, tally: Map<string, number>): void {
   let run: SharedRun;
   try {
     run = decodeLink(text, d);
   } catch (e) {
-    if (!(e instanceof LinkError)) throw new Error(`not a LinkError: ${String(e)} for ${text.slice(0, 200)}`, { cause: e });
+    if (!(e instanceof FieldError)) throw new Error(`not a FieldError: ${String(e)} for ${text.slice(0, 200)}`, { cause: e });
     // the message leads with the field or the object holding it ("config: missing field(s)
     // optimiser" for config.optimiser; "link: ..." for the text or the payload's root)
     const lead = e.message.split(/[:=\s]/)[0] ?? "";
     const named = typeof e.field === "string" && e.field.length > 0 && e.message.length < 1000
       && (e.message.startsWith(e.field) || lead === "link" || e.field === lead
         || e.field.startsWith(`${lead}.`) || e.field.startsWith(`${lead}[`));
-    if (!named) throw new Error(`a LinkError that does not name its field: field ${JSON.stringify(e.field)}, message ${e.message.slice(0, 300)}`, { cause: e });
+    if (!named) throw new Error(`a FieldError that does not name its field: field ${JSON.stringify(e.field)}, message ${e.message.slice(0, 300)}`, { cause: e });
     const key = `refused ${e.field.split(/[.[]/)[0] ?? ""}`;
     tally.set(key, (tally.get(key) ?? 0) + 1);
     return;

@@ -25,6 +25,7 @@ def test_run_file_best_genome_replays_to_its_stored_fitness(path):
     if m["fitness"] == pytest.approx(g["fitness"], rel=1e-9):
         assert m["per_goal"] == pytest.approx(g["per_goal"], rel=1e-9)
         return
+
     def moved(i: int) -> float:  # relative change of the fitness when gene i moves one ulp
         values = list(g["values"])
         values[i] = np.nextafter(values[i], np.inf)

@@ -119,6 +119,9 @@ export interface Description {
   params: ParamSpec[];
   /** pysim.api.drive_fields(): the prescribed drives' settings, in the same shape as params */
   drives: ParamSpec[];
+  /** pysim.api.config_fields(): the evolution configuration's range-checked fields
+   * (population, iterations, seed; pysim.evolution.RunConfig), in the same shape */
+  config: ParamSpec[];
   /** the network's shape: input names (in order), hidden count, output names */
   network: { inputs: string[]; hidden: number; outputs: string[]; inputsDoc: string };
   /** pysim.genome.layout_json() per experiment ("1", "2", "3") */
@@ -592,7 +595,7 @@ export type WorkerMessage =
   | {
       kind: "error";
       id: number | null; // null: not tied to a request (start-up failure, evolution loop)
-      message: string; // "simulate.steps: 0 is not allowed; allowed: an integer in [1, 3600]"
+      message: string; // "simulate.steps = 0: allowed an integer in [1, 3600]"
       pythonType: string | null; // the Python exception's type name, null for JS errors
       traceback: string | null; // null for a FieldError (bad input, not a bug)
       /** set when pysim refused an input (pysim.errors.FieldError): what the page shows */

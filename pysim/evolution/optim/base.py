@@ -17,6 +17,7 @@ import numpy as np
 from ...arrays import ArrayLike, BoolArray, FloatArray, Json
 from ...engine.genome import Layout
 from ...errors import FieldError
+from ...spec import spec, specs
 
 _T = TypeVar("_T")
 _O = TypeVar("_O", bound="Optimiser")
@@ -162,17 +163,6 @@ def unfnum(x: float | None, fill: float = -np.inf) -> float:
     return fill if x is None else float(x)
 
 
-def check_range(obj: object, name: str, lo: float, hi: float, integer: bool = False) -> None:
-    """Raise FieldError (field `name`, its allowed range) when obj.name is out of it."""
-    v = getattr(obj, name)
-    ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
-    if ok and integer:
-        ok = float(v) == int(v)
-    if not ok or not (lo <= v <= hi) or v != v:
-        kind = "an integer" if integer else "a number"
-        raise FieldError(name, f"{kind} in [{lo:g}, {hi:g}]", v)
-
-
 def plain_state(opt: Optimiser, include_rng: bool, **fields: Any) -> Json:
     """An optimiser's state_dict: its name, params and iteration, then `fields`, then its
     RNG's state (left out for an optimiser nested in another, which owns the RNG)."""
@@ -182,16 +172,29 @@ def plain_state(opt: Optimiser, include_rng: bool, **fields: Any) -> Json:
     return d
 
 
-def param(default: _T, source: str, doc: str) -> _T:
-    """A params dataclass field with where its number comes from (SPEC §8): source
-    "paper" (Table 2) or "choice" (ours), and what it means."""
-    assert source in ("paper", "choice")
-    return dataclasses.field(default=default, metadata={"source": source, "doc": doc})
+def param(default: _T, lo: float, hi: float, source: str, doc: str, integer: bool = False) -> _T:
+    """A params dataclass field with its spec (pysim.spec): range, where its number comes
+    from (SPEC §8: "paper", Table 2, or "choice", ours) and what it means."""
+    out: _T = spec(default, lo, hi, source=source, doc=doc, integer=integer)
+    return out
 
 
 def sources(cls: type) -> dict[str, str]:
     """{field: "paper" | "choice"} of a params dataclass (fields made with `param`)."""
-    return {f.name: f.metadata["source"] for f in dataclasses.fields(cls) if "source" in f.metadata}
+    return {name: s.source for name, s in specs(cls).items()}
+
+
+# The run's population is RunConfig's (pysim.evolution.run). Files and links made before
+# it lived there alone carry one among the optimiser's parameters (also nested, the
+# hybrid's "pso" and "ga"): it is dropped here, the one place that knows of it.
+LEGACY = ("population",)
+
+
+def without_legacy(d: Any) -> Any:
+    """`d` (a params dict) without the legacy names, at its top and one level down."""
+    if not isinstance(d, dict):
+        return d
+    return {k: without_legacy(v) if isinstance(v, dict) else v for k, v in d.items() if k not in LEGACY}
 
 
 def params_dict(params: Any) -> Json:
@@ -219,9 +222,18 @@ def params_from(cls: type[_T], d: object) -> _T:
         return cls()
     if isinstance(d, cls):
         return d
+    d = without_legacy(d)
     check_names(cls, d)
     assert isinstance(d, dict)  # check_names refused anything else
     return cls(**d)
+
+
+def population_size(population: int | None) -> int:
+    """The number of genomes an optimiser starts with: the run's population (RunConfig
+    checks its range), given by the caller when no initial population is."""
+    if population is None:
+        raise TypeError("an optimiser without `init` needs `population` (RunConfig's)")
+    return int(population)
 
 
 def clean_fitness(fitness: ArrayLike) -> FloatArray:
