@@ -1,7 +1,7 @@
 """pysim is built in layers, and imports point down only: a module imports its own layer
 or a lower one, never a higher one (imports inside functions count too).
 
-    base       pysim (the version), pysim.errors, pysim.arrays (array types): what every layer uses
+    base       pysim (the version), pysim.errors, pysim.arrays (array types), pysim.spec (ranges): what every layer uses
     engine     pysim.engine: model, fish, physics, network, drives, fitness, genome, rollout
     usercode   pysim.usercode: the student's code, run against the engine
     evolution  pysim.evolution: optimisers and the run, whose fitness may be the student's
@@ -14,7 +14,7 @@ from pathlib import Path
 from test_imports import PYSIM, import_edges, module_name
 
 LAYERS = (
-    ("base", ("pysim", "pysim.errors", "pysim.arrays")),
+    ("base", ("pysim", "pysim.errors", "pysim.arrays", "pysim.spec")),
     ("engine", ("pysim.engine",)),
     ("usercode", ("pysim.usercode",)),
     ("evolution", ("pysim.evolution",)),
