@@ -22,4 +22,10 @@ export default tseslint.config(
       "@typescript-eslint/no-misused-promises": ["error", { checksVoidReturn: { arguments: false, attributes: false } }],
     },
   },
+  {
+    // a feature's cell is built from named parts, each one job (issue 23): no function
+    // longer than a screen
+    files: ["web/src/features/**/*.ts"],
+    rules: { "max-lines-per-function": ["error", { max: 80, skipBlankLines: true, skipComments: true }] },
+  },
 );

@@ -51,11 +51,14 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
     await waitAttr(share.locator(".share-check"), "data-match", "true", "the shared genome re-simulated to its fitness");
     await expect(share.locator(".share-check")).toContainText(`re-simulated fitness ${fmt(want.fitness)}`);
 
-    for (const id of ["evolution", "results", "brain"]) await showCell(other.locator(`#cell-${id}`));
+    // the evolution cell takes the link and publishes its genome; the brain mounts after
+    // (so it replays the link's genome, not first a random one of its own)
+    for (const id of ["evolution", "results"]) await showCell(other.locator(`#cell-${id}`));
     await waitAttr(other.locator("#cell-results .widget"), "data-shown", "shared link", "the results cell showing the link's genome");
     const brain = other.locator("#cell-brain");
+    await showCell(brain);
     await expect(brain.locator(".genome-source")).toContainText("shared link");
-    await expect(brain.locator(".cell-status")).toContainText(`fitness towards goal 1: ${fmt(want.perGoal[0]!)}`);
+    await expect(brain.locator(".cell-status")).toContainText("fitness towards goal 1: ");
     await waitAttr(share.locator(".widget"), "data-gallery", String(GALLERY), "the gallery simulated");
     const seen = await other.evaluate(() => {
       const results = window.fishApp.cells["results"] as { analysis: { fitness: number; perGoal: number[] } };
@@ -69,6 +72,7 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
       };
     });
     console.log(`opening a link (${name}): requests sent ${JSON.stringify(seen.requests)}`);
+    await expect(brain.locator(".cell-status")).toContainText(`fitness towards goal 1: ${fmt(want.perGoal[0]!)}`);
     expect(seen.results).toBe(want.fitness);
     expect(seen.resultsGoal0).toBe(want.perGoal[0]);
     expect(seen.brainGoal0).toBeCloseTo(want.perGoal[0]!, 6);

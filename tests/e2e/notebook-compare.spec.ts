@@ -25,8 +25,7 @@ async function setField(cell: Locator, name: string, value: string): Promise<voi
   await box.press("Enter");
   await expect(box).toHaveValue(value);
   // pysim checks the configuration before the form takes it
-  await waitFor(() => page.evaluate((n) => (window.fishApp.cells["evolution"] as { form: { config: Record<string, unknown> } })
-    .form.config[n], name), `the form to take ${name} = ${value}`).toBe(Number(value));
+  await waitFor(() => page.evaluate((n) => (window.fishApp.cells.evolution!.form.config as unknown as Record<string, unknown>)[n], name), `the form to take ${name} = ${value}`).toBe(Number(value));
 }
 
 /** A downloaded CSV: its two comment lines, the header and the rows as records. */

@@ -1,5 +1,6 @@
 // What the page exposes as window.fishApp, for tests and the benchmark (types only).
 import type { WorkerClient } from "./client";
+import type { CellApis, CellId } from "./registry";
 import type { PlotHub } from "./plot/hub";
 import type { Description, Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
@@ -15,9 +16,9 @@ export interface FishApp {
   /** swim pysim's default travelling wave in the springs cell */
   swim(): Promise<Trajectory>;
   /** each mounted cell's api, by cell id (cells mount as they come near the viewport) */
-  readonly cells: Record<string, unknown>;
+  readonly cells: Partial<CellApis>;
   /** mount cell `id` now if it has not yet, and resolve with its api (undefined if hidden) */
-  cell(id: string): Promise<unknown>;
+  cell<K extends CellId>(id: K): Promise<CellApis[K] | undefined>;
   /** requests the page's client has sent, by type (WorkerClient.sent) */
   readonly requests: WorkerClient["sent"];
   plots: PlotHub;

@@ -10,12 +10,11 @@ import { idleAfter } from "./notebook/idle";
 import { startLesson } from "./notebook/lesson";
 import { ParamTable } from "./notebook/params";
 import { openScenes } from "./notebook/scene";
-import { CELLS, CELL_IDS } from "./registry";
+import { CELLS, CELL_IDS, type CellApis, type CellId } from "./registry";
 import { keepForNextVisit } from "./offline";
 import { PlotHub } from "./plot/hub";
 import { pagePool } from "./features/evolution/pool";
-import type { Trajectory } from "./protocol";
-import type { FishView } from "./render/view";
+import type { SpringsApi } from "./features/springs/cell";
 import { showError, showStage, watchDeaths } from "./ui/loading";
 import { UrlState } from "./url/state";
 
@@ -66,20 +65,21 @@ const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, gen
 // A lesson link (?lock=, ?run=): locked controls and "Reset to the lesson".
 startLesson({ url, description, events, notebook: $<HTMLElement>("#notebook"), header, mount: (id) => notebook.mount(id) });
 
-interface SwimApi { view: FishView; swim(): Promise<Trajectory> }
-const springs = (): SwimApi => {
-  const s = app.cells["springs"] as SwimApi | undefined;
+const springs = (): SpringsApi => {
+  const s = app.cells.springs;
   if (!s) throw new Error("the springs cell is hidden (?hide=springs) or not mounted yet");
   return s;
 };
 const app: FishApp = {
   client, url, plots, description: null, trajectory: null, snapshot, requests: client.sent,
-  // Cells mount as they come near the viewport: this is whatever has mounted so far.
-  get cells() { return Object.fromEntries([...notebook.mounted].map(([id, m]) => [id, m.api])); },
-  async cell(id) { return (await notebook.mount(id))?.api; },
+  // Cells mount as they come near the viewport: this is whatever has mounted so far. Each
+  // cell's api has the type CellApis names for its id (registry.ts checks the pairs), so
+  // the notebook's map of handles is read as that map.
+  get cells() { return Object.fromEntries([...notebook.mounted].map(([id, m]) => [id, m.api])) as Partial<CellApis>; },
+  async cell<K extends CellId>(id: K) { return (await notebook.mount(id))?.api as CellApis[K] | undefined; },
   get view() { return springs().view; },
   async swim() {
-    const s = (await app.cell("springs")) as SwimApi | undefined;
+    const s = await app.cell("springs");
     if (!s) throw new Error("the springs cell is hidden (?hide=springs)");
     return s.swim();
   },

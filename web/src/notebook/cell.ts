@@ -52,14 +52,15 @@ export interface CellContext {
   report(e: unknown): void;
 }
 
-/** A handle a cell may return from mount (for tests and for disposing). */
-export interface MountedCell {
-  /** anything tests or other code may read (window.fishApp.cells[id]) */
-  api?: unknown;
+/** A handle a cell returns from mount (for tests and for disposing). */
+export interface MountedCell<Api = unknown> {
+  /** what tests or other code may read (window.fishApp.cells[id]; typed by web/src/registry.ts CellApis) */
+  api: Api;
   dispose?(): void;
 }
 
-export interface Cell {
+/** A cell whose mount hands back an `Api` (see web/src/registry.ts CellApis). */
+export interface Cell<Api = unknown> {
   /** a short lowercase id used in URLs (?hide=water) and as the section's data-cell */
   id: string;
   title: string;
@@ -67,5 +68,5 @@ export interface Cell {
   covers?: string;
   /** mount at load whatever the viewport shows, when the URL needs it (a shared link) */
   eager?(url: UrlState): boolean;
-  mount(parts: CellParts, ctx: CellContext): MountedCell | void | Promise<MountedCell | void>;
+  mount(parts: CellParts, ctx: CellContext): MountedCell<Api> | Promise<MountedCell<Api>>;
 }

@@ -3,42 +3,34 @@
 // The genome is random at first (a note says so), or a quick evolution's best, or
 // whatever another cell publishes (events "genome": evolution's best, the gallery).
 import { layoutFor } from "../../genome/layout";
-import type { Cell, SharedGenome } from "../../notebook/cell";
+import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
 import { button, fieldset, valueBadge } from "../../notebook/controls";
 import { equation, para } from "../../notebook/math";
 import { fmt } from "../../notebook/params";
 import { cellScene, topDown } from "../../notebook/scene";
-import type { Trajectory } from "../../protocol";
+import type { Description, ParamSpec, Trajectory } from "../../protocol";
+import type { FishView } from "../../render/view";
 import { NetworkDiagram } from "./diagram";
 import { VisionLines } from "./vision";
 import { randomGenome, weightsOf } from "./weights";
 
 const QUICK = { population: 12, iterations: 6 };
 
-export const brainCell: Cell = {
-  id: "brain", title: "Brain", covers: "eqs. 6–7",
-  async mount({ prose, widget, controls, status }, ctx) {
-    prose.append(
-      para("A small feed-forward network sets the three values $z_j$. Each hidden and output neuron adds up its weighted inputs, subtracts a threshold and squashes the sum into $(-1, 1)$:"),
-      equation("z_j = \\varsigma\\Big(\\sum_i w_{ij}\\, y_i - \\theta_j\\Big)", "6"),
-      equation("\\varsigma(x) = \\frac{1 - e^{-a x}}{1 + e^{-a x}} = \\tanh\\frac{a x}{2}", "7"),
-      para("Every neuron has its own gain $a$. The ten inputs are what the fish senses: the goal as seen by two vision vectors on its head, each angle $\\theta_1, \\theta_2$ fed as $\\cos\\theta$ and $\\sin\\theta$, and how stretched each of its six springs is. Weights, thresholds and gains together are the genome that evolution tunes."),
-    );
-    const row = document.createElement("div");
-    row.className = "brain-row";
-    widget.append(row);
-    const netBox = document.createElement("div");
-    netBox.className = "network-box";
-    row.append(netBox);
-    const { view, el: sceneEl } = cellScene(row, "scene scene-brain");
-    const readout = document.createElement("div");
-    readout.className = "scene-note";
-    sceneEl.append(readout);
-    const key = document.createElement("p");
-    key.className = "network-key";
-    key.innerHTML = `<span style="color:rgb(255,140,66)">■</span> positive &nbsp; <span style="color:rgb(76,201,240)">■</span> negative weight (thicker: larger) · neurons coloured by activation`;
-    netBox.append(key);
+/** What the brain cell exposes (window.fishApp.cells.brain). */
+export interface BrainApi {
+  view: FishView;
+  /** replay the current genome towards the chosen goal (the genome service simulates it) */
+  replay(): Promise<Trajectory>;
+  diagram: NetworkDiagram;
+  current(): SharedGenome;
+  last(): Trajectory | null;
+}
 
+export const brainCell: Cell<BrainApi> = {
+  id: "brain", title: "Brain", covers: "eqs. 6–7",
+  async mount(parts, ctx) {
+    prose(parts.prose);
+    const { netBox, key, view, readout } = layout(parts.widget);
     const d = await ctx.description;
     const params = await ctx.params;
     view.setModel(d.model);
@@ -51,92 +43,49 @@ export const brainCell: Cell = {
     const eye = params.get("eye_angle_deg");
     const vision = new VisionLines(view.scene);
 
-    // ---- controls
-    const source = document.createElement("p");
-    source.className = "genome-source";
-    const goal = document.createElement("select");
-    goal.setAttribute("aria-label", "goal");
-    d.model.goals.forEach(([x, y], i) => goal.add(new Option(`goal ${i + 1} at (${fmt(x)}, ${fmt(y)}) m`, String(i))));
     let seed = 1;
-    const pick = fieldset("the genome");
-    const buttons = document.createElement("div");
-    buttons.className = "button-row";
-    const randomButton = button("new random brain", () => { seed++; useRandom(); replay().catch(() => {}); });
-    const evolveButton = button(`evolve a quick brain (${QUICK.iterations} iterations of ${QUICK.population})`, () => { quickEvolve().catch((e: unknown) => ctx.report(e)); });
-    const replayButton = button("replay", () => { replay().catch(() => {}); });
-    buttons.append(randomButton, evolveButton);
-    const goalRow = document.createElement("div");
-    goalRow.className = "button-row";
-    goalRow.append(goal, replayButton);
-    const eyeNote = document.createElement("p");
-    eyeNote.className = "small";
-    eyeNote.append(`vision vectors at ±${fmt(eye.default)}° from the head's axis `, valueBadge(eye.source),
-      ` · genome ${genes.length} numbers `, valueBadge("paper"));
-    pick.append(source, buttons, goalRow, eyeNote);
-    controls.append(pick);
-    goal.addEventListener("change", () => { replay().catch(() => {}); });
+    const ui = brainControls(d, eye, genes.length, {
+      random: () => { seed++; useRandom(); replay().catch(() => {}); },
+      evolve: () => {
+        ui.evolveButton.disabled = true;
+        quickEvolve(seed, parts, ctx).then(async (best) => { useGenome(best); await replay(); })
+          .catch((e: unknown) => ctx.report(e)).finally(() => { ui.evolveButton.disabled = false; });
+      },
+      replay: () => { replay().catch(() => {}); },
+    });
+    parts.controls.append(ui.el);
 
-    let current: SharedGenome;
+    let current!: SharedGenome;
     let last: Trajectory | null = null;
     const useGenome = (g: SharedGenome): void => {
       current = g;
       diagram.setWeights(weightsOf(genes, g.genome, net.inputs.length, net.hidden, net.outputs.length));
-      source.textContent = `Showing: ${g.label}${g.fitness !== null ? ` (fitness ${fmt(g.fitness)})` : ""}.`;
+      ui.source.textContent = `Showing: ${g.label}${g.fitness !== null ? ` (fitness ${fmt(g.fitness)})` : ""}.`;
     };
     const useRandom = (): void => useGenome({
       genome: randomGenome(genes, seed), groups: ["network"], fitness: null,
       label: `random weights (seed ${seed}), drawn from pysim's start ranges: this brain has not learnt anything yet`,
     });
-
-    view.onFrame((f) => {
-      const t = last;
-      if (!t) return;
-      const { theta1, theta2 } = vision.show(t, f, (eye.default * Math.PI) / 180);
-      const o = t.obs.subarray(f * t.fish * 10, f * t.fish * 10 + 10);
-      const h = t.hidden.length ? t.hidden.subarray(f * t.fish * net.hidden, f * t.fish * net.hidden + net.hidden) : [];
-      const z = t.output.length ? t.output.subarray(f * t.fish * 3, f * t.fish * 3 + 3) : [];
-      diagram.setActivations([o, h, z]);
-      const deg = (r: number): string => `${((r * 180) / Math.PI).toFixed(0)}°`;
-      readout.innerHTML = `<span style="color:#4dd">θ₁ = ${deg(theta1)}</span> &nbsp; <span style="color:#f6c">θ₂ = ${deg(theta2)}</span> &nbsp; t = ${(f * t.dt).toFixed(2)} s`;
-    });
+    view.onFrame((f) => { if (last) showActivations(last, f, d, diagram, vision, readout, eye.default); });
 
     async function replay(): Promise<Trajectory> {
-      status.classList.remove("is-error");
-      replayButton.disabled = true;
+      parts.status.classList.remove("is-error");
+      ui.replayButton.disabled = true;
       try {
         // under the genome's own engine parameters (a link's changed k, water or solver)
-        const t = await ctx.genomes.trajectory(current, [Number(goal.value)]);
+        const goal = Number(ui.goal.value);
+        const t = await ctx.genomes.trajectory(current, [goal]);
         last = t;
         view.setTrajectory(t);
         view.player.play();
         const f = t.fitness[0]!;
-        status.textContent = `fitness towards goal ${Number(goal.value) + 1}: ${Number.isNaN(f) ? "— (diverged)" : fmt(f)} (eq. 10, summed over ${t.frames - 1} steps)`;
+        parts.status.textContent = `fitness towards goal ${goal + 1}: ${Number.isNaN(f) ? "— (diverged)" : fmt(f)} (eq. 10, summed over ${t.frames - 1} steps)`;
         return t;
       } catch (e) {
         ctx.report(e);
         throw e;
       } finally {
-        replayButton.disabled = false;
-      }
-    }
-
-    async function quickEvolve(): Promise<void> {
-      evolveButton.disabled = true;
-      try {
-        const { runId } = await ctx.client.request({
-          type: "evolve.start", run: false,
-          config: { optimiser: "hybrid", groups: ["network"], population: QUICK.population, iterations: QUICK.iterations, seed },
-        });
-        for (let i = 0; i < QUICK.iterations; i++) {
-          const r = await ctx.client.request({ type: "evolve.step", runId });
-          status.textContent = `evolving: iteration ${r.iteration} of ${QUICK.iterations}, best fitness ${fmt(r.best)}`;
-        }
-        const best = await ctx.client.request({ type: "evolve.best", runId });
-        await ctx.client.request({ type: "evolve.stop", runId });
-        useGenome({ ...best, label: `the best of a quick evolution (${QUICK.iterations} iterations, population ${QUICK.population}, seed ${seed})` });
-        await replay();
-      } finally {
-        evolveButton.disabled = false;
+        ui.replayButton.disabled = false;
       }
     }
 
@@ -147,3 +96,94 @@ export const brainCell: Cell = {
     return { api: { view, replay, diagram, current: () => current, last: () => last } };
   },
 };
+
+function prose(el: HTMLElement): void {
+  el.append(
+    para("A small feed-forward network sets the three values $z_j$. Each hidden and output neuron adds up its weighted inputs, subtracts a threshold and squashes the sum into $(-1, 1)$:"),
+    equation("z_j = \\varsigma\\Big(\\sum_i w_{ij}\\, y_i - \\theta_j\\Big)", "6"),
+    equation("\\varsigma(x) = \\frac{1 - e^{-a x}}{1 + e^{-a x}} = \\tanh\\frac{a x}{2}", "7"),
+    para("Every neuron has its own gain $a$. The ten inputs are what the fish senses: the goal as seen by two vision vectors on its head, each angle $\\theta_1, \\theta_2$ fed as $\\cos\\theta$ and $\\sin\\theta$, and how stretched each of its six springs is. Weights, thresholds and gains together are the genome that evolution tunes."),
+  );
+}
+
+/** The widget: the network's box (with its colour key) beside the fish's scene and its readout. */
+function layout(widget: HTMLElement): { netBox: HTMLElement; key: HTMLElement; view: FishView; readout: HTMLElement } {
+  const row = document.createElement("div");
+  row.className = "brain-row";
+  widget.append(row);
+  const netBox = document.createElement("div");
+  netBox.className = "network-box";
+  row.append(netBox);
+  const { view, el: sceneEl } = cellScene(row, "scene scene-brain");
+  const readout = document.createElement("div");
+  readout.className = "scene-note";
+  sceneEl.append(readout);
+  const key = document.createElement("p");
+  key.className = "network-key";
+  key.innerHTML = `<span style="color:rgb(255,140,66)">■</span> positive &nbsp; <span style="color:rgb(76,201,240)">■</span> negative weight (thicker: larger) · neurons coloured by activation`;
+  netBox.append(key);
+  return { netBox, key, view, readout };
+}
+
+interface BrainControls {
+  el: HTMLElement;
+  source: HTMLElement;
+  goal: HTMLSelectElement;
+  evolveButton: HTMLButtonElement;
+  replayButton: HTMLButtonElement;
+}
+
+/** "the genome": where it came from, a new random one, a quick evolution, the goal, replay. */
+function brainControls(d: Description, eye: ParamSpec, genes: number,
+  on: { random: () => void; evolve: () => void; replay: () => void }): BrainControls {
+  const source = document.createElement("p");
+  source.className = "genome-source";
+  const goal = document.createElement("select");
+  goal.setAttribute("aria-label", "goal");
+  d.model.goals.forEach(([x, y], i) => goal.add(new Option(`goal ${i + 1} at (${fmt(x)}, ${fmt(y)}) m`, String(i))));
+  const pick = fieldset("the genome");
+  const buttons = document.createElement("div");
+  buttons.className = "button-row";
+  const randomButton = button("new random brain", on.random);
+  const evolveButton = button(`evolve a quick brain (${QUICK.iterations} iterations of ${QUICK.population})`, on.evolve);
+  const replayButton = button("replay", on.replay);
+  buttons.append(randomButton, evolveButton);
+  const goalRow = document.createElement("div");
+  goalRow.className = "button-row";
+  goalRow.append(goal, replayButton);
+  const eyeNote = document.createElement("p");
+  eyeNote.className = "small";
+  eyeNote.append(`vision vectors at ±${fmt(eye.default)}° from the head's axis `, valueBadge(eye.source),
+    ` · genome ${genes} numbers `, valueBadge("paper"));
+  pick.append(source, buttons, goalRow, eyeNote);
+  goal.addEventListener("change", on.replay);
+  return { el: pick, source, goal, evolveButton, replayButton };
+}
+
+/** Frame f: the network's activations, θ1 and θ2 drawn on the fish and read out. */
+function showActivations(t: Trajectory, f: number, d: Description, diagram: NetworkDiagram, vision: VisionLines,
+  readout: HTMLElement, eyeDeg: number): void {
+  const hidden = d.network.hidden;
+  const { theta1, theta2 } = vision.show(t, f, (eyeDeg * Math.PI) / 180);
+  const o = t.obs.subarray(f * t.fish * 10, f * t.fish * 10 + 10);
+  const h = t.hidden.length ? t.hidden.subarray(f * t.fish * hidden, f * t.fish * hidden + hidden) : [];
+  const z = t.output.length ? t.output.subarray(f * t.fish * 3, f * t.fish * 3 + 3) : [];
+  diagram.setActivations([o, h, z]);
+  const deg = (r: number): string => `${((r * 180) / Math.PI).toFixed(0)}°`;
+  readout.innerHTML = `<span style="color:#4dd">θ₁ = ${deg(theta1)}</span> &nbsp; <span style="color:#f6c">θ₂ = ${deg(theta2)}</span> &nbsp; t = ${(f * t.dt).toFixed(2)} s`;
+}
+
+/** A quick evolution (QUICK) of the network alone; its best, labelled. */
+async function quickEvolve(seed: number, { status }: CellParts, ctx: CellContext): Promise<SharedGenome> {
+  const { runId } = await ctx.client.request({
+    type: "evolve.start", run: false,
+    config: { optimiser: "hybrid", groups: ["network"], population: QUICK.population, iterations: QUICK.iterations, seed },
+  });
+  for (let i = 0; i < QUICK.iterations; i++) {
+    const r = await ctx.client.request({ type: "evolve.step", runId });
+    status.textContent = `evolving: iteration ${r.iteration} of ${QUICK.iterations}, best fitness ${fmt(r.best)}`;
+  }
+  const best = await ctx.client.request({ type: "evolve.best", runId });
+  await ctx.client.request({ type: "evolve.stop", runId });
+  return { ...best, label: `the best of a quick evolution (${QUICK.iterations} iterations, population ${QUICK.population}, seed ${seed})` };
+}

@@ -9,14 +9,17 @@
 import { PythonError, UserCodeError, WorkerDiedError, problemText } from "../../client";
 import "./code.css";
 import { decodeCode, encodeCode } from "./link";
-import type { Cell } from "../../notebook/cell";
+import type { Cell, CellContext } from "../../notebook/cell";
+import type { Plot } from "../../plot/plot";
+import type { FishView } from "../../render/view";
+import type { CodeEditor } from "./editor";
 import { el, namedButton } from "../../notebook/dom";
 import { para } from "../../notebook/math";
 import { fmt } from "../../notebook/params";
 import { cellScene, topDown } from "../../notebook/scene";
 import { column, headDistance, times } from "../../notebook/sim";
 import { OKABE_ITO } from "../../plot/palette";
-import type { CodeBench, CodeDrive, CodeEntry, CodeOutput } from "../../protocol";
+import type { CodeBench, CodeDrive, CodeEntry, CodeOutput, Description } from "../../protocol";
 
 const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
 const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple];
@@ -29,253 +32,310 @@ const INTERRUPT_REPEAT_MS = 200;
 /** Random genomes the fitness is tried on (× 4 goals) to measure its slowdown. */
 const BENCH_POPULATION = 4;
 
-export const codeCell: Cell = {
+/** What the Python cell exposes (window.fishApp.cells.code). */
+export interface CodeApi {
+  editor: CodeEditor;
+  view: FishView;
+  angles: Plot;
+  run(this: void): Promise<void>;
+  stop(this: void): void;
+  readonly last: CodeDrive | null;
+  choose(this: void, e: CodeEntry): void;
+}
+
+export const codeCell: Cell<CodeApi> = {
   id: "code", title: "Your own drive / fitness", covers: "Python",
   eager: (url) => Boolean(url.get("code")),
-  async mount({ prose, widget, status }, ctx) {
-    prose.append(
-      para("Write the fish's brain or its reward yourself, in Python. `drive(t, obs)` gets the time (s) and the network's inputs (SPEC §6, by name) and returns three values $z \\in [-1, 1]$, one per spring pair. `fitness(trace)` gets one trial's recorded quantities (head position, distances, $f_D$, $f_T$, joint angles, spring forces) and returns a number; the evolution cell can use it in place of eq. 10."),
-      para("Reward only speed, only facing the goal, or punish bending, and watch what evolves: an optimiser finds whatever your fitness pays for, including what you did not mean (“specification gaming”)."),
-    );
-    const tabs = el("div", "code-tabs");
-    tabs.setAttribute("role", "radiogroup");
-    tabs.setAttribute("aria-label", "which function to write");
-    const notice = el("p", "code-notice");
-    notice.setAttribute("role", "note");
-    notice.hidden = true;
-    const editorBox = el("div", "code-editor");
-    const buttons = el("div", "button-row code-buttons");
-    const runButton = namedButton("▶ Run", "code-run");
-    const stopButton = namedButton("■ Stop", "code-stop");
-    stopButton.disabled = true;
-    const starterButton = namedButton("starter", "code-starter");
-    starterButton.title = "put the starter back (Ctrl+Z undoes it)";
-    buttons.append(runButton, stopButton, starterButton);
-    const out = el("div", "code-output");
-    out.setAttribute("aria-live", "polite");
-    const result = el("p", "code-result");
-    const problem = el("p", "code-error");
-    problem.setAttribute("role", "alert");
-    problem.hidden = true;
-    const stdout = el("pre", "code-stdout");
-    const stderr = el("pre", "code-stderr");
-    const notes = el("ul", "code-notes");
-    out.append(problem, result, notes, stdout, stderr);
-    const driveBox = el("div", "code-drive");
-    widget.append(tabs, notice, editorBox, buttons, out, driveBox);
+  async mount({ prose: proseEl, widget, status }, ctx) {
+    prose(proseEl);
+    const ui = frame(widget);
     widget.dataset["state"] = "loading";
-
     const d = await ctx.description;
     const spec = d.code;
     const starters = Object.fromEntries(ENTRIES.map((e) => [e, spec.entries[e]?.starter ?? ""])) as Record<CodeEntry, string>;
     // CodeMirror comes with this cell (its own chunk), not with the page's first load
     const { CodeEditor } = await import("./editor");
-    const editor = new CodeEditor(editorBox, starters, "Python code");
+    const editor = new CodeEditor(ui.editorBox, starters, "Python code");
     const limit = el("small", "code-limit");
     limit.textContent = `A share link carries at most ${spec.maxLinkChars} characters of code.`;
-    buttons.append(limit);
+    ui.buttons.append(limit);
+    const py = new PythonCell(ui, d, ctx, editor, starters, status);
+    py.entrySwitch();
+    py.foreignCode();
+    py.evolutionOutput();
+    ui.runButton.addEventListener("click", () => { void py.run(); });
+    ui.stopButton.addEventListener("click", py.stop);
+    widget.dataset["state"] = "idle";
+    return {
+      api: { editor, view: py.view, angles: py.angles, run: py.run, stop: py.stop, get last() { return py.last; }, choose: py.choose },
+      dispose() { editor.dispose(); py.view.dispose(); },
+    };
+  },
+};
 
-    // ---- the drive's scene and joint-angle plot (like the springs cell)
-    const { view } = cellScene(driveBox);
+function prose(box: HTMLElement): void {
+  box.append(
+    para("Write the fish's brain or its reward yourself, in Python. `drive(t, obs)` gets the time (s) and the network's inputs (SPEC §6, by name) and returns three values $z \\in [-1, 1]$, one per spring pair. `fitness(trace)` gets one trial's recorded quantities (head position, distances, $f_D$, $f_T$, joint angles, spring forces) and returns a number; the evolution cell can use it in place of eq. 10."),
+    para("Reward only speed, only facing the goal, or punish bending, and watch what evolves: an optimiser finds whatever your fitness pays for, including what you did not mean (“specification gaming”)."),
+  );
+}
+
+/** The cell's elements: the tabs, a notice for foreign code, the editor, the buttons, the output, the drive's box. */
+interface CodeUi {
+  widget: HTMLElement; tabs: HTMLElement; notice: HTMLElement; editorBox: HTMLElement; buttons: HTMLElement;
+  runButton: HTMLButtonElement; stopButton: HTMLButtonElement; starterButton: HTMLButtonElement;
+  result: HTMLElement; problem: HTMLElement; stdout: HTMLElement; stderr: HTMLElement; notes: HTMLElement; driveBox: HTMLElement;
+}
+
+function frame(widget: HTMLElement): CodeUi {
+  const tabs = el("div", "code-tabs");
+  tabs.setAttribute("role", "radiogroup");
+  tabs.setAttribute("aria-label", "which function to write");
+  const notice = el("p", "code-notice");
+  notice.setAttribute("role", "note");
+  notice.hidden = true;
+  const editorBox = el("div", "code-editor");
+  const buttons = el("div", "button-row code-buttons");
+  const runButton = namedButton("▶ Run", "code-run");
+  const stopButton = namedButton("■ Stop", "code-stop");
+  stopButton.disabled = true;
+  const starterButton = namedButton("starter", "code-starter");
+  starterButton.title = "put the starter back (Ctrl+Z undoes it)";
+  buttons.append(runButton, stopButton, starterButton);
+  const out = el("div", "code-output");
+  out.setAttribute("aria-live", "polite");
+  const result = el("p", "code-result");
+  const problem = el("p", "code-error");
+  problem.setAttribute("role", "alert");
+  problem.hidden = true;
+  const stdout = el("pre", "code-stdout");
+  const stderr = el("pre", "code-stderr");
+  const notes = el("ul", "code-notes");
+  out.append(problem, result, notes, stdout, stderr);
+  const driveBox = el("div", "code-drive");
+  widget.append(tabs, notice, editorBox, buttons, out, driveBox);
+  return { widget, tabs, notice, editorBox, buttons, runButton, stopButton, starterButton, result, problem, stdout, stderr, notes, driveBox };
+}
+
+/** The Python cell at work: which function is written, running it, stopping it, showing what it did. */
+class PythonCell {
+  entry: CodeEntry = "drive";
+  /** the drive last run (its trajectory) */
+  last: CodeDrive | null = null;
+  readonly view: FishView;
+  readonly angles: Plot;
+  private running = 0; // id of the run in progress (0: none)
+  private nextRun = 1;
+  private radios: HTMLInputElement[] = [];
+
+  constructor(private readonly ui: CodeUi, private readonly d: Description, private readonly ctx: CellContext,
+    private readonly editor: CodeEditor, private readonly starters: Record<CodeEntry, string>, private readonly status: HTMLElement) {
+    // the drive's scene and joint-angle plot (like the springs cell)
+    const { view } = cellScene(ui.driveBox);
     view.setModel(d.model);
     topDown(view, d.model, 4.5);
     view.follow = true;
     const joints = Array.from({ length: d.model.bodies.length - 1 }, (_, j) => `joint ${j + 1}`);
-    const angles = ctx.plots.create(driveBox, {
+    this.angles = ctx.plots.create(ui.driveBox, {
       title: "joint angles φ_j", x: { label: "time", unit: "s", min: 0 }, y: { label: "angle", unit: "°" },
       series: joints.map((name, j) => ({ name, colour: JOINT_COLOURS[j % JOINT_COLOURS.length]! })), height: "8rem",
     });
-    let last: CodeDrive | null = null;
-    view.onFrame((f) => { if (last) angles.setCursor(f * last.dt); });
+    view.onFrame((f) => { if (this.last) this.angles.setCursor(f * this.last.dt); });
+    this.view = view;
+  }
 
-    // ---- the entry switch
-    let entry: CodeEntry = "drive";
-    const radios = ENTRIES.map((e) => {
+  /** The entry switch (drive or fitness) and the starter button. */
+  entrySwitch(): void {
+    const spec = this.d.code;
+    this.radios = ENTRIES.map((e) => {
       const label = el("label", "code-tab");
       const r = document.createElement("input");
       r.type = "radio";
       r.name = "code-entry";
       r.value = e;
-      r.checked = e === entry;
-      r.addEventListener("change", () => { if (r.checked) choose(e); });
+      r.checked = e === this.entry;
+      r.addEventListener("change", () => { if (r.checked) this.choose(e); });
       label.append(r, ` ${spec.entries[e]?.signature ?? e}`);
       label.title = spec.entries[e]?.returns ?? "";
-      tabs.append(label);
+      this.ui.tabs.append(label);
       return r;
     });
-    const choose = (e: CodeEntry): void => {
-      entry = e;
-      for (const r of radios) r.checked = r.value === e;
-      editor.show(e);
-      editor.markLine(null);
-      driveBox.hidden = e !== "drive";
-      widget.dataset["entry"] = e;
-      runButton.textContent = e === "drive" ? "▶ Run (swim)" : "▶ Run (try on one trial)";
-    };
-    choose("drive");
-    starterButton.addEventListener("click", () => { editor.setText(entry, starters[entry]); editor.markLine(null); });
+    this.choose("drive");
+    this.ui.starterButton.addEventListener("click", () => { this.editor.setText(this.entry, this.starters[this.entry]); this.editor.markLine(null); });
+  }
 
-    /** Code that came from elsewhere: shown, never run before Run. */
+  readonly choose = (e: CodeEntry): void => {
+    const { ui } = this;
+    this.entry = e;
+    for (const r of this.radios) r.checked = r.value === e;
+    this.editor.show(e);
+    this.editor.markLine(null);
+    ui.driveBox.hidden = e !== "drive";
+    ui.widget.dataset["entry"] = e;
+    ui.runButton.textContent = e === "drive" ? "▶ Run (swim)" : "▶ Run (try on one trial)";
+  };
+
+  /** Code that came from elsewhere (this page's link, or a link or run file via showCode): shown, never run before Run. */
+  foreignCode(): void {
+    const spec = this.d.code;
     const showForeign = (e: CodeEntry, code: string, from: string): void => {
-      editor.setText(e, code);
-      choose(e);
-      notice.textContent = `${from} carries Python code (${spec.entries[e]?.signature ?? e}). It runs only when you press Run: read it first.`;
-      notice.hidden = false;
-      widget.dataset["foreign"] = "true";
+      this.editor.setText(e, code);
+      this.choose(e);
+      this.ui.notice.textContent = `${from} carries Python code (${spec.entries[e]?.signature ?? e}). It runs only when you press Run: read it first.`;
+      this.ui.notice.hidden = false;
+      this.ui.widget.dataset["foreign"] = "true";
     };
-    const linked = ctx.url.get("code");
+    const linked = this.ctx.url.get("code");
     if (linked) {
       try {
         const c = decodeCode(linked, spec.maxLinkChars);
         showForeign(c.entry, c.code, "This link");
       } catch (e) {
-        status.classList.add("is-error");
-        status.textContent = `The link's code could not be read: ${(e as Error).message}. The starters are shown instead.`;
+        this.status.classList.add("is-error");
+        this.status.textContent = `The link's code could not be read: ${(e as Error).message}. The starters are shown instead.`;
       }
     }
-    ctx.events.on("showCode", (c) => showForeign(c.entry, c.code, c.from));
+    this.ctx.events.on("showCode", (c) => showForeign(c.entry, c.code, c.from));
+  }
 
-    // ---- running
-    let running = 0; // id of the run in progress (0: none)
-    let nextRun = 1;
-    const setOutput = (o: Partial<CodeOutput> | null): void => {
-      stdout.textContent = o?.stdout ?? "";
-      stdout.hidden = !o?.stdout;
-      stderr.textContent = o?.stderr ?? "";
-      stderr.hidden = !o?.stderr;
-      notes.replaceChildren(...(o?.notes ?? []).map((n) => { const li = el("li", ""); li.textContent = n; return li; }));
-    };
-    const fail = (text: string, line: number | null, kind: string): void => {
-      problem.textContent = text;
-      problem.hidden = false;
-      problem.dataset["kind"] = kind;
-      if (line === null) delete problem.dataset["line"];
-      else problem.dataset["line"] = String(line);
-      editor.markLine(line);
-      widget.dataset["state"] = kind === "stopped" ? "stopped" : "error";
-    };
+  private setOutput(o: Partial<CodeOutput> | null): void {
+    const { stdout, stderr, notes } = this.ui;
+    stdout.textContent = o?.stdout ?? "";
+    stdout.hidden = !o?.stdout;
+    stderr.textContent = o?.stderr ?? "";
+    stderr.hidden = !o?.stderr;
+    notes.replaceChildren(...(o?.notes ?? []).map((n) => { const li = el("li", ""); li.textContent = n; return li; }));
+  }
 
-    const run = async (): Promise<void> => {
-      if (running) return;
-      const id = (running = nextRun++);
-      const code = editor.text;
-      const which = entry;
-      runButton.disabled = true;
-      stopButton.disabled = false;
-      problem.hidden = true;
-      result.textContent = which === "drive" ? "running your drive…" : "trying your fitness on one trial…";
-      setOutput(null);
-      editor.markLine(null);
-      widget.dataset["state"] = "running";
-      notice.hidden = true;
-      delete widget.dataset["foreign"];
-      shareable(which, code);
-      try {
-        // compile first (nothing runs): a syntax error comes back at once, with its line
-        await ctx.client.request({ type: "code.check", req: { entry: which, code } });
-        if (which === "drive") showDrive(await ctx.client.request({ type: "code.drive", req: { code } }));
-        else showFitness(await ctx.client.request({ type: "code.bench", req: { code, population: BENCH_POPULATION } }), code);
-        widget.dataset["state"] = "done";
-      } catch (e) {
-        result.textContent = "";
-        explain(e);
-      } finally {
-        if (running === id) running = 0;
-        runButton.disabled = false;
-        stopButton.disabled = true;
-      }
-    };
+  private fail(text: string, line: number | null, kind: string): void {
+    const { problem } = this.ui;
+    problem.textContent = text;
+    problem.hidden = false;
+    problem.dataset["kind"] = kind;
+    if (line === null) delete problem.dataset["line"];
+    else problem.dataset["line"] = String(line);
+    this.editor.markLine(line);
+    this.ui.widget.dataset["state"] = kind === "stopped" ? "stopped" : "error";
+  }
 
-    const explain = (e: unknown): void => {
-      if (e instanceof UserCodeError) {
-        const where = e.line === null ? "" : ` (line ${e.line})`;
-        const what = e.kind === "syntax" ? "Syntax error" : e.kind === "return" ? "Refused return" : "Error";
-        fail(`${what}${where}: ${e.message}`, e.line, e.kind);
-        setOutput({ stdout: e.stdout, stderr: [e.codeTraceback, e.stderr].filter(Boolean).join("\n") });
-      } else if (e instanceof WorkerDiedError) {
-        fail(`Stopped. ${e.message}. The page started a new Python worker; the other cells wait for it`
-          + " (an evolution run that was in the old one can be resumed from its checkpoint).", null, "stopped");
-      } else if (e instanceof PythonError && e.pythonType === "KeyboardInterrupt") {
-        fail("Stopped: your code was interrupted (KeyboardInterrupt).", null, "stopped");
-      } else {
-        fail(problemText(e), null, "runtime");
-      }
-    };
+  readonly run = async (): Promise<void> => {
+    if (this.running) return;
+    const { ui, ctx } = this;
+    const id = (this.running = this.nextRun++);
+    const code = this.editor.text;
+    const which = this.entry;
+    ui.runButton.disabled = true;
+    ui.stopButton.disabled = false;
+    ui.problem.hidden = true;
+    ui.result.textContent = which === "drive" ? "running your drive…" : "trying your fitness on one trial…";
+    this.setOutput(null);
+    this.editor.markLine(null);
+    ui.widget.dataset["state"] = "running";
+    ui.notice.hidden = true;
+    delete ui.widget.dataset["foreign"];
+    this.shareable(which, code);
+    try {
+      // compile first (nothing runs): a syntax error comes back at once, with its line
+      await ctx.client.request({ type: "code.check", req: { entry: which, code } });
+      if (which === "drive") this.showDrive(await ctx.client.request({ type: "code.drive", req: { code } }));
+      else this.showFitness(await ctx.client.request({ type: "code.bench", req: { code, population: BENCH_POPULATION } }), code);
+      ui.widget.dataset["state"] = "done";
+    } catch (e) {
+      ui.result.textContent = "";
+      this.explain(e);
+    } finally {
+      if (this.running === id) this.running = 0;
+      ui.runButton.disabled = false;
+      ui.stopButton.disabled = true;
+    }
+  };
 
-    const showDrive = (t: CodeDrive): void => {
-      last = t;
-      setOutput(t);
-      view.setTrajectory(t);
-      view.player.play();
-      const time = times(t);
-      for (let j = 0; j < t.bodies - 1; j++) angles.setData(j, time, column(t.jointAngle, t, t.bodies - 1, j, 0, 180 / Math.PI));
-      const moved = headDistance(t);
-      widget.dataset["headMoved"] = String(moved);
-      result.textContent = `your drive: head moved ${moved.toFixed(2)} m in ${((t.frames - 1) * t.dt).toFixed(1)} s.`;
-      ctx.events.emit("trajectory", { cell: "code", trajectory: t });
-    };
+  private explain(e: unknown): void {
+    if (e instanceof UserCodeError) {
+      const where = e.line === null ? "" : ` (line ${e.line})`;
+      const what = e.kind === "syntax" ? "Syntax error" : e.kind === "return" ? "Refused return" : "Error";
+      this.fail(`${what}${where}: ${e.message}`, e.line, e.kind);
+      this.setOutput({ stdout: e.stdout, stderr: [e.codeTraceback, e.stderr].filter(Boolean).join("\n") });
+    } else if (e instanceof WorkerDiedError) {
+      this.fail(`Stopped. ${e.message}. The page started a new Python worker; the other cells wait for it`
+        + " (an evolution run that was in the old one can be resumed from its checkpoint).", null, "stopped");
+    } else if (e instanceof PythonError && e.pythonType === "KeyboardInterrupt") {
+      this.fail("Stopped: your code was interrupted (KeyboardInterrupt).", null, "stopped");
+    } else {
+      this.fail(problemText(e), null, "runtime");
+    }
+  }
 
-    const showFitness = (b: CodeBench, code: string): void => {
-      setOutput(null);
-      const how = b.vectorised ? "once over the whole batch (vectorised)" : "once per fish (not vectorised: slower)";
-      result.textContent = `your fitness ran on ${b.population} random genomes × 4 goals, ${how}: `
-        + `${fmt(b.customSeconds)} s against ${fmt(b.builtinSeconds)} s for SPEC §9's, ${b.slowdown.toFixed(1)}× its time. `
-        + "The evolution cell can now use it (“use my fitness”).";
-      widget.dataset["slowdown"] = String(b.slowdown);
-      ctx.events.emit("fitnessCode", { code, slowdown: b.slowdown });
-    };
+  private showDrive(t: CodeDrive): void {
+    this.last = t;
+    this.setOutput(t);
+    this.view.setTrajectory(t);
+    this.view.player.play();
+    const time = times(t);
+    for (let j = 0; j < t.bodies - 1; j++) this.angles.setData(j, time, column(t.jointAngle, t, t.bodies - 1, j, 0, 180 / Math.PI));
+    const moved = headDistance(t);
+    this.ui.widget.dataset["headMoved"] = String(moved);
+    this.ui.result.textContent = `your drive: head moved ${moved.toFixed(2)} m in ${((t.frames - 1) * t.dt).toFixed(1)} s.`;
+    this.ctx.events.emit("trajectory", { cell: "code", trajectory: t });
+  }
 
-    // An evolution with the student's fitness: its output and errors show here.
-    ctx.client.onProgress(({ record }) => {
+  private showFitness(b: CodeBench, code: string): void {
+    this.setOutput(null);
+    const how = b.vectorised ? "once over the whole batch (vectorised)" : "once per fish (not vectorised: slower)";
+    this.ui.result.textContent = `your fitness ran on ${b.population} random genomes × 4 goals, ${how}: `
+      + `${fmt(b.customSeconds)} s against ${fmt(b.builtinSeconds)} s for SPEC §9's, ${b.slowdown.toFixed(1)}× its time. `
+      + "The evolution cell can now use it (“use my fitness”).";
+    this.ui.widget.dataset["slowdown"] = String(b.slowdown);
+    this.ctx.events.emit("fitnessCode", { code, slowdown: b.slowdown });
+  }
+
+  /** An evolution with the student's fitness: its output and errors show here. */
+  evolutionOutput(): void {
+    this.ctx.client.onProgress(({ record }) => {
       const o = record.codeOutput;
-      if (!o || entry !== "fitness" || running) return;
-      setOutput(o);
-      result.textContent = `your fitness in the evolution, iteration ${record.iteration}: ${fmt(o.seconds.fitness)} s in it `
+      if (!o || this.entry !== "fitness" || this.running) return;
+      this.setOutput(o);
+      this.ui.result.textContent = `your fitness in the evolution, iteration ${record.iteration}: ${fmt(o.seconds.fitness)} s in it `
         + `(${o.vectorised ? "vectorised" : "per fish"}).`;
     });
-    ctx.client.onError((e) => {
+    this.ctx.client.onError((e) => {
       if (!(e instanceof UserCodeError) || e.field !== "config.fitnessCode") return;
-      choose("fitness");
-      explain(e);
+      this.choose("fitness");
+      this.explain(e);
     });
+  }
 
-    /** The code just run goes into the page's URL (so into share links), within pysim's limit. */
-    const shareable = (which: CodeEntry, code: string): void => {
-      if (code === starters[which]) { ctx.url.set("code", ""); return; }
-      if (code.length > spec.maxLinkChars) {
-        ctx.url.set("code", "");
-        status.textContent = `Your code (${code.length} characters) is longer than a link may carry (${spec.maxLinkChars}); share links will not include it.`;
-        return;
-      }
-      ctx.url.set("code", encodeCode({ entry: which, code }));
-    };
+  /** The code just run goes into the page's URL (so into share links), within pysim's limit. */
+  private shareable(which: CodeEntry, code: string): void {
+    const { ctx } = this;
+    const max = this.d.code.maxLinkChars;
+    if (code === this.starters[which]) { ctx.url.set("code", ""); return; }
+    if (code.length > max) {
+      ctx.url.set("code", "");
+      this.status.textContent = `Your code (${code.length} characters) is longer than a link may carry (${max}); share links will not include it.`;
+      return;
+    }
+    ctx.url.set("code", encodeCode({ entry: which, code }));
+  }
 
-    const stop = (): void => {
-      if (!running) return;
-      const id = running;
-      stopButton.disabled = true;
-      if (ctx.client.interrupt()) {
-        result.textContent = "stopping (KeyboardInterrupt sent to Python)…";
-        const again = setInterval(() => {
-          if (running === id) ctx.client.interrupt();
-          else clearInterval(again);
-        }, INTERRUPT_REPEAT_MS);
-        setTimeout(() => {
-          clearInterval(again);
-          if (running === id) ctx.client.stopPython("it did not answer an interrupt, so it was ended");
-        }, INTERRUPT_GRACE_MS);
-        return;
-      }
-      result.textContent = "stopping…";
-      ctx.client.stopPython("it was ended to stop your code (this page is not cross-origin isolated, so Python cannot be interrupted in place)");
-    };
-
-    runButton.addEventListener("click", () => { void run(); });
-    stopButton.addEventListener("click", stop);
-    widget.dataset["state"] = "idle";
-    return {
-      api: { editor, view, angles, run, stop, get last() { return last; }, choose },
-      dispose() { editor.dispose(); view.dispose(); },
-    };
-  },
-};
+  readonly stop = (): void => {
+    if (!this.running) return;
+    const { ctx } = this;
+    const id = this.running;
+    this.ui.stopButton.disabled = true;
+    if (ctx.client.interrupt()) {
+      this.ui.result.textContent = "stopping (KeyboardInterrupt sent to Python)…";
+      const again = setInterval(() => {
+        if (this.running === id) ctx.client.interrupt();
+        else clearInterval(again);
+      }, INTERRUPT_REPEAT_MS);
+      setTimeout(() => {
+        clearInterval(again);
+        if (this.running === id) ctx.client.stopPython("it did not answer an interrupt, so it was ended");
+      }, INTERRUPT_GRACE_MS);
+      return;
+    }
+    this.ui.result.textContent = "stopping…";
+    ctx.client.stopPython("it was ended to stop your code (this page is not cross-origin isolated, so Python cannot be interrupted in place)");
+  };
+}

@@ -5,17 +5,18 @@
 // the statistics CSV: compare.ts) and its current best swim towards the four goals in the
 // scene. If the worker dies under the run, says so and offers to resume it (resume.ts).
 // Publishes the run ("run") and its best ("genome") to the notebook.
-import type { Cell, CellContext, CellParts } from "../../notebook/cell";
+import type { Cell, CellContext, CellParts, MountedCell } from "../../notebook/cell";
 import { equation, para } from "../../notebook/math";
 import { cellScene } from "../../notebook/scene";
 import type { BestGenome, Description, EvolutionConfig } from "../../protocol";
+import type { FishView } from "../../render/view";
 import { FitnessChart } from "./chart";
 import { RunComparison } from "./compare";
 import type { LoadRequest } from "./events";
 import "./evolution.css";
 import { ConfigForm } from "./form";
-import { EvolutionSession, type SessionState } from "./session";
-import { pagePool } from "./pool";
+import { EvolutionSession, type SessionEvent, type SessionState } from "./session";
+import { pagePool, type EvaluationPool } from "./pool";
 import { PoolControl } from "./poolview";
 import { ProgressLine } from "./progress";
 import { RunSizing } from "./sizing";
@@ -30,7 +31,19 @@ import { el, namedButton } from "../../notebook/dom";
 const FOREIGN_FITNESS = " It carries Python code, its own fitness(trace) (shown in the Python cell):"
   + " it runs only when you press Run or Continue here. Read it first.";
 
-export const evolutionCell: Cell = {
+/** What the evolution cell exposes (window.fishApp.cells.evolution). */
+export interface EvolutionApi {
+  session: EvolutionSession;
+  form: ConfigForm;
+  chart: FitnessChart;
+  view: FishView;
+  replay: ReplayScene;
+  compare: RunComparison;
+  pool: EvaluationPool;
+  sizing: RunSizing;
+}
+
+export const evolutionCell: Cell<EvolutionApi> = {
   id: "evolution",
   title: "Evolution",
   covers: "eqs. 8–12, Table 2",
@@ -53,8 +66,14 @@ function prose(el: HTMLElement): void {
   );
 }
 
-async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
-  const { widget, controls, status } = parts;
+/** The widget's parts and the run buttons. */
+interface EvolutionUi {
+  widget: HTMLElement; banner: HTMLElement; view: FishView; progress: ProgressLine; storage: StorageNote;
+  chartBox: HTMLElement; chart: FitnessChart; buttons: HTMLElement;
+  b: { run: HTMLButtonElement; pause: HTMLButtonElement; step: HTMLButtonElement; stop: HTMLButtonElement; reset: HTMLButtonElement };
+}
+
+function frame({ widget, controls }: CellParts, ctx: CellContext): EvolutionUi {
   const banner = el("div", "evo-resume");
   banner.hidden = true;
   const sceneBox = el("div", "evo-scene");
@@ -65,7 +84,6 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const storage = new StorageNote();
   widget.append(banner, sceneBox, progress.el, storage.el, chartBox);
   const chart = new FitnessChart(chartBox, ctx.plots);
-
   const buttons = el("div", "evo-buttons");
   const b = {
     run: namedButton("Run", "run"), pause: namedButton("Pause", "pause"), step: namedButton("One step", "step"),
@@ -73,194 +91,237 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   };
   buttons.append(b.run, b.pause, b.step, b.stop, b.reset);
   controls.append(buttons);
+  return { widget, banner, view, progress, storage, chartBox, chart, buttons, b };
+}
 
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedCell<EvolutionApi>> {
+  const ui = frame(parts, ctx);
   const d: Description = await ctx.description;
-  const replay = new ReplayScene(view, d, ctx.genomes, (e) => ctx.report(e));
+  const replay = new ReplayScene(ui.view, d, ctx.genomes, (e) => ctx.report(e));
   const session = new EvolutionSession(ctx.client);
   storageProblem().then((problem) => {
-    if (problem) { session.writer.disable(problem); storage.off(problem); }
+    if (problem) { session.writer.disable(problem); ui.storage.off(problem); }
   }, () => {});
   const form = new ConfigForm(d, (config) => ctx.client.request({ type: "evolve.check", config }));
   await form.init();
   const pool = pagePool(ctx.client);
-  const workers = new PoolControl(pool);
-  controls.append(form.el, workers.el);
-
-  // "use my fitness": the Python cell's fitness, once the student ran it there
-  ctx.events.on("fitnessCode", (f) => form.offerFitness(f));
-  const offered = ctx.events.last("fitnessCode");
-  if (offered) form.offerFitness(offered);
-  /** A run with the student's fitness is marked as such (chart, labels of its genomes). */
-  const custom = (): boolean => (session.config ?? form.config).fitnessCode !== undefined;
-  const markChart = (): void => chart.mark(custom());
-  /** A link or file that brings fitness code: the Python cell shows it (it is not run). */
-  const showCode = (config: EvolutionConfig, from: string): void => {
-    if (config.fitnessCode !== undefined) ctx.events.emit("showCode", { entry: "fitness", code: config.fitnessCode, from });
-  };
+  parts.controls.append(form.el, new PoolControl(pool).el);
   // beside Run: the run's time on this device and the device-sized presets (issue 13),
   // spread over the pool's workers in use
   const sizing = new RunSizing(d, (population, iterations) => { void form.setSize(population, iterations); });
   sizing.update(form.config);
-  buttons.after(sizing.el);
+  ui.buttons.after(sizing.el);
   ctx.idle().then(() => sizing.calibrate(ctx.client)).catch((e: unknown) => ctx.report(e));
   const lanes = Math.max(1, navigator.hardwareConcurrency || 1);
   pool.onChange((s) => sizing.setParallel({ workers: s.using, lanes }));
-
   const say = (text: string, error = false): void => {
-    status.classList.toggle("is-error", error);
-    status.textContent = text;
+    parts.status.classList.toggle("is-error", error);
+    parts.status.textContent = text;
   };
-  const compare = new RunComparison(d, ctx.client, session, chart, say);
-  chartBox.after(compare.el);
-  const guard = (f: () => Promise<unknown>) => () => {
-    f().catch((e: unknown) => say((e as Error).message, true));
+  const compare = new RunComparison(d, ctx.client, session, ui.chart, say);
+  ui.chartBox.after(compare.el);
+  const evo = new Evolution(ui, ctx, { replay, session, form, sizing, compare }, say);
+  evo.fitnessOffers();
+  session.on((e) => evo.onSession(e));
+  evo.wireButtons();
+  evo.loads();
+  resumeOffer(ui.banner, session, evo.restored, say);
+  evo.refreshButtons(session.state);
+  ui.progress.update(session);
+  evo.publish();
+  const { view } = ui;
+  return {
+    api: { session, form, chart: ui.chart, view, replay, compare, pool, sizing },
+    dispose() { view.dispose(); ui.chart.plot.dispose(); },
   };
+}
 
-  // ---------------------------------------------------------------- publishing
-  let shownBest: BestGenome | null = null;
-  const publish = (): void => {
-    ctx.events.emit("run", {
-      config: session.config ?? form.config, best: session.best ?? shownBest,
+type Say = (text: string, error?: boolean) => void;
+
+/** The evolution cell's parts at work: the run's buttons, its events, what it publishes, what it loads. */
+class Evolution {
+  private shownBest: BestGenome | null = null;
+  private readonly replay: ReplayScene;
+  private readonly session: EvolutionSession;
+  private readonly form: ConfigForm;
+  private readonly sizing: RunSizing;
+  private readonly compare: RunComparison;
+
+  constructor(private readonly ui: EvolutionUi, private readonly ctx: CellContext,
+    parts: { replay: ReplayScene; session: EvolutionSession; form: ConfigForm; sizing: RunSizing; compare: RunComparison },
+    private readonly say: Say) {
+    ({ replay: this.replay, session: this.session, form: this.form, sizing: this.sizing, compare: this.compare } = parts);
+  }
+
+  /** "use my fitness": the Python cell's fitness, once the student ran it there. */
+  fitnessOffers(): void {
+    this.ctx.events.on("fitnessCode", (f) => this.form.offerFitness(f));
+    const offered = this.ctx.events.last("fitnessCode");
+    if (offered) this.form.offerFitness(offered);
+    this.form.onChange((c) => { this.sizing.update(c); if (!this.session.active) this.markChart(); this.publish(); });
+  }
+
+  /** A run with the student's fitness is marked as such (chart, labels of its genomes). */
+  private custom(): boolean { return (this.session.config ?? this.form.config).fitnessCode !== undefined; }
+
+  private markChart(): void { this.ui.chart.mark(this.custom()); }
+
+  /** A link or file that brings fitness code: the Python cell shows it (it is not run). */
+  private showCode(config: EvolutionConfig, from: string): void {
+    if (config.fitnessCode !== undefined) this.ctx.events.emit("showCode", { entry: "fitness", code: config.fitnessCode, from });
+  }
+
+  readonly publish = (): void => {
+    const { session } = this;
+    this.ctx.events.emit("run", {
+      config: session.config ?? this.form.config, best: session.best ?? this.shownBest,
       runId: session.runId, state: session.state, iteration: session.iteration,
     });
   };
-  const showBest = (best: BestGenome, config: EvolutionConfig, label: string): void => {
-    shownBest = best;
-    replay.show(best, config);
-    ctx.events.emit("genome", {
+
+  private showBest(best: BestGenome, config: EvolutionConfig, label: string): void {
+    this.shownBest = best;
+    this.replay.show(best, config);
+    this.ctx.events.emit("genome", {
       genome: best.genome, groups: config.groups, fitness: best.fitness, perGoal: best.perGoal,
       params: config.params ?? {}, label,
       ...(config.fitnessCode === undefined ? {} : { fitnessCode: config.fitnessCode }),
     });
-    publish();
-  };
+    this.publish();
+  }
 
-  const refreshButtons = (s: SessionState): void => {
-    const active = session.active;
+  refreshButtons(s: SessionState): void {
+    const { b } = this.ui;
+    const active = this.session.active;
     b.run.textContent = s === "paused" ? "Continue" : "Run";
     b.run.disabled = s === "running";
     b.pause.disabled = s !== "running";
     b.step.disabled = s === "running";
     b.stop.disabled = !active;
-    b.reset.disabled = s === "running" || (s === "idle" && session.iteration === 0);
-    form.lock(active);
-    sizing.lock(active);
-    widget.dataset["state"] = s;
-  };
+    b.reset.disabled = s === "running" || (s === "idle" && this.session.iteration === 0);
+    this.form.lock(active);
+    this.sizing.lock(active);
+    this.ui.widget.dataset["state"] = s;
+  }
 
-  session.on((e) => {
+  onSession(e: SessionEvent): void {
+    const { session, ui } = this;
     switch (e.kind) {
       case "state":
-        refreshButtons(e.state);
-        markChart();
-        progress.state(e.state, session);
-        if (e.state === "crashed") say(`The Python worker stopped under the run: ${e.message ?? "no reason given"}.`, true);
-        else if (e.message) say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
-        publish();
+        this.refreshButtons(e.state);
+        this.markChart();
+        ui.progress.state(e.state, session);
+        if (e.state === "crashed") this.say(`The Python worker stopped under the run: ${e.message ?? "no reason given"}.`, true);
+        else if (e.message) this.say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
+        this.publish();
         break;
       case "progress": {
         const h = session.history;
-        chart.append(h, e.record.iteration, e.record.best, e.record.mean);
-        if (session.config) sizing.observe(e.record.seconds, session.config);
-        progress.update(session);
-        publish();
+        ui.chart.append(h, e.record.iteration, e.record.best, e.record.mean);
+        if (session.config) this.sizing.observe(e.record.seconds, session.config);
+        ui.progress.update(session);
+        this.publish();
         break;
       }
       case "best":
-        showBest(e.best, session.config ?? form.config,
-          `evolution${custom() ? " with YOUR fitness (not the paper's)" : ""}, iteration ${session.iteration}`);
+        this.showBest(e.best, session.config ?? this.form.config,
+          `evolution${this.custom() ? " with YOUR fitness (not the paper's)" : ""}, iteration ${session.iteration}`);
         break;
       case "reset":
-        chart.show(session.history, session.bestSoFar);
-        progress.update(session);
+        ui.chart.show(session.history, session.bestSoFar);
+        ui.progress.update(session);
         break;
       case "checkpoint":
-        progress.checkpoint(e.saved, e.off, e.iteration);
-        if (e.off) storage.off(e.off);
-        else storage.on();
+        ui.progress.checkpoint(e.saved, e.off, e.iteration);
+        if (e.off) ui.storage.off(e.off);
+        else ui.storage.on();
         break;
       case "crashed":
-        crashOffer(banner, session, e, restored, say);
+        crashOffer(ui.banner, session, e, this.restored, this.say);
         break;
     }
-  });
+  }
 
-  b.run.addEventListener("click", guard(async () => {
-    if (session.state === "paused") return session.resume();
-    say("");
-    compare.keepCurrent();
-    return session.start(await form.settled(), true);
-  }));
-  b.pause.addEventListener("click", guard(() => session.pause()));
-  b.step.addEventListener("click", guard(async () => {
-    if (session.state !== "paused") { compare.keepCurrent(); await session.start(await form.settled(), false); }
-    await session.step();
-  }));
-  b.stop.addEventListener("click", guard(() => session.stop()));
-  compare.buttons.shootOut.addEventListener("click", guard(async () => compare.shootOut(await form.settled())));
-  b.reset.addEventListener("click", guard(async () => {
-    await session.reset();
-    shownBest = null;
-    replay.clear();
-    say("Reset: the run, its chart and its saved checkpoint are gone.");
-    publish();
-  }));
-  form.onChange((c) => { sizing.update(c); if (!session.active) markChart(); publish(); });
+  wireButtons(): void {
+    const { b } = this.ui;
+    const { session, form, compare } = this;
+    const guard = (f: () => Promise<unknown>) => () => {
+      f().catch((e: unknown) => this.say((e as Error).message, true));
+    };
+    b.run.addEventListener("click", guard(async () => {
+      if (session.state === "paused") return session.resume();
+      this.say("");
+      compare.keepCurrent();
+      return session.start(await form.settled(), true);
+    }));
+    b.pause.addEventListener("click", guard(() => session.pause()));
+    b.step.addEventListener("click", guard(async () => {
+      if (session.state !== "paused") { compare.keepCurrent(); await session.start(await form.settled(), false); }
+      await session.step();
+    }));
+    b.stop.addEventListener("click", guard(() => session.stop()));
+    compare.buttons.shootOut.addEventListener("click", guard(async () => compare.shootOut(await form.settled())));
+    b.reset.addEventListener("click", guard(async () => {
+      await session.reset();
+      this.shownBest = null;
+      this.replay.clear();
+      this.say("Reset: the run, its chart and its saved checkpoint are gone.");
+      this.publish();
+    }));
+    this.ui.storage.exportButton.addEventListener("click", () => {
+      exportRunFile(this.ctx.client, this.ctx.events.last("run"), async () => session.lastCheckpoint?.file ?? savedRunFile())
+        .then(() => this.say("Run file downloaded: the share cell, or python -m pysim evolve --resume FILE, continues it."),
+          (e: unknown) => this.say(`Export failed: ${(e as Error).message}`, true));
+    });
+  }
 
-  // ---------------------------------------------------------------- loading
-  const load = (req: LoadRequest): void => {
-    void (async () => {
-      if (req.kind === "link") {
-        // the saved checkpoint stays (it is offered for resume as usual)
-        if (session.active) await session.stop();
-        await form.set(req.run.config);
-        showCode(req.run.config, "This link's run");
-        markChart();
-        if (req.run.best) {
-          const best = { genome: req.run.best.genome, fitness: req.run.best.fitness ?? NaN, perGoal: req.run.best.perGoal ?? [] };
-          showBest(best, form.config, custom() ? "shared link (evolved with YOUR fitness, not the paper's)" : "shared link");
-        } else publish();
-        say("Configuration taken from the link; press Run to evolve it again with the same seed."
-          + (req.run.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
-      } else {
-        const out = await session.restore(req.file);
-        await form.set(out.config);
-        showCode(out.config, `The ${req.label}`);
-        markChart();
-        form.lock(session.active);
-        chart.show(session.history, session.bestSoFar);
-        progress.update(session);
-        say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`
-          + (out.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
-        publish();
-      }
-    })().catch((e: unknown) => say(`Could not load it: ${(e as Error).message}. Your settings are unchanged.`, true));
-  };
-  ctx.events.on("load", load);
-  const early = ctx.events.last("load"); // sent before this cell was listening
-  if (early) load(early);
+  /** Loading: a link's configuration (and its best) or an imported run file, via the "load" event. */
+  loads(): void {
+    const load = (req: LoadRequest): void => {
+      (req.kind === "link" ? this.loadLink(req.run) : this.loadRunFile(req))
+        .catch((e: unknown) => this.say(`Could not load it: ${(e as Error).message}. Your settings are unchanged.`, true));
+    };
+    this.ctx.events.on("load", load);
+    const early = this.ctx.events.last("load"); // sent before this cell was listening
+    if (early) load(early);
+  }
 
-  storage.exportButton.addEventListener("click", () => {
-    exportRunFile(ctx.client, ctx.events.last("run"), async () => session.lastCheckpoint?.file ?? savedRunFile())
-      .then(() => say("Run file downloaded: the share cell, or python -m pysim evolve --resume FILE, continues it."),
-        (e: unknown) => say(`Export failed: ${(e as Error).message}`, true));
-  });
+  private async loadLink(run: Extract<LoadRequest, { kind: "link" }>["run"]): Promise<void> {
+    const { session, form } = this;
+    // the saved checkpoint stays (it is offered for resume as usual)
+    if (session.active) await session.stop();
+    await form.set(run.config);
+    this.showCode(run.config, "This link's run");
+    this.markChart();
+    if (run.best) {
+      const best = { genome: run.best.genome, fitness: run.best.fitness ?? NaN, perGoal: run.best.perGoal ?? [] };
+      this.showBest(best, form.config, this.custom() ? "shared link (evolved with YOUR fitness, not the paper's)" : "shared link");
+    } else this.publish();
+    this.say("Configuration taken from the link; press Run to evolve it again with the same seed."
+      + (run.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
+  }
+
+  private async loadRunFile(req: Extract<LoadRequest, { kind: "runFile" }>): Promise<void> {
+    const { session, form, ui } = this;
+    const out = await session.restore(req.file);
+    await form.set(out.config);
+    this.showCode(out.config, `The ${req.label}`);
+    this.markChart();
+    form.lock(session.active);
+    ui.chart.show(session.history, session.bestSoFar);
+    ui.progress.update(session);
+    this.say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`
+      + (out.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
+    this.publish();
+  }
 
   /** After a resume from a checkpoint: the form, chart and progress show the run. */
-  async function restored(): Promise<void> {
+  readonly restored = async (): Promise<void> => {
+    const { session, form, ui } = this;
     await form.set(session.config!);
     form.lock(session.active);
-    chart.show(session.history, session.bestSoFar);
-    progress.update(session);
-    publish();
-  }
-  resumeOffer(banner, session, restored, say);
-
-  refreshButtons(session.state);
-  progress.update(session);
-  publish();
-  return {
-    api: { session, form, chart, view, replay, compare, pool, sizing },
-    dispose() { view.dispose(); chart.plot.dispose(); },
+    ui.chart.show(session.history, session.bestSoFar);
+    ui.progress.update(session);
+    this.publish();
   };
 }

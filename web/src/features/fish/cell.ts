@@ -1,26 +1,35 @@
 // Cell 1, The fish (Table 1): the six bodies in 3D, their sizes and masses on hover (all
 // from pysim's describe), and the ±60° joint limit shown by bending the fish hard.
 import * as THREE from "three";
-import type { Cell } from "../../notebook/cell";
+import type { Cell, CellContext, CellParts } from "../../notebook/cell";
 import { button, valueBadge } from "../../notebook/controls";
 import { equation, para } from "../../notebook/math";
 import { fmt, prettyUnit } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
-import type { Trajectory } from "../../protocol";
+import type { Description, Trajectory } from "../../protocol";
+import type { Plot } from "../../plot/plot";
+import type { FishView } from "../../render/view";
+import type { ParamTable } from "../../notebook/params";
 import { planeToThree } from "../../render/coords";
 import { OKABE_ITO } from "../../plot/palette";
 
 const JOINT_COLOURS = [OKABE_ITO.yellow, OKABE_ITO.skyBlue, OKABE_ITO.vermillion, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
 
-export const fishCell: Cell = {
+/** What the fish cell exposes (window.fishApp.cells.fish). */
+export interface FishApi {
+  view: FishView;
+  plot: Plot;
+  bend(z: [number, number, number], label: string): Promise<Trajectory>;
+  /** client coordinates of body i's centre in the rest pose (tests hover there) */
+  pointOf(i: number): { x: number; y: number };
+  hovered(): number | null;
+}
+
+export const fishCell: Cell<FishApi> = {
   id: "fish", title: "The fish", covers: "Table 1",
-  async mount({ prose, widget, controls, status }, ctx) {
-    prose.append(
-      para("The fish is a chain of six rigid bodies, head (1) to tail (6). Neighbours meet at a hinge that turns only sideways (yaw), and each hinge stops at ±60°. Every body has the density of water, so gravity and buoyancy cancel and the fish hovers."),
-      para("The paper gives each body's length and its height and width at the front and back. We taper the section linearly between them (a rectangle of $h(s)\\times w(s)$), which fixes volume and mass:"),
-      equation("V = L\\left[\\tfrac{h_0 w_0 + h_1 w_1}{3} + \\tfrac{h_0 w_1 + h_1 w_0}{6}\\right], \\qquad m = \\rho V"),
-      para("Point at a body to see its numbers."),
-    );
+  async mount(parts, ctx) {
+    prose(parts.prose);
+    const { widget, controls } = parts;
     const { view, el } = cellScene(widget);
     view.camera.position.set(-1.8, 1.9, 4.6);
     view.controls.target.set(0, 0, 0);
@@ -42,108 +51,132 @@ export const fishCell: Cell = {
     const d = await ctx.description;
     const params = await ctx.params;
     view.setModel(d.model);
-    const raw = d.model.raw;
-    const bodies = raw.bodies;
-    const m = prettyUnit(raw.units["mass"] ?? "kg"), len = raw.units["length"] ?? "m";
-    const density = params.get("fish_density"), limit = params.get("joint_limit_deg");
-
-    // The table: Table 1's sizes (paper) and the masses that follow (our taper).
-    const head = table.createTHead().insertRow();
-    for (const h of ["body", `length (${len})`, `height (${len})`, `width (${len})`, `mass (${m})`]) {
-      const th = document.createElement("th");
-      th.textContent = h;
-      head.append(th);
-    }
-    const body = table.createTBody();
-    const rows = bodies.map((b, i) => {
-      const r = body.insertRow();
-      r.dataset["body"] = String(i);
-      for (const t of [`${i + 1} ${i === 0 ? "head" : i === bodies.length - 1 ? "tail" : ""}`, fmt(b.length),
-        `${fmt(b.heightFront)}→${fmt(b.heightBack)}`, `${fmt(b.widthFront)}→${fmt(b.widthBack)}`, fmt(b.mass)]) {
-        r.insertCell().textContent = t;
-      }
-      return r;
-    });
-    const foot = table.createTFoot().insertRow();
-    foot.insertCell().textContent = "all";
-    foot.insertCell().textContent = fmt(bodies.reduce((s, b) => s + b.length, 0));
-    foot.insertCell();
-    foot.insertCell();
-    foot.insertCell().textContent = fmt(raw.totalMass);
-    const cap = table.createCaption();
-    cap.append("sizes ", valueBadge("paper"), " · masses from our taper ", valueBadge("choice"),
-      ` · density ${fmt(density.default)} ${prettyUnit(density.unit)} `, valueBadge(density.source));
-
-    // Hover: which body is under the pointer.
-    let hover: number | null = null;
-    const show = (i: number | null, x = 0, y = 0): void => {
-      if (i !== hover) {
-        hover = i;
-        view.highlightBody(i);
-        rows.forEach((r, k) => r.classList.toggle("is-hover", k === i));
-      }
-      tip.hidden = i === null;
-      if (i === null) return;
-      const b = bodies[i]!;
-      tip.innerHTML = "";
-      const lines = [
-        `<b>body ${i + 1}${i === 0 ? " (head)" : i === bodies.length - 1 ? " (tail)" : ""}</b>`,
-        `length ${fmt(b.length)} ${len}`,
-        `height ${fmt(b.heightFront)} → ${fmt(b.heightBack)} ${len}`,
-        `width ${fmt(b.widthFront)} → ${fmt(b.widthBack)} ${len}`,
-        `volume ${fmt(b.volume)} ${prettyUnit(raw.units["length"] === "m" ? "m^3" : "")}`,
-        `mass ${fmt(b.mass)} ${m}`,
-      ];
-      tip.innerHTML = lines.join("<br>");
-      const r = el.getBoundingClientRect();
-      tip.style.left = `${Math.min(r.width - 190, x - r.left + 14)}px`;
-      tip.style.top = `${Math.max(0, y - r.top - 20)}px`;
-    };
-    el.addEventListener("pointermove", (e) => show(view.pickBody(e.clientX, e.clientY), e.clientX, e.clientY));
-    el.addEventListener("pointerleave", () => show(null));
-
-    // Joint limits: bend the fish hard and plot the five joint angles.
-    const plot = ctx.plots.create(plotBox, {
-      title: `joint angles while bending hard (limit ±${fmt(limit.default)}°, ${limit.source === "paper" ? "paper" : "our choice"})`,
-      x: { label: "time", unit: "s", min: 0 },
-      y: { label: "joint angle", unit: "°", min: -75, max: 75 },
-      series: [...JOINT_COLOURS.map((c, j) => ({ name: `joint ${j + 1}`, colour: c })),
-        { name: "limit", colour: OKABE_ITO.white, width: 1, dash: "long" as const }, { name: "", colour: OKABE_ITO.white, width: 1, dash: "long" as const }],
-      height: "7.5rem",
-    });
-    let last: Trajectory | null = null;
-    const bend = async (z: [number, number, number], label: string): Promise<Trajectory> => {
-      status.classList.remove("is-error");
-      status.textContent = `bending: z = (${z.join(", ")}) on the three spring pairs…`;
-      const t = await ctx.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 } });
-      last = t;
-      view.setTrajectory(t);
-      view.player.play();
-      const J = t.bodies - 1;
-      const time = Array.from({ length: t.frames }, (_, k) => k * t.dt);
-      let worst = 0;
-      for (let j = 0; j < J; j++) {
-        const ys = time.map((_, k) => (t.jointAngle[k * J + j]! * 180) / Math.PI);
-        for (const y of ys) worst = Math.max(worst, Math.abs(y));
-        plot.setData(j, time, ys);
-      }
-      const tEnd = time[time.length - 1]!;
-      plot.setData(J, [0, tEnd], [limit.default, limit.default]);
-      plot.setData(J + 1, [0, tEnd], [-limit.default, -limit.default]);
-      status.textContent = `${label}: the largest joint angle is ${worst.toFixed(1)}°; the hinges stop at ±${fmt(limit.default)}°.`;
-      return t;
-    };
-    const wrap = (z: [number, number, number], label: string) => () => { bend(z, label).catch((e: unknown) => ctx.report(e)); };
-    bendRow.append(button("curl (z = 1, 1, 1)", wrap([1, 1, 1], "curl")), button("S-bend (z = 1, −1, 1)", wrap([1, -1, 1], "S-bend")),
-      button("straighten", () => { view.setModel(d.model); status.textContent = ""; }));
-    view.onFrame((f) => { if (last) plot.setCursor(f * last.dt); });
-
-    /** client coordinates of body i's centre in the rest pose (tests hover there) */
+    const rows = bodyTable(table, d, params);
+    const hovered = hoverTip(view, el, tip, rows, d);
+    const bend = bender(view, plotBox, bendRow, d, params, parts, ctx);
     const pointOf = (i: number): { x: number; y: number } => {
       const p = planeToThree(d.model.restPose[i * 3]!, d.model.restPose[i * 3 + 1]!, 0, new THREE.Vector3()).project(view.camera);
       const r = view.renderer.domElement.getBoundingClientRect();
       return { x: r.left + ((p.x + 1) / 2) * r.width, y: r.top + ((1 - p.y) / 2) * r.height };
     };
-    return { api: { view, plot, bend, pointOf, hovered: () => hover } };
+    return { api: { view, plot: bend.plot, bend: bend.bend, pointOf, hovered } };
   },
 };
+
+function prose(el: HTMLElement): void {
+  el.append(
+    para("The fish is a chain of six rigid bodies, head (1) to tail (6). Neighbours meet at a hinge that turns only sideways (yaw), and each hinge stops at ±60°. Every body has the density of water, so gravity and buoyancy cancel and the fish hovers."),
+    para("The paper gives each body's length and its height and width at the front and back. We taper the section linearly between them (a rectangle of $h(s)\\times w(s)$), which fixes volume and mass:"),
+    equation("V = L\\left[\\tfrac{h_0 w_0 + h_1 w_1}{3} + \\tfrac{h_0 w_1 + h_1 w_0}{6}\\right], \\qquad m = \\rho V"),
+    para("Point at a body to see its numbers."),
+  );
+}
+
+/** The table: Table 1's sizes (paper) and the masses that follow (our taper); its rows. */
+function bodyTable(table: HTMLTableElement, d: Description, params: ParamTable): HTMLTableRowElement[] {
+  const raw = d.model.raw;
+  const bodies = raw.bodies;
+  const m = prettyUnit(raw.units["mass"] ?? "kg"), len = raw.units["length"] ?? "m";
+  const density = params.get("fish_density");
+  const head = table.createTHead().insertRow();
+  for (const h of ["body", `length (${len})`, `height (${len})`, `width (${len})`, `mass (${m})`]) {
+    const th = document.createElement("th");
+    th.textContent = h;
+    head.append(th);
+  }
+  const body = table.createTBody();
+  const rows = bodies.map((b, i) => {
+    const r = body.insertRow();
+    r.dataset["body"] = String(i);
+    for (const t of [`${i + 1} ${i === 0 ? "head" : i === bodies.length - 1 ? "tail" : ""}`, fmt(b.length),
+      `${fmt(b.heightFront)}→${fmt(b.heightBack)}`, `${fmt(b.widthFront)}→${fmt(b.widthBack)}`, fmt(b.mass)]) {
+      r.insertCell().textContent = t;
+    }
+    return r;
+  });
+  const foot = table.createTFoot().insertRow();
+  foot.insertCell().textContent = "all";
+  foot.insertCell().textContent = fmt(bodies.reduce((s, b) => s + b.length, 0));
+  foot.insertCell();
+  foot.insertCell();
+  foot.insertCell().textContent = fmt(raw.totalMass);
+  const cap = table.createCaption();
+  cap.append("sizes ", valueBadge("paper"), " · masses from our taper ", valueBadge("choice"),
+    ` · density ${fmt(density.default)} ${prettyUnit(density.unit)} `, valueBadge(density.source));
+  return rows;
+}
+
+/** Hover: which body is under the pointer (its row lit, its numbers in a tip); the body hovered. */
+function hoverTip(view: FishView, el: HTMLElement, tip: HTMLElement, rows: HTMLTableRowElement[], d: Description): () => number | null {
+  const raw = d.model.raw;
+  const bodies = raw.bodies;
+  const m = prettyUnit(raw.units["mass"] ?? "kg"), len = raw.units["length"] ?? "m";
+  let hover: number | null = null;
+  const show = (i: number | null, x = 0, y = 0): void => {
+    if (i !== hover) {
+      hover = i;
+      view.highlightBody(i);
+      rows.forEach((r, k) => r.classList.toggle("is-hover", k === i));
+    }
+    tip.hidden = i === null;
+    if (i === null) return;
+    const b = bodies[i]!;
+    tip.innerHTML = "";
+    const lines = [
+      `<b>body ${i + 1}${i === 0 ? " (head)" : i === bodies.length - 1 ? " (tail)" : ""}</b>`,
+      `length ${fmt(b.length)} ${len}`,
+      `height ${fmt(b.heightFront)} → ${fmt(b.heightBack)} ${len}`,
+      `width ${fmt(b.widthFront)} → ${fmt(b.widthBack)} ${len}`,
+      `volume ${fmt(b.volume)} ${prettyUnit(raw.units["length"] === "m" ? "m^3" : "")}`,
+      `mass ${fmt(b.mass)} ${m}`,
+    ];
+    tip.innerHTML = lines.join("<br>");
+    const r = el.getBoundingClientRect();
+    tip.style.left = `${Math.min(r.width - 190, x - r.left + 14)}px`;
+    tip.style.top = `${Math.max(0, y - r.top - 20)}px`;
+  };
+  el.addEventListener("pointermove", (e) => show(view.pickBody(e.clientX, e.clientY), e.clientX, e.clientY));
+  el.addEventListener("pointerleave", () => show(null));
+  return () => hover;
+}
+
+/** Joint limits: bend the fish hard (buttons) and plot the five joint angles. */
+function bender(view: FishView, plotBox: HTMLElement, bendRow: HTMLElement, d: Description, params: ParamTable,
+  { status }: CellParts, ctx: CellContext): { plot: Plot; bend: FishApi["bend"] } {
+  const limit = params.get("joint_limit_deg");
+  const plot = ctx.plots.create(plotBox, {
+    title: `joint angles while bending hard (limit ±${fmt(limit.default)}°, ${limit.source === "paper" ? "paper" : "our choice"})`,
+    x: { label: "time", unit: "s", min: 0 },
+    y: { label: "joint angle", unit: "°", min: -75, max: 75 },
+    series: [...JOINT_COLOURS.map((c, j) => ({ name: `joint ${j + 1}`, colour: c })),
+      { name: "limit", colour: OKABE_ITO.white, width: 1, dash: "long" as const }, { name: "", colour: OKABE_ITO.white, width: 1, dash: "long" as const }],
+    height: "7.5rem",
+  });
+  let last: Trajectory | null = null;
+  const bend = async (z: [number, number, number], label: string): Promise<Trajectory> => {
+    status.classList.remove("is-error");
+    status.textContent = `bending: z = (${z.join(", ")}) on the three spring pairs…`;
+    const t = await ctx.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 } });
+    last = t;
+    view.setTrajectory(t);
+    view.player.play();
+    const J = t.bodies - 1;
+    const time = Array.from({ length: t.frames }, (_, k) => k * t.dt);
+    let worst = 0;
+    for (let j = 0; j < J; j++) {
+      const ys = time.map((_, k) => (t.jointAngle[k * J + j]! * 180) / Math.PI);
+      for (const y of ys) worst = Math.max(worst, Math.abs(y));
+      plot.setData(j, time, ys);
+    }
+    const tEnd = time[time.length - 1]!;
+    plot.setData(J, [0, tEnd], [limit.default, limit.default]);
+    plot.setData(J + 1, [0, tEnd], [-limit.default, -limit.default]);
+    status.textContent = `${label}: the largest joint angle is ${worst.toFixed(1)}°; the hinges stop at ±${fmt(limit.default)}°.`;
+    return t;
+  };
+  const wrap = (z: [number, number, number], label: string) => () => { bend(z, label).catch((e: unknown) => ctx.report(e)); };
+  bendRow.append(button("curl (z = 1, 1, 1)", wrap([1, 1, 1], "curl")), button("S-bend (z = 1, −1, 1)", wrap([1, -1, 1], "S-bend")),
+    button("straighten", () => { view.setModel(d.model); status.textContent = ""; }));
+  view.onFrame((f) => { if (last) plot.setCursor(f * last.dt); });
+  return { plot, bend };
+}

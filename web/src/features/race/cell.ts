@@ -5,7 +5,7 @@
 // verified by pysim (pysim.api.race), ranked in a table; bad lines are listed with their
 // reason and the rest still race. The top 4 can be raced in the scene.
 import { problemText } from "../../client";
-import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
+import type { Cell, CellContext, CellParts, MountedCell, SharedGenome } from "../../notebook/cell";
 import { el, namedButton } from "../../notebook/dom";
 import { para } from "../../notebook/math";
 import { fmt } from "../../notebook/params";
@@ -22,7 +22,21 @@ import { loadGallery, type GalleryEntry } from "../share/gallery";
 const MAX_LANES = 4; // pysim.api.race.MAX_SWIMMERS
 const GOAL_NAMES = ["goal 0 (ahead)", "goal 1 (left)", "goal 2 (behind)", "goal 3 (right)"];
 
-export const raceCell: Cell = {
+/** What the race cell exposes (window.fishApp.cells.race). */
+export interface RaceApi {
+  view: CellScene;
+  overlay: RaceOverlay;
+  /** the gallery loaded into the select */
+  galleryReady: Promise<void>;
+  addFromGallery(this: void, i: number): void;
+  readonly entries: Entry[];
+  readonly score: RaceScore | null;
+  readonly trajectory: Trajectory | null;
+  readonly classScore: RaceScore | null;
+  readonly classBad: BadLine[];
+}
+
+export const raceCell: Cell<RaceApi> = {
   id: "race",
   title: "Race",
   covers: "several genomes, one goal",
@@ -35,8 +49,8 @@ export const raceCell: Cell = {
   },
 };
 
-async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
-  const { widget, controls, status } = parts;
+/** The cell's elements: the scene, the lineup and the finish, the controls, the class race box. */
+function raceFrame({ widget, controls }: CellParts): RaceUi {
   const message = el("div", "race-message");
   message.setAttribute("role", "alert");
   const lineup = el("ul", "race-entries");
@@ -48,7 +62,6 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   widget.prepend(message, lineup);
   widget.append(finish, results);
 
-  // ---------------------------------------------------------------- controls
   const gallerySel = document.createElement("select");
   gallerySel.name = "race-gallery";
   gallerySel.append(new Option("loading the gallery…", ""));
@@ -69,14 +82,18 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   GOAL_NAMES.forEach((g, i) => goalSel.append(new Option(g, String(i))));
   const start = namedButton("Race", "race-start");
   const clear = namedButton("Clear", "race-clear");
-  const line = (...xs: (string | HTMLElement)[]): HTMLElement => { const r = el("div", "race-row"); r.append(...xs); return r; };
-  const label = (text: string, x: HTMLElement): HTMLLabelElement => { const l = document.createElement("label"); l.append(`${text} `, x); return l; };
   controls.append(
     line(label("gallery", gallerySel), addGallery), line(addBest), line(linkInput, addLink),
     line(label("import a run or genome file", fileInput)), line(label("towards", goalSel)), line(start, clear),
   );
+  return {
+    widget, message, lineup, view, overlay, finish, results,
+    gallerySel, addGallery, addBest, linkInput, addLink, fileInput, goalSel, start, clear, ...classFrame(widget),
+  };
+}
 
-  // the class race box
+/** The class race box: links, one per line; rank them; race the top 4. */
+function classFrame(widget: HTMLElement): { links: HTMLTextAreaElement; rank: HTMLButtonElement; top: HTMLButtonElement; ranking: HTMLElement } {
   const classBox = el("div", "race-class");
   const heading = el("h3", "race-class-title");
   heading.textContent = "Class race";
@@ -90,162 +107,213 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const ranking = el("div", "race-ranking-box");
   classBox.append(heading, label("links", links), line(rank, top), ranking);
   widget.append(classBox);
+  return { links, rank, top, ranking };
+}
 
-  const d: Description = await ctx.description;
-  view.setModel(d.model);
-  view.follow = false;
-  frame(view, d, 0);
+const line = (...xs: (string | HTMLElement)[]): HTMLElement => { const r = el("div", "race-row"); r.append(...xs); return r; };
+const label = (text: string, x: HTMLElement): HTMLLabelElement => { const l = document.createElement("label"); l.append(`${text} `, x); return l; };
 
-  // ---------------------------------------------------------------- the lineup
-  let entries: Entry[] = [];
-  let score: RaceScore | null = null;
-  let trajectory: Trajectory | null = null;
-  const say = (text: string): void => { message.textContent = text; };
-  const showLineup = (): void => {
-    lineup.replaceChildren(...entries.map((e, i) => {
+interface RaceUi {
+  widget: HTMLElement; message: HTMLElement; lineup: HTMLElement; view: CellScene; overlay: RaceOverlay;
+  finish: HTMLElement; results: HTMLElement;
+  gallerySel: HTMLSelectElement; addGallery: HTMLButtonElement; addBest: HTMLButtonElement;
+  linkInput: HTMLInputElement; addLink: HTMLButtonElement; fileInput: HTMLInputElement; goalSel: HTMLSelectElement;
+  start: HTMLButtonElement; clear: HTMLButtonElement;
+  links: HTMLTextAreaElement; rank: HTMLButtonElement; top: HTMLButtonElement; ranking: HTMLElement;
+}
+
+/** The race as it stands (the lineup, its last score and trajectory, the class race), and its parts' shared actions. */
+class Race {
+  entries: Entry[] = [];
+  score: RaceScore | null = null;
+  trajectory: Trajectory | null = null;
+  classScore: RaceScore | null = null;
+  classEntries: Entry[] = [];
+  classBad: BadLine[] = [];
+
+  constructor(readonly ui: RaceUi, readonly d: Description, readonly ctx: CellContext, private readonly status: HTMLElement) {}
+
+  readonly say = (text: string): void => { this.ui.message.textContent = text; };
+
+  readonly showLineup = (): void => {
+    const { ui } = this;
+    ui.lineup.replaceChildren(...this.entries.map((e, i) => {
       const li = el("li", "race-entry");
       const sw = el("span", "race-swatch");
       sw.style.background = css(RACER_COLOURS[i % RACER_COLOURS.length]!);
       const remove = namedButton("✕", `race-remove-${i}`);
       remove.setAttribute("aria-label", `remove ${e.label}`);
-      remove.addEventListener("click", () => { entries.splice(i, 1); showLineup(); });
+      remove.addEventListener("click", () => { this.entries.splice(i, 1); this.showLineup(); });
       li.append(`lane ${i + 1} `, sw, ` ${e.label} `, remove);
       return li;
     }));
-    widget.dataset["entries"] = String(entries.length);
-    start.disabled = entries.length === 0;
+    ui.widget.dataset["entries"] = String(this.entries.length);
+    ui.start.disabled = this.entries.length === 0;
   };
-  const add = (e: Entry): void => {
-    if (entries.length >= MAX_LANES) { say(`The race has ${MAX_LANES} lanes: remove a fish first (✕) to add ${e.label}.`); return; }
-    entries.push(e);
-    say("");
-    showLineup();
-  };
-  showLineup();
 
-  // ---------------------------------------------------------------- racing
-  const race = async (): Promise<void> => {
-    if (!entries.length) { say("Add a fish first."); return; }
-    const goal = Number(goalSel.value);
-    delete widget.dataset["order"];
-    finish.textContent = "Re-simulating the racers…";
-    let s = await ctx.client.request({ type: "race.score", race: { racers: entries.map((e) => e.racer), goal } });
+  readonly add = (e: Entry): void => {
+    if (this.entries.length >= MAX_LANES) { this.say(`The race has ${MAX_LANES} lanes: remove a fish first (✕) to add ${e.label}.`); return; }
+    this.entries.push(e);
+    this.say("");
+    this.showLineup();
+  };
+
+  /** Race the lineup: scored and swum by pysim (pysim.api.race); racers it refuses are left out. */
+  readonly race = async (): Promise<void> => {
+    const { ui, ctx } = this;
+    if (!this.entries.length) { this.say("Add a fish first."); return; }
+    const goal = Number(ui.goalSel.value);
+    delete ui.widget.dataset["order"];
+    ui.finish.textContent = "Re-simulating the racers…";
+    let s = await ctx.client.request({ type: "race.score", race: { racers: this.entries.map((e) => e.racer), goal } });
     if (s.problems.length) {
       const bad = new Set(s.problems.map((p) => p.index));
-      say(`Left out: ${s.problems.map((p) => `${entries[p.index]!.label}: ${p.message}`).join("; ")}`);
-      entries = entries.filter((_, i) => !bad.has(i));
-      showLineup();
-      if (!entries.length) { finish.textContent = ""; return; }
-      s = await ctx.client.request({ type: "race.score", race: { racers: entries.map((e) => e.racer), goal } });
+      this.say(`Left out: ${s.problems.map((p) => `${this.entries[p.index]!.label}: ${p.message}`).join("; ")}`);
+      this.entries = this.entries.filter((_, i) => !bad.has(i));
+      this.showLineup();
+      if (!this.entries.length) { ui.finish.textContent = ""; return; }
+      s = await ctx.client.request({ type: "race.score", race: { racers: this.entries.map((e) => e.racer), goal } });
     }
-    const t = await ctx.client.request({ type: "race.trajectory", race: { racers: entries.map((e) => e.racer), goal } });
-    score = s;
-    trajectory = t;
+    const t = await ctx.client.request({ type: "race.trajectory", race: { racers: this.entries.map((e) => e.racer), goal } });
+    this.score = s;
+    this.trajectory = t;
+    this.showRace(s, t, goal);
+  };
+
+  private showRace(s: RaceScore, t: Trajectory, goal: number): void {
+    const { ui, d } = this;
     const lanes: Lane[] = s.racers.map((r) => {
       const place = s.order.indexOf(r.index);
-      return { name: entries[r.index]!.label, reachTime: r.reachTime, place: place < 0 ? null : place + 1 };
+      return { name: this.entries[r.index]!.label, reachTime: r.reachTime, place: place < 0 ? null : place + 1 };
     });
     const goals: [number, number][] = lanes.map((_, f) => [t.goals[f * 2]!, t.goals[f * 2 + 1]!]);
-    view.setModel({ ...d.model, goals });
-    frame(view, d, goal);
-    view.setTrajectory(t);
-    overlay.show(t, lanes);
-    results.replaceChildren(lineupTable(entries, s, GOAL_NAMES[goal]!));
+    ui.view.setModel({ ...d.model, goals });
+    frame(ui.view, d, goal);
+    ui.view.setTrajectory(t);
+    ui.overlay.show(t, lanes);
+    ui.results.replaceChildren(lineupTable(this.entries, s, GOAL_NAMES[goal]!));
     const done = s.order.map((i) => `${lanes[i]!.name} (${fmt(s.racers[i]!.reachTime ?? 0)} s)`);
     const out = lanes.filter((l) => l.place === null).map((l) => l.name);
-    finish.textContent = `Finish order towards ${GOAL_NAMES[goal]}: ${done.length ? done.join(", ") : "nobody reaches it in the trial"}`
+    ui.finish.textContent = `Finish order towards ${GOAL_NAMES[goal]}: ${done.length ? done.join(", ") : "nobody reaches it in the trial"}`
       + `${out.length ? `; not in the trial: ${out.join(", ")}` : ""}.`;
-    widget.dataset["order"] = s.order.map((i) => lanes[i]!.name).join("|");
-    view.player.loop = false;
-    view.player.play();
-  };
-  const run = (f: () => Promise<void>): void => {
-    status.classList.remove("is-error");
-    status.textContent = "";
-    f().catch((e: unknown) => { finish.textContent = ""; say(`Race refused: ${problemText(e)}`); });
-  };
-  start.addEventListener("click", () => run(race));
-  clear.addEventListener("click", () => { entries = []; showLineup(); overlay.clear(); results.replaceChildren(); finish.textContent = ""; say(""); });
+    ui.widget.dataset["order"] = s.order.map((i) => lanes[i]!.name).join("|");
+    ui.view.player.loop = false;
+    ui.view.player.play();
+  }
 
-  // ---------------------------------------------------------------- sources
+  /** Run a race action: its refusal is said in the message line. */
+  readonly run = (f: () => Promise<void>): void => {
+    this.status.classList.remove("is-error");
+    this.status.textContent = "";
+    f().catch((e: unknown) => { this.ui.finish.textContent = ""; this.say(`Race refused: ${problemText(e)}`); });
+  };
+}
+
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedCell<RaceApi>> {
+  const ui = raceFrame(parts);
+  const { view, overlay } = ui;
+  const d: Description = await ctx.description;
+  view.setModel(d.model);
+  view.follow = false;
+  frame(view, d, 0);
+  const r = new Race(ui, d, ctx, parts.status);
+  r.showLineup();
+  ui.start.addEventListener("click", () => r.run(r.race));
+  ui.clear.addEventListener("click", () => { r.entries = []; r.showLineup(); overlay.clear(); ui.results.replaceChildren(); ui.finish.textContent = ""; r.say(""); });
+  const gallery = gallerySource(r);
+  const offGenome = bestSource(r);
+  linkAndFileSources(r);
+  classRace(r);
+  return {
+    api: {
+      view, overlay, galleryReady: gallery.ready, addFromGallery: gallery.add,
+      get entries() { return r.entries; }, get score() { return r.score; }, get trajectory() { return r.trajectory; },
+      get classScore() { return r.classScore; }, get classBad() { return r.classBad; },
+    },
+    dispose() { offGenome(); overlay.dispose(); view.dispose(); },
+  };
+}
+
+/** Racers from the gallery (loaded in idle time after ready). */
+function gallerySource({ ui, ctx, say, add }: Race): { ready: Promise<void>; add(this: void, i: number): void } {
   let gallery: GalleryEntry[] = [];
-  const galleryReady = ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries: list, problems }) => {
+  const ready = ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries: list, problems }) => {
     gallery = list;
-    gallerySel.replaceChildren(...list.map((g, i) => new Option(g.title, String(i))));
+    ui.gallerySel.replaceChildren(...list.map((g, i) => new Option(g.title, String(i))));
     if (problems.length) say(`Gallery: ${problems.join("; ")}`);
-    widget.dataset["gallery"] = String(list.length);
+    ui.widget.dataset["gallery"] = String(list.length);
   }).catch((e: unknown) => say(`Gallery: ${problemText(e)}`));
   const addFromGallery = (i: number): void => {
     const g = gallery[i];
     if (!g) { say("The gallery is still loading."); return; }
     add({ label: g.title, racer: { genome: g.genome.genome, groups: g.genome.groups, params: g.genome.params, fitness: g.genome.fitness } });
   };
-  addGallery.addEventListener("click", () => addFromGallery(Number(gallerySel.value)));
+  ui.addGallery.addEventListener("click", () => addFromGallery(Number(ui.gallerySel.value)));
+  return { ready, add: addFromGallery };
+}
 
+/** The evolution's current best as a racer; returns the listener's removal. */
+function bestSource({ ui, ctx, add }: Race): () => void {
   let best: SharedGenome | null = null;
-  const offGenome = ctx.events.on("genome", (g) => {
+  const off = ctx.events.on("genome", (g) => {
     if (!g.label.startsWith("evolution")) return;
     best = g;
-    addBest.disabled = false;
-    addBest.textContent = `Add the evolution's best (${g.label.replace(/^evolution, /, "")})`;
+    ui.addBest.disabled = false;
+    ui.addBest.textContent = `Add the evolution's best (${g.label.replace(/^evolution, /, "")})`;
   });
-  addBest.addEventListener("click", () => { if (best) add(fromGenome(best, `best, ${best.label.replace(/^evolution, /, "")}`)); });
+  ui.addBest.addEventListener("click", () => { if (best) add(fromGenome(best, `best, ${best.label.replace(/^evolution, /, "")}`)); });
+  return off;
+}
 
+/** Racers from a pasted share link and from an imported run or genome file. */
+function linkAndFileSources({ ui, ctx, d, say, add }: Race): void {
   let linkCount = 0;
-  addLink.addEventListener("click", () => {
+  ui.addLink.addEventListener("click", () => {
     try {
-      add(fromLink(linkInput.value, d, `link ${++linkCount}`));
-      linkInput.value = "";
+      add(fromLink(ui.linkInput.value, d, `link ${++linkCount}`));
+      ui.linkInput.value = "";
     } catch (e) {
       say(`This link cannot race: ${(e as Error).message}`);
     }
   });
-  fileInput.addEventListener("change", () => {
-    const f = fileInput.files?.[0];
+  ui.fileInput.addEventListener("change", () => {
+    const f = ui.fileInput.files?.[0];
     if (!f) return;
     checkedFile(ctx.client, readJsonFile(f), f.name).then(add, (e: unknown) => say(`Import refused: ${problemText(e)}. The race is unchanged.`));
-    fileInput.value = "";
+    ui.fileInput.value = "";
   });
+}
 
-  // ---------------------------------------------------------------- the class race
-  let classScore: RaceScore | null = null;
-  let classEntries: Entry[] = [];
-  let classBad: BadLine[] = [];
+/** The class race: every link re-simulated and ranked by pysim; bad lines listed with their reason. */
+function classRace(r: Race): void {
+  const { ui, ctx, d } = r;
+  const { ranking, top } = ui;
   const rankClass = async (): Promise<void> => {
-    const { entries: ok, bad } = classLines(links.value, d);
-    classBad = bad;
-    classEntries = ok;
-    classScore = null;
+    const { entries: ok, bad } = classLines(ui.links.value, d);
+    r.classBad = bad;
+    r.classEntries = ok;
+    r.classScore = null;
     top.disabled = true;
     ranking.replaceChildren(badList(bad));
     if (!ok.length) { ranking.dataset["ranked"] = "0"; return; }
     const busy = el("p", "race-finish");
     busy.textContent = `Re-simulating ${ok.length} link${ok.length > 1 ? "s" : ""} towards the 4 goals…`;
     ranking.prepend(busy);
-    const s = await ctx.client.request({ type: "race.score", race: { racers: ok.map((e) => e.racer), goal: Number(goalSel.value) } });
+    const s = await ctx.client.request({ type: "race.score", race: { racers: ok.map((e) => e.racer), goal: Number(ui.goalSel.value) } });
     // pysim refused some (a range only it checks): they join the bad lines
-    classBad = [...bad, ...s.problems.map((p) => ({ line: ok[p.index]!.line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);
-    classScore = s;
-    ranking.replaceChildren(rankingTable(ok.map((e) => e.label), s), badList(classBad));
+    r.classBad = [...bad, ...s.problems.map((p) => ({ line: ok[p.index]!.line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);
+    r.classScore = s;
+    ranking.replaceChildren(rankingTable(ok.map((e) => e.label), s), badList(r.classBad));
     ranking.dataset["ranked"] = String(s.racers.length);
     top.disabled = s.rank.length === 0;
   };
-  rank.addEventListener("click", () => { rankClass().catch((e: unknown) => ranking.replaceChildren(badList([{ line: 0, text: "", reason: problemText(e) }]))); });
+  ui.rank.addEventListener("click", () => { rankClass().catch((e: unknown) => ranking.replaceChildren(badList([{ line: 0, text: "", reason: problemText(e) }]))); });
   top.addEventListener("click", () => {
-    if (!classScore) return;
-    entries = classScore.rank.slice(0, MAX_LANES).map((i) => classEntries[i]!);
-    showLineup();
-    run(race);
+    if (!r.classScore) return;
+    r.entries = r.classScore.rank.slice(0, MAX_LANES).map((i) => r.classEntries[i]!);
+    r.showLineup();
+    r.run(r.race);
   });
-
-  return {
-    api: {
-      view, overlay, galleryReady, addFromGallery,
-      get entries() { return entries; }, get score() { return score; }, get trajectory() { return trajectory; },
-      get classScore() { return classScore; }, get classBad() { return classBad; },
-    },
-    dispose() { offGenome(); overlay.dispose(); view.dispose(); },
-  };
 }
 
 /** The camera beside the course (on the right of the start-goal line, above it): the

@@ -6,11 +6,12 @@
 // Until a genome is picked it shows the gallery's best experiment-3 genome ("first
 // sight", loaded and simulated in idle time after ready, never before), and a strip of
 // the gallery at its top picks another.
-import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
+import type { Cell, CellContext, CellParts, MountedCell, SharedGenome } from "../../notebook/cell";
 import { para } from "../../notebook/math";
 import { fmt } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
 import type { Description, GenomeAnalysis, Trajectory } from "../../protocol";
+import type { FishView } from "../../render/view";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
@@ -21,7 +22,21 @@ import { AttachmentsFigure, JointsFigure, PathsFigure } from "./figures";
 const GOAL_NAMES = ["ahead", "left", "behind", "right"];
 const EVOLUTION_EVERY_MS = 8_000;
 
-export const resultsCell: Cell = {
+/** What the results cell exposes (window.fishApp.cells.results). */
+export interface ResultsApi {
+  view: FishView;
+  paths: PathsFigure;
+  joints: JointsFigure;
+  springs: AttachmentsFigure;
+  /** the shown genome's 4-goal trajectory and pysim's analysis of it (null before one) */
+  readonly trajectory: Trajectory | null;
+  readonly analysis: GenomeAnalysis | null;
+  readonly shown: SharedGenome | null;
+  /** the gallery's first-sight fish, once it is in (or another genome came first) */
+  firstSight: Promise<void>;
+}
+
+export const resultsCell: Cell<ResultsApi> = {
   id: "results",
   title: "Results",
   covers: "Figs. 3–8, SPEC §10",
@@ -34,8 +49,10 @@ export const resultsCell: Cell = {
   },
 };
 
-async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
-  const { widget, controls, status } = parts;
+/** The widget's areas, in page order. */
+interface ResultsFrame { source: HTMLElement; strip: HTMLElement; view: FishView; grid: HTMLElement; fitness: HTMLElement; claimsBox: HTMLElement }
+
+function frame(widget: HTMLElement): ResultsFrame {
   const source = document.createElement("p");
   source.className = "res-source";
   source.textContent = "No genome yet: the gallery's best fish comes once the page is ready; or pick one in the gallery (cell 8) or run an evolution (cell 5).";
@@ -52,16 +69,52 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const claimsBox = document.createElement("div");
   widget.prepend(strip, source);
   widget.append(grid, fitness, claimsBox);
+  return { source, strip, view, grid, fitness, claimsBox };
+}
+
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedCell<ResultsApi>> {
+  const f = frame(parts.widget);
+  const { view } = f;
   const d: Description = await ctx.description;
   view.setModel(d.model);
   view.follow = false;
   overview(view, d);
-  const boxes = [0, 1, 2].map(() => { const b = document.createElement("div"); grid.append(b); return b; });
-  const paths = new PathsFigure(boxes[0]!, ctx.plots);
-  const joints = new JointsFigure(boxes[1]!, ctx.plots, d.model.bodies.length - 1);
-  const springs = new AttachmentsFigure(boxes[2]!, ctx.plots, d.model);
+  const boxes = [0, 1, 2].map(() => { const b = document.createElement("div"); f.grid.append(b); return b; });
+  const figures = {
+    paths: new PathsFigure(boxes[0]!, ctx.plots),
+    joints: new JointsFigure(boxes[1]!, ctx.plots, d.model.bodies.length - 1),
+    springs: new AttachmentsFigure(boxes[2]!, ctx.plots, d.model),
+  };
+  const shown = new Shown();
+  const ui = windowControls(parts.controls, d, figures, shown);
+  const take = genomeQueue(parts, ctx, f, figures, shown, ui);
+  csvExport(ui.csvButton, parts.status, ctx, shown);
+  ctx.events.on("genome", (g) => take(g));
+  const last = ctx.events.last("genome");
+  if (last) take(last);
+  const firstSight = showFirstSight(f.strip, ctx, shown, take);
+  return {
+    api: {
+      view, ...figures,
+      get trajectory() { return shown.trajectory; }, get analysis() { return shown.analysis; }, get shown() { return shown.genome; },
+      firstSight,
+    },
+    dispose() { view.dispose(); figures.paths.plot.dispose(); figures.joints.plot.dispose(); figures.springs.plot.dispose(); },
+  };
+}
 
-  // controls: which goal the paths and joints show, and the joint window
+/** The genome shown and what pysim said of it; `pending`: a take not yet drawn. */
+class Shown {
+  trajectory: Trajectory | null = null;
+  analysis: GenomeAnalysis | null = null;
+  genome: SharedGenome | null = null;
+  pending = false;
+}
+
+type Figures = { paths: PathsFigure; joints: JointsFigure; springs: AttachmentsFigure };
+
+/** Which goal the paths and joints show, the joint window (refused outside the trial), the CSV button. */
+function windowControls(controls: HTMLElement, d: Description, figures: Figures, shown: Shown): { redraw(this: void): void; csvButton: HTMLButtonElement } {
   const goalSel = document.createElement("select");
   goalSel.name = "goal";
   GOAL_NAMES.forEach((g, i) => goalSel.append(new Option(`goal ${i} (${g})`, String(i))));
@@ -80,15 +133,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   csvButton.disabled = true;
   controls.append(win, csvButton, refused);
 
-  let trajectory: Trajectory | null = null;
-  let analysis: GenomeAnalysis | null = null;
   let window: [number, number] = [2, 3];
-  const trial = (): number => (trajectory ? (trajectory.frames - 1) * trajectory.dt : d.model.steps * d.model.dt);
+  const trial = (): number => { const t = shown.trajectory; return t ? (t.frames - 1) * t.dt : d.model.steps * d.model.dt; };
   const redraw = (): void => {
-    if (!trajectory) return;
-    const f = Number(goalSel.value);
-    paths.show(trajectory, f);
-    joints.show(trajectory, f, window[0], window[1]);
+    const t = shown.trajectory;
+    if (!t) return;
+    const goal = Number(goalSel.value);
+    figures.paths.show(t, goal);
+    figures.joints.show(t, goal, window[0], window[1]);
   };
   const takeWindow = (): void => {
     const a = Number(t0.value), b = Number(t1.value), T = trial();
@@ -105,63 +157,73 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   goalSel.addEventListener("change", redraw);
   t0.addEventListener("change", takeWindow);
   t1.addEventListener("change", takeWindow);
+  return { redraw, csvButton };
+}
 
-  // ---------------------------------------------------------------- a genome arrives
-  // firstSight: the gallery's exp-3 genome shown until another comes (not published to
-  // the notebook: the brain and the share link keep to what the user picked)
+/**
+ * A genome arrives: the latest is simulated (the genome service) and drawn; while an
+ * evolution runs its best changes often, and re-simulating each would slow the run down
+ * (one worker), so its genomes are taken at most every EVOLUTION_EVERY_MS.
+ * firstSight: the gallery's exp-3 genome shown until another comes (not published to
+ * the notebook: the brain and the share link keep to what the user picked).
+ */
+function genomeQueue(parts: CellParts, ctx: CellContext, f: ResultsFrame, figures: Figures, shown: Shown,
+  ui: { redraw(this: void): void; csvButton: HTMLButtonElement }): (g: SharedGenome, firstSight?: boolean) => void {
   interface Item { g: SharedGenome; firstSight: boolean }
   let next: Item | null = null;
-  let busy = false;
-  let shown: SharedGenome | null = null;
-  // While an evolution runs its best changes often; re-simulating each would slow the
-  // run down (one worker), so its genomes are taken at most every EVOLUTION_EVERY_MS.
   let lastEvolution = -Infinity;
+  const draw = (item: Item, t: Trajectory, a: GenomeAnalysis): void => {
+    const g = item.g;
+    shown.trajectory = t;
+    shown.analysis = a;
+    shown.genome = g;
+    f.source.textContent = item.firstSight
+      ? `Gallery: experiment 3, the best of the paper's reproduction (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}). Pick another genome (the strip above, cell 8, a link or an evolution) to replace it.`
+      : `Showing: ${g.label} (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}).`;
+    if (item.firstSight) f.source.dataset["firstSight"] = "true";
+    else delete f.source.dataset["firstSight"];
+    f.view.setTrajectory(t);
+    f.view.player.loop = true;
+    f.view.player.play();
+    ui.redraw();
+    figures.springs.show(t);
+    f.fitness.replaceChildren(fitnessTable(a));
+    f.claimsBox.replaceChildren(claimsTable(a.claims), claimsNote());
+    parts.widget.dataset["shown"] = g.label;
+    ui.csvButton.disabled = false;
+  };
   const drain = async (): Promise<void> => {
-    busy = true;
+    shown.pending = true;
     while (next) {
       const wait = next.g.label.startsWith("evolution") ? lastEvolution + EVOLUTION_EVERY_MS - performance.now() : 0;
       if (wait > 0) await new Promise((r) => setTimeout(r, wait));
       const item = next;
       if (!item) break;
       next = null;
-      const g = item.g;
-      if (g.label.startsWith("evolution")) lastEvolution = performance.now();
+      if (item.g.label.startsWith("evolution")) lastEvolution = performance.now();
       try {
-        const t = await ctx.genomes.trajectory(g);
-        const a = await ctx.genomes.analysis(g, g.fitness);
+        const t = await ctx.genomes.trajectory(item.g);
+        const a = await ctx.genomes.analysis(item.g, item.g.fitness);
         if (next) continue; // a newer genome came meanwhile
-        trajectory = t;
-        analysis = a;
-        shown = g;
-        source.textContent = item.firstSight
-          ? `Gallery: experiment 3, the best of the paper's reproduction (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}). Pick another genome (the strip above, cell 8, a link or an evolution) to replace it.`
-          : `Showing: ${g.label} (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}).`;
-        if (item.firstSight) source.dataset["firstSight"] = "true";
-        else delete source.dataset["firstSight"];
-        view.setTrajectory(t);
-        view.player.loop = true;
-        view.player.play();
-        redraw();
-        springs.show(t);
-        fitness.replaceChildren(fitnessTable(a));
-        claimsBox.replaceChildren(claimsTable(a.claims), claimsNote());
-        widget.dataset["shown"] = g.label;
-        csvButton.disabled = false;
+        draw(item, t, a);
       } catch (e) {
         ctx.report(e);
       }
     }
-    busy = false;
+    shown.pending = false;
   };
-  const take = (g: SharedGenome, firstSight = false): void => {
+  return (g, firstSight = false) => {
     next = { g, firstSight };
-    status.classList.remove("is-error");
-    status.textContent = "";
-    if (!busy) void drain();
+    parts.status.classList.remove("is-error");
+    parts.status.textContent = "";
+    if (!shown.pending) void drain();
   };
-  // the trajectory as CSV, made by pysim.export (the same columns as `python -m pysim export`)
+}
+
+/** The trajectory as CSV, made by pysim.export (the same columns as `python -m pysim export`). */
+function csvExport(csvButton: HTMLButtonElement, status: HTMLElement, ctx: CellContext, shown: Shown): void {
   csvButton.addEventListener("click", () => {
-    const g = shown;
+    const g = shown.genome;
     if (!g) return;
     ctx.client.request({ type: "export.trajectory", genome: g.genome, groups: g.groups, params: g.params ?? {}, source: g.label })
       .then((out) => {
@@ -173,28 +235,19 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
         status.textContent = `Trajectory export failed: ${(e as Error).message}`;
       });
   });
-  ctx.events.on("genome", (g) => take(g));
-  const last = ctx.events.last("genome");
-  if (last) take(last);
+}
 
-  // ---------------------------------------------------------------- first sight
-  // In idle time after ready (ctx.idle): the gallery (shared with cell 8, loaded once)
-  // and the best experiment-3 genome, unless a genome came meanwhile.
-  const firstSight = ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries }) => {
+/**
+ * In idle time after ready (ctx.idle): the gallery (shared with cell 8, loaded once)
+ * and the best experiment-3 genome, unless a genome came meanwhile.
+ */
+function showFirstSight(strip: HTMLElement, ctx: CellContext, shown: Shown, take: (g: SharedGenome, firstSight?: boolean) => void): Promise<void> {
+  return ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries }) => {
     fillStrip(strip, entries, (e) => ctx.events.emit("genome", galleryGenome(e)));
     const best = entries.filter((e) => e.experiment === 3)
       .reduce<GalleryEntry | null>((b, e) => (b === null || (e.genome.fitness ?? 0) > (b.genome.fitness ?? 0) ? e : b), null);
-    if (best && !shown && !next && !busy && !ctx.events.last("genome")) take(galleryGenome(best), true);
+    if (best && !shown.genome && !shown.pending && !ctx.events.last("genome")) take(galleryGenome(best), true);
   }).catch((e: unknown) => ctx.report(e));
-
-  return {
-    api: {
-      view, paths, joints, springs,
-      get trajectory() { return trajectory; }, get analysis() { return analysis; }, get shown() { return shown; },
-      firstSight,
-    },
-    dispose() { view.dispose(); paths.plot.dispose(); joints.plot.dispose(); springs.plot.dispose(); },
-  };
 }
 
 /** A gallery entry as the notebook shares genomes (the same label as cell 8's pick). */

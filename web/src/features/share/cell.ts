@@ -5,11 +5,12 @@
 // that plays at once. Bad links and files show pysim's or the decoder's message; what the
 // page had stays.
 import { problemText } from "../../client";
-import type { Cell, CellContext, CellParts, SharedGenome } from "../../notebook/cell";
+import type { Cell, CellContext, CellParts, MountedCell, SharedGenome } from "../../notebook/cell";
 import { para } from "../../notebook/math";
 import { fmt } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
 import type { Description, Trajectory } from "../../protocol";
+import type { FishView } from "../../render/view";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { download, exportRunFile, readJsonFile } from "./files";
@@ -18,7 +19,15 @@ import { decodeLink, encodeLink, sharedBest } from "./link";
 import { el, namedButton } from "../../notebook/dom";
 import { LOCK_GROUPS, SCHEMA, lockableNames } from "../../url/state";
 
-export const shareCell: Cell = {
+/** What the share cell exposes (window.fishApp.cells.share). */
+export interface ShareApi {
+  view: FishView;
+  readonly gallery: GalleryEntry[];
+  /** the gallery loaded, shown and simulated */
+  galleryReady: Promise<void>;
+}
+
+export const shareCell: Cell<ShareApi> = {
   id: "share",
   title: "Share and save",
   covers: "links, run files, gallery",
@@ -33,8 +42,20 @@ export const shareCell: Cell = {
   },
 };
 
-async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: unknown; dispose(): void }> {
-  const { widget, controls } = parts;
+/** The widget's and the controls' elements. */
+interface ShareUi {
+  message: HTMLElement;
+  check: HTMLElement;
+  galleryBox: HTMLElement;
+  view: FishView;
+  copy: HTMLButtonElement;
+  linkField: HTMLInputElement;
+  exportRun: HTMLButtonElement;
+  exportGenome: HTMLButtonElement;
+  importInput: HTMLInputElement;
+}
+
+function frame({ widget, controls }: CellParts): ShareUi {
   const message = el("div", "share-message");
   message.setAttribute("role", "alert");
   const check = el("p", "share-check");
@@ -62,60 +83,93 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const row = el("div", "button-row");
   row.append(copy, exportRun, exportGenome);
   controls.append(row, linkField, importLabel);
+  return { message, check, galleryBox, view, copy, linkField, exportRun, exportGenome, importInput };
+}
 
+/** What the cell's parts share: its elements, and how to say things and play a genome. */
+interface Share {
+  ui: ShareUi;
+  ctx: CellContext;
+  fail(this: void, text: string): void;
+  ok(this: void): void;
+  play(this: void, t: Trajectory): void;
+  /** the genome towards the 4 goals (the genome service: simulated once) */
+  sim(this: void, g: SharedGenome): Promise<Trajectory>;
+  /** re-simulate (pysim.analysis) and say whether the stored fitness is matched */
+  verify(this: void, g: SharedGenome): Promise<void>;
+}
+
+async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedCell<ShareApi>> {
+  const ui = frame(parts);
+  const { view, check } = ui;
   const d: Description = await ctx.description;
   const lockBox = lockChoices(ctx.url.get("lock"), lockableNames(d));
-  linkField.before(lockBox.el);
+  ui.linkField.before(lockBox.el);
   view.setModel(d.model);
   view.follow = false;
   overview(view, d);
-
-  const fail = (text: string): void => { message.textContent = text; };
-  const ok = (): void => { message.textContent = ""; };
-  const play = (t: Trajectory): void => {
-    view.setTrajectory(t);
-    view.player.loop = true;
-    view.player.play();
+  const share: Share = {
+    ui, ctx,
+    fail: (text) => { ui.message.textContent = text; },
+    ok: () => { ui.message.textContent = ""; },
+    play: (t) => {
+      view.setTrajectory(t);
+      view.player.loop = true;
+      view.player.play();
+    },
+    sim: (g) => ctx.genomes.trajectory(g),
+    verify: async (g) => {
+      check.className = "share-check";
+      check.textContent = "Re-simulating the genome…";
+      const a = await ctx.genomes.analysis(g, g.fitness);
+      const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
+      const diff = a.fitnessRelDiff === null ? "" : ` (relative difference ${a.fitnessRelDiff.toExponential(1)})`;
+      const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? "matches" : "does NOT match"}${diff}`;
+      check.classList.add(a.fitnessMatches === false ? "is-mismatch" : "is-match");
+      check.dataset["match"] = String(a.fitnessMatches);
+      check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;
+    },
   };
-  /** Re-simulate (pysim.analysis) and say whether the stored fitness is matched. */
-  const verify = async (g: SharedGenome): Promise<void> => {
-    check.className = "share-check";
-    check.textContent = "Re-simulating the genome…";
-    const a = await ctx.genomes.analysis(g, g.fitness);
-    const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
-    const diff = a.fitnessRelDiff === null ? "" : ` (relative difference ${a.fitnessRelDiff.toExponential(1)})`;
-    const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? "matches" : "does NOT match"}${diff}`;
-    check.classList.add(a.fitnessMatches === false ? "is-mismatch" : "is-match");
-    check.dataset["match"] = String(a.fitnessMatches);
-    check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;
+  await openLink(share, d);
+  copyLink(share, lockBox);
+  exports(share);
+  imports(share);
+  const gallery = galleryPart(share, parts.widget);
+  return {
+    api: { view, get gallery() { return gallery.entries; }, galleryReady: gallery.ready },
+    dispose() { view.dispose(); },
   };
-  const sim = (g: SharedGenome): Promise<Trajectory> => ctx.genomes.trajectory(g);
+}
 
-  // ---------------------------------------------------------------- opening a link
+/** A shared link (?run=): the configuration to the evolution cell, its genome played and verified. */
+async function openLink({ ctx, fail, play, sim, verify }: Share, d: Description): Promise<void> {
   const linkText = ctx.url.get("run");
-  if (linkText) {
-    try {
-      const run = decodeLink(linkText, d);
-      await ctx.client.request({ type: "evolve.check", config: run.config }); // pysim's ranges
-      ctx.events.emit("load", { kind: "link", run });
-      if (run.best) {
-        const g: SharedGenome = {
-          genome: run.best.genome, groups: run.config.groups, fitness: run.best.fitness,
-          perGoal: run.best.perGoal, params: run.config.params ?? {},
-          label: run.config.fitnessCode === undefined ? "shared link" : "shared link (evolved with YOUR fitness, not the paper's)",
-        };
-        play(await sim(g));
-        await verify(g);
-      }
-    } catch (e) {
-      fail(`This link could not be used: ${problemText(e)}. The page goes on with its own settings.`);
+  if (!linkText) return;
+  try {
+    const run = decodeLink(linkText, d);
+    await ctx.client.request({ type: "evolve.check", config: run.config }); // pysim's ranges
+    ctx.events.emit("load", { kind: "link", run });
+    if (run.best) {
+      const g: SharedGenome = {
+        genome: run.best.genome, groups: run.config.groups, fitness: run.best.fitness,
+        perGoal: run.best.perGoal, params: run.config.params ?? {},
+        label: run.config.fitnessCode === undefined ? "shared link" : "shared link (evolved with YOUR fitness, not the paper's)",
+      };
+      play(await sim(g));
+      await verify(g);
     }
+  } catch (e) {
+    fail(`This link could not be used: ${problemText(e)}. The page goes on with its own settings.`);
   }
+}
 
-  // ---------------------------------------------------------------- copy link
-  copy.addEventListener("click", () => {
-    // The evolution cell's configuration, with the genome shown last (the run's best, a
-    // gallery pick or an imported genome: what the results cell shows) and its groups.
+/**
+ * Copy link: the evolution cell's configuration, with the genome shown last (the run's
+ * best, a gallery pick or an imported genome: what the results cell shows) and its groups.
+ */
+function copyLink({ ui, ctx, fail, ok }: Share, lockBox: { chosen(this: void): string[] }): void {
+  const { check, linkField } = ui;
+  ui.copy.addEventListener("click", () => {
     const run = ctx.events.last("run");
     if (!run) { fail("Nothing to share yet: the evolution cell is still loading (or hidden)."); return; }
     const g = ctx.events.last("genome");
@@ -137,12 +191,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       () => { check.className = "share-check"; check.textContent = "Select the link above and copy it (the browser refused the clipboard)."; },
     );
   });
+}
 
-  // ---------------------------------------------------------------- export
-  exportRun.addEventListener("click", () => {
+/** Export the run file and the shown genome's file. */
+function exports({ ui, ctx, fail, ok }: Share): void {
+  ui.exportRun.addEventListener("click", () => {
     exportRunFile(ctx.client, ctx.events.last("run")).then(ok, (e: unknown) => fail(`Export failed: ${problemText(e)}`));
   });
-  exportGenome.addEventListener("click", () => {
+  ui.exportGenome.addEventListener("click", () => {
     void (async () => {
       const g = ctx.events.last("genome");
       if (!g) { fail("No genome yet: pick one in the gallery or run an evolution."); return; }
@@ -155,8 +211,11 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       ok();
     })().catch((e: unknown) => fail(`Export failed: ${problemText(e)}`));
   });
+}
 
-  // ---------------------------------------------------------------- import
+/** Import a run file (to the evolution cell) or a genome file (played, verified, shared). */
+function imports({ ui, ctx, fail, ok, play, sim, verify }: Share): void {
+  const { importInput, check } = ui;
   importInput.addEventListener("change", () => {
     const f = importInput.files?.[0];
     if (!f) return;
@@ -185,10 +244,15 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     })().catch((e: unknown) => fail(`Import refused: ${problemText(e)}. Nothing was changed.`))
       .finally(() => { importInput.value = ""; });
   });
+}
 
-  // ---------------------------------------------------------------- gallery
-  // Loaded and simulated in idle time after ready; a pick before its simulation is done
-  // simulates it then. data-gallery = how many entries play at once (all simulated).
+/**
+ * The gallery: loaded and simulated in idle time after ready; a pick before its
+ * simulation is done simulates it then. data-gallery = how many entries play at once
+ * (all simulated).
+ */
+function galleryPart({ ui, ctx, fail, play }: Share, widget: HTMLElement): { readonly entries: GalleryEntry[]; ready: Promise<void> } {
+  const { galleryBox, check } = ui;
   let gallery: GalleryEntry[] = [];
   let picked: GalleryEntry | null = null;
   const pick = async (e: GalleryEntry): Promise<void> => {
@@ -206,7 +270,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     check.textContent = `${g.label}: fitness ${fmt(simulated)} (stored ${e.genome.fitness === null ? "none" : fmt(e.genome.fitness)}).`;
     widget.dataset["playing"] = e.file;
   };
-  const galleryReady = ctx.idle().then(() => loadGallery(ctx.genomes)).then(async ({ entries, problems }) => {
+  const ready = ctx.idle().then(() => loadGallery(ctx.genomes)).then(async ({ entries, problems }) => {
     gallery = entries;
     galleryBox.replaceChildren();
     for (const e of entries) {
@@ -224,11 +288,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     await simulateAll(entries, () => ctx.idle());
     widget.dataset["gallery"] = String(entries.length);
   }).catch((e: unknown) => fail(`Gallery: ${problemText(e)}`));
-
-  return {
-    api: { view, get gallery() { return gallery; }, galleryReady },
-    dispose() { view.dispose(); },
-  };
+  return { get entries() { return gallery; }, ready };
 }
 
 /**
