@@ -46,6 +46,17 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
       best: { genome: exp1.values, fitness: want.fitness, perGoal: want.perGoal },
     });
     const other = await context.newPage();
+    // every simulate request the page posts to a worker, as sent (its genome, goals, params)
+    await other.addInitScript(() => {
+      const proto = Worker.prototype as unknown as { postMessage: (this: Worker, m: unknown, o?: unknown) => void };
+      const post = proto.postMessage;
+      const sent: string[] = [];
+      Object.assign(window, { simulated: sent });
+      proto.postMessage = function (m, o) {
+        if ((m as { type?: string }).type === "simulate") sent.push(JSON.stringify((m as { req: unknown }).req));
+        post.call(this, m, o);
+      };
+    });
     await openNotebook(other, `?run=${token}&hide=${HIDE}`);
     const share = other.locator("#cell-share");
     await waitAttr(share.locator(".share-check"), "data-match", "true", "the shared genome re-simulated to its fitness");
@@ -69,17 +80,25 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
         brainGoal0: brainApi.last().fitness[0],
         evolution: Array.from(evolution.replay.trajectory?.fitness ?? []).reduce((x, y) => x * y, 1),
         requests: { ...window.fishApp.requests },
+        simulated: (window as unknown as { simulated: string[] }).simulated,
       };
     });
     console.log(`opening a link (${name}): requests sent ${JSON.stringify(seen.requests)}`);
-    await expect(brain.locator(".cell-status")).toContainText(`fitness towards goal 1: ${fmt(want.perGoal[0]!)}`);
+    await expect(brain.locator(".cell-status")).toContainText(`fitness towards goal 1: ${fmt(want.perGoal[0] ?? NaN)}`);
     expect(seen.results).toBe(want.fitness);
     expect(seen.resultsGoal0).toBe(want.perGoal[0]);
-    expect(seen.brainGoal0).toBeCloseTo(want.perGoal[0]!, 6);
+    expect(seen.brainGoal0).toBeCloseTo(want.perGoal[0] ?? NaN, 6);
     expect(seen.evolution / want.fitness).toBeCloseTo(1, 12);
-    // the link's genome towards the 4 goals (share, results, evolution) and towards the
-    // brain's goal: one simulate each; its analysis once; the gallery's own
-    expect(seen.requests.simulate).toBe(GALLERY + 2);
+    // one simulate per (genome, goals, params): none sent twice; the link's genome twice,
+    // towards the 4 goals (share, results, evolution) and towards the brain's goal; its
+    // analysis once (besides: the gallery's 3, and the brain's random genome if it
+    // mounted before the link's genome came)
+    const sims = seen.simulated.map((r) => JSON.parse(r) as { source: { genome?: number[]; goals?: number[] }; params?: Params });
+    expect(seen.requests.simulate).toBe(sims.length);
+    expect(new Set(seen.simulated).size, "a (genome, goals, params) simulated twice").toBe(sims.length);
+    const linked = sims.filter((r) => JSON.stringify(r.source.genome) === JSON.stringify(exp1.values) && JSON.stringify(r.params) === JSON.stringify(params));
+    expect(linked.map((r) => r.source.goals)).toEqual([[0, 1, 2, 3], [0]]);
+    expect(sims.length).toBeLessThanOrEqual(GALLERY + 3);
     expect(seen.requests["genome.analyse"]).toBe(1);
 
     // the race re-simulates it (pysim.api.race) to the same fitness, verified

@@ -76,7 +76,7 @@ const app: FishApp = {
   // cell's api has the type CellApis names for its id (registry.ts checks the pairs), so
   // the notebook's map of handles is read as that map.
   get cells() { return Object.fromEntries([...notebook.mounted].map(([id, m]) => [id, m.api])) as Partial<CellApis>; },
-  async cell<K extends CellId>(id: K) { return (await notebook.mount(id))?.api as CellApis[K] | undefined; },
+  async cell<K extends CellId>(id: K): Promise<CellApis[K] | undefined> { return (await notebook.mount(id))?.api as CellApis[K] | undefined; },
   get view() { return springs().view; },
   async swim() {
     const s = await app.cell("springs");

@@ -74,7 +74,10 @@ class Memo<T> {
     const p = make();
     this.kept.set(key, p);
     p.catch(() => { if (this.kept.get(key) === p) this.kept.delete(key); });
-    while (this.kept.size > this.size) this.kept.delete(this.kept.keys().next().value!);
+    for (const old of this.kept.keys()) {
+      if (this.kept.size <= this.size) break;
+      this.kept.delete(old); // the least recently used first
+    }
     return p;
   }
 }

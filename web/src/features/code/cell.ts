@@ -37,10 +37,10 @@ export interface CodeApi {
   editor: CodeEditor;
   view: FishView;
   angles: Plot;
-  run(this: void): Promise<void>;
-  stop(this: void): void;
+  run: () => Promise<void>;
+  stop: () => void;
   readonly last: CodeDrive | null;
-  choose(this: void, e: CodeEntry): void;
+  choose: (e: CodeEntry) => void;
 }
 
 export const codeCell: Cell<CodeApi> = {

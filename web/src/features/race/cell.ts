@@ -28,7 +28,7 @@ export interface RaceApi {
   overlay: RaceOverlay;
   /** the gallery loaded into the select */
   galleryReady: Promise<void>;
-  addFromGallery(this: void, i: number): void;
+  addFromGallery: (i: number) => void;
   readonly entries: Entry[];
   readonly score: RaceScore | null;
   readonly trajectory: Trajectory | null;
@@ -235,7 +235,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedC
 }
 
 /** Racers from the gallery (loaded in idle time after ready). */
-function gallerySource({ ui, ctx, say, add }: Race): { ready: Promise<void>; add(this: void, i: number): void } {
+function gallerySource({ ui, ctx, say, add }: Race): { ready: Promise<void>; add: (i: number) => void } {
   let gallery: GalleryEntry[] = [];
   const ready = ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries: list, problems }) => {
     gallery = list;

@@ -114,7 +114,7 @@ class Shown {
 type Figures = { paths: PathsFigure; joints: JointsFigure; springs: AttachmentsFigure };
 
 /** Which goal the paths and joints show, the joint window (refused outside the trial), the CSV button. */
-function windowControls(controls: HTMLElement, d: Description, figures: Figures, shown: Shown): { redraw(this: void): void; csvButton: HTMLButtonElement } {
+function windowControls(controls: HTMLElement, d: Description, figures: Figures, shown: Shown): { redraw: () => void; csvButton: HTMLButtonElement } {
   const goalSel = document.createElement("select");
   goalSel.name = "goal";
   GOAL_NAMES.forEach((g, i) => goalSel.append(new Option(`goal ${i} (${g})`, String(i))));
@@ -168,7 +168,7 @@ function windowControls(controls: HTMLElement, d: Description, figures: Figures,
  * the notebook: the brain and the share link keep to what the user picked).
  */
 function genomeQueue(parts: CellParts, ctx: CellContext, f: ResultsFrame, figures: Figures, shown: Shown,
-  ui: { redraw(this: void): void; csvButton: HTMLButtonElement }): (g: SharedGenome, firstSight?: boolean) => void {
+  ui: { redraw: () => void; csvButton: HTMLButtonElement }): (g: SharedGenome, firstSight?: boolean) => void {
   interface Item { g: SharedGenome; firstSight: boolean }
   let next: Item | null = null;
   let lastEvolution = -Infinity;

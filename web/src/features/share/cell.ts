@@ -90,13 +90,13 @@ function frame({ widget, controls }: CellParts): ShareUi {
 interface Share {
   ui: ShareUi;
   ctx: CellContext;
-  fail(this: void, text: string): void;
-  ok(this: void): void;
-  play(this: void, t: Trajectory): void;
+  fail: (text: string) => void;
+  ok: () => void;
+  play: (t: Trajectory) => void;
   /** the genome towards the 4 goals (the genome service: simulated once) */
-  sim(this: void, g: SharedGenome): Promise<Trajectory>;
+  sim: (g: SharedGenome) => Promise<Trajectory>;
   /** re-simulate (pysim.analysis) and say whether the stored fitness is matched */
-  verify(this: void, g: SharedGenome): Promise<void>;
+  verify: (g: SharedGenome) => Promise<void>;
 }
 
 async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedCell<ShareApi>> {
@@ -167,7 +167,7 @@ async function openLink({ ctx, fail, play, sim, verify }: Share, d: Description)
  * Copy link: the evolution cell's configuration, with the genome shown last (the run's
  * best, a gallery pick or an imported genome: what the results cell shows) and its groups.
  */
-function copyLink({ ui, ctx, fail, ok }: Share, lockBox: { chosen(this: void): string[] }): void {
+function copyLink({ ui, ctx, fail, ok }: Share, lockBox: { chosen: () => string[] }): void {
   const { check, linkField } = ui;
   ui.copy.addEventListener("click", () => {
     const run = ctx.events.last("run");
