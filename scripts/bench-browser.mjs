@@ -13,7 +13,7 @@
 //   stages, the snapshot's size and how each second visit's Python started;
 // - navigation -> first swim, and one paper-scale iteration (50 genomes x 4 goals x 300
 //   steps) in the page's worker against the same call in CPython;
-// - the page's evaluation pool (web/src/evolution/pool.ts): one paper-scale iteration's
+// - the page's evaluation pool (web/src/features/evolution/pool.ts): one paper-scale iteration's
 //   population evaluated at W = 1 and W = 2 on the same page, interleaved, their ratio,
 //   whether both gave the same bits, and each worker's memory (--pool-only: only this).
 // --profile runs each visit in a new on-disk profile (as a user's browser) instead of an
@@ -256,7 +256,7 @@ try {
 const printPool = () => {
   if (!pool) return;
   const mb = (b) => (b === null ? "no answer" : `${(b / 2 ** 20).toFixed(0)} MB`);
-  console.log(`\npage pool (web/src/evolution/pool.ts), one page, ${runs} run(s) interleaved, navigator.hardwareConcurrency = ${pool.cores}`);
+  console.log(`\npage pool (web/src/features/evolution/pool.ts), one page, ${runs} run(s) interleaved, navigator.hardwareConcurrency = ${pool.cores}`);
   console.log(`one iteration ${POP}x4x${STEPS}, W = 1:       ${fmt(pool.seconds[1])}`);
   console.log(`one iteration ${POP}x4x${STEPS}, W = 2:       ${fmt(pool.seconds[2])}`);
   console.log(`W = 1 / W = 2:                     ${ratio(pool.seconds[1], pool.seconds[2])}   (goal >= 1.3 on 2 cores)`);

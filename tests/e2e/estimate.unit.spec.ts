@@ -1,4 +1,4 @@
-// The run-time estimate (web/src/evolution/estimate.ts) on its own, in Node: the speed
+// The run-time estimate (web/src/features/evolution/estimate.ts) on its own, in Node: the speed
 // fitted from timed evaluations, a run's seconds with one or W workers, refinement by
 // real iterations and the preset sizes for a budget. Pure arithmetic: exact numbers.
 import { expect, test } from "@playwright/test";

@@ -1,4 +1,4 @@
-// The page's evaluation pool (web/src/evolution/pool.ts): a tiny evolution at W = 2 gives
+// The page's evaluation pool (web/src/features/evolution/pool.ts): a tiny evolution at W = 2 gives
 // the fitness and best genome of W = 1 bit for bit, and so does one whose second worker is
 // killed in the middle of a chunk (the chunk is run again on the notebook's worker).
 import type {} from "../../web/src/app";

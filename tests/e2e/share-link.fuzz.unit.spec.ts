@@ -1,4 +1,4 @@
-// Fuzzing the share-link codec (web/src/share/link.ts) with fast-check, in Node.
+// Fuzzing the share-link codec (web/src/features/share/link.ts) with fast-check, in Node.
 //
 //  * 10,000 generated valid payloads (every optimiser and mix of gene groups, genomes
 //    anywhere inside the gene bounds, engine parameters inside pysim's table, optimiser

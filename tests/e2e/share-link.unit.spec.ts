@@ -1,4 +1,4 @@
-// The share-link codec (web/src/share/link.ts) on its own, in Node: round trip, size,
+// The share-link codec (web/src/features/share/link.ts) on its own, in Node: round trip, size,
 // and every kind of bad link refused with a message naming the field. The layouts and
 // parameter table come from pysim (describe), as in the page.
 import { readFileSync } from "node:fs";
