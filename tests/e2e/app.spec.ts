@@ -97,7 +97,7 @@ test("a travelling wave swims the fish forward and the scene is drawn", async ()
 test("a Python error reaches the page with its text", async () => {
   const err = await page.evaluate(async () => {
     try {
-      await window.fishApp.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "wave" } }, steps: 0 } });
+      await window.fishApp.client.call("simulate", { source: { kind: "drive", drive: { kind: "wave" } }, steps: 0 });
       return null;
     } catch (e) {
       return { name: (e as Error).name, message: (e as Error).message };
@@ -114,12 +114,9 @@ test("a 3-iteration evolution delivers 3 progress records with non-decreasing be
     const records: { iteration: number; best: number }[] = [];
     const done = new Promise<void>((resolve) => c.onEvolution((e) => { if (e.state === "done") resolve(); }));
     c.onProgress(({ record }) => records.push({ iteration: record.iteration, best: record.best }));
-    const { runId, genomeLength } = await c.request({
-      type: "evolve.start", run: true,
-      config: { optimiser: "hybrid", groups: ["network"], population: 8, iterations: 3, seed: 1 },
-    });
+    const { runId, genomeLength } = await c.call("evolution_start", { optimiser: "hybrid", groups: ["network"], population: 8, iterations: 3, seed: 1 }, { run: true });
     await done;
-    const best = await c.request({ type: "evolve.best", runId });
+    const best = await c.call("evolution_best", { runId });
     return { records, genomeLength, bestGenes: best.genome.length, bestFitness: best.fitness };
   });
   expect(out.genomeLength).toBe(126);
@@ -137,18 +134,15 @@ test("pause holds a run, a step runs one iteration by hand, resume continues", a
     const seen: number[] = [];
     const off = c.onProgress(({ record }) => seen.push(record.iteration));
     const wait = (ms: number) => new Promise((r) => setTimeout(r, ms));
-    const { runId } = await c.request({
-      type: "evolve.start", run: true,
-      config: { optimiser: "hybrid", groups: ["network", "springs"], population: 4, iterations: 500, seed: 5 },
-    });
+    const { runId } = await c.call("evolution_start", { optimiser: "hybrid", groups: ["network", "springs"], population: 4, iterations: 500, seed: 5 }, { run: true });
     while (seen.length < 1) await wait(10);
-    const paused = await c.request({ type: "evolve.pause", runId });
+    const paused = await c.verb("pause", { runId });
     const atPause = seen.length;
     await wait(300);
     const whilePaused = seen.length;
-    const stepped = await c.request({ type: "evolve.step", runId });
+    const stepped = await c.call("evolution_step", { runId });
     const afterStep = seen.length;
-    const resumed = await c.request({ type: "evolve.resume", runId });
+    const resumed = await c.verb("resume", { runId });
     while (seen.length < afterStep + 2) await wait(10);
     await c.stopEvolution(runId, 5_000);
     off();
@@ -170,10 +164,7 @@ test("stop works between iterations and, when Python is busy, by restarting the 
     const c = window.fishApp.client;
     let count = 0;
     const off = c.onProgress(() => { count++; });
-    const { runId } = await c.request({
-      type: "evolve.start", run: true,
-      config: { optimiser: "pso", groups: ["network"], population: 4, iterations: 1000, seed: 3 },
-    });
+    const { runId } = await c.call("evolution_start", { optimiser: "pso", groups: ["network"], population: 4, iterations: 1000, seed: 3 }, { run: true });
     while (count < 2) await new Promise((r) => setTimeout(r, 20));
     const how = await c.stopEvolution(runId, 5_000);
     const atStop = count;
@@ -187,14 +178,11 @@ test("stop works between iterations and, when Python is busy, by restarting the 
   // Busy: one iteration far longer than the grace period; the worker is replaced.
   const hard = await page.evaluate(async () => {
     const c = window.fishApp.client;
-    const { runId } = await c.request({
-      type: "evolve.start", run: true,
-      config: { optimiser: "pso", groups: ["network"], population: 400, iterations: 5, seed: 4 },
-    });
+    const { runId } = await c.call("evolution_start", { optimiser: "pso", groups: ["network"], population: 400, iterations: 5, seed: 4 }, { run: true });
     await new Promise((r) => setTimeout(r, 300)); // Python is inside the first iteration
     const how = await c.stopEvolution(runId, 200);
     await c.ready;
-    const t = await c.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "wave" } }, steps: 10 } });
+    const t = await c.call("simulate", { source: { kind: "drive", drive: { kind: "wave" } }, steps: 10 });
     return { how, frames: t.frames };
   });
   expect(hard.how).toBe("restarted");

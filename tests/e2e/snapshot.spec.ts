@@ -13,16 +13,13 @@ test.use({ serviceWorkers: "allow" });
  * run (network and springs) and a swim of the default travelling wave. */
 const fingerprint = (page: Page) => page.evaluate(async () => {
   const c = window.fishApp.client;
-  const { runId } = await c.request({
-    type: "evolve.start", run: false,
-    config: { optimiser: "hybrid", groups: ["network", "springs"], population: 6, iterations: 3, seed: 11 },
-  });
+  const { runId } = await c.call("evolution_start", { optimiser: "hybrid", groups: ["network", "springs"], population: 6, iterations: 3, seed: 11 }, { run: false });
   const records = [];
   for (let i = 0; i < 2; i++) {
-    const r = await c.request({ type: "evolve.step", runId });
+    const r = await c.call("evolution_step", { runId });
     records.push([r.best, r.iterationBest, r.mean, ...r.genome, ...r.perGoal]);
   }
-  await c.request({ type: "evolve.stop", runId });
+  await c.call("evolution_stop", { runId });
   const t = await window.fishApp.swim();
   // as text, so -0 and NaN compare as the bits they are
   return [...records.flat(), ...Array.from(t.head)].map((x) => (Object.is(x, -0) ? "-0" : String(x)));

@@ -47,9 +47,9 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
     const s = (app.cells["evolution"] as EvoApi).session;
     const w = window as unknown as { inflight: Record<string, Promise<unknown>> };
     w.inflight = {
-      simulate: app.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "wave" } }, steps: 10 } })
+      simulate: app.client.call("simulate", { source: { kind: "drive", drive: { kind: "wave" } }, steps: 10 })
         .then((t) => ({ ok: true, frames: t.frames }), (e: Error) => ({ ok: false, name: e.name, message: e.message })),
-      best: app.client.request({ type: "evolve.best", runId: (s as unknown as { runId: string }).runId })
+      best: app.client.call("evolution_best", { runId: (s as unknown as { runId: string }).runId })
         .then(() => ({ ok: true }), (e: Error) => ({ ok: false, name: e.name, message: e.message })),
     };
     const it = s.iteration;
@@ -97,12 +97,12 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   // The same configuration, never interrupted, in the same (new) worker.
   const straight = await page.evaluate(async (config) => {
     const c = window.fishApp.client;
-    const { runId } = await c.request({ type: "evolve.start", config: config as never, run: true });
+    const { runId } = await c.call("evolution_start", config as never, { run: true });
     await new Promise<void>((resolve) => {
       const off = c.onEvolution((e) => { if (e.runId === runId && e.state === "done") { off(); resolve(); } });
     });
-    const file = await c.request({ type: "evolve.checkpoint", runId });
-    await c.request({ type: "evolve.stop", runId });
+    const file = await c.call("evolution_checkpoint", { runId });
+    await c.call("evolution_stop", { runId });
     return file;
   }, crashed.config);
 

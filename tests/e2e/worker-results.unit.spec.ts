@@ -1,12 +1,14 @@
 // The worker's boundary (web/src/worker/functions.ts) on its own, in Node: the table
-// matches pysim.api.FUNCTIONS, every function's real result (from CPython's pysim.api.call)
+// matches pysim.api.FUNCTIONS (names, transports, re-sendability, interruptibility, the
+// keys of arguments and results), every function's real result (from CPython's pysim.api.call)
 // passes its schema, and a malformed result is refused with an error naming the function
 // and the field.
 import { execFileSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import {
-  FUNCTIONS, ProtocolError, PysimFieldError, checkResult, tableMismatches, unwrapReply, type FunctionName,
+  FUNCTIONS, ProtocolError, PysimFieldError, checkResult, parseArgs, schemaKeys, tableMismatches, unwrapReply,
+  type FunctionName, type PysimTable,
 } from "../../web/src/worker/functions";
 import { FieldError, PythonError, problemText } from "../../web/src/client";
 
@@ -65,7 +67,7 @@ out["code_drive"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinsta
 out["code_bench"] = call("code_bench", {"code": "def fitness(trace):\n    return trace.builtin\n", "population": 1, "steps": 5})
 out["code_error"] = json.loads(api.call("code_check", json.dumps({"entry": "drive", "code": "def drive(t, obs)\n"})))
 out["refused"] = json.loads(api.call("evolution_check", json.dumps({**cfg, "population": 1})))
-out["FUNCTIONS"] = {name: transport for name, (_, transport) in api.FUNCTIONS.items()}
+out["table"] = json.loads(api.table_json())
 print(json.dumps(out))
 `;
 
@@ -97,10 +99,48 @@ const refusal = (name: FunctionName, value: unknown): string => {
   throw new Error(`${name}: a malformed result was accepted`);
 };
 
-test("the worker's table is pysim.api.FUNCTIONS: same names, same transports", () => {
-  expect(tableMismatches(real["FUNCTIONS"] as Record<string, string>)).toEqual([]);
-  expect(tableMismatches({ ...(real["FUNCTIONS"] as Record<string, string>), simulate: "json", extra: "json" }))
-    .toEqual(["simulate: transport arrays here, json in pysim", "extra: in pysim.api.FUNCTIONS, not in the worker's table"]);
+test("the worker's table is pysim.api.FUNCTIONS: same names, transports, flags and keys", () => {
+  const table = real["table"] as PysimTable;
+  expect(tableMismatches(table)).toEqual([]);
+  const { simulate, code_drive: drive, race_score: race, describe: _describe, ...rest } = structuredClone(table);
+  expect(simulate && drive && race).toBeTruthy();
+  const changed: PysimTable = {
+    ...rest,
+    simulate: { ...simulate!, transport: "json", resendable: false },
+    code_drive: { ...drive!, interruptible: false },
+    race_score: { ...race!, args: ["racers", "goals"] },
+    extra: { ...simulate!, args: [], result: [] },
+  };
+  expect(tableMismatches(changed)).toEqual([
+    "describe: in the worker's table, not in pysim.api.FUNCTIONS",
+    "simulate: transport arrays here, json in pysim",
+    "simulate: resendable true here, false in pysim",
+    "race_score: args keys [goal, racers] here, [goals, racers] in pysim",
+    "code_drive: interruptible true here, false in pysim",
+    "extra: in pysim.api.FUNCTIONS, not in the worker's table",
+  ]);
+  // pysim lists the keys of every argument that is an object (describe's is a dict by name)
+  const keyed = Object.entries(table).filter(([, row]) => row.args.length).map(([name]) => name);
+  expect(keyed.length).toBeGreaterThan(18);
+  expect(schemaKeys(FUNCTIONS.evaluate_genomes.args)).toEqual(["config", "genomes", "population", "runId"]);
+});
+
+test("the worker parses what the page sends: typed arrays become Wire, a wrong type names the field", () => {
+  const tell = parseArgs("evolution_tell", {
+    runId: "r", fitness: Float64Array.of(1.5, NaN), perGoal: Float64Array.of(-Infinity), flags: new Float64Array(0),
+  });
+  expect(tell).toEqual({ runId: "r", fitness: [1.5, "NaN"], perGoal: ["-Infinity"], flags: [] });
+  let err: unknown;
+  try {
+    parseArgs("race_score", { racers: [{ genome: [1, "2"], groups: ["network"] }] });
+  } catch (e) {
+    err = e;
+  }
+  expect(err).toBeInstanceOf(PysimFieldError);
+  expect((err as PysimFieldError).problem.field).toBe("racers.0.genome.1");
+  // ranges are pysim's to check: any number passes here, NaN too
+  expect(parseArgs("evolution_check", { optimiser: "pso", groups: ["network"], population: NaN, iterations: 1, seed: 1 }))
+    .toMatchObject({ optimiser: "pso" });
 });
 
 test("every function's real result passes its schema", () => {

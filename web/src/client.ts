@@ -3,10 +3,13 @@
 // starts a fresh one, and the worker's lifecycle: a worker that dies (an uncaught error,
 // a fatal Python error, a failed boot, or killed without a word, as by running out of
 // memory) is noticed, reported and replaced by a new one, booted in stages again.
+import * as v from "valibot";
 import type {
-  AskedPopulation, CodeProblem, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, PythonStart, RequestBody,
-  RequestType, ResultMap, WorkerMessage,
+  AskedPopulation, CodeProblem, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, PythonStart, WorkerMessage,
 } from "./protocol";
+import {
+  FUNCTIONS, VERBS, type Args, type FunctionName, type Result, type VerbArgs, type VerbName, type VerbResult,
+} from "./worker/functions";
 
 /** A Python (or worker) error, with the exception's text. */
 export class PythonError extends Error {
@@ -94,16 +97,16 @@ export interface WorkerDeath {
 export interface ProgressEvent { runId: string; record: ProgressRecord; checkpoint?: Json }
 
 interface Pending {
-  resolve: (v: never) => void;
+  /** the worker's answer, checked against the request's result schema */
+  settle: (value: unknown) => void;
   reject: (e: Error) => void;
 }
 
-type Listener<T> = (v: T) => void;
+/** A request without its id: a pysim.api call (`run`: evolution_start only, start the
+ * running loop at once) or one of the worker's verbs (worker/functions.ts). */
+type Body = { fn: FunctionName; args: unknown; run?: boolean } | { verb: VerbName; args: unknown };
 
-/** Requests that ask nothing of a worker's memory (no run id): safe to send again to
- * the next worker when theirs died, so scenes, gallery and forms just wait for it. */
-const RESENDABLE = new Set<RequestType>(["describe", "simulate", "evolve.check", "file.check", "genome.file", "genome.analyse",
-  "export.statistics", "export.trajectory", "race.score", "race.trajectory"]);
+type Listener<T> = (v: T) => void;
 
 /** A worker that fails to reach "ready" this many times in a row is not started again. */
 const MAX_BOOT_FAILURES = 2;
@@ -125,7 +128,7 @@ export class WorkerClient {
   private worker!: Worker;
   private nextId = 1;
   private pending = new Map<number, Pending>();
-  private readyState: Deferred | null = null;
+  private readyState: Deferred = deferred();
   /** which worker is current: messages and deaths of earlier ones are ignored */
   private generation = 0;
   private booted = false;
@@ -155,7 +158,7 @@ export class WorkerClient {
   /** Resolves when Python, numpy and pysim are loaded in the current worker (after a
    * death: in the new one); rejects if start-up failed for good. */
   get ready(): Promise<void> {
-    return this.readyState!.promise;
+    return this.readyState.promise;
   }
 
   onStage(f: Listener<StageEvent>): () => void { return add(this.stageListeners, f); }
@@ -172,23 +175,39 @@ export class WorkerClient {
   onEvaluate(f: Listener<{ runId: string; asked: AskedPopulation }>): () => void { return add(this.evaluateListeners, f); }
 
   /**
-   * Send a request; its promise settles with the worker's answer. If the worker dies
-   * first, the promise rejects with a WorkerDiedError, except for requests that need no
-   * state of the dead worker (RESENDABLE): those are sent once more to the new worker.
+   * Call pysim.api function `fn`; the promise settles with the worker's answer. If the
+   * worker dies first, the promise rejects with a WorkerDiedError, except for functions
+   * that need no state of the dead worker (`resendable` in worker/functions.ts): those
+   * are sent once more to the new worker, so scenes, gallery and forms just wait for it.
+   * `run` (evolution_start only): start the running loop at once.
    */
-  request<T extends RequestType>(body: RequestBody<T> & { type: T }): Promise<ResultMap[T]> {
-    return this.send<T>(body, RESENDABLE.has(body.type) ? 1 : 0);
+  call<N extends FunctionName>(fn: N, args: Args<N>, { run }: { run?: boolean } = {}): Promise<Result<N>> {
+    const row = FUNCTIONS[fn];
+    const body: Body = { fn, args, ...(run === undefined ? {} : { run }) };
+    return this.send(body, (value) => v.parse(row.result, value), row.resendable ? 1 : 0);
   }
 
-  private send<T extends RequestType>(body: RequestBody<T> & { type: T }, resends: number): Promise<ResultMap[T]> {
+  /** Ask the worker itself (pause, resume, pool, memory, interrupt); never re-sent. */
+  verb<N extends VerbName>(verb: N, args: VerbArgs<N>): Promise<VerbResult<N>> {
+    return this.send({ verb, args }, (value) => v.parse(VERBS[verb].result, value), 0);
+  }
+
+  private send<R>(body: Body, check: (value: unknown) => R, resends: number): Promise<R> {
     if (this.closed) return Promise.reject(this.closed);
     const id = this.nextId++;
-    return new Promise<ResultMap[T]>((resolve, reject) => {
+    return new Promise<R>((resolve, reject) => {
       const retry = (e: Error): void => {
-        if (e instanceof WorkerDiedError && resends > 0 && !this.closed) this.send(body, resends - 1).then(resolve, reject);
+        if (e instanceof WorkerDiedError && resends > 0 && !this.closed) this.send(body, check, resends - 1).then(resolve, reject);
         else reject(e);
       };
-      this.pending.set(id, { resolve, reject: retry });
+      const settle = (value: unknown): void => {
+        try {
+          resolve(check(value));
+        } catch (e) {
+          reject(e instanceof Error ? e : new Error(String(e)));
+        }
+      };
+      this.pending.set(id, { settle, reject: retry });
       this.worker.postMessage({ ...body, id });
     });
   }
@@ -198,7 +217,7 @@ export class WorkerClient {
    * and does not answer within `graceMs`, terminates the worker and starts a new one.
    */
   async stopEvolution(runId: string, graceMs = 500): Promise<"graceful" | "restarted"> {
-    const polite = this.request({ type: "evolve.stop", runId }).then(() => "graceful" as const);
+    const polite = this.call("evolution_stop", { runId }).then(() => "graceful" as const);
     const timeout = new Promise<"timeout">((r) => setTimeout(() => r("timeout"), graceMs));
     const outcome = await Promise.race([polite.catch(() => "timeout" as const), timeout]);
     if (outcome === "graceful") return outcome;
@@ -260,7 +279,7 @@ export class WorkerClient {
     const gen = ++this.generation;
     // A worker that died before it was ready leaves the same `ready` pending: callers
     // that wait for Python wait for the next worker.
-    if (!this.readyState || this.readyState.settled) this.readyState = deferred();
+    if (this.readyState.settled) this.readyState = deferred();
     const name = `fish-worker-${gen}-${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
     const worker = this.makeWorker(name);
     this.worker = worker;
@@ -270,7 +289,7 @@ export class WorkerClient {
     if (typeof SharedArrayBuffer !== "undefined" && globalThis.crossOriginIsolated) {
       const buffer = new SharedArrayBuffer(4);
       const view = new Int32Array(buffer);
-      this.send({ type: "code.interrupt", buffer }, 0).then(() => {
+      this.verb("interrupt", { buffer }).then(() => {
         if (gen === this.generation) this.interruptBuffer = view;
       }, () => {});
     }
@@ -317,7 +336,7 @@ export class WorkerClient {
     }
     this.closed = new WorkerDiedError(`Python could not start (${reason}); reload the page to try again`, true);
     this.generation++;
-    this.readyState!.reject(this.closed);
+    this.readyState.reject(this.closed);
     this.failPending(this.closed);
     for (const f of this.errorListeners) f(this.closed);
   }
@@ -346,14 +365,14 @@ export class WorkerClient {
           this.pythonStart = msg.start ?? null;
           this.booted = true;
           this.bootFailures = 0;
-          this.readyState!.resolve();
+          this.readyState.resolve();
         }
         return;
       }
       case "result": {
         const p = this.pending.get(msg.id);
         this.pending.delete(msg.id);
-        p?.resolve(msg.value as never);
+        p?.settle(msg.value);
         return;
       }
       case "error": {

@@ -41,7 +41,7 @@ large.addEventListener("click", () => { url.set("large", !url.get("large")); });
 url.onChange(showLarge);
 showLarge();
 
-const description = client.ready.then(() => client.request({ type: "describe" }));
+const description = client.ready.then(() => client.call("describe", {}));
 void description.then(() => performance.mark("described"), () => {});
 description.catch((e: unknown) => showError(errorBox, e));
 const params = description.then((d) => new ParamTable(d.params));

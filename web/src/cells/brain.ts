@@ -104,9 +104,7 @@ export const brainCell: Cell = {
       status.classList.remove("is-error");
       replayButton.disabled = true;
       try {
-        const t = await ctx.client.request({
-          type: "simulate", req: { source: { kind: "genome", genome: current.genome, groups: current.groups, goals: [Number(goal.value)] } },
-        });
+        const t = await ctx.client.call("simulate", { source: { kind: "genome", genome: current.genome, groups: current.groups, goals: [Number(goal.value)] } });
         last = t;
         view.setTrajectory(t);
         view.player.play();
@@ -124,16 +122,13 @@ export const brainCell: Cell = {
     async function quickEvolve(): Promise<void> {
       evolveButton.disabled = true;
       try {
-        const { runId } = await ctx.client.request({
-          type: "evolve.start", run: false,
-          config: { optimiser: "hybrid", groups: ["network"], population: QUICK.population, iterations: QUICK.iterations, seed },
-        });
+        const { runId } = await ctx.client.call("evolution_start", { optimiser: "hybrid", groups: ["network"], population: QUICK.population, iterations: QUICK.iterations, seed }, { run: false });
         for (let i = 0; i < QUICK.iterations; i++) {
-          const r = await ctx.client.request({ type: "evolve.step", runId });
+          const r = await ctx.client.call("evolution_step", { runId });
           status.textContent = `evolving: iteration ${r.iteration} of ${QUICK.iterations}, best fitness ${fmt(r.best)}`;
         }
-        const best = await ctx.client.request({ type: "evolve.best", runId });
-        await ctx.client.request({ type: "evolve.stop", runId });
+        const best = await ctx.client.call("evolution_best", { runId });
+        await ctx.client.call("evolution_stop", { runId });
         useGenome({ ...best, label: `the best of a quick evolution (${QUICK.iterations} iterations, population ${QUICK.population}, seed ${seed})` });
         await replay();
       } finally {

@@ -173,9 +173,9 @@ export const codeCell: Cell = {
       shareable(which, code);
       try {
         // compile first (nothing runs): a syntax error comes back at once, with its line
-        await ctx.client.request({ type: "code.check", req: { entry: which, code } });
-        if (which === "drive") showDrive(await ctx.client.request({ type: "code.drive", req: { code } }));
-        else showFitness(await ctx.client.request({ type: "code.bench", req: { code, population: BENCH_POPULATION } }), code);
+        await ctx.client.call("code_check", { entry: which, code });
+        if (which === "drive") showDrive(await ctx.client.call("code_drive", { code }));
+        else showFitness(await ctx.client.call("code_bench", { code, population: BENCH_POPULATION }), code);
         widget.dataset["state"] = "done";
       } catch (e) {
         result.textContent = "";

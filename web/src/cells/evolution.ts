@@ -81,7 +81,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   storageProblem().then((problem) => {
     if (problem) { session.writer.disable(problem); storage.off(problem); }
   }, () => {});
-  const form = new ConfigForm(d, (config) => ctx.client.request({ type: "evolve.check", config }));
+  const form = new ConfigForm(d, (config) => ctx.client.call("evolution_check", config));
   await form.init();
   const pool = pagePool(ctx.client);
   const workers = new PoolControl(pool);

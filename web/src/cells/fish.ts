@@ -115,7 +115,7 @@ export const fishCell: Cell = {
     const bend = async (z: [number, number, number], label: string): Promise<Trajectory> => {
       status.classList.remove("is-error");
       status.textContent = `bending: z = (${z.join(", ")}) on the three spring pairs…`;
-      const t = await ctx.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 } });
+      const t = await ctx.client.call("simulate", { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 });
       last = t;
       view.setTrajectory(t);
       view.player.play();

@@ -130,16 +130,16 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     const goal = Number(goalSel.value);
     delete widget.dataset["order"];
     finish.textContent = "Re-simulating the racers…";
-    let s = await ctx.client.request({ type: "race.score", race: { racers: entries.map((e) => e.racer), goal } });
+    let s = await ctx.client.call("race_score", { racers: entries.map((e) => e.racer), goal });
     if (s.problems.length) {
       const bad = new Set(s.problems.map((p) => p.index));
       say(`Left out: ${s.problems.map((p) => `${entries[p.index]!.label}: ${p.message}`).join("; ")}`);
       entries = entries.filter((_, i) => !bad.has(i));
       showLineup();
       if (!entries.length) { finish.textContent = ""; return; }
-      s = await ctx.client.request({ type: "race.score", race: { racers: entries.map((e) => e.racer), goal } });
+      s = await ctx.client.call("race_score", { racers: entries.map((e) => e.racer), goal });
     }
-    const t = await ctx.client.request({ type: "race.trajectory", race: { racers: entries.map((e) => e.racer), goal } });
+    const t = await ctx.client.call("race_trajectory", { racers: entries.map((e) => e.racer), goal });
     score = s;
     trajectory = t;
     const lanes: Lane[] = s.racers.map((r) => {
@@ -223,7 +223,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     const busy = el("p", "race-finish");
     busy.textContent = `Re-simulating ${ok.length} link${ok.length > 1 ? "s" : ""} towards the 4 goals…`;
     ranking.prepend(busy);
-    const s = await ctx.client.request({ type: "race.score", race: { racers: ok.map((e) => e.racer), goal: Number(goalSel.value) } });
+    const s = await ctx.client.call("race_score", { racers: ok.map((e) => e.racer), goal: Number(goalSel.value) });
     // pysim refused some (a range only it checks): they join the bad lines
     classBad = [...bad, ...s.problems.map((p) => ({ line: ok[p.index]!.line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);
     classScore = s;

@@ -129,11 +129,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
       if (g.label.startsWith("evolution")) lastEvolution = performance.now();
       try {
         const params = g.params ?? {};
-        const t = item.simulate ? await item.simulate() : await ctx.client.request({
-          type: "simulate",
-          req: { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params },
-        });
-        const a = await ctx.client.request({ type: "genome.analyse", genome: g.genome, groups: g.groups, params, fitness: g.fitness });
+        const t = item.simulate ? await item.simulate() : await ctx.client.call("simulate", { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params });
+        const a = await ctx.client.call("genome_analyse", { genome: g.genome, groups: g.groups, params, fitness: g.fitness });
         if (next) continue; // a newer genome came meanwhile
         trajectory = t;
         analysis = a;
@@ -168,7 +165,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   csvButton.addEventListener("click", () => {
     const g = shown;
     if (!g) return;
-    ctx.client.request({ type: "export.trajectory", genome: g.genome, groups: g.groups, params: g.params ?? {}, source: g.label })
+    ctx.client.call("export_trajectory", { genome: g.genome, groups: g.groups, params: g.params ?? {}, source: g.label })
       .then((out) => {
         downloadText(out.filename, out.text, "text/csv");
         status.classList.remove("is-error");

@@ -82,7 +82,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
   const verify = async (g: SharedGenome): Promise<void> => {
     check.className = "share-check";
     check.textContent = "Re-simulating the genome…";
-    const a = await ctx.client.request({ type: "genome.analyse", genome: g.genome, groups: g.groups, params: g.params ?? {}, fitness: g.fitness });
+    const a = await ctx.client.call("genome_analyse", { genome: g.genome, groups: g.groups, params: g.params ?? {}, fitness: g.fitness });
     const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
     const diff = a.fitnessRelDiff === null ? "" : ` (relative difference ${a.fitnessRelDiff.toExponential(1)})`;
     const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? "matches" : "does NOT match"}${diff}`;
@@ -90,16 +90,14 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     check.dataset["match"] = String(a.fitnessMatches);
     check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;
   };
-  const sim = (g: SharedGenome): Promise<Trajectory> => ctx.client.request({
-    type: "simulate", req: { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params: g.params ?? {} },
-  });
+  const sim = (g: SharedGenome): Promise<Trajectory> => ctx.client.call("simulate", { source: { kind: "genome", genome: g.genome, groups: g.groups, goals: [0, 1, 2, 3] }, params: g.params ?? {} });
 
   // ---------------------------------------------------------------- opening a link
   const linkText = ctx.url.get("run");
   if (linkText) {
     try {
       const run = decodeLink(linkText, d);
-      await ctx.client.request({ type: "evolve.check", config: run.config }); // pysim's ranges
+      await ctx.client.call("evolution_check", run.config); // pysim's ranges
       ctx.events.emit("load", { kind: "link", run });
       if (run.best) {
         const g: SharedGenome = {
@@ -149,8 +147,8 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     void (async () => {
       const g = ctx.events.last("genome");
       if (!g) { fail("No genome yet: pick one in the gallery or run an evolution."); return; }
-      const file = await ctx.client.request({
-        type: "genome.file", genome: g.genome, groups: g.groups, params: g.params ?? {},
+      const file = await ctx.client.call("genome_file", {
+        genome: g.genome, groups: g.groups, params: g.params ?? {},
         fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null,
         ...(g.fitnessCode === undefined ? {} : { fitnessCode: g.fitnessCode }), // marked custom_fitness
       });
@@ -165,7 +163,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<{ api: u
     if (!f) return;
     void (async () => {
       const json = await readJsonFile(f);
-      const s = await ctx.client.request({ type: "file.check", file: json });
+      const s = await ctx.client.call("file_check", { file: json });
       ok();
       if (s.kind === "run") {
         ctx.events.emit("load", { kind: "runFile", file: json, summary: s, label: `run file ${f.name}` });

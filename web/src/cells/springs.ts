@@ -100,10 +100,7 @@ export const springsCell: Cell = {
       swimButton.disabled = true;
       status.classList.remove("is-error");
       try {
-        const t = await ctx.client.request({
-          type: "simulate",
-          req: { source: { kind: "drive", drive }, params: { k: k.value, b: b.value }, ...(mode.kind === "hand" ? { steps: 90 } : {}) },
-        });
+        const t = await ctx.client.call("simulate", { source: { kind: "drive", drive }, params: { k: k.value, b: b.value }, ...(mode.kind === "hand" ? { steps: 90 } : {}) });
         last = t;
         view.setTrajectory(t);
         view.player.speed = Number(speed.value);

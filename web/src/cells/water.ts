@@ -86,7 +86,7 @@ export const waterCell: Cell = {
 
     const wave = { kind: "wave" } as const;
     const simulate = (p: Record<string, number>): Promise<Trajectory> =>
-      ctx.client.request({ type: "simulate", req: { source: { kind: "drive", drive: wave }, params: p } });
+      ctx.client.call("simulate", { source: { kind: "drive", drive: wave }, params: p });
     const show = (i: number, t: Trajectory): void => {
       const time = times(t);
       const x0 = t.head[0]!;

@@ -152,7 +152,7 @@ export class RunComparison {
     this.input.value = "";
     if (!f) return;
     try {
-      const out = await this.client.request({ type: "file.check", file: await readJsonFile(f) });
+      const out = await this.client.call("file_check", { file: await readJsonFile(f) });
       if (out.kind !== "run") throw new Error(`${f.name} is a genome file: it has no fitness history; choose a run file (pysim-run)`);
       this.add(this.describe(out.config, out.history, runningMax(out.history.best), `the file ${f.name}`));
       this.say(`${f.name} overlaid: ${label(out.config)}, ${out.iteration} iterations.`);
@@ -168,9 +168,7 @@ export class RunComparison {
       if (!file || !s.config) throw new Error("no run yet: run an evolution first");
       const done = (file as { iteration?: number }).iteration ?? 0;
       const perGoal = Array.from({ length: done }, (_, i) => this.perGoal[i] ?? null);
-      const out = await this.client.request({
-        type: "export.statistics", file, bestPerGoal: perGoal, source: `the page's evolution run (${label(s.config)})`,
-      });
+      const out = await this.client.call("export_statistics", { file, bestPerGoal: perGoal, source: `the page's evolution run (${label(s.config)})` });
       downloadText(out.filename, out.text, "text/csv");
       this.say(`Statistics CSV downloaded: ${out.rows} iterations, columns ${out.columns.join(", ")} (docs/csv.md).`);
     } catch (e) {

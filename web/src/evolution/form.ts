@@ -5,9 +5,10 @@
 // the previous value stays. Defaults and paper|choice marks come from describe.
 import { experimentOf, layoutFor } from "../genome/layout";
 import { FieldError, problemText } from "../client";
-import type { Description, EvolutionConfig, Json, ResultMap } from "../protocol";
+import type { Description, EvolutionConfig, Json } from "../protocol";
+import type { Result } from "../worker/functions";
 
-type Checked = ResultMap["evolve.check"];
+type Checked = Result<"evolution_check">;
 export type Check = (c: EvolutionConfig) => Promise<Checked>;
 
 /** Display names of the optimiser parameters (pysim's names are the keys). */

@@ -151,16 +151,16 @@ export class EvaluationPool {
 
   /** One iteration by hand: ask the primary, evaluate on up to `limit` workers, tell. */
   async step(runId: string, limit = MAX_WORKERS): Promise<ProgressRecord> {
-    const asked = await this.primary.request({ type: "evolve.ask", runId });
+    const asked = await this.primary.call("evolution_ask", { runId });
     const evaluation = await this.evaluate(runId, asked, limit);
-    return this.primary.request({ type: "evolve.tell", runId, evaluation });
+    return this.primary.call("evolution_tell", { runId, ...evaluation });
   }
 
   /** Each worker's Wasm heap, bytes, the primary first (null: no answer). */
   memory(): Promise<(number | null)[]> {
     return Promise.all(this.members.filter((m) => !m.gone).map((m) =>
       m.state === "failed" ? Promise.resolve(null)
-        : m.client.request({ type: "memory" }).then((r) => r.wasmHeapBytes, () => null)));
+        : m.client.verb("memory", null).then((r) => r.wasmHeapBytes, () => null)));
   }
 
   /** Tests only: kill an extra worker (1 = the first extra) the way a crash would. */
@@ -182,7 +182,7 @@ export class EvaluationPool {
       void this.primary.stopEvolution(runId).catch(() => {});
       return;
     }
-    await this.primary.request({ type: "evolve.tell", runId, evaluation }).catch(() => {}); // stopped meanwhile
+    await this.primary.call("evolution_tell", { runId, ...evaluation }).catch(() => {}); // stopped meanwhile
   }
 
   private async chunk(
@@ -196,7 +196,7 @@ export class EvaluationPool {
       if (on.state === "ready") on.state = "busy";
       this.changed();
       try {
-        const out = await on.client.request({ type: "evolve.evaluate", ref, genomes, population });
+        const out = await on.client.call("evaluate_genomes", { ...ref, genomes, population });
         on.done++;
         return out;
       } catch (e) {
@@ -279,7 +279,7 @@ export class EvaluationPool {
     const size = this.usable().length;
     if (size !== this.toldSize) {
       this.toldSize = size;
-      this.primary.ready.then(() => this.primary.request({ type: "evolve.pool", size })).catch(() => {});
+      this.primary.ready.then(() => this.primary.verb("pool", { size })).catch(() => {});
     }
     const s = this.status;
     for (const f of this.listeners) f(s);
@@ -307,10 +307,4 @@ export function pagePool(primary: WorkerClient): EvaluationPool {
   let p = pools.get(primary);
   if (!p) { p = new EvaluationPool(primary); pools.set(primary, p); }
   return p;
-}
-
-/** For other features (the run's time estimate): the page's current pool status, or null
- * before the pool exists. */
-export function poolStatus(primary: WorkerClient): PoolStatus | null {
-  return pools.get(primary)?.status ?? null;
 }

@@ -37,10 +37,7 @@ export class ReplayScene {
       const { best, config } = this.next;
       this.next = null;
       try {
-        const t = await this.client.request({
-          type: "simulate",
-          req: { source: { kind: "genome", genome: best.genome, groups: config.groups, goals: [0, 1, 2, 3] }, params: config.params ?? {} },
-        });
+        const t = await this.client.call("simulate", { source: { kind: "genome", genome: best.genome, groups: config.groups, goals: [0, 1, 2, 3] }, params: config.params ?? {} });
         if (this.next) continue; // a newer best arrived meanwhile
         this.trajectory = t;
         this.view.setTrajectory(t);

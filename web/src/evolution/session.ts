@@ -64,23 +64,23 @@ export class EvolutionSession {
     this.config = config;
     this.lastCheckpoint = null;
     this.writer.restart();
-    const out = await this.client.request({ type: "evolve.start", config, run });
+    const out = await this.client.call("evolution_start", config, { run });
     this.runId = out.runId;
     this.setState(run ? "running" : "paused");
   }
 
   async pause(): Promise<void> {
-    if (this.runId && this.state === "running") await this.client.request({ type: "evolve.pause", runId: this.runId });
+    if (this.runId && this.state === "running") await this.client.verb("pause", { runId: this.runId });
   }
 
   async resume(): Promise<void> {
-    if (this.runId && this.state === "paused") await this.client.request({ type: "evolve.resume", runId: this.runId });
+    if (this.runId && this.state === "paused") await this.client.verb("resume", { runId: this.runId });
   }
 
   /** One iteration by hand (the run must be paused). */
   async step(): Promise<ProgressRecord | null> {
     if (!this.runId || this.state !== "paused") return null;
-    return this.client.request({ type: "evolve.step", runId: this.runId });
+    return this.client.call("evolution_step", { runId: this.runId });
   }
 
   /** End the run; its history, best and checkpoint stay (export, share, resume later). */
@@ -105,7 +105,7 @@ export class EvolutionSession {
    * validates it first; if it is refused, nothing here changes and the error is thrown.
    */
   async restore(file: Json): Promise<RunSummary> {
-    const out = await this.client.request({ type: "evolve.restore", file });
+    const out = await this.client.call("evolution_restore", { file });
     await this.stopWorkerRun();
     this.clearResults();
     this.config = out.config;
@@ -117,7 +117,7 @@ export class EvolutionSession {
     this.writer.restart();
     const done = out.iteration >= out.config.iterations;
     if (done) {
-      await this.client.request({ type: "evolve.stop", runId: out.runId }).catch(() => {});
+      await this.client.call("evolution_stop", { runId: out.runId }).catch(() => {});
       this.runId = null;
     }
     this.setState(done ? "done" : "paused");
@@ -128,7 +128,7 @@ export class EvolutionSession {
   /** The run as a pysim-run file (export). */
   async runFile(): Promise<Json> {
     if (!this.runId) throw new Error("no run in the worker: start one, or resume the saved one");
-    return this.client.request({ type: "evolve.checkpoint", runId: this.runId });
+    return this.client.call("evolution_checkpoint", { runId: this.runId });
   }
 
   // ---------------------------------------------------------------- internals
@@ -179,7 +179,7 @@ export class EvolutionSession {
     if (!runId || !this.config) return;
     let file: Json;
     try {
-      file = given ?? await this.client.request({ type: "evolve.checkpoint", runId });
+      file = given ?? await this.client.call("evolution_checkpoint", { runId });
     } catch {
       return; // the run ended meanwhile (stopped, or its worker died): nothing to keep
     }

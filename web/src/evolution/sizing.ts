@@ -64,7 +64,7 @@ export class RunSizing {
   async calibrate(client: WorkerClient): Promise<void> {
     const samples = [];
     for (const c of CALIBRATION) {
-      const r = await client.request({ type: "bench.iteration", population: c.population, steps: c.steps, repeats: REPEATS });
+      const r = await client.call("bench_iteration", { population: c.population, steps: c.steps, repeats: REPEATS });
       samples.push({ batch: r.fishSteps / c.steps, steps: c.steps, seconds: Math.min(...r.seconds) });
     }
     this.calibrated = fitSpeed(samples);

@@ -88,7 +88,7 @@ export function classLines(text: string, d: Description): { entries: (Entry & { 
 
 /** Read and check an imported file through the worker (pysim.api.file_check). */
 export async function checkedFile(client: WorkerClient, json: Promise<Json>, name: string): Promise<Entry> {
-  const s = await client.request({ type: "file.check", file: await json });
+  const s = await client.call("file_check", { file: await json });
   return fromFile(s, name);
 }
 

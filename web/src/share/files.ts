@@ -38,7 +38,7 @@ export async function savedRunFile(): Promise<Json | null> {
 export async function exportRunFile(
   client: WorkerClient, run: RunSnapshot | undefined, fallback: () => Promise<Json | null> = savedRunFile,
 ): Promise<void> {
-  const file = run?.runId ? await client.request({ type: "evolve.checkpoint", runId: run.runId }) : await fallback();
+  const file = run?.runId ? await client.call("evolution_checkpoint", { runId: run.runId }) : await fallback();
   if (!file) throw new Error("No run to export yet: run an evolution (cell 5) first.");
   const it = (file as { iteration?: number }).iteration ?? 0;
   download(`fish-run-seed${run?.config.seed ?? 0}-it${it}.json`, file);

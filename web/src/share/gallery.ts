@@ -61,7 +61,7 @@ async function fetchGallery(client: WorkerClient): Promise<GalleryLoad> {
       const r = await fetch(base() + it.file);
       if (!r.ok) throw new Error(`HTTP ${r.status}`);
       const json = (await r.json()) as Json;
-      const s = await client.request({ type: "file.check", file: json });
+      const s = await client.call("file_check", { file: json });
       if (s.kind !== "genome") throw new Error("expected a pysim-genome file");
       // the gallery is the paper's: a genome evolved with a student's fitness never enters it
       if (s.fitnessCode !== undefined) throw new Error("custom_fitness: allowed only genomes evolved with the paper's fitness (SPEC §9)");
@@ -69,9 +69,7 @@ async function fetchGallery(client: WorkerClient): Promise<GalleryLoad> {
       const entry: GalleryEntry = {
         file: it.file, title: typeof it.title === "string" ? it.title : it.file,
         experiment: s.experiment, genome: s, trajectory: null,
-        simulate: () => (pending ??= client.request({
-          type: "simulate", req: { source: { kind: "genome", genome: s.genome, groups: s.groups, goals: [0, 1, 2, 3] }, params: s.params },
-        }).then((t) => (entry.trajectory = t), (e: unknown) => { pending = null; throw e; })),
+        simulate: () => (pending ??= client.call("simulate", { source: { kind: "genome", genome: s.genome, groups: s.groups, goals: [0, 1, 2, 3] }, params: s.params }).then((t) => (entry.trajectory = t), (e: unknown) => { pending = null; throw e; })),
       };
       entries.push(entry);
     } catch (e) {

@@ -3,7 +3,7 @@
 import type { PyodideInterface } from "pyodide";
 import type { PyProxy } from "pyodide/ffi";
 import type { LoadStage, PythonStart } from "../protocol";
-import { tableMismatches } from "./functions";
+import { pysimTableMismatches } from "./functions";
 import { dropSnapshot, readSnapshot, reseedRandom, snapshotKey, snapshotProblem } from "./snapshot";
 
 export type Report = (stage: LoadStage, progress: number, text: string) => void;
@@ -19,8 +19,8 @@ export interface PysimApi {
   call(name: string, arg: string): string;
   /** the same for the "arrays" transport: a dict holding numpy arrays */
   call_arrays(name: string, arg: string): PyProxy;
-  /** name -> (function, transport) */
-  FUNCTIONS: PyProxy;
+  /** pysim.api.FUNCTIONS as JSON text: name -> transport, resendable, interruptible, keys */
+  table_json(): string;
 }
 
 export interface Python {
@@ -105,24 +105,11 @@ export async function boot(report: Report, { useSnapshot = true } = {}): Promise
   sys.path.insert(0, PYSIM_DIR);
   sys.destroy();
   const api = py.pyimport("pysim.api") as PyProxy & PysimApi;
-  checkTable(api.FUNCTIONS);
+  const problems = pysimTableMismatches(api.table_json());
+  if (problems.length) throw new Error(`pysim.api.FUNCTIONS and the worker's table differ: ${problems.join("; ")}`);
   const pysim = py.pyimport("pysim") as PyProxy & { __version__?: string };
-  const version = String(pysim.__version__ ?? "unknown");
+  const version = pysim.__version__ ?? "unknown";
   pysim.destroy();
   report("engine", 1, "engine ready");
   return { py, api, version, start };
-}
-
-/** Start-up fails, listing the differences, if pysim.api.FUNCTIONS and ./functions.ts disagree. */
-function checkTable(table: PyProxy): void {
-  type Entry = PyProxy & { get(i: number): unknown }; // (function, transport)
-  const dict = table as unknown as Iterable<string> & { get(name: string): Entry };
-  const python: Record<string, string> = {};
-  for (const name of dict) {
-    const entry = dict.get(name);
-    python[name] = String(entry.get(1));
-    entry.destroy();
-  }
-  const problems = tableMismatches(python);
-  if (problems.length) throw new Error(`pysim.api.FUNCTIONS and the worker's table differ: ${problems.join("; ")}`);
 }

@@ -4,7 +4,7 @@
 // is checked against its schema before it is used. No Python source here.
 import type { CodeProblem, FieldProblem } from "../protocol";
 import type { Python } from "./boot";
-import { FUNCTIONS, PysimFieldError, unwrapReply, type Args, type FunctionName, type Result } from "./functions";
+import { FUNCTIONS, PysimFieldError, unwrapReply, type FunctionName, type PysimArgs, type Result } from "./functions";
 
 export interface ErrorInfo {
   message: string;
@@ -16,7 +16,7 @@ export interface ErrorInfo {
 }
 
 /** Call pysim.api function `name` with `arg`; its checked result, or a thrown error. */
-export function callPysim<N extends FunctionName>(python: Python, name: N, arg: Args[N]): Result<N> {
+export function callPysim<N extends FunctionName>(python: Python, name: N, arg: PysimArgs<N>): Result<N> {
   const text = JSON.stringify(arg);
   if (FUNCTIONS[name].transport === "json") return unwrapReply(name, JSON.parse(python.api.call(name, text)));
   const out = python.api.call_arrays(name, text);

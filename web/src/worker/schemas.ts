@@ -1,15 +1,13 @@
-// The protocol's result types (../protocol.ts) as valibot schemas: every value pysim.api
-// returns is checked against one of these before it reaches the page, so a mismatch
-// between engine and page fails in the worker, naming the function and the field,
-// instead of drawing nonsense. Objects are strict: a key pysim adds must be added here
-// (and to protocol.ts) first. The `Same` checks at the end make the compiler refuse a
-// schema that drifts from its protocol type, in either direction.
+// The protocol's values as valibot schemas, the one source of their TypeScript types
+// (../protocol.ts infers each with v.InferOutput): every value pysim.api returns is
+// checked against one of these before it reaches the page, so a mismatch between engine
+// and page fails in the worker, naming the function and the field, instead of drawing
+// nonsense. Objects are strict: a key pysim adds must be added here first. The
+// arguments' schemas (end of file) type what the page sends; pysim checks their values.
 import * as v from "valibot";
-import type {
-  BestGenome, BodyGeometry, CsvExport, Description, EvolutionConfig, FileSummary, Gene, GenomeAnalysis, GenomeFile,
-  GenomeLayout, Json, ModelDescription, ModelTable, OptimiserTable, ParamSpec, ProgressRecord, RaceScore, ResultMap,
-  RunFile, RunHistory, Trajectory, CodeBench, CodeCheck, CodeDrive,
-} from "../protocol";
+
+/** JSON-able values as pysim returns them (after pyodide's toJs with plain objects). */
+export type Json = null | boolean | number | string | Json[] | { [key: string]: Json };
 
 // ---------------------------------------------------------------- building blocks
 
@@ -23,16 +21,16 @@ const nums = v.array(num);
 const names = v.array(v.string());
 const source = v.picklist(["paper", "choice"]);
 const pair = v.tuple([num, num]);
-const overrides = v.record(v.string(), v.union([v.number(), v.string(), v.boolean()]));
+export const overrides = v.record(v.string(), v.union([v.number(), v.string(), v.boolean()]));
 
 // ---------------------------------------------------------------- describe
 
-const paramSpec = v.strictObject({
+export const paramSpec = v.strictObject({
   name: v.string(), default: num, unit: v.string(), lo: num, hi: num, source, doc: v.string(),
   integer: v.boolean(), group: v.string(),
 });
 
-const gene = v.strictObject({
+export const gene = v.strictObject({
   name: v.string(), kind: v.string(), group: v.string(), lo: num, hi: num, startLo: num, startHi: num,
   unit: v.string(),
 });
@@ -46,9 +44,9 @@ export const genomeLayout = v.pipe(
 );
 const layouts = v.record(v.string(), genomeLayout);
 
-const bodyGeometry = v.strictObject({ length: num, height: pair, width: pair, comFromFront: num, mass: num });
+export const bodyGeometry = v.strictObject({ length: num, height: pair, width: pair, comFromFront: num, mass: num });
 
-const modelTable = v.objectWithRest({
+export const modelTable = v.objectWithRest({
   bodies: v.array(v.objectWithRest({
     name: v.string(), length: num, heightFront: num, heightBack: num, widthFront: num, widthBack: num,
     mass: num, volume: num,
@@ -59,7 +57,7 @@ const modelTable = v.objectWithRest({
   springs: v.objectWithRest({ frontBody: v.array(count), backBody: v.array(count) }, json),
 }, json);
 
-const modelDescription = v.pipe(
+export const modelDescription = v.pipe(
   v.strictObject({
     bodies: v.pipe(v.array(bodyGeometry), v.minLength(1)),
     nSprings: count, jointLimitDeg: num, goals: v.array(pair), goalRadius: num,
@@ -69,9 +67,13 @@ const modelDescription = v.pipe(
   v.check((m) => m.restSpringEnds.length === m.nSprings * 4, "restSpringEnds: expected 4 numbers per spring"),
 );
 
-const optimiserTable = v.strictObject({
+export const optimiserTable = v.strictObject({
   defaults: v.record(v.string(), jsonObject),
   sources: v.record(v.string(), source),
+});
+
+export const solverPreset = v.strictObject({
+  name: v.string(), params: v.record(v.string(), num), source, doc: v.string(),
 });
 
 export const description = v.strictObject({
@@ -83,9 +85,7 @@ export const description = v.strictObject({
   genomeLayouts: layouts,
   genomeLayoutsByGroups: layouts,
   optimisers: optimiserTable,
-  solvers: v.array(v.strictObject({
-    name: v.string(), params: v.record(v.string(), num), source, doc: v.string(),
-  })),
+  solvers: v.array(solverPreset),
   code: v.strictObject({
     maxChars: count, maxLinkChars: count, maxOutputChars: count,
     entries: v.record(v.string(), v.strictObject({
@@ -110,10 +110,24 @@ function expectedLengths(t: { frames: number; fish: number; bodies: number; spri
   };
 }
 
+/** Frames 0..steps (steps + 1 states) of F fish. Flat row-major arrays:
+ * pose[f][i][b][0..2] = body b's centre of mass x, y (m) and heading θ (rad). */
 const trajectoryEntries = {
   dt: num, frames: count, fish: count, bodies: count, springs: count,
-  pose: f64, depth: f64, head: f64, tail: f64, springEnds: f32, springForce: f32, goals: f64, fitness: f64,
-  springLength: f32, jointAngle: f32, z: f32, obs: f32, hidden: f32, output: f32,
+  pose: f64, // frames × fish × bodies × 3
+  depth: f64, // frames × fish (m, + down)
+  head: f64, // frames × fish × 2 (head tip)
+  tail: f64, // frames × fish × 2 (tail tip)
+  springEnds: f32, // frames × fish × springs × 4 (x0, y0, x1, y1)
+  springForce: f32, // frames × fish × springs (N, > 0 pulls)
+  goals: f64, // fish × 2: the goal each fish swims to, [x, y], or empty for a drive
+  fitness: f64, // fish (NaN when the source has no goal)
+  springLength: f32, // frames × fish × springs (m)
+  jointAngle: f32, // frames × fish × (bodies − 1) (rad, φ_j = θ_j − θ_{j+1})
+  z: f32, // frames × fish × 3: the controller value acting into each frame (frame 0: 0), per spring pair
+  obs: f32, // frames × fish × 10: the network's inputs (SPEC §6: cos θ1, sin θ1, cos θ2, sin θ2, 6 springs)
+  hidden: f32, // frames × fish × 8: a genome's hidden activations; empty for a drive
+  output: f32, // frames × fish × 3: a genome's output activations; empty for a drive
 };
 
 type Sizes = { frames: number; fish: number; bodies: number; springs: number };
@@ -136,22 +150,24 @@ export const trajectory = v.pipe(v.strictObject(trajectoryEntries), lengthsMatch
 
 // ---------------------------------------------------------------- the Python cell
 
-const codeOutput = { stdout: v.string(), stderr: v.string(), notes: names, vectorised: v.boolean() };
+const codeOutputEntries = { stdout: v.string(), stderr: v.string(), notes: names, vectorised: v.boolean() };
+export const codeOutput = v.strictObject(codeOutputEntries);
+export const codeEntry = v.picklist(["drive", "fitness"]);
 const codeSeconds = v.strictObject({ simulate: num, trace: num, fitness: num });
 
 export const codeCheck = v.strictObject({
-  entry: v.picklist(["drive", "fitness"]), chars: count, lines: count, line: count, linkable: v.boolean(),
+  entry: codeEntry, chars: count, lines: count, line: count, linkable: v.boolean(),
   maxChars: count, maxLinkChars: count,
 });
-export const codeDrive = v.pipe(v.strictObject({ ...trajectoryEntries, ...codeOutput }), lengthsMatch());
+export const codeDrive = v.pipe(v.strictObject({ ...trajectoryEntries, ...codeOutputEntries }), lengthsMatch());
 export const codeBench = v.strictObject({
   population: count, builtinSeconds: num, customSeconds: num, slowdown: num, vectorised: v.boolean(), parts: codeSeconds,
 });
-const fitnessOutput = v.strictObject({ ...codeOutput, seconds: codeSeconds });
+export const fitnessOutput = v.strictObject({ ...codeOutputEntries, seconds: codeSeconds });
 
 // ---------------------------------------------------------------- evolution
 
-const evolutionConfig = v.strictObject({
+export const evolutionConfig = v.strictObject({
   optimiser: v.string(), groups: names, population: count, iterations: count, seed: count,
   params: v.exactOptional(overrides), optimiserParams: v.exactOptional(jsonObject),
   fitnessCode: v.exactOptional(v.string()),
@@ -163,11 +179,11 @@ export const progressRecord = v.strictObject({
   codeOutput: v.exactOptional(fitnessOutput), raw: json,
 });
 
-const runHistory = v.strictObject({
+export const runHistory = v.strictObject({
   iteration: v.array(count), phase: names, best: nums, mean: nums, seconds: nums,
 });
 
-const bestGenome = v.strictObject({ genome: nums, fitness: num, perGoal: nums });
+export const bestGenome = v.strictObject({ genome: nums, fitness: num, perGoal: nums });
 const experiment = v.nullable(int);
 
 const runSummaryEntries = {
@@ -187,6 +203,10 @@ export const runFile = v.objectWithRest({ format: v.literal("pysim-run"), iterat
 export const genomeFile = v.objectWithRest({ format: v.literal("pysim-genome") }, json);
 
 const nullableNums = v.nullable(nums);
+export const claimVerdict = v.strictObject({
+  key: v.string(), experiment: count, paper: v.string(), measure: v.string(), test: v.string(),
+  reason: v.string(), evidence: v.string(), verdict: v.nullable(v.boolean()), indicative: v.boolean(),
+});
 export const genomeAnalysis = v.strictObject({
   groups: names, fitness: num, storedFitness: v.nullable(num), fitnessMatches: v.nullable(v.boolean()),
   fitnessRelDiff: v.nullable(num), perGoal: nums, diverged: v.array(v.boolean()),
@@ -199,10 +219,7 @@ export const genomeAnalysis = v.strictObject({
   headFrequency: v.nullable(num), tailFrequency: v.nullable(num), speed: v.nullable(num),
   headAmplitudePerSpeed: v.nullable(num), turnTime: v.array(v.nullable(num)), solver: v.string(),
   experiment: v.nullable(count),
-  claims: v.array(v.strictObject({
-    key: v.string(), experiment: count, paper: v.string(), measure: v.string(), test: v.string(),
-    reason: v.string(), evidence: v.string(), verdict: v.nullable(v.boolean()), indicative: v.boolean(),
-  })),
+  claims: v.array(claimVerdict),
 });
 
 // ---------------------------------------------------------------- races
@@ -233,45 +250,72 @@ export const results = {
   evaluateGenomes: v.strictObject({ fitness: f64, perGoal: f64, flags: f64 }),
 };
 
-// ---------------------------------------------------------------- schema == protocol type
 
-type Same<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
-type Out<S extends v.GenericSchema> = v.InferOutput<S>;
-// Each line fails to compile when the schema and the protocol's type disagree.
-const same: {
-  paramSpec: Same<Out<typeof paramSpec>, ParamSpec>;
-  gene: Same<Out<typeof gene>, Gene>;
-  layout: Same<Out<typeof genomeLayout>, GenomeLayout>;
-  body: Same<Out<typeof bodyGeometry>, BodyGeometry>;
-  modelTable: Same<Out<typeof modelTable>, ModelTable>;
-  model: Same<Out<typeof modelDescription>, ModelDescription>;
-  optimisers: Same<Out<typeof optimiserTable>, OptimiserTable>;
-  description: Same<Out<typeof description>, Description>;
-  trajectory: Same<Out<typeof trajectory>, Trajectory>;
-  config: Same<Out<typeof evolutionConfig>, EvolutionConfig>;
-  progress: Same<Out<typeof progressRecord>, ProgressRecord>;
-  history: Same<Out<typeof runHistory>, RunHistory>;
-  best: Same<Out<typeof bestGenome>, BestGenome>;
-  summary: Same<Out<typeof fileSummary>, FileSummary>;
-  runFile: Same<Out<typeof runFile>, RunFile>;
-  genomeFile: Same<Out<typeof genomeFile>, GenomeFile>;
-  analysis: Same<Out<typeof genomeAnalysis>, GenomeAnalysis>;
-  race: Same<Out<typeof raceScore>, RaceScore>;
-  start: Same<Out<typeof results.evolutionStart>, ResultMap["evolve.start"]>;
-  bestOf: Same<Out<typeof results.evolutionBest>, ResultMap["evolve.best"]>;
-  bench: Same<Out<typeof results.benchIteration>, ResultMap["bench.iteration"]>;
-  check: Same<Out<typeof results.evolutionCheck>, ResultMap["evolve.check"]>;
-  restore: Same<Out<typeof results.evolutionRestore>, ResultMap["evolve.restore"]>;
-  csv: Same<Out<typeof results.exportCsv>, CsvExport>;
-  ask: Same<Out<typeof results.evolutionAsk>, ResultMap["evolve.ask"]>;
-  evaluate: Same<Out<typeof results.evaluateGenomes>, ResultMap["evolve.evaluate"]>;
-  codeCheck: Same<Out<typeof codeCheck>, CodeCheck>;
-  codeDrive: Same<Out<typeof codeDrive>, CodeDrive>;
-  codeBench: Same<Out<typeof codeBench>, CodeBench>;
-} = {
-  paramSpec: true, gene: true, layout: true, body: true, modelTable: true, model: true, optimisers: true,
-  description: true, trajectory: true, config: true, progress: true, history: true, best: true,
-  summary: true, runFile: true, genomeFile: true, analysis: true, race: true, start: true, bestOf: true, bench: true,
-  check: true, restore: true, csv: true, ask: true, evaluate: true, codeCheck: true, codeDrive: true, codeBench: true,
+// ---------------------------------------------------------------- arguments
+// What the page sends each function. Types only: the values' ranges are pysim's to check
+// (its FieldError names the field and the allowed range), so a number here is any number,
+// NaN too (JSON carries it to pysim as null, which pysim refuses by name).
+
+const anyNum = v.custom<number>((x) => typeof x === "number", "expected a number");
+const anyNums = v.array(anyNum);
+const argOverrides = v.record(v.string(), v.union([anyNum, v.string(), v.boolean()]));
+const opt = v.exactOptional;
+
+/** A float64 array on its way into pysim: numbers, and the non-finite ones as "NaN",
+ * "Infinity", "-Infinity" (JSON has no literal for them; Python's float() reads these). */
+export type Wire = (number | string)[];
+
+/** A float64 array -> Wire: exact (JSON writes each double in its shortest round-trip form). */
+export function wire(a: Float64Array): Wire {
+  return Array.from(a, (x) => (Number.isFinite(x) ? x : String(x)));
+}
+/** The page sends a Float64Array; pysim gets it as Wire (the worker's parse converts it). */
+const f64In = v.pipe(f64, v.transform(wire));
+
+export const driveSpec = v.variant("kind", [
+  v.strictObject({ kind: v.literal("wave"), amplitude: opt(anyNum), frequency: opt(anyNum), phaseLag: opt(anyNum) }),
+  v.strictObject({ kind: v.literal("constant"), z: v.tuple([anyNum, anyNum, anyNum]) }),
+  v.strictObject({ kind: v.literal("table"), z: v.array(anyNums) }), // z[step][pair]
+]);
+
+export const simSource = v.variant("kind", [
+  v.strictObject({ kind: v.literal("drive"), drive: driveSpec }),
+  v.strictObject({ kind: v.literal("genome"), genome: anyNums, groups: names, goals: opt(anyNums) }),
+]);
+
+export const configArgs = v.strictObject({
+  optimiser: v.string(), groups: names, population: anyNum, iterations: anyNum, seed: anyNum,
+  params: opt(argOverrides), optimiserParams: opt(v.record(v.string(), v.unknown())), fitnessCode: opt(v.string()),
+});
+
+const runRef = v.strictObject({ runId: v.string() });
+const fileArg = v.strictObject({ file: v.unknown() });
+const genomeRef = {
+  groups: names, genome: anyNums, params: opt(argOverrides), fitness: opt(v.nullable(anyNum)),
 };
-void same;
+
+export const racer = v.strictObject(genomeRef);
+const raceArgs = v.strictObject({ racers: v.array(racer), goal: opt(anyNum) });
+
+export const args = {
+  describe: argOverrides,
+  simulate: v.strictObject({ source: simSource, params: opt(argOverrides), steps: opt(anyNum) }),
+  config: configArgs,
+  runRef,
+  evaluateGenomes: v.union([
+    v.strictObject({ runId: v.string(), genomes: f64In, population: anyNum }),
+    v.strictObject({ config: configArgs, genomes: f64In, population: anyNum }),
+  ]),
+  evolutionTell: v.strictObject({ runId: v.string(), fitness: f64In, perGoal: f64In, flags: f64In }),
+  benchIteration: v.strictObject({ population: anyNum, steps: anyNum, repeats: anyNum }),
+  file: fileArg,
+  genomeFile: v.strictObject({ ...genomeRef, perGoal: opt(v.nullable(anyNums)), fitnessCode: opt(v.string()) }),
+  none: v.null(),
+  genome: v.strictObject(genomeRef),
+  exportStatistics: v.strictObject({ file: v.unknown(), bestPerGoal: v.nullable(v.array(v.nullable(anyNums))), source: v.string() }),
+  exportTrajectory: v.strictObject({ ...genomeRef, source: v.string() }),
+  race: raceArgs,
+  codeCheck: v.strictObject({ entry: codeEntry, code: v.string() }),
+  codeDrive: v.strictObject({ code: v.string(), goals: opt(anyNums), steps: opt(anyNum), params: opt(argOverrides) }),
+  codeBench: v.strictObject({ code: v.string(), population: opt(anyNum), steps: opt(anyNum), params: opt(argOverrides) }),
+};

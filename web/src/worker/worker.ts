@@ -2,13 +2,15 @@
 // requests by calling pysim.api. One request at a time: Python is single-threaded, and
 // an evolution yields to the event loop between iterations so pause/stop get through.
 /// <reference lib="webworker" />
-import type {
-  EvolutionState, LoadStage, ProgressRecord, PythonStart, Request, RequestType, ResultMap, WorkerMessage,
-} from "../protocol";
+import * as v from "valibot";
+import type { EvolutionState, LoadStage, ProgressRecord, PythonStart, WorkerMessage } from "../protocol";
 import { die, holdLifeLock, isFatal } from "./alive";
 import { boot, type Python } from "./boot";
 import { callPysim as call, describeError, transferables } from "./call";
-import { wire } from "./functions";
+import {
+  FUNCTIONS, VERBS, parseArgs, requestMessage, type FunctionName, type PysimArgs, type RequestMessage, type Result,
+  type VerbArgs, type VerbName, type VerbResult,
+} from "./functions";
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -53,6 +55,11 @@ function getRun(runId: string): Run {
   return run;
 }
 
+/** Read afresh: an iteration may end the run (setState in finish). */
+function isRunning(run: Run): boolean {
+  return run.state === "running";
+}
+
 function setState(runId: string, run: Run, state: EvolutionState, message?: string): void {
   run.state = state;
   post({ kind: "evolution", runId, state, ...(message === undefined ? {} : { message }) });
@@ -93,7 +100,7 @@ function schedule(py: Python, runId: string, run: Run): void {
       setState(runId, run, "stopped", err.message);
       return;
     }
-    if (run.state === "running") schedule(py, runId, run);
+    if (isRunning(run)) schedule(py, runId, run); // unless the iteration ended the run
   }, 0);
 }
 
@@ -107,119 +114,108 @@ function stopRun(py: Python, runId: string, run: Run): void {
 
 // ---------------------------------------------------------------- requests
 
-type Handler<T extends RequestType> = (py: Python, req: Extract<Request, { type: T }>) => ResultMap[T];
-type Handlers = { [T in RequestType]: Handler<T> };
-
-const handlers: Handlers = {
-  describe: (py, r) => call(py, "describe", r.params ?? {}),
-  simulate: (py, r) => call(py, "simulate", r.req),
-  "evolve.start": (py, r) => {
-    const out = call(py, "evolution_start", r.config);
-    const run: Run = { state: r.run ? "running" : "paused", timer: null, awaiting: false };
+/** The functions whose call the worker wraps: the running loop's bookkeeping around
+ * pysim's evolution_* calls. Every other function is called as it is. */
+type Wrapper<N extends FunctionName> = (py: Python, args: PysimArgs<N>, run: boolean) => Result<N>;
+const wrapped: { [N in FunctionName]?: Wrapper<N> } = {
+  evolution_start: (py, config, running) => {
+    const out = call(py, "evolution_start", config);
+    const run: Run = { state: running ? "running" : "paused", timer: null, awaiting: false };
     runs.set(out.runId, run);
     setState(out.runId, run, run.state);
-    if (r.run) schedule(py, out.runId, run);
+    if (running) schedule(py, out.runId, run);
     return out;
   },
-  "evolve.step": (py, r) => {
-    const run = getRun(r.runId);
+  evolution_step: (py, { runId }) => {
+    const run = getRun(runId);
     if (run.state === "running") throw new Error("pause the run before stepping it by hand");
-    if (run.state !== "paused") throw new Error(`run ${r.runId} is ${run.state}`);
+    if (run.state !== "paused") throw new Error(`run ${runId} is ${run.state}`);
     if (run.awaiting) throw new Error("the last iteration is still being evaluated; step again in a moment");
-    return stepOnce(py, r.runId, run);
+    return stepOnce(py, runId, run);
   },
-  "evolve.pool": (_py, r) => {
-    poolSize = Math.max(1, Math.floor(r.size));
-    return { size: poolSize };
-  },
-  "evolve.ask": (py, r) => {
-    const run = getRun(r.runId);
+  evolution_ask: (py, args) => {
+    const run = getRun(args.runId);
     if (run.state === "running" && !run.awaiting) throw new Error("pause the run before stepping it by hand");
-    return call(py, "evolution_ask", { runId: r.runId });
+    return call(py, "evolution_ask", args);
   },
-  "evolve.evaluate": (py, r) => call(py, "evaluate_genomes", { ...r.ref, genomes: wire(r.genomes), population: r.population }),
-  "evolve.tell": (py, r) => {
-    const run = getRun(r.runId);
-    const e = r.evaluation;
+  evolution_tell: (py, args) => {
+    const run = getRun(args.runId);
     const loop = run.awaiting; // the running loop asked it (not a step by hand)
     run.awaiting = false;
     let record: ProgressRecord;
     try {
-      record = call(py, "evolution_tell", { runId: r.runId, fitness: wire(e.fitness), perGoal: wire(e.perGoal), flags: wire(e.flags) });
+      record = call(py, "evolution_tell", args);
     } catch (err) {
       // the loop cannot go on without this iteration: stop it, saying why (as schedule does)
-      if (loop && !isFatal(err)) setState(r.runId, run, "stopped", describeError(py, err).message);
+      if (loop && !isFatal(err)) setState(args.runId, run, "stopped", describeError(py, err).message);
       throw err;
     }
-    finish(py, r.runId, run, record, loop);
-    if (run.state === "running") schedule(py, r.runId, run);
+    finish(py, args.runId, run, record, loop);
+    if (run.state === "running") schedule(py, args.runId, run);
     return record;
+  },
+  evolution_stop: (py, { runId }) => {
+    const run = runs.get(runId);
+    if (run) stopRun(py, runId, run);
+    return { state: "stopped" };
+  },
+  evolution_restore: (py, args) => {
+    const out = call(py, "evolution_restore", args);
+    const run: Run = { state: "paused", timer: null, awaiting: false };
+    runs.set(out.runId, run);
+    setState(out.runId, run, run.state);
+    return out;
+  },
+};
+
+/** A pysim.api call: its argument parsed by its schema, wrapped or called as it is; student
+ * code (interruptible) runs with Python watching the interrupt buffer. */
+function callFunction<N extends FunctionName>(py: Python, fn: N, raw: unknown, run: boolean): Result<N> {
+  const args = parseArgs(fn, raw);
+  const wrapper: Wrapper<N> | undefined = wrapped[fn];
+  const go = (): Result<N> => (wrapper ? wrapper(py, args, run) : call(py, fn, args));
+  return FUNCTIONS[fn].interruptible ? interruptible(py, go) : go();
+}
+
+type Verb<N extends VerbName> = (py: Python, args: VerbArgs<N>) => VerbResult<N>;
+const verbs: { [N in VerbName]: Verb<N> } = {
+  pause: (_py, { runId }) => {
+    const run = getRun(runId);
+    if (run.state === "running") setState(runId, run, "paused");
+    return { state: run.state };
+  },
+  resume: (py, { runId }) => {
+    const run = getRun(runId);
+    if (run.state === "paused") {
+      setState(runId, run, "running");
+      schedule(py, runId, run);
+    }
+    return { state: run.state };
+  },
+  pool: (_py, { size }) => {
+    poolSize = Math.max(1, Math.floor(size));
+    return { size: poolSize };
   },
   memory: (py) => {
     // the Wasm heap: Pyodide's linear memory, nearly all of a worker's footprint
     const heap = (py.py as unknown as { _module?: { HEAP8?: Int8Array } })._module?.HEAP8;
     return { wasmHeapBytes: heap?.length ?? 0 };
   },
-  "evolve.pause": (_py, r) => {
-    const run = getRun(r.runId);
-    if (run.state === "running") setState(r.runId, run, "paused");
-    return { state: run.state };
-  },
-  "evolve.resume": (py, r) => {
-    const run = getRun(r.runId);
-    if (run.state === "paused") {
-      setState(r.runId, run, "running");
-      schedule(py, r.runId, run);
-    }
-    return { state: run.state };
-  },
-  "evolve.stop": (py, r) => {
-    const run = runs.get(r.runId);
-    if (run) stopRun(py, r.runId, run);
-    return { state: "stopped" };
-  },
-  "evolve.best": (py, r) => call(py, "evolution_best", { runId: r.runId }),
-  "bench.iteration": (py, r) =>
-    call(py, "bench_iteration", { population: r.population, steps: r.steps, repeats: r.repeats }),
-  "evolve.check": (py, r) => call(py, "evolution_check", r.config),
-  "evolve.checkpoint": (py, r) => call(py, "evolution_checkpoint", { runId: r.runId }),
-  "evolve.restore": (py, r) => {
-    const out = call(py, "evolution_restore", { file: r.file });
-    const run: Run = { state: "paused", timer: null, awaiting: false };
-    runs.set(out.runId, run);
-    setState(out.runId, run, run.state);
-    return out;
-  },
-  "file.check": (py, r) => call(py, "file_check", { file: r.file }),
-  "genome.file": (py, r) => {
-    const { id: _id, type: _type, ...body } = r;
-    return call(py, "genome_file", body);
-  },
-  "genome.analyse": (py, r) => {
-    const { id: _id, type: _type, ...body } = r;
-    return call(py, "genome_analyse", body);
-  },
-  "export.statistics": (py, r) =>
-    call(py, "export_statistics", { file: r.file, bestPerGoal: r.bestPerGoal, source: r.source }),
-  "export.trajectory": (py, r) => {
-    const { id: _id, type: _type, ...body } = r;
-    return call(py, "export_trajectory", body);
-  },
-  "race.score": (py, r) => call(py, "race_score", r.race),
-  "race.trajectory": (py, r) => call(py, "race_trajectory", r.race),
   // The Python cell. A Stop writes SIGINT (2) into the interrupt buffer: Python raises
   // KeyboardInterrupt in the student's loop. Python watches the buffer only while the
   // student's code runs, so a Stop that comes while other work is ahead of it in the queue
   // (a gallery simulation in idle time) stops nothing else; the page writes it again
   // until the code's request settles.
-  "code.check": (py, r) => interruptible(py, () => call(py, "code_check", r.req)),
-  "code.drive": (py, r) => interruptible(py, () => call(py, "code_drive", r.req)),
-  "code.bench": (py, r) => interruptible(py, () => call(py, "code_bench", r.req)),
-  "code.interrupt": (_py, r) => {
-    interrupt = new Int32Array(r.buffer);
+  interrupt: (_py, { buffer }) => {
+    interrupt = new Int32Array(buffer);
     return { installed: true };
   },
 };
+
+function callVerb<N extends VerbName>(py: Python, verb: N, raw: unknown): VerbResult<N> {
+  const handler: Verb<N> = verbs[verb];
+  return handler(py, v.parse(VERBS[verb].args, raw));
+}
 
 /** The buffer the page writes 2 into to stop student code (cross-origin isolated pages only). */
 let interrupt: Int32Array | null = null;
@@ -237,14 +233,20 @@ function interruptible<T>(py: Python, f: () => T): T {
   }
 }
 
-function handle<T extends RequestType>(py: Python, req: Extract<Request, { type: T }>): void {
-  const value = (handlers[req.type] as Handler<T>)(py, req);
-  const msg = { kind: "result", id: req.id, type: req.type, value } as WorkerMessage;
-  post(msg, transferables(value));
+function handle(py: Python, req: RequestMessage): void {
+  const value = "fn" in req ? callFunction(py, req.fn, req.args, req.run ?? false) : callVerb(py, req.verb, req.args);
+  post({ kind: "result", id: req.id, value }, transferables(value));
 }
 
-self.onmessage = async (ev: MessageEvent<Request>) => {
-  const req = ev.data;
+self.onmessage = async (ev: MessageEvent<unknown>) => {
+  const parsed = v.safeParse(requestMessage, ev.data);
+  if (!parsed.success) {
+    // not a request of this protocol: a bug on the page; answer its id if it has one
+    const id = v.is(v.object({ id: v.number() }), ev.data) ? ev.data.id : null;
+    post({ kind: "error", id, ...describeError(python, new Error(`not a worker request: ${parsed.issues[0].message}`)) });
+    return;
+  }
+  const req = parsed.output;
   let py: Python;
   try {
     py = await booting;
