@@ -12,7 +12,7 @@ import {
 } from "../../web/src/worker/functions";
 import { FieldError, PythonError, problemText } from "../../web/src/client";
 
-const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => p === "python3" || existsSync(p))!;
+const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python"].find((p) => existsSync(p)) ?? "python3";
 
 // One real call of every function, answered by pysim.api.call / call_arrays (a 5-step
 // simulation; numpy arrays sent as {dtype, values}).
@@ -88,7 +88,7 @@ test.beforeAll(() => {
   for (const name of ["simulate", "evolution_ask", "evaluate_genomes", "race_trajectory", "code_drive"]) real[name] = typed(real[name] as Sample);
 });
 
-const copy = <T>(name: string): T => structuredClone(real[name]) as T;
+const copy = (name: string): Sample => structuredClone(real[name]) as Sample;
 const refusal = (name: FunctionName, value: unknown): string => {
   try {
     checkResult(name, value);
@@ -102,14 +102,18 @@ const refusal = (name: FunctionName, value: unknown): string => {
 test("the worker's table is pysim.api.FUNCTIONS: same names, transports, flags and keys", () => {
   const table = real["table"] as PysimTable;
   expect(tableMismatches(table)).toEqual([]);
-  const { simulate, code_drive: drive, race_score: race, describe: _describe, ...rest } = structuredClone(table);
-  expect(simulate && drive && race).toBeTruthy();
+  const row = (name: string): PysimTable[string] => {
+    const r = table[name];
+    if (!r) throw new Error(`${name}: not in pysim's table`);
+    return r;
+  };
+  const { describe: _describe, ...rest } = table;
   const changed: PysimTable = {
     ...rest,
-    simulate: { ...simulate!, transport: "json", resendable: false },
-    code_drive: { ...drive!, interruptible: false },
-    race_score: { ...race!, args: ["racers", "goals"] },
-    extra: { ...simulate!, args: [], result: [] },
+    simulate: { ...row("simulate"), transport: "json", resendable: false },
+    code_drive: { ...row("code_drive"), interruptible: false },
+    race_score: { ...row("race_score"), args: ["racers", "goals"] },
+    extra: { ...row("simulate"), args: [], result: [] },
   };
   expect(tableMismatches(changed)).toEqual([
     "describe: in the worker's table, not in pysim.api.FUNCTIONS",
@@ -168,15 +172,16 @@ test("a student's code error (UserCodeError) keeps its line and kind across the 
 });
 
 test("a malformed result is refused, naming the function and the field", () => {
-  const step = copy<Sample>("evolution_step");
+  const step = copy("evolution_step");
   step["best"] = "1.5e8";
   expect(refusal("evolution_step", step)).toMatch(/^pysim\.api\.evolution_step returned a result the protocol does not allow: best: /);
 
-  const d = copy<{ params: Sample[] }>("describe");
-  delete d.params[3]!["lo"];
+  const d = copy("describe") as { params: Sample[] };
+  const param = d.params[3] ?? {};
+  delete param["lo"];
   expect(refusal("describe", d)).toContain("params.3.lo");
 
-  const a = copy<Sample>("genome_analyse");
+  const a = copy("genome_analyse");
   a["per_goal"] = a["perGoal"]; // the engine's name leaking through: a key the protocol lacks
   expect(refusal("genome_analyse", a)).toContain("per_goal");
 
@@ -184,10 +189,10 @@ test("a malformed result is refused, naming the function and the field", () => {
   expect(refusal("simulate", t)).toContain("pose: expected 432 values, got 5");
   expect(refusal("simulate", { ...(real["simulate"] as Sample), z: new Float64Array(72) })).toContain("z: expected a float32 array");
 
-  const s = copy<Sample>("file_check");
+  const s = copy("file_check");
   s["kind"] = "film";
   expect(refusal("file_check", s)).toContain("kind");
-  expect(refusal("evolution_checkpoint", { ...copy<Sample>("evolution_checkpoint"), format: "pysim-genome" })).toContain("format");
+  expect(refusal("evolution_checkpoint", { ...copy("evolution_checkpoint"), format: "pysim-genome" })).toContain("format");
   expect(refusal("evolution_stop", null)).toContain("evolution_stop");
 });
 

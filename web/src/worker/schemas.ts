@@ -313,9 +313,11 @@ export const args = {
   none: v.null(),
   genome: v.strictObject(genomeRef),
   exportStatistics: v.strictObject({ file: v.unknown(), bestPerGoal: v.nullable(v.array(v.nullable(anyNums))), source: v.string() }),
-  exportTrajectory: v.strictObject({ ...genomeRef, source: v.string() }),
+  exportTrajectory: v.strictObject({ groups: names, genome: anyNums, params: opt(argOverrides), source: v.string() }),
   race: raceArgs,
   codeCheck: v.strictObject({ entry: codeEntry, code: v.string() }),
   codeDrive: v.strictObject({ code: v.string(), goals: opt(anyNums), steps: opt(anyNum), params: opt(argOverrides) }),
-  codeBench: v.strictObject({ code: v.string(), population: opt(anyNum), steps: opt(anyNum), params: opt(argOverrides) }),
+  codeBench: v.strictObject({
+    code: v.string(), population: opt(anyNum), steps: opt(anyNum), repeats: opt(anyNum), params: opt(argOverrides),
+  }),
 };
