@@ -2,9 +2,12 @@
 
 The dispatch contract (the worker's TypeScript implements exactly this):
 
-- `FUNCTIONS`: name -> (function, transport) for every function the worker may call;
-  transport is "json" or "arrays". Each function takes one argument, the request (plain
-  data; None when the worker sends null), and returns plain data.
+- `FUNCTIONS` (pysim.api.table): name -> `Function` (the function, its argument's and
+  result's keys as TypedDicts, its transport "json" or "arrays", whether the page may
+  re-send it and interrupt it) for every function the worker may call. Each function
+  takes one argument, the request (plain data; None when the worker sends null), and
+  returns plain data. `table_json()` is the table as the worker compares it with its own
+  (web/src/worker/functions.ts) at start-up.
 - `call(name, arg_json) -> str` for "json" functions: `arg_json` is the argument as JSON
   text; the result is JSON text, `{"ok": <result>}`, or, when the function raises
   pysim.errors.FieldError (bad input),
@@ -23,76 +26,32 @@ The dispatch contract (the worker's TypeScript implements exactly this):
 Field names in requests and results are the protocol's (web/src/protocol.ts), camelCase,
 because this package is the web's side of the engine; the engine keeps its own names.
 
-Modules: checks (argument checks), describe, simulate (and bench_iteration), runs
-(evolution runs), files (run and genome files, genome analysis), code (the code cell),
-exports (CSV), race (several genomes towards one goal).
+Modules: table (the functions' table), checks (argument checks), describe, simulate (and
+bench_iteration), runs (evolution runs), files (run and genome files, genome analysis),
+code (the code cell), exports (CSV), race (several genomes towards one goal).
 """
 
 from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from typing import Literal
+from typing import Any
 
 from .. import __version__
 from ..errors import FieldError, UserCodeError
-from .code import code_bench, code_check, code_drive
-from .describe import describe, layouts_by_groups
-from .exports import export_statistics, export_trajectory
-from .files import MATCH_RTOL, file_check, genome_analyse, genome_file
-from .runs import (
-    evaluate_genomes,
-    evolution_ask,
-    evolution_best,
-    evolution_check,
-    evolution_checkpoint,
-    evolution_restore,
-    evolution_start,
-    evolution_step,
-    evolution_stop,
-    evolution_tell,
-)
-from .race import race_score, race_trajectory
-from .simulate import MAX_STEPS, bench_iteration, simulate
+from .files import MATCH_RTOL
+from .simulate import MAX_STEPS
+from .table import FUNCTIONS, Function, Transport, table_json
 
 VERSION = __version__  # read by the worker at boot
 
-Transport = Literal["json", "arrays"]
 
-FUNCTIONS: dict[str, tuple[Callable, Transport]] = {
-    "describe": (describe, "json"),
-    "simulate": (simulate, "arrays"),
-    "evolution_start": (evolution_start, "json"),
-    "evolution_step": (evolution_step, "json"),
-    "evolution_ask": (evolution_ask, "arrays"),
-    "evaluate_genomes": (evaluate_genomes, "arrays"),
-    "evolution_tell": (evolution_tell, "json"),
-    "evolution_best": (evolution_best, "json"),
-    "evolution_stop": (evolution_stop, "json"),
-    "bench_iteration": (bench_iteration, "json"),
-    "evolution_check": (evolution_check, "json"),
-    "evolution_checkpoint": (evolution_checkpoint, "json"),
-    "file_check": (file_check, "json"),
-    "evolution_restore": (evolution_restore, "json"),
-    "genome_file": (genome_file, "json"),
-    "layouts_by_groups": (lambda _arg=None: layouts_by_groups(), "json"),
-    "genome_analyse": (genome_analyse, "json"),
-    "code_check": (code_check, "json"),
-    "code_drive": (code_drive, "arrays"),
-    "code_bench": (code_bench, "json"),
-    "export_statistics": (export_statistics, "json"),
-    "export_trajectory": (export_trajectory, "json"),
-    "race_score": (race_score, "json"),
-    "race_trajectory": (race_trajectory, "arrays"),
-}
-
-
-def _function(name: object, transport: Transport) -> Callable:
+def _function(name: object, transport: Transport) -> Callable[[Any], Any]:
     entry = FUNCTIONS.get(name) if isinstance(name, str) else None
-    if entry is None or entry[1] != transport:
-        names = sorted(n for n, (_, t) in FUNCTIONS.items() if t == transport)
+    if entry is None or entry.transport != transport:
+        names = sorted(n for n, f in FUNCTIONS.items() if f.transport == transport)
         raise FieldError("function", f"a pysim.api {transport} function: {', '.join(names)}", name)
-    return entry[0]
+    return entry.fn
 
 
 def _error(e: FieldError) -> dict:
@@ -101,7 +60,7 @@ def _error(e: FieldError) -> dict:
 
 
 def _apply(name: str, arg_json: str, transport: Transport) -> dict:
-    """{"ok": FUNCTIONS[name](json.loads(arg_json))} or {"error": ...} for a FieldError."""
+    """{"ok": FUNCTIONS[name].fn(json.loads(arg_json))} or {"error": ...} for a FieldError."""
     try:
         fn = _function(name, transport)
         try:
@@ -123,43 +82,16 @@ def call_arrays(name: str, arg_json: str) -> dict:
     return _apply(name, arg_json, "arrays")
 
 
-def as_json(d) -> str:
-    """Transitional, for the worker before it uses `call`: {fn, arg} -> the JSON text of
-    fn(arg) for a "json" function (a FieldError raises). Delete once web/src/worker calls
-    `call` and `call_arrays`."""
-    d = d if isinstance(d, dict) else {}
-    return json.dumps(_function(d.get("fn"), "json")(d.get("arg")), allow_nan=False, separators=(",", ":"))
+# The table's functions as attributes too (pysim.api.simulate(...)), for Python callers;
+# bound after the imports above, which bind the submodules of the same names (simulate).
+for _name, _f in FUNCTIONS.items():
+    globals()[_name] = _f.fn
+del _name, _f
 
 
-__all__ = [
-    "FUNCTIONS",
-    "MATCH_RTOL",
-    "MAX_STEPS",
-    "VERSION",
-    "bench_iteration",
-    "call",
-    "code_bench",
-    "code_check",
-    "code_drive",
-    "call_arrays",
-    "describe",
-    "evolution_best",
-    "evolution_check",
-    "evolution_checkpoint",
-    "evolution_restore",
-    "evolution_start",
-    "evolution_step",
-    "evolution_stop",
-    "export_statistics",
-    "export_trajectory",
-    "evolution_tell",
-    "evolution_ask",
-    "evaluate_genomes",
-    "file_check",
-    "genome_analyse",
-    "genome_file",
-    "layouts_by_groups",
-    "race_score",
-    "race_trajectory",
-    "simulate",
-]
+def __getattr__(name: str) -> Callable[[Any], Any]:
+    """For the type checker: pysim.api.<name> of the table (bound above)."""
+    raise AttributeError(f"module 'pysim.api' has no attribute {name!r}")
+
+
+__all__ = ["FUNCTIONS", "MATCH_RTOL", "MAX_STEPS", "VERSION", "Function", "call", "call_arrays", "table_json", *FUNCTIONS]

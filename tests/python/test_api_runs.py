@@ -183,12 +183,12 @@ def test_every_worker_function_is_in_the_table_with_its_transport():
         "race_score",
         "race_trajectory",
     }
-    assert [n for n, (_, t) in api.FUNCTIONS.items() if t == "arrays"] == [
+    assert [n for n, f in api.FUNCTIONS.items() if f.transport == "arrays"] == [
         "simulate",
         "evolution_ask",
         "evaluate_genomes",
-        "code_drive",
         "race_trajectory",
+        "code_drive",
     ]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
 
@@ -213,6 +213,6 @@ def test_a_bug_is_not_turned_into_a_field_error(monkeypatch):
     def broken(_arg):
         raise ZeroDivisionError("a bug")
 
-    monkeypatch.setitem(api.FUNCTIONS, "describe", (broken, "json"))
+    monkeypatch.setitem(api.FUNCTIONS, "describe", api.Function(broken, None, None))
     with pytest.raises(ZeroDivisionError):
         api.call("describe", "null")
