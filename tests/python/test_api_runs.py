@@ -156,40 +156,19 @@ def test_call_answers_json_keeps_nulls_and_names_a_bad_field():
     api.evolution_stop(a)
 
 
-def test_every_worker_function_is_in_the_table_with_its_transport():
-    assert set(api.FUNCTIONS) == {
-        "describe",
-        "simulate",
-        "evolution_start",
-        "evolution_step",
-        "evolution_best",
-        "evolution_stop",
-        "bench_iteration",
-        "evolution_check",
-        "evolution_checkpoint",
-        "file_check",
-        "evolution_restore",
-        "genome_file",
-        "layouts_by_groups",
-        "genome_analyse",
-        "code_check",
-        "code_drive",
-        "code_bench",
-        "export_statistics",
-        "export_trajectory",
-        "evolution_ask",
-        "evaluate_genomes",
-        "evolution_tell",
-        "race_score",
-        "race_trajectory",
+def test_every_worker_function_is_a_row_of_the_table():
+    # the names are compared with the page's table by tests/e2e/worker-results.unit.spec.ts
+    for name, f in api.FUNCTIONS.items():
+        assert isinstance(f, api.Function) and callable(f.fn) and f.transport in ("json", "arrays"), name
+        assert getattr(api, name) is f.fn and name in api.__all__
+    table = json.loads(api.table_json())
+    assert table["simulate"] == {
+        "transport": "arrays",
+        "resendable": True,
+        "interruptible": False,
+        "args": ["params", "source", "steps"],
+        "result": sorted(table["race_trajectory"]["result"]),
     }
-    assert [n for n, f in api.FUNCTIONS.items() if f.transport == "arrays"] == [
-        "simulate",
-        "evolution_ask",
-        "evaluate_genomes",
-        "race_trajectory",
-        "code_drive",
-    ]
     assert json.loads(api.call("layouts_by_groups", "null"))["ok"]["network"]["n"] == 126
 
 
