@@ -10,11 +10,13 @@ which keys there are, not which values are allowed.
 
 from __future__ import annotations
 
+import hashlib
 import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Literal, NotRequired, TypedDict, is_typeddict
 
+from .. import __version__
 from .code import code_bench, code_check, code_drive
 from .describe import describe, layouts_by_groups
 from .exports import export_statistics, export_trajectory
@@ -274,6 +276,11 @@ class CodeBench(TypedDict):
     parts: dict[str, float]
 
 
+class Version(TypedDict):
+    pysim: str
+    protocol: str
+
+
 # ---------------------------------------------------------------- the table
 
 
@@ -288,6 +295,12 @@ class Function:
     transport: Transport = "json"
     resendable: bool = False  # asks nothing of a worker's memory: safe to send to a new one
     interruptible: bool = False  # runs a student's code: Stop may interrupt it
+
+
+def version(_arg: None = None) -> Version:
+    """pysim's version, and the protocol's: the first 12 hex digits of table_json()'s
+    sha256 (any change of a name, a flag or a key changes it)."""
+    return {"pysim": __version__, "protocol": hashlib.sha256(table_json().encode()).hexdigest()[:12]}
 
 
 def _layouts(_arg: None = None) -> dict[str, Any]:
@@ -320,6 +333,7 @@ FUNCTIONS: dict[str, Function] = {
     "code_check": Function(code_check, CodeCheckArgs, CodeChecked, interruptible=True),
     "code_drive": Function(code_drive, CodeDriveArgs, CodeDrive, "arrays", interruptible=True),
     "code_bench": Function(code_bench, CodeBenchArgs, CodeBench, interruptible=True),
+    "version": Function(version, None, Version, resendable=True),
 }
 
 

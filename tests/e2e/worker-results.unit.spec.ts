@@ -68,6 +68,7 @@ out["code_bench"] = call("code_bench", {"code": "def fitness(trace):\n    return
 out["code_error"] = json.loads(api.call("code_check", json.dumps({"entry": "drive", "code": "def drive(t, obs)\n"})))
 out["refused"] = json.loads(api.call("evolution_check", json.dumps({**cfg, "population": 1})))
 out["table"] = json.loads(api.table_json())
+out["version"] = call("version", None)
 print(json.dumps(out))
 `;
 
@@ -157,6 +158,12 @@ test("every function's real result passes its schema", () => {
   expect(checkResult("evolution_step", real["evolution_step"]).perGoal).toHaveLength(4);
   const d = checkResult("code_drive", real["code_drive"]);
   expect([d.frames, d.fish, d.stdout.startsWith("hi"), d.notes.some((n) => n.includes("clipped"))]).toEqual([6, 1, true, true]);
+});
+
+test("version: pysim's version and the protocol's (a fingerprint of the table)", () => {
+  const got = checkResult("version", real["version"]);
+  expect(got.pysim).toBe(checkResult("describe", real["describe"]).pysimVersion);
+  expect(got.protocol).toMatch(/^[0-9a-f]{12}$/);
 });
 
 test("a student's code error (UserCodeError) keeps its line and kind across the boundary", () => {

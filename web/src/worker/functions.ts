@@ -52,6 +52,7 @@ export const FUNCTIONS = {
   code_check: { ...json, ...code, args: s.args.codeCheck, result: s.codeCheck },
   code_drive: { ...arrays, ...code, args: s.args.codeDrive, result: s.codeDrive },
   code_bench: { ...json, ...code, args: s.args.codeBench, result: s.codeBench },
+  version: { ...json, ...resend, args: v.null(), result: v.strictObject({ pysim: v.string(), protocol: v.string() }) },
 } as const satisfies Record<string, Row>;
 
 export type FunctionName = keyof typeof FUNCTIONS;
