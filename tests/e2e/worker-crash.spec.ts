@@ -41,7 +41,7 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   await expect.poll(iteration, { message: "the run reaches iteration 3", timeout: 300_000 }).toBeGreaterThanOrEqual(3);
 
   // Kill it while Python is inside the next iteration, with two requests in flight: a
-  // simulate (needs nothing of the dead worker: resent) and evolve.best (needs its run).
+  // simulate (needs nothing of the dead worker: resent) and evolution_best (needs its run).
   const atCrash = await page.evaluate(() => {
     const app = window.fishApp;
     const s = (app.cells["evolution"] as EvoApi).session;
@@ -70,7 +70,7 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   await expect(note).toContainText("The Python worker stopped");
   await expect(note, "the new worker boots in stages and takes over").toHaveAttribute("data-state", "recovered", { timeout: 300_000 });
 
-  // In-flight requests: the simulate was resent to the new worker, evolve.best rejected.
+  // In-flight requests: the simulate was resent to the new worker, evolution_best rejected.
   const inflight = await page.evaluate(async () => {
     const w = window as unknown as { inflight: Record<string, Promise<unknown>> };
     return { simulate: await w.inflight["simulate"], best: await w.inflight["best"] };

@@ -171,7 +171,7 @@ export class WorkerClient {
   /** a worker died on its own; its runs are gone, a new worker is starting */
   onDeath(f: Listener<WorkerDeath>): () => void { return add(this.deathListeners, f); }
   /** the running loop asked a population for the page's pool to evaluate (evolution/pool.ts
-   * answers with evolve.tell); only sent while the worker was told a pool size above 1 */
+   * answers with evolution_tell); only sent while the worker was told a pool size above 1 */
   onEvaluate(f: Listener<{ runId: string; asked: AskedPopulation }>): () => void { return add(this.evaluateListeners, f); }
 
   /**

@@ -141,5 +141,5 @@ export type WorkerMessage =
   // made while running (taken before the next one starts, so a crash loses at most one)
   | { kind: "progress"; runId: string; record: ProgressRecord; checkpoint?: Json }
   | { kind: "evolution"; runId: string; state: EvolutionState; message?: string }
-  // the running loop's population, for the page's pool to evaluate (answered by evolve.tell)
+  // the running loop's population, for the page's pool to evaluate (answered by evolution_tell)
   | { kind: "evaluate"; runId: string; asked: AskedPopulation };

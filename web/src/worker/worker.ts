@@ -46,7 +46,7 @@ interface Run {
   awaiting: boolean;
 }
 const runs = new Map<string, Run>();
-/** How many workers the page's pool evaluates with (evolve.pool); 1: this one, in one call. */
+/** How many workers the page's pool evaluates with (the verb pool); 1: this one, in one call. */
 let poolSize = 1;
 
 function getRun(runId: string): Run {
@@ -86,7 +86,7 @@ function schedule(py: Python, runId: string, run: Run): void {
     if (run.state !== "running") return;
     try {
       if (poolSize > 1) {
-        // the page's pool evaluates it, in chunks on its workers; evolve.tell continues
+        // the page's pool evaluates it, in chunks on its workers; evolution_tell continues
         const asked = call(py, "evolution_ask", { runId });
         run.awaiting = true;
         post({ kind: "evaluate", runId, asked }, transferables(asked));
