@@ -173,10 +173,17 @@ export const evolutionConfig = v.strictObject({
   fitnessCode: v.exactOptional(v.string()),
 });
 
+/** One record per iteration, as pysim.evolution writes it. */
 export const progressRecord = v.strictObject({
-  iteration: count, phase: v.string(), best: num, iterationBest: num, mean: num, seconds: num,
-  done: v.boolean(), genome: nums, perGoal: nums, customFitness: v.boolean(),
-  codeOutput: v.exactOptional(fitnessOutput), raw: json,
+  iteration: count, phase: v.string(),
+  best: num, // best fitness so far in the run (never decreases)
+  iterationBest: num, // best fitness of this iteration's population
+  mean: num, seconds: num,
+  done: v.boolean(), // true on the run's last iteration
+  genome: nums, perGoal: nums, // the best genome so far and its fitness per goal (best is their product)
+  customFitness: v.boolean(), // the run scores with the student's fitness(trace), not SPEC §9's
+  codeOutput: v.exactOptional(fitnessOutput), // with a custom fitness: what it printed, notes, timings
+  raw: json, // the record exactly as pysim wrote it (the notebook shows more fields)
 });
 
 export const runHistory = v.strictObject({
@@ -207,6 +214,15 @@ export const claimVerdict = v.strictObject({
   key: v.string(), experiment: count, paper: v.string(), measure: v.string(), test: v.string(),
   reason: v.string(), evidence: v.string(), verdict: v.nullable(v.boolean()), indicative: v.boolean(),
 });
+/** pysim.analysis.analyse of one genome, re-simulated towards the 4 goals (SI units; null
+ * where a measure cannot be computed or a gene group is not evolved). fitnessMatches: the
+ * re-simulated fitness equals the stored one to pysim.api's MATCH_RTOL, fitnessRelDiff
+ * |re-simulated / stored − 1| (both null: none stored); straightness: the centre of mass's
+ * straight distance / path length until goal 0; head/tailConcentration: share of each
+ * tip's lateral-motion power at its dominant frequency and harmonics; speed m/s;
+ * headAmplitudePerSpeed s; turnTime per goal: first time the body axis points within 45°
+ * of it (s, null: never); solver: pysim.params.solver_name; experiment: SPEC §10's, null
+ * for a mix of gene groups no experiment uses; claims: pysim.claims judged on it. */
 export const genomeAnalysis = v.strictObject({
   groups: names, fitness: num, storedFitness: v.nullable(num), fitnessMatches: v.nullable(v.boolean()),
   fitnessRelDiff: v.nullable(num), perGoal: nums, diverged: v.array(v.boolean()),
