@@ -29,7 +29,7 @@ type Params = Record<string, number>;
 /** The genome's fitness under `params`, from pysim (in the first page: not counted). */
 async function fitnessUnder(params: Params): Promise<{ fitness: number; perGoal: number[] }> {
   return page.evaluate(async ({ genome, groups, params }) => {
-    const a = await window.fishApp.client.request({ type: "genome.analyse", genome, groups, params, fitness: null });
+    const a = await window.fishApp.client.call("genome_analyse", { genome, groups, params, fitness: null });
     return { fitness: a.fitness, perGoal: a.perGoal };
   }, { genome: exp1.values, groups: exp1.groups, params });
 }
@@ -53,7 +53,7 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
       const sent: string[] = [];
       Object.assign(window, { simulated: sent });
       proto.postMessage = function (m, o) {
-        if ((m as { type?: string }).type === "simulate") sent.push(JSON.stringify((m as { req: unknown }).req));
+        if ((m as { fn?: string }).fn === "simulate") sent.push(JSON.stringify((m as { args: unknown }).args));
         post.call(this, m, o);
       };
     });
@@ -99,7 +99,7 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
     const linked = sims.filter((r) => JSON.stringify(r.source.genome) === JSON.stringify(exp1.values) && JSON.stringify(r.params) === JSON.stringify(params));
     expect(linked.map((r) => r.source.goals)).toEqual([[0, 1, 2, 3], [0]]);
     expect(sims.length).toBeLessThanOrEqual(GALLERY + 3);
-    expect(seen.requests["genome.analyse"]).toBe(1);
+    expect(seen.requests.genome_analyse).toBe(1);
 
     // the race re-simulates it (pysim.api.race) to the same fitness, verified
     const race = other.locator("#cell-race");

@@ -41,15 +41,15 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   await expect.poll(iteration, { message: "the run reaches iteration 3", timeout: 300_000 }).toBeGreaterThanOrEqual(3);
 
   // Kill it while Python is inside the next iteration, with two requests in flight: a
-  // simulate (needs nothing of the dead worker: resent) and evolve.best (needs its run).
+  // simulate (needs nothing of the dead worker: resent) and evolution_best (needs its run).
   const atCrash = await page.evaluate(() => {
     const app = window.fishApp;
     const s = (app.cells["evolution"] as EvoApi).session;
     const w = window as unknown as { inflight: Record<string, Promise<unknown>> };
     w.inflight = {
-      simulate: app.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "wave" } }, steps: 10 } })
+      simulate: app.client.call("simulate", { source: { kind: "drive", drive: { kind: "wave" } }, steps: 10 })
         .then((t) => ({ ok: true, frames: t.frames }), (e: unknown) => ({ ok: false, name: e instanceof Error ? e.name : "?", message: String(e instanceof Error ? e.message : e) })),
-      best: app.client.request({ type: "evolve.best", runId: (s as unknown as { runId: string }).runId })
+      best: app.client.call("evolution_best", { runId: (s as unknown as { runId: string }).runId })
         .then(() => ({ ok: true }), (e: unknown) => ({ ok: false, name: e instanceof Error ? e.name : "?", message: String(e instanceof Error ? e.message : e) })),
     };
     const it = s.iteration;
@@ -70,7 +70,7 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   await expect(note).toContainText("The Python worker stopped");
   await expect(note, "the new worker boots in stages and takes over").toHaveAttribute("data-state", "recovered", { timeout: 300_000 });
 
-  // In-flight requests: the simulate was resent to the new worker, evolve.best rejected.
+  // In-flight requests: the simulate was resent to the new worker, evolution_best rejected.
   const inflight = await page.evaluate(async () => {
     const w = window as unknown as { inflight: Record<string, Promise<unknown>> };
     return { simulate: await w.inflight["simulate"], best: await w.inflight["best"] };
@@ -97,12 +97,12 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   // The same configuration, never interrupted, in the same (new) worker.
   const straight = await page.evaluate(async (config) => {
     const c = window.fishApp.client;
-    const { runId } = await c.request({ type: "evolve.start", config: config as never, run: true });
+    const { runId } = await c.call("evolution_start", config as never, { run: true });
     await new Promise<void>((resolve) => {
       const off = c.onEvolution((e) => { if (e.runId === runId && e.state === "done") { off(); resolve(); } });
     });
-    const file = await c.request({ type: "evolve.checkpoint", runId });
-    await c.request({ type: "evolve.stop", runId });
+    const file = await c.call("evolution_checkpoint", { runId });
+    await c.call("evolution_stop", { runId });
     return file;
   }, crashed.config);
 

@@ -1,17 +1,19 @@
 // The worker's boundary (web/src/worker/functions.ts) on its own, in Node: the table
-// matches pysim.api.FUNCTIONS, every function's real result (from CPython's pysim.api.call)
+// matches pysim.api.FUNCTIONS (names, transports, re-sendability, interruptibility, the
+// keys of arguments and results), every function's real result (from CPython's pysim.api.call)
 // passes its schema, and a malformed result is refused with an error naming the function
 // and the field.
 import { execFileSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import {
-  FUNCTIONS, ProtocolError, PysimFieldError, checkResult, tableMismatches, unwrapReply, type FunctionName,
+  FUNCTIONS, ProtocolError, PysimFieldError, checkResult, parseArgs, schemaKeys, tableMismatches, unwrapReply,
+  type FunctionName, type PysimTable,
 } from "../../web/src/worker/functions";
 import { FieldError, PythonError, problemText } from "../../web/src/client";
 import { fieldText } from "../../web/src/fields/error";
 
-const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python", "python3"].find((p) => existsSync(p)) ?? "python3";
+const PY = [".venv/bin/python", "/tmp/venv-dev/bin/python"].find((p) => existsSync(p)) ?? "python3";
 
 // One real call of every function, answered by pysim.api.call / call_arrays (a 5-step
 // simulation; numpy arrays sent as {dtype, values}).
@@ -66,7 +68,8 @@ out["code_drive"] = {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinsta
 out["code_bench"] = call("code_bench", {"code": "def fitness(trace):\n    return trace.builtin\n", "population": 1, "steps": 5})
 out["code_error"] = json.loads(api.call("code_check", json.dumps({"entry": "drive", "code": "def drive(t, obs)\n"})))
 out["refused"] = json.loads(api.call("evolution_check", json.dumps({**cfg, "population": 1})))
-out["FUNCTIONS"] = {name: transport for name, (_, transport) in api.FUNCTIONS.items()}
+out["table"] = json.loads(api.table_json())
+out["version"] = call("version", None)
 print(json.dumps(out))
 `;
 
@@ -87,7 +90,7 @@ test.beforeAll(() => {
   for (const name of ["simulate", "evolution_ask", "evaluate_genomes", "race_trajectory", "code_drive"]) real[name] = typed(real[name] as Sample);
 });
 
-const copy = <T>(name: string): T => structuredClone(real[name]) as T;
+const copy = (name: string): Sample => structuredClone(real[name]) as Sample;
 const refusal = (name: FunctionName, value: unknown): string => {
   try {
     checkResult(name, value);
@@ -98,10 +101,52 @@ const refusal = (name: FunctionName, value: unknown): string => {
   throw new Error(`${name}: a malformed result was accepted`);
 };
 
-test("the worker's table is pysim.api.FUNCTIONS: same names, same transports", () => {
-  expect(tableMismatches(real["FUNCTIONS"] as Record<string, string>)).toEqual([]);
-  expect(tableMismatches({ ...(real["FUNCTIONS"] as Record<string, string>), simulate: "json", extra: "json" }))
-    .toEqual(["simulate: transport arrays here, json in pysim", "extra: in pysim.api.FUNCTIONS, not in the worker's table"]);
+test("the worker's table is pysim.api.FUNCTIONS: same names, transports, flags and keys", () => {
+  const table = real["table"] as PysimTable;
+  expect(tableMismatches(table)).toEqual([]);
+  const row = (name: string): PysimTable[string] => {
+    const r = table[name];
+    if (!r) throw new Error(`${name}: not in pysim's table`);
+    return r;
+  };
+  const { describe: _describe, ...rest } = table;
+  const changed: PysimTable = {
+    ...rest,
+    simulate: { ...row("simulate"), transport: "json", resendable: false },
+    code_drive: { ...row("code_drive"), interruptible: false },
+    race_score: { ...row("race_score"), args: ["racers", "goals"] },
+    extra: { ...row("simulate"), args: [], result: [] },
+  };
+  expect(tableMismatches(changed)).toEqual([
+    "describe: in the worker's table, not in pysim.api.FUNCTIONS",
+    "simulate: transport arrays here, json in pysim",
+    "simulate: resendable true here, false in pysim",
+    "race_score: args keys [goal, racers] here, [goals, racers] in pysim",
+    "code_drive: interruptible true here, false in pysim",
+    "extra: in pysim.api.FUNCTIONS, not in the worker's table",
+  ]);
+  // pysim lists the keys of every argument that is an object (describe's is a dict by name)
+  const keyed = Object.entries(table).filter(([, row]) => row.args.length).map(([name]) => name);
+  expect(keyed.length).toBeGreaterThan(18);
+  expect(schemaKeys(FUNCTIONS.evaluate_genomes.args)).toEqual(["config", "genomes", "population", "runId"]);
+});
+
+test("the worker parses what the page sends: typed arrays become Wire, a wrong type names the field", () => {
+  const tell = parseArgs("evolution_tell", {
+    runId: "r", fitness: Float64Array.of(1.5, NaN), perGoal: Float64Array.of(-Infinity), flags: new Float64Array(0),
+  });
+  expect(tell).toEqual({ runId: "r", fitness: [1.5, "NaN"], perGoal: ["-Infinity"], flags: [] });
+  let err: unknown;
+  try {
+    parseArgs("race_score", { racers: [{ genome: [1, "2"], groups: ["network"] }] });
+  } catch (e) {
+    err = e;
+  }
+  expect(err).toBeInstanceOf(PysimFieldError);
+  expect((err as PysimFieldError).problem.field).toBe("racers.0.genome.1");
+  // ranges are pysim's to check: any number passes here, NaN too
+  expect(parseArgs("evolution_check", { optimiser: "pso", groups: ["network"], population: NaN, iterations: 1, seed: 1 }))
+    .toMatchObject({ optimiser: "pso" });
 });
 
 test("every function's real result passes its schema", () => {
@@ -114,6 +159,12 @@ test("every function's real result passes its schema", () => {
   expect(checkResult("evolution_step", real["evolution_step"]).perGoal).toHaveLength(4);
   const d = checkResult("code_drive", real["code_drive"]);
   expect([d.frames, d.fish, d.stdout.startsWith("hi"), d.notes.some((n) => n.includes("clipped"))]).toEqual([6, 1, true, true]);
+});
+
+test("version: pysim's version and the protocol's (a fingerprint of the table)", () => {
+  const got = checkResult("version", real["version"]);
+  expect(got.pysim).toBe(checkResult("describe", real["describe"]).pysimVersion);
+  expect(got.protocol).toMatch(/^[0-9a-f]{12}$/);
 });
 
 test("a student's code error (UserCodeError) keeps its line and kind across the boundary", () => {
@@ -129,15 +180,16 @@ test("a student's code error (UserCodeError) keeps its line and kind across the 
 });
 
 test("a malformed result is refused, naming the function and the field", () => {
-  const step = copy<Sample>("evolution_step");
+  const step = copy("evolution_step");
   step["best"] = "1.5e8";
   expect(refusal("evolution_step", step)).toMatch(/^pysim\.api\.evolution_step returned a result the protocol does not allow: best: /);
 
-  const d = copy<{ params: Sample[] }>("describe");
-  delete d.params[3]!["lo"];
+  const d = copy("describe") as { params: Sample[] };
+  const param = d.params[3] ?? {};
+  delete param["lo"];
   expect(refusal("describe", d)).toContain("params.3.lo");
 
-  const a = copy<Sample>("genome_analyse");
+  const a = copy("genome_analyse");
   a["per_goal"] = a["perGoal"]; // the engine's name leaking through: a key the protocol lacks
   expect(refusal("genome_analyse", a)).toContain("per_goal");
 
@@ -145,10 +197,10 @@ test("a malformed result is refused, naming the function and the field", () => {
   expect(refusal("simulate", t)).toContain("pose: expected 432 values, got 5");
   expect(refusal("simulate", { ...(real["simulate"] as Sample), z: new Float64Array(72) })).toContain("z: expected a float32 array");
 
-  const s = copy<Sample>("file_check");
+  const s = copy("file_check");
   s["kind"] = "film";
   expect(refusal("file_check", s)).toContain("kind");
-  expect(refusal("evolution_checkpoint", { ...copy<Sample>("evolution_checkpoint"), format: "pysim-genome" })).toContain("format");
+  expect(refusal("evolution_checkpoint", { ...copy("evolution_checkpoint"), format: "pysim-genome" })).toContain("format");
   expect(refusal("evolution_stop", null)).toContain("evolution_stop");
 });
 

@@ -35,10 +35,10 @@ export class GenomeService {
 
   /** The genome swimming towards `goals` (fish k swims to goals[k]), simulated once. */
   trajectory(g: GenomeRef, goals: readonly number[] = ALL_GOALS): Promise<Trajectory> {
-    return this.trajectories.get(keyOf(g, goals), () => this.client.request({
-      type: "simulate",
-      req: { source: { kind: "genome", genome: [...g.genome], groups: [...g.groups], goals: [...goals] }, params: { ...g.params } },
-    }));
+    return this.trajectories.get(keyOf(g, goals), () => this.client.call(
+      "simulate",
+      { source: { kind: "genome", genome: [...g.genome], groups: [...g.groups], goals: [...goals] }, params: { ...g.params } },
+    ));
   }
 
   /**
@@ -46,9 +46,9 @@ export class GenomeService {
    * and whether its re-simulated fitness matches `fitness` (the one a link or file stores).
    */
   analysis(g: GenomeRef, fitness: number | null): Promise<GenomeAnalysis> {
-    return this.analyses.get(`${keyOf(g, ALL_GOALS)}|${String(fitness)}`, () => this.client.request({
-      type: "genome.analyse", genome: [...g.genome], groups: [...g.groups], params: { ...g.params }, fitness,
-    }));
+    return this.analyses.get(`${keyOf(g, ALL_GOALS)}|${String(fitness)}`, () => this.client.call(
+      "genome_analyse", { genome: [...g.genome], groups: [...g.groups], params: { ...g.params }, fitness },
+    ));
   }
 }
 

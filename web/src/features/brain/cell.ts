@@ -175,15 +175,16 @@ function showActivations(t: Trajectory, f: number, d: Description, diagram: Netw
 
 /** A quick evolution (QUICK) of the network alone; its best, labelled. */
 async function quickEvolve(seed: number, { status }: CellParts, ctx: CellContext): Promise<SharedGenome> {
-  const { runId } = await ctx.client.request({
-    type: "evolve.start", run: false,
-    config: { optimiser: "hybrid", groups: ["network"], population: QUICK.population, iterations: QUICK.iterations, seed },
-  });
+  const { runId } = await ctx.client.call(
+    "evolution_start",
+    { optimiser: "hybrid", groups: ["network"], population: QUICK.population, iterations: QUICK.iterations, seed },
+    { run: false },
+  );
   for (let i = 0; i < QUICK.iterations; i++) {
-    const r = await ctx.client.request({ type: "evolve.step", runId });
+    const r = await ctx.client.call("evolution_step", { runId });
     status.textContent = `evolving: iteration ${r.iteration} of ${QUICK.iterations}, best fitness ${fmt(r.best)}`;
   }
-  const best = await ctx.client.request({ type: "evolve.best", runId });
-  await ctx.client.request({ type: "evolve.stop", runId });
+  const best = await ctx.client.call("evolution_best", { runId });
+  await ctx.client.call("evolution_stop", { runId });
   return { ...best, label: `the best of a quick evolution (${QUICK.iterations} iterations, population ${QUICK.population}, seed ${seed})` };
 }

@@ -236,9 +236,9 @@ class PythonCell {
     this.shareable(which, code);
     try {
       // compile first (nothing runs): a syntax error comes back at once, with its line
-      await ctx.client.request({ type: "code.check", req: { entry: which, code } });
-      if (which === "drive") this.showDrive(await ctx.client.request({ type: "code.drive", req: { code } }));
-      else this.showFitness(await ctx.client.request({ type: "code.bench", req: { code, population: BENCH_POPULATION } }), code);
+      await ctx.client.call("code_check", { entry: which, code });
+      if (which === "drive") this.showDrive(await ctx.client.call("code_drive", { code }));
+      else this.showFitness(await ctx.client.call("code_bench", { code, population: BENCH_POPULATION }), code);
       ui.widget.dataset["state"] = "done";
     } catch (e) {
       ui.result.textContent = "";

@@ -102,7 +102,7 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedC
   storageProblem().then((problem) => {
     if (problem) { session.writer.disable(problem); ui.storage.off(problem); }
   }, () => {});
-  const form = new ConfigForm(d, (config) => ctx.client.request({ type: "evolve.check", config }));
+  const form = new ConfigForm(d, (config) => ctx.client.call("evolution_check", config));
   await form.init();
   const pool = pagePool(ctx.client);
   parts.controls.append(form.el, new PoolControl(pool).el);

@@ -156,7 +156,7 @@ function bender(view: FishView, plotBox: HTMLElement, bendRow: HTMLElement, d: D
   const bend = async (z: [number, number, number], label: string): Promise<Trajectory> => {
     status.classList.remove("is-error");
     status.textContent = `bending: z = (${z.join(", ")}) on the three spring pairs…`;
-    const t = await ctx.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 } });
+    const t = await ctx.client.call("simulate", { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 });
     last = t;
     view.setTrajectory(t);
     view.player.play();

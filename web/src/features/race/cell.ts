@@ -165,16 +165,16 @@ class Race {
     const goal = Number(ui.goalSel.value);
     delete ui.widget.dataset["order"];
     ui.finish.textContent = "Re-simulating the racers…";
-    let s = await ctx.client.request({ type: "race.score", race: { racers: this.entries.map((e) => e.racer), goal } });
+    let s = await ctx.client.call("race_score", { racers: this.entries.map((e) => e.racer), goal });
     if (s.problems.length) {
       const bad = new Set(s.problems.map((p) => p.index));
       this.say(`Left out: ${s.problems.map((p) => `${this.entries[p.index]!.label}: ${p.message}`).join("; ")}`);
       this.entries = this.entries.filter((_, i) => !bad.has(i));
       this.showLineup();
       if (!this.entries.length) { ui.finish.textContent = ""; return; }
-      s = await ctx.client.request({ type: "race.score", race: { racers: this.entries.map((e) => e.racer), goal } });
+      s = await ctx.client.call("race_score", { racers: this.entries.map((e) => e.racer), goal });
     }
-    const t = await ctx.client.request({ type: "race.trajectory", race: { racers: this.entries.map((e) => e.racer), goal } });
+    const t = await ctx.client.call("race_trajectory", { racers: this.entries.map((e) => e.racer), goal });
     this.score = s;
     this.trajectory = t;
     this.showRace(s, t, goal);
@@ -299,7 +299,7 @@ function classRace(r: Race): void {
     const busy = el("p", "race-finish");
     busy.textContent = `Re-simulating ${ok.length} link${ok.length > 1 ? "s" : ""} towards the 4 goals…`;
     ranking.prepend(busy);
-    const s = await ctx.client.request({ type: "race.score", race: { racers: ok.map((e) => e.racer), goal: Number(ui.goalSel.value) } });
+    const s = await ctx.client.call("race_score", { racers: ok.map((e) => e.racer), goal: Number(ui.goalSel.value) });
     // pysim refused some (a range only it checks): they join the bad lines
     r.classBad = [...bad, ...s.problems.map((p) => ({ line: ok[p.index]!.line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);
     r.classScore = s;

@@ -225,7 +225,7 @@ function csvExport(csvButton: HTMLButtonElement, status: HTMLElement, ctx: CellC
   csvButton.addEventListener("click", () => {
     const g = shown.genome;
     if (!g) return;
-    ctx.client.request({ type: "export.trajectory", genome: g.genome, groups: g.groups, params: g.params ?? {}, source: g.label })
+    ctx.client.call("export_trajectory", { genome: g.genome, groups: g.groups, params: g.params ?? {}, source: g.label })
       .then((out) => {
         downloadText(out.filename, out.text, "text/csv");
         status.classList.remove("is-error");

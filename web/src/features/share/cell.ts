@@ -147,7 +147,7 @@ async function openLink({ ctx, fail, play, sim, verify }: Share, d: Description)
   if (!linkText) return;
   try {
     const run = decodeLink(linkText, d);
-    await ctx.client.request({ type: "evolve.check", config: run.config }); // pysim's ranges
+    await ctx.client.call("evolution_check", run.config); // pysim's ranges
     ctx.events.emit("load", { kind: "link", run });
     if (run.best) {
       const g: SharedGenome = {
@@ -202,8 +202,8 @@ function exports({ ui, ctx, fail, ok }: Share): void {
     void (async () => {
       const g = ctx.events.last("genome");
       if (!g) { fail("No genome yet: pick one in the gallery or run an evolution."); return; }
-      const file = await ctx.client.request({
-        type: "genome.file", genome: g.genome, groups: g.groups, params: g.params ?? {},
+      const file = await ctx.client.call("genome_file", {
+        genome: g.genome, groups: g.groups, params: g.params ?? {},
         fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null,
         ...(g.fitnessCode === undefined ? {} : { fitnessCode: g.fitnessCode }), // marked custom_fitness
       });
@@ -221,7 +221,7 @@ function imports({ ui, ctx, fail, ok, play, sim, verify }: Share): void {
     if (!f) return;
     void (async () => {
       const json = await readJsonFile(f);
-      const s = await ctx.client.request({ type: "file.check", file: json });
+      const s = await ctx.client.call("file_check", { file: json });
       ok();
       if (s.kind === "run") {
         ctx.events.emit("load", { kind: "runFile", file: json, summary: s, label: `run file ${f.name}` });

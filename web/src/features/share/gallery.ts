@@ -61,7 +61,7 @@ async function fetchGallery(genomes: GenomeService): Promise<GalleryLoad> {
       const r = await fetch(base() + it.file);
       if (!r.ok) throw new Error(`HTTP ${r.status}`);
       const json = (await r.json()) as Json;
-      const s = await genomes.client.request({ type: "file.check", file: json });
+      const s = await genomes.client.call("file_check", { file: json });
       if (s.kind !== "genome") throw new Error("expected a pysim-genome file");
       // the gallery is the paper's: a genome evolved with a student's fitness never enters it
       if (s.fitnessCode !== undefined) throw new Error("custom_fitness: allowed only genomes evolved with the paper's fitness (SPEC §9)");

@@ -148,10 +148,10 @@ async function simulate(ui: ReturnType<typeof springControls>, mode: "wave" | "h
   ui.swimButton.disabled = true;
   status.classList.remove("is-error");
   try {
-    const t = await ctx.client.request({
-      type: "simulate",
-      req: { source: { kind: "drive", drive }, params: { k: k.value, b: b.value }, ...(mode === "hand" ? { steps: 90 } : {}) },
-    });
+    const t = await ctx.client.call(
+      "simulate",
+      { source: { kind: "drive", drive }, params: { k: k.value, b: b.value }, ...(mode === "hand" ? { steps: 90 } : {}) },
+    );
     show(t);
     ctx.events.emit("trajectory", { cell: "springs", trajectory: t });
     if (performance.getEntriesByName("first-swim").length === 0) performance.mark("first-swim");

@@ -73,7 +73,7 @@ export const waterCell: Cell<WaterApi> = {
     const c = ui.controls;
 
     const simulate = (p: Record<string, number>): Promise<Trajectory> =>
-      ctx.client.request({ type: "simulate", req: { source: { kind: "drive", drive: { kind: "wave" } }, params: p } });
+      ctx.client.call("simulate", { source: { kind: "drive", drive: { kind: "wave" } }, params: p });
     const show = (i: number, t: Trajectory): void => {
       const time = times(t);
       const x0 = t.head[0]!;
