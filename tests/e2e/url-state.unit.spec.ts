@@ -1,6 +1,6 @@
 // The URL schema (web/src/url/state.ts) on its own, in Node: the lesson link's ?lock=
 // (groups and pysim's names, unknown names listed as URL problems and the rest kept, the
-// late check once pysim's names are known), round trips, and the README's table of URL
+// late check once pysim's names are known), round trips, and docs/teaching.md's table of URL
 // flags, which must equal flagTable() (the schema's own text), so the two cannot drift.
 import { readFileSync, writeFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
@@ -66,14 +66,15 @@ test("the lock list round-trips through the query string, with a share link", ()
   expect(parseState(q, { cellIds, controlNames: names })).toEqual({ values, problems: [] });
 });
 
-// UPDATE_README=1 writes flagTable() into the README first (after a change to the schema).
-test("the README's table of URL flags is the schema's (flagTable)", () => {
+// UPDATE_DOCS=1 writes flagTable() into docs/teaching.md first (after a change to the schema).
+test("docs/teaching.md's table of URL flags is the schema's (flagTable)", () => {
+  const DOC = "docs/teaching.md";
   const TABLE = /(<!-- url-flags:start[^>]*-->\n)([\s\S]*?)(<!-- url-flags:end -->)/;
-  if (process.env["UPDATE_README"]) {
-    writeFileSync("README.md", readFileSync("README.md", "utf8").replace(TABLE, (_, a: string, _b, c: string) => `${a}${flagTable()}\n${c}`));
+  if (process.env["UPDATE_DOCS"]) {
+    writeFileSync(DOC, readFileSync(DOC, "utf8").replace(TABLE, (_, a: string, _b, c: string) => `${a}${flagTable()}\n${c}`));
   }
-  const m = TABLE.exec(readFileSync("README.md", "utf8"));
-  expect(m, "README.md has the url-flags table between its markers").not.toBeNull();
-  expect(m![2], "README.md's table is flagTable()'s output (UPDATE_README=1 writes it)").toBe(`${flagTable()}\n`);
+  const m = TABLE.exec(readFileSync(DOC, "utf8"));
+  expect(m, `${DOC} has the url-flags table between its markers`).not.toBeNull();
+  expect(m![2], `${DOC}'s table is flagTable()'s output (UPDATE_DOCS=1 writes it)`).toBe(`${flagTable()}\n`);
   for (const name of Object.keys(SCHEMA)) expect(m![2]).toContain(`| \`${name}\` |`);
 });

@@ -4,7 +4,7 @@
 // UrlProblem naming the field and what is allowed, and the field keeps its default.
 //
 // To add a field: add one line to SCHEMA (the share-link fields go at the end). Its type
-// flows into UrlState.get/set from the field constructor. The README's table of flags is
+// flows into UrlState.get/set from the field constructor. docs/teaching.md's table of flags is
 // flagTable()'s output (a unit test keeps the two equal).
 import type { Description, Json } from "../protocol";
 
@@ -33,7 +33,7 @@ export interface Field<T> {
   default: T;
   doc: string;
   /** the allowed values, in words, for messages ("0 or 1", "an integer in [0, 99]");
-   *  without a context (the README's table) in general terms */
+   *  without a context (docs/teaching.md's table) in general terms */
   allowed(ctx?: Partial<StateContext>): string;
   /** read the raw URL text; throw FieldError (any message) when it is not allowed */
   parse(raw: string, ctx: StateContext): T;
@@ -266,9 +266,9 @@ export function formatState(values: StateValues): string {
 }
 
 /**
- * The README's table of URL flags ("| flag | allowed | default | what it does |"), one
+ * docs/teaching.md's table of URL flags ("| flag | allowed | default | what it does |"), one
  * row per schema field, in schema order (tests/e2e/url-state.unit.spec.ts keeps the
- * README's copy equal to it).
+ * copy in docs/teaching.md equal to it).
  */
 export function flagTable(): string {
   const rows = Object.entries(fields).map(([name, f]) =>
