@@ -20,14 +20,18 @@
 //   off-the-record context, and --linger S keeps the first tab open S s before the second
 //   visit (as a lesson would): what a returning student's second visit meets.
 // --load-only times the first visits only (no swim, iteration, pool or second visit): quick.
+// --write-docs also writes what it printed into its section of docs/benchmarks.md
+//   (scripts/lib/benchdoc.mjs: the machine, its load, the command; no date, no commit).
 //   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--no-pool] [--pool-only]
 //                                  [--load-only] [--profile] [--linger S] [--why] [--port P] [--out DIR]
+//                                  [--write-docs]
 import { spawn, spawnSync } from "node:child_process";
 import { existsSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
+import { load, loadNote, machine, writeSection } from "./lib/benchdoc.mjs";
 
 const args = process.argv.slice(2);
 const opt = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? Number(args[i + 1]) || fallback : fallback; };
@@ -47,6 +51,11 @@ const poolOnly = args.includes("--pool-only");
 const poolPart = poolOnly || (!args.includes("--no-pool") && !loadOnly);
 const POP = 50, STEPS = 300;
 const READY_WAIT_MS = 600_000; // generous: the machine may be busy
+const writeDocs = args.includes("--write-docs");
+const loadBefore = load();
+/** The report: printed, and kept for --write-docs. */
+const report = [];
+const say = (line) => { console.log(line); report.push(line); };
 
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const m = s.length >> 1; return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2; };
 const fmt = (xs, unit = "s", k = 1) => `median ${(median(xs) * k).toFixed(2)} ${unit}  (runs: ${xs.map((x) => (x * k).toFixed(2)).join(", ")})`;
@@ -256,14 +265,14 @@ try {
 const printPool = () => {
   if (!pool) return;
   const mb = (b) => (b === null ? "no answer" : `${(b / 2 ** 20).toFixed(0)} MB`);
-  console.log(`\npage pool (web/src/evolution/pool.ts), one page, ${runs} run(s) interleaved, navigator.hardwareConcurrency = ${pool.cores}`);
-  console.log(`one iteration ${POP}x4x${STEPS}, W = 1:       ${fmt(pool.seconds[1])}`);
-  console.log(`one iteration ${POP}x4x${STEPS}, W = 2:       ${fmt(pool.seconds[2])}`);
-  console.log(`W = 1 / W = 2:                     ${ratio(pool.seconds[1], pool.seconds[2])}   (goal >= 1.3 on 2 cores)`);
-  console.log(`same bits at W = 1 and W = 2:      ${pool.same ? "yes" : "NO"}`);
-  console.log(`memory per worker (Wasm heap):     ${pool.heaps.map((b, i) => `worker ${i + 1}${i === 0 ? " (notebook)" : ""} ${mb(b)}`).join(", ")}`);
-  if (pool.uaMemory) console.log(`measureUserAgentSpecificMemory:    ${pool.uaMemory.map((m) => `${m.scope || "?"} ${mb(m.bytes)}`).join(", ")}`);
-  else console.log("measureUserAgentSpecificMemory:    not available (the page is not cross-origin isolated): the Wasm heaps above");
+  say(`\npage pool (web/src/evolution/pool.ts), one page, ${runs} run(s) interleaved, navigator.hardwareConcurrency = ${pool.cores}`);
+  say(`one iteration ${POP}x4x${STEPS}, W = 1:       ${fmt(pool.seconds[1])}`);
+  say(`one iteration ${POP}x4x${STEPS}, W = 2:       ${fmt(pool.seconds[2])}`);
+  say(`W = 1 / W = 2:                     ${ratio(pool.seconds[1], pool.seconds[2])}   (goal >= 1.3 on 2 cores)`);
+  say(`same bits at W = 1 and W = 2:      ${pool.same ? "yes" : "NO"}`);
+  say(`memory per worker (Wasm heap):     ${pool.heaps.map((b, i) => `worker ${i + 1}${i === 0 ? " (notebook)" : ""} ${mb(b)}`).join(", ")}`);
+  if (pool.uaMemory) say(`measureUserAgentSpecificMemory:    ${pool.uaMemory.map((m) => `${m.scope || "?"} ${mb(m.bytes)}`).join(", ")}`);
+  else say("measureUserAgentSpecificMemory:    not available (the page is not cross-origin isolated): the Wasm heaps above");
 };
 
 let cpython = [];
@@ -275,47 +284,62 @@ if (iteration && !poolOnly) {
 }
 
 const ratio = (a, b) => `${(median(a) / median(b)).toFixed(2)}x`;
-if (poolOnly) { printPool(); process.exit(0); }
-console.log(`\nbrowser benchmark, ${runs} run(s), headless Chromium, each page in a fresh ${profile ? "on-disk profile" : "context"} (empty cache), app and bare interleaved${lingerS ? `, first tab kept ${lingerS} s` : ""}`);
-console.log(`app: navigation -> ready:          ${fmt(app)}`);
+/** --write-docs: the report as its section of docs/benchmarks.md (browser, or browser-pool alone). */
+const writeDoc = () => {
+  if (!writeDocs) return;
+  const command = ["node scripts/bench-browser.mjs", ...args.filter((a) => a !== "--no-build")].join(" ");
+  const file = writeSection(poolOnly ? "browser-pool" : "browser", [
+    `Measured by \`${command}\` on ${machine()}; headless Chromium (${LAUNCH.executablePath}).`,
+    loadNote(loadBefore, load()),
+    "",
+    "```",
+    ...report.join("\n").trim().split("\n"),
+    "```",
+  ].join("\n"));
+  console.log(`\nwrote its section of ${file}`);
+};
+if (poolOnly) { printPool(); writeDoc(); process.exit(0); }
+say(`\nbrowser benchmark, ${runs} run(s), headless Chromium, each page in a fresh ${profile ? "on-disk profile" : "context"} (empty cache), app and bare interleaved${lingerS ? `, first tab kept ${lingerS} s` : ""}`);
+say(`app: navigation -> ready:          ${fmt(app)}`);
 const stageLines = (times, start, tail) => {
-  console.log(`  navigation -> worker's first stage ${fmt(start)}`);
-  for (const [name, xs] of Object.entries(times)) console.log(`  stage ${name.padEnd(7)}                   ${fmt(xs)}`);
-  console.log(`  engine ready -> page ready       ${fmt(tail)}`);
+  say(`  navigation -> worker's first stage ${fmt(start)}`);
+  for (const [name, xs] of Object.entries(times)) say(`  stage ${name.padEnd(7)}                   ${fmt(xs)}`);
+  say(`  engine ready -> page ready       ${fmt(tail)}`);
 };
 stageLines(stageTimes, appStart, appTail);
-console.log(`    of which describe() answered    ${fmt(describeTimes)}`);
-console.log(`    then the cells mounted          ${fmt(mountTimes)}`);
-console.log(`bare boot (bare.html) -> ready:    ${fmt(bare)}`);
+say(`    of which describe() answered    ${fmt(describeTimes)}`);
+say(`    then the cells mounted          ${fmt(mountTimes)}`);
+say(`bare boot (bare.html) -> ready:    ${fmt(bare)}`);
 stageLines(bareStageTimes, bareStart, bareTail);
-console.log(`app / bare boot:                   ${ratio(app, bare)}   (goal <= 1.15)`);
-console.log(`longest main-thread task in load:  ${fmt(longest, "ms", 1000)}   (goal <= 200 ms)`);
-console.log(`longest task, ${AFTER_READY_S} s after ready:    ${fmt(longestAfter, "ms", 1000)}`);
+say(`app / bare boot:                   ${ratio(app, bare)}   (goal <= 1.15)`);
+say(`longest main-thread task in load:  ${fmt(longest, "ms", 1000)}   (goal <= 200 ms)`);
+say(`longest task, ${AFTER_READY_S} s after ready:    ${fmt(longestAfter, "ms", 1000)}`);
 if (!loadOnly) {
 const saved = snapshots.filter((o) => o.kind === "saved");
-console.log(`python snapshot, first visit:      ${snapshots.map((o) => o.kind).join(", ")}${saved.length ? `; ${(median(saved.map((o) => o.bytes)) / 2 ** 20).toFixed(1)} MB, its worker took ${fmt(saved.map((o) => o.seconds))}` : ""}`);
-console.log(`second visit (service worker):     ${fmt(second)}   (python from: ${secondFrom.join(", ")})`);
+say(`python snapshot, first visit:      ${snapshots.map((o) => o.kind).join(", ")}${saved.length ? `; ${(median(saved.map((o) => o.bytes)) / 2 ** 20).toFixed(1)} MB, its worker took ${fmt(saved.map((o) => o.seconds))}` : ""}`);
+say(`second visit (service worker):     ${fmt(second)}   (python from: ${secondFrom.join(", ")})`);
 stageLines(secondStageTimes, secondStart, secondTail);
-console.log(`second visit / first:              ${ratio(second, app)}   (goal <= 0.8)`);
-console.log(`reload -> ready:                   ${fmt(reload)}   (${ratio(reload, app)} the first visit)`);
+say(`second visit / first:              ${ratio(second, app)}   (goal <= 0.8)`);
+say(`reload -> ready:                   ${fmt(reload)}   (${ratio(reload, app)} the first visit)`);
 stageLines(reloadStageTimes, reloadStart, reloadTail);
-console.log(`navigation -> first swim:          ${fmt(swim)}`);
+say(`navigation -> first swim:          ${fmt(swim)}`);
 }
 if (iteration) {
-  console.log(`one iteration ${POP}x4x${STEPS} in the worker: ${fmt(worker)}`);
-  console.log(`one iteration ${POP}x4x${STEPS} in CPython:    ${fmt(cpython)}`);
-  console.log(`worker / CPython:                  ${ratio(worker, cpython)}`);
+  say(`one iteration ${POP}x4x${STEPS} in the worker: ${fmt(worker)}`);
+  say(`one iteration ${POP}x4x${STEPS} in CPython:    ${fmt(cpython)}`);
+  say(`worker / CPython:                  ${ratio(worker, cpython)}`);
 }
 printPool();
 if (why) {
-  console.log(`\nlongest tasks during load (ms at s): ${longTasks.sort((a, b) => b[1] - a[1]).slice(0, 8).map(([t, d]) => `${Math.round(d)} at ${(t / 1000).toFixed(2)}`).join(", ")}`);
-  console.log("longest animation frames during load (ms; the scripts in each):");
+  say(`\nlongest tasks during load (ms at s): ${longTasks.sort((a, b) => b[1] - a[1]).slice(0, 8).map(([t, d]) => `${Math.round(d)} at ${(t / 1000).toFixed(2)}`).join(", ")}`);
+  say("longest animation frames during load (ms; the scripts in each):");
   const show = (frames) => {
     for (const f of frames.sort((a, b) => b.duration - a.duration).slice(0, 8)) {
-      console.log(`  ${Math.round(f.duration)} ms at ${(f.start / 1000).toFixed(2)} s: ${f.scripts.sort((a, b) => b.d - a.d).slice(0, 4).map((s) => `${s.d} ${s.src}`).join(" | ")}`);
+      say(`  ${Math.round(f.duration)} ms at ${(f.start / 1000).toFixed(2)} s: ${f.scripts.sort((a, b) => b.d - a.d).slice(0, 4).map((s) => `${s.d} ${s.src}`).join(" | ")}`);
     }
   };
   show(longFrames);
-  console.log(`longest animation frames in the ${AFTER_READY_S} s after ready:`);
+  say(`longest animation frames in the ${AFTER_READY_S} s after ready:`);
   show(afterFrames);
 }
+writeDoc();
