@@ -5,7 +5,7 @@
 // costs a fixed part (numpy's per-call overhead, ~400 calls) plus a part per fish:
 //     seconds per step ≈ overhead + perFish × batch.
 // One iteration is `steps` such steps of batch population × goals (evaluation dominates:
-// the optimiser's own work is a few per cent, README "Speed"); refinements from real
+// the optimiser's own work is a few per cent, docs/benchmarks.md); refinements from real
 // iterations fold everything else in.
 
 /** The device's speed: seconds per control step of a batch of B fish ≈ overhead + perFish · B. */

@@ -16,7 +16,7 @@ import {
 export const PRESETS = [
   {
     key: "quick", label: "Quick demo", population: 20, budget: 60,
-    // what it reached at the reference size: scripts/preset_outcomes.py, README "Runs sized to the device"
+    // what it reached at the reference size: scripts/preset_outcomes.py, docs/teaching.md "Runs sized to the device"
     reference: "20 × 110", measured: { seeds: 5, fitness: "1.1e9", goal0: 0 },
   },
   {
