@@ -265,7 +265,7 @@ try {
 const printPool = () => {
   if (!pool) return;
   const mb = (b) => (b === null ? "no answer" : `${(b / 2 ** 20).toFixed(0)} MB`);
-  say(`\npage pool (web/src/evolution/pool.ts), one page, ${runs} run(s) interleaved, navigator.hardwareConcurrency = ${pool.cores}`);
+  say(`\npage pool (the evolution cell's workers), one page, ${runs} run(s) interleaved, navigator.hardwareConcurrency = ${pool.cores}`);
   say(`one iteration ${POP}x4x${STEPS}, W = 1:       ${fmt(pool.seconds[1])}`);
   say(`one iteration ${POP}x4x${STEPS}, W = 2:       ${fmt(pool.seconds[2])}`);
   say(`W = 1 / W = 2:                     ${ratio(pool.seconds[1], pool.seconds[2])}   (goal >= 1.3 on 2 cores)`);
