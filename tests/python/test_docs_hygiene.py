@@ -1,0 +1,42 @@
+"""README.md and docs/*.md hold no commit hash, no date and no test tally: those are a
+log, they go stale, and the history belongs in CHANGELOG.md and git. Figures measured on
+a machine belong in docs/benchmarks.md, written by the bench scripts (--write-docs)."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+DOCS = sorted([ROOT / "README.md", *(ROOT / "docs").glob("*.md")])
+
+# a commit hash: 7-40 hex digits with a letter and a digit among them (a hash of letters
+# only, rare, passes: it cannot be told from a word such as "defaced")
+HASH = re.compile(r"(?<![\w/.:-])(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}(?![\w/-])")
+DATE = re.compile(r"\b20\d\d-[01]\d-[0-3]\d\b")
+TALLY = re.compile(r"\b\d+ (?:passed|failed|tests pass)\b")
+# hex strings that are not commits: a sha256 prefix the setup prints ("sha256 ebb61241d962…")
+ALLOWED = re.compile(r"sha256 [0-9a-f]+")
+
+
+def offences(text: str) -> list[str]:
+    """Each hash, date or tally in `text`, with its line number."""
+    found = []
+    for n, line in enumerate(text.splitlines(), 1):
+        line = ALLOWED.sub("", line)
+        for pattern in (HASH, DATE, TALLY):
+            found += [f"line {n}: {m.group(0)!r}" for m in pattern.finditer(line)]
+    return found
+
+
+@pytest.mark.parametrize("doc", DOCS, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_no_commit_hash_date_or_tally(doc: Path) -> None:
+    bad = offences(doc.read_text(encoding="utf-8"))
+    assert not bad, f"{doc.relative_to(ROOT)} holds a log (move it to CHANGELOG.md or drop it): {bad}"
+
+
+def test_the_patterns_catch_a_log() -> None:
+    log = "at f3db861 on 2026-12-16: 357 passed\nsha256 ebb61241d962 matches\nk = 10000, 1e-6, 4205"
+    assert offences(log) == ["line 1: 'f3db861'", "line 1: '2026-12-16'", "line 1: '357 passed'"]
