@@ -4,7 +4,7 @@ Runs `python -m pysim evolve` (CPython, --workers 1, one run at a time) for each
 a fixed reference size and each seed, then replays each run's best (pysim.results.analysis) for
 the time it reaches goal 0. The page sizes its presets to the device
 (web/src/evolution/estimate.ts); the reference sizes are what they give on the 2-core
-development machine (see README, "Runs sized to the device").
+development machine (see docs/teaching.md, "Runs sized to the device").
 
     python scripts/preset_outcomes.py [--quick 20x110] [--five 30x450] [--seeds 5]
         [--experiment 1] [--dir /tmp/preset-runs] [--only quick|five]

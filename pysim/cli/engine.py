@@ -10,6 +10,7 @@ import numpy as np
 from ..engine.drives import WAVE, Z
 from ..errors import FieldError
 from ..engine.params import solvers_json
+from ..tools import benchdoc
 from .common import GOAL_HELP, add_env, goal, in_range, model_from_args, numbers, print_code_output, read_code
 
 DEFAULT_WAVE = "1,4,1"  # AMP,FREQ,PHASE_LAG of `simulate` without a source
@@ -65,6 +66,11 @@ def add_commands(sub) -> None:
     )
     p.add_argument("--population", type=int, default=50, help="with --fitness: genomes evaluated on the 4 goals (default 50)")
     p.add_argument("--json", action="store_true")
+    p.add_argument(
+        "--write-docs",
+        action="store_true",
+        help="also write the report into its section of docs/benchmarks.md (the machine and its load; no date)",
+    )
     add_env(p)
     p.set_defaults(func=cmd_bench)
 
@@ -220,6 +226,9 @@ def cmd_simulate(a) -> int:
 def cmd_bench(a) -> int:
     from ..tools.bench import format_report, run_bench
 
+    before = benchdoc.load()
+    if a.write_docs:
+        benchdoc.doc_path()  # refused before minutes of timing, not after
     n = len(a.batches.split(","))
     batches = numbers(a.batches, "--batches", range(1, 20), ["batch"] * n, [1] * n, [100000] * n)
     in_range(a.timing_steps, "--timing-steps", 1, 100000)
@@ -232,6 +241,7 @@ def cmd_bench(a) -> int:
         in_range(a.target, "--target", 1000.0, 1.0e8, integer=False)
         f = floor.measure(model_from_args(a), target=a.target)
         print(json.dumps(f, indent=1) if a.json else floor.format_report(f))
+        write_docs(a, "pysim-floor", floor.format_report(f), before)
         return 0
     in_range(a.workers, "--workers", 0, 64)
     report = run_bench(model_from_args(a), [int(b) for b in batches], a.timing_steps, a.repeat, not a.no_iteration)
@@ -242,7 +252,17 @@ def cmd_bench(a) -> int:
         report["workers"] = pool_bench.measure(model_from_args(a), a.workers, a.repeat)
         text += "\n" + pool_bench.format_report(report["workers"])
     print(json.dumps(report, indent=1) if a.json else text)
+    write_docs(a, "pysim", text, before)
     return 0
+
+
+def write_docs(a, name: str, text: str, before: float | None) -> None:
+    """--write-docs: `text`, as printed, becomes section `name` of docs/benchmarks.md."""
+    if not a.write_docs:
+        return
+    command = " ".join(["python -m pysim", *(x for x in sys.argv[1:] if x != "--json")])
+    path = benchdoc.write_section(benchdoc.doc_path(), name, benchdoc.section(command, text, before))
+    print(f"bench: wrote its section of {path}", file=sys.stderr)
 
 
 def bench_fitness(a) -> int:

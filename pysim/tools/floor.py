@@ -9,7 +9,7 @@ array (the 30 drag speeds); cos and sin of the headings; the batched 6x6 solve, 
 LAPACK (np.linalg.solve) and by the fastest vectorised alternative measured (Gaussian
 elimination with the batch last, ~26 calls); and the engine's own sub-step. It then
 compares them with the time per sub-step a throughput target leaves (network and
-fitness given nothing). The README quotes its output.
+fitness given nothing). `--write-docs` puts its output in docs/benchmarks.md.
 """
 
 from __future__ import annotations

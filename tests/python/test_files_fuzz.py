@@ -39,7 +39,7 @@ from pysim.evolution.run import Run, RunConfig
 from test_evolution import stand_in
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-RUN_EXAMPLES, GENOME_EXAMPLES = 6000, 4000  # README quotes these (and the tallies printed)
+RUN_EXAMPLES, GENOME_EXAMPLES = 6000, 4000  # docs/testing.md quotes these
 HANG_S = 20  # hard cap per input (a hang detector)
 DEEP = "__deep__"  # placeholder replaced by deep nesting in the text
 
