@@ -1,6 +1,7 @@
 """README.md and docs/*.md hold no commit hash, no date and no test tally: those are a
 log, they go stale, and the history belongs in CHANGELOG.md and git. Figures measured on
-a machine belong in docs/benchmarks.md, written by the bench scripts (--write-docs)."""
+a machine belong in docs/benchmarks.md, written by the bench scripts (--write-docs). And
+every source file they name by its path exists (a moved module's old path is caught)."""
 
 from __future__ import annotations
 
@@ -19,6 +20,8 @@ DATE = re.compile(r"\b20\d\d-[01]\d-[0-3]\d\b")
 TALLY = re.compile(r"\b\d+ (?:passed|failed|tests pass)\b")
 # hex strings that are not commits: a sha256 prefix the setup prints ("sha256 ebb61241d962…")
 ALLOWED = re.compile(r"sha256 [0-9a-f]+")
+# a source file named by its path from the repository root
+SOURCE = re.compile(r"(?<![\w/.-])((?:pysim|web/src|tests|scripts)/[\w./-]*?\.(?:py|ts|mjs))(?![\w/.-])")
 
 
 def offences(text: str) -> list[str]:
@@ -35,6 +38,13 @@ def offences(text: str) -> list[str]:
 def test_no_commit_hash_date_or_tally(doc: Path) -> None:
     bad = offences(doc.read_text(encoding="utf-8"))
     assert not bad, f"{doc.relative_to(ROOT)} holds a log (move it to CHANGELOG.md or drop it): {bad}"
+
+
+@pytest.mark.parametrize("doc", DOCS, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_every_source_path_named_exists(doc: Path) -> None:
+    named = set(SOURCE.findall(doc.read_text(encoding="utf-8")))
+    gone = sorted(p for p in named if not (ROOT / p).exists())
+    assert not gone, f"{doc.relative_to(ROOT)} names files that do not exist (moved or removed?): {gone}"
 
 
 def test_the_patterns_catch_a_log() -> None:
