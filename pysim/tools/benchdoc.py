@@ -80,9 +80,6 @@ def write_section(path: Path, name: str, body: str) -> Path:
     text = path.read_text(encoding="utf-8") if path.exists() else "# Benchmarks\n"
     block = f"{start}\n{body.strip()}\n{end}"
     i, j = text.find(start), text.find(end)
-    if i >= 0 and j > i:
-        text = text[:i] + block + text[j + len(end) :]
-    else:
-        text = f"{text.rstrip()}\n\n{block}\n"
+    text = text[:i] + block + text[j + len(end) :] if i >= 0 and j > i else f"{text.rstrip()}\n\n{block}\n"
     path.write_text(text, encoding="utf-8")
     return path
