@@ -277,6 +277,17 @@ class Optimiser:
         self.iteration = 0
         self.best_f = -np.inf
 
+    def _first_genomes(self, init: ArrayLike | None, population: int | None) -> FloatArray:
+        """The first population, clipped to the space: `init` when given, else `population`
+        genomes drawn uniformly in the space's start range (one draw of the RNG)."""
+        sp = self.space
+        if init is None:
+            x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(population_size(population), sp.n))
+        else:
+            x = np.array(init, dtype=float)
+        out: FloatArray = np.clip(x, sp.lo, sp.hi)
+        return out
+
     @classmethod
     def _params(cls, d: object) -> Any:
         return params_from(cls.params_class, d)

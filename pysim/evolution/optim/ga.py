@@ -19,7 +19,7 @@ import numpy as np
 from ...arrays import ArrayLike, FloatArray, IntArray, Json
 from ...engine.genome import Layout
 from ...spec import check_fields
-from .base import Optimiser, Space, arr, clean_fitness, fnum, param, population_size, unarr, unfnum
+from .base import Optimiser, Space, arr, clean_fitness, fnum, param, unarr, unfnum
 
 
 @dataclass(frozen=True)
@@ -60,12 +60,7 @@ class GA(Optimiser):
         population: int | None = None,
     ) -> None:
         self._start(space, params, rng)
-        sp = self.space
-        if init is None:
-            x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(population_size(population), sp.n))
-        else:
-            x = np.array(init, dtype=float)
-        self.x = np.clip(x, sp.lo, sp.hi)
+        self.x = self._first_genomes(init, population)
         self.elite_x = self.x[:0].copy()
         self.elite_f = np.zeros(0)
         self.best_x = self.x[0].copy()

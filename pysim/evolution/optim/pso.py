@@ -14,7 +14,7 @@ import numpy as np
 from ...arrays import ArrayLike, FloatArray, Json
 from ...engine.genome import Layout
 from ...spec import check_fields
-from .base import Optimiser, Space, arr, clean_fitness, fnum, param, population_size, unarr, unfnum
+from .base import Optimiser, Space, arr, clean_fitness, fnum, param, unarr, unfnum
 
 
 @dataclass(frozen=True)
@@ -54,13 +54,8 @@ class PSO(Optimiser):
         self._start(space, params, rng)
         sp = self.space
         self.vmax = self.params.v_clamp * (sp.start_hi - sp.start_lo)
-        if init is None:
-            P = population_size(population)
-            x = self.rng.uniform(sp.start_lo, sp.start_hi, size=(P, sp.n))
-        else:
-            x = np.array(init, dtype=float)
-            P = len(x)
-        self.x = np.clip(x, sp.lo, sp.hi)
+        self.x = self._first_genomes(init, population)
+        P = len(self.x)
         self.v = self.rng.uniform(-1, 1, size=self.x.shape) * self.params.v_init * self.vmax
         self.pbest_x = self.x.copy()
         self.pbest_f = np.full(P, -np.inf)

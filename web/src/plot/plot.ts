@@ -8,6 +8,7 @@ import { LineGeometry } from "three/examples/jsm/lines/LineGeometry.js";
 import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 import { DASHES, assignDashes, swatchBackground, type Dash } from "./palette";
 import { niceRange, tickLabel, ticks } from "./ticks";
+import { OncePerSecond } from "../ui/throttle";
 
 /** What a plot needs from the renderer that draws it (./hub.ts's PlotHub), named here so
  * the two modules do not import each other. */
@@ -91,8 +92,7 @@ export class Plot {
   private disposed = false;
   /** the plot in words (the canvas's aria-label), refreshed at most once a second */
   description = "";
-  private describedAt = -Infinity;
-  private describeTimer: ReturnType<typeof setTimeout> | null = null;
+  private readonly describer = new OncePerSecond(() => { this.describeNow(); });
   private readonly seen: IntersectionObserver;
   /** on screen (the hub skips plots that are not; they draw when they come into view) */
   visible = true;
@@ -218,7 +218,7 @@ export class Plot {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
-    if (this.describeTimer) clearTimeout(this.describeTimer);
+    this.describer.dispose();
     this.hub.forget(this);
     this.resize.disconnect();
     this.seen.disconnect();
@@ -251,12 +251,10 @@ export class Plot {
    * second (streaming appends are frequent); a trailing update catches the last point.
    */
   describe(now = false): void {
-    const wait = 1000 - (performance.now() - this.describedAt);
-    if (!now && wait > 0) {
-      this.describeTimer ??= setTimeout(() => { this.describeTimer = null; this.describe(true); }, wait);
-      return;
-    }
-    this.describedAt = performance.now();
+    this.describer.request(now);
+  }
+
+  private describeNow(): void {
     const yu = this.o.y.unit ? ` ${this.o.y.unit}` : "", xu = this.o.x.unit ? ` ${this.o.x.unit}` : "";
     const parts: string[] = [];
     for (const s of this.series) {

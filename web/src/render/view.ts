@@ -13,6 +13,7 @@ import { SpringLines } from "./springs";
 import { Trail } from "./trails";
 import { WATER_COLOUR, Water } from "./water";
 import { must } from "../must";
+import { OncePerSecond } from "../ui/throttle";
 
 interface FishParts { mesh: FishMesh; springs: SpringLines; head: Trail; tail: Trail }
 
@@ -43,8 +44,7 @@ export class FishView {
   /** what the scene shows, in words (the canvas's aria-label; cells may set the prefix) */
   label = "3D view";
   description = "";
-  private describedAt = -Infinity;
-  private describeTimer: ReturnType<typeof setTimeout> | null = null;
+  private readonly describer = new OncePerSecond(() => { this.describeNow(); });
 
   constructor(private readonly container: HTMLElement) {
     container.appendChild(this.canvas);
@@ -109,12 +109,10 @@ export class FishView {
    * update catches the last frame), at once when `now` (a new model, trajectory, pause).
    */
   describe(now = false): void {
-    const wait = 1000 - (performance.now() - this.describedAt);
-    if (!now && wait > 0) {
-      this.describeTimer ??= setTimeout(() => { this.describeTimer = null; this.describe(true); }, wait);
-      return;
-    }
-    this.describedAt = performance.now();
+    this.describer.request(now);
+  }
+
+  private describeNow(): void {
     const t = this.trajectory, m = this.model;
     const what = t && m ? describeFrame(t, m, this.player.frame, this.player.playing) : m ? describeRest(m) : "loading";
     this.description = what;
@@ -208,7 +206,7 @@ export class FishView {
 
   dispose(): void {
     this.player.pause();
-    if (this.describeTimer) clearTimeout(this.describeTimer);
+    this.describer.dispose();
     this.resize.disconnect();
     this.controls.dispose();
     for (const p of this.fish) this.disposeFish(p);
