@@ -19,7 +19,9 @@ if (!existsSync(join(INDEX, "pyodide.asm.wasm")) || !wheel) {
   console.error("pyodide_run: Pyodide or its numpy wheel is missing; run `npm run setup` first");
   process.exit(2);
 }
-const { loadPyodide } = await import(join(ROOT, "node_modules", "pyodide", "pyodide.mjs"));
+/** @type {unknown} */
+const pyodideModule = await import(join(ROOT, "node_modules", "pyodide", "pyodide.mjs"));
+const { loadPyodide } = /** @type {typeof import("pyodide")} */ (pyodideModule);
 const py = await loadPyodide({ indexURL: INDEX, stdout: () => {}, stderr: (/** @type {string} */ s) => { console.error(s); } });
 await py.loadPackage(join(WHEELS, wheel), { messageCallback: () => {} });
 
@@ -40,6 +42,13 @@ copyTree(join(ROOT, "pysim"));
 // "tools.crosscheck.run": module pysim.tools.crosscheck, function run
 const dot = target.lastIndexOf(".");
 const [mod, fn] = [target.slice(0, dot), target.slice(dot + 1)];
-const json = py.pyimport("json");
-const result = py.pyimport(`pysim.${mod}`)[fn].callKwargs(JSON.parse(argsJson));
+// pyimport's modules are `any` in Pyodide's types: the parts used here, typed by the caller
+/** @param {string} name @returns {unknown} */
+const pyimport = (name) => py.pyimport(name);
+/** @typedef {{ callKwargs(kwargs: unknown): unknown }} PyFunction */
+const json = /** @type {{ dumps(value: unknown): string }} */ (pyimport("json"));
+const module = /** @type {Record<string, PyFunction | undefined>} */ (pyimport(`pysim.${mod}`));
+const func = module[fn];
+if (!func) throw new TypeError(`pysim.${mod} has no function ${fn}`);
+const result = func.callKwargs(JSON.parse(argsJson));
 process.stdout.write(json.dumps(result) + "\n");

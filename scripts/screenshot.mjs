@@ -9,7 +9,8 @@ import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
 
 const args = process.argv.slice(2);
-const arg = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : fallback; };
+/** The value after `name` in the arguments, or `fallback`. @param {string} name @param {string} fallback @returns {string} */
+const arg = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] ?? fallback : fallback; };
 const PORT = Number(arg("--port", "4205"));
 const OUT = join(ROOT, arg("--out", "docs/screenshot.png"));
 const CELL = arg("--cell", "fish"); // the cell scrolled into view: #cell-<id>

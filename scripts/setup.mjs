@@ -18,7 +18,7 @@ const npx = isWin ? "npx.cmd" : "npx";
 function npmPackages() {
   const lockHash = sha256File(join(ROOT, "package-lock.json"));
   const stamp = join(ROOT, "node_modules", ".fish-swim-lock.sha256");
-  if (stampMatches(stamp, lockHash)) return log("npm", "node_modules matches package-lock.json");
+  if (stampMatches(stamp, lockHash)) { log("npm", "node_modules matches package-lock.json"); return; }
   log("npm", "node_modules missing or stale: npm ci");
   mustRun(npm, ["ci", "--no-audit", "--no-fund"]);
   writeStamp(stamp, lockHash);
@@ -41,7 +41,7 @@ function venv() {
   // pyproject.toml defines the editable pysim package: a change to any of them reinstalls
   const reqHash = sha256(["requirements-dev.txt", "constraints-figures.txt", "constraints-sweep.txt", "pyproject.toml"]
     .map((f) => sha256File(join(ROOT, f))).join(""));
-  if (existsSync(py) && stampMatches(stamp, reqHash)) return log("venv", ".venv matches requirements-dev.txt (with the figures and sweep pins)");
+  if (existsSync(py) && stampMatches(stamp, reqHash)) { log("venv", ".venv matches requirements-dev.txt (with the figures and sweep pins)"); return; }
   if (!existsSync(py)) {
     log("venv", "creating .venv");
     mustRun("python3", ["-m", "venv", join(ROOT, ".venv")]);
@@ -77,7 +77,7 @@ function lint() {
 }
 
 function chromium() {
-  if (existsSync("/usr/bin/chromium")) return log("chromium", "/usr/bin/chromium present");
+  if (existsSync("/usr/bin/chromium")) { log("chromium", "/usr/bin/chromium present"); return; }
   log("chromium", "installing Debian's chromium (apt-get)");
   mustRun("apt-get", ["update"]);
   mustRun("apt-get", ["install", "-y", "--no-install-recommends", "chromium"], {

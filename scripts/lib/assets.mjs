@@ -41,10 +41,15 @@ export function copyPyodideCore() {
   log("pyodide", copied ? `copied ${copied} core file(s) to public/pyodide/` : "core files up to date");
 }
 
+/** @typedef {{ packages?: Record<string, { file_name?: string, sha256?: string } | undefined> }} PyodideLock */
+
+/** numpy's wheel in pyodide-lock.json. @returns {{ fileName: string, sha256: string }} */
 function numpyLockEntry() {
-  const lock = JSON.parse(readFileSync(join(PYODIDE_SRC, "pyodide-lock.json"), "utf8"));
+  /** @type {unknown} */
+  const parsed = JSON.parse(readFileSync(join(PYODIDE_SRC, "pyodide-lock.json"), "utf8"));
+  const lock = /** @type {PyodideLock} */ (parsed);
   const entry = lock.packages?.numpy;
-  if (!entry?.file_name || !entry?.sha256) throw new Error("pyodide-lock.json has no numpy entry with file_name and sha256");
+  if (!entry?.file_name || !entry.sha256) throw new Error("pyodide-lock.json has no numpy entry with file_name and sha256");
   return { fileName: entry.file_name, sha256: entry.sha256 };
 }
 

@@ -10,24 +10,26 @@ import { ROOT } from "./util.mjs";
 export const BENCH_DOC = join(ROOT, "docs", "benchmarks.md");
 
 /** "2 cores, Intel(R) Xeon(R) …, Debian GNU/Linux 12 (bookworm), Linux 6.1": from /proc/cpuinfo and /etc/os-release. */
+/** @returns {string} */
 export function machine() {
-  let model = cpus()[0]?.model?.trim() || "unknown CPU";
+  let model = cpus()[0]?.model.trim() || "unknown CPU";
   try {
     const m = /^model name\s*:\s*(.+)$/m.exec(readFileSync("/proc/cpuinfo", "utf8"));
-    if (m) model = m[1].trim();
+    if (m?.[1]) model = m[1].trim();
   } catch { /* not Linux: os.cpus() has it */ }
   let os = `${type()} ${release()}`;
   try {
     const m = /^PRETTY_NAME="?([^"\n]+)"?$/m.exec(readFileSync("/etc/os-release", "utf8"));
-    if (m) os = `${m[1]}, ${type()} ${release()}`;
+    if (m?.[1]) os = `${m[1]}, ${type()} ${release()}`;
   } catch { /* no os-release */ }
   return `${cpus().length} cores, ${model}, ${os}`;
 }
 
-/** The 1-minute load average now (0 where the OS has none). */
-export const load = () => loadavg()[0];
+/** The 1-minute load average now (0 where the OS has none). @returns {number} */
+export const load = () => loadavg()[0] ?? 0;
 
-/** One sentence on the machine's load during the run, from the load averages at its start and end. */
+/** One sentence on the machine's load during the run, from the load averages at its start and end.
+ * @param {number} before @param {number} after @returns {string} */
 export function loadNote(before, after) {
   const cores = cpus().length;
   const worst = Math.max(before, after);
@@ -37,7 +39,8 @@ export function loadNote(before, after) {
   return `1-minute load average ${before.toFixed(1)} at the start and ${after.toFixed(1)} at the end, on ${cores} cores: ${busy}.`;
 }
 
-/** Replace section `name` of docs/benchmarks.md with `body` (Markdown), or append it. */
+/** Replace section `name` of docs/benchmarks.md with `body` (Markdown), or append it; returns the file's path.
+ * @param {string} name @param {string} body @returns {string} */
 export function writeSection(name, body) {
   const start = `<!-- bench:${name}:start -->`, end = `<!-- bench:${name}:end -->`;
   const text = existsSync(BENCH_DOC) ? readFileSync(BENCH_DOC, "utf8") : "# Benchmarks\n";
