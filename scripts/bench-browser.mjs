@@ -45,6 +45,7 @@ import { load, loadNote, machine, writeSection } from "./lib/benchdoc.mjs";
  * @typedef {{ status: PoolStatus, setTarget(w: number): void, onChange(f: (s: PoolStatus) => void): () => void,
  *   evaluate(runId: string, asked: unknown, w: number): Promise<Evaluation>, memory(): Promise<(number | null)[]> }} Pool
  */
+// NB `request` is what this script calls; web/src/client.ts's WorkerClient has call() and verb() instead
 /**
  * @typedef {{ stages: { stage: string, progress: number, at: number }[], pythonStart: { from: string } | null,
  *   request(message: Record<string, unknown>): Promise<unknown> }} Client
