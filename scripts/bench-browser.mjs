@@ -45,10 +45,11 @@ import { load, loadNote, machine, writeSection } from "./lib/benchdoc.mjs";
  * @typedef {{ status: PoolStatus, setTarget(w: number): void, onChange(f: (s: PoolStatus) => void): () => void,
  *   evaluate(runId: string, asked: unknown, w: number): Promise<Evaluation>, memory(): Promise<(number | null)[]> }} Pool
  */
-// NB `request` is what this script calls; web/src/client.ts's WorkerClient has call() and verb() instead
 /**
+ * The page's WorkerClient (web/src/client.ts) as far as this script uses it: `call(fn, args, opts)`
+ * asks pysim.api's function `fn` (its table: web/src/worker/functions.ts).
  * @typedef {{ stages: { stage: string, progress: number, at: number }[], pythonStart: { from: string } | null,
- *   request(message: Record<string, unknown>): Promise<unknown> }} Client
+ *   call(fn: string, args: unknown, opts?: { run?: boolean }): Promise<unknown> }} Client
  */
 /** @typedef {{ client: Client, swim(): Promise<unknown>, snapshot: Promise<SnapshotOutcome>, cell(id: "evolution"): Promise<{ pool: Pool }> }} FishApp */
 /** @typedef {Window & typeof globalThis & { __long: { tasks: LongTask[], frames: LongFrame[] }, bareStages: StageRow[], fishApp: FishApp }} BenchWindow */
@@ -237,7 +238,7 @@ async function runApp() {
   }));
   if (iteration) {
     const b = await page.evaluate(async ([population, steps]) => /** @type {{ seconds: number[] }} */ (await
-      /** @type {BenchWindow} */ (window).fishApp.client.request({ type: "bench.iteration", population, steps, repeats: 1 })), /** @type {[number, number]} */ ([POP, STEPS]));
+      /** @type {BenchWindow} */ (window).fishApp.client.call("bench_iteration", { population, steps, repeats: 1 })), /** @type {[number, number]} */ ([POP, STEPS]));
     worker.push(...b.seconds);
   }
   // The service worker registers in idle time after ready and precaches; a second visit
@@ -282,8 +283,8 @@ async function runPool() {
     await using2;
     const client = fishApp.client;
     const config = { optimiser: "hybrid", groups: ["network"], population, iterations: 10, seed: 0 };
-    const { runId } = /** @type {{ runId: string }} */ (await client.request({ type: "evolve.start", config, run: false }));
-    const asked = await client.request({ type: "evolve.ask", runId });
+    const { runId } = /** @type {{ runId: string }} */ (await client.call("evolution_start", config, { run: false }));
+    const asked = await client.call("evolution_ask", { runId });
     /** @type {Record<1 | 2, number[]>} */
     const seconds = { 1: [], 2: [] };
     /** @type {number[] | null} */
@@ -298,7 +299,7 @@ async function runPool() {
         else { const ref = reference; same &&= bits.length === ref.length && bits.every((x, j) => Object.is(x, ref[j])); }
       }
     }
-    await client.request({ type: "evolve.stop", runId });
+    await client.call("evolution_stop", { runId });
     /** @type {{ bytes: number, scope: string }[] | null} */
     let uaMemory = null;
     const perf = /** @type {Performance & { measureUserAgentSpecificMemory?: () => Promise<UaMemory> }} */ (performance);
