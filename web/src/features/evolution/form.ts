@@ -144,13 +144,21 @@ export class ConfigForm {
       b.dataset["experiment"] = n;
       b.setAttribute("aria-pressed", String(current === Number(n)));
       b.addEventListener("click", () => {
-        // population, iterations and the optimiser's parameters left out: pysim's
-        // defaults (Table 2: 50 and 500) fill them in
-        void this.propose((cfg) => ({ optimiser: "hybrid", groups, seed: cfg.seed }) as EvolutionConfig);
+        // the paper's population and iterations: RunConfig's defaults (Table 2: 50 and 500),
+        // read from describe; the optimiser's parameters left out take pysim's defaults
+        void this.propose((cfg) => ({
+          optimiser: "hybrid", groups, seed: cfg.seed,
+          population: this.configDefault("population"), iterations: this.configDefault("iterations"),
+        }));
       });
       box.append(b);
     }
     return box;
+  }
+
+  /** A run configuration field's default, from pysim's spec (describe().config). */
+  private configDefault(name: "population" | "iterations"): number {
+    return must(this.d.config.find((f) => f.name === name), `describe().config's ${name}`).default;
   }
 
   private genes(): HTMLElement {
