@@ -52,9 +52,10 @@ test("a drive written in the cell swims the fish: the head moves, the joint angl
   ].join("\n"));
   await run(cell, "the student's drive simulated", /^done$/);
   const head = await page.evaluate(() => {
-    const t = (window.fishApp.cells["code"] as CodeApi).last!;
+    const t = (window.fishApp.cells["code"] as CodeApi).last;
+    if (!t) throw new Error("no trajectory from the code cell");
     const last = (t.frames - 1) * t.fish * 2;
-    return { dx: t.head[last]! - t.head[0]!, dy: t.head[last + 1]! - t.head[1]!, frames: t.frames };
+    return { dx: (t.head[last] ?? NaN) - (t.head[0] ?? NaN), dy: (t.head[last + 1] ?? NaN) - (t.head[1] ?? NaN), frames: t.frames };
   });
   expect(head.frames).toBeGreaterThan(10);
   expect(Math.hypot(head.dx, head.dy)).toBeGreaterThan(0.01);

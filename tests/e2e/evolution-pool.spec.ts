@@ -47,9 +47,10 @@ async function runToEnd(): Promise<Outcome> {
   await waitFor(state, "the tiny evolution to finish").toBe("done");
   return page.evaluate(() => {
     const s = (window.fishApp.cells["evolution"] as EvoApi).session;
+    if (!s.best) throw new Error("no best individual after the run");
     return {
       best: s.history.best, mean: s.history.mean, phase: s.history.phase, bestSoFar: s.bestSoFar,
-      genome: s.best!.genome, perGoal: s.best!.perGoal, fitness: s.best!.fitness,
+      genome: s.best.genome, perGoal: s.best.perGoal, fitness: s.best.fitness,
     };
   });
 }

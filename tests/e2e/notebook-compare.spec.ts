@@ -26,7 +26,12 @@ async function setField(cell: Locator, name: string, value: string): Promise<voi
   await box.press("Enter");
   await expect(box).toHaveValue(value);
   // pysim checks the configuration before the form takes it
-  await waitFor(() => page.evaluate((n) => (window.fishApp.cells.evolution!.form.config as unknown as Record<string, unknown>)[n], name), `the form to take ${name} = ${value}`).toBe(Number(value));
+  const taken = (): Promise<unknown> => page.evaluate((n) => {
+    const form = window.fishApp.cells.evolution?.form;
+    if (!form) throw new Error("the evolution cell is not mounted");
+    return (form.config as unknown as Record<string, unknown>)[n];
+  }, name);
+  await waitFor(taken, `the form to take ${name} = ${value}`).toBe(Number(value));
 }
 
 /** A downloaded CSV: its two comment lines, the header and the rows as records. */

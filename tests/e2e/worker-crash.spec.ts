@@ -80,7 +80,11 @@ test("a worker killed mid-iteration: message, new worker, Resume, and the same r
   expect((inflight.best as { message: string }).message).toContain("the Python worker stopped");
 
   // At most one iteration lost: the checkpoint holds every iteration the page had seen.
-  const kept = await page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).session.lastCheckpoint!.iteration);
+  const kept = await page.evaluate(() => {
+    const c = (window.fishApp.cells["evolution"] as EvoApi).session.lastCheckpoint;
+    if (!c) throw new Error("no checkpoint after the crash");
+    return c.iteration;
+  });
   expect(kept).toBeGreaterThanOrEqual(atCrash);
   await expect(banner).toContainText(`kept up to iteration ${kept} of ${CONFIG.iterations}`);
   console.log(`killed during iteration ${atCrash + 1}; resumed from iteration ${kept} (lost ${atCrash + 1 - kept})`);

@@ -18,24 +18,24 @@ import type { SpringsApi } from "./features/springs/cell";
 import { showError, showStage, watchDeaths } from "./ui/loading";
 import { UrlState } from "./url/state";
 
-const $ = <T extends HTMLElement>(sel: string): T => {
-  const el = document.querySelector<T>(sel);
+const $ = (sel: string): HTMLElement => {
+  const el = document.querySelector<HTMLElement>(sel);
   if (!el) throw new Error(`page is missing ${sel}`);
   return el;
 };
 
-const header = $<HTMLElement>("header");
-const errorBox = $<HTMLElement>("#error");
+const header = $("header");
+const errorBox = $("#error");
 // The worker started before this chunk loaded (./start.ts): show the stages so far.
 for (const s of client.stages) showStage(header, s);
 client.onStage((s) => showStage(header, s));
 client.onError((e) => showError(errorBox, e));
-watchDeaths($<HTMLElement>("#worker-note"), client);
+watchDeaths($("#worker-note"), client);
 
 const url = new UrlState(location.search, { cellIds: CELL_IDS });
-showUrlProblems($<HTMLElement>("#url-problems"), url);
+showUrlProblems($("#url-problems"), url);
 
-const large = $<HTMLButtonElement>("#large-toggle");
+const large = $("#large-toggle");
 const showLarge = (): void => large.setAttribute("aria-pressed", String(url.get("large")));
 large.addEventListener("click", () => { url.set("large", !url.get("large")); });
 url.onChange(showLarge);
@@ -61,9 +61,9 @@ plots.holdUntil(idle());
 // The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).
 void idle().then(() => { pagePool(client).start(); });
 
-const notebook = buildNotebook($<HTMLElement>("#notebook"), CELLS, { client, genomes, description, params, url, plots, events, idle });
+const notebook = buildNotebook($("#notebook"), CELLS, { client, genomes, description, params, url, plots, events, idle });
 // A lesson link (?lock=, ?run=): locked controls and "Reset to the lesson".
-startLesson({ url, description, events, notebook: $<HTMLElement>("#notebook"), header, mount: (id) => notebook.mount(id) });
+startLesson({ url, description, events, notebook: $("#notebook"), header, mount: (id) => notebook.mount(id) });
 
 const springs = (): SpringsApi => {
   const s = app.cells.springs;

@@ -8,6 +8,7 @@
 import type { Cell, CellContext, CellParts, MountedCell } from "./cell";
 import type { UrlState } from "../url/state";
 import { announceErrors } from "../ui/live";
+import { must } from "../must";
 
 export interface Notebook {
   mounted: Map<string, MountedCell>;
@@ -54,10 +55,10 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
     // queued together must not collapse and pull the ones below into view.
     parts.root.dataset["mount"] = "queued";
     const report = (e: unknown): void => showStatus(parts.status, e);
-    const done = (m: MountedCell | void): MountedCell | undefined => {
+    const done = (m: MountedCell | undefined): MountedCell | undefined => {
       if (m) mounted.set(cell.id, m);
       parts.root.dataset["mount"] = "done";
-      return m ?? undefined;
+      return m;
     };
     const failed = (e: unknown): undefined => { report(e); parts.root.dataset["mount"] = "done"; return undefined; };
     // Each cell's mount starts in a task of its own (scene, plots, controls are a few
@@ -78,7 +79,8 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
         const description = ctx.description.then(async (d) => { await nextTask(); return d; });
         return { p: Promise.resolve(cell.mount(parts, { ...ctx, description, report })).then(done, failed) };
       } catch (e) {
-        return { p: Promise.resolve(failed(e)) };
+        failed(e);
+        return { p: Promise.resolve(undefined) };
       }
     });
     queue = begun.then(() => undefined);
@@ -90,7 +92,7 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
 
   // No IntersectionObserver (very old browsers): mount everything, as before.
   const observer = typeof IntersectionObserver === "undefined" ? null : new IntersectionObserver((entries) => {
-    for (const e of entries) if (e.isIntersecting) void mount((e.target as HTMLElement).dataset["cell"]!, true);
+    for (const e of entries) if (e.isIntersecting) void mount(must((e.target as HTMLElement).dataset["cell"], "an observed frame's cell id"), true);
   }, { rootMargin: MOUNT_MARGIN });
 
   cells.forEach((cell, i) => {

@@ -78,7 +78,7 @@ export const brainCell: Cell<BrainApi> = {
         last = t;
         view.setTrajectory(t);
         view.player.play();
-        const f = t.fitness[0]!;
+        const f = t.fitness[0] ?? NaN;
         parts.status.textContent = `fitness towards goal ${goal + 1}: ${Number.isNaN(f) ? "— (diverged)" : fmt(f)} (eq. 10, summed over ${t.frames - 1} steps)`;
         return t;
       } catch (e) {

@@ -20,9 +20,10 @@ import { cellScene, topDown } from "../../notebook/scene";
 import { column, headDistance, times } from "../../notebook/sim";
 import { OKABE_ITO } from "../../plot/palette";
 import type { CodeBench, CodeDrive, CodeEntry, CodeOutput, Description } from "../../protocol";
+import { cycle } from "../../must";
 
 const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
-const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple];
+const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple] as const;
 /** How long an interrupted run may take to answer before its worker is ended (ms). */
 // How long Stop waits for Python to answer an interrupt before it ends the worker: the
 // code's request may be queued behind other work (idle-time simulations), so the
@@ -138,7 +139,7 @@ class PythonCell {
     const joints = Array.from({ length: d.model.bodies.length - 1 }, (_, j) => `joint ${j + 1}`);
     this.angles = ctx.plots.create(ui.driveBox, {
       title: "joint angles φ_j", x: { label: "time", unit: "s", min: 0 }, y: { label: "angle", unit: "°" },
-      series: joints.map((name, j) => ({ name, colour: JOINT_COLOURS[j % JOINT_COLOURS.length]! })), height: "8rem",
+      series: joints.map((name, j) => ({ name, colour: cycle(JOINT_COLOURS, j) })), height: "8rem",
     });
     view.onFrame((f) => { if (this.last) this.angles.setCursor(f * this.last.dt); });
     this.view = view;

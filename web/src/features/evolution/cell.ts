@@ -26,6 +26,7 @@ import { StorageNote } from "./storage";
 import { exportRunFile, savedRunFile } from "../share/files";
 import { storageProblem } from "../../store/checkpoints";
 import { el, namedButton } from "../../notebook/dom";
+import { must } from "../../must";
 
 /** Said when a link or a run file brings a fitness(trace) of its own. */
 const FOREIGN_FITNESS = " It carries Python code, its own fitness(trace) (shown in the Python cell):"
@@ -318,7 +319,7 @@ class Evolution {
   /** After a resume from a checkpoint: the form, chart and progress show the run. */
   readonly restored = async (): Promise<void> => {
     const { session, form, ui } = this;
-    await form.set(session.config!);
+    await form.set(must(session.config, "the resumed run's configuration"));
     form.lock(session.active);
     ui.chart.show(session.history, session.bestSoFar);
     ui.progress.update(session);

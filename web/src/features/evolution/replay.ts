@@ -31,6 +31,10 @@ export class ReplayScene {
     overview(this.view, this.d);
   }
 
+  /** A best waiting to be shown. A call, not `this.next`: show() sets it while drain()
+   *  awaits, which the type checker's narrowing (from before the await) does not see. */
+  private pending(): boolean { return this.next !== null; }
+
   private async drain(): Promise<void> {
     this.busy = true;
     while (this.next) {
@@ -38,7 +42,7 @@ export class ReplayScene {
       this.next = null;
       try {
         const t = await this.genomes.trajectory({ genome: best.genome, groups: config.groups, params: config.params });
-        if (this.next) continue; // a newer best arrived meanwhile
+        if (this.pending()) continue; // a newer best arrived meanwhile
         this.trajectory = t;
         this.view.setTrajectory(t);
         this.view.player.loop = true;

@@ -184,7 +184,7 @@ export class EvolutionSession {
       return; // the run ended meanwhile (stopped, or its worker died): nothing to keep
     }
     if (this.runId !== runId) return;
-    const it = typeof file === "object" && file !== null && !Array.isArray(file) ? Number(file["iteration"]) : r.iteration;
+    const it = typeof file === "object" && !Array.isArray(file) ? Number(file["iteration"]) : r.iteration;
     const cp: Checkpoint = { savedAt: Date.now(), iteration: it, iterations: this.config.iterations, file };
     this.lastCheckpoint = cp;
     if (this.checkpoints) await this.writer.save(cp);

@@ -12,6 +12,7 @@ import type { FishView } from "../../render/view";
 import type { ParamTable } from "../../notebook/params";
 import { planeToThree } from "../../render/coords";
 import { OKABE_ITO } from "../../plot/palette";
+import { must } from "../../must";
 
 const JOINT_COLOURS = [OKABE_ITO.yellow, OKABE_ITO.skyBlue, OKABE_ITO.vermillion, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
 
@@ -55,7 +56,7 @@ export const fishCell: Cell<FishApi> = {
     const hovered = hoverTip(view, el, tip, rows, d);
     const bend = bender(view, plotBox, bendRow, d, params, parts, ctx);
     const pointOf = (i: number): { x: number; y: number } => {
-      const p = planeToThree(d.model.restPose[i * 3]!, d.model.restPose[i * 3 + 1]!, 0, new THREE.Vector3()).project(view.camera);
+      const p = planeToThree(d.model.restPose[i * 3] ?? NaN, d.model.restPose[i * 3 + 1] ?? NaN, 0, new THREE.Vector3()).project(view.camera);
       const r = view.renderer.domElement.getBoundingClientRect();
       return { x: r.left + ((p.x + 1) / 2) * r.width, y: r.top + ((1 - p.y) / 2) * r.height };
     };
@@ -120,7 +121,7 @@ function hoverTip(view: FishView, el: HTMLElement, tip: HTMLElement, rows: HTMLT
     }
     tip.hidden = i === null;
     if (i === null) return;
-    const b = bodies[i]!;
+    const b = must(bodies[i], `body ${i + 1}`);
     tip.innerHTML = "";
     const lines = [
       `<b>body ${i + 1}${i === 0 ? " (head)" : i === bodies.length - 1 ? " (tail)" : ""}</b>`,
@@ -164,11 +165,11 @@ function bender(view: FishView, plotBox: HTMLElement, bendRow: HTMLElement, d: D
     const time = Array.from({ length: t.frames }, (_, k) => k * t.dt);
     let worst = 0;
     for (let j = 0; j < J; j++) {
-      const ys = time.map((_, k) => (t.jointAngle[k * J + j]! * 180) / Math.PI);
+      const ys = time.map((_, k) => ((t.jointAngle[k * J + j] ?? NaN) * 180) / Math.PI);
       for (const y of ys) worst = Math.max(worst, Math.abs(y));
       plot.setData(j, time, ys);
     }
-    const tEnd = time[time.length - 1]!;
+    const tEnd = time[time.length - 1] ?? NaN;
     plot.setData(J, [0, tEnd], [limit.default, limit.default]);
     plot.setData(J + 1, [0, tEnd], [-limit.default, -limit.default]);
     status.textContent = `${label}: the largest joint angle is ${worst.toFixed(1)}°; the hinges stop at ±${fmt(limit.default)}°.`;

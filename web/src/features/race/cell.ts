@@ -18,6 +18,7 @@ import { badList, lineupTable, rankingTable } from "./tables";
 import { planeToThree } from "../../render/coords";
 import { readJsonFile } from "../share/files";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
+import { cycle, must } from "../../must";
 
 const MAX_LANES = 4; // pysim.api.race.MAX_SWIMMERS
 const GOAL_NAMES = ["goal 0 (ahead)", "goal 1 (left)", "goal 2 (behind)", "goal 3 (right)"];
@@ -140,7 +141,7 @@ class Race {
     ui.lineup.replaceChildren(...this.entries.map((e, i) => {
       const li = el("li", "race-entry");
       const sw = el("span", "race-swatch");
-      sw.style.background = css(RACER_COLOURS[i % RACER_COLOURS.length]!);
+      sw.style.background = css(cycle(RACER_COLOURS, i));
       const remove = namedButton("✕", `race-remove-${i}`);
       remove.setAttribute("aria-label", `remove ${e.label}`);
       remove.addEventListener("click", () => { this.entries.splice(i, 1); this.showLineup(); });
@@ -168,7 +169,7 @@ class Race {
     let s = await ctx.client.call("race_score", { racers: this.entries.map((e) => e.racer), goal });
     if (s.problems.length) {
       const bad = new Set(s.problems.map((p) => p.index));
-      this.say(`Left out: ${s.problems.map((p) => `${this.entries[p.index]!.label}: ${p.message}`).join("; ")}`);
+      this.say(`Left out: ${s.problems.map((p) => `${must(this.entries[p.index], `racer ${p.index}`).label}: ${p.message}`).join("; ")}`);
       this.entries = this.entries.filter((_, i) => !bad.has(i));
       this.showLineup();
       if (!this.entries.length) { ui.finish.textContent = ""; return; }
@@ -184,19 +185,19 @@ class Race {
     const { ui, d } = this;
     const lanes: Lane[] = s.racers.map((r) => {
       const place = s.order.indexOf(r.index);
-      return { name: this.entries[r.index]!.label, reachTime: r.reachTime, place: place < 0 ? null : place + 1 };
+      return { name: must(this.entries[r.index], `racer ${r.index}`).label, reachTime: r.reachTime, place: place < 0 ? null : place + 1 };
     });
-    const goals: [number, number][] = lanes.map((_, f) => [t.goals[f * 2]!, t.goals[f * 2 + 1]!]);
+    const goals: [number, number][] = lanes.map((_, f) => [t.goals[f * 2] ?? NaN, t.goals[f * 2 + 1] ?? NaN]);
     ui.view.setModel({ ...d.model, goals });
     frame(ui.view, d, goal);
     ui.view.setTrajectory(t);
     ui.overlay.show(t, lanes);
-    ui.results.replaceChildren(lineupTable(this.entries, s, GOAL_NAMES[goal]!));
-    const done = s.order.map((i) => `${lanes[i]!.name} (${fmt(s.racers[i]!.reachTime ?? 0)} s)`);
+    ui.results.replaceChildren(lineupTable(this.entries, s, must(GOAL_NAMES[goal], `the name of goal ${goal}`)));
+    const done = s.order.map((i) => `${must(lanes[i], `lane ${i}`).name} (${fmt(must(s.racers[i], `racer ${i}`).reachTime ?? 0)} s)`);
     const out = lanes.filter((l) => l.place === null).map((l) => l.name);
     ui.finish.textContent = `Finish order towards ${GOAL_NAMES[goal]}: ${done.length ? done.join(", ") : "nobody reaches it in the trial"}`
       + `${out.length ? `; not in the trial: ${out.join(", ")}` : ""}.`;
-    ui.widget.dataset["order"] = s.order.map((i) => lanes[i]!.name).join("|");
+    ui.widget.dataset["order"] = s.order.map((i) => must(lanes[i], `lane ${i}`).name).join("|");
     ui.view.player.loop = false;
     ui.view.player.play();
   }
@@ -301,7 +302,7 @@ function classRace(r: Race): void {
     ranking.prepend(busy);
     const s = await ctx.client.call("race_score", { racers: ok.map((e) => e.racer), goal: Number(ui.goalSel.value) });
     // pysim refused some (a range only it checks): they join the bad lines
-    r.classBad = [...bad, ...s.problems.map((p) => ({ line: ok[p.index]!.line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);
+    r.classBad = [...bad, ...s.problems.map((p) => ({ line: must(ok[p.index], `link ${p.index}`).line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);
     r.classScore = s;
     ranking.replaceChildren(rankingTable(ok.map((e) => e.label), s), badList(r.classBad));
     ranking.dataset["ranked"] = String(s.racers.length);
@@ -310,7 +311,7 @@ function classRace(r: Race): void {
   ui.rank.addEventListener("click", () => { rankClass().catch((e: unknown) => ranking.replaceChildren(badList([{ line: 0, text: "", reason: problemText(e) }]))); });
   top.addEventListener("click", () => {
     if (!r.classScore) return;
-    r.entries = r.classScore.rank.slice(0, MAX_LANES).map((i) => r.classEntries[i]!);
+    r.entries = r.classScore.rank.slice(0, MAX_LANES).map((i) => must(r.classEntries[i], `ranked link ${i}`));
     r.showLineup();
     r.run(r.race);
   });

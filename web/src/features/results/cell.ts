@@ -79,11 +79,12 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedC
   view.setModel(d.model);
   view.follow = false;
   overview(view, d);
-  const boxes = [0, 1, 2].map(() => { const b = document.createElement("div"); f.grid.append(b); return b; });
+  const box = (): HTMLDivElement => { const b = document.createElement("div"); f.grid.append(b); return b; };
+  const boxes = [box(), box(), box()] as const;
   const figures = {
-    paths: new PathsFigure(boxes[0]!, ctx.plots),
-    joints: new JointsFigure(boxes[1]!, ctx.plots, d.model.bodies.length - 1),
-    springs: new AttachmentsFigure(boxes[2]!, ctx.plots, d.model),
+    paths: new PathsFigure(boxes[0], ctx.plots),
+    joints: new JointsFigure(boxes[1], ctx.plots, d.model.bodies.length - 1),
+    springs: new AttachmentsFigure(boxes[2], ctx.plots, d.model),
   };
   const shown = new Shown();
   const ui = windowControls(parts.controls, d, figures, shown);
@@ -171,6 +172,9 @@ function genomeQueue(parts: CellParts, ctx: CellContext, f: ResultsFrame, figure
   ui: { redraw: () => void; csvButton: HTMLButtonElement }): (g: SharedGenome, firstSight?: boolean) => void {
   interface Item { g: SharedGenome; firstSight: boolean }
   let next: Item | null = null;
+  // `next` read through a call: take() sets it while drain() awaits, which the type
+  // checker's narrowing (from before the await) does not see
+  const queued = (): Item | null => next;
   let lastEvolution = -Infinity;
   const draw = (item: Item, t: Trajectory, a: GenomeAnalysis): void => {
     const g = item.g;
@@ -197,14 +201,14 @@ function genomeQueue(parts: CellParts, ctx: CellContext, f: ResultsFrame, figure
     while (next) {
       const wait = next.g.label.startsWith("evolution") ? lastEvolution + EVOLUTION_EVERY_MS - performance.now() : 0;
       if (wait > 0) await new Promise((r) => setTimeout(r, wait));
-      const item = next;
+      const item = queued();
       if (!item) break;
       next = null;
       if (item.g.label.startsWith("evolution")) lastEvolution = performance.now();
       try {
         const t = await ctx.genomes.trajectory(item.g);
         const a = await ctx.genomes.analysis(item.g, item.g.fitness);
-        if (next) continue; // a newer genome came meanwhile
+        if (queued()) continue; // a newer genome came meanwhile
         draw(item, t, a);
       } catch (e) {
         ctx.report(e);

@@ -186,7 +186,8 @@ function copyLink({ ui, ctx, fail, ok }: Share, lockBox: { chosen: () => string[
     linkField.value = link;
     linkField.select();
     ok();
-    navigator.clipboard?.writeText(link).then(
+    // undefined outside a secure context (plain http), though the DOM types say otherwise
+    (navigator.clipboard as Clipboard | undefined)?.writeText(link).then(
       () => { check.className = "share-check"; check.textContent = `Link copied (${link.length} characters)${locks.length ? `; it locks ${locks.join(", ")}` : ""}.`; },
       () => { check.className = "share-check"; check.textContent = "Select the link above and copy it (the browser refused the clipboard)."; },
     );

@@ -82,10 +82,11 @@ function unpack(text: string): string {
   if (!/^\d+$/.test(version) || Number(version) !== LINK_VERSION) {
     throw refuse("v", `v = ${shown(version)} is not supported; allowed: [${LINK_VERSION}]`);
   }
-  if (parts.length !== 3 || !/^[0-9a-f]{8}$/.test(parts[2]!)) {
+  const body = parts[1] ?? "";
+  const sum = parts[2] ?? "";
+  if (parts.length !== 3 || !/^[0-9a-f]{8}$/.test(sum)) {
     throw refuse("link", "link: incomplete (its checksum is missing: was it cut short?)");
   }
-  const body = parts[1]!;
   if (!/^[A-Za-z0-9_-]+$/.test(body)) {
     throw refuse("link", "link: contains characters that are not URL-safe base64 (A-Z a-z 0-9 - _)");
   }
@@ -96,19 +97,19 @@ function unpack(text: string): string {
     throw refuse("link", "link: not valid base64 (truncated or corrupted)");
   }
   const json = inflateLimited(bytes);
-  if (fnv1a(json) !== parts[2]) throw refuse("link", "link: checksum mismatch (the link was changed or cut short)");
+  if (fnv1a(json) !== sum) throw refuse("link", "link: checksum mismatch (the link was changed or cut short)");
   return json;
 }
 
 function inflateLimited(bytes: Uint8Array): string {
   const chunks: Uint8Array[] = [];
   let total = 0;
-  let ended = false;
+  const end = { seen: false }; // set in the callback, which the type checker does not follow
   const stream = new Inflate((chunk, final) => {
     total += chunk.length;
     if (total > MAX_JSON_BYTES) throw refuse("link", `link: inflates to more than ${MAX_JSON_BYTES} bytes; refused`);
     chunks.push(chunk);
-    if (final) ended = true;
+    if (final) end.seen = true;
   });
   try {
     stream.push(bytes, true);
@@ -116,7 +117,7 @@ function inflateLimited(bytes: Uint8Array): string {
     if (e instanceof FieldError) throw e;
     throw refuse("link", "link: cannot be decompressed (truncated or corrupted)");
   }
-  if (!ended) throw refuse("link", "link: cannot be decompressed (truncated)");
+  if (!end.seen) throw refuse("link", "link: cannot be decompressed (truncated)");
   const out = new Uint8Array(total);
   let at = 0;
   for (const c of chunks) { out.set(c, at); at += c.length; }
@@ -136,10 +137,12 @@ const at = (where: string, key: string): string => (where === "link" ? key : `${
 function fields(o: unknown, where: string, required: string[], optional: string[] = []): Obj {
   if (!isObj(o)) throw refuse(where, `${where}: expected an object with fields ${required.join(", ")}`);
   const missing = required.filter((k) => !Object.hasOwn(o, k));
-  if (missing.length) throw refuse(at(where, missing[0]!), `${where}: missing field(s) ${missing.join(", ")}`);
+  const firstMissing = missing[0];
+  if (firstMissing !== undefined) throw refuse(at(where, firstMissing), `${where}: missing field(s) ${missing.join(", ")}`);
   const unknown = Object.keys(o).filter((k) => !required.includes(k) && !optional.includes(k));
-  if (unknown.length) {
-    throw refuse(at(where, unknown[0]!), `${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
+  const firstUnknown = unknown[0];
+  if (firstUnknown !== undefined) {
+    throw refuse(at(where, firstUnknown), `${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
   }
   return o;
 }

@@ -12,10 +12,11 @@ import { cellScene, topDown } from "../../notebook/scene";
 import { column, driveSpec, headDistance, times } from "../../notebook/sim";
 import type { Description, DriveSpec, Trajectory } from "../../protocol";
 import { OKABE_ITO } from "../../plot/palette";
+import { cycle, must } from "../../must";
 
 // One colour per spring pair (colour-blind safe); the right spring of a pair is dashed.
-const PAIR_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow];
-const springSeries = (names: string[]) => names.map((n, s) => ({ name: n, colour: PAIR_COLOURS[s % 3]!, dash: s < 3 ? "solid" as const : "dash" as const }));
+const PAIR_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow] as const;
+const springSeries = (names: string[]) => names.map((n, s) => ({ name: n, colour: cycle(PAIR_COLOURS, s), dash: s < 3 ? "solid" as const : "dash" as const }));
 
 /** The cell's inputs (every range from pysim). */
 interface SpringControls {
@@ -56,7 +57,7 @@ export const springsCell: Cell<SpringsApi> = {
     topDown(view, d.model, 4.5);
     view.follow = true;
     const raw = d.model.raw;
-    const pairs = raw.springs.frontBody.map((f, j) => `${f + 1}–${raw.springs.backBody[j]! + 1}`);
+    const pairs = raw.springs.frontBody.map((f, j) => `${f + 1}–${must(raw.springs.backBody[j], `the back body of spring ${j + 1}`) + 1}`);
     const names = ["left", "right"].flatMap((side) => pairs.map((_p, j) => `${side} ${j + 1}`));
     const plot = (title: string, y: { label: string; unit: string }): Plot => ctx.plots.create(plotRow, {
       title, x: { label: "time", unit: "s", min: 0 }, y, series: springSeries(names), height: "7rem",
@@ -144,7 +145,7 @@ async function simulate(ui: ReturnType<typeof springControls>, mode: "wave" | "h
   const { zs, amplitude, frequency, phaseLag, k, b } = ui.controls;
   const drive: DriveSpec = mode === "wave"
     ? { kind: "wave", amplitude: amplitude.value, frequency: frequency.value, phaseLag: phaseLag.value }
-    : { kind: "constant", z: [zs[0]!.value, zs[1]!.value, zs[2]!.value] };
+    : { kind: "constant", z: [must(zs[0], "z₁").value, must(zs[1], "z₂").value, must(zs[2], "z₃").value] };
   ui.swimButton.disabled = true;
   status.classList.remove("is-error");
   try {
@@ -179,5 +180,5 @@ function showSwim(t: Trajectory, lengths: Plot, forces: Plot, out: HTMLOutputEle
 }
 
 function sub(n: number): string {
-  return String(n).replace(/\d/g, (c) => "₀₁₂₃₄₅₆₇₈₉"[Number(c)]!);
+  return String(n).replace(/\d/g, (c) => "₀₁₂₃₄₅₆₇₈₉".charAt(Number(c)));
 }

@@ -76,7 +76,7 @@ export const waterCell: Cell<WaterApi> = {
       ctx.client.call("simulate", { source: { kind: "drive", drive: { kind: "wave" } }, params: p });
     const show = (i: number, t: Trajectory): void => {
       const time = times(t);
-      const x0 = t.head[0]!;
+      const x0 = t.head[0] ?? NaN;
       distance.setData(i, time, column(t.head, t, 2, 0).map((x) => x - x0));
       depth.setData(i, time, column(t.depth, t, 1, 0));
     };
@@ -167,7 +167,7 @@ function settings(c: WaterControls, physx: SolverPreset): Record<string, number>
 
 /** What the swim did, beside the defaults' swim. */
 function swumText(t: Trajectory, defaults: Trajectory, c: WaterControls): string {
-  const dz = t.depth[t.frames - 1]! - t.depth[0]!;
+  const dz = (t.depth[t.frames - 1] ?? NaN) - (t.depth[0] ?? NaN);
   const secs = ((t.frames - 1) * t.dt).toFixed(1);
   const vertical = Math.abs(dz) < 0.01 ? "stays at its depth" : dz > 0 ? `sinks ${fmt(dz)} m` : `floats up ${fmt(-dz)} m`;
   return `In ${secs} s the head swims ${headDistance(t).toFixed(2)} m (defaults: ${headDistance(defaults).toFixed(2)} m) and the fish ${vertical}${c.on.value ? "" : " (water off: no drag)"}${c.paperSolver.value ? " (the paper's solver)" : ""}.`;
