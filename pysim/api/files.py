@@ -1,5 +1,6 @@
 """The page's files: validate an imported run or genome file, write a genome file, and
-re-simulate a genome to measure it (the gallery and imported genomes).
+re-simulate a genome to measure it (the gallery and imported genomes), or to show and
+measure it from one simulation (genome_view: the trajectory and the analysis).
 
 Files are validated by pysim.results.files (its errors name the field inside the file).
 """
@@ -8,15 +9,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..arrays import Json, JsonValue
+from ..arrays import FloatArray, Json, JsonValue
 from ..engine import genome
+from ..engine.model import GOALS
 from ..engine.params import make_model_params
+from ..engine.rollout import simulate_genome
 from ..errors import FieldError
 from ..results import analysis, claims, files
 from ..usercode.load import MAX_CODE_CHARS
 from . import checks
 from .names import camel
 from .runs import _overrides, experiment_of, run_summary
+from .simulate import _trajectory
 
 # How close a re-simulation must come to a stored fitness to "match". Measured on the
 # experiment-1 gallery genome (300 steps, 4 goals): CPython and Pyodide under Node agree
@@ -81,19 +85,43 @@ def genome_analyse(d: JsonValue) -> Json:
     (pysim.results.claims.for_genome: each claim one genome can show, its test, reason, evidence
     and verdict, `indicative` when the claim is another experiment's).
     """
+    lay, g, stored, params = _genome_request(d)
+    return _analysis(lay, stored, analysis.analyse(_genome_json(lay, g, stored, params)))
+
+
+def genome_view(d: JsonValue) -> Json:
+    """A genome's 4-goal trajectory and its analysis from ONE simulation: {trajectory, analysis},
+    `trajectory` what simulate returns for {source: {kind: "genome", genome, groups}, params}
+    and `analysis` what genome_analyse returns for d, bit for bit (the same rollout, recorded
+    once, measured by pysim.results.analysis.analyse). d = genome_analyse's argument.
+    """
+    lay, g, stored, params = _genome_request(d)
+    model = checks.model(params)  # simulate's model (cached), built from the same overrides
+    run = simulate_genome(model, lay, g, GOALS, int(model.params["steps"]), record=True)
+    rep = analysis.replay_of(model, run)
+    return {
+        "trajectory": _trajectory(model, run.fish, run.rollout, run.controller, rep.traj),
+        "analysis": _analysis(lay, stored, analysis.analyse(_genome_json(lay, g, stored, params), rep)),
+    }
+
+
+def _genome_request(d: JsonValue) -> tuple[genome.Layout, FloatArray, float | None, Json]:
+    """genome_analyse's and genome_view's argument, checked: layout, genome, stored fitness, overrides."""
     d = checks.obj(d, "request")
     lay, g = checks.checked_genome(d)
     stored = d.get("fitness")
     if stored is not None and (isinstance(stored, bool) or not isinstance(stored, (int, float))):
         raise FieldError("fitness", "a number or null", stored)
-    m = analysis.analyse(
-        {
-            "groups": lay.groups,
-            "values": g,
-            "fitness": stored,
-            "model_params": make_model_params(checks.obj(d.get("params"), "params")),
-        }
-    )
+    return lay, g, stored, checks.obj(d.get("params"), "params")
+
+
+def _genome_json(lay: genome.Layout, g: FloatArray, stored: float | None, params: Json) -> Json:
+    """The genome as pysim.results.files.load_genome gives it (what analysis.analyse reads)."""
+    return {"groups": lay.groups, "values": g, "fitness": stored, "model_params": make_model_params(params)}
+
+
+def _analysis(lay: genome.Layout, stored: float | None, m: Json) -> Json:
+    """analysis.analyse's measures in the protocol's names, judged against the stored fitness."""
     # the protocol's names are camelCase (per_goal -> perGoal, reach_time -> reachTime, ...)
     out = {camel(k): v for k, v in checks.plain(m).items()}
     out["fitnessMatches"] = None if stored is None else bool(np.isclose(m["fitness"], float(stored), rtol=MATCH_RTOL, atol=0.0))

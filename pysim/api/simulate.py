@@ -75,8 +75,12 @@ def simulate(req: JsonValue) -> Json:
     return _trajectory(model, run.fish, run.rollout, run.controller)
 
 
-def _trajectory(model: Model, fish: Fish, r: Rollout, network: Network | None = None) -> Json:
-    d = trajectory.derive(model, fish, r.record)
+def _trajectory(
+    model: Model, fish: Fish, r: Rollout, network: Network | None = None, derived: dict[str, AnyArray] | None = None
+) -> Json:
+    """The protocol's Trajectory of a recorded rollout (`derived`: its trajectory.derive,
+    when the caller has it already)."""
+    d = trajectory.derive(model, fish, r.record) if derived is None else derived
     pos, th, ends = d["body_pos"], d["body_heading"], d["spring_ends"]
     F, T1 = d["com"].shape
 

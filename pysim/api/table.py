@@ -20,7 +20,7 @@ from .. import __version__
 from .code import code_bench, code_check, code_drive
 from .describe import describe, layouts_by_groups
 from .exports import export_statistics, export_trajectory
-from .files import file_check, genome_analyse, genome_file
+from .files import file_check, genome_analyse, genome_file, genome_view
 from .race import race_score, race_trajectory
 from .runs import (
     evaluate_genomes,
@@ -181,6 +181,11 @@ class Trajectory(TypedDict):
     output: Array
 
 
+class GenomeView(TypedDict):
+    trajectory: Trajectory  # simulate's, towards the 4 goals
+    analysis: dict[str, Any]  # genome_analyse's (its keys: see the note above)
+
+
 class RunStarted(TypedDict):
     runId: str
     genomeLength: int
@@ -327,6 +332,7 @@ FUNCTIONS: dict[str, Function] = {
     "genome_file": Function(genome_file, GenomeFileArgs, None, resendable=True),
     "layouts_by_groups": Function(_layouts, None, None),
     "genome_analyse": Function(genome_analyse, GenomeArgs, None, resendable=True),
+    "genome_view": Function(genome_view, GenomeArgs, GenomeView, "arrays", resendable=True),
     "export_statistics": Function(export_statistics, ExportStatisticsArgs, CsvFile, resendable=True),
     "export_trajectory": Function(export_trajectory, ExportTrajectoryArgs, CsvFile, resendable=True),
     "race_score": Function(race_score, RaceArgs, RaceScore, resendable=True),

@@ -26,7 +26,7 @@ from ..engine import genome as gen
 from ..engine.fish import Fish
 from ..engine.model import GOALS, Model, build_model
 from ..engine.params import solver_name
-from ..engine.rollout import Rollout, simulate_genome
+from ..engine.rollout import GenomeRun, Rollout, simulate_genome
 from ..engine.trajectory import derive
 
 AMPLITUDE_FROM = 1.0  # s: lateral amplitudes skip the start-up (first second)
@@ -55,7 +55,12 @@ def replay(g: Json, goals: Iterable[int] = GOALS, steps: int | None = None) -> R
     (rollout.simulate_genome: as evolution evaluates it, so the fitness matches the
     stored one to rounding)."""
     model = build_model(g["model_params"])
-    run = simulate_genome(model, gen.layout(g["groups"]), g["values"], goals, steps=steps, record=True)
+    return replay_of(model, simulate_genome(model, gen.layout(g["groups"]), g["values"], goals, steps=steps, record=True))
+
+
+def replay_of(model: Model, run: GenomeRun) -> Replay:
+    """The Replay of a genome already simulated with record=True (rollout.simulate_genome),
+    for `analyse` (pysim.api.genome_view measures the trajectory it also returns)."""
     assert run.rollout.record is not None
     return Replay(model, run.decoded, run.fish, run.rollout, derive(model, run.fish, run.rollout.record), run.goals)
 

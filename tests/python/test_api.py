@@ -1,12 +1,15 @@
 """pysim.api: the plain-data layer the web worker calls (shapes, numbers, errors)."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from pysim import api
 from pysim.engine import genome
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_describe_is_plain_json_and_matches_table1():
@@ -144,3 +147,32 @@ def test_describe_lists_drive_fields_with_ranges():
 
     with pytest.raises(ValueError, match=r"drive.frequency.*\[0, 30\]"):
         api.simulate({"source": {"kind": "drive", "drive": {"kind": "wave", "frequency": 99}}})
+
+
+def test_genome_view_is_simulate_and_genome_analyse_from_one_simulation():
+    """genome_view: the 4-goal trajectory and the analysis of one genome, bit for bit what
+    simulate and genome_analyse return separately (the page asks it once per genome)."""
+    f = json.loads((ROOT / "public" / "genomes" / "exp1.json").read_text())
+    params = {"k": 4000, "substeps": 1, "integrator": 1}  # a link's changed engine
+    req = {"groups": f["groups"], "genome": f["values"], "params": params, "fitness": f["fitness"]}
+    view = api.call_arrays("genome_view", json.dumps(req))["ok"]
+    sim = api.simulate({"source": {"kind": "genome", "genome": f["values"], "groups": f["groups"]}, "params": params})
+    assert set(view) == {"trajectory", "analysis"}
+    t = view["trajectory"]
+    assert set(t) == set(sim) and (t["frames"], t["fish"]) == (301, 4)
+    for k, v in sim.items():
+        if isinstance(v, np.ndarray):
+            assert t[k].dtype == v.dtype and t[k].shape == v.shape, k
+            assert np.array_equal(t[k], v, equal_nan=True), k  # bit for bit
+        else:
+            assert t[k] == v, k
+    alone = json.loads(api.call("genome_analyse", json.dumps(req)))["ok"]
+    assert json.loads(json.dumps(view["analysis"], allow_nan=False)) == alone  # every key, every number
+    a = view["analysis"]
+    assert a["perGoal"] == t["fitness"].tolist()  # the trajectory's fitness is the analysis's
+    assert a["fitness"] == float(np.prod(t["fitness"])) and a["fitness"] > 0
+    assert a["storedFitness"] == f["fitness"] and a["fitnessMatches"] is False  # stored under the default engine
+    # its argument is genome_analyse's, checked the same; it is an arrays function
+    bad = api.call_arrays("genome_view", json.dumps({**req, "genome": f["values"][:-1]}))["error"]
+    assert bad["field"] == "genome"
+    assert json.loads(api.call("genome_view", json.dumps(req)))["error"]["field"] == "function"
