@@ -50,6 +50,10 @@ out["genome_file"] = gf = call("genome_file", {"groups": ["network"], "genome": 
 out["file_check genome"] = call("file_check", {"file": gf})
 out["layouts_by_groups"] = call("layouts_by_groups", None)
 out["genome_analyse"] = call("genome_analyse", {"groups": ["network"], "genome": genome, "fitness": None})
+# the same genome's trajectory and analysis from one simulation (arrays inside, nulls kept as JSON)
+gv = api.call_arrays("genome_view", json.dumps({"groups": ["network"], "genome": genome, "fitness": None}))["ok"]
+out["genome_view"] = {"trajectory": {k: {"dtype": str(v.dtype), "values": v.tolist()} if isinstance(v, np.ndarray) else v
+                                     for k, v in gv["trajectory"].items()}, "analysis": gv["analysis"]}
 out["export_trajectory"] = call("export_trajectory", {"groups": ["network"], "genome": genome, "source": "a test"})
 sim = api.call_arrays("simulate", json.dumps(
     {"steps": 5, "source": {"kind": "genome", "genome": genome, "groups": ["network"]}}))["ok"]
@@ -88,6 +92,8 @@ function typed(sim: Sample): Sample {
 test.beforeAll(() => {
   real = JSON.parse(execFileSync(PY, ["-c", SCRIPT], { maxBuffer: 64 << 20 }).toString()) as Sample;
   for (const name of ["simulate", "evolution_ask", "evaluate_genomes", "race_trajectory", "code_drive"]) real[name] = typed(real[name] as Sample);
+  const view = real["genome_view"] as Sample;
+  real["genome_view"] = { ...view, trajectory: typed(view["trajectory"] as Sample) };
 });
 
 const copy = (name: string): Sample => structuredClone(real[name]) as Sample;
@@ -157,6 +163,11 @@ test("every function's real result passes its schema", () => {
   const t = checkResult("simulate", real["simulate"]);
   expect([t.frames, t.fish, t.pose.length]).toEqual([6, 4, 6 * 4 * 6 * 3]);
   expect(checkResult("evolution_step", real["evolution_step"]).perGoal).toHaveLength(4);
+  // genome_view: simulate's trajectory towards the 4 goals and genome_analyse's analysis, at once
+  const view = checkResult("genome_view", real["genome_view"]);
+  expect(view.analysis).toEqual(checkResult("genome_analyse", real["genome_analyse"]));
+  expect([view.trajectory.frames, view.trajectory.fish]).toEqual([301, 4]);
+  expect(Array.from(view.trajectory.fitness)).toEqual(view.analysis.perGoal);
   const d = checkResult("code_drive", real["code_drive"]);
   expect([d.frames, d.fish, d.stdout.startsWith("hi"), d.notes.some((n) => n.includes("clipped"))]).toEqual([6, 1, true, true]);
 });

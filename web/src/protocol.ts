@@ -62,6 +62,8 @@ export type FileSummary = Out<typeof s.fileSummary>;
 export type RunSummary = Extract<FileSummary, { kind: "run" }>;
 /** pysim.analysis.analyse of one genome, re-simulated towards the 4 goals. */
 export type GenomeAnalysis = Out<typeof s.genomeAnalysis>;
+/** A genome's 4-goal trajectory and its analysis, from one simulation (pysim.api.genome_view). */
+export type GenomeView = Out<typeof s.genomeView>;
 /** One claim of SPEC §10 judged on one genome (pysim.claims.for_genome). */
 export type ClaimVerdict = Out<typeof s.claimVerdict>;
 /** A pysim-run file (docs/run-file-schema.md), as checkpointed and exported. */

@@ -1,11 +1,13 @@
 // The genome service: every cell that shows a genome (share, results, brain, evolution's
 // replay, the gallery) asks it, never pysim, for the genome's trajectory and analysis.
-// For one (genome, groups, params, goals) it sends one request and keeps the answer, so
-// a genome a link brings is simulated once however many cells show it, and every cell
-// simulates it under the same engine parameters (the genome's `params`, the one place a
-// request for a genome is built).
+// For one (genome, groups, params, goals) it asks pysim to simulate once and keeps the
+// answer, so a genome a link brings is simulated once however many cells show it, and
+// every cell simulates it under the same engine parameters (the genome's `params`, the
+// one place a request for a genome is built). Towards the 4 goals one request,
+// genome_view, brings both the trajectory and the analysis (pysim measures the rollout it
+// recorded); other goals (the brain's one) are a trajectory only (simulate).
 import type { WorkerClient } from "../client";
-import type { GenomeAnalysis, Trajectory } from "../protocol";
+import type { GenomeAnalysis, GenomeView, Trajectory } from "../protocol";
 
 /** Engine parameter overrides by pysim name (a changed k, water or solver). */
 export type EngineParams = Readonly<Record<string, number | string | boolean>>;
@@ -16,6 +18,11 @@ export interface GenomeRef {
   groups: readonly string[];
   /** the parameters it was evolved with (absent: pysim's defaults) */
   params?: EngineParams | undefined;
+  /**
+   * the fitness stored with it (a link's, a file's, an evolution's), if any: a 4-goal
+   * trajectory asked first brings the analysis against it too, for analysis(g, fitness)
+   */
+  fitness?: number | null | undefined;
 }
 
 /** The 4 goals of SPEC §9, towards which fitness is the product (eq. 10). */
@@ -28,13 +35,21 @@ export const ALL_GOALS: readonly number[] = [0, 1, 2, 3];
 const KEEP = 16;
 
 export class GenomeService {
+  /** genome_view's answers, by keyOf(g, ALL_GOALS) and the stored fitness it was judged against */
+  private readonly views = new Memo<GenomeView>(KEEP);
+  /** per keyOf(g, ALL_GOALS): the key of its latest view (the 4-goal trajectory is any of them) */
+  private readonly latest = new Map<string, string>();
+  /** simulate's answers for goals other than the 4 */
   private readonly trajectories = new Memo<Trajectory>(KEEP);
-  private readonly analyses = new Memo<GenomeAnalysis>(KEEP);
 
   constructor(readonly client: WorkerClient) {}
 
   /** The genome swimming towards `goals` (fish k swims to goals[k]), simulated once. */
   trajectory(g: GenomeRef, goals: readonly number[] = ALL_GOALS): Promise<Trajectory> {
+    if (sameGoals(goals, ALL_GOALS)) {
+      const had = this.views.find(this.latest.get(keyOf(g, ALL_GOALS)) ?? "");
+      return (had ?? this.view(g, g.fitness ?? null)).then((v) => v.trajectory);
+    }
     return this.trajectories.get(keyOf(g, goals), () => this.client.call(
       "simulate",
       { source: { kind: "genome", genome: [...g.genome], groups: [...g.groups], goals: [...goals] }, params: { ...g.params } },
@@ -44,12 +59,32 @@ export class GenomeService {
   /**
    * pysim's measures of the genome (pysim.analysis: per-goal fitness, reach times, claims),
    * and whether its re-simulated fitness matches `fitness` (the one a link or file stores).
+   * It comes with the 4-goal trajectory (one genome_view); a genome already viewed against
+   * another stored fitness is viewed again.
    */
   analysis(g: GenomeRef, fitness: number | null): Promise<GenomeAnalysis> {
-    return this.analyses.get(`${keyOf(g, ALL_GOALS)}|${String(fitness)}`, () => this.client.call(
-      "genome_analyse", { genome: [...g.genome], groups: [...g.groups], params: { ...g.params }, fitness },
-    ));
+    return this.view(g, fitness).then((v) => v.analysis);
   }
+
+  /** genome_view of the genome judged against `fitness`, asked once. */
+  private view(g: GenomeRef, fitness: number | null): Promise<GenomeView> {
+    const genomeKey = keyOf(g, ALL_GOALS);
+    const key = `${genomeKey}|${String(fitness)}`;
+    const p = this.views.get(key, () => this.client.call(
+      "genome_view", { genome: [...g.genome], groups: [...g.groups], params: { ...g.params }, fitness },
+    ));
+    this.latest.delete(genomeKey); // most recently used last, as in the memo
+    this.latest.set(genomeKey, key);
+    for (const old of this.latest.keys()) {
+      if (this.latest.size <= KEEP) break;
+      this.latest.delete(old);
+    }
+    return p;
+  }
+}
+
+function sameGoals(a: readonly number[], b: readonly number[]): boolean {
+  return a.length === b.length && a.every((x, i) => x === b[i]);
 }
 
 /** One text per simulation: parameter names sorted, so {k, b} and {b, k} are the same. */
@@ -64,13 +99,19 @@ class Memo<T> {
 
   constructor(private readonly size: number) {}
 
-  get(key: string, make: () => Promise<T>): Promise<T> {
+  /** The promise kept for `key` (now the most recently used), or undefined. */
+  find(key: string): Promise<T> | undefined {
     const had = this.kept.get(key);
     if (had) {
       this.kept.delete(key); // most recently used last
       this.kept.set(key, had);
-      return had;
     }
+    return had;
+  }
+
+  get(key: string, make: () => Promise<T>): Promise<T> {
+    const had = this.find(key);
+    if (had) return had;
     const p = make();
     this.kept.set(key, p);
     p.catch(() => { if (this.kept.get(key) === p) this.kept.delete(key); });

@@ -21,11 +21,20 @@ export function callPysim<N extends FunctionName>(python: Python, name: N, arg: 
   if (FUNCTIONS[name].transport === "json") return unwrapReply(name, JSON.parse(python.api.call(name, text)));
   const out = python.api.call_arrays(name, text);
   try {
-    // dict -> plain object (not Map), so results structured-clone cleanly.
-    return unwrapReply(name, out.toJs({ dict_converter: Object.fromEntries, create_pyproxies: false }));
+    // dict -> plain object (not Map), so results structured-clone cleanly; None -> null
+    return unwrapReply(name, nulls(out.toJs({ dict_converter: Object.fromEntries, create_pyproxies: false })));
   } finally {
     out.destroy();
   }
+}
+
+/** toJs's output with Python's None as null, as the JSON transport has it (toJs makes it
+ * undefined): a result holding both arrays and JSON (genome_view's analysis) keeps its nulls. */
+function nulls(x: unknown): unknown {
+  if (x === undefined) return null;
+  if (Array.isArray(x)) return x.map(nulls);
+  if (typeof x !== "object" || x === null || ArrayBuffer.isView(x)) return x;
+  return Object.fromEntries(Object.entries(x).map(([k, v]) => [k, nulls(v)]));
 }
 
 /**
@@ -52,11 +61,21 @@ export function describeError(python: Python | null, e: unknown): ErrorInfo {
   return { message, pythonType: null, traceback: e instanceof Error ? (e.stack ?? null) : null, field: null };
 }
 
-/** The ArrayBuffers of a result, to transfer instead of copy. */
+/** The ArrayBuffers of a result (its typed arrays, and those of the objects it holds:
+ * genome_view's trajectory), to transfer instead of copy. */
 export function transferables(value: unknown): Transferable[] {
-  if (typeof value !== "object" || value === null) return [];
   const out = new Set<ArrayBuffer>(); // a buffer listed twice would make postMessage throw
-  for (const v of Object.values(value)) if (ArrayBuffer.isView(v) && v.buffer instanceof ArrayBuffer) out.add(v.buffer);
+  const visit = (x: unknown, depth: number): void => {
+    if (typeof x !== "object" || x === null || Array.isArray(x) || depth > 2) return;
+    for (const v of Object.values(x)) {
+      if (ArrayBuffer.isView(v)) {
+        if (v.buffer instanceof ArrayBuffer) out.add(v.buffer);
+      } else {
+        visit(v, depth + 1);
+      }
+    }
+  };
+  visit(value, 0);
   return [...out];
 }
 

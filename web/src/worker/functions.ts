@@ -45,6 +45,7 @@ export const FUNCTIONS = {
   genome_file: { ...json, ...resend, args: s.args.genomeFile, result: s.genomeFile },
   layouts_by_groups: { ...json, args: s.args.none, result: s.results.layoutsByGroups },
   genome_analyse: { ...json, ...resend, args: s.args.genome, result: s.genomeAnalysis },
+  genome_view: { ...arrays, ...resend, args: s.args.genome, result: s.genomeView },
   export_statistics: { ...json, ...resend, args: s.args.exportStatistics, result: s.results.exportCsv },
   export_trajectory: { ...json, ...resend, args: s.args.exportTrajectory, result: s.results.exportCsv },
   race_score: { ...json, ...resend, args: s.args.race, result: s.raceScore },

@@ -239,6 +239,10 @@ export const genomeAnalysis = v.strictObject({
   claims: v.array(claimVerdict),
 });
 
+/** pysim.api.genome_view: a genome's trajectory towards the 4 goals (simulate's) and its
+ * analysis (genome_analyse's), both from one simulation. */
+export const genomeView = v.strictObject({ trajectory, analysis: genomeAnalysis });
+
 // ---------------------------------------------------------------- races
 
 export const raceScore = v.strictObject({

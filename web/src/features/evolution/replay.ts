@@ -37,7 +37,10 @@ export class ReplayScene {
       const { best, config } = this.next;
       this.next = null;
       try {
-        const t = await this.genomes.trajectory({ genome: best.genome, groups: config.groups, params: config.params });
+        // with its fitness: the results cell's analysis of the same best comes with it (one genome_view)
+        const t = await this.genomes.trajectory({
+          genome: best.genome, groups: config.groups, params: config.params, fitness: best.fitness,
+        });
         if (this.next) continue; // a newer best arrived meanwhile
         this.trajectory = t;
         this.view.setTrajectory(t);
