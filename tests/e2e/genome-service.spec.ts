@@ -1,8 +1,9 @@
 // A genome simulated once (web/src/genome/service.ts): a shared link whose genome was
 // evolved with a changed engine (a softer k; the PhysX-like solver) shows the same
 // fitness in the share, results, brain and race cells, all re-simulated under the link's
-// parameters, and opening the link simulates each (genome, goals) once
-// (window.fishApp.requests counts the requests the page's client sent, by type).
+// parameters, and opening the link simulates each (genome, goals) once: its trajectory
+// towards the 4 goals and its analysis come from one genome_view, its brain goal from one
+// simulate (window.fishApp.requests counts the requests the page's client sent, by function).
 import type {} from "../../web/src/app";
 import { readFileSync } from "node:fs";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
@@ -39,21 +40,23 @@ const HIDE = "fish,springs,water,code";
 const GALLERY = 3; // public/genomes/index.json: the share cell simulates each in idle time
 
 for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solver", { substeps: 1, integrator: 1 }]] as const) {
-  test(`a shared genome evolved with ${name}: one fitness in share, results, brain and race; one simulate per (genome, goals)`, async () => {
+  test(`a shared genome evolved with ${name}: one fitness in share, results, brain and race; one simulation per (genome, goals)`, async () => {
     const want = await fitnessUnder(params);
     const token = encodeLink({
       config: { optimiser: "hybrid", groups: exp1.groups, population: 50, iterations: 500, seed: 1, params },
       best: { genome: exp1.values, fitness: want.fitness, perGoal: want.perGoal },
     });
     const other = await context.newPage();
-    // every simulate request the page posts to a worker, as sent (its genome, goals, params)
+    // every request that simulates ({id, fn, args}: simulate, genome_view, genome_analyse) the
+    // page posts to a worker, as sent (its genome, goals, params, fitness), by function
     await other.addInitScript(() => {
       const proto = Worker.prototype as unknown as { postMessage: (this: Worker, m: unknown, o?: unknown) => void };
       const post = proto.postMessage;
-      const sent: string[] = [];
+      const sent: Record<string, string[]> = { simulate: [], genome_view: [], genome_analyse: [] };
       Object.assign(window, { simulated: sent });
       proto.postMessage = function (m, o) {
-        if ((m as { fn?: string }).fn === "simulate") sent.push(JSON.stringify((m as { args: unknown }).args));
+        const fn = (m as { fn?: string }).fn;
+        if (fn !== undefined && fn in sent) sent[fn]?.push(JSON.stringify((m as { args: unknown }).args));
         post.call(this, m, o);
       };
     });
@@ -80,7 +83,7 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
         brainGoal0: brainApi.last().fitness[0],
         evolution: Array.from(evolution.replay.trajectory?.fitness ?? []).reduce((x, y) => x * y, 1),
         requests: { ...window.fishApp.requests },
-        simulated: (window as unknown as { simulated: string[] }).simulated,
+        simulated: (window as unknown as { simulated: Record<"simulate" | "genome_view" | "genome_analyse", string[]> }).simulated,
       };
     });
     console.log(`opening a link (${name}): requests sent ${JSON.stringify(seen.requests)}`);
@@ -89,17 +92,27 @@ for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solv
     expect(seen.resultsGoal0).toBe(want.perGoal[0]);
     expect(seen.brainGoal0).toBeCloseTo(want.perGoal[0] ?? NaN, 6);
     expect(seen.evolution / want.fitness).toBeCloseTo(1, 12);
-    // one simulate per (genome, goals, params): none sent twice; the link's genome twice,
-    // towards the 4 goals (share, results, evolution) and towards the brain's goal; its
-    // analysis once (besides: the gallery's 3, and the brain's random genome if it
-    // mounted before the link's genome came)
-    const sims = seen.simulated.map((r) => JSON.parse(r) as { source: { genome?: number[]; goals?: number[] }; params?: Params });
+    // one pysim simulation per (genome, goals, params): none sent twice. The link's genome
+    // twice: towards the 4 goals one genome_view (its trajectory for share, results and
+    // evolution, and its analysis, judged against the link's fitness), and towards the
+    // brain's goal one simulate; no genome_analyse (which would simulate the 4 goals
+    // again). Besides: the gallery's 3 (genome_view), and the brain's random genome if it
+    // mounted before the link's genome came (simulate).
+    const same = (a: unknown, b: unknown): boolean => JSON.stringify(a) === JSON.stringify(b);
+    const sims = seen.simulated.simulate.map((r) => JSON.parse(r) as { source: { genome?: number[]; goals?: number[] }; params?: Params });
+    const views = seen.simulated.genome_view.map((r) => JSON.parse(r) as { genome: number[]; params?: Params; fitness: number | null });
     expect(seen.requests.simulate).toBe(sims.length);
-    expect(new Set(seen.simulated).size, "a (genome, goals, params) simulated twice").toBe(sims.length);
-    const linked = sims.filter((r) => JSON.stringify(r.source.genome) === JSON.stringify(exp1.values) && JSON.stringify(r.params) === JSON.stringify(params));
-    expect(linked.map((r) => r.source.goals)).toEqual([[0, 1, 2, 3], [0]]);
-    expect(sims.length).toBeLessThanOrEqual(GALLERY + 3);
-    expect(seen.requests.genome_analyse).toBe(1);
+    expect(seen.requests.genome_view).toBe(views.length);
+    expect(new Set(seen.simulated.simulate).size, "a (genome, goals, params) simulated twice").toBe(sims.length);
+    expect(new Set(seen.simulated.genome_view).size, "a (genome, params) viewed twice").toBe(views.length);
+    const linked = sims.filter((r) => same(r.source.genome, exp1.values) && same(r.params, params));
+    expect(linked.map((r) => r.source.goals)).toEqual([[0]]);
+    const linkedViews = views.filter((r) => same(r.genome, exp1.values) && same(r.params, params));
+    expect(linkedViews.map((r) => r.fitness)).toEqual([want.fitness]);
+    expect(sims.length).toBeLessThanOrEqual(2);
+    expect(views.length).toBeLessThanOrEqual(GALLERY + 1);
+    expect(seen.requests.genome_analyse ?? 0).toBe(0);
+    expect(seen.simulated.genome_analyse).toEqual([]);
 
     // the race re-simulates it (pysim.api.race) to the same fitness, verified
     const race = other.locator("#cell-race");
