@@ -1,13 +1,12 @@
 // The share-link codec (web/src/features/share/link.ts) on its own, in Node: round trip, size,
 // and every kind of bad link refused with a message naming the field. The layouts and
 // parameter table come from pysim (describe), as in the page.
-import { readFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import { deflateSync } from "fflate";
 import type { Description } from "../../web/src/protocol";
 import { FieldError } from "../../web/src/fields/error";
 import { decodeLink, encodeLink, type SharedRun } from "../../web/src/features/share/link";
-import { describePysim, layoutGenes as genesOf, withPayload } from "./share-link-fixtures";
+import { LINK_FIXTURES, describePysim, layoutGenes as genesOf, withPayload } from "./share-link-fixtures";
 
 let d: Description;
 
@@ -90,18 +89,24 @@ test("truncated, corrupted, foreign and hostile links are refused with a clear m
   expect(fails(withPayload([1, 2, 3]))).toContain("expected an object");
 });
 
-test("a link made before the refactor of issue 15 (commit 7650dc7's codec) still opens, unchanged", () => {
-  // tests/e2e/fixtures/link-made-at-7650dc7.txt: encodeLink of 7650dc7's web/src/share/link.ts
-  // (bundled with esbuild) for the gallery's experiment-3 genome and a hybrid configuration
-  const text = readFileSync("tests/e2e/fixtures/link-made-at-7650dc7.txt", "utf8").trim();
-  const g = JSON.parse(readFileSync("public/genomes/exp3.json", "utf8")) as
-    { groups: string[]; values: number[]; fitness: number; per_goal: number[] };
-  expect(decodeLink(text, d)).toEqual({
-    config: {
-      optimiser: "hybrid", groups: g.groups, population: 50, iterations: 500, seed: 3,
-      optimiserParams: { patience: 12 }, params: { k: 6000 },
-    },
-    best: { genome: g.values, fitness: g.fitness, perGoal: g.per_goal },
+// a link made before a change opens to the same configuration and genome after it: the
+// links of LINK_FIXTURES (tests/e2e/fixtures/link-made-at-<commit>.txt), each made by
+// encodeLink at that commit
+for (const f of LINK_FIXTURES) {
+  test(`a link made by commit ${f.made}'s codec (${f.what}) still opens, unchanged`, () => {
+    expect(decodeLink(f.text, d)).toEqual(f.expected);
   });
+}
+
+test("the links made before: an old codec's and the current one's, the newest made again by encodeLink", () => {
+  expect(LINK_FIXTURES.map((f) => f.made)).toEqual(["7650dc7", "5380e15"]);
+  const [old, now] = LINK_FIXTURES.map((f) => decodeLink(f.text, d));
+  expect(old?.config.groups).toEqual(["network", "springs", "attachments"]);
+  expect(now?.config).toMatchObject({ optimiser: "pso", params: { substeps: 1, integrator: 1 } });
+  expect(now?.config.fitnessCode).toContain("def fitness(trace):");
+  // the newest link is what the current codec makes, character for character (when the
+  // codec changes, this fails: add a link made by the new one, and keep the others)
+  const newest = LINK_FIXTURES.at(-1);
+  expect(newest && encodeLink(decodeLink(newest.text, d))).toBe(newest?.text);
 });
 
