@@ -128,11 +128,17 @@ test("a custom fitness (speed only) is tried, then an evolution with it is marke
 
   const evo = page.locator("#cell-evolution");
   await showCell(evo);
-  for (const [name, value] of [["population", "4"], ["iterations", "2"]] as const) {
+  for (const [name, value] of [["population", 4], ["iterations", 2]] as const) {
     const box = evo.locator(`input[name="${name}"]`);
-    await box.fill(value);
+    await box.fill(String(value));
     await box.press("Enter");
-    await expect(box).toHaveValue(value);
+    // the form draws itself anew once pysim has checked the value: the next box is filled
+    // after that, or its typing is lost with the old box (seen with two checkouts testing)
+    await expect.poll(() => page.evaluate(async (key) => {
+      const evolution = window.fishApp.cells["evolution"] as { form: { settled(): Promise<Record<string, unknown>> } };
+      return (await evolution.form.settled())[key];
+    }, name), { timeout: 120_000 }).toBe(value);
+    await expect(box).toHaveValue(String(value));
   }
   const mine = evo.locator('input[name="use-my-fitness"]');
   await expect(mine).toBeEnabled();
