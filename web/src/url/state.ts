@@ -186,9 +186,9 @@ export const SCHEMA = {
   // share-link fields (issue 5, item 7) go below
   run: token(/^[A-Za-z0-9._-]+$/, 20_000,
     "a link made by “Copy link” (cell 8)",
-    "configuration, seed and best genome (web/src/share/link.ts)"),
+    "configuration, seed and best genome (web/src/features/share/link.ts)"),
   code: token(/^1\.[A-Za-z0-9_-]+$/, 40_000, "code put in the link by the Python cell (Run)",
-    "Python code for the Python cell, compressed (web/src/code/link.ts); shown, never run before Run"),
+    "Python code for the Python cell, compressed (web/src/features/code/link.ts); shown, never run before Run"),
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- each field keeps its own T
 } satisfies Record<string, Field<any>>;
 
