@@ -8,9 +8,14 @@ import { VitePWA } from "vite-plugin-pwa";
 
 export default defineConfig({
   root: "web",
+  // Relative: dist/ works served from any folder of any host (/, /school/science/fish/, a
+  // GitHub Pages project site). Every URL the app makes at run time starts from the URL
+  // of its chunk (web/src/base.ts), which is why the chunks stay in assets/, one level
+  // below index.html. docs/deploy.md.
+  base: "./",
   publicDir: "../public",
   build: {
-    outDir: "../dist", emptyOutDir: true, target: "es2022", chunkSizeWarningLimit: 1024,
+    outDir: "../dist", assetsDir: "assets", emptyOutDir: true, target: "es2022", chunkSizeWarningLimit: 1024,
     rollupOptions: { input: { main: resolve(import.meta.dirname, "web/index.html"), bare: resolve(import.meta.dirname, "web/bare.html") } },
   },
   worker: { format: "es" },

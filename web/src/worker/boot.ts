@@ -2,16 +2,16 @@
 // Every asset comes from our own origin (public/ in the build): no CDN, ever.
 import type { PyodideInterface } from "pyodide";
 import type { PyProxy } from "pyodide/ffi";
+import { appURL } from "../base";
 import type { LoadStage, PythonStart } from "../protocol";
 import { pysimTableMismatches } from "./functions";
 import { dropSnapshot, readSnapshot, reseedRandom, snapshotKey, snapshotProblem } from "./snapshot";
 
 export type Report = (stage: LoadStage, progress: number, text: string) => void;
 
-/** Where the build serves the Python assets (see scripts/lib/assets.mjs). */
-function assetURL(path: string): string {
-  return new URL(import.meta.env.BASE_URL + path, self.location.origin).href;
-}
+/** Where the build serves the Python assets (see scripts/lib/assets.mjs): next to the
+ * page, wherever the page is (../base.ts). */
+const assetURL = appURL;
 
 /** The parts of the pysim.api module the worker uses (see ./functions.ts). */
 export interface PysimApi {

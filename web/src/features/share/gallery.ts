@@ -4,6 +4,7 @@
 // (simulateAll), never before: nothing the page needs at ready waits for the gallery.
 // It is loaded once per genome service (one per page): the results cell (its first-sight fish and strip)
 // and the share cell (cell 8) get the same entries, so each simulates once.
+import { appURL } from "../../base";
 import type { GenomeService } from "../../genome/service";
 import type { FileSummary, Json, Trajectory } from "../../protocol";
 
@@ -24,7 +25,7 @@ export interface GalleryLoad {
   problems: string[];
 }
 
-const base = (): string => `${import.meta.env.BASE_URL}genomes/`;
+const base = (): string => appURL("genomes/");
 
 const loads = new WeakMap<GenomeService, Promise<GalleryLoad>>();
 
