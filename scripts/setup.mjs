@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // The project's commands, as steps that each check whether their output already exists:
 //   node scripts/setup.mjs start   install what is missing, build, serve on localhost
+//                                  (--lan: on this machine's network, with a QR code)
 //   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright
 //   node scripts/setup.mjs lint    ruff (lint + format check) and mypy over the Python,
 //                                  ESLint and madge (no import cycle) over the web
@@ -114,6 +115,8 @@ const commands = {
     await assets();
     build();
     const port = process.env.PORT || "4173";
+    // npm start -- --lan: a classroom's own network (scripts/lib/lan.mjs)
+    if (process.argv.includes("--lan")) { await (await import("./lib/lan.mjs")).startLan({ root: join(ROOT, "dist"), port: Number(port) }); return; }
     log("serve", `serving dist/ at http://127.0.0.1:${port}/ (Ctrl-C to stop)`);
     mustRun(npx, ["vite", "preview", "--port", port, "--strictPort", "--host", "127.0.0.1"]);
   },
