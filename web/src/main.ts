@@ -16,6 +16,7 @@ import { PlotHub } from "./plot/hub";
 import { pagePool } from "./features/evolution/pool";
 import type { SpringsApi } from "./features/springs/cell";
 import { showError, showStage, watchDeaths } from "./ui/loading";
+import { showStartNotices } from "./ui/notice";
 import { UrlState } from "./url/state";
 
 const $ = (sel: string): HTMLElement => {
@@ -31,6 +32,7 @@ for (const s of client.stages) showStage(header, s);
 client.onStage((s) => showStage(header, s));
 client.onError((e) => showError(errorBox, e));
 watchDeaths($("#worker-note"), client);
+showStartNotices(); // a page that is not a secure context (plain http on a LAN) says what is off
 
 const url = new UrlState(location.search, { cellIds: CELL_IDS });
 showUrlProblems($("#url-problems"), url);

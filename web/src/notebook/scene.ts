@@ -89,7 +89,11 @@ function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   view.render = () => {
     if (!scenesOpen) { held.add(view); return; }
     if (!visible) return;
-    draw ??= compileBeforeDraw(view.renderer, view.scene, view.camera, () => { render(); canvas.style.opacity = ""; });
+    if (!draw) {
+      const renderer = view.tryRenderer();
+      if (!renderer) return; // WebGL is off: the view says so where it would be
+      draw = compileBeforeDraw(renderer, view.scene, view.camera, () => { render(); canvas.style.opacity = ""; });
+    }
     draw();
   };
   new IntersectionObserver((entries) => {

@@ -5,6 +5,8 @@
 // that changed asks for a frame; idle, nothing runs.
 import * as THREE from "three";
 import { compileFirst } from "../render/compile";
+import { makeRenderer } from "../render/webgl";
+import { drawFlat } from "./flat";
 import { Plot, type PlotOptions, type PlotRenderer } from "./plot";
 
 /** At most this much plot drawing per animation frame (ms); at least one plot is drawn. */
@@ -12,6 +14,7 @@ const FRAME_BUDGET_MS = 30;
 
 export class PlotHub implements PlotRenderer {
   private gl: THREE.WebGLRenderer | null = null;
+  private drawable = true;
   private readonly plots = new Set<Plot>();
   private readonly dirty = new Set<Plot>();
   private queued = false;
@@ -20,16 +23,25 @@ export class PlotHub implements PlotRenderer {
   /** plot frames drawn (tests check rendering stops when nothing changes) */
   renders = 0;
 
-  /** The shared renderer, made at the first draw (no WebGL context while the page loads). */
-  get renderer(): THREE.WebGLRenderer {
-    if (!this.gl) {
+  /** The shared renderer, made at the first draw (no WebGL context while the page loads);
+   * null where WebGL cannot be created: the plots then draw with a 2D canvas (./flat.ts). */
+  private tryRenderer(): THREE.WebGLRenderer | null {
+    if (!this.gl && this.drawable) {
       const canvas = document.createElement("canvas");
-      this.gl = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: false });
+      this.gl = makeRenderer({ canvas, antialias: true, alpha: false });
+      if (!this.gl) { this.drawable = false; return null; }
       this.gl.setPixelRatio(1); // the hub sizes in device pixels itself
       this.gl.setSize(1, 1, false);
       this.gl.setScissorTest(true);
     }
     return this.gl;
+  }
+
+  /** The shared renderer (tests); throws where WebGL is off. */
+  get renderer(): THREE.WebGLRenderer {
+    const r = this.tryRenderer();
+    if (!r) throw new Error("the plots have no WebGL renderer: WebGL is off, they draw in 2D");
+    return r;
   }
 
   create(container: HTMLElement, options: PlotOptions): Plot {
@@ -85,26 +97,37 @@ export class PlotHub implements PlotRenderer {
     const target = p.canvas;
     const w = target.width, h = target.height;
     if (w < 2 || h < 2) return;
-    const gl = this.renderer.domElement;
-    if (gl.width < w || gl.height < h) this.renderer.setSize(Math.max(gl.width, w), Math.max(gl.height, h), false);
+    const renderer = this.tryRenderer();
+    if (!renderer) { this.drawFlat(p, w, h); return; }
+    const gl = renderer.domElement;
+    if (gl.width < w || gl.height < h) renderer.setSize(Math.max(gl.width, w), Math.max(gl.height, h), false);
     const H = gl.height;
-    this.renderer.setViewport(0, 0, w, h);
-    this.renderer.setScissor(0, 0, w, h);
+    renderer.setViewport(0, 0, w, h);
+    renderer.setScissor(0, 0, w, h);
     p.prepare(w, h);
     // New line materials: compile them without blocking, draw once they are ready.
-    const wait = compileFirst(this.renderer, p.scene, p.camera, this.seen);
+    const wait = compileFirst(renderer, p.scene, p.camera, this.seen);
     if (wait) {
       void wait.finally(() => this.request(p));
       return;
     }
-    this.renderer.setClearColor(p.background, 1);
-    this.renderer.clear();
-    this.renderer.render(p.scene, p.camera);
+    renderer.setClearColor(p.background, 1);
+    renderer.clear();
+    renderer.render(p.scene, p.camera);
     // The viewport sits at the bottom-left of the GL canvas (y up); drawImage reads top-down.
     const ctx = target.getContext("2d");
     if (!ctx) return;
     ctx.clearRect(0, 0, w, h);
     ctx.drawImage(gl, 0, H - h, w, h, 0, 0, w, h);
+    this.renders++;
+  }
+
+  /** Draw one plot with its 2D canvas alone (WebGL is off). */
+  private drawFlat(p: Plot, w: number, h: number): void {
+    const ctx = p.canvas.getContext("2d");
+    if (!ctx) return;
+    p.prepare(w, h);
+    drawFlat(ctx, w, h, p.picture());
     this.renders++;
   }
 

@@ -9,6 +9,7 @@ import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 import { DASHES, assignDashes, swatchBackground, type Dash } from "./palette";
 import { niceRange, tickLabel, ticks } from "./ticks";
 import { OncePerSecond } from "../ui/throttle";
+import type { FlatPicture } from "./flat";
 
 /** What a plot needs from the renderer that draws it (./hub.ts's PlotHub), named here so
  * the two modules do not import each other. */
@@ -68,6 +69,9 @@ interface Series {
   ys: number[];
   line: Line2 | null;
   material: LineMaterial;
+  /** the line's points as drawn, normalised (x, y, 0, ...) */
+  points: number[];
+  dash: readonly [number, number] | null;
 }
 
 const GRID = 0x3b6f93;
@@ -82,6 +86,9 @@ export class Plot {
   private readonly tickLayer: HTMLElement;
   private readonly series: Series[];
   private bands: Band[] = [];
+  /** the bands as drawn, normalised */
+  private bandRects: FlatPicture["bands"] = [];
+  private gridSegments: number[] = [];
   private readonly bandGroup = new THREE.Group();
   private readonly grid: THREE.LineSegments;
   private readonly cursorLine: THREE.Line;
@@ -131,7 +138,7 @@ export class Plot {
       const d = DASHES[dashes[i] ?? "solid"];
       const material = new LineMaterial({ color: new THREE.Color(s.colour).getHex(), linewidth: s.width ?? 2 });
       if (d) Object.assign(material, { dashed: true, dashSize: d[0], gapSize: d[1] });
-      return { opts: s, xs: [], ys: [], line: null, material };
+      return { opts: s, xs: [], ys: [], line: null, material, points: [], dash: d };
     });
     this.scene.add(this.bandGroup);
     this.grid = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: GRID }));
@@ -213,6 +220,19 @@ export class Plot {
       this.cursorLine.visible = true;
       this.cursorLine.position.x = (this.cursor - x0) / (x1 - x0);
     } else this.cursorLine.visible = false;
+  }
+
+  /** What prepare() set up, for a 2D canvas where WebGL is off (./flat.ts). */
+  picture(): FlatPicture {
+    return {
+      background: this.background.getStyle(),
+      bands: this.bandRects,
+      grid: { colour: new THREE.Color(GRID).getStyle(), segments: this.gridSegments },
+      lines: this.series.filter((s) => s.points.length >= 6).map((s) => ({
+        points: s.points, colour: s.material.color.getStyle(), width: s.material.linewidth, dash: s.dash,
+      })),
+      cursor: this.cursorLine.visible ? this.cursorLine.position.x : null,
+    };
   }
 
   dispose(): void {
@@ -316,12 +336,14 @@ export class Plot {
       s.line?.geometry.dispose();
       s.line?.removeFromParent();
       s.line = null;
+      s.points = [];
       const pts: number[] = [];
       for (let k = 0; k < s.xs.length; k++) {
         const x = nx(s.xs[k] ?? NaN), y = ny(s.ys[k] ?? NaN);
         if (Number.isFinite(x) && Number.isFinite(y)) pts.push(x, y, 0);
       }
       if (pts.length < 6) continue; // a line needs two points
+      s.points = pts;
       const g = new LineGeometry();
       g.setPositions(pts);
       s.line = new Line2(g, s.material);
@@ -330,9 +352,11 @@ export class Plot {
       this.scene.add(s.line);
     }
     this.clearBands();
+    this.bandRects = [];
     for (const b of this.bands) {
       const a = Math.max(0, nx(b.from)), z = Math.min(1, nx(b.to));
       if (!(z > a)) continue;
+      this.bandRects.push({ from: a, to: z, colour: new THREE.Color(b.colour).getStyle(), opacity: b.opacity ?? 0.25 });
       const m = new THREE.Mesh(
         new THREE.PlaneGeometry(z - a, 1),
         new THREE.MeshBasicMaterial({ color: new THREE.Color(b.colour), transparent: true, opacity: b.opacity ?? 0.25, depthWrite: false }),
@@ -381,6 +405,7 @@ export class Plot {
       t.style.width = `${(z - a) * 100}%`;
       this.tickLayer.append(t);
     }
+    this.gridSegments = seg.filter((_, i) => i % 3 !== 2); // x, y pairs
     this.grid.geometry.dispose();
     const g = new THREE.BufferGeometry();
     g.setAttribute("position", new THREE.Float32BufferAttribute(seg, 3));

@@ -14,6 +14,8 @@ import { Trail } from "./trails";
 import { WATER_COLOUR, Water } from "./water";
 import { must } from "../must";
 import { OncePerSecond } from "../ui/throttle";
+import { VIEW_OFF } from "../ui/notice";
+import { makeRenderer } from "./webgl";
 
 interface FishParts { mesh: FishMesh; springs: SpringLines; head: Trail; tail: Trail }
 
@@ -21,6 +23,8 @@ export class FishView {
   /** the view's canvas on the page (its WebGL context comes with the first draw) */
   readonly canvas = document.createElement("canvas");
   private gl: THREE.WebGLRenderer | null = null;
+  /** false once WebGL could not be created here: the view says it is off and draws nothing */
+  private drawable = true;
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(45, 1, 0.1, 200);
   readonly controls: OrbitControls;
@@ -161,15 +165,31 @@ export class FishView {
   /**
    * The view's WebGL renderer, created at the first use (the first draw): a context and
    * its shaders cost main thread and GPU-process time, which a scene that has not drawn
-   * yet (the page still loading, the cell far away) should not take.
+   * yet (the page still loading, the cell far away) should not take. Null where WebGL
+   * cannot be created: the view then says, where it would be, that it is off.
    */
-  get renderer(): THREE.WebGLRenderer {
-    if (!this.gl) {
-      this.gl = new THREE.WebGLRenderer({ canvas: this.canvas, antialias: true });
+  tryRenderer(): THREE.WebGLRenderer | null {
+    if (!this.gl && this.drawable) {
+      this.gl = makeRenderer({ canvas: this.canvas, antialias: true });
+      if (!this.gl) {
+        this.drawable = false;
+        const off = document.createElement("p");
+        off.className = "scene-off";
+        off.textContent = VIEW_OFF;
+        this.container.append(off);
+        return null;
+      }
       this.gl.setPixelRatio(Math.min(2, window.devicePixelRatio));
       this.gl.setSize(this.size[0], this.size[1], false);
     }
     return this.gl;
+  }
+
+  /** The renderer (tests, the benchmark); throws where WebGL is off. */
+  get renderer(): THREE.WebGLRenderer {
+    const r = this.tryRenderer();
+    if (!r) throw new Error("the 3D view has no renderer: WebGL is off in this browser");
+    return r;
   }
 
   requestRender(): void {
@@ -184,12 +204,15 @@ export class FishView {
   render(): void {
     // No controls.update() here: it fires "change", which would request the next
     // render and turn on-demand rendering into a loop.
-    this.renderer.render(this.scene, this.camera);
+    const r = this.tryRenderer();
+    if (!r) return;
+    r.render(this.scene, this.camera);
     this.renders++;
   }
 
   /** Render now and count pixels that differ from the water's background colour. */
   countNonBackgroundPixels(): { total: number; differing: number } {
+    if (!this.tryRenderer()) return { total: 0, differing: 0 };
     this.render();
     const gl = this.renderer.getContext();
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;

@@ -57,7 +57,7 @@ export const fishCell: Cell<FishApi> = {
     const bend = bender(view, plotBox, bendRow, d, params, parts, ctx);
     const pointOf = (i: number): { x: number; y: number } => {
       const p = planeToThree(d.model.restPose[i * 3] ?? NaN, d.model.restPose[i * 3 + 1] ?? NaN, 0, new THREE.Vector3()).project(view.camera);
-      const r = view.renderer.domElement.getBoundingClientRect();
+      const r = view.canvas.getBoundingClientRect(); // the renderer's canvas (none where WebGL is off)
       return { x: r.left + ((p.x + 1) / 2) * r.width, y: r.top + ((1 - p.y) / 2) * r.height };
     };
     return { api: { view, plot: bend.plot, bend: bend.bend, pointOf, hovered } };
