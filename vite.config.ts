@@ -19,26 +19,27 @@ export default defineConfig({
   preview: { port: 4173, strictPort: true, host: "127.0.0.1" },
   server: { port: 5173, host: "127.0.0.1" },
   plugins: [
-    // The service worker (docs/choices.md, "Offline"): Workbox's generateSW precaches the
-    // build, Pyodide, the numpy wheel, pysim.zip and the gallery, each under its content
-    // hash (file name or revision), so a release re-fetches only what changed. The Workbox
-    // runtime is bundled into dist/ (no CDN). Built only by `vite build`: dev has none.
-    // main.ts registers it after the page is ready, so precaching never slows a first visit.
+    // The service worker (docs/choices.md, "Offline" and "Cross-origin isolation from the
+    // service worker"): our own, web/src/worker/sw.ts, built by injectManifest with
+    // Workbox's precache bundled in (no CDN). It precaches the build, Pyodide, the numpy
+    // wheel, pysim.zip and the gallery, each under its content hash (file name or
+    // revision), so a release re-fetches only what changed; it adds COOP/COEP to what it
+    // serves; a new release waits for the page's "A new version is ready". Built only by
+    // `vite build`: dev has none. main.ts registers it after the page is ready, so
+    // precaching never slows a first visit.
     VitePWA({
       injectRegister: false,
       manifest: false,
-      filename: "sw.js",
-      workbox: {
+      strategies: "injectManifest",
+      srcDir: "src/worker",
+      filename: "sw.ts",
+      injectManifest: {
+        // one classic script (no import statements): every engine runs it
+        rollupFormat: "iife",
         globPatterns: ["**/*.{html,js,mjs,css,wasm,zip,whl,json,woff2}"],
-        globIgnores: ["bare.html", "assets/bare*.js"],
+        globIgnores: ["bare.html", "assets/bare*.js", "sw.js"],
         // Pyodide's wasm is ~10 MB and its stdlib ~2.4 MB (Workbox's default limit is 2 MiB).
         maximumFileSizeToCacheInBytes: 32 * 1024 * 1024,
-        navigateFallback: "index.html",
-        navigateFallbackDenylist: [/bare\.html$/],
-        cleanupOutdatedCaches: true,
-        // A new release takes over at once (every chunk loads at start-up, none later).
-        skipWaiting: true,
-        clientsClaim: true,
       },
     }),
   ],

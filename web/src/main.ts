@@ -16,6 +16,7 @@ import { PlotHub } from "./plot/hub";
 import { pagePool } from "./features/evolution/pool";
 import type { SpringsApi } from "./features/springs/cell";
 import { showError, showStage, watchDeaths } from "./ui/loading";
+import { announceReleases } from "./ui/update-note";
 import { UrlState } from "./url/state";
 
 const $ = (sel: string): HTMLElement => {
@@ -54,8 +55,12 @@ const genomes = new GenomeService(client);
 let pageIsReady!: () => void;
 const pageReady = new Promise<void>((r) => { pageIsReady = r; });
 const idle = idleAfter(pageReady);
-// Kept for next time (offline use, a faster start), in idle time after ready.
-const snapshot = idle().then(() => keepForNextVisit(client));
+// Kept for next time (offline use, a faster start), in idle time after ready; a new
+// release is announced, never reloaded under a running evolution.
+const running = (): boolean => events.last("run")?.state === "running";
+const snapshot = idle().then(() => keepForNextVisit(client, {
+  busy: running, registered: (r) => { announceReleases(r, header, events); },
+}));
 void idle().then(openScenes);
 plots.holdUntil(idle());
 // The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).

@@ -22,7 +22,7 @@ export function snapshotKey(indexURL: string, pyodideVersion: string): string {
 
 /** What the page learns from ./snapshot-maker.ts (and waits for in tests and the bench). */
 export type SnapshotOutcome =
-  | { kind: "saved"; bytes: number; seconds: number }
+  | { kind: "saved"; bytes: number; seconds: number; key: string } // key: where it is stored
   | { kind: "kept" } // a snapshot for this release was already stored
   | { kind: "off"; why: string }; // no Cache Storage, storage full, or Pyodide refused
 
