@@ -4,6 +4,7 @@
 // does, and a snapshot that does not restore must cost nothing but the time.
 import type {} from "../../web/src/app";
 import { expect, test, type Page } from "@playwright/test";
+import { firstVisit } from "./first-visit";
 import { waitReady } from "./wait";
 import { foreign, watch } from "./watch";
 import { must } from "./must";
@@ -33,12 +34,12 @@ test("a second visit restores Python's snapshot and computes the same bits; a ba
   const context = await browser.newContext({ serviceWorkers: "allow" });
   let page = await context.newPage();
   const seen = watch(context, page);
-  await page.goto("/");
-  await waitReady(page, "the first visit");
+  // ready, then the service worker's control and the page's one reload into isolation
+  await firstVisit(page);
   expect(await startOf(page)).toEqual({ from: "scratch", note: null });
   const fresh = await fingerprint(page);
   expect(fresh.length).toBeGreaterThan(100);
-  // kept in idle time after ready, once the service worker registered
+  // kept in idle time after ready, once the service worker controls the page
   const kept = await snapshotKept(page);
   expect(kept.kind).toBe("saved");
   if (kept.kind === "saved") expect(kept.bytes).toBeGreaterThan(8 * 2 ** 20); // Wasm heap after start-up: ~20 MB
