@@ -206,6 +206,10 @@ async function runApp() {
   let page = await context.newPage();
   const ready = await timeReady(page, () => page.goto(url));
   app.push(ready);
+  // A key press makes the page the user's: it does not reload itself into cross-origin
+  // isolation when the service worker takes control (web/src/offline.ts), which would end
+  // the measurements below. The second visit (a new tab) is isolated all the same.
+  await page.keyboard.press("Shift");
   const long = await page.evaluate((t) => {
     const w = /** @type {BenchWindow} */ (window);
     return { tasks: w.__long.tasks.filter(([s]) => s <= t * 1000), frames: w.__long.frames.filter((f) => f.start <= t * 1000) };

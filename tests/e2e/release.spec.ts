@@ -54,9 +54,10 @@ test("a new release waits and says so; Reload (never under a running evolution) 
     await showCell(share);
     await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
     await share.locator('button[name="gallery-exp1"]').click();
+    await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
     await share.locator('button[name="copy"]').click();
+    await expect(share.locator('input[name="link"]')).toHaveValue(/\?run=1\.[A-Za-z0-9_-]+\.[0-9a-f]{8}$/);
     const link = await share.locator('input[name="link"]').inputValue();
-    expect(link).toMatch(/\?run=1\./);
     const search = link.slice(link.indexOf("?"));
     const lesson = `${search}&lock=population`;
 
