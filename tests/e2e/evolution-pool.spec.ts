@@ -1,5 +1,6 @@
-// The page's evaluation pool (web/src/features/evolution/pool.ts): a tiny evolution at W = 2 gives
-// the fitness and best genome of W = 1 bit for bit, and so does one whose second worker is
+// The page's evaluation pool (web/src/features/evolution/pool.ts): the control lowered while a
+// worker starts and raised again does not jam it; a tiny evolution at W = 2 gives the
+// fitness and best genome of W = 1 bit for bit, and so does one whose second worker is
 // killed in the middle of a chunk (the chunk is run again on the notebook's worker).
 import type {} from "../../web/src/app";
 import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
@@ -70,6 +71,18 @@ test.beforeAll(async ({ browser }) => {
 });
 
 test.afterAll(async () => { await context.close(); });
+
+test("the jam: W = 3, then 1 while worker 2 still starts, then 2: a second worker starts and is used", async () => {
+  await setField("workers", "3");
+  await waitFor(() => page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).pool.status.states[1]),
+    "worker 2 starting").toBe("starting");
+  await setField("workers", "1"); // at once: worker 2 is still loading its Pyodide
+  await setField("workers", "2");
+  // before the fix the pool waited for ever on the ended worker: "using 1 worker"
+  await waitAttr(cell.locator(".evo-pool"), "data-using", "2", "a new worker 2 started after the control went down and up");
+  await expect(cell.locator(".evo-pool-using")).toHaveText("using 2 workers");
+  expect(await page.evaluate(() => (window.fishApp.cells["evolution"] as EvoApi).pool.status.states)).toEqual(["ready", "ready"]);
+});
 
 test("a tiny evolution at W = 2 gives W = 1's fitness and best genome bit for bit", async () => {
   alone = await evolve(1);

@@ -232,11 +232,13 @@ export class WorkerClient {
     this.died(this.generation, reason);
   }
 
-  /** End the worker for good (the page is going away). */
+  /** End the worker for good (the page is going away, or the pool dropped it). A worker
+   * still starting never will: `ready` rejects, so nobody waits on it for ever. */
   terminate(): void {
     this.closed = new WorkerDiedError("the worker was terminated", false);
     this.generation++;
     this.worker.terminate();
+    if (!this.readyState.settled) this.readyState.reject(this.closed);
     this.failPending(this.closed);
   }
 

@@ -5,14 +5,38 @@
 // the primary, which makes the same progress record evolution_step would have: a genome
 // scores the same bits alone as in its population, so the results do not depend on W.
 // The extra workers start one after another (pyodide#5044: several loadPyodide at once
-// can hang), each loading its own Pyodide, only once the page is ready. A chunk whose
-// worker fails or is ended is run again on another; Stop ends every busy worker.
+// can hang), each loading its own Pyodide, only once the page is ready; one that is
+// removed while it starts (the control went down) or takes longer than START_LIMIT_MS is
+// ended and the next one may start. A chunk whose worker fails or is ended is run again
+// on another; Stop ends every busy worker.
 import { WorkerClient, WorkerDiedError, createPythonClient } from "../../client";
 import type { AskedPopulation, ChunkEvaluation, EvaluateRef, EvolutionConfig, ProgressRecord } from "../../protocol";
 import { must } from "../../must";
 
 /** The control's range (the page's hardware, not the model's: pysim has no say in it). */
 export const MAX_WORKERS = 8;
+
+/** How long an extra worker may stay "starting" before the pool ends it and goes on
+ * without it (a start takes 5–60 s; WebKit once kept one starting for over 600 s). */
+export const START_LIMIT_MS = 300_000;
+
+export interface PoolOptions {
+  /** ms an extra worker may take to start (START_LIMIT_MS) */
+  startLimitMs?: number;
+  /** calls `f` after `ms` (setTimeout; tests pass their own clock); returns a cancel */
+  timer?: (f: () => void, ms: number) => () => void;
+}
+
+/** The words the pool shows (its note; the control's "using N workers"), in one place. */
+export const poolText = {
+  worker: (n: number): string => `worker ${String(n)}`,
+  using: (n: number): string => `using ${String(n)} worker${n === 1 ? "" : "s"}`,
+};
+
+const realTimer = (f: () => void, ms: number): (() => void) => {
+  const t = setTimeout(f, ms);
+  return () => { clearTimeout(t); };
+};
 
 export type MemberState = "starting" | "ready" | "busy" | "failed";
 
@@ -34,10 +58,20 @@ export interface PoolStatus {
 }
 
 /** min(cores − 1, 4), at least 1; 1 where the device reports less than 4 GB (each worker
- * holds its own Pyodide, a few hundred MB). */
-export function defaultWorkers(nav: { hardwareConcurrency?: number; deviceMemory?: number } = navigator): number {
+ * holds its own Pyodide, a few hundred MB). WebKit (Safari, and every iOS browser) does not
+ * tell the cores: it says 4 below 8 cores (4 on a 2-core machine), so there at most 2,
+ * which pays on 2 cores and costs nothing anywhere (docs/choices.md). */
+export function defaultWorkers(
+  nav: { hardwareConcurrency?: number; deviceMemory?: number; userAgent?: string } = navigator,
+): number {
   if (nav.deviceMemory !== undefined && nav.deviceMemory < 4) return 1;
-  return Math.max(1, Math.min((nav.hardwareConcurrency ?? 1) - 1, 4));
+  const w = Math.max(1, Math.min((nav.hardwareConcurrency ?? 1) - 1, 4));
+  return isWebKit(nav.userAgent ?? "") && (nav.hardwareConcurrency ?? 0) < 8 ? Math.min(w, 2) : w;
+}
+
+/** WebKit's engine: AppleWebKit without Chromium's "Chrome/" (Chromium's UA names both). */
+function isWebKit(ua: string): boolean {
+  return /AppleWebKit\//.test(ua) && !/(Chrome|Chromium|Edg|HeadlessChrome)\//.test(ua);
 }
 
 /** [start, stop) of `parts` near-equal chunks of range(n), the first ones one larger
@@ -64,6 +98,15 @@ interface Member {
   done: number;
   /** removed from the pool (the control went down): its client is terminated */
   gone: boolean;
+  /** resolves when it is removed (a start waited on ends there) */
+  removed: Promise<void>;
+  remove(): void;
+}
+
+function member(client: WorkerClient, primary: boolean): Member {
+  let remove = (): void => {};
+  const removed = new Promise<void>((r) => { remove = r; });
+  return { client, primary, state: "starting", busy: 0, done: 0, gone: false, removed, remove };
 }
 
 /** An iteration the pool gave up (Stop, or the primary died): nothing to tell. */
@@ -81,14 +124,19 @@ export class EvaluationPool {
   private toldSize = 1;
   private reruns = 0;
   private readonly listeners = new Set<(s: PoolStatus) => void>();
+  private readonly startLimitMs: number;
+  private readonly timer: (f: () => void, ms: number) => () => void;
 
   constructor(
     private readonly primary: WorkerClient,
     private readonly makeClient: () => WorkerClient = createPythonClient,
     target = defaultWorkers(),
+    options: PoolOptions = {},
   ) {
     this.target = clampWorkers(target);
-    const p: Member = { client: primary, primary: true, state: "starting", busy: 0, done: 0, gone: false };
+    this.startLimitMs = options.startLimitMs ?? START_LIMIT_MS;
+    this.timer = options.timer ?? realTimer;
+    const p = member(primary, true);
     this.members = [p];
     primary.ready.then(() => { p.state = "ready"; this.changed(); }, () => { p.state = "failed"; this.changed(); });
     primary.onDeath((d) => {
@@ -122,15 +170,14 @@ export class EvaluationPool {
     void this.grow();
   }
 
-  /** Ask for W workers (1..8): extra workers start one after another, or end. */
+  /** Ask for W workers (1..8): extra workers start one after another, or end. Failed
+   * ones are dropped, so setting the control again tries them anew. */
   setTarget(w: number): void {
     this.target = clampWorkers(w);
     this.note = null;
     const extras = this.members.filter((m) => !m.primary && !m.gone);
-    for (const m of extras.slice(this.target - 1)) {
-      m.gone = true;
-      m.client.terminate(); // a chunk in flight on it is re-run on another worker
-    }
+    const keep = extras.filter((m) => m.state !== "failed").slice(0, this.target - 1);
+    for (const m of extras) if (!keep.includes(m)) this.drop(m); // a chunk in flight on it is re-run elsewhere
     this.changed();
     void this.grow();
   }
@@ -230,7 +277,11 @@ export class EvaluationPool {
     return this.members.filter((m) => !m.gone && (m.primary || m.state === "ready" || m.state === "busy")).slice(0, this.target);
   }
 
-  /** Start missing extra workers, one at a time, each once the one before is ready. */
+  /**
+   * Start missing extra workers, one at a time, each once the one before is ready (or was
+   * removed meanwhile: the control went down). One that fails to start, or is still
+   * starting after startLimitMs, is ended and marked failed, with a note; growing stops.
+   */
   private async grow(): Promise<void> {
     if (!this.started || this.growing) return;
     this.growing = true;
@@ -240,25 +291,47 @@ export class EvaluationPool {
         const live = this.members.filter((m) => !m.primary && !m.gone);
         if (live.length >= this.target - 1) break;
         const m = this.add();
-        try {
-          await m.client.ready;
-        } catch (e) {
-          m.state = "failed";
-          m.gone = true;
-          const ok = this.usable().length;
-          this.note = `worker ${live.length + 2} could not start (${(e as Error).message}); using ${ok} worker${ok === 1 ? "" : "s"}`;
-          this.changed();
-          break;
-        }
+        const outcome = await this.whenStarted(m);
+        if (m.gone || outcome === "ready" || outcome === "removed") continue; // removed meanwhile: its start is over too
+        m.state = "failed";
+        m.client.terminate();
+        const ok = this.usable().length;
+        const why = outcome === "late" ? `did not start within ${String(Math.round(this.startLimitMs / 1000))} s`
+          : `could not start (${outcome.message})`;
+        this.note = `${poolText.worker(live.length + 2)} ${why}; ${poolText.using(ok)}`;
+        this.changed();
+        break;
       }
     } finally {
       this.growing = false;
     }
   }
 
+  /** How a member's start ended: ready, removed, too late, or the error it failed with. */
+  private async whenStarted(m: Member): Promise<"ready" | "removed" | "late" | Error> {
+    let cancel = (): void => {};
+    const late = new Promise<"late">((r) => { cancel = this.timer(() => { r("late"); }, this.startLimitMs); });
+    try {
+      return await Promise.race([
+        m.client.ready.then(() => "ready" as const, (e: unknown) => (e instanceof Error ? e : new Error(String(e)))),
+        m.removed.then(() => "removed" as const),
+        late,
+      ]);
+    } finally {
+      cancel();
+    }
+  }
+
+  /** Remove an extra worker: end its client (its `ready` rejects; its chunks run elsewhere). */
+  private drop(m: Member): void {
+    m.gone = true;
+    m.remove();
+    m.client.terminate();
+  }
+
   private add(): Member {
     const client = this.makeClient();
-    const m: Member = { client, primary: false, state: "starting", busy: 0, done: 0, gone: false };
+    const m = member(client, false);
     this.members.push(m);
     client.onStage((s) => { if (s.stage === "ready" && !m.gone) { m.state = m.busy ? "busy" : "ready"; this.changed(); } });
     client.onDeath((d) => { if (!m.gone) { m.state = d.restarting ? "starting" : "failed"; this.changed(); } });

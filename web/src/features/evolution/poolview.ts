@@ -2,7 +2,7 @@
 // (1..8; the default from the device, see pool.ts), "using N workers", each worker's state
 // (starting / ready / busy / failed) and why fewer are used than asked for.
 import { el } from "../../notebook/dom";
-import { MAX_WORKERS, type EvaluationPool, type PoolStatus } from "./pool";
+import { MAX_WORKERS, poolText, type EvaluationPool, type PoolStatus } from "./pool";
 
 export class PoolControl {
   readonly el = el("div", "evo-pool");
@@ -35,7 +35,7 @@ export class PoolControl {
   private show(s: PoolStatus): void {
     this.el.dataset["using"] = String(s.using);
     this.el.dataset["target"] = String(s.target);
-    this.using.textContent = `using ${s.using} worker${s.using === 1 ? "" : "s"}`;
+    this.using.textContent = poolText.using(s.using);
     this.states.replaceChildren(...s.states.map((st, i) => {
       const li = el("li", "evo-pool-worker");
       li.dataset["state"] = st;
