@@ -152,8 +152,11 @@ function phases(outs, w) {
       put("pysim's ask -> tell", (o.records[i]?.seconds ?? NaN) * 1000);
       if (w > 1) {
         const ask = o.asks[i] ?? NaN;
-        const chunks = o.calls.filter((c) => c.fn === "evaluate_genomes" && c.t0 >= ask && c.t0 < to);
-        for (const c of chunks) put(`chunk on worker ${c.w + 1}${c.w === 0 ? " (notebook)" : ""}`, c.t1 - c.t0);
+        // the pool sends the chunks from its own "evaluate" listener, just before ours notes the time
+        const chunks = o.calls.filter((c) => c.fn === "evaluate_genomes" && c.t0 >= from && c.t0 < to);
+        for (const c of chunks) put(c.w === 0 ? "chunk on the notebook's worker" : "chunk on an extra worker", c.t1 - c.t0);
+        const sizes = chunks.map((c) => c.t1 - c.t0);
+        if (sizes.length > 1) put("chunks' end: latest - earliest", Math.max(...chunks.map((c) => c.t1)) - Math.min(...chunks.map((c) => c.t1)));
         put("previous record -> evaluate message", ask - from);
         put("evaluate message -> last chunk back", Math.max(...chunks.map((c) => c.t1)) - ask);
         const tell = o.calls.find((c) => c.fn === "evolution_tell" && c.t0 >= ask && c.t0 < to);
@@ -161,7 +164,7 @@ function phases(outs, w) {
       }
     }
     for (const c of o.calls) {
-      if (["evaluate_genomes", "evolution_tell"].includes(c.fn)) continue;
+      if (["evaluate_genomes", "evolution_tell"].includes(c.fn) || c.t0 < 0) continue; // sent before the click
       const k = `${c.fn} on worker ${c.w + 1}`;
       other[k] = (other[k] ?? 0) + (c.t1 - c.t0) / outs.length;
     }

@@ -3,7 +3,7 @@
 // lowered while one starts (the jam), one that never starts, one start at a time.
 import { expect, test } from "@playwright/test";
 import type { WorkerClient } from "../../web/src/client";
-import { chunks, defaultWorkers, EvaluationPool } from "../../web/src/features/evolution/pool";
+import { balanced, chunks, defaultWorkers, EvaluationPool } from "../../web/src/features/evolution/pool";
 import { must } from "../../web/src/must";
 
 const SAFARI = "Mozilla/5.0 (Macintosh; Intel Mac OS X 10_15_7) AppleWebKit/605.1.15 (KHTML, like Gecko) Version/18.1 Safari/605.1.15";
@@ -34,6 +34,21 @@ test("chunks: near-equal, whole genomes, in order, the first ones one larger", (
   expect(chunks(50, 3)).toEqual([[0, 17], [17, 34], [34, 50]]);
   expect(chunks(5, 8)).toEqual([[0, 1], [1, 2], [2, 3], [3, 4], [4, 5]]); // no empty chunk
   expect(chunks(4, 1)).toEqual([[0, 4]]);
+});
+
+test("balanced chunks: by each worker's pace, within half and 1.5 equal shares, whole, in order", () => {
+  const sizes = (n: number, paces: (number | null)[]): number[] => balanced(n, paces).map(([a, b]) => b - a);
+  expect(balanced(50, [null, 0.1])).toEqual(chunks(50, 2)); // a pace unknown: equal
+  expect(sizes(50, [0.1, 0.1])).toEqual([25, 25]);
+  expect(sizes(50, [0.15, 0.1])).toEqual([20, 30]); // the notebook's worker slower (its queue): a smaller chunk
+  expect(sizes(50, [1, 0.1])).toEqual([13, 37]); // bounded: at least half an equal share (12.5)
+  expect(sizes(50, [0.1, 0.1, 0.2])).toEqual([20, 20, 10]);
+  for (const [n, paces] of [[7, [0.3, 0.1, 0.2]], [3, [0.5, 0.1, 0.1]], [50, [0.11, 0.13, 0.17, 0.19]]] as const) {
+    const parts = balanced(n, paces);
+    expect(parts[0]?.[0]).toBe(0);
+    expect(parts.at(-1)?.[1]).toBe(n);
+    parts.forEach(([a, b], i) => { expect(b).toBeGreaterThan(a); if (i) expect(a).toBe(parts[i - 1]?.[1]); });
+  }
 });
 
 // ---------------------------------------------------------------- the pool with fake workers

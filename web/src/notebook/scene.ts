@@ -73,12 +73,25 @@ export async function openScenes(): Promise<void> {
   held.clear();
 }
 
+// While an evolution runs, every scene draws at most SPARING_FPS frames a second: with
+// software WebGL each draw costs main-thread and GPU-process time that the Python workers
+// need (on 2 cores a replay at full rate took the better part of a core from the pool).
+const SPARING_FPS = 8;
+let sparing = false;
+
+/** While `on` (an evolution runs), scenes draw at most SPARING_FPS frames a second. */
+export function spareTheWorkers(on: boolean): void {
+  sparing = on;
+}
+
 /**
  * A notebook has several scenes; only those on screen are drawn (WebGL on the CPU is
  * slow and playback goes on everywhere). Coming into view draws the current frame.
  */
 function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   let visible = true;
+  let drawnAt = -Infinity;
+  let later: ReturnType<typeof setTimeout> | null = null;
   // Never drawn, a WebGL canvas is black: see-through until its first draw (the water
   // colour behind it), still there for focus and its label.
   const canvas = view.canvas;
@@ -89,6 +102,12 @@ function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   view.render = () => {
     if (!scenesOpen) { held.add(view); return; }
     if (!visible) return;
+    const wait = sparing ? drawnAt + 1000 / SPARING_FPS - performance.now() : 0;
+    if (wait > 0) { // the frame is drawn later (the last one asked for, then)
+      later ??= setTimeout(() => { later = null; view.requestRender(); }, wait);
+      return;
+    }
+    drawnAt = performance.now();
     draw ??= compileBeforeDraw(view.renderer, view.scene, view.camera, () => { render(); canvas.style.opacity = ""; });
     draw();
   };

@@ -7,7 +7,7 @@
 // Publishes the run ("run") and its best ("genome") to the notebook.
 import type { Cell, CellContext, CellParts, MountedCell } from "../../notebook/cell";
 import { equation, para } from "../../notebook/math";
-import { cellScene } from "../../notebook/scene";
+import { cellScene, spareTheWorkers } from "../../notebook/scene";
 import type { BestGenome, Description, EvolutionConfig } from "../../protocol";
 import type { FishView } from "../../render/view";
 import { FitnessChart } from "./chart";
@@ -209,6 +209,7 @@ class Evolution {
     const { session, ui } = this;
     switch (e.kind) {
       case "state":
+        spareTheWorkers(e.state === "running"); // the scenes draw less while the workers evolve
         this.refreshButtons(e.state);
         this.markChart();
         ui.progress.state(e.state, session);

@@ -89,8 +89,42 @@ export function chunks(n: number, parts: number): [number, number][] {
   return out;
 }
 
+/**
+ * [start, stop) chunks of range(n), one per worker, sized so that all finish together:
+ * each worker's share in proportion to its speed (1 / its pace, seconds per genome), kept
+ * within half and one and a half times an equal share (a small chunk pays Python's fixed
+ * cost per call, so its pace looks worse than it is: unbounded, a slow moment would shrink
+ * a worker's chunk for good); equal chunks (chunks()) while any pace is unknown. The bits
+ * do not depend on it: a genome scores the same in any chunk.
+ */
+export function balanced(n: number, paces: readonly (number | null)[]): [number, number][] {
+  const k = Math.max(1, Math.min(paces.length, n));
+  if (paces.length !== k || paces.some((p) => p === null || !(p > 0))) return chunks(n, k);
+  const speed = paces.map((p) => 1 / (p ?? 1));
+  const total = speed.reduce((a, b) => a + b, 0);
+  const even = n / k;
+  const want = speed.map((v) => Math.min(1.5 * even, Math.max(0.5 * even, (n * v) / total)));
+  // whole genomes, at least 1 each, summing to n: floor, then the largest remainders
+  const sizes = want.map((w) => Math.max(1, Math.floor(w)));
+  const order = want.map((w, i) => [w - Math.floor(w), i] as const).sort((a, b) => b[0] - a[0]).map(([, i]) => i);
+  for (let left = n - sizes.reduce((a, b) => a + b, 0), j = 0; left !== 0; j++) {
+    const i = must(order[j % k], "a chunk");
+    const step = left > 0 ? 1 : -1;
+    if (step < 0 && (sizes[i] ?? 1) <= 1) continue;
+    sizes[i] = (sizes[i] ?? 0) + step;
+    left -= step;
+  }
+  const out: [number, number][] = [];
+  let start = 0;
+  for (const size of sizes) { out.push([start, start + size]); start += size; }
+  return out;
+}
+
 interface Member {
   client: WorkerClient;
+  /** seconds per genome of its recent chunks, as the page saw them (send to answer: its
+   * queue included), smoothed; null before its first chunk */
+  pace: number | null;
   primary: boolean;
   state: MemberState;
   /** chunks in flight on it, and evaluated */
@@ -106,7 +140,7 @@ interface Member {
 function member(client: WorkerClient, primary: boolean): Member {
   let remove = (): void => {};
   const removed = new Promise<void>((r) => { remove = r; });
-  return { client, primary, state: "starting", busy: 0, done: 0, gone: false, removed, remove };
+  return { client, primary, state: "starting", busy: 0, done: 0, gone: false, removed, remove, pace: null };
 }
 
 /** An iteration the pool gave up (Stop, or the primary died): nothing to tell. */
@@ -191,7 +225,7 @@ export class EvaluationPool {
     const epoch = this.epoch;
     const members = this.usable().slice(0, Math.max(1, limit));
     const n = asked.genomeLength;
-    const parts = chunks(asked.population, members.length);
+    const parts = balanced(asked.population, members.map((m) => m.pace));
     const results = await Promise.all(parts.map(([a, b], i) =>
       this.chunk(members[i] ?? this.first, runId, asked.config, asked.genomes.slice(a * n, b * n), b - a, epoch)));
     return join(results);
@@ -244,7 +278,10 @@ export class EvaluationPool {
       if (on.state === "ready") on.state = "busy";
       this.changed();
       try {
+        const t0 = performance.now();
         const out = await on.client.call("evaluate_genomes", { ...ref, genomes, population });
+        const pace = (performance.now() - t0) / 1000 / population;
+        on.pace = on.pace === null ? pace : (on.pace + pace) / 2;
         on.done++;
         return out;
       } catch (e) {
