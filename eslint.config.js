@@ -29,8 +29,9 @@ export default tseslint.config(
     },
   },
   {
-    // scripts/*.mjs run in plain Node: its globals (process, console) are the type checker's
-    files: ["scripts/**/*.mjs"],
+    // scripts/*.mjs and the lanes run in plain Node (and the lanes' page code in the page): their
+    // globals (process, console, window) are the type checker's
+    files: ["scripts/**/*.mjs", "tests/lanes/**/*.mjs"],
     rules: { "no-undef": "off" },
   },
   {

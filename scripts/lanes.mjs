@@ -57,6 +57,7 @@ async function preview() {
 }
 
 /** Start Xvfb on a free display (it picks the number: -displayfd); the DISPLAY value. */
+/** @returns {Promise<string>} */
 function xvfb() {
   return new Promise((resolve, reject) => {
     const x = spawn("Xvfb", ["-displayfd", "3", "-screen", "0", "1400x1100x24", "-nolisten", "tcp"], { stdio: ["ignore", "ignore", "pipe", "pipe"] });
@@ -77,15 +78,18 @@ function xvfb() {
 function reference() {
   if (record) return null;
   if (!existsSync(FIXTURE)) throw new Error(`no ${FIXTURE}: record it with node scripts/lanes.mjs --record`);
-  return /** @type {Reference} */ (JSON.parse(readFileSync(FIXTURE, "utf8")));
+  /** @type {unknown} */
+  const parsed = JSON.parse(readFileSync(FIXTURE, "utf8"));
+  return /** @type {Reference} */ (parsed);
 }
 
 /** Each lane's link, once made (null if its lane failed first): the other lanes open it. */
 const links = new Map(/** @type {[string, { made: (q: string | null) => void; link: Promise<string | null> }][]} */ (engines.map((e) => {
   /** @type {(q: string | null) => void} */
   let made = () => {};
+  /** @type {Promise<string | null>} */
   const link = new Promise((resolve) => { made = resolve; });
-  return [e, { made, link: /** @type {Promise<string | null>} */ (link) }];
+  return [e, { made, link }];
 })));
 
 /** The link a lane opens on its second visit: another lane's, else Chromium's recorded one.
@@ -132,8 +136,8 @@ async function lane(engine, display, ref) {
 try {
   const ref = reference();
   const [display] = await Promise.all([xvfb(), preview()]);
-  say("setup", `dist/ at ${base}, Xvfb ${String(display)}, ${secs(Date.now() - t0)}`);
-  const results = await Promise.allSettled(engines.map((e) => lane(e, String(display), ref)));
+  say("setup", `dist/ at ${base}, Xvfb ${display}, ${secs(Date.now() - t0)}`);
+  const results = await Promise.allSettled(engines.map((e) => lane(e, display, ref)));
   if (record) {
     const r = results[0];
     if (r?.status !== "fulfilled") throw new Error("the Chromium lane failed: nothing recorded");

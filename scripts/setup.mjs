@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // The project's commands, as steps that each check whether their output already exists:
 //   node scripts/setup.mjs start   install what is missing, build, serve on localhost
-//   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright
+//   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright,
+//                                  the Firefox and WebKit lanes
 //   node scripts/setup.mjs lint    ruff (lint + format check) and mypy over the Python,
 //                                  ESLint and madge (no import cycle) over the web
 //   node scripts/setup.mjs build   install what is missing, type-check and build dist/
@@ -85,6 +86,24 @@ function chromium() {
   });
 }
 
+/** The Firefox and WebKit lanes' browsers and display (Debian's packages), installed like
+ *  chromium where missing; then the lanes against dist/ (scripts/lanes.mjs). */
+function lanes() {
+  /** @type {[string, string][]} */
+  const needs = [["/usr/bin/firefox-esr", "firefox-esr"], ["/usr/bin/WebKitWebDriver", "webkit2gtk-driver"], ["/usr/bin/Xvfb", "xvfb"]];
+  const missing = needs.filter(([path]) => !existsSync(path)).map(([, pkg]) => pkg);
+  if (missing.length) {
+    log("lanes", `installing Debian's ${missing.join(", ")} (apt-get)`);
+    mustRun("apt-get", ["update"]);
+    mustRun("apt-get", ["install", "-y", "--no-install-recommends", ...missing], {
+      env: { ...process.env, DEBIAN_FRONTEND: "noninteractive" },
+    });
+  }
+  log("lanes", "Firefox ESR and WebKit smoke lanes against the production build");
+  const status = run(process.execPath, [join(ROOT, "scripts", "lanes.mjs")]);
+  if (status !== 0) throw new Error(`the Firefox/WebKit lanes failed (exit ${status})`);
+}
+
 function build() {
   log("build", "type-check (tsc) and vite build -> dist/");
   mustRun(npm, ["run", "--silent", "typecheck"]);
@@ -126,6 +145,7 @@ const commands = {
     pytest();
     build();
     playwright();
+    lanes();
     log("test", `all green in ${((Date.now() - t0) / 1000).toFixed(0)} s`);
   },
 };

@@ -21,7 +21,8 @@ export async function openChromium() {
     version: `chromium ${browser.version()}`,
     errors,
     async open(url) { await page.goto(url, { waitUntil: "load", timeout: 300_000 }); },
-    run: (fn, arg) => page.evaluate(fn, /** @type {never} */ (arg)),
+    // Playwright's evaluate awaits the function's promise in the page, as the interface says
+    run: (fn, arg) => /** @type {Promise<never>} */ (page.evaluate(fn, /** @type {never} */ (arg))),
     async close() { await browser.close(); },
   };
 }

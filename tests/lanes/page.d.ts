@@ -39,10 +39,10 @@ export interface LaneEvolutionApi {
   pool: { status: { using: number; target: number; states: string[] } };
 }
 
-declare global {
-  interface Window {
-    fishApp: LaneApp;
-    /** set by the lanes: the snapshot's outcome, once the page has kept it */
-    __laneSnapshot?: Awaited<LaneApp["snapshot"]>;
-  }
-}
+/** The page's window as the lanes see it (a cast, as scripts/bench-browser.mjs does: no
+ * global declaration, so other scripts keep their own view of fishApp). */
+export type LaneWindow = Window & typeof globalThis & {
+  fishApp: LaneApp;
+  /** set by the lanes: the snapshot's outcome, once the page has kept it */
+  __laneSnapshot?: Awaited<LaneApp["snapshot"]>;
+};

@@ -4,10 +4,11 @@
 // script call outlasts a driver's script timeout.
 /** @typedef {import("./page").LaneOutcome} LaneOutcome */
 /** @typedef {import("./page").LaneEvolutionApi} LaneEvolutionApi */
+/** @typedef {import("./page").LaneWindow} LaneWindow */
 
 /** The page's ready state: body[data-ready] (as tests/e2e/wait.ts waits for) and fishApp. */
 export function readyState() {
-  return document.body.dataset["ready"] === "true" && typeof window.fishApp === "object";
+  return document.body.dataset["ready"] === "true" && typeof /** @type {Partial<LaneWindow>} */ (window).fishApp === "object";
 }
 
 /** What this engine offers the app, and how Python started. */
@@ -19,7 +20,7 @@ export function engineFacts() {
     webgl: gl !== null,
     serviceWorker: "serviceWorker" in navigator,
     isolated: crossOriginIsolated,
-    pythonStart: window.fishApp.client.pythonStart,
+    pythonStart: /** @type {LaneWindow} */ (window).fishApp.client.pythonStart,
     controlled: navigator.serviceWorker.controller !== null,
   };
 }
@@ -27,8 +28,8 @@ export function engineFacts() {
 /** Mount the springs cell and bring its scene on screen (scenes off screen are not drawn);
  * its draws so far and whether it has drawn once (its canvas is see-through until then). */
 export async function showSprings() {
-  await window.fishApp.cell("springs");
-  const view = window.fishApp.view;
+  await /** @type {LaneWindow} */ (window).fishApp.cell("springs");
+  const view = /** @type {LaneWindow} */ (window).fishApp.view;
   view.canvas.scrollIntoView({ block: "center" });
   return { renders: view.renders, drawn: view.canvas.style.opacity === "" && view.renders > 0 };
 }
@@ -37,7 +38,7 @@ export async function showSprings() {
  * task as the draw: the WebGL canvas keeps no drawing buffer): the share of the most
  * common colour and the number of colours (4 bits a channel). */
 export function scenePixels() {
-  const view = window.fishApp.view;
+  const view = /** @type {LaneWindow} */ (window).fishApp.view;
   view.render();
   const { width, height } = view.canvas;
   const c = document.createElement("canvas");
@@ -61,8 +62,8 @@ export function scenePixels() {
 /** Swim the travelling wave (it plays at once); its frames, how far the head went, and
  * where the playback is. */
 export async function swim() {
-  const t = await window.fishApp.swim();
-  const view = window.fishApp.view;
+  const t = await /** @type {LaneWindow} */ (window).fishApp.swim();
+  const view = /** @type {LaneWindow} */ (window).fishApp.view;
   view.player.speed = 1;
   view.player.play();
   const last = (t.frames - 1) * t.fish;
@@ -71,13 +72,13 @@ export async function swim() {
 
 /** Where the springs scene's playback is now, and how many times it has drawn. */
 export function playback() {
-  const view = window.fishApp.view;
+  const view = /** @type {LaneWindow} */ (window).fishApp.view;
   return { frame: view.player.frame, renders: view.renders, playing: view.player.playing, at: performance.now() };
 }
 
 /** Mount the evolution cell (and scroll to it: the scene and the chart draw when seen). */
 export async function showEvolution() {
-  await window.fishApp.cell("evolution");
+  await /** @type {LaneWindow} */ (window).fishApp.cell("evolution");
   document.querySelector("#cell-evolution")?.scrollIntoView();
   return document.querySelector("#cell-evolution")?.getAttribute("data-mount") ?? null;
 }
@@ -98,7 +99,7 @@ export function evolutionField(/** @type {string} */ name) {
 
 /** The pool's state: how many workers are asked for and in use, and each one's state. */
 export function poolStatus() {
-  const s = /** @type {LaneEvolutionApi} */ (window.fishApp.cells["evolution"]).pool.status;
+  const s = /** @type {LaneEvolutionApi} */ (/** @type {LaneWindow} */ (window).fishApp.cells["evolution"]).pool.status;
   return { using: s.using, target: s.target, states: s.states };
 }
 
@@ -113,12 +114,12 @@ export function pressEvolution(/** @type {string} */ name) {
 
 /** The run's state ("running", "done", ...). */
 export function evolutionState() {
-  return /** @type {LaneEvolutionApi} */ (window.fishApp.cells["evolution"]).session.state;
+  return /** @type {LaneEvolutionApi} */ (/** @type {LaneWindow} */ (window).fishApp.cells["evolution"]).session.state;
 }
 
 /** The finished run's numbers, each as text (so -0 and NaN compare as the bits they are). */
 export function evolutionBits() {
-  const s = /** @type {LaneEvolutionApi} */ (window.fishApp.cells["evolution"]).session;
+  const s = /** @type {LaneEvolutionApi} */ (/** @type {LaneWindow} */ (window).fishApp.cells["evolution"]).session;
   if (!s.best) throw new Error("no best individual after the run");
   const text = (/** @type {number[]} */ xs) => xs.map((x) => (Object.is(x, -0) ? "-0" : String(x)));
   return {
@@ -129,7 +130,7 @@ export function evolutionBits() {
 
 /** Mount the share cell, press "Copy link" and read the link it shows (its ?run= part). */
 export async function copyLink() {
-  await window.fishApp.cell("share");
+  await /** @type {LaneWindow} */ (window).fishApp.cell("share");
   const cell = document.querySelector("#cell-share");
   const copy = cell?.querySelector('button[name="copy"]');
   const field = cell?.querySelector('input[name="link"]');
@@ -143,12 +144,12 @@ export async function copyLink() {
 
 /** Note the snapshot's outcome once the page has kept it (it resolves in idle time). */
 export function watchSnapshot() {
-  void window.fishApp.snapshot.then((o) => { window.__laneSnapshot = o; });
+  void /** @type {LaneWindow} */ (window).fishApp.snapshot.then((o) => { /** @type {LaneWindow} */ (window).__laneSnapshot = o; });
 }
 
 /** The snapshot's outcome, or null while the page is still keeping it. */
 export function snapshotOutcome() {
-  return window.__laneSnapshot ?? null;
+  return /** @type {LaneWindow} */ (window).__laneSnapshot ?? null;
 }
 
 /** The share cell's check of an opened link: "true" once its genome re-simulated to the

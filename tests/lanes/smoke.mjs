@@ -154,6 +154,7 @@ export async function smoke(d, o) {
   const t2 = Date.now();
   const kept = await poll(d, pg.snapshotOutcome, undefined, (s) => s !== null, "the page to keep Python's snapshot (after the service worker installed)");
   const keptMs = Date.now() - t2;
+  check(kept !== null, "no snapshot outcome");
   const other = await o.linkToOpen();
   const againMs = await openReady(d, `${o.base}/${other.query}`, `the second visit (a link made in ${other.from})`);
   const again = await d.run(pg.engineFacts);

@@ -20,7 +20,7 @@ export async function openWebKit({ display, port }) {
     await waitForHttp(`${url}/status`, 30_000, "WebKitWebDriver");
   } catch (e) {
     server.kill();
-    throw new Error(`${e instanceof Error ? e.message : String(e)}; its log: ${serverLog.join("").slice(-500)}`);
+    throw new Error(`${e instanceof Error ? e.message : String(e)}; its log: ${serverLog.join("").slice(-500)}`, { cause: e });
   }
   // MiniBrowser in automation mode (what WebKitWebDriver expects of a browser it drives)
   const driver = await new Builder().usingServer(url).withCapabilities({
