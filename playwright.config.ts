@@ -27,9 +27,15 @@ function chooseWorkers(): number {
 
 export default defineConfig({
   testDir: "tests/e2e",
+  // One visit first that keeps Python's snapshot for the specs that do not test start-up.
+  globalSetup: "./tests/e2e/global-setup.ts",
   timeout: 600_000,
   expect: { timeout: 120_000 },
-  fullyParallel: false,
+  // Tests of one file spread over the workers, except the files that share one page
+  // (test.describe.configure({ mode: "serial" })), which stay together in one worker: the
+  // specs with a test per fresh page (teacher mode, mounting, storage, worker crashes)
+  // fill the gaps instead of queueing behind a long file.
+  fullyParallel: true,
   workers: chooseWorkers(),
   retries: 0,
   reporter: [["list"]],

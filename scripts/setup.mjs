@@ -1,14 +1,20 @@
 #!/usr/bin/env node
 // The project's commands, as steps that each check whether their output already exists:
 //   node scripts/setup.mjs start   install what is missing, build, serve on localhost
-//   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright
+//   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright;
+//                                  the installs at once, then lint, pytest, tsc and the build
+//                                  at once, then Playwright; ends with a table of each
+//                                  stage's seconds (docs/testing.md)
 //   node scripts/setup.mjs lint    ruff (lint + format check) and mypy over the Python,
 //                                  ESLint and madge (no import cycle) over the web
 //   node scripts/setup.mjs build   install what is missing, type-check and build dist/
 //   node scripts/setup.mjs assets  npm packages + Pyodide core + numpy wheel + pysim.zip
+//   node scripts/setup.mjs venv | chromium   the Python venv, Debian's chromium
 // Plain Node with no dependencies, because it runs before node_modules exists.
 import { existsSync } from "node:fs";
+import { availableParallelism } from "node:os";
 import { join } from "node:path";
+import { parallel, runHeld, stage, stageTable } from "./lib/stages.mjs";
 import { ROOT, log, mustRun, run, sha256, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
 
 const isWin = process.platform === "win32";
@@ -59,17 +65,20 @@ function venv() {
 /** Lint and type checks, before any test. Python: ruff (lint, format) and mypy over
  *  pysim/ (settings in pyproject.toml). The web: ESLint over web/ and tests/
  *  (eslint.config.js) and madge, which fails on any import cycle in web/src. */
-function lint() {
+/** @returns {[string, string, string[]][]} each lint step: its name, command and arguments */
+function lintSteps() {
   const bin = (/** @type {string} */ name) => join(ROOT, ".venv", "bin", name);
-  /** @type {[string, string, string[]][]} */
-  const steps = [
+  return [
     ["ruff check", bin("ruff"), ["check", "pysim", "scripts", "tests"]],
     ["ruff format --check", bin("ruff"), ["format", "--check", "pysim", "scripts", "tests"]],
     ["mypy", bin("mypy"), []],
     ["eslint", npx, ["eslint", "."]],
     ["madge --circular", npx, ["madge", "--circular", "--extensions", "ts", "web/src"]],
   ];
-  for (const [what, cmd, args] of steps) {
+}
+
+function lint() {
+  for (const [what, cmd, args] of lintSteps()) {
     log("lint", what);
     const status = run(cmd, args);
     if (status !== 0) throw new Error(`${what} failed (exit ${status})`);
@@ -91,12 +100,24 @@ function build() {
   mustRun(npx, ["vite", "build", "--logLevel", "warn"]);
 }
 
-function pytest() {
-  log("pytest", "tests/python");
-  const status = run(join(ROOT, ".venv", "bin", "python"), ["-m", "pytest", "tests/python", "-q"]);
-  // Exit 5 = no tests collected: a broken suite, never a pass.
-  if (status === 5) throw new Error("pytest collected no tests in tests/python");
-  if (status !== 0) throw new Error(`pytest failed (exit ${status})`);
+/** The type checks `npm run typecheck` runs, one tsc each (run at once by `test`). */
+const TSCONFIGS = ["tsconfig.json", "web/src/worker/tsconfig.json", "tsconfig.node.json", "tsconfig.scripts.json"];
+
+// -p no:cacheprovider: no .pytest_cache written while other checks read the tree
+const pytestArgs = ["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovider"];
+
+/** The checks that need the installs but not each other, at once: lint, pytest, the type
+ * checks and the production build. Each is one process (all but vite's build use one
+ * core), so on 2 cores two run at a time, the longest (pytest) first. */
+async function checks() {
+  /** @type {[string, () => Promise<void>][]} */
+  const tasks = [
+    ["pytest", () => runHeld("pytest", join(ROOT, ".venv", "bin", "python"), pytestArgs)],
+    ["vite build", () => runHeld("vite build", npx, ["vite", "build", "--logLevel", "warn"])],
+    ...lintSteps().map(([what, cmd, args]) => /** @type {[string, () => Promise<void>]} */ ([what, () => runHeld(what, cmd, args)])),
+    ...TSCONFIGS.map((p) => /** @type {[string, () => Promise<void>]} */ ([`tsc -p ${p}`, () => runHeld(`tsc -p ${p}`, npx, ["tsc", "-p", p])])),
+  ];
+  await parallel("checks", availableParallelism() + 1, tasks);
 }
 
 function playwright() {
@@ -105,9 +126,23 @@ function playwright() {
   if (status !== 0) throw new Error(`Playwright failed (exit ${status})`);
 }
 
+/** The installs, at once: each is mostly download and unpacking (npm, pip and apt wait on
+ * the network and the disk more than on the cores), and none needs another's output.
+ * Each is this script's own command in a child process. */
+async function installs() {
+  const self = (/** @type {string} */ command) => () => runHeld(command, process.execPath, [join(ROOT, "scripts", "setup.mjs"), command]);
+  await parallel("installs", 3, [
+    ["venv (pip)", self("venv")],
+    ["assets (npm ci, Pyodide, pysim.zip)", self("assets")],
+    ["chromium (apt)", self("chromium")],
+  ]);
+}
+
 /** @type {Record<string, () => void | Promise<void>>} */
 const commands = {
   assets,
+  venv,
+  chromium,
   lint() { venv(); lint(); },
   async build() { await assets(); build(); },
   async start() {
@@ -119,13 +154,13 @@ const commands = {
   },
   async test() {
     const t0 = Date.now();
-    await assets();
-    venv();
-    lint();
-    chromium();
-    pytest();
-    build();
-    playwright();
+    try {
+      await installs();
+      await checks();
+      await stage("playwright", playwright);
+    } finally {
+      console.log(stageTable());
+    }
     log("test", `all green in ${((Date.now() - t0) / 1000).toFixed(0)} s`);
   },
 };

@@ -1,10 +1,14 @@
 // Shared helpers for the notebook's Playwright tests.
 import { expect, type Browser, type BrowserContext, type Locator, type Page } from "@playwright/test";
+import { seedSnapshot } from "./python-snapshot";
 import { waitReady } from "./wait";
 import { watch, type Watch } from "./watch";
 
-/** Open the page (with a query string) and wait until Python and every cell are ready. */
-export async function openNotebook(page: Page, search = ""): Promise<void> {
+/** Open the page (with a query string) and wait until Python and every cell are ready.
+ * Python is restored from the snapshot global setup kept (./python-snapshot.ts), as on a
+ * returning student's visit, unless `fromScratch` (the tests of start-up itself). */
+export async function openNotebook(page: Page, search = "", { fromScratch = false } = {}): Promise<void> {
+  if (!fromScratch) await seedSnapshot(page.context());
   await page.goto(`/${search}`);
   await waitReady(page, `the notebook at /${search}`);
 }

@@ -7,6 +7,7 @@ import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type BrowserContext, type Page } from "@playwright/test";
 import { encodeLink } from "../../web/src/features/share/link";
 import { showCell } from "./notebook-helpers";
+import { seedSnapshot } from "./python-snapshot";
 import { waitReady } from "./wait";
 import { watch, type Watch } from "./watch";
 
@@ -24,6 +25,7 @@ test.beforeAll(async ({ browser }) => {
   context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
   page = await context.newPage();
   seen = watch(context, page);
+  await seedSnapshot(context);
   await page.goto(`/${search}`);
   await waitReady(page, "the lesson link");
 });
@@ -130,6 +132,7 @@ test("a lock-only link resets to the configuration the evolution cell started wi
   await plain.close();
 
   const p = await browser.newPage();
+  await seedSnapshot(p.context());
   await p.goto("/?lock=seed");
   await waitReady(p, "the lock-only lesson link");
   const cell = p.locator("#cell-evolution");

@@ -3,12 +3,14 @@
 import type {} from "../../web/src/app";
 import { expect, test, type Page } from "@playwright/test";
 import { fetchedBeforeReady, recordFetchesBeforeReady, showCell } from "./notebook-helpers";
+import { seedSnapshot } from "./python-snapshot";
 
 test.use({ viewport: { width: 1366, height: 768 } });
 
 /** Open the page, recording the paths requested before body[data-ready] was set. */
 async function openRecording(page: Page, search: string): Promise<string[]> {
   await recordFetchesBeforeReady(page);
+  await seedSnapshot(page.context());
   await page.goto(`/${search}`);
   await expect(page.locator("body"), "waiting for Python and the cells near the top").toHaveAttribute("data-ready", "true", { timeout: 180_000 });
   return fetchedBeforeReady(page);

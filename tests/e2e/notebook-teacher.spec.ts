@@ -3,6 +3,7 @@
 // to defaults; the layout fits a 1366 × 768 laptop. None of this needs Python, so the
 // checks run on the page as soon as the notebook is built.
 import { expect, test, type Page } from "@playwright/test";
+import { seedSnapshot } from "./python-snapshot";
 import { waitReady } from "./wait";
 import { watch } from "./watch";
 import { must } from "./must";
@@ -10,6 +11,7 @@ import { must } from "./must";
 test.use({ viewport: { width: 1366, height: 768 } });
 
 async function open(page: Page, search: string): Promise<void> {
+  await seedSnapshot(page.context());
   await page.goto(`/${search}`);
   await expect(page.locator("section.cell").first()).toBeVisible();
 }

@@ -138,7 +138,7 @@ test("a failed start-up is reported and retried once in a new worker; cells wait
   // The first worker cannot fetch the engine; the second can.
   await context.route("**/pysim.zip", (route) => (++fetches === 1 ? route.abort() : route.continue()));
   const page = await context.newPage();
-  await openNotebook(page);
+  await openNotebook(page, "", { fromScratch: true }); // a start-up test: Python from scratch
   expect(fetches).toBe(2);
   const note = page.locator("#worker-note");
   await expect(note).toHaveAttribute("data-state", "recovered");
