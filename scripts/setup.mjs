@@ -100,6 +100,9 @@ function build() {
   mustRun(npx, ["vite", "build", "--logLevel", "warn"]);
 }
 
+/** Where `name` stands in `order` (the end if it is not there). @param {string[]} order @param {string} name */
+const rank = (order, name) => (order.includes(name) ? order.indexOf(name) : order.length);
+
 /** The type checks `npm run typecheck` runs, one tsc each (run at once by `test`). */
 const TSCONFIGS = ["tsconfig.json", "web/src/worker/tsconfig.json", "tsconfig.node.json", "tsconfig.scripts.json"];
 
@@ -110,14 +113,18 @@ const pytestArgs = ["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovide
  * checks and the production build. Each is one process (all but vite's build use one
  * core), so on 2 cores two run at a time, the longest (pytest) first. */
 async function checks() {
-  /** @type {[string, () => Promise<void>][]} */
-  const tasks = [
+  /** @type {Map<string, () => Promise<void>>} */
+  const tasks = new Map([
     ["pytest", () => runHeld("pytest", join(ROOT, ".venv", "bin", "python"), pytestArgs)],
     ["vite build", () => runHeld("vite build", npx, ["vite", "build", "--logLevel", "warn"])],
     ...lintSteps().map(([what, cmd, args]) => /** @type {[string, () => Promise<void>]} */ ([what, () => runHeld(what, cmd, args)])),
     ...TSCONFIGS.map((p) => /** @type {[string, () => Promise<void>]} */ ([`tsc -p ${p}`, () => runHeld(`tsc -p ${p}`, npx, ["tsc", "-p", p])])),
-  ];
-  await parallel("checks", availableParallelism() + 1, tasks);
+  ]);
+  // the longest first (as measured on the 2-core machine), so the short ones fill the end
+  const order = ["pytest", "eslint", "vite build", "tsc -p tsconfig.json", "mypy", "tsc -p tsconfig.node.json",
+    "tsc -p web/src/worker/tsconfig.json", "tsc -p tsconfig.scripts.json", "madge --circular", "ruff check", "ruff format --check"];
+  const sorted = [...tasks].sort(([a], [b]) => rank(order, a) - rank(order, b));
+  await parallel("checks", availableParallelism() + 1, sorted);
 }
 
 function playwright() {
