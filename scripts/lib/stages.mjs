@@ -74,8 +74,10 @@ export async function parallel(group, limit, tasks) {
       }
     }
   };
-  await stage(group, () => Promise.all(Array.from({ length: Math.min(limit, tasks.length) }, lane)));
-  if (failures.length > 0) throw new Error(failures.join("; "));
+  await stage(group, async () => {
+    await Promise.all(Array.from({ length: Math.min(limit, tasks.length) }, lane));
+    if (failures.length > 0) throw new Error(failures.join("; "));
+  });
 }
 
 /** The table of stages: each with its seconds and result, a group's members under it
