@@ -3,14 +3,20 @@
 //   node scripts/setup.mjs start   install what is missing, build, serve on localhost
 //                                  (--lan: on this machine's network, with a QR code)
 //   node scripts/setup.mjs test    install what is missing, lint, pytest, build, Playwright,
-//                                  the Firefox and WebKit lanes
+//                                  the Firefox and WebKit lanes; the installs at once, then
+//                                  lint, pytest, tsc and the build at once, then Playwright
+//                                  and the lanes; ends with a table of each stage's seconds
+//                                  (docs/testing.md)
 //   node scripts/setup.mjs lint    ruff (lint + format check) and mypy over the Python,
 //                                  ESLint and madge (no import cycle) over the web
 //   node scripts/setup.mjs build   install what is missing, type-check and build dist/
 //   node scripts/setup.mjs assets  npm packages + Pyodide core + numpy wheel + pysim.zip
+//   node scripts/setup.mjs venv | browsers   the Python venv; Debian's chromium, firefox-esr, WebKit, Xvfb
 // Plain Node with no dependencies, because it runs before node_modules exists.
 import { existsSync } from "node:fs";
+import { availableParallelism } from "node:os";
 import { join } from "node:path";
+import { parallel, runHeld, stage, stageTable } from "./lib/stages.mjs";
 import { ROOT, log, mustRun, run, sha256, sha256File, stampMatches, writeStamp } from "./lib/util.mjs";
 
 const isWin = process.platform === "win32";
@@ -61,45 +67,44 @@ function venv() {
 /** Lint and type checks, before any test. Python: ruff (lint, format) and mypy over
  *  pysim/ (settings in pyproject.toml). The web: ESLint over web/ and tests/
  *  (eslint.config.js) and madge, which fails on any import cycle in web/src. */
-function lint() {
+/** @returns {[string, string, string[]][]} each lint step: its name, command and arguments */
+function lintSteps() {
   const bin = (/** @type {string} */ name) => join(ROOT, ".venv", "bin", name);
-  /** @type {[string, string, string[]][]} */
-  const steps = [
+  return [
     ["ruff check", bin("ruff"), ["check", "pysim", "scripts", "tests"]],
     ["ruff format --check", bin("ruff"), ["format", "--check", "pysim", "scripts", "tests"]],
     ["mypy", bin("mypy"), []],
     ["eslint", npx, ["eslint", "."]],
     ["madge --circular", npx, ["madge", "--circular", "--extensions", "ts", "web/src"]],
   ];
-  for (const [what, cmd, args] of steps) {
+}
+
+function lint() {
+  for (const [what, cmd, args] of lintSteps()) {
     log("lint", what);
     const status = run(cmd, args);
     if (status !== 0) throw new Error(`${what} failed (exit ${status})`);
   }
 }
 
-function chromium() {
-  if (existsSync("/usr/bin/chromium")) { log("chromium", "/usr/bin/chromium present"); return; }
-  log("chromium", "installing Debian's chromium (apt-get)");
+/** The browsers, from Debian's packages, where missing: chromium for Playwright, and for the
+ *  Firefox and WebKit lanes firefox-esr, webkit2gtk-driver (WebKitWebDriver + MiniBrowser)
+ *  and Xvfb. One apt-get for all (two at once would fight over dpkg's lock). */
+function browsers() {
+  /** @type {[string, string][]} */
+  const needs = [["/usr/bin/chromium", "chromium"], ["/usr/bin/firefox-esr", "firefox-esr"],
+    ["/usr/bin/WebKitWebDriver", "webkit2gtk-driver"], ["/usr/bin/Xvfb", "xvfb"]];
+  const missing = needs.filter(([path]) => !existsSync(path)).map(([, pkg]) => pkg);
+  if (!missing.length) { log("browsers", "chromium, firefox-esr, WebKitWebDriver and Xvfb present"); return; }
+  log("browsers", `installing Debian's ${missing.join(", ")} (apt-get)`);
   mustRun("apt-get", ["update"]);
-  mustRun("apt-get", ["install", "-y", "--no-install-recommends", "chromium"], {
+  mustRun("apt-get", ["install", "-y", "--no-install-recommends", ...missing], {
     env: { ...process.env, DEBIAN_FRONTEND: "noninteractive" },
   });
 }
 
-/** The Firefox and WebKit lanes' browsers and display (Debian's packages), installed like
- *  chromium where missing; then the lanes against dist/ (scripts/lanes.mjs). */
+/** The Firefox ESR and WebKit smoke lanes against dist/ (scripts/lanes.mjs). */
 function lanes() {
-  /** @type {[string, string][]} */
-  const needs = [["/usr/bin/firefox-esr", "firefox-esr"], ["/usr/bin/WebKitWebDriver", "webkit2gtk-driver"], ["/usr/bin/Xvfb", "xvfb"]];
-  const missing = needs.filter(([path]) => !existsSync(path)).map(([, pkg]) => pkg);
-  if (missing.length) {
-    log("lanes", `installing Debian's ${missing.join(", ")} (apt-get)`);
-    mustRun("apt-get", ["update"]);
-    mustRun("apt-get", ["install", "-y", "--no-install-recommends", ...missing], {
-      env: { ...process.env, DEBIAN_FRONTEND: "noninteractive" },
-    });
-  }
   log("lanes", "Firefox ESR and WebKit smoke lanes against the production build");
   const status = run(process.execPath, [join(ROOT, "scripts", "lanes.mjs")]);
   if (status !== 0) throw new Error(`the Firefox/WebKit lanes failed (exit ${status})`);
@@ -111,12 +116,31 @@ function build() {
   mustRun(npx, ["vite", "build", "--logLevel", "warn"]);
 }
 
-function pytest() {
-  log("pytest", "tests/python");
-  const status = run(join(ROOT, ".venv", "bin", "python"), ["-m", "pytest", "tests/python", "-q"]);
-  // Exit 5 = no tests collected: a broken suite, never a pass.
-  if (status === 5) throw new Error("pytest collected no tests in tests/python");
-  if (status !== 0) throw new Error(`pytest failed (exit ${status})`);
+/** Where `name` stands in `order` (the end if it is not there). @param {string[]} order @param {string} name */
+const rank = (order, name) => (order.includes(name) ? order.indexOf(name) : order.length);
+
+/** The type checks `npm run typecheck` runs, one tsc each (run at once by `test`). */
+const TSCONFIGS = ["tsconfig.json", "web/src/worker/tsconfig.json", "tsconfig.node.json", "tsconfig.scripts.json"];
+
+// -p no:cacheprovider: no .pytest_cache written while other checks read the tree
+const pytestArgs = ["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovider"];
+
+/** The checks that need the installs but not each other, at once: lint, pytest, the type
+ * checks and the production build. Each is one process (all but vite's build use one
+ * core), so on 2 cores two run at a time, the longest (pytest) first. */
+async function checks() {
+  /** @type {Map<string, () => Promise<void>>} */
+  const tasks = new Map([
+    ["pytest", () => runHeld("pytest", join(ROOT, ".venv", "bin", "python"), pytestArgs)],
+    ["vite build", () => runHeld("vite build", npx, ["vite", "build", "--logLevel", "warn"])],
+    ...lintSteps().map(([what, cmd, args]) => /** @type {[string, () => Promise<void>]} */ ([what, () => runHeld(what, cmd, args)])),
+    ...TSCONFIGS.map((p) => /** @type {[string, () => Promise<void>]} */ ([`tsc -p ${p}`, () => runHeld(`tsc -p ${p}`, npx, ["tsc", "-p", p])])),
+  ]);
+  // the longest first (as measured on the 2-core machine), so the short ones fill the end
+  const order = ["pytest", "eslint", "vite build", "tsc -p tsconfig.json", "mypy", "tsc -p tsconfig.node.json",
+    "tsc -p web/src/worker/tsconfig.json", "tsc -p tsconfig.scripts.json", "madge --circular", "ruff check", "ruff format --check"];
+  const sorted = [...tasks].sort(([a], [b]) => rank(order, a) - rank(order, b));
+  await parallel("checks", availableParallelism() + 1, sorted);
 }
 
 function playwright() {
@@ -125,9 +149,23 @@ function playwright() {
   if (status !== 0) throw new Error(`Playwright failed (exit ${status})`);
 }
 
+/** The installs, at once: each is mostly download and unpacking (npm, pip and apt wait on
+ * the network and the disk more than on the cores), and none needs another's output.
+ * Each is this script's own command in a child process. */
+async function installs() {
+  const self = (/** @type {string} */ command) => () => runHeld(command, process.execPath, [join(ROOT, "scripts", "setup.mjs"), command]);
+  await parallel("installs", 3, [
+    ["venv (pip)", self("venv")],
+    ["assets (npm ci, Pyodide, pysim.zip)", self("assets")],
+    ["browsers (apt)", self("browsers")],
+  ]);
+}
+
 /** @type {Record<string, () => void | Promise<void>>} */
 const commands = {
   assets,
+  venv,
+  browsers,
   lint() { venv(); lint(); },
   async build() { await assets(); build(); },
   async start() {
@@ -141,14 +179,14 @@ const commands = {
   },
   async test() {
     const t0 = Date.now();
-    await assets();
-    venv();
-    lint();
-    chromium();
-    pytest();
-    build();
-    playwright();
-    lanes();
+    try {
+      await installs();
+      await checks();
+      await stage("playwright", playwright);
+      await stage("lanes (Firefox, WebKit)", lanes);
+    } finally {
+      console.log(stageTable());
+    }
     log("test", `all green in ${((Date.now() - t0) / 1000).toFixed(0)} s`);
   },
 };
