@@ -140,7 +140,7 @@ export async function smoke(d, o) {
   const one = await evolveAt(d, 1);
   const pooled = firstDifference(one.bits, two.bits);
   const chromium = o.reference ? firstDifference(one.bits, o.reference) : null;
-  say("evolution", `population ${String(population)}, ${String(iterations)} iterations, seed ${String(seed)}: W = 2 ${secs(two.ran)} (its worker ready after ${secs(two.started)}), W = 1 ${secs(one.ran)}; fitness ${one.bits.fitness[0] ?? "?"}; W = 2 ${pooled ? "DIFFERS" : "equals"} W = 1${o.reference ? `, ${chromium ? "DIFFERS from" : "equals"} Chromium's bits` : " (recording Chromium's bits)"}`);
+  say("evolution", `population ${String(population)}, ${String(iterations)} iterations, seed ${String(seed)}: W = 2 ${secs(two.ran)} (after waiting ${secs(two.started)} for its extra worker), W = 1 ${secs(one.ran)}; fitness ${one.bits.fitness[0] ?? "?"}; W = 2 ${pooled ? "DIFFERS" : "equals"} W = 1${o.reference ? `, ${chromium ? "DIFFERS from" : "equals"} Chromium's bits` : " (recording Chromium's bits)"}`);
   check(pooled === null, `W = 2 and W = 1 differ: ${String(pooled)}`);
   check(chromium === null, `this engine's bits differ from Chromium's (tests/lanes/fixtures/chromium.json): ${String(chromium)}`);
 

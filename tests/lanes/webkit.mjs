@@ -23,13 +23,22 @@ export async function openWebKit({ display, port }) {
     throw new Error(`${e instanceof Error ? e.message : String(e)}; its log: ${serverLog.join("").slice(-500)}`, { cause: e });
   }
   // MiniBrowser in automation mode (what WebKitWebDriver expects of a browser it drives)
-  const driver = await new Builder().usingServer(url).withCapabilities({
-    browserName: "MiniBrowser",
-    "webkitgtk:browserOptions": { binary: BROWSERS.miniBrowser, args: ["--automation"] },
-  }).build();
-  await driver.manage().setTimeouts({ script: 120_000, pageLoad: 300_000 });
-  await driver.manage().window().setRect({ width: 1280, height: 1000 });
-  const caps = await driver.getCapabilities();
+  /** @type {import("selenium-webdriver").WebDriver} */
+  let driver;
+  /** @type {import("selenium-webdriver").Capabilities} */
+  let caps;
+  try {
+    driver = await new Builder().usingServer(url).withCapabilities({
+      browserName: "MiniBrowser",
+      "webkitgtk:browserOptions": { binary: BROWSERS.miniBrowser, args: ["--automation"] },
+    }).build();
+    await driver.manage().setTimeouts({ script: 120_000, pageLoad: 300_000 });
+    await driver.manage().window().setRect({ width: 1280, height: 1000 });
+    caps = await driver.getCapabilities();
+  } catch (e) {
+    server.kill(); // no session: the driver process would outlive the lane
+    throw e;
+  }
   return {
     engine: "webkit",
     version: `${String(caps.get("browserName"))} ${String(caps.get("browserVersion"))}`,
