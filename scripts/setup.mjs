@@ -62,9 +62,6 @@ function venv() {
   writeStamp(stamp, reqHash);
 }
 
-/** Lint and type checks, before any test. Python: ruff (lint, format) and mypy over
- *  pysim/ (settings in pyproject.toml). The web: ESLint over web/ and tests/
- *  (eslint.config.js) and madge, which fails on any import cycle in web/src. */
 /** @returns {[string, string, string[]][]} each lint step: its name, command and arguments */
 function lintSteps() {
   const bin = (/** @type {string} */ name) => join(ROOT, ".venv", "bin", name);
@@ -77,6 +74,9 @@ function lintSteps() {
   ];
 }
 
+/** Lint and type checks, before any test. Python: ruff (lint, format) and mypy over
+ *  pysim/ (settings in pyproject.toml). The web: ESLint over web/ and tests/
+ *  (eslint.config.js) and madge, which fails on any import cycle in web/src. */
 function lint() {
   for (const [what, cmd, args] of lintSteps()) {
     log("lint", what);
@@ -111,11 +111,16 @@ const pytestArgs = ["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovide
 
 /** The checks that need the installs but not each other, at once: lint, pytest, the type
  * checks and the production build. Each is one process (all but vite's build use one
- * core), so on 2 cores two run at a time, the longest (pytest) first. */
+ * core), so they run cores + 1 at a time (one may be waiting on the disk), the longest
+ * (pytest) first. */
 async function checks() {
   /** @type {Map<string, () => Promise<void>>} */
   const tasks = new Map([
-    ["pytest", () => runHeld("pytest", join(ROOT, ".venv", "bin", "python"), pytestArgs)],
+    ["pytest", () => runHeld("pytest", join(ROOT, ".venv", "bin", "python"), pytestArgs).catch((/** @type {unknown} */ e) => {
+      // Exit 5 = no tests collected: a broken suite, never a pass.
+      if (e instanceof Error && e.message.includes("(exit 5)")) throw new Error("pytest collected no tests in tests/python");
+      throw e;
+    })],
     ["vite build", () => runHeld("vite build", npx, ["vite", "build", "--logLevel", "warn"])],
     ...lintSteps().map(([what, cmd, args]) => /** @type {[string, () => Promise<void>]} */ ([what, () => runHeld(what, cmd, args)])),
     ...TSCONFIGS.map((p) => /** @type {[string, () => Promise<void>]} */ ([`tsc -p ${p}`, () => runHeld(`tsc -p ${p}`, npx, ["tsc", "-p", p])])),
