@@ -132,7 +132,7 @@ test("a lock-only link resets to the configuration the evolution cell started wi
   await plain.close();
 
   const p = await browser.newPage();
-  await seedSnapshot(p.context());
+  await seedSnapshot(p.context(), p); // browser.newPage(): a context of one page
   await p.goto("/?lock=seed");
   await waitReady(p, "the lock-only lesson link");
   const cell = p.locator("#cell-evolution");

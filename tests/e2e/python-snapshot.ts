@@ -4,7 +4,7 @@
 // python stage in a fraction of the time) and computes the same bits
 // (tests/e2e/snapshot.spec.ts checks that). Start-up itself is tested from scratch in
 // app.spec.ts, snapshot.spec.ts, offline.spec.ts and worker-crash.spec.ts.
-import type { BrowserContext } from "@playwright/test";
+import type { BrowserContext, Page } from "@playwright/test";
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 
@@ -33,25 +33,27 @@ const SEED_BYTES = "/__e2e-seed/snapshot.bin";
 
 /**
  * Put the kept snapshot into `context`'s Cache Storage (once per context), from a page of
- * the app's origin that the test routes itself (no request reaches the server) and
- * closes again, so the test's own pages open as before.
+ * the app's origin that the test routes itself (no request reaches the server): a page of
+ * its own, closed again, so the test's pages open as before; or `page` itself, before its
+ * first visit, where the context may hold one page only (`browser.newPage()`).
  */
-export async function seedSnapshot(context: BrowserContext): Promise<void> {
+export async function seedSnapshot(context: BrowserContext, page?: Page): Promise<void> {
   if (seeded.has(context)) return;
   const { key, bytes } = snapshot();
-  const page = await context.newPage();
+  const seeder = page ?? await context.newPage();
   try {
-    await page.route(`**${SEED_PAGE}`, (r) => r.fulfill({ contentType: "text/html", body: "<!doctype html><title>seed</title>" }));
-    await page.route(`**${SEED_BYTES}`, (r) => r.fulfill({ contentType: "application/octet-stream", body: bytes }));
-    await page.goto(SEED_PAGE);
-    await page.evaluate(async ({ key, path }) => {
+    await seeder.route(`**${SEED_PAGE}`, (r) => r.fulfill({ contentType: "text/html", body: "<!doctype html><title>seed</title>" }));
+    await seeder.route(`**${SEED_BYTES}`, (r) => r.fulfill({ contentType: "application/octet-stream", body: bytes }));
+    await seeder.goto(SEED_PAGE);
+    await seeder.evaluate(async ({ key, path }) => {
       const body = await (await fetch(path)).arrayBuffer();
       const cache = await caches.open("fish-python-snapshot");
       // the headers web/src/worker/snapshot.ts writes: a short read is refused
       await cache.put(key, new Response(body, { headers: { "content-type": "application/octet-stream", "x-snapshot-bytes": String(body.byteLength) } }));
     }, { key, path: SEED_BYTES });
   } finally {
-    await page.close();
+    if (page) await page.unrouteAll();
+    else await seeder.close();
   }
   seeded.add(context);
 }
