@@ -84,16 +84,16 @@ export async function parallel(group, limit, tasks) {
  * (their seconds overlap), then the wall time since the start. */
 export function stageTable() {
   const rows = times.filter((t) => t.group === null);
-  const lines = ["", "stage                          seconds  result", "-----------------------------  -------  ------"];
+  const lines = ["", "stage                                  seconds  result", "-------------------------------------  -------  ------"];
   const line = (/** @type {string} */ name, /** @type {number} */ s, /** @type {string} */ result) =>
-    lines.push(`${name.padEnd(30)} ${s.toFixed(1).padStart(7)}  ${result}`);
+    lines.push(`${name.padEnd(38)} ${s.toFixed(1).padStart(7)}  ${result}`);
   for (const r of rows) {
     line(r.name, r.seconds, r.ok ? "ok" : "FAILED");
     for (const m of times.filter((t) => t.group === r.name)) line(`  ${m.name}`, m.seconds, m.ok ? "ok" : "FAILED");
   }
   const nested = new Set(rows.map((r) => r.name));
   for (const m of times.filter((t) => t.group !== null && !nested.has(t.group))) line(`  ${m.name}`, m.seconds, m.ok ? "ok" : "FAILED");
-  lines.push("-----------------------------  -------  ------");
+  lines.push("-------------------------------------  -------  ------");
   line("total (wall)", (Date.now() - started) / 1000, times.every((t) => t.ok) ? "ok" : "FAILED");
   return lines.join("\n");
 }
