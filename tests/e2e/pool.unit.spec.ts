@@ -95,7 +95,7 @@ const settle = async (): Promise<void> => { for (let i = 0; i < 20; i++) await P
 /** A pool around a ready fake primary; `extras` the fake extra workers in order. A clock
  * the test advances by hand stands in for setTimeout. */
 function fakePool(target: number, startLimitMs = 1_000): {
-  pool: EvaluationPool; extras: () => FakeClient[]; advance(ms: number): void;
+  pool: EvaluationPool; extras: () => FakeClient[]; advance: (ms: number) => void;
 } {
   FakeClient.made = [];
   const primary = new FakeClient(true);
