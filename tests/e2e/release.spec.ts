@@ -49,7 +49,11 @@ test("a new release waits and says so; Reload (never under a running evolution) 
     await firstVisit(page);
     expect(await release(page)).toBe("first");
 
-    // a share link and a lesson link, made by this release
+    // a share link and a lesson link, made by this release (of the evolution cell's
+    // configuration, so that cell must have mounted)
+    const evo = page.locator("#cell-evolution");
+    await showCell(evo);
+    await expect(evo.locator(".evo-form")).toHaveAttribute("data-genome-length", /\d+/);
     const share = page.locator("#cell-share");
     await showCell(share);
     await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
@@ -77,7 +81,6 @@ test("a new release waits and says so; Reload (never under a running evolution) 
     expect(await release(page)).toBe("first");
 
     // while an evolution runs, Reload waits for it
-    const evo = page.locator("#cell-evolution");
     await showCell(evo);
     await evo.locator('button[name="run"]').click();
     await expect(evo.locator(".widget")).toHaveAttribute("data-state", "running");
