@@ -35,8 +35,9 @@ export function cacheControl(rel) {
 
 /**
  * Serve `root` at http://host:port{prefix}. Resolves once listening, with the server and
- * its port (port 0: any free port).
- * @param {{ root: string, host?: string, port?: number, prefix?: string }} options
+ * its port (port 0: any free port). `root` may be a function, read at each request: a
+ * test deploys the next release on the same origin by returning another folder.
+ * @param {{ root: string | (() => string), host?: string, port?: number, prefix?: string }} options
  * @returns {Promise<{ server: import("node:http").Server, port: number }>}
  */
 export function serveStatic({ root, host = "127.0.0.1", port = 0, prefix = "/" }) {
@@ -49,10 +50,11 @@ export function serveStatic({ root, host = "127.0.0.1", port = 0, prefix = "/" }
       res.writeHead(404, { "content-type": "text/plain" }).end("not found\n");
       return;
     }
+    const dir = typeof root === "function" ? root() : root;
     let rel = path.slice(base.length);
     if (rel === "" || rel.endsWith("/")) rel += "index.html";
-    const file = normalize(join(root, rel));
-    if (!file.startsWith(normalize(root) + sep)) { res.writeHead(403).end(); return; }
+    const file = normalize(join(dir, rel));
+    if (!file.startsWith(normalize(dir) + sep)) { res.writeHead(403).end(); return; }
     let st;
     try { st = statSync(file); } catch { st = null; }
     if (!st?.isFile()) { res.writeHead(404, { "content-type": "text/plain" }).end("not found\n"); return; }

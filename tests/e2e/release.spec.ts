@@ -2,8 +2,8 @@
 // open, the next is deployed on the same origin; its service worker waits, the page says
 // "A new version is ready" with Reload, which is off while an evolution runs; Reload
 // brings the next release, and the share and lesson links the first one made open in it.
-// Served by a plain static server of the spec's own (tests/e2e/static-server.ts) so the
-// files can change under one origin, as a host's do when a release is deployed.
+// Served by scripts/lib/static.mjs (the server of `npm start -- --lan`), its folder read at
+// each request, so the files change under one origin as a host's do when a release lands.
 import type {} from "../../web/src/app";
 import { createHash } from "node:crypto";
 import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
@@ -12,7 +12,7 @@ import { join, resolve } from "node:path";
 import { expect, test, type Page } from "@playwright/test";
 import { firstVisit } from "./first-visit";
 import { showCell } from "./notebook-helpers";
-import { serveStatic } from "./static-server";
+import { serveStatic } from "../../scripts/lib/static.mjs";
 import { READY_MS, waitAttr, waitReady } from "./wait";
 import { watch } from "./watch";
 
@@ -41,7 +41,9 @@ const release = (page: Page): Promise<string> => page.evaluate(() =>
 
 test("a new release waits and says so; Reload (never under a running evolution) brings it; the old links open in it", async ({ browser }) => {
   const next = nextRelease("dist");
-  const server = await serveStatic(resolve("dist"));
+  let root = resolve("dist");
+  const { server: http, port } = await serveStatic({ root: () => root });
+  const server = { origin: `http://127.0.0.1:${String(port)}`, close: () => new Promise<void>((done) => { http.close(() => { done(); }); http.closeAllConnections(); }) };
   const context = await browser.newContext({ serviceWorkers: "allow", baseURL: server.origin, viewport: { width: 1366, height: 900 } });
   try {
     const page = await context.newPage();
@@ -66,7 +68,7 @@ test("a new release waits and says so; Reload (never under a running evolution) 
     const lesson = `${search}&lock=population`;
 
     // The next release is deployed; the page's check (hourly, and on coming back to the tab) finds it.
-    server.root = next;
+    root = next;
     await page.evaluate(async () => { await (await navigator.serviceWorker.getRegistration())?.update(); });
     const note = page.locator("#update-note");
     await expect(note, "the next release's service worker installed and waiting").toBeVisible({ timeout: READY_MS });
