@@ -19,9 +19,10 @@ export interface Keeping {
   registered: (registration: ServiceWorkerRegistration) => void;
 }
 
-// A page the student has touched is not reloaded for isolation (see reloadForIsolation).
+// A page the student has touched (pressed, typed, or scrolled by wheel or finger: a reload
+// would move what they are reading) is not reloaded for isolation (see reloadForIsolation).
 let touched = false;
-for (const type of ["pointerdown", "keydown"]) {
+for (const type of ["pointerdown", "keydown", "wheel", "touchstart"]) {
   addEventListener(type, () => { touched = true; }, { capture: true, once: true, passive: true });
 }
 
