@@ -22,6 +22,9 @@ export default async function globalSetup(config: FullConfig): Promise<void> {
     await page.goto("/");
     await page.locator("body").waitFor({ state: "attached" });
     await page.waitForFunction(() => document.body.dataset["ready"] === "true", null, { timeout: READY_MS, polling: 500 });
+    // A key press: a touched page is not reloaded into cross-origin isolation when the
+    // service worker takes control (web/src/offline.ts), so this visit makes the snapshot.
+    await page.keyboard.press("Shift");
     // fishApp.snapshot settles once the service worker controls the page and the
     // snapshot's worker has stored it (or says why not)
     const outcome = await page.evaluate(() => window.fishApp.snapshot);
