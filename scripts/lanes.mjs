@@ -25,7 +25,7 @@ const FIXTURE = join(ROOT, "tests", "lanes", "fixtures", "chromium.json");
 const EVOLUTION = { population: 4, iterations: 3, seed: 5 };
 const ENGINES = ["firefox", "webkit", "chromium"];
 /** Which engines keep Python's snapshot for the next visit (see docs/testing.md). */
-const KEEPS_SNAPSHOT = { firefox: true, webkit: false, chromium: true };
+const KEEPS_SNAPSHOT = { firefox: true, webkit: true, chromium: true };
 
 const args = process.argv.slice(2);
 const record = args.includes("--record");

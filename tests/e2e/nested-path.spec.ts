@@ -3,8 +3,12 @@
 // school's web server would: the page reaches ready, every request it makes stays in
 // that folder, the service worker registers with the folder as its scope, and a share
 // link made there carries the folder's path and opens there with its fitness re-verified.
+// The first test lets the page reload itself once into cross-origin isolation when the
+// worker takes control (web/src/offline.ts), as a first visit does; the second touches the
+// page first (a key press), so it keeps its page, as a student who has started does.
 import type {} from "../../web/src/app";
 import { expect, test, type Browser } from "@playwright/test";
+import { firstVisit } from "./first-visit";
 import { showCell } from "./notebook-helpers";
 import { serveDist, type Served } from "./serve";
 import { waitAttr, waitReady, WORK_MS } from "./wait";
@@ -18,17 +22,24 @@ let served: Served;
 test.beforeAll(async () => { served = await serveDist(FOLDER); });
 test.afterAll(() => { served.close(); });
 
-async function open(browser: Browser, search = "") {
+/** A context allowing service workers and its page on the app in the folder: a first visit
+ * (reloaded once into isolation), or a page touched at once (kept). */
+async function open(browser: Browser, how: "first visit" | "touched") {
   const context = await browser.newContext({ serviceWorkers: "allow", viewport: { width: 1366, height: 900 } });
   const page = await context.newPage();
   const seen = watch(context, page);
-  await page.goto(served.url + search);
-  await waitReady(page, `the notebook at ${FOLDER}${search}`);
+  if (how === "first visit") {
+    await firstVisit(page, served.url);
+  } else {
+    await page.goto(served.url);
+    await waitReady(page, `the notebook at ${FOLDER}`);
+    await page.keyboard.press("Shift");
+  }
   return { context, page, seen };
 }
 
-test("served from a folder: ready, every request inside the folder, the service worker scoped to it", async ({ browser }) => {
-  const { context, page, seen } = await open(browser);
+test("served from a folder: ready, every request inside the folder, the service worker scoped to it, isolated", async ({ browser }) => {
+  const { context, page, seen } = await open(browser, "first visit");
   expect(served.url).toMatch(/\/school\/science\/fish\/$/);
   // the gallery (genomes/) is read in idle time after ready: the results cell shows it
   await page.evaluate(() => window.fishApp.cell("results"));
@@ -45,7 +56,7 @@ test("served from a folder: ready, every request inside the folder, the service 
 });
 
 test("a share link made in the folder keeps its path and opens there, its fitness re-verified", async ({ browser }) => {
-  const { context, page, seen } = await open(browser);
+  const { context, page, seen } = await open(browser, "touched");
   await page.evaluate(() => window.fishApp.cell("evolution"));
   const share = page.locator("#cell-share");
   await showCell(share);

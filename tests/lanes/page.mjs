@@ -25,6 +25,15 @@ export function engineFacts() {
   };
 }
 
+/** A key press, as a student's: a page touched before its service worker takes control is
+ * not reloaded into cross-origin isolation (web/src/offline.ts), so the lane's steps keep
+ * their page; the second visit, controlled from its start, shows whether the engine honours
+ * the worker's COOP/COEP. */
+export function touchPage() {
+  window.dispatchEvent(new KeyboardEvent("keydown", { key: "Shift" }));
+  return true;
+}
+
 /** Mount the springs cell and bring its scene on screen (scenes off screen are not drawn);
  * its draws so far and whether it has drawn once (its canvas is see-through until then). */
 export async function showSprings() {

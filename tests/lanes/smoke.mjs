@@ -112,6 +112,7 @@ export async function smoke(d, o) {
   const readyMs = await openReady(d, `${o.base}/`, "the first visit");
   const facts = await d.run(pg.engineFacts);
   say("ready", `${secs(readyMs)} (Python from ${facts.pythonStart?.from ?? "?"}); ${String(facts.cores)} cores reported, WebGL ${facts.webgl ? "yes" : "no"}, service worker ${facts.serviceWorker ? "yes" : "no"}, cross-origin isolated ${facts.isolated ? "yes" : "no"}`);
+  await d.run(pg.touchPage);
   await d.run(pg.watchSnapshot);
   // the extra worker starts (slowly in WebKit) while the scenes draw and the fish swims
   check(await d.run(pg.showEvolution) === "done", "the evolution cell did not mount");
@@ -160,7 +161,7 @@ export async function smoke(d, o) {
   const again = await d.run(pg.engineFacts);
   const verified = await poll(d, pg.shareCheck, undefined, (c) => c.match !== null || c.message !== "", `the link made in ${other.from} to re-verify its fitness`);
   const snapText = kept.kind === "saved" ? `saved ${(kept.bytes / 2 ** 20).toFixed(0)} MB in ${kept.seconds.toFixed(1)} s` : kept.kind === "off" ? `off (${kept.why})` : kept.kind;
-  say("second visit", `${secs(againMs)} to ready (Python from ${again.pythonStart?.from ?? "?"}); service worker controlling: ${again.controlled ? "yes" : "no"}; snapshot ${snapText}, ${secs(keptMs)} after the link was made`);
+  say("second visit", `${secs(againMs)} to ready (Python from ${again.pythonStart?.from ?? "?"}); service worker controlling: ${again.controlled ? "yes" : "no"}, cross-origin isolated (COOP/COEP from the service worker): ${again.isolated ? "yes" : "no"}; snapshot ${snapText}, ${secs(keptMs)} after the link was made`);
   say("link opened", `made in ${other.from}: ${verified.text || verified.message}`);
   check(verified.match === "true", `the link made in ${other.from} did not re-verify: ${verified.text} ${verified.message}`);
   check(again.controlled, "the second visit is not controlled by the service worker");
