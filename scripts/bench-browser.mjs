@@ -25,12 +25,13 @@
 //   node scripts/bench-browser.mjs [--runs N] [--no-build] [--no-iteration] [--no-pool] [--pool-only]
 //                                  [--load-only] [--profile] [--linger S] [--why] [--port P] [--out DIR]
 //                                  [--write-docs]
-import { spawn, spawnSync } from "node:child_process";
+import { spawnSync } from "node:child_process";
 import { existsSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
+import { CHROMIUM_LAUNCH, median, servePreview } from "./lib/preview.mjs";
 import { load, loadNote, machine, writeSection } from "./lib/benchdoc.mjs";
 
 // What the page exposes that the benchmark reads (web/src/app.ts's FishApp, the parts used here;
@@ -68,7 +69,7 @@ const runs = opt("--runs", 3);
 const PORT = opt("--port", 4174);
 // --out DIR: serve another build than dist/ (e.g. to compare two builds; relative to web/,
 // as vite's outDir: `npx vite build --outDir ../dist-b` then `--out ../dist-b`)
-const outDir = args.includes("--out") ? ["--outDir", String(args[args.indexOf("--out") + 1])] : [];
+const outDir = args.includes("--out") ? String(args[args.indexOf("--out") + 1]) : undefined;
 // --load-only: the first visits only (app and bare page), no swim, iteration or second visit.
 const loadOnly = args.includes("--load-only");
 const iteration = !args.includes("--no-iteration") && !loadOnly;
@@ -87,8 +88,6 @@ const report = [];
 /** @param {string} line */
 const say = (line) => { console.log(line); report.push(line); };
 
-/** @param {number[]} xs @returns {number} NaN for none */
-const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const m = s.length >> 1; return s.length % 2 ? s[m] ?? NaN : ((s[m - 1] ?? NaN) + (s[m] ?? NaN)) / 2; };
 /** @param {number[]} xs @param {string} [unit] @param {number} [k] @returns {string} */
 const fmt = (xs, unit = "s", k = 1) => `median ${(median(xs) * k).toFixed(2)} ${unit}  (runs: ${xs.map((x) => (x * k).toFixed(2)).join(", ")})`;
 
@@ -97,19 +96,8 @@ if (!args.includes("--no-build")) {
   if (r.status !== 0) process.exit(r.status ?? 1);
 }
 
-const server = spawn(join(ROOT, "node_modules", ".bin", "vite"), ["preview", ...outDir, "--port", String(PORT), "--strictPort", "--host", "127.0.0.1"], { cwd: ROOT, stdio: "ignore" });
-const url = `http://127.0.0.1:${PORT}/`;
-for (let i = 0; ; i++) {
-  try { if ((await fetch(url)).ok) break; } catch { /* not up yet */ }
-  if (i > 100) throw new Error("vite preview did not start");
-  await new Promise((r) => setTimeout(r, 100));
-}
-
-const LAUNCH = {
-  executablePath: "/usr/bin/chromium",
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-    "--disable-sync", "--no-first-run", "--enable-unsafe-swiftshader"],
-};
+const { server, url } = await servePreview({ port: PORT, outDir, stdio: "ignore" });
+const LAUNCH = CHROMIUM_LAUNCH;
 const browser = await chromium.launch(LAUNCH);
 // --profile: each visit in a new on-disk profile (a user's browser) instead of an
 // off-the-record context: Chromium keeps compiled wasm in the profile's code cache only

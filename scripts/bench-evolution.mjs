@@ -10,10 +10,11 @@
 // and every other call the notebook's worker answered during the run (the best's replay,
 // checkpoints...), timed by wrapping WorkerClient.call in the page.
 //   node scripts/bench-evolution.mjs [--pairs N] [--repeats N] [--no-build] [--port P] [--out DIR] [--write-docs]
-import { spawn, spawnSync } from "node:child_process";
+import { spawnSync } from "node:child_process";
 import { join } from "node:path";
 import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
+import { CHROMIUM_LAUNCH, median, servePreview } from "./lib/preview.mjs";
 import { load, loadNote, machine, writeSection } from "./lib/benchdoc.mjs";
 
 /**
@@ -30,7 +31,7 @@ const opt = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? 
 const pairs = opt("--pairs", 3);
 const repeats = opt("--repeats", 5);
 const PORT = opt("--port", 4175);
-const outDir = args.includes("--out") ? ["--outDir", String(args[args.indexOf("--out") + 1])] : [];
+const outDir = args.includes("--out") ? String(args[args.indexOf("--out") + 1]) : undefined;
 const writeDocs = args.includes("--write-docs");
 const POPULATION = 50, ITERATIONS = 6, SEED = 7;
 const loadBefore = load();
@@ -38,8 +39,6 @@ const loadBefore = load();
 const report = [];
 /** @param {string} line */
 const say = (line) => { console.log(line); report.push(line); };
-/** @param {number[]} xs @returns {number} */
-const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const m = s.length >> 1; return s.length % 2 ? s[m] ?? NaN : ((s[m - 1] ?? NaN) + (s[m] ?? NaN)) / 2; };
 /** @param {number[]} xs @returns {string} */
 const fmt = (xs) => `median ${median(xs).toFixed(2)} s  (runs: ${xs.map((x) => x.toFixed(2)).join(", ")})`;
 /** @param {number[]} xs @returns {number} */
@@ -49,18 +48,8 @@ if (!args.includes("--no-build")) {
   const r = spawnSync(process.execPath, [join(ROOT, "scripts", "setup.mjs"), "build"], { stdio: "inherit" });
   if (r.status !== 0) process.exit(r.status ?? 1);
 }
-const server = spawn(join(ROOT, "node_modules", ".bin", "vite"), ["preview", ...outDir, "--port", String(PORT), "--strictPort", "--host", "127.0.0.1"], { cwd: ROOT, stdio: "ignore" });
-const url = `http://127.0.0.1:${PORT}/`;
-for (let i = 0; ; i++) {
-  try { if ((await fetch(url)).ok) break; } catch { /* not up yet */ }
-  if (i > 300) throw new Error("vite preview did not start");
-  await new Promise((r) => setTimeout(r, 100));
-}
-const LAUNCH = {
-  executablePath: "/usr/bin/chromium",
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-    "--disable-sync", "--no-first-run", "--enable-unsafe-swiftshader"],
-};
+const { server, url } = await servePreview({ port: PORT, outDir, stdio: "ignore" });
+const LAUNCH = CHROMIUM_LAUNCH;
 const browser = await chromium.launch(LAUNCH);
 const WAIT = 20 * 60_000;
 

@@ -11,7 +11,7 @@ import { spawn } from "node:child_process";
 import { existsSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { ROOT } from "./lib/util.mjs";
-import { waitForHttp } from "../tests/lanes/driver.mjs";
+import { servePreview } from "./lib/preview.mjs";
 import { openChromium } from "../tests/lanes/chromium.mjs";
 import { openFirefox } from "../tests/lanes/firefox.mjs";
 import { openWebKit } from "../tests/lanes/webkit.mjs";
@@ -49,11 +49,8 @@ for (const sig of /** @type {const} */ (["SIGINT", "SIGTERM"])) process.on(sig, 
 /** Serve dist/ with vite preview on the lanes' port; resolves once it answers. */
 async function preview() {
   if (!existsSync(join(ROOT, "dist", "index.html"))) throw new Error("no dist/index.html: build first (node scripts/setup.mjs build)");
-  const vite = spawn(join(ROOT, "node_modules", ".bin", "vite"), ["preview", "--port", String(port), "--strictPort", "--host", "127.0.0.1"], { cwd: ROOT, stdio: ["ignore", "ignore", "inherit"] });
-  children.push(vite);
-  // a port already taken makes vite exit: say so rather than test what answers there
-  const exited = new Promise((_, reject) => { vite.on("exit", (code) => { reject(new Error(`vite preview exited (${String(code)}): is port ${String(port)} taken? LANES_PORT picks another`)); }); });
-  await Promise.race([waitForHttp(`${base}/`, 60_000, "vite preview"), exited]);
+  const { server } = await servePreview({ port }).catch((/** @type {unknown} */ e) => { throw new Error(`${String(e)} (LANES_PORT picks another port)`); });
+  children.push(server);
 }
 
 /** Start Xvfb on a free display (it picks the number: -displayfd); the DISPLAY value. */

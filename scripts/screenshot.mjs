@@ -3,10 +3,10 @@
 // build` first) served by vite preview, opened in headless Chromium at 1366 x 768 (a classroom
 // laptop), once the page is ready (body[data-ready]) and the first cell's fish is drawn.
 //   node scripts/screenshot.mjs [--port 4205] [--out docs/screenshot.png] [--cell fish]
-import { spawn } from "node:child_process";
 import { join } from "node:path";
 import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
+import { CHROMIUM_LAUNCH, servePreview } from "./lib/preview.mjs";
 
 const args = process.argv.slice(2);
 /** The value after `name` in the arguments, or `fallback`. @param {string} name @param {string} fallback @returns {string} */
@@ -15,19 +15,9 @@ const PORT = Number(arg("--port", "4205"));
 const OUT = join(ROOT, arg("--out", "docs/screenshot.png"));
 const CELL = arg("--cell", "fish"); // the cell scrolled into view: #cell-<id>
 
-const server = spawn(join(ROOT, "node_modules", ".bin", "vite"),
-  ["preview", "--port", String(PORT), "--strictPort", "--host", "127.0.0.1"], { cwd: ROOT, stdio: "ignore" });
-const url = `http://127.0.0.1:${PORT}/`;
+const { server, url } = await servePreview({ port: PORT, stdio: "ignore" });
 try {
-  for (let i = 0; ; i++) {
-    try { if ((await fetch(url)).ok) break; } catch { /* not up yet */ }
-    if (i > 100) throw new Error("vite preview did not start");
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  const browser = await chromium.launch({
-    executablePath: "/usr/bin/chromium",
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader"],
-  });
+  const browser = await chromium.launch(CHROMIUM_LAUNCH);
   const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
   await page.goto(url);
   // generous bounds: a loaded machine boots Pyodide several times slower (tests/e2e/wait.ts)
