@@ -31,7 +31,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "@playwright/test";
 import { ROOT } from "./lib/util.mjs";
-import { CHROMIUM_LAUNCH, median, servePreview } from "./lib/preview.mjs";
+import { CHROMIUM_LAUNCH, buildUnlessNoBuild, median, servePreview } from "./lib/preview.mjs";
 import { load, loadNote, machine, writeSection } from "./lib/benchdoc.mjs";
 
 // What the page exposes that the benchmark reads (web/src/app.ts's FishApp, the parts used here;
@@ -91,10 +91,7 @@ const say = (line) => { console.log(line); report.push(line); };
 /** @param {number[]} xs @param {string} [unit] @param {number} [k] @returns {string} */
 const fmt = (xs, unit = "s", k = 1) => `median ${(median(xs) * k).toFixed(2)} ${unit}  (runs: ${xs.map((x) => (x * k).toFixed(2)).join(", ")})`;
 
-if (!args.includes("--no-build")) {
-  const r = spawnSync(process.execPath, [join(ROOT, "scripts", "setup.mjs"), "build"], { stdio: "inherit" });
-  if (r.status !== 0) process.exit(r.status ?? 1);
-}
+buildUnlessNoBuild(args);
 
 const { server, url } = await servePreview({ port: PORT, outDir, stdio: "ignore" });
 const LAUNCH = CHROMIUM_LAUNCH;

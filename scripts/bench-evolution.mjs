@@ -10,11 +10,8 @@
 // and every other call the notebook's worker answered during the run (the best's replay,
 // checkpoints...), timed by wrapping WorkerClient.call in the page.
 //   node scripts/bench-evolution.mjs [--pairs N] [--repeats N] [--no-build] [--port P] [--out DIR] [--write-docs]
-import { spawnSync } from "node:child_process";
-import { join } from "node:path";
 import { chromium } from "@playwright/test";
-import { ROOT } from "./lib/util.mjs";
-import { CHROMIUM_LAUNCH, median, servePreview } from "./lib/preview.mjs";
+import { CHROMIUM_LAUNCH, buildUnlessNoBuild, median, servePreview } from "./lib/preview.mjs";
 import { load, loadNote, machine, writeSection } from "./lib/benchdoc.mjs";
 
 /**
@@ -44,10 +41,7 @@ const fmt = (xs) => `median ${median(xs).toFixed(2)} s  (runs: ${xs.map((x) => x
 /** @param {number[]} xs @returns {number} */
 const spread = (xs) => (Math.max(...xs) - Math.min(...xs)) / median(xs);
 
-if (!args.includes("--no-build")) {
-  const r = spawnSync(process.execPath, [join(ROOT, "scripts", "setup.mjs"), "build"], { stdio: "inherit" });
-  if (r.status !== 0) process.exit(r.status ?? 1);
-}
+buildUnlessNoBuild(args);
 const { server, url } = await servePreview({ port: PORT, outDir, stdio: "ignore" });
 const LAUNCH = CHROMIUM_LAUNCH;
 const browser = await chromium.launch(LAUNCH);

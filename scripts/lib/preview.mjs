@@ -1,7 +1,7 @@
 // What the browser scripts (benches, the screenshot, the lanes) share: dist/ served by
 // `vite preview` on a port of their own, headless Chromium's launch options (as
 // playwright.config.ts's), and the median their figures are reported by.
-import { spawn } from "node:child_process";
+import { spawn, spawnSync } from "node:child_process";
 import { ROOT } from "./util.mjs";
 import { join } from "node:path";
 
@@ -11,6 +11,14 @@ export const CHROMIUM_LAUNCH = {
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
     "--disable-sync", "--no-first-run", "--enable-unsafe-swiftshader"],
 };
+
+/** Build dist/ (node scripts/setup.mjs build) unless the arguments say --no-build; exits
+ * with the build's status if it fails. @param {string[]} args */
+export function buildUnlessNoBuild(args) {
+  if (args.includes("--no-build")) return;
+  const r = spawnSync(process.execPath, [join(ROOT, "scripts", "setup.mjs"), "build"], { stdio: "inherit" });
+  if (r.status !== 0) process.exit(r.status ?? 1);
+}
 
 /** The median of `xs` (NaN for none). @param {number[]} xs @returns {number} */
 export const median = (xs) => {
