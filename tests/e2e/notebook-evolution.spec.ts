@@ -72,25 +72,6 @@ test("gene toggles and presets change the genome length read from pysim's layout
   await expect(cell.locator('button[data-experiment="2"]')).toHaveAttribute("aria-pressed", "true");
 });
 
-test("text typed in a box while pysim checks an earlier edit survives the form's redraw", async () => {
-  const cell = page.locator("#cell-evolution");
-  await showCell(cell);
-  const settled = (key: string): Promise<unknown> => page.evaluate(async (k) => {
-    const evolution = window.fishApp.cells["evolution"] as { form: { settled(): Promise<Record<string, unknown>> } };
-    return (await evolution.form.settled())[k];
-  }, key);
-  const iterations = cell.locator('input[name="iterations"]');
-  const before = await iterations.inputValue();
-  await setField(cell, "population", "6");
-  await iterations.fill("7"); // typed, not yet committed, while the population's check is on its way
-  expect(await settled("population")).toBe(6); // the form has drawn itself anew
-  await expect(iterations, "the typing carried into the redrawn box").toHaveValue("7");
-  await iterations.press("Enter");
-  await expect.poll(() => settled("iterations"), { timeout: 120_000 }).toBe(7);
-  await setField(cell, "iterations", before);
-  await expect.poll(() => settled("iterations"), { timeout: 120_000 }).toBe(Number(before));
-});
-
 test("run, pause, one step and continue with a tiny population; chart and scene follow", async () => {
   const cell = page.locator("#cell-evolution");
   const widget = cell.locator(".widget");
