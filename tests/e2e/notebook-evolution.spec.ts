@@ -72,6 +72,40 @@ test("gene toggles and presets change the genome length read from pysim's layout
   await expect(cell.locator('button[data-experiment="2"]')).toHaveAttribute("aria-pressed", "true");
 });
 
+test("text typed in a box while pysim checks an earlier edit survives the form's redraw", async () => {
+  const cell = page.locator("#cell-evolution");
+  await showCell(cell);
+  type Form = { settled(): Promise<Record<string, unknown>>; check: (c: unknown) => Promise<unknown> };
+  const settled = (key: string): Promise<unknown> => page.evaluate(async (k) => {
+    const form = (window.fishApp.cells["evolution"] as unknown as { form: Form }).form;
+    return (await form.settled())[k];
+  }, key);
+  // pysim's check of the population is held until the iterations box has been typed in:
+  // the order a slow machine gives at random (the fresh clone's run lost "300" so)
+  await page.evaluate(() => {
+    const form = (window.fishApp.cells["evolution"] as unknown as { form: Form }).form;
+    const check = form.check;
+    let open = (): void => undefined;
+    const gate = new Promise<void>((r) => { open = r; });
+    form.check = async (c) => { await gate; form.check = check; return check(c); };
+    (window as unknown as { openCheck: () => void }).openCheck = open;
+  });
+  const iterations = cell.locator('input[name="iterations"]');
+  const before = await iterations.inputValue();
+  const population = await cell.locator('input[name="population"]').inputValue();
+  await setField(cell, "population", "6");
+  await iterations.fill("7"); // typed, not yet committed, while the population's check waits
+  await page.evaluate(() => { (window as unknown as { openCheck: () => void }).openCheck(); });
+  expect(await settled("population")).toBe(6); // the form has drawn itself anew
+  await expect(iterations, "the typing carried into the redrawn box").toHaveValue("7");
+  await iterations.press("Enter");
+  await expect.poll(() => settled("iterations"), { timeout: 120_000 }).toBe(7);
+  await setField(cell, "iterations", before);
+  await expect.poll(() => settled("iterations"), { timeout: 120_000 }).toBe(Number(before));
+  await setField(cell, "population", population);
+  await expect.poll(() => settled("population"), { timeout: 120_000 }).toBe(Number(population));
+});
+
 test("run, pause, one step and continue with a tiny population; chart and scene follow", async () => {
   const cell = page.locator("#cell-evolution");
   const widget = cell.locator(".widget");

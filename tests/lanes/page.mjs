@@ -48,7 +48,11 @@ export async function showSprings() {
  * common colour and the number of colours (4 bits a channel). */
 export function scenePixels() {
   const view = /** @type {LaneWindow} */ (window).fishApp.view;
+  const before = view.renders;
   view.render();
+  // The notebook's scene skips a draw while it thinks it is off screen (its
+  // IntersectionObserver has not caught up yet): then there is nothing to read back.
+  const drew = view.renders > before;
   const { width, height } = view.canvas;
   const c = document.createElement("canvas");
   c.width = width;
@@ -65,7 +69,7 @@ export function scenePixels() {
     counts.set(key, (counts.get(key) ?? 0) + 1);
   }
   const n = px.length / 4;
-  return { width, height, top: Math.max(...counts.values()) / n, colours: counts.size };
+  return { drew, width, height, top: Math.max(...counts.values()) / n, colours: counts.size };
 }
 
 /** Swim the travelling wave (it plays at once); its frames, how far the head went, and

@@ -121,9 +121,13 @@ export async function smoke(d, o) {
   // 2. a scene drawn: the springs cell's canvas, on screen, is not one colour
   await d.run(pg.showSprings);
   await poll(d, pg.showSprings, undefined, (s) => s.drawn, "the springs scene's first draw");
-  const px = await d.run(pg.scenePixels);
-  say("scene", `${String(px.width)} x ${String(px.height)}: ${String(px.colours)} colours, the commonest ${(100 * px.top).toFixed(1)} %`);
-  check(px.top < 0.99 && px.colours >= 8, `the springs scene is (almost) uniform: ${JSON.stringify(px)}`);
+  // Read back until a draw happened in the same task (WebKit once skipped the first:
+  // its observer still had the canvas off screen); a uniform draw fails after the wait.
+  const varied = (/** @type {{ drew: boolean, top: number, colours: number }} */ p) => p.drew && p.top < 0.99 && p.colours >= 8;
+  let tries = 0;
+  const px = await poll(d, pg.scenePixels, undefined, (p) => { tries++; return varied(p); }, "a springs scene that is not (almost) uniform", 60_000)
+    .catch((/** @type {unknown} */ e) => { throw new Error(`the springs scene is (almost) uniform: ${e instanceof Error ? e.message : String(e)}`); });
+  say("scene", `${String(px.width)} x ${String(px.height)}: ${String(px.colours)} colours, the commonest ${(100 * px.top).toFixed(1)} % (read ${String(tries)}x)`);
 
   // 3. a swim whose frames advance (and are drawn) while it plays
   const sw = await d.run(pg.swim);

@@ -13,7 +13,6 @@ import { openScenes } from "./notebook/scene";
 import { CELLS, CELL_IDS, type CellApis, type CellId } from "./registry";
 import { keepForNextVisit } from "./offline";
 import { PlotHub } from "./plot/hub";
-import { pagePool } from "./features/evolution/pool";
 import type { SpringsApi } from "./features/springs/cell";
 import { showError, showStage, watchDeaths } from "./ui/loading";
 import { showStartNotices } from "./ui/notice";
@@ -65,8 +64,6 @@ const snapshot = idle().then(() => keepForNextVisit(client, {
 }));
 void idle().then(openScenes);
 plots.holdUntil(idle());
-// The evaluation pool's extra workers start only once the page is ready (evolution/pool.ts).
-void idle().then(() => { pagePool(client).start(); });
 
 const notebook = buildNotebook($("#notebook"), CELLS, { client, genomes, description, params, url, plots, events, idle });
 // A lesson link (?lock=, ?run=): locked controls and "Reset to the lesson".

@@ -5,6 +5,7 @@
 import type { ModelDescription } from "../protocol";
 import { compileBeforeDraw } from "../render/compile";
 import { FishView } from "../render/view";
+import { softwareWebGL } from "../render/webgl";
 import { whenIdle } from "./idle";
 
 export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView; el: HTMLElement } {
@@ -78,6 +79,9 @@ export async function openScenes(): Promise<void> {
 // need (on 2 cores a replay at full rate took the better part of a core from the pool).
 const SPARING_FPS = 8;
 let sparing = false;
+// On software WebGL a replay at the display's rate kept a core busy drawing (the GPU
+// process and the main thread): scenes draw at most SOFTWARE_FPS frames a second there.
+const SOFTWARE_FPS = 20;
 
 /** While `on` (an evolution runs), scenes draw at most SPARING_FPS frames a second. */
 export function spareTheWorkers(on: boolean): void {
@@ -102,11 +106,6 @@ function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   view.render = () => {
     if (!scenesOpen) { held.add(view); return; }
     if (!visible) return;
-    const wait = sparing ? drawnAt + 1000 / SPARING_FPS - performance.now() : 0;
-    if (wait > 0) { // the frame is drawn later (the last one asked for, then)
-      later ??= setTimeout(() => { later = null; view.requestRender(); }, wait);
-      return;
-    }
     drawnAt = performance.now();
     if (!draw) {
       const renderer = view.tryRenderer();
@@ -114,6 +113,18 @@ function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
       draw = compileBeforeDraw(renderer, view.scene, view.camera, () => { render(); canvas.style.opacity = ""; });
     }
     draw();
+  };
+  // The frame rate is capped where frames are asked for (playback, orbiting, resizes);
+  // a direct render() (tests, the bench) draws at once.
+  const request = view.requestRender.bind(view);
+  view.requestRender = () => {
+    const fps = sparing ? SPARING_FPS : softwareWebGL() ? SOFTWARE_FPS : Infinity;
+    const wait = drawnAt + 1000 / fps - performance.now();
+    if (wait > 0) { // the frame is drawn later (the last one asked for, then)
+      later ??= setTimeout(() => { later = null; view.requestRender(); }, wait);
+      return;
+    }
+    request();
   };
   new IntersectionObserver((entries) => {
     visible = entries.some((e) => e.isIntersecting);

@@ -106,6 +106,10 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedC
   const form = new ConfigForm(d, (config) => ctx.client.call("evolution_check", config));
   await form.init();
   const pool = pagePool(ctx.client);
+  // The pool's extra workers (each a Python of its own: a core for seconds, and memory)
+  // start once this cell has mounted and the page is idle, not for a reader who never
+  // comes near the evolution (docs/choices.md).
+  void ctx.idle().then(() => { pool.start(); });
   parts.controls.append(form.el, new PoolControl(pool).el);
   // beside Run: the run's time on this device and the device-sized presets (issue 13),
   // spread over the pool's workers in use

@@ -120,14 +120,33 @@ export class ConfigForm {
 
   private render(): void {
     const c = this.cfg;
+    const typing = this.typing();
     this.message.hidden = true;
     this.el.replaceChildren(
       this.presets(), this.genes(), this.sizes(), this.optimiser(), this.optimiserParams(), this.engine(), this.fitness(),
       this.message,
     );
+    typing();
     this.lock(this.locked);
     this.el.dataset["genomeLength"] = String(this.checked.genomeLength);
     this.el.dataset["optimiser"] = c.optimiser;
+  }
+
+  /**
+   * The number boxes a student is typing in (text not yet committed by Enter or leaving
+   * the box) and the focused box: render() draws the form anew when pysim's check of an
+   * earlier edit comes back, and without this the typing in the old boxes is lost. Returns
+   * what puts them back into the new boxes.
+   */
+  private typing(): () => void {
+    const boxes = [...this.el.querySelectorAll<HTMLInputElement>("input[data-committed]")];
+    const typed = boxes.filter((i) => i.value !== i.dataset["committed"]).map((i) => [i.name, i.value] as const);
+    const focused = boxes.find((i) => i === document.activeElement)?.name ?? null;
+    const box = (name: string): HTMLInputElement | null => this.el.querySelector<HTMLInputElement>(`input[data-committed][name="${name}"]`);
+    return () => {
+      for (const [name, text] of typed) { const i = box(name); if (i) i.value = text; }
+      if (focused !== null) box(focused)?.focus();
+    };
   }
 
   private presets(): HTMLElement {
@@ -324,11 +343,14 @@ export class ConfigForm {
     input.inputMode = "decimal";
     input.name = name;
     input.value = String(value);
+    input.dataset["committed"] = input.value;
     input.size = 7;
     const badge = document.createElement("span");
     badge.className = `source source-${source === "paper" || source.startsWith("paper") ? "paper" : "choice"}`;
     badge.textContent = source;
     const commit = (): void => {
+      if (input.value === input.dataset["committed"]) return; // Enter and change: once
+      input.dataset["committed"] = input.value;
       const v = Number(input.value.trim());
       if (input.value.trim() === "" || !Number.isFinite(v)) {
         this.render();
@@ -338,6 +360,9 @@ export class ConfigForm {
       if (v !== value) void this.propose((c) => edit(c, v));
     };
     input.addEventListener("change", commit);
+    // Enter commits too: a box drawn anew with the student's text carried over (render)
+    // has no change of its own to fire
+    input.addEventListener("keydown", (e) => { if (e.key === "Enter") commit(); });
     const text = document.createElement("span");
     text.className = "label";
     text.textContent = label;
