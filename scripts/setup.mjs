@@ -122,12 +122,15 @@ const rank = (order, name) => (order.includes(name) ? order.indexOf(name) : orde
 /** The type checks `npm run typecheck` runs, one tsc each (run at once by `test`). */
 const TSCONFIGS = ["tsconfig.json", "web/src/worker/tsconfig.json", "tsconfig.node.json", "tsconfig.scripts.json"];
 
-// -p no:cacheprovider: no .pytest_cache written while other checks read the tree
-const pytestArgs = ["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovider"];
+// -p no:cacheprovider: no .pytest_cache written while other checks read the tree.
+// -n: pytest-xdist, one process per core (at most 4: ~400 tests, a few seconds each at
+// most): alone it took 220 s of one core on the 2-core machine, the checks' critical path;
+// with -n 2, 105 s. Each test's result does not depend on the process it ran in.
+const pytestArgs = ["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovider", "-n", String(Math.min(4, availableParallelism()))];
 
 /** The checks that need the installs but not each other, at once: lint, pytest, the type
- * checks and the production build. Each is one process (all but vite's build use one
- * core), so they run cores + 1 at a time (one may be waiting on the disk), the longest
+ * checks and the production build. Each is one process (but pytest's workers and vite's
+ * build), so they run cores + 1 at a time (one may be waiting on the disk), the longest
  * (pytest) first. */
 async function checks() {
   /** @type {Map<string, () => Promise<void>>} */
