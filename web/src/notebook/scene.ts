@@ -82,6 +82,10 @@ let sparing = false;
 // On software WebGL a replay at the display's rate kept a core busy drawing (the GPU
 // process and the main thread): scenes draw at most SOFTWARE_FPS frames a second there.
 const SOFTWARE_FPS = 20;
+// During a run on software WebGL, fewer still: with the software compositor each frame a
+// scene draws is read back on the main thread (a glReadPixels that waits for the CPU
+// rasteriser to finish it: ~9 s of a 20 s run's main thread at 8 frames a second).
+const SPARING_SOFTWARE_FPS = 3;
 
 /** While `on` (an evolution runs), scenes draw at most SPARING_FPS frames a second. */
 export function spareTheWorkers(on: boolean): void {
@@ -118,7 +122,8 @@ function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   // a direct render() (tests, the bench) draws at once.
   const request = view.requestRender.bind(view);
   view.requestRender = () => {
-    const fps = sparing ? SPARING_FPS : softwareWebGL() ? SOFTWARE_FPS : Infinity;
+    const soft = softwareWebGL();
+    const fps = sparing ? (soft ? SPARING_SOFTWARE_FPS : SPARING_FPS) : soft ? SOFTWARE_FPS : Infinity;
     const wait = drawnAt + 1000 / fps - performance.now();
     if (wait > 0) { // the frame is drawn later (the last one asked for, then)
       later ??= setTimeout(() => { later = null; view.requestRender(); }, wait);
