@@ -147,7 +147,8 @@ function phases(outs, w) {
       }
     }
     for (const c of o.calls) {
-      if (["evaluate_genomes", "evolution_tell"].includes(c.fn) || c.t0 < 0) continue; // sent before the click
+      // sent before the click (t0 < 0), or before the run's clock was reset (its t0 is on the old clock: t1 < t0)
+      if (["evaluate_genomes", "evolution_tell"].includes(c.fn) || c.t0 < 0 || c.t1 < c.t0) continue;
       const k = `${c.fn} on worker ${c.w + 1}`;
       other[k] = (other[k] ?? 0) + (c.t1 - c.t0) / outs.length;
     }
