@@ -87,6 +87,13 @@ const SOFTWARE_FPS = 20;
 // rasteriser to finish it: ~9 s of a 20 s run's main thread at 8 frames a second).
 const SPARING_SOFTWARE_FPS = 3;
 
+/** The most frames a second a scene draws now. */
+function maxFps(): number {
+  const soft = softwareWebGL();
+  if (sparing) return soft ? SPARING_SOFTWARE_FPS : SPARING_FPS;
+  return soft ? SOFTWARE_FPS : Infinity;
+}
+
 /** While `on` (an evolution runs), scenes draw at most SPARING_FPS frames a second. */
 export function spareTheWorkers(on: boolean): void {
   sparing = on;
@@ -122,9 +129,9 @@ function skipWhenOffscreen(view: FishView, el: HTMLElement): void {
   // a direct render() (tests, the bench) draws at once.
   const request = view.requestRender.bind(view);
   view.requestRender = () => {
-    const soft = softwareWebGL();
-    const fps = sparing ? (soft ? SPARING_SOFTWARE_FPS : SPARING_FPS) : soft ? SOFTWARE_FPS : Infinity;
-    const wait = drawnAt + 1000 / fps - performance.now();
+    // Before its first draw a scene asks WebGL nothing (softwareWebGL() would create a
+    // probe context while the page loads): no cap applies yet anyway.
+    const wait = drawnAt === -Infinity ? 0 : drawnAt + 1000 / maxFps() - performance.now();
     if (wait > 0) { // the frame is drawn later (the last one asked for, then)
       later ??= setTimeout(() => { later = null; view.requestRender(); }, wait);
       return;
