@@ -1,6 +1,9 @@
 // The host page: start the Python worker and show its load stages, read the URL state,
 // and build the notebook from the registered cells. Wiring only.
 import "./style.css";
+import { languageMenu, translateStatic } from "./i18n/menu";
+import { elem, fillRich } from "./i18n/rich";
+import { t } from "./i18n";
 import type { FishApp } from "./app";
 import { client } from "./early";
 import { GenomeService } from "./genome/service";
@@ -25,6 +28,13 @@ const $ = (sel: string): HTMLElement => {
   return el;
 };
 
+// The page's static text (web/index.html) in the page's language, before anything else shows.
+translateStatic();
+fillRich($("#intro"), t("page.intro"), {
+  title: elem("i", t("page.paperTitle")), paper: elem("span", t("page.paper"), "source source-paper"),
+  choice: elem("span", t("page.choice"), "source source-choice"),
+});
+
 const header = $("header");
 const errorBox = $("#error");
 // The worker started before this chunk loaded (./start.ts): show the stages so far.
@@ -42,6 +52,10 @@ const showLarge = (): void => large.setAttribute("aria-pressed", String(url.get(
 large.addEventListener("click", () => { url.set("large", !url.get("large")); });
 url.onChange(showLarge);
 showLarge();
+languageMenu($("#teacher"), {
+  busy: () => running(),
+  choose: (tag) => { url.set("lang", tag); location.reload(); },
+});
 
 const description = client.ready.then(() => client.call("describe", {}));
 void description.then(() => performance.mark("described"), () => {});

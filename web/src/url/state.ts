@@ -9,6 +9,8 @@
 import { allowedText, parseNumber, type RangeSpec } from "../fields/check";
 import { FieldError, fieldText, shown } from "../fields/error";
 import type { Description, Json } from "../protocol";
+import { supported } from "../i18n";
+import { LANGUAGES, PSEUDO } from "../i18n/languages";
 
 /** What a field's parser may consult (e.g. the notebook's cell ids). */
 export interface StateContext {
@@ -93,6 +95,23 @@ export function cellList(doc: string): Field<string[]> {
     },
     format: (v) => v.join(","),
     equal: (a, b) => a.length === b.length && a.every((x, i) => x === b[i]),
+  };
+}
+
+/** The page's language: a tag of web/src/i18n/languages.ts (or the pseudo-locale en-XA);
+ *  "" (none) lets the page choose (web/src/i18n/index.ts, detectLanguage). */
+export function language(doc: string): Field<string> {
+  const tags = [...LANGUAGES.map((l) => l.tag), PSEUDO];
+  const allowed = tags.map((v) => `"${v}"`).join(", ");
+  return {
+    default: "", doc,
+    allowed: () => allowed,
+    parse(raw, _ctx, field = "value") {
+      const tag = supported(raw);
+      if (tag === null) throw refused(raw, field, allowed);
+      return tag;
+    },
+    format: (v) => v,
   };
 }
 
@@ -181,6 +200,7 @@ export const SCHEMA = {
   prose: bool(true, "show the cells' prose and equations"),
   controls: bool(true, "show the cells' controls"),
   large: bool(false, "large type for a projector"),
+  lang: language("the page's language (the header's menu; without it: the reader's last choice, then the browser's)"),
   // lesson links (issue 13, item 6)
   lock: lockList("controls a lesson link locks (shown disabled, with the reason); “Reset to the lesson” puts the link's state back"),
   // share-link fields (issue 5, item 7) go below
