@@ -14,7 +14,9 @@ export function pseudoString(s: string): string {
   const body = s.split(KEEP).map((part, i) => (i % 2 === 1 ? part : part.replace(/[A-Za-z]/g, (c) => ACCENTS[c] ?? c))).join("");
   const letters = s.replace(new RegExp(KEEP.source, "g"), "").length;
   if (letters === 0) return s;
-  const pad = "~".repeat(Math.max(2, Math.round(letters * 0.4)));
+  // the padding in short words, so a long sentence still wraps where English would
+  const n = Math.max(2, Math.round(letters * 0.4));
+  const pad = Array.from({ length: Math.ceil(n / 4) }, (_, i) => "~".repeat(Math.min(4, n - 4 * i))).join(" ");
   return `[${body} ${pad}]`;
 }
 
