@@ -13,6 +13,8 @@ import type { FishView } from "../../render/view";
 import { NetworkDiagram } from "./diagram";
 import { VisionLines } from "./vision";
 import { randomGenome, weightsOf } from "./weights";
+import { t } from "../../i18n";
+import { fillRich } from "../../i18n/rich";
 
 const QUICK = { population: 12, iterations: 6 };
 
@@ -27,7 +29,7 @@ export interface BrainApi {
 }
 
 export const brainCell: Cell<BrainApi> = {
-  id: "brain", title: "Brain", covers: "eqs. 6–7",
+  id: "brain", title: t("brain.title"), covers: t("brain.covers"),
   async mount(parts, ctx) {
     prose(parts.prose);
     const { netBox, key, view, readout } = layout(parts.widget);
@@ -60,11 +62,11 @@ export const brainCell: Cell<BrainApi> = {
     const useGenome = (g: SharedGenome): void => {
       current = g;
       diagram.setWeights(weightsOf(genes, g.genome, net.inputs.length, net.hidden, net.outputs.length));
-      ui.source.textContent = `Showing: ${g.label}${g.fitness !== null ? ` (fitness ${fmt(g.fitness)})` : ""}.`;
+      ui.source.textContent = g.fitness !== null ? t("brain.showingFitness", { label: g.label, fitness: fmt(g.fitness) }) : t("brain.showing", { label: g.label });
     };
     const useRandom = (): void => useGenome({
       genome: randomGenome(genes, seed), groups: ["network"], fitness: null,
-      label: `random weights (seed ${seed}), drawn from pysim's start ranges: this brain has not learnt anything yet`,
+      label: t("brain.randomLabel", { seed }),
     });
     view.onFrame((f) => { if (last) showActivations(last, f, d, diagram, vision, readout, eye.default); });
 
@@ -74,13 +76,13 @@ export const brainCell: Cell<BrainApi> = {
       try {
         // under the genome's own engine parameters (a link's changed k, water or solver)
         const goal = Number(ui.goal.value);
-        const t = await ctx.genomes.trajectory(current, [goal]);
-        last = t;
-        view.setTrajectory(t);
+        const tr = await ctx.genomes.trajectory(current, [goal]);
+        last = tr;
+        view.setTrajectory(tr);
         view.player.play();
-        const f = t.fitness[0] ?? NaN;
-        parts.status.textContent = `fitness towards goal ${goal + 1}: ${Number.isNaN(f) ? "— (diverged)" : fmt(f)} (eq. 10, summed over ${t.frames - 1} steps)`;
-        return t;
+        const f = tr.fitness[0] ?? NaN;
+        parts.status.textContent = t("brain.fitness", { goal: goal + 1, value: Number.isNaN(f) ? t("brain.diverged") : fmt(f), count: tr.frames - 1 });
+        return tr;
       } catch (e) {
         ctx.report(e);
         throw e;
@@ -99,10 +101,10 @@ export const brainCell: Cell<BrainApi> = {
 
 function prose(el: HTMLElement): void {
   el.append(
-    para("A small feed-forward network sets the three values $z_j$. Each hidden and output neuron adds up its weighted inputs, subtracts a threshold and squashes the sum into $(-1, 1)$:"),
+    para(t("brain.prose.network")),
     equation("z_j = \\varsigma\\Big(\\sum_i w_{ij}\\, y_i - \\theta_j\\Big)", "6"),
     equation("\\varsigma(x) = \\frac{1 - e^{-a x}}{1 + e^{-a x}} = \\tanh\\frac{a x}{2}", "7"),
-    para("Every neuron has its own gain $a$. The ten inputs are what the fish senses: the goal as seen by two vision vectors on its head, each angle $\\theta_1, \\theta_2$ fed as $\\cos\\theta$ and $\\sin\\theta$, and how stretched each of its six springs is. Weights, thresholds and gains together are the genome that evolution tunes."),
+    para(t("brain.prose.inputs")),
   );
 }
 
@@ -120,7 +122,13 @@ function layout(widget: HTMLElement): { netBox: HTMLElement; key: HTMLElement; v
   sceneEl.append(readout);
   const key = document.createElement("p");
   key.className = "network-key";
-  key.innerHTML = `<span style="color:rgb(255,140,66)">■</span> positive &nbsp; <span style="color:rgb(76,201,240)">■</span> negative weight (thicker: larger) · neurons coloured by activation`;
+  const swatch = (colour: string) => (): HTMLElement => {
+    const sw = document.createElement("span");
+    sw.style.color = colour;
+    sw.textContent = "■";
+    return sw;
+  };
+  fillRich(key, t("brain.key", { pos: "{{pos}}", neg: "{{neg}}" }), { pos: swatch("rgb(255,140,66)"), neg: swatch("rgb(76,201,240)") });
   netBox.append(key);
   return { netBox, key, view, readout };
 }
@@ -139,38 +147,38 @@ function brainControls(d: Description, eye: ParamSpec, genes: number,
   const source = document.createElement("p");
   source.className = "genome-source";
   const goal = document.createElement("select");
-  goal.setAttribute("aria-label", "goal");
-  d.model.goals.forEach(([x, y], i) => goal.add(new Option(`goal ${i + 1} at (${fmt(x)}, ${fmt(y)}) m`, String(i))));
-  const pick = fieldset("the genome");
+  goal.setAttribute("aria-label", t("brain.goal"));
+  d.model.goals.forEach(([x, y], i) => goal.add(new Option(t("brain.goalOption", { n: i + 1, x: fmt(x), y: fmt(y) }), String(i))));
+  const pick = fieldset(t("brain.genome"));
   const buttons = document.createElement("div");
   buttons.className = "button-row";
-  const randomButton = button("new random brain", on.random);
-  const evolveButton = button(`evolve a quick brain (${QUICK.iterations} iterations of ${QUICK.population})`, on.evolve);
-  const replayButton = button("replay", on.replay);
+  const randomButton = button(t("brain.random"), on.random);
+  const evolveButton = button(t("brain.evolve", { count: QUICK.iterations, population: QUICK.population }), on.evolve);
+  const replayButton = button(t("brain.replay"), on.replay);
   buttons.append(randomButton, evolveButton);
   const goalRow = document.createElement("div");
   goalRow.className = "button-row";
   goalRow.append(goal, replayButton);
   const eyeNote = document.createElement("p");
   eyeNote.className = "small";
-  eyeNote.append(`vision vectors at ±${fmt(eye.default)}° from the head's axis `, valueBadge(eye.source),
-    ` · genome ${genes} numbers `, valueBadge("paper"));
+  fillRich(eyeNote, t("brain.eyeNote", { deg: fmt(eye.default), count: genes, eye: "{{eye}}", paper: "{{paper}}" }),
+    { eye: () => valueBadge(eye.source), paper: () => valueBadge("paper") });
   pick.append(source, buttons, goalRow, eyeNote);
   goal.addEventListener("change", on.replay);
   return { el: pick, source, goal, evolveButton, replayButton };
 }
 
 /** Frame f: the network's activations, θ1 and θ2 drawn on the fish and read out. */
-function showActivations(t: Trajectory, f: number, d: Description, diagram: NetworkDiagram, vision: VisionLines,
+function showActivations(tr: Trajectory, f: number, d: Description, diagram: NetworkDiagram, vision: VisionLines,
   readout: HTMLElement, eyeDeg: number): void {
   const hidden = d.network.hidden;
-  const { theta1, theta2 } = vision.show(t, f, (eyeDeg * Math.PI) / 180);
-  const o = t.obs.subarray(f * t.fish * 10, f * t.fish * 10 + 10);
-  const h = t.hidden.length ? t.hidden.subarray(f * t.fish * hidden, f * t.fish * hidden + hidden) : [];
-  const z = t.output.length ? t.output.subarray(f * t.fish * 3, f * t.fish * 3 + 3) : [];
+  const { theta1, theta2 } = vision.show(tr, f, (eyeDeg * Math.PI) / 180);
+  const o = tr.obs.subarray(f * tr.fish * 10, f * tr.fish * 10 + 10);
+  const h = tr.hidden.length ? tr.hidden.subarray(f * tr.fish * hidden, f * tr.fish * hidden + hidden) : [];
+  const z = tr.output.length ? tr.output.subarray(f * tr.fish * 3, f * tr.fish * 3 + 3) : [];
   diagram.setActivations([o, h, z]);
   const deg = (r: number): string => `${((r * 180) / Math.PI).toFixed(0)}°`;
-  readout.innerHTML = `<span style="color:#4dd">θ₁ = ${deg(theta1)}</span> &nbsp; <span style="color:#f6c">θ₂ = ${deg(theta2)}</span> &nbsp; t = ${(f * t.dt).toFixed(2)} s`;
+  readout.innerHTML = `<span style="color:#4dd">θ₁ = ${deg(theta1)}</span> &nbsp; <span style="color:#f6c">θ₂ = ${deg(theta2)}</span> &nbsp; t = ${(f * tr.dt).toFixed(2)} s`;
 }
 
 /** A quick evolution (QUICK) of the network alone; its best, labelled. */
@@ -182,9 +190,9 @@ async function quickEvolve(seed: number, { status }: CellParts, ctx: CellContext
   );
   for (let i = 0; i < QUICK.iterations; i++) {
     const r = await ctx.client.call("evolution_step", { runId });
-    status.textContent = `evolving: iteration ${r.iteration} of ${QUICK.iterations}, best fitness ${fmt(r.best)}`;
+    status.textContent = t("brain.evolving", { iteration: r.iteration, total: QUICK.iterations, best: fmt(r.best) });
   }
   const best = await ctx.client.call("evolution_best", { runId });
   await ctx.client.call("evolution_stop", { runId });
-  return { ...best, label: `the best of a quick evolution (${QUICK.iterations} iterations, population ${QUICK.population}, seed ${seed})` };
+  return { ...best, label: t("brain.quickLabel", { count: QUICK.iterations, population: QUICK.population, seed }) };
 }

@@ -1,14 +1,15 @@
 // The 10-8-3 network as an SVG: edges coloured by the weight's sign and drawn thicker
 // and stronger the larger it is; neurons filled by their activation in (−1, 1).
 import type { Weights } from "./weights";
+import { t } from "../../i18n";
 
 const NS = "http://www.w3.org/2000/svg";
 const POS = [255, 140, 66], NEG = [76, 201, 240], MID = [20, 50, 75];
 
 export function colourOf(v: number): string {
-  const t = Math.max(-1, Math.min(1, v));
-  const [a, b] = t >= 0 ? [MID, POS] : [MID, NEG];
-  const u = Math.abs(t);
+  const c = Math.max(-1, Math.min(1, v));
+  const [a, b] = c >= 0 ? [MID, POS] : [MID, NEG];
+  const u = Math.abs(c);
   return `rgb(${a.map((x, i) => Math.round(x + ((b[i] ?? NaN) - x) * u)).join(",")})`;
 }
 
@@ -25,7 +26,7 @@ export class NetworkDiagram {
     this.svg.setAttribute("viewBox", "0 0 400 250");
     this.svg.setAttribute("class", "network");
     this.svg.setAttribute("role", "img");
-    this.svg.setAttribute("aria-label", `a ${inputs.length}-${hidden}-${outputs.length} neural network`);
+    this.svg.setAttribute("aria-label", t("brain.diagram.label", { shape: `${inputs.length}-${hidden}-${outputs.length}` }));
     this.svg.append(this.edges);
     this.counts.forEach((n, layer) => {
       for (let i = 0; i < n; i++) {
@@ -42,11 +43,11 @@ export class NetworkDiagram {
       }
     });
     const [inX, hiddenX, outX] = this.cols;
-    inputs.forEach((name, i) => this.text(inX - 12, this.y(0, i) + 4, name, "end"));
+    inputs.forEach((name, i) => this.text(inX - 12, this.y(0, i) + 4, inputName(name), "end"));
     outputs.forEach((name, i) => this.text(outX + 14, this.y(2, i) + 4, name, "start"));
-    this.text(inX, 12, "inputs", "middle", true);
-    this.text(hiddenX, 12, "hidden", "middle", true);
-    this.text(outX, 12, "outputs", "middle", true);
+    this.text(inX, 12, t("brain.diagram.inputs"), "middle", true);
+    this.text(hiddenX, 12, t("brain.diagram.hidden"), "middle", true);
+    this.text(outX, 12, t("brain.diagram.outputs"), "middle", true);
     container.append(this.svg);
   }
 
@@ -86,13 +87,20 @@ export class NetworkDiagram {
   }
 
   private text(x: number, y: number, s: string, anchor: string, bold = false): void {
-    const t = document.createElementNS(NS, "text");
-    t.setAttribute("x", String(x)); t.setAttribute("y", String(y));
-    t.setAttribute("text-anchor", anchor);
-    t.setAttribute("fill", "#e8f1f8");
-    t.setAttribute("font-size", bold ? "12" : "11");
-    if (bold) t.setAttribute("font-weight", "600");
-    t.textContent = s;
-    this.svg.append(t);
+    const el = document.createElementNS(NS, "text");
+    el.setAttribute("x", String(x)); el.setAttribute("y", String(y));
+    el.setAttribute("text-anchor", anchor);
+    el.setAttribute("fill", "#e8f1f8");
+    el.setAttribute("font-size", bold ? "12" : "11");
+    if (bold) el.setAttribute("font-weight", "600");
+    el.textContent = s;
+    this.svg.append(el);
   }
+}
+
+/** An input's name from pysim (describe().network.inputs) in the page's language: "spring 3"
+ *  is words, "cos θ1" is maths and stays. */
+function inputName(name: string): string {
+  const spring = /^spring (\d+)$/.exec(name);
+  return spring ? t("brain.diagram.spring", { n: Number(spring[1]) }) : name;
 }

@@ -13,6 +13,8 @@ import type { ParamTable } from "../../notebook/params";
 import { planeToThree } from "../../render/coords";
 import { OKABE_ITO } from "../../plot/palette";
 import { must } from "../../must";
+import { t } from "../../i18n";
+import { fillRich } from "../../i18n/rich";
 
 const JOINT_COLOURS = [OKABE_ITO.yellow, OKABE_ITO.skyBlue, OKABE_ITO.vermillion, OKABE_ITO.reddishPurple, OKABE_ITO.bluishGreen];
 
@@ -27,7 +29,7 @@ export interface FishApi {
 }
 
 export const fishCell: Cell<FishApi> = {
-  id: "fish", title: "The fish", covers: "Table 1",
+  id: "fish", title: t("fish.title"), covers: t("fish.covers"),
   async mount(parts, ctx) {
     prose(parts.prose);
     const { widget, controls } = parts;
@@ -66,10 +68,10 @@ export const fishCell: Cell<FishApi> = {
 
 function prose(el: HTMLElement): void {
   el.append(
-    para("The fish is a chain of six rigid bodies, head (1) to tail (6). Neighbours meet at a hinge that turns only sideways (yaw), and each hinge stops at ±60°. Every body has the density of water, so gravity and buoyancy cancel and the fish hovers."),
-    para("The paper gives each body's length and its height and width at the front and back. We taper the section linearly between them (a rectangle of $h(s)\\times w(s)$), which fixes volume and mass:"),
+    para(t("fish.prose.chain")),
+    para(t("fish.prose.taper")),
     equation("V = L\\left[\\tfrac{h_0 w_0 + h_1 w_1}{3} + \\tfrac{h_0 w_1 + h_1 w_0}{6}\\right], \\qquad m = \\rho V"),
-    para("Point at a body to see its numbers."),
+    para(t("fish.prose.hover")),
   );
 }
 
@@ -80,7 +82,8 @@ function bodyTable(table: HTMLTableElement, d: Description, params: ParamTable):
   const m = prettyUnit(raw.units["mass"] ?? "kg"), len = raw.units["length"] ?? "m";
   const density = params.get("fish_density");
   const head = table.createTHead().insertRow();
-  for (const h of ["body", `length (${len})`, `height (${len})`, `width (${len})`, `mass (${m})`]) {
+  for (const h of [t("fish.table.body"), t("fish.table.length", { unit: len }), t("fish.table.height", { unit: len }),
+    t("fish.table.width", { unit: len }), t("fish.table.mass", { unit: m })]) {
     const th = document.createElement("th");
     th.textContent = h;
     head.append(th);
@@ -89,21 +92,23 @@ function bodyTable(table: HTMLTableElement, d: Description, params: ParamTable):
   const rows = bodies.map((b, i) => {
     const r = body.insertRow();
     r.dataset["body"] = String(i);
-    for (const t of [`${i + 1} ${i === 0 ? "head" : i === bodies.length - 1 ? "tail" : ""}`, fmt(b.length),
+    const part = i === 0 ? t("fish.table.head") : i === bodies.length - 1 ? t("fish.table.tail") : "";
+    for (const text of [t("fish.table.row", { n: i + 1, part }), fmt(b.length),
       `${fmt(b.heightFront)}→${fmt(b.heightBack)}`, `${fmt(b.widthFront)}→${fmt(b.widthBack)}`, fmt(b.mass)]) {
-      r.insertCell().textContent = t;
+      r.insertCell().textContent = text;
     }
     return r;
   });
   const foot = table.createTFoot().insertRow();
-  foot.insertCell().textContent = "all";
+  foot.insertCell().textContent = t("fish.table.all");
   foot.insertCell().textContent = fmt(bodies.reduce((s, b) => s + b.length, 0));
   foot.insertCell();
   foot.insertCell();
   foot.insertCell().textContent = fmt(raw.totalMass);
   const cap = table.createCaption();
-  cap.append("sizes ", valueBadge("paper"), " · masses from our taper ", valueBadge("choice"),
-    ` · density ${fmt(density.default)} ${prettyUnit(density.unit)} `, valueBadge(density.source));
+  // the badges are elements: placeholders that t() passes through for fillRich to fill
+  fillRich(cap, t("fish.table.caption", { density: fmt(density.default), unit: prettyUnit(density.unit), paper: "{{paper}}", choice: "{{choice}}", source: "{{source}}" }),
+    { paper: () => valueBadge("paper"), choice: () => valueBadge("choice"), source: () => valueBadge(density.source) });
   return rows;
 }
 
@@ -122,16 +127,16 @@ function hoverTip(view: FishView, el: HTMLElement, tip: HTMLElement, rows: HTMLT
     tip.hidden = i === null;
     if (i === null) return;
     const b = must(bodies[i], `body ${i + 1}`);
-    tip.innerHTML = "";
+    const name = document.createElement("b");
+    name.textContent = i === 0 ? t("fish.tip.bodyHead", { n: i + 1 }) : i === bodies.length - 1 ? t("fish.tip.bodyTail", { n: i + 1 }) : t("fish.tip.body", { n: i + 1 });
     const lines = [
-      `<b>body ${i + 1}${i === 0 ? " (head)" : i === bodies.length - 1 ? " (tail)" : ""}</b>`,
-      `length ${fmt(b.length)} ${len}`,
-      `height ${fmt(b.heightFront)} → ${fmt(b.heightBack)} ${len}`,
-      `width ${fmt(b.widthFront)} → ${fmt(b.widthBack)} ${len}`,
-      `volume ${fmt(b.volume)} ${prettyUnit(raw.units["length"] === "m" ? "m^3" : "")}`,
-      `mass ${fmt(b.mass)} ${m}`,
+      t("fish.tip.length", { value: fmt(b.length), unit: len }),
+      t("fish.tip.height", { front: fmt(b.heightFront), back: fmt(b.heightBack), unit: len }),
+      t("fish.tip.width", { front: fmt(b.widthFront), back: fmt(b.widthBack), unit: len }),
+      t("fish.tip.volume", { value: fmt(b.volume), unit: prettyUnit(raw.units["length"] === "m" ? "m^3" : "") }),
+      t("fish.tip.mass", { value: fmt(b.mass), unit: m }),
     ];
-    tip.innerHTML = lines.join("<br>");
+    tip.replaceChildren(name, ...lines.flatMap((l) => [document.createElement("br"), l]));
     const r = el.getBoundingClientRect();
     tip.style.left = `${Math.min(r.width - 190, x - r.left + 14)}px`;
     tip.style.top = `${Math.max(0, y - r.top - 20)}px`;
@@ -146,38 +151,38 @@ function bender(view: FishView, plotBox: HTMLElement, bendRow: HTMLElement, d: D
   { status }: CellParts, ctx: CellContext): { plot: Plot; bend: FishApi["bend"] } {
   const limit = params.get("joint_limit_deg");
   const plot = ctx.plots.create(plotBox, {
-    title: `joint angles while bending hard (limit ±${fmt(limit.default)}°, ${limit.source === "paper" ? "paper" : "our choice"})`,
-    x: { label: "time", unit: "s", min: 0 },
-    y: { label: "joint angle", unit: "°", min: -75, max: 75 },
-    series: [...JOINT_COLOURS.map((c, j) => ({ name: `joint ${j + 1}`, colour: c })),
-      { name: "limit", colour: OKABE_ITO.white, width: 1, dash: "long" as const }, { name: "", colour: OKABE_ITO.white, width: 1, dash: "long" as const }],
+    title: t("fish.plot.title", { limit: fmt(limit.default), source: limit.source === "paper" ? t("page.paper") : t("page.choice") }),
+    x: { label: t("fish.plot.time"), unit: "s", min: 0 },
+    y: { label: t("fish.plot.angle"), unit: "°", min: -75, max: 75 },
+    series: [...JOINT_COLOURS.map((c, j) => ({ name: t("fish.plot.joint", { n: j + 1 }), colour: c })),
+      { name: t("fish.plot.limit"), colour: OKABE_ITO.white, width: 1, dash: "long" as const }, { name: "", colour: OKABE_ITO.white, width: 1, dash: "long" as const }],
     height: "7.5rem",
   });
   let last: Trajectory | null = null;
   const bend = async (z: [number, number, number], label: string): Promise<Trajectory> => {
     status.classList.remove("is-error");
-    status.textContent = `bending: z = (${z.join(", ")}) on the three spring pairs…`;
-    const t = await ctx.client.call("simulate", { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 });
-    last = t;
-    view.setTrajectory(t);
+    status.textContent = t("fish.bending", { z: z.join(", ") });
+    const tr = await ctx.client.call("simulate", { source: { kind: "drive", drive: { kind: "constant", z } }, steps: 120 });
+    last = tr;
+    view.setTrajectory(tr);
     view.player.play();
-    const J = t.bodies - 1;
-    const time = Array.from({ length: t.frames }, (_, k) => k * t.dt);
+    const J = tr.bodies - 1;
+    const time = Array.from({ length: tr.frames }, (_, k) => k * tr.dt);
     let worst = 0;
     for (let j = 0; j < J; j++) {
-      const ys = time.map((_, k) => ((t.jointAngle[k * J + j] ?? NaN) * 180) / Math.PI);
+      const ys = time.map((_, k) => ((tr.jointAngle[k * J + j] ?? NaN) * 180) / Math.PI);
       for (const y of ys) worst = Math.max(worst, Math.abs(y));
       plot.setData(j, time, ys);
     }
     const tEnd = time[time.length - 1] ?? NaN;
     plot.setData(J, [0, tEnd], [limit.default, limit.default]);
     plot.setData(J + 1, [0, tEnd], [-limit.default, -limit.default]);
-    status.textContent = `${label}: the largest joint angle is ${worst.toFixed(1)}°; the hinges stop at ±${fmt(limit.default)}°.`;
-    return t;
+    status.textContent = t("fish.bent", { label, worst: worst.toFixed(1), limit: fmt(limit.default) });
+    return tr;
   };
   const wrap = (z: [number, number, number], label: string) => () => { bend(z, label).catch((e: unknown) => ctx.report(e)); };
-  bendRow.append(button("curl (z = 1, 1, 1)", wrap([1, 1, 1], "curl")), button("S-bend (z = 1, −1, 1)", wrap([1, -1, 1], "S-bend")),
-    button("straighten", () => { view.setModel(d.model); status.textContent = ""; }));
+  bendRow.append(button(t("fish.curl"), wrap([1, 1, 1], t("fish.curlName"))), button(t("fish.sBend"), wrap([1, -1, 1], t("fish.sBendName"))),
+    button(t("fish.straighten"), () => { view.setModel(d.model); status.textContent = ""; }));
   view.onFrame((f) => { if (last) plot.setCursor(f * last.dt); });
   return { plot, bend };
 }

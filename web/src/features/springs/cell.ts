@@ -13,6 +13,7 @@ import { column, driveSpec, headDistance, times } from "../../notebook/sim";
 import type { Description, DriveSpec, Trajectory } from "../../protocol";
 import { OKABE_ITO } from "../../plot/palette";
 import { cycle, must } from "../../must";
+import { t } from "../../i18n";
 
 // One colour per spring pair (colour-blind safe); the right spring of a pair is dashed.
 const PAIR_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow] as const;
@@ -41,7 +42,7 @@ export interface SpringsApi {
 }
 
 export const springsCell: Cell<SpringsApi> = {
-  id: "springs", title: "Springs as muscles", covers: "eqs. 1–3",
+  id: "springs", title: t("springs.title"), covers: t("springs.covers"),
   async mount(parts, ctx) {
     prose(parts.prose);
     const { view } = cellScene(parts.widget);
@@ -58,12 +59,12 @@ export const springsCell: Cell<SpringsApi> = {
     view.follow = true;
     const raw = d.model.raw;
     const pairs = raw.springs.frontBody.map((f, j) => `${f + 1}–${must(raw.springs.backBody[j], `the back body of spring ${j + 1}`) + 1}`);
-    const names = ["left", "right"].flatMap((side) => pairs.map((_p, j) => `${side} ${j + 1}`));
+    const names = [t("springs.plot.left"), t("springs.plot.right")].flatMap((side) => pairs.map((_p, j) => t("springs.plot.series", { side, n: j + 1 })));
     const plot = (title: string, y: { label: string; unit: string }): Plot => ctx.plots.create(plotRow, {
-      title, x: { label: "time", unit: "s", min: 0 }, y, series: springSeries(names), height: "7rem",
+      title, x: { label: t("springs.plot.time"), unit: "s", min: 0 }, y, series: springSeries(names), height: "7rem",
     });
-    const lengths = plot("spring lengths", { label: "length", unit: "m" });
-    const forces = plot("spring forces (> 0 pulls)", { label: "force", unit: "N" });
+    const lengths = plot(t("springs.plot.lengths"), { label: t("springs.plot.length"), unit: "m" });
+    const forces = plot(t("springs.plot.forces"), { label: t("springs.plot.force"), unit: "N" });
     const mode = { kind: "wave" as "wave" | "hand" };
     let timer: ReturnType<typeof setTimeout> | null = null;
     const later = (): void => { if (timer) clearTimeout(timer); timer = setTimeout(() => { run().catch(() => {}); }, 150); };
@@ -77,12 +78,12 @@ export const springsCell: Cell<SpringsApi> = {
       lengths.setCursor(f * last.dt);
       forces.setCursor(f * last.dt);
     });
-    const show = (t: Trajectory): void => {
-      last = t;
-      view.setTrajectory(t);
+    const show = (tr: Trajectory): void => {
+      last = tr;
+      view.setTrajectory(tr);
       view.player.speed = Number(ui.speed.value);
       view.player.play();
-      showSwim(t, lengths, forces, out);
+      showSwim(tr, lengths, forces, out);
     };
     const run = (): Promise<Trajectory> => simulate(ui, mode.kind, parts, ctx, show);
     const swim = (): Promise<Trajectory> => {
@@ -96,52 +97,52 @@ export const springsCell: Cell<SpringsApi> = {
 
 function prose(el: HTMLElement): void {
   el.append(
-    para("Real animals bend their joints through muscles. Here a muscle is a spring with a damper, pulling on the two bodies it joins with"),
+    para(t("springs.prose.muscle")),
     equation("F = -k\\,x - b\\,\\dot x", "1"),
-    para("where $x$ is how far the spring is stretched past its natural length. The brain never pushes a joint: it sets one value $z \\in (-1, 1)$ per left–right pair, which lengthens one spring and shortens the other,"),
+    para(t("springs.prose.pair")),
     equation("l_1 = l_0\\,(1 + \\sigma z), \\qquad l_2 = l_0\\,(1 - \\sigma z)", "2, 3"),
-    para("Each spring spans three joints, so one pair bends three joints at once. A wave of $z$ running from head to tail makes the fish swim."),
+    para(t("springs.prose.wave")),
   );
 }
 
 /** The three fieldsets (wave, by hand, the springs); `changed` re-runs soon, `swim` at once. */
 function springControls(d: Description, params: ParamTable, pairs: string[], mode: { kind: "wave" | "hand" },
   changed: () => void, swim: () => void): { controls: SpringControls; fieldsets: HTMLElement[]; swimButton: HTMLButtonElement; speed: HTMLSelectElement; row: HTMLElement } {
-  const hand = fieldset("by hand: z per spring pair");
+  const hand = fieldset(t("springs.hand"));
   const zSpec = driveSpec(d.drives, "z");
   const zs: NumberControl[] = pairs.map((p, j) => numberControl({ ...zSpec, name: `z${j + 1}` }, {
-    symbol: `z${sub(j + 1)}`, label: `pair ${j + 1} (bodies ${p})`, step: 0.05,
+    symbol: `z${sub(j + 1)}`, label: t("springs.pair", { n: j + 1, bodies: p }), step: 0.05,
     onChange: () => { mode.kind = "hand"; changed(); },
   }));
   hand.append(...zs.map((c) => c.el));
 
-  const wave = fieldset("travelling wave: z_j = A sin(2π f t − j φ)");
+  const wave = fieldset(t("springs.wave", { formula: "z_j = A sin(2π f t − j φ)" }));
   const wv = (name: string, symbol: string, label: string): NumberControl => numberControl(driveSpec(d.drives, name), {
     symbol, label, onChange: () => { mode.kind = "wave"; changed(); },
   });
-  const amplitude = wv("amplitude", "A", "amplitude");
-  const frequency = wv("frequency", "f", "frequency");
-  const phaseLag = wv("phaseLag", "φ", "phase lag per pair");
-  const swimButton = button("swim", () => { mode.kind = "wave"; swim(); });
+  const amplitude = wv("amplitude", "A", t("springs.amplitude"));
+  const frequency = wv("frequency", "f", t("springs.frequency"));
+  const phaseLag = wv("phaseLag", "φ", t("springs.phaseLag"));
+  const swimButton = button(t("springs.swim"), () => { mode.kind = "wave"; swim(); });
   swimButton.id = "swim";
   const speed = document.createElement("select");
-  speed.setAttribute("aria-label", "playback speed");
-  for (const [v, t] of [["0.25", "¼×"], ["0.5", "½×"], ["1", "1×"], ["2", "2×"]] as const) speed.add(new Option(t, v, v === "1", v === "1"));
+  speed.setAttribute("aria-label", t("springs.speed"));
+  for (const [v, text] of [["0.25", "¼×"], ["0.5", "½×"], ["1", "1×"], ["2", "2×"]] as const) speed.add(new Option(text, v, v === "1", v === "1"));
   const row = document.createElement("div");
   row.className = "button-row";
   row.append(swimButton, speed);
   wave.append(amplitude.el, frequency.el, phaseLag.el, row);
 
-  const spring = fieldset("the springs (all six)");
-  const k = numberControl(params.get("k"), { symbol: "k", label: "stiffness", onChange: changed });
-  const b = numberControl(params.get("b"), { symbol: "b", label: "viscosity", sliderRange: [0, 50], onChange: changed });
+  const spring = fieldset(t("springs.springs"));
+  const k = numberControl(params.get("k"), { symbol: "k", label: t("springs.stiffness"), onChange: changed });
+  const b = numberControl(params.get("b"), { symbol: "b", label: t("springs.viscosity"), sliderRange: [0, 50], onChange: changed });
   spring.append(k.el, b.el);
   return { controls: { zs, amplitude, frequency, phaseLag, k, b }, fieldsets: [wave, hand, spring], swimButton, speed, row };
 }
 
 /** Simulate what the controls say (pysim), show it, and say what was swum. */
 async function simulate(ui: ReturnType<typeof springControls>, mode: "wave" | "hand", { status }: CellParts, ctx: CellContext,
-  show: (t: Trajectory) => void): Promise<Trajectory> {
+  show: (tr: Trajectory) => void): Promise<Trajectory> {
   const { zs, amplitude, frequency, phaseLag, k, b } = ui.controls;
   const drive: DriveSpec = mode === "wave"
     ? { kind: "wave", amplitude: amplitude.value, frequency: frequency.value, phaseLag: phaseLag.value }
@@ -149,17 +150,17 @@ async function simulate(ui: ReturnType<typeof springControls>, mode: "wave" | "h
   ui.swimButton.disabled = true;
   status.classList.remove("is-error");
   try {
-    const t = await ctx.client.call(
+    const tr = await ctx.client.call(
       "simulate",
       { source: { kind: "drive", drive }, params: { k: k.value, b: b.value }, ...(mode === "hand" ? { steps: 90 } : {}) },
     );
-    show(t);
-    ctx.events.emit("trajectory", { cell: "springs", trajectory: t });
+    show(tr);
+    ctx.events.emit("trajectory", { cell: "springs", trajectory: tr });
     if (performance.getEntriesByName("first-swim").length === 0) performance.mark("first-swim");
     status.textContent = mode === "wave"
-      ? `travelling wave A = ${fmt(amplitude.value)}, f = ${fmt(frequency.value)} Hz, φ = ${fmt(phaseLag.value)} rad; k = ${fmt(k.value)} N/m, b = ${fmt(b.value)} N·s/m`
-      : `held at z = (${zs.map((c) => fmt(c.value)).join(", ")}): the fish bends and stays bent`;
-    return t;
+      ? t("springs.statusWave", { A: fmt(amplitude.value), f: fmt(frequency.value), phi: fmt(phaseLag.value), k: fmt(k.value), b: fmt(b.value) })
+      : t("springs.statusHand", { z: zs.map((c) => fmt(c.value)).join(", ") });
+    return tr;
   } catch (e) {
     ctx.report(e);
     throw e;
@@ -169,14 +170,14 @@ async function simulate(ui: ReturnType<typeof springControls>, mode: "wave" | "h
 }
 
 /** The spring plots and the distance line for a trajectory. */
-function showSwim(t: Trajectory, lengths: Plot, forces: Plot, out: HTMLOutputElement): void {
-  const time = times(t);
-  for (let s = 0; s < t.springs; s++) {
-    lengths.setData(s, time, column(t.springLength, t, t.springs, s));
-    forces.setData(s, time, column(t.springForce, t, t.springs, s));
+function showSwim(tr: Trajectory, lengths: Plot, forces: Plot, out: HTMLOutputElement): void {
+  const time = times(tr);
+  for (let s = 0; s < tr.springs; s++) {
+    lengths.setData(s, time, column(tr.springLength, tr, tr.springs, s));
+    forces.setData(s, time, column(tr.springForce, tr, tr.springs, s));
   }
-  const secs = ((t.frames - 1) * t.dt).toFixed(1);
-  out.value = `head moved ${headDistance(t).toFixed(2)} m in ${secs} s`;
+  const secs = ((tr.frames - 1) * tr.dt).toFixed(1);
+  out.value = t("springs.moved", { distance: headDistance(tr).toFixed(2), secs });
 }
 
 function sub(n: number): string {

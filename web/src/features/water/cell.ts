@@ -11,6 +11,7 @@ import { fmt } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
 import { column, headDistance, times } from "../../notebook/sim";
 import type { Description, SolverPreset, Trajectory } from "../../protocol";
+import { t } from "../../i18n";
 
 const NOW = 0x4cc9f0, DEFAULTS = 0xbcbcbc;
 
@@ -18,7 +19,7 @@ const NOW = 0x4cc9f0, DEFAULTS = 0xbcbcbc;
  * integrator: 1}; throws naming it if pysim has no such preset. */
 function solverPreset(solvers: SolverPreset[], name: string): SolverPreset {
   const s = solvers.find((x) => x.name === name);
-  if (!s) throw new Error(`describe().solvers: pysim has no solver preset "${name}"`);
+  if (!s) throw new Error(t("water.noPreset", { name }));
   return s;
 }
 
@@ -44,7 +45,7 @@ export interface WaterApi {
 }
 
 export const waterCell: Cell<WaterApi> = {
-  id: "water", title: "Water", covers: "eqs. 4–5",
+  id: "water", title: t("water.title"), covers: t("water.covers"),
   async mount({ prose: proseEl, widget, controls, status }, ctx) {
     prose(proseEl);
     const { view } = cellScene(widget);
@@ -60,11 +61,11 @@ export const waterCell: Cell<WaterApi> = {
     view.controls.target.set(2.5, -0.6, 0);
     view.controls.update();
     const plot = (title: string, y: { label: string; unit: string }): Plot => ctx.plots.create(plotRow, {
-      title, x: { label: "time", unit: "s", min: 0 }, y,
-      series: [{ name: "these settings", colour: NOW }, { name: "defaults", colour: DEFAULTS, width: 1.5 }], height: "6.5rem",
+      title, x: { label: t("water.plot.time"), unit: "s", min: 0 }, y,
+      series: [{ name: t("water.plot.now"), colour: NOW }, { name: t("water.plot.defaults"), colour: DEFAULTS, width: 1.5 }], height: "6.5rem",
     });
-    const distance = plot("distance swum (head, along x)", { label: "distance", unit: "m" });
-    const depth = plot("depth (+ down)", { label: "depth", unit: "m" });
+    const distance = plot(t("water.plot.distanceTitle"), { label: t("water.plot.distance"), unit: "m" });
+    const depth = plot(t("water.plot.depthTitle"), { label: t("water.plot.depth"), unit: "m" });
 
     let timer: ReturnType<typeof setTimeout> | null = null;
     const later = (): void => { if (timer) clearTimeout(timer); timer = setTimeout(() => { run().catch(() => {}); }, 150); };
@@ -74,11 +75,11 @@ export const waterCell: Cell<WaterApi> = {
 
     const simulate = (p: Record<string, number>): Promise<Trajectory> =>
       ctx.client.call("simulate", { source: { kind: "drive", drive: { kind: "wave" } }, params: p });
-    const show = (i: number, t: Trajectory): void => {
-      const time = times(t);
-      const x0 = t.head[0] ?? NaN;
-      distance.setData(i, time, column(t.head, t, 2, 0).map((x) => x - x0));
-      depth.setData(i, time, column(t.depth, t, 1, 0));
+    const show = (i: number, tr: Trajectory): void => {
+      const time = times(tr);
+      const x0 = tr.head[0] ?? NaN;
+      distance.setData(i, time, column(tr.head, tr, 2, 0).map((x) => x - x0));
+      depth.setData(i, time, column(tr.depth, tr, 1, 0));
     };
     let defaults: Trajectory | null = null;
     let last: Trajectory | null = null;
@@ -96,13 +97,13 @@ export const waterCell: Cell<WaterApi> = {
           show(1, defaults);
         }
         const before = defaults;
-        const t = await simulate(settings(c, ui.physx));
-        last = t;
-        show(0, t);
-        view.setTrajectory(t);
+        const tr = await simulate(settings(c, ui.physx));
+        last = tr;
+        show(0, tr);
+        view.setTrajectory(tr);
         view.player.play();
-        status.textContent = swumText(t, before, c);
-        return t;
+        status.textContent = swumText(tr, before, c);
+        return tr;
       } catch (e) {
         ctx.report(e);
         throw e;
@@ -115,40 +116,38 @@ export const waterCell: Cell<WaterApi> = {
 
 function prose(el: HTMLElement): void {
   el.append(
-    para("The paper's physics engine has no fluid, so the water is two forces on every body. Buoyancy pushes up with the weight of the water the body displaces,"),
+    para(t("water.prose.buoyancy")),
     equation("F_B = \\rho\\, V g", "4"),
-    para("and drag resists motion through the water, growing with the square of the speed $v$ relative to it, the area $S$ facing the flow and a drag coefficient $C_D$:"),
+    para(t("water.prose.drag")),
     equation("F_D = \\tfrac12\\,\\rho\\, v^2 S\\, C_D", "5"),
-    para("We split drag into a part along each body and a part side-on, with their own coefficients. Side-on drag is much larger: that difference is what lets a wriggling body push itself forward. With the water off, the springs only shake the fish in place."),
+    para(t("water.prose.split")),
   );
 }
 
 /** The fish, the water and the solver fieldsets and the defaults button; `later` re-runs. */
 function waterControls(d: Description, params: ParamTable, later: () => void): { controls: WaterControls; fieldsets: HTMLElement[]; physx: SolverPreset } {
-  const body = fieldset("the fish");
-  const density = numberControl(params.get("fish_density"), { label: "fish density", sliderRange: [800, 1200], step: 5, onChange: later });
+  const body = fieldset(t("water.fish"));
+  const density = numberControl(params.get("fish_density"), { label: t("water.density"), sliderRange: [800, 1200], step: 5, onChange: later });
   body.append(density.el);
-  const water = fieldset("the water");
-  const on = toggleControl(params.get("water"), { label: "water (drag) on", onChange: later });
-  const rho = numberControl(params.get("rho"), { symbol: "ρ", label: "water density", sliderRange: [800, 1200], step: 5, onChange: later });
-  const cAxial = numberControl(params.get("c_axial"), { symbol: "C", label: "drag along the body", onChange: later });
-  const cLateral = numberControl(params.get("c_lateral"), { symbol: "C", label: "drag side-on", onChange: later });
+  const water = fieldset(t("water.water"));
+  const on = toggleControl(params.get("water"), { label: t("water.waterOn"), onChange: later });
+  const rho = numberControl(params.get("rho"), { symbol: "ρ", label: t("water.rho"), sliderRange: [800, 1200], step: 5, onChange: later });
+  const cAxial = numberControl(params.get("c_axial"), { symbol: "C", label: t("water.cAxial"), onChange: later });
+  const cLateral = numberControl(params.get("c_lateral"), { symbol: "C", label: t("water.cLateral"), onChange: later });
   water.append(on.el, rho.el, cAxial.el, cLateral.el);
   // issue 16: the paper's PhysX-like step, pysim's "physx-like" preset (its parameters
   // and their ranges come from pysim; docs/results-why.md has what it does to evolution)
   const physx = solverPreset(d.solvers, "physx-like");
-  const solver = fieldset("the solver");
+  const solver = fieldset(t("water.solver"));
   const paperSolver = toggleControl(
     { ...params.get("integrator"), name: "solver", default: 0, source: physx.source },
-    { label: "the paper's solver (one step per frame)", onChange: later },
+    { label: t("water.paperSolver"), onChange: later },
   );
   const solverNote = document.createElement("p");
   solverNote.className = "small";
-  solverNote.textContent = "One semi-implicit Euler step per 1/60 s frame instead of four finer leapfrog sub-steps: "
-    + "the springs are integrated more coarsely, so the same wave swims a little less far here, and above about "
-    + "k = 8 000 N/m the fast tail outruns the step and the fish can blow up, which stops evolution from stiffening the springs.";
+  solverNote.textContent = t("water.solverNote");
   solver.append(paperSolver.el, solverNote);
-  const reset = button("defaults", () => {
+  const reset = button(t("water.defaults"), () => {
     for (const c of [density, rho, cAxial, cLateral]) c.set(c.spec.default);
     on.set(params.get("water").default !== 0);
     paperSolver.set(false);
@@ -166,9 +165,12 @@ function settings(c: WaterControls, physx: SolverPreset): Record<string, number>
 }
 
 /** What the swim did, beside the defaults' swim. */
-function swumText(t: Trajectory, defaults: Trajectory, c: WaterControls): string {
-  const dz = (t.depth[t.frames - 1] ?? NaN) - (t.depth[0] ?? NaN);
-  const secs = ((t.frames - 1) * t.dt).toFixed(1);
-  const vertical = Math.abs(dz) < 0.01 ? "stays at its depth" : dz > 0 ? `sinks ${fmt(dz)} m` : `floats up ${fmt(-dz)} m`;
-  return `In ${secs} s the head swims ${headDistance(t).toFixed(2)} m (defaults: ${headDistance(defaults).toFixed(2)} m) and the fish ${vertical}${c.on.value ? "" : " (water off: no drag)"}${c.paperSolver.value ? " (the paper's solver)" : ""}.`;
+function swumText(tr: Trajectory, defaults: Trajectory, c: WaterControls): string {
+  const dz = (tr.depth[tr.frames - 1] ?? NaN) - (tr.depth[0] ?? NaN);
+  const secs = ((tr.frames - 1) * tr.dt).toFixed(1);
+  const vertical = Math.abs(dz) < 0.01 ? t("water.stays") : dz > 0 ? t("water.sinks", { d: fmt(dz) }) : t("water.floats", { d: fmt(-dz) });
+  return t("water.swum", {
+    secs, distance: headDistance(tr).toFixed(2), defaults: headDistance(defaults).toFixed(2), vertical,
+    waterOff: c.on.value ? "" : t("water.waterOff"), solver: c.paperSolver.value ? t("water.solverOn") : "",
+  });
 }
