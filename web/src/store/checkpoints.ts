@@ -2,6 +2,7 @@
 // run as a pysim-run file (pysim.files, validated again by pysim on resume), saved
 // after every iteration and offered for resume when the page opens again.
 import type { Json } from "../protocol";
+import { t } from "../i18n";
 
 export interface Checkpoint {
   /** Date.now() when saved */
@@ -20,12 +21,12 @@ let opening: Promise<IDBDatabase> | null = null;
 
 function open(): Promise<IDBDatabase> {
   opening ??= new Promise<IDBDatabase>((resolve, reject) => {
-    if (typeof indexedDB === "undefined") throw new Error("IndexedDB is missing");
+    if (typeof indexedDB === "undefined") throw new Error(t("evolution.checkpoints.missing"));
     const req = indexedDB.open(DB, 1);
     req.onupgradeneeded = () => req.result.createObjectStore(STORE);
     req.onsuccess = () => resolve(req.result);
-    req.onerror = () => reject(req.error ?? new Error("IndexedDB: cannot open"));
-    req.onblocked = () => reject(new Error("IndexedDB: blocked by another tab"));
+    req.onerror = () => reject(req.error ?? new Error(t("evolution.checkpoints.cannotOpen")));
+    req.onblocked = () => reject(new Error(t("evolution.checkpoints.blocked")));
   });
   opening.catch(() => { opening = null; });
   return opening;
@@ -36,8 +37,8 @@ function run<T>(mode: IDBTransactionMode, f: (s: IDBObjectStore) => IDBRequest<T
     const tx = db.transaction(STORE, mode);
     const req = f(tx.objectStore(STORE));
     tx.oncomplete = () => resolve(req.result);
-    tx.onerror = () => reject(tx.error ?? new Error("IndexedDB: transaction failed"));
-    tx.onabort = () => reject(tx.error ?? new Error("IndexedDB: transaction aborted (storage full?)"));
+    tx.onerror = () => reject(tx.error ?? new Error(t("evolution.checkpoints.failed")));
+    tx.onabort = () => reject(tx.error ?? new Error(t("evolution.checkpoints.aborted")));
   }));
 }
 
@@ -67,15 +68,15 @@ export async function storageProblem(): Promise<string | null> {
     await open();
     return null;
   } catch (e) {
-    return `this browser gives the page no storage (${errorText(e)}; a private window?)`;
+    return t("evolution.checkpoints.noStorage", { error: errorText(e) });
   }
 }
 
 /** A failed save in plain words: a full disk or quota named as such. */
 export function saveProblem(e: unknown): string {
   const name = typeof e === "object" && e !== null ? (e as { name?: unknown }).name : undefined;
-  if (name === "QuotaExceededError") return "the browser's storage for this site is full (QuotaExceededError)";
-  return `the browser refused to store it (${errorText(e)})`;
+  if (name === "QuotaExceededError") return t("evolution.checkpoints.full");
+  return t("evolution.checkpoints.refused", { error: errorText(e) });
 }
 
 function errorText(e: unknown): string {

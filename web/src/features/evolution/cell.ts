@@ -27,10 +27,11 @@ import { exportRunFile, savedRunFile } from "../share/files";
 import { storageProblem } from "../../store/checkpoints";
 import { el, namedButton } from "../../notebook/dom";
 import { must } from "../../must";
+import { t } from "../../i18n";
+import { stateWord } from "./words";
 
-/** Said when a link or a run file brings a fitness(trace) of its own. */
-const FOREIGN_FITNESS = " It carries Python code, its own fitness(trace) (shown in the Python cell):"
-  + " it runs only when you press Run or Continue here. Read it first.";
+/** Said when a link or a run file brings a fitness(trace) of its own ("" when it does not). */
+const foreignFitness = (c: EvolutionConfig): string => (c.fitnessCode === undefined ? "" : t("evolution.say.foreignFitness"));
 
 /** What the evolution cell exposes (window.fishApp.cells.evolution). */
 export interface EvolutionApi {
@@ -46,8 +47,8 @@ export interface EvolutionApi {
 
 export const evolutionCell: Cell<EvolutionApi> = {
   id: "evolution",
-  title: "Evolution",
-  covers: "eqs. 8–12, Table 2",
+  get title() { return t("evolution.title"); },
+  get covers() { return t("evolution.covers"); },
   mount(parts, ctx) {
     prose(parts.prose);
     return mountWidget(parts, ctx);
@@ -56,14 +57,14 @@ export const evolutionCell: Cell<EvolutionApi> = {
 
 function prose(el: HTMLElement): void {
   el.append(
-    para("A population of genomes (every weight, threshold and gain of the network, and, if chosen, the springs) is scored by letting each fish swim 5 s towards each of four goals 10 m away. The fitness of one goal sums, over every step, how much closer the head got and how well the bodies face the goal:"),
+    para(t("evolution.prose.fitness")),
     equation(String.raw`f=\sum_t \left(f_D^t+f_T^t\right)`, "10"),
     equation(String.raw`f_D^t = 1-\frac{d_t}{d_0}\quad (d_t\le d_0;\ 0\ \text{otherwise})`, "11"),
     equation(String.raw`f_T^t=\frac{1}{2N}\sum_{i=1}^{N}\left(\cos\angle(\mathbf f_i,\mathbf t_i)+1\right)`, "12"),
-    para("Both terms are 1 once the goal is reached; the run's fitness is the product over the four goals. Particle swarm optimisation moves each genome $x$ with a velocity $v$ pulled towards its own best and the swarm's best:"),
+    para(t("evolution.prose.pso")),
     equation(String.raw`v \leftarrow \varphi_w v+\varphi_1 R_1\,(x_{\mathrm{best},i}-x)+\varphi_2 R_2\,(x_{\mathrm{global}}-x)`, "8"),
     equation(String.raw`x \leftarrow x + v`, "9"),
-    para("The genetic algorithm keeps the best 20 % and breeds the rest (crossover 60 %, mutation 5 %). The paper's hybrid starts with PSO and switches to the GA, and back, whenever the best and the mean fitness stop improving; the chart shades who made each iteration."),
+    para(t("evolution.prose.ga")),
   );
 }
 
@@ -78,7 +79,7 @@ function frame({ widget, controls }: CellParts, ctx: CellContext): EvolutionUi {
   const banner = el("div", "evo-resume");
   banner.hidden = true;
   const sceneBox = el("div", "evo-scene");
-  sceneBox.title = "the current best swimming towards each of the four goals (seen from above)";
+  sceneBox.title = t("evolution.sceneTitle");
   const { view } = cellScene(sceneBox);
   const progress = new ProgressLine();
   const chartBox = el("div", "evo-chart");
@@ -87,8 +88,9 @@ function frame({ widget, controls }: CellParts, ctx: CellContext): EvolutionUi {
   const chart = new FitnessChart(chartBox, ctx.plots);
   const buttons = el("div", "evo-buttons");
   const b = {
-    run: namedButton("Run", "run"), pause: namedButton("Pause", "pause"), step: namedButton("One step", "step"),
-    stop: namedButton("Stop", "stop"), reset: namedButton("Reset", "reset"),
+    run: namedButton(t("evolution.buttons.run"), "run"), pause: namedButton(t("evolution.buttons.pause"), "pause"),
+    step: namedButton(t("evolution.buttons.step"), "step"), stop: namedButton(t("evolution.buttons.stop"), "stop"),
+    reset: namedButton(t("evolution.buttons.reset"), "reset"),
   };
   buttons.append(b.run, b.pause, b.step, b.stop, b.reset);
   controls.append(buttons);
@@ -198,7 +200,7 @@ class Evolution {
   refreshButtons(s: SessionState): void {
     const { b } = this.ui;
     const active = this.session.active;
-    b.run.textContent = s === "paused" ? "Continue" : "Run";
+    b.run.textContent = s === "paused" ? t("evolution.buttons.continue") : t("evolution.buttons.run");
     b.run.disabled = s === "running";
     b.pause.disabled = s !== "running";
     b.step.disabled = s === "running";
@@ -217,8 +219,13 @@ class Evolution {
         this.refreshButtons(e.state);
         this.markChart();
         ui.progress.state(e.state, session);
-        if (e.state === "crashed") this.say(`The Python worker stopped under the run: ${e.message ?? "no reason given"}.`, true);
-        else if (e.message) this.say(`Run ${e.state}: ${e.message}`, e.state === "stopped" && e.message !== "worker restarted");
+        if (e.state === "crashed") this.say(t("evolution.say.crashed", { reason: e.message ?? t("evolution.say.noReason") }), true);
+        else if (e.message) {
+          // "worker restarted": client.ts's word for a Stop that had to end the worker
+          const restarted = e.message === "worker restarted";
+          const message = restarted ? t("evolution.say.workerRestarted") : e.message;
+          this.say(t("evolution.say.runState", { state: stateWord(e.state), message }), e.state === "stopped" && !restarted);
+        }
         this.publish();
         break;
       case "progress": {
@@ -231,7 +238,8 @@ class Evolution {
       }
       case "best":
         this.showBest(e.best, session.config ?? this.form.config,
-          `evolution${this.custom() ? " with YOUR fitness (not the paper's)" : ""}, iteration ${session.iteration}`);
+          this.custom() ? t("evolution.best.evolvedCustom", { iteration: session.iteration })
+            : t("evolution.best.evolved", { iteration: session.iteration }));
         break;
       case "reset":
         ui.chart.show(session.history, session.bestSoFar);
@@ -271,13 +279,13 @@ class Evolution {
       await session.reset();
       this.shownBest = null;
       this.replay.clear();
-      this.say("Reset: the run, its chart and its saved checkpoint are gone.");
+      this.say(t("evolution.say.reset"));
       this.publish();
     }));
     this.ui.storage.exportButton.addEventListener("click", () => {
       exportRunFile(this.ctx.client, this.ctx.events.last("run"), async () => session.lastCheckpoint?.file ?? savedRunFile())
-        .then(() => this.say("Run file downloaded: the share cell, or python -m pysim evolve --resume FILE, continues it."),
-          (e: unknown) => this.say(`Export failed: ${(e as Error).message}`, true));
+        .then(() => this.say(t("evolution.say.exported")),
+          (e: unknown) => this.say(t("evolution.say.exportFailed", { message: (e as Error).message }), true));
     });
   }
 
@@ -285,7 +293,7 @@ class Evolution {
   loads(): void {
     const load = (req: LoadRequest): void => {
       (req.kind === "link" ? this.loadLink(req.run) : this.loadRunFile(req))
-        .catch((e: unknown) => this.say(`Could not load it: ${(e as Error).message}. Your settings are unchanged.`, true));
+        .catch((e: unknown) => this.say(t("evolution.say.loadFailed", { message: (e as Error).message }), true));
     };
     this.ctx.events.on("load", load);
     const early = this.ctx.events.last("load"); // sent before this cell was listening
@@ -297,27 +305,26 @@ class Evolution {
     // the saved checkpoint stays (it is offered for resume as usual)
     if (session.active) await session.stop();
     await form.set(run.config);
-    this.showCode(run.config, "This link's run");
+    this.showCode(run.config, t("evolution.from.link"));
     this.markChart();
     if (run.best) {
       const best = { genome: run.best.genome, fitness: run.best.fitness ?? NaN, perGoal: run.best.perGoal ?? [] };
-      this.showBest(best, form.config, this.custom() ? "shared link (evolved with YOUR fitness, not the paper's)" : "shared link");
+      this.showBest(best, form.config, this.custom() ? t("evolution.best.linkCustom") : t("evolution.best.link"));
     } else this.publish();
-    this.say("Configuration taken from the link; press Run to evolve it again with the same seed."
-      + (run.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
+    this.say(t("evolution.say.linkLoaded") + foreignFitness(run.config));
   }
 
   private async loadRunFile(req: Extract<LoadRequest, { kind: "runFile" }>): Promise<void> {
     const { session, form, ui } = this;
     const out = await session.restore(req.file);
     await form.set(out.config);
-    this.showCode(out.config, `The ${req.label}`);
+    this.showCode(out.config, t("evolution.from.file", { label: req.label }));
     this.markChart();
     form.lock(session.active);
     ui.chart.show(session.history, session.bestSoFar);
     ui.progress.update(session);
-    this.say(`${req.label}: iteration ${out.iteration} of ${out.config.iterations}${session.active ? "; press Continue to go on" : " (finished)"}.`
-      + (out.config.fitnessCode === undefined ? "" : FOREIGN_FITNESS));
+    const at = { label: req.label, iteration: out.iteration, iterations: out.config.iterations };
+    this.say((session.active ? t("evolution.say.fileLoaded", at) : t("evolution.say.fileLoadedDone", at)) + foreignFitness(out.config));
     this.publish();
   }
 

@@ -7,9 +7,10 @@ import type { PlotHub } from "../../plot/hub";
 import { OKABE_ITO } from "../../plot/palette";
 import type { RunHistory } from "../../protocol";
 import { must, cycle } from "../../must";
+import { t } from "../../i18n";
 
-const PAPER_TITLE = "Fitness (product over the 4 goals)";
-const CUSTOM_TITLE = "YOUR fitness(trace) from the Python cell (product over the 4 goals): not the paper's";
+/** The chart's title: SPEC §9's fitness, or the student's (`custom`). */
+const chartTitle = (custom: boolean): string => (custom ? t("evolution.chart.titleCustom") : t("evolution.chart.title"));
 
 export const PHASE_COLOURS: Record<string, number> = { PSO: 0x2a9d8f, GA: 0xe9c46a };
 
@@ -47,7 +48,7 @@ export class FitnessChart {
     this.custom = custom;
     this.container.dataset["fitness"] = custom ? "custom" : "paper";
     const title = this.container.querySelector(".plot-title");
-    if (title) title.textContent = custom ? CUSTOM_TITLE : PAPER_TITLE;
+    if (title) title.textContent = chartTitle(custom);
   }
 
   /** Redraw from a whole history (after a reset, a resume or an import). */
@@ -91,17 +92,17 @@ export class FitnessChart {
   get comparedRuns(): readonly ComparedRun[] { return this.compared; }
 
   private currentName(): string {
-    return this.compared.length && this.current.label ? `best so far: ${this.current.label}` : "best so far";
+    return this.compared.length && this.current.label ? t("evolution.chart.bestOf", { label: this.current.label }) : t("evolution.chart.best");
   }
 
   private make(): Plot {
     return this.hub.create(this.container, {
-      title: this.custom ? CUSTOM_TITLE : PAPER_TITLE,
-      x: { label: "iteration", min: 0 },
-      y: { label: "fitness", log: true },
+      title: chartTitle(this.custom),
+      x: { label: t("evolution.chart.x"), min: 0 },
+      y: { label: t("evolution.chart.y"), log: true },
       series: [
         { name: this.currentName(), colour: 0xffffff, width: 2.5, key: "run-current", title: this.current.settings },
-        { name: "population mean", colour: 0x8ecae6, width: 1.5, key: "mean" },
+        { name: t("evolution.chart.mean"), colour: 0x8ecae6, width: 1.5, key: "mean" },
         ...this.compared.map((r, i) => ({
           name: r.label, colour: cycle(COMPARED_COLOURS, i), width: 2, key: `run-${i + 1}`, title: r.settings,
         })),

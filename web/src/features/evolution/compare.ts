@@ -11,18 +11,20 @@ import type { Description, EvolutionConfig, Json, RunHistory } from "../../proto
 import { downloadText, readJsonFile } from "../share/files";
 import { MAX_RUNS, type ComparedRun, type FitnessChart } from "./chart";
 import type { EvolutionSession, SessionState } from "./session";
+import { t, tEnglish } from "../../i18n";
+import { groupNames, list, optimiserName, optimiserShort, stateWord } from "./words";
 
-/** pysim's name of the optimiser -> how the legend names it. */
-const SHORT: Record<string, string> = { pso: "PSO", ga: "GA", hybrid: "hybrid" };
+/** The shoot-out's order: PSO, GA, then the paper's hybrid (pysim's names). */
+const ORDER = ["pso", "ga", "hybrid"];
 const ENDED: readonly SessionState[] = ["done", "stopped", "crashed", "idle"];
 
 export class RunComparison {
   readonly el = el("div", "evo-compare");
   readonly buttons = {
-    importRun: namedButton("Compare a run file…", "compare-file"),
-    shootOut: namedButton("Optimiser shoot-out", "shoot-out"),
-    clear: namedButton("Clear compared runs", "compare-clear"),
-    statistics: namedButton("Statistics CSV", "statistics-csv"),
+    importRun: namedButton(t("evolution.compare.importRun"), "compare-file"),
+    shootOut: namedButton(t("evolution.compare.shootOut"), "shoot-out"),
+    clear: namedButton(t("evolution.compare.clear"), "compare-clear"),
+    statistics: namedButton(t("evolution.compare.statistics"), "statistics-csv"),
   };
   /** the runs overlaid beside the current one, oldest first */
   readonly runs: ComparedRun[] = [];
@@ -40,19 +42,18 @@ export class RunComparison {
     private readonly say: (text: string, error?: boolean) => void,
   ) {
     this.el.setAttribute("role", "group");
-    this.el.setAttribute("aria-label", "compare runs and export");
+    this.el.setAttribute("aria-label", t("evolution.compare.groupAria"));
     this.input.type = "file";
     this.input.accept = ".json,application/json";
     this.input.hidden = true;
     this.input.name = "compare-file-input";
-    this.input.setAttribute("aria-label", "run file to compare");
+    this.input.setAttribute("aria-label", t("evolution.compare.fileAria"));
     const b = this.buttons;
-    b.shootOut.title = "PSO, GA and hybrid one after another from the form's seed, population and iterations "
-      + "(the same number of fitness evaluations each), overlaid";
+    b.shootOut.title = t("evolution.compare.shootOutTitle");
     this.el.append(b.importRun, this.input, b.shootOut, b.clear, b.statistics);
     b.importRun.addEventListener("click", () => this.input.click());
     this.input.addEventListener("change", () => { void this.importChosen(); });
-    b.clear.addEventListener("click", () => { this.runs.length = 0; this.redraw(); this.say("Compared runs cleared."); });
+    b.clear.addEventListener("click", () => { this.runs.length = 0; this.redraw(); this.say(t("evolution.compare.cleared")); });
     b.statistics.addEventListener("click", () => { void this.exportStatistics(); });
     session.on((e) => {
       if (e.kind === "reset") this.perGoal = [];
@@ -70,7 +71,7 @@ export class RunComparison {
   keepCurrent(): void {
     const s = this.session;
     if (!s.config || !s.iteration) return;
-    this.add(this.describe(s.config, s.history, s.bestSoFar.slice(), "an earlier run of this visit"));
+    this.add(this.describe(s.config, s.history, s.bestSoFar.slice(), t("evolution.compare.earlier")));
   }
 
   /** Overlay a run (the oldest goes when the chart is full). */
@@ -95,18 +96,21 @@ export class RunComparison {
       for (const [k, name] of names.entries()) {
         if (k > 0) this.keepCurrent();
         const config = { ...cfg, optimiser: name, optimiserParams: paramsFor(cfg, name) };
-        this.say(`Shoot-out ${k + 1} of ${names.length}: ${SHORT[name] ?? name}, population ${cfg.population}, `
-          + `${cfg.iterations} iterations, seed ${cfg.seed} (${cfg.population * cfg.iterations} fitness evaluations each).`);
+        this.say(t("evolution.compare.shootOutStep", {
+          k: k + 1, n: names.length, name: optimiserShort(name), population: cfg.population,
+          iterations: cfg.iterations, seed: cfg.seed, evaluations: cfg.population * cfg.iterations,
+        }));
         await this.session.start(config, true);
         this.refresh();
         const end = await this.ended();
         if (end !== "done") {
-          this.say(`Shoot-out ended: the ${SHORT[name] ?? name} run was ${end}.`, end === "crashed");
+          this.say(t("evolution.compare.shootOutEnded", { name: optimiserShort(name), end: stateWord(end) }), end === "crashed");
           return;
         }
       }
-      this.say(`Shoot-out done: ${names.map((n) => SHORT[n] ?? n).join(", ")} from seed ${cfg.seed}, `
-        + `${cfg.population * cfg.iterations} fitness evaluations each, overlaid in the chart (hover a legend entry for its settings).`);
+      this.say(t("evolution.compare.shootOutDone", {
+        names: list(names.map((n) => optimiserShort(n))), seed: cfg.seed, evaluations: cfg.population * cfg.iterations,
+      }));
     } finally {
       this.shooting = false;
       this.refresh();
@@ -122,12 +126,12 @@ export class RunComparison {
     this.el.dataset["compared"] = String(this.runs.length);
     this.el.dataset["shooting"] = String(this.shooting);
     const c = this.session.config;
-    if (c) this.chart.describeCurrent(label(c), settings(this.d, c, this.session.iteration, "the current run"));
+    if (c) this.chart.describeCurrent(label(c), settings(this.d, c, this.session.iteration, t("evolution.compare.current")));
   }
 
   private redraw(): void {
     const c = this.session.config;
-    this.chart.compare(this.runs, c ? label(c) : "", c ? settings(this.d, c, this.session.iteration, "the current run") : "");
+    this.chart.compare(this.runs, c ? label(c) : "", c ? settings(this.d, c, this.session.iteration, t("evolution.compare.current")) : "");
     this.refresh();
   }
 
@@ -153,11 +157,11 @@ export class RunComparison {
     if (!f) return;
     try {
       const out = await this.client.call("file_check", { file: await readJsonFile(f) });
-      if (out.kind !== "run") throw new Error(`${f.name} is a genome file: it has no fitness history; choose a run file (pysim-run)`);
-      this.add(this.describe(out.config, out.history, runningMax(out.history.best), `the file ${f.name}`));
-      this.say(`${f.name} overlaid: ${label(out.config)}, ${out.iteration} iterations.`);
+      if (out.kind !== "run") throw new Error(t("evolution.compare.genomeFile", { name: f.name }));
+      this.add(this.describe(out.config, out.history, runningMax(out.history.best), t("evolution.compare.file", { name: f.name })));
+      this.say(t("evolution.compare.overlaid", { name: f.name, label: label(out.config), iterations: out.iteration }));
     } catch (e) {
-      this.say(`Could not compare it: ${(e as Error).message}. The chart is unchanged.`, true);
+      this.say(t("evolution.compare.failed", { message: (e as Error).message }), true);
     }
   }
 
@@ -165,40 +169,45 @@ export class RunComparison {
     try {
       const s = this.session;
       const file: Json | null = s.runId ? await s.runFile() : (s.lastCheckpoint?.file ?? null);
-      if (!file || !s.config) throw new Error("no run yet: run an evolution first");
+      if (!file || !s.config) throw new Error(t("evolution.compare.noRun"));
       const done = (file as { iteration?: number }).iteration ?? 0;
       const perGoal = Array.from({ length: done }, (_, i) => this.perGoal[i] ?? null);
-      const out = await this.client.call("export_statistics", { file, bestPerGoal: perGoal, source: `the page's evolution run (${label(s.config)})` });
+      // the file's own words stay English, whatever the page's language (docs/csv.md)
+      const source = `the page's evolution run (${label(s.config, true)})`;
+      const out = await this.client.call("export_statistics", { file, bestPerGoal: perGoal, source });
       downloadText(out.filename, out.text, "text/csv");
-      this.say(`Statistics CSV downloaded: ${out.rows} iterations, columns ${out.columns.join(", ")} (docs/csv.md).`);
+      this.say(t("evolution.compare.csvDone", { rows: out.rows, columns: out.columns.join(", ") }));
     } catch (e) {
-      this.say(`Statistics export failed: ${(e as Error).message}`, true);
+      this.say(t("evolution.compare.csvFailed", { message: (e as Error).message }), true);
     }
   }
 }
 
-/** "PSO, seed 0" */
-function label(c: EvolutionConfig): string {
-  return `${SHORT[c.optimiser] ?? c.optimiser}, seed ${c.seed}`;
+/** "PSO, seed 0" (in English for a file's own words: `english`). */
+function label(c: EvolutionConfig, english = false): string {
+  const tr = english ? tEnglish : t;
+  return tr("evolution.compare.label", { name: optimiserShort(c.optimiser, english), seed: c.seed });
 }
 
 /** A run's settings in words: optimiser, experiment and genes, population, iterations,
  * seed and where it comes from. */
 function settings(d: Description, c: EvolutionConfig, done: number, source: string): string {
   const ex = experimentOf(d, c.groups);
+  const groups = groupNames(c.groups);
   return [
     source,
-    `optimiser: ${c.optimiser}`,
-    `${ex === null ? "genes" : `experiment ${ex}, genes`}: ${c.groups.join(" + ")}`,
-    `population: ${c.population}`,
-    `iterations: ${done} of ${c.iterations}`,
-    `seed: ${c.seed}`,
+    t("evolution.compare.settings.optimiser", { name: optimiserName(c.optimiser) }),
+    ex === null ? t("evolution.compare.settings.genes", { groups })
+      : t("evolution.compare.settings.experimentGenes", { experiment: ex, groups }),
+    t("evolution.compare.settings.population", { population: c.population }),
+    t("evolution.compare.settings.iterations", { done, iterations: c.iterations }),
+    t("evolution.compare.settings.seed", { seed: c.seed }),
   ].join("\n");
 }
 
 /** PSO, then GA, then the hybrid (the paper's), then any other optimiser pysim has. */
 function shootOutOrder(names: string[]): string[] {
-  const rank = (n: string): number => { const i = Object.keys(SHORT).indexOf(n); return i < 0 ? 99 : i; };
+  const rank = (n: string): number => { const i = ORDER.indexOf(n); return i < 0 ? 99 : i; };
   return [...names].sort((a, b) => rank(a) - rank(b));
 }
 

@@ -7,6 +7,7 @@
 // One iteration is `steps` such steps of batch population × goals (evaluation dominates:
 // the optimiser's own work is a few per cent, docs/benchmarks.md); refinements from real
 // iterations fold everything else in.
+import { t } from "../../i18n";
 
 /** The device's speed: seconds per control step of a batch of B fish ≈ overhead + perFish · B. */
 export interface Speed {
@@ -97,8 +98,8 @@ export function iterationsFor(budget: number, size: Omit<RunSize, "iterations">,
 
 /** "about 4 min", "under 1 min", "about 1.5 h" (for the line beside Run). */
 export function aboutDuration(seconds: number): string {
-  if (!Number.isFinite(seconds) || seconds < 0) return "unknown";
-  if (seconds < 45) return "under 1 min";
-  if (seconds < 90 * 60) return `about ${Math.max(1, Math.round(seconds / 60))} min`;
-  return `about ${(seconds / 3600).toFixed(1)} h`;
+  if (!Number.isFinite(seconds) || seconds < 0) return t("evolution.duration.unknown");
+  if (seconds < 45) return t("evolution.duration.underMin");
+  if (seconds < 90 * 60) return t("evolution.duration.aboutMin", { n: Math.max(1, Math.round(seconds / 60)) });
+  return t("evolution.duration.aboutH", { n: (seconds / 3600).toFixed(1) });
 }

@@ -8,21 +8,22 @@ import { FieldError, problemText } from "../../client";
 import type { Description, EvolutionConfig, Json } from "../../protocol";
 import type { Result } from "../../worker/functions";
 import { must } from "../../must";
+import { hasKey, t, tKey } from "../../i18n";
+import { elem, fillRich } from "../../i18n/rich";
+import { groupNames } from "./words";
 
 type Checked = Result<"evolution_check">;
 export type Check = (c: EvolutionConfig) => Promise<Checked>;
 
-/** Display names of the optimiser parameters (pysim's names are the keys). */
-const LABELS: Record<string, string> = {
-  w: "inertia φw", c1: "φ1 (to own best)", c2: "φ2 (to swarm best)",
-  v_clamp: "velocity clamp (× start range)", v_init: "start velocity (× clamp)",
-  elite_frac: "elite fraction", crossover_prob: "crossover rate", mutation_prob: "mutation rate (per gene)",
-  blx_alpha: "BLX-α", patience: "stall after (iterations)", min_improvement: "least improvement",
-};
-const GROUP_LABELS: Record<string, string> = {
-  network: "network (weights, thresholds, gains)", springs: "springs k, b", attachments: "attachment points u, v",
-};
-const OPTIMISER_LABELS: Record<string, string> = { hybrid: "hybrid PSO/GA (paper)", pso: "PSO only", ga: "GA only" };
+/** The catalogue's name for pysim's `name` under `section` (evolution.form.params.w, …),
+ * or pysim's name itself where the catalogue has none (a parameter pysim added later). */
+function named(section: "params" | "groupLabels" | "optimisers", name: string): string {
+  const key = `evolution.form.${section}.${name}`;
+  return hasKey(key) ? tKey(key) : name;
+}
+
+/** Where a value comes from: its badge's text and class (source-paper, source-choice). */
+type Source = "paper" | "table2" | "choice";
 
 type Obj = { [k: string]: Json };
 const isObj = (v: unknown): v is Obj => typeof v === "object" && v !== null && !Array.isArray(v);
@@ -95,7 +96,7 @@ export class ConfigForm {
         this.accept(await this.check(next), true);
       } catch (e) {
         this.render(); // the previous value stays
-        this.refuse(`Refused: ${problemText(e)}. Kept the previous value.`, e instanceof FieldError ? e.field : null);
+        this.refuse(t("evolution.form.refused", { problem: problemText(e) }), e instanceof FieldError ? e.field : null);
       }
     });
     return this.queue;
@@ -150,7 +151,7 @@ export class ConfigForm {
   }
 
   private presets(): HTMLElement {
-    const box = fieldset("Presets (SPEC §10)");
+    const box = fieldset(t("evolution.form.presets"));
     box.classList.add("evo-presets");
     box.dataset["lock"] = "genes optimiser population iterations"; // a preset sets them all
     const current = experimentOf(this.d, this.cfg.groups);
@@ -158,8 +159,8 @@ export class ConfigForm {
     for (const [n, groups] of Object.entries(ex)) {
       const b = document.createElement("button");
       b.type = "button";
-      b.textContent = `Experiment ${n}`;
-      b.title = `evolve ${groups.join(" + ")}; the paper's population and iterations (Table 2)`;
+      b.textContent = t("evolution.form.experiment", { n });
+      b.title = t("evolution.form.experimentTitle", { groups: groupNames(groups) });
       b.dataset["experiment"] = n;
       b.setAttribute("aria-pressed", String(current === Number(n)));
       b.addEventListener("click", () => {
@@ -181,7 +182,7 @@ export class ConfigForm {
   }
 
   private genes(): HTMLElement {
-    const box = fieldset("Genes that evolve");
+    const box = fieldset(t("evolution.form.genes"));
     box.dataset["lock"] = "genes"; // lock names: url/state.ts LOCK_GROUPS
     const all = layoutFor(this.d, ["network"]).allGroups;
     for (const g of all) {
@@ -196,28 +197,29 @@ export class ConfigForm {
           ...cfg, groups: cb.checked ? [...cfg.groups, g] : cfg.groups.filter((x) => x !== g),
         }));
       });
-      label.append(cb, ` ${GROUP_LABELS[g] ?? g} `);
+      label.append(cb, ` ${named("groupLabels", g)} `);
       const n = layoutFor(this.d, [g]).genes.filter((x) => x.group === g).length;
       const small = document.createElement("small");
-      small.textContent = `${n} genes`;
+      small.textContent = t("evolution.form.geneCount", { n });
       label.append(small);
       box.append(label);
     }
     const total = document.createElement("p");
     total.className = "genome-length";
     const ex = experimentOf(this.d, this.cfg.groups);
-    total.innerHTML = `genome: <strong>${this.checked.genomeLength}</strong> genes`
-      + (ex === null ? " (a mix the paper did not run)" : ` (experiment ${ex})`);
+    // the genome's length in bold, wherever the language puts it ({{n}})
+    fillRich(total, ex === null ? t("evolution.form.genomeMix") : t("evolution.form.genome", { experiment: ex }),
+      { n: elem("strong", String(this.checked.genomeLength)) });
     box.append(total);
     return box;
   }
 
   private sizes(): HTMLElement {
-    const box = fieldset("Run");
+    const box = fieldset(t("evolution.form.run"));
     box.classList.add("evo-sizes");
     for (const key of ["population", "iterations", "seed"] as const) {
-      const row = this.numberBox(key, key, this.cfg[key], (cfg, v) => ({ ...cfg, [key]: v }),
-        key === "seed" ? "our choice" : "paper: Table 2");
+      const row = this.numberBox(key, t(`evolution.form.sizes.${key}`), this.cfg[key], (cfg, v) => ({ ...cfg, [key]: v }),
+        key === "seed" ? "choice" : "table2");
       row.dataset["lock"] = key;
       box.append(row);
     }
@@ -225,16 +227,16 @@ export class ConfigForm {
   }
 
   private optimiser(): HTMLElement {
-    const box = fieldset("Optimiser (Table 2, eqs. 8–9)");
+    const box = fieldset(t("evolution.form.optimiser"));
     box.dataset["lock"] = "optimiser";
     const sel = document.createElement("select");
     sel.name = "optimiser";
-    sel.setAttribute("aria-label", "optimiser"); // axe select-name: the legend does not name a bare <select>
+    sel.setAttribute("aria-label", t("evolution.form.optimiserAria")); // axe select-name: the legend does not name a bare <select>
     const defaults = this.defaults();
     for (const name of Object.keys(defaults)) {
       const o = document.createElement("option");
       o.value = name;
-      o.textContent = OPTIMISER_LABELS[name] ?? name;
+      o.textContent = named("optimisers", name);
       sel.append(o);
     }
     sel.value = this.cfg.optimiser;
@@ -246,7 +248,7 @@ export class ConfigForm {
   }
 
   private optimiserParams(): HTMLElement {
-    const box = fieldset("Parameters");
+    const box = fieldset(t("evolution.form.parameters"));
     box.classList.add("evo-params");
     const sources = this.d.optimisers.sources;
     const walk = (o: Obj, path: string[]): void => {
@@ -259,8 +261,8 @@ export class ConfigForm {
           walk(v, [...path, k]);
         } else if (typeof v === "number") {
           const name = [...path, k].join(".");
-          const src = sources[k] === "paper" ? "paper" : "our choice";
-          const row = this.numberBox(name, LABELS[k] ?? k, v, (cfg, x) => withParam(cfg, [...path, k], x), src);
+          const src = sources[k] === "paper" ? "paper" : "choice";
+          const row = this.numberBox(name, named("params", k), v, (cfg, x) => withParam(cfg, [...path, k], x), src);
           row.dataset["lock"] = `optimiser ${k}`;
           box.append(row);
         }
@@ -275,12 +277,12 @@ export class ConfigForm {
     p.className = "evo-engine";
     const o = this.cfg.params ?? {};
     const names = Object.keys(o);
-    p.textContent = names.length === 0 ? "Engine parameters: pysim's defaults."
-      : `Engine parameters changed: ${names.map((n) => `${n} = ${String(o[n])}`).join(", ")}. `;
+    p.textContent = names.length === 0 ? t("evolution.form.engineDefaults")
+      : t("evolution.form.engineChanged", { list: names.map((n) => `${n} = ${String(o[n])}`).join(", ") });
     if (names.length) {
       const b = document.createElement("button");
       b.type = "button";
-      b.textContent = "use defaults";
+      b.textContent = t("evolution.form.useDefaults");
       b.dataset["lock"] = names.join(" ");
       b.addEventListener("click", () => { void this.propose((cfg) => ({ ...cfg, params: {} })); });
       p.append(b);
@@ -302,7 +304,7 @@ export class ConfigForm {
   }
 
   private fitness(): HTMLElement {
-    const box = fieldset("Fitness");
+    const box = fieldset(t("evolution.form.fitness"));
     const label = document.createElement("label");
     const cb = document.createElement("input");
     cb.type = "checkbox";
@@ -317,13 +319,13 @@ export class ConfigForm {
         return cb.checked && code !== undefined ? { ...rest, fitnessCode: code } : rest;
       });
     });
-    label.append(cb, " use my fitness(trace) (the Python cell) in place of SPEC §9's");
+    label.append(cb, t("evolution.form.useMine"));
     const note = document.createElement("small");
     note.className = "evo-fitness-note";
     const slow = this.myFitness?.slowdown;
     note.textContent = mine
-      ? ` A run with it is marked “your fitness”, not the paper's${slow ? `; it takes ${slow.toFixed(1)}× the built-in fitness's time` : ""}.`
-      : this.myFitness ? "" : " Write one and press Run in the Python cell first.";
+      ? (slow ? t("evolution.form.mineNoteSlow", { times: slow.toFixed(1) }) : t("evolution.form.mineNote"))
+      : this.myFitness ? "" : t("evolution.form.writeFirst");
     box.append(label, note);
     box.dataset["fitness"] = mine ? "custom" : "paper";
     return box;
@@ -334,7 +336,7 @@ export class ConfigForm {
   }
 
   private numberBox(name: string, label: string, value: number,
-    edit: (c: EvolutionConfig, v: number) => EvolutionConfig, source: string): HTMLElement {
+    edit: (c: EvolutionConfig, v: number) => EvolutionConfig, source: Source): HTMLElement {
     const row = document.createElement("label");
     row.className = "evo-field";
     row.dataset["field"] = name;
@@ -346,15 +348,15 @@ export class ConfigForm {
     input.dataset["committed"] = input.value;
     input.size = 7;
     const badge = document.createElement("span");
-    badge.className = `source source-${source === "paper" || source.startsWith("paper") ? "paper" : "choice"}`;
-    badge.textContent = source;
+    badge.className = `source source-${source === "choice" ? "choice" : "paper"}`;
+    badge.textContent = t(`evolution.form.source.${source}`);
     const commit = (): void => {
       if (input.value === input.dataset["committed"]) return; // Enter and change: once
       input.dataset["committed"] = input.value;
       const v = Number(input.value.trim());
       if (input.value.trim() === "" || !Number.isFinite(v)) {
         this.render();
-        this.refuse(`Refused: ${name} = "${input.value}" is not a number. Kept ${value}.`, name);
+        this.refuse(t("evolution.form.notNumber", { name, value: input.value, kept: value }), name);
         return;
       }
       if (v !== value) void this.propose((c) => edit(c, v));

@@ -12,6 +12,7 @@
 import { WorkerClient, WorkerDiedError, createPythonClient } from "../../client";
 import type { AskedPopulation, ChunkEvaluation, EvaluateRef, EvolutionConfig, ProgressRecord } from "../../protocol";
 import { must } from "../../must";
+import { t } from "../../i18n";
 
 /** The control's range (the page's hardware, not the model's: pysim has no say in it). */
 export const MAX_WORKERS = 8;
@@ -29,8 +30,8 @@ export interface PoolOptions {
 
 /** The words the pool shows (its note; the control's "using N workers"), in one place. */
 export const poolText = {
-  worker: (n: number): string => `worker ${String(n)}`,
-  using: (n: number): string => `using ${String(n)} worker${n === 1 ? "" : "s"}`,
+  worker: (n: number): string => t("evolution.pool.worker", { n }),
+  using: (n: number): string => t("evolution.pool.using", { count: n }),
 };
 
 const realTimer = (f: () => void, ms: number): (() => void) => {
@@ -259,7 +260,7 @@ export class EvaluationPool {
       evaluation = await this.evaluate(runId, asked);
     } catch (e) {
       if (e instanceof Cancelled || e instanceof WorkerDiedError) return; // Stop, or the primary died
-      this.note = `an evaluation failed: ${(e as Error).message}`;
+      this.note = t("evolution.pool.evaluationFailed", { message: (e as Error).message });
       this.changed();
       void this.primary.stopEvolution(runId).catch(() => {});
       return;
@@ -333,9 +334,9 @@ export class EvaluationPool {
         m.state = "failed";
         m.client.terminate();
         const ok = this.usable().length;
-        const why = outcome === "late" ? `did not start within ${String(Math.round(this.startLimitMs / 1000))} s`
-          : `could not start (${outcome.message})`;
-        this.note = `${poolText.worker(live.length + 2)} ${why}; ${poolText.using(ok)}`;
+        const n = live.length + 2, using = poolText.using(ok);
+        this.note = outcome === "late" ? t("evolution.pool.late", { n, seconds: Math.round(this.startLimitMs / 1000), using })
+          : t("evolution.pool.startFailed", { n, message: outcome.message, using });
         this.changed();
         break;
       }

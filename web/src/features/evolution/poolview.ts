@@ -3,6 +3,7 @@
 // (starting / ready / busy / failed) and why fewer are used than asked for.
 import { el } from "../../notebook/dom";
 import { MAX_WORKERS, poolText, type EvaluationPool, type PoolStatus } from "./pool";
+import { t } from "../../i18n";
 
 export class PoolControl {
   readonly el = el("div", "evo-pool");
@@ -14,15 +15,15 @@ export class PoolControl {
   constructor(private readonly pool: EvaluationPool) {
     const label = el("label", "evo-field");
     const text = el("span", "label");
-    text.textContent = "workers";
-    label.title = "Pyodide workers that evaluate each iteration, each with its own Python (memory and start-up paid per worker); the results do not depend on it";
+    text.textContent = t("evolution.pool.label");
+    label.title = t("evolution.pool.title");
     Object.assign(this.input, { type: "number", name: "workers", min: "1", max: String(MAX_WORKERS), step: "1" });
     this.input.value = String(pool.status.target);
     this.input.addEventListener("change", () => {
       const w = Number(this.input.value);
       if (Number.isInteger(w) && w >= 1 && w <= MAX_WORKERS) { pool.setTarget(w); this.note.textContent = ""; }
       else {
-        this.note.textContent = `workers = ${this.input.value}: allowed an integer in [1, ${MAX_WORKERS}]`;
+        this.note.textContent = t("evolution.pool.refused", { value: this.input.value, max: MAX_WORKERS });
         this.input.value = String(pool.status.target);
       }
     });
@@ -39,7 +40,8 @@ export class PoolControl {
     this.states.replaceChildren(...s.states.map((st, i) => {
       const li = el("li", "evo-pool-worker");
       li.dataset["state"] = st;
-      li.textContent = `${i + 1}${i === 0 ? " (notebook)" : ""}: ${st}`;
+      const state = t(`evolution.pool.states.${st}`);
+      li.textContent = i === 0 ? t("evolution.pool.primary", { n: i + 1, state }) : t("evolution.pool.member", { n: i + 1, state });
       return li;
     }));
     if (s.note) this.note.textContent = s.note;

@@ -3,6 +3,8 @@
 import type { EvolutionSession, SessionState } from "./session";
 import { fmt } from "../../notebook/params";
 import { must } from "../../must";
+import { t } from "../../i18n";
+import { stateWord } from "./words";
 
 export class ProgressLine {
   readonly el = document.createElement("div");
@@ -12,13 +14,12 @@ export class ProgressLine {
   constructor() {
     this.el.className = "evo-progress";
     this.el.setAttribute("aria-live", "polite");
-    for (const [key, label] of [["state", "state"], ["iteration", "iteration"], ["phase", "phase"], ["best", "best"],
-      ["mean", "mean"], ["secs", "s / iteration"], ["eta", "ETA"]] as const) {
+    for (const key of ["state", "iteration", "phase", "best", "mean", "secs", "eta"] as const) {
       const box = document.createElement("span");
       box.className = "evo-stat";
       box.dataset["stat"] = key;
       const l = document.createElement("small");
-      l.textContent = label;
+      l.textContent = t(`evolution.progress.${key}`);
       const v = document.createElement("strong");
       v.textContent = "–";
       box.append(l, v);
@@ -30,7 +31,7 @@ export class ProgressLine {
   }
 
   state(s: SessionState, session: EvolutionSession): void {
-    must(this.cells["state"], "the state field").textContent = s;
+    must(this.cells["state"], "the state field").textContent = stateWord(s);
     this.update(session);
   }
 
@@ -39,7 +40,7 @@ export class ProgressLine {
     const n = h.iteration.length;
     const total = session.config?.iterations;
     const set = (k: string, v: string): void => { must(this.cells[k], `the ${k} field`).textContent = v; };
-    set("state", session.state);
+    set("state", stateWord(session.state));
     set("iteration", total ? `${n} / ${total}` : String(n));
     set("phase", h.phase.at(-1) ?? "–");
     set("best", n ? fmt(session.bestSoFar.at(-1) ?? NaN) : "–");
@@ -53,14 +54,14 @@ export class ProgressLine {
 
   /** After a checkpoint: `off` says why it was not saved (the storage note explains). */
   checkpoint(saved: number, off: string | null, iteration: number): void {
-    this.saved.textContent = off ? `checkpoint of iteration ${iteration} kept in this page only`
-      : saved ? "checkpoint saved in this browser" : "";
+    this.saved.textContent = off ? t("evolution.progress.keptHere", { iteration })
+      : saved ? t("evolution.progress.saved") : "";
     this.saved.classList.toggle("is-error", off !== null);
   }
 }
 
 export function duration(s: number): string {
-  if (s < 90) return `${Math.round(s)} s`;
-  if (s < 5400) return `${Math.round(s / 60)} min`;
-  return `${(s / 3600).toFixed(1)} h`;
+  if (s < 90) return t("evolution.duration.s", { n: Math.round(s) });
+  if (s < 5400) return t("evolution.duration.min", { n: Math.round(s / 60) });
+  return t("evolution.duration.h", { n: (s / 3600).toFixed(1) });
 }

@@ -3,6 +3,7 @@
 // Resume hands the pysim-run file to pysim (validated again); Discard deletes it.
 import { clearCheckpoint, loadCheckpoint, type Checkpoint } from "../../store/checkpoints";
 import type { SessionEvent, EvolutionSession } from "./session";
+import { lang, t } from "../../i18n";
 
 type Say = (text: string, error?: boolean) => void;
 
@@ -11,9 +12,10 @@ export function resumeOffer(
 ): void {
   loadCheckpoint().then((cp) => {
     if (!cp) return;
-    const when = new Date(cp.savedAt).toLocaleString();
-    offer(banner, session, cp, `A run was saved in this browser (${when}): iteration ${cp.iteration} of ${cp.iterations}. `,
-      { label: cp.iteration >= cp.iterations ? "Show it" : "Resume", discard: true, goOn: false }, restored, say);
+    const when = new Date(cp.savedAt).toLocaleString(lang());
+    offer(banner, session, cp, t("evolution.resume.saved", { when, iteration: cp.iteration, iterations: cp.iterations }),
+      { label: cp.iteration >= cp.iterations ? t("evolution.resume.showIt") : t("evolution.resume.resume"), discard: true, goOn: false },
+      restored, say);
   }).catch(() => { /* no IndexedDB (private mode): nothing to offer */ });
 }
 
@@ -22,21 +24,23 @@ export function crashOffer(
   banner: HTMLElement, session: EvolutionSession, e: Extract<SessionEvent, { kind: "crashed" }>,
   restored: () => Promise<void>, say: Say,
 ): void {
-  const next = e.death.restarting ? "A new worker is starting; the other cells wait for it." : "Python could not start again: reload the page.";
-  const head = `The Python worker stopped during iteration ${e.iteration + 1}: ${e.death.reason}. ${next} `;
+  const next = e.death.restarting ? t("evolution.resume.restarting") : t("evolution.resume.noRestart");
+  const head = t("evolution.resume.crash", { iteration: e.iteration + 1, reason: e.death.reason, next });
   banner.dataset["kind"] = "crash";
   if (!e.checkpoint || !e.death.restarting) {
     const text = document.createElement("span");
-    text.textContent = head + (e.checkpoint ? "" : "Nothing of the run was kept yet: press Run to start it again.");
+    text.textContent = head + (e.checkpoint ? "" : t("evolution.resume.nothingKept"));
     banner.replaceChildren(text);
     banner.hidden = false;
     return;
   }
   const lost = e.iteration + 1 - e.checkpoint.iteration;
   offer(banner, session, e.checkpoint,
-    `${head}The run is kept up to iteration ${e.checkpoint.iteration} of ${e.checkpoint.iterations} `
-    + `(${lost === 1 ? "only the iteration in progress is lost" : `${lost} iterations lost`}). `,
-    { label: "Resume", discard: false, goOn: e.wasRunning }, restored, say);
+    head + t("evolution.resume.kept", {
+      iteration: e.checkpoint.iteration, iterations: e.checkpoint.iterations,
+      lost: lost === 1 ? t("evolution.resume.lostCurrent") : t("evolution.resume.lost", { count: lost }),
+    }),
+    { label: t("evolution.resume.resume"), discard: false, goOn: e.wasRunning }, restored, say);
 }
 
 function offer(
@@ -58,23 +62,24 @@ function offer(
       .then(async () => {
         banner.hidden = true;
         delete banner.dataset["kind"];
+        const at = { iteration: cp.iteration, iterations: cp.iterations };
         if (how.goOn && session.active) {
           await session.resume();
-          say(`Resumed the run at iteration ${cp.iteration} of ${cp.iterations}; it goes on.`);
+          say(t("evolution.resume.goesOn", at));
           return;
         }
-        say(`Resumed the saved run at iteration ${cp.iteration} of ${cp.iterations}${session.active ? "; press Continue to go on" : ""}.`);
+        say(session.active ? t("evolution.resume.resumedPaused", at) : t("evolution.resume.resumed", at));
       })
       .catch((e: unknown) => {
         resume.disabled = false;
-        say(`The saved run could not be resumed: ${(e as Error).message}`, true);
+        say(t("evolution.resume.failed", { message: (e as Error).message }), true);
       });
   });
   if (!how.discard) return;
   const discard = document.createElement("button");
   discard.type = "button";
   discard.name = "discard";
-  discard.textContent = "Discard";
+  discard.textContent = t("evolution.resume.discard");
   banner.append(" ", discard);
   discard.addEventListener("click", () => {
     clearCheckpoint().catch(() => {});

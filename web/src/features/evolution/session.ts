@@ -8,6 +8,7 @@ import type {
   BestGenome, EvolutionConfig, EvolutionState, Json, ProgressRecord, RunHistory, RunSummary,
 } from "../../protocol";
 import { CheckpointWriter, clearCheckpoint, type Checkpoint } from "../../store/checkpoints";
+import { t } from "../../i18n";
 
 /** "crashed": the worker died under the run; resume it from `lastCheckpoint`. */
 export type SessionState = EvolutionState | "idle" | "crashed";
@@ -127,7 +128,7 @@ export class EvolutionSession {
 
   /** The run as a pysim-run file (export). */
   async runFile(): Promise<Json> {
-    if (!this.runId) throw new Error("no run in the worker: start one, or resume the saved one");
+    if (!this.runId) throw new Error(t("evolution.storage.noRun"));
     return this.client.call("evolution_checkpoint", { runId: this.runId });
   }
 
@@ -188,7 +189,7 @@ export class EvolutionSession {
     const cp: Checkpoint = { savedAt: Date.now(), iteration: it, iterations: this.config.iterations, file };
     this.lastCheckpoint = cp;
     if (this.checkpoints) await this.writer.save(cp);
-    this.emit({ kind: "checkpoint", saved: this.writer.saved, off: this.checkpoints ? this.writer.off : "turned off", iteration: it });
+    this.emit({ kind: "checkpoint", saved: this.writer.saved, off: this.checkpoints ? this.writer.off : t("evolution.storage.turnedOff"), iteration: it });
   }
 
   private setState(state: SessionState, message?: string): void {

@@ -12,16 +12,17 @@ import {
   aboutDuration, fitSpeed, iterationSeconds, iterationsFor, refine, runSeconds, type Parallel, type RunSize, type Speed,
 } from "./estimate";
 import { must } from "../../must";
+import { t } from "../../i18n";
 
 /** The presets (our choice): population and the time budget the iterations fill on this device. */
 export const PRESETS = [
   {
-    key: "quick", label: "Quick demo", population: 20, budget: 60,
+    key: "quick", population: 20, budget: 60,
     // what it reached at the reference size: scripts/preset_outcomes.py, docs/teaching.md "Runs sized to the device"
     reference: "20 × 110", measured: { seeds: 5, fitness: "1.1e9", goal0: 0 },
   },
   {
-    key: "five", label: "5 minutes", population: 30, budget: 300,
+    key: "five", population: 30, budget: 300,
     reference: "30 × 450", measured: { seeds: 5, fitness: "5.8e8", goal0: 0 },
   },
 ] as const;
@@ -46,7 +47,7 @@ export class RunSizing {
     this.estimate.dataset["state"] = "measuring";
     const row = el("div", "evo-preset-buttons");
     for (const p of PRESETS) {
-      const b = namedButton(p.label, `preset-${p.key}`);
+      const b = namedButton(t(`evolution.sizing.presets.${p.key}`), `preset-${p.key}`);
       b.dataset["preset"] = p.key;
       b.dataset["lock"] = "population iterations"; // a lesson link that fixes either fixes these (url/state.ts)
       b.disabled = true;
@@ -133,29 +134,37 @@ export class RunSizing {
     const s = this.speed;
     const c = this.config;
     if (!s || !c) {
-      this.estimate.textContent = "Measuring this device's speed for an estimate of the run time…";
+      this.estimate.textContent = t("evolution.sizing.measuring");
       return;
     }
     const secs = this.seconds;
     const per = iterationSeconds(this.size(c), s, this.parallel);
     const w = this.parallel.workers ?? 1;
-    this.estimate.textContent = `${aboutDuration(secs)} on this device for ${c.population} × ${c.iterations} iterations`
-      + ` (${per.toFixed(2)} s per iteration${w > 1 ? ` on ${w} workers` : ""}; ${this.observed.length ? `measured on ${this.observed.length} real iteration${this.observed.length > 1 ? "s" : ""}` : "from a short calibration"}).`;
+    const real = this.observed.length;
+    this.estimate.textContent = t("evolution.sizing.estimate", {
+      about: aboutDuration(secs), population: c.population, iterations: c.iterations, per: per.toFixed(2),
+      workers: w > 1 ? t("evolution.sizing.onWorkers", { n: w }) : "",
+      basis: real ? t("evolution.sizing.measured", { count: real }) : t("evolution.sizing.calibration"),
+    });
     this.estimate.dataset["state"] = this.observed.length ? "refined" : "calibrated";
     this.estimate.dataset["seconds"] = String(Math.round(secs));
     const texts: string[] = [];
     for (const p of PRESETS) {
       const n = must(this.presetIterations(p.population, p.budget), "a preset's iterations (known once calibrated)");
       const b = must(this.buttons.get(p.key), `the ${p.key} preset's button`);
-      b.textContent = `${p.label}: ${p.population} × ${n}`;
-      if (b.dataset["locked"] === undefined) b.title = `population ${p.population}, ${n} iterations: about ${aboutDuration(p.budget).replace("about ", "")} here (our choice)`;
+      const label = t(`evolution.sizing.presets.${p.key}`);
+      b.textContent = t("evolution.sizing.button", { label, population: p.population, iterations: n });
+      if (b.dataset["locked"] === undefined) {
+        b.title = t("evolution.sizing.buttonTitle", { population: p.population, iterations: n, about: aboutDuration(p.budget) });
+      }
       b.dataset["population"] = String(p.population);
       b.dataset["iterations"] = String(n);
       const m = p.measured;
-      texts.push(`${p.label}: population ${p.population}, ${n} iterations here (at ${p.reference}, its size on the 2-core development machine, `
-        + `experiment 1 in CPython over ${m.seeds} seeds: median fitness ${m.fitness}, goal 0 reached in ${m.goal0} of ${m.seeds})`);
+      texts.push(t("evolution.sizing.outcome", {
+        label, population: p.population, iterations: n, reference: p.reference, seeds: m.seeds, fitness: m.fitness, goal0: m.goal0,
+      }));
     }
     this.lock(this.locked);
-    this.note.textContent = `Presets sized to this device, our choice (docs/choices.md). ${texts.join("; ")}.`;
+    this.note.textContent = t("evolution.sizing.note", { outcomes: texts.join(t("evolution.sizing.outcomeSep")) });
   }
 }
