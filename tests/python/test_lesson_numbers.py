@@ -48,7 +48,9 @@ def test_every_number_a_lesson_names_is_measured(lang: str) -> None:
 
 
 def test_the_catalogues_name_the_same_numbers_in_each_text() -> None:
-    en, ja = (json.loads((ln.ROOT / "web" / "locales" / f"{t}.json").read_text(encoding="utf-8"))["teacher"] for t in ("en", "ja"))
+    en, ja = (
+        json.loads((ln.ROOT / "web" / "locales" / f"{t}.json").read_text(encoding="utf-8"))["teacher"] for t in ("en", "ja")
+    )
 
     def flat(d: dict, p: str = "") -> dict[str, str]:
         out: dict[str, str] = {}

@@ -21,6 +21,7 @@ import { showError, showStage, watchDeaths } from "./ui/loading";
 import { showStartNotices } from "./ui/notice";
 import { announceReleases } from "./ui/update-note";
 import { UrlState } from "./url/state";
+import { teacherGuide } from "./features/teacher/guide";
 
 const $ = (sel: string): HTMLElement => {
   const el = document.querySelector<HTMLElement>(sel);
@@ -56,6 +57,8 @@ languageMenu($("#teacher"), {
   busy: () => running(),
   choose: (tag) => { url.set("lang", tag); location.reload(); },
 });
+
+teacherGuide($("#teacher"), $("#notebook")); // "For teachers" and the guide (#teachers)
 
 const description = client.ready.then(() => client.call("describe", {}));
 void description.then(() => performance.mark("described"), () => {});
