@@ -8,6 +8,7 @@ import type {
   AskedPopulation, CodeProblem, EvolutionState, FieldProblem, Json, LoadStage, ProgressRecord, PythonStart, WorkerMessage,
 } from "./protocol";
 import { FieldError } from "./fields/error";
+import { t } from "./i18n";
 
 // the one FieldError and its renderer live in fields/error.ts (imported from here too)
 export { FieldError, problemText } from "./fields/error";
@@ -282,8 +283,8 @@ export class WorkerClient {
     };
     worker.onerror = (ev: ErrorEvent) => {
       ev.preventDefault(); // reported here, not again as a page error
-      const what = ev.message ? ev.message.replace(/^Uncaught /, "") : "its script could not be loaded";
-      this.died(gen, `an uncaught error in the worker (${what})`);
+      const what = ev.message ? ev.message.replace(/^Uncaught /, "") : t("loading.scriptNotLoaded");
+      this.died(gen, t("loading.uncaught", { what }));
     };
   }
 
@@ -296,7 +297,7 @@ export class WorkerClient {
     locks.query().then(({ held }) => {
       if (gen !== this.generation || !held?.some((l) => l.name === name)) return;
       return locks.request(name, () => {
-        this.died(gen, "no word came from it (it may have run out of memory, or the browser ended it)");
+        this.died(gen, t("loading.noWord"));
       });
     }).catch(() => {});
   }
@@ -308,13 +309,13 @@ export class WorkerClient {
     this.deaths++;
     if (!this.booted) this.bootFailures++;
     const restarting = this.bootFailures < MAX_BOOT_FAILURES;
-    const err = new WorkerDiedError(`the Python worker stopped: ${reason}`, true);
+    const err = new WorkerDiedError(t("loading.workerStopped", { reason }), true);
     for (const f of this.deathListeners) f({ reason, restarting, deaths: this.deaths });
     if (restarting) {
       this.replace(err);
       return;
     }
-    this.closed = new WorkerDiedError(`Python could not start (${reason}); reload the page to try again`, true);
+    this.closed = new WorkerDiedError(t("loading.couldNotStart", { reason }), true);
     this.generation++;
     this.readyState.reject(this.closed);
     this.failPending(this.closed);
@@ -363,7 +364,7 @@ export class WorkerClient {
             : new PythonError(msg.message, msg.pythonType, msg.traceback);
         if (msg.id === null) {
           // before "ready": start-up failed, this worker can do nothing
-          if (!this.booted) { this.died(gen, `Python could not start (${msg.message})`); return; }
+          if (!this.booted) { this.died(gen, t("loading.startFailed", { message: msg.message })); return; }
           for (const f of this.errorListeners) f(e);
           return;
         }

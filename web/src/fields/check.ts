@@ -1,7 +1,8 @@
 // The page's one range check. Ranges come from pysim's specs (describe(): parameters,
 // drives, the evolution configuration's fields, gene layouts), read by the worker; a
 // field the page checks before Python is up (URL flags) passes its own spec here.
-import { fmt, prettyUnit } from "../notebook/params";
+import { fmt, unitText } from "../notebook/params";
+import { t } from "../i18n";
 import { FieldError, shown } from "./error";
 
 /** The part of a spec a check needs (pysim's ParamSpec has these and more). */
@@ -18,10 +19,12 @@ function bound(v: number): string {
   return Number.isSafeInteger(v) ? String(v) : fmt(v);
 }
 
-/** What is allowed, in words: "an integer in [2, 10000]", "a number in [1000, 20000] N/m". */
-export function allowedText(s: RangeSpec): string {
-  const unit = s.unit && s.unit !== "1" ? ` ${prettyUnit(s.unit)}` : "";
-  return `${s.integer ? "an integer" : "a number"} in [${bound(s.lo)}, ${bound(s.hi)}]${unit}`;
+/** What is allowed, in words (the page's language, or `lng`): "an integer in [2, 10000]",
+ *  "a number in [1000, 20000] N/m". */
+export function allowedText(s: RangeSpec, lng?: string): string {
+  const unit = s.unit && s.unit !== "1" ? ` ${unitText(s.unit, lng)}` : "";
+  const vars = { lo: bound(s.lo), hi: bound(s.hi), unit, ...(lng === undefined ? {} : { lng }) };
+  return s.integer ? t("errors.integerIn", vars) : t("errors.numberIn", vars);
 }
 
 /** `value` if it is a finite number in the spec's range (an integer where it must be);

@@ -3,6 +3,9 @@
 // renders it with the same words (pysim.errors.field_text), so a refusal reads alike
 // whichever side made it: "config.population = 1: allowed an integer in [2, 10000]".
 import type { FieldProblem } from "../protocol";
+import { DEFAULT_LANGUAGE } from "../i18n/languages";
+import { lang, t } from "../i18n";
+import { localAllowed } from "./allowed";
 
 export type { FieldProblem };
 
@@ -24,9 +27,12 @@ export function shown(v: unknown): string {
  * allowed …". `reason` (optional) says what is wrong beyond the range: "field = got
  * (reason): allowed …".
  */
-export function fieldText(p: FieldProblem & { reason?: string | undefined }): string {
-  const why = p.reason ? ` (${p.reason})` : "";
-  return p.got === null ? `${p.field} is missing${why}; allowed ${p.allowed}` : `${p.field} = ${p.got}${why}: allowed ${p.allowed}`;
+export function fieldText(p: FieldProblem & { reason?: string | undefined }, lng?: string): string {
+  const o = lng === undefined ? {} : { lng };
+  const why = p.reason ? t("errors.why", { reason: p.reason, ...o }) : "";
+  return p.got === null
+    ? t("errors.missing", { field: p.field, why, allowed: p.allowed, ...o })
+    : t("errors.got", { field: p.field, got: p.got, why, allowed: p.allowed, ...o });
 }
 
 export interface FieldErrorOptions {
@@ -65,8 +71,13 @@ export class FieldError extends Error implements FieldProblem {
 /**
  * One line for the user about an error. A FieldError's message is fieldText's line (pysim
  * renders its own with the same words, or writes one that says more, e.g. a file's
- * "values[130] (k2, N/m) = 25000: ..."); anything else by its message.
+ * "values[130] (k2, N/m) = 25000: ..."); anything else by its message. In another
+ * language than English, pysim's FieldError is rendered from its fields instead (its
+ * English wording is never shown): fieldText with pysim's allowed phrase translated.
  */
 export function problemText(e: unknown): string {
+  if (e instanceof FieldError && e.pythonType === "FieldError" && lang() !== DEFAULT_LANGUAGE) {
+    return fieldText({ field: e.field, allowed: localAllowed(e.allowed), got: e.got, reason: e.reason });
+  }
   return e instanceof Error ? e.message : String(e);
 }

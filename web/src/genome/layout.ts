@@ -3,6 +3,7 @@
 // groups. Nothing here repeats a range; this module finds a layout and checks a genome
 // against it.
 import { allowedText, checkNumber } from "../fields/check";
+import { t } from "../i18n";
 import { FieldError } from "../fields/error";
 import type { Description, Gene, GenomeLayout } from "../protocol";
 
@@ -54,7 +55,7 @@ export function genomeProblem(layout: GenomeLayout, genome: unknown, where: stri
   for (const [i, g] of layout.genes.entries()) {
     const spec = { lo: g.lo, hi: g.hi, unit: g.unit, integer: false };
     try {
-      checkNumber(genome[i], spec, `${where}[${i}]`, `${allowedText(spec)} (gene ${g.name})`);
+      checkNumber(genome[i], spec, `${where}[${i}]`, t("errors.gene", { allowed: allowedText(spec), name: g.name }));
     } catch (e) {
       if (e instanceof FieldError) return e;
       throw e;

@@ -4,7 +4,8 @@
 // A lesson link (?lock=) locks controls by name: applyLocks / keepLocked at the end.
 import { allowedText, parseNumber } from "../fields/check";
 import { problemText } from "../fields/error";
-import { fmt, prettyUnit, type ParamSpec } from "./params";
+import { t } from "../i18n";
+import { fieldLabel, fmt, sourceText, unitText, type ParamSpec } from "./params";
 
 export interface NumberControl {
   readonly el: HTMLElement;
@@ -15,7 +16,7 @@ export interface NumberControl {
 }
 
 export interface ControlOptions {
-  /** the label; defaults to the parameter's doc text */
+  /** the label; defaults to the parameter's label in the catalogue (params.ts fieldLabel) */
   label?: string;
   /** a symbol typeset before the label, e.g. "k" (plain text) */
   symbol?: string;
@@ -43,26 +44,24 @@ export function numberControl(spec: ParamSpec, o: ControlOptions): NumberControl
     sym.textContent = o.symbol;
     label.append(sym, " ");
   }
-  label.append(o.label ?? spec.doc);
-  const badge = document.createElement("span");
-  badge.className = `source source-${spec.source}`;
-  badge.textContent = spec.source === "paper" ? "paper" : "our choice";
-  badge.title = spec.source === "paper" ? "a number the paper fixes" : "our choice where the paper is silent (SPEC.md)";
+  const text = o.label ?? fieldLabel(spec);
+  label.append(text);
+  const badge = valueBadge(spec.source, true);
   const slider = document.createElement("input");
   slider.type = "range";
   slider.min = String(slo);
   slider.max = String(shi);
   slider.step = String(step);
-  slider.setAttribute("aria-label", `${o.label ?? spec.doc} (slider)`);
+  slider.setAttribute("aria-label", t("notebook.slider", { label: text }));
   const box = document.createElement("input");
   box.type = "text";
   box.inputMode = "decimal";
   box.id = id;
   box.className = "number";
-  box.title = `allowed ${allowedText(spec)}`;
+  box.title = t("notebook.allowedTitle", { allowed: allowedText(spec) });
   const unit = document.createElement("span");
   unit.className = "unit";
-  unit.textContent = spec.unit && spec.unit !== "1" ? prettyUnit(spec.unit) : "";
+  unit.textContent = spec.unit && spec.unit !== "1" ? unitText(spec.unit) : "";
   const msg = document.createElement("div");
   msg.className = "refused";
   msg.setAttribute("role", "alert");
@@ -88,7 +87,7 @@ export function numberControl(spec: ParamSpec, o: ControlOptions): NumberControl
     try {
       v = parseNumber(text, spec, spec.name); // pysim's range (describe), the page's one check
     } catch (e) {
-      msg.textContent = `${problemText(e)}. Kept ${fmt(value)}.`;
+      msg.textContent = t("notebook.kept", { problem: problemText(e), value: fmt(value) });
       msg.hidden = false;
       el.classList.add("is-refused");
       show();
@@ -117,10 +116,8 @@ export function toggleControl(spec: ParamSpec, o: { label?: string; value?: bool
   const box = document.createElement("input");
   box.type = "checkbox";
   box.checked = o.value ?? spec.default !== 0;
-  const badge = document.createElement("span");
-  badge.className = `source source-${spec.source}`;
-  badge.textContent = spec.source === "paper" ? "paper" : "our choice";
-  el.append(box, ` ${o.label ?? spec.doc} `, badge);
+  const badge = valueBadge(spec.source);
+  el.append(box, ` ${o.label ?? fieldLabel(spec)} `, badge);
   box.addEventListener("change", () => o.onChange(box.checked));
   return {
     el,
@@ -139,11 +136,12 @@ export function button(text: string, onClick: () => void, cls = ""): HTMLButtonE
   return b;
 }
 
-/** A labelled row of values read from pysim: "mass 48.0 kg (paper)". */
-export function valueBadge(source: "paper" | "choice"): HTMLElement {
+/** A "paper" or "our choice" badge (a number control's has its tooltip too). */
+export function valueBadge(source: "paper" | "choice", withTitle = false): HTMLElement {
   const s = document.createElement("span");
   s.className = `source source-${source}`;
-  s.textContent = source === "paper" ? "paper" : "our choice";
+  s.textContent = sourceText(source);
+  if (withTitle) s.title = source === "paper" ? t("common.paperTitle") : t("common.choiceTitle");
   return s;
 }
 
@@ -158,8 +156,9 @@ export function fieldset(title: string): HTMLFieldSetElement {
 
 // ---------------------------------------------------------------- lesson locks
 
-/** Why a locked control cannot be changed (shown beside it and as its tooltip). */
-export const LOCK_REASON = "locked by this lesson link";
+/** Why a locked control cannot be changed (shown beside it and as its tooltip; the page's
+ *  language is chosen before any module runs). */
+export const LOCK_REASON = t("notebook.lockReason");
 
 /**
  * The names an element answers to for a lock: its data-lock (a space-separated list:

@@ -8,6 +8,8 @@
 import type { Cell, CellContext, CellParts, MountedCell } from "./cell";
 import type { UrlState } from "../url/state";
 import { announceErrors } from "../ui/live";
+import { problemText } from "../fields/error";
+import { t } from "../i18n";
 import { must } from "../must";
 
 export interface Notebook {
@@ -34,7 +36,7 @@ export function buildNotebook(root: HTMLElement, cells: readonly Cell[], ctx: Sh
 
   const nav = document.createElement("nav");
   nav.className = "contents";
-  nav.setAttribute("aria-label", "cells");
+  nav.setAttribute("aria-label", t("notebook.contents"));
   root.append(nav);
 
   const mounted = new Map<string, MountedCell>();
@@ -174,7 +176,7 @@ function applyFlags(url: UrlState): void {
 
 export function showStatus(el: HTMLElement, e: unknown): void {
   el.classList.add("is-error");
-  el.textContent = e instanceof Error ? e.message : String(e);
+  el.textContent = problemText(e);
 }
 
 /** The list of URL problems, above the notebook (nothing if the URL was fine); redrawn
@@ -189,7 +191,7 @@ function drawUrlProblems(el: HTMLElement, url: UrlState): void {
   el.hidden = false;
   el.replaceChildren();
   const title = document.createElement("strong");
-  title.textContent = "Some settings in the link were not usable:";
+  title.textContent = t("notebook.urlProblems");
   const ul = document.createElement("ul");
   for (const p of url.problems) {
     const li = document.createElement("li");

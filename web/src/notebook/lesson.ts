@@ -7,8 +7,10 @@
 import type { Description, EvolutionConfig } from "../protocol";
 import { decodeLink } from "../features/share/link";
 import { lockableNames, LOCK_GROUPS, type FieldName, type UrlState } from "../url/state";
+import { t, tKey } from "../i18n";
+import { problemText } from "../fields/error";
 import type { EventHub } from "./cell";
-import { keepLocked, LOCK_REASON } from "./controls";
+import { keepLocked } from "./controls";
 import "./lesson.css";
 
 export interface LessonOptions {
@@ -49,7 +51,7 @@ export function startLesson(o: LessonOptions): Lesson | null {
   const button = document.createElement("button");
   button.type = "button";
   button.name = "lesson-reset";
-  button.textContent = "Reset to the lesson";
+  button.textContent = t("lesson.reset");
   const note = document.createElement("span");
   note.className = "lesson-note";
   note.setAttribute("role", "status");
@@ -57,9 +59,10 @@ export function startLesson(o: LessonOptions): Lesson | null {
   o.header.append(bar);
   const describe = (): void => {
     const names = [...url.get("lock")];
+    const shown = names.map((n) => (n in LOCK_GROUPS ? t("lesson.group", { name: n, what: tKey(`url.lockGroups.${n}`) }) : n));
     text.textContent = names.length === 0
-      ? "Opened from a shared link (nothing locked)."
-      : `Opened from a lesson link: ${names.map((n) => (n in LOCK_GROUPS ? `${n} (${LOCK_GROUPS[n as keyof typeof LOCK_GROUPS]})` : n)).join(", ")} ${LOCK_REASON.replace(/^locked/, names.length === 1 ? "is locked" : "are locked")}.`;
+      ? t("lesson.shared")
+      : t("lesson.locked", { count: names.length, names: shown.join(t("common.listSeparator")) });
   };
   describe();
   url.onProblems(describe); // unknown names dropped once pysim's names are known
@@ -79,8 +82,8 @@ export function startLesson(o: LessonOptions): Lesson | null {
   button.addEventListener("click", () => {
     note.textContent = "";
     reset().then(
-      () => { note.textContent = "Back to the lesson's settings."; },
-      (e: unknown) => { note.textContent = `Could not reset: ${e instanceof Error ? e.message : String(e)}`; },
+      () => { note.textContent = t("lesson.back"); },
+      (e: unknown) => { note.textContent = t("lesson.failed", { problem: problemText(e) }); },
     );
   });
   return { locks, reset };

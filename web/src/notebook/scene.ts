@@ -7,6 +7,7 @@ import { compileBeforeDraw } from "../render/compile";
 import { FishView } from "../render/view";
 import { softwareWebGL } from "../render/webgl";
 import { whenIdle } from "./idle";
+import { t } from "../i18n";
 
 export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView; el: HTMLElement } {
   const el = document.createElement("div");
@@ -17,7 +18,7 @@ export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView;
   queueMicrotask(() => {
     const title = el.closest("section")?.querySelector("h2")?.childNodes;
     if (!title) return;
-    view.label = `3D view, ${[...title].filter((n) => !(n instanceof HTMLElement)).map((n) => n.textContent).join("").trim()}`;
+    view.label = t("render.viewOf", { title: [...title].filter((n) => !(n instanceof HTMLElement)).map((n) => n.textContent).join("").trim() });
     view.describe(true);
   });
   // Zoom stays on for pinch and keys; the wheel is stopped before OrbitControls sees it
@@ -46,8 +47,8 @@ function playButton(view: FishView, el: HTMLElement): void {
   const show = (): void => {
     const p = view.player;
     b.hidden = p.frameCount < 2;
-    b.textContent = p.playing ? "❚❚ pause" : "▶ play";
-    b.setAttribute("aria-label", p.playing ? "pause the replay" : "play the replay");
+    b.textContent = p.playing ? t("render.pause") : t("render.play");
+    b.setAttribute("aria-label", p.playing ? t("render.pauseLabel") : t("render.playLabel"));
     b.dataset["state"] = p.playing ? "playing" : p.held ? "held" : "paused";
   };
   b.addEventListener("click", () => { if (view.player.playing) view.player.pause(); else view.player.play(true); });

@@ -10,6 +10,7 @@ import { DASHES, assignDashes, swatchBackground, type Dash } from "./palette";
 import { niceRange, tickLabel, ticks } from "./ticks";
 import { OncePerSecond } from "../ui/throttle";
 import type { FlatPicture } from "./flat";
+import { t } from "../i18n";
 
 /** What a plot needs from the renderer that draws it (./hub.ts's PlotHub), named here so
  * the two modules do not import each other. */
@@ -282,11 +283,14 @@ export class Plot {
       if (!n || !s.opts.name) continue;
       let lo = Infinity, hi = -Infinity;
       for (const v of s.ys) if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
-      parts.push(`${s.opts.name} ${num(s.ys[n - 1] ?? NaN)}${yu} at ${this.o.x.label} ${num(s.xs[n - 1] ?? NaN)}${xu}`
-        + (n > 1 && hi > lo ? `, from ${num(lo)} to ${num(hi)}` : ""));
+      parts.push(t("plot.series", { name: s.opts.name, y: num(s.ys[n - 1] ?? NaN), yu, x: this.o.x.label, xv: num(s.xs[n - 1] ?? NaN), xu })
+        + (n > 1 && hi > lo ? t("plot.range", { lo: num(lo), hi: num(hi) }) : ""));
     }
-    const what = `${this.o.title ?? "plot"}: ${this.o.y.label} against ${this.o.x.label}`;
-    this.description = `${what}. ${parts.length ? parts.slice(0, 8).join("; ") + (parts.length > 8 ? `; and ${parts.length - 8} more series` : "") : "no data yet"}.`;
+    const what = t("plot.what", { title: this.o.title ?? t("plot.plot"), y: this.o.y.label, x: this.o.x.label });
+    const listed = parts.length
+      ? parts.slice(0, 8).join("; ") + (parts.length > 8 ? t("plot.more", { count: parts.length - 8 }) : "")
+      : t("plot.noData");
+    this.description = t("plot.description", { what, parts: listed });
     this.canvas.setAttribute("aria-label", this.description);
   }
 
@@ -422,7 +426,7 @@ function num(v: number): string {
 }
 
 function axisTitle(a: AxisOptions): string {
-  return a.unit ? `${a.label} (${a.unit})` : a.label;
+  return a.unit ? t("plot.axis", { label: a.label, unit: a.unit }) : a.label;
 }
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] {

@@ -2,11 +2,13 @@
 // fish is, how far from its goal, how fast it swims, and the playback time. Pure
 // functions of the trajectory; FishView calls them at most once a second.
 import type { ModelDescription, Trajectory } from "../protocol";
+import { t as tr } from "../i18n";
 
 /** The scene at rest (no trajectory yet). */
 export function describeRest(model: ModelDescription): string {
   const goals = model.goals.length;
-  return `the fish at rest, ${model.bodies.length} bodies${goals ? `; ${goals} goals shown` : ""}`;
+  const bodies = model.bodies.length;
+  return goals ? tr("render.restGoals", { bodies, goals }) : tr("render.rest", { bodies });
 }
 
 /**
@@ -22,18 +24,19 @@ export function describeFrame(t: Trajectory, model: ModelDescription, frame: num
     const i = f * t.fish + k, j = back * t.fish + k;
     const x = (t.head[i * 2] ?? NaN), y = (t.head[i * 2 + 1] ?? NaN);
     const speed = f > back ? Math.hypot(x - (t.head[j * 2] ?? NaN), y - (t.head[j * 2 + 1] ?? NaN)) / ((f - back) * t.dt) : 0;
-    const name = t.fish > 1 ? `fish ${k + 1}` : "fish";
-    const moving = `swimming at ${speed.toFixed(1)} m/s`;
+    const name = t.fish > 1 ? tr("render.fishN", { n: k + 1 }) : tr("render.fish");
+    const moving = tr("render.swimming", { speed: speed.toFixed(1) });
     if (t.goals.length >= 2 * (k + 1)) {
       const gx = (t.goals[k * 2] ?? NaN), gy = (t.goals[k * 2 + 1] ?? NaN);
       const g = model.goals.findIndex(([a, b]) => Math.abs(a - gx) < 1e-6 && Math.abs(b - gy) < 1e-6);
-      parts.push(`${name} ${Math.hypot(gx - x, gy - y).toFixed(1)} m from goal ${g >= 0 ? g + 1 : "?"}, ${moving}`);
+      parts.push(tr("render.fromGoal", { name, d: Math.hypot(gx - x, gy - y).toFixed(1), goal: g >= 0 ? g + 1 : "?", moving }));
     } else {
       const x0 = (t.head[k * 2] ?? NaN), y0 = (t.head[k * 2 + 1] ?? NaN);
-      parts.push(`${name} ${Math.hypot(x - x0, y - y0).toFixed(1)} m from its start, ${moving}`);
+      parts.push(tr("render.fromStart", { name, d: Math.hypot(x - x0, y - y0).toFixed(1), moving }));
     }
   }
-  if (t.fish > 4) parts.push(`and ${t.fish - 4} more fish`);
-  const time = `t = ${(f * t.dt).toFixed(1)} of ${((t.frames - 1) * t.dt).toFixed(1)} s, ${playing ? "playing" : "paused"}`;
+  if (t.fish > 4) parts.push(tr("render.moreFish", { count: t.fish - 4 }));
+  const state = playing ? tr("render.playing") : tr("render.paused");
+  const time = tr("render.time", { t: (f * t.dt).toFixed(1), total: ((t.frames - 1) * t.dt).toFixed(1), state });
   return `${parts.join("; ")}; ${time}`;
 }

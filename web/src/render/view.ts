@@ -15,6 +15,7 @@ import { WATER_COLOUR, Water } from "./water";
 import { must } from "../must";
 import { OncePerSecond } from "../ui/throttle";
 import { VIEW_OFF } from "../ui/notice";
+import { t as tr } from "../i18n";
 import { makeRenderer } from "./webgl";
 
 interface FishParts { mesh: FishMesh; springs: SpringLines; head: Trail; tail: Trail }
@@ -46,7 +47,7 @@ export class FishView {
   private readonly frameListeners = new Set<(frame: number) => void>();
   private readonly raycaster = new THREE.Raycaster();
   /** what the scene shows, in words (the canvas's aria-label; cells may set the prefix) */
-  label = "3D view";
+  label = tr("render.view");
   description = "";
   private readonly describer = new OncePerSecond(() => { this.describeNow(); });
 
@@ -118,9 +119,9 @@ export class FishView {
 
   private describeNow(): void {
     const t = this.trajectory, m = this.model;
-    const what = t && m ? describeFrame(t, m, this.player.frame, this.player.playing) : m ? describeRest(m) : "loading";
+    const what = t && m ? describeFrame(t, m, this.player.frame, this.player.playing) : m ? describeRest(m) : tr("render.loading");
     this.description = what;
-    this.canvas.setAttribute("aria-label", `${this.label}: ${what}. Arrow keys turn the view, + and − zoom.`);
+    this.canvas.setAttribute("aria-label", tr("render.canvas", { label: this.label, what }));
   }
 
   private onKey(e: KeyboardEvent): void {

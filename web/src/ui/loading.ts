@@ -1,7 +1,10 @@
 // Shows the worker's start-up stages ("loading Python… numpy… engine…") with progress,
-// and, in plain words, that a worker died and a new one is starting (or took over).
+// and, in plain words, that a worker died and a new one is starting (or took over). The
+// worker says each stage in English (its log); the page says it from the catalogue.
 import type { StageEvent, WorkerClient } from "../client";
 import type { LoadStage } from "../protocol";
+import { lang, t } from "../i18n";
+import { problemText } from "../fields/error";
 
 const ORDER: LoadStage[] = ["python", "numpy", "engine", "ready"];
 
@@ -16,29 +19,50 @@ export function showStage(root: HTMLElement, s: StageEvent): void {
   // Three stages share the bar; "ready" fills it.
   if (bar) bar.value = s.stage === "ready" ? 1 : Math.min(1, (at + s.progress) / 3);
   const text = root.querySelector<HTMLElement>("#status-text");
-  if (text) text.textContent = s.text;
+  if (text) text.textContent = stageText(s);
   root.dataset["stage"] = s.stage;
 }
 
+/** A stage line in the page's language: the worker's known lines from the catalogue (the
+ *  "ready" line keeps pysim's version), any other as the worker wrote it. */
+export function stageText(s: Pick<StageEvent, "stage" | "progress" | "text">): string {
+  if (s.stage === "ready") {
+    const version = /pysim ([^;)]+)/.exec(s.text)?.[1];
+    if (version === undefined) return s.text;
+    return s.text.includes("snapshot") ? t("loading.readySnapshot", { version }) : t("loading.ready", { version });
+  }
+  const line = STAGE_LINES[s.text];
+  return line ? line() : s.text;
+}
+
+/** The worker's stage texts (worker/boot.ts), each the catalogue's line. */
+const STAGE_LINES: Record<string, (() => string) | undefined> = {
+  "loading Python…": () => t("loading.python"),
+  "Python ready": () => t("loading.pythonReady"),
+  "loading numpy…": () => t("loading.numpy"),
+  "numpy ready": () => t("loading.numpyReady"),
+  "loading engine…": () => t("loading.engine"),
+  "unpacking engine…": () => t("loading.unpacking"),
+  "engine ready": () => t("loading.engineReady"),
+};
+
 export function showError(el: HTMLElement, e: unknown): void {
   el.hidden = false;
-  el.textContent = e instanceof Error ? e.message : String(e);
+  el.textContent = problemText(e);
 }
 
 /** The header's note on worker deaths: what happened, then that a new worker took over. */
 export function watchDeaths(el: HTMLElement, client: WorkerClient): void {
   let last: { reason: string; at: string } | null = null;
   client.onDeath((d) => {
-    last = { reason: d.reason, at: new Date().toLocaleTimeString() };
+    last = { reason: d.reason, at: new Date().toLocaleTimeString(lang()) };
     el.hidden = false;
     el.dataset["state"] = d.restarting ? "restarting" : "gone";
-    el.textContent = d.restarting
-      ? `The Python worker stopped at ${last.at}: ${last.reason}. A new one is starting; the cells wait for it.`
-      : `The Python worker stopped at ${last.at}: ${last.reason}. It could not be started again: reload the page.`;
+    el.textContent = d.restarting ? t("loading.diedRestarting", last) : t("loading.diedGone", last);
   });
   client.onStage((s) => {
     if (s.stage !== "ready" || !last) return;
     el.dataset["state"] = "recovered";
-    el.textContent = `The Python worker stopped at ${last.at}: ${last.reason}. A new one took over.`;
+    el.textContent = t("loading.recovered", last);
   });
 }

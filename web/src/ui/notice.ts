@@ -1,24 +1,19 @@
 // Notices: what this browser or this connection turns off, and what that costs, said
-// once per page in plain words in the header (#notices). Every notice's words are here,
-// in one place (a locale catalogue comes later, issue 25).
+// once per page in plain words in the header (#notices). Their words are the catalogue's
+// ("notices" in web/locales/*.json).
+import { t } from "../i18n";
 
-/** Each notice, as the page says it. */
+/** Each notice, as the page says it (in the page's language, chosen before any module
+ *  runs: i18n/index.ts initialises synchronously). */
 export const NOTICES = {
-  insecure:
-    "This page came over a plain http connection (a classroom network, not https), so the browser turns three things off: "
-    + "it keeps no copy of the app for offline use, no snapshot of Python, and no shared memory. "
-    + "What that costs: every visit starts Python from scratch, so the page takes longer to get ready; "
-    + "it does not open without the network; and Stop in the Python cell restarts Python instead of interrupting it "
-    + "(a run in that cell starts over). Everything else works.",
-  webgl:
-    "The 3D views are off: this browser could not start WebGL, which draws them (its graphics are turned off or "
-    + "blocked). Every number, table and plot still works.",
+  insecure: t("notices.insecure"),
+  webgl: t("notices.webgl"),
 } as const;
 
 export type NoticeKind = keyof typeof NOTICES;
 
 /** Written where a 3D view would be when WebGL is off. */
-export const VIEW_OFF = "3D view off (see the note at the top of the page)";
+export const VIEW_OFF = t("notices.viewOff");
 
 const shown = new Set<NoticeKind>();
 

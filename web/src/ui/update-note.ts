@@ -3,15 +3,7 @@
 // lets it take over and then reloads this tab. Never under a running evolution: while one
 // runs, the button is off and says why (docs/choices.md, "Releases announce themselves").
 import type { EventHub } from "../notebook/events";
-
-/** Every word the note shows (one place, for the locale catalogue to come). */
-export const UPDATE_TEXT = {
-  ready: "A new version is ready.",
-  reload: "Reload",
-  reloadTitle: "Load the new version (what is in the link is kept)",
-  busy: "Reload waits for the evolution run: pause it or let it end first.",
-  reloading: "Reloading…",
-} as const;
+import { t } from "../i18n";
 
 /** How often a tab left open asks the host for a new release (and on coming back to it). */
 const CHECK_EVERY_MS = 60 * 60_000;
@@ -52,12 +44,12 @@ function buildNote(header: HTMLElement, events: EventHub, reload: () => void): {
   box.setAttribute("role", "status");
   box.hidden = true;
   const text = document.createElement("span");
-  text.textContent = `${UPDATE_TEXT.ready} `;
+  text.textContent = `${t("notices.update.ready")} `;
   const button = document.createElement("button");
   button.type = "button";
   button.name = "update-reload";
-  button.textContent = UPDATE_TEXT.reload;
-  button.title = UPDATE_TEXT.reloadTitle;
+  button.textContent = t("notices.update.reload");
+  button.title = t("notices.update.reloadTitle");
   const why = document.createElement("span");
   why.className = "update-busy";
   box.append(text, button, " ", why);
@@ -66,14 +58,14 @@ function buildNote(header: HTMLElement, events: EventHub, reload: () => void): {
   const refresh = (): void => {
     const busy = running();
     if (!button.dataset["pressed"]) button.disabled = busy;
-    why.textContent = busy ? UPDATE_TEXT.busy : "";
+    why.textContent = busy ? t("notices.update.busy") : "";
   };
   events.on("run", refresh);
   button.addEventListener("click", () => {
     if (running()) return;
     button.dataset["pressed"] = "true";
     button.disabled = true;
-    button.textContent = UPDATE_TEXT.reloading;
+    button.textContent = t("notices.update.reloading");
     reload();
   });
   return { show() { refresh(); box.hidden = false; } };

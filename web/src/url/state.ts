@@ -6,11 +6,14 @@
 // To add a field: add one line to SCHEMA (the share-link fields go at the end). Its type
 // flows into UrlState.get/set from the field constructor. docs/teaching.md's table of flags is
 // flagTable()'s output (a unit test keeps the two equal).
+//
+// Messages are in the page's language (the catalogue's "url" and "errors" sections);
+// allowed(ctx, lng) takes a language so that docs/teaching.md's table stays English.
 import { allowedText, parseNumber, type RangeSpec } from "../fields/check";
 import { FieldError, fieldText, shown } from "../fields/error";
 import type { Description, Json } from "../protocol";
-import { supported } from "../i18n";
-import { LANGUAGES, PSEUDO } from "../i18n/languages";
+import { supported, t, tEnglish } from "../i18n";
+import { DEFAULT_LANGUAGE, LANGUAGES, PSEUDO } from "../i18n/languages";
 
 /** What a field's parser may consult (e.g. the notebook's cell ids). */
 export interface StateContext {
@@ -29,12 +32,17 @@ function refused(raw: string, field: string, allowed: string, o: { reason?: stri
   return new FieldError({ field, allowed, got: shown(raw) }, o);
 }
 
+/** i18next's options for language `lng` (none: the page's). */
+const inLang = (lng?: string): { lng?: string } => (lng === undefined ? {} : { lng });
+const listOf = (names: readonly string[]): string => names.map((b) => `"${b}"`).join(", ");
+
 export interface Field<T> {
   default: T;
   doc: string;
   /** the allowed values, in words, for messages ("0 or 1", "an integer in [0, 99]");
-   *  without a context (docs/teaching.md's table) in general terms */
-  allowed(ctx?: Partial<StateContext>): string;
+   *  without a context (docs/teaching.md's table) in general terms; in the page's
+   *  language, or in `lng` */
+  allowed(ctx?: Partial<StateContext>, lng?: string): string;
   /** read the raw URL text; throw FieldError (its reason and partial value are used)
    *  when it is not allowed; `field` names it (the URL field's name) */
   parse(raw: string, ctx: StateContext, field?: string): T;
@@ -47,11 +55,11 @@ export interface Field<T> {
 export function bool(def: boolean, doc: string): Field<boolean> {
   return {
     default: def, doc,
-    allowed: () => "0 or 1",
+    allowed: (_ctx, lng) => t("url.zeroOrOne", inLang(lng)),
     parse(raw, _ctx, field = "value") {
       if (raw === "1" || raw === "true") return true;
       if (raw === "0" || raw === "false") return false;
-      throw refused(raw, field, "0 or 1");
+      throw refused(raw, field, t("url.zeroOrOne"));
     },
     format: (v) => (v ? "1" : "0"),
   };
@@ -62,7 +70,7 @@ export function bool(def: boolean, doc: string): Field<boolean> {
 export function number(def: number, spec: RangeSpec, doc: string): Field<number> {
   return {
     default: def, doc,
-    allowed: () => allowedText(spec),
+    allowed: (_ctx, lng) => allowedText(spec, lng),
     parse: (raw, _ctx, field = "value") => parseNumber(raw, spec, field),
     format: (v) => String(v),
   };
@@ -83,14 +91,14 @@ export function oneOf<const V extends string>(def: V, values: readonly V[], doc:
 
 /** A comma-separated list of the notebook's cell ids (?hide=water,brain). */
 export function cellList(doc: string): Field<string[]> {
-  const allowed = (ctx?: Partial<StateContext>): string =>
-    `a comma-separated list of ${ctx?.cellIds ? ctx.cellIds.join(", ") : "cell ids (the notebook table)"}`;
+  const allowed = (ctx?: Partial<StateContext>, lng?: string): string =>
+    t("url.cells", { ids: ctx?.cellIds ? ctx.cellIds.join(", ") : t("url.cellsGeneral", inLang(lng)), ...inLang(lng) });
   return {
     default: [], doc, allowed,
     parse(raw, ctx, field = "value") {
       const ids = raw.split(",").map((s) => s.trim()).filter((s) => s !== "");
       const bad = ids.filter((id) => !ctx.cellIds.includes(id));
-      if (bad.length > 0) throw refused(raw, field, allowed(ctx), { reason: `unknown cell ${bad.map((b) => `"${b}"`).join(", ")}` });
+      if (bad.length > 0) throw refused(raw, field, allowed(ctx), { reason: t("url.unknownCell", { names: listOf(bad) }) });
       return [...new Set(ids)];
     },
     format: (v) => v.join(","),
@@ -153,9 +161,11 @@ export function lockableNames(d: Pick<Description, "params" | "drives" | "optimi
  */
 export function lockList(doc: string): Field<string[]> {
   const groups = Object.keys(LOCK_GROUPS);
-  const allowed = (ctx?: Partial<StateContext>): string => `a comma-separated list of ${groups.join(", ")}, or any of pysim's parameter names (${
-    ctx?.controlNames ? ctx.controlNames.join(", ") : "engine parameters such as k and b, drives such as amplitude, optimiser parameters such as w"
-  })`;
+  const allowed = (ctx?: Partial<StateContext>, lng?: string): string => t("url.lockAllowed", {
+    groups: groups.join(", "),
+    names: ctx?.controlNames ? ctx.controlNames.join(", ") : t("url.lockNamesGeneral", inLang(lng)),
+    ...inLang(lng),
+  });
   return {
     default: [], doc, allowed,
     parse(raw, ctx, field = "value") {
@@ -165,7 +175,8 @@ export function lockList(doc: string): Field<string[]> {
       const bad = names.filter((n) => !known(n));
       if (bad.length > 0) {
         const good = names.filter(known);
-        const reason = `unknown control ${bad.map((b) => `"${b}"`).join(", ")}${good.length ? `; still locked: ${good.join(", ")}` : ""}`;
+        const unknown = t("url.unknownControl", { names: listOf(bad) });
+        const reason = good.length ? t("url.stillLocked", { reason: unknown, names: good.join(", ") }) : unknown;
         throw refused(raw, field, allowed(ctx), { reason, partial: good });
       }
       return names;
@@ -179,13 +190,13 @@ export function lockList(doc: string): Field<string[]> {
  * Opaque text another module decodes (a share link's payload): only its characters and
  * length are checked here; the decoder names what is wrong inside.
  */
-export function token(pattern: RegExp, maxLength: number, allowed: string, doc: string): Field<string> {
+export function token(pattern: RegExp, maxLength: number, allowed: (lng?: string) => string, doc: string): Field<string> {
   return {
     default: "", doc,
-    allowed: () => allowed,
+    allowed: (_ctx, lng) => allowed(lng),
     parse(raw, _ctx, field = "value") {
-      if (raw.length > maxLength) throw refused(raw, field, allowed, { reason: `${raw.length} characters, at most ${maxLength}` });
-      if (!pattern.test(raw)) throw refused(raw, field, allowed);
+      if (raw.length > maxLength) throw refused(raw, field, allowed(), { reason: t("url.tooLong", { n: raw.length, max: maxLength }) });
+      if (!pattern.test(raw)) throw refused(raw, field, allowed());
       return raw;
     },
     format: (v) => v,
@@ -205,9 +216,9 @@ export const SCHEMA = {
   lock: lockList("controls a lesson link locks (shown disabled, with the reason); “Reset to the lesson” puts the link's state back"),
   // share-link fields (issue 5, item 7) go below
   run: token(/^[A-Za-z0-9._-]+$/, 20_000,
-    "a link made by “Copy link” (cell 8)",
+    (lng) => t("url.runAllowed", inLang(lng)),
     "configuration, seed and best genome (web/src/features/share/link.ts)"),
-  code: token(/^1\.[A-Za-z0-9_-]+$/, 40_000, "code put in the link by the Python cell (Run)",
+  code: token(/^1\.[A-Za-z0-9_-]+$/, 40_000, (lng) => t("url.codeAllowed", inLang(lng)),
     "Python code for the Python cell, compressed (web/src/features/code/link.ts); shown, never run before Run"),
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- each field keeps its own T
 } satisfies Record<string, Field<any>>;
@@ -243,10 +254,12 @@ export function parseState(search: string, ctx: StateContext): { values: StateVa
       const partial = refusal.partial !== undefined;
       if (partial) values[name] = refusal.partial;
       // the field's refusal, shown under the URL's name (URL field "large")
-      const line = fieldText({ field: `URL field "${name}"`, allowed: refusal.allowed, got: refusal.got, reason: refusal.reason });
+      const line = fieldText({ field: t("url.field", { name }), allowed: refusal.allowed, got: refusal.got, reason: refusal.reason });
       problems.push({
         field: name, raw,
-        message: `${line}. ${partial ? `Using ${f.format(values[name]) || "none"}.` : `Using the default (${f.format(f.default) || "none"}).`}`,
+        message: partial
+          ? t("url.using", { line, value: f.format(values[name]) || t("common.none") })
+          : t("url.usingDefault", { line, value: f.format(f.default) || t("common.none") }),
       });
     }
   }
@@ -254,7 +267,7 @@ export function parseState(search: string, ctx: StateContext): { values: StateVa
     if (!(name in fields)) {
       problems.push({
         field: name, raw: q.get(name) ?? "",
-        message: `URL field "${name}" is not known and was ignored; known fields: ${Object.keys(fields).join(", ")}.`,
+        message: t("url.unknownField", { name, fields: Object.keys(fields).join(", ") }),
       });
     }
   }
@@ -280,7 +293,7 @@ export function formatState(values: StateValues): string {
  */
 export function flagTable(): string {
   const rows = Object.entries(fields).map(([name, f]) =>
-    `| \`${name}\` | ${f.allowed()} | ${f.format(f.default) || "none"} | ${f.doc} |`);
+    `| \`${name}\` | ${f.allowed(undefined, DEFAULT_LANGUAGE)} | ${f.format(f.default) || tEnglish("common.none")} | ${f.doc} |`);
   return ["| flag | allowed | default | what it does |", "|---|---|---|---|", ...rows].join("\n");
 }
 
