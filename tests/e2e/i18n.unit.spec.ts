@@ -78,7 +78,9 @@ test("the pseudo-locale keeps every placeholder, $maths$ and `code`, and is long
   for (const [key, en] of english) {
     const p = must(pseudo.get(key), key);
     if (JSON.stringify(kept(en)) !== JSON.stringify(kept(p))) broken.push(`${key}: ${p}`);
-    if (en.replace(/\{\{[^}]*\}\}|\$[^$]+\$|`[^`]+`/g, "").trim() !== "" && p.length < en.length * 1.3) broken.push(`${key}: not ~40 % longer: ${p}`);
+    // the words (outside placeholders, maths and code) grow by ~40 %
+    const words = (x: string): number => x.replace(/\{\{[^}]*\}\}|\$[^$]+\$|`[^`]+`/g, "").length;
+    if (words(en) > 0 && words(p) < words(en) * 1.3) broken.push(`${key}: not ~40 % longer: ${p}`);
   }
   expect(broken).toEqual([]);
   const p = pseudoString("k = {{k}} N/m, $k_i$ in `pysim`");
