@@ -6,7 +6,7 @@
 // refused with a URL problem that names the field and the allowed values.
 import type {} from "../../web/src/app";
 import AxeBuilder from "@axe-core/playwright";
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type BrowserContext, type Page } from "@playwright/test";
 import { openNotebook } from "./notebook-helpers";
 import { seedSnapshot } from "./python-snapshot";
 import { waitReady } from "./wait";
@@ -98,13 +98,15 @@ test("the rule finds English and passes Japanese, code, numbers, units and names
 
 test.describe("in Japanese (?lang=ja)", () => {
   test.describe.configure({ mode: "serial" });
+  let context: BrowserContext;
   let page: Page;
   test.beforeAll(async ({ browser }) => {
-    page = await browser.newPage({ viewport: { width: 1366, height: 900 } });
+    context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
+    page = await context.newPage();
     await openNotebook(page, "?lang=ja");
     await mountAll(page);
   });
-  test.afterAll(async () => { await page.close(); });
+  test.afterAll(async () => { await context.close(); });
 
   test("<html lang=ja>, and the shell (header, controls' badges, units and ranges, replays) has no English", async () => {
     await expect(page.locator("html")).toHaveAttribute("lang", "ja");
@@ -136,13 +138,15 @@ test("a lesson link in Japanese: the lesson bar, the lock marks and the URL prob
 
 test.describe("the pseudo-locale (?lang=en-XA)", () => {
   test.describe.configure({ mode: "serial" });
+  let context: BrowserContext;
   let page: Page;
   test.beforeAll(async ({ browser }) => {
-    page = await browser.newPage({ viewport: { width: 1366, height: 800 } });
+    context = await browser.newContext({ viewport: { width: 1366, height: 800 } });
+    page = await context.newPage();
     await openNotebook(page, "?lang=en-XA");
     await mountAll(page);
   });
-  test.afterAll(async () => { await page.close(); });
+  test.afterAll(async () => { await context.close(); });
 
   for (const width of [360, 1366]) {
     test(`${width} px: nothing scrolls sideways, no control is cut off, axe is clean`, async () => {
