@@ -154,8 +154,14 @@ test.describe("the pseudo-locale (?lang=en-XA)", () => {
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       await expect(page.locator("html")).toHaveAttribute("lang", "en-XA");
       await expect(page.locator("h1")).toContainText("Á fíšh");
-      const s = await page.evaluate(() => ({ scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth }));
-      expect(s.scrollWidth, `scrollWidth at ${width} px`).toBeLessThanOrEqual(s.innerWidth);
+      const s = await page.evaluate(() => {
+        // the deepest elements reaching past the right edge, to say what is too wide
+        const wide = [...document.querySelectorAll<HTMLElement>("body *")]
+          .filter((e) => e.getBoundingClientRect().right > window.innerWidth + 1 && ![...e.children].some((c) => c.getBoundingClientRect().right > window.innerWidth + 1))
+          .slice(0, 6).map((e) => `${e.tagName.toLowerCase()}.${e.className} "${e.textContent.trim().slice(0, 50)}"`);
+        return { scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth, wide };
+      });
+      expect(s.scrollWidth, `scrollWidth at ${width} px; too wide: ${s.wide.join(" | ")}`).toBeLessThanOrEqual(s.innerWidth);
       const cut = await page.evaluate(() => {
         const out: string[] = [];
         for (const el of document.querySelectorAll<HTMLElement>("button, input, select, textarea, a[href]")) {

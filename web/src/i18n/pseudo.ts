@@ -14,7 +14,10 @@ export function pseudoString(s: string): string {
   const body = s.split(KEEP).map((part, i) => (i % 2 === 1 ? part : part.replace(/[A-Za-z]/g, (c) => ACCENTS[c] ?? c))).join("");
   const letters = s.replace(new RegExp(KEEP.source, "g"), "").length;
   if (letters === 0) return s;
-  const pad = "~".repeat(Math.max(2, Math.round(letters * 0.4)));
+  // the padding breaks like words do (a run of 200 tildes would be one unbreakable word,
+  // wider than a phone, where a real translation's longer words would wrap)
+  const n = Math.max(2, Math.round(letters * 0.4));
+  const pad = Array.from({ length: n }, (_, i) => (i % 6 === 5 ? " " : "~")).join("").trimEnd();
   return `[${body} ${pad}]`;
 }
 
