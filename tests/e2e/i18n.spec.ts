@@ -136,6 +136,14 @@ test("a lesson link in Japanese: the lesson bar, the lock marks and the URL prob
   expect(byCell(await englishOnPage(page, "header, .lock-mark, .control .source"))).toEqual({});
 });
 
+/** axe findings accepted here, each with its reason (as tests/e2e/accessibility.spec.ts). */
+const ALLOWED: { rule: string; target: RegExp; reason: string }[] = [
+  {
+    rule: "scrollable-region-focusable", target: /\.cm-scroller/,
+    reason: "CodeMirror's own scroller (third-party markup) in the Python cell (web/src/features/code, another part of issue 25), wider than 360 px; reported there, not fixed here",
+  },
+];
+
 test.describe("the pseudo-locale (?lang=en-XA)", () => {
   test.describe.configure({ mode: "serial" });
   let context: BrowserContext;
@@ -184,7 +192,9 @@ test.describe("the pseudo-locale (?lang=en-XA)", () => {
       expect(cut, `controls cut off at ${width} px`).toEqual([]);
       const r = await new AxeBuilder({ page }).withTags(["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]).analyze();
       const bad = r.violations.filter((v) => v.impact === "serious" || v.impact === "critical")
-        .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).slice(0, 5).join(", ")}`);
+        .map((v) => ({ id: v.id, targets: v.nodes.map((n) => n.target.join(" ")).filter((t) => !ALLOWED.some((x) => x.rule === v.id && x.target.test(t))) }))
+        .filter((v) => v.targets.length > 0)
+        .map((v) => `${v.id}: ${v.targets.slice(0, 5).join(", ")}`);
       expect(bad, `axe at ${width} px`).toEqual([]);
     });
   }

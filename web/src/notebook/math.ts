@@ -8,6 +8,7 @@
 import type katexModule from "katex";
 import "katex/dist/katex.min.css";
 import { must } from "../must";
+import { t } from "../i18n";
 
 let katex: typeof katexModule | null = null;
 const loading = import("katex").then((m) => { katex = m.default; });
@@ -38,8 +39,28 @@ export function equation(tex: string, number?: string): HTMLElement {
   typesetLater(() => {
     el.innerHTML = loaded().renderToString(number ? `${tex} \\tag{${number}}` : tex, { displayMode: true, throwOnError: false });
     el.classList.remove("tex-pending");
+    scrollsByKeyboard(el);
   });
   return el;
+}
+
+/** An equation wider than its column scrolls sideways (a phone, long words beside it):
+ *  then its scroller takes the keyboard focus too, so arrow keys can scroll it (WCAG
+ *  2.1.1; axe's scrollable-region-focusable). Only while it overflows: no extra tab stops. */
+function scrollsByKeyboard(el: HTMLElement): void {
+  const box = el.querySelector<HTMLElement>(".katex-display");
+  if (!box || typeof ResizeObserver === "undefined") return;
+  new ResizeObserver(() => {
+    const wide = box.scrollWidth > box.clientWidth + 1;
+    if (wide === box.hasAttribute("tabindex")) return;
+    if (wide) {
+      box.tabIndex = 0;
+      box.setAttribute("role", "group");
+      box.setAttribute("aria-label", t("notebook.equation"));
+    } else {
+      for (const a of ["tabindex", "role", "aria-label"]) box.removeAttribute(a);
+    }
+  }).observe(box);
 }
 
 /** Inline maths inside prose (only once KaTeX has loaded: called from the typeset queue). */
