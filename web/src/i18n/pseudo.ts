@@ -14,9 +14,10 @@ export function pseudoString(s: string): string {
   const body = s.split(KEEP).map((part, i) => (i % 2 === 1 ? part : part.replace(/[A-Za-z]/g, (c) => ACCENTS[c] ?? c))).join("");
   const letters = s.replace(new RegExp(KEEP.source, "g"), "").length;
   if (letters === 0) return s;
-  // the padding in short words, so a long sentence still wraps where English would
+  // the padding breaks like words do (a run of 200 tildes would be one unbreakable word,
+  // wider than a phone, where a real translation's longer words would wrap)
   const n = Math.max(2, Math.round(letters * 0.4));
-  const pad = Array.from({ length: Math.ceil(n / 4) }, (_, i) => "~".repeat(Math.min(4, n - 4 * i))).join(" ");
+  const pad = Array.from({ length: n }, (_, i) => (i % 6 === 5 ? " " : "~")).join("").trimEnd();
   return `[${body} ${pad}]`;
 }
 
