@@ -21,6 +21,8 @@ import { showError, showStage, watchDeaths } from "./ui/loading";
 import { showStartNotices } from "./ui/notice";
 import { announceReleases } from "./ui/update-note";
 import { UrlState } from "./url/state";
+import { paletteButton } from "./ui/palette";
+import { lessonBuilderButton } from "./features/lesson-builder/button";
 
 const $ = (sel: string): HTMLElement => {
   const el = document.querySelector<HTMLElement>(sel);
@@ -52,6 +54,7 @@ const showLarge = (): void => large.setAttribute("aria-pressed", String(url.get(
 large.addEventListener("click", () => { url.set("large", !url.get("large")); });
 url.onChange(showLarge);
 showLarge();
+paletteButton($("#teacher"), url, large.nextElementSibling); // ?palette=projector, beside large type
 languageMenu($("#teacher"), {
   busy: () => running(),
   choose: (tag) => { url.set("lang", tag); location.reload(); },
@@ -60,6 +63,7 @@ languageMenu($("#teacher"), {
 const description = client.ready.then(() => client.call("describe", {}));
 void description.then(() => performance.mark("described"), () => {});
 description.catch((e: unknown) => showError(errorBox, e));
+lessonBuilderButton($("#teacher"), { cells: CELLS, description }); // "Make a lesson link"
 const params = description.then((d) => new ParamTable(d.params));
 params.catch(() => {});
 const plots = new PlotHub();

@@ -9,6 +9,7 @@ import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 import { DASHES, assignDashes, swatchBackground, type Dash } from "./palette";
 import { niceRange, tickLabel, ticks } from "./ticks";
 import { OncePerSecond } from "../ui/throttle";
+import { colours, onPalette } from "../ui/palette";
 import type { FlatPicture } from "./flat";
 
 /** What a plot needs from the renderer that draws it (./hub.ts's PlotHub), named here so
@@ -59,7 +60,7 @@ export interface PlotOptions {
   series: SeriesOptions[];
   /** CSS height of the plot area (default 10rem) */
   height?: string;
-  /** canvas background (default the page's panel colour) */
+  /** canvas background (default the palette's plot background, ../ui/palette.ts) */
   background?: string | number;
 }
 
@@ -73,8 +74,6 @@ interface Series {
   points: number[];
   dash: readonly [number, number] | null;
 }
-
-const GRID = 0x3b6f93;
 
 export class Plot {
   readonly root: HTMLElement;
@@ -97,6 +96,7 @@ export class Plot {
   private range = { x: [0, 1] as [number, number], y: [0, 1] as [number, number] };
   private readonly resize: ResizeObserver;
   private disposed = false;
+  private readonly stopPalette: () => void;
   /** the plot in words (the canvas's aria-label), refreshed at most once a second */
   description = "";
   private readonly describer = new OncePerSecond(() => { this.describeNow(); });
@@ -105,7 +105,7 @@ export class Plot {
   visible = true;
 
   constructor(container: HTMLElement, private readonly o: PlotOptions, private readonly hub: PlotRenderer) {
-    this.background = new THREE.Color(o.background ?? 0x0a3550);
+    this.background = new THREE.Color(o.background ?? colours().plotBackground);
     this.root = el("figure", "plot");
     if (o.title) this.root.append(el("figcaption", "plot-title", o.title));
     const legend = el("div", "plot-legend");
@@ -141,10 +141,10 @@ export class Plot {
       return { opts: s, xs: [], ys: [], line: null, material, points: [], dash: d };
     });
     this.scene.add(this.bandGroup);
-    this.grid = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: GRID }));
+    this.grid = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: colours().plotGrid }));
     this.scene.add(this.grid);
     const cg = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(0, 0, 1), new THREE.Vector3(0, 1, 1)]);
-    this.cursorLine = new THREE.Line(cg, new THREE.LineBasicMaterial({ color: 0xffffff }));
+    this.cursorLine = new THREE.Line(cg, new THREE.LineBasicMaterial({ color: colours().plotCursor }));
     this.cursorLine.visible = false;
     this.scene.add(this.cursorLine);
     this.camera.position.z = 5;
@@ -157,6 +157,16 @@ export class Plot {
     this.seen.observe(this.area);
     this.fit();
     this.describe(true);
+    this.stopPalette = onPalette(() => { this.followPalette(); });
+  }
+
+  /** The palette changed (../ui/palette.ts): background, grid and cursor from it, redrawn. */
+  private followPalette(): void {
+    const c = colours();
+    if (this.o.background === undefined) this.background.setHex(c.plotBackground);
+    (this.grid.material as THREE.LineBasicMaterial).color.setHex(c.plotGrid);
+    (this.cursorLine.material as THREE.LineBasicMaterial).color.setHex(c.plotCursor);
+    this.hub.request(this);
   }
 
   /** Replace series i's data. */
@@ -227,7 +237,7 @@ export class Plot {
     return {
       background: this.background.getStyle(),
       bands: this.bandRects,
-      grid: { colour: new THREE.Color(GRID).getStyle(), segments: this.gridSegments },
+      grid: { colour: (this.grid.material as THREE.LineBasicMaterial).color.getStyle(), segments: this.gridSegments },
       lines: this.series.filter((s) => s.points.length >= 6).map((s) => ({
         points: s.points, colour: s.material.color.getStyle(), width: s.material.linewidth, dash: s.dash,
       })),
@@ -238,6 +248,7 @@ export class Plot {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
+    this.stopPalette();
     this.describer.dispose();
     this.hub.forget(this);
     this.resize.disconnect();

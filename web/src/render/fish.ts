@@ -6,10 +6,10 @@
 import * as THREE from "three";
 import type { BodyGeometry } from "../protocol";
 import { headingToRotationY, planeToThree } from "./coords";
+import { colours } from "../ui/palette";
 
 const SEGMENTS = 24; // around the section
 const RINGS = 6; // along the body (linear taper; extra rings only smooth the shading)
-const BODY_COLOURS = [0xf2a541, 0xf08a3c, 0xe9703a, 0xd85d3a, 0xc64e3b, 0xb5433d];
 
 /** A tube from x = +front to x = -back (local frame, +x towards the head). */
 export function bodyGeometry(b: BodyGeometry): THREE.BufferGeometry {
@@ -47,12 +47,11 @@ export class FishMesh {
   private readonly geometries: THREE.BufferGeometry[] = [];
   private readonly materials: THREE.MeshStandardMaterial[] = [];
 
-  constructor(bodies: BodyGeometry[], tint = 0) {
+  constructor(bodies: BodyGeometry[], private readonly tint = 0) {
     const sphere = new THREE.SphereGeometry(1, 20, 14);
     this.geometries.push(sphere);
     bodies.forEach((b, i) => {
-      const colour = new THREE.Color(BODY_COLOURS[i % BODY_COLOURS.length]).offsetHSL(tint, 0, 0);
-      const mat = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.55, metalness: 0.05 });
+      const mat = new THREE.MeshStandardMaterial({ color: this.bodyColour(i), roughness: 0.55, metalness: 0.05 });
       this.materials.push(mat);
       const geom = bodyGeometry(b);
       this.geometries.push(geom);
@@ -70,6 +69,17 @@ export class FishMesh {
       this.bodies.push(holder);
       this.group.add(holder);
     });
+  }
+
+  /** Body i's colour in the palette in use (each fish of a race tinted apart). */
+  private bodyColour(i: number): THREE.Color {
+    const list = colours().bodies;
+    return new THREE.Color(list[i % list.length]).offsetHSL(this.tint, 0, 0);
+  }
+
+  /** Take the palette's body colours (the view redraws after). */
+  followPalette(): void {
+    this.materials.forEach((m, i) => m.color.copy(this.bodyColour(i)));
   }
 
   /** The body index (0 = head) an object of this fish belongs to, or null. */

@@ -4,10 +4,12 @@
 import * as THREE from "three";
 import { planeToThree } from "./coords";
 import { must } from "../must";
+import { colours } from "../ui/palette";
 
-const PULL = new THREE.Color(0xff3b30);
-const PUSH = new THREE.Color(0x2f8cff);
-const SLACK = new THREE.Color(0xd8dde3);
+// The palette's spring colours (../ui/palette.ts), read at each update.
+const PULL = new THREE.Color();
+const PUSH = new THREE.Color();
+const SLACK = new THREE.Color();
 
 export class SpringLines {
   readonly lines: THREE.LineSegments;
@@ -33,6 +35,10 @@ export class SpringLines {
    * `scale` = the force drawn at full colour (the trajectory's largest |force|).
    */
   update(ends: ArrayLike<number>, o: number, forces: ArrayLike<number>, f: number, depth: number, scale: number): void {
+    const c = colours();
+    PULL.setHex(c.pull);
+    PUSH.setHex(c.push);
+    SLACK.setHex(c.slack);
     for (let s = 0; s < this.count; s++) {
       const e = o + s * 4;
       planeToThree(ends[e] ?? NaN, ends[e + 1] ?? NaN, depth, this.tmp).toArray(this.positions, s * 6);

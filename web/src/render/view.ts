@@ -11,11 +11,12 @@ import { Goals } from "./goals";
 import { Player } from "./player";
 import { SpringLines } from "./springs";
 import { Trail } from "./trails";
-import { WATER_COLOUR, Water } from "./water";
+import { Water } from "./water";
 import { must } from "../must";
 import { OncePerSecond } from "../ui/throttle";
 import { VIEW_OFF } from "../ui/notice";
 import { makeRenderer } from "./webgl";
+import { colours, onPalette } from "../ui/palette";
 
 interface FishParts { mesh: FishMesh; springs: SpringLines; head: Trail; tail: Trail }
 
@@ -49,6 +50,7 @@ export class FishView {
   label = "3D view";
   description = "";
   private readonly describer = new OncePerSecond(() => { this.describeNow(); });
+  private readonly stopPalette: () => void;
 
   constructor(private readonly container: HTMLElement) {
     container.appendChild(this.canvas);
@@ -68,6 +70,25 @@ export class FishView {
     this.resize = new ResizeObserver(() => this.fit());
     this.resize.observe(container);
     this.fit();
+    this.stopPalette = onPalette(() => { this.followPalette(); });
+  }
+
+  /** The palette changed (../ui/palette.ts): water, fish, springs and trails take its colours. */
+  private followPalette(): void {
+    const c = colours();
+    this.water.follow(c);
+    for (const p of this.fish) {
+      p.mesh.followPalette();
+      (p.head.line.material as THREE.LineBasicMaterial).color.setHex(c.headTrail);
+      (p.tail.line.material as THREE.LineBasicMaterial).color.setHex(c.tailTrail);
+    }
+    // the springs' colours are set per frame: draw the shown frame (or the rest pose) again
+    if (this.trajectory) this.showFrame(this.player.frame);
+    else if (this.model) {
+      const m = this.model;
+      this.fish[0]?.springs.update(m.restSpringEnds, 0, new Float32Array(m.nSprings), 0, 0, 1);
+    }
+    this.requestRender();
   }
 
   /** Build the fish from the model description (replacing and disposing the old one). */
@@ -97,8 +118,8 @@ export class FishView {
     this.fish.forEach((parts, f) => {
       parts.head.dispose();
       parts.tail.dispose();
-      parts.head = new Trail(t.head, t.frames, t.fish, f, t.depth, 0xffffff);
-      parts.tail = new Trail(t.tail, t.frames, t.fish, f, t.depth, 0xffd166);
+      parts.head = new Trail(t.head, t.frames, t.fish, f, t.depth, colours().headTrail);
+      parts.tail = new Trail(t.tail, t.frames, t.fish, f, t.depth, colours().tailTrail);
       this.scene.add(parts.head.line, parts.tail.line);
     });
     let max = 0;
@@ -218,7 +239,7 @@ export class FishView {
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     const px = new Uint8Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    const bg = new THREE.Color(WATER_COLOUR);
+    const bg = new THREE.Color(colours().water);
     const [r, g, b] = [bg.r * 255, bg.g * 255, bg.b * 255];
     let differing = 0;
     for (let i = 0; i < px.length; i += 4) {
@@ -229,6 +250,7 @@ export class FishView {
 
   dispose(): void {
     this.player.pause();
+    this.stopPalette();
     this.describer.dispose();
     this.resize.disconnect();
     this.controls.dispose();
@@ -273,8 +295,8 @@ export class FishView {
       const mesh = new FishMesh(model.bodies, f * 0.07);
       const springs = new SpringLines(model.nSprings);
       const empty = new Float64Array(2);
-      const head = new Trail(empty, 1, 1, 0, empty, 0xffffff);
-      const tail = new Trail(empty, 1, 1, 0, empty, 0xffd166);
+      const head = new Trail(empty, 1, 1, 0, empty, colours().headTrail);
+      const tail = new Trail(empty, 1, 1, 0, empty, colours().tailTrail);
       this.scene.add(mesh.group, springs.lines);
       this.fish.push({ mesh, springs, head, tail });
     }

@@ -11,6 +11,7 @@ import { FieldError, fieldText, shown } from "../fields/error";
 import type { Description, Json } from "../protocol";
 import { supported } from "../i18n";
 import { LANGUAGES, PSEUDO } from "../i18n/languages";
+import { PALETTE_NAMES } from "../ui/palette";
 
 /** What a field's parser may consult (e.g. the notebook's cell ids). */
 export interface StateContext {
@@ -200,6 +201,7 @@ export const SCHEMA = {
   prose: bool(true, "show the cells' prose and equations"),
   controls: bool(true, "show the cells' controls"),
   large: bool(false, "large type for a projector"),
+  palette: oneOf("normal", PALETTE_NAMES, "colours: “projector” is a high-contrast profile for a washed-out projector (black, white and bright lines; the header's button beside large type)"),
   lang: language("the page's language (the header's menu; without it: the reader's last choice, then the browser's)"),
   // lesson links (issue 13, item 6)
   lock: lockList("controls a lesson link locks (shown disabled, with the reason); “Reset to the lesson” puts the link's state back"),
