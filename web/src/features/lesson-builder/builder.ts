@@ -64,7 +64,7 @@ export class LessonBuilder {
     head.append(h, close);
 
     this.form.addEventListener("submit", (e) => { e.preventDefault(); });
-    this.form.append(this.hideField(), this.lockField(), this.pageField());
+    this.form.append(this.pageField(), this.hideField(), this.lockField());
     this.form.addEventListener("change", () => { this.update(); });
 
     const result = el("div", "lb-result");
