@@ -154,8 +154,12 @@ test("palette: the flag and the button; plots and a scene follow it; axe is clea
   const { projector, normal } = PALETTES;
   expect(await scene()).toBe(hex(projector.water));
   await expect.poll(() => backgroundShare(page, plot, projector.plotBackground), { timeout: 60_000 }).toBeGreaterThan(0.5);
-  expect(await axe(page)).toEqual([]);
   await page.screenshot({ path: "test-results/palette-projector.png" });
+  // every cell mounted, then axe (colour-contrast among its rules) over the whole page
+  for (const c of await page.locator("section.cell").all()) await showCell(c);
+  expect(await axe(page)).toEqual([]);
+  await page.locator("#cell-brain").screenshot({ path: "test-results/palette-brain.png" });
+  await springs.scrollIntoViewIfNeeded(); // plots off screen draw when they come back (plot/hub.ts)
 
   // the button: back to the normal colours, in the URL too
   await button.click();
