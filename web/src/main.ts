@@ -23,6 +23,9 @@ import { announceReleases } from "./ui/update-note";
 import { UrlState } from "./url/state";
 import { teacherGuide } from "./features/teacher/guide";
 
+import { paletteButton } from "./ui/palette";
+import { lessonBuilderButton } from "./features/lesson-builder/button";
+
 const $ = (sel: string): HTMLElement => {
   const el = document.querySelector<HTMLElement>(sel);
   if (!el) throw new Error(`page is missing ${sel}`);
@@ -53,6 +56,7 @@ const showLarge = (): void => large.setAttribute("aria-pressed", String(url.get(
 large.addEventListener("click", () => { url.set("large", !url.get("large")); });
 url.onChange(showLarge);
 showLarge();
+paletteButton($("#teacher"), url, large.nextElementSibling); // ?palette=projector, beside large type
 languageMenu($("#teacher"), {
   busy: () => running(),
   choose: (tag) => { url.set("lang", tag); location.reload(); },
@@ -63,6 +67,7 @@ teacherGuide($("#teacher"), $("#notebook")); // "For teachers" and the guide (#t
 const description = client.ready.then(() => client.call("describe", {}));
 void description.then(() => performance.mark("described"), () => {});
 description.catch((e: unknown) => showError(errorBox, e));
+lessonBuilderButton($("#teacher"), { cells: CELLS, description }); // "Make a lesson link"
 const params = description.then((d) => new ParamTable(d.params));
 params.catch(() => {});
 const plots = new PlotHub();
