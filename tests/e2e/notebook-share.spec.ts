@@ -145,3 +145,34 @@ test("importing a bad file shows pysim's message naming the field; nothing chang
   await expect(head.locator("td").nth(3)).toHaveText("yes");
   expect(seen.errors).toEqual([]);
 });
+
+test("a link made in Japanese carries lang=ja and opens in Japanese", async ({ browser }) => {
+  // Japanese from the browser's language, so the page's own URL has no ?lang=: the link
+  // must add it (and a reader whose browser is English still gets the lesson's language)
+  const jaContext = await browser.newContext({ viewport: { width: 1366, height: 900 }, locale: "ja-JP" });
+  const maker = await jaContext.newPage();
+  await openNotebook(maker);
+  await expect(maker.locator("html")).toHaveAttribute("lang", "ja");
+  expect(new URL(maker.url()).searchParams.get("lang")).toBeNull();
+  await showCell(maker.locator("#cell-evolution"));
+  const share = maker.locator("#cell-share");
+  await showCell(share);
+  await expect(share.locator('button[name="copy"]')).toHaveText("リンクをコピー");
+  await share.locator('button[name="copy"]').click();
+  const jaLink = await share.locator('input[name="link"]').inputValue();
+  const q = new URL(jaLink).searchParams;
+  expect(q.get("lang")).toBe("ja");
+  expect(q.get("run")).toMatch(/^1\.[A-Za-z0-9_-]+\.[0-9a-f]{8}$/);
+  await jaContext.close();
+
+  const other = await context.newPage(); // this spec's context: an English browser
+  await openNotebook(other, jaLink.slice(jaLink.indexOf("?")));
+  await expect(other.locator("html")).toHaveAttribute("lang", "ja");
+  const opened = other.locator("#cell-share");
+  await expect(opened.locator("h2")).toContainText("共有と保存");
+  await expect(opened.locator('button[name="copy"]')).toHaveText("リンクをコピー");
+  await waitAttr(opened.locator(".share-check"), "data-match", "true", "the Japanese link's genome re-simulated to its fitness");
+  await expect(opened.locator(".share-check")).toContainText("一致");
+  await expect(opened.locator(".share-message")).toBeEmpty();
+  await other.close();
+});

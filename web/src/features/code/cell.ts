@@ -21,6 +21,7 @@ import { column, headDistance, times } from "../../notebook/sim";
 import { OKABE_ITO } from "../../plot/palette";
 import type { CodeBench, CodeDrive, CodeEntry, CodeOutput, Description } from "../../protocol";
 import { cycle } from "../../must";
+import { t } from "../../i18n/index";
 
 const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
 const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple] as const;
@@ -45,7 +46,7 @@ export interface CodeApi {
 }
 
 export const codeCell: Cell<CodeApi> = {
-  id: "code", title: "Your own drive / fitness", covers: "Python",
+  id: "code", title: t("code.title"), covers: t("code.covers"),
   eager: (url) => Boolean(url.get("code")),
   async mount({ prose: proseEl, widget, status }, ctx) {
     prose(proseEl);
@@ -56,9 +57,9 @@ export const codeCell: Cell<CodeApi> = {
     const starters = Object.fromEntries(ENTRIES.map((e) => [e, spec.entries[e]?.starter ?? ""])) as Record<CodeEntry, string>;
     // CodeMirror comes with this cell (its own chunk), not with the page's first load
     const { CodeEditor } = await import("./editor");
-    const editor = new CodeEditor(ui.editorBox, starters, "Python code");
+    const editor = new CodeEditor(ui.editorBox, starters, t("code.editorLabel"));
     const limit = el("small", "code-limit");
-    limit.textContent = `A share link carries at most ${spec.maxLinkChars} characters of code.`;
+    limit.textContent = t("code.limit", { max: spec.maxLinkChars });
     ui.buttons.append(limit);
     const py = new PythonCell(ui, d, ctx, editor, starters, status);
     py.entrySwitch();
@@ -76,8 +77,8 @@ export const codeCell: Cell<CodeApi> = {
 
 function prose(box: HTMLElement): void {
   box.append(
-    para("Write the fish's brain or its reward yourself, in Python. `drive(t, obs)` gets the time (s) and the network's inputs (SPEC §6, by name) and returns three values $z \\in [-1, 1]$, one per spring pair. `fitness(trace)` gets one trial's recorded quantities (head position, distances, $f_D$, $f_T$, joint angles, spring forces) and returns a number; the evolution cell can use it in place of eq. 10."),
-    para("Reward only speed, only facing the goal, or punish bending, and watch what evolves: an optimiser finds whatever your fitness pays for, including what you did not mean (“specification gaming”)."),
+    para(t("code.prose1")),
+    para(t("code.prose2")),
   );
 }
 
@@ -91,17 +92,17 @@ interface CodeUi {
 function frame(widget: HTMLElement): CodeUi {
   const tabs = el("div", "code-tabs");
   tabs.setAttribute("role", "radiogroup");
-  tabs.setAttribute("aria-label", "which function to write");
+  tabs.setAttribute("aria-label", t("code.tabsLabel"));
   const notice = el("p", "code-notice");
   notice.setAttribute("role", "note");
   notice.hidden = true;
   const editorBox = el("div", "code-editor");
   const buttons = el("div", "button-row code-buttons");
-  const runButton = namedButton("▶ Run", "code-run");
-  const stopButton = namedButton("■ Stop", "code-stop");
+  const runButton = namedButton(t("code.run"), "code-run");
+  const stopButton = namedButton(t("code.stop"), "code-stop");
   stopButton.disabled = true;
-  const starterButton = namedButton("starter", "code-starter");
-  starterButton.title = "put the starter back (Ctrl+Z undoes it)";
+  const starterButton = namedButton(t("code.starter"), "code-starter");
+  starterButton.title = t("code.starterTitle");
   buttons.append(runButton, stopButton, starterButton);
   const out = el("div", "code-output");
   out.setAttribute("aria-live", "polite");
@@ -128,6 +129,8 @@ class PythonCell {
   private running = 0; // id of the run in progress (0: none)
   private nextRun = 1;
   private radios: HTMLInputElement[] = [];
+  /** why Stop ended the worker, in the page's language (null: it was not ended by Stop) */
+  private stopReason: string | null = null;
 
   constructor(private readonly ui: CodeUi, private readonly d: Description, private readonly ctx: CellContext,
     private readonly editor: CodeEditor, private readonly starters: Record<CodeEntry, string>, private readonly status: HTMLElement) {
@@ -136,9 +139,9 @@ class PythonCell {
     view.setModel(d.model);
     topDown(view, d.model, 4.5);
     view.follow = true;
-    const joints = Array.from({ length: d.model.bodies.length - 1 }, (_, j) => `joint ${j + 1}`);
+    const joints = Array.from({ length: d.model.bodies.length - 1 }, (_, j) => t("results.plots.joint", { n: j + 1 }));
     this.angles = ctx.plots.create(ui.driveBox, {
-      title: "joint angles φ_j", x: { label: "time", unit: "s", min: 0 }, y: { label: "angle", unit: "°" },
+      title: t("code.plotTitle"), x: { label: t("results.plots.time"), unit: "s", min: 0 }, y: { label: t("code.plotAngle"), unit: "°" },
       series: joints.map((name, j) => ({ name, colour: cycle(JOINT_COLOURS, j) })), height: "8rem",
     });
     view.onFrame((f) => { if (this.last) this.angles.setCursor(f * this.last.dt); });
@@ -173,7 +176,7 @@ class PythonCell {
     this.editor.markLine(null);
     ui.driveBox.hidden = e !== "drive";
     ui.widget.dataset["entry"] = e;
-    ui.runButton.textContent = e === "drive" ? "▶ Run (swim)" : "▶ Run (try on one trial)";
+    ui.runButton.textContent = e === "drive" ? t("code.runDrive") : t("code.runFitness");
   };
 
   /** Code that came from elsewhere (this page's link, or a link or run file via showCode): shown, never run before Run. */
@@ -182,7 +185,7 @@ class PythonCell {
     const showForeign = (e: CodeEntry, code: string, from: string): void => {
       this.editor.setText(e, code);
       this.choose(e);
-      this.ui.notice.textContent = `${from} carries Python code (${spec.entries[e]?.signature ?? e}). It runs only when you press Run: read it first.`;
+      this.ui.notice.textContent = t("code.foreign", { from, signature: spec.entries[e]?.signature ?? e });
       this.ui.notice.hidden = false;
       this.ui.widget.dataset["foreign"] = "true";
     };
@@ -190,10 +193,10 @@ class PythonCell {
     if (linked) {
       try {
         const c = decodeCode(linked, spec.maxLinkChars);
-        showForeign(c.entry, c.code, "This link");
+        showForeign(c.entry, c.code, t("code.thisLink"));
       } catch (e) {
         this.status.classList.add("is-error");
-        this.status.textContent = `The link's code could not be read: ${(e as Error).message}. The starters are shown instead.`;
+        this.status.textContent = t("code.linkUnreadable", { problem: problemText(e) });
       }
     }
     this.ctx.events.on("showCode", (c) => showForeign(c.entry, c.code, c.from));
@@ -223,12 +226,13 @@ class PythonCell {
     if (this.running) return;
     const { ui, ctx } = this;
     const id = (this.running = this.nextRun++);
+    this.stopReason = null;
     const code = this.editor.text;
     const which = this.entry;
     ui.runButton.disabled = true;
     ui.stopButton.disabled = false;
     ui.problem.hidden = true;
-    ui.result.textContent = which === "drive" ? "running your drive…" : "trying your fitness on one trial…";
+    ui.result.textContent = which === "drive" ? t("code.runningDrive") : t("code.runningFitness");
     this.setOutput(null);
     this.editor.markLine(null);
     ui.widget.dataset["state"] = "running";
@@ -253,39 +257,40 @@ class PythonCell {
 
   private explain(e: unknown): void {
     if (e instanceof UserCodeError) {
-      const where = e.line === null ? "" : ` (line ${e.line})`;
-      const what = e.kind === "syntax" ? "Syntax error" : e.kind === "return" ? "Refused return" : "Error";
-      this.fail(`${what}${where}: ${e.message}`, e.line, e.kind);
+      const what = e.kind === "syntax" ? t("code.syntaxError") : e.kind === "return" ? t("code.refusedReturn") : t("code.error");
+      const text = e.line === null ? t("code.failed", { what, message: e.message }) : t("code.failedAt", { what, line: e.line, message: e.message });
+      this.fail(text, e.line, e.kind);
       this.setOutput({ stdout: e.stdout, stderr: [e.codeTraceback, e.stderr].filter(Boolean).join("\n") });
     } else if (e instanceof WorkerDiedError) {
-      this.fail(`Stopped. ${e.message}. The page started a new Python worker; the other cells wait for it`
-        + " (an evolution run that was in the old one can be resumed from its checkpoint).", null, "stopped");
+      // the worker was ended by Stop: its reason in the page's words (the client's message is English)
+      const reason = this.stopReason === null ? problemText(e) : t("code.workerStopped", { reason: this.stopReason });
+      this.fail(t("code.workerEnded", { reason }), null, "stopped");
     } else if (e instanceof PythonError && e.pythonType === "KeyboardInterrupt") {
-      this.fail("Stopped: your code was interrupted (KeyboardInterrupt).", null, "stopped");
+      this.fail(t("code.interrupted"), null, "stopped");
     } else {
       this.fail(problemText(e), null, "runtime");
     }
   }
 
-  private showDrive(t: CodeDrive): void {
-    this.last = t;
-    this.setOutput(t);
-    this.view.setTrajectory(t);
+  private showDrive(traj: CodeDrive): void {
+    this.last = traj;
+    this.setOutput(traj);
+    this.view.setTrajectory(traj);
     this.view.player.play();
-    const time = times(t);
-    for (let j = 0; j < t.bodies - 1; j++) this.angles.setData(j, time, column(t.jointAngle, t, t.bodies - 1, j, 0, 180 / Math.PI));
-    const moved = headDistance(t);
+    const time = times(traj);
+    for (let j = 0; j < traj.bodies - 1; j++) this.angles.setData(j, time, column(traj.jointAngle, traj, traj.bodies - 1, j, 0, 180 / Math.PI));
+    const moved = headDistance(traj);
     this.ui.widget.dataset["headMoved"] = String(moved);
-    this.ui.result.textContent = `your drive: head moved ${moved.toFixed(2)} m in ${((t.frames - 1) * t.dt).toFixed(1)} s.`;
-    this.ctx.events.emit("trajectory", { cell: "code", trajectory: t });
+    this.ui.result.textContent = t("code.driveResult", { m: moved.toFixed(2), s: ((traj.frames - 1) * traj.dt).toFixed(1) });
+    this.ctx.events.emit("trajectory", { cell: "code", trajectory: traj });
   }
 
   private showFitness(b: CodeBench, code: string): void {
     this.setOutput(null);
-    const how = b.vectorised ? "once over the whole batch (vectorised)" : "once per fish (not vectorised: slower)";
-    this.ui.result.textContent = `your fitness ran on ${b.population} random genomes × 4 goals, ${how}: `
-      + `${fmt(b.customSeconds)} s against ${fmt(b.builtinSeconds)} s for SPEC §9's, ${b.slowdown.toFixed(1)}× its time. `
-      + "The evolution cell can now use it (“use my fitness”).";
+    const how = b.vectorised ? t("code.vectorised") : t("code.perFish");
+    this.ui.result.textContent = t("code.fitnessResult", {
+      population: b.population, how, custom: fmt(b.customSeconds), builtin: fmt(b.builtinSeconds), slowdown: b.slowdown.toFixed(1),
+    });
     this.ui.widget.dataset["slowdown"] = String(b.slowdown);
     this.ctx.events.emit("fitnessCode", { code, slowdown: b.slowdown });
   }
@@ -296,8 +301,9 @@ class PythonCell {
       const o = record.codeOutput;
       if (!o || this.entry !== "fitness" || this.running) return;
       this.setOutput(o);
-      this.ui.result.textContent = `your fitness in the evolution, iteration ${record.iteration}: ${fmt(o.seconds.fitness)} s in it `
-        + `(${o.vectorised ? "vectorised" : "per fish"}).`;
+      this.ui.result.textContent = t("code.inEvolution", {
+        iteration: record.iteration, s: fmt(o.seconds.fitness), how: o.vectorised ? t("code.vectorisedShort") : t("code.perFishShort"),
+      });
     });
     this.ctx.client.onError((e) => {
       if (!(e instanceof UserCodeError) || e.field !== "config.fitnessCode") return;
@@ -313,7 +319,7 @@ class PythonCell {
     if (code === this.starters[which]) { ctx.url.set("code", ""); return; }
     if (code.length > max) {
       ctx.url.set("code", "");
-      this.status.textContent = `Your code (${code.length} characters) is longer than a link may carry (${max}); share links will not include it.`;
+      this.status.textContent = t("code.tooLong", { n: code.length, max });
       return;
     }
     ctx.url.set("code", encodeCode({ entry: which, code }));
@@ -325,18 +331,19 @@ class PythonCell {
     const id = this.running;
     this.ui.stopButton.disabled = true;
     if (ctx.client.interrupt()) {
-      this.ui.result.textContent = "stopping (KeyboardInterrupt sent to Python)…";
+      this.ui.result.textContent = t("code.stoppingInterrupt");
       const again = setInterval(() => {
         if (this.running === id) ctx.client.interrupt();
         else clearInterval(again);
       }, INTERRUPT_REPEAT_MS);
       setTimeout(() => {
         clearInterval(again);
-        if (this.running === id) ctx.client.stopPython("it did not answer an interrupt, so it was ended");
+        if (this.running === id) { this.stopReason = t("code.endedNoAnswer"); ctx.client.stopPython(this.stopReason); }
       }, INTERRUPT_GRACE_MS);
       return;
     }
-    this.ui.result.textContent = "stopping…";
-    ctx.client.stopPython("it was ended to stop your code (this page is not cross-origin isolated, so Python cannot be interrupted in place)");
+    this.ui.result.textContent = t("code.stopping");
+    this.stopReason = t("code.endedNotIsolated");
+    ctx.client.stopPython(this.stopReason);
   };
 }

@@ -19,9 +19,11 @@ import { planeToThree } from "../../render/coords";
 import { readJsonFile } from "../share/files";
 import { loadGallery, type GalleryEntry } from "../share/gallery";
 import { cycle, must } from "../../must";
+import { t } from "../../i18n/index";
+import { goalLabel } from "../results/goals";
+import { FieldError } from "../../fields/error";
 
 const MAX_LANES = 4; // pysim.api.race.MAX_SWIMMERS
-const GOAL_NAMES = ["goal 0 (ahead)", "goal 1 (left)", "goal 2 (behind)", "goal 3 (right)"];
 
 /** What the race cell exposes (window.fishApp.cells.race). */
 export interface RaceApi {
@@ -39,12 +41,12 @@ export interface RaceApi {
 
 export const raceCell: Cell<RaceApi> = {
   id: "race",
-  title: "Race",
-  covers: "several genomes, one goal",
+  title: t("race.title"),
+  covers: t("race.covers"),
   mount(parts, ctx) {
     parts.prose.append(
-      para("Up to four fish swim towards the same goal, each in its own lane: the same trial as alone, moved sideways (the water is the same everywhere). Each fish, its path, its label and its goal ring share a colour; a fish's place appears when it reaches its goal."),
-      para("Fitness is the product over the four goals (eq. 10), re-simulated here; a link or file that claims a fitness is verified against it. For a class: paste everyone's share links below, one per line, and rank them."),
+      para(t("race.prose1")),
+      para(t("race.prose2")),
     );
     return mountWidget(parts, ctx);
   },
@@ -65,27 +67,27 @@ function raceFrame({ widget, controls }: CellParts): RaceUi {
 
   const gallerySel = document.createElement("select");
   gallerySel.name = "race-gallery";
-  gallerySel.append(new Option("loading the gallery…", ""));
-  const addGallery = namedButton("Add", "race-add-gallery");
-  const addBest = namedButton("Add the evolution's best", "race-add-best");
+  gallerySel.append(new Option(t("race.galleryLoading"), ""));
+  const addGallery = namedButton(t("race.add"), "race-add-gallery");
+  const addBest = namedButton(t("race.addBest"), "race-add-best");
   addBest.disabled = true;
   const linkInput = document.createElement("input");
   linkInput.name = "race-link";
-  linkInput.placeholder = "paste a share link";
-  linkInput.setAttribute("aria-label", "a share link to add to the race");
-  const addLink = namedButton("Add", "race-add-link");
+  linkInput.placeholder = t("race.linkPlaceholder");
+  linkInput.setAttribute("aria-label", t("race.linkLabel"));
+  const addLink = namedButton(t("race.add"), "race-add-link");
   const fileInput = document.createElement("input");
   fileInput.type = "file";
   fileInput.accept = ".json,application/json";
   fileInput.name = "race-import";
   const goalSel = document.createElement("select");
   goalSel.name = "race-goal";
-  GOAL_NAMES.forEach((g, i) => goalSel.append(new Option(g, String(i))));
-  const start = namedButton("Race", "race-start");
-  const clear = namedButton("Clear", "race-clear");
+  for (let i = 0; i < 4; i++) goalSel.append(new Option(goalLabel(i), String(i)));
+  const start = namedButton(t("race.start"), "race-start");
+  const clear = namedButton(t("race.clear"), "race-clear");
   controls.append(
-    line(label("gallery", gallerySel), addGallery), line(addBest), line(linkInput, addLink),
-    line(label("import a run or genome file", fileInput)), line(label("towards", goalSel)), line(start, clear),
+    line(label(t("race.gallery"), gallerySel), addGallery), line(addBest), line(linkInput, addLink),
+    line(label(t("race.import"), fileInput)), line(label(t("race.towards"), goalSel)), line(start, clear),
   );
   return {
     widget, message, lineup, view, overlay, finish, results,
@@ -97,16 +99,16 @@ function raceFrame({ widget, controls }: CellParts): RaceUi {
 function classFrame(widget: HTMLElement): { links: HTMLTextAreaElement; rank: HTMLButtonElement; top: HTMLButtonElement; ranking: HTMLElement } {
   const classBox = el("div", "race-class");
   const heading = el("h3", "race-class-title");
-  heading.textContent = "Class race";
+  heading.textContent = t("race.classTitle");
   const links = document.createElement("textarea");
   links.name = "class-links";
   links.rows = 5;
-  links.placeholder = "one share link per line (Copy link in “Share and save”)";
-  const rank = namedButton("Rank the class", "class-rank");
-  const top = namedButton("Race the top 4", "class-top");
+  links.placeholder = t("race.classPlaceholder");
+  const rank = namedButton(t("race.rank"), "class-rank");
+  const top = namedButton(t("race.top"), "class-top");
   top.disabled = true;
   const ranking = el("div", "race-ranking-box");
-  classBox.append(heading, label("links", links), line(rank, top), ranking);
+  classBox.append(heading, label(t("race.links"), links), line(rank, top), ranking);
   widget.append(classBox);
   return { links, rank, top, ranking };
 }
@@ -143,9 +145,9 @@ class Race {
       const sw = el("span", "race-swatch");
       sw.style.background = css(cycle(RACER_COLOURS, i));
       const remove = namedButton("✕", `race-remove-${i}`);
-      remove.setAttribute("aria-label", `remove ${e.label}`);
+      remove.setAttribute("aria-label", t("race.remove", { label: e.label }));
       remove.addEventListener("click", () => { this.entries.splice(i, 1); this.showLineup(); });
-      li.append(`lane ${i + 1} `, sw, ` ${e.label} `, remove);
+      li.append(`${t("race.lane", { n: i + 1 })} `, sw, ` ${e.label} `, remove);
       return li;
     }));
     ui.widget.dataset["entries"] = String(this.entries.length);
@@ -153,7 +155,7 @@ class Race {
   };
 
   readonly add = (e: Entry): void => {
-    if (this.entries.length >= MAX_LANES) { this.say(`The race has ${MAX_LANES} lanes: remove a fish first (✕) to add ${e.label}.`); return; }
+    if (this.entries.length >= MAX_LANES) { this.say(t("race.full", { n: MAX_LANES, label: e.label })); return; }
     this.entries.push(e);
     this.say("");
     this.showLineup();
@@ -162,41 +164,43 @@ class Race {
   /** Race the lineup: scored and swum by pysim (pysim.api.race); racers it refuses are left out. */
   readonly race = async (): Promise<void> => {
     const { ui, ctx } = this;
-    if (!this.entries.length) { this.say("Add a fish first."); return; }
+    if (!this.entries.length) { this.say(t("race.empty")); return; }
     const goal = Number(ui.goalSel.value);
     delete ui.widget.dataset["order"];
-    ui.finish.textContent = "Re-simulating the racers…";
+    ui.finish.textContent = t("race.resimulating");
     let s = await ctx.client.call("race_score", { racers: this.entries.map((e) => e.racer), goal });
     if (s.problems.length) {
       const bad = new Set(s.problems.map((p) => p.index));
-      this.say(`Left out: ${s.problems.map((p) => `${must(this.entries[p.index], `racer ${p.index}`).label}: ${p.message}`).join("; ")}`);
+      this.say(t("race.leftOut", { list: s.problems.map((p) => `${must(this.entries[p.index], `racer ${p.index}`).label}: ${pysimProblem(p)}`).join("; ") }));
       this.entries = this.entries.filter((_, i) => !bad.has(i));
       this.showLineup();
       if (!this.entries.length) { ui.finish.textContent = ""; return; }
       s = await ctx.client.call("race_score", { racers: this.entries.map((e) => e.racer), goal });
     }
-    const t = await ctx.client.call("race_trajectory", { racers: this.entries.map((e) => e.racer), goal });
+    const traj = await ctx.client.call("race_trajectory", { racers: this.entries.map((e) => e.racer), goal });
     this.score = s;
-    this.trajectory = t;
-    this.showRace(s, t, goal);
+    this.trajectory = traj;
+    this.showRace(s, traj, goal);
   };
 
-  private showRace(s: RaceScore, t: Trajectory, goal: number): void {
+  private showRace(s: RaceScore, traj: Trajectory, goal: number): void {
     const { ui, d } = this;
     const lanes: Lane[] = s.racers.map((r) => {
       const place = s.order.indexOf(r.index);
       return { name: must(this.entries[r.index], `racer ${r.index}`).label, reachTime: r.reachTime, place: place < 0 ? null : place + 1 };
     });
-    const goals: [number, number][] = lanes.map((_, f) => [t.goals[f * 2] ?? NaN, t.goals[f * 2 + 1] ?? NaN]);
+    const goals: [number, number][] = lanes.map((_, f) => [traj.goals[f * 2] ?? NaN, traj.goals[f * 2 + 1] ?? NaN]);
     ui.view.setModel({ ...d.model, goals });
     frame(ui.view, d, goal);
-    ui.view.setTrajectory(t);
-    ui.overlay.show(t, lanes);
-    ui.results.replaceChildren(lineupTable(this.entries, s, must(GOAL_NAMES[goal], `the name of goal ${goal}`)));
-    const done = s.order.map((i) => `${must(lanes[i], `lane ${i}`).name} (${fmt(must(s.racers[i], `racer ${i}`).reachTime ?? 0)} s)`);
+    ui.view.setTrajectory(traj);
+    ui.overlay.show(traj, lanes);
+    ui.results.replaceChildren(lineupTable(this.entries, s, goalLabel(goal)));
+    const done = s.order.map((i) => t("race.finished", { name: must(lanes[i], `lane ${i}`).name, s: fmt(must(s.racers[i], `racer ${i}`).reachTime ?? 0) }));
     const out = lanes.filter((l) => l.place === null).map((l) => l.name);
-    ui.finish.textContent = `Finish order towards ${GOAL_NAMES[goal]}: ${done.length ? done.join(", ") : "nobody reaches it in the trial"}`
-      + `${out.length ? `; not in the trial: ${out.join(", ")}` : ""}.`;
+    const order = done.length ? done.join(t("race.listSep")) : t("race.nobody");
+    ui.finish.textContent = out.length
+      ? t("race.finishOut", { goal: goalLabel(goal), order, out: out.join(t("race.listSep")) })
+      : t("race.finish", { goal: goalLabel(goal), order });
     ui.widget.dataset["order"] = s.order.map((i) => must(lanes[i], `lane ${i}`).name).join("|");
     ui.view.player.loop = false;
     ui.view.player.play();
@@ -206,7 +210,7 @@ class Race {
   readonly run = (f: () => Promise<void>): void => {
     this.status.classList.remove("is-error");
     this.status.textContent = "";
-    f().catch((e: unknown) => { this.ui.finish.textContent = ""; this.say(`Race refused: ${problemText(e)}`); });
+    f().catch((e: unknown) => { this.ui.finish.textContent = ""; this.say(t("race.refused", { problem: problemText(e) })); });
   };
 }
 
@@ -241,12 +245,12 @@ function gallerySource({ ui, ctx, say, add }: Race): { ready: Promise<void>; add
   const ready = ctx.idle().then(() => loadGallery(ctx.genomes)).then(({ entries: list, problems }) => {
     gallery = list;
     ui.gallerySel.replaceChildren(...list.map((g, i) => new Option(g.title, String(i))));
-    if (problems.length) say(`Gallery: ${problems.join("; ")}`);
+    if (problems.length) say(t("share.galleryProblem", { problem: problems.join("; ") }));
     ui.widget.dataset["gallery"] = String(list.length);
-  }).catch((e: unknown) => say(`Gallery: ${problemText(e)}`));
+  }).catch((e: unknown) => say(t("share.galleryProblem", { problem: problemText(e) })));
   const addFromGallery = (i: number): void => {
     const g = gallery[i];
-    if (!g) { say("The gallery is still loading."); return; }
+    if (!g) { say(t("race.galleryStillLoading")); return; }
     add({ label: g.title, racer: { genome: g.genome.genome, groups: g.genome.groups, params: g.genome.params, fitness: g.genome.fitness } });
   };
   ui.addGallery.addEventListener("click", () => addFromGallery(Number(ui.gallerySel.value)));
@@ -260,9 +264,9 @@ function bestSource({ ui, ctx, add }: Race): () => void {
     if (!g.label.startsWith("evolution")) return;
     best = g;
     ui.addBest.disabled = false;
-    ui.addBest.textContent = `Add the evolution's best (${g.label.replace(/^evolution, /, "")})`;
+    ui.addBest.textContent = t("race.addBestOf", { label: g.label.replace(/^evolution, /, "") });
   });
-  ui.addBest.addEventListener("click", () => { if (best) add(fromGenome(best, `best, ${best.label.replace(/^evolution, /, "")}`)); });
+  ui.addBest.addEventListener("click", () => { if (best) add(fromGenome(best, t("race.bestLabel", { label: best.label.replace(/^evolution, /, "") }))); });
   return off;
 }
 
@@ -271,16 +275,16 @@ function linkAndFileSources({ ui, ctx, d, say, add }: Race): void {
   let linkCount = 0;
   ui.addLink.addEventListener("click", () => {
     try {
-      add(fromLink(ui.linkInput.value, d, `link ${++linkCount}`));
+      add(fromLink(ui.linkInput.value, d, t("race.linkLabelN", { n: ++linkCount })));
       ui.linkInput.value = "";
     } catch (e) {
-      say(`This link cannot race: ${(e as Error).message}`);
+      say(t("race.linkRefused", { problem: problemText(e) }));
     }
   });
   ui.fileInput.addEventListener("change", () => {
     const f = ui.fileInput.files?.[0];
     if (!f) return;
-    checkedFile(ctx.client, readJsonFile(f), f.name).then(add, (e: unknown) => say(`Import refused: ${problemText(e)}. The race is unchanged.`));
+    checkedFile(ctx.client, readJsonFile(f), f.name).then(add, (e: unknown) => say(t("race.importRefused", { problem: problemText(e) })));
     ui.fileInput.value = "";
   });
 }
@@ -298,11 +302,11 @@ function classRace(r: Race): void {
     ranking.replaceChildren(badList(bad));
     if (!ok.length) { ranking.dataset["ranked"] = "0"; return; }
     const busy = el("p", "race-finish");
-    busy.textContent = `Re-simulating ${ok.length} link${ok.length > 1 ? "s" : ""} towards the 4 goals…`;
+    busy.textContent = t("race.classBusy", { count: ok.length });
     ranking.prepend(busy);
     const s = await ctx.client.call("race_score", { racers: ok.map((e) => e.racer), goal: Number(ui.goalSel.value) });
     // pysim refused some (a range only it checks): they join the bad lines
-    r.classBad = [...bad, ...s.problems.map((p) => ({ line: must(ok[p.index], `link ${p.index}`).line, text: "", reason: p.message }))].sort((a, b) => a.line - b.line);
+    r.classBad = [...bad, ...s.problems.map((p) => ({ line: must(ok[p.index], `link ${p.index}`).line, text: "", reason: pysimProblem(p) }))].sort((a, b) => a.line - b.line);
     r.classScore = s;
     ranking.replaceChildren(rankingTable(ok.map((e) => e.label), s), badList(r.classBad));
     ranking.dataset["ranked"] = String(s.racers.length);
@@ -333,3 +337,8 @@ function frame(view: CellScene, d: Description, goal: number): void {
 }
 
 type CellScene = ReturnType<typeof cellScene>["view"];
+
+/** A racer pysim refused, through the page's one error renderer (its fields; pysim's words). */
+function pysimProblem(p: RaceScore["problems"][number]): string {
+  return problemText(new FieldError({ field: p.field, allowed: p.allowed, got: p.got }, { message: p.message, pythonType: "FieldError" }));
+}

@@ -10,16 +10,16 @@ import { GOAL_COLOURS } from "../../render/goals";
 import { Trail } from "../../render/trails";
 import type { FishView } from "../../render/view";
 import { must, cycle } from "../../must";
+import { t } from "../../i18n/index";
 
 export const RACER_COLOURS = GOAL_COLOURS;
 const LIFT = 0.9; // m above the head tip, where the label sits
 
 export const css = (c: number): string => `#${c.toString(16).padStart(6, "0")}`;
 
-/** 1 -> "1st", 2 -> "2nd", … */
+/** A finish place: 1 -> "1st", 2 -> "2nd", … (the language's ordinal rules, Intl.PluralRules). */
 export function ordinal(n: number): string {
-  const s = n % 100 >= 11 && n % 100 <= 13 ? "th" : (["th", "st", "nd", "rd"][n % 10] ?? "th");
-  return `${n}${s}`;
+  return t("race.place", { count: n, ordinal: true });
 }
 
 export interface Lane {

@@ -5,9 +5,10 @@
 import type { WorkerClient } from "../../client";
 import type { SharedGenome } from "../../notebook/cell";
 import type { Description, FileSummary, Json, Racer } from "../../protocol";
-import { FieldError } from "../../fields/error";
+import { FieldError, problemText } from "../../fields/error";
 import { decodeLink } from "../share/link";
 import { SCHEMA } from "../../url/state";
+import { t } from "../../i18n/index";
 
 /** A racer with the name the page shows for it. */
 export interface Entry {
@@ -32,13 +33,15 @@ export function fromFile(s: FileSummary, name: string): Entry {
     // a student's fitness is not what the race verifies (SPEC §9's): nothing is claimed
     const custom = s.fitnessCode !== undefined;
     return {
-      label: custom ? `${name} (YOUR fitness)` : name,
+      label: custom ? t("race.yourFitness", { name }) : name,
       racer: { genome: s.genome, groups: s.groups, params: s.params, fitness: custom ? null : finite(s.fitness) },
     };
   }
-  if (!s.best) throw new Error(`${name}: best: the run has no best genome yet; allowed: a run file of at least one iteration`);
+  if (!s.best) {
+    throw new FieldError({ field: "best", allowed: t("race.noBestAllowed"), got: "null" }, { message: t("race.noBest", { name }) });
+  }
   return {
-    label: `${name} (iteration ${s.iteration})`,
+    label: t("race.fileIteration", { name, iteration: s.iteration }),
     racer: {
       genome: s.best.genome, groups: s.config.groups, params: s.config.params ?? {},
       fitness: s.config.fitnessCode === undefined ? finite(s.best.fitness) : null,
@@ -55,8 +58,8 @@ export function linkToken(line: string): string {
   try {
     return SCHEMA.run.parse(token, { cellIds: [] });
   } catch {
-    const allowed = `${SCHEMA.run.allowed({ cellIds: [] })} (a URL with ?run=… or its token)`;
-    throw new FieldError({ field: "run", allowed, got: null }, { message: `run: not a share link; allowed: ${allowed}` });
+    const allowed = t("race.runAllowed", { allowed: SCHEMA.run.allowed({ cellIds: [] }) });
+    throw new FieldError({ field: "run", allowed, got: null }, { message: t("race.notLink", { allowed }) });
   }
 }
 
@@ -65,8 +68,8 @@ export function linkToken(line: string): string {
 export function fromLink(line: string, d: Description, label: string): Entry {
   const run = decodeLink(linkToken(line), d);
   if (!run.best) {
-    const allowed = "a link made after a run (Copy link in “Share and save”)";
-    throw new FieldError({ field: "best", allowed, got: "null" }, { message: `best: null, the link carries no genome; allowed: ${allowed}` });
+    const allowed = t("race.linkNoBestAllowed");
+    throw new FieldError({ field: "best", allowed, got: "null" }, { message: t("race.linkNoBest", { allowed }) });
   }
   return {
     label,
@@ -82,9 +85,9 @@ export function classLines(text: string, d: Description): { entries: (Entry & { 
   text.split(/\r?\n/).forEach((raw, i) => {
     if (!raw.trim()) return;
     try {
-      entries.push({ ...fromLink(raw, d, `line ${i + 1}`), line: i + 1 });
+      entries.push({ ...fromLink(raw, d, t("race.lineLabel", { n: i + 1 })), line: i + 1 });
     } catch (e) {
-      bad.push({ line: i + 1, text: raw.trim(), reason: (e as Error).message });
+      bad.push({ line: i + 1, text: raw.trim(), reason: problemText(e) });
     }
   });
   return { entries, bad };

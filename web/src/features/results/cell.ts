@@ -12,14 +12,15 @@ import { fmt } from "../../notebook/params";
 import { cellScene } from "../../notebook/scene";
 import type { Description, GenomeAnalysis, Trajectory } from "../../protocol";
 import type { FishView } from "../../render/view";
-import { loadGallery, type GalleryEntry } from "../share/gallery";
+import { galleryLabel, loadGallery, type GalleryEntry } from "../share/gallery";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { claimsTable } from "./claims";
 import { downloadText } from "../share/files";
+import { problemText } from "../../fields/error";
 import { AttachmentsFigure, JointsFigure, PathsFigure } from "./figures";
-
-const GOAL_NAMES = ["ahead", "left", "behind", "right"];
+import { goalLabel, goalName } from "./goals";
+import { t } from "../../i18n/index";
 const EVOLUTION_EVERY_MS = 8_000;
 
 /** What the results cell exposes (window.fishApp.cells.results). */
@@ -38,12 +39,12 @@ export interface ResultsApi {
 
 export const resultsCell: Cell<ResultsApi> = {
   id: "results",
-  title: "Results",
-  covers: "Figs. 3–8, SPEC §10",
+  title: t("results.title"),
+  covers: t("results.covers"),
   mount(parts, ctx) {
     parts.prose.append(
-      para("The paper's figures for one genome: the fish swims towards each of the four goals (Fig. 3), its head and tail draw paths (Figs. 4, 6, 8), its joints bend in a wave (Fig. 5), and its springs sit where evolution put them (Fig. 7)."),
-      para("Until you pick one, the best fish of experiment 3 in the gallery (the paper's reproduction) swims here. Pick another in the gallery strip below or in cell 8, open a shared link, or run an evolution (cell 5): its best appears here. Every number is re-simulated by pysim; the table compares them with what the paper reports."),
+      para(t("results.prose1")),
+      para(t("results.prose2")),
     );
     return mountWidget(parts, ctx);
   },
@@ -55,13 +56,13 @@ interface ResultsFrame { source: HTMLElement; strip: HTMLElement; view: FishView
 function frame(widget: HTMLElement): ResultsFrame {
   const source = document.createElement("p");
   source.className = "res-source";
-  source.textContent = "No genome yet: the gallery's best fish comes once the page is ready; or pick one in the gallery (cell 8) or run an evolution (cell 5).";
+  source.textContent = t("results.noGenome");
   const strip = document.createElement("div");
   strip.className = "res-gallery";
   strip.id = "results-gallery";
   strip.setAttribute("role", "group");
-  strip.setAttribute("aria-label", "gallery of evolved genomes");
-  strip.textContent = "Gallery: loading once the page is ready…";
+  strip.setAttribute("aria-label", t("results.stripLabel"));
+  strip.textContent = t("results.stripLoading");
   const { view } = cellScene(widget);
   const grid = document.createElement("div");
   grid.className = "res-grid";
@@ -118,19 +119,19 @@ type Figures = { paths: PathsFigure; joints: JointsFigure; springs: AttachmentsF
 function windowControls(controls: HTMLElement, d: Description, figures: Figures, shown: Shown): { redraw: () => void; csvButton: HTMLButtonElement } {
   const goalSel = document.createElement("select");
   goalSel.name = "goal";
-  GOAL_NAMES.forEach((g, i) => goalSel.append(new Option(`goal ${i} (${g})`, String(i))));
+  for (let i = 0; i < 4; i++) goalSel.append(new Option(goalLabel(i), String(i)));
   const t0 = numberInput("t0", 2), t1 = numberInput("t1", 3);
   const win = document.createElement("div");
   win.className = "res-window";
   const refused = document.createElement("div");
   refused.className = "refused";
   refused.setAttribute("role", "alert");
-  win.append(label("paths and joints towards", goalSel), label("joint window from", t0), label("to (s)", t1));
+  win.append(label(t("results.towards"), goalSel), label(t("results.windowFrom"), t0), label(t("results.windowTo"), t1));
   const csvButton = document.createElement("button");
   csvButton.type = "button";
   csvButton.name = "trajectory-csv";
-  csvButton.textContent = "Trajectory CSV";
-  csvButton.title = "the shown genome re-simulated towards the 4 goals, one row per goal and 1/60 s (docs/csv.md)";
+  csvButton.textContent = t("results.csv");
+  csvButton.title = t("results.csvTitle");
   csvButton.disabled = true;
   controls.append(win, csvButton, refused);
 
@@ -146,7 +147,7 @@ function windowControls(controls: HTMLElement, d: Description, figures: Figures,
   const takeWindow = (): void => {
     const a = Number(t0.value), b = Number(t1.value), T = trial();
     if (!(Number.isFinite(a) && Number.isFinite(b) && a >= 0 && b <= T && b - a >= 0.1)) {
-      refused.textContent = `Joint window "${t0.value}"–"${t1.value}" s refused; allowed: 0 ≤ from < to ≤ ${fmt(T)} s (the trial), at least 0.1 s long. Kept ${window[0]}–${window[1]} s.`;
+      refused.textContent = t("results.windowRefused", { from: t0.value, to: t1.value, trial: fmt(T), kept0: window[0], kept1: window[1] });
       t0.value = String(window[0]);
       t1.value = String(window[1]);
       return;
@@ -176,23 +177,23 @@ function genomeQueue(parts: CellParts, ctx: CellContext, f: ResultsFrame, figure
   // checker's narrowing (from before the await) does not see
   const queued = (): Item | null => next;
   let lastEvolution = -Infinity;
-  const draw = (item: Item, t: Trajectory, a: GenomeAnalysis): void => {
+  const draw = (item: Item, traj: Trajectory, a: GenomeAnalysis): void => {
     const g = item.g;
-    shown.trajectory = t;
+    shown.trajectory = traj;
     shown.analysis = a;
     shown.genome = g;
     f.source.textContent = item.firstSight
-      ? `Gallery: experiment 3, the best of the paper's reproduction (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}). Pick another genome (the strip above, cell 8, a link or an evolution) to replace it.`
-      : `Showing: ${g.label} (${g.groups.join(" + ")}, fitness ${fmt(a.fitness)}).`;
+      ? t("results.firstSight", { groups: g.groups.join(" + "), fitness: fmt(a.fitness) })
+      : t("results.showing", { label: g.label, groups: g.groups.join(" + "), fitness: fmt(a.fitness) });
     if (item.firstSight) f.source.dataset["firstSight"] = "true";
     else delete f.source.dataset["firstSight"];
-    f.view.setTrajectory(t);
+    f.view.setTrajectory(traj);
     f.view.player.loop = true;
     f.view.player.play();
     ui.redraw();
-    figures.springs.show(t);
+    figures.springs.show(traj);
     f.fitness.replaceChildren(fitnessTable(a));
-    f.claimsBox.replaceChildren(claimsTable(a.claims), claimsNote());
+    f.claimsBox.replaceChildren(claimsTable(a.claims, a), claimsNote());
     parts.widget.dataset["shown"] = g.label;
     ui.csvButton.disabled = false;
   };
@@ -233,10 +234,10 @@ function csvExport(csvButton: HTMLButtonElement, status: HTMLElement, ctx: CellC
       .then((out) => {
         downloadText(out.filename, out.text, "text/csv");
         status.classList.remove("is-error");
-        status.textContent = `Trajectory CSV downloaded: ${out.rows} rows (4 goals), columns ${out.columns.join(", ")} (docs/csv.md).`;
+        status.textContent = t("results.csvDone", { rows: out.rows, columns: out.columns.join(", ") });
       }, (e: unknown) => {
         status.classList.add("is-error");
-        status.textContent = `Trajectory export failed: ${(e as Error).message}`;
+        status.textContent = t("results.csvFailed", { problem: problemText(e) });
       });
   });
 }
@@ -257,49 +258,55 @@ function showFirstSight(strip: HTMLElement, ctx: CellContext, shown: Shown, take
 /** A gallery entry as the notebook shares genomes (the same label as cell 8's pick). */
 function galleryGenome(e: GalleryEntry): SharedGenome {
   const s = e.genome;
-  return { genome: s.genome, groups: s.groups, fitness: s.fitness, perGoal: s.perGoal, params: s.params, label: `gallery: ${e.title}` };
+  return { genome: s.genome, groups: s.groups, fitness: s.fitness, perGoal: s.perGoal, params: s.params, label: galleryLabel(e.title) };
 }
 
 /** The gallery strip at the top of the cell: one button per entry; a click picks it. */
 function fillStrip(strip: HTMLElement, entries: GalleryEntry[], pick: (e: GalleryEntry) => void): void {
-  strip.replaceChildren("Gallery:");
+  strip.replaceChildren(t("results.strip"));
   for (const e of entries) {
     const b = document.createElement("button");
     b.type = "button";
     b.name = `results-gallery-${e.file.replace(/\.json$/, "")}`;
     b.textContent = e.title;
-    b.title = `${e.genome.groups.join(" + ")}; fitness ${e.genome.fitness === null ? "–" : fmt(e.genome.fitness)}`;
+    b.title = t("results.stripTitle", { groups: e.genome.groups.join(" + "), fitness: e.genome.fitness === null ? "–" : fmt(e.genome.fitness) });
     b.addEventListener("click", () => pick(e));
     strip.append(b);
   }
   const more = document.createElement("a");
   more.href = "#cell-share";
-  more.textContent = "more in cell 8";
-  strip.append(entries.length ? more : "the gallery is empty (see cell 8)");
+  more.textContent = t("results.more");
+  strip.append(entries.length ? more : t("results.stripEmpty"));
 }
 
 function fitnessTable(a: GenomeAnalysis): HTMLTableElement {
-  const t = document.createElement("table");
-  t.className = "values";
-  t.innerHTML = "<thead><tr><th>goal</th><th>fitness (eq. 10)</th><th>reached at</th></tr></thead>";
-  const body = document.createElement("tbody");
+  const table = document.createElement("table");
+  table.className = "values";
+  const head = table.createTHead().insertRow();
+  for (const h of [t("results.table.goal"), t("results.table.fitness"), t("results.table.reached")]) {
+    const th = document.createElement("th");
+    th.textContent = h;
+    head.append(th);
+  }
+  const body = table.createTBody();
   a.perGoal.forEach((f, i) => {
-    const tr = document.createElement("tr");
     const r = a.reachTime[i];
-    tr.innerHTML = `<td>${i} (${GOAL_NAMES[i] ?? ""})</td><td>${fmt(f)}</td><td>${r === null || r === undefined ? "not in the trial" : `${fmt(r)} s`}</td>`;
-    body.append(tr);
+    const tr = body.insertRow();
+    for (const text of [t("results.table.goalRow", { i, name: goalName(i) }), fmt(f),
+      r === null || r === undefined ? t("results.table.notReached") : t("results.seconds", { s: fmt(r) })]) tr.insertCell().textContent = text;
   });
-  const tr = document.createElement("tr");
-  tr.innerHTML = `<td><strong>product</strong></td><td><strong>${fmt(a.fitness)}</strong></td><td></td>`;
-  body.append(tr);
-  t.append(body);
-  return t;
+  const tr = body.insertRow();
+  for (const text of [t("results.table.product"), fmt(a.fitness), ""]) {
+    const td = tr.insertCell();
+    if (text) { const b = document.createElement("strong"); b.textContent = text; td.append(b); }
+  }
+  return table;
 }
 
 function claimsNote(): HTMLParagraphElement {
   const p = document.createElement("p");
   p.className = "claims-note";
-  p.textContent = "Each test and the reason for its threshold come from pysim (hover a row). A claim of another experiment than this genome's only indicates. The claims about several runs (comparisons between experiments, spread between runs) are judged over the reproduction's runs in docs/results.md, with the same definitions.";
+  p.textContent = t("results.claimsNote");
   return p;
 }
 

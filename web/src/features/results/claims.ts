@@ -2,27 +2,37 @@
 // threshold and reason come from pysim (pysim.claims via genome.analyse), the same
 // definitions docs/results.md reads; this module only draws them. A claim of another
 // experiment than the genome's says so, and its verdict is marked indicative.
-import type { ClaimVerdict } from "../../protocol";
+import type { ClaimVerdict, GenomeAnalysis } from "../../protocol";
+import { t } from "../../i18n/index";
+import { claimText } from "./claimtext";
 
 export type Verdict = "yes" | "no" | "–";
 
 export const verdictWord = (c: ClaimVerdict): Verdict => (c.verdict === null ? "–" : c.verdict ? "yes" : "no");
 
-export function claimsTable(rows: ClaimVerdict[]): HTMLTableElement {
+/** The claims table; `analysis` (the genome's) gives another language the evidence's numbers. */
+export function claimsTable(rows: ClaimVerdict[], analysis: GenomeAnalysis | null = null): HTMLTableElement {
   const table = document.createElement("table");
   table.className = "claims";
-  table.innerHTML = "<thead><tr><th>exp.</th><th>the paper says</th><th>this genome (test)</th><th>holds?</th></tr></thead>";
+  const head = table.createTHead().insertRow();
+  for (const h of [t("results.claims.exp"), t("results.claims.paper"), t("results.claims.genome"), t("results.claims.holds")]) {
+    const th = document.createElement("th");
+    th.textContent = h;
+    head.append(th);
+  }
   const body = document.createElement("tbody");
   for (const c of rows) {
     const tr = document.createElement("tr");
     tr.dataset["claim"] = c.key;
     const word = verdictWord(c);
-    const paper = c.indicative ? `${c.paper} (claim of experiment ${c.experiment})` : c.paper;
-    const verdict = c.indicative && word !== "–" ? `${word} (indicative)` : word;
+    const text = claimText(c, analysis);
+    const paper = c.indicative ? t("results.claims.ofExperiment", { paper: text.paper, n: c.experiment }) : text.paper;
+    const shownWord = word === "yes" ? t("results.claims.yes") : word === "no" ? t("results.claims.no") : word;
+    const verdict = c.indicative && word !== "–" ? t("results.claims.indicative", { verdict: shownWord }) : shownWord;
     const cells: [string, string, string][] = [
       [String(c.experiment), "", ""],
       [paper, "", ""],
-      [`${c.evidence} (test: ${c.test})`, "", `${c.measure}. Why this test: ${c.reason}.`],
+      [t("results.claims.evidence", { evidence: text.evidence, test: text.test }), "", t("results.claims.why", { measure: text.measure, reason: text.reason })],
       [verdict, `verdict-${word === "yes" ? "yes" : word === "no" ? "no" : "none"}${c.indicative ? " indicative" : ""}`, ""],
     ];
     for (const [text, cls, title] of cells) {

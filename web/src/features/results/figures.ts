@@ -6,6 +6,7 @@ import type { PlotHub } from "../../plot/hub";
 import type { ModelDescription, Trajectory } from "../../protocol";
 import { OKABE_ITO } from "../../plot/palette";
 import { cycle } from "../../must";
+import { t } from "../../i18n/index";
 
 // colour-blind safe (plot/palette.ts); similar lightnesses get dashes there
 const JOINT_COLOURS = [OKABE_ITO.white, OKABE_ITO.skyBlue, OKABE_ITO.bluishGreen, OKABE_ITO.orange, OKABE_ITO.vermillion] as const;
@@ -14,9 +15,9 @@ export class PathsFigure {
   readonly plot: Plot;
   constructor(el: HTMLElement, hub: PlotHub) {
     this.plot = hub.create(el, {
-      title: "Head and tail paths (Figs. 4, 6, 8)",
+      title: t("results.plots.paths"),
       x: { label: "x", unit: "m" }, y: { label: "y", unit: "m" },
-      series: [{ name: "head tip", colour: 0xffffff }, { name: "tail tip", colour: 0xffd166 }],
+      series: [{ name: t("results.plots.headTip"), colour: 0xffffff }, { name: t("results.plots.tailTip"), colour: 0xffd166 }],
       height: "11rem",
     });
   }
@@ -33,9 +34,9 @@ export class JointsFigure {
   readonly plot: Plot;
   constructor(el: HTMLElement, hub: PlotHub, joints: number) {
     this.plot = hub.create(el, {
-      title: "Joint angles (Fig. 5)",
-      x: { label: "time", unit: "s" }, y: { label: "φ", unit: "°" },
-      series: Array.from({ length: joints }, (_, j) => ({ name: `joint ${j + 1}`, colour: cycle(JOINT_COLOURS, j) })),
+      title: t("results.plots.joints"),
+      x: { label: t("results.plots.time"), unit: "s" }, y: { label: "φ", unit: "°" },
+      series: Array.from({ length: joints }, (_, j) => ({ name: t("results.plots.joint", { n: j + 1 }), colour: cycle(JOINT_COLOURS, j) })),
       height: "11rem",
     });
   }
@@ -59,12 +60,12 @@ export class AttachmentsFigure {
   constructor(el: HTMLElement, hub: PlotHub, model: ModelDescription) {
     const springs = model.nSprings;
     this.plot = hub.create(el, {
-      title: "Spring attachment points (Fig. 7), straight fish from above",
+      title: t("results.plots.attachments"),
       x: { label: "x", unit: "m" }, y: { label: "y", unit: "m" },
       series: [
-        { name: "body outline", colour: 0x8ecae6, width: 1.5 },
+        { name: t("results.plots.outline"), colour: 0x8ecae6, width: 1.5 },
         ...Array.from({ length: springs }, (_, s) => ({
-          name: s < springs / 2 ? `left spring ${s + 1}` : `right spring ${s + 1 - springs / 2}`,
+          name: s < springs / 2 ? t("results.plots.leftSpring", { n: s + 1 }) : t("results.plots.rightSpring", { n: s + 1 - springs / 2 }),
           colour: s < springs / 2 ? OKABE_ITO.vermillion : OKABE_ITO.bluishGreen, width: 2.5,
           dash: s < springs / 2 ? "solid" as const : "dash" as const,
         })),

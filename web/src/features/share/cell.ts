@@ -14,10 +14,12 @@ import type { FishView } from "../../render/view";
 import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { download, exportRunFile, readJsonFile } from "./files";
-import { loadGallery, simulateAll, type GalleryEntry } from "./gallery";
+import { galleryLabel, loadGallery, simulateAll, type GalleryEntry } from "./gallery";
 import { decodeLink, encodeLink, sharedBest } from "./link";
 import { el, namedButton } from "../../notebook/dom";
-import { LOCK_GROUPS, SCHEMA, lockableNames } from "../../url/state";
+import { LOCK_GROUPS, SCHEMA, lockableNames, type LockGroup } from "../../url/state";
+import { lang, t } from "../../i18n/index";
+import { DEFAULT_LANGUAGE } from "../../i18n/languages";
 
 /** What the share cell exposes (window.fishApp.cells.share). */
 export interface ShareApi {
@@ -29,14 +31,14 @@ export interface ShareApi {
 
 export const shareCell: Cell<ShareApi> = {
   id: "share",
-  title: "Share and save",
-  covers: "links, run files, gallery",
+  title: t("share.title"),
+  covers: t("share.covers"),
   // A shared link (?run=) is opened by this cell, wherever it is on the page.
   eager: (url) => Boolean(url.get("run")),
   mount(parts, ctx) {
     parts.prose.append(
-      para("A link carries the whole configuration (genes, optimiser and its parameters, population, iterations, seed, changed engine parameters) and the best genome, compressed. Opening it restores the settings, re-simulates the genome and checks its fitness against the stored one."),
-      para("Run files (pysim-run) hold everything needed to continue a run; genome files (pysim-genome) hold one genome. Both are the files of the command line: python -m pysim replay FILE plays them."),
+      para(t("share.prose1")),
+      para(t("share.prose2")),
     );
     return mountWidget(parts, ctx);
   },
@@ -61,25 +63,26 @@ function frame({ widget, controls }: CellParts): ShareUi {
   const check = el("p", "share-check");
   check.setAttribute("role", "status");
   const galleryBox = el("div", "gallery");
-  galleryBox.textContent = "Loading the gallery…";
+  galleryBox.textContent = t("share.galleryLoading");
   const { view } = cellScene(widget);
   widget.prepend(message, check);
   widget.append(galleryBox);
 
-  const copy = namedButton("Copy link", "copy");
+  const copy = namedButton(t("share.copy"), "copy");
   const linkField = document.createElement("input");
   linkField.className = "share-link";
   linkField.readOnly = true;
   linkField.name = "link";
-  linkField.placeholder = "the link appears here";
-  const exportRun = namedButton("Export run file", "export-run");
-  const exportGenome = namedButton("Export genome file", "export-genome");
+  linkField.placeholder = t("share.linkPlaceholder");
+  linkField.setAttribute("aria-label", t("share.linkLabel"));
+  const exportRun = namedButton(t("share.exportRun"), "export-run");
+  const exportGenome = namedButton(t("share.exportGenome"), "export-genome");
   const importInput = document.createElement("input");
   importInput.type = "file";
   importInput.accept = ".json,application/json";
   importInput.name = "import";
   const importLabel = document.createElement("label");
-  importLabel.append("Import a run or genome file ", importInput);
+  importLabel.append(`${t("share.import")} `, importInput);
   const row = el("div", "button-row");
   row.append(copy, exportRun, exportGenome);
   controls.append(row, linkField, importLabel);
@@ -120,14 +123,16 @@ async function mountWidget(parts: CellParts, ctx: CellContext): Promise<MountedC
     sim: (g) => ctx.genomes.trajectory(g),
     verify: async (g) => {
       check.className = "share-check";
-      check.textContent = "Re-simulating the genome…";
+      check.textContent = t("share.resimulating");
       const a = await ctx.genomes.analysis(g, g.fitness);
-      const stored = g.fitness === null || !Number.isFinite(g.fitness) ? "none stored" : fmt(g.fitness);
-      const diff = a.fitnessRelDiff === null ? "" : ` (relative difference ${a.fitnessRelDiff.toExponential(1)})`;
-      const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? "matches" : "does NOT match"}${diff}`;
+      const stored = g.fitness === null || !Number.isFinite(g.fitness) ? t("share.noneStored") : fmt(g.fitness);
+      const diff = a.fitnessRelDiff === null ? "" : t("share.relDiff", { diff: a.fitnessRelDiff.toExponential(1) });
+      const verdict = a.fitnessMatches === null ? "" : `${a.fitnessMatches ? t("share.matches") : t("share.mismatch")}${diff}`;
       check.classList.add(a.fitnessMatches === false ? "is-mismatch" : "is-match");
       check.dataset["match"] = String(a.fitnessMatches);
-      check.textContent = `${g.label}: re-simulated fitness ${fmt(a.fitness)}; stored ${stored}${verdict ? ` — ${verdict}` : ""}.`;
+      check.textContent = verdict
+        ? t("share.verified", { label: g.label, fitness: fmt(a.fitness), stored, verdict })
+        : t("share.verifiedNoVerdict", { label: g.label, fitness: fmt(a.fitness), stored });
     },
   };
   await openLink(share, d);
@@ -153,13 +158,13 @@ async function openLink({ ctx, fail, play, sim, verify }: Share, d: Description)
       const g: SharedGenome = {
         genome: run.best.genome, groups: run.config.groups, fitness: run.best.fitness,
         perGoal: run.best.perGoal, params: run.config.params ?? {},
-        label: run.config.fitnessCode === undefined ? "shared link" : "shared link (evolved with YOUR fitness, not the paper's)",
+        label: run.config.fitnessCode === undefined ? t("share.sharedLink") : t("share.sharedLinkCustom"),
       };
       play(await sim(g));
       await verify(g);
     }
   } catch (e) {
-    fail(`This link could not be used: ${problemText(e)}. The page goes on with its own settings.`);
+    fail(t("share.linkRefused", { problem: problemText(e) }));
   }
 }
 
@@ -171,7 +176,7 @@ function copyLink({ ui, ctx, fail, ok }: Share, lockBox: { chosen: () => string[
   const { check, linkField } = ui;
   ui.copy.addEventListener("click", () => {
     const run = ctx.events.last("run");
-    if (!run) { fail("Nothing to share yet: the evolution cell is still loading (or hidden)."); return; }
+    if (!run) { fail(t("share.nothingYet")); return; }
     const g = ctx.events.last("genome");
     const config = g ? { ...run.config, groups: g.groups, params: g.params ?? run.config.params ?? {} } : run.config;
     const best = g
@@ -182,14 +187,19 @@ function copyLink({ ui, ctx, fail, ok }: Share, lockBox: { chosen: () => string[
     q.set("run", token);
     const locks = lockBox.chosen();
     if (locks.length) q.set("lock", SCHEMA.lock.format(locks)); else q.delete("lock");
+    // the link opens in the language it was made in (English: the reader's own choice)
+    if (lang() !== DEFAULT_LANGUAGE) q.set("lang", lang());
     const link = `${location.origin}${location.pathname}?${q.toString()}`;
     linkField.value = link;
     linkField.select();
     ok();
     // undefined outside a secure context (plain http), though the DOM types say otherwise
     (navigator.clipboard as Clipboard | undefined)?.writeText(link).then(
-      () => { check.className = "share-check"; check.textContent = `Link copied (${link.length} characters)${locks.length ? `; it locks ${locks.join(", ")}` : ""}.`; },
-      () => { check.className = "share-check"; check.textContent = "Select the link above and copy it (the browser refused the clipboard)."; },
+      () => {
+        check.className = "share-check";
+        check.textContent = locks.length ? t("share.copiedLocks", { n: link.length, locks: locks.join(", ") }) : t("share.copied", { n: link.length });
+      },
+      () => { check.className = "share-check"; check.textContent = t("share.clipboardRefused"); },
     );
   });
 }
@@ -197,12 +207,12 @@ function copyLink({ ui, ctx, fail, ok }: Share, lockBox: { chosen: () => string[
 /** Export the run file and the shown genome's file. */
 function exports({ ui, ctx, fail, ok }: Share): void {
   ui.exportRun.addEventListener("click", () => {
-    exportRunFile(ctx.client, ctx.events.last("run")).then(ok, (e: unknown) => fail(`Export failed: ${problemText(e)}`));
+    exportRunFile(ctx.client, ctx.events.last("run")).then(ok, (e: unknown) => fail(t("share.exportFailed", { problem: problemText(e) })));
   });
   ui.exportGenome.addEventListener("click", () => {
     void (async () => {
       const g = ctx.events.last("genome");
-      if (!g) { fail("No genome yet: pick one in the gallery or run an evolution."); return; }
+      if (!g) { fail(t("share.noGenome")); return; }
       const file = await ctx.client.call("genome_file", {
         genome: g.genome, groups: g.groups, params: g.params ?? {},
         fitness: g.fitness !== null && Number.isFinite(g.fitness) ? g.fitness : null, perGoal: g.perGoal ?? null,
@@ -210,7 +220,7 @@ function exports({ ui, ctx, fail, ok }: Share): void {
       });
       download("fish-genome.json", file);
       ok();
-    })().catch((e: unknown) => fail(`Export failed: ${problemText(e)}`));
+    })().catch((e: unknown) => fail(t("share.exportFailed", { problem: problemText(e) })));
   });
 }
 
@@ -225,9 +235,9 @@ function imports({ ui, ctx, fail, ok, play, sim, verify }: Share): void {
       const s = await ctx.client.call("file_check", { file: json });
       ok();
       if (s.kind === "run") {
-        ctx.events.emit("load", { kind: "runFile", file: json, summary: s, label: `run file ${f.name}` });
+        ctx.events.emit("load", { kind: "runFile", file: json, summary: s, label: t("share.runFileLabel", { name: f.name }) });
         check.className = "share-check";
-        check.textContent = `${f.name}: a run at iteration ${s.iteration} of ${s.config.iterations}, taken into the evolution cell.`;
+        check.textContent = t("share.runTaken", { name: f.name, iteration: s.iteration, iterations: s.config.iterations });
         if (s.best) play(await sim({ genome: s.best.genome, groups: s.config.groups, fitness: s.best.fitness, params: s.config.params ?? {}, label: f.name }));
       } else {
         // a genome evolved with a student's fitness: its stored fitness is not SPEC §9's, so
@@ -235,14 +245,14 @@ function imports({ ui, ctx, fail, ok, play, sim, verify }: Share): void {
         const custom = s.fitnessCode !== undefined;
         const g: SharedGenome = {
           genome: s.genome, groups: s.groups, fitness: custom ? null : s.fitness, perGoal: custom ? null : s.perGoal, params: s.params,
-          label: custom ? `${f.name} (evolved with YOUR fitness, not the paper's)` : f.name,
+          label: custom ? t("share.fileCustom", { name: f.name }) : f.name,
           ...(custom ? { fitnessCode: s.fitnessCode } : {}),
         };
         ctx.events.emit("genome", g);
         play(await sim(g));
         await verify(g);
       }
-    })().catch((e: unknown) => fail(`Import refused: ${problemText(e)}. Nothing was changed.`))
+    })().catch((e: unknown) => fail(t("share.importRefused", { problem: problemText(e) })))
       .finally(() => { importInput.value = ""; });
   });
 }
@@ -258,17 +268,17 @@ function galleryPart({ ui, ctx, fail, play }: Share, widget: HTMLElement): { rea
   let picked: GalleryEntry | null = null;
   const pick = async (e: GalleryEntry): Promise<void> => {
     picked = e;
-    const t = e.trajectory ?? await e.simulate();
+    const traj = e.trajectory ?? await e.simulate();
     if (picked !== e) return; // another pick came meanwhile
-    play(t);
+    play(traj);
     const g: SharedGenome = {
       genome: e.genome.genome, groups: e.genome.groups, fitness: e.genome.fitness, perGoal: e.genome.perGoal,
-      params: e.genome.params, label: `gallery: ${e.title}`,
+      params: e.genome.params, label: galleryLabel(e.title),
     };
     ctx.events.emit("genome", g);
-    const simulated = Array.from(t.fitness).reduce((x, y) => x * y, 1);
+    const simulated = Array.from(traj.fitness).reduce((x, y) => x * y, 1);
     check.className = "share-check";
-    check.textContent = `${g.label}: fitness ${fmt(simulated)} (stored ${e.genome.fitness === null ? "none" : fmt(e.genome.fitness)}).`;
+    check.textContent = t("share.galleryPlayed", { label: g.label, fitness: fmt(simulated), stored: e.genome.fitness === null ? t("share.none") : fmt(e.genome.fitness) });
     widget.dataset["playing"] = e.file;
   };
   const ready = ctx.idle().then(() => loadGallery(ctx.genomes)).then(async ({ entries, problems }) => {
@@ -279,16 +289,16 @@ function galleryPart({ ui, ctx, fail, play }: Share, widget: HTMLElement): { rea
       const title = document.createElement("strong");
       title.textContent = e.title;
       const sub = document.createElement("small");
-      sub.textContent = `${e.genome.groups.join(" + ")}; fitness ${e.genome.fitness === null ? "–" : fmt(e.genome.fitness)}`;
+      sub.textContent = t("results.stripTitle", { groups: e.genome.groups.join(" + "), fitness: e.genome.fitness === null ? "–" : fmt(e.genome.fitness) });
       b.append(title, sub);
-      b.addEventListener("click", () => { pick(e).catch((err: unknown) => fail(`Gallery: ${problemText(err)}`)); });
+      b.addEventListener("click", () => { pick(e).catch((err: unknown) => fail(t("share.galleryProblem", { problem: problemText(err) }))); });
       galleryBox.append(b);
     }
-    if (problems.length) fail(`Gallery: ${problems.join("; ")}`);
-    if (!entries.length && !problems.length) galleryBox.textContent = "The gallery is empty.";
+    if (problems.length) fail(t("share.galleryProblem", { problem: problems.join("; ") }));
+    if (!entries.length && !problems.length) galleryBox.textContent = t("share.galleryEmpty");
     await simulateAll(entries, () => ctx.idle());
     widget.dataset["gallery"] = String(entries.length);
-  }).catch((e: unknown) => fail(`Gallery: ${problemText(e)}`));
+  }).catch((e: unknown) => fail(t("share.galleryProblem", { problem: problemText(e) })));
   return { get entries() { return gallery; }, ready };
 }
 
@@ -301,7 +311,7 @@ function lockChoices(current: readonly string[], known: readonly string[]): { el
   const box = document.createElement("fieldset");
   box.className = "share-locks";
   const legend = document.createElement("legend");
-  legend.textContent = "Lock in the link (a lesson: students see them locked; “Reset to the lesson” goes back to the link)";
+  legend.textContent = t("share.locksLegend");
   box.append(legend);
   const names = [...Object.keys(LOCK_GROUPS), ...current.filter((n) => !(n in LOCK_GROUPS) && known.includes(n))];
   const boxes = names.map((n) => {
@@ -311,10 +321,28 @@ function lockChoices(current: readonly string[], known: readonly string[]): { el
     cb.name = `lock-${n}`;
     cb.value = n;
     cb.checked = current.includes(n);
-    label.title = n in LOCK_GROUPS ? LOCK_GROUPS[n as keyof typeof LOCK_GROUPS] : `pysim's ${n}`;
-    label.append(cb, ` ${n} `);
+    label.title = n in LOCK_GROUPS ? lockGroupText(n as LockGroup) : t("share.pysimName", { name: n });
+    label.append(cb, ` ${n in LOCK_GROUPS ? lockGroupName(n as LockGroup) : n} `);
     box.append(label);
     return cb;
   });
   return { el: box, chosen: () => boxes.filter((b) => b.checked).map((b) => b.value) };
+}
+
+/** A lock group's description (url/state.ts LOCK_GROUPS) in the page's language. */
+function lockGroupText(n: LockGroup): string {
+  const text: Record<LockGroup, string> = {
+    genes: t("share.lockGroups.genes"), optimiser: t("share.lockGroups.optimiser"), population: t("share.lockGroups.population"),
+    iterations: t("share.lockGroups.iterations"), seed: t("share.lockGroups.seed"),
+  };
+  return text[n];
+}
+
+/** A lock group's short name beside its box ("genes"; the link's ?lock= keeps the English name). */
+function lockGroupName(n: LockGroup): string {
+  const text: Record<LockGroup, string> = {
+    genes: t("share.lockNames.genes"), optimiser: t("share.lockNames.optimiser"), population: t("share.lockNames.population"),
+    iterations: t("share.lockNames.iterations"), seed: t("share.lockNames.seed"),
+  };
+  return text[n];
 }

@@ -5,6 +5,7 @@ import type { WorkerClient } from "../../client";
 import type { RunSnapshot } from "../evolution/events";
 import type { Json } from "../../protocol";
 import { loadCheckpoint } from "../../store/checkpoints";
+import { t } from "../../i18n/index";
 
 /** Largest file accepted for import (a paper-scale run file is ≈ 1 MB). */
 export const MAX_FILE_BYTES = 50_000_000;
@@ -39,19 +40,19 @@ export async function exportRunFile(
   client: WorkerClient, run: RunSnapshot | undefined, fallback: () => Promise<Json | null> = savedRunFile,
 ): Promise<void> {
   const file = run?.runId ? await client.call("evolution_checkpoint", { runId: run.runId }) : await fallback();
-  if (!file) throw new Error("No run to export yet: run an evolution (cell 5) first.");
+  if (!file) throw new Error(t("share.files.noRun"));
   const it = (file as { iteration?: number }).iteration ?? 0;
   download(`fish-run-seed${run?.config.seed ?? 0}-it${it}.json`, file);
 }
 
 export async function readJsonFile(file: File): Promise<Json> {
   if (file.size > MAX_FILE_BYTES) {
-    throw new Error(`${file.name}: ${file.size} bytes; allowed at most ${MAX_FILE_BYTES} (a run or genome file)`);
+    throw new Error(t("share.files.tooLarge", { name: file.name, size: file.size, max: MAX_FILE_BYTES }));
   }
   const text = await file.text();
   try {
     return JSON.parse(text) as Json;
   } catch (e) {
-    throw new Error(`${file.name}: not a JSON file (${(e as Error).message})`, { cause: e });
+    throw new Error(t("share.files.notJson", { name: file.name, problem: (e as Error).message }), { cause: e });
   }
 }

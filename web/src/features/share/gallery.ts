@@ -7,6 +7,18 @@
 import { appURL } from "../../base";
 import type { GenomeService } from "../../genome/service";
 import type { FileSummary, Json, Trajectory } from "../../protocol";
+import { problemText } from "../../fields/error";
+import { t } from "../../i18n/index";
+
+/** A gallery genome's label where the page names where a genome came from ("gallery: Experiment 1"). */
+export function galleryLabel(title: string): string {
+  return t("share.gallery.label", { title });
+}
+
+/** An entry's title in the page's language: the index's "Experiment N" is the catalogue's; any other title is kept. */
+function entryTitle(title: string, experiment: number | null): string {
+  return experiment !== null && title === `Experiment ${experiment}` ? t("share.gallery.experiment", { n: experiment }) : title;
+}
 
 export interface GalleryEntry {
   file: string;
@@ -47,15 +59,15 @@ async function fetchGallery(genomes: GenomeService): Promise<GalleryLoad> {
     if (!r.ok) throw new Error(`HTTP ${r.status}`);
     index = await r.json();
   } catch (e) {
-    return { entries: [], problems: [`genomes/index.json: cannot be read (${(e as Error).message})`] };
+    return { entries: [], problems: [t("share.gallery.unreadable", { problem: problemText(e) })] };
   }
   const list = (index as { genomes?: unknown }).genomes;
-  if (!Array.isArray(list)) return { entries: [], problems: ["genomes/index.json: expected {genomes: [...]}"] };
+  if (!Array.isArray(list)) return { entries: [], problems: [t("share.gallery.noList")] };
   const entries: GalleryEntry[] = [];
   for (const [i, item] of list.entries()) {
     const it = item as { file?: unknown; title?: unknown; experiment?: unknown };
     if (typeof it.file !== "string" || !/^[\w.-]+\.json$/.test(it.file)) {
-      problems.push(`genomes/index.json: genomes[${i}].file: expected a file name like exp1.json`);
+      problems.push(t("share.gallery.badFile", { i }));
       continue;
     }
     try {
@@ -63,17 +75,17 @@ async function fetchGallery(genomes: GenomeService): Promise<GalleryLoad> {
       if (!r.ok) throw new Error(`HTTP ${r.status}`);
       const json = (await r.json()) as Json;
       const s = await genomes.client.call("file_check", { file: json });
-      if (s.kind !== "genome") throw new Error("expected a pysim-genome file");
+      if (s.kind !== "genome") throw new Error(t("share.gallery.notGenome"));
       // the gallery is the paper's: a genome evolved with a student's fitness never enters it
-      if (s.fitnessCode !== undefined) throw new Error("custom_fitness: allowed only genomes evolved with the paper's fitness (SPEC §9)");
+      if (s.fitnessCode !== undefined) throw new Error(t("share.gallery.custom"));
       const entry: GalleryEntry = {
-        file: it.file, title: typeof it.title === "string" ? it.title : it.file,
+        file: it.file, title: typeof it.title === "string" ? entryTitle(it.title, s.experiment) : it.file,
         experiment: s.experiment, genome: s, trajectory: null,
         simulate: () => genomes.trajectory(s).then((t) => (entry.trajectory = t)), // once: the service keeps it
       };
       entries.push(entry);
     } catch (e) {
-      problems.push(`genomes/${it.file}: ${(e as Error).message}`);
+      problems.push(`genomes/${it.file}: ${problemText(e)}`);
     }
   }
   return { entries, problems };

@@ -19,6 +19,7 @@ import { checkNumber } from "../../fields/check";
 import { FieldError, shown } from "../../fields/error";
 import { genomeProblem, layoutFor } from "../../genome/layout";
 import type { BestGenome, Description, EvolutionConfig, Json } from "../../protocol";
+import { t } from "../../i18n/index";
 
 export const LINK_VERSION = 1;
 /** Longest link text accepted (a paper-scale genome takes ≈ 2 000 characters). */
@@ -32,12 +33,10 @@ export interface SharedRun {
   best: { genome: number[]; fitness: number | null; perGoal: number[] | null } | null;
 }
 
-/** What a link may be, for a refusal that says more in its own words. */
-const LINK_ALLOWED = "a link made by “Copy link” (cell 8)";
-
 /** A link that cannot be used: a FieldError whose `field` says where, dotted ("link" for
- *  the text itself, "v", "config.population", "best.genome[130]"); the message starts with it. */
-function refuse(field: string, message: string, allowed = LINK_ALLOWED): FieldError {
+ *  the text itself, "v", "config.population", "best.genome[130]"); the message (in the
+ *  page's language) starts with it; `allowed` by default: a link made by "Copy link". */
+function refuse(field: string, message: string, allowed = t("share.link.allowed")): FieldError {
   return new FieldError({ field, allowed, got: null }, { message });
 }
 
@@ -67,37 +66,37 @@ export function decodeLink(text: string, d: Description): SharedRun {
   try {
     value = JSON.parse(json);
   } catch {
-    throw refuse("link", "link: the payload is not JSON (corrupted)");
+    throw refuse("link", t("share.link.notJson"));
   }
   return validate(value, d);
 }
 
 function unpack(text: string): string {
-  if (typeof text !== "string" || text.length === 0) throw refuse("link", "link: empty");
+  if (typeof text !== "string" || text.length === 0) throw refuse("link", t("share.link.empty"));
   if (text.length > MAX_LINK_CHARS) {
-    throw refuse("link", `link: ${text.length} characters; allowed at most ${MAX_LINK_CHARS}`);
+    throw refuse("link", t("share.link.tooLong", { n: text.length, max: MAX_LINK_CHARS }));
   }
   const parts = text.split(".");
   const version = parts[0] ?? "";
   if (!/^\d+$/.test(version) || Number(version) !== LINK_VERSION) {
-    throw refuse("v", `v = ${shown(version)} is not supported; allowed: [${LINK_VERSION}]`);
+    throw refuse("v", t("share.link.version", { got: shown(version), allowed: LINK_VERSION }), `[${LINK_VERSION}]`);
   }
   const body = parts[1] ?? "";
   const sum = parts[2] ?? "";
   if (parts.length !== 3 || !/^[0-9a-f]{8}$/.test(sum)) {
-    throw refuse("link", "link: incomplete (its checksum is missing: was it cut short?)");
+    throw refuse("link", t("share.link.incomplete"));
   }
   if (!/^[A-Za-z0-9_-]+$/.test(body)) {
-    throw refuse("link", "link: contains characters that are not URL-safe base64 (A-Z a-z 0-9 - _)");
+    throw refuse("link", t("share.link.notUrlSafe"));
   }
   let bytes: Uint8Array;
   try {
     bytes = fromBase64Url(body);
   } catch {
-    throw refuse("link", "link: not valid base64 (truncated or corrupted)");
+    throw refuse("link", t("share.link.notBase64"));
   }
   const json = inflateLimited(bytes);
-  if (fnv1a(json) !== sum) throw refuse("link", "link: checksum mismatch (the link was changed or cut short)");
+  if (fnv1a(json) !== sum) throw refuse("link", t("share.link.checksum"));
   return json;
 }
 
@@ -107,7 +106,7 @@ function inflateLimited(bytes: Uint8Array): string {
   const end = { seen: false }; // set in the callback, which the type checker does not follow
   const stream = new Inflate((chunk, final) => {
     total += chunk.length;
-    if (total > MAX_JSON_BYTES) throw refuse("link", `link: inflates to more than ${MAX_JSON_BYTES} bytes; refused`);
+    if (total > MAX_JSON_BYTES) throw refuse("link", t("share.link.bomb", { max: MAX_JSON_BYTES }));
     chunks.push(chunk);
     if (final) end.seen = true;
   });
@@ -115,16 +114,16 @@ function inflateLimited(bytes: Uint8Array): string {
     stream.push(bytes, true);
   } catch (e) {
     if (e instanceof FieldError) throw e;
-    throw refuse("link", "link: cannot be decompressed (truncated or corrupted)");
+    throw refuse("link", t("share.link.inflate"));
   }
-  if (!end.seen) throw refuse("link", "link: cannot be decompressed (truncated)");
+  if (!end.seen) throw refuse("link", t("share.link.inflateShort"));
   const out = new Uint8Array(total);
   let at = 0;
   for (const c of chunks) { out.set(c, at); at += c.length; }
   try {
     return strFromU8(out);
   } catch {
-    throw refuse("link", "link: the payload is not UTF-8 text (corrupted)");
+    throw refuse("link", t("share.link.notUtf8"));
   }
 }
 
@@ -135,14 +134,14 @@ const isObj = (v: unknown): v is Obj => typeof v === "object" && v !== null && !
 const at = (where: string, key: string): string => (where === "link" ? key : `${where}.${key}`);
 
 function fields(o: unknown, where: string, required: string[], optional: string[] = []): Obj {
-  if (!isObj(o)) throw refuse(where, `${where}: expected an object with fields ${required.join(", ")}`);
+  if (!isObj(o)) throw refuse(where, t("share.link.notObject", { where, fields: required.join(", ") }));
   const missing = required.filter((k) => !Object.hasOwn(o, k));
   const firstMissing = missing[0];
-  if (firstMissing !== undefined) throw refuse(at(where, firstMissing), `${where}: missing field(s) ${missing.join(", ")}`);
+  if (firstMissing !== undefined) throw refuse(at(where, firstMissing), t("share.link.missing", { where, fields: missing.join(", ") }));
   const unknown = Object.keys(o).filter((k) => !required.includes(k) && !optional.includes(k));
   const firstUnknown = unknown[0];
   if (firstUnknown !== undefined) {
-    throw refuse(at(where, firstUnknown), `${where}: unknown field(s) ${unknown.join(", ")}; allowed: ${[...required, ...optional].join(", ")}`);
+    throw refuse(at(where, firstUnknown), t("share.link.unknown", { where, fields: unknown.join(", "), allowed: [...required, ...optional].join(", ") }), [...required, ...optional].join(", "));
   }
   return o;
 }
@@ -157,7 +156,7 @@ function configField(o: Obj, key: string, d: Description): number {
 function fitnessValue(v: unknown, where: string): number | null {
   if (v === null) return null;
   if (typeof v !== "number" || !Number.isFinite(v) || v < 0) {
-    throw refuse(where, `${where} = ${shown(v)}: allowed a finite number ≥ 0 or null`);
+    throw refuse(where, t("share.link.fitness", { where, got: shown(v) }));
   }
   return v;
 }
@@ -166,23 +165,23 @@ function fitnessValue(v: unknown, where: string): number | null {
  *  `depth` levels, the hybrid's "pso" and "ga") objects of such; names and ranges are
  *  pysim's to check (evolve.check), as for a run file's optimizer_params. */
 function plainNumbers(v: unknown, where: string, depth: number): { [name: string]: Json } {
-  if (!isObj(v)) throw refuse(where, `${where}: expected an object of named numbers`);
+  if (!isObj(v)) throw refuse(where, t("share.link.namedNumbers", { where }));
   for (const [k, x] of Object.entries(v)) {
     if (isObj(x) && depth > 0) plainNumbers(x, `${where}.${k}`, depth - 1);
     else if (typeof x !== "number" || !Number.isFinite(x)) {
-      throw refuse(`${where}.${k}`, `${where}.${k} = ${shown(x)}: allowed a finite number`);
+      throw refuse(`${where}.${k}`, t("share.link.finite", { where: `${where}.${k}`, got: shown(x) }));
     }
   }
   return v as { [name: string]: Json };
 }
 
 function engineParams(v: unknown, d: Description, where: string): { [name: string]: number } {
-  if (!isObj(v)) throw refuse(where, `${where}: expected an object of engine parameters`);
+  if (!isObj(v)) throw refuse(where, t("share.link.engineParams", { where }));
   const table = d.params;
   const out: { [name: string]: number } = {};
   for (const [name, value] of Object.entries(v)) {
     const p = table.find((q) => q.name === name);
-    if (!p) throw refuse(`${where}.${name}`, `${where}.${name}: unknown engine parameter; known: ${table.map((q) => q.name).join(", ")}`);
+    if (!p) throw refuse(`${where}.${name}`, t("share.link.unknownParam", { where: `${where}.${name}`, known: table.map((q) => q.name).join(", ") }), table.map((q) => q.name).join(", "));
     out[name] = checkNumber(value, p, `${where}.${name}`);
   }
   return out;
@@ -191,17 +190,17 @@ function engineParams(v: unknown, d: Description, where: string): { [name: strin
 function validate(value: unknown, d: Description): SharedRun {
   const root = fields(value, "link", ["v", "config", "best"]);
   if (root["v"] !== LINK_VERSION) {
-    throw refuse("v", `v = ${shown(root["v"])} is not supported; allowed: [${LINK_VERSION}]`);
+    throw refuse("v", t("share.link.version", { got: shown(root["v"]), allowed: LINK_VERSION }), `[${LINK_VERSION}]`);
   }
   const c = fields(root["config"], "config", ["optimiser", "groups", "population", "iterations", "seed"],
     ["optimiserParams", "params", "fitnessCode"]);
   const optimisers = Object.keys(d.optimisers.defaults);
   if (typeof c["optimiser"] !== "string" || !optimisers.includes(c["optimiser"])) {
-    throw refuse("config.optimiser", `config.optimiser = ${shown(c["optimiser"])}; allowed: ${optimisers.join(", ")}`);
+    throw refuse("config.optimiser", t("share.link.optimiser", { got: shown(c["optimiser"]), allowed: optimisers.join(", ") }), optimisers.join(", "));
   }
   const groups = c["groups"];
   if (!Array.isArray(groups) || !groups.every((g) => typeof g === "string")) {
-    throw refuse("config.groups", "config.groups: expected a list of gene group names");
+    throw refuse("config.groups", t("share.link.groups"));
   }
   let layout;
   try {
@@ -225,9 +224,9 @@ function validate(value: unknown, d: Description): SharedRun {
   }
   if ("fitnessCode" in c) {
     const code = c["fitnessCode"];
-    if (typeof code !== "string") throw refuse("config.fitnessCode", "config.fitnessCode: expected Python source text");
+    if (typeof code !== "string") throw refuse("config.fitnessCode", t("share.link.codeType"));
     if (code.length > d.code.maxLinkChars) {
-      throw refuse("config.fitnessCode", `config.fitnessCode: ${code.length} characters; a link carries at most ${d.code.maxLinkChars}`);
+      throw refuse("config.fitnessCode", t("share.link.codeLong", { n: code.length, max: d.code.maxLinkChars }));
     }
     config.fitnessCode = code;
   }
@@ -238,11 +237,11 @@ function validate(value: unknown, d: Description): SharedRun {
     if (problem) throw problem;
     const perGoal = b["perGoal"];
     if (perGoal !== null && (!Array.isArray(perGoal) || perGoal.length !== d.model.goals.length)) {
-      throw refuse("best.perGoal", `best.perGoal: expected ${d.model.goals.length} numbers ≥ 0 or null`);
+      throw refuse("best.perGoal", t("share.link.perGoal", { n: d.model.goals.length }));
     }
     const goals = perGoal === null ? null : (perGoal as unknown[]).map((x, i) => {
       const v = fitnessValue(x, `best.perGoal[${i}]`);
-      if (v === null) throw refuse(`best.perGoal[${i}]`, `best.perGoal[${i}] = null: allowed a finite number ≥ 0`);
+      if (v === null) throw refuse(`best.perGoal[${i}]`, t("share.link.perGoalNull", { i }));
       return v;
     });
     best = { genome: b["genome"] as number[], fitness: fitnessValue(b["fitness"], "best.fitness"), perGoal: goals };
