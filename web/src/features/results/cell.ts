@@ -19,7 +19,7 @@ import { claimsTable } from "./claims";
 import { downloadText } from "../share/files";
 import { problemText } from "../../fields/error";
 import { AttachmentsFigure, JointsFigure, PathsFigure } from "./figures";
-import { goalLabel, goalName } from "./goals";
+import { goalLabel, goalName, groupsText } from "./goals";
 import { t } from "../../i18n/index";
 const EVOLUTION_EVERY_MS = 8_000;
 
@@ -183,8 +183,8 @@ function genomeQueue(parts: CellParts, ctx: CellContext, f: ResultsFrame, figure
     shown.analysis = a;
     shown.genome = g;
     f.source.textContent = item.firstSight
-      ? t("results.firstSight", { groups: g.groups.join(" + "), fitness: fmt(a.fitness) })
-      : t("results.showing", { label: g.label, groups: g.groups.join(" + "), fitness: fmt(a.fitness) });
+      ? t("results.firstSight", { groups: groupsText(g.groups), fitness: fmt(a.fitness) })
+      : t("results.showing", { label: g.label, groups: groupsText(g.groups), fitness: fmt(a.fitness) });
     if (item.firstSight) f.source.dataset["firstSight"] = "true";
     else delete f.source.dataset["firstSight"];
     f.view.setTrajectory(traj);
@@ -269,7 +269,7 @@ function fillStrip(strip: HTMLElement, entries: GalleryEntry[], pick: (e: Galler
     b.type = "button";
     b.name = `results-gallery-${e.file.replace(/\.json$/, "")}`;
     b.textContent = e.title;
-    b.title = t("results.stripTitle", { groups: e.genome.groups.join(" + "), fitness: e.genome.fitness === null ? "–" : fmt(e.genome.fitness) });
+    b.title = t("results.stripTitle", { groups: groupsText(e.genome.groups), fitness: e.genome.fitness === null ? "–" : fmt(e.genome.fitness) });
     b.addEventListener("click", () => pick(e));
     strip.append(b);
   }

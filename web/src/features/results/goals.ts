@@ -1,5 +1,5 @@
-// The four goals' names in the page's language (the results and race cells name them
-// alike: "goal 0 (ahead)").
+// Names the results, race and share cells show alike, in the page's language: the four
+// goals ("goal 0 (ahead)") and the gene groups ("network + springs").
 import { t } from "../../i18n/index";
 
 /** Goal i's direction: "ahead", "left", "behind", "right". */
@@ -11,4 +11,12 @@ export function goalName(i: number): string {
 /** "goal 0 (ahead)". */
 export function goalLabel(i: number): string {
   return t("results.goalOption", { i, name: goalName(i) });
+}
+
+/** Gene groups as the cells list them: "network + springs" (pysim's names in English). */
+export function groupsText(groups: readonly string[]): string {
+  const names: Record<string, string> = {
+    network: t("results.groups.network"), springs: t("results.groups.springs"), attachments: t("results.groups.attachments"),
+  };
+  return groups.map((g) => names[g] ?? g).join(t("results.groups.join"));
 }

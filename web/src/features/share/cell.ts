@@ -15,6 +15,7 @@ import "../evolution/evolution.css";
 import { overview } from "../evolution/replay";
 import { download, exportRunFile, readJsonFile } from "./files";
 import { galleryLabel, loadGallery, simulateAll, type GalleryEntry } from "./gallery";
+import { groupsText } from "../results/goals";
 import { decodeLink, encodeLink, sharedBest } from "./link";
 import { el, namedButton } from "../../notebook/dom";
 import { LOCK_GROUPS, SCHEMA, lockableNames, type LockGroup } from "../../url/state";
@@ -289,7 +290,7 @@ function galleryPart({ ui, ctx, fail, play }: Share, widget: HTMLElement): { rea
       const title = document.createElement("strong");
       title.textContent = e.title;
       const sub = document.createElement("small");
-      sub.textContent = t("results.stripTitle", { groups: e.genome.groups.join(" + "), fitness: e.genome.fitness === null ? "–" : fmt(e.genome.fitness) });
+      sub.textContent = t("results.stripTitle", { groups: groupsText(e.genome.groups), fitness: e.genome.fitness === null ? "–" : fmt(e.genome.fitness) });
       b.append(title, sub);
       b.addEventListener("click", () => { pick(e).catch((err: unknown) => fail(t("share.galleryProblem", { problem: problemText(err) }))); });
       galleryBox.append(b);
