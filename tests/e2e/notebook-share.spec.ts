@@ -158,6 +158,10 @@ test("a link made in Japanese carries lang=ja and opens in Japanese", async ({ b
   const share = maker.locator("#cell-share");
   await showCell(share);
   await expect(share.locator('button[name="copy"]')).toHaveText("リンクをコピー");
+  // a genome for the link to carry: a gallery pick (its label in Japanese)
+  await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
+  await share.locator('button[name="gallery-exp1"]').click();
+  await expect(share.locator(".share-check")).toContainText("ギャラリー: 実験 1");
   await share.locator('button[name="copy"]').click();
   const jaLink = await share.locator('input[name="link"]').inputValue();
   const q = new URL(jaLink).searchParams;

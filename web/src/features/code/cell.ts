@@ -21,7 +21,8 @@ import { column, headDistance, times } from "../../notebook/sim";
 import { OKABE_ITO } from "../../plot/palette";
 import type { CodeBench, CodeDrive, CodeEntry, CodeOutput, Description } from "../../protocol";
 import { cycle } from "../../must";
-import { t } from "../../i18n/index";
+import { lang, t } from "../../i18n/index";
+import { DEFAULT_LANGUAGE } from "../../i18n/languages";
 
 const ENTRIES: readonly CodeEntry[] = ["drive", "fitness"];
 const JOINT_COLOURS = [OKABE_ITO.vermillion, OKABE_ITO.skyBlue, OKABE_ITO.yellow, OKABE_ITO.bluishGreen, OKABE_ITO.reddishPurple] as const;
@@ -160,7 +161,8 @@ class PythonCell {
       r.checked = e === this.entry;
       r.addEventListener("change", () => { if (r.checked) this.choose(e); });
       label.append(r, ` ${spec.entries[e]?.signature ?? e}`);
-      label.title = spec.entries[e]?.returns ?? "";
+      // what it must return: pysim's words in English, the catalogue's in another language
+      label.title = lang() === DEFAULT_LANGUAGE ? spec.entries[e]?.returns ?? "" : e === "drive" ? t("code.returnsDrive") : t("code.returnsFitness");
       this.ui.tabs.append(label);
       return r;
     });
