@@ -6,8 +6,8 @@
 // the evolution cell started with.
 import type { Description, EvolutionConfig } from "../protocol";
 import { decodeLink } from "../features/share/link";
-import { lockableNames, LOCK_GROUPS, type FieldName, type UrlState } from "../url/state";
-import { t, tKey } from "../i18n";
+import { lockableNames, lockGroupText, LOCK_GROUPS, type FieldName, type LockGroup, type UrlState } from "../url/state";
+import { t } from "../i18n";
 import { problemText } from "../fields/error";
 import type { EventHub } from "./cell";
 import { keepLocked } from "./controls";
@@ -59,7 +59,7 @@ export function startLesson(o: LessonOptions): Lesson | null {
   o.header.append(bar);
   const describe = (): void => {
     const names = [...url.get("lock")];
-    const shown = names.map((n) => (n in LOCK_GROUPS ? t("lesson.group", { name: n, what: tKey(`url.lockGroups.${n}`) }) : n));
+    const shown = names.map((n) => (n in LOCK_GROUPS ? t("lesson.group", { name: n, what: lockGroupText(n as LockGroup) }) : n));
     text.textContent = names.length === 0
       ? t("lesson.shared")
       : t("lesson.locked", { count: names.length, names: shown.join(t("common.listSeparator")) });

@@ -134,6 +134,12 @@ export const LOCK_GROUPS = {
 } as const;
 export type LockGroup = keyof typeof LOCK_GROUPS;
 
+/** A lock group's description in the page's language (the catalogue's url.lockGroups;
+ *  LOCK_GROUPS above is the English, for docs). */
+export function lockGroupText(g: LockGroup): string {
+  return t(`url.lockGroups.${g}`);
+}
+
 const NAME = /^[A-Za-z][A-Za-z0-9_]*$/;
 
 /**

@@ -3,6 +3,7 @@
 // configurations; a name pysim adds later shows as itself until the catalogue has it.
 import { hasKey, t, tEnglish, tKey } from "../../i18n";
 import type { SessionState } from "./session";
+import { groupsText } from "../results/goals";
 
 /** "running", "paused", … in the page's language. */
 export function stateWord(s: SessionState): string {
@@ -22,10 +23,8 @@ export function optimiserName(name: string): string {
   return word(`evolution.optimiserName.${name}`, name);
 }
 
-/** Gene groups joined as "network + springs". */
-export function groupNames(groups: readonly string[]): string {
-  return groups.map((g) => word(`evolution.groups.${g}`, g)).join(" + ");
-}
+/** Gene groups joined as "network + springs" (the words every cell uses: results/goals.ts). */
+export const groupNames = groupsText;
 
 /** Items joined as a list in the page's language ("PSO, GA, hybrid"). */
 export function list(items: readonly string[]): string {

@@ -6,7 +6,7 @@
 import type { Description } from "../../protocol";
 import { lang, t } from "../../i18n";
 import { LANGUAGES } from "../../i18n/languages";
-import { lockableNames, LOCK_GROUPS, type LockGroup } from "../../url/state";
+import { lockableNames, lockGroupText, LOCK_GROUPS, type LockGroup } from "../../url/state";
 import { defaultChoices, lessonLink, preview, type LessonChoices, type Preview } from "./link";
 import "./builder.css";
 
@@ -36,7 +36,7 @@ function checkbox(name: string, value: string, label: string | Node, checked = f
 }
 
 const code = (s: string): HTMLElement => el("code", "", s);
-const groupText = (g: LockGroup): string => t("builder.groupEntry", { name: g, what: t(`builder.groups.${g}`) });
+const groupText = (g: LockGroup): string => t("builder.groupEntry", { name: g, what: lockGroupText(g) });
 
 /** The dialog, built on first use; later openings show it with the choices kept. */
 export class LessonBuilder {

@@ -18,7 +18,7 @@ import { galleryLabel, loadGallery, simulateAll, type GalleryEntry } from "./gal
 import { groupsText } from "../results/goals";
 import { decodeLink, encodeLink, sharedBest } from "./link";
 import { el, namedButton } from "../../notebook/dom";
-import { LOCK_GROUPS, SCHEMA, lockableNames, type LockGroup } from "../../url/state";
+import { LOCK_GROUPS, SCHEMA, lockGroupText, lockableNames, type LockGroup } from "../../url/state";
 import { lang, t } from "../../i18n/index";
 import { DEFAULT_LANGUAGE } from "../../i18n/languages";
 
@@ -328,15 +328,6 @@ function lockChoices(current: readonly string[], known: readonly string[]): { el
     return cb;
   });
   return { el: box, chosen: () => boxes.filter((b) => b.checked).map((b) => b.value) };
-}
-
-/** A lock group's description (url/state.ts LOCK_GROUPS) in the page's language. */
-function lockGroupText(n: LockGroup): string {
-  const text: Record<LockGroup, string> = {
-    genes: t("share.lockGroups.genes"), optimiser: t("share.lockGroups.optimiser"), population: t("share.lockGroups.population"),
-    iterations: t("share.lockGroups.iterations"), seed: t("share.lockGroups.seed"),
-  };
-  return text[n];
 }
 
 /** A lock group's short name beside its box ("genes"; the link's ?lock= keeps the English name). */

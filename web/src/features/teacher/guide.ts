@@ -8,7 +8,8 @@
 import "./teacher.css";
 import en from "../../../locales/en.json" with { type: "json" };
 import { lang, num, t, tKey } from "../../i18n";
-import { formatState, parseState } from "../../url/state";
+import { formatState } from "../../url/state";
+import { defaultChoices, lessonValues } from "../lesson-builder/link";
 import lessons from "./lessons.json" with { type: "json" };
 import measured from "./measured.json" with { type: "json" };
 
@@ -26,15 +27,13 @@ export const LESSONS = lessons as LessonConfig[];
 export const MEASURED: Readonly<Record<string, number | null>> = measured.values;
 export const HASH = "#teachers";
 
-/** A lesson's query string in `language`, as the URL schema writes it (commas kept, as in
- *  docs/teaching.md's links: scripts/lesson_numbers.py writes the same string). */
+/** A lesson's query string in `language`, as the URL schema writes it (through the
+ *  lesson-link builder's lessonValues; commas kept, as in docs/teaching.md's links:
+ *  scripts/lesson_numbers.py writes the same string). */
 export function lessonSearch(l: LessonConfig, language: string): string {
-  const base = parseState("", { cellIds: [] }).values;
-  const values = {
-    ...base, hide: l.hide, lock: l.lock, lang: language,
-    prose: l.prose ?? base.prose, controls: l.controls ?? base.controls, large: l.large ?? base.large,
-  };
-  return formatState(values).replace(/%2C/g, ",");
+  const d = defaultChoices(language);
+  const choices = { ...d, hide: l.hide, lock: l.lock, prose: l.prose ?? d.prose, controls: l.controls ?? d.controls, large: l.large ?? d.large };
+  return formatState(lessonValues(choices)).replace(/%2C/g, ",");
 }
 
 /** A measured number as the page's language writes it (null: a goal not reached). */
