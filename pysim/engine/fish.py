@@ -3,12 +3,13 @@
 Fish of one batch may differ in k, b and where the springs attach (experiments 2, 3).
 `make_fish` turns those numbers into the arrays the integrator needs, once per batch.
 
-Springs are ordered [left 0, left 1, left 2, right 0, right 1, right 2]; pair j joins
-body j (front end) to body j + 3 (back end). An attachment is (u, v): u the fraction of
-the body's length from its front end, v the lateral position as a fraction of the
-half-width there; the left spring sits at +v, the right at −v (mirror pair).
-The spring vector from the front to the back attachment is Δ_j = Σ_m C_jm e_{a_j + m},
-m = 0..3 over the four bodies the spring spans.
+Springs are ordered [left 0, left 1, left 2, right 0, right 1, right 2]; in the paper
+pair j joins body j (front end) to body j + 3 (back end). An evolved body plan
+(experiment 4) has 6 pair slots, each joining any front body a to any back body c > a,
+or absent. An attachment is (u, v): u the fraction of the body's length from its front
+end, v the lateral position as a fraction of the half-width there; the left spring sits
+at +v, the right at −v (mirror pair). The spring vector from the front to the back
+attachment is Δ_j = Σ_k E_jk e_k over the bodies a..c the spring spans.
 """
 
 from __future__ import annotations
@@ -17,36 +18,42 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..arrays import ArrayLike, ComplexArray, FloatArray
+from ..arrays import ArrayLike, BoolArray, ComplexArray, FloatArray, IntArray
 from .cproduct import cmatmul, real_form
-from .model import BACK_BODY, FRONT_BODY, N_PAIRS, Model
+from .model import BACK_BODY, FRONT_BODY, MIN_SPRING_LENGTH, N, N_PAIRS, Model
 
-SPAN = 4  # bodies a spring spans (front body, two between, back body)
-SPRING_FRONT = np.concatenate((FRONT_BODY, FRONT_BODY))  # (6,)
-SPAN_INDEX = SPRING_FRONT[:, None] + np.arange(SPAN)  # (6, 4) bodies spanned by each spring
+# an absent pair's springs are built as this harmless pair (head to tail, mid-body, at the
+# edge) with k = b = 0: it exerts nothing, and its length never vanishes (no 0/0)
+SAFE_PAIR = (0, N - 1, 0.5, 1.0)  # front body, back body, u, v
 
 
 @dataclass(frozen=True, eq=False)
 class Fish:
-    """Batched spring constants: B fish, 6 springs."""
+    """Batched spring constants: B fish, S = 2n springs (n pair slots: 3, or 6 with a body plan)."""
 
-    k: FloatArray  # (B, 6) N/m
-    b: FloatArray  # (B, 6) N s/m
-    u: FloatArray  # (B, 3, 2) attachment along the body [front end, back end]
-    v: FloatArray  # (B, 3, 2) lateral attachment, fraction of half-width (left spring)
-    l0: FloatArray  # (B, 6) basic natural length = length in the straight pose, m
+    k: FloatArray  # (B, S) N/m (0 for an absent spring)
+    b: FloatArray  # (B, S) N s/m (0 for an absent spring)
+    u: FloatArray  # (B, n, 2) attachment along the body [front end, back end]
+    v: FloatArray  # (B, n, 2) lateral attachment, fraction of half-width (left spring)
+    ends: IntArray  # (B, S, 2) the bodies each spring joins [front, back] (an absent one: SAFE_PAIR's)
+    on: BoolArray  # (B, S) the spring exists (is built): drawn, felt and sensed
+    l0: FloatArray  # (B, S) basic natural length = length in the straight pose, m
     per_fish: bool  # attachments differ between fish: per-fish matrices (slower path)
-    ET: ComplexArray  # (6, 6) or (B, 6, 6) complex: spring vectors Δ = e @ ET
-    EcS: ComplexArray  # (6, 7) or (B, 6, 7) complex [conj(E) | 0]: spring generalised forces
+    ET: ComplexArray  # (6, S) or (B, 6, S) complex: spring vectors Δ = e @ ET
+    EcS: ComplexArray  # (S, 7) or (B, S, 7) complex [conj(E) | 0]: spring generalised forces
     # shared attachments only, as real forms (cproduct.real_form: bits independent of the batch):
     ET_real: FloatArray | None  # (12, 12) ET
     EDT_real: FloatArray | None  # (12, 24) [ET | Dᵀ]
     GEN_real: FloatArray | None  # (36, 14) [model's GEN; −EcS]
-    inv_sigma_l0: FloatArray  # (B, 6) 1/(σ l0), for the network's spring inputs
+    inv_sigma_l0: FloatArray  # (B, S) 1/(σ l0), for the network's spring inputs (0: absent)
 
     @property
     def batch(self) -> int:
         return self.k.shape[0]
+
+    @property
+    def n_pairs(self) -> int:
+        return self.k.shape[1] // 2
 
 
 def _broadcast(x: ArrayLike, shape: tuple[int, ...], name: str) -> FloatArray:
@@ -66,41 +73,42 @@ def make_fish(
     u: ArrayLike | None = None,
     v: ArrayLike | None = None,
     per_fish: bool | None = None,
+    front: ArrayLike | None = None,
+    back: ArrayLike | None = None,
+    on: ArrayLike | None = None,
 ) -> Fish:
-    """Build B fish. k, b: per pair (B, 3) or scalars; u, v: (B, 3, 2) or scalars.
+    """Build B fish. k, b: per pair (B, n) or scalars; u, v: (B, n, 2) or scalars;
+    front, back: (B, n) body indices with front < back, on: (B, n) bool (a body plan).
 
-    Unset values take the model's parameters (k, b, attach_u, attach_v). `per_fish`
-    selects the per-fish attachment path (default: when u or v has a batch axis); a
-    fish gives the same numbers, bit for bit, alone or in any batch on the same path.
+    n is 3 (the paper's pairs) unless a body plan gives another. Unset values take the
+    model's parameters (k, b, attach_u, attach_v) and the paper's plan. `per_fish`
+    selects the per-fish attachment path (default: when u, v or the plan has a batch
+    axis); a fish gives the same numbers, bit for bit, alone or in any batch on the same path.
+    A pair that is off, or shorter than MIN_SPRING_LENGTH in the straight pose, is built
+    as SAFE_PAIR with k = b = 0 and on = False.
     """
     if per_fish is None:
-        per_fish = any(x is not None and np.ndim(x) == 3 for x in (u, v))
+        per_fish = any(x is not None and np.ndim(x) == 3 for x in (u, v)) or any(np.ndim(x) == 2 for x in (front, back, on))
     p = model.params
-    k3 = _broadcast(p["k"] if k is None else k, (batch, N_PAIRS), "k")
-    b3 = _broadcast(p["b"] if b is None else b, (batch, N_PAIRS), "b")
-    u = _broadcast(p["attach_u"] if u is None else u, (batch, N_PAIRS, 2), "u")
-    v = _broadcast(p["attach_v"] if v is None else v, (batch, N_PAIRS, 2), "v")
-
-    bodies = np.stack((FRONT_BODY, BACK_BODY), axis=1)  # (3, 2)
-    L = model.length[bodies]  # (3, 2)
-    s = u * L  # from each body's front, m
-    w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * u
-    beta = 0.5 * w * v  # left spring's lateral offset, m
-    # Δ = −((L_a − s_a) + iβ_a) e_a − Σ_{a<k<b} L_k e_k − (s_b − iβ_b) e_b  (see module doc)
-    sides = []
-    for sign in (1.0, -1.0):  # left, right
-        C = np.empty((batch, N_PAIRS, SPAN), dtype=complex)
-        C[:, :, 0] = -((L[:, 0] - s[:, :, 0]) + 1j * sign * beta[:, :, 0])
-        C[:, :, 1] = -model.length[FRONT_BODY + 1]
-        C[:, :, 2] = -model.length[FRONT_BODY + 2]
-        C[:, :, 3] = -(s[:, :, 1] - 1j * sign * beta[:, :, 1])
-        sides.append(C)
-    C = np.concatenate(sides, axis=1)  # (B, 6, 4)
-    for a in (k3, b3, u, v):
-        a.setflags(write=False)
-    E = np.zeros((batch, 6, model.length.size), dtype=complex)  # Δ_j = Σ_k E_jk e_k
-    np.put_along_axis(E, np.broadcast_to(SPAN_INDEX, (batch, 6, SPAN)), C, axis=2)
-    EcS = np.concatenate((E.conj(), np.zeros((batch, 6, 1))), axis=2)  # a zero column: no Σ fw part
+    n = N_PAIRS if front is None else int(np.shape(front)[-1])
+    fr = _broadcast(FRONT_BODY if front is None else front, (batch, n), "front").astype(int)
+    bk = _broadcast(BACK_BODY if back is None else back, (batch, n), "back").astype(int)
+    on_p = np.broadcast_to(np.asarray(True if on is None else on, dtype=bool), (batch, n))
+    k3 = _broadcast(p["k"] if k is None else k, (batch, n), "k")
+    b3 = _broadcast(p["b"] if b is None else b, (batch, n), "b")
+    u = _broadcast(p["attach_u"] if u is None else u, (batch, n, 2), "u")
+    v = _broadcast(p["attach_v"] if v is None else v, (batch, n, 2), "v")
+    E = _spring_matrix(model, fr, bk, u, v)
+    if on is not None:  # a body plan: absent and too-short pairs become SAFE_PAIR
+        l_straight = np.abs(E.sum(axis=2))  # e = 1: the straight pose
+        on_p = on_p & (l_straight[:, :n] >= MIN_SPRING_LENGTH)
+        a, c, su, sv = SAFE_PAIR
+        fr, bk = np.where(on_p, fr, a), np.where(on_p, bk, c)
+        E = _spring_matrix(model, fr, bk, np.where(on_p[..., None], u, su), np.where(on_p[..., None], v, sv))
+        k3, b3 = np.where(on_p, k3, 0.0), np.where(on_p, b3, 0.0)
+    for x in (k3, b3, u, v):
+        x.setflags(write=False)
+    EcS = np.concatenate((E.conj(), np.zeros((batch, 2 * n, 1))), axis=2)  # a zero column: no Σ fw part
     if per_fish:
         ET, ET_real, EDT_real, GEN_real = E.transpose(0, 2, 1).copy(), None, None, None
     else:
@@ -114,11 +122,15 @@ def make_fish(
     one: ComplexArray = np.ones((batch, model.length.size), dtype=complex)
     l0 = np.abs(spring_kinematics(per_fish, ET, EDT_real, one, one * 0)[0])
     l0.setflags(write=False)
+    on_s = np.concatenate((on_p, on_p), 1)
+    inv = 1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0)
     return Fish(
         k=np.concatenate((k3, k3), 1),
         b=np.concatenate((b3, b3), 1),
         u=u,
         v=v,
+        ends=np.concatenate((np.stack((fr, bk), -1),) * 2, axis=1),
+        on=on_s,
         l0=l0,
         per_fish=bool(per_fish),
         ET=ET,
@@ -126,8 +138,32 @@ def make_fish(
         ET_real=ET_real,
         EDT_real=EDT_real,
         GEN_real=GEN_real,
-        inv_sigma_l0=1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0),
+        inv_sigma_l0=np.where(on_s, inv, 0.0),
     )
+
+
+def _spring_matrix(model: Model, front: IntArray, back: IntArray, u: FloatArray, v: FloatArray) -> ComplexArray:
+    """E (B, 2n, 6) complex with Δ_j = Σ_k E_jk e_k, springs [left pairs, right pairs]:
+
+    Δ = −((L_a − s_a) + iβ_a) e_a − Σ_{a<k<c} L_k e_k − (s_c − iβ_c) e_c, pair (a, c),
+    s = u L from each body's front, β = ½ w v the left spring's lateral offset (m).
+    """
+    bodies = np.stack((front, back), axis=-1)  # (B, n, 2)
+    L = model.length[bodies]
+    s = u * L
+    w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * u
+    beta = 0.5 * w * v
+    k = np.arange(N)
+    between = (k > front[..., None]) & (k < back[..., None])  # (B, n, 6)
+    mid = np.where(between, -model.length, 0.0)
+    at_front, at_back = k == front[..., None], k == back[..., None]
+    sides = []
+    for sign in (1.0, -1.0):  # left, right
+        cf = -((L[..., 0] - s[..., 0]) + 1j * sign * beta[..., 0])
+        cb = -(s[..., 1] - 1j * sign * beta[..., 1])
+        sides.append(np.where(at_front, cf[..., None], np.where(at_back, cb[..., None], mid)))
+    out: ComplexArray = np.concatenate(sides, axis=1)
+    return out
 
 
 def spring_kinematics(
@@ -149,16 +185,19 @@ def spring_kinematics(
 
 
 def attachment_offsets(model: Model, fish: Fish) -> ComplexArray:
-    """Local offsets of the 12 attachment points from their body's centre of mass.
+    """Local offsets of the attachment points from their body's centre of mass.
 
-    Returns complex (B, 6 springs, 2 ends) α + iβ in the body frame (α ahead of the
+    Returns complex (B, S springs, 2 ends) α + iβ in the body frame (α ahead of the
     centre of mass, β to the left), for drawing the springs.
     """
-    bodies = np.stack((FRONT_BODY, BACK_BODY), axis=1)
+    n = fish.n_pairs
+    bodies = fish.ends[:, :n]  # (B, n, 2) the left springs' (the right ones mirror them)
     L = model.length[bodies]
-    s = fish.u * L
-    w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * fish.u
-    beta = 0.5 * w * fish.v
+    u = np.where(fish.on[:, :n, None], fish.u, SAFE_PAIR[2])
+    v = np.where(fish.on[:, :n, None], fish.v, SAFE_PAIR[3])
+    s = u * L
+    w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * u
+    beta = 0.5 * w * v
     alpha = model.com[bodies] - s
     left = alpha + 1j * beta
     right = alpha - 1j * beta

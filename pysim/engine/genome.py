@@ -4,7 +4,10 @@ A genome is one flat float array.  The network part is laid out neuron by neuron
 (SPEC §7 'Choice: layout'): for each of the 8 hidden neurons [10 input weights, θ, a],
 then for each of the 3 output neurons [8 input weights, θ, a] = 126 genes.  Spring
 genes (k_j, b_j per pair) and attachment genes (u, v per pair end) are appended when
-their group is switched on.  Everything a GA, a file loader or the web page needs to
+their group is switched on.  The body plan (experiment 4, beyond the paper) gives every
+one of MAX_PAIRS pair slots three genes (whether it exists, its front body, the joints it
+spans) and the network one output per slot and two spring inputs per slot (16-8-6); its
+continuous genes map to discrete choices as `decode` says (docs/choices.md, "The body plan").  Everything a GA, a file loader or the web page needs to
 know about a gene (name, bounds, start range, unit, group, neuron block) is here.
 """
 
@@ -17,16 +20,22 @@ from typing import Any
 
 import numpy as np
 
-from ..arrays import ArrayLike, BoolArray, FloatArray, IntArray, Json
+from ..arrays import AnyArray, ArrayLike, BoolArray, FloatArray, IntArray, Json
 from ..errors import FieldError, short_repr
-from .model import N_PAIRS
-from .network import N_HIDDEN, N_IN, N_OUT
+from .model import BACK_BODY, FRONT_BODY, MAX_PAIRS, N, N_PAIRS
+from .network import N_HIDDEN, N_IN, N_OUT, network_shape
 from .params import PARAMS
 
 ENDS = ("f", "b")  # attachment ends: front body, back body
 
-GROUPS = ("network", "springs", "attachments")
-EXPERIMENTS = {1: ("network",), 2: ("network", "springs"), 3: ("network", "springs", "attachments")}
+GROUPS = ("network", "springs", "attachments", "bodyplan")
+EXPERIMENTS = {
+    1: ("network",),
+    2: ("network", "springs"),
+    3: ("network", "springs", "attachments"),
+    4: ("network", "springs", "attachments", "bodyplan"),  # beyond the paper: its future work
+}
+ON_AT = 0.5  # a pair slot's spring pair exists when its "on" gene is at least this
 
 
 # The bounds of the spring and attachment genes are their model parameters' ranges.
@@ -56,6 +65,23 @@ KINDS: dict[str, dict[str, Any]] = {
         group="attachments",
         doc="lateral attachment position, fraction of the half-width (left +v)",
     ),
+    # the body plan (decode): on >= ON_AT: the pair exists; front: its front body is
+    # floor(front) (0 head .. 4); span: it spans floor(span) joints (1..5), cut at the tail
+    "on": dict(bounds=(0.0, 1.0), start=(0.0, 1.0), unit="1", group="bodyplan", doc="spring pair j exists when ≥ 0.5"),
+    "front": dict(
+        bounds=(0.0, float(N - 1)),
+        start=(0.0, float(N - 1)),
+        unit="body",
+        doc="front body of pair j: floor of the gene, 0 (head) to 4",
+        group="bodyplan",
+    ),
+    "span": dict(
+        bounds=(1.0, float(N)),
+        start=(1.0, float(N)),
+        unit="joints",
+        doc="joints pair j spans: floor of the gene, 1 to 5, cut at the tail",
+        group="bodyplan",
+    ),
 }
 
 # Values of genes that are not evolved: the model's parameters (SPEC §3 experiment 1,
@@ -71,7 +97,7 @@ def defaults_from_params(params: Mapping[str, float]) -> dict[str, float]:
 
 # SPEC §8 'Choices': network genes mutate within their start range, the others
 # within their bounds (else mutation would pull k back to 5 000).
-MUTATE_FROM = {"network": "start", "springs": "bounds", "attachments": "bounds"}
+MUTATE_FROM = {"network": "start", "springs": "bounds", "attachments": "bounds", "bodyplan": "bounds"}
 
 
 @dataclass(frozen=True)
@@ -86,10 +112,10 @@ class Gene:
     unit: str
 
 
-def _network_genes() -> list[tuple[str, list[tuple[str, str]]]]:
+def _network_genes(n_in: int = N_IN, n_out: int = N_OUT) -> list[tuple[str, list[tuple[str, str]]]]:
     """Neuron blocks of the network, in genome order: list of (block name, genes)."""
     blocks = []
-    for layer, n_neurons, n_inputs in (("h", N_HIDDEN, N_IN), ("o", N_OUT, N_HIDDEN)):
+    for layer, n_neurons, n_inputs in (("h", N_HIDDEN, n_in), ("o", n_out, N_HIDDEN)):
         for j in range(n_neurons):
             genes = [(f"{layer}{j}.w{i}", "w") for i in range(n_inputs)]
             genes += [(f"{layer}{j}.theta", "theta"), (f"{layer}{j}.gain", "gain")]
@@ -119,6 +145,11 @@ class Layout:
     @property
     def n(self) -> int:
         return len(self.genes)
+
+    @property
+    def n_pairs(self) -> int:
+        """Spring pair slots: the paper's 3, or MAX_PAIRS when the body plan evolves."""
+        return MAX_PAIRS if "bodyplan" in self.groups else N_PAIRS
 
     @cached_property
     def names(self) -> tuple[str, ...]:
@@ -205,21 +236,27 @@ def layout(groups: object = ("network",)) -> Layout:
         return _CACHE[groups]
     genes: list[Gene] = []
     blocks: list[tuple[int, int]] = []
-    for _, block in _network_genes():
+    n_pairs = MAX_PAIRS if "bodyplan" in groups else N_PAIRS
+    for _, block in _network_genes(*network_shape(n_pairs)):
         start = len(genes)
         genes += [_gene(name, kind) for name, kind in block]
         blocks.append((start, len(genes)))
     if "springs" in groups:
-        for j in range(N_PAIRS):
+        for j in range(n_pairs):
             for kind in ("k", "b"):
                 blocks.append((len(genes), len(genes) + 1))
                 genes.append(_gene(f"{kind}{j}", kind))
     if "attachments" in groups:
-        for j in range(N_PAIRS):
+        for j in range(n_pairs):
             for end in ENDS:
                 for kind in ("u", "v"):
                     blocks.append((len(genes), len(genes) + 1))
                     genes.append(_gene(f"{kind}{j}{end}", kind))
+    if "bodyplan" in groups:
+        for j in range(n_pairs):
+            for kind in BODYPLAN_KINDS:
+                blocks.append((len(genes), len(genes) + 1))
+                genes.append(_gene(f"{kind}{j}", kind))
     lay = Layout(groups=groups, genes=tuple(genes), blocks=tuple(blocks))
     _CACHE[groups] = lay
     return lay
@@ -231,6 +268,8 @@ def layout_json(groups: object = ("network",)) -> Json:
     return {
         "groups": list(lay.groups),
         "n": lay.n,
+        "n_pairs": lay.n_pairs,
+        "network": dict(zip(("inputs", "hidden", "outputs"), (network_shape(lay.n_pairs)[0], N_HIDDEN, lay.n_pairs))),
         "genes": [
             dict(name=g.name, kind=g.kind, group=g.group, lo=g.lo, hi=g.hi, start_lo=g.start_lo, start_hi=g.start_hi, unit=g.unit)
             for g in lay.genes
@@ -244,43 +283,47 @@ def layout_json(groups: object = ("network",)) -> Json:
     }
 
 
-def _network_index() -> dict[str, IntArray]:
+def _network_index(n_in: int = N_IN, n_out: int = N_OUT) -> dict[str, IntArray]:
     """Index arrays mapping the network genes onto W1, th1, a1, W2, th2, a2."""
-    w1 = np.zeros((N_IN, N_HIDDEN), int)
-    w2 = np.zeros((N_HIDDEN, N_OUT), int)
+    w1 = np.zeros((n_in, N_HIDDEN), int)
+    w2 = np.zeros((N_HIDDEN, n_out), int)
     th1, a1 = np.zeros(N_HIDDEN, int), np.zeros(N_HIDDEN, int)
-    th2, a2 = np.zeros(N_OUT, int), np.zeros(N_OUT, int)
-    block = N_IN + 2
+    th2, a2 = np.zeros(n_out, int), np.zeros(n_out, int)
+    block = n_in + 2
     for h in range(N_HIDDEN):
-        w1[:, h] = h * block + np.arange(N_IN)
-        th1[h], a1[h] = h * block + N_IN, h * block + N_IN + 1
+        w1[:, h] = h * block + np.arange(n_in)
+        th1[h], a1[h] = h * block + n_in, h * block + n_in + 1
     base = N_HIDDEN * block
     block = N_HIDDEN + 2
-    for o in range(N_OUT):
+    for o in range(n_out):
         w2[:, o] = base + o * block + np.arange(N_HIDDEN)
         th2[o], a2[o] = base + o * block + N_HIDDEN, base + o * block + N_HIDDEN + 1
     return dict(W1=w1, th1=th1, a1=a1, W2=w2, th2=th2, a2=a2)
 
 
-_NET_INDEX = _network_index()
+_NET_INDEX = {n: _network_index(*network_shape(n)) for n in (N_PAIRS, MAX_PAIRS)}  # by pair slots
 N_NETWORK = N_HIDDEN * (N_IN + 2) + N_OUT * (N_HIDDEN + 2)  # 126 (paper)
+BODYPLAN_KINDS = ("on", "front", "span")
 
 
 @dataclass(frozen=True, eq=False)
 class Decoded:
     """P decoded genomes: what rollout builds fish and networks from (batch first)."""
 
-    W1: FloatArray  # (P, 10, 8) hidden layer: input weights [input, neuron]
+    W1: FloatArray  # (P, 10, 8) hidden layer: input weights [input, neuron] (16 inputs: body plan)
     th1: FloatArray  # (P, 8) thresholds θ
     a1: FloatArray  # (P, 8) sigmoid gains a
-    W2: FloatArray  # (P, 8, 3) output layer
-    th2: FloatArray  # (P, 3)
-    a2: FloatArray  # (P, 3)
-    k: FloatArray  # (P, 3) N/m per spring pair (the model's k when not evolved)
-    b: FloatArray  # (P, 3) N s/m
-    u: FloatArray  # (P, 3, 2) per pair, [front end, back end]: along the body, 0 front .. 1 back
-    v: FloatArray  # (P, 3, 2) lateral fraction of the half-width, left spring +v
-    per_fish: bool  # attachments evolve: the engine's per-fish spring path
+    W2: FloatArray  # (P, 8, n) output layer, n = 3 pair slots (6: body plan)
+    th2: FloatArray  # (P, n)
+    a2: FloatArray  # (P, n)
+    k: FloatArray  # (P, n) N/m per spring pair (the model's k when not evolved)
+    b: FloatArray  # (P, n) N s/m
+    u: FloatArray  # (P, n, 2) per pair, [front end, back end]: along the body, 0 front .. 1 back
+    v: FloatArray  # (P, n, 2) lateral fraction of the half-width, left spring +v
+    front: IntArray  # (P, n) front body of each pair (the paper's: 0, 1, 2)
+    back: IntArray  # (P, n) back body (the paper's: 3, 4, 5)
+    on: BoolArray  # (P, n) the pair exists (the paper's: all)
+    per_fish: bool  # attachments or the body plan evolve: the engine's per-fish spring path
 
     @property
     def population(self) -> int:
@@ -307,44 +350,92 @@ def decode(lay: Layout, genomes: ArrayLike, defaults: Mapping[str, float] | None
             message=f"genomes must have shape (P, {lay.n}) for groups {list(lay.groups)}, got {np.shape(genomes)}",
         )
     d = dict(DEFAULTS, **(defaults or {}))
-    P = g.shape[0]
-    out = {key: g[:, idx] for key, idx in _NET_INDEX.items()}
+    P, n = g.shape[0], lay.n_pairs
+    out: dict[str, Any] = {key: g[:, idx] for key, idx in _NET_INDEX[n].items()}
     ix = lay.index
     if "springs" in lay.groups:
-        out["k"] = g[:, [ix[f"k{j}"] for j in range(N_PAIRS)]]
-        out["b"] = g[:, [ix[f"b{j}"] for j in range(N_PAIRS)]]
+        out["k"] = g[:, [ix[f"k{j}"] for j in range(n)]]
+        out["b"] = g[:, [ix[f"b{j}"] for j in range(n)]]
     else:
-        out["k"] = np.full((P, N_PAIRS), float(d["k"]))
-        out["b"] = np.full((P, N_PAIRS), float(d["b"]))
+        out["k"] = np.full((P, n), float(d["k"]))
+        out["b"] = np.full((P, n), float(d["b"]))
     if "attachments" in lay.groups:
         for kind in ("u", "v"):
-            idx = [[ix[f"{kind}{j}{e}"] for e in ENDS] for j in range(N_PAIRS)]
+            idx = [[ix[f"{kind}{j}{e}"] for e in ENDS] for j in range(n)]
             out[kind] = g[:, np.array(idx)]
     else:
-        out["u"] = np.full((P, N_PAIRS, 2), float(d["u"]))
-        out["v"] = np.full((P, N_PAIRS, 2), float(d["v"]))
-    # evolved attachments take the engine's per-fish path, for one genome as for fifty, so
-    # a replay gives the bits the evolution scored (the path is chosen by the layout, not
-    # by whether this batch's attachments happen to differ)
-    return Decoded(**out, per_fish="attachments" in lay.groups)
+        out["u"] = np.full((P, n, 2), float(d["u"]))
+        out["v"] = np.full((P, n, 2), float(d["v"]))
+    out.update(bodyplan(lay, g))
+    # evolved attachments or body plans take the engine's per-fish path, for one genome as
+    # for fifty, so a replay gives the bits the evolution scored (the path is chosen by the
+    # layout, not by whether this batch's attachments happen to differ)
+    return Decoded(**out, per_fish="attachments" in lay.groups or "bodyplan" in lay.groups)
+
+
+def bodyplan(lay: Layout, genomes: FloatArray) -> dict[str, AnyArray]:
+    """front, back (P, n) int and on (P, n) bool of genomes (P, lay.n).
+
+    Without the body plan: the paper's pairs (body j to body j + 3, all present). With it
+    (docs/choices.md, "The body plan"): pair j exists when on_j >= ON_AT; its front body is
+    floor(front_j) clipped to 0..4; it spans floor(span_j) joints clipped to 1..5, and a
+    span past the tail ends at the tail (body 5).
+    """
+    P, n = genomes.shape[0], lay.n_pairs
+    if "bodyplan" not in lay.groups:
+        return dict(
+            front=np.broadcast_to(FRONT_BODY, (P, n)).copy(),
+            back=np.broadcast_to(BACK_BODY, (P, n)).copy(),
+            on=np.ones((P, n), dtype=bool),
+        )
+    ix = lay.index
+
+    def col(kind: str) -> FloatArray:
+        return genomes[:, [ix[f"{kind}{j}"] for j in range(n)]]
+
+    front = np.clip(np.floor(col("front")), 0, N - 2).astype(int)
+    span = np.clip(np.floor(col("span")), 1, N - 1).astype(int)
+    return dict(front=front, back=np.minimum(front + span, N - 1), on=col("on") >= ON_AT)
+
+
+def check_plan(lay: Layout, values: ArrayLike, field: str = "values") -> None:
+    """Refuse a body-plan genome (n,) without any spring pair: FieldError naming the
+    on-genes (a fish with no muscle cannot swim; an evolution may still score one)."""
+    if "bodyplan" not in lay.groups:
+        return
+    ons = [lay.index[f"on{j}"] for j in range(lay.n_pairs)]
+    got = np.asarray(values, dtype=float)[ons]
+    if not (got >= ON_AT).any():
+        names = f"on0..on{lay.n_pairs - 1}"
+        raise FieldError(
+            f"{field}[{ons[0]}]",
+            f"at least one of {names} in [{ON_AT}, 1] (a spring pair that exists)",
+            got.tolist(),
+            message=f"the body plan has no spring pair: {names} are all below {ON_AT}; allowed: at least one in [{ON_AT}, 1]",
+        )
 
 
 def encode(lay: Layout, decoded: Decoded) -> FloatArray:
     """Inverse of decode for the genes in `lay` (used by tests and tools)."""
-    P = decoded.population
+    P, n = decoded.population, lay.n_pairs
     g = np.zeros((P, lay.n))
-    for key, idx in _NET_INDEX.items():
+    for key, idx in _NET_INDEX[n].items():
         g[:, idx] = getattr(decoded, key)
     ix = lay.index
     if "springs" in lay.groups:
-        for j in range(N_PAIRS):
+        for j in range(n):
             g[:, ix[f"k{j}"]] = decoded.k[:, j]
             g[:, ix[f"b{j}"]] = decoded.b[:, j]
     if "attachments" in lay.groups:
         for kind in ("u", "v"):
-            for j in range(N_PAIRS):
+            for j in range(n):
                 for e, end in enumerate(ENDS):
                     g[:, ix[f"{kind}{j}{end}"]] = getattr(decoded, kind)[:, j, e]
+    if "bodyplan" in lay.groups:  # the middle of each gene's interval
+        for j in range(n):
+            g[:, ix[f"on{j}"]] = np.where(decoded.on[:, j], 1.0, 0.0)
+            g[:, ix[f"front{j}"]] = decoded.front[:, j] + 0.5
+            g[:, ix[f"span{j}"]] = decoded.back[:, j] - decoded.front[:, j] + 0.5
     return g
 
 

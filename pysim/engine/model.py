@@ -27,6 +27,8 @@ from .params import make_model_params
 N = geo.N_BODIES  # 6 bodies
 N_JOINTS = N - 1
 N_PAIRS = 3  # spring pairs, left and right (paper)
+MAX_PAIRS = 6  # pair slots of an evolved body plan (experiment 4; docs/choices.md "The body plan")
+MIN_SPRING_LENGTH = 0.01  # m: a pair shorter than this in the straight pose is not built (fish.py)
 N_GOALS = 4  # goals ahead, left, behind, right (SPEC §9)
 GOALS = tuple(range(N_GOALS))
 FRONT_BODY = np.array([0, 1, 2])  # spring pair j joins body j ...

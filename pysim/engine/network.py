@@ -12,16 +12,24 @@ import numpy as np
 
 from ..arrays import ArrayLike, FloatArray
 
-N_IN, N_HIDDEN, N_OUT = 10, 8, 3
+N_VISION = 4  # cos θ1, sin θ1, cos θ2, sin θ2
+N_IN, N_HIDDEN, N_OUT = 10, 8, 3  # the paper's network: 3 spring pairs
+
+
+def network_shape(n_pairs: int) -> tuple[int, int]:
+    """(inputs, outputs) for n_pairs spring pair slots: the vision inputs and one stretch
+    per spring (left and right), one output z per pair; (10, 3) for the paper's 3 pairs,
+    (16, 6) for the body plan's 6 slots (experiment 4)."""
+    return N_VISION + 2 * n_pairs, n_pairs
 
 
 @dataclass(frozen=True, eq=False)
 class Net:
     """Weights folded with the half-gains: z = tanh(y·W' − c), W' = W a/2, c = θ a/2."""
 
-    W1: FloatArray  # (B, 10, 8)
+    W1: FloatArray  # (B, 10, 8) (16 inputs with the body plan)
     c1: FloatArray  # (B, 8)
-    W2: FloatArray  # (B, 8, 3)
+    W2: FloatArray  # (B, 8, 3) (6 outputs with the body plan)
     c2: FloatArray  # (B, 3)
 
 

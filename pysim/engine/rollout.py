@@ -98,7 +98,7 @@ def simulate(
             reached = now
             if record:
                 _keep(rec, s, obs)
-                rec["z"].append(np.array(np.broadcast_to(z, (B, 3)), dtype=float))
+                rec["z"].append(np.array(np.broadcast_to(z, (B, fish.n_pairs)), dtype=float))
                 rec["fD"].append(fD)
                 rec["fT"].append(fT)
     total = np.where(s.bad, 0.0, total)
@@ -190,6 +190,9 @@ def fish_from_decoded(model: Model, decoded: genome.Decoded, repeat: int = 1, pe
         b=tile(decoded.b),
         u=tile(decoded.u),
         v=tile(decoded.v),
+        front=tile(decoded.front).astype(int),
+        back=tile(decoded.back).astype(int),
+        on=tile(decoded.on).astype(bool),
         per_fish=decoded.per_fish if per_fish is None else per_fish,
     )
 

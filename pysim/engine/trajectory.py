@@ -16,17 +16,16 @@ import numpy as np
 from .. import __version__
 from ..arrays import AnyArray, ArrayLike, ComplexArray, FloatArray, Json
 from .fish import Fish, attachment_offsets, spring_kinematics
-from .model import BACK_BODY, FRONT_BODY, Model
+from .model import Model
 from .physics import natural_lengths, unit
 from .rollout import Rollout
 
 SCHEMA = "pysim.trajectory/1"  # a file format's name, not a module path
-_END_BODIES = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), axis=1)  # (6, 2)
 
 
 def spring_forces(model: Model, fish: Fish, e: ComplexArray, w: ComplexArray, z: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Spring lengths (m), tensions (N, eq. 1: k x + b ẋ, positive when stretched) for
-    headings e = exp(iθ) and their rates w = iθ̇e, each (B, 6), and controls z (B, 3)."""
+    headings e = exp(iθ) and their rates w = iθ̇e, each (B, 6), and controls z (B, n pairs)."""
     d, dv, _ = spring_kinematics(fish.per_fish, fish.ET, fish.EDT_real, e, w)
     length: FloatArray = np.abs(d)
     rate = (d.conj() * dv).real / length
@@ -66,7 +65,7 @@ def derive(model: Model, fish: Fish, record: Mapping[str, AnyArray] | None) -> d
     B, T1 = X.shape
     e = unit(th)
     pos = body_positions(model, X, e)
-    z_in = np.concatenate((np.zeros((B, 1, 3)), record["z"]), axis=1)  # z acting into each sample
+    z_in = np.concatenate((np.zeros((B, 1, fish.n_pairs)), record["z"]), axis=1)  # z acting into each sample
 
     def flat(a: AnyArray) -> AnyArray:
         return a.reshape(B * T1, *a.shape[2:])
@@ -95,9 +94,14 @@ def derive(model: Model, fish: Fish, record: Mapping[str, AnyArray] | None) -> d
 
 
 def spring_ends(model: Model, fish: Fish, pos: ComplexArray, e: ComplexArray) -> ComplexArray:
-    """Attachment points in the plane, complex (B, T, 6 springs, 2 ends [front, back]),
-    from body centres `pos` and headings e = exp(iθ), each (B, T, 6)."""
-    out: ComplexArray = pos[:, :, _END_BODIES] + attachment_offsets(model, fish)[:, None] * e[:, :, _END_BODIES]
+    """Attachment points in the plane, complex (B, T, S springs, 2 ends [front, back]),
+    from body centres `pos` and headings e = exp(iθ), each (B, T, 6). (An absent spring
+    of a body plan, fish.on False, gets SAFE_PAIR's points: not to be drawn.)"""
+    B, T = pos.shape[:2]
+    ix = fish.ends.reshape(B, 1, -1)  # (B, 1, 2S) bodies of every end
+    at = np.take_along_axis(pos, ix, axis=2), np.take_along_axis(e, ix, axis=2)
+    shape = (B, T, *fish.ends.shape[1:])
+    out: ComplexArray = at[0].reshape(shape) + attachment_offsets(model, fish)[:, None] * at[1].reshape(shape)
     return out
 
 

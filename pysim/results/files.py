@@ -38,7 +38,17 @@ if TYPE_CHECKING:
 Path: TypeAlias = str | os.PathLike[str]  # a file name
 _T = TypeVar("_T")
 
-VERSION = 1
+VERSION = 2  # the newest; a file is written with the lowest version that can hold it
+VERSIONS = (1, 2)  # read: 1, and 2 (the body plan of experiment 4 needs 2)
+BODYPLAN_VERSION = 2
+
+
+def version_for(groups: object) -> int:
+    """The version a file of these gene groups is written with: 1 unless the body plan
+    evolves, so a reader from before experiment 4 still opens experiments 1-3's files."""
+    return BODYPLAN_VERSION if "bodyplan" in genome.normalise_groups(groups) else 1
+
+
 FORMATS = ("pysim-run", "pysim-genome")
 RUN_FIELDS = ("format", "version", "pysim_version", "config", "iteration", "history", "best", "optimizer_state")
 GENOME_FIELDS = ("format", "version", "pysim_version", "groups", "model_params", "names", "values", "fitness", "per_goal")
@@ -59,7 +69,7 @@ OPTIONAL_HISTORY_FIELDS = ("best_per_goal",)
 
 
 def run_to_dict(run: Run) -> Json:
-    return {"format": "pysim-run", "version": VERSION, "pysim_version": __version__, **run.state_dict()}
+    return {"format": "pysim-run", "version": version_for(run.config.groups), "pysim_version": __version__, **run.state_dict()}
 
 
 def genome_to_dict(
@@ -76,7 +86,7 @@ def genome_to_dict(
     custom: Json = {} if fitness_code is None else {"custom_fitness": True, "fitness_code": fitness_code}
     return custom | {
         "format": "pysim-genome",
-        "version": VERSION,
+        "version": version_for(lay.groups),
         "pysim_version": __version__,
         "groups": list(lay.groups),
         "model_params": make_model_params(model_params),
@@ -137,12 +147,13 @@ def _header(d: JsonValue, fmt: str | None, where: str) -> None:
     if fmt is not None and f != fmt:
         raise FileFormatError(f"{where}format", repr(fmt), f, message=f"format = {f!r}; expected {fmt!r}")
     v = d.get("version")
-    if v != VERSION or isinstance(v, bool) or not isinstance(v, int):
+    if v not in VERSIONS or isinstance(v, bool) or not isinstance(v, int):
+        allowed = ", ".join(map(str, VERSIONS))
         raise FileFormatError(
             f"{where}version",
-            f"[{VERSION}]",
+            f"[{allowed}]",
             d.get("version"),
-            message=f"version = {short_repr(d.get('version'))} is not supported; allowed: [{VERSION}]",
+            message=f"version = {short_repr(d.get('version'))} is not supported; allowed: [{allowed}]",
         )
     fc.string(d.get("pysim_version"), f"{where}pysim_version")
 
@@ -160,12 +171,16 @@ def _genome_values(lay: genome.Layout, names: JsonValue, values: JsonValue, wher
     return np.array(values, dtype=float)
 
 
-def _groups(v: JsonValue, field: str) -> tuple[str, ...]:
-    """Gene groups as a file stores them: a list of known group names."""
+def _groups(v: JsonValue, field: str, version: JsonValue = BODYPLAN_VERSION, where: str = "") -> tuple[str, ...]:
+    """Gene groups as a file stores them: a list of known group names (the body plan
+    only in a file of version 2 or later)."""
     fc.listed(v, field, None, f"gene groups from {list(genome.GROUPS)}")
     for i, g in enumerate(v):
         fc.string(g, f"{field}[{i}]", genome.GROUPS)
-    return genome.normalise_groups(v)
+    groups = genome.normalise_groups(v)
+    if "bodyplan" in groups and isinstance(version, int) and version < BODYPLAN_VERSION:
+        raise FileFormatError(f"{where}version", f"[{BODYPLAN_VERSION}] for a file with the body plan", version)
+    return groups
 
 
 def _model_params(v: JsonValue, field: str) -> dict[str, float]:
@@ -173,13 +188,13 @@ def _model_params(v: JsonValue, field: str) -> dict[str, float]:
     return fc.wrapped(f"{field}.", field, "engine parameters (python -m pysim model)", make_model_params, v)
 
 
-def _config(c: JsonValue, where: str) -> RunConfig:
+def _config(c: JsonValue, where: str, version: JsonValue = BODYPLAN_VERSION) -> RunConfig:
     fc.fields(c, CONFIG_FIELDS, where, CUSTOM_CONFIG_FIELDS)
     if c.get("fitness_code") is not None:
         fc.string(c["fitness_code"], f"{where}fitness_code")
     if c["experiment"] is not None:
         fc.integer(c["experiment"], f"{where}experiment", min(genome.EXPERIMENTS), max(genome.EXPERIMENTS))
-    groups = _groups(c["groups"], f"{where}groups")
+    groups = _groups(c["groups"], f"{where}groups", version, where.removesuffix("config."))
     fc.string(c["optimizer"], f"{where}optimizer")
     fc.plain_numbers(c["optimizer_params"], f"{where}optimizer_params.")
     _model_params(c["model_params"], f"{where}model_params")
@@ -193,7 +208,7 @@ def validate_run(d: Json, where: str = "") -> Json:
     """Check a run file dict; returns it (unchanged) or raises FileFormatError."""
     _header(d, "pysim-run", where)
     fc.fields(d, RUN_FIELDS, where, CUSTOM_RUN_FIELDS)
-    cfg = _config(d["config"], f"{where}config.")
+    cfg = _config(d["config"], f"{where}config.", d["version"])
     if d.get("custom_fitness", False) is not cfg.custom_fitness:
         allowed = "true with config.fitness_code, else absent or false"
         raise FileFormatError(f"{where}custom_fitness", allowed, d.get("custom_fitness"))
@@ -236,9 +251,10 @@ def validate_genome(d: Json, where: str = "") -> Json:
         if not isinstance(code, str) or len(code) > MAX_CODE_CHARS:
             got = f"{len(code)} characters" if isinstance(code, str) else code
             raise FileFormatError(f"{where}fitness_code", f"Python source text of at most {MAX_CODE_CHARS} characters", got)
-    lay = genome.layout(_groups(d["groups"], f"{where}groups"))
+    lay = genome.layout(_groups(d["groups"], f"{where}groups", d["version"], where))
     _model_params(d["model_params"], f"{where}model_params")
-    _genome_values(lay, d["names"], d["values"], where)
+    values = _genome_values(lay, d["names"], d["values"], where)
+    fc.wrapped(where, f"{where}values", "a body plan with a spring pair", genome.check_plan, lay, values)
     if d["fitness"] is not None:
         fc.number(d["fitness"], f"{where}fitness", 0.0)
     if d["per_goal"] is not None:

@@ -33,7 +33,7 @@ def test_replay_of_a_genome_file_whose_groups_hold_an_object(tmp_path):
     p = tmp_path / "g.json"
     p.write_text(json.dumps(g))
     line = _one_line_error(pysim("replay", str(p)), "replay", "groups[0]")
-    assert " = {}: allowed one of ['network', 'springs', 'attachments']" in line
+    assert " = {}: allowed one of ['network', 'springs', 'attachments', 'bodyplan']" in line
 
 
 def test_resume_of_a_run_file_with_a_huge_integer_in_its_optimiser_state(tmp_path):

@@ -182,7 +182,7 @@ BAD_ARGS = [
     (["--seed", "-1"], "--seed = -1: allowed an integer in [0, "),
     (
         ["--evolve", "network,fins"],
-        "--evolve = 'network,fins': allowed gene groups from ['network', 'springs', 'attachments']",
+        "--evolve = 'network,fins': allowed gene groups from ['network', 'springs', 'attachments', 'bodyplan']",
     ),
     (["--optimizer", "cma"], "--optimizer = 'cma': allowed one of ['ga', 'hybrid', 'pso']"),
     (["--opt", "pso.w=-1"], "--opt pso.w = -1: allowed a number in [0, 10]"),

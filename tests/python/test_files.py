@@ -84,7 +84,7 @@ def _delete(path):
 
 # (what, change, the error's .field, a part of its message)
 BAD = [
-    ("unknown version", _set(["version"], 2), "version", "version = 2 is not supported; allowed: [1]"),
+    ("unknown version", _set(["version"], 3), "version", "version = 3 is not supported; allowed: [1, 2]"),
     ("wrong format", _set(["format"], "pysim-fish"), "format", "format = 'pysim-fish'; allowed: ['pysim-run', 'pysim-genome']"),
     ("missing field", _delete(["history"]), "history", "missing field(s) ['history']"),
     ("unknown field", _set(["colour"], "red"), "colour", "unknown field(s) ['colour']"),
@@ -142,7 +142,7 @@ BAD = [
         "unknown group",
         _set(["config", "groups"], ["network", "fins"]),
         "config.groups[1]",
-        "config.groups[1] = 'fins': allowed one of ['network', 'springs', 'attachments']",
+        "config.groups[1] = 'fins': allowed one of ['network', 'springs', 'attachments', 'bodyplan']",
     ),
     ("a group that is not a string", _set(["config", "groups"], [{}]), "config.groups[0]", "config.groups[0] = {}: allowed"),
     (

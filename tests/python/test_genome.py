@@ -76,7 +76,11 @@ def test_decode_shapes_and_placement():
         "b": (2, 3),
         "u": (2, 3, 2),
         "v": (2, 3, 2),
+        "front": (2, 3),
+        "back": (2, 3),
+        "on": (2, 3),
     }
+    assert d.front[1].tolist() == [0, 1, 2] and d.back[1].tolist() == [3, 4, 5] and d.on.all()  # the paper's plan
     assert decode(layout(EXPERIMENTS[2]), g[:, :132]).per_fish is False
     n = lay.n
     assert d.W1[1, 4, 3] == n + 3 * 12 + 4  # hidden neuron 3, input 4
@@ -106,7 +110,7 @@ def test_decode_wrong_length_names_the_expected_shape():
 def test_groups_are_canonical_and_network_always_on():
     assert layout("springs").groups == ("network", "springs")
     assert layout(["attachments", "network"]).n == 138
-    with pytest.raises(ValueError, match="allowed: \\['network', 'springs', 'attachments'\\]"):
+    with pytest.raises(ValueError, match="allowed: \\['network', 'springs', 'attachments', 'bodyplan'\\]"):
         layout(("network", "fins"))
 
 
@@ -116,3 +120,34 @@ def test_layout_json_is_plain_data_for_the_web_page():
     assert d["genes"][126]["unit"] == "N/m" and d["defaults"]["k"] == 5000.0
     assert d["experiments"]["3"] == ["network", "springs", "attachments"]
     assert len(d["blocks"]) == 11 + 6
+
+
+def test_the_body_plan_layout_of_experiment_4():
+    lay = layout(EXPERIMENTS[4])
+    # 16-8-6 network: 8 * (16 + 2) + 6 * (8 + 2); 6 pair slots of k, b, 4 attachments, 3 plan genes
+    assert lay.n_pairs == 6 and lay.n == 144 + 60 + 6 * (2 + 4 + 3) == 258
+    assert lay.names[204:206] == ("k0", "b0") and lay.names[216:220] == ("u0f", "v0f", "u0b", "v0b")
+    assert lay.names[240:243] == ("on0", "front0", "span0") and lay.names[-1] == "span5"
+    g = lay.genes[lay.index["front3"]]
+    assert (g.lo, g.hi, g.unit, g.group) == (0.0, 5.0, "body", "bodyplan")
+    assert lay.genes[lay.index["span0"]].lo == 1.0 and lay.genes[lay.index["span0"]].hi == 6.0
+
+
+@pytest.mark.parametrize(
+    "on, front, span, expect",
+    [
+        (0.5, 0.0, 1.0, (True, 0, 1)),  # on from 0.5; the head to body 2
+        (0.49, 2.9, 3.99, (False, 2, 5)),  # off; floor(2.9) = 2, 2 + 3 = 5
+        (1.0, 5.0, 6.0, (True, 4, 5)),  # the bounds' ends: front clipped to 4, cut at the tail
+        (0.7, 3.2, 4.5, (True, 3, 5)),  # a span past the tail ends at the tail
+    ],
+)
+def test_body_plan_genes_map_to_bodies(on, front, span, expect):
+    lay = layout(EXPERIMENTS[4])
+    g = np.zeros((1, lay.n))
+    g[0, [lay.index["on1"], lay.index["front1"], lay.index["span1"]]] = on, front, span
+    d = decode(lay, g)
+    assert (bool(d.on[0, 1]), int(d.front[0, 1]), int(d.back[0, 1])) == expect
+    assert d.W1.shape == (1, 16, 8) and d.W2.shape == (1, 8, 6) and d.k.shape == (1, 6) and d.per_fish
+    back = decode(lay, encode(lay, d))  # encode writes the middle of each interval
+    assert (back.on == d.on).all() and (back.front == d.front).all() and (back.back == d.back).all()
