@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..arrays import Json
 from ..engine import genome
+from ..engine.model import MAX_PAIRS
 from ..errors import FieldError
 from ..evolution.optim import REGISTRY
 from ..evolution.run import ConfigError, RunConfig
@@ -47,9 +48,9 @@ SUMMARY = ("summary.csv", "summary.md")
 RESULT_COLUMNS = (
     ["status", "iteration", "fitness"]
     + [f"fitness_goal{i}" for i in range(4)]
-    + [f"k{j}" for j in range(3)]
-    + [f"b{j}" for j in range(3)]
-    + ["reach_time_goal0_s", "evolve_seconds", "worker"]
+    + [f"k{j}" for j in range(MAX_PAIRS)]
+    + [f"b{j}" for j in range(MAX_PAIRS)]
+    + ["pairs", "plan", "spans", "reach_time_goal0_s", "evolve_seconds", "worker"]
 )
 MAX_RUNS = 100000
 
@@ -245,7 +246,9 @@ def write_summaries(out: str, points: Sequence[Json], rows: Mapping[str, Json]) 
         f"# Sweep: {len(have)} of {len(points)} runs",
         "",
         "Fitness is the best genome's (product over the 4 goals); k in N/m and b in N s/m per "
-        "spring pair; reach time of goal 0 in s (empty: not reached in the trial); evolve "
+        "spring pair slot (empty: no such slot, or the pair does not exist); pairs: the spring "
+        "pairs the fish has; plan: slot:front-back body (0 head .. 5 tail) of each; spans: the "
+        "joints each spans; reach time of goal 0 in s (empty: not reached in the trial); evolve "
         "seconds summed over the run's iterations (all sessions).",
         "",
         "| " + " | ".join(cols) + " |",

@@ -14,10 +14,10 @@ import socket
 from typing import TYPE_CHECKING
 
 from ..arrays import Json
-from ..engine.model import N_PAIRS
+from ..engine.model import MAX_PAIRS
 from ..engine.rollout import simulate_genome
 from ..evolution.run import Run, RunConfig
-from ..results import files
+from ..results import files, plans
 
 if TYPE_CHECKING:  # a sweep task imports the engine when it runs
     from ..evolution.run import Run
@@ -49,15 +49,20 @@ def run_point(point: Json) -> Json:
 
 
 def summary(run: Run) -> Json:
-    """The row's results: fitness and per goal, k and b per pair (of the best genome;
-    the model's where springs do not evolve), goal 0's reach time, the evolve seconds."""
+    """The row's results: fitness and per goal, k and b per pair slot (of the best genome;
+    the model's where springs do not evolve; None for a slot the layout lacks or a pair
+    the fish does not have), its body plan (pairs, plan, spans: pysim.results.plans'
+    texts; the paper's plan in experiments 1-3), goal 0's reach time, the evolve seconds."""
 
     g = simulate_genome(run.model, run.layout, run.best_genome, goals=[0], record=False)
     step = int(g.rollout.reached_step[0])
+    pairs = plans.pairs_of(g.fish)
+    exists = {j for j, _, _ in pairs}
     row: Json = {"iteration": run.iteration, "fitness": float(run.best_fitness)}
     row.update({f"fitness_goal{i}": float(v) for i, v in enumerate(run.best_per_goal)})
-    row.update({f"k{j}": float(g.decoded.k[0, j]) for j in range(N_PAIRS)})
-    row.update({f"b{j}": float(g.decoded.b[0, j]) for j in range(N_PAIRS)})
+    for kind, values in (("k", g.decoded.k[0]), ("b", g.decoded.b[0])):
+        row.update({f"{kind}{j}": float(values[j]) if j in exists else None for j in range(MAX_PAIRS)})
+    row.update(pairs=len(pairs), plan=plans.plan_text(pairs), spans=plans.spans_text(pairs))
     row["reach_time_goal0_s"] = None if step < 0 else step * run.model.dt
     row["evolve_seconds"] = float(sum(run.history["seconds"]))
     return row

@@ -134,11 +134,15 @@ def _joint_wave(m: Json) -> Verdict:
 def _k_twice(m: Json) -> Verdict:
     if m["k"] is None:
         return None, "springs not evolved"
-    k = statistics.median(m["k"])
+    slots = [p["slot"] for p in m["pairs"]] if "bodyplan" in m.get("groups", ()) else range(len(m["k"]))  # pairs that exist
+    ks, bs = [m["k"][j] for j in slots], [m["b"][j] for j in slots]
+    if not ks:
+        return None, "no spring pair"
+    k = statistics.median(ks)
     lo, hi = (2 * K_START * f for f in K_NEAR)
     return lo <= k <= hi, (
-        f"k = {', '.join(f'{x:.0f}' for x in m['k'])} N/m (median {k:.0f} = "
-        f"{k / K_START:.2f} × 5000); b = {', '.join(f'{x:.3g}' for x in m['b'])} N s/m"
+        f"k = {', '.join(f'{x:.0f}' for x in ks)} N/m (median {k:.0f} = "
+        f"{k / K_START:.2f} × 5000); b = {', '.join(f'{x:.3g}' for x in bs)} N s/m"
     )
 
 

@@ -1,0 +1,127 @@
+"""Body plans of evolved fish (experiment 4, beyond the paper): which spring pairs exist,
+the bodies each joins and the joints it spans, as numbers and as text, and how alike the
+plans of several runs are.
+
+Bodies are numbered 0 (head) to 5 (tail), as the engine numbers them; a pair joining body
+a to body c spans c - a joints (the paper's joints a + 1 .. c, numbered 1..5 from the
+head). A pair is a left and a right spring on the same bodies (mirror images), so a plan
+lists pairs, not springs. A pair exists when the fish builds it (Fish.on): its "on" gene
+is at least 0.5 and it is not shorter than MIN_SPRING_LENGTH in the straight pose.
+
+Text forms (docs/sweeps.md, docs/csv.md): plan "0:0-3,1:1-4,2:2-5" (slot:front-back per
+existing pair, slot order; the paper's plan), spans "3,3,3" (joints per existing pair,
+same order); an empty text is a plan without a pair.
+
+Similarity of two plans (`similarity`): the multiset Jaccard index of their (front, back)
+body pairs, slots ignored (slots are interchangeable: the same pair in slot 0 or slot 4 is
+the same fish): shared pairs / pairs in either, counting a body pair that occurs twice
+twice; 1 = the same pairs, 0 = none shared. Runs converge to similar plans when their
+mean pairwise similarity is well above CHANCE_SIMILARITY, that of two plans drawn as the
+evolution draws its first population.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from functools import cache
+from typing import TypeAlias
+
+import numpy as np
+
+from ..arrays import Json
+from ..engine.fish import Fish
+from ..engine.model import MAX_PAIRS, N
+
+Pair: TypeAlias = tuple[int, int, int]  # (slot, front body, back body)
+
+SEVERAL = 2  # joints: a pair spans "several" joints when it spans at least this many
+CHANCE_DRAWS = 20000  # random plan pairs behind CHANCE_SIMILARITY (fixed seed: the same number each time)
+
+
+def pairs_of(fish: Fish, index: int = 0) -> list[Pair]:
+    """(slot, front body, back body) of every spring pair fish `index` has, in slot order."""
+    return [(j, int(fish.ends[index, j, 0]), int(fish.ends[index, j, 1])) for j in range(fish.n_pairs) if fish.on[index, j]]
+
+
+def as_json(pairs: Iterable[Pair]) -> list[Json]:
+    """[{slot, front, back, joints}] (bodies 0 head .. 5 tail; joints = back - front)."""
+    return [{"slot": j, "front": a, "back": c, "joints": c - a} for j, a, c in pairs]
+
+
+def from_json(pairs: Iterable[Json]) -> list[Pair]:
+    return [(int(p["slot"]), int(p["front"]), int(p["back"])) for p in pairs]
+
+
+def plan_text(pairs: Iterable[Pair]) -> str:
+    """'0:0-3,1:1-4,2:2-5': slot:front-back of each existing pair."""
+    return ",".join(f"{j}:{a}-{c}" for j, a, c in pairs)
+
+
+def spans_text(pairs: Iterable[Pair]) -> str:
+    """'3,3,3': the joints each existing pair spans, in plan_text's order."""
+    return ",".join(str(c - a) for _, a, c in pairs)
+
+
+def bodies_text(pairs: Iterable[Pair]) -> str:
+    """'0-3, 1-4, 2-5': the body pairs, slots left out (for prose and tables)."""
+    return ", ".join(f"{a}-{c}" for _, a, c in pairs) or "none"
+
+
+def similarity(a: Iterable[Pair], b: Iterable[Pair]) -> float:
+    """Multiset Jaccard index of two plans' (front, back) body pairs: 1 same, 0 disjoint
+    (two plans without a pair: 1)."""
+    ca, cb = Counter((f, c) for _, f, c in a), Counter((f, c) for _, f, c in b)
+    union = sum((ca | cb).values())
+    return 1.0 if union == 0 else sum((ca & cb).values()) / union
+
+
+def mean_similarity(plans: Sequence[Sequence[Pair]]) -> float | None:
+    """Mean similarity over every two of the plans; None with fewer than 2."""
+    sims = [similarity(a, b) for a, b in itertools.combinations(plans, 2)]
+    return float(np.mean(sims)) if sims else None
+
+
+def _random_counts(rng: np.random.Generator, draws: int) -> np.ndarray:
+    """Body-pair counts (draws, N, N) of random plans drawn like a first population: per
+    slot on, front, span uniform in their start ranges ([0, 1), [0, 5), [1, 6)), decoded as
+    pysim.engine.genome.bodyplan does (too-short pairs, which depend on the attachments, kept)."""
+    on = rng.random((draws, MAX_PAIRS)) >= 0.5
+    front = np.floor(rng.random((draws, MAX_PAIRS)) * (N - 1)).astype(int)
+    span = 1 + np.floor(rng.random((draws, MAX_PAIRS)) * (N - 1)).astype(int)
+    back = np.minimum(front + span, N - 1)
+    counts = np.zeros((draws, N, N))
+    rows = np.repeat(np.arange(draws), MAX_PAIRS)
+    np.add.at(counts, (rows, front.ravel(), back.ravel()), on.ravel())
+    return counts
+
+
+@cache
+def chance_similarity() -> float:
+    """Expected similarity of two random plans (first-population draws; CHANCE_DRAWS pairs
+    of plans, seed 0; two empty plans count 1, as in `similarity`)."""
+    rng = np.random.default_rng(0)
+    a, b = _random_counts(rng, CHANCE_DRAWS), _random_counts(rng, CHANCE_DRAWS)
+    shared, either = np.minimum(a, b).sum(axis=(1, 2)), np.maximum(a, b).sum(axis=(1, 2))
+    return float(np.mean(np.where(either > 0, shared / np.maximum(either, 1), 1.0)))
+
+
+def chance_spans() -> dict[int, float]:
+    """{joints: probability} of one random pair's span (front uniform 0..4, span 1..5,
+    cut at the tail), exactly: 1 joint 0.36, 2 0.28, 3 0.20, 4 0.12, 5 0.04 (mean 2.2)."""
+    got: Counter[int] = Counter(min(s, N - 1 - f) for f in range(N - 1) for s in range(1, N))
+    total = sum(got.values())
+    return {j: got[j] / total for j in range(1, N)}
+
+
+CHANCE_MEAN_SPAN = sum(j * p for j, p in chance_spans().items())  # 2.2 joints
+CHANCE_SEVERAL = sum(p for j, p in chance_spans().items() if j >= SEVERAL)  # 0.64
+
+
+def common_pairs(plans: Sequence[Sequence[Pair]]) -> list[tuple[tuple[int, int], int]]:
+    """[((front, back), runs having it)], most runs first (then head first)."""
+    got: Counter[tuple[int, int]] = Counter()
+    for plan in plans:
+        got.update({(a, c) for _, a, c in plan})
+    return sorted(got.items(), key=lambda kv: (-kv[1], kv[0]))
