@@ -1,6 +1,7 @@
 """`python -m pysim evolve` and `python -m pysim replay` (added to pysim.cli's parser).
 
     python -m pysim evolve --experiment 1 --out run.json          # the paper's scale
+    python -m pysim evolve --experiment 4 --out run.json          # the body plan evolves too
     python -m pysim evolve --resume run.json                      # continue a checkpoint
     python -m pysim replay run.json --goal 0 --out traj.json      # best genome's trajectory
     python -m pysim evolve --fitness my_fitness.py --out run.json # a student's fitness(trace)
@@ -31,6 +32,7 @@ from ..evolution.optim import REGISTRY
 from ..evolution.parallel import MAX_WORKERS, EvaluationPool
 from ..evolution.run import ConfigError, Run, RunConfig
 from ..results.filecheck import FileFormatError
+from ..results import plans
 from ..results.files import load_genome, load_run, save_run
 from ..spec import specs
 from ..usercode.fitness import CustomFitness
@@ -67,13 +69,14 @@ def add_commands(subparsers: Subparsers) -> None:
         "--experiment",
         type=int,
         default=None,
-        help=f"{', '.join(map(str, genome.EXPERIMENTS))} (default {DEFAULTS['experiment']})",
+        help="; ".join(f"{e}: {','.join(groups)}" for e, groups in genome.EXPERIMENTS.items())
+        + f" (4 evolves the body plan too, beyond the paper; default {DEFAULTS['experiment']})",
     )
     p.add_argument(
         "--evolve",
         default=None,
         metavar="GROUPS",
-        help="gene groups, comma separated, from network,springs,attachments (overrides --experiment)",
+        help=f"gene groups, comma separated, from {','.join(genome.GROUPS)} (overrides --experiment)",
     )
     p.add_argument("--optimizer", default=None, help=f"one of {', '.join(REGISTRY)} (default {DEFAULTS['optimizer']})")
     p.add_argument("--population", type=int, default=None, help=f"default {DEFAULTS['population']} (paper)")
@@ -360,4 +363,7 @@ def replay(g: Json, goal: int) -> tuple[Json, float]:
         "per_goal": g["per_goal"],
         "custom_fitness": g.get("fitness_code") is not None,
     }
-    return trajectory.to_json(model, run.fish, run.rollout, index=0, meta=meta), fitness
+    traj = trajectory.to_json(model, run.fish, run.rollout, index=0, meta=meta)
+    if "bodyplan" in g["groups"]:  # which springs exist and the bodies each joins (docs/trajectory-schema.md)
+        traj["springs"] = plans.springs_json(run.fish, 0)
+    return traj, fitness

@@ -1,7 +1,7 @@
 """CSV exports: a run's per-iteration statistics and a genome's trajectory.
 
-The columns are defined once, here (`STATISTICS_COLUMNS`, `TRAJECTORY_COLUMNS`: name,
-unit, meaning); docs/csv.md documents them and `python -m pysim export` and the page
+The columns are defined once, here (`STATISTICS_COLUMNS`, `trajectory_columns(groups)`:
+name, unit, meaning; 12 spring columns with the body plan, 6 without); docs/csv.md documents them and `python -m pysim export` and the page
 (pysim.api.export_statistics / export_trajectory, through the worker) both call
 `statistics_csv` and `trajectory_csv`. Every file starts with two comment lines:
 
@@ -23,8 +23,9 @@ import numpy as np
 
 from .. import __version__
 from ..arrays import Json
-from ..engine.model import N_GOALS
-from .analysis import replay
+from ..engine.model import MAX_PAIRS, N_GOALS, N_PAIRS
+from . import plans
+from .analysis import Replay, replay
 
 SCHEMA = "csv-1"
 
@@ -43,10 +44,41 @@ STATISTICS_COLUMNS: tuple[Column, ...] = (
     ),
 )
 
-_SPRINGS = ("L0", "L1", "L2", "R0", "R1", "R2")  # pysim.engine.trajectory's spring order
 _JOINTS = 5
 
-TRAJECTORY_COLUMNS: tuple[Column, ...] = (
+
+def spring_names(n_pairs: int = N_PAIRS) -> tuple[str, ...]:
+    """L0..L{n-1}, R0..R{n-1}: pysim.engine.trajectory's spring order (left pairs, then right)."""
+    return tuple(f"{side}{j}" for side in "LR" for j in range(n_pairs))
+
+
+def _spring_columns(n_pairs: int) -> tuple[Column, ...]:
+    if n_pairs == N_PAIRS:  # the paper's plan: every pair joins body j and j + 3
+        joins = "pair j joins body j and j+3"
+    else:  # a body plan: its pairs' bodies are in line 1 (pysim.results.plans.plan_text)
+        joins = "pair slot j; the bodies it joins: line 1's body plan; empty when the pair does not exist"
+    return (
+        *((f"spring_length_{s}", "m", f"length of spring {s} (L: left, R: right; {joins})") for s in spring_names(n_pairs)),
+        *(
+            (f"spring_force_{s}", "N", f"tension of spring {s}, k x + b x' (eq. 1), positive when stretched")
+            for s in spring_names(n_pairs)
+        ),
+    )
+
+
+def trajectory_columns(groups: Iterable[str] = ("network",)) -> tuple[Column, ...]:
+    """The trajectory CSV's columns for a genome of these gene groups: 6 springs (3 pairs),
+    or 12 (MAX_PAIRS pair slots) when the body plan evolves."""
+    n_pairs = MAX_PAIRS if "bodyplan" in groups else N_PAIRS
+    return (
+        *_TRAJECTORY_HEAD,
+        *_spring_columns(n_pairs),
+        ("f_D", "1", "distance term of eq. 11 after the step that ends at t; empty at t = 0"),
+        ("f_T", "1", "facing term of eq. 12 after the step that ends at t; empty at t = 0"),
+    )
+
+
+_TRAJECTORY_HEAD: tuple[Column, ...] = (
     ("goal", "1", "goal index: 0 ahead, 1 left, 2 behind, 3 right (one fish per goal)"),
     ("t", "s", "time since the start"),
     ("com_x", "m", "centre of mass of the whole fish, x (the fish's initial heading)"),
@@ -57,11 +89,9 @@ TRAJECTORY_COLUMNS: tuple[Column, ...] = (
         (f"joint{j + 1}", "rad", f"angle of joint {j + 1} (the paper's numbering, head to tail): theta_{j} - theta_{j + 1}")
         for j in range(_JOINTS)
     ),
-    *((f"spring_length_{s}", "m", f"length of spring {s} (L: left, R: right; pair j joins body j and j+3)") for s in _SPRINGS),
-    *((f"spring_force_{s}", "N", f"tension of spring {s}, k x + b x' (eq. 1), positive when stretched") for s in _SPRINGS),
-    ("f_D", "1", "distance term of eq. 11 after the step that ends at t; empty at t = 0"),
-    ("f_T", "1", "facing term of eq. 12 after the step that ends at t; empty at t = 0"),
 )
+TRAJECTORY_COLUMNS = trajectory_columns()  # experiments 1-3 (the paper's 3 pairs)
+BODYPLAN_TRAJECTORY_COLUMNS = trajectory_columns(("bodyplan",))  # experiment 4: 6 pair slots
 
 
 def names(columns: Sequence[Column]) -> list[str]:
@@ -112,11 +142,16 @@ def statistics_csv(run: Json, source: str, best_per_goal: Sequence[Sequence[floa
     return _text(STATISTICS_COLUMNS, statistics_rows(run, best_per_goal), source, "statistics")
 
 
-def trajectory_rows(g: Json) -> list[list[Any]]:
+def trajectory_rows(g: Json, rep: Replay | None = None) -> list[list[Any]]:
     """Re-simulate genome `g` (pysim.results.files.load_genome's dict) towards the 4 goals, as
-    evolution scores it (pysim.results.analysis.replay), and return one row per goal and sample
-    in TRAJECTORY_COLUMNS order."""
-    d = replay(g).traj
+    evolution scores it (pysim.results.analysis.replay; or take its replay `rep`), and
+    return one row per goal and sample in trajectory_columns(g["groups"]) order (a spring
+    the fish does not have: empty)."""
+    rep = rep or replay(g)
+    d = dict(rep.traj)
+    absent = ~rep.fish.on[:, None, :]  # (goals, 1, springs)
+    for key in ("spring_length", "spring_force"):
+        d[key] = np.where(absent, np.nan, d[key])
     rows: list[list[Any]] = []
     for k in range(d["com"].shape[0]):
         com, head = d["com"][k], d["head"][k]
@@ -141,5 +176,10 @@ def trajectory_rows(g: Json) -> list[list[Any]]:
 
 
 def trajectory_csv(g: Json, source: str) -> str:
-    """The trajectory CSV of genome `g` (see `trajectory_rows`)."""
-    return _text(TRAJECTORY_COLUMNS, trajectory_rows(g), source, "trajectory")
+    """The trajectory CSV of genome `g` (see `trajectory_rows`); with the body plan, line 1
+    ends with its plan (", body plan 0:0-3,2:1-5": pysim.results.plans.plan_text)."""
+    rep = replay(g)
+    what = "trajectory"
+    if "bodyplan" in g["groups"]:
+        what += f", body plan {plans.plan_text(plans.pairs_of(rep.fish)) or 'none'}"
+    return _text(trajectory_columns(g["groups"]), trajectory_rows(g, rep), source, what)

@@ -125,3 +125,17 @@ def common_pairs(plans: Sequence[Sequence[Pair]]) -> list[tuple[tuple[int, int],
     for plan in plans:
         got.update({(a, c) for _, a, c in plan})
     return sorted(got.items(), key=lambda kv: (-kv[1], kv[0]))
+
+
+def springs_json(fish: Fish, index: int = 0) -> list[Json]:
+    """Every spring of fish `index` in the trajectory's order (left pairs, then right):
+    {name "L0".., pair slot, side, exists, front, back, joints} (bodies 0..5; None for
+    a spring the fish does not have), for a trajectory JSON's "springs" field."""
+    n = fish.n_pairs
+    out: list[Json] = []
+    for s in range(2 * n):
+        j, side, on = s % n, ("left", "right")[s // n], bool(fish.on[index, s])
+        a, c = (int(fish.ends[index, s, 0]), int(fish.ends[index, s, 1])) if on else (None, None)
+        joints = c - a if a is not None and c is not None else None
+        out.append({"name": f"{'LR'[s // n]}{j}", "pair": j, "side": side, "exists": on, "front": a, "back": c, "joints": joints})
+    return out
