@@ -49,3 +49,62 @@ def test_resume_of_a_run_file_with_a_huge_integer_in_its_optimiser_state(tmp_pat
     d["config"]["seed"] = 10**30  # a seed beyond 2**63 - 1
     files.write_json(p, d)
     _one_line_error(pysim("evolve", "--resume", str(p), "--quiet"), "evolve", "config.seed")
+
+
+# -- experiment 4: a bad body plan (issue 26) ----------------------------------------------
+
+
+def _plan_file(tmp_path, change):
+    """A body-plan genome file (helpers.bodyplan_file) after change(dict, layout)."""
+    from helpers import bodyplan_file
+
+    from pysim.engine import genome
+
+    p = tmp_path / "g.json"
+    d = bodyplan_file(p, params={"steps": 30})
+    change(d, genome.layout(d["groups"]))
+    p.write_text(json.dumps(d))
+    return p
+
+
+def test_a_body_plan_gene_out_of_range_names_the_gene_and_its_bounds(tmp_path):
+    def span_half(d, lay):  # span0 = 0.5: the pair would join body 0 to itself
+        d["values"][lay.index["span0"]] = 0.5
+
+    p = _plan_file(tmp_path, span_half)
+    for command in ("replay", "export"):
+        extra = ["--csv", str(tmp_path / "out")] if command == "export" else []
+        line = _one_line_error(pysim(command, str(p), *extra), command, "values[242]")
+        assert line.endswith("values[242] = 0.5: allowed a finite number in [1, 6] joints (gene span0)"), line
+
+    def front_past(d, lay):  # a front body behind the last joint
+        d["values"][lay.index["front2"]] = 5.5
+
+    line = _one_line_error(pysim("replay", str(_plan_file(tmp_path, front_past))), "replay", "values[247]")
+    assert line.endswith("values[247] = 5.5: allowed a finite number in [0, 5] body (gene front2)"), line
+
+
+def test_a_body_plan_without_a_spring_pair_is_refused(tmp_path):
+    def none_on(d, lay):
+        for j in range(lay.n_pairs):
+            d["values"][lay.index[f"on{j}"]] = 0.49
+
+    line = _one_line_error(pysim("replay", str(_plan_file(tmp_path, none_on))), "replay", "values[240]")
+    assert "the body plan has no spring pair: on0..on5 are all below 0.5; allowed: at least one in [0.5, 1]" in line
+
+
+def test_a_version_1_file_with_the_body_plan_is_refused(tmp_path):
+    def old(d, lay):
+        d["version"] = 1
+
+    line = _one_line_error(pysim("replay", str(_plan_file(tmp_path, old))), "replay", "version")
+    assert line.endswith("version = 1: allowed [2] for a file with the body plan"), line
+    run = Run(RunConfig(experiment=4, population=4, iterations=3, seed=0), evaluate=stand_in)
+    run.step()
+    d = files.run_to_dict(run)
+    assert d["version"] == 2
+    d["version"] = 1
+    p = tmp_path / "r.json"
+    files.write_json(p, d)
+    line = _one_line_error(pysim("evolve", "--resume", str(p), "--quiet"), "evolve", "version")
+    assert line.endswith("version = 1: allowed [2] for a file with the body plan"), line
