@@ -4,7 +4,8 @@
     python scripts/reproduce.py --only 1,2 --seeds 1 --iterations 5 --population 6 \
         --param steps=60 --root /tmp/quick     # a quick check (seconds)
 
-1. Evolves experiments 1, 2, 3 (SPEC §10) with the hybrid optimiser, population 50,
+1. Evolves experiments 1, 2, 3 (SPEC §10) and 4 (the body plan too, beyond the paper:
+   issue 26) with the hybrid optimiser, population 50,
    500 iterations, seeds 0-4, headless via `python -m pysim sweep` (Dask: one task per run
    on a LocalCluster of --jobs worker processes). Run files go to
    ROOT/docs/runs/expE-seedS.json (checkpointed every 10 iterations), with the sweep's
@@ -32,6 +33,7 @@ import sys
 import time
 
 import results_md  # scripts/ is on sys.path: it holds this script
+from pysim.engine.genome import EXPERIMENTS
 from pysim.engine.params import ParamError, make_model_params
 from pysim.errors import FieldError
 from pysim.evolution.run import RunConfig
@@ -54,7 +56,11 @@ def parse_args(argv):
     p.add_argument("--iterations", type=int, default=500, help="default 500 (paper)")
     p.add_argument("--population", type=int, default=50, help="default 50 (paper)")
     p.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
-    p.add_argument("--only", default="1,2,3", help="experiments, comma separated (default 1,2,3)")
+    p.add_argument(
+        "--only",
+        default=",".join(map(str, EXPERIMENTS)),
+        help=f"experiments, comma separated (default {','.join(map(str, EXPERIMENTS))}: 4 evolves the body plan too)",
+    )
     p.add_argument(
         "--param",
         action="append",
@@ -69,8 +75,8 @@ def parse_args(argv):
         a.experiments = sorted({int(x) for x in a.only.split(",") if x.strip()})
     except ValueError:
         raise UsageError(f"--only: {a.only!r}: expected experiments like 1,2,3") from None
-    if not a.experiments or not set(a.experiments) <= {1, 2, 3}:
-        raise UsageError(f"--only: {a.only!r}: allowed experiments 1, 2, 3")
+    if not a.experiments or not set(a.experiments) <= set(EXPERIMENTS):
+        raise UsageError(f"--only: {a.only!r}: allowed experiments {', '.join(map(str, EXPERIMENTS))}")
     try:
         if "," in a.seeds:
             a.seed_list = sorted({int(x) for x in a.seeds.split(",") if x.strip()})

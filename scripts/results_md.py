@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 import statistics
 
-from pysim.results import claims
+from pysim.results import claims, plans
 
 PAPER = {"population": 50, "iterations": 500, "seeds": 5, "steps": 300}
 
@@ -19,6 +19,10 @@ DESCRIPTION = {
     1: "Experiment 1: only the network evolved; k = 5000 N/m, b = 0.1 N s/m, springs at the side centres (SPEC §10).",
     2: "Experiment 2: network and spring constants k, b evolved (SPEC §10).",
     3: "Experiment 3: network, spring constants and attachment points evolved (SPEC §10).",
+    4: "Experiment 4 (beyond the paper, its future work): the body plan evolved too: up to 6 "
+    "spring pairs, each with genes for whether it exists, its front body and the joints it "
+    "spans, besides its k, b and attachment points; a 16-8-6 network (docs/choices.md, "
+    '"The body plan").',
 }
 
 
@@ -37,6 +41,20 @@ def _by(rows, e):
 
 def _reach(r):
     return r["reach_time"][0]
+
+
+def _bodyplan(rs):
+    return "bodyplan" in rs[0]["groups"]
+
+
+def _existing(r, key):
+    """r[key] (k, b per pair slot) of the pairs the fish has."""
+    return [r[key][p["slot"]] for p in r["pairs"]]
+
+
+def _pooled(rs, key):
+    """The median over every pair that exists in the runs (slots differ from run to run)."""
+    return f"{_f(_med([x for r in rs for x in _existing(r, key)]), '.4g')} (all pairs)"
 
 
 # -- tables -------------------------------------------------------------------------------
@@ -69,6 +87,8 @@ def _summary(rows, exps):
                 lambda rs, key=key: (
                     "not evolved"
                     if rs[0][key] is None or rs[0]["groups"] == ["network"]
+                    else _pooled(rs, key)
+                    if _bodyplan(rs)
                     else ", ".join(_f(_med([r[key][j] for r in rs]), ".4g") for j in range(3))
                 ),
             )
@@ -144,6 +164,70 @@ def _per_run(rows, e):
     return out
 
 
+def _plan_runs(rows, e):
+    """Experiment e's runs with their body plans (docs/results.md, experiment 4)."""
+    m = plans.over_runs(rows, e)
+    against = m["against_experiment"]
+    out = [
+        f"| seed | fitness | experiment {against}, same seed | pairs | bodies joined (front-back) | joints spanned "
+        "| k (N/m) | lag 1→5 (rad) | ratio 5/1 | travelling wave | goal 0 at (s) | evolve time | file |",
+        "|---" * 13 + "|",
+    ]
+    for p, r in zip(m["runs"], _by(rows, e)):
+        vs = "—" if p["against"] is None else f"{p['against']:.4g} (×{p['fitness'] / p['against']:.3g})"
+        wave = {True: "yes", False: "no", None: "n/a"}[p["wave"]]
+        out.append(
+            f"| {r['seed']} | {r['stored_fitness']:.4g} | {vs} | {len(p['pairs'])} | "
+            f"{plans.bodies_text(p['pairs'])} | {', '.join(map(str, p['spans'])) or '—'} | "
+            f"{', '.join(format(x, '.0f') for x in _existing(r, 'k')) or '—'} | "
+            f"{_f(r['phase_lag'], '.2f')} | {_f(r['amplitude_ratio'], '.2f')} | {wave} | "
+            f"{_f(_reach(r), '.2f', 'not reached')} | {r['evolve_seconds'] / 60:.1f} min | "
+            f"{os.path.basename(r['path'])} ({r['bytes'] / 1e3:.0f} kB) |"
+        )
+    return out
+
+
+def _plan_answers(rows, e):
+    """The issue's questions about the evolved body plans, answered from the runs."""
+    m = plans.over_runs(rows, e)
+    runs, n = m["runs"], len(m["runs"])
+    against = m["against_experiment"]
+    wins, compared = m["beats"]
+    vs = "; ".join(
+        f"seed {p['seed']}: {p['fitness']:.4g} vs {p['against']:.4g} (×{p['fitness'] / p['against']:.3g})"
+        for p in runs
+        if p["against"] is not None
+    )
+    counts = m["pair_counts"]
+    pooled = sum(m["span_counts"].values())
+    spans = ", ".join(f"{j} joint{'s' if j > 1 else ''}: {c}" for j, c in m["span_counts"].items())
+    common = ", ".join(f"{a}-{c} in {k} of {n}" for (a, c), k in m["common"][:5]) or "none"
+    several, several_runs = m["several_joints"]
+    wave, wave_runs = m["wave"]
+    base = _by(rows, against)
+    base_wave = sum(plans.travelling_wave(r) is True for r in base)
+    mark = {True: "**yes**", False: "**no**", None: "not measurable"}
+    return [
+        f"1. Fitness against experiment {against}, seed by seed: "
+        + (f"higher on {wins} of {compared} seeds: {vs}." if compared else f"no common seed with experiment {against}."),
+        f"2. How many pairs survive (of {plans.MAX_PAIRS} slots; the paper has 3): "
+        f"{', '.join(map(str, counts))} (seeds {', '.join(str(p['seed']) for p in runs)}); median "
+        f"{_f(_med(counts), '.3g')}.",
+        f"3. How many joints each spans (pooled over the {pooled} pairs of the {n} runs): {spans}; mean "
+        f"{_f(m['mean_span'], '.2f')} joints, {_f(m['several'], '.0%')} span {plans.SEVERAL} or more "
+        f"(a random first population: mean {m['chance_mean_span']:.2f}, {m['chance_several']:.0%}; the paper's "
+        "pairs span 3 each).",
+        f"4. Do the runs converge to similar plans? Mean similarity of every two runs' plans "
+        f"{_f(m['similarity'], '.2f')} (two random plans: {m['chance_similarity']:.2f}; 1 = the same body pairs). "
+        f"Body pairs found most often: {common}.",
+        f"5. The paper's conclusion tested: do the evolved springs span several joints? {mark[several]}: in "
+        f"{several_runs} of {n} runs most pairs span {plans.SEVERAL} joints or more. Does a travelling wave "
+        f"still appear? {mark[wave]}: the joint-wave test (phase lag joint 1→5 ≥ π/4 rad and amplitude ratio "
+        f"5/1 > 1) holds in {wave_runs} of {n} runs"
+        + (f" (experiment {against}: {base_wave} of {len(base)})." if base else "."),
+    ]
+
+
 def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=()) -> str:
     exps = sorted({r["experiment"] for r in rows})
     seeds = sorted({r["seed"] for r in rows})
@@ -156,7 +240,7 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
     worst = max(abs(r["fitness"] - r["stored_fitness"]) / max(abs(r["stored_fitness"]), 1e-300) for r in rows)
     cmd = "python scripts/reproduce.py" + (
         ""
-        if paper
+        if paper and exps == sorted(DESCRIPTION)
         else f" --only {','.join(map(str, exps))} --seeds "
         f"{','.join(map(str, seeds))} --population "
         f"{a.population} --iterations {a.iterations}" + "".join(f" --param {k}={v}" for k, v in a.overrides.items())
@@ -206,13 +290,24 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
         mark = {True: "**holds**", False: "**does not hold**", None: "not checked"}[c["verdict"]]
         L += [f"{i}. Experiment {c['experiment']}: {c['paper'].rstrip('.')}: {mark}. Test: {c['test']}. {c['evidence']}.", ""]
     for e in exps:
+        plan = _bodyplan(_by(rows, e))
         L += [
-            f"## Experiment {e}",
+            f"## Experiment {e}" + (": the body plan (beyond the paper)" if plan else ""),
             "",
             DESCRIPTION[e],
             "",
-            *_per_run(rows, e),
+            *(_plan_runs(rows, e) if plan else _per_run(rows, e)),
             "",
+        ]
+        if plan:
+            L += [
+                "Bodies are numbered 0 (head) to 5 (tail); a pair joining bodies a-c spans c − a joints "
+                "(the paper's joints a + 1 to c). k is listed for the pairs that exist, in slot order.",
+                "",
+                *_plan_answers(rows, e),
+                "",
+            ]
+        L += [
             "The claims' measures:",
             "",
             *_per_run_claims(rows, e),
@@ -239,6 +334,24 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
         "- speed: centre-of-mass path length / time over the amplitudes' window; head amp. / "
         "speed: the head's amplitude per metre swum each second.",
         "- faces goal 2 at: the first time the body axis (tail tip → head tip) points within 45° of goal 2 (behind).",
+        *(
+            [
+                "- body plan (experiment 4, pysim/results/plans.py): the spring pairs the fish builds (its on-gene ≥ 0.5 "
+                "and at least 1 cm long in the straight pose), each joining a front and a back body (0 head .. 5 "
+                "tail) and spanning back − front joints; a random first population gives a pair's span as 1-5 "
+                "joints with probabilities 0.36, 0.28, 0.20, 0.12, 0.04 (front body and span drawn uniformly, "
+                "cut at the tail).",
+                "- similarity of two plans: shared body pairs / body pairs in either (the multiset Jaccard index; "
+                "slots ignored, as they are interchangeable); the runs' value is the mean over every two runs, "
+                f"against that of two random first-population plans ({plans.chance_similarity():.2f}, "
+                f"{plans.CHANCE_DRAWS} draws).",
+                f"- several joints: a run's springs span several joints when more than half its pairs span "
+                f"{plans.SEVERAL} or more; the conclusion holds when that is so in more than half the runs. "
+                "Travelling wave: the joint-wave test of claim 3, in more than half the runs.",
+            ]
+            if any(_bodyplan(_by(rows, e)) for e in exps)
+            else []
+        ),
         "",
         "Each claim's measure, test and the reason for its threshold (pysim/results/claims.py):",
         "",
@@ -255,7 +368,7 @@ def render(rows, a, figures="made", large=(), total_seconds=None, genome_paths=(
         "",
         "## Files",
         "",
-        "- run files: docs/runs/expE-seedS.json (pysim-run, docs/run-file-schema.md)"
+        "- run files: docs/runs/expE-seedS.json (pysim-run, docs/run-file-schema.md; version 2 with the body plan)"
         + (f"; over 1 MB and kept out of git: {', '.join(large)}" if large else "; all under 1 MB, kept in git"),
         "- best genome of each experiment: "
         + ", ".join(genome_paths)

@@ -4,7 +4,8 @@ PNG figures like the paper's Figs. 4-8, for each run or genome file:
   NAME-path.png     path to goal 0: centre of mass, head and tail (Figs. 4, 6), and the head's
                     and tail's lateral deviation from the mean swimming line (Fig. 8)
   NAME-joints.png   the five joint angles from 2 s to 3 s (Fig. 5)
-  NAME-springs.png  the body outline with the spring attachment points (Fig. 7)
+  NAME-springs.png  the body outline with the spring attachment points (Fig. 7), of every
+                    pair the fish has (an evolved body plan's too)
 and with several files also compare-head.png (head deviation of each, Fig. 8).
 NAME is the file's name without .json, or --name (one file) / --prefix.
 
@@ -24,7 +25,6 @@ import numpy as np
 
 from ..arrays import ArrayLike, ComplexArray, FloatArray, Json
 from ..engine.fish import attachment_offsets, make_fish
-from ..engine.model import BACK_BODY, FRONT_BODY
 from ..errors import FieldError
 from ..results import analysis
 from ..results.filecheck import FileFormatError
@@ -201,18 +201,25 @@ def body_outlines(model: Model) -> ComplexArray:
 
 
 def fig_springs(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -> None:
+    """The straight body with each spring pair the fish has, wherever it attaches and
+    whichever bodies it joins (the paper's three pairs, or an evolved body plan's)."""
 
-    model = rep.model
+    model, fish = rep.model, rep.fish
+    n = fish.n_pairs
     centre = model.D.sum(axis=1)
-    bodies = np.stack((np.concatenate((FRONT_BODY,) * 2), np.concatenate((BACK_BODY,) * 2)), 1)
+    bodies = fish.ends[0]  # (springs, 2): [front, back] body of each
+    front, back = bodies[:n, 0], bodies[:n, 1]
     fig, ax = plt.subplots(figsize=(10, 2.8))
     for poly in body_outlines(model):
         ax.fill(*_xy(poly), facecolor="0.92", edgecolor="0.3", lw=1)
-    default = centre[bodies] + attachment_offsets(model, make_fish(model, 1))[0]
-    ends = centre[bodies] + attachment_offsets(model, rep.fish)[0]  # (6 springs, 2 ends)
-    colors = ["tab:blue", "tab:orange", "tab:green"]
-    for s in range(6):
-        j, side = s % 3, ("left", "right")[s // 3]
+    # the same bodies' side centres (the model's attach_u, attach_v), for comparison
+    side = make_fish(model, 1, front=front[None], back=back[None])
+    default = centre[bodies] + attachment_offsets(model, side)[0]
+    ends = centre[bodies] + attachment_offsets(model, fish)[0]  # (springs, 2 ends)
+    colors = plt.get_cmap("tab10")(np.arange(n) % 10)
+    shown = 0
+    for s in np.flatnonzero(fish.on[0]):
+        j, left = s % n, s < n
         ax.plot(
             *_xy(default[s]),
             color="0.6",
@@ -221,23 +228,30 @@ def fig_springs(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -
             marker="o",
             mfc="none",
             ms=4,
-            label="default attachment (side centre)" if s == 0 else None,
+            label="default attachment (side centre)" if shown == 0 else None,
         )
+        a, c = int(front[j]), int(back[j])
         ax.plot(
             *_xy(ends[s]),
             color=colors[j],
             lw=1.5,
             marker="o",
             ms=5,
-            ls="-" if side == "left" else "--",
-            label=f"pair {j} (body {j + 1} to {j + 4})" if side == "left" else None,
+            ls="-" if left else "--",
+            label=f"pair {j} (body {a} to {c}, {c - a} joint{'s' if c - a > 1 else ''})" if left else None,
         )
+        shown += 1
     ax.set_aspect("equal")
     ax.set_xlabel("x along the fish (m), head to the right")
     ax.set_ylabel("y (m), left up")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    ax.set_title(f"{label}: spring attachment points (solid left, dashed right spring)", fontsize=10)
+    pairs = int(fish.on[0, :n].sum())
+    ax.set_title(
+        f"{label}: spring attachment points of {pairs} pair{'s' if pairs != 1 else ''} "
+        "(bodies 0 head to 5 tail; solid left, dashed right spring)",
+        fontsize=10,
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     plt.close(fig)

@@ -33,6 +33,7 @@ import numpy as np
 from ..arrays import Json
 from ..engine.fish import Fish
 from ..engine.model import MAX_PAIRS, N
+from .claims import CLAIMS
 
 Pair: TypeAlias = tuple[int, int, int]  # (slot, front body, back body)
 
@@ -139,3 +140,75 @@ def springs_json(fish: Fish, index: int = 0) -> list[Json]:
         joints = c - a if a is not None and c is not None else None
         out.append({"name": f"{'LR'[s // n]}{j}", "pair": j, "side": side, "exists": on, "front": a, "back": c, "joints": joints})
     return out
+
+
+# -- over the runs of scripts/reproduce.py (docs/results.md, experiment 4) ----------------
+
+
+def _by(rows: Iterable[Json], e: int) -> list[Json]:
+    return sorted((r for r in rows if r["experiment"] == e), key=lambda r: r["seed"])
+
+
+def travelling_wave(m: Json) -> bool | None:
+    """The joint-wave claim's test (pysim.results.claims, "joint-wave") on one genome's
+    measures m (analysis.analyse): a wave from head to tail, growing towards the tail."""
+    judge = next(c for c in CLAIMS if c.key == "joint-wave").judge
+    assert judge is not None
+    return judge(m)[0]
+
+
+def over_runs(rows: Sequence[Json], experiment: int = 4, against: int = 3) -> Json | None:
+    """The body plans of the runs of `experiment` (rows: analysis.analyse output plus
+    experiment, seed), measured for docs/results.md; None without such runs.
+
+    Keys: runs (per run: seed, fitness, against (the same seed's fitness in experiment
+    `against`, or None), pairs (Pair list), spans, mean_span, wave (the joint-wave claim's
+    verdict, pysim.results.claims), phase_lag, amplitude_ratio); beats (seeds where it is
+    higher, seeds compared); pair_counts; span_counts {joints: pairs, pooled over the
+    runs}; mean_span, several (share of the pairs spanning >= SEVERAL joints, pooled) and
+    their chance values (CHANCE_MEAN_SPAN, CHANCE_SEVERAL); similarity (mean_similarity)
+    and chance_similarity; common (common_pairs); verdicts several_joints (more than half
+    the runs have more than half their pairs spanning >= SEVERAL joints) and wave (the
+    joint-wave test holds in more than half the runs), each (verdict, runs where it holds)."""
+    runs = _by(rows, experiment)
+    if not runs:
+        return None
+    base = {r["seed"]: r["stored_fitness"] for r in _by(rows, against)}
+    per: list[Json] = []
+    for r in runs:
+        pairs = from_json(r["pairs"])
+        spans = [c - a for _, a, c in pairs]
+        per.append(
+            {
+                "seed": r["seed"],
+                "fitness": r["stored_fitness"],
+                "against": base.get(r["seed"]),
+                "pairs": pairs,
+                "spans": spans,
+                "mean_span": float(np.mean(spans)) if spans else None,
+                "wave": travelling_wave(r),
+                "phase_lag": r["phase_lag"],
+                "amplitude_ratio": r["amplitude_ratio"],
+            }
+        )
+    compared = [p for p in per if p["against"] is not None]
+    pooled = [s for p in per for s in p["spans"]]
+    several_runs = sum(sum(s >= SEVERAL for s in p["spans"]) > len(p["spans"]) / 2 for p in per)
+    wave_runs = sum(p["wave"] is True for p in per)
+    return {
+        "experiment": experiment,
+        "against_experiment": against,
+        "runs": per,
+        "beats": (sum(p["fitness"] > p["against"] for p in compared), len(compared)),
+        "pair_counts": [len(p["pairs"]) for p in per],
+        "span_counts": {j: pooled.count(j) for j in range(1, N)},
+        "mean_span": float(np.mean(pooled)) if pooled else None,
+        "several": sum(s >= SEVERAL for s in pooled) / len(pooled) if pooled else None,
+        "chance_mean_span": CHANCE_MEAN_SPAN,
+        "chance_several": CHANCE_SEVERAL,
+        "similarity": mean_similarity([p["pairs"] for p in per]),
+        "chance_similarity": chance_similarity(),
+        "common": common_pairs([p["pairs"] for p in per]),
+        "several_joints": (several_runs > len(per) / 2, several_runs),
+        "wave": (wave_runs > len(per) / 2 if any(p["wave"] is not None for p in per) else None, wave_runs),
+    }

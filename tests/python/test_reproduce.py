@@ -64,7 +64,7 @@ def test_tiny_reproduce_writes_runs_results_and_genomes(tmp_path):
 @pytest.mark.parametrize(
     "args, message",
     [
-        (["--only", "4"], "--only: '4': allowed experiments 1, 2, 3"),
+        (["--only", "5"], "--only: '5': allowed experiments 1, 2, 3, 4"),
         (["--seeds", "0"], "--seeds: '0': allowed a count in [1, 1000]"),
         (["--param", "steps=0"], "--param: steps = 0: allowed an integer in [1, 100000] steps"),
         (["--jobs", "0"], "--jobs = 0: allowed"),
