@@ -223,8 +223,7 @@ def _plan_answers(rows, e):
         f"5. The paper's conclusion tested: do the evolved springs span several joints? {mark[several]}: in "
         f"{several_runs} of {n} runs most pairs span {plans.SEVERAL} joints or more. Does a travelling wave "
         f"still appear? {mark[wave]}: the joint-wave test (phase lag joint 1→5 ≥ π/4 rad and amplitude ratio "
-        f"5/1 > 1) holds in {wave_runs} of {n} runs"
-        + (f" (experiment {against}: {base_wave} of {len(base)})." if base else "."),
+        f"5/1 > 1) holds in {wave_runs} of {n} runs" + (f" (experiment {against}: {base_wave} of {len(base)})." if base else "."),
     ]
 
 

@@ -31,8 +31,8 @@ from ..errors import FieldError
 from ..evolution.optim import REGISTRY
 from ..evolution.parallel import MAX_WORKERS, EvaluationPool
 from ..evolution.run import ConfigError, Run, RunConfig
-from ..results.filecheck import FileFormatError
 from ..results import plans
+from ..results.filecheck import FileFormatError
 from ..results.files import load_genome, load_run, save_run
 from ..spec import specs
 from ..usercode.fitness import CustomFitness

@@ -217,8 +217,7 @@ def fig_springs(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -
     default = centre[bodies] + attachment_offsets(model, side)[0]
     ends = centre[bodies] + attachment_offsets(model, fish)[0]  # (springs, 2 ends)
     colors = plt.get_cmap("tab10")(np.arange(n) % 10)
-    shown = 0
-    for s in np.flatnonzero(fish.on[0]):
+    for shown, s in enumerate(np.flatnonzero(fish.on[0])):
         j, left = s % n, s < n
         ax.plot(
             *_xy(default[s]),
@@ -240,7 +239,6 @@ def fig_springs(plt: ModuleType, rep: Replay, label: str, path: str, dpi: int) -
             ls="-" if left else "--",
             label=f"pair {j} (body {a} to {c}, {c - a} joint{'s' if c - a > 1 else ''})" if left else None,
         )
-        shown += 1
     ax.set_aspect("equal")
     ax.set_xlabel("x along the fish (m), head to the right")
     ax.set_ylabel("y (m), left up")

@@ -1,7 +1,8 @@
 """CSV exports: a run's per-iteration statistics and a genome's trajectory.
 
 The columns are defined once, here (`STATISTICS_COLUMNS`, `trajectory_columns(groups)`:
-name, unit, meaning; 12 spring columns with the body plan, 6 without); docs/csv.md documents them and `python -m pysim export` and the page
+name, unit, meaning; 12 spring columns with the body plan, 6 without); docs/csv.md
+documents them and `python -m pysim export` and the page
 (pysim.api.export_statistics / export_trajectory, through the worker) both call
 `statistics_csv` and `trajectory_csv`. Every file starts with two comment lines:
 

@@ -30,7 +30,7 @@ from typing import TypeAlias
 
 import numpy as np
 
-from ..arrays import Json
+from ..arrays import FloatArray, Json
 from ..engine.fish import Fish
 from ..engine.model import MAX_PAIRS, N
 from .claims import CLAIMS
@@ -84,7 +84,7 @@ def mean_similarity(plans: Sequence[Sequence[Pair]]) -> float | None:
     return float(np.mean(sims)) if sims else None
 
 
-def _random_counts(rng: np.random.Generator, draws: int) -> np.ndarray:
+def _random_counts(rng: np.random.Generator, draws: int) -> FloatArray:
     """Body-pair counts (draws, N, N) of random plans drawn like a first population: per
     slot on, front, span uniform in their start ranges ([0, 1), [0, 5), [1, 6)), decoded as
     pysim.engine.genome.bodyplan does (too-short pairs, which depend on the attachments, kept)."""

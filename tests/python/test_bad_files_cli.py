@@ -57,7 +57,6 @@ def test_resume_of_a_run_file_with_a_huge_integer_in_its_optimiser_state(tmp_pat
 def _plan_file(tmp_path, change):
     """A body-plan genome file (helpers.bodyplan_file) after change(dict, layout)."""
     from helpers import bodyplan_file
-
     from pysim.engine import genome
 
     p = tmp_path / "g.json"
