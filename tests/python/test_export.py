@@ -116,7 +116,7 @@ def test_a_missing_file_is_one_line_and_status_2(tmp_path):
 
 def test_docs_csv_documents_every_column_with_its_unit():
     doc = (ROOT / "docs" / "csv.md").read_text(encoding="utf-8")
-    for name, unit, meaning in (*export.STATISTICS_COLUMNS, *export.TRAJECTORY_COLUMNS):
+    for name, unit, meaning in (*export.STATISTICS_COLUMNS, *export.TRAJECTORY_COLUMNS, *export.BODYPLAN_TRAJECTORY_COLUMNS):
         assert f"| `{name}` | {unit} | {meaning} |" in doc, name
 
 
@@ -136,3 +136,33 @@ def test_a_new_run_files_statistics_carry_each_iterations_best_per_goal(tmp_path
     for r, g, best in zip(rows, per, d["history"]["best"], strict=True):
         assert [float(r[f"best_goal{k}"]) for k in range(4)] == g
         assert float(np.prod(g)) == pytest.approx(best, rel=1e-12)
+
+
+def test_a_body_plan_genomes_trajectory_has_12_springs_and_names_its_plan(tmp_path):
+    from helpers import bodyplan_file
+    from pysim.engine.fish import make_fish
+    from pysim.results import analysis, files
+
+    bodyplan_file(tmp_path / "g.json", plan=((0, 0, 3), (2, 1, 5)), params={"steps": 60})
+    rc, _, err = run("export", str(tmp_path / "g.json"), "--csv", str(tmp_path / "out"))
+    assert rc == 0 and "trajectory.csv (244 rows)" in err, err
+    head, units, names, rows = read(tmp_path / "out" / "trajectory.csv")
+    assert head.endswith("export of g.json, schema csv-1, trajectory, body plan 0:0-3,2:1-5")
+    springs = [f"{side}{j}" for side in "LR" for j in range(6)]
+    assert names[11:35] == [f"spring_length_{s}" for s in springs] + [f"spring_force_{s}" for s in springs]
+    assert names == [c[0] for c in export.BODYPLAN_TRAJECTORY_COLUMNS] and len(units) == len(names) == 37
+    assert units[11:23] == ["m"] * 12 and units[23:35] == ["N"] * 12
+    have = {"L0", "L2", "R0", "R2"}
+    for r in rows:
+        assert all((r[f"spring_length_{s}"] != "") == (s in have) for s in springs)
+        assert all((r[f"spring_force_{s}"] != "") == (s in have) for s in springs)
+    # the springs' lengths are the replay's; pair 0 (body 0 to 3 at the side centres) starts
+    # as long as the paper's pair 0
+    rep = analysis.replay(files.load_genome(tmp_path / "g.json"))
+    L = rep.traj["spring_length"][0]
+    assert float(rows[0]["spring_length_L0"]) == L[0, 0] and float(rows[0]["spring_length_L2"]) == L[0, 2]
+    assert L[0, 0] == pytest.approx(make_fish(rep.model, 1).l0[0, 0], rel=1e-12) and L[0, 2] > 1.0
+    for g in range(4):  # eq. 10: the sum of f_D + f_T is the goal's fitness
+        mine = [r for r in rows if r["goal"] == str(g)]
+        fitness = sum(float(r["f_D"]) + float(r["f_T"]) for r in mine[1:])
+        assert fitness == pytest.approx(float(rep.rollout.fitness[g]), rel=1e-9)

@@ -62,7 +62,41 @@ def test_bad_arguments(genome_file, args, message):
 
 def test_bad_run_file_names_the_field(tmp_path):
     bad = tmp_path / "bad.json"
-    bad.write_text('{"format": "pysim-run", "version": 2, "pysim_version": "x"}')
+    bad.write_text('{"format": "pysim-run", "version": 3, "pysim_version": "x"}')
     r = pysim("figures", str(bad), "--out", str(tmp_path))
     assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert "bad.json: version = 2 is not supported; allowed: [1]" in r.stderr
+    assert "bad.json: version = 3 is not supported; allowed: [1, 2]" in r.stderr
+
+
+def test_the_springs_figure_draws_a_body_plans_pairs(tmp_path):
+    from helpers import bodyplan_file
+    from pysim.cli.figures import _pyplot, fig_springs
+    from pysim.results import analysis
+
+    bodyplan_file(tmp_path / "g.json", plan=((0, 0, 3), (2, 1, 5), (5, 4, 5)), params={"steps": 60})
+    plt = _pyplot()
+    rep = analysis.replay(files.load_genome(tmp_path / "g.json"))
+    drawn = []
+    real_subplots = plt.subplots
+
+    def spy(*a, **kw):  # keep the axes to read back what was drawn
+        fig, ax = real_subplots(*a, **kw)
+        drawn.append(ax)
+        return fig, ax
+
+    plt.subplots = spy
+    try:
+        fig_springs(plt, rep, "plan", str(tmp_path / "s.png"), 40)
+    finally:
+        plt.subplots = real_subplots
+    ax = drawn[0]
+    labels = [line.get_label() for line in ax.get_lines() if not line.get_label().startswith("_")]
+    assert labels == [
+        "default attachment (side centre)",
+        "pair 0 (body 0 to 3, 3 joints)",
+        "pair 2 (body 1 to 5, 4 joints)",
+        "pair 5 (body 4 to 5, 1 joint)",
+    ]
+    assert len(ax.get_lines()) == 2 * 6  # 3 pairs × 2 springs, each with its side-centre line
+    assert "of 3 pairs" in ax.get_title()
+    assert (tmp_path / "s.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

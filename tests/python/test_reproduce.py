@@ -74,3 +74,40 @@ def test_bad_arguments_exit_2_naming_the_flag(tmp_path, args, message):
     r = reproduce(*args, "--root", str(tmp_path))
     assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "docs").exists()
+
+
+def test_tiny_reproduce_with_experiment_4_writes_its_section_and_gallery_genome(tmp_path):
+    from pysim.results import plans
+
+    tiny = ["--only", "3,4", *TINY[2:]]
+    r = reproduce(*tiny, "--root", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    run4 = files.load_run(tmp_path / "docs" / "runs" / "exp4-seed0.json")
+    assert run4["version"] == 2 and run4["config"]["groups"] == ["network", "springs", "attachments", "bodyplan"]
+    index = json.loads((tmp_path / "public" / "genomes" / "index.json").read_text())
+    assert [(e["file"], e["experiment"], e["title"]) for e in index["genomes"]] == [
+        ("exp3.json", 3, "Experiment 3"),
+        ("exp4.json", 4, "Experiment 4"),
+    ]
+    g = json.loads((tmp_path / "public" / "genomes" / "exp4.json").read_text())
+    assert g["version"] == 2 and g["values"] == run4["best"]["values"] and len(g["values"]) == 258
+    md = (tmp_path / "docs" / "results.md").read_text()
+    assert "| measure | experiment 3 | experiment 4 |" in md
+    assert "## Experiment 4: the body plan (beyond the paper)" in md
+    # the plan in the table is the one the replayed best genome builds
+    from pysim.results import analysis
+
+    m = analysis.analyse(files.load_genome(tmp_path / "docs" / "runs" / "exp4-seed0.json"))
+    pairs = plans.from_json(m["pairs"])
+    f3 = files.load_run(tmp_path / "docs" / "runs" / "exp3-seed0.json")["best"]["fitness"]
+    f4 = run4["best"]["fitness"]
+    assert (
+        f"| 0 | {f4:.4g} | {f3:.4g} (×{f4 / f3:.3g}) | {len(pairs)} | {plans.bodies_text(pairs)} | "
+        f"{', '.join(str(c - a) for _, a, c in pairs)} |"
+    ) in md
+    assert f"1. Fitness against experiment 3, seed by seed: higher on {int(f4 > f3)} of 1 seeds: seed 0: " in md
+    assert f"2. How many pairs survive (of 6 slots; the paper has 3): {len(pairs)} (seeds 0); median {len(pairs)}." in md
+    assert f"(two random plans: {plans.chance_similarity():.2f}; 1 = the same body pairs)" in md
+    assert "5. The paper's conclusion tested: do the evolved springs span several joints? " in md
+    # experiments 1-3's claims keep their numbers: experiment 4 is not one of the paper's
+    assert "9. Experiment 3: Every run beats experiments 1 and 2: " in md

@@ -200,3 +200,40 @@ def test_bad_sweep_flags_name_the_flag(kw, message):
     with pytest.raises(FieldError) as e:
         grid(flags(**kw))
     assert message in str(e.value)
+
+
+def test_the_summary_row_gives_six_pair_slots_and_the_body_plan(tmp_path):
+    from pysim.cli.sweep import RESULT_COLUMNS, write_summaries
+    from pysim.cli.sweep_run import summary as row_of
+    from pysim.engine import genome
+    from pysim.engine.rollout import simulate_genome
+
+    assert RESULT_COLUMNS[7:22] == [f"k{j}" for j in range(6)] + [f"b{j}" for j in range(6)] + ["pairs", "plan", "spans"]
+    runs = {}
+    for e in (3, 4):
+        run = Run(RunConfig(experiment=e, population=4, iterations=1, seed=1, model_params={"steps": 30}))
+        run.step()
+        runs[e] = run
+    # experiments 1-3: the paper's plan; k and b of slots 3-5 empty (no such slot)
+    r3 = row_of(runs[3])
+    assert (r3["pairs"], r3["plan"], r3["spans"]) == (3, "0:0-3,1:1-4,2:2-5", "3,3,3")
+    lay3 = runs[3].layout
+    assert [r3[f"k{j}"] for j in range(3)] == [runs[3].best_genome[lay3.index[f"k{j}"]] for j in range(3)]
+    assert [r3[f"k{j}"] for j in range(3, 6)] == [None] * 3 and r3["b5"] is None
+    # experiment 4: the best genome's plan, k and b only where its pair exists
+    r4, lay4 = row_of(runs[4]), runs[4].layout
+    fish = simulate_genome(runs[4].model, lay4, runs[4].best_genome, goals=[0], record=False).fish
+    dec = genome.bodyplan(lay4, runs[4].best_genome[None])
+    on = [j for j in range(6) if fish.on[0, j]]
+    assert on == [j for j in range(6) if dec["on"][0, j]]  # none too short here
+    assert r4["pairs"] == len(on) and r4["plan"] == ",".join(f"{j}:{dec['front'][0, j]}-{dec['back'][0, j]}" for j in on)
+    assert r4["spans"] == ",".join(str(dec["back"][0, j] - dec["front"][0, j]) for j in on)
+    for j in range(6):
+        k = r4[f"k{j}"]
+        assert k == (runs[4].best_genome[lay4.index[f"k{j}"]] if j in on else None)
+    # the CSV: empty cells for the absent pairs and missing slots
+    cols = {"run": "x", "experiment": 4}
+    points = [{"name": "a", "columns": cols}, {"name": "b", "columns": cols}]
+    write_summaries(str(tmp_path), points, {"a": {**cols, **r3}, "b": {**cols, **r4}})
+    got = summary(tmp_path)["x"]  # the last row of run "x"
+    assert got["plan"] == r4["plan"] and got["k3"] == ("" if 3 not in on else repr(r4["k3"]))
