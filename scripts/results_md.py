@@ -216,7 +216,13 @@ def _plan_answers(rows, e):
         f"3. How many joints each spans (pooled over the {pooled} pairs of the {n} runs): {spans}; mean "
         f"{_f(m['mean_span'], '.2f')} joints, {_f(m['several'], '.0%')} span {plans.SEVERAL} or more "
         f"(a random first population: mean {m['chance_mean_span']:.2f}, {m['chance_several']:.0%}; the paper's "
-        "pairs span 3 each).",
+        "pairs span 3 each)"
+        + (
+            f"; {m['at_bounds']} of the {pooled} pairs have a front or span gene at a bound of its range, where "
+            "the optimiser's clip leaves a gene pushed past it (front 5.0 is body 4, span 6.0 reaches the tail)."
+            if m["at_bounds"] is not None
+            else "."
+        ),
         f"4. Do the runs converge to similar plans? Mean similarity of every two runs' plans "
         f"{_f(m['similarity'], '.2f')} (two random plans: {m['chance_similarity']:.2f}; 1 = the same body pairs). "
         f"Body pairs found most often: {common}.",

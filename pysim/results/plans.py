@@ -31,6 +31,7 @@ from typing import TypeAlias
 import numpy as np
 
 from ..arrays import FloatArray, Json
+from ..engine import genome as gen
 from ..engine.fish import Fish
 from ..engine.model import MAX_PAIRS, N
 from .claims import CLAIMS
@@ -149,6 +150,20 @@ def _by(rows: Iterable[Json], e: int) -> list[Json]:
     return sorted((r for r in rows if r["experiment"] == e), key=lambda r: r["seed"])
 
 
+def at_bounds(g: Json, pairs: Iterable[Pair]) -> int:
+    """How many of the pairs have their front or span gene exactly at a bound of its range
+    in genome g (files.load_genome's dict): where the optimiser's clip left it (front 5.0
+    is body 4, span 6.0 reaches the tail), so such a pair was pushed there, not placed."""
+    lay = gen.layout(g["groups"])
+    values = g["values"]
+
+    def pinned(name: str) -> bool:
+        i = lay.index[name]
+        return bool(values[i] in (lay.lo[i], lay.hi[i]))
+
+    return sum(pinned(f"front{j}") or pinned(f"span{j}") for j, _, _ in pairs)
+
+
 def travelling_wave(m: Json) -> bool | None:
     """The joint-wave claim's test (pysim.results.claims, "joint-wave") on one genome's
     measures m (analysis.analyse): a wave from head to tail, growing towards the tail."""
@@ -163,8 +178,9 @@ def over_runs(rows: Sequence[Json], experiment: int = 4, against: int = 3) -> Js
 
     Keys: runs (per run: seed, fitness, against (the same seed's fitness in experiment
     `against`, or None), pairs (Pair list), spans, mean_span, wave (the joint-wave claim's
-    verdict, pysim.results.claims), phase_lag, amplitude_ratio); beats (seeds where it is
-    higher, seeds compared); pair_counts; span_counts {joints: pairs, pooled over the
+    verdict, pysim.results.claims), phase_lag, amplitude_ratio, at_bounds (its pairs with
+    a plan gene at a bound; None without the row's "genome")); beats (seeds where it is
+    higher, seeds compared); pair_counts; at_bounds (summed; None if unknown); span_counts {joints: pairs, pooled over the
     runs}; mean_span, several (share of the pairs spanning >= SEVERAL joints, pooled) and
     their chance values (CHANCE_MEAN_SPAN, CHANCE_SEVERAL); similarity (mean_similarity)
     and chance_similarity; common (common_pairs); verdicts several_joints (more than half
@@ -187,6 +203,7 @@ def over_runs(rows: Sequence[Json], experiment: int = 4, against: int = 3) -> Js
                 "spans": spans,
                 "mean_span": float(np.mean(spans)) if spans else None,
                 "wave": travelling_wave(r),
+                "at_bounds": at_bounds(r["genome"], pairs) if "genome" in r else None,
                 "phase_lag": r["phase_lag"],
                 "amplitude_ratio": r["amplitude_ratio"],
             }
@@ -201,6 +218,7 @@ def over_runs(rows: Sequence[Json], experiment: int = 4, against: int = 3) -> Js
         "runs": per,
         "beats": (sum(p["fitness"] > p["against"] for p in compared), len(compared)),
         "pair_counts": [len(p["pairs"]) for p in per],
+        "at_bounds": None if any(p["at_bounds"] is None for p in per) else sum(p["at_bounds"] for p in per),
         "span_counts": {j: pooled.count(j) for j in range(1, N)},
         "mean_span": float(np.mean(pooled)) if pooled else None,
         "several": sum(s >= SEVERAL for s in pooled) / len(pooled) if pooled else None,

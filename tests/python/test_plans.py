@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 import pytest
-from helpers import bodyplan_values
 
+from helpers import bodyplan_values
 from pysim.engine.fish import make_fish
 from pysim.engine.model import build_model
 from pysim.results import analysis, plans
@@ -50,7 +50,7 @@ def test_similarity_is_the_multiset_jaccard_index_of_the_body_pairs():
 
 def test_the_chance_levels_of_a_random_first_population():
     assert plans.chance_spans() == pytest.approx({1: 0.36, 2: 0.28, 3: 0.20, 4: 0.12, 5: 0.04})
-    assert plans.CHANCE_MEAN_SPAN == pytest.approx(2.2) and plans.CHANCE_SEVERAL == pytest.approx(0.64)
+    assert pytest.approx(2.2) == plans.CHANCE_MEAN_SPAN and pytest.approx(0.64) == plans.CHANCE_SEVERAL
     # two random plans (3 of 6 slots on, on average, among 15 body pairs) share about a seventh
     assert plans.chance_similarity() == pytest.approx(0.1398, abs=5e-4)
 
@@ -101,3 +101,17 @@ def test_over_runs_answers_the_issues_questions():
     assert m["wave"] == (True, 2)
     assert [p["wave"] for p in m["runs"]] == [True, False, True]
     assert plans.over_runs([_row(3, 0, 1.0)]) is None
+
+
+def test_pairs_pushed_to_a_gene_bound_are_counted():
+    groups, g = bodyplan_values(((0, 0, 3), (2, 1, 5), (4, 3, 4)))
+    from pysim.engine import genome
+
+    lay = genome.layout(groups)
+    g[lay.index["front2"]] = 0.0  # the lower bound: body 0 (slot 2 now 0-4)
+    g[lay.index["span4"]] = 6.0  # the upper bound: to the tail
+    g[lay.index["span1"]] = 1.0  # a bound, but slot 1 is off: not counted
+    pairs = [(0, 0, 3), (2, 0, 4), (4, 3, 5)]
+    assert plans.at_bounds({"groups": groups, "values": g}, pairs) == 2
+    rows = [{**_row(4, 0, 1.0, pairs), "genome": {"groups": groups, "values": g}}]
+    assert plans.over_runs(rows)["at_bounds"] == 2 and plans.over_runs([_row(4, 0, 1.0, pairs)])["at_bounds"] is None
