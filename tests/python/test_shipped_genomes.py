@@ -15,7 +15,9 @@ SHIPPED = sorted(p for p in FOLDER.glob("*.json") if p.name != "index.json") if 
 
 def test_the_gallery_genomes_are_shipped():
     # an empty folder would make the tests below vanish (an empty parameter set): fail instead
-    assert [p.name for p in SHIPPED] == ["exp1.json", "exp2.json", "exp3.json"]
+    # experiment 4's genome joins them when scripts/reproduce.py has its runs (issue 26)
+    names = [p.name for p in SHIPPED]
+    assert names in (["exp1.json", "exp2.json", "exp3.json"], [f"exp{e}.json" for e in sorted(genome.EXPERIMENTS)])
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=[p.name for p in SHIPPED])
