@@ -188,7 +188,7 @@ def test_the_grid_names_its_runs_by_the_axes_that_vary():
 @pytest.mark.parametrize(
     "kw,message",
     [
-        (dict(experiments="4"), "--experiments = '4': allowed integers in [1, 3]"),
+        (dict(experiments="5"), "--experiments = '5': allowed integers in [1, 4]"),
         (dict(seeds="3-1"), "--seeds = '3-1': allowed"),
         (dict(optimizer="pso,cmaes"), "--optimizer = 'pso,cmaes': allowed"),
         (dict(param=["k=1,x"]), "--param k = '1,x': allowed comma-separated numbers"),
@@ -237,3 +237,23 @@ def test_the_summary_row_gives_six_pair_slots_and_the_body_plan(tmp_path):
     write_summaries(str(tmp_path), points, {"a": {**cols, **r3}, "b": {**cols, **r4}})
     got = summary(tmp_path)["x"]  # the last row of run "x"
     assert got["plan"] == r4["plan"] and got["k3"] == ("" if 3 not in on else repr(r4["k3"]))
+
+
+def test_an_older_run_file_with_the_population_in_its_optimiser_parameters_is_this_sweeps(tmp_path):
+    # docs/runs' files (issue 6) repeat the population inside optimizer_params.pso and .ga;
+    # RunConfig reads them as today's, so `reproduce` over them must not stop the sweep
+    from pysim.cli.sweep import existing
+    from test_evolution import stand_in
+
+    pts = grid(flags(experiments="1", seeds="0", population=4, iterations=3, out=str(tmp_path)))
+    run = Run(RunConfig(experiment=1, population=4, iterations=3, seed=0), evaluate=stand_in)
+    run.step()
+    d = files.run_to_dict(run)
+    for part in ("pso", "ga"):
+        d["config"]["optimizer_params"][part]["population"] = 4
+    files.write_json(pts[0]["path"], d)
+    assert existing(pts) == {"exp1-seed0": 1}
+    d["config"]["optimizer_params"]["pso"]["w"] = 0.5  # a real difference still stops it
+    files.write_json(pts[0]["path"], d)
+    with pytest.raises(FieldError, match="config.optimizer_params"):
+        existing(pts)
