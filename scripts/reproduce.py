@@ -222,13 +222,16 @@ def run_all(a):
 
 
 def analyse_runs(runs):
-    from pysim.results import analysis
+    from pysim.results import analysis, plans
 
     rows = []
     for e, s, path in runs:
         d = files.load_run(path)
         g = files.load_genome(path)
-        m = analysis.analyse(g)
+        rep = analysis.replay(g)
+        m = analysis.analyse(g, rep)
+        # the spring pairs the best fish has (the paper's three without the body plan)
+        m["pairs"] = plans.as_json(plans.pairs_of(rep.fish, rep.goals.index(0)))
         rows.append(
             {
                 "experiment": e,

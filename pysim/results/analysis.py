@@ -28,7 +28,6 @@ from ..engine.model import GOALS, Model, build_model
 from ..engine.params import solver_name
 from ..engine.rollout import GenomeRun, Rollout, simulate_genome
 from ..engine.trajectory import derive
-from . import plans
 
 AMPLITUDE_FROM = 1.0  # s: lateral amplitudes skip the start-up (first second)
 WAVE_WINDOW = (2.0, 5.0)  # s: joint-wave window (the paper's Fig. 5 shows 2-3 s)
@@ -266,10 +265,9 @@ def analyse(g: Json, rep: Replay | None = None) -> Json:
     Keys: solver (the time parameters' preset, pysim.engine.params.solver_name);
     fitness (product of the 4 goals, re-simulated) and stored_fitness (the file's);
     per_goal (4); k, b (per pair slot, 3 or 6 with the body plan, N/m and N s/m; None
-    where not evolved; an absent pair's slot keeps its gene's value); u, v (per slot ×
-    [front, back]; None where not evolved); pairs (the spring pairs the fish has,
-    pysim.results.plans.as_json: slot, front and back body 0..5, joints spanned; the
-    paper's three without the body plan); reach_time (s, per goal:
+    where not evolved; an absent pair's slot keeps its gene's value: which pairs exist is
+    pysim.results.plans.pairs_of(rep.fish)); u, v (per slot × [front, back]; None where
+    not evolved); reach_time (s, per goal:
     rollout.reached_step × dt, None if not reached in the trial); trial (s);
     head_amplitude, tail_amplitude (m, towards goal 0, from 1 s until goal 0 is reached or
     the trial ends; see lateral_amplitudes); in the same window head_concentration and
@@ -314,7 +312,6 @@ def analyse(g: Json, rep: Replay | None = None) -> Json:
         "b": d.b[0].tolist() if springs else None,
         "u": d.u[0].tolist() if att else None,
         "v": d.v[0].tolist() if att else None,
-        "pairs": plans.as_json(plans.pairs_of(rep.fish, i0)),
         "reach_time": reach,
         "trial": float(t[-1]),
         "head_amplitude": amp["head_amplitude"],

@@ -134,7 +134,8 @@ def _joint_wave(m: Json) -> Verdict:
 def _k_twice(m: Json) -> Verdict:
     if m["k"] is None:
         return None, "springs not evolved"
-    slots = [p["slot"] for p in m["pairs"]] if "bodyplan" in m.get("groups", ()) else range(len(m["k"]))  # pairs that exist
+    # the pairs that exist, where known (docs/results.md's rows carry them: pysim.results.plans)
+    slots = [p["slot"] for p in m["pairs"]] if m.get("pairs") is not None else range(len(m["k"]))
     ks, bs = [m["k"][j] for j in slots], [m["b"][j] for j in slots]
     if not ks:
         return None, "no spring pair"

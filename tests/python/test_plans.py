@@ -55,15 +55,17 @@ def test_the_chance_levels_of_a_random_first_population():
     assert plans.chance_similarity() == pytest.approx(0.1398, abs=5e-4)
 
 
-def test_analyse_reports_the_pairs_of_a_body_plan_genome():
+def test_the_replayed_fish_of_a_body_plan_genome_has_its_pairs():
     groups, g = bodyplan_values(((0, 0, 3), (2, 1, 5), (4, 3, 4)))
-    m = analysis.analyse({"groups": groups, "values": g, "model_params": MODEL.params, "fitness": None})
-    assert m["pairs"] == [
+    rep = analysis.replay({"groups": groups, "values": g, "model_params": MODEL.params, "fitness": None})
+    assert [plans.pairs_of(rep.fish, i) for i in range(4)] == [[(0, 0, 3), (2, 1, 5), (4, 3, 4)]] * 4  # every goal's fish
+    assert plans.as_json(plans.pairs_of(rep.fish)) == [
         {"slot": 0, "front": 0, "back": 3, "joints": 3},
         {"slot": 2, "front": 1, "back": 5, "joints": 4},
         {"slot": 4, "front": 3, "back": 4, "joints": 1},
     ]
-    assert len(m["k"]) == 6  # every slot's gene; the pairs say which exist
+    m = analysis.analyse({"groups": groups, "values": g, "model_params": MODEL.params, "fitness": None}, rep)
+    assert len(m["k"]) == 6 and "pairs" not in m  # every slot's gene; the page's analysis keeps its keys
 
 
 def _row(e, seed, fitness, pairs=(), lag=1.0, ratio=2.0):

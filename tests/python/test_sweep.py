@@ -255,5 +255,5 @@ def test_an_older_run_file_with_the_population_in_its_optimiser_parameters_is_th
     assert existing(pts) == {"exp1-seed0": 1}
     d["config"]["optimizer_params"]["pso"]["w"] = 0.5  # a real difference still stops it
     files.write_json(pts[0]["path"], d)
-    with pytest.raises(FieldError, match="config.optimizer_params"):
+    with pytest.raises(FieldError, match=r"config\.optimizer_params"):
         existing(pts)
