@@ -97,8 +97,7 @@ def test_tiny_reproduce_with_experiment_4_writes_its_section_and_gallery_genome(
     # the plan in the table is the one the replayed best genome builds
     from pysim.results import analysis
 
-    m = analysis.analyse(files.load_genome(tmp_path / "docs" / "runs" / "exp4-seed0.json"))
-    pairs = plans.from_json(m["pairs"])
+    pairs = plans.pairs_of(analysis.replay(files.load_genome(tmp_path / "docs" / "runs" / "exp4-seed0.json")).fish)
     f3 = files.load_run(tmp_path / "docs" / "runs" / "exp3-seed0.json")["best"]["fitness"]
     f4 = run4["best"]["fitness"]
     assert (
