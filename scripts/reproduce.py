@@ -18,7 +18,8 @@
    with public/genomes/index.json, and draws the figures (`python -m pysim figures`) of
    those genomes to ROOT/docs/ (skipped with a note if matplotlib is not installed).
 Prints the total time.  Ctrl-C: the run files keep their last checkpoints; run the same
-command again to continue.
+command again to continue.  --runs-from DIR first copies the grid's run files that
+docs/runs lacks from DIR (runs made elsewhere by `python -m pysim sweep --out DIR`).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import argparse
 import importlib.util
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -69,6 +71,13 @@ def parse_args(argv):
         help="model parameter override passed to every run (e.g. steps=60)",
     )
     p.add_argument("--root", default=REPO, help="where docs/ and public/genomes/ go (default the repository)")
+    p.add_argument(
+        "--runs-from",
+        default=None,
+        metavar="DIR",
+        help="first copy each run file expE-seedS.json of the grid that ROOT/docs/runs lacks from DIR "
+        "(e.g. a `python -m pysim sweep --out DIR` made elsewhere); checked like the others",
+    )
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     a = p.parse_args(argv)
     try:
@@ -179,7 +188,26 @@ def sweep_command(a):
     return cmd
 
 
+def copy_runs(a):
+    """--runs-from DIR: copy the grid's run files that ROOT/docs/runs lacks; returns their names."""
+    if a.runs_from is None:
+        return []
+    if not os.path.isdir(a.runs_from):
+        raise UsageError(f"--runs-from: {a.runs_from!r}: not a folder")
+    os.makedirs(os.path.join(a.root, "docs", "runs"), exist_ok=True)
+    copied = []
+    for e in a.experiments:
+        for s in a.seed_list:
+            src, dst = os.path.join(a.runs_from, f"exp{e}-seed{s}.json"), run_path(a.root, e, s)
+            if os.path.exists(src) and not os.path.exists(dst):
+                shutil.copyfile(src, dst)
+                copied.append(os.path.basename(dst))
+    print(f"reproduce: copied {len(copied)} run file(s) from {a.runs_from}: {', '.join(copied) or 'none'}", flush=True)
+    return copied
+
+
 def run_all(a):
+    copy_runs(a)
     todo = []
     for e in a.experiments:
         for s in a.seed_list:

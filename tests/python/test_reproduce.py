@@ -110,3 +110,13 @@ def test_tiny_reproduce_with_experiment_4_writes_its_section_and_gallery_genome(
     assert "5. The paper's conclusion tested: do the evolved springs span several joints? " in md
     # experiments 1-3's claims keep their numbers: experiment 4 is not one of the paper's
     assert "9. Experiment 3: Every run beats experiments 1 and 2: " in md
+    # runs made elsewhere (a sweep's --out) come in with --runs-from, checked and not rerun
+    other = tmp_path / "other"
+    again = reproduce(*tiny, "--root", str(other), "--runs-from", str(tmp_path / "docs" / "runs"))
+    assert again.returncode == 0, again.stderr
+    assert "copied 2 run file(s)" in again.stdout and "2 run(s) complete, 0 to do" in again.stdout
+    assert (other / "public" / "genomes" / "exp4.json").read_bytes() == (
+        tmp_path / "public" / "genomes" / "exp4.json"
+    ).read_bytes()
+    bad = reproduce(*tiny, "--root", str(other), "--runs-from", str(tmp_path / "nowhere"))
+    assert bad.returncode == 2 and "--runs-from: " in bad.stderr and "not a folder" in bad.stderr
