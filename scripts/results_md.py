@@ -204,6 +204,7 @@ def _plan_answers(rows, e):
     common = ", ".join(f"{a}-{c} in {k} of {n}" for (a, c), k in m["common"][:5]) or "none"
     several, several_runs = m["several_joints"]
     wave, wave_runs = m["wave"]
+    (ws, ks), (wo, ko) = m["wave_by_span"]["several"], m["wave_by_span"]["short"]
     base = _by(rows, against)
     base_wave = sum(plans.travelling_wave(r) is True for r in base)
     mark = {True: "**yes**", False: "**no**", None: "not measurable"}
@@ -229,7 +230,10 @@ def _plan_answers(rows, e):
         f"5. The paper's conclusion tested: do the evolved springs span several joints? {mark[several]}: in "
         f"{several_runs} of {n} runs most pairs span {plans.SEVERAL} joints or more. Does a travelling wave "
         f"still appear? {mark[wave]}: the joint-wave test (phase lag joint 1→5 ≥ π/4 rad and amplitude ratio "
-        f"5/1 > 1) holds in {wave_runs} of {n} runs" + (f" (experiment {against}: {base_wave} of {len(base)})." if base else "."),
+        f"5/1 > 1) holds in {wave_runs} of {n} runs"
+        + (f" (experiment {against}: {base_wave} of {len(base)})" if base else "")
+        + f". A wave appears in {ws} of the {ks} runs whose pairs mostly span several joints and in {wo} of "
+        f"the {ko} others.",
     ]
 
 

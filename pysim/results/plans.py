@@ -184,8 +184,10 @@ def over_runs(rows: Sequence[Json], experiment: int = 4, against: int = 3) -> Js
     runs}; mean_span, several (share of the pairs spanning >= SEVERAL joints, pooled) and
     their chance values (CHANCE_MEAN_SPAN, CHANCE_SEVERAL); similarity (mean_similarity)
     and chance_similarity; common (common_pairs); verdicts several_joints (more than half
-    the runs have more than half their pairs spanning >= SEVERAL joints) and wave (the
-    joint-wave test holds in more than half the runs), each (verdict, runs where it holds)."""
+    the runs have more than half their pairs spanning >= SEVERAL joints; per run: several)
+    and wave (the joint-wave test holds in more than half the runs), each (verdict, runs
+    where it holds); wave_by_span {several, short: (runs with a wave, runs)}, the runs
+    whose pairs mostly span several joints and the others."""
     runs = _by(rows, experiment)
     if not runs:
         return None
@@ -210,7 +212,9 @@ def over_runs(rows: Sequence[Json], experiment: int = 4, against: int = 3) -> Js
         )
     compared = [p for p in per if p["against"] is not None]
     pooled = [s for p in per for s in p["spans"]]
-    several_runs = sum(sum(s >= SEVERAL for s in p["spans"]) > len(p["spans"]) / 2 for p in per)
+    for p in per:  # most of its pairs span several joints
+        p["several"] = sum(s >= SEVERAL for s in p["spans"]) > len(p["spans"]) / 2
+    several_runs = sum(p["several"] for p in per)
     wave_runs = sum(p["wave"] is True for p in per)
     return {
         "experiment": experiment,
@@ -229,4 +233,9 @@ def over_runs(rows: Sequence[Json], experiment: int = 4, against: int = 3) -> Js
         "common": common_pairs([p["pairs"] for p in per]),
         "several_joints": (several_runs > len(per) / 2, several_runs),
         "wave": (wave_runs > len(per) / 2 if any(p["wave"] is not None for p in per) else None, wave_runs),
+        # the conclusion's link: a wave in the runs whose springs span several joints, and in the others
+        "wave_by_span": {
+            key: (sum(p["wave"] is True for p in per if p["several"] is want), sum(p["several"] is want for p in per))
+            for key, want in (("several", True), ("short", False))
+        },
     }

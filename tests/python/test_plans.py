@@ -102,6 +102,7 @@ def test_over_runs_answers_the_issues_questions():
     assert m["several_joints"] == (True, 2)  # runs 0 and 1: most pairs over 2+ joints; run 2 not
     assert m["wave"] == (True, 2)
     assert [p["wave"] for p in m["runs"]] == [True, False, True]
+    assert m["wave_by_span"] == {"several": (1, 2), "short": (1, 1)}
     assert plans.over_runs([_row(3, 0, 1.0)]) is None
 
 
