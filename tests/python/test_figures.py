@@ -68,6 +68,7 @@ def test_bad_run_file_names_the_field(tmp_path):
     assert "bad.json: version = 3 is not supported; allowed: [1, 2]" in r.stderr
 
 
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")  # matplotlib's own use of pyparsing, imported here
 def test_the_springs_figure_draws_a_body_plans_pairs(tmp_path):
     from helpers import bodyplan_file
     from pysim.cli.figures import _pyplot, fig_springs
