@@ -75,8 +75,8 @@ def parse_args(argv):
         "--runs-from",
         default=None,
         metavar="DIR",
-        help="first copy each run file expE-seedS.json of the grid that ROOT/docs/runs lacks from DIR "
-        "(e.g. a `python -m pysim sweep --out DIR` made elsewhere); checked like the others",
+        help="first copy each complete run file expE-seedS.json of the grid that ROOT/docs/runs lacks "
+        "from DIR (e.g. a `python -m pysim sweep --out DIR` made elsewhere; a partial one stops it)",
     )
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     a = p.parse_args(argv)
@@ -200,6 +200,15 @@ def copy_runs(a):
         for s in a.seed_list:
             src, dst = os.path.join(a.runs_from, f"exp{e}-seed{s}.json"), run_path(a.root, e, s)
             if os.path.exists(src) and not os.path.exists(dst):
+                try:
+                    done = files.load_run(src)["iteration"]
+                except files.FileFormatError as e_:
+                    raise UsageError(f"--runs-from: {e_}") from None
+                if done < a.iterations:  # most likely still running there: do not evolve it twice
+                    raise UsageError(
+                        f"--runs-from: {src} has {done} of {a.iterations} iterations; wait until it is "
+                        f"complete, or copy it to {dst} to resume it here"
+                    )
                 shutil.copyfile(src, dst)
                 copied.append(os.path.basename(dst))
     print(f"reproduce: copied {len(copied)} run file(s) from {a.runs_from}: {', '.join(copied) or 'none'}", flush=True)

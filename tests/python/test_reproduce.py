@@ -120,3 +120,10 @@ def test_tiny_reproduce_with_experiment_4_writes_its_section_and_gallery_genome(
     ).read_bytes()
     bad = reproduce(*tiny, "--root", str(other), "--runs-from", str(tmp_path / "nowhere"))
     assert bad.returncode == 2 and "--runs-from: " in bad.stderr and "not a folder" in bad.stderr
+    # a run file still being evolved elsewhere is not taken (it would be evolved twice)
+    (other / "docs" / "runs" / "exp4-seed0.json").unlink()
+    bad = reproduce(
+        *tiny[:-1], "--iterations", "3", "--no-figures", "--root", str(other), "--runs-from", str(tmp_path / "docs" / "runs")
+    )
+    assert bad.returncode == 2 and "exp4-seed0.json has 2 of 3 iterations; wait until it is complete" in bad.stderr
+    assert not (other / "docs" / "runs" / "exp4-seed0.json").exists()
