@@ -70,7 +70,8 @@ def groups(value: JsonValue, field: str) -> tuple[str, ...]:
 
 def checked_genome(d: Json, where: str = "") -> tuple[genome.Layout, FloatArray]:
     """(layout, genome (n,)) from a request's `groups` and `genome`, or FieldError naming
-    the field: unknown groups, a wrong length, or a gene outside its bounds."""
+    the field: unknown groups, a wrong length, a gene outside its bounds, or a body plan
+    without any spring pair (genome.check_plan)."""
     lay = genome.layout(groups(d.get("groups", ["network"]), f"{where}groups"))
     raw = d.get("genome", [])
     allowed = f"a list of {lay.n} numbers (groups {', '.join(lay.groups)})"
@@ -86,6 +87,7 @@ def checked_genome(d: Json, where: str = "") -> tuple[genome.Layout, FloatArray]
         i = int(np.argmax(bad))
         gene = lay.genes[i]
         raise FieldError(f"{where}genome[{i}]", f"{gene.name}: a number in [{gene.lo:g}, {gene.hi:g}] {gene.unit}", float(g[i]))
+    genome.check_plan(lay, g, f"{where}genome")
     return lay, g
 
 

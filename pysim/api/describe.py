@@ -12,8 +12,8 @@ from ..arrays import Json, JsonValue
 from ..engine import genome, trajectory
 from ..engine.drives import WAVE, Z
 from ..engine.fish import make_fish
-from ..engine.model import FRONT_BODY, describe_model
-from ..engine.network import N_HIDDEN, N_OUT
+from ..engine.model import MAX_PAIRS, N_PAIRS, describe_model
+from ..engine.network import N_HIDDEN, N_VISION, network_shape
 from ..engine.params import params_json, solvers_json
 from ..engine.physics import unit
 from ..engine.state import initial_state
@@ -51,7 +51,7 @@ def describe(params: JsonValue = None) -> Json:
         pysimVersion=__version__,
         model=dict(
             bodies=bodies,
-            nSprings=2 * len(FRONT_BODY),
+            nSprings=2 * N_PAIRS,
             jointLimitDeg=float(raw["joint_limit_deg"]),
             goals=[[float(x), float(y)] for x, y in raw["goals"]],
             goalRadius=float(model.params["goal_radius"]),
@@ -67,13 +67,10 @@ def describe(params: JsonValue = None) -> Json:
         drives=drive_fields(),
         # the evolution configuration's range-checked fields (RunConfig's specs)
         config=config_fields(),
-        network=dict(
-            inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(2 * len(FRONT_BODY))],
-            hidden=N_HIDDEN,
-            outputs=[f"z{j + 1}" for j in range(N_OUT)],
-            inputsDoc="θ1, θ2: signed angles from the forward-left and forward-right vision vectors to the goal; "
-            "spring i: (l_i − l0)/(σ l0) clipped to [−1, 1], springs [left 1-3, right 1-3]",
-        ),
+        network=network_json(N_PAIRS),
+        # the network of every number of pair slots a layout has (layout_json's n_pairs:
+        # 3, or 6 with the body plan), keyed "3", "6": the brain cell's names
+        networks={str(n): network_json(n) for n in sorted({N_PAIRS, MAX_PAIRS})},
         genomeLayouts={str(k): camel_keys(genome.layout_json(v)) for k, v in genome.EXPERIMENTS.items()},
         # every mix of gene groups ("network,attachments" too) and Table 2's optimiser
         # parameters (defaults and paper|choice), for the evolution cell and share links
@@ -81,6 +78,21 @@ def describe(params: JsonValue = None) -> Json:
         optimisers=optim_params_json(),
         # the code cell: limits, entry points, starters, the fields of obs and trace
         code=code_info(),
+    )
+
+
+def network_json(n_pairs: int) -> Json:
+    """The network of n_pairs pair slots (network.network_shape): input and output names;
+    the paper's 10-8-3 for 3 pairs, 16-8-6 for the body plan's 6 slots."""
+    n_in, n_out = network_shape(n_pairs)
+    n = n_pairs
+    return dict(
+        inputs=["cos θ1", "sin θ1", "cos θ2", "sin θ2"] + [f"spring {i + 1}" for i in range(n_in - N_VISION)],
+        hidden=N_HIDDEN,
+        outputs=[f"z{j + 1}" for j in range(n_out)],
+        inputsDoc="θ1, θ2: signed angles from the forward-left and forward-right vision vectors to the goal; "
+        f"spring i: (l_i − l0)/(σ l0) clipped to [−1, 1], springs [left 1-{n}, right 1-{n}]"
+        + ("" if n == N_PAIRS else " (an absent spring: 0)"),
     )
 
 

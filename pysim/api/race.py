@@ -30,6 +30,7 @@ import numpy as np
 from ..arrays import AnyArray, ComplexArray, FloatArray, Json, JsonValue
 from ..engine import genome
 from ..engine.model import N_GOALS, Model
+from ..engine.network import N_HIDDEN, network_shape
 from ..engine.rollout import controller_from_decoded, evaluate, fish_from_decoded
 from ..engine.rollout import simulate as run_simulation
 from ..errors import FieldError
@@ -45,21 +46,27 @@ MAX_SWIMMERS = 4  # fish in one race scene
 LANE = 1.5  # m between lanes (Choice: about two fish lengths, so neighbours' tails do not touch)
 RACER_FIELDS = ("genome", "groups", "params", "fitness")
 
-# Each frame-major trajectory array's shape after (frames, fish): see simulate._trajectory.
-_FRAME_SHAPES: dict[str, Callable[[int, int], tuple[int, ...]]] = {
-    "pose": lambda B, S: (B, 3),
-    "depth": lambda B, S: (),
-    "head": lambda B, S: (2,),
-    "tail": lambda B, S: (2,),
-    "springEnds": lambda B, S: (S, 4),
-    "springForce": lambda B, S: (S,),
-    "springLength": lambda B, S: (S,),
-    "jointAngle": lambda B, S: (B - 1,),
-    "z": lambda B, S: (3,),
-    "obs": lambda B, S: (10,),
-    "hidden": lambda B, S: (8,),
-    "output": lambda B, S: (3,),
+# Each frame-major trajectory array's shape after (frames, fish), from (bodies, springs,
+# pair slots): see simulate._trajectory.
+_FRAME_SHAPES: dict[str, Callable[[int, int, int], tuple[int, ...]]] = {
+    "pose": lambda B, S, n: (B, 3),
+    "depth": lambda B, S, n: (),
+    "head": lambda B, S, n: (2,),
+    "tail": lambda B, S, n: (2,),
+    "springEnds": lambda B, S, n: (S, 4),
+    "springForce": lambda B, S, n: (S,),
+    "springLength": lambda B, S, n: (S,),
+    "jointAngle": lambda B, S, n: (B - 1,),
+    "z": lambda B, S, n: (n,),
+    "obs": lambda B, S, n: (network_shape(n)[0],),
+    "hidden": lambda B, S, n: (N_HIDDEN,),
+    "output": lambda B, S, n: (n,),
 }
+# racers of different body plans (3 or 6 pair slots) share one Trajectory of the most
+# slots: a racer with fewer has its springs padded as absent (NaN ends, springOn False)
+# and its z, obs and output padded with NaN (Choice, docs/choices.md "Race: body plans")
+_PER_SPRING = ("springEnds", "springForce", "springLength")
+_PER_PAIR = ("z", "obs", "output")
 
 
 def _request(req: JsonValue, most: int) -> tuple[list[JsonValue], int]:
@@ -151,6 +158,32 @@ def race_score(req: JsonValue) -> Json:
     }
 
 
+def _padded(per: dict[str, AnyArray], n_p: int, n_pairs: int) -> dict[str, AnyArray]:
+    """One racer's arrays (frames first) padded from n_p to n_pairs pair slots: the extra
+    springs absent (left springs stay 0..n_p-1 of the left half, right ones of the right),
+    z, obs and output padded with NaN at the end."""
+    out = dict(per)
+    extra = n_pairs - n_p
+
+    def springs(a: AnyArray, fill: float | bool | int, ax: int = 1) -> AnyArray:  # ax: the springs' axis
+        left, right = np.split(a, 2, axis=ax)
+        pad = [(0, 0)] * a.ndim
+        pad[ax] = (0, extra)
+        return np.concatenate([np.pad(h, pad, constant_values=fill) for h in (left, right)], axis=ax)
+
+    for name in _PER_SPRING:
+        out[name] = springs(per[name], np.nan if name != "springForce" else 0.0)
+    out["springOn"] = springs(per["springOn"], False, 0)
+    out["springBodies"] = springs(per["springBodies"], 0, 0)
+    for name in _PER_PAIR:
+        a = per[name]
+        if a.shape[1] == 0:
+            continue
+        want = network_shape(n_pairs)[0] if name == "obs" else n_pairs
+        out[name] = np.pad(a, [(0, 0), (0, want - a.shape[1])], constant_values=np.nan)
+    return out
+
+
 def lane_offsets(model: Model, goal: int, n: int) -> ComplexArray:
     """(n,) complex: lane i's sideways offset (m), LANE apart across the start-goal line
     (to the left of it for positive), centred on it."""
@@ -165,23 +198,27 @@ def race_trajectory(req: JsonValue) -> Json:
     naming it): race_score first lists which ones can swim."""
     racers, goal = _request(req, MAX_SWIMMERS)
     checked = {i: _racer(r, i) for i, r in enumerate(racers)}
-    parts: dict[
-        int, tuple[float, int, dict[str, AnyArray], int, int]
-    ] = {}  # racer index -> (dt, frames-major arrays of that racer)
+    parts: dict[int, tuple[float, int, dict[str, AnyArray], int, int]] = {}  # racer -> (dt, frames, arrays, B, n)
     for idx in _batches(checked).values():
         model, decoded = _decoded(checked, idx)
         fish = fish_from_decoded(model, decoded)
         ctrl = controller_from_decoded(decoded)
         r = run_simulation(model, fish, ctrl, np.full(len(idx), goal), record=True)
         t = _trajectory(model, fish, r, ctrl)
-        T1, F, B, S = t["frames"], t["fish"], t["bodies"], t["springs"]
-        shaped = {k: t[k].reshape((T1, F, *shape(B, S))) for k, shape in _FRAME_SHAPES.items()}
+        T1, F, B, S, n_p = t["frames"], t["fish"], t["bodies"], t["springs"], t["pairs"]
+        shaped = {k: t[k].reshape((T1, F, *shape(B, S, n_p))) for k, shape in _FRAME_SHAPES.items()}
         for k, i in enumerate(idx):
             per = {name: a[:, k] for name, a in shaped.items()}
             per["goals"] = t["goals"].reshape(F, 2)[k]
             per["fitness"] = t["fitness"][k]
-            parts[i] = (float(t["dt"]), T1, per, B, S)
+            per["springOn"] = np.reshape(t["springOn"], (F, S))[k]
+            per["springBodies"] = np.reshape(t["springBodies"], (F, S, 2))[k]
+            parts[i] = (float(t["dt"]), T1, per, B, n_p)
     n = len(racers)
+    n_pairs = max(p[4] for p in parts.values())
+    for i, (rdt, T1, per, B, n_p) in parts.items():
+        if n_p < n_pairs:
+            parts[i] = (rdt, T1, _padded(per, n_p, n_pairs), B, n_pairs)
     dt = min(p[0] for p in parts.values())
     length = max(p[0] * (p[1] - 1) for p in parts.values())  # s: the longest trial
     frames = round(length / dt) + 1
@@ -192,7 +229,7 @@ def race_trajectory(req: JsonValue) -> Json:
     for name in _FRAME_SHAPES:
         rows = []
         for i in range(n):
-            rdt, T1, per, _B, _S = parts[i]
+            rdt, T1, per, _B, _n = parts[i]
             # frame of racer i shown at each common time: the last one at or before it
             at = np.minimum(np.floor(times / rdt + 1e-9).astype(int), T1 - 1)
             rows.append(per[name][at])
@@ -207,14 +244,18 @@ def race_trajectory(req: JsonValue) -> Json:
                 a[..., c] += shift[:, 0][None, :, None]
                 a[..., c + 1] += shift[:, 1][None, :, None]
         out[name] = np.ascontiguousarray(a).ravel()
-    _, _, first, B, S = parts[0]
+    _, _, first, B, _n = parts[0]
     goals = np.stack([parts[i][2]["goals"] for i in range(n)]) + shift
     return dict(
         dt=dt,
         frames=frames,
         fish=n,
         bodies=B,
-        springs=S,
+        springs=2 * n_pairs,
+        pairs=n_pairs,
+        inputs=network_shape(n_pairs)[0],
+        springOn=[bool(x) for i in range(n) for x in parts[i][2]["springOn"]],
+        springBodies=[int(x) for i in range(n) for x in parts[i][2]["springBodies"].ravel()],
         goals=goals.ravel().astype(np.float64),
         fitness=np.array([parts[i][2]["fitness"] for i in range(n)], dtype=np.float64),
         **{k: out[k].astype(first[k].dtype) for k in _FRAME_SHAPES},

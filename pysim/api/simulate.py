@@ -93,6 +93,11 @@ def _trajectory(
         return np.stack((c.real, c.imag), axis=-1)
 
     ends_xy = np.stack((ends[..., 0].real, ends[..., 0].imag, ends[..., 1].real, ends[..., 1].imag), axis=-1)
+    # an absent spring of a body plan is built as SAFE_PAIR (fish.py): its ends and length
+    # are NaN here, so nothing can draw or plot the placeholder (its force is 0 anyway)
+    on = fish.on[:, None, :]  # (F, 1, S)
+    ends_xy = np.where(on[..., None], ends_xy, np.nan)
+    length = np.where(on, d["spring_length"], np.nan)
     goal = d["goal"]
     fitness = np.where(r.bad, np.nan, r.fitness)
     return dict(
@@ -101,6 +106,10 @@ def _trajectory(
         fish=int(F),
         bodies=int(pos.shape[2]),
         springs=int(ends.shape[2]),
+        pairs=int(fish.n_pairs),
+        inputs=int(d["obs"].shape[2]),
+        springOn=[bool(x) for x in fish.on.ravel()],
+        springBodies=[int(x) for x in fish.ends.ravel()],
         pose=frame_major(pose).ravel().astype(np.float64),
         depth=frame_major(d["depth"]).ravel().astype(np.float64),
         head=frame_major(xy(d["head"])).ravel().astype(np.float64),
@@ -109,9 +118,9 @@ def _trajectory(
         springForce=frame_major(d["spring_force"]).ravel().astype(np.float32),
         goals=np.stack((goal.real, goal.imag), axis=-1).ravel().astype(np.float64),
         fitness=np.asarray(fitness, dtype=np.float64).ravel(),
-        springLength=frame_major(d["spring_length"]).ravel().astype(np.float32),
+        springLength=frame_major(length).ravel().astype(np.float32),
         jointAngle=frame_major(d["joint_angle"]).ravel().astype(np.float32),
-        z=frame_major(np.concatenate((np.zeros((F, 1, N_PAIRS)), d["z"]), axis=1)).ravel().astype(np.float32),
+        z=frame_major(np.concatenate((np.zeros((F, 1, fish.n_pairs)), d["z"]), axis=1)).ravel().astype(np.float32),
         obs=frame_major(d["obs"]).ravel().astype(np.float32),
         **_activations(network, d["obs"]),
     )

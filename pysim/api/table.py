@@ -152,6 +152,7 @@ class Description(TypedDict):
     drives: list[dict[str, Any]]
     config: list[dict[str, Any]]  # RunConfig's population, iterations, seed (pysim.spec)
     network: dict[str, Any]
+    networks: dict[str, Any]  # the network of each number of pair slots ("3", "6")
     genomeLayouts: dict[str, Any]
     genomeLayoutsByGroups: dict[str, Any]
     optimisers: dict[str, Any]
@@ -165,6 +166,10 @@ class Trajectory(TypedDict):
     fish: int
     bodies: int
     springs: int
+    pairs: int  # spring pair slots: 3, or 6 with a body plan (z, output: one per pair)
+    inputs: int  # the network's inputs per frame (obs): 10, or 16 with a body plan
+    springOn: list[bool]  # fish x springs: the spring exists (a body plan's absent ones: False)
+    springBodies: list[int]  # fish x springs x 2: the bodies each spring joins [front, back]
     pose: Array
     depth: Array
     head: Array

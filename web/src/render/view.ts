@@ -117,6 +117,13 @@ export class FishView {
     this.trajectory = t;
     this.setFishCount(this.model, t.fish);
     this.fish.forEach((parts, f) => {
+      // as many springs as the trajectory's fish have (a body plan: 12 slots), those that exist drawn
+      if (parts.springs.count !== t.springs) {
+        parts.springs.dispose();
+        parts.springs = new SpringLines(t.springs);
+        this.scene.add(parts.springs.lines);
+      }
+      parts.springs.setOn(t.springOn, f * t.springs);
       parts.head.dispose();
       parts.tail.dispose();
       parts.head = new Trail(t.head, t.frames, t.fish, f, t.depth, colours().headTrail);
@@ -128,6 +135,11 @@ export class FishView {
     this.forceScale = max;
     this.player.load(t.frames, t.dt);
     this.describe(true);
+  }
+
+  /** The springs drawn on fish f (those that exist: a body plan's absent pairs are not), for tests. */
+  springsDrawn(f = 0): number {
+    return this.fish[f]?.springs.drawn ?? 0;
   }
 
   /**

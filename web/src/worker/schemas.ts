@@ -35,9 +35,13 @@ export const gene = v.strictObject({
   unit: v.string(),
 });
 
+const network = v.strictObject({ inputs: names, hidden: count, outputs: names, inputsDoc: v.string() });
+
 export const genomeLayout = v.pipe(
   v.objectWithRest({
     groups: names, n: count, genes: v.array(gene), allGroups: names,
+    nPairs: count, // spring pair slots: 3 (the paper's), 6 with the body plan
+    network: v.strictObject({ inputs: count, hidden: count, outputs: count }), // 10-8-3, or 16-8-6 with the body plan
     experiments: v.record(v.string(), names),
   }, json),
   v.check((l) => l.genes.length === l.n, "genes: expected n genes"),
@@ -82,7 +86,8 @@ export const description = v.strictObject({
   params: v.array(paramSpec),
   drives: v.array(paramSpec),
   config: v.array(paramSpec),
-  network: v.strictObject({ inputs: names, hidden: count, outputs: names, inputsDoc: v.string() }),
+  network: network,
+  networks: v.record(v.string(), network), // by pair slots ("3", "6": a layout's nPairs)
   genomeLayouts: layouts,
   genomeLayoutsByGroups: layouts,
   optimisers: optimiserTable,
@@ -102,36 +107,41 @@ const f64 = v.custom<Float64Array>((x) => x instanceof Float64Array, "expected a
 const f32 = v.custom<Float32Array>((x) => x instanceof Float32Array, "expected a float32 array");
 
 /** Each array's length in values, from the trajectory's sizes (hidden/output: 0 for a drive). */
-function expectedLengths(t: { frames: number; fish: number; bodies: number; springs: number }): Record<string, number> {
-  const { frames: T, fish: F, bodies: B, springs: S } = t;
+function expectedLengths(t: Sizes): Record<string, number> {
+  const { frames: T, fish: F, bodies: B, springs: S, pairs: P, inputs: I } = t;
   return {
     pose: T * F * B * 3, depth: T * F, head: T * F * 2, tail: T * F * 2, springEnds: T * F * S * 4,
     springForce: T * F * S, goals: F * 2, fitness: F, springLength: T * F * S, jointAngle: T * F * (B - 1),
-    z: T * F * 3, obs: T * F * 10, hidden: T * F * 8, output: T * F * 3,
+    z: T * F * P, obs: T * F * I, hidden: T * F * 8, output: T * F * P, springOn: F * S, springBodies: F * S * 2,
   };
 }
 
 /** Frames 0..steps (steps + 1 states) of F fish. Flat row-major arrays:
  * pose[f][i][b][0..2] = body b's centre of mass x, y (m) and heading θ (rad). */
 const trajectoryEntries = {
-  dt: num, frames: count, fish: count, bodies: count, springs: count,
+  dt: num, frames: count, fish: count, bodies: count,
+  springs: count, // spring slots per fish: 6, or 12 with an evolved body plan (experiment 4)
+  pairs: count, // spring pair slots: 3, or 6 with a body plan (one z and one network output each)
+  inputs: count, // the network's inputs per frame (obs): 10, or 16 with a body plan
+  springOn: v.array(v.boolean()), // fish × springs: the spring exists (a body plan's absent ones: never drawn)
+  springBodies: v.array(count), // fish × springs × 2: the bodies each spring joins [front, back]
   pose: f64, // frames × fish × bodies × 3
   depth: f64, // frames × fish (m, + down)
   head: f64, // frames × fish × 2 (head tip)
   tail: f64, // frames × fish × 2 (tail tip)
-  springEnds: f32, // frames × fish × springs × 4 (x0, y0, x1, y1)
+  springEnds: f32, // frames × fish × springs × 4 (x0, y0, x1, y1; NaN for an absent spring)
   springForce: f32, // frames × fish × springs (N, > 0 pulls)
   goals: f64, // fish × 2: the goal each fish swims to, [x, y], or empty for a drive
   fitness: f64, // fish (NaN when the source has no goal)
-  springLength: f32, // frames × fish × springs (m)
+  springLength: f32, // frames × fish × springs (m; NaN for an absent spring)
   jointAngle: f32, // frames × fish × (bodies − 1) (rad, φ_j = θ_j − θ_{j+1})
-  z: f32, // frames × fish × 3: the controller value acting into each frame (frame 0: 0), per spring pair
-  obs: f32, // frames × fish × 10: the network's inputs (SPEC §6: cos θ1, sin θ1, cos θ2, sin θ2, 6 springs)
+  z: f32, // frames × fish × pairs: the controller value acting into each frame (frame 0: 0), per spring pair
+  obs: f32, // frames × fish × inputs: the network's inputs (SPEC §6: cos θ1, sin θ1, cos θ2, sin θ2, the springs)
   hidden: f32, // frames × fish × 8: a genome's hidden activations; empty for a drive
-  output: f32, // frames × fish × 3: a genome's output activations; empty for a drive
+  output: f32, // frames × fish × pairs: a genome's output activations; empty for a drive
 };
 
-type Sizes = { frames: number; fish: number; bodies: number; springs: number };
+type Sizes = { frames: number; fish: number; bodies: number; springs: number; pairs: number; inputs: number };
 
 /** Each array's length matches the trajectory's sizes (hidden/output may be empty). */
 function lengthsMatch<T extends Sizes>() {
@@ -139,7 +149,7 @@ function lengthsMatch<T extends Sizes>() {
     if (!dataset.typed) return;
     const t = dataset.value as T & Record<string, unknown>;
     for (const [name, n] of Object.entries(expectedLengths(t))) {
-      const got = (t[name] as Float64Array | Float32Array).length;
+      const got = (t[name] as ArrayLike<unknown>).length;
       if (got !== n && !(got === 0 && (name === "hidden" || name === "output"))) {
         addIssue({ message: `${name}: expected ${n} values, got ${got}`, path: undefined });
       }

@@ -1,4 +1,5 @@
-// Cell 4, Brain (eqs. 6–7): the 10-8-3 network drawn with its weights, its activations
+// Cell 4, Brain (eqs. 6–7): the 10-8-3 network (16-8-6 for a genome with the body plan,
+// experiment 4: its shape from the genome's layout) drawn with its weights, its activations
 // live while a genome is replayed, and θ1, θ2 drawn on the fish as it sees the goal.
 // The genome is random at first (a note says so), or a quick evolution's best, or
 // whatever another cell publishes (events "genome": evolution's best, the gallery).
@@ -15,6 +16,7 @@ import { VisionLines } from "./vision";
 import { randomGenome, weightsOf } from "./weights";
 import { t } from "../../i18n";
 import { fillRich } from "../../i18n/rich";
+import { must } from "../../must";
 
 const QUICK = { population: 12, iterations: 6 };
 
@@ -38,10 +40,16 @@ export const brainCell: Cell<BrainApi> = {
     view.setModel(d.model);
     topDown(view, d.model, 7);
     view.follow = true;
-    const net = d.network;
-    const diagram = new NetworkDiagram(netBox, net.inputs, net.hidden, net.outputs);
+    // the diagram of the shown genome's network: rebuilt when its shape changes (a body plan's)
+    let net = d.network;
+    let diagram = new NetworkDiagram(netBox, net.inputs, net.hidden, net.outputs);
     netBox.append(key);
     const genes = layoutFor(d, ["network"]).genes;
+    const shapeFor = (groups: readonly string[]): { genes: typeof genes; net: typeof net } => {
+      const lay = layoutFor(d, groups);
+      const names = must(d.networks[String(lay.nPairs)], `describe().networks["${String(lay.nPairs)}"]`);
+      return { genes: lay.genes, net: names };
+    };
     const eye = params.get("eye_angle_deg");
     const vision = new VisionLines(view.scene);
 
@@ -61,14 +69,21 @@ export const brainCell: Cell<BrainApi> = {
     let last: Trajectory | null = null;
     const useGenome = (g: SharedGenome): void => {
       current = g;
-      diagram.setWeights(weightsOf(genes, g.genome, net.inputs.length, net.hidden, net.outputs.length));
+      const shape = shapeFor(g.groups);
+      if (shape.net.inputs.length !== net.inputs.length || shape.net.outputs.length !== net.outputs.length) {
+        net = shape.net;
+        diagram.svg.remove();
+        diagram = new NetworkDiagram(netBox, net.inputs, net.hidden, net.outputs);
+        netBox.append(key);
+      }
+      diagram.setWeights(weightsOf(shape.genes, g.genome, net.inputs.length, net.hidden, net.outputs.length));
       ui.source.textContent = g.fitness !== null ? t("brain.showingFitness", { label: g.label, fitness: fmt(g.fitness) }) : t("brain.showing", { label: g.label });
     };
     const useRandom = (): void => useGenome({
       genome: randomGenome(genes, seed), groups: ["network"], fitness: null,
       label: t("brain.randomLabel", { seed }),
     });
-    view.onFrame((f) => { if (last) showActivations(last, f, d, diagram, vision, readout, eye.default); });
+    view.onFrame((f) => { if (last) showActivations(last, f, diagram, vision, readout, eye.default); });
 
     async function replay(): Promise<Trajectory> {
       parts.status.classList.remove("is-error");
@@ -95,7 +110,7 @@ export const brainCell: Cell<BrainApi> = {
     const shared = ctx.events.last("genome");
     if (shared) useGenome(shared); else useRandom();
     replay().catch(() => {});
-    return { api: { view, replay, diagram, current: () => current, last: () => last } };
+    return { api: { view, replay, get diagram() { return diagram; }, current: () => current, last: () => last } };
   },
 };
 
@@ -169,13 +184,13 @@ function brainControls(d: Description, eye: ParamSpec, genes: number,
 }
 
 /** Frame f: the network's activations, θ1 and θ2 drawn on the fish and read out. */
-function showActivations(tr: Trajectory, f: number, d: Description, diagram: NetworkDiagram, vision: VisionLines,
+function showActivations(tr: Trajectory, f: number, diagram: NetworkDiagram, vision: VisionLines,
   readout: HTMLElement, eyeDeg: number): void {
-  const hidden = d.network.hidden;
+  const [inputs, hidden, outputs] = [tr.inputs, diagram.hidden, tr.pairs]; // the trajectory's network (16-8-6: body plan)
   const { theta1, theta2 } = vision.show(tr, f, (eyeDeg * Math.PI) / 180);
-  const o = tr.obs.subarray(f * tr.fish * 10, f * tr.fish * 10 + 10);
+  const o = tr.obs.subarray(f * tr.fish * inputs, f * tr.fish * inputs + inputs);
   const h = tr.hidden.length ? tr.hidden.subarray(f * tr.fish * hidden, f * tr.fish * hidden + hidden) : [];
-  const z = tr.output.length ? tr.output.subarray(f * tr.fish * 3, f * tr.fish * 3 + 3) : [];
+  const z = tr.output.length ? tr.output.subarray(f * tr.fish * outputs, f * tr.fish * outputs + outputs) : [];
   diagram.setActivations([o, h, z]);
   const deg = (r: number): string => `${((r * 180) / Math.PI).toFixed(0)}°`;
   readout.innerHTML = `<span style="color:#4dd">θ₁ = ${deg(theta1)}</span> &nbsp; <span style="color:#f6c">θ₂ = ${deg(theta2)}</span> &nbsp; t = ${(f * tr.dt).toFixed(2)} s`;

@@ -1,4 +1,4 @@
-// The 10-8-3 network as an SVG: edges coloured by the weight's sign and drawn thicker
+// The 10-8-3 network (16-8-6 with the body plan) as an SVG: edges coloured by the weight's sign and drawn thicker
 // and stronger the larger it is; neurons filled by their activation in (−1, 1).
 import type { Weights } from "./weights";
 import { t } from "../../i18n";
@@ -19,6 +19,8 @@ export class NetworkDiagram {
   private readonly edges = document.createElementNS(NS, "g");
   private readonly cols = [95, 215, 330] as const;
   private readonly counts: number[];
+  /** the hidden layer's neurons */
+  get hidden(): number { return this.counts[1] ?? 0; }
 
   constructor(container: HTMLElement, inputs: string[], hidden: number, outputs: string[]) {
     this.counts = [inputs.length, hidden, outputs.length];

@@ -56,10 +56,16 @@ export class JointsFigure {
 }
 
 export class AttachmentsFigure {
-  readonly plot: Plot;
-  constructor(el: HTMLElement, hub: PlotHub, model: ModelDescription) {
-    const springs = model.nSprings;
-    this.plot = hub.create(el, {
+  plot: Plot;
+  private springs: number;
+  constructor(private readonly el: HTMLElement, private readonly hub: PlotHub, private readonly model: ModelDescription) {
+    this.springs = model.nSprings;
+    this.plot = this.make(this.springs);
+  }
+
+  /** The plot for `springs` springs [left 1..n, right 1..n] (a body plan's 12: absent ones stay empty). */
+  private make(springs: number): Plot {
+    const plot = this.hub.create(this.el, {
       title: t("results.plots.attachments"),
       x: { label: "x", unit: "m" }, y: { label: "y", unit: "m" },
       series: [
@@ -72,15 +78,22 @@ export class AttachmentsFigure {
       ],
       height: "9rem",
     });
-    const [xs, ys] = outline(model);
-    this.plot.setData(0, xs, ys);
+    const [xs, ys] = outline(this.model);
+    plot.setData(0, xs, ys);
+    return plot;
   }
 
-  /** The springs' ends at frame 0 (the straight start pose) of fish 0. */
+  /** The springs' ends at frame 0 (the straight start pose) of fish 0 (an absent spring's are NaN: not drawn). */
   show(t: Trajectory): void {
+    if (t.springs !== this.springs) { // another body plan's number of springs: a plot with its series
+      this.plot.dispose();
+      this.springs = t.springs;
+      this.plot = this.make(t.springs);
+    }
     for (let s = 0; s < t.springs; s++) {
       const o = s * 4;
-      this.plot.setData(1 + s, [t.springEnds[o] ?? NaN, t.springEnds[o + 2] ?? NaN], [t.springEnds[o + 1] ?? NaN, t.springEnds[o + 3] ?? NaN]);
+      const on = t.springOn[s] === true;
+      this.plot.setData(1 + s, on ? [t.springEnds[o] ?? NaN, t.springEnds[o + 2] ?? NaN] : [], on ? [t.springEnds[o + 1] ?? NaN, t.springEnds[o + 3] ?? NaN] : []);
     }
   }
 }
