@@ -87,7 +87,10 @@ def checked_genome(d: Json, where: str = "") -> tuple[genome.Layout, FloatArray]
         i = int(np.argmax(bad))
         gene = lay.genes[i]
         raise FieldError(f"{where}genome[{i}]", f"{gene.name}: a number in [{gene.lo:g}, {gene.hi:g}] {gene.unit}", float(g[i]))
-    genome.check_plan(lay, g, f"{where}genome")
+    try:
+        genome.check_plan(lay, g, f"{where}genome")
+    except FieldError as e:  # the standard message: it names the field and the allowed values
+        raise FieldError(e.field, e.allowed, e.got) from None
     return lay, g
 
 

@@ -57,7 +57,7 @@ test("truncated, corrupted, foreign and hostile links are refused with a clear m
   const mid = text.length >> 1;
   const flipped = text.slice(0, mid) + (text[mid] === "A" ? "B" : "A") + text.slice(mid + 1);
   expect(fails(flipped)).toMatch(/corrupted|checksum|truncated/);
-  expect(fails("2." + text.slice(2))).toContain("allowed: [1]");
+  expect(fails("3." + text.slice(2))).toContain("allowed: [1, 2]");
   expect(fails("1.ab$cd.00000000")).toContain("URL-safe");
   expect(fails("x".repeat(30_000))).toContain("at most");
   // A zip bomb: a small link that inflates to megabytes.

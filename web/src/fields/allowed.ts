@@ -25,6 +25,8 @@ const RULES: readonly Rule[] = [
   [/^a 'pysim-run' file$/, () => t("errors.runFile")],
   [/^a field of ([\w.[\]]+): (.+)$/, (m) => t("errors.fieldOf", { where: m[1], list: m[2] })],
   [/^a non-empty list of goal indices in \[0, (\d+)\]$/, (m) => t("errors.goalIndices", { hi: m[1] })],
+  // a body plan with no spring pair (pysim.engine.genome.check_plan)
+  [/^at least one of (\S+) in \[([^,\]]+), ([^\]]+)\] \(a spring pair that exists\)$/, (m) => t("errors.onePairOn", { names: m[1], lo: m[2], hi: m[3] })],
   // a gene's range: "k2: a number in [1000, 20000] N/m"
   [/^([\w.[\]]+): (.+)$/, (m) => t("errors.named", { name: m[1], allowed: localAllowed(m[2] ?? "") })],
 ];

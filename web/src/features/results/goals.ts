@@ -17,6 +17,7 @@ export function goalLabel(i: number): string {
 export function groupsText(groups: readonly string[]): string {
   const names: Record<string, string> = {
     network: t("results.groups.network"), springs: t("results.groups.springs"), attachments: t("results.groups.attachments"),
+    bodyplan: t("results.groups.bodyplan"), // experiment 4: the evolved body plan
   };
   return groups.map((g) => names[g] ?? g).join(t("results.groups.join"));
 }

@@ -154,6 +154,13 @@ async function openLink({ ctx, fail, play, sim, verify }: Share, d: Description)
   try {
     const run = decodeLink(linkText, d);
     await ctx.client.call("evolution_check", run.config); // pysim's ranges
+    // pysim's checks of the genome (a body plan with no spring pair: genome.check_plan),
+    // before the link replaces anything: a refused link leaves the page as it was
+    if (run.best) {
+      await ctx.client.call("genome_file", {
+        genome: run.best.genome, groups: run.config.groups, params: run.config.params ?? {}, fitness: null, perGoal: null,
+      });
+    }
     ctx.events.emit("load", { kind: "link", run });
     if (run.best) {
       const g: SharedGenome = {

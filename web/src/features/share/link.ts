@@ -4,7 +4,9 @@
 //
 //   "1." + base64url(deflate(JSON)) + "." + FNV-1a-32 of the JSON (8 hex digits)
 //
-// The leading "1" is the format version (v = 1 inside the JSON too); the checksum
+// The leading "1" is the format version (v = 1 inside the JSON too; 2 for a genome that
+// holds the evolved body plan of experiment 4, so a page from before it refuses such a
+// link by its version instead of misreading it; version-1 links still open); the checksum
 // catches a link cut short or mistyped (deflate itself has none). Decoding validates
 // every field and throws FieldError (web/src/fields/error.ts) naming it (`.field`) and what
 // is allowed; numbers go through the page's one check (fields/check.ts) against pysim's
@@ -22,6 +24,17 @@ import type { BestGenome, Description, EvolutionConfig, Json } from "../../proto
 import { t } from "../../i18n/index";
 
 export const LINK_VERSION = 1;
+/** The version of a link whose gene groups hold the body plan (pysim's group "bodyplan",
+ *  as pysim.results.files.version_for gives its files version 2). */
+export const BODYPLAN_LINK_VERSION = 2;
+const BODYPLAN_GROUP = "bodyplan";
+/** The versions a link may have. */
+export const LINK_VERSIONS: readonly number[] = [LINK_VERSION, BODYPLAN_LINK_VERSION];
+
+/** The version a link of these gene groups is written with: 1 unless the body plan evolves. */
+export function linkVersion(groups: readonly string[]): number {
+  return groups.includes(BODYPLAN_GROUP) ? BODYPLAN_LINK_VERSION : LINK_VERSION;
+}
 /** Longest link text accepted (a paper-scale genome takes ≈ 2 000 characters). */
 export const MAX_LINK_CHARS = 20_000;
 /** Most bytes a link may inflate to (a hostile link must not exhaust memory). */
@@ -51,35 +64,39 @@ export function encodeLink(run: SharedRun): string {
   if (c.params && Object.keys(c.params).length) config["params"] = c.params;
   // a run with the student's fitness (the Python cell) carries its code: never run on opening
   if (c.fitnessCode !== undefined) config["fitnessCode"] = c.fitnessCode;
-  const payload = { v: LINK_VERSION, config, best: run.best };
+  const version = linkVersion(c.groups);
+  const payload = { v: version, config, best: run.best };
   const json = JSON.stringify(payload);
   const packed = deflateSync(strToU8(json), { level: 9 });
-  return `${LINK_VERSION}.${toBase64Url(packed)}.${fnv1a(json)}`;
+  return `${version}.${toBase64Url(packed)}.${fnv1a(json)}`;
 }
 
 // ---------------------------------------------------------------- decode
 
 /** Text of a link -> its validated payload; throws FieldError naming what is wrong. */
 export function decodeLink(text: string, d: Description): SharedRun {
-  const json = unpack(text);
+  const [version, json] = unpack(text);
   let value: unknown;
   try {
     value = JSON.parse(json);
   } catch {
     throw refuse("link", t("share.link.notJson"));
   }
-  return validate(value, d);
+  return validate(value, d, version);
 }
 
-function unpack(text: string): string {
+const allowedVersions = (): string => `[${LINK_VERSIONS.join(", ")}]`;
+
+/** The link's version and its JSON text. */
+function unpack(text: string): [number, string] {
   if (typeof text !== "string" || text.length === 0) throw refuse("link", t("share.link.empty"));
   if (text.length > MAX_LINK_CHARS) {
     throw refuse("link", t("share.link.tooLong", { n: text.length, max: MAX_LINK_CHARS }));
   }
   const parts = text.split(".");
   const version = parts[0] ?? "";
-  if (!/^\d+$/.test(version) || Number(version) !== LINK_VERSION) {
-    throw refuse("v", t("share.link.version", { got: shown(version), allowed: LINK_VERSION }), `[${LINK_VERSION}]`);
+  if (!/^\d+$/.test(version) || !LINK_VERSIONS.includes(Number(version))) {
+    throw refuse("v", t("share.link.version", { got: shown(version), allowed: LINK_VERSIONS.join(", ") }), allowedVersions());
   }
   const body = parts[1] ?? "";
   const sum = parts[2] ?? "";
@@ -97,7 +114,7 @@ function unpack(text: string): string {
   }
   const json = inflateLimited(bytes);
   if (fnv1a(json) !== sum) throw refuse("link", t("share.link.checksum"));
-  return json;
+  return [Number(version), json];
 }
 
 function inflateLimited(bytes: Uint8Array): string {
@@ -187,10 +204,10 @@ function engineParams(v: unknown, d: Description, where: string): { [name: strin
   return out;
 }
 
-function validate(value: unknown, d: Description): SharedRun {
+function validate(value: unknown, d: Description, version: number): SharedRun {
   const root = fields(value, "link", ["v", "config", "best"]);
-  if (root["v"] !== LINK_VERSION) {
-    throw refuse("v", t("share.link.version", { got: shown(root["v"]), allowed: LINK_VERSION }), `[${LINK_VERSION}]`);
+  if (root["v"] !== version) { // the JSON's version is the text's
+    throw refuse("v", t("share.link.version", { got: shown(root["v"]), allowed: version }), `[${version}]`);
   }
   const c = fields(root["config"], "config", ["optimiser", "groups", "population", "iterations", "seed"],
     ["optimiserParams", "params", "fitnessCode"]);
@@ -207,6 +224,10 @@ function validate(value: unknown, d: Description): SharedRun {
     layout = layoutFor(d, groups);
   } catch (e) {
     throw refuse("config.groups", `config.${(e as Error).message}`);
+  }
+  if (linkVersion(layout.groups) > version) { // a version-1 link cannot hold the body plan
+    const v = linkVersion(layout.groups);
+    throw refuse("v", t("share.link.bodyplanVersion", { got: version, allowed: v }), `[${String(v)}]`);
   }
   const config: EvolutionConfig = {
     optimiser: c["optimiser"], groups: layout.groups,
