@@ -29,8 +29,16 @@ def test_describe_has_every_group_mix_and_the_optimisers_table2():
         "network,springs": 132,
         "network,attachments": 138,
         "network,springs,attachments": 144,
+        # the body plan (experiment 4): 6 pair slots, a 16-8-6 network
+        "network,bodyplan": 222,
+        "network,springs,bodyplan": 234,
+        "network,attachments,bodyplan": 246,
+        "network,springs,attachments,bodyplan": 258,
     }
     assert by["network,springs,attachments"] == d["genomeLayouts"]["3"]
+    assert by["network,springs,attachments,bodyplan"] == d["genomeLayouts"]["4"]
+    assert by["network,bodyplan"]["network"] == {"inputs": 16, "hidden": 8, "outputs": 6}
+    assert by["network,springs"]["network"] == {"inputs": 10, "hidden": 8, "outputs": 3}
     opt = d["optimisers"]
     assert opt["defaults"]["pso"]["w"] == 0.9 and opt["defaults"]["ga"]["elite_frac"] == 0.2
     assert opt["defaults"]["hybrid"]["pso"]["c1"] == 2.0

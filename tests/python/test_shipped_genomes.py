@@ -15,7 +15,7 @@ SHIPPED = sorted(p for p in FOLDER.glob("*.json") if p.name != "index.json") if 
 
 def test_the_gallery_genomes_are_shipped():
     # an empty folder would make the tests below vanish (an empty parameter set): fail instead
-    assert [p.name for p in SHIPPED] == ["exp1.json", "exp2.json", "exp3.json"]
+    assert [p.name for p in SHIPPED] == ["exp1.json", "exp2.json", "exp3.json", "exp4.json"]
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=[p.name for p in SHIPPED])
