@@ -126,7 +126,7 @@ test("axe after each cell's main interaction; scenes and plots describe what the
   // 7 share, then 6 results: a genome picked in the gallery
   const share = page.locator("#cell-share");
   await showCell(share);
-  await expect(share.locator(".widget")).toHaveAttribute("data-gallery", "3", { timeout: 180_000 });
+  await expect(share.locator(".widget")).toHaveAttribute("data-gallery", "4", { timeout: 180_000 });
   await share.locator('button[name="gallery-exp1"]').click();
   await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
   expect(await axe(page, "#cell-share")).toEqual([]);

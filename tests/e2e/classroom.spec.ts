@@ -43,7 +43,7 @@ test("first sight: after ready the results cell shows the gallery's experiment 3
   await expect(widget.locator("table.values tbody tr")).toHaveCount(5);
   // the strip at the top picks another genome, which replaces it
   const strip = widget.locator(".res-gallery");
-  await expect(strip.locator("button")).toHaveCount(3);
+  await expect(strip.locator("button")).toHaveCount(4); // experiments 1-4
   await strip.locator('button[name="results-gallery-exp1"]').click();
   await waitAttr(widget, "data-shown", "gallery: Experiment 1", "the results cell showing experiment 1 picked in its strip");
   await expect(source).not.toHaveAttribute("data-first-sight", "true");

@@ -37,7 +37,7 @@ async function fitnessUnder(params: Params): Promise<{ fitness: number; perGoal:
 
 /** Cells that do not show the genome are hidden: their own simulations are not counted. */
 const HIDE = "fish,springs,water,code";
-const GALLERY = 3; // public/genomes/index.json: the share cell simulates each in idle time
+const GALLERY = 4; // public/genomes/index.json: the share cell simulates each in idle time
 
 for (const [name, params] of [["a softer k", { k: 4000 }], ["the PhysX-like solver", { substeps: 1, integrator: 1 }]] as const) {
   test(`a shared genome evolved with ${name}: one fitness in share, results, brain and race; one simulation per (genome, goals)`, async () => {

@@ -60,7 +60,7 @@ test("a share link made in the folder keeps its path and opens there, its fitnes
   await page.evaluate(() => window.fishApp.cell("evolution"));
   const share = page.locator("#cell-share");
   await showCell(share);
-  await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
+  await waitAttr(share.locator(".widget"), "data-gallery", "4", "the 4 gallery genomes simulated");
   await share.locator('button[name="gallery-exp1"]').click();
   await share.locator('button[name="copy"]').click();
   const link = await share.locator('input[name="link"]').inputValue();

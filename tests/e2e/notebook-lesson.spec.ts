@@ -59,7 +59,7 @@ test("locked controls are disabled with the reason shown; the others are free", 
   await expect(field("group-attachments")).toBeDisabled();
   await expect(field("population")).toBeDisabled();
   await expect(field("w")).toBeDisabled();
-  await expect(evo().locator("button[data-experiment]")).toHaveCount(3);
+  await expect(evo().locator("button[data-experiment]")).toHaveCount(4); // experiments 1-4 (4: the body plan)
   for (const b of await evo().locator("button[data-experiment]").all()) await expect(b).toBeDisabled();
   await expect(evo().locator('fieldset[data-lock="genes"] legend .lock-mark')).toHaveText(`🔒 ${REASON}`);
   await expect(evo().locator('label[data-lock="population"] .lock-mark')).toHaveText(`🔒 ${REASON}`);

@@ -28,7 +28,7 @@ test("at ready only the cells near the top have mounted; the others mount when s
   // Scrolled to, the share cell mounts and its gallery fills (in idle time after ready).
   const share = page.locator("#cell-share");
   await showCell(share);
-  await expect(share.locator(".widget"), "waiting for the gallery's 3 genomes to be simulated").toHaveAttribute("data-gallery", "3", { timeout: 180_000 });
+  await expect(share.locator(".widget"), "waiting for the gallery's 4 genomes to be simulated").toHaveAttribute("data-gallery", "4", { timeout: 180_000 });
   expect(await page.evaluate(() => Object.keys(window.fishApp.cells))).toContain("share");
   // mount on demand (what tests and the benchmark use)
   expect(await page.evaluate(async () => (await window.fishApp.cell("water")) === undefined)).toBe(true);

@@ -26,7 +26,7 @@ test.afterAll(async () => { await context.close(); });
 test("the gallery plays a pre-evolved genome at once and the results cell shows it", async () => {
   const share = page.locator("#cell-share");
   await showCell(share);
-  await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
+  await waitAttr(share.locator(".widget"), "data-gallery", "4", "the 4 gallery genomes simulated");
   await share.locator('button[name="gallery-exp1"]').click();
   // simulated in advance: playing on the click, no request to wait for
   expect(await page.evaluate(() => (window.fishApp.cells["share"] as { view: { player: { playing: boolean } } }).view.player.playing)).toBe(true);
@@ -96,7 +96,7 @@ test("a corrupted or truncated link shows a clear message and the page stays usa
   await showCell(other.locator("#cell-evolution"));
   await expect(other.locator('#cell-evolution input[name="population"]')).toHaveValue("50");
   await expect(other.locator('#cell-evolution button[name="run"]')).toBeEnabled();
-  await other.locator("#cell-share .widget[data-gallery='3'] button[name='gallery-exp2']").click();
+  await other.locator("#cell-share .widget[data-gallery='4'] button[name='gallery-exp2']").click();
   await showCell(other.locator("#cell-results"));
   await waitAttr(other.locator("#cell-results .widget"), "data-shown", "gallery: Experiment 2", "the results cell showing experiment 2");
   await other.close();
@@ -159,7 +159,7 @@ test("a link made in Japanese carries lang=ja and opens in Japanese", async ({ b
   await showCell(share);
   await expect(share.locator('button[name="copy"]')).toHaveText("リンクをコピー");
   // a genome for the link to carry: a gallery pick (its label in Japanese)
-  await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
+  await waitAttr(share.locator(".widget"), "data-gallery", "4", "the 4 gallery genomes simulated");
   await share.locator('button[name="gallery-exp1"]').click();
   await expect(share.locator(".share-check")).toContainText("ギャラリー: 実験 1");
   await share.locator('button[name="copy"]').click();

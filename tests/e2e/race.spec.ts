@@ -38,7 +38,7 @@ test("three gallery genomes race towards goal 0 and finish in pysim's order", as
   const cell = page.locator("#cell-race");
   await showCell(cell);
   const widget = cell.locator(".widget");
-  await waitAttr(widget, "data-gallery", "3", "the race cell's gallery loaded and checked by pysim");
+  await waitAttr(widget, "data-gallery", "4", "the race cell's gallery loaded and checked by pysim");
   for (const i of ["0", "1", "2"]) {
     await cell.locator('select[name="race-gallery"]').selectOption(i);
     await cell.locator('button[name="race-add-gallery"]').click();

@@ -58,7 +58,7 @@ test("a new release waits and says so; Reload (never under a running evolution) 
     await expect(evo.locator(".evo-form")).toHaveAttribute("data-genome-length", /\d+/);
     const share = page.locator("#cell-share");
     await showCell(share);
-    await waitAttr(share.locator(".widget"), "data-gallery", "3", "the 3 gallery genomes simulated");
+    await waitAttr(share.locator(".widget"), "data-gallery", "4", "the 4 gallery genomes simulated");
     await share.locator('button[name="gallery-exp1"]').click();
     await expect(share.locator(".share-check")).toContainText("gallery: Experiment 1");
     await share.locator('button[name="copy"]').click();
