@@ -110,3 +110,17 @@ test("the links made before: an old codec's and the current one's, the newest ma
   expect(newest && encodeLink(decodeLink(newest.text, d))).toBe(newest?.text);
 });
 
+
+test("a genome with the body plan (experiment 4) makes a version-2 link; version 1 cannot hold it", () => {
+  const groups = "network,springs,attachments,bodyplan";
+  const run = sample(groups);
+  const text = encodeLink(run);
+  expect(text).toMatch(/^2\.[A-Za-z0-9_-]+\.[0-9a-f]{8}$/);
+  expect(decodeLink(text, d)).toEqual(run);
+  expect(encodeLink(sample())).toMatch(/^1\./); // experiments 1-3: version 1, as before
+  const v1 = withPayload({ v: 1, ...JSON.parse(JSON.stringify(run)) as object });
+  expect(fails(v1)).toBe("v = 1: a link whose genes hold the body plan has version 2; allowed: [2]");
+  const span = layoutGenes(groups).findIndex((g) => g.name === "span2");
+  const wide = { ...run, best: { ...run.best, genome: run.best?.genome.map((v, i) => (i === span ? 7 : v)) } };
+  expect(fails(encodeLink(wide as SharedRun))).toBe(`best.genome[${String(span)}] = 7: allowed a number in [1, 6] joints (gene span2)`);
+});
