@@ -135,7 +135,24 @@ test("a link whose body plan has no spring pair is refused naming the field; the
   });
   await openNotebook(third, `?run=${v1}`);
   await expect(third.locator("#cell-share .share-message")).toContainText("v = 1: a link whose genes hold the body plan has version 2; allowed: [2]");
+  // in Japanese: the field, and pysim's allowed values in the page's words
+  await openNotebook(third, `?lang=ja&run=${token(none)}`);
+  const ja = third.locator("#cell-share .share-message");
+  await expect(ja).toContainText(`genome[${String(onGenes[0])}]`);
+  await expect(ja).toContainText("on0..on5 のうち少なくとも 1 つが [0.5, 1] の範囲（存在するバネ対）");
   await third.close();
+
+  // a genome file whose plan has no spring pair: refused naming the field, nothing changed
+  const share = page.locator("#cell-share");
+  await showCell(share);
+  const shown = await page.locator("#cell-results .widget").getAttribute("data-shown");
+  await share.locator('input[name="import"]').setInputFiles({
+    name: "no-springs.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(none)),
+  });
+  const msg2 = share.locator(".share-message");
+  await expect(msg2).toContainText(`values[${String(onGenes[0])}]`);
+  await expect(msg2).toContainText("Nothing was changed");
+  expect(await page.locator("#cell-results .widget").getAttribute("data-shown")).toBe(shown);
 });
 
 test("the body-plan toggle and the experiment-4 preset give pysim's 258 genes", async () => {
