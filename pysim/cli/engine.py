@@ -18,7 +18,7 @@ from ..engine.rollout import simulate, simulate_genome
 from ..errors import FieldError
 from ..results.filecheck import FileFormatError
 from ..results.files import load_genome
-from ..tools import benchdoc, floor, pool_bench
+from ..tools import bench_plan, benchdoc, floor, pool_bench
 from ..tools.bench import format_report, run_bench
 from ..usercode.drive import simulate_drive
 from ..usercode.fitness import bench
@@ -61,6 +61,11 @@ def add_commands(sub: Subparsers) -> None:
     )
     p.add_argument(
         "--floor", action="store_true", help="instead: time the unavoidable pieces of a sub-step against a throughput target"
+    )
+    p.add_argument(
+        "--bodyplan",
+        action="store_true",
+        help="instead: experiment 4's cost (an evolved body plan) against experiment 3's, at batch 200",
     )
     p.add_argument("--target", type=float, default=300000.0, help="with --floor: fish-steps/s at batch 200 (default 300000)")
     p.add_argument(
@@ -233,6 +238,11 @@ def cmd_bench(a: argparse.Namespace) -> int:
     in_range(a.repeat, "--repeat", 1, 1000)
     if a.fitness is not None:
         return bench_fitness(a)
+    if a.bodyplan:
+        r = bench_plan.measure(model_from_args(a), 200, a.timing_steps, a.repeat)
+        print(json.dumps(r, indent=1) if a.json else bench_plan.format_report(r))
+        write_docs(a, "pysim-bodyplan", bench_plan.format_report(r), before)
+        return 0
     if a.floor:
         in_range(a.target, "--target", 1000.0, 1.0e8, integer=False)
         f = floor.measure(model_from_args(a), target=a.target)

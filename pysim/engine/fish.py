@@ -20,7 +20,7 @@ import numpy as np
 
 from ..arrays import ArrayLike, BoolArray, ComplexArray, FloatArray, IntArray
 from .cproduct import cmatmul, real_form
-from .model import BACK_BODY, FRONT_BODY, MIN_SPRING_LENGTH, N, N_PAIRS, Model
+from .model import BACK_BODY, FRONT_BODY, MIN_SPRING_LENGTH, N_PAIRS, Model, N
 
 # an absent pair's springs are built as this harmless pair (head to tail, mid-body, at the
 # edge) with k = b = 0: it exerts nothing, and its length never vanishes (no 0/0)
@@ -88,9 +88,14 @@ def make_fish(
     as SAFE_PAIR with k = b = 0 and on = False.
     """
     if per_fish is None:
-        per_fish = any(x is not None and np.ndim(x) == 3 for x in (u, v)) or any(np.ndim(x) == 2 for x in (front, back, on))
+        per_fish = any(x is not None and np.ndim(x) == 3 for x in (u, v)) or any(
+            x is not None and np.ndim(x) == 2 for x in (front, back, on)
+        )
     p = model.params
     n = N_PAIRS if front is None else int(np.shape(front)[-1])
+    # a body plan's fish differ in their pairs: the per-fish path (a product per fish; as
+    # element-wise sums it measured 1.4x slower in CPU time at batch 200)
+    per_fish = bool(per_fish or n != N_PAIRS)
     fr = _broadcast(FRONT_BODY if front is None else front, (batch, n), "front").astype(int)
     bk = _broadcast(BACK_BODY if back is None else back, (batch, n), "back").astype(int)
     on_p = np.broadcast_to(np.asarray(True if on is None else on, dtype=bool), (batch, n))
@@ -108,7 +113,7 @@ def make_fish(
         k3, b3 = np.where(on_p, k3, 0.0), np.where(on_p, b3, 0.0)
     for x in (k3, b3, u, v):
         x.setflags(write=False)
-    EcS = np.concatenate((E.conj(), np.zeros((batch, 2 * n, 1))), axis=2)  # a zero column: no Σ fw part
+    EcS: ComplexArray = np.concatenate((E.conj(), np.zeros((batch, 2 * n, 1), dtype=complex)), axis=2)  # no Σ fw part
     if per_fish:
         ET, ET_real, EDT_real, GEN_real = E.transpose(0, 2, 1).copy(), None, None, None
     else:
@@ -120,7 +125,7 @@ def make_fish(
     # l0 by the very product the integrator uses, so that a straight fish at z = 0 feels
     # exactly no force (not a round-off's worth)
     one: ComplexArray = np.ones((batch, model.length.size), dtype=complex)
-    l0 = np.abs(spring_kinematics(per_fish, ET, EDT_real, one, one * 0)[0])
+    l0 = np.abs(_kinematics(per_fish, ET, EDT_real, one, one * 0)[0])
     l0.setflags(write=False)
     on_s = np.concatenate((on_p, on_p), 1)
     inv = 1.0 / (p["sigma"] * l0) if p["sigma"] > 0 else np.zeros_like(l0)
@@ -166,18 +171,34 @@ def _spring_matrix(model: Model, front: IntArray, back: IntArray, u: FloatArray,
     return out
 
 
-def spring_kinematics(
-    per_fish: bool, ET: ComplexArray, EDT_real: FloatArray | None, e: ComplexArray, w: ComplexArray
-) -> tuple[ComplexArray, ComplexArray, ComplexArray | None]:
-    """Spring vectors d, their rates dv (B, 6) and, with shared attachments, the body
+def spring_kinematics(fish: Fish, e: ComplexArray, w: ComplexArray) -> tuple[ComplexArray, ComplexArray, ComplexArray | None]:
+    """Spring vectors d, their rates dv (B, S) and, with shared attachments, the body
     velocities relative to Ẋ, pv (B, 6), from e = exp(iθ) and w = iθ̇e — in one product.
 
     (The 2-D product is computed for 2B rows at once, as a real one (pysim.engine.cproduct):
     a real 2-D BLAS product gives every row the same bits for any even number of rows.)
     """
+    return _kinematics(fish.per_fish, fish.ET, fish.EDT_real, e, w)
+
+
+def spring_vectors(fish: Fish, e: ComplexArray) -> ComplexArray:
+    """Spring vectors Δ (B, S) for headings e = exp(iθ) (B, 6)."""
+    if fish.ET_real is None:  # per-fish attachments: a product per fish
+        out: ComplexArray = (e[:, None, :] @ fish.ET)[:, 0]
+        return out
+    return cmatmul(e, fish.ET_real)
+
+
+def _kinematics(
+    per_fish: bool,
+    ET: ComplexArray,
+    EDT_real: FloatArray | None,
+    e: ComplexArray,
+    w: ComplexArray,
+) -> tuple[ComplexArray, ComplexArray, ComplexArray | None]:
     B = e.shape[0]
     if per_fish:
-        dd = np.stack((e, w), axis=1) @ ET  # (B, 2, 6), a product per fish
+        dd = np.stack((e, w), axis=1) @ ET  # (B, 2, S), a product per fish
         return dd[:, 0], dd[:, 1], None
     assert EDT_real is not None  # make_fish builds it for shared attachments
     dd = cmatmul(np.concatenate((e, w)), EDT_real)  # (2B, 12)

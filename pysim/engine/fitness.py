@@ -13,7 +13,7 @@ import numpy as np
 
 from ..arrays import BoolArray, ComplexArray, FloatArray
 from .cproduct import cmatmul, real_form
-from .fish import Fish
+from .fish import Fish, spring_vectors
 from .model import Model, N
 from .physics import unit
 from .state import State
@@ -52,8 +52,7 @@ def observe(
         return None, d, facing
     # the goal's direction in the head frame, seen from each vision vector
     seen = (u[:, N:] * model.eyes.conj()).view(np.float64)
-    # per-fish attachments (no ET_real): a product per fish
-    springs = (e[:, None, :] @ fish.ET)[:, 0] if fish.ET_real is None else cmatmul(e, fish.ET_real)
+    springs = spring_vectors(fish, e)
     stretch = np.clip((np.abs(springs) - fish.l0) * fish.inv_sigma_l0, -1.0, 1.0)
     obs: FloatArray = np.concatenate((seen, stretch), axis=1)
     return obs, d, facing

@@ -7,8 +7,9 @@ genes (k_j, b_j per pair) and attachment genes (u, v per pair end) are appended 
 their group is switched on.  The body plan (experiment 4, beyond the paper) gives every
 one of MAX_PAIRS pair slots three genes (whether it exists, its front body, the joints it
 spans) and the network one output per slot and two spring inputs per slot (16-8-6); its
-continuous genes map to discrete choices as `decode` says (docs/choices.md, "The body plan").  Everything a GA, a file loader or the web page needs to
-know about a gene (name, bounds, start range, unit, group, neuron block) is here.
+continuous genes map to discrete choices as `bodyplan` says (docs/choices.md, "The body
+plan").  Everything a GA, a file loader or the web page needs to know about a gene (name,
+bounds, start range, unit, group, neuron block) is here.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import numpy as np
 
 from ..arrays import AnyArray, ArrayLike, BoolArray, FloatArray, IntArray, Json
 from ..errors import FieldError, short_repr
-from .model import BACK_BODY, FRONT_BODY, MAX_PAIRS, N, N_PAIRS
+from .model import BACK_BODY, FRONT_BODY, MAX_PAIRS, N_PAIRS, N
 from .network import N_HIDDEN, N_IN, N_OUT, network_shape
 from .params import PARAMS
 

@@ -77,7 +77,7 @@ def accelerations(
     ec = e.conj()
     w = e * (1j * thd)  # d/dt e
     # one product gives spring vectors d, their rates dv and body velocities pv (minus Ẋ)
-    d, dv, pv = spring_kinematics(fish.per_fish, fish.ET, fish.EDT_real, e, w)
+    d, dv, pv = spring_kinematics(fish, e, w)
     if pv is None:
         pv = cmatmul(w, model.DT_real)
     # springs (eq. 1): tension T = k(l − l_nat) + b l̇ pulls the attachment points together;

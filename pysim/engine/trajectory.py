@@ -26,7 +26,7 @@ SCHEMA = "pysim.trajectory/1"  # a file format's name, not a module path
 def spring_forces(model: Model, fish: Fish, e: ComplexArray, w: ComplexArray, z: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Spring lengths (m), tensions (N, eq. 1: k x + b ẋ, positive when stretched) for
     headings e = exp(iθ) and their rates w = iθ̇e, each (B, 6), and controls z (B, n pairs)."""
-    d, dv, _ = spring_kinematics(fish.per_fish, fish.ET, fish.EDT_real, e, w)
+    d, dv, _ = spring_kinematics(fish, e, w)
     length: FloatArray = np.abs(d)
     rate = (d.conj() * dv).real / length
     force: FloatArray = fish.k * (length - natural_lengths(model, fish, z)) + fish.b * rate

@@ -24,7 +24,7 @@ def bent_state(m, phi_deg=BENT_DEG):
 def spring_energy(m, f, th):
     """Σ ½ k (l − l0)² of the six springs at z = 0, J (B,)."""
     e = unit(th)
-    d = spring_kinematics(False, f.ET, f.EDT_real, e, e * 0)[0]
+    d = spring_kinematics(f, e, e * 0)[0]
     return 0.5 * (f.k * (np.abs(d) - f.l0) ** 2).sum(1)
 
 
