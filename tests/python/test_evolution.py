@@ -90,8 +90,8 @@ def test_config_stores_every_parameter_and_checks_ranges():
     assert RunConfig(experiment=1, groups=("network", "attachments")).experiment is None
     with pytest.raises(ConfigError, match=r"population = 1: allowed an integer in \[2, 10000\]"):
         _cfg(population=1)
-    with pytest.raises(ConfigError, match=r"experiment = 4: allowed \[1, 2, 3\]"):
-        _cfg(experiment=4)
+    with pytest.raises(ConfigError, match=r"experiment = 5: allowed \[1, 2, 3, 4\]"):
+        _cfg(experiment=5)
     with pytest.raises(ConfigError) as e:
         _cfg(model_params={"steps": 0})
     assert (e.value.field, e.value.allowed, e.value.got) == ("model_params.steps", "an integer in [1, 100000] steps", 0)
@@ -176,7 +176,7 @@ def test_cli_evolve_writes_a_run_file_and_resumes(tmp_path, cheap_engine, capsys
 
 
 BAD_ARGS = [
-    (["--experiment", "4"], "--experiment = 4: allowed [1, 2, 3]"),
+    (["--experiment", "5"], "--experiment = 5: allowed [1, 2, 3, 4]"),
     (["--population", "1"], "--population = 1: allowed an integer in [2, 10000]"),
     (["--iterations", "0"], "--iterations = 0: allowed an integer in [1, 10000000]"),
     (["--seed", "-1"], "--seed = -1: allowed an integer in [0, "),
@@ -217,7 +217,7 @@ def test_cli_bad_files_and_resume_arguments(tmp_path, cheap_engine, capsys):
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "pysim-run", "version": 9}')
     assert cli(["replay", str(bad)]) == 2
-    assert "version = 9 is not supported; allowed: [1]" in capsys.readouterr().err
+    assert "version = 9 is not supported; allowed: [1, 2]" in capsys.readouterr().err
     assert cli(["replay", str(out), "--goal", "4"]) == 2
     assert "--goal = 4: allowed an integer in [0, 3]" in capsys.readouterr().err
     assert cli(["evolve", "--population", "x", "--out", str(out)]) == 2  # argparse

@@ -62,7 +62,7 @@ def test_bad_arguments(genome_file, args, message):
 
 def test_bad_run_file_names_the_field(tmp_path):
     bad = tmp_path / "bad.json"
-    bad.write_text('{"format": "pysim-run", "version": 2, "pysim_version": "x"}')
+    bad.write_text('{"format": "pysim-run", "version": 3, "pysim_version": "x"}')
     r = pysim("figures", str(bad), "--out", str(tmp_path))
     assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert "bad.json: version = 2 is not supported; allowed: [1]" in r.stderr
+    assert "bad.json: version = 3 is not supported; allowed: [1, 2]" in r.stderr

@@ -188,7 +188,7 @@ def test_the_grid_names_its_runs_by_the_axes_that_vary():
 @pytest.mark.parametrize(
     "kw,message",
     [
-        (dict(experiments="4"), "--experiments = '4': allowed integers in [1, 3]"),
+        (dict(experiments="5"), "--experiments = '5': allowed integers in [1, 4]"),
         (dict(seeds="3-1"), "--seeds = '3-1': allowed"),
         (dict(optimizer="pso,cmaes"), "--optimizer = 'pso,cmaes': allowed"),
         (dict(param=["k=1,x"]), "--param k = '1,x': allowed comma-separated numbers"),
