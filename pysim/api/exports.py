@@ -69,4 +69,4 @@ def export_trajectory(d: JsonValue) -> Json:
         {"groups": lay.groups, "values": g, "model_params": params, "fitness": None, "per_goal": None},
         _source(d, "a genome shown on the page"),
     )
-    return _result(text, "trajectory.csv", export.TRAJECTORY_COLUMNS)
+    return _result(text, "trajectory.csv", export.trajectory_columns(lay.groups))
