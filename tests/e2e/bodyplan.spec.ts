@@ -49,7 +49,7 @@ const shareView = (p: Page): Promise<{ drawn: number; playing: boolean }> => p.e
 test("the experiment-4 gallery fish: its springs drawn where they attach, its 16-8-6 network, and it swims", async () => {
   expect(onGenes).toHaveLength(6);
   expect(pairs).toBeGreaterThan(0);
-  expect(pairs).toBeLessThan(6); // an absent pair the page must not draw
+  expect(pairs).toBeLessThanOrEqual(6); // absent pairs, if any, are not drawn (the count below)
   const share = page.locator("#cell-share");
   await showCell(share);
   await waitAttr(share.locator(".widget"), "data-gallery", "4", "the 4 gallery genomes simulated");

@@ -32,6 +32,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from pysim.engine import genome
+from pysim.engine.network import network_shape
 from pysim.errors import FieldError
 from pysim.evolution.run import Run, RunConfig
 from pysim.results import files
@@ -296,7 +297,7 @@ def _use_run(d):
 def _use_genome(d):
     lay = genome.layout(d["groups"])
     g = genome.decode(lay, np.array(d["values"], float))
-    assert g.W1.shape == (1, genome.N_IN, genome.N_HIDDEN)
+    assert g.W1.shape == (1, network_shape(lay.n_pairs)[0], genome.N_HIDDEN)  # 10 inputs; 16 with a body plan
 
 
 def test_fuzz_run_files():
