@@ -33,7 +33,7 @@ class Fish:
 
     k: FloatArray  # (B, S) N/m (0 for an absent spring)
     b: FloatArray  # (B, S) N s/m (0 for an absent spring)
-    u: FloatArray  # (B, n, 2) attachment along the body [front end, back end]
+    u: FloatArray  # (B, n, 2) attachment along the body [front end, back end] (absent: SAFE_PAIR's)
     v: FloatArray  # (B, n, 2) lateral attachment, fraction of half-width (left spring)
     ends: IntArray  # (B, S, 2) the bodies each spring joins [front, back] (an absent one: SAFE_PAIR's)
     on: BoolArray  # (B, S) the spring exists (is built): drawn, felt and sensed
@@ -109,7 +109,8 @@ def make_fish(
         on_p = on_p & (l_straight[:, :n] >= MIN_SPRING_LENGTH)
         a, c, su, sv = SAFE_PAIR
         fr, bk = np.where(on_p, fr, a), np.where(on_p, bk, c)
-        E = _spring_matrix(model, fr, bk, np.where(on_p[..., None], u, su), np.where(on_p[..., None], v, sv))
+        u, v = np.where(on_p[..., None], u, su), np.where(on_p[..., None], v, sv)
+        E = _spring_matrix(model, fr, bk, u, v)
         k3, b3 = np.where(on_p, k3, 0.0), np.where(on_p, b3, 0.0)
     for x in (k3, b3, u, v):
         x.setflags(write=False)
@@ -153,11 +154,7 @@ def _spring_matrix(model: Model, front: IntArray, back: IntArray, u: FloatArray,
     Δ = −((L_a − s_a) + iβ_a) e_a − Σ_{a<k<c} L_k e_k − (s_c − iβ_c) e_c, pair (a, c),
     s = u L from each body's front, β = ½ w v the left spring's lateral offset (m).
     """
-    bodies = np.stack((front, back), axis=-1)  # (B, n, 2)
-    L = model.length[bodies]
-    s = u * L
-    w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * u
-    beta = 0.5 * w * v
+    L, s, beta = _end_geometry(model, np.stack((front, back), axis=-1), u, v)  # (B, n, 2) each
     k = np.arange(N)
     between = (k > front[..., None]) & (k < back[..., None])  # (B, n, 6)
     mid = np.where(between, -model.length, 0.0)
@@ -169,6 +166,15 @@ def _spring_matrix(model: Model, front: IntArray, back: IntArray, u: FloatArray,
         sides.append(np.where(at_front, cf[..., None], np.where(at_back, cb[..., None], mid)))
     out: ComplexArray = np.concatenate(sides, axis=1)
     return out
+
+
+def _end_geometry(model: Model, bodies: IntArray, u: FloatArray, v: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Attachment points at (u, v) on `bodies`: each body's length L, the point's distance
+    from its body's front s = u L, and the left spring's lateral offset β = ½ w v, w the
+    body's width there (m; arrays of the shape of `bodies`)."""
+    L = model.length[bodies]
+    w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * u
+    return L, u * L, 0.5 * w * v
 
 
 def spring_kinematics(fish: Fish, e: ComplexArray, w: ComplexArray) -> tuple[ComplexArray, ComplexArray, ComplexArray | None]:
@@ -211,14 +217,8 @@ def attachment_offsets(model: Model, fish: Fish) -> ComplexArray:
     Returns complex (B, S springs, 2 ends) α + iβ in the body frame (α ahead of the
     centre of mass, β to the left), for drawing the springs.
     """
-    n = fish.n_pairs
-    bodies = fish.ends[:, :n]  # (B, n, 2) the left springs' (the right ones mirror them)
-    L = model.length[bodies]
-    u = np.where(fish.on[:, :n, None], fish.u, SAFE_PAIR[2])
-    v = np.where(fish.on[:, :n, None], fish.v, SAFE_PAIR[3])
-    s = u * L
-    w = model.tab[bodies, 3] + (model.tab[bodies, 4] - model.tab[bodies, 3]) * u
-    beta = 0.5 * w * v
+    bodies = fish.ends[:, : fish.n_pairs]  # (B, n, 2) the left springs' (the right ones mirror them)
+    _, s, beta = _end_geometry(model, bodies, fish.u, fish.v)
     alpha = model.com[bodies] - s
     left = alpha + 1j * beta
     right = alpha - 1j * beta

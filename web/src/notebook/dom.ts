@@ -1,9 +1,10 @@
 // Tiny DOM helpers the cells share.
 
-/** An element of `tag` with class `cls`. */
-export function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string): HTMLElementTagNameMap[K] {
+/** An element of `tag` with class `cls` and, if given, the text `text`. */
+export function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls = "", text = ""): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   e.className = cls;
+  if (text) e.textContent = text;
   return e;
 }
 

@@ -7,6 +7,7 @@ import type { Description } from "../../protocol";
 import { lang, t } from "../../i18n";
 import { LANGUAGES } from "../../i18n/languages";
 import { lockableNames, lockGroupText, LOCK_GROUPS, type LockGroup } from "../../url/state";
+import { el } from "../../notebook/dom";
 import { defaultChoices, lessonLink, preview, type LessonChoices, type Preview } from "./link";
 import "./builder.css";
 
@@ -16,13 +17,6 @@ export interface BuilderOptions {
   /** pysim's description: its lockable names join the lock list once it is here */
   description: Promise<Description>;
 }
-
-const el = <K extends keyof HTMLElementTagNameMap>(tag: K, cls = "", text = ""): HTMLElementTagNameMap[K] => {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  if (text) e.textContent = text;
-  return e;
-};
 
 function checkbox(name: string, value: string, label: string | Node, checked = false): HTMLLabelElement {
   const l = el("label", "lb-check");
