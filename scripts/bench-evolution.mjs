@@ -3,7 +3,11 @@
 // headless Chromium, press Run in the evolution cell (population 50, 6 iterations; the
 // chart, the scene, the other cells and the checkpoints live, the cell in view) at W = 1
 // and W = 2, interleaved on one page (the order swapped every pair), then the same run
-// five times more on the same page at W = 2. Prints the medians, W = 1 / W = 2, the
+// five times more on the same page at W = 2. Before the timed runs, one run at each W
+// that is not counted: the page's lower cells (the gallery's files and replays) settle and
+// every worker has run the engine once. Before each run the page's genome service forgets
+// what it kept, so every run pays its best's replays as a new run does (otherwise only the
+// first run of the seed would, and it would be the slowest for that alone). Prints the medians, W = 1 / W = 2, the
 // repeats' spread ((max - min) / median), whether every run gave the same bits, and where
 // each iteration's time went: per iteration, from the worker's "evaluate" message (ask
 // done) to the last chunk back, each worker's chunk, the tell, the gap to the next ask,
@@ -52,9 +56,10 @@ const WAIT = 20 * 60_000;
  * this type-check's program), and what instrument() adds.
  * @typedef {{ call(fn: string, ...rest: unknown[]): Promise<unknown>,
  *   onEvaluate(f: () => void): unknown, onProgress(f: (e: { record: { iteration: number, seconds: number } }) => void): unknown }} Client
+ * @typedef {{ forget(): void }} Genomes
  * @typedef {{ history: { best: number[], mean: number[] }, best: { genome: number[] } | null }} Session
  * @typedef {{ calls: CallRow[], asks: number[], records: RecordRow[], longTasks: number[], t0: number, clients: unknown[] }} Bench
- * @typedef {Window & typeof globalThis & { fishApp: { client: Client, cells: { evolution?: { session: Session } } }, __bench: Bench }} BenchWindow
+ * @typedef {Window & typeof globalThis & { fishApp: { client: Client, genomes: Genomes, cells: { evolution?: { session: Session } } }, __bench: Bench }} BenchWindow
  */
 
 /** In the page: wrap every WorkerClient's call() (one prototype) to time each call, by worker. */
@@ -102,7 +107,8 @@ async function run(page, cell, w) {
   if (await reset.isEnabled()) await reset.click();
   await page.locator('#cell-evolution .widget[data-state="idle"]').waitFor({ timeout: WAIT });
   await page.evaluate(() => {
-    const b = /** @type {BenchWindow} */ (window).__bench;
+    const w = /** @type {BenchWindow} */ (window), b = w.__bench;
+    w.fishApp.genomes.forget();
     Object.assign(b, { calls: [], asks: [], records: [], longTasks: [], t0: performance.now() });
   });
   await cell.locator('button[name="run"]').click();
@@ -178,6 +184,10 @@ try {
   await setField(page, cell, "iterations", String(ITERATIONS));
   await setField(page, cell, "seed", String(SEED));
   await cell.scrollIntoViewIfNeeded();
+  for (const w of /** @type {(1 | 2)[]} */ ([1, 2])) {
+    const o = await run(page, cell, w);
+    process.stderr.write(`warm-up (not counted): W = ${w} ${(o.ms / 1000).toFixed(2)} s\n`);
+  }
   for (let i = 0; i < pairs; i++) {
     for (const w of /** @type {(1 | 2)[]} */ (i % 2 === 0 ? [1, 2] : [2, 1])) {
       const o = await run(page, cell, w);
@@ -198,7 +208,7 @@ try {
 
 const s = (/** @type {RunOut[]} */ xs) => xs.map((o) => o.ms / 1000);
 const all = [...byW[1], ...byW[2], ...repeated];
-say(`evolution cell, Run pressed: population ${POPULATION}, ${ITERATIONS} iterations, seed ${SEED}, hybrid; one page (1366x900, the cell in view), navigator.hardwareConcurrency = ${cores}`);
+say(`evolution cell, Run pressed: population ${POPULATION}, ${ITERATIONS} iterations, seed ${SEED}, hybrid; one page (1366x900, the cell in view), navigator.hardwareConcurrency = ${cores}; after one uncounted run at each W, every run with its replays (the genome service emptied before it)`);
 say(`W = 1, ${pairs} run(s) interleaved:      ${fmt(s(byW[1]))}`);
 say(`W = 2, ${pairs} run(s) interleaved:      ${fmt(s(byW[2]))}`);
 say(`W = 1 / W = 2 (medians):              ${(median(s(byW[1])) / median(s(byW[2]))).toFixed(2)}x   (goal >= 1.4 on 2 cores)`);

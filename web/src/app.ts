@@ -1,6 +1,7 @@
 // What the page exposes as window.fishApp, for tests and the benchmark (types only).
 import type { WorkerClient } from "./client";
 import type { CellApis, CellId } from "./registry";
+import type { GenomeService } from "./genome/service";
 import type { PlotHub } from "./plot/hub";
 import type { Description, Trajectory } from "./protocol";
 import type { FishView } from "./render/view";
@@ -9,6 +10,8 @@ import type { SnapshotOutcome } from "./worker/snapshot";
 
 export interface FishApp {
   client: WorkerClient;
+  /** the genome service every cell asks for a genome's trajectory and analysis */
+  genomes: GenomeService;
   /** the springs cell's scene (where swim() plays); reading it throws if that cell is hidden */
   view: FishView;
   description: Description | null;

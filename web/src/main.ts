@@ -97,7 +97,7 @@ const springs = (): SpringsApi => {
   return s;
 };
 const app: FishApp = {
-  client, url, plots, description: null, trajectory: null, snapshot, requests: client.sent,
+  client, genomes, url, plots, description: null, trajectory: null, snapshot, requests: client.sent,
   // Cells mount as they come near the viewport: this is whatever has mounted so far. Each
   // cell's api has the type CellApis names for its id (registry.ts checks the pairs), so
   // the notebook's map of handles is read as that map.

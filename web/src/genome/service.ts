@@ -46,6 +46,14 @@ export class GenomeService {
 
   constructor(readonly client: WorkerClient) {}
 
+  /** Let every kept answer go: the next request for any genome simulates it again (the
+   *  evolution bench, so that each repeat of one run pays its replays as a new run does). */
+  forget(): void {
+    this.views.clear();
+    this.latest.clear();
+    this.trajectories.clear();
+  }
+
   /** The genome swimming towards `goals` (fish k swims to goals[k]), simulated once. */
   trajectory(g: GenomeRef, goals: readonly number[] = ALL_GOALS): Promise<Trajectory> {
     if (sameGoals(goals, ALL_GOALS)) {
@@ -117,6 +125,8 @@ class Memo<T> {
     }
     return had;
   }
+
+  clear(): void { this.kept.clear(); }
 
   get(key: string, make: () => Promise<T>): Promise<T> {
     const had = this.find(key);
