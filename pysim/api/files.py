@@ -11,10 +11,11 @@ import numpy as np
 
 from ..arrays import FloatArray, Json, JsonValue
 from ..engine import genome
-from ..engine.model import GOALS
+from ..engine.model import GOALS, Model
 from ..engine.params import make_model_params
-from ..engine.rollout import simulate_genome
+from ..engine.rollout import Evaluation, GenomeRun, evaluate_recorded, simulate_genome
 from ..errors import FieldError
+from ..evolution.run import Run
 from ..results import analysis, claims, files, realfish
 from ..usercode.load import MAX_CODE_CHARS
 from . import checks
@@ -99,12 +100,43 @@ def genome_view(d: JsonValue) -> Json:
     """
     lay, g, stored, params = _genome_request(d)
     model = checks.model(params)  # simulate's model (cached), built from the same overrides
-    run = simulate_genome(model, lay, g, GOALS, int(model.params["steps"]), record=True)
+    return _view(model, lay, g, stored, params, simulate_genome(model, lay, g, GOALS, int(model.params["steps"]), record=True))
+
+
+def _view(model: Model, lay: genome.Layout, g: FloatArray, stored: float | None, params: Json, run: GenomeRun) -> Json:
+    """genome_view's answer from a recorded GenomeRun of genome g towards the 4 goals."""
     rep = analysis.replay_of(model, run)
     return {
         "trajectory": _trajectory(model, run.fish, run.rollout, run.controller, rep.traj),
         "analysis": _analysis(lay, stored, analysis.analyse(_genome_json(lay, g, stored, params), rep)),
     }
+
+
+def riding_views(run: Run, x: FloatArray, views: JsonValue) -> tuple[Evaluation, list[Json | None]]:
+    """Evaluate a run's genomes x (P, n) with genome_view requests riding in the same batch:
+    (x's Evaluation, each request's genome_view answer, bit for bit, or None for one that
+    cannot ride: another layout or engine parameters than the run's, a student's fitness,
+    or a request genome_view would refuse, which the caller then sends as it is)."""
+    if not isinstance(views, list) or not views:
+        raise FieldError("views", "a non-empty list of genome_view requests", views)
+    riders: list[tuple[int, tuple[genome.Layout, FloatArray, float | None, Json]]] = []
+    for i, v in enumerate(views):
+        try:
+            req = _genome_request(v)
+            fits = req[0].groups == run.layout.groups and checks.model(req[3]).params == run.model.params
+        except FieldError:
+            fits = False
+        if fits and not run.config.custom_fitness:
+            riders.append((i, req))
+    if not riders:
+        return run.evaluate(run.model, run.decode(x)), [None] * len(views)
+    P = len(x)
+    batch = np.vstack([x, *[req[1][None, :] for _, req in riders]])
+    ev, runs = evaluate_recorded(run.model, run.decode(batch), range(P, P + len(riders)))
+    out: list[Json | None] = [None] * len(views)
+    for (i, (lay, g, stored, params)), one in zip(riders, runs):
+        out[i] = _view(run.model, lay, g, stored, params, one)
+    return Evaluation(ev.fitness[:P], ev.per_goal[:P], ev.flags[:P], ev.reached_step[:P]), out
 
 
 def _genome_request(d: JsonValue) -> tuple[genome.Layout, FloatArray, float | None, Json]:

@@ -200,8 +200,14 @@ def evaluate_genomes(d: JsonValue) -> Json:
     """Evaluate whole genomes: {genomes (flat, population x genomeLength), population, and
     runId (a run in this worker) or config (a protocol EvolutionConfig)} -> {fitness,
     perGoal (flat, population x 4), flags (1.0: some goal's fish diverged)} as float64
-    arrays. A genome scores the same bits here as in its whole population."""
+    arrays. A genome scores the same bits here as in its whole population.
+
+    With runId, `views` (genome_view requests) ride in the same batch: the result adds
+    `views`, each request's genome_view answer or None (pysim.api.files.riding_views). The
+    worker sends an evolution's new best this way with the next iteration's genomes, where
+    its 4 fish cost little, instead of simulating it alone."""
     d = checks.obj(d, "request")
+    run = None
     if d.get("runId") is not None:
         run = _run(d)
         cfg, model, score = run.config, run.model, run.evaluate
@@ -212,14 +218,24 @@ def evaluate_genomes(d: JsonValue) -> Json:
     population = int(checks.spec_value(d, "population", 1, dataclasses.replace(_POPULATION, lo=1), "request"))
     n = int(cfg.layout.n)
     x = _floats(d.get("genomes"), "genomes", population * n).reshape(population, n)
+    views = d.get("views")
+    if views is not None and run is None:
+        raise FieldError("views", "only with runId (a run in this worker)", views)
+    out: Json = {}
     try:
-        res = score(model, decode(cfg, x))
+        if views is None or run is None:
+            res = score(model, decode(cfg, x))
+        else:
+            from .files import riding_views  # files imports this module
+
+            res, out["views"] = riding_views(run, x, views)
     except UserCodeError as e:
         raise e.renamed("config.fitnessCode") from None
     return dict(
         fitness=np.asarray(res.fitness, dtype=np.float64).reshape(-1),
         perGoal=np.asarray(res.per_goal, dtype=np.float64).reshape(-1),
         flags=np.asarray(res.flags, dtype=np.float64).reshape(-1),
+        **out,
     )
 
 

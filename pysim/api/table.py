@@ -70,6 +70,7 @@ class EvaluateArgs(TypedDict):
     config: NotRequired[Config]  # a configuration (any worker)
     genomes: Wire
     population: int
+    views: NotRequired[list[GenomeArgs]]  # with runId: genome_view requests riding in the batch
 
 
 class TellArgs(TypedDict):
@@ -223,6 +224,7 @@ class Evaluated(TypedDict):
     fitness: Array
     perGoal: Array
     flags: Array
+    views: NotRequired[list[GenomeView | None]]  # each riding request's genome_view answer
 
 
 class BestOf(TypedDict):

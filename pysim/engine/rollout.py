@@ -202,6 +202,9 @@ def controller_from_decoded(decoded: genome.Decoded, repeat: int = 1) -> Network
     return Network(make_net(d.W1, d.th1, d.a1, d.W2, d.th2, d.a2, repeat=repeat))
 
 
+_EVALUATION = ("fitness", "per_goal", "flags", "reached_step")  # Evaluation's fields, in order
+
+
 def evaluate(
     model: Model, decoded: genome.Decoded, goals: Sequence[int] = GOALS, steps: int | None = None, per_fish: bool | None = None
 ) -> Evaluation:
@@ -211,13 +214,51 @@ def evaluate(
     if P * G > MAX_BATCH:  # in chunks of genomes: each genome's fish stay in one batch
         n = max(1, MAX_BATCH // G)
         parts = [evaluate(model, decoded.take(i, i + n), goals, steps, per_fish) for i in range(0, P, n)]
-        return Evaluation(
-            *(np.concatenate([getattr(e, f) for e in parts]) for f in ("fitness", "per_goal", "flags", "reached_step"))
-        )
+        return Evaluation(*(np.concatenate([getattr(e, f) for e in parts]) for f in _EVALUATION))
     fish = fish_from_decoded(model, decoded, repeat=G, per_fish=per_fish)
     goal_index = np.repeat(np.asarray(goals), P)
     r = simulate(model, fish, controller_from_decoded(decoded, repeat=G), goal_index, steps)
     return per_genome(r.fitness, r.bad, r.reached_step, G, P)
+
+
+def evaluate_recorded(
+    model: Model, decoded: genome.Decoded, rows: Sequence[int], goals: Sequence[int] = GOALS
+) -> tuple[Evaluation, list[GenomeRun]]:
+    """evaluate() of P decoded genomes, and for each genome in `rows` its recorded GenomeRun
+    (its fish towards `goals`), from the same batch instead of a simulation of its own. A
+    genome's fish give the same bits in any batch, so each GenomeRun is what
+    simulate_genome gives for that genome alone (pysim.api.evaluate_genomes' `views`: an
+    evolution's new best rides in the next iteration's batch, where its 4 fish cost little,
+    since the cost per numpy call, not the batch, dominates). The genomes from the first of
+    `rows` on are simulated with record=True, as one batch (at most MAX_BATCH fish)."""
+    P, G = decoded.population, len(goals)
+    if not rows:
+        return evaluate(model, decoded, goals), []
+    start = min(rows)
+    if not 0 <= start <= max(rows) < P or (P - start) * G > MAX_BATCH:
+        raise ValueError(f"evaluate_recorded: rows {list(rows)} of {P} genomes (at most {MAX_BATCH // G} recorded at the end)")
+    tail = decoded.take(start, P)
+    T = tail.population
+    fish = fish_from_decoded(model, tail, repeat=G)
+    r = simulate(model, fish, controller_from_decoded(tail, repeat=G), np.repeat(np.asarray(goals), T), record=True)
+    ev = per_genome(r.fitness, r.bad, r.reached_step, G, T)
+    if start:
+        head = evaluate(model, decoded.take(0, start), goals)
+        ev = Evaluation(*(np.concatenate([getattr(head, f), getattr(ev, f)]) for f in _EVALUATION))
+    runs = []
+    for j in rows:
+        one = tail.take(j - start, j - start + 1)
+        idx = np.arange(G) * T + (j - start)  # fish index = goal * T + genome
+        fish_j, net_j = fish_from_decoded(model, one, repeat=G), controller_from_decoded(one, repeat=G)
+        runs.append(GenomeRun(one, fish_j, net_j, _rows(r, idx), tuple(int(g) for g in goals)))
+    return ev, runs
+
+
+def _rows(r: Rollout, idx: IntArray) -> Rollout:
+    """The fish `idx` of a recorded rollout, as a rollout of their own."""
+    final = replace(r.final, **{f.name: getattr(r.final, f.name)[idx] for f in fields(r.final)})
+    rec = None if r.record is None else {k: np.asarray(v)[idx] for k, v in r.record.items()}
+    return Rollout(fitness=r.fitness[idx], reached_step=r.reached_step[idx], bad=r.bad[idx], final=final, record=rec)
 
 
 def per_genome(fitness: ArrayLike, bad: ArrayLike, reached_step: ArrayLike, G: int, P: int) -> Evaluation:

@@ -318,7 +318,8 @@ export const results = {
   layoutsByGroups: layouts,
   exportCsv: v.strictObject({ text: v.string(), filename: v.string(), columns: names, rows: count }),
   evolutionAsk: v.strictObject({ genomes: f64, population: count, genomeLength: count, iteration: count, config: evolutionConfig }),
-  evaluateGenomes: v.strictObject({ fitness: f64, perGoal: f64, flags: f64 }),
+  // views: each riding genome_view request's answer, or null (the worker then sends it alone)
+  evaluateGenomes: v.strictObject({ fitness: f64, perGoal: f64, flags: f64, views: v.exactOptional(v.array(v.nullable(genomeView))) }),
 };
 
 
@@ -374,7 +375,8 @@ export const args = {
   config: configArgs,
   runRef,
   evaluateGenomes: v.union([
-    v.strictObject({ runId: v.string(), genomes: f64In, population: anyNum }),
+    // views: genome_view requests riding in the batch (the worker adds them: worker.ts)
+    v.strictObject({ runId: v.string(), genomes: f64In, population: anyNum, views: opt(v.array(v.strictObject(genomeRef))) }),
     v.strictObject({ config: configArgs, genomes: f64In, population: anyNum }),
   ]),
   evolutionTell: v.strictObject({ runId: v.string(), fitness: f64In, perGoal: f64In, flags: f64In }),

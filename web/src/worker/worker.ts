@@ -63,11 +63,75 @@ function isRunning(run: Run): boolean {
 function setState(runId: string, run: Run, state: EvolutionState, message?: string): void {
   run.state = state;
   post({ kind: "evolution", runId, state, ...(message === undefined ? {} : { message }) });
+  if (python) answerRiders(python);
 }
 
-/** One iteration in Python; posts its progress record (with the run's checkpoint). */
+/** One iteration in Python; posts its progress record (with the run's checkpoint). With
+ * views waiting to ride, the iteration is ask, evaluate (with them), tell: the same record. */
 function stepOnce(py: Python, runId: string, run: Run, withCheckpoint = false): ProgressRecord {
-  return finish(py, runId, run, call(py, "evolution_step", { runId }), withCheckpoint);
+  if (!riders.length) return finish(py, runId, run, call(py, "evolution_step", { runId }), withCheckpoint);
+  const asked = call(py, "evolution_ask", { runId });
+  const ev = evaluateRiding(py, parseArgs("evaluate_genomes", { runId, genomes: asked.genomes, population: asked.population }));
+  const record = call(py, "evolution_tell", parseArgs("evolution_tell", { runId, fitness: ev.fitness, perGoal: ev.perGoal, flags: ev.flags }));
+  return finish(py, runId, run, record, withCheckpoint);
+}
+
+// ---------------------------------------------------------------- views that ride
+// An evolution's new best is asked for (genome_view) by its replay, the results and the
+// brain right after its iteration. Simulated alone, its 4 fish cost this worker about what
+// a 25-genome chunk does (the cost per numpy call, not the batch, dominates in Pyodide), so
+// while a run of this worker is running the request waits and rides in the next
+// iteration's batch (evaluate_genomes' views), where they cost little; pysim answers it
+// bit for bit as genome_view would. One that cannot ride (another layout or parameters
+// than the run's, a student's fitness) or is still waiting when no run is running any more
+// is answered alone. The page sees only a genome_view answered a little later.
+
+interface Rider { id: number; args: unknown }
+const riders: Rider[] = [];
+
+function someRunRunning(): boolean {
+  return [...runs.values()].some((r) => r.state === "running");
+}
+
+/** Answer a waiting genome_view on its own (its result, or its error, to its id). */
+function answerAlone(py: Python, r: Rider): void {
+  try {
+    const value = callFunction(py, "genome_view", r.args, false);
+    post({ kind: "result", id: r.id, value }, transferables(value));
+  } catch (e) {
+    if (isFatal(e)) { die(e); return; }
+    post({ kind: "error", id: r.id, ...describeError(py, e) });
+  }
+}
+
+/** Once no run is running: answer every waiting view alone. */
+function answerRiders(py: Python): void {
+  if (riders.length && !someRunRunning()) for (const r of riders.splice(0)) answerAlone(py, r);
+}
+
+/** evaluate_genomes of a run of this worker, with the waiting views riding in its batch. */
+function evaluateRiding(py: Python, args: PysimArgs<"evaluate_genomes">): Result<"evaluate_genomes"> {
+  const taken: { r: Rider; view: PysimArgs<"genome_view"> }[] = [];
+  for (const r of riders.splice(0)) {
+    const parsed = v.safeParse(FUNCTIONS.genome_view.args, r.args);
+    if (parsed.success) taken.push({ r, view: parsed.output });
+    else answerAlone(py, r); // its error, named as genome_view names it
+  }
+  if (!taken.length || !("runId" in args)) return call(py, "evaluate_genomes", args);
+  let answer: Result<"evaluate_genomes">;
+  try {
+    answer = call(py, "evaluate_genomes", { ...args, views: taken.map((t) => t.view) });
+  } catch (e) {
+    if (!isFatal(e)) for (const { r } of taken) answerAlone(py, r); // no view waits for an answer that will not come
+    throw e;
+  }
+  const { views, ...out } = answer;
+  taken.forEach(({ r }, i) => {
+    const value = views?.[i];
+    if (value) post({ kind: "result", id: r.id, value }, transferables(value));
+    else answerAlone(py, r);
+  });
+  return out;
 }
 
 /** After an iteration: post its record (and the checkpoint); done when it was the last. */
@@ -138,6 +202,8 @@ const wrapped: { [N in FunctionName]?: Wrapper<N> } = {
     if (run.state === "running" && !run.awaiting) throw new Error("pause the run before stepping it by hand");
     return call(py, "evolution_ask", args);
   },
+  // the pool's chunk of a run of this worker (the primary's): the waiting views ride in it
+  evaluate_genomes: (py, args) => evaluateRiding(py, args),
   evolution_tell: (py, args) => {
     const run = getRun(args.runId);
     const loop = run.awaiting; // the running loop asked it (not a step by hand)
@@ -234,6 +300,10 @@ function interruptible<T>(py: Python, f: () => T): T {
 }
 
 function handle(py: Python, req: RequestMessage): void {
+  if ("fn" in req && req.fn === "genome_view" && someRunRunning()) {
+    riders.push({ id: req.id, args: req.args }); // answered from the next iteration's batch
+    return;
+  }
   const value = "fn" in req ? callFunction(py, req.fn, req.args, req.run ?? false) : callVerb(py, req.verb, req.args);
   post({ kind: "result", id: req.id, value }, transferables(value));
 }

@@ -408,7 +408,7 @@ function clampWorkers(w: number): number {
 }
 
 function join(parts: ChunkEvaluation[]): ChunkEvaluation {
-  const cat = (key: keyof ChunkEvaluation): Float64Array => {
+  const cat = (key: "fitness" | "perGoal" | "flags"): Float64Array => {
     const out = new Float64Array(parts.reduce((n, p) => n + p[key].length, 0));
     let at = 0;
     for (const p of parts) { out.set(p[key], at); at += p[key].length; }
