@@ -20,7 +20,7 @@ from ..results import analysis, claims, files, realfish
 from ..usercode.load import MAX_CODE_CHARS
 from . import checks
 from .names import camel
-from .runs import _overrides, experiment_of, run_summary
+from .runs import _overrides, evaluate_genomes, experiment_of, run_summary
 from .simulate import _trajectory
 
 # How close a re-simulation must come to a stored fitness to "match". Measured on the
@@ -110,6 +110,12 @@ def _view(model: Model, lay: genome.Layout, g: FloatArray, stored: float | None,
         "trajectory": _trajectory(model, run.fish, run.rollout, run.controller, rep.traj),
         "analysis": _analysis(lay, stored, analysis.analyse(_genome_json(lay, g, stored, params), rep)),
     }
+
+
+def evaluate_genomes_riding(d: JsonValue) -> Json:
+    """pysim.api's evaluate_genomes (pysim.api.runs.evaluate_genomes), its `views` riding
+    through riding_views."""
+    return evaluate_genomes(d, riding_views)
 
 
 def riding_views(run: Run, x: FloatArray, views: JsonValue) -> tuple[Evaluation, list[Json | None]]:

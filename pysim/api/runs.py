@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import itertools
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -196,7 +197,12 @@ def _floats(value: JsonValue, field: str, n: int | None = None) -> FloatArray:
 _chunk_evaluator = functools.lru_cache(maxsize=4)(evaluator)
 
 
-def evaluate_genomes(d: JsonValue) -> Json:
+# evaluate_genomes' riding views: pysim.api.files.riding_views, passed in by the table's
+# entry (files.evaluate_genomes_riding), since files imports this module
+Ride = Callable[[Run, FloatArray, JsonValue], tuple[Evaluation, list[Json | None]]]
+
+
+def evaluate_genomes(d: JsonValue, ride: Ride | None = None) -> Json:
     """Evaluate whole genomes: {genomes (flat, population x genomeLength), population, and
     runId (a run in this worker) or config (a protocol EvolutionConfig)} -> {fitness,
     perGoal (flat, population x 4), flags (1.0: some goal's fish diverged)} as float64
@@ -219,16 +225,14 @@ def evaluate_genomes(d: JsonValue) -> Json:
     n = int(cfg.layout.n)
     x = _floats(d.get("genomes"), "genomes", population * n).reshape(population, n)
     views = d.get("views")
-    if views is not None and run is None:
+    if views is not None and (run is None or ride is None):
         raise FieldError("views", "only with runId (a run in this worker)", views)
     out: Json = {}
     try:
-        if views is None or run is None:
+        if views is None or run is None or ride is None:
             res = score(model, decode(cfg, x))
         else:
-            from .files import riding_views  # files imports this module
-
-            res, out["views"] = riding_views(run, x, views)
+            res, out["views"] = ride(run, x, views)
     except UserCodeError as e:
         raise e.renamed("config.fitnessCode") from None
     return dict(

@@ -20,10 +20,9 @@ from .. import __version__
 from .code import code_bench, code_check, code_drive
 from .describe import describe, layouts_by_groups
 from .exports import export_statistics, export_trajectory
-from .files import file_check, genome_analyse, genome_file, genome_view
+from .files import evaluate_genomes_riding, file_check, genome_analyse, genome_file, genome_view
 from .race import race_score, race_trajectory
 from .runs import (
-    evaluate_genomes,
     evolution_ask,
     evolution_best,
     evolution_check,
@@ -327,7 +326,7 @@ FUNCTIONS: dict[str, Function] = {
     "evolution_start": Function(evolution_start, Config, RunStarted),
     "evolution_step": Function(evolution_step, RunRef, ProgressRecord),
     "evolution_ask": Function(evolution_ask, RunRef, Asked, "arrays"),
-    "evaluate_genomes": Function(evaluate_genomes, EvaluateArgs, Evaluated, "arrays"),
+    "evaluate_genomes": Function(evaluate_genomes_riding, EvaluateArgs, Evaluated, "arrays"),
     "evolution_tell": Function(evolution_tell, TellArgs, ProgressRecord),
     "evolution_best": Function(evolution_best, RunRef, BestOf),
     "evolution_stop": Function(evolution_stop, RunRef, Stopped),
