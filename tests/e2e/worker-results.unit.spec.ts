@@ -134,7 +134,7 @@ test("the worker's table is pysim.api.FUNCTIONS: same names, transports, flags a
   // pysim lists the keys of every argument that is an object (describe's is a dict by name)
   const keyed = Object.entries(table).filter(([, row]) => row.args.length).map(([name]) => name);
   expect(keyed.length).toBeGreaterThan(18);
-  expect(schemaKeys(FUNCTIONS.evaluate_genomes.args)).toEqual(["config", "genomes", "population", "runId"]);
+  expect(schemaKeys(FUNCTIONS.evaluate_genomes.args)).toEqual(["config", "genomes", "population", "runId", "views"]);
 });
 
 test("the worker parses what the page sends: typed arrays become Wire, a wrong type names the field", () => {
