@@ -111,13 +111,14 @@ function answerRiders(py: Python): void {
 
 /** evaluate_genomes of a run of this worker, with the waiting views riding in its batch. */
 function evaluateRiding(py: Python, args: PysimArgs<"evaluate_genomes">): Result<"evaluate_genomes"> {
+  if (!("runId" in args)) return call(py, "evaluate_genomes", args); // a chunk by configuration: nothing rides
   const taken: { r: Rider; view: PysimArgs<"genome_view"> }[] = [];
   for (const r of riders.splice(0)) {
     const parsed = v.safeParse(FUNCTIONS.genome_view.args, r.args);
     if (parsed.success) taken.push({ r, view: parsed.output });
     else answerAlone(py, r); // its error, named as genome_view names it
   }
-  if (!taken.length || !("runId" in args)) return call(py, "evaluate_genomes", args);
+  if (!taken.length) return call(py, "evaluate_genomes", args);
   let answer: Result<"evaluate_genomes">;
   try {
     answer = call(py, "evaluate_genomes", { ...args, views: taken.map((t) => t.view) });
