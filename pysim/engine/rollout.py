@@ -153,9 +153,7 @@ class _OneMore:
 
 def _unpad(r: Rollout, B: int) -> Rollout:
     """The first B fish of a padded batch's rollout."""
-    final = replace(r.final, **{f.name: getattr(r.final, f.name)[:B] for f in fields(r.final)})
-    rec = None if r.record is None else {k: v[:B] for k, v in r.record.items()}
-    return Rollout(fitness=r.fitness[:B], reached_step=r.reached_step[:B], bad=r.bad[:B], final=final, record=rec)
+    return _rows(r, slice(None, B))
 
 
 def _keep(rec: dict[str, list[AnyArray | None]], s: State, obs: FloatArray | None) -> None:
@@ -254,8 +252,8 @@ def evaluate_recorded(
     return ev, runs
 
 
-def _rows(r: Rollout, idx: IntArray) -> Rollout:
-    """The fish `idx` of a recorded rollout, as a rollout of their own."""
+def _rows(r: Rollout, idx: IntArray | slice) -> Rollout:
+    """The fish `idx` of a rollout (recorded or not), as a rollout of their own."""
     final = replace(r.final, **{f.name: getattr(r.final, f.name)[idx] for f in fields(r.final)})
     rec = None if r.record is None else {k: np.asarray(v)[idx] for k, v in r.record.items()}
     return Rollout(fitness=r.fitness[idx], reached_step=r.reached_step[idx], bad=r.bad[idx], final=final, record=rec)
