@@ -27,22 +27,26 @@ export function allowedText(s: RangeSpec, lng?: string): string {
   return s.integer ? t("errors.integerIn", vars) : t("errors.numberIn", vars);
 }
 
+/** What a refusal says is allowed: built only when a value is refused (its words are a
+ *  translation, and a genome's check runs one per gene, most of them fitting). */
+export type Allowed = () => string;
+
 /** `value` if it is a finite number in the spec's range (an integer where it must be);
  *  else FieldError naming `field`. Text is refused: JSON and the page's inputs send numbers. */
-export function checkNumber(value: unknown, s: RangeSpec, field: string, allowed = allowedText(s)): number {
+export function checkNumber(value: unknown, s: RangeSpec, field: string, allowed: Allowed = () => allowedText(s)): number {
   const ok = typeof value === "number" && Number.isFinite(value) && value >= s.lo && value <= s.hi
     && (!s.integer || Number.isInteger(value));
-  if (!ok) throw new FieldError({ field, allowed, got: shown(value) });
+  if (!ok) throw new FieldError({ field, allowed: allowed(), got: shown(value) });
   return value;
 }
 
 /** A number typed or read as text (an input box, a URL flag), checked as checkNumber does;
  *  the refusal shows the text as given. */
-export function parseNumber(text: string, s: RangeSpec, field: string, allowed = allowedText(s)): number {
+export function parseNumber(text: string, s: RangeSpec, field: string, allowed: Allowed = () => allowedText(s)): number {
   const v = text.trim() === "" ? NaN : Number(text);
   try {
     return checkNumber(v, s, field, allowed);
   } catch {
-    throw new FieldError({ field, allowed, got: shown(text) });
+    throw new FieldError({ field, allowed: allowed(), got: shown(text) });
   }
 }

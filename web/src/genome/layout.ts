@@ -55,7 +55,7 @@ export function genomeProblem(layout: GenomeLayout, genome: unknown, where: stri
   for (const [i, g] of layout.genes.entries()) {
     const spec = { lo: g.lo, hi: g.hi, unit: g.unit, integer: false };
     try {
-      checkNumber(genome[i], spec, `${where}[${i}]`, t("errors.gene", { allowed: allowedText(spec), name: g.name }));
+      checkNumber(genome[i], spec, `${where}[${i}]`, () => t("errors.gene", { allowed: allowedText(spec), name: g.name }));
     } catch (e) {
       if (e instanceof FieldError) return e;
       throw e;
