@@ -26,6 +26,10 @@ export function cellScene(widget: HTMLElement, cls = "scene"): { view: FishView;
   el.addEventListener("wheel", (e) => e.stopPropagation(), { capture: true });
   playButton(view, el);
   skipWhenOffscreen(view, el);
+  scenes.add(view);
+  const dispose = view.dispose.bind(view);
+  view.dispose = () => { scenes.delete(view); dispose(); };
+  if (sparing && softwareWebGL()) view.setResolution(SPARING_SOFTWARE_RESOLUTION);
   return { view, el };
 }
 
@@ -87,6 +91,12 @@ const SOFTWARE_FPS = 20;
 // scene draws is read back on the main thread (a glReadPixels that waits for the CPU
 // rasteriser to finish it: ~9 s of a 20 s run's main thread at 8 frames a second).
 const SPARING_SOFTWARE_FPS = 3;
+// ...and at half the resolution (a quarter of the pixels): on SwiftShader a frame of the
+// evolution cell's scene still took 75-160 ms of the GPU process at 3 frames a second,
+// a tenth of the two cores a pool of two workers needs. Full resolution again at the end.
+const SPARING_SOFTWARE_RESOLUTION = 0.5;
+/** The scenes on the page (the live ones), whose resolution a run lowers. */
+const scenes = new Set<FishView>();
 
 /** ms between playback's frames in a scene out of view (its time still goes on). */
 const UNSEEN_MS = 1000;
@@ -101,6 +111,8 @@ function maxFps(): number {
 /** While `on` (an evolution runs), scenes draw at most SPARING_FPS frames a second. */
 export function spareTheWorkers(on: boolean): void {
   sparing = on;
+  if (!softwareWebGL()) return;
+  for (const view of scenes) view.setResolution(on ? SPARING_SOFTWARE_RESOLUTION : 1);
 }
 
 /**

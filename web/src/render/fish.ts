@@ -6,6 +6,7 @@
 import * as THREE from "three";
 import type { BodyGeometry } from "../protocol";
 import { headingToRotationY, planeToThree } from "./coords";
+import { litMaterial, type LitMaterial } from "./shading";
 import { colours } from "../ui/palette";
 
 const SEGMENTS = 24; // around the section
@@ -45,13 +46,13 @@ export class FishMesh {
   readonly group = new THREE.Group();
   private readonly bodies: THREE.Object3D[] = [];
   private readonly geometries: THREE.BufferGeometry[] = [];
-  private readonly materials: THREE.MeshStandardMaterial[] = [];
+  private readonly materials: LitMaterial[] = [];
 
   constructor(bodies: BodyGeometry[], private readonly tint = 0) {
     const sphere = new THREE.SphereGeometry(1, 20, 14);
     this.geometries.push(sphere);
     bodies.forEach((b, i) => {
-      const mat = new THREE.MeshStandardMaterial({ color: this.bodyColour(i), roughness: 0.55, metalness: 0.05 });
+      const mat = litMaterial({ color: this.bodyColour(i), roughness: 0.55, metalness: 0.05 });
       this.materials.push(mat);
       const geom = bodyGeometry(b);
       this.geometries.push(geom);

@@ -3,6 +3,7 @@
 import * as THREE from "three";
 import { planeToThree } from "./coords";
 import { cycle } from "../must";
+import { litMaterial } from "./shading";
 
 export const GOAL_COLOURS = [0x3ddc97, 0xffd166, 0xef476f, 0x7aa2ff] as const;
 
@@ -18,7 +19,7 @@ export class Goals {
     goals.forEach(([x, y], i) => {
       const colour = cycle(GOAL_COLOURS, i);
       const ringMat = new THREE.MeshBasicMaterial({ color: colour, side: THREE.DoubleSide, transparent: true, opacity: 0.8 });
-      const buoyMat = new THREE.MeshStandardMaterial({ color: colour, emissive: colour, emissiveIntensity: 0.6 });
+      const buoyMat = litMaterial({ color: colour, emissive: colour, emissiveIntensity: 0.6 });
       this.materials.push(ringMat, buoyMat);
       const r = new THREE.Mesh(ring, ringMat);
       planeToThree(x, y, 0, r.position);

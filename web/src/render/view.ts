@@ -43,6 +43,8 @@ export class FishView {
   private readonly resize: ResizeObserver;
   /** the container's size in CSS pixels, as last fitted */
   private size: [number, number] = [1, 1];
+  /** drawing-buffer pixels per CSS pixel, as a share of the display's (setResolution) */
+  private resolution = 1;
   /** number of frames rendered (for tests and the benchmark) */
   renders = 0;
   private readonly frameListeners = new Set<(frame: number) => void>();
@@ -213,10 +215,25 @@ export class FishView {
         this.container.append(off);
         return null;
       }
-      this.gl.setPixelRatio(Math.min(2, window.devicePixelRatio));
+      this.gl.setPixelRatio(this.pixelRatio());
       this.gl.setSize(this.size[0], this.size[1], false);
     }
     return this.gl;
+  }
+
+  /** Draw at `share` of the display's resolution (1: the display's, at most 2 pixels per
+   * CSS pixel): the canvas keeps its size on the page, each frame has fewer pixels to draw. */
+  setResolution(share: number): void {
+    if (share === this.resolution) return;
+    this.resolution = share;
+    if (!this.gl) return;
+    this.gl.setPixelRatio(this.pixelRatio());
+    this.gl.setSize(this.size[0], this.size[1], false);
+    this.requestRender();
+  }
+
+  private pixelRatio(): number {
+    return Math.min(2, window.devicePixelRatio) * this.resolution;
   }
 
   /** The renderer (tests, the benchmark); throws where WebGL is off. */

@@ -3,13 +3,14 @@
 import * as THREE from "three";
 import { colours, type Colours } from "../ui/palette";
 import { must } from "../must";
+import { litMaterial, type LitMaterial } from "./shading";
 
 export class Water {
   readonly group = new THREE.Group();
   private readonly disposables: { dispose(): void }[] = [];
   private readonly background: THREE.Color;
   private readonly fog: THREE.Fog;
-  private readonly floorMat: THREE.MeshStandardMaterial;
+  private readonly floorMat: LitMaterial;
   private readonly gridMat: THREE.LineBasicMaterial;
   private readonly gridGeom: THREE.BufferGeometry;
 
@@ -27,7 +28,7 @@ export class Water {
     this.group.add(hemi, sun);
 
     const floorGeom = new THREE.PlaneGeometry(size, size).rotateX(-Math.PI / 2);
-    const floorMat = new THREE.MeshStandardMaterial({ color: c.floor, roughness: 1 });
+    const floorMat = litMaterial({ color: c.floor, roughness: 1 });
     this.floorMat = floorMat;
     const floor = new THREE.Mesh(floorGeom, floorMat);
     floor.position.y = -floorDepth;
