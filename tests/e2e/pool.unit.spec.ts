@@ -43,6 +43,12 @@ test("balanced chunks: by each worker's pace, within half and 1.5 equal shares, 
   expect(sizes(50, [0.15, 0.1])).toEqual([20, 30]); // the notebook's worker slower (its queue): a smaller chunk
   expect(sizes(50, [1, 0.1])).toEqual([13, 37]); // bounded: at least half an equal share (12.5)
   expect(sizes(50, [0.1, 0.1, 0.2])).toEqual([20, 20, 10]);
+  // views riding on the notebook's worker (a genome each): its chunk that much smaller
+  const ride = (n: number, paces: number[], extra: number[]): number[] => balanced(n, paces, extra).map(([a, b]) => b - a);
+  expect(ride(50, [0.1, 0.1], [2, 0])).toEqual([24, 26]); // 52 genomes' work, 26 each
+  expect(ride(50, [0.1, 0.1], [0, 0])).toEqual([25, 25]);
+  expect(ride(50, [0.1, 0.1], [40, 0])).toEqual([13, 37]); // bounded as before
+  expect(balanced(50, [null, 0.1], [3, 0])).toEqual(chunks(50, 2)); // a pace unknown: equal still
   for (const [n, paces] of [[7, [0.3, 0.1, 0.2]], [3, [0.5, 0.1, 0.1]], [50, [0.11, 0.13, 0.17, 0.19]]] as const) {
     const parts = balanced(n, paces);
     expect(parts[0]?.[0]).toBe(0);
@@ -86,6 +92,7 @@ class FakeClient {
   onProgress(): () => void { return () => {}; }
   onEvolution(): () => void { return () => {}; }
   verb(): Promise<null> { return Promise.resolve(null); }
+  waiting(): number { return 0; }
   call(): Promise<never> { return Promise.reject(new Error("not in this test")); }
 }
 

@@ -125,6 +125,9 @@ export class WorkerClient {
   private interruptBuffer: Int32Array | null = null;
   /** requests sent so far, by type (resends included): window.fishApp.requests, for tests */
   readonly sent: Partial<Record<FunctionName | VerbName, number>> = {};
+  /** requests sent and not answered yet, by type (the pool counts the views that will ride
+   * in its next chunk on this worker: see waiting()) */
+  private readonly unanswered: Partial<Record<FunctionName | VerbName, number>> = {};
 
   /** `makeWorker(name)`: a new worker with that name (it holds a Web Lock of the name
    * while it lives; see worker/alive.ts). */
@@ -164,6 +167,11 @@ export class WorkerClient {
     return this.send(body, (value) => v.parse(row.result, value), row.resendable ? 1 : 0);
   }
 
+  /** How many requests of `fn` this worker has not answered yet. */
+  waiting(fn: FunctionName | VerbName): number {
+    return this.unanswered[fn] ?? 0;
+  }
+
   /** Ask the worker itself (pause, resume, pool, memory, interrupt); never re-sent. */
   verb<N extends VerbName>(verb: N, args: VerbArgs<N>): Promise<VerbResult<N>> {
     return this.send({ verb, args }, (value) => v.parse(VERBS[verb].result, value), 0);
@@ -174,12 +182,16 @@ export class WorkerClient {
     const id = this.nextId++;
     const key = "fn" in body ? body.fn : body.verb;
     this.sent[key] = (this.sent[key] ?? 0) + 1;
+    this.unanswered[key] = (this.unanswered[key] ?? 0) + 1;
+    const answered = (): void => { this.unanswered[key] = Math.max(0, (this.unanswered[key] ?? 1) - 1); };
     return new Promise<R>((resolve, reject) => {
       const retry = (e: Error): void => {
+        answered();
         if (e instanceof WorkerDiedError && resends > 0 && !this.closed) this.send(body, check, resends - 1).then(resolve, reject);
         else reject(e);
       };
       const settle = (value: unknown): void => {
+        answered();
         try {
           resolve(check(value));
         } catch (e) {

@@ -95,16 +95,19 @@ export function chunks(n: number, parts: number): [number, number][] {
  * each worker's share in proportion to its speed (1 / its pace, seconds per genome), kept
  * within half and one and a half times an equal share (a small chunk pays Python's fixed
  * cost per call, so its pace looks worse than it is: unbounded, a slow moment would shrink
- * a worker's chunk for good); equal chunks (chunks()) while any pace is unknown. The bits
- * do not depend on it: a genome scores the same in any chunk.
+ * a worker's chunk for good); equal chunks (chunks()) while any pace is unknown. `extra`:
+ * work already bound for a worker, in genomes (the views that will ride in the notebook's
+ * worker's chunk, about a genome each: one genome towards the 4 goals), which its chunk is
+ * that much smaller for. The bits do not depend on it: a genome scores the same in any chunk.
  */
-export function balanced(n: number, paces: readonly (number | null)[]): [number, number][] {
+export function balanced(n: number, paces: readonly (number | null)[], extra: readonly number[] = []): [number, number][] {
   const k = Math.max(1, Math.min(paces.length, n));
   if (paces.length !== k || paces.some((p) => p === null || !(p > 0))) return chunks(n, k);
   const speed = paces.map((p) => 1 / (p ?? 1));
   const total = speed.reduce((a, b) => a + b, 0);
   const even = n / k;
-  const want = speed.map((v) => Math.min(1.5 * even, Math.max(0.5 * even, (n * v) / total)));
+  const work = n + extra.reduce((a, b) => a + b, 0);
+  const want = speed.map((v, i) => Math.min(1.5 * even, Math.max(0.5 * even, (work * v) / total - (extra[i] ?? 0))));
   // whole genomes, at least 1 each, summing to n: floor, then the largest remainders
   const sizes = want.map((w) => Math.max(1, Math.floor(w)));
   const order = want.map((w, i) => [w - Math.floor(w), i] as const).sort((a, b) => b[0] - a[0]).map(([, i]) => i);
@@ -226,7 +229,9 @@ export class EvaluationPool {
     const epoch = this.epoch;
     const members = this.usable().slice(0, Math.max(1, limit));
     const n = asked.genomeLength;
-    const parts = balanced(asked.population, members.map((m) => m.pace));
+    // the views waiting on a worker ride in its chunk (worker.ts): work its chunk is smaller for
+    const riding = members.map((m) => (m.primary ? m.client.waiting("genome_view") : 0));
+    const parts = balanced(asked.population, members.map((m) => m.pace), riding);
     const results = await Promise.all(parts.map(([a, b], i) =>
       this.chunk(members[i] ?? this.first, runId, asked.config, asked.genomes.slice(a * n, b * n), b - a, epoch)));
     return join(results);
@@ -280,8 +285,10 @@ export class EvaluationPool {
       this.changed();
       try {
         const t0 = performance.now();
+        // the views that ride in this chunk (worker.ts) count as the genomes they cost
+        const riding = on.primary ? on.client.waiting("genome_view") : 0;
         const out = await on.client.call("evaluate_genomes", { ...ref, genomes, population });
-        const pace = (performance.now() - t0) / 1000 / population;
+        const pace = (performance.now() - t0) / 1000 / (population + riding);
         on.pace = on.pace === null ? pace : (on.pace + pace) / 2;
         on.done++;
         return out;
