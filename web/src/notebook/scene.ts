@@ -92,8 +92,9 @@ const SOFTWARE_FPS = 20;
 // rasteriser to finish it: ~9 s of a 20 s run's main thread at 8 frames a second).
 const SPARING_SOFTWARE_FPS = 3;
 // ...and at half the resolution (a quarter of the pixels): on SwiftShader a frame of the
-// evolution cell's scene still took 75-160 ms of the GPU process at 3 frames a second,
-// a tenth of the two cores a pool of two workers needs. Full resolution again at the end.
+// evolution cell's scene still kept the GPU process busy 75-160 ms (traced during a run)
+// at 3 frames a second: a W = 2 run's GPU process used 1.35-1.38 s of CPU, 0.73-0.79 s at
+// half the resolution (with Lambert shading, render/shading.ts). Full resolution after.
 const SPARING_SOFTWARE_RESOLUTION = 0.5;
 /** The scenes on the page (the live ones), whose resolution a run lowers. */
 const scenes = new Set<FishView>();

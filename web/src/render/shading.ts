@@ -20,7 +20,7 @@ export interface LitParams {
 }
 
 /** A lit material for this browser's WebGL (asks the WebGL probe once, ./webgl.ts). */
-export function litMaterial({ roughness, metalness, ...common }: LitParams): LitMaterial {
-  if (softwareWebGL()) return new THREE.MeshLambertMaterial(common);
-  return new THREE.MeshStandardMaterial({ ...common, ...(roughness === undefined ? {} : { roughness }), ...(metalness === undefined ? {} : { metalness }) });
+export function litMaterial(params: LitParams): LitMaterial {
+  const { roughness: _r, metalness: _m, ...common } = params;
+  return softwareWebGL() ? new THREE.MeshLambertMaterial(common) : new THREE.MeshStandardMaterial(params);
 }

@@ -215,8 +215,7 @@ export class FishView {
         this.container.append(off);
         return null;
       }
-      this.gl.setPixelRatio(this.pixelRatio());
-      this.gl.setSize(this.size[0], this.size[1], false);
+      this.fitBuffer(this.gl);
     }
     return this.gl;
   }
@@ -227,13 +226,14 @@ export class FishView {
     if (share === this.resolution) return;
     this.resolution = share;
     if (!this.gl) return;
-    this.gl.setPixelRatio(this.pixelRatio());
-    this.gl.setSize(this.size[0], this.size[1], false);
+    this.fitBuffer(this.gl);
     this.requestRender();
   }
 
-  private pixelRatio(): number {
-    return Math.min(2, window.devicePixelRatio) * this.resolution;
+  /** The drawing buffer at the view's size and resolution. */
+  private fitBuffer(gl: THREE.WebGLRenderer): void {
+    gl.setPixelRatio(Math.min(2, window.devicePixelRatio) * this.resolution);
+    gl.setSize(this.size[0], this.size[1], false);
   }
 
   /** The renderer (tests, the benchmark); throws where WebGL is off. */

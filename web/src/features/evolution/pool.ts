@@ -124,6 +124,12 @@ export function balanced(n: number, paces: readonly (number | null)[], extra: re
   return out;
 }
 
+/** The views that will ride in a worker's next chunk, about a genome each: the genome_view
+ * requests the notebook's worker holds back while its run runs (worker.ts). */
+function riding(m: Member): number {
+  return m.primary ? m.client.waiting("genome_view") : 0;
+}
+
 interface Member {
   client: WorkerClient;
   /** seconds per genome of its recent chunks, as the page saw them (send to answer: its
@@ -229,9 +235,7 @@ export class EvaluationPool {
     const epoch = this.epoch;
     const members = this.usable().slice(0, Math.max(1, limit));
     const n = asked.genomeLength;
-    // the views waiting on a worker ride in its chunk (worker.ts): work its chunk is smaller for
-    const riding = members.map((m) => (m.primary ? m.client.waiting("genome_view") : 0));
-    const parts = balanced(asked.population, members.map((m) => m.pace), riding);
+    const parts = balanced(asked.population, members.map((m) => m.pace), members.map(riding));
     const results = await Promise.all(parts.map(([a, b], i) =>
       this.chunk(members[i] ?? this.first, runId, asked.config, asked.genomes.slice(a * n, b * n), b - a, epoch)));
     return join(results);
@@ -285,10 +289,9 @@ export class EvaluationPool {
       this.changed();
       try {
         const t0 = performance.now();
-        // the views that ride in this chunk (worker.ts) count as the genomes they cost
-        const riding = on.primary ? on.client.waiting("genome_view") : 0;
+        const views = riding(on);
         const out = await on.client.call("evaluate_genomes", { ...ref, genomes, population });
-        const pace = (performance.now() - t0) / 1000 / (population + riding);
+        const pace = (performance.now() - t0) / 1000 / (population + views);
         on.pace = on.pace === null ? pace : (on.pace + pace) / 2;
         on.done++;
         return out;
