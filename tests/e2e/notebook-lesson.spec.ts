@@ -108,6 +108,32 @@ test("Reset to the lesson brings the link's state back after a student's changes
   await expect(field("seed")).toBeEnabled();
 });
 
+test("edits still on their way to pysim when Reset is pressed do not come back over the lesson's values", async () => {
+  // Reset's configuration is checked after the edits typed before it (form.set waits in
+  // the form's queue): on a slow machine the seed edit's check used to land last (CI, seed 99).
+  await showCell(evo());
+  // all in one task, as a slow machine sees it: both checks are still in the worker
+  await page.evaluate(() => {
+    for (const [name, value] of [["seed", "98"], ["iterations", "8"]] as const) {
+      const box = document.querySelector<HTMLInputElement>(`#cell-evolution input[name="${name}"]`);
+      if (!box) throw new Error(`no ${name} box`);
+      box.value = value;
+      box.dispatchEvent(new Event("change"));
+    }
+    document.querySelector<HTMLButtonElement>('button[name="lesson-reset"]')?.click();
+  });
+  await expect(page.locator(".lesson-note")).toHaveText("Back to the lesson's settings.");
+  // said once the form shows the link's values, so no wait is needed for them
+  expect(await field("seed").inputValue()).toBe("42");
+  expect(await field("iterations").inputValue()).toBe("7");
+  // a check sent now is answered after any still in the worker: none comes back over them
+  await page.evaluate(async () => {
+    await window.fishApp.client.call("evolution_check", { optimiser: "pso", groups: ["network"], population: 12, iterations: 7, seed: 42 });
+  });
+  expect(await field("seed").inputValue()).toBe("42");
+  expect(await field("iterations").inputValue()).toBe("7");
+});
+
 test("the share cell's Lock in the link boxes choose the copied link's lock=", async () => {
   const share = page.locator("#cell-share");
   await showCell(share);

@@ -77,7 +77,11 @@ export function startLesson(o: LessonOptions): Lesson | null {
     const d = await o.description;
     const linkText = initial.run;
     const run = linkText ? decodeLink(linkText, d) : started ? { config: started, best: null } : null;
-    if (run) events.emit("load", { kind: "link", run });
+    if (!run) return;
+    // "Back to the lesson" is said once the evolution cell shows the link's values
+    await new Promise<void>((resolve, reject) => {
+      events.emit("load", { kind: "link", run, done: (e) => (e === undefined ? resolve() : reject(e)) });
+    });
   };
   button.addEventListener("click", () => {
     note.textContent = "";

@@ -292,8 +292,10 @@ class Evolution {
   /** Loading: a link's configuration (and its best) or an imported run file, via the "load" event. */
   loads(): void {
     const load = (req: LoadRequest): void => {
-      (req.kind === "link" ? this.loadLink(req.run) : this.loadRunFile(req))
-        .catch((e: unknown) => this.say(t("evolution.say.loadFailed", { message: (e as Error).message }), true));
+      (req.kind === "link" ? this.loadLink(req.run) : this.loadRunFile(req)).then(() => req.done?.(), (e: unknown) => {
+        this.say(t("evolution.say.loadFailed", { message: (e as Error).message }), true);
+        req.done?.(e as Error);
+      });
     };
     this.ctx.events.on("load", load);
     const early = this.ctx.events.last("load"); // sent before this cell was listening

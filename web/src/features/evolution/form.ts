@@ -65,9 +65,14 @@ export class ConfigForm {
     return () => this.listeners.delete(f);
   }
 
-  /** Take a configuration from a link or a file (checked by pysim; throws if refused). */
-  async set(c: EvolutionConfig): Promise<void> {
-    this.accept(await this.check(c), true);
+  /** Take a configuration from a link or a file (checked by pysim; throws if refused).
+   *  It waits behind the edits already on their way to pysim: an edit checked after it
+   *  would otherwise put the student's value back over the link's (a lesson's Reset on a
+   *  slow machine: the seed stayed 99). */
+  set(c: EvolutionConfig): Promise<void> {
+    const taken = this.queue.then(async () => { this.accept(await this.check(c), true); });
+    this.queue = taken.catch(() => {}); // a refused configuration does not stop later edits
+    return taken;
   }
 
   /** Population and iterations at once (the device-sized presets, ./sizing.ts); checked by pysim. */
