@@ -174,3 +174,17 @@ test("a lock-only link resets to the configuration the evolution cell started wi
   await expect(p.locator("#url-problems")).toBeHidden();
   await p.close();
 });
+
+test("a lesson link with a run that hides the evolution cell: Reset puts its flags back and says so", async ({ browser }) => {
+  const p = await browser.newPage();
+  await seedSnapshot(p.context(), p);
+  await p.goto(`/?run=${run}&lock=seed&hide=evolution`); // no cell takes the run: Reset must not wait for one
+  await waitReady(p, "the lesson link without the evolution cell");
+  await expect(p.locator("#cell-evolution")).toHaveCount(0);
+  await p.locator("#large-toggle").click();
+  await expect(p.locator("html")).toHaveClass(/large/);
+  await p.getByRole("button", { name: "Reset to the lesson" }).click();
+  await expect(p.locator(".lesson-note")).toHaveText("Back to the lesson's settings.");
+  await expect(p.locator("html")).not.toHaveClass(/large/);
+  await p.close();
+});

@@ -21,7 +21,8 @@ export interface LessonOptions {
   notebook: HTMLElement;
   /** where the lesson bar goes (the page's sticky header: Reset stays in reach) */
   header: HTMLElement;
-  /** mount a cell by id (the evolution cell must be there to take the configuration) */
+  /** mount a cell by id (the evolution cell must be there to take the configuration);
+   *  undefined where the URL hides it */
   mount(id: string): Promise<unknown>;
 }
 
@@ -73,7 +74,8 @@ export function startLesson(o: LessonOptions): Lesson | null {
     for (const name of Object.keys(initial) as FieldName[]) {
       if (JSON.stringify(url.get(name)) !== JSON.stringify(initial[name])) url.set(name, initial[name]);
     }
-    await o.mount("evolution");
+    // a lesson that hides the evolution cell (?hide=evolution) has only its flags to reset
+    if ((await o.mount("evolution")) === undefined) return;
     const d = await o.description;
     const linkText = initial.run;
     const run = linkText ? decodeLink(linkText, d) : started ? { config: started, best: null } : null;
