@@ -15,6 +15,7 @@ export interface RunSnapshot {
 
 /** Something to load into the evolution cell; `done` hears when it was taken (no
  *  argument) or refused (the error), for a sender that says so (the lesson's Reset). */
-export type LoadRequest =
-  | { kind: "link"; run: SharedRun; done?: (error?: Error) => void }
-  | { kind: "runFile"; file: Json; summary: RunSummary; label: string; done?: (error?: Error) => void };
+export type LoadRequest = (
+  | { kind: "link"; run: SharedRun }
+  | { kind: "runFile"; file: Json; summary: RunSummary; label: string }
+) & { done?: (error?: Error) => void };
