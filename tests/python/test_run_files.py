@@ -1,5 +1,6 @@
-"""The reproduction's run files (docs/runs/*.json) still load, resume and replay: each
-best genome re-simulates to the fitness the run stored, each run continues."""
+"""The reproduction's run files (docs/runs/*.json, and the reactive water's in
+docs/runs-reactive/) still load, resume and replay: each best genome re-simulates to the
+fitness the run stored, each run continues."""
 
 import pathlib
 
@@ -9,12 +10,14 @@ import pytest
 from pysim.evolution.run import Run
 from pysim.results import analysis, files
 
-RUNS = sorted((pathlib.Path(__file__).resolve().parents[2] / "docs" / "runs").glob("*.json"))
+DOCS = pathlib.Path(__file__).resolve().parents[2] / "docs"
+RUNS = sorted((DOCS / "runs").glob("*.json"))
+REACTIVE = sorted((DOCS / "runs-reactive").glob("*.json"))
 
 pytestmark = pytest.mark.skipif(not RUNS, reason="docs/runs/ has no run files")
 
 
-@pytest.mark.parametrize("path", RUNS, ids=[p.stem for p in RUNS])
+@pytest.mark.parametrize("path", RUNS + REACTIVE, ids=[f"{p.parent.name}/{p.stem}" for p in RUNS + REACTIVE])
 def test_run_file_best_genome_replays_to_its_stored_fitness(path):
     """To 1e-9, or, where the processor that made the file rounded one product otherwise
     (BLAS kernels differ between processors in the last bit), the genome is shown to be
