@@ -333,7 +333,7 @@ def _reactive_answers(got):
         parts = []
         for c in got:
             a = c["answers"][key]
-            mark = {True: "**yes**", False: "**no**", None: "not measurable"}[a["better"]]
+            mark = "**about the same**" if a["same"] else {True: "**yes**", False: "**no**", None: "not measurable"}[a["better"]]
             apart = {True: "the 95 % intervals do not overlap", False: "the 95 % intervals overlap", None: ""}[a["apart"]]
             parts.append(
                 f"experiment {c['experiment']}: {mark}, {format_interval(a['paper'], fmt, unit)} in the paper's water, "

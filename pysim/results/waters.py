@@ -10,7 +10,9 @@ and the issue's three questions answered from them:
 - is the head steadier (less head amplitude per metre swum each second)?
 
 Each answer compares the two medians and says whether the intervals are apart: with five
-seeds a shift inside overlapping intervals is a hint, not a finding.  docs/results.md lays
+seeds a shift inside overlapping intervals is a hint, not a finding. Choice: medians
+within SAME (1 %) of each other are "about the same", neither a yes nor a no (experiment
+2's head amplitude per speed moved by 0.2 %: 0.2324 s against 0.2319 s).  docs/results.md lays
 it out (scripts/results_md.py); the real-fish ranges are pysim.results.realfish's.
 """
 
@@ -28,6 +30,7 @@ WATERS = ("paper", "reactive")
 # evolve the springs, on seeds 0..REACTIVE_SEEDS-1
 REACTIVE_EXPERIMENTS = (2, 3)
 REACTIVE_SEEDS = 5
+SAME = 0.01  # relative difference of two medians below which an answer is "about the same"
 
 
 @dataclass(frozen=True)
@@ -92,7 +95,8 @@ def compare(rows: list[Json], experiment: int) -> Json | None:
 
     {experiment, seeds, measures: [{key, name, unit, fmt, paper, reactive (median, lo, hi
     or None), apart, inside: {water: runs inside the real-fish range} (real-fish measures
-    only)}], answers: {strouhal, stride, head: {paper, reactive, better, apart}}}
+    only)}], answers: {strouhal, stride, head: {paper, reactive, better (None where the same or
+    not measurable), same, apart}}}
     """
     by = {w: {r["seed"]: r for r in _runs(rows, experiment, w)} for w in WATERS}
     seeds = sorted(set(by["paper"]) & set(by["reactive"]))
@@ -111,8 +115,11 @@ def compare(rows: list[Json], experiment: int) -> Json | None:
 
     def answer(key: str, better: Callable[[float, float], bool]) -> Json:
         a, b = got[key]["paper"], got[key]["reactive"]
-        ok = None if a is None or b is None else better(a[0], b[0])
-        return {"paper": a, "reactive": b, "better": ok, "apart": got[key]["apart"]}
+        if a is None or b is None:
+            return {"paper": a, "reactive": b, "better": None, "same": None, "apart": got[key]["apart"]}
+        same = abs(b[0] - a[0]) <= SAME * abs(a[0])
+        ok = None if same else better(a[0], b[0])
+        return {"paper": a, "reactive": b, "better": ok, "same": same, "apart": got[key]["apart"]}
 
     st = ranges["strouhal"]
 

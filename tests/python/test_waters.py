@@ -43,7 +43,18 @@ def test_seed_for_seed_medians_intervals_and_the_three_answers():
     a = c["answers"]
     assert a["strouhal"]["better"] is True  # 0.5 lies 0.1 above the range, 1.9 lies 1.5 above
     assert a["stride"]["better"] is True and a["stride"]["apart"] is True  # 0.3 > 0.15
-    assert a["head"]["better"] is False  # 0.31 s per m/s is not steadier than 0.3
+    assert a["head"]["better"] is False and a["head"]["same"] is False  # 0.31 s per m/s is not steadier than 0.3
+
+
+def test_medians_within_one_percent_are_about_the_same():
+    """Neither a yes nor a no: experiment 2's head moved by 0.2 % between the waters."""
+    rs = rows()
+    for r in rs:
+        if r["water"] == "reactive":
+            r["head_amplitude_per_speed"] = 0.2995  # 0.17 % below the paper's water's 0.3
+    a = waters.compare(rs, 2)["answers"]["head"]
+    assert a["same"] is True and a["better"] is None
+    assert waters.SAME == 0.01
 
 
 def test_a_water_without_runs_gives_none_and_unmeasurable_values_stay_none():
@@ -53,4 +64,4 @@ def test_a_water_without_runs_gives_none_and_unmeasurable_values_stay_none():
     for r in rs:
         r["stride_length"] = None
     c = waters.compare(rs, 2)
-    assert c is not None and c["answers"]["stride"] == {"paper": None, "reactive": None, "better": None, "apart": None}
+    assert c is not None and c["answers"]["stride"] == dict.fromkeys(("paper", "reactive", "better", "same", "apart"))
